@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(mmm VERSION 0.1.0 LANGUAGES CXX)
+
+# mmm — the Mighty Morphing Mesh Machine. A deterministic CPU rasterizer that loads two OBJ
+# meshes, morphs them and renders them with OpenGL 1.x fixed-function semantics.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MMM_BUILD_TESTS "Build the tests" ON)
+option(MMM_BUILD_BENCH "Build the benchmarks (tools/bench)" ON)
+option(MMM_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
+option(MMM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(MMM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+include(GNUInstallDirs)
+include(cmake/MmmWarnings.cmake)
+
+find_package(glm REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(loaders)
+add_subdirectory(morph)
+add_subdirectory(raster)
+add_subdirectory(tools)
+
+if(MMM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(cmake/MmmInstall.cmake)

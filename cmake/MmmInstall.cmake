@@ -1,0 +1,11 @@
+# install() with an exported package: find_package(mmm CONFIG) gives mmm::loaders, mmm::morph
+# and mmm::raster. tests/install builds a tiny consumer against the installed tree.
+include(CMakePackageConfigHelpers)
+install(EXPORT mmmTargets NAMESPACE mmm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mmm)
+configure_package_config_file(cmake/mmmConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/mmmConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mmm)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mmmConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mmmConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mmmConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mmm)

@@ -1,0 +1,61 @@
+#pragma once
+// Diagnostics shared by every loader: a stable code, a severity, a location and a message.
+// Loaders never print and never throw on bad input; they return these. Tests assert codes
+// and lines, not wording. The CLI formats them as `file:line:col: error: message [code]`.
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mmm::loaders {
+
+enum class Severity { warning, error };
+
+/// Stable diagnostic codes. Never renumber; add new codes at the end of their group.
+enum class DiagCode {
+    // errors
+    file_unreadable,        ///< the file cannot be opened or read
+    not_text,               ///< NUL byte or invalid UTF-8
+    malformed_number,       ///< a number that does not parse
+    non_finite_number,      ///< nan or inf
+    index_zero,             ///< OBJ indices start at 1
+    index_out_of_range,     ///< refers to an element that does not exist (yet)
+    index_too_large,        ///< does not fit the index type
+    face_too_few_vertices,  ///< a face with fewer than 3 vertices
+    malformed_statement,    ///< wrong number of fields, unparsable face vertex, ...
+    too_large,              ///< the file exceeds a stated size limit
+    image_unreadable,       ///< an image file that cannot be decoded
+    // warnings
+    polygon_triangulated,   ///< faces with more than 3 vertices were triangulated (once per file)
+    unsupported_statement,  ///< l, p, vp, cstype ... end, and anything unknown: skipped
+    mtl_missing,            ///< an mtllib file that does not exist
+    material_unknown,       ///< usemtl names a material no MTL defines
+    texture_missing,        ///< a map_* file that does not exist: rendered as white
+    mixed_face_forms,       ///< faces disagree on whether they have vt or vn
+    degenerate_polygon,     ///< a polygon that could not be ear-clipped cleanly (fan used)
+    normals_generated,      ///< the file has no normals; they were generated
+    ignored_value,          ///< a value that was read but cannot be used (e.g. v w component)
+};
+
+/// The stable name of a code, e.g. "index-out-of-range".
+std::string_view code_name(DiagCode code);
+
+struct SourceLoc {
+    std::string file;  ///< the path as given to the loader
+    int line = 0;      ///< 1-based; 0 when the diagnostic is about the whole file
+    int column = 0;    ///< 1-based byte column; 0 when unknown
+};
+
+struct Diagnostic {
+    Severity severity = Severity::error;
+    DiagCode code = DiagCode::malformed_statement;
+    SourceLoc where;
+    std::string message;
+};
+
+/// `file:line:col: error: message [code]` (line and column omitted when 0).
+std::string format_diagnostic(const Diagnostic& d);
+
+/// True if any diagnostic is an error.
+bool has_errors(const std::vector<Diagnostic>& diagnostics);
+
+}  // namespace mmm::loaders

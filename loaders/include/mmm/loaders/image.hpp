@@ -1,0 +1,52 @@
+#pragma once
+// Image file I/O, the one place that talks to OpenImageIO/OpenEXR.
+//
+// Conventions (OpenGL 1.x semantics): 8-bit values become v / 255 exactly as stored, with no
+// colour-space conversion; float formats (EXR) are kept as stored. Row 0 of `Image` is the *top*
+// row of the file. Channels are expanded to RGBA (grey → RGB, alpha 1 when absent).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "mmm/loaders/diagnostics.hpp"
+
+namespace mmm::loaders {
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<float> rgba;  ///< width * height * 4 floats, top row first
+};
+
+struct ImageResult {
+    Image image;
+    std::vector<Diagnostic> diagnostics;
+    bool ok() const { return !has_errors(diagnostics); }
+};
+
+/// Reads any format OpenImageIO reads (PNG, JPEG, TGA, BMP, EXR, Softimage PIC, ...).
+[[nodiscard]] ImageResult read_image(const std::filesystem::path& path);
+
+enum class PixelType { uint8, half, float32 };
+
+struct WriteImageOptions {
+    /// uint8 for PNG/JPEG/...; EXR defaults to half when left at uint8 (see write_image).
+    PixelType pixel_type = PixelType::uint8;
+    /// Extra single channel written after RGBA (e.g. depth as "Z" in EXR); empty = none.
+    std::vector<float> extra_channel;
+    std::string extra_channel_name = "Z";
+};
+
+/// Writes RGBA float pixels (top row first). The extension picks the format. For 8-bit formats
+/// each value is clamped to 0..1 and rounded as round(v * 255) (GL's conversion, §2.14.9).
+/// Written to a temporary file beside `path`, then renamed: a failed write leaves nothing.
+/// Returns an empty string on success, else the error message.
+[[nodiscard]] std::string write_image(const std::filesystem::path& path, const Image& image,
+                                      const WriteImageOptions& options = {});
+
+/// Writes `bytes` to `path` atomically (temporary file in the same folder, then rename).
+/// Returns an empty string on success, else the error message.
+[[nodiscard]] std::string write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
+
+}  // namespace mmm::loaders

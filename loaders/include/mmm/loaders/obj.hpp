@@ -1,0 +1,122 @@
+#pragma once
+// Wavefront OBJ + MTL reader and OBJ writer.
+//
+// Output: a triangulated, indexed mesh with *unified vertices*: one vertex per distinct
+// (v, vt, vn) index triple, numbered in order of first appearance in the face list. Two files
+// with the same face lines therefore give vertex arrays that correspond one to one, which is
+// what the morph relies on.
+//
+// Conventions: texcoords are stored as in the file (OBJ v = 0 is the *bottom* row of the image;
+// the sampler flips). Colors from `v x y z r g b` are stored as read (no colour-space conversion).
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "mmm/loaders/diagnostics.hpp"
+
+namespace mmm::loaders {
+
+/// Options of one `map_*` statement. Parsed and kept; mmm's renderer uses only the file name.
+struct TextureMap {
+    std::string path;            ///< resolved relative to the MTL file; backslashes become '/'
+    std::string raw_options;     ///< the option text as written (e.g. "-s 2 2 1 -clamp on")
+    glm::vec3 offset{0.0f};      ///< -o
+    glm::vec3 scale{1.0f};       ///< -s
+    glm::vec3 turbulence{0.0f};  ///< -t
+    bool clamp = false;          ///< -clamp on
+    bool blend_u = true;         ///< -blendu
+    bool blend_v = true;         ///< -blendv
+    float bump_multiplier = 1.0f;        ///< -bm
+    float mm_base = 0.0f, mm_gain = 1.0f;  ///< -mm
+    char imfchan = 0;            ///< -imfchan (0 = not given)
+    std::string type;            ///< -type
+    int texres = 0;              ///< -texres (0 = not given)
+    bool empty() const { return path.empty(); }
+};
+
+/// An MTL material. The defaults are OpenGL's default material, so a mesh with no MTL renders
+/// as OpenGL would draw it (GL 1.5 §2.14.1 table 2.11).
+struct Material {
+    std::string name;
+    glm::vec3 ambient{0.2f};     ///< Ka
+    glm::vec3 diffuse{0.8f};     ///< Kd
+    glm::vec3 specular{0.0f};    ///< Ks
+    glm::vec3 emission{0.0f};    ///< Ke
+    float shininess = 0.0f;      ///< Ns, as written (0..1000); the renderer maps it to GL's 0..128
+    float optical_density = 1.0f;  ///< Ni
+    float dissolve = 1.0f;       ///< d (or 1 - Tr)
+    int illum = 2;
+    TextureMap map_Ka, map_Kd, map_Ks, map_Ns, map_d, map_bump;
+    SourceLoc defined_at;
+};
+
+struct Group {
+    std::string name;             ///< `g` names joined by a space, or the `o` name
+    std::uint32_t first_triangle = 0;
+    std::uint32_t triangle_count = 0;
+};
+
+struct Mesh {
+    // Unified vertex arrays, all the same length (or empty when the file lacks the attribute).
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;    ///< from the file, or generated (see normals_generated)
+    std::vector<glm::vec2> texcoords;  ///< (u, v) as in the file; empty if no face uses vt
+    std::vector<glm::vec4> colors;     ///< RGBA; empty unless some `v` has r g b
+    std::vector<std::uint32_t> indices;           ///< 3 per triangle, CCW as in the file
+    std::vector<std::int32_t> triangle_material;  ///< one per triangle; -1 = default material
+    std::vector<Material> materials;
+    std::vector<Group> groups;
+    bool normals_generated = false;
+
+    // Counts of the raw statements, for `mmm info`.
+    std::size_t position_count = 0;  ///< `v` lines
+    std::size_t texcoord_count = 0;  ///< `vt` lines
+    std::size_t normal_count = 0;    ///< `vn` lines
+    std::size_t vertex_count() const { return positions.size(); }
+    std::size_t triangle_count() const { return indices.size() / 3; }
+};
+
+struct ObjOptions {
+    bool load_materials = true;   ///< read mtllib files
+    bool generate_normals = true; ///< when the file has none: area-weighted, per smoothing group
+    /// Refuse files larger than this many bytes (never allocate in proportion to a number read
+    /// from the file; the file size itself is the only bound).
+    std::uint64_t max_file_bytes = std::uint64_t{1} << 32;
+};
+
+struct ObjResult {
+    Mesh mesh;
+    std::vector<Diagnostic> diagnostics;
+    bool ok() const { return !has_errors(diagnostics); }
+};
+
+/// Reads an OBJ file and the MTL files it names.
+[[nodiscard]] ObjResult read_obj(const std::filesystem::path& path, const ObjOptions& options = {});
+
+/// Parses OBJ text. `file_name` is used in diagnostics; `base_dir` resolves mtllib paths
+/// (an empty base_dir skips materials).
+[[nodiscard]] ObjResult parse_obj(std::string_view text, const std::string& file_name,
+                                  const std::filesystem::path& base_dir, const ObjOptions& options = {});
+
+struct MtlResult {
+    std::vector<Material> materials;
+    std::vector<Diagnostic> diagnostics;
+};
+
+/// Parses MTL text; texture paths are resolved against `base_dir`.
+[[nodiscard]] MtlResult parse_mtl(std::string_view text, const std::string& file_name,
+                                  const std::filesystem::path& base_dir);
+
+/// Writes `mesh` as OBJ text: v, vt, vn, (v r g b when colors), and `f v/t/n` triangles with
+/// one index per unified vertex. Floats are printed shortest-round-trip, so reading the text back
+/// gives the same float bits. `mtllib` is written when non-empty; usemtl follows materials.
+[[nodiscard]] std::string format_obj(const Mesh& mesh, const std::string& mtllib = {});
+
+}  // namespace mmm::loaders

@@ -1,0 +1,160 @@
+#pragma once
+// mmm's rasterizer: OpenGL 1.x fixed-function semantics on the CPU, the same bits everywhere.
+//
+// Conventions (each one is tested; see raster/README.md for the pipeline walk-through):
+//  - Camera as gluLookAt + gluPerspective; clip space and NDC as OpenGL (z in -1..1, window
+//    z = 0.5 * z_ndc + 0.5, depth range 0..1).
+//  - Window y grows *downwards* in the framebuffer (row 0 is the top of the image), so the
+//    picture reads like glReadPixels output flipped for image files.
+//  - Pixel centres at +0.5; 8 subpixel bits (positions snapped to 1/256 pixel, round half
+//    away from zero); top-left fill rule; edge functions in exact 64-bit integer arithmetic.
+//  - CCW (in GL's window coordinates, y up) is front.
+//  - Lighting per vertex in eye space (GL 1.5 §2.14.1), Gouraud interpolation, perspective
+//    correct colors and texcoords. Our own pow for the specular exponent.
+//  - Texture v = 0 is the bottom row of the image (OBJ and GL convention).
+//  - Threads work on fixed screen tiles, triangles in submission order inside a tile: the
+//    pixels never depend on the thread count. No FMA contraction, no libm transcendental.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+namespace mmm::raster {
+
+/// gluLookAt + gluPerspective parameters.
+struct Camera {
+    glm::vec3 eye{0.0f, 0.0f, 3.0f};
+    glm::vec3 target{0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fovy_degrees = 45.0f;
+    float z_near = 0.1f;
+    float z_far = 100.0f;
+};
+
+/// GL light (GL 1.5 §2.14.1, table 2.10 defaults for lights other than LIGHT0).
+struct Light {
+    /// w = 0: direction *towards* the light; w = 1: a point light. In world space, i.e. as
+    /// GL_POSITION set after the view transform, unless `eye_space` (then as given, which is
+    /// GL_LIGHT0's default (0, 0, 1, 0): a light at the viewer).
+    glm::vec4 position{0.0f, 0.0f, 1.0f, 0.0f};
+    bool eye_space = false;
+    glm::vec4 ambient{0.0f, 0.0f, 0.0f, 1.0f};
+    glm::vec4 diffuse{1.0f};
+    glm::vec4 specular{1.0f};
+    glm::vec3 spot_direction{0.0f, 0.0f, -1.0f};  ///< same space as position
+    float spot_exponent = 0.0f;
+    float spot_cutoff_degrees = 180.0f;  ///< 180 = not a spot light
+    float constant_attenuation = 1.0f;
+    float linear_attenuation = 0.0f;
+    float quadratic_attenuation = 0.0f;
+};
+
+/// GL material (defaults: GL's default material).
+struct Material {
+    glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};
+    glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};
+    glm::vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};
+    glm::vec4 emission{0.0f, 0.0f, 0.0f, 1.0f};
+    float shininess = 0.0f;  ///< GL's 0..128 (the caller maps MTL Ns)
+    int texture0 = -1;       ///< index into Scene::textures, -1 = none
+    int texture1 = -1;       ///< index into Scene::textures, -1 = none
+};
+
+enum class Filter { nearest, bilinear, trilinear };
+enum class Wrap { repeat, clamp_to_edge, mirrored_repeat };
+
+struct Sampler {
+    Filter filter = Filter::bilinear;
+    Wrap wrap_s = Wrap::repeat;
+    Wrap wrap_t = Wrap::repeat;
+};
+
+/// RGBA float texels, row 0 = the *top* row of the image file (the sampler maps v = 0 to the
+/// bottom row). Mip levels are built on demand by prepare_mipmaps (2×2 box filter, GL's
+/// floor-halving sizes).
+struct Texture {
+    int width = 0;
+    int height = 0;
+    std::vector<glm::vec4> texels;
+    std::vector<Texture> mips;  ///< levels 1..n; empty until prepare_mipmaps
+};
+void prepare_mipmaps(Texture& texture);
+
+enum class DebugView { none, depth, normals, uv, coverage, overdraw, wireframe, triangle_id };
+
+enum class ColorControl { single_color, separate_specular };
+
+/// Everything that is drawn, apart from the vertex data.
+struct Scene {
+    Camera camera;
+    int width = 512;
+    int height = 512;
+    glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
+    std::vector<Light> lights;                   ///< empty: no lighting at all (colors as is)
+    glm::vec4 global_ambient{0.2f, 0.2f, 0.2f, 1.0f};
+    bool local_viewer = false;
+    bool two_sided = false;
+    ColorControl color_control = ColorControl::single_color;
+    bool color_material = false;                 ///< vertex colors replace ambient + diffuse
+    bool lighting = true;                        ///< false: vertex color (or white) unlit
+    std::vector<Material> materials;             ///< triangle material -1 uses GL's default
+    std::vector<Texture> textures;
+    Sampler sampler0;
+    Sampler sampler1;
+    float blend = 0.0f;                          ///< GL_INTERPOLATE factor: 0 = tex0, 1 = tex1
+    bool cull_back_faces = false;
+    DebugView debug_view = DebugView::none;
+};
+
+/// The vertex data to draw; arrays are either empty or one entry per vertex.
+struct DrawMesh {
+    std::span<const glm::vec3> positions;
+    std::span<const glm::vec3> normals;
+    std::span<const glm::vec2> texcoords;
+    std::span<const glm::vec4> colors;
+    std::span<const std::uint32_t> indices;          ///< 3 per triangle
+    std::span<const std::int32_t> triangle_material; ///< empty = all -1
+};
+
+struct Framebuffer {
+    int width = 0;
+    int height = 0;
+    std::vector<glm::vec4> color;  ///< row 0 = top; clamped 0..1 (debug views may exceed)
+    std::vector<float> depth;      ///< window z, 1 = far (cleared value)
+    void resize(int w, int h);
+    /// Rounds each channel as GL does for 8-bit targets: round(clamp(v) * 255).
+    std::vector<std::uint8_t> to_rgba8() const;
+};
+
+struct DrawOptions {
+    int threads = 0;  ///< 0 = all cores; the pixels never depend on it
+};
+
+struct DrawStats {
+    std::uint64_t triangles_in = 0;
+    std::uint64_t triangles_culled = 0;
+    std::uint64_t triangles_clipped = 0;
+    std::uint64_t triangles_drawn = 0;  ///< after clipping (one input may give several)
+    std::uint64_t fragments = 0;        ///< pixels that passed coverage
+};
+
+/// Clears `target` to the scene's size and background, then draws. Same inputs, same bits.
+DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& options, Framebuffer& target);
+
+/// The matrices the camera gives (gluLookAt, gluPerspective with width/height aspect), built
+/// with mmm's own tan so every platform gets the same bits.
+glm::mat4 view_matrix(const Camera& camera);
+glm::mat4 projection_matrix(const Camera& camera, float aspect);
+
+/// MTL Ns (0..1000) → GL shininess (0..128): clamp(Ns * 128 / 1000, 0, 128).
+float shininess_from_ns(float ns);
+
+/// x^y for x ≥ 0 with mmm's own log2/exp2 (libm's pow differs between platforms).
+float pow_deterministic(float x, float y);
+
+}  // namespace mmm::raster

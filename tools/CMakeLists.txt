@@ -1,0 +1,4 @@
+add_subdirectory(mmm)
+if(MMM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,16 @@
+# Benchmarks: never tests, never gate CI. Each prints the peer or bound it is measured against
+# in the same run (memcpy for the morph, tinyobjloader for the loader, Mesa for the raster).
+find_package(benchmark REQUIRED)
+foreach(name loaders morph raster)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_${name}.cpp)
+    add_executable(bench_${name} bench_${name}.cpp)
+    target_link_libraries(bench_${name} PRIVATE mmm::${name} mmm::build_flags benchmark::benchmark)
+  endif()
+endforeach()
+if(TARGET bench_loaders)
+  find_package(tinyobjloader QUIET)
+  if(tinyobjloader_FOUND)
+    target_link_libraries(bench_loaders PRIVATE tinyobjloader::tinyobjloader)
+    target_compile_definitions(bench_loaders PRIVATE MMM_HAVE_TINYOBJLOADER=1)
+  endif()
+endif()

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs everything mmm builds and tests with, from Debian 12's packages. Idempotent; run as root.
+#   build:  cmake ninja g++ clang, GLM, OpenImageIO, OpenEXR, nlohmann-json, CLI11
+#   tests:  GoogleTest, Google Benchmark, tinyobjloader (loader cross-check),
+#           OSMesa (Mesa cross-check), openimageio-tools (idiff cross-check), chromium (report test)
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build clang lld
+  libglm-dev libopenimageio-dev libopenexr-dev openimageio-tools
+  nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev googletest libbenchmark-dev
+  libtinyobjloader-dev libosmesa6-dev
+)
+if [ "${MMM_WITH_BROWSER:-1}" = 1 ]; then packages+=(chromium); fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,17 @@
+#pragma once
+// One function per `mmm` subcommand. Each parses its own arguments (argv[0] is the subcommand
+// name), prints its own --help, and returns the process exit code:
+//   0 success, 1 the input or a check failed, 2 a usage error.
+namespace mmm::cli {
+int cmd_render(int argc, char** argv);
+int cmd_morph(int argc, char** argv);
+int cmd_info(int argc, char** argv);
+int cmd_sequence(int argc, char** argv);
+int cmd_demo(int argc, char** argv);
+int cmd_diff(int argc, char** argv);
+int cmd_golden(int argc, char** argv);
+
+constexpr int k_exit_ok = 0;
+constexpr int k_exit_failed = 1;
+constexpr int k_exit_usage = 2;
+}  // namespace mmm::cli
