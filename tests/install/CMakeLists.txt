@@ -1,0 +1,11 @@
+# Installs the build tree into a scratch prefix, then configures and builds a tiny consumer with
+# find_package(mmm CONFIG) and runs it: proves the exported package gives the three targets.
+add_test(NAME install.consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DMMM_BUILD_DIR=${CMAKE_BINARY_DIR}
+    -DMMM_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DMMM_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch
+    -DMMM_GENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "consumer: loaded 1 triangle, morphed, drew [0-9]+ fragments")

@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.25)
+project(mmm_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(mmm CONFIG REQUIRED)
+add_executable(consumer consumer.cpp)
+target_link_libraries(consumer PRIVATE mmm::loaders mmm::morph mmm::raster)

@@ -1,0 +1,15 @@
+# cmake -P script: install, configure the consumer against the install, build it, run it.
+file(REMOVE_RECURSE ${MMM_SCRATCH})
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+run(${CMAKE_COMMAND} --install ${MMM_BUILD_DIR} --prefix ${MMM_SCRATCH}/prefix)
+run(${CMAKE_COMMAND} -S ${MMM_CONSUMER_SOURCE} -B ${MMM_SCRATCH}/build -G ${MMM_GENERATOR}
+    -DCMAKE_PREFIX_PATH=${MMM_SCRATCH}/prefix -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${MMM_SCRATCH}/build)
+run(${MMM_SCRATCH}/build/consumer ${MMM_SCRATCH}/tri.obj)
+message("${last_output}")
