@@ -10,6 +10,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libtinyobjloader-dev libosmesa6-dev
+  g++-aarch64-linux-gnu qemu-user
 )
 if [ "${MMM_WITH_BROWSER:-1}" = 1 ]; then packages+=(chromium); fi
 missing=()
