@@ -3,8 +3,8 @@
 // Why not libm: IEEE 754 fixes the result of +, -, *, / and sqrt to the last bit, but not of
 // log, exp, pow or tan; glibc, musl, macOS and the AArch64 ports give different last bits, and
 // one ulp in the specular exponent is enough to change an 8-bit pixel after rounding. Every
-// function here uses only the exactly-defined operations plus std::frexp / std::ldexp (which
-// only move the exponent and are exact), evaluated in a fixed order. With -ffp-contract=off no
+// function here uses only the exactly-defined operations plus exponent moves (bit masks and
+// multiplications by powers of two, which are exact), evaluated in a fixed order. With -ffp-contract=off no
 // compiler may fuse a*b+c, so the bits are the same everywhere.
 //
 // The method is the classic one (Cody & Waite argument reduction, then a short series on a
@@ -13,7 +13,9 @@
 // tests/raster/shading_detmath_test.cpp: within 2 ulp for log2 and exp2, 4 ulp for tan.
 #include "detmath.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "mmm/raster/raster.hpp"
@@ -26,6 +28,29 @@ constexpr double k_sqrt_half = 0.7071067811865476;       // sqrt(1/2), rounded
 constexpr double k_pi_over_2_hi = 1.5707963267948966;    // pi/2 rounded to a double ...
 constexpr double k_pi_over_2_lo = 6.123233995736766e-17; // ... and what the rounding lost
 constexpr double k_pi_over_4 = 0.7853981633974483;
+
+// x = m * 2^e with m in [1/2, 1), for finite x > 0: std::frexp by moving bits (an inline mask
+// instead of a library call; subnormals are first scaled by 2^54, exactly).
+double split_exponent(double x, int& e)
+{
+    constexpr std::uint64_t k_mantissa_bits = (std::uint64_t{1} << 52) - 1;
+    int bias = 1022;
+    if (x < std::numeric_limits<double>::min()) {
+        x *= 0x1p54;
+        bias += 54;
+    }
+    const auto bits = std::bit_cast<std::uint64_t>(x);
+    e = static_cast<int>(bits >> 52) - bias;
+    return std::bit_cast<double>((bits & k_mantissa_bits) | (std::uint64_t{1022} << 52));
+}
+
+// y * 2^n, rounded once (exactly when the result is a normal number).
+double scale_by_power_of_two(double y, int n)
+{
+    if (n < -1022 || n > 1023)
+        return std::ldexp(y, n);  // rare: subnormal or overflowing results
+    return y * std::bit_cast<double>(static_cast<std::uint64_t>(n + 1023) << 52);
+}
 
 // ln(1 + f) for f in [sqrt(1/2) - 1, sqrt(2) - 1].
 // With s = f / (2 + f), 1 + f = (1 + s) / (1 - s), so ln(1 + f) = 2 atanh(s)
@@ -106,10 +131,10 @@ double det_log2(double x)
         return -std::numeric_limits<double>::infinity();
     if (std::isinf(x))
         return x;
-    // x = m * 2^e exactly, m in [1/2, 1) (frexp also normalises subnormals). Moving m into
+    // x = m * 2^e exactly, m in [1/2, 1) (split_exponent normalises subnormals). Moving m into
     // [sqrt(1/2), sqrt(2)) centres the reduced argument on 1, so |log2 m| <= 1/2.
     int e = 0;
-    double m = std::frexp(x, &e);
+    double m = split_exponent(x, e);
     if (m < k_sqrt_half) {
         m *= 2.0;  // exact
         --e;
@@ -128,10 +153,10 @@ double det_exp2(double x)
         return 0.0;
     // x = n + r with n an integer and |r| <= 1/2; r = x - n is exact because n is x rounded to
     // an integer (both share x's exponent range, Sterbenz again). 2^x = 2^r * 2^n, and the
-    // scaling by 2^n is exact except where the result is subnormal, where ldexp rounds once.
+    // scaling by 2^n is exact except where the result is subnormal, where it rounds once.
     const double n = std::floor(x + 0.5);
     const double r = x - n;
-    return std::ldexp(exp2_reduced(r), static_cast<int>(n));
+    return scale_by_power_of_two(exp2_reduced(r), static_cast<int>(n));
 }
 
 double det_tan(double radians)
@@ -148,6 +173,16 @@ double det_tan(double radians)
         t = cos_reduced(c) / sin_reduced(c);
     }
     return radians < 0.0 ? -t : t;
+}
+
+double det_cos(double radians)
+{
+    const double a = std::fabs(radians);
+    if (a <= k_pi_over_4)
+        return cos_reduced(a);
+    // cos a = sin(pi/2 - a), with the complement taken as in det_tan.
+    const double c = (k_pi_over_2_hi - a) + k_pi_over_2_lo;
+    return sin_reduced(c);
 }
 
 float det_pow(float x, float y)

@@ -1,5 +1,8 @@
 #pragma once
 // Texture sampling (GL 1.5 §3.8.8) and the two-unit combine (§3.8.13, GL_COMBINE/GL_INTERPOLATE).
+// Everything here runs per fragment: no allocation, no virtual call, no libm transcendental.
+#include <cmath>
+
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
@@ -11,15 +14,48 @@ namespace mmm::raster::detail {
 /// (log2 of the scale factor ρ, §3.8.8; ignored unless filter is trilinear). With bilinear
 /// or nearest, GL's magnification/minification switch at lambda 0 is not used: the filter
 /// applies at every lambda (mmm's textures have no mipmaps unless trilinear is asked for).
+/// Trilinear without prepare_mipmaps behaves as bilinear (the chain has one level, q = 0).
+/// Precondition: width, height >= 1 and texels.size() == width * height (on every level).
+/// Any s, t is accepted, NaN and huge values included (they pick some texel, deterministically).
 glm::vec4 sample(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda);
 
-/// λ = log2(ρ), ρ = max(|∂(u,v)/∂x|, |∂(u,v)/∂y|) in texel units (GL's ρ formula, eq. 3.17),
-/// using mmm's deterministic log2.
+/// λ = log2(ρ), ρ = max(|∂(u,v)/∂x|, |∂(u,v)/∂y|) in texel units of level 0 (GL's ρ formula,
+/// eq. 3.17, with u = s * width, v = t * height), using mmm's deterministic log2.
+/// ρ = 0 gives -inf (magnification).
 float level_of_detail(const Texture& texture, glm::vec2 dst_dx, glm::vec2 dst_dy);
 
+namespace texture_env {
+inline float clamp01(float v)
+{
+    return std::fmin(std::fmax(v, 0.0f), 1.0f);
+}
+}  // namespace texture_env
+
+/// GL_MODULATE by the primary colour (clamped 0..1 as every texture unit's output, §3.8.13),
+/// then the colour sum (§3.9): + secondary rgb (separate specular; pass zero otherwise; alpha
+/// is not summed), clamped 0..1. The path for a single texture, and the tail of combine().
+inline glm::vec4 modulate(const glm::vec4& tex, const glm::vec4& primary, const glm::vec4& secondary)
+{
+    using texture_env::clamp01;
+    return {clamp01(clamp01(tex.x * primary.x) + secondary.x), clamp01(clamp01(tex.y * primary.y) + secondary.y),
+            clamp01(clamp01(tex.z * primary.z) + secondary.z), clamp01(tex.w * primary.w)};
+}
+
 /// GL_COMBINE with GL_INTERPOLATE on unit 1: tex1 * blend + tex0 * (1 - blend), per channel,
-/// then GL_MODULATE by the primary color, then + secondary (separate specular), clamped 0..1.
-glm::vec4 combine(const glm::vec4& tex0, const glm::vec4& tex1, float blend,
-                  const glm::vec4& primary, const glm::vec4& secondary);
+/// clamped 0..1 (§3.8.13 clamps each unit's result), then GL_MODULATE by the primary color,
+/// then + secondary (separate specular), clamped 0..1. Evaluated in float in exactly this order
+/// (GL computes in float too but fixes no order): products first, tex1's term added to tex0's.
+/// blend 0 gives tex0 and blend 1 gives tex1 exactly. (In a real GL this is unit 0 REPLACE,
+/// unit 1 COMBINE/INTERPOLATE with the blend in TEXTURE_ENV_COLOR (CONSTANT), a third stage
+/// MODULATE with PRIMARY_COLOR; the order matters: interpolating after modulating differs.)
+inline glm::vec4 combine(const glm::vec4& tex0, const glm::vec4& tex1, float blend,
+                         const glm::vec4& primary, const glm::vec4& secondary)
+{
+    using texture_env::clamp01;
+    const float keep = 1.0f - blend;
+    const glm::vec4 mixed{clamp01(tex1.x * blend + tex0.x * keep), clamp01(tex1.y * blend + tex0.y * keep),
+                          clamp01(tex1.z * blend + tex0.z * keep), clamp01(tex1.w * blend + tex0.w * keep)};
+    return modulate(mixed, primary, secondary);
+}
 
 }  // namespace mmm::raster::detail

@@ -12,6 +12,7 @@
 
 namespace {
 
+using mmm::raster::detail::det_cos;
 using mmm::raster::detail::det_exp2;
 using mmm::raster::detail::det_log2;
 using mmm::raster::detail::det_pow;
@@ -94,7 +95,7 @@ TEST(DetExp2, OverflowAndUnderflow)
     EXPECT_TRUE(std::isnan(det_exp2(std::numeric_limits<double>::quiet_NaN())));
 }
 
-TEST(DetTan, WithinFourUlpOfLibmOnTheOpenQuarterTurn)
+TEST(DetTan, WithinThreeUlpOfLibmOnTheOpenQuarterTurn)
 {
     std::mt19937_64 rng(3);
     const double half_pi = 1.5707963267948966;
@@ -102,7 +103,7 @@ TEST(DetTan, WithinFourUlpOfLibmOnTheOpenQuarterTurn)
         const double x = uniform(rng, -half_pi, half_pi);
         if (std::fabs(x) >= half_pi)
             continue;
-        ASSERT_LE(ulps_apart(det_tan(x), std::tan(x)), 4) << "x = " << x;
+        ASSERT_LE(ulps_apart(det_tan(x), std::tan(x)), 3) << "x = " << x;
     }
 }
 
@@ -112,6 +113,16 @@ TEST(DetTan, OddAndZero)
     EXPECT_EQ(det_tan(-0.5), -det_tan(0.5));
     // The camera's common case: gluPerspective with fovy = 45 degrees takes tan(22.5 deg).
     EXPECT_LE(ulps_apart(det_tan(0.39269908169872414), std::tan(0.39269908169872414)), 1);
+}
+
+TEST(DetCos, WithinThreeUlpOfLibmUpToARightAngle)
+{
+    std::mt19937_64 rng(5);
+    for (int i = 0; i < k_samples; ++i) {
+        const double x = uniform(rng, -1.5, 1.5);
+        ASSERT_LE(ulps_apart(det_cos(x), std::cos(x)), 3) << "x = " << x;
+    }
+    EXPECT_EQ(det_cos(0.0), 1.0);
 }
 
 TEST(DetPow, ZeroToTheZeroIsOneAsGL)

@@ -1,0 +1,220 @@
+// Per-vertex lighting: the GL 1.5 lighting equation (§2.14.1, eq. 2.5), in eye space, in float
+// as GL does, with every sum written out in a fixed order so the bits do not depend on the
+// compiler (no FMA contraction, no reassociation: -ffp-contract=off and no fast-math).
+//
+//   c = e_cm + a_cm * a_cs
+//       + Σ_i att_i * spot_i * [ a_cm * a_cli + (n ⊙ VP_pli) d_cm * d_cli
+//                                + f_i (n ⊙ ĥ_i)^s_rm s_cm * s_cli ]
+//
+// where u ⊙ v = max(u · v, 0), VP_pli is the unit vector from the vertex to light i, f_i = 1
+// when n · VP_pli > 0 (else 0: no highlight on a surface facing away from the light), and
+// ĥ_i the normalised half vector. The alpha of the result is d_cm's alpha (§2.14.1, "the value
+// of A produced by lighting is the alpha value associated with d_cm").
+//
+// Light model color control (GL 1.2, §2.14.1): with SEPARATE_SPECULAR_COLOR the specular sum
+// goes to a secondary colour instead, which is added after texturing (§3.9); its alpha is 0.
+// Both colours are clamped to [0, 1] (§2.14.8).
+//
+// MTL Ns → GL shininess: shininess_from_ns below treats Ns as the Blinn–Phong exponent itself
+// (what three.js's MTLLoader, assimp and tinyobjloader do, and what the Khronos→OBJ converter
+// behind /work/shared/models assumes: its Ns = 2/roughness^4 − 2 is the Blinn–Phong exponent
+// matching a GGX roughness, e.g. roughness 0.5 → Ns 30), and clamps it to GL's 0..128
+// (§2.14.3: SHININESS outside [0, 128] is an error). Rescaling 0..1000 to 0..128 instead would
+// turn that Ns 30 into a shininess of 3.8, a highlight ten times too wide.
+#include "lighting.hpp"
+
+#include <cmath>
+
+#include "detmath.hpp"
+
+namespace mmm::raster::detail {
+namespace {
+
+constexpr double k_degrees_to_radians = 3.14159265358979323846 / 180.0;
+
+// Dot product summed x, then y, then z (spelled out so the order is part of the code).
+float dot3(const glm::vec3& a, const glm::vec3& b)
+{
+    const float xy = a.x * b.x + a.y * b.y;
+    return xy + a.z * b.z;
+}
+
+// v / |v|, or the zero vector for a zero v (a degenerate half vector, see below).
+glm::vec3 normalized(const glm::vec3& v)
+{
+    const float length = std::sqrt(dot3(v, v));
+    if (length == 0.0f)
+        return glm::vec3(0.0f);
+    return glm::vec3(v.x / length, v.y / length, v.z / length);
+}
+
+// Componentwise product of the rgb parts, then scaled: (a * b) * s per channel.
+glm::vec3 product(const glm::vec4& a, const glm::vec4& b)
+{
+    return glm::vec3(a.x * b.x, a.y * b.y, a.z * b.z);
+}
+
+glm::vec3 clamp01(const glm::vec3& c)
+{
+    return glm::vec3(std::fmin(std::fmax(c.x, 0.0f), 1.0f), std::fmin(std::fmax(c.y, 0.0f), 1.0f),
+                     std::fmin(std::fmax(c.z, 0.0f), 1.0f));
+}
+
+float clamp01(float v)
+{
+    return std::fmin(std::fmax(v, 0.0f), 1.0f);
+}
+
+// Where a light is, seen from the vertex: the unit vector VP_pli and the distance (0 for a
+// directional light, whose position_eye already holds the unit direction).
+struct LightRay {
+    glm::vec3 to_light;
+    float distance;
+};
+
+LightRay ray_to_light(const EyeLight& light, const glm::vec3& eye_position)
+{
+    if (light.position_eye.w == 0.0f)
+        return {glm::vec3(light.position_eye), 0.0f};
+    const glm::vec3 d = glm::vec3(light.position_eye) - eye_position;
+    const float distance = std::sqrt(dot3(d, d));
+    if (distance == 0.0f)
+        return {glm::vec3(0.0f), 0.0f};  // the vertex is at the light: no direction at all
+    return {glm::vec3(d.x / distance, d.y / distance, d.z / distance), distance};
+}
+
+// att_i = 1 / (k_c + k_l |VP| + k_q |VP|^2) for point lights, 1 for directional ones.
+float attenuation(const EyeLight& light, float distance)
+{
+    if (light.position_eye.w == 0.0f)
+        return 1.0f;
+    const Light& l = light.light;
+    const float linear = l.linear_attenuation * distance;
+    const float quadratic = l.quadratic_attenuation * (distance * distance);
+    return 1.0f / ((l.constant_attenuation + linear) + quadratic);
+}
+
+// spot_i = (P_pli V · ŝ_dli)^s_rli inside the cone, 0 outside, 1 when the cutoff is 180.
+// P_pli V, the direction from the light to the vertex, is -VP_pli.
+float spot_factor(const EyeLight& light, const glm::vec3& to_light)
+{
+    if (light.light.spot_cutoff_degrees == 180.0f)
+        return 1.0f;
+    const float cos_angle = -dot3(to_light, light.spot_direction_eye);
+    if (cos_angle < light.spot_cos_cutoff)
+        return 0.0f;
+    return det_pow(cos_angle, light.light.spot_exponent);
+}
+
+// The half vector: VP + (0, 0, 1) for the infinite viewer (GL's default), VP + VP_e with VP_e
+// the unit vector from the vertex to the eye at the origin for LIGHT_MODEL_LOCAL_VIEWER.
+// When VP points straight away from the viewer the sum is zero and GL leaves ĥ undefined;
+// mmm uses the zero vector, so n ⊙ ĥ = 0 there.
+glm::vec3 half_vector(const glm::vec3& to_light, const glm::vec3& eye_position, bool local_viewer)
+{
+    const glm::vec3 to_eye = local_viewer ? normalized(-eye_position) : glm::vec3(0.0f, 0.0f, 1.0f);
+    return normalized(to_light + to_eye);
+}
+
+// The bracket of eq. 2.5 for one light, split in its diffuse part (ambient + diffuse) and its
+// specular part, before att_i * spot_i.
+struct LightTerms {
+    glm::vec3 ambient_diffuse;
+    glm::vec3 specular;
+};
+
+LightTerms light_terms(const EyeLight& light, const glm::vec3& to_light, const glm::vec3& eye_position,
+                       const glm::vec3& n, const glm::vec4& a_cm, const glm::vec4& d_cm,
+                       const Material& material, bool local_viewer)
+{
+    const Light& l = light.light;
+    const float n_dot_vp = dot3(n, to_light);
+    const float diffuse_weight = std::fmax(n_dot_vp, 0.0f);
+    const glm::vec3 ambient = product(a_cm, l.ambient);
+    const glm::vec3 diffuse = product(d_cm, l.diffuse) * diffuse_weight;
+    glm::vec3 specular(0.0f);
+    if (n_dot_vp > 0.0f) {  // f_i
+        const float n_dot_h = std::fmax(dot3(n, half_vector(to_light, eye_position, local_viewer)), 0.0f);
+        specular = product(material.specular, l.specular) * det_pow(n_dot_h, material.shininess);
+    }
+    return {ambient + diffuse, specular};
+}
+
+}  // namespace
+
+std::vector<EyeLight> lights_in_eye_space(const Scene& scene, const glm::mat4& view)
+{
+    std::vector<EyeLight> result;
+    result.reserve(scene.lights.size());
+    for (const Light& light : scene.lights) {
+        EyeLight eye;
+        eye.light = light;
+        // §2.14.2: GL_POSITION and GL_SPOT_DIRECTION are transformed by the model-view matrix
+        // current when they are set (the direction by its upper-left 3x3); mmm's world-space
+        // lights are set after the view transform, eye-space ones under the identity.
+        const glm::vec4 position = light.eye_space ? light.position : view * light.position;
+        const glm::vec3 spot = light.eye_space ? light.spot_direction : glm::mat3(view) * light.spot_direction;
+        if (position.w == 0.0f) {
+            eye.position_eye = glm::vec4(normalized(glm::vec3(position)), 0.0f);
+        } else {
+            // A homogeneous point: the light is at (x/w, y/w, z/w).
+            eye.position_eye = glm::vec4(position.x / position.w, position.y / position.w,
+                                         position.z / position.w, 1.0f);
+        }
+        eye.spot_direction_eye = normalized(spot);
+        if (light.spot_cutoff_degrees != 180.0f) {
+            // GL accepts cutoffs in [0, 90] (or 180); anything else is an error there and is
+            // clamped here. The cosine is taken in double and rounded once to float.
+            const double degrees = std::fmin(std::fmax(static_cast<double>(light.spot_cutoff_degrees), 0.0), 90.0);
+            eye.spot_cos_cutoff = static_cast<float>(det_cos(degrees * k_degrees_to_radians));
+        }
+        result.push_back(eye);
+    }
+    return result;
+}
+
+VertexColor light_vertex(const glm::vec3& eye_position, const glm::vec3& eye_normal,
+                         const Material& material, const glm::vec4& vertex_color,
+                         const std::vector<EyeLight>& lights, const Scene& scene)
+{
+    // GL_COLOR_MATERIAL with GL_AMBIENT_AND_DIFFUSE: the current colour stands in for both.
+    const glm::vec4& a_cm = scene.color_material ? vertex_color : material.ambient;
+    const glm::vec4& d_cm = scene.color_material ? vertex_color : material.diffuse;
+    const bool separate = scene.color_control == ColorControl::separate_specular;
+
+    glm::vec3 primary = glm::vec3(material.emission) + product(a_cm, scene.global_ambient);
+    glm::vec3 secondary(0.0f);
+    for (const EyeLight& light : lights) {
+        const LightRay ray = ray_to_light(light, eye_position);
+        const float att = attenuation(light, ray.distance);
+        const float spot = spot_factor(light, ray.to_light);
+        if (spot == 0.0f)
+            continue;  // outside the cone everything, ambient included, is multiplied by 0
+        const float weight = att * spot;
+        const LightTerms terms =
+            light_terms(light, ray.to_light, eye_position, eye_normal, a_cm, d_cm, material, scene.local_viewer);
+        if (separate) {
+            primary += terms.ambient_diffuse * weight;
+            secondary += terms.specular * weight;
+        } else {
+            primary += (terms.ambient_diffuse + terms.specular) * weight;
+        }
+    }
+    VertexColor out;
+    out.primary = glm::vec4(clamp01(primary), clamp01(d_cm.w));
+    out.secondary = glm::vec4(clamp01(secondary), 0.0f);
+    return out;
+}
+
+}  // namespace mmm::raster::detail
+
+namespace mmm::raster {
+
+float shininess_from_ns(float ns)
+{
+    // See the file comment: Ns is already a Blinn–Phong exponent; GL allows 0..128.
+    // fmax/fmin also map a NaN to 0 (fmax(NaN, 0) = 0).
+    return std::fmin(std::fmax(ns, 0.0f), 128.0f);
+}
+
+}  // namespace mmm::raster

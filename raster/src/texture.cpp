@@ -1,0 +1,229 @@
+// Texture sampling as GL 1.5 §3.8.7 (wrap modes) and §3.8.8 (minification and magnification),
+// and the box-filtered mip chain.
+//
+// Coordinates: u = s * width, v = t * height in texels of the level being sampled, v measured
+// from the bottom row (GL's image row 0 is the bottom one; mmm stores the top row first, so a
+// texel (i, j) lives in row height-1-j of Texture::texels).
+//
+// Wrap modes are applied to integer texel indices, the formulation GL 3.0+ uses (table 3.19 in
+// GL 3.0) for the same three modes GL 1.5 defines on coordinates; the two agree:
+//  - REPEAT:          i mod size ("only the fractional part of s is used").
+//  - CLAMP_TO_EDGE:   clamp(i, 0, size-1) (s clamped to [1/2N, 1 - 1/2N], so a linear filter
+//                     never reaches past the edge texels).
+//  - MIRRORED_REPEAT: i mod 2size, reflected into 0..size-1 for the odd periods, so texel 0 and
+//                     texel size-1 appear twice at the mirror lines (s' = 1 - frac(s) for odd
+//                     floor(s), then clamped as CLAMP_TO_EDGE).
+//
+// All arithmetic is float, in the order written; per fragment there is no allocation and no
+// library call besides floor.
+#include "texture.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "detmath.hpp"
+
+namespace mmm::raster::detail {
+namespace {
+
+// Coordinates are clamped to ±2^24 texels before the float→int conversion: beyond that a float
+// has no fraction left and the conversion of a larger value (or NaN) would be undefined.
+// fmax(NaN, -k) = -k, so NaN samples the texel at -2^24 (deterministically).
+constexpr float k_max_texel_coordinate = 16777216.0f;
+
+float clamp_coordinate(float u)
+{
+    return std::fmin(std::fmax(u, -k_max_texel_coordinate), k_max_texel_coordinate);
+}
+
+int wrap_index(int i, int size, Wrap mode)
+{
+    switch (mode) {
+    case Wrap::repeat: {
+        const int r = i % size;
+        return r < 0 ? r + size : r;
+    }
+    case Wrap::clamp_to_edge:
+        return std::clamp(i, 0, size - 1);
+    case Wrap::mirrored_repeat: {
+        const int period = 2 * size;
+        int m = i % period;
+        if (m < 0)
+            m += period;
+        return m < size ? m : period - 1 - m;
+    }
+    }
+    return 0;
+}
+
+// Texel (i, j) with j counted from the bottom row, indices already wrapped.
+const glm::vec4& texel(const Texture& level, int i, int j)
+{
+    const auto row = static_cast<std::size_t>(level.height - 1 - j);
+    return level.texels[row * static_cast<std::size_t>(level.width) + static_cast<std::size_t>(i)];
+}
+
+// GL_NEAREST (eq. 3.20): the texel whose square contains (u, v): i = floor(u), j = floor(v).
+glm::vec4 sample_nearest(const Texture& level, const Sampler& sampler, glm::vec2 st)
+{
+    const float u = clamp_coordinate(st.x * static_cast<float>(level.width));
+    const float v = clamp_coordinate(st.y * static_cast<float>(level.height));
+    const int i = wrap_index(static_cast<int>(std::floor(u)), level.width, sampler.wrap_s);
+    const int j = wrap_index(static_cast<int>(std::floor(v)), level.height, sampler.wrap_t);
+    return texel(level, i, j);
+}
+
+// GL_LINEAR (eq. 3.21-3.23): the 2x2 texels around (u, v) with texel centres at +1/2,
+// i0 = floor(u - 1/2), α = frac(u - 1/2), likewise j0 and β from v, weighted
+//   (1-α)(1-β) τ_i0j0 + α(1-β) τ_i1j0 + (1-α)β τ_i0j1 + αβ τ_i1j1,
+// summed in that order. frac is exact: a float minus its floor is representable.
+glm::vec4 sample_bilinear(const Texture& level, const Sampler& sampler, glm::vec2 st)
+{
+    const float u = clamp_coordinate(st.x * static_cast<float>(level.width) - 0.5f);
+    const float v = clamp_coordinate(st.y * static_cast<float>(level.height) - 0.5f);
+    const float u_floor = std::floor(u);
+    const float v_floor = std::floor(v);
+    const float alpha = u - u_floor;
+    const float beta = v - v_floor;
+    const int i_floor = static_cast<int>(u_floor);
+    const int j_floor = static_cast<int>(v_floor);
+    const int i0 = wrap_index(i_floor, level.width, sampler.wrap_s);
+    const int i1 = wrap_index(i_floor + 1, level.width, sampler.wrap_s);
+    const int j0 = wrap_index(j_floor, level.height, sampler.wrap_t);
+    const int j1 = wrap_index(j_floor + 1, level.height, sampler.wrap_t);
+
+    const float w00 = (1.0f - alpha) * (1.0f - beta);
+    const float w10 = alpha * (1.0f - beta);
+    const float w01 = (1.0f - alpha) * beta;
+    const float w11 = alpha * beta;
+    const glm::vec4& t00 = texel(level, i0, j0);
+    const glm::vec4& t10 = texel(level, i1, j0);
+    const glm::vec4& t01 = texel(level, i0, j1);
+    const glm::vec4& t11 = texel(level, i1, j1);
+    return ((t00 * w00 + t10 * w10) + t01 * w01) + t11 * w11;
+}
+
+const Texture& mip_level(const Texture& texture, int level)
+{
+    return level == 0 ? texture : texture.mips[static_cast<std::size_t>(level - 1)];
+}
+
+// GL_LINEAR_MIPMAP_LINEAR (§3.8.8, "Mipmapping"): λ <= 0 is magnification (level 0, LINEAR);
+// λ >= q uses the last level q alone; otherwise the levels d1 = floor(λ) and d1 + 1 are
+// sampled with LINEAR and mixed by frac(λ): (1 - frac) τ1 + frac τ2.
+glm::vec4 sample_trilinear(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda)
+{
+    const int q = static_cast<int>(texture.mips.size());
+    if (!(lambda > 0.0f))  // also NaN
+        return sample_bilinear(texture, sampler, st);
+    if (!(lambda < static_cast<float>(q)))
+        return sample_bilinear(mip_level(texture, q), sampler, st);
+    const float d1 = std::floor(lambda);
+    const float f = lambda - d1;
+    const int level = static_cast<int>(d1);
+    const glm::vec4 tau1 = sample_bilinear(mip_level(texture, level), sampler, st);
+    const glm::vec4 tau2 = sample_bilinear(mip_level(texture, level + 1), sampler, st);
+    return tau1 * (1.0f - f) + tau2 * f;
+}
+
+// The source texels that one texel of the next level averages, along one axis: texels 2x and
+// 2x+1; a size-1 axis is not halved (one texel); for an odd size the leftover last texel joins
+// the last pair (so that no texel is dropped and each source texel feeds exactly one texel of
+// the next level). Mesa's mipmap generator drops that texel instead: a cross-check against
+// Mesa with odd-sized textures must upload mmm's levels explicitly.
+struct Footprint {
+    int first;
+    int count;
+};
+
+Footprint footprint(int x, int source_size, int level_size)
+{
+    if (source_size == 1)
+        return {0, 1};
+    const bool takes_leftover = x == level_size - 1 && source_size % 2 == 1;
+    return {2 * x, takes_leftover ? 3 : 2};
+}
+
+// One level of the chain: sizes max(1, floor(w/2)) x max(1, floor(h/2)) (GL's sizes, §3.8.10),
+// each texel the plain average of its footprint (2x2, or 2x3, 3x2, 3x3, 1x2, 2x1, 1x3, 3x1 at
+// odd edges and thin levels), summed bottom row first, left to right, then divided by the count.
+Texture half_size(const Texture& source)
+{
+    Texture level;
+    level.width = std::max(1, source.width / 2);
+    level.height = std::max(1, source.height / 2);
+    level.texels.resize(static_cast<std::size_t>(level.width) * static_cast<std::size_t>(level.height));
+    for (int y = 0; y < level.height; ++y) {
+        const Footprint rows = footprint(y, source.height, level.height);
+        for (int x = 0; x < level.width; ++x) {
+            const Footprint columns = footprint(x, source.width, level.width);
+            glm::vec4 sum(0.0f);
+            for (int j = rows.first; j < rows.first + rows.count; ++j)
+                for (int i = columns.first; i < columns.first + columns.count; ++i)
+                    sum += texel(source, i, j);
+            const auto count = static_cast<float>(rows.count * columns.count);
+            const auto row = static_cast<std::size_t>(level.height - 1 - y);
+            level.texels[row * static_cast<std::size_t>(level.width) + static_cast<std::size_t>(x)] = sum / count;
+        }
+    }
+    return level;
+}
+
+}  // namespace
+
+glm::vec4 sample(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda)
+{
+    switch (sampler.filter) {
+    case Filter::nearest:
+        return sample_nearest(texture, sampler, st);
+    case Filter::bilinear:
+        return sample_bilinear(texture, sampler, st);
+    case Filter::trilinear:
+        return sample_trilinear(texture, sampler, st, lambda);
+    }
+    return glm::vec4(0.0f);
+}
+
+float level_of_detail(const Texture& texture, glm::vec2 dst_dx, glm::vec2 dst_dy)
+{
+    // ρ = max(sqrt(u_x² + v_x²), sqrt(u_y² + v_y²)) (eq. 3.17) and λ = log2 ρ (eq. 3.18).
+    // sqrt is monotonic and correctly rounded, so the max may be taken on the squares, and
+    // log2(sqrt(m)) = log2(m) / 2 saves the square root. In double: the squares of texel-space
+    // derivatives neither overflow nor lose the digits that decide the mip level.
+    const double width = static_cast<double>(texture.width);
+    const double height = static_cast<double>(texture.height);
+    const double u_x = static_cast<double>(dst_dx.x) * width;
+    const double v_x = static_cast<double>(dst_dx.y) * height;
+    const double u_y = static_cast<double>(dst_dy.x) * width;
+    const double v_y = static_cast<double>(dst_dy.y) * height;
+    const double rho_x_squared = u_x * u_x + v_x * v_x;
+    const double rho_y_squared = u_y * u_y + v_y * v_y;
+    const double rho_squared = rho_x_squared > rho_y_squared ? rho_x_squared : rho_y_squared;
+    return static_cast<float>(0.5 * det_log2(rho_squared));
+}
+
+}  // namespace mmm::raster::detail
+
+namespace mmm::raster {
+
+void prepare_mipmaps(Texture& texture)
+{
+    texture.mips.clear();
+    const bool consistent = texture.width >= 1 && texture.height >= 1 &&
+                            texture.texels.size() == static_cast<std::size_t>(texture.width) *
+                                                         static_cast<std::size_t>(texture.height);
+    if (!consistent)
+        return;
+    int levels = 0;
+    for (int w = texture.width, h = texture.height; w > 1 || h > 1; w = std::max(1, w / 2), h = std::max(1, h / 2))
+        ++levels;
+    texture.mips.reserve(static_cast<std::size_t>(levels));  // no reallocation: `source` stays valid
+    const Texture* source = &texture;
+    for (int level = 1; level <= levels; ++level) {
+        texture.mips.push_back(detail::half_size(*source));
+        source = &texture.mips.back();
+    }
+}
+
+}  // namespace mmm::raster
