@@ -8,3 +8,6 @@ target_include_directories(mmm_morph PUBLIC
 target_link_libraries(mmm_morph PUBLIC glm::glm Threads::Threads PRIVATE mmm::build_flags)
 install(TARGETS mmm_morph EXPORT mmmTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# sqrt only ever sees n·n ≥ 0, so errno is irrelevant; without this GCC keeps a libm call per
+# normal and the renormalisation loop cannot vectorise. It changes no result.
+target_compile_options(mmm_morph PRIVATE -fno-math-errno)

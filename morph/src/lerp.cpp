@@ -1,0 +1,75 @@
+// The exact lerp and the two loops every morph path is made of.
+//
+// Why double: a float a + (b - a) * t rounds b - a, so at t = 1 it returns a + fl(b - a), which
+// is not b for about a third of float pairs, and fl(b - a) overflows when a and b are large with
+// opposite signs. Widening to double makes b - a exact whenever the exponents of a and b are
+// within 29 of each other and keeps the rounding error of every intermediate 2^29 times smaller
+// than a float ulp, so one final rounding to float lands on the right side of b (proof in
+// morph/README.md). Each step is a single correctly rounded IEEE operation, hence monotonic.
+#include <cfloat>
+#include <cmath>
+
+#include "kernels.hpp"
+
+namespace mmm::morph {
+
+float lerp_exact(float a, float b, float t) {
+    if (t == 0.0f) return a;  // copies: keeps -0.0f and NaN payloads bit for bit
+    if (t == 1.0f) return b;
+    const double ad = a;
+    return static_cast<float>(ad + (static_cast<double>(b) - ad) * static_cast<double>(t));
+}
+
+void lerp_exact(std::span<const float> a, std::span<const float> b, float t, std::span<float> out) {
+    const std::size_t n = std::min({a.size(), b.size(), out.size()});
+    if (t == 0.0f) {
+        std::copy_n(a.data(), n, out.data());  // copy_n handles out == a (a no-op copy)
+    } else if (t == 1.0f) {
+        std::copy_n(b.data(), n, out.data());
+    } else {
+        detail::lerp_interior(a.data(), b.data(), static_cast<double>(t), out.data(), n);
+    }
+}
+
+void renormalize(std::span<glm::vec3> normals) { detail::renormalize_range(normals.data(), normals.size()); }
+
+namespace detail {
+
+void lerp_interior(const float* a, const float* b, double t, float* out, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const double from = a[i];
+        const double to = b[i];
+        out[i] = static_cast<float>(from + (to - from) * t);
+    }
+}
+
+void renormalize_range(glm::vec3* normals, std::size_t count) {
+    float* f = reinterpret_cast<float*>(normals);
+    for (std::size_t i = 0; i < count; ++i) {
+        const float x = f[3 * i], y = f[3 * i + 1], z = f[3 * i + 2];
+        // Squared length summed x, y, z in that order, in float; sqrt and / are correctly rounded
+        // IEEE operations (GL 1.5 §2.11.3 leaves normalisation to the implementation; ours is
+        // exact to the last bit so that everyone can reproduce it). Three divisions, not one
+        // reciprocal and three products: x * (1 / s) is not x / s.
+        const float length_squared = x * x + y * y + z * z;
+        const float length = std::sqrt(length_squared);
+        // 0 (the zero vector, or components so small that their squares underflow) or inf/NaN:
+        // no direction to recover, keep the vector. Written as selects so the loop vectorises.
+        const bool usable = length_squared > 0.0f && length_squared <= FLT_MAX;
+        f[3 * i] = usable ? x / length : x;
+        f[3 * i + 1] = usable ? y / length : y;
+        f[3 * i + 2] = usable ? z / length : z;
+    }
+}
+
+int resolve_threads(int requested, std::size_t vertex_count) {
+    constexpr std::size_t k_min_vertices_per_thread = 32768;
+    if (vertex_count < 2 || requested == 1) return 1;
+    if (requested > 1) return static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(requested), vertex_count));
+    const auto hardware = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t useful = std::max<std::size_t>(1, vertex_count / k_min_vertices_per_thread);
+    return static_cast<int>(std::min<std::size_t>(hardware, useful));
+}
+
+}  // namespace detail
+}  // namespace mmm::morph
