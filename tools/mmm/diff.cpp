@@ -1,0 +1,137 @@
+// `mmm diff A B`: compares two images the way OpenImageIO's idiff does, plus SSIM and a
+// visible difference picture. Exit codes: 0 pass or warn, 1 fail, 2 unreadable input, images
+// of different sizes, or a usage error.
+#include <cstdio>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "imagediff.hpp"
+#include "mmm/loaders/diagnostics.hpp"
+#include "mmm/loaders/image.hpp"
+
+namespace mmm::cli {
+namespace {
+
+struct DiffArgs {
+    std::string a_path;
+    std::string b_path;
+    std::string mask_path;
+    std::string diff_path;
+    DiffOptions thresholds;
+    double scale = 0.0;
+    bool json = false;
+    bool quiet = false;
+};
+
+/// Reads one image, printing its diagnostics as `file:line:col: error: message [code]`.
+bool read_or_report(const std::string& path, loaders::Image& image) {
+    loaders::ImageResult result = loaders::read_image(path);
+    for (const loaders::Diagnostic& d : result.diagnostics) std::fprintf(stderr, "%s\n", loaders::format_diagnostic(d).c_str());
+    if (!result.ok()) return false;
+    image = std::move(result.image);
+    return true;
+}
+
+const char* channel_name(int channel) {
+    static const char* const names[] = {"R", "G", "B", "A"};
+    return channel >= 0 && channel < 4 ? names[channel] : "?";
+}
+
+void print_report(const DiffArgs& args, const DiffStats& s) {
+    std::printf("%s vs %s: %dx%d, %llu pixels compared, %llu masked\n", args.a_path.c_str(), args.b_path.c_str(), s.width,
+                s.height, static_cast<unsigned long long>(s.pixels), static_cast<unsigned long long>(s.masked));
+    std::printf("  mean error = %.6g\n", s.mean);
+    std::printf("  RMS error  = %.6g\n", s.rms);
+    std::printf("  peak SNR   = %.6g dB\n", s.psnr);
+    std::printf("  max error  = %.6g", s.max_diff);
+    if (s.max_diff != 0.0) {
+        std::printf(" @ (%d, %d, %s)  values are %.7g vs %.7g (%.4g/255)", s.max_x, s.max_y, channel_name(s.max_channel),
+                    static_cast<double>(s.max_a), static_cast<double>(s.max_b), s.max_diff * 255.0);
+    }
+    std::printf("\n  SSIM       = %.6f (luminance, 8x8 windows every 4 pixels; 1 = identical)\n", s.ssim);
+    std::printf("  %llu pixels (%.4g%%) over fail threshold %g\n", static_cast<unsigned long long>(s.over_fail),
+                s.over_fail_percent(), args.thresholds.fail);
+    std::printf("  %llu pixels (%.4g%%) over warn threshold %g\n", static_cast<unsigned long long>(s.over_warn),
+                s.over_warn_percent(), args.thresholds.warn);
+    const char* verdicts[] = {"PASS", "WARNING", "FAILURE"};
+    std::printf("%s\n", verdicts[static_cast<int>(s.verdict)]);
+}
+
+void add_options(CLI::App& app, DiffArgs& args) {
+    app.add_option("A", args.a_path, "first image (any format OpenImageIO reads)")->required();
+    app.add_option("B", args.b_path, "second image, same size")->required();
+    app.add_option("--fail", args.thresholds.fail, "a pixel fails when a channel differs by more than this")
+        ->capture_default_str();
+    app.add_option("--warn", args.thresholds.warn, "a pixel warns when a channel differs by more than this")
+        ->capture_default_str();
+    app.add_option("--fail-percent", args.thresholds.fail_percent, "percent of pixels allowed to fail")
+        ->capture_default_str();
+    app.add_option("--warn-percent", args.thresholds.warn_percent, "percent of pixels allowed to warn")
+        ->capture_default_str();
+    app.add_option("--hard-fail", args.thresholds.hard_fail, "fail if any single value differs by more (default: inf)");
+    app.add_option("--hard-warn", args.thresholds.hard_warn, "warn if any single value differs by more (default: inf)");
+    app.add_option("--mask", args.mask_path,
+                   "image of pixels to ignore: a pixel whose mask R, G or B is nonzero is not compared");
+    app.add_option("-o,--output", args.diff_path, "write the amplified difference picture with a legend strip");
+    app.add_option("--scale", args.scale, "error shown at full brightness in -o (default: the largest error)");
+    app.add_flag("--json", args.json, "print one JSON object instead of the text report");
+    app.add_flag("-q,--quiet", args.quiet, "print nothing; only the exit code");
+}
+
+int run_diff(const DiffArgs& args) {
+    loaders::Image a, b, mask;
+    if (!read_or_report(args.a_path, a) || !read_or_report(args.b_path, b)) return k_exit_usage;
+    if (const std::string m = size_mismatch(a, args.a_path, b, args.b_path); !m.empty()) {
+        std::fprintf(stderr, "mmm diff: error: %s\n", m.c_str());
+        return k_exit_usage;
+    }
+    const bool has_mask = !args.mask_path.empty();
+    if (has_mask) {
+        if (!read_or_report(args.mask_path, mask)) return k_exit_usage;
+        if (const std::string m = size_mismatch(mask, args.mask_path, a, args.a_path); !m.empty()) {
+            std::fprintf(stderr, "mmm diff: error: %s\n", m.c_str());
+            return k_exit_usage;
+        }
+    }
+    const loaders::Image* mask_ptr = has_mask ? &mask : nullptr;
+    const DiffStats stats = compare_images(a, b, args.thresholds, mask_ptr);
+    if (!args.diff_path.empty()) {
+        DiffImageOptions picture;
+        picture.full_scale = args.scale;
+        const std::string error = loaders::write_image(args.diff_path, difference_image(a, b, picture, mask_ptr));
+        if (!error.empty()) {
+            std::fprintf(stderr, "mmm diff: error: %s: %s\n", args.diff_path.c_str(), error.c_str());
+            return k_exit_usage;
+        }
+    }
+    if (args.json) {
+        std::printf("%s\n", stats_to_json(stats).c_str());
+    } else if (!args.quiet) {
+        print_report(args, stats);
+    }
+    return stats.verdict == DiffVerdict::fail ? k_exit_failed : k_exit_ok;
+}
+
+}  // namespace
+
+int cmd_diff(int argc, char** argv) {
+    CLI::App app{"Compare two images like OpenImageIO's idiff (values as floats 0..1 per channel).\n"
+                 "Exit 0: same or within tolerance (pass/warn); 1: over it; 2: unreadable or different sizes.",
+                 "mmm diff"};
+    DiffArgs args;
+    add_options(app, args);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::printf("%s", app.help().c_str());
+        return k_exit_ok;
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "mmm diff: error: %s\n", e.what());
+        return k_exit_usage;
+    }
+    return run_diff(args);
+}
+
+}  // namespace mmm::cli

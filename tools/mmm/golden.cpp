@@ -1,0 +1,349 @@
+// `mmm golden check|update [SCENE...]`: renders the scenes under golden/ and compares them with
+// their references, exactly. See golden/README.md for the layout and the rules.
+//
+// Exactly means decoded pixels, not file bytes: expected.png is compared as the 8-bit values
+// the renderer's framebuffer rounds to (Framebuffer::to_rgba8, GL's round(clamp(v) * 255)), and
+// expected.exr (kept for scenes whose "output" path ends in .exr) as the float32 colours
+// themselves. A single differing value fails the scene.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "imagediff.hpp"
+#include "mmm/loaders/image.hpp"
+#include "report.hpp"
+#include "scene.hpp"
+
+namespace mmm::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct GoldenArgs {
+    std::vector<std::string> scenes;
+    fs::path golden_dir = "golden";
+    fs::path report_dir = "golden-report";
+    int threads = 0;
+    bool all = false;
+};
+
+/// One reference image of a scene and the render it is compared with.
+struct Reference {
+    std::string file_name;         ///< "expected.png" or "expected.exr"
+    loaders::Image actual;         ///< the render, as the reference file would decode it
+    loaders::PixelType pixel_type;
+};
+
+struct RenderedScene {
+    std::string name;
+    std::string description;
+    raster::Framebuffer framebuffer;
+    std::vector<Reference> references;
+    std::string problem;  ///< non-empty: the scene could not be rendered; the diagnostics
+};
+
+fs::path scene_dir(const GoldenArgs& args, const std::string& name) { return args.golden_dir / name; }
+
+/// Every folder of `golden_dir` holding a scene.json, sorted by name (assets/ has none).
+std::vector<std::string> discover_scenes(const fs::path& golden_dir) {
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const fs::directory_entry& entry : fs::directory_iterator(golden_dir, ec)) {
+        if (entry.is_directory(ec) && fs::is_regular_file(entry.path() / "scene.json", ec))
+            names.push_back(entry.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+/// The optional "description" of a scene file; the scene loader accepts but does not keep it.
+std::string read_description(const fs::path& scene_json) {
+    std::ifstream in(scene_json);
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_object() && j.contains("description") && j["description"].is_string()) return j["description"];
+    return "";
+}
+
+/// What the PNG will decode to: the 8-bit values GL rounds to, as v / 255.
+loaders::Image decoded_8bit(const raster::Framebuffer& fb) {
+    const std::vector<std::uint8_t> bytes = fb.to_rgba8();
+    loaders::Image image{fb.width, fb.height, std::vector<float>(bytes.size())};
+    for (std::size_t i = 0; i < bytes.size(); ++i) image.rgba[i] = static_cast<float>(bytes[i]) / 255.0f;
+    return image;
+}
+
+/// What the float32 EXR will decode to: the framebuffer's colours themselves.
+loaders::Image decoded_float(const raster::Framebuffer& fb) {
+    loaders::Image image{fb.width, fb.height, {}};
+    image.rgba.reserve(fb.color.size() * 4);
+    for (const glm::vec4& c : fb.color) image.rgba.insert(image.rgba.end(), {c.r, c.g, c.b, c.a});
+    return image;
+}
+
+std::string diagnostics_text(const std::vector<loaders::Diagnostic>& diagnostics) {
+    std::string text;
+    for (const loaders::Diagnostic& d : diagnostics) text += loaders::format_diagnostic(d) + "\n";
+    return text;
+}
+
+RenderedScene render_golden_scene(const GoldenArgs& args, const std::string& name) {
+    RenderedScene out;
+    out.name = name;
+    const fs::path json_path = scene_dir(args, name) / "scene.json";
+    out.description = read_description(json_path);
+    const SceneSpecResult loaded = load_scene_json(json_path);
+    if (!loaded.ok()) {
+        out.problem = diagnostics_text(loaded.diagnostics);
+        return out;
+    }
+    const PreparedScene prepared = prepare_scene(loaded.spec);
+    if (!prepared.ok()) {
+        out.problem = diagnostics_text(prepared.diagnostics);
+        return out;
+    }
+    out.framebuffer = render_scene(prepared, args.threads);
+    out.references.push_back({"expected.png", decoded_8bit(out.framebuffer), loaders::PixelType::uint8});
+    if (loaded.spec.output.path.extension() == ".exr")
+        out.references.push_back({"expected.exr", decoded_float(out.framebuffer), loaders::PixelType::float32});
+    return out;
+}
+
+/// Exactly equal: any value that differs at all counts (thresholds 0).
+DiffOptions exact() {
+    DiffOptions o;
+    o.fail = 0.0;
+    o.warn = 0.0;
+    return o;
+}
+
+std::string summary(const DiffStats& s) {
+    static const char* const channels[] = {"R", "G", "B", "A"};
+    char text[256];
+    std::snprintf(text, sizeof text, "%llu pixels differ (%.3g%%), max %.6g (%.4g/255) at (%d, %d, %s)",
+                  static_cast<unsigned long long>(s.over_fail), s.over_fail_percent(), s.max_diff, s.max_diff * 255.0,
+                  s.max_x, s.max_y, channels[s.max_channel & 3]);
+    return text;
+}
+
+std::optional<loaders::Image> read_reference(const fs::path& path, std::string& problem) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+        problem = path.string() + " is missing (mmm golden update " + path.parent_path().filename().string() + ")";
+        return std::nullopt;
+    }
+    loaders::ImageResult r = loaders::read_image(path);
+    if (!r.ok()) {
+        problem = diagnostics_text(r.diagnostics);
+        return std::nullopt;
+    }
+    return std::move(r.image);
+}
+
+// ---- check ---------------------------------------------------------------------------------
+
+/// Writes the images of one failing reference into report_dir/<scene>/ and fills `entry`.
+/// EXR references are shown as 8-bit PNGs (browsers do not decode EXR); the numbers are the
+/// float comparison's.
+void write_report_images(const GoldenArgs& args, const RenderedScene& scene, const Reference& ref,
+                         const loaders::Image* expected, ReportEntry& entry) {
+    const std::string stem = fs::path(ref.file_name).stem().string() + "_" + fs::path(ref.file_name).extension().string().substr(1);
+    const fs::path folder = args.report_dir / scene.name;
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    const auto write = [&](const std::string& file, const loaders::Image& image) -> std::string {
+        const std::string error = loaders::write_image(folder / file, image);
+        if (!error.empty()) std::fprintf(stderr, "mmm golden: error: %s: %s\n", (folder / file).c_str(), error.c_str());
+        return error.empty() ? scene.name + "/" + file : "";
+    };
+    entry.actual_image = write(stem + "_actual.png", ref.actual);
+    if (expected == nullptr) return;
+    entry.expected_image = write(stem + "_expected.png", *expected);
+    if (size_mismatch(*expected, "", ref.actual, "").empty())
+        entry.diff_image = write(stem + "_diff.png", difference_image(*expected, ref.actual));
+}
+
+/// Compares every reference of one scene; returns the report entries of those that failed.
+std::vector<ReportEntry> check_scene(const GoldenArgs& args, const RenderedScene& scene) {
+    std::vector<ReportEntry> failures;
+    const auto fail = [&](const std::string& reference, const std::string& problem) {
+        std::printf("golden: %-28s FAIL %s: %s\n", scene.name.c_str(), reference.c_str(), problem.c_str());
+        ReportEntry e;
+        e.scene = scene.name;
+        e.description = scene.description;
+        e.reference_name = reference;
+        e.problem = problem;
+        failures.push_back(e);
+        return &failures.back();
+    };
+    if (!scene.problem.empty()) {
+        fail("scene.json", scene.problem);
+        return failures;
+    }
+    for (const Reference& ref : scene.references) {
+        std::string problem;
+        const std::optional<loaders::Image> expected = read_reference(scene_dir(args, scene.name) / ref.file_name, problem);
+        if (!expected) {
+            write_report_images(args, scene, ref, nullptr, *fail(ref.file_name, problem));
+            continue;
+        }
+        if (const std::string m = size_mismatch(*expected, ref.file_name, ref.actual, "the render"); !m.empty()) {
+            write_report_images(args, scene, ref, &*expected, *fail(ref.file_name, m));
+            continue;
+        }
+        const DiffStats stats = compare_images(*expected, ref.actual, exact());
+        if (stats.over_fail == 0) continue;
+        ReportEntry* e = fail(ref.file_name, summary(stats));
+        e->compared = true;
+        e->stats = stats;
+        e->problem.clear();
+        write_report_images(args, scene, ref, &*expected, *e);
+    }
+    if (failures.empty()) std::printf("golden: %-28s ok\n", scene.name.c_str());
+    return failures;
+}
+
+int run_check(const GoldenArgs& args, const std::vector<std::string>& names) {
+    std::vector<ReportEntry> failures;
+    int failed_scenes = 0;
+    for (const std::string& name : names) {
+        const std::vector<ReportEntry> f = check_scene(args, render_golden_scene(args, name));
+        failed_scenes += f.empty() ? 0 : 1;
+        failures.insert(failures.end(), f.begin(), f.end());
+    }
+    if (failures.empty()) {
+        std::printf("golden: all %zu scenes match exactly\n", names.size());
+        return k_exit_ok;
+    }
+    const fs::path page = args.report_dir / "index.html";
+    std::error_code ec;
+    fs::create_directories(args.report_dir, ec);
+    const std::string error = loaders::write_file_atomically(page, report_html(failures, static_cast<int>(names.size())));
+    std::printf("golden: %d of %zu scenes failed\n", failed_scenes, names.size());
+    if (error.empty()) std::printf("golden: report: %s\n", fs::absolute(page).c_str());
+    else std::fprintf(stderr, "mmm golden: error: cannot write the report %s: %s\n", page.c_str(), error.c_str());
+    return k_exit_failed;
+}
+
+// ---- update --------------------------------------------------------------------------------
+
+/// "unchanged", "new", or what changed and by how much.
+std::string change_summary(const fs::path& path, const loaders::Image& actual) {
+    std::string problem;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) return "new";
+    const std::optional<loaders::Image> old = read_reference(path, problem);
+    if (!old) return "replaces an unreadable file";
+    if (const std::string m = size_mismatch(*old, "old", actual, "new"); !m.empty()) return "size changed: " + m;
+    const DiffStats stats = compare_images(*old, actual, exact());
+    return stats.over_fail == 0 ? "unchanged" : summary(stats);
+}
+
+bool running_in_ci() {
+    const char* ci = std::getenv("CI");
+    if (ci == nullptr) return false;
+    const std::string value = ci;
+    return !value.empty() && value != "false" && value != "0";
+}
+
+int run_update(const GoldenArgs& args, const std::vector<std::string>& names) {
+    if (running_in_ci()) {
+        std::fprintf(stderr, "mmm golden: error: refusing to update references with CI set: goldens change only by "
+                             "an explicit local command, reviewed in the commit\n");
+        return k_exit_usage;
+    }
+    // Render everything first: if any scene fails to render, no reference is touched.
+    std::vector<RenderedScene> rendered;
+    for (const std::string& name : names) {
+        rendered.push_back(render_golden_scene(args, name));
+        if (!rendered.back().problem.empty()) {
+            std::fprintf(stderr, "mmm golden: error: %s: cannot render, nothing updated:\n%s", name.c_str(),
+                         rendered.back().problem.c_str());
+            return k_exit_failed;
+        }
+    }
+    for (const RenderedScene& scene : rendered) {
+        for (const Reference& ref : scene.references) {
+            const fs::path path = scene_dir(args, scene.name) / ref.file_name;
+            const std::string change = change_summary(path, ref.actual);
+            std::printf("golden: %s/%s: %s\n", scene.name.c_str(), ref.file_name.c_str(), change.c_str());
+            if (change == "unchanged") continue;  // keep the file's bytes: no churn in git
+            OutputSpec output;
+            output.pixel_type = ref.pixel_type;
+            const std::string error = write_framebuffer(path, scene.framebuffer, output);
+            if (!error.empty()) {
+                std::fprintf(stderr, "mmm golden: error: %s: %s\n", path.c_str(), error.c_str());
+                return k_exit_failed;
+            }
+        }
+    }
+    return k_exit_ok;
+}
+
+/// The scenes to work on: the named ones (each must exist), or every scene.
+bool select_scenes(const GoldenArgs& args, std::vector<std::string>& names) {
+    const std::vector<std::string> available = discover_scenes(args.golden_dir);
+    if (args.scenes.empty()) {
+        names = available;
+        if (names.empty()) std::fprintf(stderr, "mmm golden: error: no scene folders in %s\n", args.golden_dir.c_str());
+        return !names.empty();
+    }
+    for (std::string name : args.scenes) {
+        while (!name.empty() && name.back() == '/') name.pop_back();  // shell completion adds it
+        name = fs::path(name).filename().string();
+        if (std::find(available.begin(), available.end(), name) == available.end()) {
+            std::fprintf(stderr, "mmm golden: error: no scene '%s' in %s\n", name.c_str(), args.golden_dir.c_str());
+            return false;
+        }
+        names.push_back(name);
+    }
+    return true;
+}
+
+void add_common_options(CLI::App& cmd, GoldenArgs& args) {
+    cmd.add_option("SCENE", args.scenes, "scene folder names (default: every folder with a scene.json)");
+    cmd.add_option("--golden-dir", args.golden_dir, "folder holding the scene folders")->capture_default_str();
+    cmd.add_option("--threads", args.threads, "render threads, 0 = all cores (the pixels never depend on it)");
+}
+
+}  // namespace
+
+int cmd_golden(int argc, char** argv) {
+    CLI::App app{"Check or update the golden scenes (golden/<scene>/scene.json + expected.png/.exr).\n"
+                 "check: exit 0 all match exactly, 1 some differ (HTML report written), 2 usage error.",
+                 "mmm golden"};
+    GoldenArgs args;
+    CLI::App* check = app.add_subcommand("check", "render every scene (or the named ones) and compare exactly");
+    add_common_options(*check, args);
+    check->add_option("--report-dir", args.report_dir, "where the HTML report goes on failure")->capture_default_str();
+    CLI::App* update = app.add_subcommand("update", "re-render the named scenes and rewrite their references");
+    add_common_options(*update, args);
+    update->add_flag("--all", args.all, "update every scene (required when no SCENE is named)");
+    app.require_subcommand(1);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);  // prints the help of the subcommand that was asked, returns 0
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "mmm golden: error: %s\n", e.what());
+        return k_exit_usage;
+    }
+    std::vector<std::string> names;
+    if (update->parsed() && args.scenes.empty() && !args.all) {
+        std::fprintf(stderr, "mmm golden: error: update rewrites only the scenes you name (or --all)\n");
+        return k_exit_usage;
+    }
+    if (!select_scenes(args, names)) return k_exit_usage;
+    return check->parsed() ? run_check(args, names) : run_update(args, names);
+}
+
+}  // namespace mmm::cli

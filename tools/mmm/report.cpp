@@ -1,0 +1,175 @@
+// The golden report page. Plain string building: the page has to open from a build folder
+// with no server and no network, so everything but the images is inline.
+#include "report.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace mmm::cli {
+namespace {
+
+constexpr const char* k_style = R"(
+body { font: 14px/1.45 system-ui, sans-serif; background: #1d1f21; color: #ddd; margin: 1.5em; }
+h1 { font-size: 20px; }
+h2 { font-size: 16px; margin-top: 2em; padding-top: 1em; border-top: 1px solid #444; }
+.row { display: flex; gap: 14px; flex-wrap: wrap; align-items: flex-start; }
+figure { margin: 0; }
+figcaption { font-size: 12px; color: #aaa; max-width: 512px; }
+/* Pixels stay square when enlarged: a one-pixel error must stay one visible block. The checker
+   shows through transparent pixels. */
+img { image-rendering: pixelated; display: block;
+      background: repeating-conic-gradient(#555 0 25%, #333 0 50%) 0 0 / 16px 16px; }
+.swipe { position: relative; display: inline-block; cursor: ew-resize; }
+.swipe img.top { position: absolute; left: 0; top: 0; clip-path: inset(0 50% 0 0); }
+.controls { margin-top: 4px; font-size: 12px; }
+table { border-collapse: collapse; margin-top: 10px; }
+th, td { padding: 2px 10px; border-bottom: 1px solid #333; text-align: left; }
+td.n { text-align: right; font-variant-numeric: tabular-nums; }
+.fail { color: #ff6b6b; } .warn { color: #ffc857; } .pass { color: #7bd88f; }
+#image-check.bad { color: #ff6b6b; font-weight: bold; }
+)";
+
+// The swipe shows `actual` left of the slider and `expected` right of it; the flip button
+// shows one image whole, then the other, so an alternating blink reveals small shifts.
+constexpr const char* k_script = R"(
+(function () {
+  function setSplit(figure, percent) {
+    figure.querySelector('img.top').style.clipPath = 'inset(0 ' + (100 - percent) + '% 0 0)';
+  }
+  document.querySelectorAll('figure.compare').forEach(function (figure) {
+    var slider = figure.querySelector('input.swipe-slider');
+    var label = figure.querySelector('.showing');
+    slider.addEventListener('input', function () { setSplit(figure, slider.value); label.textContent = 'swipe'; });
+    figure.querySelector('.swipe').addEventListener('mousemove', function (e) {
+      if (!e.buttons) return;
+      var box = e.currentTarget.getBoundingClientRect();
+      slider.value = Math.round(100 * (e.clientX - box.left) / box.width);
+      setSplit(figure, slider.value);
+    });
+    figure.querySelector('button.flip').addEventListener('click', function () {
+      var showActual = label.textContent !== 'actual';
+      slider.value = showActual ? 100 : 0;
+      setSplit(figure, slider.value);
+      label.textContent = showActual ? 'actual' : 'expected';
+    });
+  });
+  window.addEventListener('load', function () {
+    var images = document.querySelectorAll('img');
+    var loaded = 0, broken = [];
+    images.forEach(function (img) {
+      if (img.complete && img.naturalWidth > 0) loaded++; else broken.push(img.getAttribute('src'));
+    });
+    var check = document.getElementById('image-check');
+    check.dataset.loaded = loaded;
+    check.dataset.total = images.length;
+    check.textContent = loaded === images.length
+        ? 'All ' + images.length + ' images loaded.'
+        : (images.length - loaded) + ' of ' + images.length + ' images did not load: ' + broken.join(', ');
+    if (loaded !== images.length) check.className = 'bad';
+  });
+})();
+)";
+
+std::string number(const char* format, double value) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, format, value);
+    return buffer;
+}
+
+/// Enlarge small renders so single pixels can be seen; big ones stay at their size.
+int display_width(const ReportEntry& e) {
+    const int w = e.compared ? e.stats.width : 256;
+    return w <= 320 ? 2 * w : w;
+}
+
+void figure(std::ostringstream& out, const std::string& src, const std::string& css_class, const std::string& caption,
+            int width) {
+    out << "<figure><img class=\"" << css_class << "\" src=\"" << html_escape(src) << "\" alt=\"" << css_class
+        << "\" style=\"width:" << width << "px\"><figcaption>" << caption << "</figcaption></figure>\n";
+}
+
+void compare_figure(std::ostringstream& out, const ReportEntry& e, int width) {
+    out << "<figure class=\"compare\"><div class=\"swipe\">"
+        << "<img class=\"bottom\" src=\"" << html_escape(e.expected_image) << "\" alt=\"expected\" style=\"width:" << width
+        << "px\"><img class=\"top\" src=\"" << html_escape(e.actual_image) << "\" alt=\"actual\" style=\"width:" << width
+        << "px\"></div>\n<div class=\"controls\"><input type=\"range\" class=\"swipe-slider\" min=\"0\" max=\"100\" "
+           "value=\"50\"> <button class=\"flip\">flip</button> showing: <span class=\"showing\">swipe</span></div>"
+        << "<figcaption>swipe: actual left of the split, expected right of it (drag on the image or use the "
+           "slider); flip shows one whole, then the other</figcaption></figure>\n";
+}
+
+void numbers_table(std::ostringstream& out, const ReportEntry& e) {
+    const DiffStats& s = e.stats;
+    static const char* const channels[] = {"R", "G", "B", "A"};
+    const char* verdict = verdict_name(s.verdict);
+    out << "<table class=\"numbers\">\n"
+        << "<tr><th>result</th><td class=\"n " << verdict << "\">" << verdict << "</td></tr>\n"
+        << "<tr><th>pixels differing</th><td class=\"n\">" << s.over_fail << " of " << s.pixels << " ("
+        << number("%.4g", s.over_fail_percent()) << "%)</td></tr>\n"
+        << "<tr><th>max difference</th><td class=\"n\">" << number("%.6g", s.max_diff) << " = "
+        << number("%.4g", s.max_diff * 255.0) << "/255";
+    if (s.max_diff != 0.0) {
+        out << " at (" << s.max_x << ", " << s.max_y << ", " << channels[s.max_channel & 3] << "): expected "
+            << number("%.6g", static_cast<double>(s.max_a)) << ", actual " << number("%.6g", static_cast<double>(s.max_b));
+    }
+    out << "</td></tr>\n"
+        << "<tr><th>mean error</th><td class=\"n\">" << number("%.6g", s.mean) << "</td></tr>\n"
+        << "<tr><th>RMS error</th><td class=\"n\">" << number("%.6g", s.rms) << "</td></tr>\n"
+        << "<tr><th>PSNR</th><td class=\"n\">" << number("%.4g", s.psnr) << " dB</td></tr>\n"
+        << "<tr><th>SSIM (luminance, 8&times;8)</th><td class=\"n\">" << number("%.6f", s.ssim) << "</td></tr>\n"
+        << "</table>\n";
+}
+
+void scene_section(std::ostringstream& out, const ReportEntry& e) {
+    out << "<section class=\"scene\" id=\"scene-" << html_escape(e.scene) << "\">\n<h2>" << html_escape(e.scene)
+        << "</h2>\n";
+    if (!e.description.empty()) out << "<p>" << html_escape(e.description) << "</p>\n";
+    if (!e.problem.empty()) out << "<p class=\"fail\">" << html_escape(e.problem) << "</p>\n";
+    const int width = display_width(e);
+    out << "<div class=\"row\">\n";
+    if (!e.expected_image.empty()) figure(out, e.expected_image, "expected", "expected (" + html_escape(e.reference_name) + ")", width);
+    if (!e.actual_image.empty()) figure(out, e.actual_image, "actual", "actual (this build)", width);
+    if (!e.diff_image.empty()) {
+        figure(out, e.diff_image, "diff",
+               "difference: black = equal; dark blue &rarr; red &rarr; yellow &rarr; white up to the error at full "
+               "scale written under the bar",
+               width);
+    }
+    if (!e.expected_image.empty() && !e.actual_image.empty()) compare_figure(out, e, width);
+    out << "</div>\n";
+    if (e.compared) numbers_table(out, e);
+    out << "</section>\n";
+}
+
+}  // namespace
+
+std::string html_escape(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            case '\'': out += "&#39;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+std::string report_html(const std::vector<ReportEntry>& failures, int total) {
+    std::ostringstream out;
+    const std::string title =
+        "mmm golden check: " + std::to_string(failures.size()) + " of " + std::to_string(total) + " scenes failed";
+    out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << title
+        << "</title>\n<style>" << k_style << "</style>\n</head>\n<body>\n<h1>" << title << "</h1>\n"
+        << "<p>mmm's own goldens compare exactly: any pixel whose decoded value differs counts.</p>\n"
+        << "<p id=\"image-check\" data-loaded=\"0\" data-total=\"0\">Checking that the images load&hellip;</p>\n";
+    for (const ReportEntry& e : failures) scene_section(out, e);
+    out << "<script>" << k_script << "</script>\n</body>\n</html>\n";
+    return out.str();
+}
+
+}  // namespace mmm::cli
