@@ -40,6 +40,7 @@ void blend_floats(std::vector<Vec> Frame::*attribute, const Frame& base, std::sp
 template <typename Vec>
 void blend_vertices(std::vector<Vec> Frame::*attribute, const Frame& base, std::span<const WeightedTarget> targets,
                     Frame& out, std::size_t begin, std::size_t end) {
+    if ((out.*attribute).empty()) return;  // the frames lack this attribute
     constexpr std::size_t k = Vec::length();
     blend_floats(attribute, base, targets, out, k * begin, k * end);
 }

@@ -12,6 +12,7 @@ constexpr std::size_t k_block_vertices = 2048;
 template <typename Vec>
 void lerp_vertices(const std::vector<Vec>& a, const std::vector<Vec>& b, double t, std::vector<Vec>& out,
                    std::size_t begin, std::size_t end) {
+    if (out.empty()) return;  // the frames lack this attribute
     constexpr std::size_t k = Vec::length();
     detail::lerp_interior(detail::floats_of(a).data() + k * begin, detail::floats_of(b).data() + k * begin, t,
                           detail::floats_of(out).data() + k * begin, k * (end - begin));
@@ -19,6 +20,7 @@ void lerp_vertices(const std::vector<Vec>& a, const std::vector<Vec>& b, double 
 
 template <typename Vec>
 void copy_vertices(const std::vector<Vec>& from, std::vector<Vec>& out, std::size_t begin, std::size_t end) {
+    if (out.empty()) return;
     std::copy(from.begin() + static_cast<std::ptrdiff_t>(begin), from.begin() + static_cast<std::ptrdiff_t>(end),
               out.begin() + static_cast<std::ptrdiff_t>(begin));
 }
