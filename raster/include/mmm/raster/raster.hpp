@@ -85,7 +85,20 @@ struct Texture {
 };
 void prepare_mipmaps(Texture& texture);
 
+/// Debug views (the shaded image is replaced where a triangle is visible, the background stays):
+///  - depth: window z of the visible surface, its range stretched to white (near) .. black (far);
+///  - normals: eye-space normal n as n/2 + 1/2 (x red, y green, z blue);
+///  - uv: (fract(u), fract(v), 0);
+///  - coverage: white where any triangle covers the pixel centre (before the depth test);
+///  - overdraw: n / k_overdraw_per_unit in r, g and b for a pixel covered n times (exact);
+///  - wireframe: the shaded image with white lines within half a pixel inside each edge;
+///  - triangle_id: triangle_id_color(index of the input triangle).
 enum class DebugView { none, depth, normals, uv, coverage, overdraw, wireframe, triangle_id };
+constexpr int k_overdraw_per_unit = 8;
+/// A distinct colour per triangle, exact in 8 bits: triangle_id_from_rgb8 reads the id back
+/// from the to_rgba8 bytes (0xFFFFFFFF for black, i.e. no triangle; ids are modulo 2^24).
+glm::vec4 triangle_id_color(std::uint32_t triangle_id);
+std::uint32_t triangle_id_from_rgb8(std::uint8_t r, std::uint8_t g, std::uint8_t b);
 
 enum class ColorControl { single_color, separate_specular };
 
@@ -95,7 +108,7 @@ struct Scene {
     int width = 512;
     int height = 512;
     glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
-    std::vector<Light> lights;                   ///< empty: no lighting at all (colors as is)
+    std::vector<Light> lights;                   ///< empty (with lighting): emission + ambient × global ambient only, as GL with every light off
     glm::vec4 global_ambient{0.2f, 0.2f, 0.2f, 1.0f};
     bool local_viewer = false;
     bool two_sided = false;

@@ -1,0 +1,89 @@
+// Debug views for teaching: what the pipeline computed, made visible (issue 5, item 8).
+//
+// Views that replace the colour of each visible fragment (normals, uv, triangle id, the
+// wireframe overlay) are decided in rasterize.cpp; the views computed from whole buffers once
+// everything is drawn (depth, coverage, overdraw) are finished here.
+#include <algorithm>
+#include <limits>
+
+#include "stages.hpp"
+
+namespace mmm::raster {
+
+namespace {
+
+// Triangle ids are scrambled by an odd multiplier so neighbours get very different colours;
+// multiplication by an odd number is a bijection modulo 2^24, so the id can be read back.
+constexpr std::uint32_t k_id_multiplier = 2654435761u;  // Knuth's golden-ratio constant, odd
+constexpr std::uint32_t k_id_mask = 0xFFFFFFu;
+
+constexpr std::uint32_t inverse_mod_2_32(std::uint32_t odd)
+{
+    // Newton's iteration x ← x (2 - a x) doubles the correct low bits each step (3, 6, 12,
+    // 24, 48): five steps give the inverse modulo 2^32.
+    std::uint32_t x = odd;
+    for (int i = 0; i < 5; ++i) x *= 2u - odd * x;
+    return x;
+}
+static_assert(k_id_multiplier * inverse_mod_2_32(k_id_multiplier) == 1u);
+
+}  // namespace
+
+glm::vec4 triangle_id_color(std::uint32_t triangle_id)
+{
+    const std::uint32_t h = ((triangle_id + 1u) * k_id_multiplier) & k_id_mask;
+    const auto channel = [h](int shift) { return static_cast<float>((h >> shift) & 0xFFu) / 255.0f; };
+    return glm::vec4(channel(16), channel(8), channel(0), 1.0f);
+}
+
+std::uint32_t triangle_id_from_rgb8(std::uint8_t r, std::uint8_t g, std::uint8_t b)
+{
+    const std::uint32_t h = (std::uint32_t{r} << 16) | (std::uint32_t{g} << 8) | b;
+    const std::uint32_t id_plus_one = (h * inverse_mod_2_32(k_id_multiplier)) & k_id_mask;
+    return id_plus_one - 1u;  // h = 0 (no triangle) gives 0xFFFFFFFF
+}
+
+namespace detail {
+
+glm::vec4 triangle_id_color(std::uint32_t triangle_id) { return raster::triangle_id_color(triangle_id); }
+
+void finish_debug_view(const Scene& scene, const std::vector<std::uint32_t>& overdraw, Framebuffer& target)
+{
+    const std::size_t pixels = target.color.size();
+    switch (scene.debug_view) {
+    case DebugView::depth: {
+        // Window z crowds towards 1 under a perspective projection (z_w is affine in 1/z_eye),
+        // so the visible range [min, max] is stretched to white (near) .. black (far).
+        float nearest = std::numeric_limits<float>::infinity();
+        float farthest = -std::numeric_limits<float>::infinity();
+        for (float z : target.depth) {
+            if (z >= 1.0f) continue;
+            nearest = std::min(nearest, z);
+            farthest = std::max(farthest, z);
+        }
+        const float range = farthest - nearest;
+        for (std::size_t p = 0; p < pixels; ++p) {
+            const float z = target.depth[p];
+            if (z >= 1.0f) continue;
+            const float gray = range > 0.0f ? 1.0f - (z - nearest) / range : 1.0f;
+            target.color[p] = glm::vec4(gray, gray, gray, 1.0f);
+        }
+        break;
+    }
+    case DebugView::coverage:
+        for (std::size_t p = 0; p < pixels; ++p) {
+            if (overdraw[p] > 0) target.color[p] = glm::vec4(1.0f);
+        }
+        break;
+    case DebugView::overdraw:
+        for (std::size_t p = 0; p < pixels; ++p) {
+            const float level = static_cast<float>(overdraw[p]) / static_cast<float>(k_overdraw_per_unit);
+            if (overdraw[p] > 0) target.color[p] = glm::vec4(level, level, level, 1.0f);
+        }
+        break;
+    default: break;
+    }
+}
+
+}  // namespace detail
+}  // namespace mmm::raster

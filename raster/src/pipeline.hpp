@@ -1,0 +1,130 @@
+#pragma once
+// The data that flows between the pipeline stages, and the numeric constants they agree on.
+//
+//   transform.cpp   object → eye → clip space, per-vertex lighting      (GL 1.5 §2.10, §2.14)
+//   clip.cpp        homogeneous clipping: near, far and the guard band  (GL 1.5 §2.12)
+//   setup.cpp       viewport, snapping to 24.8 fixed point, culling     (GL 1.5 §2.11, §3.5.1)
+//   rasterize.cpp   edge functions, top-left rule, depth test, fragment (GL 1.5 §3.5, §4.1.5)
+//   interpolate.hpp perspective-correct attributes                      (GL 1.5 §3.5.1 eq. 3.9)
+//   render.cpp      the draw loop: chunks of triangles, screen tiles, threads
+//
+// Precision budget (why the numbers below are what they are):
+//  - Positions are snapped to 1/256 pixel (k_subpixel_bits = 8, the D3D11 rule).
+//  - The guard band keeps every snapped window coordinate within ±k_guard_pixels + the
+//    viewport, i.e. |x| < 2^16 pixels = 2^24 fixed-point units. An edge function is
+//    dx * dy' - dy * dx' with |dx|, |dy| < 2^25, so it is below 2^51 in magnitude: int64 holds
+//    it with 12 bits to spare, and it converts to double exactly (53-bit mantissa), which the
+//    depth interpolation relies on.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "lighting.hpp"
+#include "mmm/raster/raster.hpp"
+
+namespace mmm::raster::detail {
+
+constexpr int k_subpixel_bits = 8;
+constexpr std::int64_t k_subpixel_one = std::int64_t{1} << k_subpixel_bits;  // 1 pixel
+constexpr std::int64_t k_subpixel_half = k_subpixel_one / 2;                 // pixel centre
+/// Largest framebuffer side the fixed-point budget above allows.
+constexpr int k_max_viewport_size = 16384;
+/// Vertices are clipped against x, y = ±(k_guard_pixels / half viewport) · w, i.e. window
+/// coordinates stay within k_guard_pixels of the viewport centre. 2^15 pixels is far larger
+/// than any real triangle needs, so the x/y planes almost never cut anything (clipping is slow
+/// and every clip adds vertices), yet small enough for the int64 budget above.
+constexpr double k_guard_pixels = 32768.0;
+constexpr int k_tile_size = 64;  ///< screen tiles are 64×64 pixels (the thread work unit)
+
+/// One vertex after the transform and lighting stage; every attribute the rasterizer may
+/// interpolate. Clipping creates more of these by linear interpolation in clip space.
+struct ShadedVertex {
+    glm::vec4 clip{0.0f};       ///< projection · view · position
+    glm::vec4 primary{1.0f};    ///< GL primary colour (lit or vertex colour), 0..1
+    glm::vec4 secondary{0.0f};  ///< GL secondary colour (separate specular), 0..1
+    glm::vec2 uv{0.0f};
+    glm::vec3 normal_eye{0.0f, 0.0f, 1.0f};  ///< for the normals debug view only
+};
+
+/// The same vertex in window space, ready for the rasterizer.
+struct ScreenVertex {
+    std::int32_t x = 0;  ///< 24.8 fixed point, image space (x right)
+    std::int32_t y = 0;  ///< 24.8 fixed point, image space (y *down*, row 0 = top)
+    float z = 0.0f;      ///< window z, 0..1
+    float inv_w = 1.0f;  ///< 1 / clip w, for perspective correction
+};
+
+/// Which clip planes a vertex is outside of (Cohen–Sutherland style outcode).
+enum OutcodeBits : std::uint8_t {
+    k_out_near = 1,
+    k_out_far = 2,
+    k_out_left = 4,
+    k_out_right = 8,
+    k_out_bottom = 16,
+    k_out_top = 32,
+    k_out_invalid = 64,  ///< NaN or infinite coordinate: the triangle is dropped
+};
+
+/// The clip planes as distances d(v) ≥ 0 inside; one expression per plane, used both for the
+/// outcodes and for the intersection parameter so the two can never disagree.
+struct ClipPlanes {
+    float guard_x = 1.0f;  ///< |x| ≤ guard_x · w
+    float guard_y = 1.0f;
+};
+std::uint8_t outcode(const glm::vec4& clip, const ClipPlanes& planes);
+
+/// A triangle ready to rasterize. Vertices are ordered so the edge functions are positive
+/// inside (see setup.cpp). A vertex reference with k_extra_vertex set points into the chunk's
+/// own vertex list (vertices made by clipping or re-lighting), otherwise into the mesh.
+struct SetupTriangle {
+    std::int32_t x[3];
+    std::int32_t y[3];
+    std::uint32_t vertex[3];
+    std::int32_t min_px, min_py, max_px, max_py;  ///< pixels whose centres may be covered
+    std::uint32_t triangle_id;                   ///< index of the input triangle
+    std::int32_t material;                       ///< -1 = GL's default material
+};
+constexpr std::uint32_t k_extra_vertex = 0x80000000u;
+
+/// The vertices and triangles made from one fixed-size chunk of the input triangles, plus their
+/// tile bins (compressed rows: tile t's triangles are bin_items[bin_offsets[t] .. [t+1]]).
+struct Chunk {
+    std::vector<SetupTriangle> triangles;
+    std::vector<ShadedVertex> extra_shaded;
+    std::vector<ScreenVertex> extra_screen;
+    std::vector<std::uint32_t> bin_offsets;
+    std::vector<std::uint32_t> bin_items;
+    std::uint64_t culled = 0;
+    std::uint64_t clipped = 0;
+};
+
+/// Everything the stages share for one render() call.
+struct FrameContext {
+    const DrawMesh* mesh = nullptr;
+    const Scene* scene = nullptr;
+    int width = 0;
+    int height = 0;
+    int tiles_x = 0;
+    int tiles_y = 0;
+    ClipPlanes planes;
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    glm::mat3 normal_matrix{1.0f};            ///< inverse transpose of the view's upper 3×3
+    std::vector<EyeLight> lights;
+    std::vector<ShadedVertex> shaded;         ///< one per mesh vertex
+    std::vector<ShadedVertex> shaded_back;    ///< two-sided lighting: lit with -normal
+    std::vector<ScreenVertex> screen;         ///< one per mesh vertex (valid where outcode 0)
+    std::vector<std::uint8_t> outcodes;       ///< one per mesh vertex
+    std::vector<std::int32_t> vertex_material;///< material each vertex was lit with
+    std::vector<glm::vec3> eye_positions;     ///< for re-lighting with another material
+    std::vector<const Texture*> textures;     ///< scene textures, with mip levels when needed
+    std::vector<Texture> prepared_textures;   ///< copies that got mip levels here
+};
+
+}  // namespace mmm::raster::detail

@@ -1,0 +1,246 @@
+// Stage 4: coverage with edge functions and the top-left rule, the depth test, and the
+// fragment colour (GL 1.5 §3.5.1 polygon rasterization, §4.1.5 depth test, §3.8 texturing).
+//
+// Edge functions (Pineda 1988, "A Parallel Algorithm for Polygon Rasterization"): for the
+// directed edge a → b and a point p,
+//     E(p) = (b.x - a.x)(p.y - a.y) - (b.y - a.y)(p.x - a.x),
+// twice the signed area of (a, b, p). setup.cpp orders the vertices so E > 0 inside for all
+// three edges (edge i runs from vertex i+1 to vertex i+2, opposite vertex i). E is linear, so
+// one pixel step right adds -(b.y - a.y)·256 and one step down adds (b.x - a.x)·256: exact
+// integer additions, no rounding anywhere.
+//
+// Fill rule: a pixel centre exactly on an edge (E = 0) belongs to the triangle only if the
+// edge is a *top* edge (exactly horizontal, the triangle below it) or a *left* edge (the
+// triangle to its right), as D3D and most GPUs do; GL only requires that a shared edge's
+// pixels go to exactly one of its two triangles (§3.5.1), which this guarantees: the two
+// triangles see the edge in opposite directions, E_ab = -E_ba exactly, and exactly one of the
+// two directions is top-left. In image space with area > 0 (clockwise on screen, y down) an
+// edge is top-left when dy < 0 (it goes up: a left edge) or dy = 0 and dx > 0 (a top edge).
+// The rule becomes a bias: covered ⇔ E + bias ≥ 0, bias = 0 for top-left edges, -1 otherwise.
+#include <algorithm>
+#include <cmath>
+
+#include "interpolate.hpp"
+#include "stages.hpp"
+#include "texture.hpp"
+
+namespace mmm::raster::detail {
+
+namespace {
+
+struct Edge {
+    std::int64_t step_x;  ///< E(p + (1 px, 0)) - E(p)
+    std::int64_t step_y;  ///< E(p + (0, 1 px)) - E(p)
+    std::int64_t bias;    ///< 0 for a top or left edge, else -1
+    std::int64_t at_start;
+};
+
+Edge make_edge(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by, std::int64_t px, std::int64_t py)
+{
+    const std::int64_t dx = bx - ax;
+    const std::int64_t dy = by - ay;
+    Edge e;
+    e.step_x = -dy * k_subpixel_one;
+    e.step_y = dx * k_subpixel_one;
+    const bool top_left = dy < 0 || (dy == 0 && dx > 0);
+    e.bias = top_left ? 0 : -1;
+    e.at_start = dx * (py - ay) - dy * (px - ax);
+    return e;
+}
+
+const ShadedVertex& shaded_of(const FrameContext& frame, const Chunk& chunk, std::uint32_t ref)
+{
+    return (ref & k_extra_vertex) ? chunk.extra_shaded[ref & ~k_extra_vertex] : frame.shaded[ref];
+}
+const ScreenVertex& screen_of(const FrameContext& frame, const Chunk& chunk, std::uint32_t ref)
+{
+    return (ref & k_extra_vertex) ? chunk.extra_screen[ref & ~k_extra_vertex] : frame.screen[ref];
+}
+
+const Texture* texture_of(const FrameContext& frame, int index)
+{
+    if (index < 0 || static_cast<std::size_t>(index) >= frame.textures.size()) return nullptr;
+    const Texture* t = frame.textures[static_cast<std::size_t>(index)];
+    return (t != nullptr && t->width > 0 && t->height > 0) ? t : nullptr;
+}
+
+/// What is constant over one triangle.
+struct TriangleShading {
+    const ShadedVertex* v[3];
+    float inv_w[3];
+    double z[3];
+    double inv_area;
+    const Texture* tex0;
+    const Texture* tex1;
+    bool separate_specular;
+    bool trilinear0;
+    bool trilinear1;
+    double wire_threshold[3];  ///< e_i below this: within half a pixel of edge i
+};
+
+float fract(float v) { return v - std::floor(v); }
+
+glm::vec2 uv_at(const TriangleShading& s, std::int64_t e0, std::int64_t e1, std::int64_t e2)
+{
+    const PerspectiveWeights w = perspective_weights(e0, e1, e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
+    return interpolate(w, s.v[0]->uv, s.v[1]->uv, s.v[2]->uv);
+}
+
+// GL 1.5 §3.8.8: λ from the screen-space derivatives of (s, t). mmm takes them as the
+// differences to the neighbouring pixel centres (x + 1 and y + 1, evaluated with the same
+// interpolation, like a GPU's 2×2 quad), which needs nothing but two more weight evaluations.
+float lod_at(const TriangleShading& s, const Texture& texture, glm::vec2 uv, const Edge (&edges)[3], std::int64_t e0,
+             std::int64_t e1, std::int64_t e2)
+{
+    const glm::vec2 right = uv_at(s, e0 + edges[0].step_x, e1 + edges[1].step_x, e2 + edges[2].step_x);
+    const glm::vec2 below = uv_at(s, e0 + edges[0].step_y, e1 + edges[1].step_y, e2 + edges[2].step_y);
+    return level_of_detail(texture, right - uv, below - uv);
+}
+
+glm::vec4 clamp01(const glm::vec4& c) { return glm::clamp(c, glm::vec4(0.0f), glm::vec4(1.0f)); }
+
+// The fragment's colour: Gouraud colours, the two textures through GL_COMBINE/GL_INTERPOLATE,
+// modulated by the primary colour, plus the secondary colour (§3.8.13, §3.9).
+glm::vec4 shade_fragment(const FrameContext& frame, const TriangleShading& s, const Edge (&edges)[3], std::int64_t e0,
+                         std::int64_t e1, std::int64_t e2)
+{
+    const PerspectiveWeights w = perspective_weights(e0, e1, e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
+    const glm::vec4 primary = interpolate(w, s.v[0]->primary, s.v[1]->primary, s.v[2]->primary);
+    const glm::vec4 secondary =
+        s.separate_specular ? interpolate(w, s.v[0]->secondary, s.v[1]->secondary, s.v[2]->secondary) : glm::vec4(0.0f);
+    if (s.tex0 == nullptr && s.tex1 == nullptr) {
+        // Texturing off: GL's colour sum (§3.9), primary + secondary, clamped.
+        return clamp01(primary + secondary);
+    }
+    const glm::vec2 uv = interpolate(w, s.v[0]->uv, s.v[1]->uv, s.v[2]->uv);
+    const Scene& scene = *frame.scene;
+    glm::vec4 texel0{1.0f};
+    glm::vec4 texel1{1.0f};
+    if (s.tex0 != nullptr) {
+        const float lambda = s.trilinear0 ? lod_at(s, *s.tex0, uv, edges, e0, e1, e2) : 0.0f;
+        texel0 = sample(*s.tex0, scene.sampler0, uv, lambda);
+    }
+    if (s.tex1 != nullptr) {
+        const float lambda = s.trilinear1 ? lod_at(s, *s.tex1, uv, edges, e0, e1, e2) : 0.0f;
+        texel1 = sample(*s.tex1, scene.sampler1, uv, lambda);
+    }
+    // A material with one texture: that texture alone (blend 0 selects texture 0 exactly).
+    if (s.tex1 == nullptr) return combine(texel0, texel0, 0.0f, primary, secondary);
+    if (s.tex0 == nullptr) return combine(texel1, texel1, 0.0f, primary, secondary);
+    return combine(texel0, texel1, scene.blend, primary, secondary);
+}
+
+// The debug views that replace the colour of each visible fragment.
+glm::vec4 debug_fragment(const FrameContext& frame, const TriangleShading& s, const SetupTriangle& triangle,
+                         const Edge (&edges)[3], std::int64_t e0, std::int64_t e1, std::int64_t e2)
+{
+    const PerspectiveWeights w = perspective_weights(e0, e1, e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
+    switch (frame.scene->debug_view) {
+    case DebugView::normals: {
+        // Eye-space normal mapped from -1..1 to 0..1 (x red, y green, z blue).
+        glm::vec3 n = interpolate(w, s.v[0]->normal_eye, s.v[1]->normal_eye, s.v[2]->normal_eye);
+        const float length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+        if (length > 0.0f) n = n / length;
+        return glm::vec4(n * 0.5f + glm::vec3(0.5f), 1.0f);
+    }
+    case DebugView::uv: {
+        const glm::vec2 uv = interpolate(w, s.v[0]->uv, s.v[1]->uv, s.v[2]->uv);
+        return glm::vec4(fract(uv.x), fract(uv.y), 0.0f, 1.0f);
+    }
+    case DebugView::triangle_id: return triangle_id_color(triangle.triangle_id);
+    case DebugView::wireframe: {
+        const bool on_edge = static_cast<double>(e0) < s.wire_threshold[0] ||
+                             static_cast<double>(e1) < s.wire_threshold[1] ||
+                             static_cast<double>(e2) < s.wire_threshold[2];
+        if (on_edge) return glm::vec4(1.0f);
+        return shade_fragment(frame, s, edges, e0, e1, e2);
+    }
+    default: return shade_fragment(frame, s, edges, e0, e1, e2);
+    }
+}
+
+TriangleShading prepare_shading(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& t, std::int64_t area)
+{
+    TriangleShading s{};
+    for (int i = 0; i < 3; ++i) {
+        s.v[i] = &shaded_of(frame, chunk, t.vertex[i]);
+        const ScreenVertex& sv = screen_of(frame, chunk, t.vertex[i]);
+        s.inv_w[i] = sv.inv_w;
+        s.z[i] = sv.z;
+    }
+    s.inv_area = 1.0 / static_cast<double>(area);
+    const Scene& scene = *frame.scene;
+    const Material* material = (t.material >= 0 && static_cast<std::size_t>(t.material) < scene.materials.size())
+                                   ? &scene.materials[static_cast<std::size_t>(t.material)]
+                                   : nullptr;
+    s.tex0 = material ? texture_of(frame, material->texture0) : nullptr;
+    s.tex1 = material ? texture_of(frame, material->texture1) : nullptr;
+    s.separate_specular = scene.color_control == ColorControl::separate_specular;
+    s.trilinear0 = scene.sampler0.filter == Filter::trilinear;
+    s.trilinear1 = scene.sampler1.filter == Filter::trilinear;
+    if (scene.debug_view == DebugView::wireframe) {
+        // Distance of p to edge i in pixels is E_i / (|edge i| · 256), |edge| in 1/256 px.
+        for (int i = 0; i < 3; ++i) {
+            const double dx = t.x[(i + 2) % 3] - t.x[(i + 1) % 3];
+            const double dy = t.y[(i + 2) % 3] - t.y[(i + 1) % 3];
+            s.wire_threshold[i] = 0.5 * static_cast<double>(k_subpixel_one) * std::sqrt(dx * dx + dy * dy);
+        }
+    }
+    return s;
+}
+
+}  // namespace
+
+void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& t, TileTarget& tile)
+{
+    const int x_begin = std::max(t.min_px, tile.x0);
+    const int x_end = std::min(t.max_px + 1, tile.x1);
+    const int y_begin = std::max(t.min_py, tile.y0);
+    const int y_end = std::min(t.max_py + 1, tile.y1);
+    if (x_begin >= x_end || y_begin >= y_end) return;
+
+    // The first pixel centre, in 24.8 fixed point.
+    const std::int64_t px = std::int64_t{x_begin} * k_subpixel_one + k_subpixel_half;
+    const std::int64_t py = std::int64_t{y_begin} * k_subpixel_one + k_subpixel_half;
+    Edge edges[3];
+    for (int i = 0; i < 3; ++i) {
+        const int a = (i + 1) % 3;
+        const int b = (i + 2) % 3;
+        edges[i] = make_edge(t.x[a], t.y[a], t.x[b], t.y[b], px, py);
+    }
+    const std::int64_t area = (std::int64_t{t.x[1]} - t.x[0]) * (std::int64_t{t.y[2]} - t.y[0]) -
+                              (std::int64_t{t.y[1]} - t.y[0]) * (std::int64_t{t.x[2]} - t.x[0]);
+    const TriangleShading shading = prepare_shading(frame, chunk, t, area);
+    const DebugView view = frame.scene->debug_view;
+    const bool replaces_color = view == DebugView::normals || view == DebugView::uv || view == DebugView::triangle_id ||
+                                view == DebugView::wireframe;
+    const std::size_t stride = static_cast<std::size_t>(frame.width);
+
+    std::int64_t row0 = edges[0].at_start, row1 = edges[1].at_start, row2 = edges[2].at_start;
+    for (int y = y_begin; y < y_end; ++y) {
+        std::int64_t e0 = row0, e1 = row1, e2 = row2;
+        const std::size_t row = static_cast<std::size_t>(y) * stride;
+        for (int x = x_begin; x < x_end; ++x) {
+            // All three biased edge values ≥ 0 ⇔ the sign bit of their OR is clear.
+            if (((e0 + edges[0].bias) | (e1 + edges[1].bias) | (e2 + edges[2].bias)) >= 0) {
+                const std::size_t p = row + static_cast<std::size_t>(x);
+                ++tile.fragments;
+                if (tile.overdraw != nullptr) ++tile.overdraw[p];
+                const float z = screen_depth(e0, e1, e2, shading.z[0], shading.z[1], shading.z[2], shading.inv_area);
+                if (z < tile.depth[p]) {  // GL_LESS (§4.1.5); the buffer is cleared to 1
+                    tile.depth[p] = z;
+                    tile.color[p] = replaces_color ? debug_fragment(frame, shading, t, edges, e0, e1, e2)
+                                                   : shade_fragment(frame, shading, edges, e0, e1, e2);
+                }
+            }
+            e0 += edges[0].step_x;
+            e1 += edges[1].step_x;
+            e2 += edges[2].step_x;
+        }
+        row0 += edges[0].step_y;
+        row1 += edges[1].step_y;
+        row2 += edges[2].step_y;
+    }
+}
+
+}  // namespace mmm::raster::detail

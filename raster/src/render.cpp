@@ -1,0 +1,168 @@
+// The draw loop: vertices, then triangles in fixed-size chunks, then screen tiles.
+//
+//   1. transform + light every vertex      (parallel over blocks of vertices)
+//   2. clip, cull, snap and bin triangles  (parallel over chunks of k_chunk_triangles)
+//   3. rasterize each 64×64 tile           (parallel over tiles)
+//
+// Why the pixels never depend on the thread count: every vertex and every triangle setup is a
+// pure function of its inputs; chunks have a fixed size, so chunk c always holds the same
+// triangles; a tile walks the chunks in order and each chunk's bin in order, so the triangles
+// touching a pixel reach it in submission order, whatever thread draws the tile; and tiles are
+// disjoint, so no two threads ever write the same pixel. Nothing is reduced in floating point.
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
+#include <glm/matrix.hpp>
+
+#include "stages.hpp"
+
+namespace mmm::raster {
+
+namespace {
+
+constexpr std::size_t k_vertex_block = 4096;
+constexpr std::size_t k_chunk_triangles = 8192;
+
+// Runs task(i) for i in [0, count) on `threads` threads; which thread runs which i is left to
+// chance, so tasks must not depend on it (each writes only its own outputs).
+template <class Task>
+void parallel_for(std::size_t count, int threads, const Task& task)
+{
+    const std::size_t workers = std::min(static_cast<std::size_t>(std::max(threads, 1)), count);
+    if (workers <= 1) {
+        for (std::size_t i = 0; i < count; ++i) task(i);
+        return;
+    }
+    std::atomic<std::size_t> next{0};
+    const auto work = [&] {
+        for (std::size_t i = next.fetch_add(1); i < count; i = next.fetch_add(1)) task(i);
+    };
+    std::vector<std::thread> pool;
+    pool.reserve(workers - 1);
+    for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+}
+
+int thread_count(const DrawOptions& options)
+{
+    if (options.threads > 0) return options.threads;
+    return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+// Textures sampled with a trilinear sampler need their mip chain; textures the caller did not
+// prepare are copied and prepared here (the scene is const; prepare them once to avoid this).
+void gather_textures(const Scene& scene, detail::FrameContext& frame)
+{
+    const bool trilinear = scene.sampler0.filter == Filter::trilinear || scene.sampler1.filter == Filter::trilinear;
+    frame.prepared_textures.reserve(scene.textures.size());
+    for (const Texture& texture : scene.textures) {
+        const bool needs_mips = trilinear && texture.mips.empty() && (texture.width > 1 || texture.height > 1);
+        if (!needs_mips) {
+            frame.textures.push_back(&texture);
+            continue;
+        }
+        frame.prepared_textures.push_back(texture);
+        prepare_mipmaps(frame.prepared_textures.back());
+        frame.textures.push_back(&frame.prepared_textures.back());
+    }
+}
+
+void prepare_frame(const DrawMesh& mesh, const Scene& scene, detail::FrameContext& frame)
+{
+    frame.mesh = &mesh;
+    frame.scene = &scene;
+    frame.tiles_x = (frame.width + detail::k_tile_size - 1) / detail::k_tile_size;
+    frame.tiles_y = (frame.height + detail::k_tile_size - 1) / detail::k_tile_size;
+    frame.view = view_matrix(scene.camera);
+    frame.projection = projection_matrix(scene.camera, static_cast<float>(frame.width) / static_cast<float>(frame.height));
+    // §2.10.3: normals transform by the inverse transpose of the model-view's upper 3×3.
+    frame.normal_matrix = glm::transpose(glm::inverse(glm::mat3(frame.view)));
+    if (scene.lighting) frame.lights = detail::lights_in_eye_space(scene, frame.view);
+    frame.planes.guard_x = static_cast<float>(detail::k_guard_pixels / (0.5 * frame.width));
+    frame.planes.guard_y = static_cast<float>(detail::k_guard_pixels / (0.5 * frame.height));
+    gather_textures(scene, frame);
+    const std::size_t vertices = mesh.positions.size();
+    frame.shaded.resize(vertices);
+    if (scene.two_sided && scene.lighting) frame.shaded_back.resize(vertices);
+    frame.screen.resize(vertices);
+    frame.outcodes.resize(vertices);
+    frame.eye_positions.resize(vertices);
+    detail::assign_vertex_materials(frame);
+}
+
+void rasterize_tile(const detail::FrameContext& frame, const std::vector<detail::Chunk>& chunks, std::size_t tile,
+                    std::vector<std::uint32_t>& overdraw, Framebuffer& target, std::uint64_t& fragments)
+{
+    const int tx = static_cast<int>(tile % static_cast<std::size_t>(frame.tiles_x));
+    const int ty = static_cast<int>(tile / static_cast<std::size_t>(frame.tiles_x));
+    detail::TileTarget t;
+    t.x0 = tx * detail::k_tile_size;
+    t.y0 = ty * detail::k_tile_size;
+    t.x1 = std::min(t.x0 + detail::k_tile_size, frame.width);
+    t.y1 = std::min(t.y0 + detail::k_tile_size, frame.height);
+    t.color = target.color.data();
+    t.depth = target.depth.data();
+    t.overdraw = overdraw.empty() ? nullptr : overdraw.data();
+    for (const detail::Chunk& chunk : chunks) {
+        for (std::uint32_t i = chunk.bin_offsets[tile]; i < chunk.bin_offsets[tile + 1]; ++i) {
+            detail::rasterize_triangle(frame, chunk, chunk.triangles[chunk.bin_items[i]], t);
+        }
+    }
+    fragments = t.fragments;
+}
+
+}  // namespace
+
+DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& options, Framebuffer& target)
+{
+    DrawStats stats;
+    const int width = std::clamp(scene.width, 0, detail::k_max_viewport_size);
+    const int height = std::clamp(scene.height, 0, detail::k_max_viewport_size);
+    target.resize(width, height);
+    std::fill(target.color.begin(), target.color.end(), scene.background);
+    stats.triangles_in = mesh.indices.size() / 3;
+    if (width == 0 || height == 0 || mesh.positions.empty()) return stats;
+
+    detail::FrameContext frame;
+    frame.width = width;
+    frame.height = height;
+    prepare_frame(mesh, scene, frame);
+    const int threads = thread_count(options);
+
+    // 1. Vertices.
+    const std::size_t vertex_blocks = (mesh.positions.size() + k_vertex_block - 1) / k_vertex_block;
+    parallel_for(vertex_blocks, threads, [&](std::size_t block) {
+        const std::size_t begin = block * k_vertex_block;
+        detail::transform_vertices(frame, begin, std::min(begin + k_vertex_block, mesh.positions.size()));
+    });
+
+    // 2. Triangles, in chunks of a fixed size (never dependent on the thread count).
+    const std::size_t triangles = stats.triangles_in;
+    std::vector<detail::Chunk> chunks((triangles + k_chunk_triangles - 1) / k_chunk_triangles);
+    parallel_for(chunks.size(), threads, [&](std::size_t c) {
+        const std::size_t first = c * k_chunk_triangles;
+        detail::setup_chunk(frame, first, std::min(first + k_chunk_triangles, triangles), chunks[c]);
+    });
+
+    // 3. Tiles.
+    const bool counts = scene.debug_view == DebugView::coverage || scene.debug_view == DebugView::overdraw;
+    std::vector<std::uint32_t> overdraw(counts ? target.color.size() : 0, 0u);
+    const std::size_t tiles = static_cast<std::size_t>(frame.tiles_x) * static_cast<std::size_t>(frame.tiles_y);
+    std::vector<std::uint64_t> tile_fragments(tiles, 0);
+    parallel_for(tiles, threads, [&](std::size_t tile) {
+        rasterize_tile(frame, chunks, tile, overdraw, target, tile_fragments[tile]);
+    });
+
+    for (const detail::Chunk& chunk : chunks) {
+        stats.triangles_culled += chunk.culled;
+        stats.triangles_clipped += chunk.clipped;
+        stats.triangles_drawn += chunk.triangles.size();
+    }
+    for (std::uint64_t f : tile_fragments) stats.fragments += f;
+    detail::finish_debug_view(scene, overdraw, target);
+    return stats;
+}
+
+}  // namespace mmm::raster

@@ -1,0 +1,45 @@
+#pragma once
+// The pipeline stages as functions, in the order render() calls them. Each lives in its own
+// file (see pipeline.hpp for the map and the data they pass along).
+#include <cstddef>
+#include <cstdint>
+
+#include "pipeline.hpp"
+
+namespace mmm::raster::detail {
+
+// transform.cpp
+void assign_vertex_materials(FrameContext& frame);
+void transform_vertices(FrameContext& frame, std::size_t begin, std::size_t end);
+void light_into(const FrameContext& frame, const glm::vec3& eye_position, const glm::vec3& eye_normal,
+                std::int32_t material, const glm::vec4& vertex_color, ShadedVertex& out);
+
+// clip.cpp
+/// Clips the triangle (a, b, c) against the planes whose bits are set in `planes_to_clip`.
+/// Writes the convex polygon into `out` (at most k_max_clipped_vertices) and returns its
+/// vertex count (0 when nothing is left, else ≥ 3).
+constexpr int k_max_clipped_vertices = 16;  // 3 + one per plane for a convex polygon, plus slack
+int clip_triangle(const ShadedVertex& a, const ShadedVertex& b, const ShadedVertex& c, std::uint8_t planes_to_clip,
+                  const ClipPlanes& planes, ShadedVertex* out);
+
+// setup.cpp
+/// Viewport transform and snapping of a vertex inside the guard band (outcode 0).
+ScreenVertex to_screen(const glm::vec4& clip, int width, int height);
+/// Clips, culls, snaps and bins triangles [first, last) of the mesh into `chunk`.
+void setup_chunk(const FrameContext& frame, std::size_t first, std::size_t last, Chunk& chunk);
+
+// rasterize.cpp
+struct TileTarget {
+    int x0, y0, x1, y1;        ///< pixel rectangle of the tile, x1/y1 exclusive
+    glm::vec4* color;          ///< framebuffer rows (row stride = frame width)
+    float* depth;
+    std::uint32_t* overdraw;   ///< per-pixel fragment count, or null when not needed
+    std::uint64_t fragments = 0;
+};
+void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& triangle, TileTarget& tile);
+
+// debug.cpp
+glm::vec4 triangle_id_color(std::uint32_t triangle_id);
+void finish_debug_view(const Scene& scene, const std::vector<std::uint32_t>& overdraw, Framebuffer& target);
+
+}  // namespace mmm::raster::detail

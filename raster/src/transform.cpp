@@ -1,0 +1,177 @@
+// Stage 1: object → eye → clip space, and per-vertex lighting (GL 1.5 §2.10, §2.11, §2.14).
+//
+// mmm has no model matrix: the mesh is in world space, so GL's model-view matrix is the
+// camera's view matrix. Both matrices are built in double from the camera and rounded to float
+// once, with mmm's own tan, so every platform gets the same 32 floats.
+#include <cmath>
+
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "detmath.hpp"
+#include "lighting.hpp"
+#include "pipeline.hpp"
+#include "stages.hpp"
+
+namespace mmm::raster {
+
+namespace {
+
+struct Vec3d {
+    double x, y, z;
+};
+Vec3d operator-(Vec3d a, Vec3d b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+double dot(Vec3d a, Vec3d b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Vec3d cross(Vec3d a, Vec3d b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+Vec3d normalized(Vec3d a)
+{
+    const double length = std::sqrt(dot(a, a));
+    if (length == 0.0) return a;  // degenerate camera: keep zeros rather than NaN
+    return {a.x / length, a.y / length, a.z / length};
+}
+Vec3d to_double(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+
+}  // namespace
+
+glm::mat4 view_matrix(const Camera& camera)
+{
+    // gluLookAt (GLU 1.3 §4.1): f = normalize(target - eye), s = normalize(f × up),
+    // u = s × f; the rows of the rotation are s, u, -f, followed by a translation by -eye.
+    const Vec3d eye = to_double(camera.eye);
+    const Vec3d f = normalized(to_double(camera.target) - eye);
+    const Vec3d s = normalized(cross(f, to_double(camera.up)));
+    const Vec3d u = cross(s, f);
+    glm::mat4 m(1.0f);  // glm is column-major: m[column][row]
+    m[0][0] = static_cast<float>(s.x);
+    m[1][0] = static_cast<float>(s.y);
+    m[2][0] = static_cast<float>(s.z);
+    m[0][1] = static_cast<float>(u.x);
+    m[1][1] = static_cast<float>(u.y);
+    m[2][1] = static_cast<float>(u.z);
+    m[0][2] = static_cast<float>(-f.x);
+    m[1][2] = static_cast<float>(-f.y);
+    m[2][2] = static_cast<float>(-f.z);
+    m[3][0] = static_cast<float>(-dot(s, eye));
+    m[3][1] = static_cast<float>(-dot(u, eye));
+    m[3][2] = static_cast<float>(dot(f, eye));
+    return m;
+}
+
+glm::mat4 projection_matrix(const Camera& camera, float aspect)
+{
+    // gluPerspective (GLU 1.3 §4.1): f = cot(fovy / 2),
+    //   | f/aspect  0        0                 0          |
+    //   | 0         f        0                 0          |
+    //   | 0         0  (far+near)/(near-far)  2·far·near/(near-far) |
+    //   | 0         0       -1                 0          |
+    constexpr double k_pi = 3.14159265358979323846;
+    const double half_fovy = static_cast<double>(camera.fovy_degrees) * (k_pi / 360.0);
+    const double f = 1.0 / detail::det_tan(half_fovy);
+    const double n = camera.z_near;
+    const double far = camera.z_far;
+    glm::mat4 m(0.0f);
+    m[0][0] = static_cast<float>(f / static_cast<double>(aspect));
+    m[1][1] = static_cast<float>(f);
+    m[2][2] = static_cast<float>((far + n) / (n - far));
+    m[3][2] = static_cast<float>(2.0 * far * n / (n - far));
+    m[2][3] = -1.0f;
+    return m;
+}
+
+namespace detail {
+
+namespace {
+
+// GL_NORMALIZE: n / |n|. A zero normal (an OBJ can have one) stays zero instead of NaN; its
+// lighting is then ambient and emission only, which is what GL gives for a zero normal too.
+glm::vec3 normalize_or_zero(const glm::vec3& n)
+{
+    const float length_squared = n.x * n.x + n.y * n.y + n.z * n.z;
+    if (!(length_squared > 0.0f)) return glm::vec3(0.0f);
+    const float length = std::sqrt(length_squared);
+    return glm::vec3(n.x / length, n.y / length, n.z / length);
+}
+
+const Material& material_or_default(const Scene& scene, std::int32_t index)
+{
+    static const Material k_gl_default{};
+    if (index < 0 || static_cast<std::size_t>(index) >= scene.materials.size()) return k_gl_default;
+    return scene.materials[static_cast<std::size_t>(index)];
+}
+
+}  // namespace
+
+void assign_vertex_materials(FrameContext& frame)
+{
+    // A vertex shared by triangles of different materials needs one lighting result per
+    // material. Each vertex is lit once, with the material of the first triangle that uses it
+    // (the order is the submission order, so this never depends on threads); setup re-lights the
+    // corners of the other triangles (see relight_corner).
+    const DrawMesh& mesh = *frame.mesh;
+    frame.vertex_material.assign(mesh.positions.size(), -1);
+    if (mesh.triangle_material.empty()) return;
+    std::vector<bool> seen(mesh.positions.size(), false);
+    const std::size_t triangles = mesh.indices.size() / 3;
+    for (std::size_t t = 0; t < triangles && t < mesh.triangle_material.size(); ++t) {
+        for (int corner = 0; corner < 3; ++corner) {
+            const std::uint32_t v = mesh.indices[3 * t + static_cast<std::size_t>(corner)];
+            if (v >= seen.size() || seen[v]) continue;
+            seen[v] = true;
+            frame.vertex_material[v] = mesh.triangle_material[t];
+        }
+    }
+}
+
+void light_into(const FrameContext& frame, const glm::vec3& eye_position, const glm::vec3& eye_normal,
+                std::int32_t material, const glm::vec4& vertex_color, ShadedVertex& out)
+{
+    const Scene& scene = *frame.scene;
+    if (!scene.lighting) {
+        // Lighting off (GL 1.5 §2.14: "the current color is used"): the vertex colour, or GL's
+        // default current colour (1, 1, 1, 1).
+        out.primary = vertex_color;
+        out.secondary = glm::vec4(0.0f);
+        return;
+    }
+    const VertexColor lit =
+        light_vertex(eye_position, eye_normal, material_or_default(scene, material), vertex_color, frame.lights, scene);
+    out.primary = lit.primary;
+    out.secondary = lit.secondary;
+}
+
+void transform_vertices(FrameContext& frame, std::size_t begin, std::size_t end)
+{
+    const DrawMesh& mesh = *frame.mesh;
+    const Scene& scene = *frame.scene;
+    const glm::mat4& view = frame.view;
+    const glm::mat4& projection = frame.projection;
+    const bool has_normals = mesh.normals.size() == mesh.positions.size();
+    const bool has_uv = mesh.texcoords.size() == mesh.positions.size();
+    const bool has_colors = mesh.colors.size() == mesh.positions.size();
+    for (std::size_t v = begin; v < end; ++v) {
+        // Eye coordinates (§2.10): the view matrix times (x, y, z, 1); its last row is (0,0,0,1).
+        const glm::vec4 eye = view * glm::vec4(mesh.positions[v], 1.0f);
+        ShadedVertex& out = frame.shaded[v];
+        out.clip = projection * eye;
+        // Normals go through the inverse transpose of the model-view's upper 3×3 (§2.10.3) and
+        // are then normalised (GL_NORMALIZE). GL's current normal, when there is none, is +z.
+        const glm::vec3 object_normal = has_normals ? mesh.normals[v] : glm::vec3(0.0f, 0.0f, 1.0f);
+        out.normal_eye = normalize_or_zero(frame.normal_matrix * object_normal);
+        out.uv = has_uv ? mesh.texcoords[v] : glm::vec2(0.0f);
+        const glm::vec4 color = has_colors ? mesh.colors[v] : glm::vec4(1.0f);
+        const glm::vec3 eye3(eye);
+        frame.eye_positions[v] = eye3;
+        light_into(frame, eye3, out.normal_eye, frame.vertex_material[v], color, out);
+        if (scene.two_sided && scene.lighting) {
+            // Two-sided lighting (§2.14.1): back faces are lit with the negated normal.
+            ShadedVertex& back = frame.shaded_back[v];
+            back = out;
+            light_into(frame, eye3, -out.normal_eye, frame.vertex_material[v], color, back);
+        }
+        frame.outcodes[v] = outcode(out.clip, frame.planes);
+        if (frame.outcodes[v] == 0) frame.screen[v] = to_screen(out.clip, frame.width, frame.height);
+    }
+}
+
+}  // namespace detail
+}  // namespace mmm::raster
