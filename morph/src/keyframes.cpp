@@ -2,6 +2,7 @@
 // frames per second shows key time f·S/D. With integral rates that is a fraction p/q of
 // integers, so the key index and the local t come from exact integer division: at 10 → 60 FPS
 // frame 6k is key k with t = 0, never key k-1 with t = 0.99999994.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -57,7 +58,9 @@ KeySample sample_integral(std::int64_t frame, std::size_t key_count, std::uint64
     Int128 whole = numerator / denominator;                  // C++ truncates toward zero ...
     if (numerator % denominator < 0) --whole;                // ... we want the floor
     const auto remainder = static_cast<std::uint64_t>(numerator - whole * denominator);  // 0 ≤ r < q
-    return place(whole, correctly_rounded_ratio(remainder, q), key_count, end);
+    // A remainder within 2^-25 of q rounds to 1.0f; the sample is still before the next key.
+    const float t = std::min(correctly_rounded_ratio(remainder, q), k_largest_below_one);
+    return place(whole, t, key_count, end);
 }
 
 KeySample sample_fractional(std::int64_t frame, std::size_t key_count, double source_fps, double display_fps,

@@ -132,7 +132,7 @@ struct KeySample {
 /// Which keys and local t display frame `frame` shows, for `key_count` keys authored at
 /// `source_fps` and played at `display_fps`. Display frame f shows key time f·source/display.
 /// When both rates are integers (< 2^31) the arithmetic is exact on integers and t is the
-/// correctly rounded float of the remainder fraction: at 10 → 60 FPS every 6th display frame
+/// correctly rounded float of the remainder fraction (kept below 1 if it would round up to 1): at 10 → 60 FPS every 6th display frame
 /// is exactly a key with t = 0 and the others have t = float(k/6). Otherwise it is done in
 /// double, with a key time within 2^-40 (relative) of an integer snapped to it.
 /// loop: after key K-1 the animation morphs back to key 0 and repeats (negative frames wrap

@@ -1,0 +1,109 @@
+// sample_keys: exact integer arithmetic for integral rates, loop and clamp at the ends.
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+namespace mmm::morph {
+namespace {
+
+TEST(SampleKeys, TenToSixtyFpsHitsAKeyEverySixthFrameWithTSixths) {
+    constexpr std::size_t k_keys = 9;
+    for (std::int64_t frame = 0; frame < 6 * 40; ++frame) {
+        const KeySample s = sample_keys(frame, k_keys, 10.0, 60.0, EndMode::loop);
+        EXPECT_EQ(s.key, static_cast<std::size_t>(frame / 6) % k_keys) << frame;
+        EXPECT_EQ(s.next, (s.key + 1) % k_keys) << frame;
+        EXPECT_EQ(s.t, static_cast<float>(frame % 6) / 6.0f) << frame;  // one rounding of k/6
+        EXPECT_EQ(s.t == 0.0f, frame % 6 == 0) << frame;  // a key exactly, and only there
+    }
+}
+
+TEST(SampleKeys, LoopWrapsTheLastKeyBackToTheFirstAndNegativeFramesToo) {
+    const KeySample end = sample_keys(6 * 8 + 3, 9, 10.0, 60.0, EndMode::loop);
+    EXPECT_EQ(end.key, 8u);
+    EXPECT_EQ(end.next, 0u);
+    EXPECT_EQ(end.t, 0.5f);
+    const KeySample wrapped = sample_keys(6 * 9, 9, 10.0, 60.0, EndMode::loop);
+    EXPECT_EQ(wrapped.key, 0u);
+    EXPECT_EQ(wrapped.t, 0.0f);
+    const KeySample before = sample_keys(-1, 9, 10.0, 60.0, EndMode::loop);
+    EXPECT_EQ(before.key, 8u);
+    EXPECT_EQ(before.next, 0u);
+    EXPECT_EQ(before.t, 5.0f / 6.0f);
+}
+
+TEST(SampleKeys, ClampHoldsTheFirstAndLastKey) {
+    const KeySample before = sample_keys(-5, 9, 10.0, 60.0, EndMode::clamp);
+    EXPECT_EQ(before.key, 0u);
+    EXPECT_EQ(before.next, 1u);
+    EXPECT_EQ(before.t, 0.0f);
+    const KeySample inside = sample_keys(6 * 7 + 2, 9, 10.0, 60.0, EndMode::clamp);
+    EXPECT_EQ(inside.key, 7u);
+    EXPECT_EQ(inside.next, 8u);
+    EXPECT_EQ(inside.t, 2.0f / 6.0f);
+    for (std::int64_t frame : {std::int64_t{6 * 8}, std::int64_t{6 * 8 + 1}, std::int64_t{1} << 40}) {
+        const KeySample after = sample_keys(frame, 9, 10.0, 60.0, EndMode::clamp);
+        EXPECT_EQ(after.key, 8u) << frame;
+        EXPECT_EQ(after.next, 8u) << frame;
+        EXPECT_EQ(after.t, 0.0f) << frame;
+    }
+}
+
+TEST(SampleKeys, DownsamplingSkipsKeys) {
+    const KeySample s = sample_keys(3, 100, 60.0, 10.0, EndMode::clamp);
+    EXPECT_EQ(s.key, 18u);
+    EXPECT_EQ(s.t, 0.0f);
+}
+
+TEST(SampleKeys, ReducedFractionsAndCorrectRoundingOfT) {
+    // 24 → 60: key time = 2f/5, exactly 0.4 steps per frame.
+    EXPECT_EQ(sample_keys(4, 10, 24.0, 60.0, EndMode::loop).t, 0.6f);
+    EXPECT_EQ(sample_keys(4, 10, 24.0, 60.0, EndMode::loop).key, 1u);
+    // 7 → 1000003 (prime): t = 7/1000003 must be the float nearest to it.
+    EXPECT_EQ(sample_keys(1, 3, 7.0, 1000003.0, EndMode::loop).t, static_cast<float>(7.0 / 1000003.0));
+    // The largest t below a key, 2147483646/2147483647, rounds to 1 in float; t stays below 1.
+    const KeySample s = sample_keys(2147483646, 3, 1.0, 2147483647.0, EndMode::loop);
+    EXPECT_EQ(s.key, 0u);
+    EXPECT_LT(s.t, 1.0f);
+    EXPECT_EQ(s.t, 1.0f - 0x1p-24f);
+}
+
+TEST(SampleKeys, HugeFramesDoNotOverflow) {
+    const std::int64_t frame = INT64_MAX;  // 2^63 - 1 = 6·1537228672809129301 + 1
+    const KeySample s = sample_keys(frame, 7, 10.0, 60.0, EndMode::loop);
+    EXPECT_EQ(s.key, static_cast<std::size_t>((INT64_MAX / 6) % 7));
+    EXPECT_EQ(s.t, 1.0f / 6.0f);
+}
+
+TEST(SampleKeys, FractionalRatesUseDoublesAndSnapToKeys) {
+    // 29.97 → 59.94: exactly two display frames per key.
+    for (std::int64_t frame = 0; frame < 1000; ++frame) {
+        const KeySample s = sample_keys(frame, 1000, 29.97, 59.94, EndMode::clamp);
+        EXPECT_EQ(s.key, static_cast<std::size_t>(frame / 2)) << frame;
+        EXPECT_EQ(s.t, frame % 2 == 0 ? 0.0f : 0.5f) << frame;
+    }
+    const KeySample s = sample_keys(10, 4, 12.5, 60.0, EndMode::loop);  // key time 125/60 = 2.0833…
+    EXPECT_EQ(s.key, 2u);
+    EXPECT_EQ(s.t, static_cast<float>(125.0 / 60.0 - 2.0));
+}
+
+TEST(SampleKeys, InvalidArgumentsGiveTheFirstKey) {
+    for (const KeySample s : {sample_keys(5, 0, 10.0, 60.0, EndMode::loop), sample_keys(5, 4, 0.0, 60.0, EndMode::loop),
+                              sample_keys(5, 4, 10.0, -1.0, EndMode::loop),
+                              sample_keys(5, 4, 10.0, std::numeric_limits<double>::quiet_NaN(), EndMode::loop),
+                              sample_keys(5, 4, std::numeric_limits<double>::infinity(), 60.0, EndMode::loop)}) {
+        EXPECT_EQ(s.key, 0u);
+        EXPECT_EQ(s.next, 0u);
+        EXPECT_EQ(s.t, 0.0f);
+    }
+}
+
+TEST(SampleKeys, SingleKeyAlwaysShowsIt) {
+    for (EndMode end : {EndMode::loop, EndMode::clamp}) {
+        const KeySample s = sample_keys(13, 1, 10.0, 60.0, end);
+        EXPECT_EQ(s.key, 0u);
+        EXPECT_EQ(s.next, 0u);
+    }
+}
+
+}  // namespace
+}  // namespace mmm::morph
