@@ -48,11 +48,6 @@ double homogeneous_orientation(const glm::vec4& a, const glm::vec4& b, const glm
 
 std::int32_t floor_shift(std::int64_t v) { return static_cast<std::int32_t>(v >> k_subpixel_bits); }
 
-struct SetupContext {
-    const FrameContext& frame;
-    Chunk& chunk;
-};
-
 std::uint32_t add_extra_vertex(Chunk& chunk, const ShadedVertex& shaded, const ScreenVertex& screen)
 {
     chunk.extra_shaded.push_back(shaded);
@@ -65,40 +60,17 @@ const ScreenVertex& screen_of(const FrameContext& frame, const Chunk& chunk, std
     return (ref & k_extra_vertex) ? chunk.extra_screen[ref & ~k_extra_vertex] : frame.screen[ref];
 }
 
-// Appends one triangle for the rasterizer, oriented so its edge functions are positive inside,
-// with the range of pixels whose centres its bounding box holds (clamped to the viewport).
 void emit_triangle(const FrameContext& frame, Chunk& chunk, std::uint32_t r0, std::uint32_t r1, std::uint32_t r2,
                    std::uint32_t triangle_id, std::int32_t material)
 {
-    const ScreenVertex* s0 = &screen_of(frame, chunk, r0);
-    const ScreenVertex* s1 = &screen_of(frame, chunk, r1);
-    const ScreenVertex* s2 = &screen_of(frame, chunk, r2);
-    const std::int64_t area = signed_area(*s0, *s1, *s2);
-    if (area == 0) return;  // zero area after snapping: covers no pixel centre (GL: no fragments)
-    if (area < 0) {
-        // Front faces (and slivers of clipped back faces that snapping flipped): swap two
-        // vertices so the rasterizer always sees area > 0. The covered pixels do not change.
-        std::swap(r1, r2);
-        std::swap(s1, s2);
-    }
+    const std::uint32_t refs[3] = {r0, r1, r2};
+    const ScreenVertex screen[3] = {screen_of(frame, chunk, r0), screen_of(frame, chunk, r1), screen_of(frame, chunk, r2)};
     SetupTriangle t;
-    t.x[0] = s0->x, t.x[1] = s1->x, t.x[2] = s2->x;
-    t.y[0] = s0->y, t.y[1] = s1->y, t.y[2] = s2->y;
-    t.vertex[0] = r0, t.vertex[1] = r1, t.vertex[2] = r2;
-    // Pixel (i, j) has its centre at (256 i + 128, 256 j + 128); the centres inside the box
-    // [min, max] are i from ceil((min - 128) / 256) to floor((max - 128) / 256).
-    const std::int64_t min_x = std::min({t.x[0], t.x[1], t.x[2]});
-    const std::int64_t max_x = std::max({t.x[0], t.x[1], t.x[2]});
-    const std::int64_t min_y = std::min({t.y[0], t.y[1], t.y[2]});
-    const std::int64_t max_y = std::max({t.y[0], t.y[1], t.y[2]});
-    t.min_px = std::max(0, floor_shift(min_x - k_subpixel_half + k_subpixel_one - 1));
-    t.min_py = std::max(0, floor_shift(min_y - k_subpixel_half + k_subpixel_one - 1));
-    t.max_px = std::min(frame.width - 1, floor_shift(max_x - k_subpixel_half));
-    t.max_py = std::min(frame.height - 1, floor_shift(max_y - k_subpixel_half));
-    if (t.min_px > t.max_px || t.min_py > t.max_py) return;  // off screen, or between centres
-    t.triangle_id = triangle_id;
-    t.material = material;
-    chunk.triangles.push_back(t);
+    if (make_setup_triangle(screen, refs, frame.width, frame.height, t)) {
+        t.triangle_id = triangle_id;
+        t.material = material;
+        chunk.triangles.push_back(t);
+    }
 }
 
 // The vertex of corner `v` with the colours this triangle needs: the shared lit vertex when
@@ -198,6 +170,34 @@ void bin_triangles(const FrameContext& frame, Chunk& chunk)
 }
 
 }  // namespace
+
+bool make_setup_triangle(const ScreenVertex (&screen)[3], const std::uint32_t (&refs)[3], int width, int height,
+                         SetupTriangle& t)
+{
+    const std::int64_t area = signed_area(screen[0], screen[1], screen[2]);
+    if (area == 0) return false;  // zero area after snapping: GL makes no fragments
+    // Front faces (and slivers of clipped back faces that snapping flipped) have area < 0:
+    // swap two vertices so the rasterizer always sees area > 0. The covered pixels do not change.
+    const int order[3] = {0, area > 0 ? 1 : 2, area > 0 ? 2 : 1};
+    for (int i = 0; i < 3; ++i) {
+        t.x[i] = screen[order[i]].x;
+        t.y[i] = screen[order[i]].y;
+        t.vertex[i] = refs[order[i]];
+    }
+    // Pixel (i, j) has its centre at (256 i + 128, 256 j + 128); the centres inside the box
+    // [min, max] are i from ceil((min - 128) / 256) to floor((max - 128) / 256).
+    const std::int64_t min_x = std::min({t.x[0], t.x[1], t.x[2]});
+    const std::int64_t max_x = std::max({t.x[0], t.x[1], t.x[2]});
+    const std::int64_t min_y = std::min({t.y[0], t.y[1], t.y[2]});
+    const std::int64_t max_y = std::max({t.y[0], t.y[1], t.y[2]});
+    t.min_px = std::max(0, floor_shift(min_x - k_subpixel_half + k_subpixel_one - 1));
+    t.min_py = std::max(0, floor_shift(min_y - k_subpixel_half + k_subpixel_one - 1));
+    t.max_px = std::min(width - 1, floor_shift(max_x - k_subpixel_half));
+    t.max_py = std::min(height - 1, floor_shift(max_y - k_subpixel_half));
+    t.triangle_id = 0;
+    t.material = -1;
+    return t.min_px <= t.max_px && t.min_py <= t.max_py;  // else off screen or between centres
+}
 
 ScreenVertex to_screen(const glm::vec4& clip, int width, int height)
 {

@@ -25,6 +25,10 @@ int clip_triangle(const ShadedVertex& a, const ShadedVertex& b, const ShadedVert
 // setup.cpp
 /// Viewport transform and snapping of a vertex inside the guard band (outcode 0).
 ScreenVertex to_screen(const glm::vec4& clip, int width, int height);
+/// Orients a snapped triangle for the rasterizer (area > 0) and finds the pixels its bounding box
+/// may cover within width × height. False when it can cover nothing (zero area, off screen).
+bool make_setup_triangle(const ScreenVertex (&screen)[3], const std::uint32_t (&refs)[3], int width, int height,
+                         SetupTriangle& out);
 /// Clips, culls, snaps and bins triangles [first, last) of the mesh into `chunk`.
 void setup_chunk(const FrameContext& frame, std::size_t first, std::size_t last, Chunk& chunk);
 
