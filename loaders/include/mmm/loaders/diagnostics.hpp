@@ -34,6 +34,7 @@ enum class DiagCode {
     degenerate_polygon,     ///< a polygon that could not be ear-clipped cleanly (fan used)
     normals_generated,      ///< the file has no normals; they were generated
     ignored_value,          ///< a value that was read but cannot be used (e.g. v w component)
+    vertex_colors_partial,  ///< only some `v` lines have r g b; the others were given white
 };
 
 /// The stable name of a code, e.g. "index-out-of-range".

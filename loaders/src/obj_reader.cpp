@@ -1,0 +1,529 @@
+// Wavefront OBJ reader: one pass over the text, building unified vertices as faces arrive.
+//
+// Reference: "Object Files (.obj)", Wavefront Advanced Visualizer manual, Appendix B1 (the
+// de-facto OBJ spec). Where real exporters disagree with it, the choice is stated here.
+//
+// Unified vertices: each distinct (v, vt, vn) index triple of the face list becomes one vertex,
+// numbered in order of first appearance. The lookup is a chained table keyed by the position
+// index (a perfect hash: every `v` owns one chain head), so a corner costs one array load plus a
+// walk over the few vertices that share its position (typically 1-4 at UV or normal seams).
+//
+// Generated normals (only for corners without vn): a corner that has no normal is also keyed by
+// its smoothing group, so the same position in two groups, or in an `s off` face, gives two
+// vertices. Files with no `s` statement at all are treated as one smooth group (the SMPL bodies
+// and most scans have no `s` and are meant to look smooth); `s off` / `s 0` make faces faceted.
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+
+#include "file_io.hpp"
+#include "mesh_build.hpp"
+#include "mmm/loaders/obj.hpp"
+#include "polygon.hpp"
+#include "text_scan.hpp"
+
+namespace mmm::loaders {
+
+namespace {
+
+using detail::DiagSink;
+using detail::FieldCursor;
+using detail::Location;
+using detail::OnceWarning;
+using detail::UnifiedKey;
+
+constexpr std::int32_t k_absent = -1;
+
+/// One face corner as raw 0-based indices into the v / vt / vn lists.
+struct CornerRef {
+    std::int32_t v = k_absent, vt = k_absent, vn = k_absent;
+};
+
+/// Smoothing keys: 0 is the implicit group of a file without `s`, N is `s N`, and faceted faces
+/// (`s off`) get a key of their own with the top bit set, unique per face.
+constexpr std::uint64_t k_faceted_bit = std::uint64_t{1} << 63;
+
+class ObjParser {
+public:
+    ObjParser(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
+              const ObjOptions& options, ObjResult& result)
+        : text_(text), base_dir_(base_dir), options_(options), result_(result),
+          sink_(result.diagnostics, file_name), cursor_(text) {}
+
+    void run() {
+        if (!detail::check_text(text_, sink_)) return finish_failed();
+        cursor_ = detail::LineCursor(text_);
+        std::string_view line;
+        while (!sink_.must_stop() && cursor_.next(line)) parse_line(line);
+        if (sink_.failed()) return finish_failed();
+        finish();
+    }
+
+private:
+    // ---- statements -----------------------------------------------------------------------
+    void parse_line(std::string_view line) {
+        FieldCursor fields(line);
+        std::string_view keyword;
+        if (!fields.next(keyword)) return;  // blank or comment
+        const std::size_t k = keyword.size();
+        const char c0 = keyword[0];
+        if (k == 1 && c0 == 'v') return parse_position(fields, keyword);
+        if (k == 1 && c0 == 'f') return parse_face(fields, keyword);
+        if (k == 2 && c0 == 'v' && keyword[1] == 't') return parse_texcoord(fields, keyword);
+        if (k == 2 && c0 == 'v' && keyword[1] == 'n') return parse_normal(fields, keyword);
+        if (keyword == "fo") return parse_face(fields, keyword);  // old spelling of f
+        if (keyword == "g") return parse_group(fields);
+        if (keyword == "o") return parse_object(fields);
+        if (keyword == "s") return parse_smoothing(fields, keyword);
+        if (keyword == "usemtl") return parse_usemtl(fields);
+        if (keyword == "mtllib") return parse_mtllib(fields);
+        note_unsupported(keyword);
+    }
+
+    void parse_position(FieldCursor& fields, std::string_view keyword) {
+        float x[7];
+        const int n = read_floats(fields, keyword, x, 7);
+        if (n < 0) return;
+        if (n != 3 && n != 4 && n != 6) return bad_count(keyword, n, "3 (x y z), 4 (x y z w) or 6 (x y z r g b)");
+        mesh().positions_raw.emplace_back(x[0], x[1], x[2]);
+        ++result_.mesh.position_count;
+        if (n == 4 && x[3] != 1.0f) vertex_w_.note(where(keyword.data()));
+        note_color(n == 6 ? &x[3] : nullptr, keyword);
+    }
+
+    void parse_texcoord(FieldCursor& fields, std::string_view keyword) {
+        float x[3] = {0, 0, 0};
+        const int n = read_floats(fields, keyword, x, 3);
+        if (n < 0) return;
+        // vt u [v [w]]: w (3D textures) is dropped silently, as many exporters write w = 0.
+        if (n < 1) return bad_count(keyword, n, "1 to 3 (u [v [w]])");
+        mesh().texcoords_raw.emplace_back(x[0], x[1]);
+        ++result_.mesh.texcoord_count;
+    }
+
+    void parse_normal(FieldCursor& fields, std::string_view keyword) {
+        float x[3];
+        const int n = read_floats(fields, keyword, x, 3);
+        if (n < 0) return;
+        if (n != 3) return bad_count(keyword, n, "3 (x y z)");
+        mesh().normals_raw.emplace_back(x[0], x[1], x[2]);
+        ++result_.mesh.normal_count;
+    }
+
+    void parse_face(FieldCursor& fields, std::string_view keyword) {
+        polygon_corners_.clear();
+        std::string_view field;
+        bool ok = true;
+        while (fields.next(field)) {
+            CornerRef corner;
+            if (parse_corner(field, corner)) polygon_corners_.push_back(corner);
+            else ok = false;  // keep checking the other corners: report every bad index at once
+        }
+        if (!ok) return;
+        if (polygon_corners_.size() < 3) {
+            sink_.error(DiagCode::face_too_few_vertices, where(keyword.data()),
+                        "a face needs at least 3 vertices, this one has " + std::to_string(polygon_corners_.size()));
+            return;
+        }
+        ++face_count_;
+        const std::uint64_t smooth = faceted_ ? (k_faceted_bit | face_count_) : smoothing_group_;
+        polygon_.clear();
+        polygon_points_.clear();
+        for (const CornerRef& corner : polygon_corners_) {
+            note_face_form(corner, keyword);
+            polygon_.push_back(builder_.unify(UnifiedKey{corner.v, corner.vt, corner.vn, smooth}));
+            polygon_points_.push_back(mesh().positions_raw[static_cast<std::size_t>(corner.v)]);
+        }
+        emit_polygon(keyword);
+    }
+
+    void parse_group(FieldCursor& fields) {
+        // g a b c: a face may belong to several groups; we keep them as one name "a b c".
+        std::string name;
+        std::string_view field;
+        while (fields.next(field)) {
+            if (!name.empty()) name += ' ';
+            name.append(field);
+        }
+        start_group(name.empty() ? std::string("default") : name);
+    }
+
+    void parse_object(FieldCursor& fields) { start_group(std::string(fields.rest())); }
+
+    void parse_smoothing(FieldCursor& fields, std::string_view keyword) {
+        std::string_view field;
+        if (!fields.next(field)) {
+            sink_.error(DiagCode::malformed_statement, where(keyword.data()),
+                        "'s' needs a smoothing group number or 'off'");
+            return;
+        }
+        std::int64_t group = 0;
+        if (field == "off") {
+            group = 0;
+        } else if (detail::parse_index(field, group) != detail::IndexStatus::ok || group < 0) {
+            sink_.error(DiagCode::malformed_number, where(field.data()),
+                        "smoothing group " + detail::quote(field) + " is not a number or 'off'");
+            return;
+        }
+        faceted_ = group == 0;
+        smoothing_group_ = static_cast<std::uint64_t>(group);
+        expect_end(fields, "s");
+    }
+
+    void parse_usemtl(FieldCursor& fields) {
+        const char* at = fields.position();
+        const std::string_view name = fields.rest();
+        if (name.empty()) {  // `usemtl` alone: back to the default material
+            current_material_ = -1;
+            return;
+        }
+        const auto [it, inserted] = material_ids_.try_emplace(std::string(name), static_cast<std::int32_t>(used_materials_.size()));
+        if (inserted) used_materials_.push_back(UsedMaterial{std::string(name), where(at)});
+        current_material_ = it->second;
+    }
+
+    void parse_mtllib(FieldCursor& fields);
+    void load_mtl(const std::filesystem::path& path);
+
+    // ---- pieces -----------------------------------------------------------------------------
+    /// Reads up to `capacity` float fields; returns how many, or -1 after reporting an error.
+    int read_floats(FieldCursor& fields, std::string_view keyword, float* out, int capacity) {
+        std::string_view field;
+        int n = 0;
+        while (fields.next(field)) {
+            if (n == capacity) {
+                sink_.error(DiagCode::malformed_statement, where(field.data()),
+                            "too many values after '" + std::string(keyword) + "'");
+                return -1;
+            }
+            switch (detail::parse_float(field, out[n])) {
+                case detail::NumberStatus::ok: break;
+                case detail::NumberStatus::malformed:
+                    sink_.error(DiagCode::malformed_number, where(field.data()),
+                                detail::quote(field) + " is not a number");
+                    return -1;
+                case detail::NumberStatus::non_finite:
+                    sink_.error(DiagCode::non_finite_number, where(field.data()),
+                                detail::quote(field) + " is not a finite float (nan, inf or out of range)");
+                    return -1;
+            }
+            ++n;
+        }
+        return n;
+    }
+
+    void bad_count(std::string_view keyword, int n, const char* expected) {
+        sink_.error(DiagCode::malformed_statement, where(keyword.data()),
+                    "'" + std::string(keyword) + "' has " + std::to_string(n) + " values, expected " + expected);
+    }
+
+    void expect_end(FieldCursor& fields, const char* keyword) {
+        std::string_view extra;
+        if (fields.next(extra))
+            sink_.error(DiagCode::malformed_statement, where(extra.data()),
+                        std::string("unexpected ") + detail::quote(extra) + " after '" + keyword + "'");
+    }
+
+    /// Splits "v", "v/t", "v//n" or "v/t/n" and resolves each index.
+    bool parse_corner(std::string_view field, CornerRef& corner) {
+        const std::size_t slash1 = field.find('/');
+        const std::string_view v = field.substr(0, slash1);
+        std::string_view t, n;
+        bool has_t = false, has_n = false;
+        if (slash1 != std::string_view::npos) {
+            const std::string_view rest = field.substr(slash1 + 1);
+            const std::size_t slash2 = rest.find('/');
+            t = rest.substr(0, slash2);
+            has_t = slash2 == std::string_view::npos || !t.empty();  // "v//n" has no vt
+            if (slash2 != std::string_view::npos) {
+                n = rest.substr(slash2 + 1);
+                has_n = true;
+            }
+        }
+        if ((has_t && t.empty()) || (has_n && (n.empty() || n.find('/') != std::string_view::npos))) {
+            sink_.error(DiagCode::malformed_statement, where(field.data()),
+                        "face vertex " + detail::quote(field) + " is not v, v/t, v//n or v/t/n");
+            return false;
+        }
+        bool ok = resolve(v, mesh().positions_raw.size(), corner.v, "vertex");
+        if (has_t) ok = resolve(t, mesh().texcoords_raw.size(), corner.vt, "texture coordinate") && ok;
+        if (has_n) ok = resolve(n, mesh().normals_raw.size(), corner.vn, "normal") && ok;
+        return ok;
+    }
+
+    /// 1-based or negative (relative to the end of the list so far) index → 0-based.
+    bool resolve(std::string_view digits, std::size_t count, std::int32_t& out, const char* what) {
+        std::int64_t value = 0;
+        const Location at = where(digits.data());
+        switch (detail::parse_index(digits, value)) {
+            case detail::IndexStatus::ok: break;
+            case detail::IndexStatus::malformed:
+                sink_.error(DiagCode::malformed_statement, at,
+                            std::string(what) + " index " + detail::quote(digits) + " is not an integer");
+                return false;
+            case detail::IndexStatus::too_large:
+                sink_.error(DiagCode::index_too_large, at,
+                            std::string(what) + " index " + detail::quote(digits) + " does not fit 32 bits");
+                return false;
+        }
+        if (value == 0) {
+            sink_.error(DiagCode::index_zero, at, std::string(what) + " index 0: OBJ indices start at 1");
+            return false;
+        }
+        const std::int64_t resolved = value > 0 ? value - 1 : static_cast<std::int64_t>(count) + value;
+        if (resolved < 0 || resolved >= static_cast<std::int64_t>(count)) {
+            sink_.error(DiagCode::index_out_of_range, at,
+                        std::string(what) + " index " + std::to_string(value) + " is out of range: " +
+                            std::to_string(count) + " defined so far");
+            return false;
+        }
+        out = static_cast<std::int32_t>(resolved);
+        return true;
+    }
+
+    void emit_polygon(std::string_view keyword) {
+        if (polygon_.size() > 3) {
+            triangulated_.note(where(keyword.data()));
+            local_triangles_.clear();
+            if (!detail::triangulate_polygon(polygon_points_, scratch_, local_triangles_))
+                degenerate_.note(where(keyword.data()));
+            for (std::size_t i = 0; i < local_triangles_.size(); i += 3)
+                emit_triangle(polygon_[local_triangles_[i]], polygon_[local_triangles_[i + 1]],
+                              polygon_[local_triangles_[i + 2]]);
+            return;
+        }
+        emit_triangle(polygon_[0], polygon_[1], polygon_[2]);
+    }
+
+    void emit_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        Mesh& out = result_.mesh;
+        if (out.groups.empty()) out.groups.push_back(Group{"default", 0, 0});
+        out.indices.push_back(a);
+        out.indices.push_back(b);
+        out.indices.push_back(c);
+        triangle_material_names_.push_back(current_material_);
+        ++out.groups.back().triangle_count;
+    }
+
+    void start_group(std::string name) {
+        std::vector<Group>& groups = result_.mesh.groups;
+        if (!groups.empty() && groups.back().triangle_count == 0) {
+            groups.back().name = std::move(name);  // an empty group is renamed, never kept
+            return;
+        }
+        groups.push_back(Group{std::move(name), static_cast<std::uint32_t>(result_.mesh.triangle_count()), 0});
+    }
+
+    void note_color(const float* rgb, std::string_view keyword) {
+        detail::RawMesh& raw = mesh();
+        const bool has = rgb != nullptr;
+        if (raw.positions_raw.size() == 1) first_v_has_color_ = has;
+        else if (has != first_v_has_color_) colors_partial_.note(where(keyword.data()));
+        if (has && raw.colors_raw.empty()) raw.colors_raw.assign(raw.positions_raw.size() - 1, glm::vec3(1.0f));
+        if (has) raw.colors_raw.emplace_back(rgb[0], rgb[1], rgb[2]);
+        else if (!raw.colors_raw.empty()) raw.colors_raw.emplace_back(1.0f);
+    }
+
+    void note_face_form(const CornerRef& corner, std::string_view keyword) {
+        const bool has_vt = corner.vt != k_absent, has_vn = corner.vn != k_absent;
+        if (!form_known_) {
+            first_has_vt_ = has_vt;
+            first_has_vn_ = has_vn;
+            form_known_ = true;
+        } else if (has_vt != first_has_vt_ || has_vn != first_has_vn_) {
+            mixed_forms_.note(where(keyword.data()));
+        }
+    }
+
+    void note_unsupported(std::string_view keyword) {
+        for (auto& [name, once] : unsupported_) {
+            if (name == keyword) return once.note(where(keyword.data()));
+        }
+        unsupported_.emplace_back(std::string(keyword), OnceWarning{});
+        unsupported_.back().second.note(where(keyword.data()));
+    }
+
+    void finish();
+    void finish_failed() {
+        Mesh empty;
+        empty.position_count = result_.mesh.position_count;
+        empty.texcoord_count = result_.mesh.texcoord_count;
+        empty.normal_count = result_.mesh.normal_count;
+        result_.mesh = std::move(empty);
+    }
+    void report_once_warnings();
+    void resolve_materials();
+
+    int line() const { return cursor_.line_number(); }
+    Location where(const char* p) const { return cursor_.locate(p); }
+    detail::RawMesh& mesh() { return builder_.raw; }
+
+    struct UsedMaterial {
+        std::string name;
+        Location at;
+    };
+
+    std::string_view text_;
+    std::filesystem::path base_dir_;
+    const ObjOptions& options_;
+    ObjResult& result_;
+    DiagSink sink_;
+    detail::LineCursor cursor_;
+    detail::MeshBuilder builder_;
+
+    std::vector<CornerRef> polygon_corners_;
+    std::vector<std::uint32_t> polygon_;     // unified indices of the current face
+    std::vector<glm::vec3> polygon_points_;  // their positions, for ear clipping
+    std::vector<std::uint32_t> local_triangles_;
+    detail::EarClipScratch scratch_;
+
+    std::uint64_t face_count_ = 0;
+    std::uint64_t smoothing_group_ = 0;
+    bool faceted_ = false;
+    bool first_v_has_color_ = false;
+    bool form_known_ = false, first_has_vt_ = false, first_has_vn_ = false;
+
+    std::int32_t current_material_ = -1;  // index into used_materials_
+    std::vector<UsedMaterial> used_materials_;
+    std::unordered_map<std::string, std::int32_t> material_ids_;
+    std::vector<std::int32_t> triangle_material_names_;
+    std::vector<std::string> loaded_mtl_files_;
+
+    OnceWarning triangulated_, degenerate_, vertex_w_, colors_partial_, mixed_forms_;
+    std::vector<std::pair<std::string, OnceWarning>> unsupported_;
+};
+
+void ObjParser::parse_mtllib(FieldCursor& fields) {
+    if (base_dir_.empty() || !options_.load_materials) return;
+    const std::string_view rest = fields.rest();
+    // "mtllib a b c" names several files, but names with spaces exist too: the whole rest of the
+    // line wins when it names an existing file.
+    std::error_code ec;
+    if (rest.find_first_of(" \t") != std::string_view::npos &&
+        std::filesystem::is_regular_file(base_dir_ / std::string(rest), ec)) {
+        return load_mtl(base_dir_ / std::string(rest));
+    }
+    // Otherwise blank-separated names, where "\ " is an escaped blank (tinyobjloader's issue 46).
+    std::size_t i = 0;
+    while (i < rest.size()) {
+        while (i < rest.size() && detail::is_blank(rest[i])) ++i;
+        if (i == rest.size()) break;
+        const std::size_t begin = i;
+        std::string file;
+        for (; i < rest.size() && !detail::is_blank(rest[i]); ++i) {
+            if (rest[i] == '\\' && i + 1 < rest.size() && detail::is_blank(rest[i + 1])) {
+                file += rest[++i];
+            } else {
+                file += rest[i] == '\\' ? '/' : rest[i];
+            }
+        }
+        const std::filesystem::path path = base_dir_ / file;
+        if (std::filesystem::is_regular_file(path, ec)) {
+            load_mtl(path);
+        } else {
+            sink_.warning(DiagCode::mtl_missing, where(rest.data() + begin),
+                          "material library " + detail::quote(file) + " not found; default material used");
+        }
+    }
+}
+
+void ObjParser::load_mtl(const std::filesystem::path& path) {
+    const std::string key = path.lexically_normal().generic_string();
+    for (const std::string& done : loaded_mtl_files_) {
+        if (done == key) return;  // the same library named twice
+    }
+    loaded_mtl_files_.push_back(key);
+    std::string bytes, why;
+    if (detail::read_whole_file(path, options_.max_file_bytes, bytes, why) != detail::ReadStatus::ok) {
+        sink_.warning(DiagCode::mtl_missing, line(), 0, "material library " + path.generic_string() + ": " + why);
+        return;
+    }
+    MtlResult mtl = parse_mtl(bytes, path.generic_string(), path.parent_path());
+    for (Diagnostic& d : mtl.diagnostics) result_.diagnostics.push_back(std::move(d));
+    for (Material& m : mtl.materials) result_.mesh.materials.push_back(std::move(m));
+}
+
+void ObjParser::finish() {
+    Mesh& out = result_.mesh;
+    const bool generate = options_.generate_normals;
+    builder_.build(out, generate);
+    if (out.normals_generated)
+        sink_.warning(DiagCode::normals_generated, 0, 0,
+                      "the file has no normals for some faces; generated area-weighted per smoothing group");
+    while (!out.groups.empty() && out.groups.back().triangle_count == 0) out.groups.pop_back();
+    resolve_materials();
+    report_once_warnings();
+}
+
+void ObjParser::resolve_materials() {
+    Mesh& out = result_.mesh;
+    // usemtl may come before the mtllib that defines it, so names are resolved at the end. The
+    // first material of a name wins when several libraries define it.
+    std::vector<std::int32_t> material_of_name(used_materials_.size(), -1);
+    for (std::size_t i = 0; i < used_materials_.size(); ++i) {
+        for (std::size_t m = 0; m < out.materials.size(); ++m) {
+            if (out.materials[m].name == used_materials_[i].name) {
+                material_of_name[i] = static_cast<std::int32_t>(m);
+                break;
+            }
+        }
+        if (material_of_name[i] < 0 && (options_.load_materials && !base_dir_.empty()))
+            sink_.warning(DiagCode::material_unknown, used_materials_[i].at,
+                          "material " + detail::quote(used_materials_[i].name) +
+                              " is not defined by any material library; default material used");
+    }
+    out.triangle_material.resize(triangle_material_names_.size());
+    for (std::size_t t = 0; t < triangle_material_names_.size(); ++t) {
+        const std::int32_t name = triangle_material_names_[t];
+        out.triangle_material[t] = name < 0 ? -1 : material_of_name[static_cast<std::size_t>(name)];
+    }
+}
+
+void ObjParser::report_once_warnings() {
+    const auto times = [](const OnceWarning& w) { return std::to_string(w.count); };
+    if (triangulated_.count)
+        sink_.warning(DiagCode::polygon_triangulated, triangulated_.line, triangulated_.column,
+                      times(triangulated_) + " face(s) with more than 3 vertices were triangulated by ear clipping (first here)");
+    if (degenerate_.count)
+        sink_.warning(DiagCode::degenerate_polygon, degenerate_.line, degenerate_.column,
+                      times(degenerate_) + " polygon(s) are not simple or not flat enough to ear-clip; fanned instead (first here)");
+    if (vertex_w_.count)
+        sink_.warning(DiagCode::ignored_value, vertex_w_.line, vertex_w_.column,
+                      times(vertex_w_) + " vertex weight(s) w != 1 ignored (rational curves are not supported; first here)");
+    if (colors_partial_.count)
+        sink_.warning(DiagCode::vertex_colors_partial, colors_partial_.line, colors_partial_.column,
+                      "only some 'v' lines have colors; the others are white (" + times(colors_partial_) +
+                          " lines differ from the first, first here)");
+    if (mixed_forms_.count)
+        sink_.warning(DiagCode::mixed_face_forms, mixed_forms_.line, mixed_forms_.column,
+                      times(mixed_forms_) + " face corner(s) differ from the first in having vt or vn; missing texcoords are (0,0), missing normals generated (first here)");
+    for (const auto& [keyword, once] : unsupported_)
+        sink_.warning(DiagCode::unsupported_statement, once.line, once.column,
+                      "statement " + detail::quote(keyword) + " is not supported and was skipped (" + times(once) +
+                          " line(s), first here)");
+}
+
+}  // namespace
+
+ObjResult parse_obj(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
+                    const ObjOptions& options) {
+    ObjResult result;
+    ObjParser(text, file_name, base_dir, options, result).run();
+    return result;
+}
+
+ObjResult read_obj(const std::filesystem::path& path, const ObjOptions& options) {
+    std::string bytes, why;
+    const detail::ReadStatus status = detail::read_whole_file(path, options.max_file_bytes, bytes, why);
+    if (status != detail::ReadStatus::ok) {
+        ObjResult result;
+        const DiagCode code = status == detail::ReadStatus::too_large ? DiagCode::too_large : DiagCode::file_unreadable;
+        result.diagnostics.push_back(Diagnostic{Severity::error, code, SourceLoc{path.string(), 0, 0}, "cannot read: " + why});
+        return result;
+    }
+    std::filesystem::path base = path.parent_path();
+    if (base.empty()) base = ".";
+    return parse_obj(bytes, path.string(), base, options);
+}
+
+}  // namespace mmm::loaders

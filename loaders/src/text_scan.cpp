@@ -1,0 +1,248 @@
+// Lines, fields, numbers and text validation for the OBJ and MTL parsers.
+#include "text_scan.hpp"
+
+#include <cmath>
+
+namespace mmm::loaders::detail {
+
+namespace {
+
+/// Takes one physical line off the front of `rest`, without its '\n' and a '\r' before it.
+std::string_view take_physical_line(std::string_view& rest) {
+    const void* newline = std::memchr(rest.data(), '\n', rest.size());
+    std::size_t length = rest.size();
+    std::size_t consumed = rest.size();
+    if (newline != nullptr) {
+        length = static_cast<std::size_t>(static_cast<const char*>(newline) - rest.data());
+        consumed = length + 1;
+    }
+    std::string_view line = rest.substr(0, length);
+    rest.remove_prefix(consumed);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    return line;
+}
+
+bool ends_with_backslash(std::string_view line) { return !line.empty() && line.back() == '\\'; }
+
+bool is_comment_line(std::string_view line) {
+    std::size_t i = 0;
+    while (i < line.size() && is_blank(line[i])) ++i;
+    return i < line.size() && line[i] == '#';
+}
+
+/// True when a decimal number that std::from_chars found out of float range is tiny rather than
+/// huge: the decimal exponent of its first non-zero digit is negative.
+bool is_tiny_decimal(const char* p, const char* end) {
+    if (p != end && (*p == '-' || *p == '+')) ++p;
+    long long leading = 0;  // decimal exponent of the first non-zero digit, before any e±N
+    bool found = false;
+    long long integer_digits = 0;
+    for (; p != end && *p >= '0' && *p <= '9'; ++p) {
+        if (found || *p != '0') {
+            found = true;
+            ++integer_digits;
+        }
+    }
+    leading = integer_digits - 1;
+    if (p != end && *p == '.') {
+        ++p;
+        long long position = 0;
+        for (; p != end && *p >= '0' && *p <= '9'; ++p) {
+            --position;
+            if (!found && *p != '0') {
+                found = true;
+                leading = position;
+            }
+        }
+    }
+    long long exponent = 0;
+    if (p != end && (*p == 'e' || *p == 'E')) {
+        ++p;
+        bool negative = false;
+        if (p != end && (*p == '-' || *p == '+')) negative = *p++ == '-';
+        for (; p != end && *p >= '0' && *p <= '9'; ++p) {
+            if (exponent < 100000000) exponent = exponent * 10 + (*p - '0');  // saturates
+        }
+        if (negative) exponent = -exponent;
+    }
+    return found && leading + exponent < 0;
+}
+
+}  // namespace
+
+bool LineCursor::next(std::string_view& line) {
+    if (rest_.empty()) return false;
+    joined_active_ = false;
+    line_number_ = next_line_;
+    std::string_view physical = take_physical_line(rest_);
+    ++next_line_;
+    if (!ends_with_backslash(physical) || is_comment_line(physical)) {
+        line_begin_ = physical.data();
+        line = physical;
+        return true;
+    }
+    // A continued line: join the physical lines, each backslash replaced by a space, and keep
+    // where each one starts so diagnostics still point into the file.
+    joined_.clear();
+    segments_.clear();
+    int physical_number = line_number_;
+    for (;;) {
+        segments_.push_back(Segment{joined_.size(), physical_number});
+        if (!ends_with_backslash(physical)) {
+            joined_.append(physical);
+            break;
+        }
+        joined_.append(physical.substr(0, physical.size() - 1));
+        joined_ += ' ';
+        if (rest_.empty()) break;
+        physical = take_physical_line(rest_);
+        physical_number = next_line_++;
+    }
+    joined_active_ = true;
+    line = joined_;
+    return true;
+}
+
+Location LineCursor::locate(const char* p) const {
+    if (!joined_active_) return Location{line_number_, static_cast<int>(p - line_begin_) + 1};
+    const auto offset = static_cast<std::size_t>(p - joined_.data());
+    const Segment* segment = &segments_.front();
+    for (const Segment& s : segments_) {
+        if (s.offset <= offset) segment = &s;
+    }
+    return Location{segment->line, static_cast<int>(offset - segment->offset) + 1};
+}
+
+std::string_view FieldCursor::rest() {
+    skip_blanks();
+    const char* begin = p_;
+    const char* stop = p_;
+    // A '#' after a blank starts a comment; inside a name ("mat#2") it is part of the name.
+    for (const char* q = p_; q != end_; ++q) {
+        if (*q == '#' && (q == begin || is_blank(q[-1]))) break;
+        if (!is_blank(*q)) stop = q + 1;
+    }
+    p_ = end_;
+    return std::string_view(begin, static_cast<std::size_t>(stop - begin));
+}
+
+NumberStatus parse_float(std::string_view field, float& out) {
+    const char* p = field.data();
+    const char* end = p + field.size();
+    if (p != end && *p == '+') {
+        ++p;
+        if (p == end || *p == '-' || *p == '+') return NumberStatus::malformed;
+    }
+    const auto [stop, error] = std::from_chars(p, end, out, std::chars_format::general);
+    if (error == std::errc::invalid_argument || stop != end) return NumberStatus::malformed;
+    if (error == std::errc::result_out_of_range) {
+        if (!is_tiny_decimal(p, end)) return NumberStatus::non_finite;
+        out = *p == '-' ? -0.0f : 0.0f;
+        return NumberStatus::ok;
+    }
+    if (error != std::errc{}) return NumberStatus::malformed;
+    return std::isfinite(out) ? NumberStatus::ok : NumberStatus::non_finite;
+}
+
+std::size_t find_invalid_text(std::string_view text) {
+    const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+    const std::size_t n = text.size();
+    constexpr std::uint64_t k_high = 0x8080808080808080ull;
+    constexpr std::uint64_t k_ones = 0x0101010101010101ull;
+    std::size_t i = 0;
+    while (i < n) {
+        if (i + 8 <= n) {
+            // Eight bytes at once: all ASCII (no high bit) and no zero byte (the classic
+            // "has a zero byte" bit trick) is the common case.
+            std::uint64_t w;
+            std::memcpy(&w, s + i, 8);
+            if (((w & k_high) | ((w - k_ones) & ~w & k_high)) == 0) {
+                i += 8;
+                continue;
+            }
+        }
+        const unsigned c = s[i];
+        if (c == 0) return i;
+        if (c < 0x80) {
+            ++i;
+            continue;
+        }
+        // A UTF-8 lead byte: its length, its payload bits and the smallest code point that
+        // needs that length (anything smaller is an overlong encoding).
+        std::size_t length = 0;
+        std::uint32_t code = 0, smallest = 0;
+        if ((c & 0xE0u) == 0xC0u) {
+            length = 2, code = c & 0x1Fu, smallest = 0x80;
+        } else if ((c & 0xF0u) == 0xE0u) {
+            length = 3, code = c & 0x0Fu, smallest = 0x800;
+        } else if ((c & 0xF8u) == 0xF0u) {
+            length = 4, code = c & 0x07u, smallest = 0x10000;
+        } else {
+            return i;
+        }
+        if (n - i < length) return i;
+        for (std::size_t k = 1; k < length; ++k) {
+            const unsigned b = s[i + k];
+            if ((b & 0xC0u) != 0x80u) return i;
+            code = (code << 6) | (b & 0x3Fu);
+        }
+        if (code < smallest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return i;
+        i += length;
+    }
+    return std::string_view::npos;
+}
+
+Location locate_offset(std::string_view text, std::size_t offset) {
+    Location at{1, 1};
+    std::size_t line_start = 0;
+    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++at.line;
+            line_start = i + 1;
+        }
+    }
+    at.column = static_cast<int>(offset - line_start) + 1;
+    return at;
+}
+
+bool check_text(std::string_view& text, DiagSink& sink) {
+    const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+    if (text.size() >= 2 && ((byte(0) == 0xFE && byte(1) == 0xFF) || (byte(0) == 0xFF && byte(1) == 0xFE))) {
+        sink.error(DiagCode::not_text, 1, 1, "UTF-16 text (byte-order mark); save the file as UTF-8");
+        return false;
+    }
+    if (text.size() >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF) text.remove_prefix(3);
+    const std::size_t bad = find_invalid_text(text);
+    if (bad == std::string_view::npos) return true;
+    const Location at = locate_offset(text, bad);
+    sink.error(DiagCode::not_text, at.line, at.column,
+               text[bad] == '\0' ? "NUL byte: this is not a text file (binary or UTF-16?)"
+                                 : "invalid UTF-8 byte sequence");
+    return false;
+}
+
+std::string quote(std::string_view field) {
+    constexpr std::size_t k_max = 40;
+    std::string out = "'";
+    for (std::size_t i = 0; i < field.size() && i < k_max; ++i) {
+        const auto c = static_cast<unsigned char>(field[i]);
+        // Messages end up in JSON and terminals: keep them printable ASCII.
+        out += (c >= 0x20 && c < 0x7F) ? static_cast<char>(c) : '?';
+    }
+    if (field.size() > k_max) out += "...";
+    out += "'";
+    return out;
+}
+
+bool equals_ignore_case(std::string_view a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        char x = a[i], y = b[i];
+        if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
+        if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
+        if (x != y) return false;
+    }
+    return true;
+}
+
+}  // namespace mmm::loaders::detail

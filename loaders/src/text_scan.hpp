@@ -1,0 +1,177 @@
+#pragma once
+// Internal: the text machinery shared by the OBJ and MTL parsers. Lines, fields, numbers and a
+// diagnostic sink that knows the file name. Nothing here allocates in proportion to a number
+// read from the file.
+#include <charconv>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "mmm/loaders/diagnostics.hpp"
+
+namespace mmm::loaders::detail {
+
+inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+/// Where a byte of the current logical line came from in the file.
+struct Location {
+    int line = 0;
+    int column = 0;
+};
+
+/// Collects diagnostics for one file. After `k_max_errors` errors the parser stops: a file of
+/// garbage must not produce a diagnostic per line.
+class DiagSink {
+public:
+    static constexpr int k_max_errors = 50;
+
+    DiagSink(std::vector<Diagnostic>& out, std::string file) : out_(out), file_(std::move(file)) {}
+
+    void error(DiagCode code, int line, int column, std::string message) {
+        ++errors_;
+        add(Severity::error, code, line, column, std::move(message));
+    }
+    void warning(DiagCode code, int line, int column, std::string message) {
+        add(Severity::warning, code, line, column, std::move(message));
+    }
+    void error(DiagCode code, Location at, std::string message) { error(code, at.line, at.column, std::move(message)); }
+    void warning(DiagCode code, Location at, std::string message) { warning(code, at.line, at.column, std::move(message)); }
+    bool failed() const { return errors_ > 0; }
+    bool must_stop() const { return errors_ >= k_max_errors; }
+    const std::string& file() const { return file_; }
+
+private:
+    void add(Severity severity, DiagCode code, int line, int column, std::string message) {
+        out_.push_back(Diagnostic{severity, code, SourceLoc{file_, line, column}, std::move(message)});
+    }
+    std::vector<Diagnostic>& out_;
+    std::string file_;
+    int errors_ = 0;
+};
+
+/// A warning that is reported once per file with the number of occurrences, located at the
+/// first one (e.g. "12 faces with more than 3 vertices were triangulated, first at line 7").
+struct OnceWarning {
+    std::size_t count = 0;
+    int line = 0;
+    int column = 0;
+    void note(Location at) {
+        if (count++ == 0) {
+            line = at.line;
+            column = at.column;
+        }
+    }
+};
+
+/// Splits text into logical lines. Handles LF and CRLF endings, a final line without a newline
+/// and `\` line continuation (the backslash becomes a space, so tokens never merge across the
+/// break; comment lines are never continued). Columns are 1-based bytes of the physical line.
+class LineCursor {
+public:
+    explicit LineCursor(std::string_view text) : rest_(text) {}
+
+    /// The next logical line without its terminator, or false at the end of the text.
+    bool next(std::string_view& line);
+
+    /// The file position of `p`, which must point into (or one past) the last line returned.
+    Location locate(const char* p) const;
+
+    /// The physical line number of the first line of the last logical line.
+    int line_number() const { return line_number_; }
+
+private:
+    struct Segment {
+        std::size_t offset;  // in joined_
+        int line;
+    };
+    std::string_view rest_;
+    int next_line_ = 1;
+    int line_number_ = 0;
+    const char* line_begin_ = nullptr;
+    bool joined_active_ = false;
+    std::string joined_;
+    std::vector<Segment> segments_;
+};
+
+/// Splits a line into whitespace-separated fields. A `#` at the start of a field begins a comment
+/// that runs to the end of the line.
+class FieldCursor {
+public:
+    explicit FieldCursor(std::string_view line) : p_(line.data()), end_(line.data() + line.size()) {}
+
+    /// The next field, or false when the line (before any comment) is exhausted.
+    bool next(std::string_view& field) {
+        skip_blanks();
+        if (p_ == end_ || *p_ == '#') return false;
+        const char* begin = p_;
+        while (p_ != end_ && !is_blank(*p_)) ++p_;
+        field = std::string_view(begin, static_cast<std::size_t>(p_ - begin));
+        return true;
+    }
+    /// Everything left before a comment, with surrounding blanks trimmed (names with spaces).
+    std::string_view rest();
+    bool at_end() {
+        skip_blanks();
+        return p_ == end_ || *p_ == '#';
+    }
+    const char* position() const { return p_; }
+
+private:
+    void skip_blanks() {
+        while (p_ != end_ && is_blank(*p_)) ++p_;
+    }
+    const char* p_;
+    const char* end_;
+};
+
+enum class NumberStatus { ok, malformed, non_finite };
+
+/// Parses a whole field as a float, correctly rounded (std::from_chars, which libstdc++ 12
+/// implements exactly). Accepts a leading '+', ".5", "1e-010", "-0". Values too small for a
+/// float round to a signed zero, as correct rounding requires; too large is non_finite, as are
+/// nan and inf.
+NumberStatus parse_float(std::string_view field, float& out);
+
+enum class IndexStatus { ok, malformed, too_large };
+
+/// Parses `[+-]digits` as an OBJ index. Anything beyond +-2^31-1 is too_large; the value is
+/// never used to size anything.
+inline IndexStatus parse_index(std::string_view field, std::int64_t& out) {
+    const char* p = field.data();
+    const char* end = p + field.size();
+    bool negative = false;
+    if (p != end && (*p == '-' || *p == '+')) negative = *p++ == '-';
+    if (p == end) return IndexStatus::malformed;
+    std::int64_t value = 0;
+    for (; p != end; ++p) {
+        const unsigned digit = static_cast<unsigned char>(*p) - unsigned{'0'};
+        if (digit > 9) return IndexStatus::malformed;
+        if (value <= std::int64_t{0x7fffffff}) value = value * 10 + digit;  // saturates past 2^31
+    }
+    if (value > std::int64_t{0x7fffffff}) return IndexStatus::too_large;
+    out = negative ? -value : value;
+    return IndexStatus::ok;
+}
+
+/// Byte offset of the first NUL or invalid UTF-8 sequence, or npos when the text is clean.
+std::size_t find_invalid_text(std::string_view text);
+
+/// The 1-based line and byte column of `offset` in `text` (slow; for error reports only).
+Location locate_offset(std::string_view text, std::size_t offset);
+
+/// Checks the start of a file: strips a UTF-8 byte-order mark, rejects UTF-16 and anything that
+/// is not UTF-8 text. Returns false (after reporting not_text) when the text cannot be parsed.
+bool check_text(std::string_view& text, DiagSink& sink);
+
+/// "field" → "'field'" shortened to a readable length for messages.
+std::string quote(std::string_view field);
+
+/// Keyword comparison that ignores ASCII case (MTL keywords are written both ways: map_Kd,
+/// map_kd, map_Bump).
+bool equals_ignore_case(std::string_view a, std::string_view b);
+
+}  // namespace mmm::loaders::detail

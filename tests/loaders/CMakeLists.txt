@@ -1,0 +1,16 @@
+# Tests of mmm::loaders: every *_test.cpp here goes into one gtest executable. They see the
+# library's internal headers (loaders/src) so the number parser and ear clipping are tested alone.
+# Data files live in tests/data/loaders (copied from ../shared/models with their licenses).
+file(GLOB MMM_LOADERS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(loaders_tests ${MMM_LOADERS_TEST_SOURCES})
+target_include_directories(loaders_tests PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src)
+target_compile_definitions(loaders_tests PRIVATE
+  MMM_LOADERS_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/loaders"
+  MMM_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
+target_link_libraries(loaders_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
+find_package(tinyobjloader QUIET)
+if(tinyobjloader_FOUND)
+  target_link_libraries(loaders_tests PRIVATE tinyobjloader::tinyobjloader)
+  target_compile_definitions(loaders_tests PRIVATE MMM_HAVE_TINYOBJLOADER=1)
+endif()
+gtest_discover_tests(loaders_tests DISCOVERY_TIMEOUT 60)
