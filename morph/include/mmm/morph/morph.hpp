@@ -94,8 +94,8 @@ struct DeltaMorph {
 };
 
 /// Steps `n` equal in-betweens from a (k = 0) towards b by repeated addition of delta / n.
-/// After k steps each float is within (k + 3) ulp(max(|a|, |b|)) of the direct morph at
-/// t = k / n (see morph/README.md); it is not b at k = n.
+/// After k steps each float is within (k + 6) ulp(max(|a|, |b|)) of the direct morph at
+/// t = k / n (measured on real data: k/2; see morph/README.md); it is not b at k = n.
 class Stepper {
 public:
     Stepper(const DeltaMorph& deltas, int steps);
