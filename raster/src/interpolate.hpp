@@ -12,7 +12,10 @@
 // space, a is not, so
 //     a = (Σ e_i a_i / w_i) / (Σ e_i / w_i),
 // where the area cancels. mmm computes the weights λ_i = (e_i / w_i) / Σ_j (e_j / w_j) once per
-// fragment and then a = λ0 a0 + λ1 a1 + λ2 a2 for each attribute.
+// fragment and then, for each attribute, a = a0 + λ1 (a1 - a0) + λ2 (a2 - a0): the same value
+// as λ0 a0 + λ1 a1 + λ2 a2 in exact arithmetic (the λ sum to 1), but in floating point it
+// gives a *constant* attribute back exactly (a flat-lit face stays one colour, to the bit),
+// where the weighted sum would wobble by an ulp because λ0 + λ1 + λ2 is rarely exactly 1.
 //
 // Precision: e_i < 2^51 converts to double exactly; depth is computed in double and rounded
 // to float once. The perspective weights are float: 24 bits are plenty for colours and UVs, and
@@ -48,15 +51,15 @@ inline float screen_depth(std::int64_t e0, std::int64_t e1, std::int64_t e2, dou
 
 inline glm::vec4 interpolate(const PerspectiveWeights& w, const glm::vec4& a0, const glm::vec4& a1, const glm::vec4& a2)
 {
-    return a0 * w.l0 + a1 * w.l1 + a2 * w.l2;
+    return a0 + (a1 - a0) * w.l1 + (a2 - a0) * w.l2;
 }
 inline glm::vec3 interpolate(const PerspectiveWeights& w, const glm::vec3& a0, const glm::vec3& a1, const glm::vec3& a2)
 {
-    return a0 * w.l0 + a1 * w.l1 + a2 * w.l2;
+    return a0 + (a1 - a0) * w.l1 + (a2 - a0) * w.l2;
 }
 inline glm::vec2 interpolate(const PerspectiveWeights& w, const glm::vec2& a0, const glm::vec2& a1, const glm::vec2& a2)
 {
-    return a0 * w.l0 + a1 * w.l1 + a2 * w.l2;
+    return a0 + (a1 - a0) * w.l1 + (a2 - a0) * w.l2;
 }
 
 }  // namespace mmm::raster::detail
