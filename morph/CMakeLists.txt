@@ -11,3 +11,8 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # sqrt only ever sees n·n ≥ 0, so errno is irrelevant; without this GCC keeps a libm call per
 # normal and the renormalisation loop cannot vectorise. It changes no result.
 target_compile_options(mmm_morph PRIVATE -fno-math-errno)
+# GCC 12 at -O2 vectorises only with its "very cheap" cost model, which refuses loops that need
+# an alias check or a remainder loop; the morph loops need both. Vectorising them changes no bit.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(mmm_morph PRIVATE -fvect-cost-model=dynamic)
+endif()

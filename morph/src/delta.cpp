@@ -11,11 +11,15 @@ namespace {
 /// which already have the right sizes.
 void unflatten(std::span<const float> flat, Frame& out) {
     std::size_t offset = 0;
-    for (std::span<float> part : {detail::floats_of(out.positions), detail::floats_of(out.normals),
-                                  detail::floats_of(out.texcoords), detail::floats_of(out.colors)}) {
+    for (std::span<float> part : detail::attribute_floats(out)) {
         std::copy_n(flat.data() + offset, part.size(), part.data());
         offset += part.size();
     }
+}
+
+/// out[i] = from[i] + delta[i] · t in float: two roundings (the product, the sum).
+void add_scaled(const float* from, const float* delta, float t, float* out, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = from[i] + delta[i] * t;
 }
 
 void shape_like(const Frame& model, Frame& out) {
@@ -35,11 +39,14 @@ DeltaMorph::DeltaMorph(const Frame& a, const Frame& b) : base(a) {
 }
 
 void DeltaMorph::evaluate(float t, Frame& out) const {
-    const std::vector<float> from = flatten_attributes(base);
-    std::vector<float> flat(from.size());
-    for (std::size_t i = 0; i < from.size(); ++i) flat[i] = from[i] + delta[i] * t;
     shape_like(base, out);
-    unflatten(flat, out);
+    const auto from = detail::attribute_floats(base);
+    const auto to = detail::attribute_floats(out);
+    std::size_t offset = 0;  // where this attribute's deltas start in `delta`
+    for (std::size_t part = 0; part < from.size(); ++part) {
+        add_scaled(from[part].data(), delta.data() + offset, t, to[part].data(), from[part].size());
+        offset += from[part].size();
+    }
     renormalize(out.normals);
 }
 

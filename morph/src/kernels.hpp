@@ -27,6 +27,14 @@ std::span<float> floats_of(std::vector<Vec>& v) {
     return {reinterpret_cast<float*>(v.data()), v.size() * Vec::length()};
 }
 
+/// The four attribute arrays of a frame as float spans, in flatten_attributes order.
+inline std::array<std::span<const float>, 4> attribute_floats(const Frame& f) {
+    return {floats_of(f.positions), floats_of(f.normals), floats_of(f.texcoords), floats_of(f.colors)};
+}
+inline std::array<std::span<float>, 4> attribute_floats(Frame& f) {
+    return {floats_of(f.positions), floats_of(f.normals), floats_of(f.texcoords), floats_of(f.colors)};
+}
+
 /// out[i] = float(double(a[i]) + (double(b[i]) - double(a[i])) * t) for 0 ≤ i < n: the interior
 /// branch of lerp_exact (the caller has handled t == 0 and t == 1). Each operation is one
 /// correctly rounded IEEE double operation; no two are fused (-ffp-contract=off) and there is

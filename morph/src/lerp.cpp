@@ -6,7 +6,9 @@
 // within 29 of each other and keeps the rounding error of every intermediate 2^29 times smaller
 // than a float ulp, so one final rounding to float lands on the right side of b (proof in
 // morph/README.md). Each step is a single correctly rounded IEEE operation, hence monotonic.
+#include <bit>
 #include <cfloat>
+#include <cstdint>
 #include <cmath>
 
 #include "kernels.hpp"
@@ -43,22 +45,31 @@ void lerp_interior(const float* a, const float* b, double t, float* out, std::si
     }
 }
 
+/// `keep ? value : otherwise` on the bit patterns. With an ordinary ?: GCC 12 notices that
+/// x / 1.0f is x, sinks the divisions into a branch, and then will not vectorise a loop with a
+/// (trapping) division under a condition. Integer masks give it nothing to sink.
+float select_bits(bool keep, float value, float otherwise) {
+    const std::uint32_t mask = 0u - static_cast<std::uint32_t>(keep);
+    return std::bit_cast<float>((std::bit_cast<std::uint32_t>(value) & mask) |
+                                (std::bit_cast<std::uint32_t>(otherwise) & ~mask));
+}
+
 void renormalize_range(glm::vec3* normals, std::size_t count) {
     float* f = reinterpret_cast<float*>(normals);
     for (std::size_t i = 0; i < count; ++i) {
         const float x = f[3 * i], y = f[3 * i + 1], z = f[3 * i + 2];
         // Squared length summed x, y, z in that order, in float; sqrt and / are correctly rounded
-        // IEEE operations (GL 1.5 §2.11.3 leaves normalisation to the implementation; ours is
-        // exact to the last bit so that everyone can reproduce it). Three divisions, not one
-        // reciprocal and three products: x * (1 / s) is not x / s.
+        // IEEE operations (GL 1.5 §2.11.3 leaves the normalisation to the implementation; ours is
+        // exact to the last bit so that anyone can reproduce it). Three divisions, not one
+        // reciprocal and three products: x * (1 / s) is not always x / s.
         const float length_squared = x * x + y * y + z * z;
-        const float length = std::sqrt(length_squared);
-        // 0 (the zero vector, or components so small that their squares underflow) or inf/NaN:
-        // no direction to recover, keep the vector. Written as selects so the loop vectorises.
-        const bool usable = length_squared > 0.0f && length_squared <= FLT_MAX;
-        f[3 * i] = usable ? x / length : x;
-        f[3 * i + 1] = usable ? y / length : y;
-        f[3 * i + 2] = usable ? z / length : z;
+        // n·n == 0 (the zero vector, or components so small that their squares underflow) or
+        // inf/NaN: there is no direction to recover, so divide by 1, which keeps the vector.
+        const bool usable = (length_squared > 0.0f) & (length_squared <= FLT_MAX);
+        const float divisor = select_bits(usable, std::sqrt(length_squared), 1.0f);
+        f[3 * i] = x / divisor;
+        f[3 * i + 1] = y / divisor;
+        f[3 * i + 2] = z / divisor;
     }
 }
 
