@@ -121,6 +121,51 @@ double cos_reduced(double x)
     return p;
 }
 
+// The same two kernels, shortened for det_pow whose result is only a float: six terms of the
+// atanh series (remainder below 2^-39 relative) and ten of the exp2 series (below 2^-42).
+// About 40 % fewer dependent multiply-adds on the per-vertex specular path.
+double log2_of_float(float x)  // finite x > 0: every float is a normal double
+{
+    int e = 0;
+    double m = split_exponent(static_cast<double>(x), e);
+    if (m < k_sqrt_half) {
+        m *= 2.0;
+        --e;
+    }
+    const double f = m - 1.0;
+    const double s = f / (2.0 + f);
+    const double z = s * s;
+    double r = 2.0 / 13.0;
+    r = 2.0 / 11.0 + z * r;
+    r = 2.0 / 9.0 + z * r;
+    r = 2.0 / 7.0 + z * r;
+    r = 2.0 / 5.0 + z * r;
+    r = 2.0 / 3.0 + z * r;
+    r = z * r;
+    return static_cast<double>(e) + (f - s * (f - r)) * k_inv_ln2;
+}
+
+double exp2_to_float_range(double x)  // 2^x where only its float rounding matters
+{
+    if (x >= 128.0)
+        return std::numeric_limits<double>::infinity();  // beyond FLT_MAX
+    if (x < -151.0)
+        return 0.0;  // below half the smallest float subnormal: rounds to 0
+    const double n = std::floor(x + 0.5);
+    const double r = x - n;
+    double p = 7.054911620801123e-09;  // k = 10
+    p = 1.01780860092397e-07 + r * p;
+    p = 1.321548679014431e-06 + r * p;
+    p = 1.5252733804059841e-05 + r * p;
+    p = 0.0001540353039338161 + r * p;
+    p = 0.0013333558146428443 + r * p;
+    p = 0.009618129107628477 + r * p;
+    p = 0.05550410866482158 + r * p;
+    p = 0.24022650695910072 + r * p;
+    p = 0.6931471805599453 + r * p;
+    return scale_by_power_of_two(1.0 + r * p, static_cast<int>(n));  // n in [-151, 128]: exact
+}
+
 }  // namespace
 
 double det_log2(double x)
@@ -196,11 +241,15 @@ float det_pow(float x, float y)
         return y > 0.0f ? 0.0f : std::numeric_limits<float>::infinity();
     if (x == 1.0f)
         return 1.0f;
-    // x^y = 2^(y log2 x), in double: the product's relative error of a few 2^-53 becomes an
-    // absolute error in the exponent, i.e. a relative error of the result far below float's
-    // 2^-24, so the final rounding to float is nearly always the correctly rounded x^y.
-    const double exponent = static_cast<double>(y) * det_log2(static_cast<double>(x));
-    return static_cast<float>(det_exp2(exponent));
+    if (std::isinf(x))
+        return y > 0.0f ? x : 0.0f;
+    // x^y = 2^(y log2 x), in double with the float-accuracy kernels: their relative errors
+    // below 2^-39 make an absolute error under 2^-31 in an exponent that is at most ~150 in
+    // magnitude wherever the result is a nonzero float, i.e. a relative error of the result
+    // about 2^7 times below float's half ulp; the final rounding to float is then nearly
+    // always the correctly rounded x^y (measured in the tests against libm in double).
+    const double exponent = static_cast<double>(y) * log2_of_float(x);
+    return static_cast<float>(exp2_to_float_range(exponent));
 }
 
 }  // namespace mmm::raster::detail

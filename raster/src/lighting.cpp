@@ -54,15 +54,20 @@ glm::vec3 product(const glm::vec4& a, const glm::vec4& b)
     return glm::vec3(a.x * b.x, a.y * b.y, a.z * b.z);
 }
 
-glm::vec3 clamp01(const glm::vec3& c)
-{
-    return glm::vec3(std::fmin(std::fmax(c.x, 0.0f), 1.0f), std::fmin(std::fmax(c.y, 0.0f), 1.0f),
-                     std::fmin(std::fmax(c.z, 0.0f), 1.0f));
-}
-
+// Plain comparisons rather than std::fmin/fmax, which are library calls on x86-64.
 float clamp01(float v)
 {
-    return std::fmin(std::fmax(v, 0.0f), 1.0f);
+    return v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v);
+}
+
+float max0(float v)
+{
+    return v > 0.0f ? v : 0.0f;
+}
+
+glm::vec3 clamp01(const glm::vec3& c)
+{
+    return glm::vec3(clamp01(c.x), clamp01(c.y), clamp01(c.z));
 }
 
 // Where a light is, seen from the vertex: the unit vector VP_pli and the distance (0 for a
@@ -129,12 +134,12 @@ LightTerms light_terms(const EyeLight& light, const glm::vec3& to_light, const g
 {
     const Light& l = light.light;
     const float n_dot_vp = dot3(n, to_light);
-    const float diffuse_weight = std::fmax(n_dot_vp, 0.0f);
+    const float diffuse_weight = max0(n_dot_vp);
     const glm::vec3 ambient = product(a_cm, l.ambient);
     const glm::vec3 diffuse = product(d_cm, l.diffuse) * diffuse_weight;
     glm::vec3 specular(0.0f);
     if (n_dot_vp > 0.0f) {  // f_i
-        const float n_dot_h = std::fmax(dot3(n, half_vector(to_light, eye_position, local_viewer)), 0.0f);
+        const float n_dot_h = max0(dot3(n, half_vector(to_light, eye_position, local_viewer)));
         specular = product(material.specular, l.specular) * det_pow(n_dot_h, material.shininess);
     }
     return {ambient + diffuse, specular};

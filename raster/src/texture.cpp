@@ -15,7 +15,7 @@
 //                     floor(s), then clamped as CLAMP_TO_EDGE).
 //
 // All arithmetic is float, in the order written; per fragment there is no allocation and no
-// library call besides floor.
+// library call (only det_log2 for the level of detail).
 #include "texture.hpp"
 
 #include <algorithm>
@@ -29,16 +29,28 @@ namespace {
 
 // Coordinates are clamped to ±2^24 texels before the float→int conversion: beyond that a float
 // has no fraction left and the conversion of a larger value (or NaN) would be undefined.
-// fmax(NaN, -k) = -k, so NaN samples the texel at -2^24 (deterministically).
+// A NaN fails both comparisons and becomes -2^24 (deterministically some texel).
 constexpr float k_max_texel_coordinate = 16777216.0f;
 
 float clamp_coordinate(float u)
 {
-    return std::fmin(std::fmax(u, -k_max_texel_coordinate), k_max_texel_coordinate);
+    if (!(u > -k_max_texel_coordinate))
+        return -k_max_texel_coordinate;
+    return u < k_max_texel_coordinate ? u : k_max_texel_coordinate;
+}
+
+// floor(u) as an int, exactly, for |u| <= 2^24: truncation towards zero, one less for negative
+// non-integers. The index is what is needed, and both conversions are exact in this range.
+int floor_to_int(float u)
+{
+    const int truncated = static_cast<int>(u);
+    return static_cast<float>(truncated) > u ? truncated - 1 : truncated;
 }
 
 int wrap_index(int i, int size, Wrap mode)
 {
+    if (static_cast<unsigned>(i) < static_cast<unsigned>(size))
+        return i;  // inside the texture: every mode leaves it alone (the common case, no division)
     switch (mode) {
     case Wrap::repeat: {
         const int r = i % size;
@@ -69,8 +81,8 @@ glm::vec4 sample_nearest(const Texture& level, const Sampler& sampler, glm::vec2
 {
     const float u = clamp_coordinate(st.x * static_cast<float>(level.width));
     const float v = clamp_coordinate(st.y * static_cast<float>(level.height));
-    const int i = wrap_index(static_cast<int>(std::floor(u)), level.width, sampler.wrap_s);
-    const int j = wrap_index(static_cast<int>(std::floor(v)), level.height, sampler.wrap_t);
+    const int i = wrap_index(floor_to_int(u), level.width, sampler.wrap_s);
+    const int j = wrap_index(floor_to_int(v), level.height, sampler.wrap_t);
     return texel(level, i, j);
 }
 
@@ -82,12 +94,10 @@ glm::vec4 sample_bilinear(const Texture& level, const Sampler& sampler, glm::vec
 {
     const float u = clamp_coordinate(st.x * static_cast<float>(level.width) - 0.5f);
     const float v = clamp_coordinate(st.y * static_cast<float>(level.height) - 0.5f);
-    const float u_floor = std::floor(u);
-    const float v_floor = std::floor(v);
-    const float alpha = u - u_floor;
-    const float beta = v - v_floor;
-    const int i_floor = static_cast<int>(u_floor);
-    const int j_floor = static_cast<int>(v_floor);
+    const int i_floor = floor_to_int(u);
+    const int j_floor = floor_to_int(v);
+    const float alpha = u - static_cast<float>(i_floor);
+    const float beta = v - static_cast<float>(j_floor);
     const int i0 = wrap_index(i_floor, level.width, sampler.wrap_s);
     const int i1 = wrap_index(i_floor + 1, level.width, sampler.wrap_s);
     const int j0 = wrap_index(j_floor, level.height, sampler.wrap_t);
@@ -119,9 +129,8 @@ glm::vec4 sample_trilinear(const Texture& texture, const Sampler& sampler, glm::
         return sample_bilinear(texture, sampler, st);
     if (!(lambda < static_cast<float>(q)))
         return sample_bilinear(mip_level(texture, q), sampler, st);
-    const float d1 = std::floor(lambda);
-    const float f = lambda - d1;
-    const int level = static_cast<int>(d1);
+    const int level = floor_to_int(lambda);  // 0 < λ < q here
+    const float f = lambda - static_cast<float>(level);
     const glm::vec4 tau1 = sample_bilinear(mip_level(texture, level), sampler, st);
     const glm::vec4 tau2 = sample_bilinear(mip_level(texture, level + 1), sampler, st);
     return tau1 * (1.0f - f) + tau2 * f;

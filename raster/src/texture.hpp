@@ -1,8 +1,6 @@
 #pragma once
 // Texture sampling (GL 1.5 §3.8.8) and the two-unit combine (§3.8.13, GL_COMBINE/GL_INTERPOLATE).
 // Everything here runs per fragment: no allocation, no virtual call, no libm transcendental.
-#include <cmath>
-
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
@@ -25,9 +23,11 @@ glm::vec4 sample(const Texture& texture, const Sampler& sampler, glm::vec2 st, f
 float level_of_detail(const Texture& texture, glm::vec2 dst_dx, glm::vec2 dst_dy);
 
 namespace texture_env {
+/// Clamp to [0, 1] with plain comparisons (std::fmin/fmax are library calls on x86-64 because
+/// of their NaN rules); a NaN stays NaN.
 inline float clamp01(float v)
 {
-    return std::fmin(std::fmax(v, 0.0f), 1.0f);
+    return v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v);
 }
 }  // namespace texture_env
 
