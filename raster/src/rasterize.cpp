@@ -48,6 +48,12 @@ Edge make_edge(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t b
     return e;
 }
 
+std::int64_t doubled_area(const SetupTriangle& t)
+{
+    return (std::int64_t{t.x[1]} - t.x[0]) * (std::int64_t{t.y[2]} - t.y[0]) -
+           (std::int64_t{t.y[1]} - t.y[0]) * (std::int64_t{t.x[2]} - t.x[0]);
+}
+
 const ShadedVertex& shaded_of(const FrameContext& frame, const Chunk& chunk, std::uint32_t ref)
 {
     return (ref & k_extra_vertex) ? chunk.extra_shaded[ref & ~k_extra_vertex] : frame.shaded[ref];
@@ -64,12 +70,12 @@ const Texture* texture_of(const FrameContext& frame, int index)
     return (t != nullptr && t->width > 0 && t->height > 0) ? t : nullptr;
 }
 
-/// What is constant over one triangle.
+/// What is constant over one triangle, for shading its pixels.
 struct TriangleShading {
+    const SetupTriangle* triangle = nullptr;
     const ShadedVertex* v[3];
     float inv_w[3];
-    double z[3];
-    double inv_area;
+    Edge edges[3];             ///< at_start = E at the centre of pixel (0, 0)
     const Texture* tex0;
     const Texture* tex1;
     bool separate_specular;
@@ -78,33 +84,43 @@ struct TriangleShading {
     double wire_threshold[3];  ///< e_i below this: within half a pixel of edge i
 };
 
+struct EdgeValues {
+    std::int64_t e0, e1, e2;
+};
+
+// E_i at the centre of pixel (x, y), from the values at pixel (0, 0): exact, so the shading
+// pass sees the very integers the coverage pass tested.
+EdgeValues edges_at(const TriangleShading& s, int x, int y)
+{
+    const auto at = [&](const Edge& e) { return e.at_start + e.step_x * x + e.step_y * y; };
+    return {at(s.edges[0]), at(s.edges[1]), at(s.edges[2])};
+}
+
 float fract(float v) { return v - std::floor(v); }
 
-glm::vec2 uv_at(const TriangleShading& s, std::int64_t e0, std::int64_t e1, std::int64_t e2)
+glm::vec2 uv_at(const TriangleShading& s, const EdgeValues& e)
 {
-    const PerspectiveWeights w = perspective_weights(e0, e1, e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
+    const PerspectiveWeights w = perspective_weights(e.e0, e.e1, e.e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
     return interpolate(w, s.v[0]->uv, s.v[1]->uv, s.v[2]->uv);
 }
 
 // GL 1.5 §3.8.8: λ from the screen-space derivatives of (s, t). mmm takes them as the
 // differences to the neighbouring pixel centres (x + 1 and y + 1, evaluated with the same
 // interpolation, like a GPU's 2×2 quad), which needs nothing but two more weight evaluations.
-float lod_at(const TriangleShading& s, const Texture& texture, glm::vec2 uv, const Edge (&edges)[3], std::int64_t e0,
-             std::int64_t e1, std::int64_t e2)
+float lod_at(const TriangleShading& s, const Texture& texture, glm::vec2 uv, const EdgeValues& e)
 {
-    const glm::vec2 right = uv_at(s, e0 + edges[0].step_x, e1 + edges[1].step_x, e2 + edges[2].step_x);
-    const glm::vec2 below = uv_at(s, e0 + edges[0].step_y, e1 + edges[1].step_y, e2 + edges[2].step_y);
-    return level_of_detail(texture, right - uv, below - uv);
+    const EdgeValues right{e.e0 + s.edges[0].step_x, e.e1 + s.edges[1].step_x, e.e2 + s.edges[2].step_x};
+    const EdgeValues below{e.e0 + s.edges[0].step_y, e.e1 + s.edges[1].step_y, e.e2 + s.edges[2].step_y};
+    return level_of_detail(texture, uv_at(s, right) - uv, uv_at(s, below) - uv);
 }
 
 glm::vec4 clamp01(const glm::vec4& c) { return glm::clamp(c, glm::vec4(0.0f), glm::vec4(1.0f)); }
 
 // The fragment's colour: Gouraud colours, the two textures through GL_COMBINE/GL_INTERPOLATE,
 // modulated by the primary colour, plus the secondary colour (§3.8.13, §3.9).
-glm::vec4 shade_fragment(const FrameContext& frame, const TriangleShading& s, const Edge (&edges)[3], std::int64_t e0,
-                         std::int64_t e1, std::int64_t e2)
+glm::vec4 shade_fragment(const FrameContext& frame, const TriangleShading& s, const EdgeValues& e)
 {
-    const PerspectiveWeights w = perspective_weights(e0, e1, e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
+    const PerspectiveWeights w = perspective_weights(e.e0, e.e1, e.e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
     const glm::vec4 primary = interpolate(w, s.v[0]->primary, s.v[1]->primary, s.v[2]->primary);
     const glm::vec4 secondary =
         s.separate_specular ? interpolate(w, s.v[0]->secondary, s.v[1]->secondary, s.v[2]->secondary) : glm::vec4(0.0f);
@@ -117,11 +133,11 @@ glm::vec4 shade_fragment(const FrameContext& frame, const TriangleShading& s, co
     glm::vec4 texel0{1.0f};
     glm::vec4 texel1{1.0f};
     if (s.tex0 != nullptr) {
-        const float lambda = s.trilinear0 ? lod_at(s, *s.tex0, uv, edges, e0, e1, e2) : 0.0f;
+        const float lambda = s.trilinear0 ? lod_at(s, *s.tex0, uv, e) : 0.0f;
         texel0 = sample(*s.tex0, scene.sampler0, uv, lambda);
     }
     if (s.tex1 != nullptr) {
-        const float lambda = s.trilinear1 ? lod_at(s, *s.tex1, uv, edges, e0, e1, e2) : 0.0f;
+        const float lambda = s.trilinear1 ? lod_at(s, *s.tex1, uv, e) : 0.0f;
         texel1 = sample(*s.tex1, scene.sampler1, uv, lambda);
     }
     // A material with one texture: that texture alone (blend 0 selects texture 0 exactly).
@@ -130,45 +146,43 @@ glm::vec4 shade_fragment(const FrameContext& frame, const TriangleShading& s, co
     return combine(texel0, texel1, scene.blend, primary, secondary);
 }
 
-// The debug views that replace the colour of each visible fragment.
-glm::vec4 debug_fragment(const FrameContext& frame, const TriangleShading& s, const SetupTriangle& triangle,
-                         const Edge (&edges)[3], std::int64_t e0, std::int64_t e1, std::int64_t e2)
+// The colour of a visible fragment, or what a debug view shows instead.
+glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, const EdgeValues& e)
 {
-    const PerspectiveWeights w = perspective_weights(e0, e1, e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
     switch (frame.scene->debug_view) {
     case DebugView::normals: {
         // Eye-space normal mapped from -1..1 to 0..1 (x red, y green, z blue).
+        const PerspectiveWeights w = perspective_weights(e.e0, e.e1, e.e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
         glm::vec3 n = interpolate(w, s.v[0]->normal_eye, s.v[1]->normal_eye, s.v[2]->normal_eye);
         const float length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
         if (length > 0.0f) n = n / length;
         return glm::vec4(n * 0.5f + glm::vec3(0.5f), 1.0f);
     }
     case DebugView::uv: {
-        const glm::vec2 uv = interpolate(w, s.v[0]->uv, s.v[1]->uv, s.v[2]->uv);
+        const glm::vec2 uv = uv_at(s, e);
         return glm::vec4(fract(uv.x), fract(uv.y), 0.0f, 1.0f);
     }
-    case DebugView::triangle_id: return triangle_id_color(triangle.triangle_id);
+    case DebugView::triangle_id: return triangle_id_color(s.triangle->triangle_id);
     case DebugView::wireframe: {
-        const bool on_edge = static_cast<double>(e0) < s.wire_threshold[0] ||
-                             static_cast<double>(e1) < s.wire_threshold[1] ||
-                             static_cast<double>(e2) < s.wire_threshold[2];
+        const bool on_edge = static_cast<double>(e.e0) < s.wire_threshold[0] ||
+                             static_cast<double>(e.e1) < s.wire_threshold[1] ||
+                             static_cast<double>(e.e2) < s.wire_threshold[2];
         if (on_edge) return glm::vec4(1.0f);
-        return shade_fragment(frame, s, edges, e0, e1, e2);
+        return shade_fragment(frame, s, e);
     }
-    default: return shade_fragment(frame, s, edges, e0, e1, e2);
+    default: return shade_fragment(frame, s, e);
     }
 }
 
-TriangleShading prepare_shading(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& t, std::int64_t area)
+void prepare_shading(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& t, TriangleShading& s)
 {
-    TriangleShading s{};
+    s.triangle = &t;
     for (int i = 0; i < 3; ++i) {
         s.v[i] = &shaded_of(frame, chunk, t.vertex[i]);
-        const ScreenVertex& sv = screen_of(frame, chunk, t.vertex[i]);
-        s.inv_w[i] = sv.inv_w;
-        s.z[i] = sv.z;
+        s.inv_w[i] = screen_of(frame, chunk, t.vertex[i]).inv_w;
+        s.edges[i] = make_edge(t.x[(i + 1) % 3], t.y[(i + 1) % 3], t.x[(i + 2) % 3], t.y[(i + 2) % 3], k_subpixel_half,
+                               k_subpixel_half);
     }
-    s.inv_area = 1.0 / static_cast<double>(area);
     const Scene& scene = *frame.scene;
     const Material* material = (t.material >= 0 && static_cast<std::size_t>(t.material) < scene.materials.size())
                                    ? &scene.materials[static_cast<std::size_t>(t.material)]
@@ -186,7 +200,6 @@ TriangleShading prepare_shading(const FrameContext& frame, const Chunk& chunk, c
             s.wire_threshold[i] = 0.5 * static_cast<double>(k_subpixel_one) * std::sqrt(dx * dx + dy * dy);
         }
     }
-    return s;
 }
 
 }  // namespace
@@ -208,29 +221,31 @@ void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const Set
         const int b = (i + 2) % 3;
         edges[i] = make_edge(t.x[a], t.y[a], t.x[b], t.y[b], px, py);
     }
-    const std::int64_t area = (std::int64_t{t.x[1]} - t.x[0]) * (std::int64_t{t.y[2]} - t.y[0]) -
-                              (std::int64_t{t.y[1]} - t.y[0]) * (std::int64_t{t.x[2]} - t.x[0]);
-    const TriangleShading shading = prepare_shading(frame, chunk, t, area);
-    const DebugView view = frame.scene->debug_view;
-    const bool replaces_color = view == DebugView::normals || view == DebugView::uv || view == DebugView::triangle_id ||
-                                view == DebugView::wireframe;
+    // Depth, linear in screen space (interpolate.hpp): z = z0 + (e1 (z1 - z0) + e2 (z2 - z0)) / area,
+    // which is Σ e_i z_i / area because e0 + e1 + e2 = area exactly.
+    const double z0 = screen_of(frame, chunk, t.vertex[0]).z;
+    const double dz1 = screen_of(frame, chunk, t.vertex[1]).z - z0;
+    const double dz2 = screen_of(frame, chunk, t.vertex[2]).z - z0;
+    const double inv_area = 1.0 / static_cast<double>(doubled_area(t));
     const std::size_t stride = static_cast<std::size_t>(frame.width);
+    const Visible visible{&chunk, &t};
 
     std::int64_t row0 = edges[0].at_start, row1 = edges[1].at_start, row2 = edges[2].at_start;
     for (int y = y_begin; y < y_end; ++y) {
         std::int64_t e0 = row0, e1 = row1, e2 = row2;
         const std::size_t row = static_cast<std::size_t>(y) * stride;
+        Visible* visible_row = tile.visible + static_cast<std::size_t>((y - tile.y0) * k_tile_size - tile.x0);
         for (int x = x_begin; x < x_end; ++x) {
             // All three biased edge values ≥ 0 ⇔ the sign bit of their OR is clear.
             if (((e0 + edges[0].bias) | (e1 + edges[1].bias) | (e2 + edges[2].bias)) >= 0) {
                 const std::size_t p = row + static_cast<std::size_t>(x);
                 ++tile.fragments;
                 if (tile.overdraw != nullptr) ++tile.overdraw[p];
-                const float z = screen_depth(e0, e1, e2, shading.z[0], shading.z[1], shading.z[2], shading.inv_area);
+                const float z = static_cast<float>(
+                    z0 + (static_cast<double>(e1) * dz1 + static_cast<double>(e2) * dz2) * inv_area);
                 if (z < tile.depth[p]) {  // GL_LESS (§4.1.5); the buffer is cleared to 1
                     tile.depth[p] = z;
-                    tile.color[p] = replaces_color ? debug_fragment(frame, shading, t, edges, e0, e1, e2)
-                                                   : shade_fragment(frame, shading, edges, e0, e1, e2);
+                    visible_row[x] = visible;
                 }
             }
             e0 += edges[0].step_x;
@@ -240,6 +255,27 @@ void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const Set
         row0 += edges[0].step_y;
         row1 += edges[1].step_y;
         row2 += edges[2].step_y;
+    }
+}
+
+void shade_tile(const FrameContext& frame, TileTarget& tile)
+{
+    // Deferred shading: the coverage pass left, per pixel, the triangle that won the depth test.
+    // Shading is a pure function of (triangle, pixel), so shading only the winner gives the same
+    // bits as shading every passing fragment in order and keeping the last, without the work.
+    const DebugView view = frame.scene->debug_view;
+    if (view == DebugView::depth || view == DebugView::coverage || view == DebugView::overdraw) return;  // debug.cpp
+    TriangleShading shading;
+    const std::size_t stride = static_cast<std::size_t>(frame.width);
+    for (int y = tile.y0; y < tile.y1; ++y) {
+        const Visible* visible_row = tile.visible + static_cast<std::size_t>((y - tile.y0) * k_tile_size - tile.x0);
+        glm::vec4* color_row = tile.color + static_cast<std::size_t>(y) * stride;
+        for (int x = tile.x0; x < tile.x1; ++x) {
+            const Visible& v = visible_row[x];
+            if (v.triangle == nullptr) continue;
+            if (v.triangle != shading.triangle) prepare_shading(frame, *v.chunk, *v.triangle, shading);
+            color_row[x] = fragment_color(frame, shading, edges_at(shading, x, y));
+        }
     }
 }
 

@@ -2,7 +2,8 @@
 //
 //   1. transform + light every vertex      (parallel over blocks of vertices)
 //   2. clip, cull, snap and bin triangles  (parallel over chunks of k_chunk_triangles)
-//   3. rasterize each 64×64 tile           (parallel over tiles)
+//   3. rasterize each 64×64 tile           (parallel over tiles): coverage and depth of every
+//      triangle binned to it, then one shading pass over the tile's visible pixels
 //
 // Why the pixels never depend on the thread count: every vertex and every triangle setup is a
 // pure function of its inputs; chunks have a fixed size, so chunk c always holds the same
@@ -79,22 +80,28 @@ void prepare_frame(const DrawMesh& mesh, const Scene& scene, detail::FrameContex
     frame.projection = projection_matrix(scene.camera, static_cast<float>(frame.width) / static_cast<float>(frame.height));
     // §2.10.3: normals transform by the inverse transpose of the model-view's upper 3×3.
     frame.normal_matrix = glm::transpose(glm::inverse(glm::mat3(frame.view)));
+    frame.lights.clear();
     if (scene.lighting) frame.lights = detail::lights_in_eye_space(scene, frame.view);
     frame.planes.guard_x = static_cast<float>(detail::k_guard_pixels / (0.5 * frame.width));
     frame.planes.guard_y = static_cast<float>(detail::k_guard_pixels / (0.5 * frame.height));
+    frame.textures.clear();
+    frame.prepared_textures.clear();
     gather_textures(scene, frame);
     const std::size_t vertices = mesh.positions.size();
     frame.shaded.resize(vertices);
-    if (scene.two_sided && scene.lighting) frame.shaded_back.resize(vertices);
+    frame.shaded_back.resize(scene.two_sided && scene.lighting ? vertices : 0);
     frame.screen.resize(vertices);
     frame.outcodes.resize(vertices);
     frame.eye_positions.resize(vertices);
     detail::assign_vertex_materials(frame);
 }
 
-void rasterize_tile(const detail::FrameContext& frame, const std::vector<detail::Chunk>& chunks, std::size_t tile,
-                    std::vector<std::uint32_t>& overdraw, Framebuffer& target, std::uint64_t& fragments)
+// Clears the tile to the background and depth 1, draws the chunks' triangles binned to it in
+// submission order (coverage and depth only), then shades each pixel's winner once.
+void draw_tile(const detail::FrameContext& frame, const std::vector<detail::Chunk>& chunks, std::size_t tile,
+               std::vector<std::uint32_t>& overdraw, Framebuffer& target, std::uint64_t& fragments)
 {
+    thread_local std::vector<detail::Visible> visible(static_cast<std::size_t>(detail::k_tile_size * detail::k_tile_size));
     const int tx = static_cast<int>(tile % static_cast<std::size_t>(frame.tiles_x));
     const int ty = static_cast<int>(tile / static_cast<std::size_t>(frame.tiles_x));
     detail::TileTarget t;
@@ -105,11 +112,23 @@ void rasterize_tile(const detail::FrameContext& frame, const std::vector<detail:
     t.color = target.color.data();
     t.depth = target.depth.data();
     t.overdraw = overdraw.empty() ? nullptr : overdraw.data();
+    t.visible = visible.data();
+    std::fill(visible.begin(), visible.end(), detail::Visible{});
+    const std::size_t stride = static_cast<std::size_t>(frame.width);
+    for (int y = t.y0; y < t.y1; ++y) {
+        const std::size_t row = static_cast<std::size_t>(y) * stride;
+        std::fill(target.color.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(t.x0)),
+                  target.color.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(t.x1)),
+                  frame.scene->background);
+        std::fill(target.depth.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(t.x0)),
+                  target.depth.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(t.x1)), 1.0f);
+    }
     for (const detail::Chunk& chunk : chunks) {
         for (std::uint32_t i = chunk.bin_offsets[tile]; i < chunk.bin_offsets[tile + 1]; ++i) {
             detail::rasterize_triangle(frame, chunk, chunk.triangles[chunk.bin_items[i]], t);
         }
     }
+    detail::shade_tile(frame, t);
     fragments = t.fragments;
 }
 
@@ -120,12 +139,26 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
     DrawStats stats;
     const int width = std::clamp(scene.width, 0, detail::k_max_viewport_size);
     const int height = std::clamp(scene.height, 0, detail::k_max_viewport_size);
-    target.resize(width, height);
-    std::fill(target.color.begin(), target.color.end(), scene.background);
+    const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    if (target.width != width || target.height != height || target.color.size() != pixels || target.depth.size() != pixels) {
+        target.resize(width, height);
+    }
     stats.triangles_in = mesh.indices.size() / 3;
-    if (width == 0 || height == 0 || mesh.positions.empty()) return stats;
+    if (width == 0 || height == 0 || mesh.positions.empty()) {
+        std::fill(target.color.begin(), target.color.end(), scene.background);
+        std::fill(target.depth.begin(), target.depth.end(), 1.0f);
+        return stats;
+    }
 
-    detail::FrameContext frame;
+    // The per-frame arrays live on in the calling thread between calls, so an animation does not
+    // allocate (and page-fault) tens of megabytes per frame. They hold no state that reaches
+    // the pixels: every array is rewritten before it is read.
+    // (Named through references: a lambda running on a worker thread that named a thread_local
+    // directly would get the worker's own, empty, instance.)
+    thread_local detail::FrameContext frame_storage;
+    thread_local std::vector<detail::Chunk> chunk_storage;
+    detail::FrameContext& frame = frame_storage;
+    std::vector<detail::Chunk>& chunks = chunk_storage;
     frame.width = width;
     frame.height = height;
     prepare_frame(mesh, scene, frame);
@@ -140,7 +173,7 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
 
     // 2. Triangles, in chunks of a fixed size (never dependent on the thread count).
     const std::size_t triangles = stats.triangles_in;
-    std::vector<detail::Chunk> chunks((triangles + k_chunk_triangles - 1) / k_chunk_triangles);
+    chunks.resize((triangles + k_chunk_triangles - 1) / k_chunk_triangles);
     parallel_for(chunks.size(), threads, [&](std::size_t c) {
         const std::size_t first = c * k_chunk_triangles;
         detail::setup_chunk(frame, first, std::min(first + k_chunk_triangles, triangles), chunks[c]);
@@ -152,7 +185,7 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
     const std::size_t tiles = static_cast<std::size_t>(frame.tiles_x) * static_cast<std::size_t>(frame.tiles_y);
     std::vector<std::uint64_t> tile_fragments(tiles, 0);
     parallel_for(tiles, threads, [&](std::size_t tile) {
-        rasterize_tile(frame, chunks, tile, overdraw, target, tile_fragments[tile]);
+        draw_tile(frame, chunks, tile, overdraw, target, tile_fragments[tile]);
     });
 
     for (const detail::Chunk& chunk : chunks) {

@@ -33,14 +33,23 @@ bool make_setup_triangle(const ScreenVertex (&screen)[3], const std::uint32_t (&
 void setup_chunk(const FrameContext& frame, std::size_t first, std::size_t last, Chunk& chunk);
 
 // rasterize.cpp
+/// The triangle that currently wins the depth test at a pixel (null: none yet).
+struct Visible {
+    const Chunk* chunk = nullptr;
+    const SetupTriangle* triangle = nullptr;
+};
 struct TileTarget {
     int x0, y0, x1, y1;        ///< pixel rectangle of the tile, x1/y1 exclusive
     glm::vec4* color;          ///< framebuffer rows (row stride = frame width)
     float* depth;
     std::uint32_t* overdraw;   ///< per-pixel fragment count, or null when not needed
+    Visible* visible;          ///< k_tile_size² entries, row-major from (x0, y0), cleared
     std::uint64_t fragments = 0;
 };
+/// Coverage and depth test of one triangle inside the tile; records the depth-test winners.
 void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& triangle, TileTarget& tile);
+/// Shades each pixel of the tile once, with the triangle that won it.
+void shade_tile(const FrameContext& frame, TileTarget& tile);
 
 // debug.cpp
 glm::vec4 triangle_id_color(std::uint32_t triangle_id);

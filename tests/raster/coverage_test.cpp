@@ -22,6 +22,8 @@ class FixedPointTarget {
 public:
     FixedPointTarget(int width, int height) : width_(width), height_(height)
     {
+        EXPECT_LE(width, detail::k_tile_size);  // drawn as one tile
+        EXPECT_LE(height, detail::k_tile_size);
         scene_.debug_view = DebugView::overdraw;
         frame_.scene = &scene_;
         frame_.width = width;
@@ -32,6 +34,7 @@ public:
         color_.assign(pixels, glm::vec4(0.0f));
         depth_.assign(pixels, 1.0f);
         counts_.assign(pixels, 0u);
+        visible_.resize(static_cast<std::size_t>(detail::k_tile_size * detail::k_tile_size));  // one tile
     }
 
     /// Draws one triangle; returns its fragment count.
@@ -47,7 +50,7 @@ public:
         }
         detail::SetupTriangle t;
         if (!detail::make_setup_triangle(screen, refs, width_, height_, t)) return 0;
-        detail::TileTarget tile{0, 0, width_, height_, color_.data(), depth_.data(), counts_.data()};
+        detail::TileTarget tile{0, 0, width_, height_, color_.data(), depth_.data(), counts_.data(), visible_.data()};
         detail::rasterize_triangle(frame_, chunk_, t, tile);
         return tile.fragments;
     }
@@ -63,6 +66,7 @@ private:
     std::vector<glm::vec4> color_;
     std::vector<float> depth_;
     std::vector<std::uint32_t> counts_;
+    std::vector<detail::Visible> visible_;
 };
 
 // Whether a pixel centre lies exactly on an edge's line (a tie the fill rule must break).
