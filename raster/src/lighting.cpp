@@ -13,13 +13,13 @@
 //
 // Light model color control (GL 1.2, §2.14.1): with SEPARATE_SPECULAR_COLOR the specular sum
 // goes to a secondary colour instead, which is added after texturing (§3.9); its alpha is 0.
-// Both colours are clamped to [0, 1] (§2.14.8).
+// Both colours are clamped to [0, 1] (§2.14.6).
 //
 // MTL Ns → GL shininess: shininess_from_ns below treats Ns as the Blinn–Phong exponent itself
 // (what three.js's MTLLoader, assimp and tinyobjloader do, and what the Khronos→OBJ converter
 // behind /work/shared/models assumes: its Ns = 2/roughness^4 − 2 is the Blinn–Phong exponent
 // matching a GGX roughness, e.g. roughness 0.5 → Ns 30), and clamps it to GL's 0..128
-// (§2.14.3: SHININESS outside [0, 128] is an error). Rescaling 0..1000 to 0..128 instead would
+// (§2.14.2: SHININESS outside [0, 128] is an error). Rescaling 0..1000 to 0..128 instead would
 // turn that Ns 30 into a shininess of 3.8, a highlight ten times too wide.
 #include "lighting.hpp"
 
@@ -48,7 +48,7 @@ glm::vec3 normalized(const glm::vec3& v)
     return glm::vec3(v.x / length, v.y / length, v.z / length);
 }
 
-// Componentwise product of the rgb parts, then scaled: (a * b) * s per channel.
+// Componentwise product of the rgb parts (alpha plays no part in the lighting sums).
 glm::vec3 product(const glm::vec4& a, const glm::vec4& b)
 {
     return glm::vec3(a.x * b.x, a.y * b.y, a.z * b.z);

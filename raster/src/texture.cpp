@@ -5,8 +5,8 @@
 // from the bottom row (GL's image row 0 is the bottom one; mmm stores the top row first, so a
 // texel (i, j) lives in row height-1-j of Texture::texels).
 //
-// Wrap modes are applied to integer texel indices, the formulation GL 3.0+ uses (table 3.19 in
-// GL 3.0) for the same three modes GL 1.5 defines on coordinates; the two agree:
+// Wrap modes are applied to integer texel indices, the formulation of the GL 3.0+ specs' wrap
+// table, for the same three modes GL 1.5 defines on coordinates; the two agree:
 //  - REPEAT:          i mod size ("only the fractional part of s is used").
 //  - CLAMP_TO_EDGE:   clamp(i, 0, size-1) (s clamped to [1/2N, 1 - 1/2N], so a linear filter
 //                     never reaches past the edge texels).
@@ -76,7 +76,7 @@ const glm::vec4& texel(const Texture& level, int i, int j)
     return level.texels[row * static_cast<std::size_t>(level.width) + static_cast<std::size_t>(i)];
 }
 
-// GL_NEAREST (eq. 3.20): the texel whose square contains (u, v): i = floor(u), j = floor(v).
+// GL_NEAREST (§3.8.8): the texel whose square contains (u, v): i = floor(u), j = floor(v).
 glm::vec4 sample_nearest(const Texture& level, const Sampler& sampler, glm::vec2 st)
 {
     const float u = clamp_coordinate(st.x * static_cast<float>(level.width));
@@ -86,7 +86,7 @@ glm::vec4 sample_nearest(const Texture& level, const Sampler& sampler, glm::vec2
     return texel(level, i, j);
 }
 
-// GL_LINEAR (eq. 3.21-3.23): the 2x2 texels around (u, v) with texel centres at +1/2,
+// GL_LINEAR (§3.8.8): the 2x2 texels around (u, v) with texel centres at +1/2,
 // i0 = floor(u - 1/2), α = frac(u - 1/2), likewise j0 and β from v, weighted
 //   (1-α)(1-β) τ_i0j0 + α(1-β) τ_i1j0 + (1-α)β τ_i0j1 + αβ τ_i1j1,
 // summed in that order. frac is exact: a float minus its floor is representable.
@@ -154,7 +154,7 @@ Footprint footprint(int x, int source_size, int level_size)
     return {2 * x, takes_leftover ? 3 : 2};
 }
 
-// One level of the chain: sizes max(1, floor(w/2)) x max(1, floor(h/2)) (GL's sizes, §3.8.10),
+// One level of the chain: sizes max(1, floor(w/2)) x max(1, floor(h/2)) (GL's sizes, §3.8.8 "Mipmapping"),
 // each texel the plain average of its footprint (2x2, or 2x3, 3x2, 3x3, 1x2, 2x1, 1x3, 3x1 at
 // odd edges and thin levels), summed bottom row first, left to right, then divided by the count.
 Texture half_size(const Texture& source)
@@ -196,7 +196,7 @@ glm::vec4 sample(const Texture& texture, const Sampler& sampler, glm::vec2 st, f
 
 float level_of_detail(const Texture& texture, glm::vec2 dst_dx, glm::vec2 dst_dy)
 {
-    // ρ = max(sqrt(u_x² + v_x²), sqrt(u_y² + v_y²)) (eq. 3.17) and λ = log2 ρ (eq. 3.18).
+    // ρ = max(sqrt(u_x² + v_x²), sqrt(u_y² + v_y²)) (eq. 3.17) and λ = log2 ρ (§3.8.8; no bias).
     // sqrt is monotonic and correctly rounded, so the max may be taken on the squares, and
     // log2(sqrt(m)) = log2(m) / 2 saves the square root. In double: the squares of texel-space
     // derivatives neither overflow nor lose the digits that decide the mip level.
