@@ -1,0 +1,36 @@
+# The determinism matrix (issue 7). See tools/determinism.sh and README.md ("the determinism
+# promise and its limits").
+#   mmm-det-dump    host tool: loads scenes with the normal code, writes scene dumps with the
+#                   reference hashes of this (release) build
+#   mmm-det-driver  links only mmm::raster and mmm::morph; rebuilt by the matrix with each
+#                   compiler, optimisation level and CPU, it replays the dumps and compares
+include(${CMAKE_CURRENT_SOURCE_DIR}/driver.cmake)
+
+add_library(mmm_det_host STATIC host_scenes.cpp)
+target_link_libraries(mmm_det_host PUBLIC mmm_det_core mmm_cli PRIVATE mmm::build_flags)
+add_executable(mmm-det-dump det_dump.cpp)
+target_link_libraries(mmm-det-dump PRIVATE mmm_det_host mmm::build_flags)
+
+file(GLOB MMM_DET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(determinism_tests ${MMM_DET_TEST_SOURCES})
+target_link_libraries(determinism_tests PRIVATE mmm_det_core mmm::build_flags GTest::gtest_main)
+gtest_discover_tests(determinism_tests PROPERTIES LABELS determinism)
+
+# The matrix itself: GCC -O0, GCC -O3 -march=native, Clang -O2, each with 1, 2 and 7 threads,
+# on every golden scene and the built-in scenes. Its builds live in this build tree, so a second
+# run only relinks what changed. AArch64 under qemu is left to `tools/determinism.sh` (see
+# README.md for what runs where and how long it takes).
+set(MMM_DET_SCRIPT ${PROJECT_SOURCE_DIR}/tools/determinism.sh)
+add_test(NAME determinism.matrix
+  COMMAND bash ${MMM_DET_SCRIPT} --no-aarch64 --work ${CMAKE_CURRENT_BINARY_DIR}/matrix
+          --dump-tool $<TARGET_FILE:mmm-det-dump> --reference-driver $<TARGET_FILE:mmm-det-driver>)
+set_tests_properties(determinism.matrix PROPERTIES LABELS determinism TIMEOUT 1200 RUN_SERIAL ON)
+
+# ... and it can fail: one driver built with -ffp-contract=fast -march=native must be reported
+# with the scenes whose bits changed. The script prints "FMA build: N of M scenes changed".
+add_test(NAME determinism.fma_build_is_caught
+  COMMAND bash ${MMM_DET_SCRIPT} --break-with-fma --work ${CMAKE_CURRENT_BINARY_DIR}/matrix
+          --dump-tool $<TARGET_FILE:mmm-det-dump> --reference-driver $<TARGET_FILE:mmm-det-driver>)
+set_tests_properties(determinism.fma_build_is_caught PROPERTIES LABELS determinism TIMEOUT 600 RUN_SERIAL ON
+  DEPENDS determinism.matrix PASS_REGULAR_EXPRESSION "FMA build: [1-9][0-9]* of [0-9]+ scenes changed"
+  SKIP_REGULAR_EXPRESSION "FMA build: skipped")

@@ -1,0 +1,40 @@
+#pragma once
+// Host side of the determinism matrix: turns scenes loaded by the normal code (loaders, the
+// CLI's scene core) into scene dumps with reference hashes. Links mmm_cli; the driver does not.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scene.hpp"
+#include "scene_dump.hpp"
+
+namespace mmm::determinism {
+
+struct HostResult {
+    SceneDump dump;
+    std::vector<loaders::Diagnostic> diagnostics;
+    bool ok() const { return !loaders::has_errors(diagnostics) && !dump.name.empty(); }
+};
+
+/// Shrinks spec's image so neither side exceeds `max_side` (0 = no limit), keeping the aspect
+/// ratio as far as whole pixels allow.
+void limit_size(cli::SceneSpec& spec, int max_side);
+
+/// The scene drawn exactly as `mmm render` draws it (load_assets, prepare_frame from A to B, or
+/// A to A), as a lerp dump. The reference hashes come from the scene core's own render.
+[[nodiscard]] HostResult dump_from_spec(const cli::SceneSpec& spec, const std::string& name);
+
+/// A blend-shape scene: spec.mesh_a is the base, `targets` full meshes with its layout.
+/// The reference hashes come from rendering the loaded (not yet serialised) scene.
+[[nodiscard]] HostResult dump_blend_shapes(const cli::SceneSpec& spec, const std::vector<std::filesystem::path>& targets,
+                                           const std::vector<float>& weights, const std::string& name);
+
+/// A scene file (tools/mmm/SCENE.md); golden/<name>/scene.json is named <name>.
+[[nodiscard]] HostResult dump_scene_file(const std::filesystem::path& file, int max_side);
+
+/// The matrix's own scenes, with their files under `data` (tests/data/determinism):
+/// a Khronos blend-shape cube, a Khronos cube morph at t = 0.5, and Spot, textured, under
+/// three kinds of lights with separate specular.
+[[nodiscard]] std::vector<HostResult> dump_builtin_scenes(const std::filesystem::path& data, int max_side);
+
+}  // namespace mmm::determinism
