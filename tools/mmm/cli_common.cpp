@@ -1,0 +1,279 @@
+// Argument parsing, diagnostics printing and the render flags shared by the subcommands.
+#include "cli_common.hpp"
+
+#include <unistd.h>
+
+#include <charconv>
+#include <cmath>
+#include <initializer_list>
+#include <utility>
+
+#include "commands.hpp"
+
+namespace mmm::cli {
+
+int usage_error(const CLI::App& app, const std::string& message) {
+    std::string name = app.get_name();  // "mmm render"
+    if (name.rfind("mmm ", 0) == 0) name.erase(0, 4);
+    std::fprintf(stderr, "mmm %s: error: %s\nrun 'mmm %s --help' for usage\n", name.c_str(), message.c_str(),
+                 name.c_str());
+    return k_exit_usage;
+}
+
+int parse_arguments(CLI::App& app, int argc, char** argv) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::fputs(app.help().c_str(), stdout);
+        return k_exit_ok;
+    } catch (const CLI::ParseError& e) {
+        return usage_error(app, e.what());
+    }
+    return -1;
+}
+
+void print_diagnostics(const std::vector<loaders::Diagnostic>& diagnostics) {
+    for (const loaders::Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", loaders::format_diagnostic(d).c_str());
+}
+
+void print_file_error(const std::string& file, const std::string& message) {
+    std::fprintf(stderr, "%s: error: %s\n", file.c_str(), message.c_str());
+}
+
+bool parse_floats(std::string_view text, std::size_t n, float* out, std::string& error) {
+    std::size_t count = 0;
+    const char* p = text.data();
+    const char* end = text.data() + text.size();
+    for (;;) {
+        float value = 0.0f;
+        const auto [next, ec] = std::from_chars(p, end, value);
+        if (ec != std::errc() || !std::isfinite(value) || count == n) break;
+        out[count++] = value;
+        p = next;
+        if (p == end) {
+            if (count == n) return true;
+            break;
+        }
+        if (*p != ',') break;
+        ++p;
+    }
+    error = n == 1 ? "expected a number, got '" + std::string(text) + "'"
+                   : "expected " + std::to_string(n) + " comma-separated numbers, got '" + std::string(text) + "'";
+    return false;
+}
+
+bool parse_size(std::string_view text, int& width, int& height, std::string& error) {
+    const std::size_t x = text.find('x');
+    int w = 0, h = 0;
+    const char* end = text.data() + text.size();
+    bool ok = x != std::string_view::npos;
+    if (ok) {
+        const auto rw = std::from_chars(text.data(), text.data() + x, w);
+        const auto rh = std::from_chars(text.data() + x + 1, end, h);
+        ok = rw.ec == std::errc() && rw.ptr == text.data() + x && rh.ec == std::errc() && rh.ptr == end;
+    }
+    if (!ok || w < 1 || h < 1 || w > 16384 || h > 16384) {
+        error = "expected WIDTHxHEIGHT with each 1 to 16384, got '" + std::string(text) + "'";
+        return false;
+    }
+    width = w;
+    height = h;
+    return true;
+}
+
+// ---- RenderFlags ----------------------------------------------------------------------------
+
+void RenderFlags::add_to(CLI::App& app, bool with_t) {
+    app.add_option("--scene", scene_path, "scene file (JSON, see tools/mmm/SCENE.md); flags override its keys");
+    if (with_t) app.add_option("--t", t_, "morph factor: 0 = A, 1 = B (default 0)");
+    app.add_option("--blend", blend_, "texture dissolve: 0 = texture0, 1 = texture1 (default: follows t)");
+    app.add_option("--size", size_, "image size WxH (default 512x512)");
+    app.add_option("--eye", eye_, "camera position x,y,z (default: frame A's bounding sphere)");
+    app.add_option("--target", target_, "point looked at x,y,z (default: the bounding sphere's centre)");
+    app.add_option("--up", up_, "up vector x,y,z (default 0,1,0)");
+    app.add_option("--frame-from", frame_from_, "without --eye: direction to look from (default 0,0,1)");
+    app.add_option("--fovy", fovy_, "vertical field of view in degrees (default 45)");
+    app.add_option("--near", near_, "near plane distance");
+    app.add_option("--far", far_, "far plane distance");
+    app.add_option("--light", lights_, "white directional light towards x,y,z, world space (repeatable)")
+        ->allow_extra_args(false);
+    app.add_option("--texture0", texture0_, "texture for unit 0 (default: A's map_Kd)");
+    app.add_option("--texture1", texture1_, "texture for unit 1 (default: B's map_Kd)");
+    app.add_option("--filter", filter_, "texture filter: nearest, bilinear (default), trilinear");
+    app.add_option("--wrap", wrap_, "texture wrap: repeat (default), clamp_to_edge, mirrored_repeat");
+    app.add_option("--background", background_, "background r,g,b[,a], 0..1 (default 0,0,0,1)");
+    app.add_option("--threads", threads_, "threads, 0 = all cores (the pixels never depend on it)");
+    app.add_option("--debug-view", debug_view_,
+                   "none, depth, normals, uv, coverage, overdraw, wireframe, triangle_id");
+    app.add_option("--pixel-type", pixel_type_, "uint8, half or float (default: float for EXR, else uint8)");
+    app.add_flag("--depth", depth_, "also write depth as a Z channel (EXR; the default for EXR)");
+    app.add_flag("--cull", cull_, "cull back faces");
+    app.add_flag("--two-sided", two_sided_, "two-sided lighting (GL_LIGHT_MODEL_TWO_SIDE)");
+    app.add_flag("--local-viewer", local_viewer_, "GL_LIGHT_MODEL_LOCAL_VIEWER");
+    app.add_flag("--separate-specular", separate_specular_, "GL_SEPARATE_SPECULAR_COLOR");
+    app.add_flag("--color-material", color_material_, "vertex colors replace ambient and diffuse");
+    app.add_flag("--no-lighting", no_lighting_, "draw vertex colors (or white) unlit");
+    app.add_flag("--no-morph-texcoords", no_morph_texcoords_, "keep A's texcoords (pure texture dissolve)");
+}
+
+float float_flag(const char* flag, const std::string& text, float lo, float hi) {
+    float v = 0.0f;
+    std::string error;
+    if (!parse_floats(text, 1, &v, error)) throw UsageError{std::string(flag) + ": " + error};
+    if (!(v >= lo && v <= hi)) {
+        char range[96];
+        std::snprintf(range, sizeof range, "must be between %g and %g", static_cast<double>(lo), static_cast<double>(hi));
+        throw UsageError{std::string(flag) + ": " + range + ", got '" + text + "'"};
+    }
+    return v;
+}
+
+int int_flag(const char* flag, const std::string& text, int lo, int hi) {
+    int v = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi) {
+        throw UsageError{std::string(flag) + ": expected a whole number from " + std::to_string(lo) + " to " +
+                         std::to_string(hi) + ", got '" + text + "'"};
+    }
+    return v;
+}
+
+namespace {
+
+glm::vec3 three_floats(const char* flag, const std::string& text) {
+    glm::vec3 v(0.0f);
+    std::string error;
+    if (!parse_floats(text, 3, &v.x, error)) throw UsageError{std::string(flag) + ": " + error};
+    return v;
+}
+
+template <typename Enum>
+Enum enum_value(const char* flag, const std::string& text, std::initializer_list<std::pair<const char*, Enum>> names) {
+    std::string expected;
+    for (const auto& [name, value] : names) {
+        if (text == name) return value;
+        expected += (expected.empty() ? "" : ", ") + std::string(name);
+    }
+    throw UsageError{std::string(flag) + ": unknown value '" + text + "' (expected " + expected + ")"};
+}
+
+}  // namespace
+
+void RenderFlags::apply(SceneSpec& spec) const {
+    if (!t_.empty()) spec.t = float_flag("--t", t_, -1e6f, 1e6f);
+    if (!blend_.empty()) spec.blend = float_flag("--blend", blend_, 0.0f, 1.0f);
+    if (!size_.empty()) {
+        std::string error;
+        if (!parse_size(size_, spec.width, spec.height, error)) throw UsageError{"--size: " + error};
+    }
+    if (!eye_.empty()) spec.camera.eye = three_floats("--eye", eye_);
+    if (!target_.empty()) spec.camera.target = three_floats("--target", target_);
+    if (!up_.empty()) spec.camera.up = three_floats("--up", up_);
+    if (!frame_from_.empty()) spec.camera.frame_from = three_floats("--frame-from", frame_from_);
+    if (!fovy_.empty()) spec.camera.fovy_degrees = float_flag("--fovy", fovy_, 0.001f, 179.0f);
+    if (!near_.empty()) spec.camera.z_near = float_flag("--near", near_, 1e-30f, 1e30f);
+    if (!far_.empty()) spec.camera.z_far = float_flag("--far", far_, 1e-30f, 1e30f);
+    if (spec.camera.z_near && spec.camera.z_far && !(*spec.camera.z_near < *spec.camera.z_far)) {
+        throw UsageError{"--far must be greater than --near"};
+    }
+    if (!lights_.empty()) {
+        spec.lights.clear();
+        for (const std::string& text : lights_) {
+            raster::Light light;  // white; w = 0: a direction towards the light, world space
+            light.position = glm::vec4(three_floats("--light", text), 0.0f);
+            light.ambient = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+            light.diffuse = light.specular = glm::vec4(1.0f);
+            spec.lights.push_back(light);
+        }
+    }
+    if (!texture0_.empty()) spec.texture0.path = texture0_;
+    if (!texture1_.empty()) spec.texture1.path = texture1_;
+    if (!filter_.empty()) {
+        spec.texture0.sampler.filter = spec.texture1.sampler.filter = enum_value<raster::Filter>(
+            "--filter", filter_,
+            {{"nearest", raster::Filter::nearest}, {"bilinear", raster::Filter::bilinear},
+             {"trilinear", raster::Filter::trilinear}});
+    }
+    if (!wrap_.empty()) {
+        const raster::Wrap wrap = enum_value<raster::Wrap>(
+            "--wrap", wrap_,
+            {{"repeat", raster::Wrap::repeat}, {"clamp_to_edge", raster::Wrap::clamp_to_edge},
+             {"mirrored_repeat", raster::Wrap::mirrored_repeat}});
+        spec.texture0.sampler.wrap_s = spec.texture0.sampler.wrap_t = wrap;
+        spec.texture1.sampler.wrap_s = spec.texture1.sampler.wrap_t = wrap;
+    }
+    if (!background_.empty()) {
+        glm::vec4 c(0.0f, 0.0f, 0.0f, 1.0f);
+        std::string error;
+        if (!parse_floats(background_, 4, &c.x, error) && !parse_floats(background_, 3, &c.x, error)) {
+            throw UsageError{"--background: expected r,g,b or r,g,b,a, got '" + background_ + "'"};
+        }
+        spec.background = c;
+    }
+    if (!threads_.empty()) spec.threads = int_flag("--threads", threads_, 0, 1024);
+    if (!debug_view_.empty()) {
+        spec.debug_view = enum_value<raster::DebugView>(
+            "--debug-view", debug_view_,
+            {{"none", raster::DebugView::none}, {"depth", raster::DebugView::depth},
+             {"normals", raster::DebugView::normals}, {"uv", raster::DebugView::uv},
+             {"coverage", raster::DebugView::coverage}, {"overdraw", raster::DebugView::overdraw},
+             {"wireframe", raster::DebugView::wireframe}, {"triangle_id", raster::DebugView::triangle_id}});
+    }
+    if (!pixel_type_.empty()) {
+        spec.output.pixel_type = enum_value<loaders::PixelType>(
+            "--pixel-type", pixel_type_,
+            {{"uint8", loaders::PixelType::uint8}, {"half", loaders::PixelType::half},
+             {"float", loaders::PixelType::float32}});
+    }
+    if (depth_) spec.output.depth = true;
+    if (cull_) spec.cull_back_faces = true;
+    if (two_sided_) spec.two_sided = true;
+    if (local_viewer_) spec.local_viewer = true;
+    if (separate_specular_) spec.color_control = raster::ColorControl::separate_specular;
+    if (color_material_) spec.color_material = true;
+    if (no_lighting_) spec.lighting = false;
+    if (no_morph_texcoords_) spec.morph_texcoords = false;
+}
+
+bool build_spec(const CLI::App& app, const RenderFlags& flags, SceneSpec& spec, int& exit_code) {
+    if (!flags.scene_path.empty()) {
+        SceneSpecResult scene = load_scene_json(flags.scene_path, spec);
+        print_diagnostics(scene.diagnostics);
+        if (!scene.ok()) {
+            exit_code = k_exit_failed;
+            return false;
+        }
+        spec = std::move(scene.spec);
+    }
+    try {
+        flags.apply(spec);
+    } catch (const UsageError& e) {
+        exit_code = usage_error(app, e.message);
+        return false;
+    }
+    return true;
+}
+
+// ---- Progress -------------------------------------------------------------------------------
+
+Progress::Progress(int total, std::FILE* to) : total_(total), to_(to), tty_(isatty(fileno(to)) != 0) {}
+
+void Progress::update(int done, const std::string& what) {
+    if (!tty_) {
+        std::fprintf(to_, "[%d/%d] %s\n", done, total_, what.c_str());
+        return;
+    }
+    constexpr int k_width = 30;
+    const int filled = total_ > 0 ? done * k_width / total_ : k_width;
+    std::string bar(static_cast<std::size_t>(filled), '#');
+    bar.resize(k_width, '.');
+    // \r returns to the line start, \x1b[K clears what a longer previous line left behind.
+    std::fprintf(to_, "\r[%s] %d/%d %s\x1b[K", bar.c_str(), done, total_, what.c_str());
+    std::fflush(to_);
+}
+
+void Progress::finish() {
+    if (tty_) std::fputc('\n', to_);
+}
+
+}  // namespace mmm::cli

@@ -1,0 +1,81 @@
+#pragma once
+// What every subcommand shares: argument parsing with CLI11 (exit 2 + a one-line hint on a usage
+// error), printing diagnostics, parsing "x,y,z" and "WxH" values, the flags of a render (used by
+// render, sequence and demo), and progress output.
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "mmm/loaders/diagnostics.hpp"
+#include "scene.hpp"
+
+namespace mmm::cli {
+
+/// A bad flag value: the message CLI11 would give, so it is reported as a usage error (exit 2).
+struct UsageError {
+    std::string message;
+};
+
+/// Parses argv with `app`. Returns -1 when the command should go on, else the exit code:
+/// 0 after --help (printed to stdout), 2 after a usage error (printed to stderr as
+/// "mmm NAME: error: WHAT" and one hint line).
+int parse_arguments(CLI::App& app, int argc, char** argv);
+
+/// Prints "mmm NAME: error: MESSAGE" and the hint line to stderr; returns 2.
+int usage_error(const CLI::App& app, const std::string& message);
+
+/// Prints each diagnostic on its own line to stderr (loaders::format_diagnostic).
+void print_diagnostics(const std::vector<loaders::Diagnostic>& diagnostics);
+
+/// Prints "FILE: error: MESSAGE" to stderr (an output that could not be written, ...).
+void print_file_error(const std::string& file, const std::string& message);
+
+/// "x,y,z" → numbers; exactly `n` finite floats separated by commas, no spaces needed.
+/// Returns false (and sets `error`) when the text is not that.
+bool parse_floats(std::string_view text, std::size_t n, float* out, std::string& error);
+
+/// "WxH" → width, height in 1..16384.
+bool parse_size(std::string_view text, int& width, int& height, std::string& error);
+
+/// A flag's single number in lo..hi; throws UsageError naming the flag otherwise.
+float float_flag(const char* flag, const std::string& text, float lo, float hi);
+int int_flag(const char* flag, const std::string& text, int lo, int hi);
+
+/// The flags shared by `render`, `sequence` and `demo`: every SceneSpec field. Registered on an
+/// app; after parsing, apply() writes the given ones (and only those) over a spec, which is how
+/// flags override a --scene file.
+class RenderFlags {
+public:
+    void add_to(CLI::App& app, bool with_t = true);
+    /// Throws UsageError for a malformed value.
+    void apply(SceneSpec& spec) const;
+    std::string scene_path;  ///< --scene
+private:
+    std::string t_, size_, eye_, target_, up_, fovy_, near_, far_, frame_from_;
+    std::vector<std::string> lights_;
+    std::string texture0_, texture1_, blend_, background_, threads_, filter_, wrap_, debug_view_, pixel_type_;
+    bool cull_ = false, two_sided_ = false, local_viewer_ = false, separate_specular_ = false;
+    bool color_material_ = false, no_lighting_ = false, no_morph_texcoords_ = false, depth_ = false;
+};
+
+/// Builds the spec of a render: defaults, then --scene (if given), then the flags.
+/// Returns false after printing the problems (exit code in `exit_code`: 1 for a bad scene file,
+/// 2 for a bad flag).
+bool build_spec(const CLI::App& app, const RenderFlags& flags, SceneSpec& spec, int& exit_code);
+
+/// A one-line progress display: a bar redrawn in place on a terminal, plain lines otherwise.
+class Progress {
+public:
+    Progress(int total, std::FILE* to = stdout);
+    void update(int done, const std::string& what);
+    void finish();
+private:
+    int total_;
+    std::FILE* to_;
+    bool tty_;
+};
+
+}  // namespace mmm::cli

@@ -1,0 +1,73 @@
+// `mmm info [--json] FILE.obj`: counts and diagnostics of one OBJ file.
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "mmm/loaders/obj.hpp"
+
+namespace mmm::cli {
+
+namespace {
+
+/// One object with fixed keys, in a fixed order (scripts and tests compare it as text).
+nlohmann::ordered_json info_json(const loaders::Mesh& mesh, const std::vector<loaders::Diagnostic>& diagnostics) {
+    nlohmann::ordered_json j;
+    j["positions"] = mesh.position_count;
+    j["texcoords"] = mesh.texcoord_count;
+    j["normals"] = mesh.normal_count;
+    j["vertices"] = mesh.vertex_count();
+    j["triangles"] = mesh.triangle_count();
+    j["materials"] = mesh.materials.size();
+    j["groups"] = mesh.groups.size();
+    j["has_colors"] = !mesh.colors.empty();
+    j["warnings"] = nlohmann::ordered_json::array();
+    for (const loaders::Diagnostic& d : diagnostics) {
+        if (d.severity != loaders::Severity::warning) continue;
+        j["warnings"].push_back({{"file", d.where.file}, {"line", d.where.line}, {"message", d.message}});
+    }
+    return j;
+}
+
+void print_text(const std::string& path, const loaders::Mesh& mesh, std::size_t warnings) {
+    std::printf("%s\n", path.c_str());
+    std::printf("  positions  %zu\n", mesh.position_count);
+    std::printf("  texcoords  %zu\n", mesh.texcoord_count);
+    std::printf("  normals    %zu%s\n", mesh.normal_count, mesh.normals_generated ? " (normals generated)" : "");
+    std::printf("  vertices   %zu (one per distinct v/vt/vn)\n", mesh.vertex_count());
+    std::printf("  triangles  %zu\n", mesh.triangle_count());
+    std::printf("  materials  %zu\n", mesh.materials.size());
+    std::printf("  groups     %zu\n", mesh.groups.size());
+    std::printf("  colors     %s\n", mesh.colors.empty() ? "no" : "yes");
+    std::printf("  warnings   %zu\n", warnings);
+}
+
+}  // namespace
+
+int cmd_info(int argc, char** argv) {
+    CLI::App app{"Counts and diagnostics of an OBJ file (and the MTL files it names). Diagnostics go to\n"
+                 "stderr as FILE:LINE:COL: error: MESSAGE; the exit code is 1 when there are errors.",
+                 "mmm info"};
+    std::string path;
+    bool as_json = false;
+    app.add_option("FILE", path, "OBJ file")->required();
+    app.add_flag("--json", as_json, "print one JSON object (positions, texcoords, normals, vertices, triangles, "
+                                    "materials, groups, has_colors, warnings)");
+    if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
+
+    const loaders::ObjResult result = loaders::read_obj(path);
+    print_diagnostics(result.diagnostics);
+    if (!result.ok()) return k_exit_failed;
+    if (as_json) {
+        std::printf("%s\n", info_json(result.mesh, result.diagnostics).dump(2).c_str());
+    } else {
+        std::size_t warnings = 0;
+        for (const loaders::Diagnostic& d : result.diagnostics) warnings += d.severity == loaders::Severity::warning;
+        print_text(path, result.mesh, warnings);
+    }
+    return k_exit_ok;
+}
+
+}  // namespace mmm::cli

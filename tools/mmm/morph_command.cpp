@@ -1,0 +1,85 @@
+// `mmm morph A.obj B.obj --t T -o OUT.obj`: the morphed, triangulated mesh as OBJ text.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <system_error>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "mmm/loaders/image.hpp"
+#include "mmm/loaders/obj.hpp"
+#include "mmm/morph/morph.hpp"
+#include "scene.hpp"
+
+namespace mmm::cli {
+
+namespace {
+
+/// The mtllib line for the output: A's MTL file, relative to the folder OUT is written to, so
+/// the written OBJ finds A's materials (and through them the textures).
+std::string mtllib_for(const loaders::Mesh& a, const std::filesystem::path& output) {
+    if (a.materials.empty() || a.materials[0].defined_at.file.empty()) return {};
+    const std::filesystem::path mtl = a.materials[0].defined_at.file;
+    std::filesystem::path folder = output.parent_path();
+    if (folder.empty()) folder = ".";
+    std::error_code ec;
+    const std::filesystem::path relative = std::filesystem::relative(mtl, folder, ec);
+    if (ec || relative.empty()) return std::filesystem::absolute(mtl, ec).generic_string();
+    return relative.generic_string();
+}
+
+}  // namespace
+
+int cmd_morph(int argc, char** argv) {
+    CLI::App app{"Write the mesh morphed from A.obj towards B.obj at --t as a triangulated OBJ. Floats\n"
+                 "are printed shortest-round-trip: reading OUT.obj back gives the same float bits.",
+                 "mmm morph"};
+    std::string path_a, path_b, output, t_text;
+    bool no_morph_texcoords = false, quiet = false;
+    app.add_option("A", path_a, "first mesh (t = 0)")->required();
+    app.add_option("B", path_b, "second mesh (t = 1), same face list as A")->required();
+    app.add_option("--t", t_text, "morph factor: 0 = A, 1 = B")->required();
+    app.add_option("-o,--output", output, "output OBJ file")->required();
+    app.add_flag("--no-morph-texcoords", no_morph_texcoords, "keep A's texcoords");
+    app.add_flag("-q,--quiet", quiet, "print nothing on success");
+    if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
+    float t = 0.0f;
+    try {
+        t = float_flag("--t", t_text, -1e6f, 1e6f);
+    } catch (const UsageError& e) {
+        return usage_error(app, e.message);
+    }
+
+    loaders::ObjResult a = loaders::read_obj(path_a);
+    loaders::ObjResult b = loaders::read_obj(path_b);
+    print_diagnostics(a.diagnostics);
+    print_diagnostics(b.diagnostics);
+    if (!a.ok() || !b.ok()) return k_exit_failed;
+    const morph::Frame frame_a = frame_from_mesh(a.mesh);
+    const morph::Frame frame_b = frame_from_mesh(b.mesh);
+    if (const std::string problem = morph::check_compatible(frame_a, frame_b, path_a, path_b); !problem.empty()) {
+        print_file_error(path_b, "cannot morph: " + problem);
+        return k_exit_failed;
+    }
+    morph::MorphOptions options;
+    options.morph_texcoords = !no_morph_texcoords;
+    morph::Frame morphed = morph::morph(frame_a, frame_b, t, options);
+
+    loaders::Mesh out = std::move(a.mesh);  // A's materials, groups and face list
+    out.positions = std::move(morphed.positions);
+    out.normals = std::move(morphed.normals);
+    out.texcoords = std::move(morphed.texcoords);
+    out.colors = std::move(morphed.colors);
+    const std::string text = loaders::format_obj(out, mtllib_for(out, output));
+    if (const std::string error = loaders::write_file_atomically(output, text); !error.empty()) {
+        print_file_error(output, error);
+        return k_exit_failed;
+    }
+    if (!quiet) {
+        std::printf("wrote %s (%zu vertices, %zu triangles)\n", output.c_str(), out.vertex_count(),
+                    out.triangle_count());
+    }
+    return k_exit_ok;
+}
+
+}  // namespace mmm::cli

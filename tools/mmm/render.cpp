@@ -1,0 +1,48 @@
+// `mmm render A.obj [B.obj] -o OUT`: one image of the morph at t.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "scene.hpp"
+
+namespace mmm::cli {
+
+int cmd_render(int argc, char** argv) {
+    CLI::App app{"Render A.obj (morphed towards B.obj at --t) to an image. OUT's extension picks the\n"
+                 "format (PNG, EXR with depth, TIFF, ...). Every flag overrides the --scene key it names.",
+                 "mmm render"};
+    std::string path_a, path_b;
+    std::string output;
+    bool quiet = false;
+    RenderFlags flags;
+    app.add_option("A", path_a, "mesh to draw (t = 0); may come from --scene instead");
+    app.add_option("B", path_b, "mesh to morph towards (t = 1), same face list as A");
+    app.add_option("-o,--output", output, "output image (default: the scene's output)");
+    app.add_flag("-q,--quiet", quiet, "print nothing on success");
+    flags.add_to(app);
+    if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
+
+    SceneSpec spec;
+    int exit_code = k_exit_ok;
+    if (!build_spec(app, flags, spec, exit_code)) return exit_code;
+    if (!path_a.empty()) spec.mesh_a = path_a;
+    if (!path_b.empty()) spec.mesh_b = path_b;
+    if (!output.empty()) spec.output.path = output;
+    if (spec.mesh_a.empty()) return usage_error(app, "no mesh given (A.obj, or mesh_a in --scene)");
+    if (spec.output.path.empty()) return usage_error(app, "no output given (-o OUT, or output in --scene)");
+
+    const PreparedScene prepared = prepare_scene(spec);
+    print_diagnostics(prepared.diagnostics);
+    if (!prepared.ok()) return k_exit_failed;
+    const raster::Framebuffer fb = render_scene(prepared, spec.threads);
+    if (const std::string error = write_framebuffer(spec.output.path, fb, spec.output); !error.empty()) {
+        print_file_error(spec.output.path.string(), error);
+        return k_exit_failed;
+    }
+    if (!quiet) std::printf("wrote %s (%dx%d)\n", spec.output.path.string().c_str(), fb.width, fb.height);
+    return k_exit_ok;
+}
+
+}  // namespace mmm::cli

@@ -1,0 +1,380 @@
+// SceneSpec → pixels: loading the meshes and textures, morphing, framing the camera, drawing
+// and writing. The JSON side is in scene_json.cpp.
+#include "scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <system_error>
+
+#include <glm/geometric.hpp>
+
+namespace mmm::cli {
+
+namespace {
+
+loaders::Diagnostic make_error(loaders::DiagCode code, const std::string& file, std::string message) {
+    loaders::Diagnostic d;
+    d.severity = loaders::Severity::error;
+    d.code = code;
+    d.where.file = file;
+    d.message = std::move(message);
+    return d;
+}
+
+loaders::Diagnostic make_warning(loaders::DiagCode code, const std::string& file, std::string message) {
+    loaders::Diagnostic d = make_error(code, file, std::move(message));
+    d.severity = loaders::Severity::warning;
+    return d;
+}
+
+void append(std::vector<loaders::Diagnostic>& to, const std::vector<loaders::Diagnostic>& from) {
+    to.insert(to.end(), from.begin(), from.end());
+}
+
+bool file_exists(const std::filesystem::path& path) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(path, ec);
+}
+
+raster::Texture texture_from_image(const loaders::Image& image) {
+    raster::Texture texture;
+    texture.width = image.width;
+    texture.height = image.height;
+    texture.texels.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
+    for (std::size_t i = 0; i < texture.texels.size(); ++i) {
+        const float* p = &image.rgba[i * 4];
+        texture.texels[i] = glm::vec4(p[0], p[1], p[2], p[3]);
+    }
+    return texture;
+}
+
+/// Loads each texture file once and hands out its index in Scene::textures. A missing file named
+/// by an MTL is a warning and becomes a 1×1 white texture (what GL_MODULATE with "no texture"
+/// looks like); a missing file the user named explicitly is an error.
+class TextureTable {
+public:
+    TextureTable(raster::Scene& scene, std::vector<loaders::Diagnostic>& diagnostics, bool mipmaps)
+        : scene_(scene), diagnostics_(diagnostics), mipmaps_(mipmaps) {}
+
+    int index_of(const std::filesystem::path& path, bool named_by_user, const std::string& named_in) {
+        const std::string key = path.generic_string();
+        if (auto it = indices_.find(key); it != indices_.end()) return it->second;
+        const int index = load(path, named_by_user, named_in);
+        indices_.emplace(key, index);
+        return index;
+    }
+
+private:
+    raster::Scene& scene_;
+    std::vector<loaders::Diagnostic>& diagnostics_;
+    bool mipmaps_;
+    std::map<std::string, int> indices_;
+    int white_ = -1;
+
+    int add(raster::Texture texture) {
+        if (mipmaps_) raster::prepare_mipmaps(texture);
+        scene_.textures.push_back(std::move(texture));
+        return static_cast<int>(scene_.textures.size()) - 1;
+    }
+
+    int white() {
+        if (white_ < 0) {
+            raster::Texture texture;
+            texture.width = texture.height = 1;
+            texture.texels.assign(1, glm::vec4(1.0f));
+            white_ = add(std::move(texture));
+        }
+        return white_;
+    }
+
+    int load(const std::filesystem::path& path, bool named_by_user, const std::string& named_in) {
+        if (!file_exists(path)) {
+            if (named_by_user) {
+                diagnostics_.push_back(make_error(loaders::DiagCode::file_unreadable, path.string(),
+                                                  "cannot open texture file"));
+                return -1;
+            }
+            if (!already_warned(path)) {
+                diagnostics_.push_back(make_warning(loaders::DiagCode::texture_missing, named_in,
+                                                    "texture '" + path.string() + "' not found: sampled as white"));
+            }
+            return white();
+        }
+        loaders::ImageResult image = loaders::read_image(path);
+        append(diagnostics_, image.diagnostics);
+        if (!image.ok()) return -1;
+        return add(texture_from_image(image.image));
+    }
+
+    /// The OBJ loader may already have reported the missing map_Kd; say it once.
+    bool already_warned(const std::filesystem::path& path) const {
+        const std::string name = path.filename().string();
+        return std::any_of(diagnostics_.begin(), diagnostics_.end(), [&](const loaders::Diagnostic& d) {
+            return d.code == loaders::DiagCode::texture_missing && d.message.find(name) != std::string::npos;
+        });
+    }
+};
+
+bool override_applies(const MaterialOverride& o, const std::string& material_name) {
+    return o.name.empty() || o.name == material_name;
+}
+
+void apply_overrides(const std::vector<MaterialOverride>& overrides, const std::string& name, raster::Material& m) {
+    for (const MaterialOverride& o : overrides) {
+        if (!override_applies(o, name)) continue;
+        if (o.ambient) m.ambient = *o.ambient;
+        if (o.diffuse) m.diffuse = *o.diffuse;
+        if (o.specular) m.specular = *o.specular;
+        if (o.emission) m.emission = *o.emission;
+        if (o.shininess) m.shininess = *o.shininess;
+    }
+}
+
+bool needs_sampler_mipmaps(const SceneSpec& spec) {
+    return spec.texture0.sampler.filter == raster::Filter::trilinear ||
+           spec.texture1.sampler.filter == raster::Filter::trilinear;
+}
+
+/// Materials of A with their textures: texture0 = A's map_Kd, texture1 = map_Kd of B's material
+/// with the same index (falling back to texture0, so a pair where only A is textured does not
+/// dissolve into nothing); --texture0/--texture1 replace them for every material.
+void convert_materials(const SceneSpec& spec, const loaders::Mesh& a, const loaders::Mesh* b, SceneAssets& out) {
+    TextureTable textures(out.scene, out.diagnostics, needs_sampler_mipmaps(spec));
+    const std::string a_name = spec.mesh_a.string();
+    auto unit_textures = [&](const loaders::Material* ma, const loaders::Material* mb, raster::Material& m) {
+        std::optional<std::filesystem::path> t0 = spec.texture0.path;
+        if (!t0 && ma && !ma->map_Kd.empty()) t0 = ma->map_Kd.path;
+        std::optional<std::filesystem::path> t1 = spec.texture1.path;
+        if (!t1 && mb && !mb->map_Kd.empty()) t1 = mb->map_Kd.path;
+        if (!t1) t1 = t0;
+        if (t0) m.texture0 = textures.index_of(*t0, spec.texture0.path.has_value(), a_name);
+        if (t1) m.texture1 = textures.index_of(*t1, spec.texture1.path.has_value(),
+                                               b && !spec.texture1.path ? spec.mesh_b.string() : a_name);
+    };
+    for (std::size_t i = 0; i < a.materials.size(); ++i) {
+        const loaders::Material* mb = (b && i < b->materials.size()) ? &b->materials[i] : nullptr;
+        raster::Material m = material_from_mtl(a.materials[i]);
+        unit_textures(&a.materials[i], mb, m);
+        apply_overrides(spec.material_overrides, a.materials[i].name, m);
+        out.scene.materials.push_back(m);
+    }
+    // Faces without usemtl draw with GL's default material. They get an explicit copy only when
+    // something changes it (a texture override, or an override for every material).
+    const bool has_default_faces =
+        std::find(out.triangle_material.begin(), out.triangle_material.end(), -1) != out.triangle_material.end();
+    const bool default_changed =
+        spec.texture0.path || spec.texture1.path ||
+        std::any_of(spec.material_overrides.begin(), spec.material_overrides.end(),
+                    [](const MaterialOverride& o) { return o.name.empty(); });
+    if (has_default_faces && default_changed) {
+        raster::Material m;
+        unit_textures(nullptr, nullptr, m);
+        apply_overrides(spec.material_overrides, std::string(), m);
+        out.scene.materials.push_back(m);
+        const auto index = static_cast<std::int32_t>(out.scene.materials.size() - 1);
+        std::replace(out.triangle_material.begin(), out.triangle_material.end(), std::int32_t{-1}, index);
+    }
+}
+
+void fill_lights(const SceneSpec& spec, raster::Scene& scene) {
+    scene.lights = spec.lights;
+    if (scene.lights.empty()) {
+        // GL_LIGHT0's defaults (GL 1.5 table 2.10): white diffuse and specular, position
+        // (0, 0, 1, 0) in eye coordinates, i.e. a directional light shining from the viewer.
+        raster::Light light0;
+        light0.position = glm::vec4(0.0f, 0.0f, 1.0f, 0.0f);
+        light0.eye_space = true;
+        scene.lights.push_back(light0);
+    }
+}
+
+void fill_scene_options(const SceneSpec& spec, raster::Scene& scene) {
+    scene.width = spec.width;
+    scene.height = spec.height;
+    scene.background = spec.background;
+    scene.global_ambient = spec.global_ambient;
+    scene.lighting = spec.lighting;
+    scene.local_viewer = spec.local_viewer;
+    scene.two_sided = spec.two_sided;
+    scene.color_control = spec.color_control;
+    scene.color_material = spec.color_material;
+    scene.sampler0 = spec.texture0.sampler;
+    scene.sampler1 = spec.texture1.sampler;
+    scene.blend = spec.effective_blend();
+    scene.cull_back_faces = spec.cull_back_faces;
+    scene.debug_view = spec.debug_view;
+}
+
+std::string lower_extension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+}  // namespace
+
+morph::Frame frame_from_mesh(const loaders::Mesh& mesh) {
+    morph::Frame frame;
+    frame.positions = mesh.positions;
+    frame.normals = mesh.normals;
+    frame.texcoords = mesh.texcoords;
+    frame.colors = mesh.colors;
+    frame.indices = mesh.indices;
+    return frame;
+}
+
+raster::Material material_from_mtl(const loaders::Material& m) {
+    raster::Material out;
+    out.ambient = glm::vec4(m.ambient, 1.0f);
+    // GL takes the fragment's alpha from the diffuse alpha (§2.14.1); MTL's d is that alpha.
+    out.diffuse = glm::vec4(m.diffuse, m.dissolve);
+    out.specular = glm::vec4(m.specular, 1.0f);
+    out.emission = glm::vec4(m.emission, 1.0f);
+    out.shininess = raster::shininess_from_ns(m.shininess);
+    return out;
+}
+
+BoundingSphere bounding_sphere(const std::vector<glm::vec3>& positions) {
+    BoundingSphere sphere;
+    if (positions.empty()) return sphere;
+    glm::vec3 lo = positions[0], hi = positions[0];
+    for (const glm::vec3& p : positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    sphere.centre = (lo + hi) * 0.5f;
+    float max_d2 = 0.0f;
+    for (const glm::vec3& p : positions) {
+        const glm::vec3 d = p - sphere.centre;
+        max_d2 = std::max(max_d2, glm::dot(d, d));
+    }
+    const float radius = std::sqrt(max_d2);
+    sphere.radius = (radius > 0.0f && std::isfinite(radius)) ? radius : 1.0f;
+    return sphere;
+}
+
+raster::Camera frame_camera(const CameraSpec& spec, glm::vec3 centre, float radius, float aspect) {
+    raster::Camera camera;
+    camera.up = spec.up;
+    camera.fovy_degrees = spec.fovy_degrees;
+    camera.target = spec.target.value_or(centre);
+    if (spec.eye) {
+        camera.eye = *spec.eye;
+        camera.z_near = spec.z_near.value_or(0.1f);
+        camera.z_far = spec.z_far.value_or(100.0f);
+        return camera;
+    }
+    // A sphere of radius r seen under a half-angle a touches the view cone at distance
+    // d = r / sin(a). projection_matrix gives cot(a) exactly as the renderer uses it (column 1
+    // row 1 is f = cot(fovy/2), column 0 row 0 is f / aspect); 1/sin = sqrt(1 + cot²).
+    const glm::mat4 projection = raster::projection_matrix(camera, aspect);
+    const float cot = std::max(projection[0][0], projection[1][1]);
+    const float distance = radius * std::sqrt(1.0f + cot * cot) * 1.05f;
+    glm::vec3 direction = spec.frame_from;
+    if (glm::dot(direction, direction) == 0.0f) direction = glm::vec3(0.0f, 0.0f, 1.0f);
+    camera.eye = camera.target + glm::normalize(direction) * distance;
+    // The sphere lies between d - r and d + r; keep some room so clipping never cuts the mesh.
+    camera.z_near = spec.z_near.value_or((distance - radius) * 0.5f);
+    camera.z_far = spec.z_far.value_or((distance + radius) * 2.0f);
+    return camera;
+}
+
+SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem::path>& extra_keys) {
+    SceneAssets out;
+    std::vector<std::filesystem::path> paths{spec.mesh_a};
+    if (!spec.mesh_b.empty()) paths.push_back(spec.mesh_b);
+    paths.insert(paths.end(), extra_keys.begin(), extra_keys.end());
+
+    std::vector<loaders::Mesh> meshes;
+    for (const std::filesystem::path& path : paths) {
+        loaders::ObjResult result = loaders::read_obj(path);
+        append(out.diagnostics, result.diagnostics);
+        meshes.push_back(std::move(result.mesh));
+        out.key_names.push_back(path.string());
+    }
+    if (!out.ok()) return out;
+
+    for (const loaders::Mesh& mesh : meshes) out.keys.push_back(frame_from_mesh(mesh));
+    for (std::size_t i = 1; i < out.keys.size(); ++i) {
+        std::string problem = morph::check_compatible(out.keys[0], out.keys[i], out.key_names[0], out.key_names[i]);
+        if (!problem.empty()) {
+            out.diagnostics.push_back(make_error(loaders::DiagCode::malformed_statement, out.key_names[i],
+                                                 "cannot morph: " + problem));
+        }
+    }
+    if (!out.ok()) return out;
+
+    out.triangle_material = meshes[0].triangle_material;
+    convert_materials(spec, meshes[0], meshes.size() > 1 ? &meshes[1] : nullptr, out);
+    fill_scene_options(spec, out.scene);
+    fill_lights(spec, out.scene);
+    const BoundingSphere sphere = bounding_sphere(out.keys[0].positions);
+    const float aspect = static_cast<float>(spec.width) / static_cast<float>(spec.height);
+    out.scene.camera = frame_camera(spec.camera, sphere.centre, sphere.radius, aspect);
+    return out;
+}
+
+raster::DrawMesh PreparedScene::mesh() const {
+    raster::DrawMesh m;
+    m.positions = frame.positions;
+    m.normals = frame.normals;
+    m.texcoords = frame.texcoords;
+    m.colors = frame.colors;
+    m.indices = frame.indices;
+    m.triangle_material = triangle_material;
+    return m;
+}
+
+PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, std::size_t from, std::size_t to,
+                            float t, float blend) {
+    PreparedScene prepared;
+    prepared.scene = assets.scene;
+    prepared.scene.blend = blend;
+    prepared.diagnostics = assets.diagnostics;
+    prepared.triangle_material = assets.triangle_material;
+    // Always through morph(), even for a single mesh (a→a), so `render A.obj` and
+    // `render A.obj B.obj --t 0` draw the very same arrays (normals renormalised the same way).
+    morph::MorphOptions options;
+    options.morph_texcoords = spec.morph_texcoords;
+    prepared.frame = morph::morph(assets.keys[from], assets.keys[to], t, options);
+    return prepared;
+}
+
+PreparedScene prepare_scene(const SceneSpec& spec) {
+    SceneAssets assets = load_assets(spec);
+    if (!assets.ok()) {
+        PreparedScene failed;
+        failed.diagnostics = std::move(assets.diagnostics);
+        return failed;
+    }
+    const std::size_t to = assets.keys.size() > 1 ? 1 : 0;
+    return prepare_frame(assets, spec, 0, to, spec.t, spec.effective_blend());
+}
+
+raster::Framebuffer render_scene(const PreparedScene& prepared, int threads, raster::DrawStats* stats) {
+    raster::Framebuffer fb;
+    raster::DrawOptions options;
+    options.threads = threads;
+    const raster::DrawStats s = raster::render(prepared.mesh(), prepared.scene, options, fb);
+    if (stats) *stats = s;
+    return fb;
+}
+
+std::string write_framebuffer(const std::filesystem::path& path, const raster::Framebuffer& fb,
+                              const OutputSpec& output) {
+    const bool exr = lower_extension(path) == ".exr";
+    loaders::Image image;
+    image.width = fb.width;
+    image.height = fb.height;
+    image.rgba.reserve(fb.color.size() * 4);
+    for (const glm::vec4& c : fb.color) image.rgba.insert(image.rgba.end(), {c.r, c.g, c.b, c.a});
+    loaders::WriteImageOptions options;
+    options.pixel_type = output.pixel_type.value_or(exr ? loaders::PixelType::float32 : loaders::PixelType::uint8);
+    if (output.depth.value_or(exr)) {
+        options.extra_channel = fb.depth;
+    }
+    return loaders::write_image(path, image, options);
+}
+
+}  // namespace mmm::cli

@@ -1,0 +1,178 @@
+#pragma once
+// The scene: every render option in one struct, read from JSON or built from flags, and the
+// steps that turn it into pixels. Shared by `mmm render`, `mmm sequence`, `mmm demo`, the golden
+// suite and the Mesa cross-check, so all of them draw a scene the same way.
+//
+//   SceneSpec ──load_assets──▶ SceneAssets ──prepare_frame(t)──▶ PreparedScene ──render_scene──▶
+//   Framebuffer ──write_framebuffer──▶ file
+//
+// prepare_scene() does the first two steps at spec.t. The format of scene files is documented
+// in tools/mmm/SCENE.md. Nothing here prints; problems come back as loaders::Diagnostic.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "mmm/loaders/diagnostics.hpp"
+#include "mmm/loaders/image.hpp"
+#include "mmm/loaders/obj.hpp"
+#include "mmm/morph/morph.hpp"
+#include "mmm/raster/raster.hpp"
+
+namespace mmm::cli {
+
+/// gluLookAt/gluPerspective parameters; what is not given is chosen by auto-framing.
+struct CameraSpec {
+    /// Not given: frame mesh A's bounding sphere from `frame_from` (see frame_camera).
+    std::optional<glm::vec3> eye;
+    std::optional<glm::vec3> target;      ///< not given: the bounding sphere's centre
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fovy_degrees = 45.0f;
+    std::optional<float> z_near;          ///< not given: from the bounding sphere (or 0.1 with eye)
+    std::optional<float> z_far;           ///< not given: from the bounding sphere (or 100 with eye)
+    glm::vec3 frame_from{0.0f, 0.0f, 1.0f};  ///< auto-framing looks from centre + d * normalize(this)
+};
+
+/// One texture unit: an optional file replacing the materials' map_Kd, and its sampler.
+struct TextureUnitSpec {
+    std::optional<std::filesystem::path> path;
+    raster::Sampler sampler;  ///< bilinear, repeat (the issue's default; no mipmaps)
+};
+
+/// Replaces some fields of the materials named `name` ("" = every material, and the default
+/// material of faces without usemtl). Colours are RGBA; shininess is GL's 0..128.
+struct MaterialOverride {
+    std::string name;
+    std::optional<glm::vec4> ambient, diffuse, specular, emission;
+    std::optional<float> shininess;
+};
+
+struct OutputSpec {
+    std::filesystem::path path;  ///< the extension picks the format (PNG, EXR, TIFF, ...)
+    /// Not given: float32 for EXR (with depth as a "Z" channel), uint8 for everything else.
+    std::optional<loaders::PixelType> pixel_type;
+    std::optional<bool> depth;   ///< write depth as an extra "Z" channel (EXR); default: EXR only
+};
+
+/// Every render option. Member initialisers are the defaults (those of `mmm render`).
+struct SceneSpec {
+    std::filesystem::path mesh_a;
+    std::filesystem::path mesh_b;      ///< empty: draw A alone (no morph)
+    float t = 0.0f;                    ///< morph factor: 0 = A, 1 = B, bit for bit
+    int width = 512;
+    int height = 512;
+    CameraSpec camera;
+    /// Empty: GL_LIGHT0's defaults (white, from the viewer: eye-space direction (0, 0, 1, 0)).
+    std::vector<raster::Light> lights;
+    glm::vec4 global_ambient{0.2f, 0.2f, 0.2f, 1.0f};
+    bool lighting = true;
+    bool local_viewer = false;
+    bool two_sided = false;
+    raster::ColorControl color_control = raster::ColorControl::single_color;
+    bool color_material = false;
+    TextureUnitSpec texture0;          ///< path not given: map_Kd of A's material
+    TextureUnitSpec texture1;          ///< path not given: map_Kd of B's material, else texture0
+    std::optional<float> blend;        ///< GL_INTERPOLATE factor; not given: follows t
+    glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
+    int threads = 0;                   ///< 0 = all cores; the pixels never depend on it
+    bool morph_texcoords = true;
+    bool cull_back_faces = false;
+    raster::DebugView debug_view = raster::DebugView::none;
+    std::vector<MaterialOverride> material_overrides;
+    OutputSpec output;
+
+    float effective_blend() const { return blend.value_or(t); }
+};
+
+struct SceneSpecResult {
+    SceneSpec spec;
+    std::vector<loaders::Diagnostic> diagnostics;
+    bool ok() const { return !loaders::has_errors(diagnostics); }
+};
+
+/// Reads a scene file (format: tools/mmm/SCENE.md). Paths in it are made relative to the
+/// file's folder. Unknown keys and wrong types are errors naming the place and the JSON path,
+/// e.g. `scene.json:7:9: error: lights[1].colour: unknown key`. Keys the file does not set keep
+/// their value from `base`. Top-level keys listed in `ignored_keys` are allowed and skipped (the
+/// golden suite keeps its tolerances next to the scene).
+[[nodiscard]] SceneSpecResult load_scene_json(const std::filesystem::path& path, const SceneSpec& base = {},
+                                              const std::vector<std::string>& ignored_keys = {});
+/// The same for JSON text; `file_name` is used in diagnostics, `base_dir` resolves paths.
+[[nodiscard]] SceneSpecResult parse_scene_json(std::string_view text, const std::string& file_name,
+                                               const std::filesystem::path& base_dir,
+                                               const SceneSpec& base = {},
+                                               const std::vector<std::string>& ignored_keys = {});
+
+/// The loaded meshes, materials and textures of a scene: everything that does not change with t.
+/// `keys` holds A, B (when given), and for keyframe sequences further meshes.
+struct SceneAssets {
+    std::vector<morph::Frame> keys;
+    std::vector<std::string> key_names;          ///< file names, for messages
+    std::vector<std::int32_t> triangle_material; ///< from A; -1 = GL's default material
+    raster::Scene scene;                         ///< everything but the morph-dependent blend
+    std::vector<loaders::Diagnostic> diagnostics;
+    bool ok() const { return !loaders::has_errors(diagnostics); }
+};
+
+/// Loads spec.mesh_a, spec.mesh_b and `extra_keys` (in this order), checks that each key can
+/// be morphed with the first (morph::check_compatible; its message becomes an error), converts
+/// materials (MTL → GL, Ns through raster::shininess_from_ns), loads textures, fills lights and
+/// camera. A missing map_Kd file is a warning and samples as white; a missing --texture file
+/// or an unreadable image is an error.
+[[nodiscard]] SceneAssets load_assets(const SceneSpec& spec,
+                                      const std::vector<std::filesystem::path>& extra_keys = {});
+
+/// A scene ready to draw: the raster scene and the morphed vertex arrays it is drawn with.
+struct PreparedScene {
+    raster::Scene scene;
+    morph::Frame frame;
+    std::vector<std::int32_t> triangle_material;
+    std::vector<loaders::Diagnostic> diagnostics;
+    bool ok() const { return !loaders::has_errors(diagnostics); }
+    /// Spans into `frame` and `triangle_material`: valid while this object lives unchanged.
+    raster::DrawMesh mesh() const;
+};
+
+/// keys[from] → keys[to] at `t` (morph::morph, exact at both ends), with `blend` as the texture
+/// dissolve factor. Precondition: assets.ok(), from and to index assets.keys.
+[[nodiscard]] PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec,
+                                          std::size_t from, std::size_t to, float t, float blend);
+
+/// load_assets + prepare_frame(0, 1 or 0, spec.t, spec.effective_blend()).
+[[nodiscard]] PreparedScene prepare_scene(const SceneSpec& spec);
+
+/// Camera that shows a sphere (centre, radius) whole, looking from centre + d * frame_from with
+/// d = r / sin(fovy / 2) * 1.05. sin comes from cot(fovy/2) = projection_matrix()[1][1] (mmm's own
+/// tan, the same bits everywhere) as 1/sin = sqrt(1 + cot²); the smaller of the horizontal and
+/// vertical field of view is used so the sphere fits both ways. Fields set in `spec` win.
+[[nodiscard]] raster::Camera frame_camera(const CameraSpec& spec, glm::vec3 centre, float radius, float aspect);
+
+/// Centre of the bounding box and the largest distance from it to a position (1 when empty or 0).
+struct BoundingSphere {
+    glm::vec3 centre{0.0f};
+    float radius = 1.0f;
+};
+[[nodiscard]] BoundingSphere bounding_sphere(const std::vector<glm::vec3>& positions);
+
+/// Draws the prepared scene with `threads` (0 = all cores). Same inputs, same bits.
+[[nodiscard]] raster::Framebuffer render_scene(const PreparedScene& prepared, int threads,
+                                               raster::DrawStats* stats = nullptr);
+
+/// Writes the framebuffer through loaders::write_image (temporary file + rename). The format
+/// follows the extension; see OutputSpec for the pixel type and depth defaults.
+/// Returns "" on success, else the error message.
+[[nodiscard]] std::string write_framebuffer(const std::filesystem::path& path, const raster::Framebuffer& fb,
+                                            const OutputSpec& output = {});
+
+/// morph::Frame view of a loaded mesh (the vertex arrays and indices, copied).
+[[nodiscard]] morph::Frame frame_from_mesh(const loaders::Mesh& mesh);
+
+/// GL material from an MTL material (alpha of diffuse = d, Ns mapped to 0..128).
+[[nodiscard]] raster::Material material_from_mtl(const loaders::Material& m);
+
+}  // namespace mmm::cli

@@ -1,0 +1,562 @@
+// Scene files: JSON → SceneSpec, strictly. Every key is known, every value has its type and
+// range checked, and every complaint names the JSON path and the line and column it is on.
+// nlohmann::json does the parsing; it keeps no positions, so JsonLocator re-reads the (already
+// valid) text once and records where each path starts.
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "scene.hpp"
+
+namespace mmm::cli {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr int k_max_depth = 64;                           // scenes nest 4 levels; more is garbage
+constexpr std::uintmax_t k_max_scene_bytes = 16u << 20;   // a scene is a few hundred bytes
+
+struct Position {
+    int line = 0;
+    int column = 0;
+};
+
+/// Walks valid JSON text and records the line/column where each member key or array element
+/// starts, under the same path spelling the errors use: `lights[1].colour`.
+class JsonLocator {
+public:
+    explicit JsonLocator(std::string_view text) : text_(text) {
+        skip_space();
+        value("", 0);
+    }
+    Position find(const std::string& path) const {
+        auto it = positions_.find(path);
+        return it == positions_.end() ? Position{} : it->second;
+    }
+
+private:
+    std::string_view text_;
+    std::size_t pos_ = 0;
+    int line_ = 1;
+    int column_ = 1;
+    std::map<std::string, Position> positions_;
+
+    char peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
+    void advance() {
+        if (pos_ >= text_.size()) return;
+        if (text_[pos_] == '\n') {
+            ++line_;
+            column_ = 1;
+        } else {
+            ++column_;
+        }
+        ++pos_;
+    }
+    void skip_space() {
+        while (peek() == ' ' || peek() == '\t' || peek() == '\n' || peek() == '\r') advance();
+    }
+    std::string string_token() {
+        std::string s;
+        advance();  // opening quote
+        while (pos_ < text_.size() && peek() != '"') {
+            if (peek() == '\\') advance();
+            s += peek();
+            advance();
+        }
+        advance();  // closing quote
+        return s;
+    }
+    void value(const std::string& path, int depth) {
+        skip_space();
+        if (depth > k_max_depth) return;  // refused by check_depth before we get here
+        if (peek() == '{') return object(path, depth);
+        if (peek() == '[') return array(path, depth);
+        if (peek() == '"') {
+            string_token();
+            return;
+        }
+        while (pos_ < text_.size() && std::string_view(",]} \t\r\n").find(peek()) == std::string_view::npos) advance();
+    }
+    void object(const std::string& path, int depth) {
+        advance();
+        for (;;) {
+            skip_space();
+            if (peek() != '"') break;
+            const Position at{line_, column_};
+            const std::string key = path.empty() ? string_token() : path + "." + string_token();
+            positions_.emplace(key, at);
+            skip_space();
+            advance();  // ':'
+            value(key, depth + 1);
+            skip_space();
+            if (peek() != ',') break;
+            advance();
+        }
+        advance();  // '}'
+    }
+    void array(const std::string& path, int depth) {
+        advance();
+        for (std::size_t i = 0;; ++i) {
+            skip_space();
+            if (peek() == ']' || pos_ >= text_.size()) break;
+            const std::string element = path + "[" + std::to_string(i) + "]";
+            positions_.emplace(element, Position{line_, column_});
+            value(element, depth + 1);
+            skip_space();
+            if (peek() != ',') break;
+            advance();
+        }
+        advance();  // ']'
+    }
+};
+
+/// Deepest bracket nesting outside strings; checked before parsing so that no recursive step
+/// (ours or a library's) ever sees absurd depth.
+int max_depth(std::string_view text) {
+    int depth = 0, deepest = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (c == '\\') ++i;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '{' || c == '[') {
+            deepest = std::max(deepest, ++depth);
+        } else if (c == '}' || c == ']') {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
+/// Byte offset → line and column, for nlohmann's parse errors.
+Position position_of_offset(std::string_view text, std::size_t offset) {
+    Position p{1, 1};
+    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++p.line;
+            p.column = 1;
+        } else {
+            ++p.column;
+        }
+    }
+    return p;
+}
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+/// Reads one scene document into a SceneSpec, collecting errors rather than stopping at the first.
+class SceneReader {
+public:
+    SceneReader(std::string_view text, std::string file, std::filesystem::path base_dir,
+                std::vector<loaders::Diagnostic>& diagnostics)
+        : locator_(text), file_(std::move(file)), base_dir_(std::move(base_dir)), diagnostics_(diagnostics) {}
+
+    void read(const json& root, SceneSpec& spec, const std::vector<std::string>& ignored_keys) {
+        if (!root.is_object()) return error("", "expected an object");
+        check_keys(root, "",
+                   {"mesh_a", "mesh_b", "t", "size", "camera", "lights", "global_ambient", "lighting",
+                    "local_viewer", "two_sided", "color_control", "color_material", "texture0", "texture1",
+                    "blend", "background", "threads", "morph_texcoords", "cull_back_faces", "debug_view",
+                    "materials", "output", "description"},
+                   ignored_keys);
+        read_path(root, "mesh_a", spec.mesh_a);
+        read_path(root, "mesh_b", spec.mesh_b);
+        read_float(root, "", "t", spec.t, -1e6f, 1e6f);
+        read_size(root, spec);
+        if (root.contains("camera")) read_camera(root["camera"], "camera", spec.camera);
+        if (root.contains("lights")) read_lights(root["lights"], spec.lights);
+        read_color(root, "", "global_ambient", spec.global_ambient);
+        read_bool(root, "", "lighting", spec.lighting);
+        read_bool(root, "", "local_viewer", spec.local_viewer);
+        read_bool(root, "", "two_sided", spec.two_sided);
+        read_enum(root, "", "color_control", spec.color_control,
+                  {{"single_color", raster::ColorControl::single_color},
+                   {"separate_specular", raster::ColorControl::separate_specular}});
+        read_bool(root, "", "color_material", spec.color_material);
+        if (root.contains("texture0")) read_texture_unit(root["texture0"], "texture0", spec.texture0);
+        if (root.contains("texture1")) read_texture_unit(root["texture1"], "texture1", spec.texture1);
+        if (root.contains("blend")) {
+            float blend = 0.0f;
+            if (read_float(root, "", "blend", blend, 0.0f, 1.0f)) spec.blend = blend;
+        }
+        read_color(root, "", "background", spec.background);
+        read_int(root, "", "threads", spec.threads, 0, 1024);
+        read_bool(root, "", "morph_texcoords", spec.morph_texcoords);
+        read_bool(root, "", "cull_back_faces", spec.cull_back_faces);
+        read_enum(root, "", "debug_view", spec.debug_view,
+                  {{"none", raster::DebugView::none},
+                   {"depth", raster::DebugView::depth},
+                   {"normals", raster::DebugView::normals},
+                   {"uv", raster::DebugView::uv},
+                   {"coverage", raster::DebugView::coverage},
+                   {"overdraw", raster::DebugView::overdraw},
+                   {"wireframe", raster::DebugView::wireframe},
+                   {"triangle_id", raster::DebugView::triangle_id}});
+        if (root.contains("materials")) read_materials(root["materials"], spec.material_overrides);
+        if (root.contains("output")) read_output(root["output"], spec.output);
+        if (root.contains("description") && !root["description"].is_string()) error("description", "expected a string");
+    }
+
+private:
+    JsonLocator locator_;
+    std::string file_;
+    std::filesystem::path base_dir_;
+    std::vector<loaders::Diagnostic>& diagnostics_;
+
+    void error(const std::string& path, const std::string& message) {
+        loaders::Diagnostic d;
+        d.severity = loaders::Severity::error;
+        d.code = loaders::DiagCode::malformed_statement;
+        d.where.file = file_;
+        const Position p = locator_.find(path);
+        d.where.line = p.line;
+        d.where.column = p.column;
+        d.message = path.empty() ? message : path + ": " + message;
+        diagnostics_.push_back(std::move(d));
+    }
+
+    void check_keys(const json& object, const std::string& path, std::initializer_list<std::string_view> known,
+                    const std::vector<std::string>& ignored = {}) {
+        for (const auto& item : object.items()) {
+            const std::string& key = item.key();
+            bool ok = std::find(known.begin(), known.end(), key) != known.end() ||
+                      std::find(ignored.begin(), ignored.end(), key) != ignored.end();
+            if (!ok) error(join(path, key), "unknown key");
+        }
+    }
+
+    bool number(const json& j, const std::string& path, float lo, float hi, float& out) {
+        if (!j.is_number()) {
+            error(path, "expected a number");
+            return false;
+        }
+        const double v = j.get<double>();
+        if (!(v >= static_cast<double>(lo) && v <= static_cast<double>(hi))) {
+            std::ostringstream message;
+            message << "must be between " << lo << " and " << hi;
+            error(path, message.str());
+            return false;
+        }
+        out = static_cast<float>(v);
+        return true;
+    }
+
+    bool read_float(const json& object, const std::string& path, const char* key, float& out, float lo, float hi) {
+        if (!object.contains(key)) return false;
+        return number(object[key], join(path, key), lo, hi, out);
+    }
+
+    void read_int(const json& object, const std::string& path, const char* key, int& out, int lo, int hi) {
+        if (!object.contains(key)) return;
+        const std::string p = join(path, key);
+        const json& j = object[key];
+        if (!j.is_number_integer()) return error(p, "expected an integer");
+        if (j.is_number_unsigned() ? j.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)
+                                   : (j.get<std::int64_t>() < lo || j.get<std::int64_t>() > hi)) {
+            return error(p, "must be between " + std::to_string(lo) + " and " + std::to_string(hi));
+        }
+        out = j.get<int>();
+    }
+
+    void read_bool(const json& object, const std::string& path, const char* key, bool& out) {
+        if (!object.contains(key)) return;
+        if (!object[key].is_boolean()) return error(join(path, key), "expected true or false");
+        out = object[key].get<bool>();
+    }
+
+    bool read_string(const json& object, const std::string& path, const char* key, std::string& out) {
+        if (!object.contains(key)) return false;
+        if (!object[key].is_string()) {
+            error(join(path, key), "expected a string");
+            return false;
+        }
+        out = object[key].get<std::string>();
+        return true;
+    }
+
+    std::filesystem::path resolve(const std::string& s) const {
+        const std::filesystem::path p(s);
+        return p.is_relative() ? base_dir_ / p : p;
+    }
+
+    void read_path(const json& object, const char* key, std::filesystem::path& out, const std::string& path = "") {
+        std::string s;
+        if (!read_string(object, path, key, s)) return;
+        if (s.empty()) return error(join(path, key), "empty path");
+        out = resolve(s);
+    }
+
+    template <typename Enum>
+    void read_enum(const json& object, const std::string& path, const char* key, Enum& out,
+                   std::initializer_list<std::pair<std::string_view, Enum>> names) {
+        std::string s;
+        if (!read_string(object, path, key, s)) return;
+        for (const auto& [name, value] : names) {
+            if (s == name) {
+                out = value;
+                return;
+            }
+        }
+        std::string expected;
+        for (const auto& [name, value] : names) expected += (expected.empty() ? "" : ", ") + std::string(name);
+        error(join(path, key), "unknown value '" + s + "' (expected " + expected + ")");
+    }
+
+    /// An array of `min_n`..`max_n` numbers in lo..hi; the rest of `out` keeps `fill`.
+    template <int N>
+    bool read_numbers(const json& j, const std::string& path, std::size_t min_n, float lo, float hi,
+                      glm::vec<N, float>& out) {
+        if (!j.is_array() || j.size() < min_n || j.size() > static_cast<std::size_t>(N)) {
+            error(path, min_n == static_cast<std::size_t>(N)
+                            ? "expected an array of " + std::to_string(N) + " numbers"
+                            : "expected an array of " + std::to_string(min_n) + " to " + std::to_string(N) + " numbers");
+            return false;
+        }
+        glm::vec<N, float> v = out;
+        for (std::size_t i = 0; i < j.size(); ++i) {
+            if (!number(j[i], index_path(path, i), lo, hi, v[static_cast<glm::length_t>(i)])) return false;
+        }
+        out = v;
+        return true;
+    }
+
+    static constexpr float k_big = 1e30f;
+
+    void read_vec3(const json& object, const std::string& path, const char* key, glm::vec3& out) {
+        if (object.contains(key)) read_numbers<3>(object[key], join(path, key), 3, -k_big, k_big, out);
+    }
+
+    /// Colours: [r, g, b] or [r, g, b, a]; alpha defaults to 1. GL allows any value for light
+    /// and material colours (negative lights darken); only finiteness is required.
+    void read_color(const json& object, const std::string& path, const char* key, glm::vec4& out) {
+        if (!object.contains(key)) return;
+        glm::vec4 c(0.0f, 0.0f, 0.0f, 1.0f);
+        if (read_numbers<4>(object[key], join(path, key), 3, -k_big, k_big, c)) out = c;
+    }
+
+    void read_size(const json& root, SceneSpec& spec) {
+        if (!root.contains("size")) return;
+        const json& j = root["size"];
+        if (!j.is_array() || j.size() != 2 || !j[0].is_number_integer() || !j[1].is_number_integer()) {
+            return error("size", "expected [width, height] in pixels");
+        }
+        const std::int64_t w = j[0].get<std::int64_t>(), h = j[1].get<std::int64_t>();
+        if (w < 1 || h < 1 || w > 16384 || h > 16384) return error("size", "width and height must be 1 to 16384");
+        spec.width = static_cast<int>(w);
+        spec.height = static_cast<int>(h);
+    }
+
+    void read_camera(const json& j, const std::string& path, CameraSpec& camera) {
+        if (!j.is_object()) return error(path, "expected an object");
+        check_keys(j, path, {"eye", "target", "up", "fovy", "near", "far", "frame_from"});
+        glm::vec3 v(0.0f);
+        if (j.contains("eye") && read_numbers<3>(j["eye"], join(path, "eye"), 3, -k_big, k_big, v)) camera.eye = v;
+        if (j.contains("target") && read_numbers<3>(j["target"], join(path, "target"), 3, -k_big, k_big, v)) camera.target = v;
+        read_vec3(j, path, "up", camera.up);
+        read_vec3(j, path, "frame_from", camera.frame_from);
+        read_float(j, path, "fovy", camera.fovy_degrees, 0.001f, 179.0f);
+        float f = 0.0f;
+        if (read_float(j, path, "near", f, 1e-30f, k_big)) camera.z_near = f;
+        if (read_float(j, path, "far", f, 1e-30f, k_big)) camera.z_far = f;
+        if (camera.z_near && camera.z_far && !(*camera.z_near < *camera.z_far)) error(join(path, "far"), "must be greater than near");
+    }
+
+    void read_lights(const json& j, std::vector<raster::Light>& lights) {
+        if (!j.is_array()) return error("lights", "expected an array of lights");
+        lights.clear();
+        for (std::size_t i = 0; i < j.size(); ++i) lights.push_back(read_light(j[i], index_path("lights", i)));
+    }
+
+    raster::Light read_light(const json& j, const std::string& path) {
+        raster::Light light;  // white diffuse and specular, black ambient, world space
+        light.ambient = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+        light.diffuse = light.specular = glm::vec4(1.0f);
+        if (!j.is_object()) {
+            error(path, "expected an object");
+            return light;
+        }
+        check_keys(j, path,
+                   {"direction", "position", "eye_space", "ambient", "diffuse", "specular", "spot_direction",
+                    "spot_exponent", "spot_cutoff", "constant_attenuation", "linear_attenuation",
+                    "quadratic_attenuation"});
+        if (j.contains("direction") && j.contains("position")) error(join(path, "position"), "give direction or position, not both");
+        glm::vec3 v(0.0f);
+        if (j.contains("direction") && read_numbers<3>(j["direction"], join(path, "direction"), 3, -k_big, k_big, v)) {
+            light.position = glm::vec4(v, 0.0f);
+        }
+        if (j.contains("position")) {
+            glm::vec4 p(0.0f, 0.0f, 0.0f, 1.0f);  // [x, y, z] is a point light; [x, y, z, w] as GL_POSITION
+            if (read_numbers<4>(j["position"], join(path, "position"), 3, -k_big, k_big, p)) light.position = p;
+        }
+        read_bool(j, path, "eye_space", light.eye_space);
+        read_color(j, path, "ambient", light.ambient);
+        read_color(j, path, "diffuse", light.diffuse);
+        read_color(j, path, "specular", light.specular);
+        read_vec3(j, path, "spot_direction", light.spot_direction);
+        read_float(j, path, "spot_exponent", light.spot_exponent, 0.0f, 128.0f);  // GL's range (§2.14.1)
+        if (j.contains("spot_cutoff")) {
+            float cutoff = 0.0f;
+            if (number(j["spot_cutoff"], join(path, "spot_cutoff"), 0.0f, 180.0f, cutoff)) {
+                if (cutoff > 90.0f && cutoff != 180.0f) error(join(path, "spot_cutoff"), "must be 0 to 90, or 180 (GL)");
+                else light.spot_cutoff_degrees = cutoff;
+            }
+        }
+        read_float(j, path, "constant_attenuation", light.constant_attenuation, 0.0f, k_big);
+        read_float(j, path, "linear_attenuation", light.linear_attenuation, 0.0f, k_big);
+        read_float(j, path, "quadratic_attenuation", light.quadratic_attenuation, 0.0f, k_big);
+        return light;
+    }
+
+    void read_texture_unit(const json& j, const std::string& path, TextureUnitSpec& unit) {
+        if (j.is_string()) {
+            unit.path = resolve(j.get<std::string>());
+            return;
+        }
+        if (!j.is_object()) return error(path, "expected a file name or an object");
+        check_keys(j, path, {"path", "filter", "wrap", "wrap_s", "wrap_t"});
+        std::filesystem::path p;
+        read_path(j, "path", p, path);
+        if (!p.empty()) unit.path = p;
+        read_enum(j, path, "filter", unit.sampler.filter,
+                  {{"nearest", raster::Filter::nearest},
+                   {"bilinear", raster::Filter::bilinear},
+                   {"trilinear", raster::Filter::trilinear}});
+        const std::initializer_list<std::pair<std::string_view, raster::Wrap>> wraps{
+            {"repeat", raster::Wrap::repeat},
+            {"clamp_to_edge", raster::Wrap::clamp_to_edge},
+            {"mirrored_repeat", raster::Wrap::mirrored_repeat}};
+        read_enum(j, path, "wrap", unit.sampler.wrap_s, wraps);
+        unit.sampler.wrap_t = unit.sampler.wrap_s;
+        read_enum(j, path, "wrap_s", unit.sampler.wrap_s, wraps);
+        read_enum(j, path, "wrap_t", unit.sampler.wrap_t, wraps);
+    }
+
+    void read_materials(const json& j, std::vector<MaterialOverride>& overrides) {
+        if (!j.is_array()) return error("materials", "expected an array of material overrides");
+        overrides.clear();
+        for (std::size_t i = 0; i < j.size(); ++i) {
+            const std::string path = index_path("materials", i);
+            const json& m = j[i];
+            if (!m.is_object()) {
+                error(path, "expected an object");
+                continue;
+            }
+            check_keys(m, path, {"name", "ambient", "diffuse", "specular", "emission", "shininess"});
+            MaterialOverride o;
+            read_string(m, path, "name", o.name);
+            glm::vec4 c(0.0f);
+            auto color = [&](const char* key, std::optional<glm::vec4>& out) {
+                c = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+                if (m.contains(key) && read_numbers<4>(m[key], join(path, key), 3, -k_big, k_big, c)) out = c;
+            };
+            color("ambient", o.ambient);
+            color("diffuse", o.diffuse);
+            color("specular", o.specular);
+            color("emission", o.emission);
+            float s = 0.0f;
+            if (read_float(m, path, "shininess", s, 0.0f, 128.0f)) o.shininess = s;
+            overrides.push_back(o);
+        }
+    }
+
+    void read_output(const json& j, OutputSpec& output) {
+        if (j.is_string()) {
+            output.path = resolve(j.get<std::string>());
+            return;
+        }
+        if (!j.is_object()) return error("output", "expected a file name or an object");
+        check_keys(j, "output", {"path", "pixel_type", "depth"});
+        read_path(j, "path", output.path, "output");
+        if (j.contains("pixel_type")) {
+            loaders::PixelType type = loaders::PixelType::uint8;
+            const std::size_t before = diagnostics_.size();
+            read_enum(j, "output", "pixel_type", type,
+                      {{"uint8", loaders::PixelType::uint8},
+                       {"half", loaders::PixelType::half},
+                       {"float", loaders::PixelType::float32}});
+            if (diagnostics_.size() == before) output.pixel_type = type;
+        }
+        if (j.contains("depth")) {
+            bool depth = false;
+            read_bool(j, "output", "depth", depth);
+            if (j["depth"].is_boolean()) output.depth = depth;
+        }
+    }
+};
+
+loaders::Diagnostic file_error(loaders::DiagCode code, const std::string& file, Position at, std::string message) {
+    loaders::Diagnostic d;
+    d.severity = loaders::Severity::error;
+    d.code = code;
+    d.where = loaders::SourceLoc{file, at.line, at.column};
+    d.message = std::move(message);
+    return d;
+}
+
+}  // namespace
+
+SceneSpecResult parse_scene_json(std::string_view text, const std::string& file_name,
+                                 const std::filesystem::path& base_dir, const SceneSpec& base,
+                                 const std::vector<std::string>& ignored_keys) {
+    SceneSpecResult result;
+    result.spec = base;
+    if (max_depth(text) > k_max_depth) {
+        result.diagnostics.push_back(file_error(loaders::DiagCode::malformed_statement, file_name, {},
+                                                "nested deeper than " + std::to_string(k_max_depth) + " levels"));
+        return result;
+    }
+    json root;
+    try {
+        root = json::parse(text.begin(), text.end());
+    } catch (const json::parse_error& e) {
+        // nlohmann's message starts "[json.exception.parse_error.101] parse error at line 3,
+        // column 5: "; we give the place our way and keep only the explanation after it.
+        std::string what = e.what();
+        if (auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
+        const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+        result.diagnostics.push_back(file_error(loaders::DiagCode::malformed_statement, file_name,
+                                                position_of_offset(text, offset), "invalid JSON: " + what));
+        return result;
+    }
+    SceneReader reader(text, file_name, base_dir, result.diagnostics);
+    reader.read(root, result.spec, ignored_keys);
+    return result;
+}
+
+SceneSpecResult load_scene_json(const std::filesystem::path& path, const SceneSpec& base,
+                                const std::vector<std::string>& ignored_keys) {
+    const std::string name = path.string();
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    std::ifstream in(path, std::ios::binary);
+    if (ec || !in) {
+        SceneSpecResult result;
+        result.spec = base;
+        result.diagnostics.push_back(file_error(loaders::DiagCode::file_unreadable, name, {}, "cannot open scene file"));
+        return result;
+    }
+    if (size > k_max_scene_bytes) {
+        SceneSpecResult result;
+        result.spec = base;
+        result.diagnostics.push_back(file_error(loaders::DiagCode::too_large, name, {},
+                                                "scene file is larger than 16 MiB"));
+        return result;
+    }
+    std::string text(static_cast<std::size_t>(size), '\0');
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    return parse_scene_json(text, name, path.parent_path(), base, ignored_keys);
+}
+
+}  // namespace mmm::cli
