@@ -1,10 +1,22 @@
 // Unified vertex arrays and normal generation.
 #include "mesh_build.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace mmm::loaders::detail {
+
+void MeshBuilder::reserve(const StatementCounts& counts) {
+    raw.positions_raw.reserve(counts.v);
+    raw.texcoords_raw.reserve(counts.vt);
+    raw.normals_raw.reserve(counts.vn);
+    heads_.reserve(counts.v);
+    // At least one vertex per position, usually a little more (seams): a guess, not a bound.
+    const std::size_t vertices = std::max({counts.v, counts.vt, counts.vn});
+    keys_.reserve(vertices);
+    next_.reserve(vertices);
+}
 
 void MeshBuilder::build(Mesh& out, bool generate) const {
     const std::size_t n = keys_.size();
@@ -50,10 +62,16 @@ void MeshBuilder::generate_normals(const Mesh& out, std::vector<glm::vec3>& norm
     // vertices sharing a position are already chained, so no extra hash table is needed.
     std::vector<std::uint32_t> slot(n, k_none);
     std::uint32_t slot_count = 0;
-    for (std::size_t u = 0; u < n; ++u) {
+    const bool one_group = std::all_of(keys_.begin(), keys_.end(), [](const UnifiedKey& k) { return k.vn >= 0 || k.smooth == 0; });
+    if (one_group) {  // the usual file without `s`: the slot is simply the position (same sums)
+        for (std::size_t u = 0; u < n; ++u)
+            if (keys_[u].vn < 0) slot[u] = static_cast<std::uint32_t>(keys_[u].v);
+        slot_count = static_cast<std::uint32_t>(raw.positions_raw.size());
+    }
+    for (std::size_t u = 0; u < n && !one_group; ++u) {
         const UnifiedKey& k = keys_[u];
         if (k.vn >= 0) continue;
-        for (std::int32_t w = head_[static_cast<std::size_t>(k.v)]; w >= 0; w = next_[static_cast<std::size_t>(w)]) {
+        for (std::int32_t w = heads_[static_cast<std::size_t>(k.v)].first; w >= 0; w = next_[static_cast<std::size_t>(w)]) {
             const auto wu = static_cast<std::size_t>(w);
             if (wu < u && keys_[wu].vn < 0 && keys_[wu].smooth == k.smooth) {
                 slot[u] = slot[wu];

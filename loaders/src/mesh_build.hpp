@@ -19,29 +19,52 @@ struct RawMesh {
 };
 
 /// What makes a unified vertex distinct. vt / vn are -1 when absent; `smooth` separates corners
-/// whose normals will be generated (0 for corners that have vn).
+/// whose normals will be generated (0 for corners that have vn). 16 bytes, compared as a whole.
 struct UnifiedKey {
     std::int32_t v, vt, vn;
-    std::uint64_t smooth;
+    std::uint32_t smooth;
+};
+
+/// Counts of the statements in a file, from a quick pre-scan, used only to reserve memory
+/// (never trusted: the arrays still grow if the guess is short).
+struct StatementCounts {
+    std::size_t v = 0, vt = 0, vn = 0, f = 0;
 };
 
 class MeshBuilder {
 public:
     RawMesh raw;
 
+    void reserve(const StatementCounts& counts);
+
     /// The unified vertex of `key`, created (numbered next) on first sight.
+    ///
+    /// Each position owns a head entry holding the key of its first vertex, so the common case
+    /// (a position seen again with the same vt/vn) costs one memory access; the other vertices
+    /// of that position hang off the head in a short list (UV and normal seams, typically 1-8).
     std::uint32_t unify(UnifiedKey key) {
         if (key.vn >= 0) key.smooth = 0;
         const auto v = static_cast<std::size_t>(key.v);
-        if (v >= head_.size()) head_.resize(raw.positions_raw.size(), -1);
-        for (std::int32_t u = head_[v]; u >= 0; u = next_[static_cast<std::size_t>(u)]) {
-            const UnifiedKey& k = keys_[static_cast<std::size_t>(u)];
-            if (k.vt == key.vt && k.vn == key.vn && k.smooth == key.smooth) return static_cast<std::uint32_t>(u);
+        if (v >= heads_.size()) heads_.resize(raw.positions_raw.size(), Head{-1, 0, 0, 0});
+        Head& head = heads_[v];
+        if (head.first >= 0) {
+            if (head.vt == key.vt && head.vn == key.vn && head.smooth == key.smooth)
+                return static_cast<std::uint32_t>(head.first);
+            auto* first_next = &next_[static_cast<std::size_t>(head.first)];
+            for (std::int32_t u = *first_next; u >= 0; u = next_[static_cast<std::size_t>(u)]) {
+                const UnifiedKey& k = keys_[static_cast<std::size_t>(u)];
+                if (k.vt == key.vt && k.vn == key.vn && k.smooth == key.smooth) return static_cast<std::uint32_t>(u);
+            }
+            const auto u = static_cast<std::int32_t>(keys_.size());
+            keys_.push_back(key);
+            next_.push_back(next_[static_cast<std::size_t>(head.first)]);  // insert after the head
+            next_[static_cast<std::size_t>(head.first)] = u;
+            return static_cast<std::uint32_t>(u);
         }
         const auto u = static_cast<std::int32_t>(keys_.size());
+        head = Head{u, key.vt, key.vn, key.smooth};
         keys_.push_back(key);
-        next_.push_back(head_[v]);
-        head_[v] = u;
+        next_.push_back(-1);
         return static_cast<std::uint32_t>(u);
     }
 
@@ -50,11 +73,16 @@ public:
     void build(Mesh& out, bool generate) const;
 
 private:
+    struct Head {
+        std::int32_t first;  // the position's first unified vertex, or -1
+        std::int32_t vt, vn;
+        std::uint32_t smooth;
+    };
     void generate_normals(const Mesh& out, std::vector<glm::vec3>& normals) const;
 
     std::vector<UnifiedKey> keys_;
-    std::vector<std::int32_t> head_;  // per position: newest unified vertex using it, or -1
-    std::vector<std::int32_t> next_;  // per unified vertex: the previous one with its position
+    std::vector<Head> heads_;         // per position
+    std::vector<std::int32_t> next_;  // per unified vertex: the next one with its position, or -1
 };
 
 }  // namespace mmm::loaders::detail

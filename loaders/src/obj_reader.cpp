@@ -13,6 +13,7 @@
 // vertices. Files with no `s` statement at all are treated as one smooth group (the SMPL bodies
 // and most scans have no `s` and are meant to look smooth); `s off` / `s 0` make faces faceted.
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <unordered_map>
 
@@ -39,9 +40,10 @@ struct CornerRef {
     std::int32_t v = k_absent, vt = k_absent, vn = k_absent;
 };
 
-/// Smoothing keys: 0 is the implicit group of a file without `s`, N is `s N`, and faceted faces
-/// (`s off`) get a key of their own with the top bit set, unique per face.
-constexpr std::uint64_t k_faceted_bit = std::uint64_t{1} << 63;
+/// Smoothing keys: 0 is the implicit group of a file without `s`, N is `s N` (N < 2^31, larger
+/// numbers are rejected), and faceted faces (`s off`) get a key of their own with the top bit
+/// set, unique per face (up to 2^31 faces, far beyond the 4 GiB file limit).
+constexpr std::uint32_t k_faceted_bit = std::uint32_t{1} << 31;
 
 class ObjParser {
 public:
@@ -53,6 +55,7 @@ public:
     void run() {
         if (!detail::check_text(text_, sink_)) return finish_failed();
         cursor_ = detail::LineCursor(text_);
+        reserve_memory();
         std::string_view line;
         while (!sink_.must_stop() && cursor_.next(line)) parse_line(line);
         if (sink_.failed()) return finish_failed();
@@ -60,6 +63,28 @@ public:
     }
 
 private:
+    /// A quick scan of the line starts, so the big arrays are allocated once instead of grown
+    /// by doubling (which copies them and touches twice the memory).
+    void reserve_memory() {
+        detail::StatementCounts counts;
+        const char* p = text_.data();
+        const char* end = p + text_.size();
+        while (p < end) {
+            if (end - p >= 2 && p[0] == 'v') {
+                counts.v += p[1] == ' ' || p[1] == '\t';
+                counts.vt += p[1] == 't';
+                counts.vn += p[1] == 'n';
+            }
+            counts.f += *p == 'f';
+            const void* newline = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+            if (newline == nullptr) break;
+            p = static_cast<const char*>(newline) + 1;
+        }
+        builder_.reserve(counts);
+        result_.mesh.indices.reserve(3 * counts.f);
+        triangle_material_names_.reserve(counts.f);
+    }
+
     // ---- statements -----------------------------------------------------------------------
     void parse_line(std::string_view line) {
         FieldCursor fields(line);
@@ -116,7 +141,8 @@ private:
         bool ok = true;
         while (fields.next(field)) {
             CornerRef corner;
-            if (parse_corner(field, corner)) polygon_corners_.push_back(corner);
+            const bool parsed = parse_corner_fast(field, corner) || (corner = CornerRef{}, parse_corner(field, corner));
+            if (parsed) polygon_corners_.push_back(corner);
             else ok = false;  // keep checking the other corners: report every bad index at once
         }
         if (!ok) return;
@@ -126,13 +152,12 @@ private:
             return;
         }
         ++face_count_;
-        const std::uint64_t smooth = faceted_ ? (k_faceted_bit | face_count_) : smoothing_group_;
+        const std::uint32_t smooth =
+            faceted_ ? (k_faceted_bit | static_cast<std::uint32_t>(face_count_ & 0x7fffffffu)) : smoothing_group_;
         polygon_.clear();
-        polygon_points_.clear();
         for (const CornerRef& corner : polygon_corners_) {
             note_face_form(corner, keyword);
             polygon_.push_back(builder_.unify(UnifiedKey{corner.v, corner.vt, corner.vn, smooth}));
-            polygon_points_.push_back(mesh().positions_raw[static_cast<std::size_t>(corner.v)]);
         }
         emit_polygon(keyword);
     }
@@ -166,7 +191,7 @@ private:
             return;
         }
         faceted_ = group == 0;
-        smoothing_group_ = static_cast<std::uint64_t>(group);
+        smoothing_group_ = static_cast<std::uint32_t>(group);
         expect_end(fields, "s");
     }
 
@@ -189,25 +214,26 @@ private:
     /// Reads up to `capacity` float fields; returns how many, or -1 after reporting an error.
     int read_floats(FieldCursor& fields, std::string_view keyword, float* out, int capacity) {
         std::string_view field;
+        detail::NumberStatus status;
+        float value;
         int n = 0;
-        while (fields.next(field)) {
+        while (fields.next_float(field, value, status)) {
             if (n == capacity) {
                 sink_.error(DiagCode::malformed_statement, where(field.data()),
                             "too many values after '" + std::string(keyword) + "'");
                 return -1;
             }
-            switch (detail::parse_float(field, out[n])) {
+            switch (status) {
                 case detail::NumberStatus::ok: break;
                 case detail::NumberStatus::malformed:
-                    sink_.error(DiagCode::malformed_number, where(field.data()),
-                                detail::quote(field) + " is not a number");
+                    sink_.error(DiagCode::malformed_number, where(field.data()), detail::quote(field) + " is not a number");
                     return -1;
                 case detail::NumberStatus::non_finite:
                     sink_.error(DiagCode::non_finite_number, where(field.data()),
                                 detail::quote(field) + " is not a finite float (nan, inf or out of range)");
                     return -1;
             }
-            ++n;
+            out[n++] = value;
         }
         return n;
     }
@@ -222,6 +248,39 @@ private:
         if (fields.next(extra))
             sink_.error(DiagCode::malformed_statement, where(extra.data()),
                         std::string("unexpected ") + detail::quote(extra) + " after '" + keyword + "'");
+    }
+
+    /// Parses one index of a corner in place: [-]digits, at most 10 digits, resolved against
+    /// `count` and in range. False for anything else (the careful path then says what is wrong).
+    static bool index_fast(const char*& p, const char* end, std::size_t count, std::int32_t& out) {
+        const bool negative = p != end && *p == '-';
+        if (negative) ++p;
+        const char* digits = p;
+        std::int64_t value = 0;
+        while (p != end && static_cast<unsigned>(*p - '0') <= 9 && p - digits < 10) value = value * 10 + (*p++ - '0');
+        if (p == digits || (p != end && static_cast<unsigned>(*p - '0') <= 9)) return false;
+        const std::int64_t resolved = negative ? static_cast<std::int64_t>(count) - value : value - 1;
+        if (value == 0 || resolved < 0 || resolved >= static_cast<std::int64_t>(count)) return false;
+        out = static_cast<std::int32_t>(resolved);
+        return true;
+    }
+
+    /// The fast path of parse_corner: a well-formed v, v/t, v//n or v/t/n with valid indices,
+    /// read in one pass without diagnostics.
+    bool parse_corner_fast(std::string_view field, CornerRef& corner) {
+        const char* p = field.data();
+        const char* end = p + field.size();
+        const detail::RawMesh& raw = mesh();
+        if (!index_fast(p, end, raw.positions_raw.size(), corner.v)) return false;
+        if (p == end) return true;                     // v
+        if (*p++ != '/' || p == end) return false;
+        if (*p != '/') {
+            if (!index_fast(p, end, raw.texcoords_raw.size(), corner.vt)) return false;
+            if (p == end) return true;                 // v/t
+            if (*p != '/') return false;
+        }
+        ++p;                                           // v//n or v/t/n
+        return index_fast(p, end, raw.normals_raw.size(), corner.vn) && p == end;
     }
 
     /// Splits "v", "v/t", "v//n" or "v/t/n" and resolves each index.
@@ -283,6 +342,9 @@ private:
 
     void emit_polygon(std::string_view keyword) {
         if (polygon_.size() > 3) {
+            polygon_points_.clear();
+            for (const CornerRef& corner : polygon_corners_)
+                polygon_points_.push_back(mesh().positions_raw[static_cast<std::size_t>(corner.v)]);
             triangulated_.note(where(keyword.data()));
             local_triangles_.clear();
             if (!detail::triangulate_polygon(polygon_points_, scratch_, local_triangles_))
@@ -378,7 +440,7 @@ private:
     detail::EarClipScratch scratch_;
 
     std::uint64_t face_count_ = 0;
-    std::uint64_t smoothing_group_ = 0;
+    std::uint32_t smoothing_group_ = 0;
     bool faceted_ = false;
     bool first_v_has_color_ = false;
     bool form_known_ = false, first_has_vt_ = false, first_has_vn_ = false;

@@ -113,6 +113,24 @@ Location LineCursor::locate(const char* p) const {
     return Location{segment->line, static_cast<int>(offset - segment->offset) + 1};
 }
 
+bool FieldCursor::next_float(std::string_view& field, float& value, NumberStatus& status) {
+    skip_blanks();
+    if (p_ == end_ || *p_ == '#') return false;
+    // Fast path: a plain number ending at a blank or the line end, parsed in place.
+    if (*p_ != '+') {
+        const auto [stop, error] = std::from_chars(p_, end_, value, std::chars_format::general);
+        if (error == std::errc{} && stop != p_ && (stop == end_ || is_blank(*stop)) && std::isfinite(value)) {
+            field = std::string_view(p_, static_cast<std::size_t>(stop - p_));
+            p_ = stop;
+            status = NumberStatus::ok;
+            return true;
+        }
+    }
+    next(field);  // everything else goes through the careful parser
+    status = parse_float(field, value);
+    return true;
+}
+
 std::string_view FieldCursor::rest() {
     skip_blanks();
     const char* begin = p_;

@@ -97,6 +97,8 @@ private:
     std::vector<Segment> segments_;
 };
 
+enum class NumberStatus { ok, malformed, non_finite };
+
 /// Splits a line into whitespace-separated fields. A `#` at the start of a field begins a comment
 /// that runs to the end of the line.
 class FieldCursor {
@@ -112,6 +114,10 @@ public:
         field = std::string_view(begin, static_cast<std::size_t>(p_ - begin));
         return true;
     }
+    /// The next field parsed as a float. Returns false at the end of the line. `field` is set
+    /// to the field either way, so callers can report it.
+    bool next_float(std::string_view& field, float& value, NumberStatus& status);
+
     /// Everything left before a comment, with surrounding blanks trimmed (names with spaces).
     std::string_view rest();
     bool at_end() {
@@ -127,8 +133,6 @@ private:
     const char* p_;
     const char* end_;
 };
-
-enum class NumberStatus { ok, malformed, non_finite };
 
 /// Parses a whole field as a float, correctly rounded (std::from_chars, which libstdc++ 12
 /// implements exactly). Accepts a leading '+', ".5", "1e-010", "-0". Values too small for a
