@@ -8,11 +8,12 @@ target_include_directories(mmm_morph PUBLIC
 target_link_libraries(mmm_morph PUBLIC glm::glm Threads::Threads PRIVATE mmm::build_flags)
 install(TARGETS mmm_morph EXPORT mmmTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-# sqrt only ever sees n·n ≥ 0, so errno is irrelevant; without this GCC keeps a libm call per
-# normal and the renormalisation loop cannot vectorise. It changes no result.
-target_compile_options(mmm_morph PRIVATE -fno-math-errno)
-# GCC 12 at -O2 vectorises only with its "very cheap" cost model, which refuses loops that need
-# an alias check or a remainder loop; the morph loops need both. Vectorising them changes no bit.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(mmm_morph PRIVATE -fvect-cost-model=dynamic)
-endif()
+# Two flags for the hot loops, neither of which changes a result:
+# - sqrt only ever sees n·n ≥ 0, so errno is irrelevant; without -fno-math-errno GCC keeps a
+#   libm call per normal and the renormalisation loop cannot vectorise.
+# - GCC 12 at -O2 vectorises only with its "very cheap" cost model, which refuses loops that need
+#   an alias check or a remainder loop; the morph loops need both.
+# They are source properties because those come after the target's flags on the command line,
+# and mmm::build_flags' -fno-fast-math would otherwise switch math-errno back on.
+set_property(SOURCE ${MMM_MORPH_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-math-errno
+  $<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>)

@@ -11,6 +11,18 @@
 
 #include "mmm/morph/morph.hpp"
 
+// The two hot loops are compiled twice on x86-64: for the baseline (SSE2) and for AVX2, picked
+// once at load time by the CPU (GCC/Clang function multiversioning). Both versions perform the
+// same correctly rounded IEEE operations in the same order (AVX2 brings no FMA, and
+// -ffp-contract=off forbids contraction anyway), so the choice changes the speed, never a bit;
+// the golden tests pass on either (checked by running them under qemu-x86_64 -cpu qemu64).
+// The attribute goes on the definitions only: callers see a plain function (the ifunc symbol).
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__) && !defined(MMM_MORPH_NO_CLONES)
+#define MMM_MORPH_HOT_LOOP __attribute__((target_clones("avx2", "default")))
+#else
+#define MMM_MORPH_HOT_LOOP
+#endif
+
 namespace mmm::morph::detail {
 
 static_assert(sizeof(glm::vec2) == 2 * sizeof(float) && sizeof(glm::vec3) == 3 * sizeof(float) &&

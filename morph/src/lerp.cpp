@@ -37,7 +37,7 @@ void renormalize(std::span<glm::vec3> normals) { detail::renormalize_range(norma
 
 namespace detail {
 
-void lerp_interior(const float* a, const float* b, double t, float* out, std::size_t n) {
+MMM_MORPH_HOT_LOOP void lerp_interior(const float* a, const float* b, double t, float* out, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) {
         const double from = a[i];
         const double to = b[i];
@@ -54,7 +54,7 @@ float select_bits(bool keep, float value, float otherwise) {
                                 (std::bit_cast<std::uint32_t>(otherwise) & ~mask));
 }
 
-void renormalize_range(glm::vec3* normals, std::size_t count) {
+MMM_MORPH_HOT_LOOP void renormalize_range(glm::vec3* normals, std::size_t count) {
     float* f = reinterpret_cast<float*>(normals);
     for (std::size_t i = 0; i < count; ++i) {
         const float x = f[3 * i], y = f[3 * i + 1], z = f[3 * i + 2];

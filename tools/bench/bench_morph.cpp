@@ -72,6 +72,19 @@ void BM_Morph(benchmark::State& state) {
     set_counters(state, vertices, 3 * k_bytes_per_vertex);
 }
 
+/// The same without renormalising the normals: what the renormalisation costs.
+void BM_MorphNoRenormalize(benchmark::State& state) {
+    const auto vertices = static_cast<std::size_t>(state.range(0));
+    const mmm::morph::MorphOptions options{.renormalize_normals = false};
+    Pair& p = const_cast<Pair&>(pair_of(vertices));
+    for (auto _ : state) {
+        mmm::morph::morph_into(p.a, p.b, 0.37f, options, p.out);
+        benchmark::DoNotOptimize(p.out.positions.data());
+        benchmark::ClobberMemory();
+    }
+    set_counters(state, vertices, 3 * k_bytes_per_vertex);
+}
+
 /// The seed's fast mode: base + delta · t in float (one delta array instead of b).
 void BM_DeltaEvaluate(benchmark::State& state) {
     const auto vertices = static_cast<std::size_t>(state.range(0));
@@ -103,6 +116,7 @@ void BM_Memcpy(benchmark::State& state) {
 // Wall-clock time: the morph's worker threads do not show in the main thread's CPU time.
 BENCHMARK(BM_Memcpy)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->UseRealTime();
 BENCHMARK(BM_Morph)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, 2}})->ArgNames({"vertices", "threads"})->UseRealTime();
+BENCHMARK(BM_MorphNoRenormalize)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->UseRealTime();
 BENCHMARK(BM_DeltaEvaluate)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->UseRealTime();
 
 /// Console output plus a summary: each morph's GB/s over memcpy's at the same vertex count.
@@ -111,7 +125,9 @@ public:
     void ReportRuns(const std::vector<Run>& runs) override {
         for (const Run& run : runs) {
             const auto gbps = run.counters.find("GB/s");
-            if (gbps != run.counters.end()) rates_[run.benchmark_name()] = gbps->second.value;
+            std::string name = run.benchmark_name();
+            if (const std::size_t suffix = name.find("/real_time"); suffix != std::string::npos) name.erase(suffix);
+            if (gbps != run.counters.end()) rates_[name] = gbps->second.value;
         }
         ConsoleReporter::ReportRuns(runs);
     }
