@@ -43,7 +43,7 @@ private:
         FieldCursor fields(line);
         std::string_view keyword;
         if (!fields.next(keyword)) return;
-        if (equals_ignore_case(keyword, "newmtl")) return parse_newmtl(fields, keyword);
+        if (equals_ignore_case(keyword, "newmtl")) return parse_newmtl(fields);
         Material* m = current(keyword);
         if (m == nullptr) return;
         if (equals_ignore_case(keyword, "Ka")) return parse_color(fields, keyword, m->ambient);
@@ -69,13 +69,9 @@ private:
         return nullptr;
     }
 
-    void parse_newmtl(FieldCursor& fields, std::string_view keyword) {
+    void parse_newmtl(FieldCursor& fields) {
         const char* at = fields.position();
-        const std::string_view name = fields.rest();
-        if (name.empty()) {
-            error(DiagCode::malformed_statement, keyword.data(), "'newmtl' needs a material name");
-            return;
-        }
+        const std::string_view name = fields.rest();  // may be empty: Blender's unnamed material
         Material m;
         m.name = std::string(name);
         const Location loc = where(at);
@@ -227,7 +223,7 @@ void MtlParser::parse_texture(FieldCursor& fields, std::string_view keyword, Tex
     if (base_dir_.empty()) {
         parsed.path = file;
     } else {
-        const std::filesystem::path resolved = base_dir_ / file;
+        const std::filesystem::path resolved = (base_dir_ / file).lexically_normal();
         parsed.path = resolved.generic_string();
         std::error_code ec;
         if (!std::filesystem::is_regular_file(resolved, ec))

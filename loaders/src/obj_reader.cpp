@@ -60,6 +60,7 @@ public:
         while (!sink_.must_stop() && cursor_.next(line)) parse_line(line);
         if (sink_.failed()) return finish_failed();
         finish();
+        if (has_errors(result_.diagnostics)) finish_failed();  // an error in a material library
     }
 
 private:
@@ -197,18 +198,16 @@ private:
 
     void parse_usemtl(FieldCursor& fields) {
         const char* at = fields.position();
+        // `usemtl` alone names the material "" (Blender writes "newmtl " / "usemtl " for an
+        // unnamed material); when no library defines "", it means the default material.
         const std::string_view name = fields.rest();
-        if (name.empty()) {  // `usemtl` alone: back to the default material
-            current_material_ = -1;
-            return;
-        }
         const auto [it, inserted] = material_ids_.try_emplace(std::string(name), static_cast<std::int32_t>(used_materials_.size()));
         if (inserted) used_materials_.push_back(UsedMaterial{std::string(name), where(at)});
         current_material_ = it->second;
     }
 
     void parse_mtllib(FieldCursor& fields);
-    void load_mtl(const std::filesystem::path& path);
+    void load_mtl(const std::filesystem::path& given);
 
     // ---- pieces -----------------------------------------------------------------------------
     /// Reads up to `capacity` float fields; returns how many, or -1 after reporting an error.
@@ -489,8 +488,9 @@ void ObjParser::parse_mtllib(FieldCursor& fields) {
     }
 }
 
-void ObjParser::load_mtl(const std::filesystem::path& path) {
-    const std::string key = path.lexically_normal().generic_string();
+void ObjParser::load_mtl(const std::filesystem::path& given) {
+    const std::filesystem::path path = given.lexically_normal();  // "./a.mtl" is reported as "a.mtl"
+    const std::string key = path.generic_string();
     for (const std::string& done : loaded_mtl_files_) {
         if (done == key) return;  // the same library named twice
     }
@@ -529,7 +529,8 @@ void ObjParser::resolve_materials() {
                 break;
             }
         }
-        if (material_of_name[i] < 0 && (options_.load_materials && !base_dir_.empty()))
+        const bool quiet = used_materials_[i].name.empty() || !options_.load_materials || base_dir_.empty();
+        if (material_of_name[i] < 0 && !quiet)
             sink_.warning(DiagCode::material_unknown, used_materials_[i].at,
                           "material " + detail::quote(used_materials_[i].name) +
                               " is not defined by any material library; default material used");
