@@ -83,8 +83,8 @@ bool parse_size(std::string_view text, int& width, int& height, std::string& err
 
 // ---- RenderFlags ----------------------------------------------------------------------------
 
-void RenderFlags::add_to(CLI::App& app, bool with_t) {
-    app.add_option("--scene", scene_path, "scene file (JSON, see tools/mmm/SCENE.md); flags override its keys");
+void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
+    if (with_scene) app.add_option("--scene", scene_path, "scene file (JSON, see tools/mmm/SCENE.md); flags override its keys");
     if (with_t) app.add_option("--t", t_, "morph factor: 0 = A, 1 = B (default 0)");
     app.add_option("--blend", blend_, "texture dissolve: 0 = texture0, 1 = texture1 (default: follows t)");
     app.add_option("--size", size_, "image size WxH (default 512x512)");

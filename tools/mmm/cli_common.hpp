@@ -49,7 +49,7 @@ int int_flag(const char* flag, const std::string& text, int lo, int hi);
 /// flags override a --scene file.
 class RenderFlags {
 public:
-    void add_to(CLI::App& app, bool with_t = true);
+    void add_to(CLI::App& app, bool with_t = true, bool with_scene = true);
     /// Throws UsageError for a malformed value.
     void apply(SceneSpec& spec) const;
     std::string scene_path;  ///< --scene

@@ -2,9 +2,11 @@
 //   mmm sequence A.obj B.obj --frames N -o DIR                  the morph A→B, t = k / (N - 1)
 //   mmm sequence K0.obj K1.obj ... --source-fps 10 --display-fps 60 -o DIR
 //                                                               keyframes played through in-betweens
+#include "sequence.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -13,53 +15,36 @@
 #include "commands.hpp"
 #include "gif_writer.hpp"
 #include "mmm/loaders/image.hpp"
-#include "scene.hpp"
 
 namespace mmm::cli {
 
-namespace {
-
-struct SequenceArgs {
-    std::vector<std::string> meshes;
-    std::string output_dir;
-    std::string frames, source_fps, display_fps, gif_fps, columns, thumb_width;
-    std::string format = "png";
-    std::string gif_path, sheet_path;
-    bool loop = false;
-    bool quiet = false;
-};
-
-/// Which two keys, at which t and blend, display frame k shows.
-struct FrameChoice {
-    std::size_t from = 0, to = 1;
-    float t = 0.0f;
-    float blend = 0.0f;
-};
-
-/// The plan of a sequence: the number of frames and how each is chosen.
-struct Plan {
-    bool keyframes = false;
-    int frames = 30;
-    double source_fps = 0.0, display_fps = 0.0;
-    morph::EndMode end = morph::EndMode::clamp;
-    std::size_t key_count = 2;
-
-    FrameChoice frame(int k, const SceneSpec& spec) const {
-        FrameChoice c;
-        if (keyframes) {
-            const morph::KeySample s = morph::sample_keys(k, key_count, source_fps, display_fps, end);
-            c.from = s.key;
-            c.to = s.next;
-            c.t = s.t;
-            c.blend = spec.blend.value_or(0.0f);  // texture1 belongs to key 1, not to every next key
-            return c;
-        }
-        // k / (N - 1) is exactly 0 at the first frame and exactly 1 at the last (x / x = 1 in IEEE).
-        c.t = frames > 1 ? static_cast<float>(k) / static_cast<float>(frames - 1) : 0.0f;
-        c.blend = spec.blend.value_or(c.t);
+FrameChoice SequencePlan::frame(int k, const SceneSpec& spec) const {
+    FrameChoice c;
+    if (keyframes) {
+        const morph::KeySample s = morph::sample_keys(k, key_count, source_fps, display_fps, end);
+        c.from = s.key;
+        c.to = s.next;
+        c.t = s.t;
+        c.blend = spec.blend.value_or(0.0f);  // texture1 belongs to key 1, not to every next key
         return c;
     }
-};
+    // k / (N - 1) is exactly 0 at the first frame and exactly 1 at the last (x / x = 1 in IEEE).
+    c.t = frames > 1 ? static_cast<float>(k) / static_cast<float>(frames - 1) : 0.0f;
+    c.blend = spec.blend.value_or(c.t);
+    return c;
+}
+
+std::string frame_name(int k, const std::string& extension) {
+    char name[64];
+    std::snprintf(name, sizeof name, "frame_%04d.%s", k, extension.c_str());
+    return name;
+}
+
+namespace {
+
+std::size_t at(int x, int y, int width) {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+}
 
 /// Box-filtered thumbnail: each thumbnail pixel averages a factor × factor block (edge blocks
 /// average what is inside the image). Summed in a fixed order, so the same bits everywhere.
@@ -67,19 +52,16 @@ loaders::Image thumbnail(const raster::Framebuffer& fb, int factor) {
     loaders::Image thumb;
     thumb.width = (fb.width + factor - 1) / factor;
     thumb.height = (fb.height + factor - 1) / factor;
-    thumb.rgba.assign(static_cast<std::size_t>(thumb.width) * static_cast<std::size_t>(thumb.height) * 4, 0.0f);
+    thumb.rgba.assign(at(0, thumb.height, thumb.width) * 4, 0.0f);
     for (int ty = 0; ty < thumb.height; ++ty) {
         for (int tx = 0; tx < thumb.width; ++tx) {
             glm::vec4 sum(0.0f);
             int n = 0;
             for (int y = ty * factor; y < std::min(fb.height, (ty + 1) * factor); ++y) {
-                for (int x = tx * factor; x < std::min(fb.width, (tx + 1) * factor); ++x, ++n) {
-                    sum += fb.color[static_cast<std::size_t>(y) * static_cast<std::size_t>(fb.width) + static_cast<std::size_t>(x)];
-                }
+                for (int x = tx * factor; x < std::min(fb.width, (tx + 1) * factor); ++x, ++n) sum += fb.color[at(x, y, fb.width)];
             }
             const glm::vec4 mean = sum / static_cast<float>(n);
-            float* out = &thumb.rgba[(static_cast<std::size_t>(ty) * static_cast<std::size_t>(thumb.width) + static_cast<std::size_t>(tx)) * 4];
-            for (int c = 0; c < 4; ++c) out[c] = mean[c];
+            std::copy(&mean.x, &mean.x + 4, &thumb.rgba[at(tx, ty, thumb.width) * 4]);
         }
     }
     return thumb;
@@ -92,35 +74,110 @@ loaders::Image contact_sheet(const std::vector<loaders::Image>& thumbs, int colu
     const int tw = thumbs.front().width, th = thumbs.front().height;
     sheet.width = tw * columns;
     sheet.height = th * rows;
-    sheet.rgba.resize(static_cast<std::size_t>(sheet.width) * static_cast<std::size_t>(sheet.height) * 4);
-    for (std::size_t i = 0; i < sheet.rgba.size(); i += 4) {
-        for (int c = 0; c < 4; ++c) sheet.rgba[i + static_cast<std::size_t>(c)] = background[c];
-    }
+    sheet.rgba.resize(at(0, sheet.height, sheet.width) * 4);
+    for (std::size_t i = 0; i < sheet.rgba.size(); i += 4) std::copy(&background.x, &background.x + 4, &sheet.rgba[i]);
     for (std::size_t k = 0; k < thumbs.size(); ++k) {
         const int x0 = static_cast<int>(k) % columns * tw, y0 = static_cast<int>(k) / columns * th;
         for (int y = 0; y < th; ++y) {
-            const float* src = &thumbs[k].rgba[static_cast<std::size_t>(y) * static_cast<std::size_t>(tw) * 4];
-            float* dst = &sheet.rgba[(static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(sheet.width) + static_cast<std::size_t>(x0)) * 4];
-            std::copy(src, src + static_cast<std::size_t>(tw) * 4, dst);
+            const float* row = &thumbs[k].rgba[at(0, y, tw) * 4];
+            std::copy(row, row + static_cast<std::size_t>(tw) * 4, &sheet.rgba[at(x0, y0 + y, sheet.width) * 4]);
         }
     }
     return sheet;
 }
 
-std::string frame_name(int k, const std::string& extension) {
-    char name[64];
-    std::snprintf(name, sizeof name, "frame_%04d.%s", k, extension.c_str());
-    return name;
-}
+/// Renders every frame and writes it; keeps what the GIF and the contact sheet need.
+class SequenceRenderer {
+public:
+    SequenceRenderer(const SceneSpec& spec, const SceneAssets& assets, const SequencePlan& plan,
+                     const SequenceOutputs& outputs)
+        : spec_(spec), assets_(assets), plan_(plan), out_(outputs) {}
 
-/// Reads the plan from the arguments; throws UsageError.
-Plan make_plan(const SequenceArgs& args) {
-    Plan plan;
+    int run() {
+        std::error_code ec;
+        std::filesystem::create_directories(out_.dir, ec);
+        if (ec) {
+            print_file_error(out_.dir.string(), "cannot create the folder: " + ec.message());
+            return k_exit_failed;
+        }
+        Progress progress(plan_.frames);
+        for (int k = 0; k < plan_.frames; ++k) {
+            const FrameChoice c = plan_.frame(k, spec_);
+            const PreparedScene prepared = prepare_frame(assets_, spec_, c.from, c.to, c.t, c.blend);
+            const raster::Framebuffer fb = render_scene(prepared, spec_.threads);
+            const std::filesystem::path path = out_.dir / frame_name(k, out_.extension);
+            if (const std::string error = write_framebuffer(path, fb, spec_.output); !error.empty()) {
+                if (!out_.quiet) progress.finish();
+                print_file_error(path.string(), error);
+                return k_exit_failed;
+            }
+            keep(fb);
+            if (!out_.quiet) progress.update(k + 1, path.string());
+        }
+        if (!out_.quiet) progress.finish();
+        return write_extras();
+    }
+
+private:
+    const SceneSpec& spec_;
+    const SceneAssets& assets_;
+    const SequencePlan& plan_;
+    const SequenceOutputs& out_;
+    std::vector<GifFrame> gif_frames_;
+    std::vector<loaders::Image> thumbs_;
+
+    void keep(const raster::Framebuffer& fb) {
+        if (!out_.gif.empty()) gif_frames_.push_back(GifFrame{fb.width, fb.height, fb.to_rgba8()});
+        if (!out_.contact_sheet.empty()) {
+            thumbs_.push_back(thumbnail(fb, std::max(1, (fb.width + out_.thumb_width - 1) / out_.thumb_width)));
+        }
+    }
+
+    int write_extras() {
+        if (!out_.gif.empty()) {
+            const std::string bytes = encode_gif(gif_frames_, out_.gif_fps);
+            if (const std::string error = loaders::write_file_atomically(out_.gif, bytes); !error.empty()) {
+                print_file_error(out_.gif.string(), error);
+                return k_exit_failed;
+            }
+            if (!out_.quiet) std::printf("wrote %s (%zu frames)\n", out_.gif.string().c_str(), gif_frames_.size());
+        }
+        if (!out_.contact_sheet.empty()) {
+            const int n = static_cast<int>(thumbs_.size());
+            const int columns = out_.columns > 0 ? out_.columns : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+            const loaders::Image sheet = contact_sheet(thumbs_, std::min(columns, n), spec_.background);
+            if (const std::string error = loaders::write_image(out_.contact_sheet, sheet); !error.empty()) {
+                print_file_error(out_.contact_sheet.string(), error);
+                return k_exit_failed;
+            }
+            if (!out_.quiet) {
+                std::printf("wrote %s (%dx%d)\n", out_.contact_sheet.string().c_str(), sheet.width, sheet.height);
+            }
+        }
+        return k_exit_ok;
+    }
+};
+
+/// The command line of `mmm sequence`, as text until checked by make_plan/make_outputs.
+struct SequenceArgs {
+    std::vector<std::string> meshes;
+    std::string output_dir, frames, source_fps, display_fps, gif_fps, columns, thumb_width;
+    std::string format = "png";
+    std::string gif_path, sheet_path;
+    bool loop = false;
+    bool quiet = false;
+};
+
+/// Throws UsageError.
+SequencePlan make_plan(const SequenceArgs& args) {
+    SequencePlan plan;
     plan.keyframes = !args.source_fps.empty() || !args.display_fps.empty();
     plan.key_count = args.meshes.size();
     if (!plan.keyframes) {
-        if (args.meshes.size() != 2) throw UsageError{"a morph sequence takes exactly two meshes (A.obj B.obj); "
-                                                      "give --source-fps and --display-fps for keyframes"};
+        if (args.meshes.size() != 2) {
+            throw UsageError{"a morph sequence takes two meshes (A.obj B.obj); give --source-fps and "
+                             "--display-fps to play keyframes"};
+        }
         if (!args.frames.empty()) plan.frames = int_flag("--frames", args.frames, 1, 100000);
         return plan;
     }
@@ -129,14 +186,37 @@ Plan make_plan(const SequenceArgs& args) {
     plan.source_fps = float_flag("--source-fps", args.source_fps, 0.001f, 10000.0f);
     plan.display_fps = float_flag("--display-fps", args.display_fps, 0.001f, 10000.0f);
     plan.end = args.loop ? morph::EndMode::loop : morph::EndMode::clamp;
-    // By default one pass through the keys: the last key itself when clamped, back to the
-    // first key (not drawn twice) when looping.
+    // By default one pass through the keys: ending on the last key when clamped; when looping,
+    // ending just before the first key comes round again.
     const double keys = static_cast<double>(plan.key_count);
     const double span = (args.loop ? keys : keys - 1.0) * plan.display_fps / plan.source_fps;
-    plan.frames = static_cast<int>(std::floor(span + 1e-9)) + (args.loop ? 0 : 1);
-    if (!args.frames.empty()) plan.frames = int_flag("--frames", args.frames, 1, 100000);
-    if (plan.frames < 1 || plan.frames > 100000) throw UsageError{"the sequence would have " + std::to_string(plan.frames) + " frames (1 to 100000)"};
+    const double frames = std::floor(span + 1e-9) + (args.loop ? 0.0 : 1.0);
+    if (!args.frames.empty()) {
+        plan.frames = int_flag("--frames", args.frames, 1, 100000);
+    } else if (frames >= 1.0 && frames <= 100000.0) {
+        plan.frames = static_cast<int>(frames);
+    } else {
+        throw UsageError{"one pass through the keys would be " + std::to_string(frames) + " frames; give --frames"};
+    }
     return plan;
+}
+
+/// Throws UsageError.
+SequenceOutputs make_outputs(const SequenceArgs& args, const SequencePlan& plan) {
+    SequenceOutputs out;
+    out.dir = args.output_dir;
+    out.extension = args.format;
+    if (out.extension.empty() || out.extension.find_first_of("/\\.") != std::string::npos) {
+        throw UsageError{"--format: expected an extension such as png or exr, got '" + args.format + "'"};
+    }
+    out.gif = args.gif_path;
+    out.gif_fps = plan.keyframes ? plan.display_fps : 25.0;
+    if (!args.gif_fps.empty()) out.gif_fps = float_flag("--gif-fps", args.gif_fps, 0.01f, 100.0f);
+    out.contact_sheet = args.sheet_path;
+    if (!args.columns.empty()) out.columns = int_flag("--columns", args.columns, 1, 1000);
+    if (!args.thumb_width.empty()) out.thumb_width = int_flag("--thumb-width", args.thumb_width, 1, 16384);
+    out.quiet = args.quiet;
+    return out;
 }
 
 void add_arguments(CLI::App& app, SequenceArgs& args, RenderFlags& flags) {
@@ -151,87 +231,17 @@ void add_arguments(CLI::App& app, SequenceArgs& args, RenderFlags& flags) {
     app.add_option("--gif-fps", args.gif_fps, "GIF frame rate (default: --display-fps, else 25)");
     app.add_option("--contact-sheet", args.sheet_path, "also write all frames as thumbnails on one image");
     app.add_option("--columns", args.columns, "contact sheet columns (default: about the square root of the frames)");
-    app.add_option("--thumb-width", args.thumb_width, "contact sheet thumbnail width upper bound (default 128)");
+    app.add_option("--thumb-width", args.thumb_width, "largest thumbnail width on the contact sheet (default 128)");
     app.add_flag("-q,--quiet", args.quiet, "no progress output");
     flags.add_to(app, /*with_t=*/false);
 }
 
-/// Renders every frame and writes it; collects what the GIF and the contact sheet need.
-class SequenceRenderer {
-public:
-    SequenceRenderer(const SequenceArgs& args, const SceneSpec& spec, const SceneAssets& assets, const Plan& plan)
-        : args_(args), spec_(spec), assets_(assets), plan_(plan) {}
-
-    /// Returns the exit code.
-    int run() {
-        std::error_code ec;
-        std::filesystem::create_directories(args_.output_dir, ec);
-        if (ec) {
-            print_file_error(args_.output_dir, "cannot create the folder: " + ec.message());
-            return k_exit_failed;
-        }
-        Progress progress(plan_.frames);
-        for (int k = 0; k < plan_.frames; ++k) {
-            const FrameChoice c = plan_.frame(k, spec_);
-            const PreparedScene prepared = prepare_frame(assets_, spec_, c.from, c.to, c.t, c.blend);
-            const raster::Framebuffer fb = render_scene(prepared, spec_.threads);
-            const std::filesystem::path path = std::filesystem::path(args_.output_dir) / frame_name(k, args_.format);
-            if (const std::string error = write_framebuffer(path, fb, spec_.output); !error.empty()) {
-                if (!args_.quiet) progress.finish();
-                print_file_error(path.string(), error);
-                return k_exit_failed;
-            }
-            keep(fb);
-            if (!args_.quiet) progress.update(k + 1, path.string());
-        }
-        if (!args_.quiet) progress.finish();
-        return write_extras();
-    }
-
-private:
-    const SequenceArgs& args_;
-    const SceneSpec& spec_;
-    const SceneAssets& assets_;
-    const Plan& plan_;
-    std::vector<GifFrame> gif_frames_;
-    std::vector<loaders::Image> thumbs_;
-
-    void keep(const raster::Framebuffer& fb) {
-        if (!args_.gif_path.empty()) gif_frames_.push_back(GifFrame{fb.width, fb.height, fb.to_rgba8()});
-        if (!args_.sheet_path.empty()) {
-            const int thumb_width = args_.thumb_width.empty() ? 128 : int_flag("--thumb-width", args_.thumb_width, 1, 16384);
-            thumbs_.push_back(thumbnail(fb, std::max(1, (fb.width + thumb_width - 1) / thumb_width)));
-        }
-    }
-
-    int write_extras() {
-        if (!args_.gif_path.empty()) {
-            const double fps = !args_.gif_fps.empty() ? float_flag("--gif-fps", args_.gif_fps, 0.01f, 100.0f)
-                               : plan_.keyframes  ? plan_.display_fps
-                                                  : 25.0;
-            if (const std::string error = loaders::write_file_atomically(args_.gif_path, encode_gif(gif_frames_, fps));
-                !error.empty()) {
-                print_file_error(args_.gif_path, error);
-                return k_exit_failed;
-            }
-            if (!args_.quiet) std::printf("wrote %s (%zu frames)\n", args_.gif_path.c_str(), gif_frames_.size());
-        }
-        if (!args_.sheet_path.empty()) {
-            const int n = static_cast<int>(thumbs_.size());
-            int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-            if (!args_.columns.empty()) columns = int_flag("--columns", args_.columns, 1, 1000);
-            const loaders::Image sheet = contact_sheet(thumbs_, std::min(columns, n), spec_.background);
-            if (const std::string error = loaders::write_image(args_.sheet_path, sheet); !error.empty()) {
-                print_file_error(args_.sheet_path, error);
-                return k_exit_failed;
-            }
-            if (!args_.quiet) std::printf("wrote %s (%dx%d)\n", args_.sheet_path.c_str(), sheet.width, sheet.height);
-        }
-        return k_exit_ok;
-    }
-};
-
 }  // namespace
+
+int render_sequence(const SceneSpec& spec, const SceneAssets& assets, const SequencePlan& plan,
+                    const SequenceOutputs& outputs) {
+    return SequenceRenderer(spec, assets, plan, outputs).run();
+}
 
 int cmd_sequence(int argc, char** argv) {
     CLI::App app{"Render an animation: the morph A→B over --frames frames, or keyframe meshes authored at\n"
@@ -242,13 +252,11 @@ int cmd_sequence(int argc, char** argv) {
     RenderFlags flags;
     add_arguments(app, args, flags);
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
-    Plan plan;
-    try {
+    SequencePlan plan;
+    SequenceOutputs outputs;
+    try {  // every value is checked before anything is rendered
         plan = make_plan(args);
-        // Checked before any rendering, so a bad value never leaves half a sequence behind.
-        if (!args.gif_fps.empty()) (void)float_flag("--gif-fps", args.gif_fps, 0.01f, 100.0f);
-        if (!args.columns.empty()) (void)int_flag("--columns", args.columns, 1, 1000);
-        if (!args.thumb_width.empty()) (void)int_flag("--thumb-width", args.thumb_width, 1, 16384);
+        outputs = make_outputs(args, plan);
     } catch (const UsageError& e) {
         return usage_error(app, e.message);
     }
@@ -261,7 +269,7 @@ int cmd_sequence(int argc, char** argv) {
     const SceneAssets assets = load_assets(spec, extra);
     print_diagnostics(assets.diagnostics);
     if (!assets.ok()) return k_exit_failed;
-    return SequenceRenderer(args, spec, assets, plan).run();
+    return render_sequence(spec, assets, plan, outputs);
 }
 
 }  // namespace mmm::cli

@@ -1,0 +1,50 @@
+#pragma once
+// Rendering an animation, shared by `mmm sequence` and `mmm demo --frames N`.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+
+#include "mmm/morph/morph.hpp"
+#include "scene.hpp"
+
+namespace mmm::cli {
+
+/// Which two keys, at which local t and texture blend, one display frame shows.
+struct FrameChoice {
+    std::size_t from = 0, to = 1;
+    float t = 0.0f;
+    float blend = 0.0f;
+};
+
+/// How many frames, and how each is chosen: the morph keys[0] → keys[1] with t = k / (N - 1),
+/// or keyframes authored at source_fps shown at display_fps (morph::sample_keys).
+struct SequencePlan {
+    bool keyframes = false;
+    int frames = 30;
+    double source_fps = 0.0, display_fps = 0.0;
+    morph::EndMode end = morph::EndMode::clamp;
+    std::size_t key_count = 2;
+
+    FrameChoice frame(int k, const SceneSpec& spec) const;
+};
+
+struct SequenceOutputs {
+    std::filesystem::path dir;            ///< frames go to dir/frame_0000.<extension>, ...
+    std::string extension = "png";
+    std::filesystem::path gif;            ///< empty: no GIF
+    double gif_fps = 25.0;
+    std::filesystem::path contact_sheet;  ///< empty: no contact sheet
+    int columns = 0;                      ///< 0: about the square root of the frame count
+    int thumb_width = 128;                ///< thumbnails are the frame shrunk by a whole factor to fit
+    bool quiet = false;                   ///< no progress output
+};
+
+/// Renders and writes every frame (progress on stdout), then the GIF and the contact sheet.
+/// Returns the exit code (0, or 1 after printing why a file could not be written).
+int render_sequence(const SceneSpec& spec, const SceneAssets& assets, const SequencePlan& plan,
+                    const SequenceOutputs& outputs);
+
+/// "frame_0007.png" for k = 7.
+std::string frame_name(int k, const std::string& extension);
+
+}  // namespace mmm::cli
