@@ -74,7 +74,7 @@ private:
         const std::string_view name = fields.rest();  // may be empty: Blender's unnamed material
         Material m;
         m.name = std::string(name);
-        const Location loc = where(at);
+        const Location loc = where(name.empty() ? at : name.data());
         m.defined_at = SourceLoc{sink_.file(), loc.line, loc.column};
         result_.materials.push_back(std::move(m));
         has_d_.push_back(false);
@@ -157,6 +157,7 @@ private:
     void parse_texture(FieldCursor& fields, std::string_view keyword, TextureMap& map);
     bool parse_texture_option(FieldCursor& fields, std::string_view option, TextureMap& map);
     bool read_on_off(FieldCursor& fields, std::string_view option, bool& out);
+    std::string resolve_texture_path(std::string_view name);
     bool read_floats_upto(FieldCursor& fields, std::string_view option, int min, int max, float* out);
 
     /// -o / -s / -t u [v [w]]: the components not given keep their defaults.
@@ -182,7 +183,13 @@ private:
         unsupported_.back().second.note(where(at));
     }
 
-    void error(DiagCode code, const char* at, std::string message) { sink_.error(code, where(at), std::move(message)); }
+    void error(DiagCode code, const char* at, std::string message) {
+        if (quiet_) {  // trying whether trailing fields are options: failure is not an error
+            quiet_failed_ = true;
+            return;
+        }
+        sink_.error(code, where(at), std::move(message));
+    }
     int line() const { return cursor_.line_number(); }
     Location where(const char* p) const { return cursor_.locate(p); }
 
@@ -191,16 +198,26 @@ private:
     MtlResult& result_;
     DiagSink sink_;
     detail::LineCursor cursor_;
+    bool quiet_ = false, quiet_failed_ = false;
     std::vector<bool> has_d_;  // per material: was `d` given (then Tr is ignored)
     std::vector<std::pair<std::string, OnceWarning>> unsupported_;
 };
 
-// map_Kd [options] file. The options come first; whatever follows them, trimmed, is the file
-// name, so names with spaces work ("map_Kd my texture.png").
+/// The texture options of the MTL spec, plus -colorspace (a common extension).
+bool is_texture_option(std::string_view field) {
+    for (std::string_view option : {"-blendu", "-blendv", "-bm", "-boost", "-cc", "-clamp", "-colorspace", "-imfchan",
+                                    "-mm", "-o", "-s", "-t", "-texres", "-type"})
+        if (field == option) return true;
+    return false;
+}
+
+// map_Kd [options] file [options]. The spec puts the options first, but exporters also write
+// them after the name (tinyobjloader's "bumpmap2.jpg -bm 1.5"), and names may hold spaces
+// ("map_Kd my texture.png"). So: leading options, then the name runs up to the first point from
+// which everything left parses as options.
 void MtlParser::parse_texture(FieldCursor& fields, std::string_view keyword, TextureMap& map) {
     TextureMap parsed;
     const char* options_begin = nullptr;
-    const char* options_end = nullptr;
     for (;;) {
         FieldCursor peek = fields;
         std::string_view option;
@@ -210,27 +227,52 @@ void MtlParser::parse_texture(FieldCursor& fields, std::string_view keyword, Tex
         fields = peek;
         if (options_begin == nullptr) options_begin = option.data();
         if (!parse_texture_option(fields, option, parsed)) return;
-        options_end = fields.position();
     }
-    const std::string_view name = fields.rest();
+    const char* options_end = fields.position();
+    const std::string_view rest = fields.rest();
+    std::string_view name = rest;
+    std::string trailing_options;
+    FieldCursor scan(rest);
+    std::string_view field;
+    while (scan.next(field)) {
+        if (field.data() == rest.data() || !is_texture_option(field)) continue;
+        TextureMap trial = parsed;
+        FieldCursor options(std::string_view(field.data(), static_cast<std::size_t>(rest.data() + rest.size() - field.data())));
+        quiet_ = true;
+        quiet_failed_ = false;
+        std::string_view option;
+        while (!quiet_failed_ && options.next(option))
+            if (!is_texture_option(option) || !parse_texture_option(options, option, trial)) quiet_failed_ = true;
+        quiet_ = false;
+        if (quiet_failed_) continue;
+        parsed = std::move(trial);
+        name = rest.substr(0, static_cast<std::size_t>(field.data() - rest.data()));
+        while (!name.empty() && detail::is_blank(name.back())) name.remove_suffix(1);
+        trailing_options = std::string(field.data(), static_cast<std::size_t>(rest.data() + rest.size() - field.data()));
+        break;
+    }
     if (name.empty()) return error(DiagCode::malformed_statement, keyword.data(), detail::quote(keyword) + " needs a file name");
     if (options_begin != nullptr) {
         parsed.raw_options = std::string(options_begin, static_cast<std::size_t>(options_end - options_begin));
         while (!parsed.raw_options.empty() && detail::is_blank(parsed.raw_options.back())) parsed.raw_options.pop_back();
     }
+    if (!trailing_options.empty()) parsed.raw_options += (parsed.raw_options.empty() ? "" : " ") + trailing_options;
+    parsed.path = resolve_texture_path(name);
+    map = std::move(parsed);
+}
+
+/// Backslashes become '/', the name is resolved against the MTL's folder, and a missing file is
+/// a warning (the renderer samples white).
+std::string MtlParser::resolve_texture_path(std::string_view name) {
     std::string file(name);
     for (char& c : file) if (c == '\\') c = '/';  // Windows exporters
-    if (base_dir_.empty()) {
-        parsed.path = file;
-    } else {
-        const std::filesystem::path resolved = (base_dir_ / file).lexically_normal();
-        parsed.path = resolved.generic_string();
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(resolved, ec))
-            sink_.warning(DiagCode::texture_missing, where(name.data()),
-                          "texture " + detail::quote(name) + " not found; it renders as white");
-    }
-    map = std::move(parsed);
+    if (base_dir_.empty()) return file;
+    const std::filesystem::path resolved = (base_dir_ / file).lexically_normal();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(resolved, ec))
+        sink_.warning(DiagCode::texture_missing, where(name.data()),
+                      "texture " + detail::quote(name) + " not found; it renders as white");
+    return resolved.generic_string();
 }
 
 bool MtlParser::parse_texture_option(FieldCursor& fields, std::string_view option, TextureMap& map) {

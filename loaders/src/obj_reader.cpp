@@ -202,7 +202,7 @@ private:
         // unnamed material); when no library defines "", it means the default material.
         const std::string_view name = fields.rest();
         const auto [it, inserted] = material_ids_.try_emplace(std::string(name), static_cast<std::int32_t>(used_materials_.size()));
-        if (inserted) used_materials_.push_back(UsedMaterial{std::string(name), where(at)});
+        if (inserted) used_materials_.push_back(UsedMaterial{std::string(name), where(name.empty() ? at : name.data())});
         current_material_ = it->second;
     }
 
