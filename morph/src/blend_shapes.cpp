@@ -19,8 +19,8 @@ constexpr std::size_t k_chunk_floats = 256;
 
 /// out[i] = float(base[i] + Σ w·(target[i] − base[i])) for the floats [begin, end) of one attribute.
 template <typename Vec>
-void blend_floats(std::vector<Vec> Frame::*attribute, const Frame& base, std::span<const WeightedTarget> targets,
-                  Frame& out, std::size_t begin, std::size_t end) {
+void blend_floats(std::vector<Vec> Frame::*attribute, const Frame& base,
+                  std::span<const WeightedTarget> targets, Frame& out, std::size_t begin, std::size_t end) {
     const float* from = detail::floats_of(base.*attribute).data();
     float* result = detail::floats_of(out.*attribute).data();
     std::array<double, k_chunk_floats> sum;
@@ -38,11 +38,23 @@ void blend_floats(std::vector<Vec> Frame::*attribute, const Frame& base, std::sp
 }
 
 template <typename Vec>
-void blend_vertices(std::vector<Vec> Frame::*attribute, const Frame& base, std::span<const WeightedTarget> targets,
-                    Frame& out, std::size_t begin, std::size_t end) {
+void blend_vertices(std::vector<Vec> Frame::*attribute, const Frame& base,
+                    std::span<const WeightedTarget> targets, Frame& out, std::size_t begin, std::size_t end) {
     if ((out.*attribute).empty()) return;  // the frames lack this attribute
     constexpr std::size_t k = Vec::length();
     blend_floats(attribute, base, targets, out, k * begin, k * end);
+}
+
+/// Every attribute of vertices [begin, end), then their normals renormalised.
+void blend_range(const Frame& base, std::span<const WeightedTarget> targets, const MorphOptions& options,
+                 Frame& out, std::size_t begin, std::size_t end) {
+    blend_vertices(&Frame::positions, base, targets, out, begin, end);
+    blend_vertices(&Frame::normals, base, targets, out, begin, end);
+    if (options.morph_texcoords) blend_vertices(&Frame::texcoords, base, targets, out, begin, end);
+    blend_vertices(&Frame::colors, base, targets, out, begin, end);
+    if (options.renormalize_normals && !out.normals.empty()) {
+        detail::renormalize_range(out.normals.data() + begin, end - begin);
+    }
 }
 
 }  // namespace
@@ -55,19 +67,15 @@ Frame blend_shapes(const Frame& base, std::span<const Frame> targets, std::span<
     }
     if (active.empty()) return base;
     // One target: the same sum as the general case, except that w = 1 is the target exactly.
-    if (active.size() == 1) return morph(base, *active[0].frame, static_cast<float>(active[0].weight), options);
+    if (active.size() == 1)
+        return morph(base, *active[0].frame, static_cast<float>(active[0].weight), options);
 
     Frame out = base;  // right sizes and indices; texcoords stay base's unless morphed
     const std::size_t n = base.vertex_count();
-    detail::run_partitioned(n, detail::resolve_threads(options.threads, n), [&](std::size_t begin, std::size_t end) {
-        blend_vertices(&Frame::positions, base, active, out, begin, end);
-        blend_vertices(&Frame::normals, base, active, out, begin, end);
-        if (options.morph_texcoords) blend_vertices(&Frame::texcoords, base, active, out, begin, end);
-        blend_vertices(&Frame::colors, base, active, out, begin, end);
-        if (options.renormalize_normals && !out.normals.empty()) {
-            detail::renormalize_range(out.normals.data() + begin, end - begin);
-        }
-    });
+    detail::run_partitioned(n, detail::resolve_threads(options.threads, n),
+                            [&](std::size_t begin, std::size_t end) {
+                                blend_range(base, active, options, out, begin, end);
+                            });
     return out;
 }
 

@@ -24,9 +24,9 @@ std::string check_well_formed(const Frame& f, const std::string& name) {
         text << name << " has " << n << " vertices but " << size << ' ' << what;
         return text.str();
     };
-    for (const std::string& problem : {per_vertex(f.normals.size(), "normals"),
-                                       per_vertex(f.texcoords.size(), "texcoords"),
-                                       per_vertex(f.colors.size(), "colors")}) {
+    for (const std::string& problem :
+         {per_vertex(f.normals.size(), "normals"), per_vertex(f.texcoords.size(), "texcoords"),
+          per_vertex(f.colors.size(), "colors")}) {
         if (!problem.empty()) return problem;
     }
     std::ostringstream text;
@@ -70,7 +70,8 @@ std::string check_compatible(const Frame& a, const Frame& b, const std::string& 
                              const std::string& b_name) {
     std::ostringstream text;
     if (a.vertex_count() != b.vertex_count()) {
-        text << a_name << " has " << a.vertex_count() << " vertices, " << b_name << " has " << b.vertex_count();
+        text << a_name << " has " << a.vertex_count() << " vertices, " << b_name << " has "
+             << b.vertex_count();
         return text.str();
     }
     for (const std::string& problem : {check_well_formed(a, a_name), check_well_formed(b, b_name),

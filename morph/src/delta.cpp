@@ -51,7 +51,10 @@ void DeltaMorph::evaluate(float t, Frame& out) const {
 }
 
 Stepper::Stepper(const DeltaMorph& deltas, int steps)
-    : deltas_(&deltas), state_(flatten_attributes(deltas.base)), current_(deltas.base), steps_(std::max(steps, 1)) {
+    : deltas_(&deltas),
+      state_(flatten_attributes(deltas.base)),
+      current_(deltas.base),
+      steps_(std::max(steps, 1)) {
     const auto divisor = static_cast<float>(steps_);
     increment_.resize(deltas.delta.size());
     for (std::size_t i = 0; i < increment_.size(); ++i) increment_[i] = deltas.delta[i] / divisor;

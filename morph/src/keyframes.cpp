@@ -25,7 +25,8 @@ float correctly_rounded_ratio(std::uint64_t num, std::uint64_t den) {
     const std::uint64_t scaled = num << shift;
     std::uint64_t quotient = scaled / den;
     const std::uint64_t remainder = scaled % den;
-    if (2 * remainder > den || (2 * remainder == den && (quotient & 1) != 0)) ++quotient;  // may reach 2^24: exact
+    // Round to nearest, ties to even. The quotient may become 2^24, which is still exact.
+    if (2 * remainder > den || (2 * remainder == den && (quotient & 1) != 0)) ++quotient;
     return std::ldexp(static_cast<float>(quotient), -shift);  // exact power-of-two scaling
 }
 
@@ -47,16 +48,18 @@ KeySample place(Integer whole, float t, std::size_t key_count, EndMode end) {
     return {k, k + 1, t};
 }
 
-bool is_small_integer(double rate) { return rate == std::floor(rate) && rate < 2147483648.0; }
+bool is_small_integer(double rate) {
+    return rate == std::floor(rate) && rate < 2147483648.0;
+}
 
-KeySample sample_integral(std::int64_t frame, std::size_t key_count, std::uint64_t source, std::uint64_t display,
-                          EndMode end) {
+KeySample sample_integral(std::int64_t frame, std::size_t key_count, std::uint64_t source,
+                          std::uint64_t display, EndMode end) {
     const std::uint64_t common = std::gcd(source, display);
     const std::uint64_t p = source / common, q = display / common;  // key time = frame · p / q
     const Int128 numerator = static_cast<Int128>(frame) * static_cast<Int128>(p);
     const auto denominator = static_cast<Int128>(q);
-    Int128 whole = numerator / denominator;                  // C++ truncates toward zero ...
-    if (numerator % denominator < 0) --whole;                // ... we want the floor
+    Int128 whole = numerator / denominator;    // C++ truncates toward zero ...
+    if (numerator % denominator < 0) --whole;  // ... we want the floor
     const auto remainder = static_cast<std::uint64_t>(numerator - whole * denominator);  // 0 ≤ r < q
     // A remainder within 2^-25 of q rounds to 1.0f; the sample is still before the next key.
     const float t = std::min(correctly_rounded_ratio(remainder, q), k_largest_below_one);
@@ -85,8 +88,8 @@ KeySample sample_fractional(std::int64_t frame, std::size_t key_count, double so
 
 KeySample sample_keys(std::int64_t frame, std::size_t key_count, double source_fps, double display_fps,
                       EndMode end) {
-    const bool rates_valid = std::isfinite(source_fps) && std::isfinite(display_fps) && source_fps > 0.0 &&
-                             display_fps > 0.0;
+    const bool rates_valid =
+        std::isfinite(source_fps) && std::isfinite(display_fps) && source_fps > 0.0 && display_fps > 0.0;
     if (key_count == 0 || !rates_valid) return {};
     if (is_small_integer(source_fps) && is_small_integer(display_fps)) {
         return sample_integral(frame, key_count, static_cast<std::uint64_t>(source_fps),

@@ -33,7 +33,9 @@ void lerp_exact(std::span<const float> a, std::span<const float> b, float t, std
     }
 }
 
-void renormalize(std::span<glm::vec3> normals) { detail::renormalize_range(normals.data(), normals.size()); }
+void renormalize(std::span<glm::vec3> normals) {
+    detail::renormalize_range(normals.data(), normals.size());
+}
 
 namespace detail {
 
@@ -76,7 +78,8 @@ MMM_MORPH_HOT_LOOP void renormalize_range(glm::vec3* normals, std::size_t count)
 int resolve_threads(int requested, std::size_t vertex_count) {
     constexpr std::size_t k_min_vertices_per_thread = 32768;
     if (vertex_count < 2 || requested == 1) return 1;
-    if (requested > 1) return static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(requested), vertex_count));
+    if (requested > 1)
+        return static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(requested), vertex_count));
     const auto hardware = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t useful = std::max<std::size_t>(1, vertex_count / k_min_vertices_per_thread);
     return static_cast<int>(std::min<std::size_t>(hardware, useful));

@@ -21,7 +21,8 @@ void lerp_vertices(const std::vector<Vec>& a, const std::vector<Vec>& b, double 
 template <typename Vec>
 void copy_vertices(const std::vector<Vec>& from, std::vector<Vec>& out, std::size_t begin, std::size_t end) {
     if (out.empty()) return;
-    std::copy(from.begin() + static_cast<std::ptrdiff_t>(begin), from.begin() + static_cast<std::ptrdiff_t>(end),
+    std::copy(from.begin() + static_cast<std::ptrdiff_t>(begin),
+              from.begin() + static_cast<std::ptrdiff_t>(end),
               out.begin() + static_cast<std::ptrdiff_t>(begin));
 }
 
@@ -69,9 +70,9 @@ void morph_into(const Frame& a, const Frame& b, float t, const MorphOptions& opt
     out.texcoords.resize(a.texcoords.size());
     out.colors.resize(a.colors.size());
     const double t_wide = t;
-    detail::run_partitioned(n, detail::resolve_threads(options.threads, n), [&](std::size_t begin, std::size_t end) {
-        morph_range(a, b, t_wide, options, out, begin, end);
-    });
+    detail::run_partitioned(
+        n, detail::resolve_threads(options.threads, n),
+        [&](std::size_t begin, std::size_t end) { morph_range(a, b, t_wide, options, out, begin, end); });
 }
 
 Frame morph(const Frame& a, const Frame& b, float t, const MorphOptions& options) {
@@ -84,8 +85,9 @@ std::vector<float> flatten_attributes(const Frame& frame) {
     std::vector<float> flat;
     flat.reserve(frame.positions.size() * 3 + frame.normals.size() * 3 + frame.texcoords.size() * 2 +
                  frame.colors.size() * 4);
-    for (std::span<const float> part : {detail::floats_of(frame.positions), detail::floats_of(frame.normals),
-                                        detail::floats_of(frame.texcoords), detail::floats_of(frame.colors)}) {
+    for (std::span<const float> part :
+         {detail::floats_of(frame.positions), detail::floats_of(frame.normals),
+          detail::floats_of(frame.texcoords), detail::floats_of(frame.colors)}) {
         flat.insert(flat.end(), part.begin(), part.end());
     }
     return flat;

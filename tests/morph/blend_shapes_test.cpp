@@ -33,7 +33,9 @@ std::vector<Frame> random_targets(std::size_t count, std::size_t vertices) {
 float reference_sum(float base, const std::vector<float>& targets, const std::vector<float>& weights) {
     double sum = base;
     for (std::size_t i = 0; i < targets.size(); ++i) {
-        if (weights[i] != 0.0f) sum += static_cast<double>(weights[i]) * (static_cast<double>(targets[i]) - static_cast<double>(base));
+        if (weights[i] != 0.0f)
+            sum += static_cast<double>(weights[i]) *
+                   (static_cast<double>(targets[i]) - static_cast<double>(base));
     }
     return static_cast<float>(sum);
 }
@@ -48,7 +50,8 @@ TEST(BlendShapes, AllZeroWeightsReturnBaseBitForBit) {
 TEST(BlendShapes, OneNonZeroWeightIsTheMorphAndWeightOneIsTheTarget) {
     const Frame base = random_frame(100, 2);
     const std::vector<Frame> targets = random_targets(3, 100);
-    EXPECT_EQ(fnv1a(blend_shapes(base, targets, std::vector<float>{0.0f, 0.3f, 0.0f})), fnv1a(morph(base, targets[1], 0.3f)));
+    EXPECT_EQ(fnv1a(blend_shapes(base, targets, std::vector<float>{0.0f, 0.3f, 0.0f})),
+              fnv1a(morph(base, targets[1], 0.3f)));
     EXPECT_EQ(fnv1a(blend_shapes(base, targets, std::vector<float>{0.0f, 0.0f, 1.0f})), fnv1a(targets[2]));
 }
 

@@ -14,9 +14,13 @@ Frame quad() {
     return f;
 }
 
-std::string check(const Frame& a, const Frame& b) { return check_compatible(a, b, "a.obj", "b.obj"); }
+std::string check(const Frame& a, const Frame& b) {
+    return check_compatible(a, b, "a.obj", "b.obj");
+}
 
-TEST(CheckCompatible, IdenticalLayoutIsCompatible) { EXPECT_EQ(check(quad(), quad()), ""); }
+TEST(CheckCompatible, IdenticalLayoutIsCompatible) {
+    EXPECT_EQ(check(quad(), quad()), "");
+}
 
 TEST(CheckCompatible, VertexCountMismatchNamesBothCounts) {
     Frame b = quad();

@@ -15,25 +15,47 @@
 using namespace mmm::morph;
 using namespace mmm::morph::test;
 int main() {
-  const std::vector<float> w = {0.5f, -0.25f, 0.75f, 1.0f, 0.125f, 0.3f, 0.6f, 0.05f};
-  struct S { const char* name; std::vector<const char*> t; };
-  std::vector<S> sets = {{"SimpleMorph", {"SimpleMorph_target0.obj", "SimpleMorph_target1.obj"}},
-    {"AnimatedMorphCube", {"AnimatedMorphCube_target0.obj", "AnimatedMorphCube_target1.obj"}},
-    {"AnimatedMorphSphere", {"AnimatedMorphSphere_target0.obj", "AnimatedMorphSphere_target1.obj"}},
-    {"MorphPrimitivesTest", {"MorphPrimitivesTest_target0.obj"}},
-    {"MorphStressTest", {"MorphStressTest_target0_Key_1.obj", "MorphStressTest_target1_Key_2.obj", "MorphStressTest_target2_Key_3.obj", "MorphStressTest_target3_Key_4.obj", "MorphStressTest_target4_Key_5.obj", "MorphStressTest_target5_Key_6.obj", "MorphStressTest_target6_Key_7.obj", "MorphStressTest_target7_Key_8.obj"}}};
-  for (auto& s : sets) {
-    Frame a = read_test_obj(std::string(s.name) + "/" + s.name + "_base.obj");
-    std::vector<Frame> b; for (auto* t : s.t) b.push_back(read_test_obj(std::string(s.name) + "/" + t));
-    std::printf("%s: t=0.25 %016" PRIx64 "  t=0.5 %016" PRIx64 "  t=1 %016" PRIx64 "  blend %016" PRIx64 "  threads7 %016" PRIx64 "\n", s.name,
-      fnv1a(morph(a, b[0], 0.25f)), fnv1a(morph(a, b[0], 0.5f)), fnv1a(morph(a, b[0], 1.0f)),
-      fnv1a(blend_shapes(a, b, std::span<const float>(w.data(), b.size()))), fnv1a(morph(a, b[0], 0.5f, {.threads = 7})));
-  }
-  // lerp property sample
-  Random r(1); std::uint64_t h = 0xcbf29ce484222325ull; int bad = 0;
-  for (int i = 0; i < 200000; ++i) { float a = r.any_finite(), b = r.any_finite(), t = r.unit();
-    float v = lerp_exact(a, b, t); std::uint32_t u = bits(v); for (int k = 0; k < 4; ++k, u >>= 8) { h ^= u & 0xff; h *= 0x100000001b3ull; }
-    bad += bits(lerp_exact(a, b, 0.0f)) != bits(a) || bits(lerp_exact(a, b, 1.0f)) != bits(b); }
-  std::printf("lerp_exact over 200000 random pairs: hash %016" PRIx64 ", endpoint misses %d\n", h, bad);
-  KeySample k = sample_keys(7, 9, 10.0, 60.0, EndMode::loop); std::printf("sample_keys(7): key %zu t %a\n", k.key, k.t);
+    const std::vector<float> w = {0.5f, -0.25f, 0.75f, 1.0f, 0.125f, 0.3f, 0.6f, 0.05f};
+    struct S {
+        const char* name;
+        std::vector<const char*> t;
+    };
+    std::vector<S> sets = {
+        {"SimpleMorph", {"SimpleMorph_target0.obj", "SimpleMorph_target1.obj"}},
+        {"AnimatedMorphCube", {"AnimatedMorphCube_target0.obj", "AnimatedMorphCube_target1.obj"}},
+        {"AnimatedMorphSphere", {"AnimatedMorphSphere_target0.obj", "AnimatedMorphSphere_target1.obj"}},
+        {"MorphPrimitivesTest", {"MorphPrimitivesTest_target0.obj"}},
+        {"MorphStressTest",
+         {"MorphStressTest_target0_Key_1.obj", "MorphStressTest_target1_Key_2.obj",
+          "MorphStressTest_target2_Key_3.obj", "MorphStressTest_target3_Key_4.obj",
+          "MorphStressTest_target4_Key_5.obj", "MorphStressTest_target5_Key_6.obj",
+          "MorphStressTest_target6_Key_7.obj", "MorphStressTest_target7_Key_8.obj"}}};
+    for (auto& s : sets) {
+        Frame a = read_test_obj(std::string(s.name) + "/" + s.name + "_base.obj");
+        std::vector<Frame> b;
+        for (auto* t : s.t) b.push_back(read_test_obj(std::string(s.name) + "/" + t));
+        std::printf("%s: t=0.25 %016" PRIx64 "  t=0.5 %016" PRIx64 "  t=1 %016" PRIx64 "  blend %016" PRIx64
+                    "  threads7 %016" PRIx64 "\n",
+                    s.name, fnv1a(morph(a, b[0], 0.25f)), fnv1a(morph(a, b[0], 0.5f)),
+                    fnv1a(morph(a, b[0], 1.0f)),
+                    fnv1a(blend_shapes(a, b, std::span<const float>(w.data(), b.size()))),
+                    fnv1a(morph(a, b[0], 0.5f, {.threads = 7})));
+    }
+    // lerp property sample
+    Random r(1);
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    int bad = 0;
+    for (int i = 0; i < 200000; ++i) {
+        float a = r.any_finite(), b = r.any_finite(), t = r.unit();
+        float v = lerp_exact(a, b, t);
+        std::uint32_t u = bits(v);
+        for (int k = 0; k < 4; ++k, u >>= 8) {
+            h ^= u & 0xff;
+            h *= 0x100000001b3ull;
+        }
+        bad += bits(lerp_exact(a, b, 0.0f)) != bits(a) || bits(lerp_exact(a, b, 1.0f)) != bits(b);
+    }
+    std::printf("lerp_exact over 200000 random pairs: hash %016" PRIx64 ", endpoint misses %d\n", h, bad);
+    KeySample k = sample_keys(7, 9, 10.0, 60.0, EndMode::loop);
+    std::printf("sample_keys(7): key %zu t %a\n", k.key, k.t);
 }

@@ -13,7 +13,7 @@ TEST(SampleKeys, TenToSixtyFpsHitsAKeyEverySixthFrameWithTSixths) {
         EXPECT_EQ(s.key, static_cast<std::size_t>(frame / 6) % k_keys) << frame;
         EXPECT_EQ(s.next, (s.key + 1) % k_keys) << frame;
         EXPECT_EQ(s.t, static_cast<float>(frame % 6) / 6.0f) << frame;  // one rounding of k/6
-        EXPECT_EQ(s.t == 0.0f, frame % 6 == 0) << frame;  // a key exactly, and only there
+        EXPECT_EQ(s.t == 0.0f, frame % 6 == 0) << frame;                // a key exactly, and only there
     }
 }
 
@@ -87,10 +87,11 @@ TEST(SampleKeys, FractionalRatesUseDoublesAndSnapToKeys) {
 }
 
 TEST(SampleKeys, InvalidArgumentsGiveTheFirstKey) {
-    for (const KeySample s : {sample_keys(5, 0, 10.0, 60.0, EndMode::loop), sample_keys(5, 4, 0.0, 60.0, EndMode::loop),
-                              sample_keys(5, 4, 10.0, -1.0, EndMode::loop),
-                              sample_keys(5, 4, 10.0, std::numeric_limits<double>::quiet_NaN(), EndMode::loop),
-                              sample_keys(5, 4, std::numeric_limits<double>::infinity(), 60.0, EndMode::loop)}) {
+    for (const KeySample s :
+         {sample_keys(5, 0, 10.0, 60.0, EndMode::loop), sample_keys(5, 4, 0.0, 60.0, EndMode::loop),
+          sample_keys(5, 4, 10.0, -1.0, EndMode::loop),
+          sample_keys(5, 4, 10.0, std::numeric_limits<double>::quiet_NaN(), EndMode::loop),
+          sample_keys(5, 4, std::numeric_limits<double>::infinity(), 60.0, EndMode::loop)}) {
         EXPECT_EQ(s.key, 0u);
         EXPECT_EQ(s.next, 0u);
         EXPECT_EQ(s.t, 0.0f);

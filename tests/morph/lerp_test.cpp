@@ -18,15 +18,20 @@ using test::Random;
 /// opposite signs near FLT_MAX (b - a overflows), close pairs (b - a cancels), signed zeros.
 std::pair<float, float> interesting_pair(Random& random) {
     switch (random.below(6)) {
-        case 0: return {random.any_finite(), random.any_finite()};
-        case 1: return {-FLT_MAX * random.unit(), FLT_MAX * random.unit()};
+        case 0:
+            return {random.any_finite(), random.any_finite()};
+        case 1:
+            return {-FLT_MAX * random.unit(), FLT_MAX * random.unit()};
         case 2: {
             const float a = random.any_finite();
             return {a, from_bits(bits(a) + random.below(64))};  // a few ulps apart
         }
-        case 3: return {from_bits(random.below(1u << 23)), -from_bits(random.below(1u << 23))};  // denormals
-        case 4: return {random.uniform(-1000.0, 1000.0), random.uniform(-1000.0, 1000.0)};
-        default: return {random.below(2) ? -0.0f : 0.0f, random.any_finite()};
+        case 3:
+            return {from_bits(random.below(1u << 23)), -from_bits(random.below(1u << 23))};  // denormals
+        case 4:
+            return {random.uniform(-1000.0, 1000.0), random.uniform(-1000.0, 1000.0)};
+        default:
+            return {random.below(2) ? -0.0f : 0.0f, random.any_finite()};
     }
 }
 
@@ -102,7 +107,7 @@ TEST(LerpExact, MonotonicOverConsecutiveTAroundHalfZeroAndOne) {
         violations += count_order_violations(lerp, a, b, floats_below(0.5f, 512), 1024);
         violations += count_order_violations(lerp, a, b, floats_below(1.0f, 512), 1024);
         violations += count_order_violations(lerp, a, b, -FLT_TRUE_MIN * 256, 512);  // denormal t around 0
-        violations += count_order_violations(lerp, a, b, floats_below(0.0f, 1), 2);   // -tiny, ±0, +tiny
+        violations += count_order_violations(lerp, a, b, floats_below(0.0f, 1), 2);  // -tiny, ±0, +tiny
     }
     EXPECT_EQ(violations, 0);
 }
@@ -130,14 +135,19 @@ TEST(LerpExact, SpanVersionMatchesScalarAndHoistsEndpoints) {
     for (std::size_t i = 0; i < a.size(); ++i) std::tie(a[i], b[i]) = interesting_pair(random);
     for (float t : {0.0f, 1.0f, 0.5f, 0.3f, floats_below(1.0f, 1), 1.5f, -0.25f}) {
         lerp_exact(a, b, t, out);
-        for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(bits(out[i]), bits(lerp_exact(a[i], b[i], t))) << i;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            ASSERT_EQ(bits(out[i]), bits(lerp_exact(a[i], b[i], t))) << i;
     }
 }
 
 // ---- Why not the simpler formulas -------------------------------------------------------
 
-float textbook(float a, float b, float t) { return a + (b - a) * t; }
-float two_sided(float a, float b, float t) { return t < 0.5f ? a + (b - a) * t : b - (b - a) * (1.0f - t); }
+float textbook(float a, float b, float t) {
+    return a + (b - a) * t;
+}
+float two_sided(float a, float b, float t) {
+    return t < 0.5f ? a + (b - a) * t : b - (b - a) * (1.0f - t);
+}
 
 // The claim, measured: how often does the textbook float formula miss b at t = 1?
 // The exact counts pin the measurement (the generator and float arithmetic are deterministic).
@@ -153,9 +163,10 @@ TEST(TextbookLerp, MissesBAtTOneForAboutAThirdOfPairs) {
         const float e = random.any_finite(), f = random.any_finite();
         miss_any += textbook(e, f, 1.0f) != f;
     }
-    std::printf("textbook a+(b-a)t misses b at t=1: %.2f%% of pairs in [0,1), %.2f%% in [-1000,1000), "
-                "%.2f%% of random finite bit patterns\n",
-                100.0 * miss_unit / k_pairs, 100.0 * miss_thousand / k_pairs, 100.0 * miss_any / k_pairs);
+    std::printf(
+        "textbook a+(b-a)t misses b at t=1: %.2f%% of pairs in [0,1), %.2f%% in [-1000,1000), "
+        "%.2f%% of random finite bit patterns\n",
+        100.0 * miss_unit / k_pairs, 100.0 * miss_thousand / k_pairs, 100.0 * miss_any / k_pairs);
     EXPECT_EQ(miss_unit, 170847);
     EXPECT_EQ(miss_thousand, 346987);
     EXPECT_EQ(miss_any, 496979);
@@ -171,7 +182,8 @@ TEST(WeightedSumLerp, WalkerCatchesItsNonMonotonicSteps) {
         const float a = random.uniform(-1000.0, 1000.0), b = random.uniform(-1000.0, 1000.0);
         violations += count_order_violations(weighted_sum, a, b, floats_below(0.5f, 512), 1024);
     }
-    std::printf("(1-t)a + tb: %d order violations in 1000 pairs x 1024 consecutive t around 0.5\n", violations);
+    std::printf("(1-t)a + tb: %d order violations in 1000 pairs x 1024 consecutive t around 0.5\n",
+                violations);
     EXPECT_GT(violations, 0);
 }
 
@@ -183,7 +195,8 @@ TEST(TwoSidedFloatLerp, MonotonicAcrossHalfButNotExactAtTheEnds) {
     int violations = 0;
     for (int pair = 0; pair < 20'000; ++pair) {
         const auto [a, b] = interesting_pair(random);
-        if (std::isfinite(b - a)) violations += count_order_violations(two_sided, a, b, floats_below(0.5f, 256), 512);
+        if (std::isfinite(b - a))
+            violations += count_order_violations(two_sided, a, b, floats_below(0.5f, 256), 512);
     }
     EXPECT_EQ(violations, 0);
     EXPECT_EQ(bits(two_sided(-0.0f, 1.0f, 0.0f)), bits(0.0f));  // a = -0 comes back as +0

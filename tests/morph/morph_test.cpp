@@ -46,9 +46,11 @@ TEST(Morph, EndpointsAreTheInputFramesBitForBit) {
 TEST(Morph, EveryFloatIsLerpExactExceptRenormalisedNormals) {
     const Frame a = random_frame(300, 3), b = random_frame(300, 4);
     const Frame m = morph(a, b, 0.3f, {.renormalize_normals = false});
-    const std::vector<float> fa = flatten_attributes(a), fb = flatten_attributes(b), fm = flatten_attributes(m);
+    const std::vector<float> fa = flatten_attributes(a), fb = flatten_attributes(b),
+                             fm = flatten_attributes(m);
     ASSERT_EQ(fm.size(), fa.size());
-    for (std::size_t i = 0; i < fa.size(); ++i) ASSERT_EQ(bits(fm[i]), bits(lerp_exact(fa[i], fb[i], 0.3f))) << i;
+    for (std::size_t i = 0; i < fa.size(); ++i)
+        ASSERT_EQ(bits(fm[i]), bits(lerp_exact(fa[i], fb[i], 0.3f))) << i;
 }
 
 TEST(Morph, NormalsAreRenormalisedWithFloatSqrtAndDivision) {
@@ -71,7 +73,7 @@ TEST(Renormalize, ZeroUnderflowingAndNonFiniteVectorsAreKept) {
     renormalize(normals);
     EXPECT_EQ(bits(normals[0].x), bits(0.0f));
     EXPECT_EQ(bits(normals[1].x), bits(-0.0f));
-    EXPECT_EQ(normals[2].x, 1e-30f);  // its square underflows to 0: no direction to recover
+    EXPECT_EQ(normals[2].x, 1e-30f);   // its square underflows to 0: no direction to recover
     EXPECT_EQ(normals[3].x, FLT_MAX);  // its square overflows: left alone, not turned into 0
     EXPECT_EQ(normals[4], glm::vec3(0.6f, 0.0f, 0.8f));
     EXPECT_EQ(normals[5], glm::vec3(0.0f, -1.0f, 0.0f));

@@ -25,7 +25,9 @@ struct MorphSet {
     std::uint64_t quarter, half, one, blend;
 };
 
-std::ostream& operator<<(std::ostream& out, const MorphSet& set) { return out << set.name; }
+std::ostream& operator<<(std::ostream& out, const MorphSet& set) {
+    return out << set.name;
+}
 
 /// Weights for the blend-shape golden: arbitrary, with a negative one and one above the rest.
 const std::vector<float> k_weights = {0.5f, -0.25f, 0.75f, 1.0f, 0.125f, 0.3f, 0.6f, 0.05f};
@@ -73,17 +75,44 @@ TEST_P(RealMorphSet, GoldenHashesOfMorphAndBlend) {
 
 INSTANTIATE_TEST_SUITE_P(
     Khronos, RealMorphSet,
-    testing::Values(
-        MorphSet{"SimpleMorph", 3, {"SimpleMorph_target0.obj", "SimpleMorph_target1.obj"}, 0xde6423873253afab, 0x1d3535e07c06fa35, 0x6fa7033d33f33a18, 0x938ed2517fceb92b},
-        MorphSet{"AnimatedMorphCube", 24, {"AnimatedMorphCube_target0.obj", "AnimatedMorphCube_target1.obj"}, 0x539f436c0823315b, 0xa31f98ca193890f3, 0xd63b6e9357096964, 0xb455a20d826129db},
-        MorphSet{"AnimatedMorphSphere", 1876, {"AnimatedMorphSphere_target0.obj", "AnimatedMorphSphere_target1.obj"}, 0x269afa54ee97be6f, 0x5392a8dc1a4b723f, 0x306092bcb50ddacc, 0x7cc2b7c5beb86754},
-        MorphSet{"MorphPrimitivesTest", 30, {"MorphPrimitivesTest_target0.obj"}, 0x1cc1ecab63ff27f3, 0xe9809ead344195f3, 0x665f1cef1c78843b, 0xe9809ead344195f3},
-        MorphSet{"MorphStressTest", 1528,
-                 {"MorphStressTest_target0_Key_1.obj", "MorphStressTest_target1_Key_2.obj",
-                  "MorphStressTest_target2_Key_3.obj", "MorphStressTest_target3_Key_4.obj",
-                  "MorphStressTest_target4_Key_5.obj", "MorphStressTest_target5_Key_6.obj",
-                  "MorphStressTest_target6_Key_7.obj", "MorphStressTest_target7_Key_8.obj"},
-                 0xe06c0c12d773f984, 0xeca65806c8653bba, 0x26a8672c0527bd98, 0xf49012c8193c23c0}),
+    testing::Values(MorphSet{"SimpleMorph",
+                             3,
+                             {"SimpleMorph_target0.obj", "SimpleMorph_target1.obj"},
+                             0xde6423873253afab,
+                             0x1d3535e07c06fa35,
+                             0x6fa7033d33f33a18,
+                             0x938ed2517fceb92b},
+                    MorphSet{"AnimatedMorphCube",
+                             24,
+                             {"AnimatedMorphCube_target0.obj", "AnimatedMorphCube_target1.obj"},
+                             0x539f436c0823315b,
+                             0xa31f98ca193890f3,
+                             0xd63b6e9357096964,
+                             0xb455a20d826129db},
+                    MorphSet{"AnimatedMorphSphere",
+                             1876,
+                             {"AnimatedMorphSphere_target0.obj", "AnimatedMorphSphere_target1.obj"},
+                             0x269afa54ee97be6f,
+                             0x5392a8dc1a4b723f,
+                             0x306092bcb50ddacc,
+                             0x7cc2b7c5beb86754},
+                    MorphSet{"MorphPrimitivesTest",
+                             30,
+                             {"MorphPrimitivesTest_target0.obj"},
+                             0x1cc1ecab63ff27f3,
+                             0xe9809ead344195f3,
+                             0x665f1cef1c78843b,
+                             0xe9809ead344195f3},
+                    MorphSet{"MorphStressTest",
+                             1528,
+                             {"MorphStressTest_target0_Key_1.obj", "MorphStressTest_target1_Key_2.obj",
+                              "MorphStressTest_target2_Key_3.obj", "MorphStressTest_target3_Key_4.obj",
+                              "MorphStressTest_target4_Key_5.obj", "MorphStressTest_target5_Key_6.obj",
+                              "MorphStressTest_target6_Key_7.obj", "MorphStressTest_target7_Key_8.obj"},
+                             0xe06c0c12d773f984,
+                             0xeca65806c8653bba,
+                             0x26a8672c0527bd98,
+                             0xf49012c8193c23c0}),
     [](const testing::TestParamInfo<MorphSet>& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace

@@ -25,8 +25,8 @@ double ulp_at(float x) {
 }
 
 struct Drift {
-    double max_abs = 0;   ///< largest |stepped − direct| over all floats and steps
-    double max_ulps = 0;  ///< the same in ulp(max(|a|, |b|)) of each float
+    double max_abs = 0;               ///< largest |stepped − direct| over all floats and steps
+    double max_ulps = 0;              ///< the same in ulp(max(|a|, |b|)) of each float
     double worst_ratio_to_bound = 0;  ///< max over k of drift / (k + 6), in those ulps
     int floats_not_b_at_end = 0;      ///< floats that are not b after n steps
 };
@@ -49,7 +49,8 @@ Drift measure_drift(const Frame& a, const Frame& b, int steps) {
             drift.worst_ratio_to_bound = std::max(drift.worst_ratio_to_bound, ulps / (k + 6));
         }
     }
-    for (std::size_t i = 0; i < fb.size(); ++i) drift.floats_not_b_at_end += bits(stepper.state()[i]) != bits(fb[i]);
+    for (std::size_t i = 0; i < fb.size(); ++i)
+        drift.floats_not_b_at_end += bits(stepper.state()[i]) != bits(fb[i]);
     return drift;
 }
 
@@ -69,23 +70,33 @@ TEST_P(StepperDrift, StaysWithinTheDerivedBound) {
     const DriftCase& c = GetParam();
     const Frame a = read_test_obj(c.base), b = read_test_obj(c.target);
     const Drift drift = measure_drift(a, b, c.steps);
-    std::printf("%s, %d steps: max drift %.3g abs, %.2f ulp (bound %d ulp at k = n; worst drift/bound %.3f), "
-                "%d of %zu floats not b at the end\n",
-                c.target, c.steps, drift.max_abs, drift.max_ulps, c.steps + 6, drift.worst_ratio_to_bound,
-                drift.floats_not_b_at_end, flatten_attributes(b).size());
+    std::printf(
+        "%s, %d steps: max drift %.3g abs, %.2f ulp (bound %d ulp at k = n; worst drift/bound %.3f), "
+        "%d of %zu floats not b at the end\n",
+        c.target, c.steps, drift.max_abs, drift.max_ulps, c.steps + 6, drift.worst_ratio_to_bound,
+        drift.floats_not_b_at_end, flatten_attributes(b).size());
     EXPECT_LE(drift.worst_ratio_to_bound, 1.0);
     EXPECT_EQ(drift.max_ulps, c.measured_max_ulps);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     RealData, StepperDrift,
-    testing::Values(
-        DriftCase{"AnimatedMorphSphere/AnimatedMorphSphere_base.obj", "AnimatedMorphSphere/AnimatedMorphSphere_target0.obj", 6, 3},
-        DriftCase{"AnimatedMorphSphere/AnimatedMorphSphere_base.obj", "AnimatedMorphSphere/AnimatedMorphSphere_target0.obj", 60, 30},
-        DriftCase{"AnimatedMorphSphere/AnimatedMorphSphere_base.obj", "AnimatedMorphSphere/AnimatedMorphSphere_target0.obj", 600, 299},
-        DriftCase{"MorphStressTest/MorphStressTest_base.obj", "MorphStressTest/MorphStressTest_target0_Key_1.obj", 6, 3},
-        DriftCase{"MorphStressTest/MorphStressTest_base.obj", "MorphStressTest/MorphStressTest_target0_Key_1.obj", 60, 30},
-        DriftCase{"MorphStressTest/MorphStressTest_base.obj", "MorphStressTest/MorphStressTest_target0_Key_1.obj", 600, 297}));
+    testing::Values(DriftCase{"AnimatedMorphSphere/AnimatedMorphSphere_base.obj",
+                              "AnimatedMorphSphere/AnimatedMorphSphere_target0.obj", 6, 3},
+                    DriftCase{"AnimatedMorphSphere/AnimatedMorphSphere_base.obj",
+                              "AnimatedMorphSphere/AnimatedMorphSphere_target0.obj", 60, 30},
+                    DriftCase{"AnimatedMorphSphere/AnimatedMorphSphere_base.obj",
+                              "AnimatedMorphSphere/AnimatedMorphSphere_target0.obj", 600, 299},
+                    DriftCase{"MorphStressTest/MorphStressTest_base.obj",
+                              "MorphStressTest/MorphStressTest_target0_Key_1.obj", 6, 3},
+                    DriftCase{"MorphStressTest/MorphStressTest_base.obj",
+                              "MorphStressTest/MorphStressTest_target0_Key_1.obj", 60, 30},
+                    DriftCase{"MorphStressTest/MorphStressTest_base.obj",
+                              "MorphStressTest/MorphStressTest_target0_Key_1.obj", 600, 297}),
+    [](const testing::TestParamInfo<DriftCase>& param_info) {
+        const std::string target = param_info.param.target;
+        return target.substr(0, target.find('/')) + "_" + std::to_string(param_info.param.steps) + "_steps";
+    });
 
 TEST(DeltaMorph, EvaluateIsBaseAtZeroAndCloseToTheMorphElsewhere) {
     const Frame a = read_test_obj("AnimatedMorphCube/AnimatedMorphCube_base.obj");

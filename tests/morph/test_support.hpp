@@ -13,8 +13,12 @@
 
 namespace mmm::morph::test {
 
-inline std::uint32_t bits(float f) { return std::bit_cast<std::uint32_t>(f); }
-inline float from_bits(std::uint32_t u) { return std::bit_cast<float>(u); }
+inline std::uint32_t bits(float f) {
+    return std::bit_cast<std::uint32_t>(f);
+}
+inline float from_bits(std::uint32_t u) {
+    return std::bit_cast<float>(u);
+}
 
 /// splitmix64: a fixed, fully specified sequence (std:: distributions differ between standard
 /// libraries, and the tests assert exact counts).
@@ -48,6 +52,7 @@ public:
             if (std::isfinite(f)) return f;
         }
     }
+
 private:
     std::uint64_t state_;
 };
@@ -65,9 +70,13 @@ inline std::uint64_t fnv1a(const std::vector<float>& floats) {
     }
     return hash;
 }
-inline std::uint64_t fnv1a(const Frame& frame) { return fnv1a(flatten_attributes(frame)); }
+inline std::uint64_t fnv1a(const Frame& frame) {
+    return fnv1a(flatten_attributes(frame));
+}
 
-inline std::string data_path(const std::string& relative) { return std::string(MMM_MORPH_TEST_DATA) + "/" + relative; }
+inline std::string data_path(const std::string& relative) {
+    return std::string(MMM_MORPH_TEST_DATA) + "/" + relative;
+}
 
 /// Reads `v x y z`, `vn`, `vt u v` and `f` lines of the test OBJ sets, in which every face corner
 /// is i, i//i or i/i/i (position, texcoord and normal arrays correspond one to one). Faces
@@ -82,13 +91,18 @@ inline Frame read_test_obj(const std::string& relative) {
         std::string tag;
         in >> tag;
         glm::vec3 v{};
-        if (tag == "v" && in >> v.x >> v.y >> v.z) frame.positions.push_back(v);
-        else if (tag == "vn" && in >> v.x >> v.y >> v.z) frame.normals.push_back(v);
-        else if (tag == "vt" && in >> v.x >> v.y) frame.texcoords.push_back({v.x, v.y});
+        if (tag == "v" && in >> v.x >> v.y >> v.z)
+            frame.positions.push_back(v);
+        else if (tag == "vn" && in >> v.x >> v.y >> v.z)
+            frame.normals.push_back(v);
+        else if (tag == "vt" && in >> v.x >> v.y)
+            frame.texcoords.push_back({v.x, v.y});
         else if (tag == "f") {
             std::vector<std::uint32_t> corners;
-            for (std::string corner; in >> corner;) corners.push_back(static_cast<std::uint32_t>(std::stoul(corner) - 1));
-            for (std::size_t i = 2; i < corners.size(); ++i) frame.indices.insert(frame.indices.end(), {corners[0], corners[i - 1], corners[i]});
+            for (std::string corner; in >> corner;)
+                corners.push_back(static_cast<std::uint32_t>(std::stoul(corner) - 1));
+            for (std::size_t i = 2; i < corners.size(); ++i)
+                frame.indices.insert(frame.indices.end(), {corners[0], corners[i - 1], corners[i]});
         }
     }
     return frame;

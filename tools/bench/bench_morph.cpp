@@ -54,9 +54,10 @@ const Pair& pair_of(std::size_t vertices) {
 
 void set_counters(benchmark::State& state, std::size_t vertices, double bytes_per_vertex) {
     const auto iterations = static_cast<double>(state.iterations());
-    state.counters["vertices/s"] = benchmark::Counter(iterations * static_cast<double>(vertices), benchmark::Counter::kIsRate);
-    state.counters["GB/s"] =
-        benchmark::Counter(iterations * static_cast<double>(vertices) * bytes_per_vertex * 1e-9, benchmark::Counter::kIsRate);
+    state.counters["vertices/s"] =
+        benchmark::Counter(iterations * static_cast<double>(vertices), benchmark::Counter::kIsRate);
+    state.counters["GB/s"] = benchmark::Counter(
+        iterations * static_cast<double>(vertices) * bytes_per_vertex * 1e-9, benchmark::Counter::kIsRate);
 }
 
 /// The reference path: morph_into at an interior t (the double-evaluated exact lerp).
@@ -115,7 +116,10 @@ void BM_Memcpy(benchmark::State& state) {
 
 // Wall-clock time: the morph's worker threads do not show in the main thread's CPU time.
 BENCHMARK(BM_Memcpy)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->UseRealTime();
-BENCHMARK(BM_Morph)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, 2}})->ArgNames({"vertices", "threads"})->UseRealTime();
+BENCHMARK(BM_Morph)
+    ->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, 2}})
+    ->ArgNames({"vertices", "threads"})
+    ->UseRealTime();
 BENCHMARK(BM_MorphNoRenormalize)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->UseRealTime();
 BENCHMARK(BM_DeltaEvaluate)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->UseRealTime();
 
@@ -126,7 +130,8 @@ public:
         for (const Run& run : runs) {
             const auto gbps = run.counters.find("GB/s");
             std::string name = run.benchmark_name();
-            if (const std::size_t suffix = name.find("/real_time"); suffix != std::string::npos) name.erase(suffix);
+            if (const std::size_t suffix = name.find("/real_time"); suffix != std::string::npos)
+                name.erase(suffix);
             if (gbps != run.counters.end()) rates_[name] = gbps->second.value;
         }
         ConsoleReporter::ReportRuns(runs);
@@ -139,10 +144,11 @@ public:
             const std::string vertices = vertex_count_of(name);
             const auto peer = rates_.find("BM_Memcpy/" + vertices);
             if (peer == rates_.end() || peer->second <= 0) continue;
-            std::printf("  %-40s %6.2f GB/s  memcpy %6.2f GB/s  ratio %.2f\n", name.c_str(), rate, peer->second,
-                        rate / peer->second);
+            std::printf("  %-40s %6.2f GB/s  memcpy %6.2f GB/s  ratio %.2f\n", name.c_str(), rate,
+                        peer->second, rate / peer->second);
         }
     }
+
 private:
     static std::string vertex_count_of(const std::string& name) {
         const std::size_t slash = name.find('/');

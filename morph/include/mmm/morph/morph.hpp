@@ -85,8 +85,8 @@ void renormalize(std::span<glm::vec3> normals);
 /// Addition drifts from direct evaluation; the bound is measured and stated in morph/README.md.
 /// Never used where the result is a reference image. Precondition: check_compatible(a, b) == "".
 struct DeltaMorph {
-    Frame base;                       ///< a
-    std::vector<float> delta;         ///< b - a (float) for every float of positions, normals, uv, colors
+    Frame base;                ///< a
+    std::vector<float> delta;  ///< b - a (float) for every float of positions, normals, uv, colors
     explicit DeltaMorph(const Frame& a, const Frame& b);
     /// base + delta * t in float (one multiply and one add per float, not exact at t = 1);
     /// normals renormalised.
@@ -105,6 +105,7 @@ public:
     /// The raw stepped floats (positions, normals before renormalisation, uv, colors), for
     /// measuring the drift.
     std::span<const float> state() const { return state_; }
+
 private:
     const DeltaMorph* deltas_;
     std::vector<float> increment_;
@@ -132,11 +133,12 @@ struct KeySample {
 /// Which keys and local t display frame `frame` shows, for `key_count` keys authored at
 /// `source_fps` and played at `display_fps`. Display frame f shows key time f·source/display.
 /// When both rates are integers (< 2^31) the arithmetic is exact on integers and t is the
-/// correctly rounded float of the remainder fraction (kept below 1 if it would round up to 1): at 10 → 60 FPS every 6th display frame
-/// is exactly a key with t = 0 and the others have t = float(k/6). Otherwise it is done in
-/// double, with a key time within 2^-40 (relative) of an integer snapped to it.
+/// correctly rounded float of the remainder fraction (kept below 1 if it would round to 1):
+/// at 10 → 60 FPS every 6th display frame is exactly a key with t = 0 and the others have
+/// t = float(k/6). Otherwise it is done in double, and a key time within 2^-40 (relative) of
+/// an integer is snapped to it.
 /// loop: after key K-1 the animation morphs back to key 0 and repeats (negative frames wrap
-/// too). clamp: frames before 0 show key 0, frames at or past key K-1 show key K-1 with t = 0.
+/// too). clamp: frames before 0 show key 0, frames at or past key K-1 show key K-1, t = 0.
 /// key_count == 0 or a rate that is not finite and > 0 gives {0, 0, 0}.
 [[nodiscard]] KeySample sample_keys(std::int64_t frame, std::size_t key_count, double source_fps,
                                     double display_fps, EndMode end);
