@@ -1,6 +1,7 @@
 // read_obj over the real files copied into tests/data/loaders (tinyobjloader's and assimp's
 // edge-case corpora, the Khronos morph cube, Spot, the SMPL bodies): counts, codes and lines,
 // then a cross-check of the counts against tinyobjloader on every file both accept.
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mmm/loaders/image.hpp"
 #include "mmm/loaders/obj.hpp"
 
 #ifdef MMM_HAVE_TINYOBJLOADER
@@ -245,6 +247,51 @@ TEST(RealFiles, TableCoversEveryCopiedObj) {
         EXPECT_TRUE(listed.count(entry.path().lexically_relative(k_data).generic_string())) << entry.path();
     }
     EXPECT_EQ(found, k_expected.size());
+}
+
+TEST(RealFiles, SmplBodiesAreAMorphPairWithOneToOneVertices) {
+    // Identical face lines in both files, so the unified vertices correspond one to one.
+    const ObjResult man = read_obj(k_data / "smpl/human_man.obj");
+    const ObjResult woman = read_obj(k_data / "smpl/human_woman.obj");
+    ASSERT_TRUE(man.ok() && woman.ok());
+    EXPECT_EQ(man.mesh.indices, woman.mesh.indices);
+    EXPECT_NE(man.mesh.positions, woman.mesh.positions);
+    EXPECT_TRUE(man.mesh.normals_generated);
+    ASSERT_EQ(man.mesh.normals.size(), 6890u);
+    for (const glm::vec3& n : man.mesh.normals) EXPECT_NEAR(n.x * n.x + n.y * n.y + n.z * n.z, 1.0f, 1e-6f);
+}
+
+TEST(RealFiles, QuadSpotHasTwoTrianglesPerQuadAndItsTexture) {
+    const ObjResult spot = read_obj(k_data / "spot/spot_quadrangulated.obj");
+    ASSERT_TRUE(spot.ok());
+    EXPECT_EQ(spot.mesh.triangle_count(), 2u * 2928u);
+    const ImageResult texture = read_image(k_data / "spot/spot_texture.png");
+    ASSERT_TRUE(texture.ok());
+    EXPECT_EQ(texture.image.width, 1024);
+    EXPECT_EQ(texture.image.height, 1024);
+    // 8-bit values become v / 255 exactly: every channel is a multiple of 1/255.
+    for (std::size_t i = 0; i < texture.image.rgba.size(); i += 4099) {
+        const float scaled = texture.image.rgba[i] * 255.0f;
+        EXPECT_EQ(scaled, std::floor(scaled + 0.5f));
+    }
+}
+
+TEST(RealFiles, VertexColorsAreReadAsRgbaWithAlphaOne) {
+    const ObjResult r = read_obj(k_data / "tinyobjloader/models/cube-vertexcol.obj");
+    ASSERT_TRUE(r.ok());
+    ASSERT_EQ(r.mesh.colors.size(), r.mesh.positions.size());
+    for (const glm::vec4& c : r.mesh.colors) EXPECT_EQ(c.a, 1.0f);
+    EXPECT_EQ(r.mesh.colors[0], glm::vec4(0, 0, 0, 1));  // the first face starts at v 1, colour "0 0 0"
+}
+
+TEST(RealFiles, SpiderTexturesDecode) {
+    const ObjResult r = read_obj(k_data / "assimp-obj/spider.obj");
+    ASSERT_TRUE(r.ok());
+    for (const Material& m : r.mesh.materials) {
+        const ImageResult image = read_image(m.map_Kd.path);
+        EXPECT_TRUE(image.ok()) << m.map_Kd.path;
+        EXPECT_GT(image.image.width, 0);
+    }
 }
 
 #ifdef MMM_HAVE_TINYOBJLOADER
