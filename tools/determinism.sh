@@ -13,9 +13,10 @@
 #                           full size); the references are then recorded at that size too
 #   --threads "1 2 7"       thread counts of every leg
 #   --jobs N                parallel compile jobs (default 2)
-#   --break-with-fma        only build one driver with -march=native -ffp-contract=fast (FMA
-#                           contraction on) and report the scenes whose bits changed; exit 0 if
-#                           the matrix caught it, 1 if nothing changed
+#   --only "LEG..."         run only these legs (names as in the table)
+#   --break-with-fma        build a driver with -O3 -march=native -ffp-contract=fast (FMA
+#                           contraction on) next to its twin without it, and report the scenes
+#                           whose bits changed; exit 0 if the matrix caught it, 1 if not
 #
 # Legs: gcc-O0, gcc-O3-native, clang-O2, aarch64-gcc-O2 (cross g++-aarch64-linux-gnu, static,
 # run under qemu-aarch64). Each leg is tests/determinism/matrix (mmm::morph + mmm::raster +
@@ -32,8 +33,9 @@ aarch64_max_side=0
 threads=(1 2 7)
 jobs=2
 break_with_fma=0
+only=""
 
-usage() { sed -n '2,25p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,26p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case $1 in
     --work) work=$2; shift ;;
@@ -43,6 +45,7 @@ while [ $# -gt 0 ]; do
     --aarch64-max-side) aarch64_max_side=$2; shift ;;
     --threads) read -r -a threads <<<"$2"; shift ;;
     --jobs) jobs=$2; shift ;;
+    --only) only=" $2 "; shift ;;
     --break-with-fma) break_with_fma=1 ;;
     -h|--help) usage ;;
     *) echo "determinism: unknown option $1" >&2; usage ;;
@@ -98,7 +101,10 @@ if [ "$break_with_fma" = 1 ]; then
     echo "FMA build: skipped (this CPU has no FMA instructions, -march=native cannot fuse)"
     exit 0
   fi
-  legs+=("gcc-O2-native-fma|g++|-O2 -march=native|-ffp-contract=fast||$full_dumps")
+  # The FMA build and its twin without FMA (the matrix's own gcc-O3-native leg, already built
+  # when CTest ran determinism.matrix first): only what the twin gets right counts as caught.
+  legs+=("gcc-O3-native|g++|-O3 -march=native|||$full_dumps")
+  legs+=("gcc-O3-native-fma|g++|-O3 -march=native|-ffp-contract=fast||$full_dumps")
 else
   legs+=("gcc-O0|g++|-O0|||$full_dumps")
   legs+=("gcc-O3-native|g++|-O3 -march=native|||$full_dumps")
@@ -150,6 +156,13 @@ run_leg reference "" "$reference_driver" "$full_dumps" 1
 }
 cp "$log/reference-threads1.txt" "$work/reference-hashes.txt"
 
+if [ -n "$only" ]; then
+  selected=()
+  for leg in "${legs[@]}"; do [[ $only == *" ${leg%%|*} "* ]] && selected+=("$leg"); done
+  legs=("${selected[@]}")
+  [ ${#legs[@]} -gt 0 ] || die "--only names no leg"
+fi
+
 declare -A build_time
 for leg in "${legs[@]}"; do
   IFS='|' read -r name compiler flags extra runner dumps <<<"$leg"
@@ -180,19 +193,42 @@ for leg in "${legs[@]}"; do
   for t in "${threads[@]}"; do printf ' %-16s' "${cell[$name,$t]}"; done
   echo
 done
+if [ "$break_with_fma" = 1 ]; then
+  # The twin must pass; then every scene the FMA build changed, once, with the union of the
+  # buffers that changed over the thread counts. The last line is what CTest looks for.
+  if printf '%s\n' "${failed_scenes[@]}" | grep -q '^gcc-O3-native '; then
+    echo; printf '  %s\n' "${failed_scenes[@]}" | grep '^  gcc-O3-native '
+    echo "FMA build: no verdict, its twin without FMA already differs"
+    exit 1
+  fi
+  echo
+  echo "scenes the FMA build changed (buffers over all thread counts):"
+  printf '%s\n' "${failed_scenes[@]}" | awk '
+    $1 == "gcc-O3-native-fma" && $4 ~ /^DIFFERS/ {
+      scene = $3; list = $4; gsub(/DIFFERS\(|\)/, "", list)
+      n = split(list, parts, ","); for (i = 1; i <= n; ++i) seen[scene, parts[i]] = 1
+      scenes[scene] = 1
+    }
+    END {
+      for (scene in scenes) {
+        line = ""
+        split("rgba8 color depth morph sweep", order, " ")
+        for (i = 1; i <= 5; ++i) if (seen[scene, order[i]]) line = line (line == "" ? "" : ",") order[i]
+        print "  " scene " " line
+      }
+    }' | sort
+  changed=$(printf '%s\n' "${failed_scenes[@]}" | awk '$1 == "gcc-O3-native-fma" && $4 ~ /^DIFFERS/ { print $3 }' | sort -u | wc -l)
+  others=$(printf '%s\n' "${failed_scenes[@]}" | grep -vc 'DIFFERS')
+  [ "$others" -gt 0 ] && { echo; printf '  %s\n' "${failed_scenes[@]}" | grep -v DIFFERS; }
+  echo
+  echo "FMA build: $changed of $dump_count scenes changed"
+  [ "$changed" -gt 0 ] && [ "$others" -eq 0 ] && exit 0
+  exit 1
+fi
 if [ ${#failed_scenes[@]} -gt 0 ]; then
   echo
   echo "differences and failures:"
   printf '  %s\n' "${failed_scenes[@]}"
-fi
-
-if [ "$break_with_fma" = 1 ]; then
-  # Scenes that changed in any thread count; the message is what the CTest test looks for.
-  changed=$(printf '%s\n' "${failed_scenes[@]}" | awk '/DIFFERS/ { print $3 }' | sort -u | wc -l)
-  echo
-  echo "FMA build: $changed of $dump_count scenes changed"
-  [ "$changed" -gt 0 ] && exit 0
-  exit 1
 fi
 [ ${#failed_scenes[@]} -eq 0 ] && exit 0
 exit 1

@@ -26,7 +26,7 @@ add_test(NAME determinism.matrix
           --dump-tool $<TARGET_FILE:mmm-det-dump> --reference-driver $<TARGET_FILE:mmm-det-driver>)
 set_tests_properties(determinism.matrix PROPERTIES LABELS determinism TIMEOUT 1200 RUN_SERIAL ON)
 
-# ... and it can fail: one driver built with -ffp-contract=fast -march=native must be reported
+# ... and it can fail: one driver built with -O3 -march=native -ffp-contract=fast must be reported
 # with the scenes whose bits changed. The script prints "FMA build: N of M scenes changed".
 add_test(NAME determinism.fma_build_is_caught
   COMMAND bash ${MMM_DET_SCRIPT} --break-with-fma --work ${CMAKE_CURRENT_BINARY_DIR}/matrix
