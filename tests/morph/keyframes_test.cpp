@@ -1,6 +1,9 @@
 // sample_keys: exact integer arithmetic for integral rates, loop and clamp at the ends.
 #include <gtest/gtest.h>
 
+#include <cinttypes>
+#include <cstdio>
+
 #include "test_support.hpp"
 
 namespace mmm::morph {
@@ -104,6 +107,36 @@ TEST(SampleKeys, SingleKeyAlwaysShowsIt) {
         EXPECT_EQ(s.key, 0u);
         EXPECT_EQ(s.next, 0u);
     }
+}
+
+// Real keyframes: Sydney's six-frame run cycle (MD2, authored at 10 FPS) played at 60 FPS,
+// looping. Every 6th display frame must be a key bit for bit; the whole 72-frame playback (two
+// loops) is pinned by one hash over all its floats.
+TEST(SampleKeys, SydneyRunCycleAtSixtyFps) {
+    std::vector<Frame> keys;
+    for (const char* name : {"sydney_f040_run001.obj", "sydney_f041_run002.obj", "sydney_f042_run003.obj",
+                             "sydney_f043_run004.obj", "sydney_f044_run005.obj", "sydney_f045_run006.obj"}) {
+        keys.push_back(test::read_test_obj(std::string("md2-sydney/") + name, false));
+    }
+    ASSERT_EQ(keys[0].vertex_count(), 342u);
+    ASSERT_EQ(keys[0].indices.size(), 3u * 679u);
+    for (std::size_t k = 1; k < keys.size(); ++k) {
+        EXPECT_EQ(check_compatible(keys[0], keys[k], "run001", "run00" + std::to_string(k + 1)), "");
+    }
+    std::vector<float> playback;
+    Frame frame;
+    for (std::int64_t f = 0; f < 72; ++f) {
+        const KeySample s = sample_keys(f, keys.size(), 10.0, 60.0, EndMode::loop);
+        morph_into(keys[s.key], keys[s.next], s.t, {}, frame);
+        if (f % 6 == 0) {
+            EXPECT_EQ(test::fnv1a(frame), test::fnv1a(keys[(f / 6) % 6])) << f;
+        }
+        const std::vector<float> floats = flatten_attributes(frame);
+        playback.insert(playback.end(), floats.begin(), floats.end());
+    }
+    const std::uint64_t hash = test::fnv1a(playback);
+    std::printf("Sydney run cycle, 72 frames at 60 FPS: %016" PRIx64 "\n", hash);
+    EXPECT_EQ(hash, 0x42b2518e089819bdull);
 }
 
 }  // namespace

@@ -78,10 +78,20 @@ inline std::string data_path(const std::string& relative) {
     return std::string(MMM_MORPH_TEST_DATA) + "/" + relative;
 }
 
+/// The 1-based indices of one face corner "v", "v/vt", "v//vn" or "v/vt/vn" (0 = absent).
+inline std::vector<unsigned long> corner_indices(const std::string& corner) {
+    std::vector<unsigned long> indices;
+    std::istringstream parts(corner);
+    for (std::string part; std::getline(parts, part, '/');) indices.push_back(part.empty() ? 0 : std::stoul(part));
+    return indices;
+}
+
 /// Reads `v x y z`, `vn`, `vt u v` and `f` lines of the test OBJ sets, in which every face corner
-/// is i, i//i or i/i/i (position, texcoord and normal arrays correspond one to one). Faces
-/// are fanned into triangles. Anything unexpected throws: a test's input must be what it says.
-inline Frame read_test_obj(const std::string& relative) {
+/// is i, i//i or i/i/i, so the position, texcoord and normal arrays correspond one to one in file
+/// order. With `read_texcoords = false` the vt indices may differ (MD2 frames) and are ignored.
+/// Faces are fanned into triangles. A corner that breaks the rule throws: a test's input must be
+/// what it says.
+inline Frame read_test_obj(const std::string& relative, bool read_texcoords = true) {
     std::ifstream file(data_path(relative));
     if (!file) throw std::runtime_error("cannot open " + relative);
     Frame frame;
@@ -91,16 +101,23 @@ inline Frame read_test_obj(const std::string& relative) {
         std::string tag;
         in >> tag;
         glm::vec3 v{};
-        if (tag == "v" && in >> v.x >> v.y >> v.z)
+        if (tag == "v" && in >> v.x >> v.y >> v.z) {
             frame.positions.push_back(v);
-        else if (tag == "vn" && in >> v.x >> v.y >> v.z)
+        } else if (tag == "vn" && in >> v.x >> v.y >> v.z) {
             frame.normals.push_back(v);
-        else if (tag == "vt" && in >> v.x >> v.y)
+        } else if (tag == "vt" && read_texcoords && in >> v.x >> v.y) {
             frame.texcoords.push_back({v.x, v.y});
-        else if (tag == "f") {
+        } else if (tag == "f") {
             std::vector<std::uint32_t> corners;
-            for (std::string corner; in >> corner;)
-                corners.push_back(static_cast<std::uint32_t>(std::stoul(corner) - 1));
+            for (std::string corner; in >> corner;) {
+                const std::vector<unsigned long> index = corner_indices(corner);
+                for (std::size_t k = 1; k < index.size(); ++k) {
+                    const bool checked = k == 2 || read_texcoords;
+                    if (checked && index[k] != 0 && index[k] != index[0])
+                        throw std::runtime_error(relative + ": corner " + corner + " is not i/i/i");
+                }
+                corners.push_back(static_cast<std::uint32_t>(index[0] - 1));
+            }
             for (std::size_t i = 2; i < corners.size(); ++i)
                 frame.indices.insert(frame.indices.end(), {corners[0], corners[i - 1], corners[i]});
         }
