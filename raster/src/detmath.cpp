@@ -10,7 +10,7 @@
 // The method is the classic one (Cody & Waite argument reduction, then a short series on a
 // small interval; see J.-M. Muller, "Elementary Functions", ch. 11, and fdlibm's e_log.c for
 // the log(1+f) rearrangement). Accuracy is measured against libm in
-// tests/raster/shading_detmath_test.cpp: within 2 ulp for log2 and exp2, 4 ulp for tan.
+// tests/raster/shading_detmath_test.cpp: within 2 ulp for log2 and exp2, 3 ulp for tan and cos.
 #include "detmath.hpp"
 
 #include <bit>
