@@ -24,10 +24,9 @@ float lerp_exact(float a, float b, float t) {
 
 void lerp_exact(std::span<const float> a, std::span<const float> b, float t, std::span<float> out) {
     const std::size_t n = std::min({a.size(), b.size(), out.size()});
-    if (t == 0.0f) {
-        std::copy_n(a.data(), n, out.data());  // copy_n handles out == a (a no-op copy)
-    } else if (t == 1.0f) {
-        std::copy_n(b.data(), n, out.data());
+    if (t == 0.0f || t == 1.0f) {
+        const float* endpoint = t == 0.0f ? a.data() : b.data();
+        if (endpoint != out.data()) std::copy_n(endpoint, n, out.data());  // out may be a or b itself
     } else {
         detail::lerp_interior(a.data(), b.data(), static_cast<double>(t), out.data(), n);
     }

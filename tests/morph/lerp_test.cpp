@@ -140,6 +140,17 @@ TEST(LerpExact, SpanVersionMatchesScalarAndHoistsEndpoints) {
     }
 }
 
+TEST(LerpExact, SpanVersionMayWriteOverItsInputs) {
+    std::vector<float> a = {1.0f, -0.0f, 8.0f}, b = {3.0f, 2.0f, -8.0f};
+    const std::vector<float> a_copy = a, b_copy = b;
+    lerp_exact(a, b, 0.0f, a);  // t = 0 over a: a stays a
+    EXPECT_EQ(a, a_copy);
+    lerp_exact(a, b, 1.0f, b);
+    EXPECT_EQ(b, b_copy);
+    lerp_exact(a, b, 0.5f, a);
+    EXPECT_EQ(a, (std::vector<float>{2.0f, 1.0f, 0.0f}));
+}
+
 // ---- Why not the simpler formulas -------------------------------------------------------
 
 float textbook(float a, float b, float t) {

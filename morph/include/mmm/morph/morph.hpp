@@ -63,9 +63,10 @@ void lerp_exact(std::span<const float> a, std::span<const float> b, float t, std
 struct MorphOptions {
     bool morph_texcoords = true;  ///< false: keep a's texcoords (for a pure texture dissolve)
     bool renormalize_normals = true;
-    /// Fixed partition of the vertex range: thread k of T takes [k·N/T, (k+1)·N/T). The result
-    /// never depends on it. 1 = the calling thread only; 0 = all hardware threads, but at least
-    /// 32768 vertices per thread (threads cost ~50 µs to start); n > 1 = exactly min(n, N).
+    /// Fixed partition of the N vertices into T contiguous ranges of ⌊N/T⌋ or ⌈N/T⌉ vertices,
+    /// in order; the result never depends on it. 1 = the calling thread only; 0 (or negative) =
+    /// all hardware threads, but at least 32768 vertices each (a thread costs ~50 µs to start);
+    /// n > 1 = exactly min(n, N) threads.
     int threads = 1;
 };
 
