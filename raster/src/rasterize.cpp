@@ -230,27 +230,34 @@ void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const Set
     const std::size_t stride = static_cast<std::size_t>(frame.width);
     const Visible visible{&chunk, &t};
 
-    std::int64_t row0 = edges[0].at_start, row1 = edges[1].at_start, row2 = edges[2].at_start;
+    // The loop carries the *biased* values b_i = E_i + bias_i, so the test is one OR and a sign
+    // check; the depth needs the true E_1, E_2 back (b - bias).
+    std::int64_t row0 = edges[0].at_start + edges[0].bias;
+    std::int64_t row1 = edges[1].at_start + edges[1].bias;
+    std::int64_t row2 = edges[2].at_start + edges[2].bias;
+    const double bias1 = static_cast<double>(edges[1].bias), bias2 = static_cast<double>(edges[2].bias);
     for (int y = y_begin; y < y_end; ++y) {
-        std::int64_t e0 = row0, e1 = row1, e2 = row2;
+        std::int64_t b0 = row0, b1 = row1, b2 = row2;
         const std::size_t row = static_cast<std::size_t>(y) * stride;
         Visible* visible_row = tile.visible + static_cast<std::size_t>((y - tile.y0) * k_tile_size - tile.x0);
         for (int x = x_begin; x < x_end; ++x) {
             // All three biased edge values ≥ 0 ⇔ the sign bit of their OR is clear.
-            if (((e0 + edges[0].bias) | (e1 + edges[1].bias) | (e2 + edges[2].bias)) >= 0) {
+            if ((b0 | b1 | b2) >= 0) {
                 const std::size_t p = row + static_cast<std::size_t>(x);
                 ++tile.fragments;
                 if (tile.overdraw != nullptr) ++tile.overdraw[p];
-                const float z = static_cast<float>(
-                    z0 + (static_cast<double>(e1) * dz1 + static_cast<double>(e2) * dz2) * inv_area);
+                // E_i = b_i - bias_i exactly (|E| < 2^51: the int64 → double conversions and the
+                // subtraction of 0 or -1 are exact).
+                const double e1 = static_cast<double>(b1) - bias1, e2 = static_cast<double>(b2) - bias2;
+                const float z = static_cast<float>(z0 + (e1 * dz1 + e2 * dz2) * inv_area);
                 if (z < tile.depth[p]) {  // GL_LESS (§4.1.5); the buffer is cleared to 1
                     tile.depth[p] = z;
                     visible_row[x] = visible;
                 }
             }
-            e0 += edges[0].step_x;
-            e1 += edges[1].step_x;
-            e2 += edges[2].step_x;
+            b0 += edges[0].step_x;
+            b1 += edges[1].step_x;
+            b2 += edges[2].step_x;
         }
         row0 += edges[0].step_y;
         row1 += edges[1].step_y;

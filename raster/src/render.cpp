@@ -23,7 +23,7 @@ namespace mmm::raster {
 namespace {
 
 constexpr std::size_t k_vertex_block = 4096;
-constexpr std::size_t k_chunk_triangles = 8192;
+constexpr std::size_t k_chunk_triangles = 4096;
 
 // Runs task(i) for i in [0, count) on `threads` threads; which thread runs which i is left to
 // chance, so tasks must not depend on it (each writes only its own outputs).

@@ -194,7 +194,7 @@ void BM_Render(benchmark::State& state)
     DrawOptions options;
     options.threads = static_cast<int>(state.range(2));
     Framebuffer fb;
-    DrawStats stats;
+    DrawStats stats = render(mesh, scene, options, fb);  // warm-up: allocations, first page faults
     for (auto _ : state) {
         stats = render(mesh, scene, options, fb);
         benchmark::DoNotOptimize(fb.color.data());
