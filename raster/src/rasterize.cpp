@@ -270,18 +270,25 @@ void shade_tile(const FrameContext& frame, TileTarget& tile)
     // Deferred shading: the coverage pass left, per pixel, the triangle that won the depth test.
     // Shading is a pure function of (triangle, pixel), so shading only the winner gives the same
     // bits as shading every passing fragment in order and keeping the last, without the work.
+    // Every pixel of the tile is written exactly once here (background where nothing won), and
+    // the visibility entries are reset on the way, ready for the next tile.
     const DebugView view = frame.scene->debug_view;
-    if (view == DebugView::depth || view == DebugView::coverage || view == DebugView::overdraw) return;  // debug.cpp
+    const bool shade = view != DebugView::depth && view != DebugView::coverage && view != DebugView::overdraw;
+    const glm::vec4 background = frame.scene->background;
     TriangleShading shading;
     const std::size_t stride = static_cast<std::size_t>(frame.width);
     for (int y = tile.y0; y < tile.y1; ++y) {
-        const Visible* visible_row = tile.visible + static_cast<std::size_t>((y - tile.y0) * k_tile_size - tile.x0);
+        Visible* visible_row = tile.visible + static_cast<std::size_t>((y - tile.y0) * k_tile_size - tile.x0);
         glm::vec4* color_row = tile.color + static_cast<std::size_t>(y) * stride;
         for (int x = tile.x0; x < tile.x1; ++x) {
-            const Visible& v = visible_row[x];
-            if (v.triangle == nullptr) continue;
-            if (v.triangle != shading.triangle) prepare_shading(frame, *v.chunk, *v.triangle, shading);
-            color_row[x] = fragment_color(frame, shading, edges_at(shading, x, y));
+            Visible& v = visible_row[x];
+            if (v.triangle == nullptr || !shade) {
+                color_row[x] = background;  // the depth, coverage and overdraw views: debug.cpp
+            } else {
+                if (v.triangle != shading.triangle) prepare_shading(frame, *v.chunk, *v.triangle, shading);
+                color_row[x] = fragment_color(frame, shading, edges_at(shading, x, y));
+            }
+            v = Visible{};
         }
     }
 }

@@ -96,11 +96,13 @@ void prepare_frame(const DrawMesh& mesh, const Scene& scene, detail::FrameContex
     detail::assign_vertex_materials(frame);
 }
 
-// Clears the tile to the background and depth 1, draws the chunks' triangles binned to it in
-// submission order (coverage and depth only), then shades each pixel's winner once.
+// Clears the tile's depth to 1, draws the chunks' triangles binned to it in submission order
+// (coverage and depth only), then writes every pixel's colour once: its winner's, or the
+// background.
 void draw_tile(const detail::FrameContext& frame, const std::vector<detail::Chunk>& chunks, std::size_t tile,
                std::vector<std::uint32_t>& overdraw, Framebuffer& target, std::uint64_t& fragments)
 {
+    // All null between tiles: shade_tile resets the entries it reads.
     thread_local std::vector<detail::Visible> visible(static_cast<std::size_t>(detail::k_tile_size * detail::k_tile_size));
     const int tx = static_cast<int>(tile % static_cast<std::size_t>(frame.tiles_x));
     const int ty = static_cast<int>(tile / static_cast<std::size_t>(frame.tiles_x));
@@ -113,13 +115,9 @@ void draw_tile(const detail::FrameContext& frame, const std::vector<detail::Chun
     t.depth = target.depth.data();
     t.overdraw = overdraw.empty() ? nullptr : overdraw.data();
     t.visible = visible.data();
-    std::fill(visible.begin(), visible.end(), detail::Visible{});
     const std::size_t stride = static_cast<std::size_t>(frame.width);
     for (int y = t.y0; y < t.y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * stride;
-        std::fill(target.color.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(t.x0)),
-                  target.color.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(t.x1)),
-                  frame.scene->background);
         std::fill(target.depth.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(t.x0)),
                   target.depth.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(t.x1)), 1.0f);
     }

@@ -43,12 +43,12 @@ struct TileTarget {
     glm::vec4* color;          ///< framebuffer rows (row stride = frame width)
     float* depth;
     std::uint32_t* overdraw;   ///< per-pixel fragment count, or null when not needed
-    Visible* visible;          ///< k_tile_size² entries, row-major from (x0, y0), cleared
+    Visible* visible;          ///< k_tile_size² entries, row-major from (x0, y0); all null on entry
     std::uint64_t fragments = 0;
 };
 /// Coverage and depth test of one triangle inside the tile; records the depth-test winners.
 void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& triangle, TileTarget& tile);
-/// Shades each pixel of the tile once, with the triangle that won it.
+/// Writes each pixel of the tile once (its winner shaded, or the background) and resets `visible`.
 void shade_tile(const FrameContext& frame, TileTarget& tile);
 
 // debug.cpp
