@@ -164,7 +164,9 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
 glm::mat4 view_matrix(const Camera& camera);
 glm::mat4 projection_matrix(const Camera& camera, float aspect);
 
-/// MTL Ns (0..1000) → GL shininess (0..128): clamp(Ns * 128 / 1000, 0, 128).
+/// MTL Ns → GL shininess: clamp(Ns, 0, 128). Ns is a Blinn-Phong exponent already (the Khronos
+/// converter writes 2/roughness⁴ − 2; three.js, assimp, tinyobjloader pass it through), so it is
+/// not rescaled; exponents above GL's 128 limit are clamped (see raster/src/lighting.cpp).
 float shininess_from_ns(float ns);
 
 /// x^y for x ≥ 0 with mmm's own log2/exp2 (libm's pow differs between platforms).
