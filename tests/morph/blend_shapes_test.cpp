@@ -93,6 +93,22 @@ TEST(BlendShapes, NormalsAreRenormalisedAndTexcoordSwitchKeepsBase) {
     EXPECT_NE(raw.texcoords, base.texcoords);
 }
 
+TEST(BlendShapes, IntoVariantReusesTheOutputAndGivesTheSameBits) {
+    const Frame base = random_frame(300, 6);
+    const std::vector<Frame> targets = random_targets(3, 300);
+    const std::vector<float> weights = {0.2f, 0.0f, 0.9f};
+    Frame out;
+    blend_shapes_into(base, targets, weights, {}, out);
+    const glm::vec3* storage = out.positions.data();
+    blend_shapes_into(base, targets, std::vector<float>{0.4f, 0.1f, -0.3f}, {}, out);
+    EXPECT_EQ(out.positions.data(), storage);
+    EXPECT_EQ(fnv1a(out), fnv1a(blend_shapes(base, targets, std::vector<float>{0.4f, 0.1f, -0.3f})));
+    blend_shapes_into(base, targets, std::vector<float>{0.0f, 0.0f, 0.0f}, {}, out);
+    EXPECT_EQ(fnv1a(out), fnv1a(base));
+    blend_shapes_into(base, targets, weights, {}, out);
+    EXPECT_EQ(fnv1a(out), fnv1a(blend_shapes(base, targets, weights)));
+}
+
 TEST(BlendShapes, ResultIsBitIdenticalForOneTwoAndSevenThreads) {
     const Frame base = random_frame(20'011, 5);
     const std::vector<Frame> targets = random_targets(4, 20'011);

@@ -101,6 +101,23 @@ void BM_DeltaEvaluate(benchmark::State& state) {
     set_counters(state, vertices, 3 * k_bytes_per_vertex);
 }
 
+/// Eight blend-shape targets (MorphStressTest has eight): reads base + 8 targets, writes one frame.
+void BM_BlendShapes8(benchmark::State& state) {
+    const auto vertices = static_cast<std::size_t>(state.range(0));
+    const Pair& p = pair_of(vertices);
+    std::vector<Frame> targets;
+    for (int i = 0; i < 8; ++i) targets.push_back(make_frame(vertices, 0.1f * static_cast<float>(i + 1)));
+    const std::vector<float> weights = {0.5f, -0.25f, 0.75f, 1.0f, 0.125f, 0.3f, 0.6f, 0.05f};
+    Frame out;
+    mmm::morph::blend_shapes_into(p.a, targets, weights, {}, out);
+    for (auto _ : state) {
+        mmm::morph::blend_shapes_into(p.a, targets, weights, {}, out);
+        benchmark::DoNotOptimize(out.positions.data());
+        benchmark::ClobberMemory();
+    }
+    set_counters(state, vertices, 10 * k_bytes_per_vertex);
+}
+
 /// The bound: copying one frame's attribute bytes with memcpy.
 void BM_Memcpy(benchmark::State& state) {
     const auto vertices = static_cast<std::size_t>(state.range(0));
@@ -121,6 +138,7 @@ BENCHMARK(BM_Morph)
     ->ArgNames({"vertices", "threads"})
     ->UseRealTime();
 BENCHMARK(BM_MorphNoRenormalize)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->UseRealTime();
+BENCHMARK(BM_BlendShapes8)->Arg(10'000)->Arg(100'000)->UseRealTime();
 BENCHMARK(BM_DeltaEvaluate)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->UseRealTime();
 
 /// Console output plus a summary: each morph's GB/s over memcpy's at the same vertex count.

@@ -157,4 +157,9 @@ struct KeySample {
 [[nodiscard]] Frame blend_shapes(const Frame& base, std::span<const Frame> targets,
                                  std::span<const float> weights, const MorphOptions& options = {});
 
+/// Same as blend_shapes() but writes into `out` (resized as needed; must not be base or a
+/// target), for allocation-free animation.
+void blend_shapes_into(const Frame& base, std::span<const Frame> targets, std::span<const float> weights,
+                       const MorphOptions& options, Frame& out);
+
 }  // namespace mmm::morph
