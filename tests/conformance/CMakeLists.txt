@@ -35,3 +35,14 @@ target_compile_definitions(conformance_tests PRIVATE
   MMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MMM_CONFORMANCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # Mesa's drivers run in forked children; softpipe on a 1024x1024 textured frame takes seconds.
 gtest_discover_tests(conformance_tests PROPERTIES TIMEOUT 600 LABELS conformance DISCOVERY_TIMEOUT 60)
+
+# bench_mesa_peer: mmm, softpipe and llvmpipe timed on the same scenes (tools/bench/bench_mesa_peer.cpp).
+if(MMM_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/tools/bench/bench_mesa_peer.cpp)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_mesa_peer ${PROJECT_SOURCE_DIR}/tools/bench/bench_mesa_peer.cpp conformance_scenes.cpp)
+    target_include_directories(bench_mesa_peer PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench)
+    target_link_libraries(bench_mesa_peer PRIVATE mmm_osmesa mmm_cli mmm::build_flags benchmark::benchmark)
+    target_compile_definitions(bench_mesa_peer PRIVATE MMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
+endif()

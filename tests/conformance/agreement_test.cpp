@@ -14,22 +14,10 @@
 #include "agreement.hpp"
 #include "conformance_scenes.hpp"
 #include "osmesa_render.hpp"
+#include "tolerances.hpp"
 
 namespace mmm::conformance {
 namespace {
-
-/// Why a scene may differ on more pixels than Mesa's own envelope. The envelope itself is what
-/// softpipe and llvmpipe (two implementations by the same people) disagree on: about 2% of the
-/// pixels of a lit, textured frame (issue 8), almost all by 1/255.
-struct Tolerance {
-    double fail_percent = 2.0;  ///< of the pixels, differing by more than 1/255
-    const char* reason = "Mesa's own softpipe/llvmpipe envelope (issue 8): ~2% of pixels";
-};
-
-Tolerance tolerance_for(const std::string& name) {
-    (void)name;
-    return {};
-}
 
 class HandBuiltScene : public ::testing::TestWithParam<std::string> {};
 
@@ -46,12 +34,12 @@ TEST_P(HandBuiltScene, MmmAgreesWithSoftpipeAndLlvmpipe) {
     if (!three.skip_reason.empty()) GTEST_SKIP() << three.skip_reason;
     ASSERT_TRUE(three.error.empty()) << three.error;
 
-    const Tolerance tolerance = tolerance_for(c.name);
+    const Tolerance tolerance = tolerance_for(c.name, c.scene);
     print_agreement_row(c.name, three);
     dump_images_if_asked(c.name, three, c.scene.width, c.scene.height);
-    EXPECT_LE(three.mmm_vs_softpipe.over_fail_percent(), tolerance.fail_percent)
+    EXPECT_LE(three.mmm_vs_softpipe.over_fail_percent(), tolerance.softpipe_fail_percent)
         << c.name << " (" << c.what << "): mmm vs softpipe; allowed because: " << tolerance.reason;
-    EXPECT_LE(three.mmm_vs_llvmpipe.over_fail_percent(), tolerance.fail_percent)
+    EXPECT_LE(three.mmm_vs_llvmpipe.over_fail_percent(), tolerance.llvmpipe_fail_percent)
         << c.name << " (" << c.what << "): mmm vs llvmpipe; allowed because: " << tolerance.reason;
 }
 
@@ -62,7 +50,7 @@ std::vector<std::string> case_names() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Mesa, HandBuiltScene, ::testing::ValuesIn(case_names()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& param_info) { return param_info.param; });
 
 }  // namespace
 }  // namespace mmm::conformance

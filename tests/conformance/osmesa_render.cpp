@@ -6,6 +6,7 @@
 #include "osmesa_render.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -34,6 +35,11 @@ OsmesaResult render_osmesa(const raster::DrawMesh&, const raster::Scene&, raster
 
 ChildRender render_osmesa_in_child(const std::string&, const raster::DrawMesh&, const raster::Scene&,
                                    const OsmesaOptions&) {
+    return {{"built without OSMesa (libosmesa6-dev was not found when CMake configured)", ""}, {}};
+}
+
+ChildTiming time_osmesa_in_child(const std::string&, const raster::DrawMesh&, const raster::Scene&, int,
+                                 const OsmesaOptions&) {
     return {{"built without OSMesa (libosmesa6-dev was not found when CMake configured)", ""}, {}};
 }
 
@@ -131,7 +137,7 @@ GLuint make_texture(const raster::Texture& texture, const raster::Sampler& sampl
     return name;
 }
 
-/// Texture objects made on first use, one per (scene texture, unit).
+/// Texture objects made on first use, one per (scene texture, sampler).
 class TextureCache {
 public:
     TextureCache(const raster::Scene& scene, GLint internal_format)
@@ -142,18 +148,25 @@ public:
     TextureCache(const TextureCache&) = delete;
     TextureCache& operator=(const TextureCache&) = delete;
 
-    /// `index` into scene.textures, or -1: a 1x1 white texture (the neutral element of the
-    /// combine, so a material with one texture is drawn as mmm draws it).
-    GLuint get(int index, int unit) {
-        const auto key = std::make_pair(index, unit);
+    /// Whether `index` names a texture mmm samples (raster/src/rasterize.cpp, texture_of).
+    bool usable(int index) const {
+        if (index < 0 || index >= static_cast<int>(scene_.textures.size())) return false;
+        const raster::Texture& t = scene_.textures[static_cast<std::size_t>(index)];
+        return t.width > 0 && t.height > 0;
+    }
+
+    /// `index` into scene.textures with scene.sampler0 (sampler 0) or sampler1; -1: a 1x1 white
+    /// texture, the neutral element of GL_MODULATE.
+    GLuint get(int index, int sampler) {
+        const auto key = std::make_pair(index, sampler);
         if (auto found = names_.find(key); found != names_.end()) return found->second;
-        const raster::Sampler& sampler = unit == 0 ? scene_.sampler0 : scene_.sampler1;
         GLuint name = 0;
         if (index < 0) {
             raster::Texture white{1, 1, {glm::vec4(1.0f)}, {}};
             name = make_texture(white, raster::Sampler{raster::Filter::nearest}, internal_format_);
         } else {
-            name = make_texture(scene_.textures[static_cast<std::size_t>(index)], sampler, internal_format_);
+            name = make_texture(scene_.textures[static_cast<std::size_t>(index)],
+                                sampler == 0 ? scene_.sampler0 : scene_.sampler1, internal_format_);
         }
         names_.emplace(key, name);
         return name;
@@ -207,16 +220,13 @@ void combine_stages(bool rgb) {
     glTexEnvi(GL_TEXTURE_ENV, operand[1], own);
 }
 
-void set_up_texture_environment(float blend) {
+void set_up_texture_environment() {
     for (GLenum unit : {GL_TEXTURE0, GL_TEXTURE1}) {
         glActiveTexture(unit);
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
         glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
         glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, 1.0f);
     }
-    glActiveTexture(GL_TEXTURE0);
-    const float constant[4] = {0.0f, 0.0f, 0.0f, blend};
-    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, constant);
     combine_stages(true);
     combine_stages(false);
 }
@@ -276,18 +286,37 @@ void set_material(const raster::Material& material) {
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, material.shininess);
 }
 
-void bind_material_textures(const raster::Material& material, TextureCache& cache, bool has_texcoords) {
-    const bool textured = has_texcoords && (material.texture0 >= 0 || material.texture1 >= 0);
-    const int indices[2] = {material.texture0, material.texture1};
+/// The material's textures on the two units and the blend factor in the constant colour.
+/// A material with one texture is drawn by mmm with that texture alone (rasterize.cpp,
+/// shade_fragment): here it goes on unit 0 with its own sampler, white on unit 1, blend 0,
+/// and GL_INTERPOLATE then returns the unit-0 texel exactly (tex1 * 0 + tex0 * 1).
+/// Without texture coordinates both sample at GL's current texture coordinate (0, 0), as mmm.
+void bind_material_textures(const raster::Material& material, TextureCache& cache, float blend) {
+    const bool has0 = cache.usable(material.texture0);
+    const bool has1 = cache.usable(material.texture1);
+    const bool textured = has0 || has1;
+    GLuint names[2] = {0, 0};
+    float factor = blend;
+    if (has0 && has1) {
+        names[0] = cache.get(material.texture0, 0);
+        names[1] = cache.get(material.texture1, 1);
+    } else if (textured) {
+        names[0] = has0 ? cache.get(material.texture0, 0) : cache.get(material.texture1, 1);
+        names[1] = cache.get(-1, 0);
+        factor = 0.0f;
+    }
     for (int unit = 0; unit < 2; ++unit) {
         glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
         if (textured) {
-            glBindTexture(GL_TEXTURE_2D, cache.get(indices[unit], unit));
+            glBindTexture(GL_TEXTURE_2D, names[unit]);
             glEnable(GL_TEXTURE_2D);
         } else {
             glDisable(GL_TEXTURE_2D);
         }
     }
+    glActiveTexture(GL_TEXTURE0);
+    const float constant[4] = {0.0f, 0.0f, 0.0f, factor};
+    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, constant);
 }
 
 void set_up_vertex_arrays(const raster::DrawMesh& mesh) {
@@ -323,9 +352,6 @@ std::string validate(const raster::DrawMesh& mesh, const raster::Scene& scene) {
         if (index >= mesh.positions.size()) return "vertex index out of range";
     for (std::int32_t material : mesh.triangle_material)
         if (material >= static_cast<std::int32_t>(scene.materials.size())) return "material index out of range";
-    for (const raster::Material& material : scene.materials)
-        for (int texture : {material.texture0, material.texture1})
-            if (texture >= static_cast<int>(scene.textures.size())) return "texture index out of range";
     return {};
 }
 
@@ -341,7 +367,7 @@ void draw_triangles(const raster::DrawMesh& mesh, const raster::Scene& scene, Te
         const raster::Material material =
             material_index < 0 ? raster::Material{} : scene.materials[static_cast<std::size_t>(material_index)];
         if (lit) set_material(material);
-        bind_material_textures(material, cache, !mesh.texcoords.empty());
+        bind_material_textures(material, cache, scene.blend);
         glDrawElements(GL_TRIANGLES, static_cast<GLsizei>((end - first) * 3), GL_UNSIGNED_INT, mesh.indices.data() + first * 3);
         first = end;
     }
@@ -384,6 +410,7 @@ OsmesaResult render_osmesa(const raster::DrawMesh& mesh, const raster::Scene& sc
     if (!result.ok()) return result;
     Context context(scene.width, scene.height);
     if (!context.ok()) return {"OSMesaCreateContextAttribs/OSMesaMakeCurrent failed", ""};
+    const auto start = std::chrono::steady_clock::now();
     result.renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     const bool float_textures = options.float_textures && has_extension("GL_ARB_texture_float");
 
@@ -401,9 +428,11 @@ OsmesaResult render_osmesa(const raster::DrawMesh& mesh, const raster::Scene& sc
         glCullFace(GL_BACK);
         glEnable(GL_CULL_FACE);
     }
-    const bool lit = scene.lighting && !scene.lights.empty();
+    // raster::render lights whenever scene.lighting, with no lights too (emission + global
+    // ambient only): GL with GL_LIGHTING on and every light off gives the same (§2.14.1).
+    const bool lit = scene.lighting;
     set_up_transforms_and_lights(scene, lit);
-    set_up_texture_environment(scene.blend);
+    set_up_texture_environment();
     set_up_vertex_arrays(mesh);
     {
         TextureCache cache(scene, float_textures ? GL_RGBA32F_ARB : GL_RGBA8);
@@ -411,6 +440,7 @@ OsmesaResult render_osmesa(const raster::DrawMesh& mesh, const raster::Scene& sc
         glFinish();
         read_back(scene, target);
     }
+    result.draw_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (const GLenum error = glGetError(); error != GL_NO_ERROR)
         result.error = "GL error 0x" + std::to_string(error);
     return result;
@@ -453,28 +483,29 @@ bool parse_message(const std::vector<char>& message, ChildRender& out) {
     return true;
 }
 
-}  // namespace
 
-ChildRender render_osmesa_in_child(const std::string& driver, const raster::DrawMesh& mesh,
-                                   const raster::Scene& scene, const OsmesaOptions& options) {
+/// Runs `work` in a forked child with GALLIUM_DRIVER = `driver`; `work` returns the payload
+/// (error, renderer, bytes) that comes back through a pipe. false: no answer (out says why).
+template <typename Work>
+bool run_in_child(const std::string& driver, Work work, ChildRender& out) {
     int fds[2];
-    if (::pipe(fds) != 0) return {{"pipe() failed", ""}, {}};
+    if (::pipe(fds) != 0) {
+        out.result.error = "pipe() failed";
+        return false;
+    }
     const pid_t child = ::fork();
     if (child < 0) {
         ::close(fds[0]);
         ::close(fds[1]);
-        return {{"fork() failed", ""}, {}};
+        out.result.error = "fork() failed";
+        return false;
     }
     if (child == 0) {
         ::close(fds[0]);
         ::setenv("GALLIUM_DRIVER", driver.c_str(), 1);
-        raster::Framebuffer framebuffer;
-        const OsmesaResult result = render_osmesa(mesh, scene, framebuffer, options);
-        std::string rgba8;  // framebuffer.color holds k / 255: back to the bytes Mesa stored
-        for (const glm::vec4& c : framebuffer.color)
-            for (int i = 0; i < 4; ++i) rgba8.push_back(static_cast<char>(std::lround(c[i] * 255.0f)));
-        const bool sent = write_string(fds[1], result.error) && write_string(fds[1], result.renderer) &&
-                          write_string(fds[1], rgba8);
+        std::string error, renderer, bytes;
+        work(error, renderer, bytes);
+        const bool sent = write_string(fds[1], error) && write_string(fds[1], renderer) && write_string(fds[1], bytes);
         ::close(fds[1]);
         ::_exit(sent ? 0 : 1);
     }
@@ -485,13 +516,52 @@ ChildRender render_osmesa_in_child(const std::string& driver, const raster::Draw
     ::close(fds[0]);
     int status = 0;
     ::waitpid(child, &status, 0);
-    ChildRender out;
     if (!parse_message(message, out)) {
         out = {};
         out.result.error = WIFSIGNALED(status) ? "the " + driver + " child died of signal " + std::to_string(WTERMSIG(status))
                                                : "the " + driver + " child sent an incomplete answer";
+        return false;
     }
+    return true;
+}
+
+}  // namespace
+
+ChildRender render_osmesa_in_child(const std::string& driver, const raster::DrawMesh& mesh,
+                                   const raster::Scene& scene, const OsmesaOptions& options) {
+    ChildRender out;
+    run_in_child(driver, [&](std::string& error, std::string& renderer, std::string& bytes) {
+        raster::Framebuffer framebuffer;
+        const OsmesaResult result = render_osmesa(mesh, scene, framebuffer, options);
+        error = result.error;
+        renderer = result.renderer;
+        // framebuffer.color holds k / 255: back to the bytes Mesa stored
+        for (const glm::vec4& c : framebuffer.color)
+            for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<char>(std::lround(c[i] * 255.0f)));
+    }, out);
     return out;
+}
+
+ChildTiming time_osmesa_in_child(const std::string& driver, const raster::DrawMesh& mesh, const raster::Scene& scene,
+                                 int frames, const OsmesaOptions& options) {
+    ChildRender raw;
+    run_in_child(driver, [&](std::string& error, std::string& renderer, std::string& bytes) {
+        for (int f = 0; f < frames && error.empty(); ++f) {
+            raster::Framebuffer framebuffer;
+            const OsmesaResult result = render_osmesa(mesh, scene, framebuffer, options);
+            const double seconds = result.draw_seconds;
+            error = result.error;
+            renderer = result.renderer;
+            bytes.append(reinterpret_cast<const char*>(&seconds), sizeof seconds);
+        }
+    }, raw);
+    ChildTiming timing{raw.result, {}};
+    for (std::size_t at = 0; at + sizeof(double) <= raw.rgba8.size(); at += sizeof(double)) {
+        double seconds = 0.0;
+        std::memcpy(&seconds, raw.rgba8.data() + at, sizeof seconds);
+        timing.seconds.push_back(seconds);
+    }
+    return timing;
 }
 
 #endif

@@ -20,6 +20,9 @@ bool osmesa_available();
 struct OsmesaResult {
     std::string error;     ///< empty = drawn; else why nothing was drawn (no context, GL error, ...)
     std::string renderer;  ///< glGetString(GL_RENDERER), e.g. "softpipe" or "llvmpipe (LLVM 15...)"
+    /// Wall-clock seconds from a current context to the pixels read back: state, texture
+    /// upload, draw, glFinish, glReadPixels (not the context creation).
+    double draw_seconds = 0.0;
     bool ok() const { return error.empty(); }
 };
 
@@ -46,5 +49,15 @@ struct ChildRender {
 };
 ChildRender render_osmesa_in_child(const std::string& driver, const raster::DrawMesh& mesh,
                                    const raster::Scene& scene, const OsmesaOptions& options = {});
+
+/// Draws the scene `frames` times with `driver` in a forked child (one render_osmesa call per
+/// frame) and returns each frame's draw_seconds (std::chrono::steady_clock, in the child). The
+/// first frame also pays for llvmpipe's shader compilation. POSIX only.
+struct ChildTiming {
+    OsmesaResult result;
+    std::vector<double> seconds;  ///< one entry per frame
+};
+ChildTiming time_osmesa_in_child(const std::string& driver, const raster::DrawMesh& mesh,
+                                 const raster::Scene& scene, int frames, const OsmesaOptions& options = {});
 
 }  // namespace mmm::conformance

@@ -1,0 +1,47 @@
+#pragma once
+// How far mmm may be from Mesa, per scene, and why. Every allowance names its cause; the causes
+// are measured and explained in tests/conformance/README.md ("Systematic differences").
+#include <string>
+
+#include "mmm/raster/raster.hpp"
+
+namespace mmm::conformance {
+
+struct Tolerance {
+    double softpipe_fail_percent;  ///< pixels differing by more than 1/255 from softpipe, in %
+    double llvmpipe_fail_percent;  ///< the same against llvmpipe
+    const char* reason;
+};
+
+/// Whether a textured material of `scene` samples with GL_LINEAR_MIPMAP_LINEAR.
+inline bool uses_trilinear(const raster::Scene& scene) {
+    for (const raster::Material& m : scene.materials) {
+        if (m.texture0 >= 0 && scene.sampler0.filter == raster::Filter::trilinear) return true;
+        if (m.texture1 >= 0 && scene.sampler1.filter == raster::Filter::trilinear) return true;
+    }
+    return false;
+}
+
+inline Tolerance tolerance_for(const std::string& name, const raster::Scene& scene) {
+    if (name == "cube_t1")
+        return {10.0, 10.0,
+                "the 90-degree twisted cube has 4 pairs of coplanar triangles with opposite normals "
+                "(e.g. triangles 0 and 11), drawn without culling: which one wins a depth tie is not "
+                "defined by GL (invariance, Appendix A, covers only the same primitive), Mesa z-fights "
+                "in stripes (softpipe and llvmpipe disagree with each other on 2.3% of the pixels), "
+                "mmm resolves it one way. Measured 6.1% / 6.2%"};
+    if (uses_trilinear(scene))
+        return {15.0, 8.0,
+                "mip selection: Mesa computes one λ per 2x2 quad from forward differences, softpipe "
+                "with f = max(m_u, m_v) (the lower bound GL 1.5 §3.8.8 allows after eq. 3.17, half a "
+                "level sharper at 45°, see MipSelection tests) and a fast log2; mmm computes eq. "
+                "3.17 exactly per pixel. softpipe and llvmpipe differ from each other by as much "
+                "(11.7% on texture_trilinear). Measured at most 10.5% / 5.3%"};
+    return {2.0, 2.0,
+            "±1/255 between two correct orders of the same float maths (GL 1.5 §2.1.1), rounding "
+            "ties of the 8-bit conversion, and edge pixels whose centre lies on an edge (fill-rule "
+            "ties, §3.5.1): the softpipe/llvmpipe envelope of issue 8, about 2% of the pixels. "
+            "Measured at most 0.92% (near_plane_corridor)"};
+}
+
+}  // namespace mmm::conformance
