@@ -56,6 +56,19 @@ int main() {
         bad += bits(lerp_exact(a, b, 0.0f)) != bits(a) || bits(lerp_exact(a, b, 1.0f)) != bits(b);
     }
     std::printf("lerp_exact over 200000 random pairs: hash %016" PRIx64 ", endpoint misses %d\n", h, bad);
-    KeySample k = sample_keys(7, 9, 10.0, 60.0, EndMode::loop);
+    std::vector<Frame> keys;
+  for (const char* name : {"sydney_f040_run001.obj", "sydney_f041_run002.obj", "sydney_f042_run003.obj",
+                           "sydney_f043_run004.obj", "sydney_f044_run005.obj", "sydney_f045_run006.obj"})
+    keys.push_back(read_test_obj(std::string("md2-sydney/") + name, false));
+  std::vector<float> playback;
+  Frame frame;
+  for (std::int64_t f = 0; f < 72; ++f) {
+    const KeySample s = sample_keys(f, keys.size(), 10.0, 60.0, EndMode::loop);
+    morph_into(keys[s.key], keys[s.next], s.t, {}, frame);
+    const std::vector<float> floats = flatten_attributes(frame);
+    playback.insert(playback.end(), floats.begin(), floats.end());
+  }
+  std::printf("Sydney run cycle, 72 frames at 60 FPS: %016" PRIx64 "\n", fnv1a(playback));
+  KeySample k = sample_keys(7, 9, 10.0, 60.0, EndMode::loop);
     std::printf("sample_keys(7): key %zu t %a\n", k.key, k.t);
 }
