@@ -1,4 +1,4 @@
-// blend_shapes: glTF 2.0 morph targets (glTF 2.0 spec §3.7.2.2 "Morph Targets"): the shape is
+// blend_shapes: glTF 2.0 morph targets (glTF 2.0 specification, section "Morph Targets"): the shape is
 // base + Σ wᵢ·(targetᵢ − base). Our targets are full meshes, so the deltas are formed here.
 // Every term and the running sum are doubles and the sum is rounded to float once at the end,
 // in target order: a fixed sequence of correctly rounded operations, the same on every machine.

@@ -59,10 +59,10 @@ MMM_MORPH_HOT_LOOP void renormalize_range(glm::vec3* normals, std::size_t count)
     float* f = reinterpret_cast<float*>(normals);
     for (std::size_t i = 0; i < count; ++i) {
         const float x = f[3 * i], y = f[3 * i + 1], z = f[3 * i + 2];
-        // Squared length summed x, y, z in that order, in float; sqrt and / are correctly rounded
-        // IEEE operations (GL 1.5 §2.11.3 leaves the normalisation to the implementation; ours is
-        // exact to the last bit so that anyone can reproduce it). Three divisions, not one
-        // reciprocal and three products: x * (1 / s) is not always x / s.
+        // GL 1.5 §2.11.3 (Normal Transformation) normalises as n / ‖n‖ without saying how it is
+        // rounded; ours is specified to the last bit so that anyone can reproduce it: the squared
+        // length summed x, y, z in that order in float, then a correctly rounded sqrt and three
+        // correctly rounded divisions (not one reciprocal and three products: x · (1/s) ≠ x / s).
         const float length_squared = x * x + y * y + z * z;
         // n·n == 0 (the zero vector, or components so small that their squares underflow) or
         // inf/NaN: there is no direction to recover, so divide by 1, which keeps the vector.
