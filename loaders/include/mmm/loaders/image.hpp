@@ -1,9 +1,11 @@
 #pragma once
 // Image file I/O, the one place that talks to OpenImageIO/OpenEXR.
 //
-// Conventions (OpenGL 1.x semantics): 8-bit values become v / 255 exactly as stored, with no
-// colour-space conversion; float formats (EXR) are kept as stored. Row 0 of `Image` is the *top*
-// row of the file. Channels are expanded to RGBA (grey → RGB, alpha 1 when absent).
+// Conventions (OpenGL 1.x semantics): 8-bit values become v / 255 exactly as stored (16-bit:
+// v / 65535), with no colour-space conversion and alpha never premultiplied; float formats (EXR)
+// are kept as stored. Row 0 of `Image` is the *top* row of the file (OpenImageIO turns bottom-up
+// formats such as TGA and BMP around; JPEG EXIF orientation is not applied). Channels are expanded
+// to RGBA (grey → RGB, alpha 1 when absent). Images over 2^28 pixels are refused (`too_large`).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -33,7 +35,8 @@ enum class PixelType { uint8, half, float32 };
 struct WriteImageOptions {
     /// uint8 for PNG/JPEG/...; EXR defaults to half when left at uint8 (see write_image).
     PixelType pixel_type = PixelType::uint8;
-    /// Extra single channel written after RGBA (e.g. depth as "Z" in EXR); empty = none.
+    /// Extra single channel written after RGBA (e.g. depth as "Z" in EXR, always float32 there);
+    /// empty = none.
     std::vector<float> extra_channel;
     std::string extra_channel_name = "Z";
 };

@@ -8,6 +8,25 @@
 //
 // Conventions: texcoords are stored as in the file (OBJ v = 0 is the *bottom* row of the image;
 // the sampler flips). Colors from `v x y z r g b` are stored as read (no colour-space conversion).
+//
+// Reading rules (details and reasons in loaders/README.md):
+//  - Text: UTF-8 (a BOM is skipped), LF or CRLF, `\` continues a line. UTF-16, NUL bytes and
+//    invalid UTF-8 are `not_text` errors. Columns are 1-based bytes of the physical line (after
+//    the BOM on line 1). A `#` at the start of a field begins a comment.
+//  - Floats are correctly rounded (std::from_chars); nan, inf and overflow are errors, underflow
+//    gives a signed zero. Indices are 1-based or negative; they must refer to elements already
+//    defined.
+//  - Polygons: ear clipping on the best-fit plane; a convex polygon becomes the fan (0,1,2),
+//    (0,2,3), ...; one `polygon_triangulated` warning per file.
+//  - Normals: when corners lack vn (and generate_normals), area-weighted per (position, smoothing
+//    group), across UV seams; a file without any `s` is one smooth group; `s off`/`s 0` faces are
+//    flat. Corners without vn in a file that has some get generated normals, or (0,0,0) when
+//    generation is off.
+//  - Groups: each `g`/`o` starts a group (an empty one is renamed, never kept); faces before any
+//    are in "default". `g a b` is named "a b".
+//  - Materials: `usemtl` names are resolved after all libraries are read; the first material of
+//    a name wins; `usemtl` alone is the material "" (Blender's unnamed one) or the default.
+//  - Any error (in the OBJ or a library it names) leaves `mesh` empty except the three counts.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -115,8 +134,12 @@ struct MtlResult {
                                   const std::filesystem::path& base_dir);
 
 /// Writes `mesh` as OBJ text: v, vt, vn, (v r g b when colors), and `f v/t/n` triangles with
-/// one index per unified vertex. Floats are printed shortest-round-trip, so reading the text back
-/// gives the same float bits. `mtllib` is written when non-empty; usemtl follows materials.
+/// one index per unified vertex, in the mesh's own vertex order. Floats are printed
+/// shortest-round-trip, so reading the text back gives the same float bits, triangle by triangle.
+/// The arrays come back identical when the triangles visit the vertices in order of first
+/// appearance (any mesh read from a file of triangles or convex polygons); otherwise the reader
+/// renumbers them. `mtllib` is written when non-empty; `g` and `usemtl` follow groups and
+/// materials (a return to material -1 after another cannot be expressed and is not written).
 [[nodiscard]] std::string format_obj(const Mesh& mesh, const std::string& mtllib = {});
 
 }  // namespace mmm::loaders

@@ -1,0 +1,27 @@
+# Fuzzing of the OBJ and MTL parsers.
+#  - Always: fuzz_corpus_tests replays tests/fuzz/corpus/{obj,mtl}/* through the same checks as
+#    the fuzz targets (fuzz_check.hpp), so every input that once broke a parser stays a test.
+#  - MMM_FUZZ=ON with clang: fuzz_obj and fuzz_mtl, libFuzzer + ASan + UBSan, built from the
+#    parser sources directly so the sanitizers and coverage reach into them. Run for example:
+#      build/bin/fuzz_obj -max_total_time=300 -max_len=4096 tests/fuzz/corpus/obj tests/data/loaders
+#    and copy each crash-* file it writes into corpus/obj (or corpus/mtl).
+add_executable(fuzz_corpus_tests corpus_replay_test.cpp)
+target_compile_definitions(fuzz_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+target_link_libraries(fuzz_corpus_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
+gtest_discover_tests(fuzz_corpus_tests)
+
+if(MMM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MMM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(parser_sources diagnostics.cpp file_io.cpp mesh_build.cpp mtl_reader.cpp obj_reader.cpp obj_writer.cpp
+      polygon.cpp text_scan.cpp)
+  list(TRANSFORM parser_sources PREPEND ${PROJECT_SOURCE_DIR}/loaders/src/)
+  foreach(target fuzz_obj fuzz_mtl)
+    add_executable(${target} ${target}.cpp ${parser_sources})
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/loaders/include ${PROJECT_SOURCE_DIR}/loaders/src)
+    target_link_libraries(${target} PRIVATE glm::glm mmm::build_flags)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+endif()

@@ -1,0 +1,77 @@
+#pragma once
+// The checks every fuzz input goes through, shared by the libFuzzer targets and the corpus replay
+// test: parse, then verify the result's invariants and that format_obj → parse_obj gives the same
+// triangles. A violated invariant aborts (libFuzzer then saves the input).
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string_view>
+
+#include "mmm/loaders/obj.hpp"
+
+namespace mmm::loaders::fuzz {
+
+inline void require(bool condition, const char* what) {
+    if (condition) return;
+    std::fprintf(stderr, "fuzz invariant violated: %s\n", what);
+    std::abort();
+}
+
+inline void check_diagnostics(const std::vector<Diagnostic>& diagnostics) {
+    for (const Diagnostic& d : diagnostics) {
+        require(d.where.line >= 0 && d.where.column >= 0, "negative location");
+        require(!code_name(d.code).empty() && code_name(d.code) != "unknown", "code without a name");
+        require(!d.message.empty(), "empty message");
+    }
+}
+
+inline void check_obj(std::string_view text) {
+    ObjOptions options;
+    const ObjResult r = parse_obj(text, "fuzz.obj", {}, options);  // no base folder: no file access
+    check_diagnostics(r.diagnostics);
+    const Mesh& m = r.mesh;
+    if (!r.ok()) {
+        require(m.indices.empty() && m.positions.empty(), "a failed parse returned a mesh");
+        return;
+    }
+    const std::size_t n = m.positions.size();
+    require(m.normals.empty() || m.normals.size() == n, "normals length");
+    require(m.texcoords.empty() || m.texcoords.size() == n, "texcoords length");
+    require(m.colors.empty() || m.colors.size() == n, "colors length");
+    require(m.indices.size() % 3 == 0, "indices not triangles");
+    require(m.triangle_material.size() == m.triangle_count(), "triangle_material length");
+    for (std::uint32_t i : m.indices) require(i < n, "index out of range");
+    std::size_t grouped = 0;
+    for (const Group& g : m.groups) {
+        require(g.first_triangle == grouped, "groups not contiguous");
+        grouped += g.triangle_count;
+    }
+    require(grouped == m.triangle_count(), "groups do not cover the triangles");
+    // Writing and reading back gives the same triangles, corner by corner, bit for bit. (The
+    // vertex numbering itself survives only when the triangles visit the vertices in order of
+    // first appearance, which ear clipping of a concave polygon need not do.)
+    ObjOptions no_generation;
+    no_generation.generate_normals = false;
+    const ObjResult back = parse_obj(format_obj(m), "written.obj", {}, no_generation);
+    require(back.ok(), "written OBJ does not parse");
+    const Mesh& b = back.mesh;
+    require(b.positions.size() == n && b.indices.size() == m.indices.size(), "round trip sizes");
+    require(b.normals.size() == m.normals.size() && b.texcoords.size() == m.texcoords.size() &&
+                b.colors.size() == m.colors.size(),
+            "round trip attribute sizes");
+    for (std::size_t k = 0; k < m.indices.size(); ++k) {
+        const std::uint32_t u = m.indices[k], w = b.indices[k];
+        require(std::memcmp(&m.positions[u], &b.positions[w], sizeof(glm::vec3)) == 0, "round trip position");
+        if (!m.normals.empty()) require(std::memcmp(&m.normals[u], &b.normals[w], sizeof(glm::vec3)) == 0, "round trip normal");
+        if (!m.texcoords.empty()) require(std::memcmp(&m.texcoords[u], &b.texcoords[w], sizeof(glm::vec2)) == 0, "round trip texcoord");
+        if (!m.colors.empty()) require(std::memcmp(&m.colors[u], &b.colors[w], sizeof(glm::vec4)) == 0, "round trip color");
+    }
+}
+
+inline void check_mtl(std::string_view text) {
+    const MtlResult r = parse_mtl(text, "fuzz.mtl", {});
+    check_diagnostics(r.diagnostics);
+    if (has_errors(r.diagnostics)) require(r.materials.empty(), "a failed parse returned materials");
+}
+
+}  // namespace mmm::loaders::fuzz
