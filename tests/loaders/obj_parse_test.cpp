@@ -223,3 +223,51 @@ TEST(ObjParse, StopsAfterFiftyErrors) {
 
 }  // namespace
 }  // namespace mmm::loaders
+
+namespace mmm::loaders {
+namespace {
+
+TEST(ObjRead, UnreadableAndTooLargeFilesAreErrorsWithoutALine) {
+    const ObjResult missing = read_obj(std::filesystem::path(MMM_LOADERS_TEST_DATA) / "no_such_file.obj");
+    ASSERT_EQ(missing.diagnostics.size(), 1u);
+    EXPECT_EQ(missing.diagnostics[0].code, DiagCode::file_unreadable);
+    EXPECT_EQ(missing.diagnostics[0].where.line, 0);
+    const ObjResult folder = read_obj(MMM_LOADERS_TEST_DATA);
+    ASSERT_EQ(folder.diagnostics.size(), 1u);
+    EXPECT_EQ(folder.diagnostics[0].code, DiagCode::file_unreadable);
+    ObjOptions small;
+    small.max_file_bytes = 100;
+    const ObjResult big = read_obj(std::filesystem::path(MMM_LOADERS_TEST_DATA) / "smpl/human_man.obj", small);
+    ASSERT_EQ(big.diagnostics.size(), 1u);
+    EXPECT_EQ(big.diagnostics[0].code, DiagCode::too_large);
+    EXPECT_EQ(format_diagnostic(big.diagnostics[0]).substr(0, 4), big.diagnostics[0].where.file.substr(0, 4));
+}
+
+TEST(Diagnostics, FormatAndNames) {
+    Diagnostic d{Severity::error, DiagCode::index_out_of_range, SourceLoc{"a.obj", 12, 7}, "vertex index 9 is out of range"};
+    EXPECT_EQ(format_diagnostic(d), "a.obj:12:7: error: vertex index 9 is out of range [index-out-of-range]");
+    d.where.column = 0;
+    d.severity = Severity::warning;
+    EXPECT_EQ(format_diagnostic(d), "a.obj:12: warning: vertex index 9 is out of range [index-out-of-range]");
+    d.where.line = 0;
+    EXPECT_EQ(format_diagnostic(d), "a.obj: warning: vertex index 9 is out of range [index-out-of-range]");
+    EXPECT_EQ(code_name(DiagCode::vertex_colors_partial), "vertex-colors-partial");
+    EXPECT_EQ(code_name(DiagCode::file_unreadable), "file-unreadable");
+    EXPECT_FALSE(has_errors({d}));
+}
+
+TEST(ObjParse, MtllibPathsRelativeToTheObjAndMissingLibraries) {
+    const std::filesystem::path dir = std::filesystem::path(MMM_LOADERS_TEST_DATA) / "assimp-obj";
+    const ObjResult r = parse_obj("mtllib folder/mtl_different_folder.mtl nope.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                  "usemtl Whatever\nf 1 2 3\nusemtl ghost\nf 1 2 3\n",
+                                  "t.obj", dir);
+    ASSERT_EQ(r.mesh.materials.size(), 1u);
+    EXPECT_EQ(r.mesh.triangle_material, (std::vector<std::int32_t>{0, -1}));
+    std::vector<std::string> got;
+    for (const Diagnostic& d : r.diagnostics)
+        if (d.where.file == "t.obj") got.push_back(std::to_string(d.where.line) + ":" + std::to_string(d.where.column) + " " + std::string(code_name(d.code)));
+    EXPECT_EQ(got, (std::vector<std::string>{"1:40 mtl-missing", "0:0 normals-generated", "7:8 material-unknown"}));
+}
+
+}  // namespace
+}  // namespace mmm::loaders
