@@ -149,6 +149,24 @@ TEST(GuardBand, TrianglesInsideTheGuardBandAreNotClipped)
     for (int n : test::overdraw_counts(fb)) ASSERT_EQ(n, 1);
 }
 
+TEST(GuardBand, AstronomicalCoordinatesAreClippedNotOverflowed)
+{
+    // A vertex at 10^30 (finite, but 2^100 past any fixed-point range) and one just behind the
+    // eye: the triangle is clipped against the guard band and near, and what is left is a
+    // normal triangle: a strip of the image covered at most once. A vertex at 3·10^38 becomes
+    // infinite in clip space (the projection overflows float): that triangle is skipped.
+    Scene scene = overdraw_scene(64, 64);
+    scene.camera = straight_ahead();
+    test::OwnedMesh mesh;
+    mesh.positions = {{-0.2f, -0.2f, -1.0f}, {1e30f, 0.0f, -1.0f}, {-0.2f, 0.3f, 0.5f}, {3e38f, -3e38f, -1e38f}};
+    mesh.indices = {0, 1, 2, 0, 3, 2};
+    Framebuffer fb;
+    const DrawStats stats = render(mesh.view(), scene, {}, fb);
+    EXPECT_EQ(stats.triangles_clipped, 1u);
+    EXPECT_GT(stats.fragments, 100u);
+    for (int n : test::overdraw_counts(fb)) ASSERT_LE(n, 1);
+}
+
 bool same_bits(const glm::vec4& a, const glm::vec4& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(ClipIntersection, IsTheSameBitsFromBothSidesOfAnEdge)

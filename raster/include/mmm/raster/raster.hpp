@@ -139,6 +139,7 @@ struct Framebuffer {
     int height = 0;
     std::vector<glm::vec4> color;  ///< row 0 = top; clamped 0..1 (debug views may exceed)
     std::vector<float> depth;      ///< window z, 1 = far (cleared value)
+    /// Allocates w × h pixels: colour (0, 0, 0, 1), depth 1.
     void resize(int w, int h);
     /// Rounds each channel as GL does for 8-bit targets: round(clamp(v) * 255).
     std::vector<std::uint8_t> to_rgba8() const;
@@ -149,14 +150,18 @@ struct DrawOptions {
 };
 
 struct DrawStats {
-    std::uint64_t triangles_in = 0;
-    std::uint64_t triangles_culled = 0;
-    std::uint64_t triangles_clipped = 0;
-    std::uint64_t triangles_drawn = 0;  ///< after clipping (one input may give several)
-    std::uint64_t fragments = 0;        ///< pixels that passed coverage
+    std::uint64_t triangles_in = 0;       ///< indices.size() / 3
+    std::uint64_t triangles_culled = 0;   ///< back faces dropped by cull_back_faces
+    std::uint64_t triangles_clipped = 0;  ///< inputs that crossed near, far or the guard band
+    std::uint64_t triangles_drawn = 0;    ///< sent to the rasterizer after clipping (one input may
+                                          ///< give several; zero-area and off-screen ones are not)
+    std::uint64_t fragments = 0;          ///< pixel centres covered, before the depth test
 };
 
-/// Clears `target` to the scene's size and background, then draws. Same inputs, same bits.
+/// Clears `target` to the scene's size (each side clamped to 0..16384) and background, then
+/// draws. Same inputs, same bits. Triangles with an out-of-range index or a non-finite position
+/// are skipped. The per-frame work arrays are kept per calling thread and reused by the next
+/// call (no allocation per frame in an animation); they never influence the pixels.
 DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& options, Framebuffer& target);
 
 /// The matrices the camera gives (gluLookAt, gluPerspective with width/height aspect), built
