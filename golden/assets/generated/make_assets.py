@@ -1,0 +1,232 @@
+#!/usr/bin/env python3
+"""Writes the generated meshes and textures of the golden scenes (this folder).
+
+Run it from anywhere: `python3 golden/assets/generated/make_assets.py`. The output is checked in;
+the script is kept so anyone can see how each asset was made and regenerate it. Only the standard
+library is used (PNGs are written by hand: zlib + CRC chunks). Numbers are printed with %.6f so the
+files are the same on every machine.
+"""
+import math
+import os
+import struct
+import zlib
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def write(name, text):
+    with open(os.path.join(HERE, name), "w", newline="\n") as f:
+        f.write(text)
+
+
+def png(name, width, height, pixel):
+    """pixel(x, y) -> (r, g, b, a) bytes; row 0 is the top of the image."""
+    raw = bytearray()
+    for y in range(height):
+        raw.append(0)  # filter type: none
+        for x in range(width):
+            raw.extend(pixel(x, y))
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+
+    header = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)  # 8-bit RGBA
+    data = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(bytes(raw), 9)) + chunk(b"IEND", b"")
+    with open(os.path.join(HERE, name), "wb") as f:
+        f.write(data)
+
+
+def obj(name, positions, faces, normals=None, uvs=None, colors=None, mtl=None, comment=""):
+    """faces: lists of vertex indices (0-based); v, vt, vn share the index."""
+    lines = ["# " + comment] if comment else []
+    if mtl:
+        lines += ["mtllib " + mtl, "usemtl " + os.path.splitext(mtl)[0]]
+    for i, p in enumerate(positions):
+        if colors:
+            c = colors[i]
+            lines.append("v %.6f %.6f %.6f %.6f %.6f %.6f" % (p[0], p[1], p[2], c[0], c[1], c[2]))
+        else:
+            lines.append("v %.6f %.6f %.6f" % p)
+    for t in uvs or []:
+        lines.append("vt %.6f %.6f" % t)
+    for n in normals or []:
+        lines.append("vn %.6f %.6f %.6f" % n)
+    for f in faces:
+        def corner(i):
+            i += 1
+            if uvs and normals:
+                return "%d/%d/%d" % (i, i, i)
+            if uvs:
+                return "%d/%d" % (i, i)
+            if normals:
+                return "%d//%d" % (i, i)
+            return "%d" % i
+        lines.append("f " + " ".join(corner(i) for i in f))
+    write(name, "\n".join(lines) + "\n")
+
+
+# ---- cube and twisted cube: 24 vertices (4 per face), per-face normals and 0..1 uvs ----------
+
+CUBE_FACES = [  # (normal, u axis, v axis)
+    ((1, 0, 0), (0, 0, -1), (0, 1, 0)), ((-1, 0, 0), (0, 0, 1), (0, 1, 0)),
+    ((0, 1, 0), (1, 0, 0), (0, 0, -1)), ((0, -1, 0), (1, 0, 0), (0, 0, 1)),
+    ((0, 0, 1), (1, 0, 0), (0, 1, 0)), ((0, 0, -1), (-1, 0, 0), (0, 1, 0)),
+]
+
+
+def cube_vertices():
+    pos, nrm, uv, faces = [], [], [], []
+    for n, u, v in CUBE_FACES:
+        base = len(pos)
+        for su, sv in ((-1, -1), (1, -1), (1, 1), (-1, 1)):  # CCW seen from outside
+            pos.append(tuple(0.5 * (n[k] + su * u[k] + sv * v[k]) for k in range(3)))
+            nrm.append(n)
+            uv.append(((su + 1) / 2, (sv + 1) / 2))
+        faces.append([base, base + 1, base + 2, base + 3])
+    return pos, nrm, uv, faces
+
+
+def rotate_y(p, angle):
+    c, s = math.cos(angle), math.sin(angle)
+    return (c * p[0] + s * p[2], p[1], -s * p[0] + c * p[2])
+
+
+def make_cubes():
+    write("cube.mtl", "newmtl cube\nKa 0.2 0.2 0.2\nKd 0.8 0.6 0.3\nKs 0.6 0.6 0.6\nNs 200\nmap_Kd uvgrid.png\n")
+    pos, nrm, uv, faces = cube_vertices()
+    obj("cube.obj", pos, faces, nrm, uv, mtl="cube.mtl", comment="unit cube, 4 vertices per face (quads)")
+    # Twist about y: the top turns +45 degrees, the bottom -45; normals turn with their vertex.
+    twisted = [rotate_y(p, math.radians(90.0) * p[1]) for p in pos]
+    tn = [rotate_y(n, math.radians(90.0) * p[1]) for p, n in zip(pos, nrm)]
+    obj("cube_twisted.obj", twisted, faces, tn, uv, mtl="cube.mtl",
+        comment="the cube twisted by 90 degrees from bottom to top; same face list as cube.obj")
+    # Vertex-coloured cube for color_material / unlit scenes: colour = position + 0.5.
+    colors = [tuple(c + 0.5 for c in p) for p in pos]
+    obj("cube_colors.obj", pos, faces, nrm, colors=colors, comment="unit cube with vertex colours (v x y z r g b)")
+
+
+# ---- UV sphere ---------------------------------------------------------------------------------
+
+def make_sphere(stacks=24, slices=32):
+    pos, nrm, uv, faces = [], [], [], []
+    for i in range(stacks + 1):
+        phi = math.pi * i / stacks
+        for j in range(slices + 1):
+            theta = 2 * math.pi * j / slices
+            n = (math.sin(phi) * math.cos(theta), math.cos(phi), -math.sin(phi) * math.sin(theta))
+            pos.append(n)
+            nrm.append(n)
+            uv.append((j / slices, 1 - i / stacks))
+    row = slices + 1
+    for i in range(stacks):
+        for j in range(slices):
+            a, b = i * row + j, (i + 1) * row + j
+            if i != 0:
+                faces.append([a, b, a + 1])
+            if i != stacks - 1:
+                faces.append([a + 1, b, b + 1])
+    write("sphere.mtl", "newmtl sphere\nKa 0.1 0.1 0.1\nKd 0.7 0.7 0.75\nKs 0.8 0.8 0.8\nNs 300\n")
+    obj("sphere.obj", pos, faces, nrm, uv, mtl="sphere.mtl", comment="UV sphere, radius 1, %d x %d" % (stacks, slices))
+
+
+# ---- planes for the texture and clipping scenes ----------------------------------------------
+
+def make_quad():
+    # uv from -1 to 2 so every wrap mode shows three tiles; facing +z.
+    pos = [(-1, -1, 0), (1, -1, 0), (1, 1, 0), (-1, 1, 0)]
+    uv = [(-1, -1), (2, -1), (2, 2), (-1, 2)]
+    nrm = [(0, 0, 1)] * 4
+    obj("quad_uv3.obj", pos, [[0, 1, 2, 3]], nrm, uv, comment="2x2 quad, uv -1..2 (three tiles each way)")
+
+
+def make_floor():
+    # A long floor in y = 0 from z = +2 to z = -40, uv tiled 8 x 64, for minification (mipmaps)
+    # and for a camera whose near plane it crosses.
+    pos = [(-4, 0, 2), (4, 0, 2), (4, 0, -40), (-4, 0, -40)]
+    uv = [(0, 0), (8, 0), (8, 42), (0, 42)]
+    nrm = [(0, 1, 0)] * 4
+    obj("floor.obj", pos, [[0, 1, 2, 3]], nrm, uv, comment="floor plane 8 x 42, uv repeats once per unit")
+
+
+def make_corridor():
+    # Floor, two walls and a ceiling around the camera, subdivided along z so triangles of every
+    # size cross the near plane at z = 0 where the camera stands.
+    pos, nrm, uv, faces = [], [], [], []
+    walls = [  # (corner function of (s, z), normal)
+        (lambda s, z: (-1 + 2 * s, -1, z), (0, 1, 0)),
+        (lambda s, z: (1 - 2 * s, 1, z), (0, -1, 0)),
+        (lambda s, z: (-1, 1 - 2 * s, z), (1, 0, 0)),
+        (lambda s, z: (1, -1 + 2 * s, z), (-1, 0, 0)),
+    ]
+    zs = [3.0, 0.5, -1.0, -4.0, -12.0]
+    for corner, n in walls:
+        for k in range(len(zs) - 1):
+            base = len(pos)
+            for s, z in ((0, zs[k]), (1, zs[k]), (1, zs[k + 1]), (0, zs[k + 1])):
+                pos.append(corner(s, z))
+                nrm.append(n)
+                uv.append((2 * s, -z))
+            faces.append([base, base + 1, base + 2, base + 3])
+    obj("corridor.obj", pos, faces, nrm, uv, comment="square corridor along -z from z=3 to z=-12 (camera inside)")
+
+
+# ---- fill-rule torture: a fan of many thin triangles sharing one vertex ------------------------
+
+def make_fan(n=240, slivers=40):
+    # The hub sits at the origin, which the scene's camera (eye on +z looking at the origin)
+    # projects exactly onto the pixel corner at the centre of the image, where the most edges
+    # meet; the rim (radius 0.8) has n vertices. Colours alternate so a missing or doubled pixel
+    # changes the picture. Seen with debug_view overdraw, every covered pixel must be exactly 1.
+    pos = [(0.0, 0.0, 0.0)]
+    colors = [(1.0, 1.0, 1.0)]
+    for i in range(n):
+        a = 2 * math.pi * i / n
+        pos.append((0.8 * math.cos(a), 0.8 * math.sin(a), 0.0))
+        colors.append([(1.0, 0.2, 0.2), (0.2, 1.0, 0.2), (0.2, 0.4, 1.0)][i % 3])
+    faces = [[0, 1 + i, 1 + (i + 1) % n] for i in range(n)]
+    # Below the circle, a second fan of slivers thinner than a pixel: all share the hub at the
+    # lower left, their far ends step up by 0.003 along the right edge (CCW, no overlap).
+    base = len(pos)
+    pos.append((-0.95, -0.95, 0.0))
+    colors.append((1.0, 1.0, 0.0))
+    for i in range(slivers + 1):
+        pos.append((0.95, -0.95 + 0.003 * i, 0.0))
+        colors.append((1.0, 0.5, 0.0) if i % 2 else (0.0, 1.0, 1.0))
+    faces += [[base, base + 1 + i, base + 2 + i] for i in range(slivers)]
+    obj("fan.obj", pos, faces, colors=colors,
+        comment="fill-rule torture: %d thin triangles sharing the hub, plus %d slivers" % (n, slivers))
+
+
+# ---- textures ------------------------------------------------------------------------------
+
+def make_textures():
+    # 8 x 8 checker with a coloured corner so orientation and wrap are visible.
+    def checker(x, y):
+        if x == 0 and y == 0:
+            return (255, 0, 0, 255)
+        if x == 7 and y == 7:
+            return (0, 0, 255, 255)
+        return (230, 230, 230, 255) if (x + y) % 2 == 0 else (40, 40, 40, 255)
+    png("checker.png", 8, 8, checker)
+
+    # 64 x 64 "uv grid": red = u, green = v (bottom row v = 0), white grid lines every 8 texels.
+    def grid(x, y):
+        if x % 8 == 0 or y % 8 == 0:
+            return (255, 255, 255, 255)
+        return (x * 4, (63 - y) * 4, 128, 255)
+    png("uvgrid.png", 64, 64, grid)
+
+    # 64 x 64 diagonal stripes: the second texture of the dissolve scenes.
+    def stripes(x, y):
+        return (20, 90, 200, 255) if ((x + y) // 8) % 2 == 0 else (250, 210, 40, 255)
+    png("stripes.png", 64, 64, stripes)
+
+
+if __name__ == "__main__":
+    make_cubes()
+    make_sphere()
+    make_quad()
+    make_floor()
+    make_corridor()
+    make_fan()
+    make_textures()
