@@ -89,6 +89,17 @@ TEST(SampleKeys, FractionalRatesUseDoublesAndSnapToKeys) {
     EXPECT_EQ(s.t, static_cast<float>(125.0 / 60.0 - 2.0));
 }
 
+TEST(SampleKeys, FractionalRatesLoopNegativeFramesAndGiveUpBeyondTwoToThe62Keys) {
+    const KeySample before = sample_keys(-1, 4, 12.5, 25.0, EndMode::loop);  // key time -0.5
+    EXPECT_EQ(before.key, 3u);
+    EXPECT_EQ(before.next, 0u);
+    EXPECT_EQ(before.t, 0.5f);
+    // Key time ≈ 2.8e23: a double has no fraction left there; documented fallback {0, 0, 0}.
+    const KeySample far = sample_keys(INT64_MAX, 5, 29.97, 0.001, EndMode::loop);
+    EXPECT_EQ(far.key, 0u);
+    EXPECT_EQ(far.t, 0.0f);
+}
+
 TEST(SampleKeys, InvalidArgumentsGiveTheFirstKey) {
     for (const KeySample s :
          {sample_keys(5, 0, 10.0, 60.0, EndMode::loop), sample_keys(5, 4, 0.0, 60.0, EndMode::loop),

@@ -140,7 +140,8 @@ struct KeySample {
 /// an integer is snapped to it.
 /// loop: after key K-1 the animation morphs back to key 0 and repeats (negative frames wrap
 /// too). clamp: frames before 0 show key 0, frames at or past key K-1 show key K-1, t = 0.
-/// key_count == 0 or a rate that is not finite and > 0 gives {0, 0, 0}.
+/// key_count == 0, a rate that is not finite and > 0, or (fractional rates only) a key time of
+/// 2^62 keys or more gives {0, 0, 0}.
 [[nodiscard]] KeySample sample_keys(std::int64_t frame, std::size_t key_count, double source_fps,
                                     double display_fps, EndMode end);
 
