@@ -280,13 +280,27 @@ void shade_tile(const FrameContext& frame, TileTarget& tile)
     for (int y = tile.y0; y < tile.y1; ++y) {
         Visible* visible_row = tile.visible + static_cast<std::size_t>((y - tile.y0) * k_tile_size - tile.x0);
         glm::vec4* color_row = tile.color + static_cast<std::size_t>(y) * stride;
+        EdgeValues e{};
+        bool e_is_previous_pixel = false;  // e holds the current triangle's values at x - 1
         for (int x = tile.x0; x < tile.x1; ++x) {
             Visible& v = visible_row[x];
             if (v.triangle == nullptr || !shade) {
                 color_row[x] = background;  // the depth, coverage and overdraw views: debug.cpp
+                e_is_previous_pixel = false;
             } else {
-                if (v.triangle != shading.triangle) prepare_shading(frame, *v.chunk, *v.triangle, shading);
-                color_row[x] = fragment_color(frame, shading, edges_at(shading, x, y));
+                if (v.triangle != shading.triangle) {
+                    prepare_shading(frame, *v.chunk, *v.triangle, shading);
+                    e_is_previous_pixel = false;
+                }
+                if (e_is_previous_pixel) {
+                    // One step right along a run of the same triangle: exact integer additions,
+                    // the very values edges_at would compute.
+                    e = {e.e0 + shading.edges[0].step_x, e.e1 + shading.edges[1].step_x, e.e2 + shading.edges[2].step_x};
+                } else {
+                    e = edges_at(shading, x, y);
+                }
+                e_is_previous_pixel = true;
+                color_row[x] = fragment_color(frame, shading, e);
             }
             v = Visible{};
         }
