@@ -121,7 +121,10 @@ struct FrameContext {
     std::vector<ShadedVertex> shaded_back;    ///< two-sided lighting: lit with -normal
     std::vector<ScreenVertex> screen;         ///< one per mesh vertex (valid where outcode 0)
     std::vector<std::uint8_t> outcodes;       ///< one per mesh vertex
-    std::vector<std::int32_t> vertex_material;///< material each vertex was lit with
+    std::vector<std::int32_t> vertex_material;///< material each vertex was lit with (if not uniform)
+    bool uniform_material = true;             ///< every triangle has the same material ...
+    std::int32_t the_material = -1;           ///< ... this one
+    std::int32_t material_of_vertex(std::uint32_t v) const { return uniform_material ? the_material : vertex_material[v]; }
     std::vector<glm::vec3> eye_positions;     ///< for re-lighting with another material
     std::vector<const Texture*> textures;     ///< scene textures, with mip levels when needed
     std::vector<Texture> prepared_textures;   ///< copies that got mip levels here

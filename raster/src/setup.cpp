@@ -78,7 +78,7 @@ void emit_triangle(const FrameContext& frame, Chunk& chunk, std::uint32_t r0, st
 ShadedVertex corner_vertex(const FrameContext& frame, std::uint32_t v, bool back_lit, std::int32_t material)
 {
     ShadedVertex corner = back_lit ? frame.shaded_back[v] : frame.shaded[v];
-    if (frame.scene->lighting && material != frame.vertex_material[v]) {
+    if (frame.scene->lighting && material != frame.material_of_vertex(v)) {
         const DrawMesh& mesh = *frame.mesh;
         const glm::vec4 color = mesh.colors.size() == mesh.positions.size() ? mesh.colors[v] : glm::vec4(1.0f);
         const glm::vec3 normal = back_lit ? -frame.shaded[v].normal_eye : frame.shaded[v].normal_eye;
@@ -89,7 +89,7 @@ ShadedVertex corner_vertex(const FrameContext& frame, std::uint32_t v, bool back
 
 bool needs_private_copy(const FrameContext& frame, std::uint32_t v, bool back_lit, std::int32_t material)
 {
-    return back_lit || (frame.scene->lighting && material != frame.vertex_material[v]);
+    return back_lit || (frame.scene->lighting && material != frame.material_of_vertex(v));
 }
 
 // The common case: all three vertices inside the guard band and the near/far planes.

@@ -3,6 +3,7 @@
 // mmm has no model matrix: the mesh is in world space, so GL's model-view matrix is the
 // camera's view matrix. Both matrices are built in double from the camera and rounded to float
 // once, with mmm's own tan, so every platform gets the same 32 floats.
+#include <algorithm>
 #include <cmath>
 
 #include <glm/mat3x3.hpp>
@@ -106,18 +107,28 @@ void assign_vertex_materials(FrameContext& frame)
     // A vertex shared by triangles of different materials needs one lighting result per
     // material. Each vertex is lit once, with the material of the first triangle that uses it
     // (the order is the submission order, so this never depends on threads); setup re-lights the
-    // corners of the other triangles (see relight_corner).
+    // corners of the other triangles (see corner_vertex in setup.cpp).
     const DrawMesh& mesh = *frame.mesh;
-    frame.vertex_material.assign(mesh.positions.size(), -1);
-    if (mesh.triangle_material.empty()) return;
-    std::vector<bool> seen(mesh.positions.size(), false);
     const std::size_t triangles = mesh.indices.size() / 3;
-    for (std::size_t t = 0; t < triangles && t < mesh.triangle_material.size(); ++t) {
+    // The common case, one material for the whole mesh, needs no table at all. (A triangle past
+    // the end of triangle_material has material -1, GL's default.)
+    const std::span<const std::int32_t> materials = mesh.triangle_material;
+    const std::size_t listed = std::min(materials.size(), triangles);
+    frame.the_material = listed > 0 ? materials[0] : -1;
+    frame.uniform_material =
+        std::all_of(materials.begin(), materials.begin() + static_cast<std::ptrdiff_t>(listed),
+                    [&](std::int32_t m) { return m == frame.the_material; }) &&
+        (listed == triangles || frame.the_material == -1);
+    if (frame.uniform_material) return;
+    frame.vertex_material.assign(mesh.positions.size(), -1);
+    std::vector<std::uint8_t> seen(mesh.positions.size(), 0);
+    for (std::size_t t = 0; t < triangles; ++t) {
+        const std::int32_t material = t < materials.size() ? materials[t] : -1;
         for (int corner = 0; corner < 3; ++corner) {
             const std::uint32_t v = mesh.indices[3 * t + static_cast<std::size_t>(corner)];
-            if (v >= seen.size() || seen[v]) continue;
-            seen[v] = true;
-            frame.vertex_material[v] = mesh.triangle_material[t];
+            if (v >= seen.size() || seen[v] != 0) continue;
+            seen[v] = 1;
+            frame.vertex_material[v] = material;
         }
     }
 }
@@ -161,12 +172,12 @@ void transform_vertices(FrameContext& frame, std::size_t begin, std::size_t end)
         const glm::vec4 color = has_colors ? mesh.colors[v] : glm::vec4(1.0f);
         const glm::vec3 eye3(eye);
         frame.eye_positions[v] = eye3;
-        light_into(frame, eye3, out.normal_eye, frame.vertex_material[v], color, out);
+        light_into(frame, eye3, out.normal_eye, frame.material_of_vertex(static_cast<std::uint32_t>(v)), color, out);
         if (scene.two_sided && scene.lighting) {
             // Two-sided lighting (§2.14.1): back faces are lit with the negated normal.
             ShadedVertex& back = frame.shaded_back[v];
             back = out;
-            light_into(frame, eye3, -out.normal_eye, frame.vertex_material[v], color, back);
+            light_into(frame, eye3, -out.normal_eye, frame.material_of_vertex(static_cast<std::uint32_t>(v)), color, back);
         }
         frame.outcodes[v] = outcode(out.clip, frame.planes);
         if (frame.outcodes[v] == 0) frame.screen[v] = to_screen(out.clip, frame.width, frame.height);
