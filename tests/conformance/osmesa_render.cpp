@@ -18,6 +18,8 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <poll.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #endif
@@ -50,6 +52,7 @@ bool osmesa_available() { return true; }
 namespace {
 
 constexpr int k_max_lights = 8;  // GL_MAX_LIGHTS is at least 8 (§2.14.1); Mesa has exactly 8
+constexpr int k_child_timeout_ms = 300000;  // softpipe draws a 1024x1024 textured frame in seconds
 
 /// An OSMesa context bound to an RGBA8 colour buffer of the scene's size.
 class Context {
@@ -510,12 +513,32 @@ bool run_in_child(const std::string& driver, Work work, ChildRender& out) {
         ::_exit(sent ? 0 : 1);
     }
     ::close(fds[1]);
+    // A child that hangs (a Mesa that waits for a thread fork() did not copy) must not hang the
+    // test: no byte for k_child_timeout_ms and it is killed.
     std::vector<char> message;
     char buffer[1 << 16];
-    for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;) message.insert(message.end(), buffer, buffer + n);
+    bool timed_out = false;
+    for (;;) {
+        pollfd ready{fds[0], POLLIN, 0};
+        const int polled = ::poll(&ready, 1, k_child_timeout_ms);
+        if (polled == 0) {
+            timed_out = true;
+            ::kill(child, SIGKILL);
+            break;
+        }
+        if (polled < 0) continue;  // EINTR
+        const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+        if (n <= 0) break;
+        message.insert(message.end(), buffer, buffer + n);
+    }
     ::close(fds[0]);
     int status = 0;
     ::waitpid(child, &status, 0);
+    if (timed_out) {
+        out = {};
+        out.result.error = "the " + driver + " child did not answer within " + std::to_string(k_child_timeout_ms / 1000) + " s";
+        return false;
+    }
     if (!parse_message(message, out)) {
         out = {};
         out.result.error = WIFSIGNALED(status) ? "the " + driver + " child died of signal " + std::to_string(WTERMSIG(status))
