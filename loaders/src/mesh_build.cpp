@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 namespace mmm::loaders::detail {
 
@@ -11,7 +12,9 @@ void MeshBuilder::reserve(const StatementCounts& counts) {
     raw.positions_raw.reserve(counts.v);
     raw.texcoords_raw.reserve(counts.vt);
     raw.normals_raw.reserve(counts.vn);
-    heads_.reserve(counts.v);
+    key_by_texcoord_ = counts.vt > counts.v;
+    if (key_by_texcoord_) texcoord_heads_.reserve(counts.vt);
+    else heads_.reserve(counts.v);
     // At least one vertex per position, usually a little more (seams): a guess, not a bound.
     const std::size_t vertices = std::max({counts.v, counts.vt, counts.vn});
     keys_.reserve(vertices);
@@ -58,8 +61,7 @@ void MeshBuilder::build(Mesh& out, bool generate) const {
 void MeshBuilder::generate_normals(const Mesh& out, std::vector<glm::vec3>& normals) const {
     const std::size_t n = keys_.size();
     constexpr std::uint32_t k_none = std::numeric_limits<std::uint32_t>::max();
-    // One accumulator slot per (position, smoothing group) among the corners that lack vn. The
-    // vertices sharing a position are already chained, so no extra hash table is needed.
+    // One accumulator slot per (position, smoothing group) among the corners that lack vn.
     std::vector<std::uint32_t> slot(n, k_none);
     std::uint32_t slot_count = 0;
     const bool one_group = std::all_of(keys_.begin(), keys_.end(), [](const UnifiedKey& k) { return k.vn >= 0 || k.smooth == 0; });
@@ -68,17 +70,15 @@ void MeshBuilder::generate_normals(const Mesh& out, std::vector<glm::vec3>& norm
             if (keys_[u].vn < 0) slot[u] = static_cast<std::uint32_t>(keys_[u].v);
         slot_count = static_cast<std::uint32_t>(raw.positions_raw.size());
     }
-    for (std::size_t u = 0; u < n && !one_group; ++u) {
-        const UnifiedKey& k = keys_[u];
-        if (k.vn >= 0) continue;
-        for (std::int32_t w = heads_[static_cast<std::size_t>(k.v)].first; w >= 0; w = next_[static_cast<std::size_t>(w)]) {
-            const auto wu = static_cast<std::size_t>(w);
-            if (wu < u && keys_[wu].vn < 0 && keys_[wu].smooth == k.smooth) {
-                slot[u] = slot[wu];
-                break;
-            }
+    if (!one_group) {  // with `s` groups: a slot per distinct (position, group), numbered in vertex order
+        std::unordered_map<std::uint64_t, std::uint32_t> slot_of;
+        for (std::size_t u = 0; u < n; ++u) {
+            const UnifiedKey& k = keys_[u];
+            if (k.vn >= 0) continue;
+            const std::uint64_t position_and_group = (std::uint64_t(std::uint32_t(k.v)) << 32) | k.smooth;
+            slot[u] = slot_of.try_emplace(position_and_group, slot_count).first->second;
+            if (slot[u] == slot_count) ++slot_count;
         }
-        if (slot[u] == k_none) slot[u] = slot_count++;
     }
     std::vector<double> sum(std::size_t{3} * slot_count, 0.0);
     for (std::size_t t = 0; t + 2 < out.indices.size(); t += 3) {

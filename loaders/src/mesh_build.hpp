@@ -39,30 +39,27 @@ public:
 
     /// The unified vertex of `key`, created (numbered next) on first sight.
     ///
-    /// Each position owns a head entry holding the key of its first vertex, so the common case
-    /// (a position seen again with the same vt/vn) costs one memory access; the other vertices
-    /// of that position hang off the head in a short list (UV and normal seams, typically 1-8).
+    /// Each `v` (or each `vt`, in files with more texcoords than positions, where a texcoord is
+    /// usually used by one vertex only) owns a head entry holding the key of its first vertex, so
+    /// the common case costs one memory access, and files written in order touch the table in
+    /// order. The other vertices of that entry hang off it in a short list (seams, typically
+    /// 1-8). The numbering does not depend on which attribute keys the table.
     std::uint32_t unify(UnifiedKey key) {
         if (key.vn >= 0) key.smooth = 0;
-        const auto v = static_cast<std::size_t>(key.v);
-        if (v >= heads_.size()) heads_.resize(raw.positions_raw.size(), Head{-1, 0, 0, 0});
-        Head& head = heads_[v];
+        Head& head = head_of(key);
         if (head.first >= 0) {
-            if (head.vt == key.vt && head.vn == key.vn && head.smooth == key.smooth)
-                return static_cast<std::uint32_t>(head.first);
-            auto* first_next = &next_[static_cast<std::size_t>(head.first)];
-            for (std::int32_t u = *first_next; u >= 0; u = next_[static_cast<std::size_t>(u)]) {
-                const UnifiedKey& k = keys_[static_cast<std::size_t>(u)];
-                if (k.vt == key.vt && k.vn == key.vn && k.smooth == key.smooth) return static_cast<std::uint32_t>(u);
-            }
+            if (same(head.key, key)) return static_cast<std::uint32_t>(head.first);
+            const auto first = static_cast<std::size_t>(head.first);
+            for (std::int32_t u = next_[first]; u >= 0; u = next_[static_cast<std::size_t>(u)])
+                if (same(keys_[static_cast<std::size_t>(u)], key)) return static_cast<std::uint32_t>(u);
             const auto u = static_cast<std::int32_t>(keys_.size());
             keys_.push_back(key);
-            next_.push_back(next_[static_cast<std::size_t>(head.first)]);  // insert after the head
-            next_[static_cast<std::size_t>(head.first)] = u;
+            next_.push_back(next_[first]);  // insert after the head
+            next_[first] = u;
             return static_cast<std::uint32_t>(u);
         }
         const auto u = static_cast<std::int32_t>(keys_.size());
-        head = Head{u, key.vt, key.vn, key.smooth};
+        head = Head{key, u};
         keys_.push_back(key);
         next_.push_back(-1);
         return static_cast<std::uint32_t>(u);
@@ -74,14 +71,28 @@ public:
 
 private:
     struct Head {
-        std::int32_t first;  // the position's first unified vertex, or -1
-        std::int32_t vt, vn;
-        std::uint32_t smooth;
+        UnifiedKey key;      // of the entry's first unified vertex
+        std::int32_t first;  // that vertex, or -1
     };
+    static bool same(const UnifiedKey& a, const UnifiedKey& b) {
+        return a.v == b.v && a.vt == b.vt && a.vn == b.vn && a.smooth == b.smooth;
+    }
+    Head& head_of(const UnifiedKey& key) {
+        if (key_by_texcoord_ && key.vt >= 0) {
+            const auto t = static_cast<std::size_t>(key.vt);
+            if (t >= texcoord_heads_.size()) texcoord_heads_.resize(raw.texcoords_raw.size(), Head{{}, -1});
+            return texcoord_heads_[t];
+        }
+        const auto v = static_cast<std::size_t>(key.v);
+        if (v >= heads_.size()) heads_.resize(raw.positions_raw.size(), Head{{}, -1});
+        return heads_[v];
+    }
     void generate_normals(const Mesh& out, std::vector<glm::vec3>& normals) const;
 
     std::vector<UnifiedKey> keys_;
-    std::vector<Head> heads_;         // per position
+    bool key_by_texcoord_ = false;
+    std::vector<Head> heads_;           // per position
+    std::vector<Head> texcoord_heads_;  // per texcoord, when key_by_texcoord_
     std::vector<std::int32_t> next_;  // per unified vertex: the next one with its position, or -1
 };
 
