@@ -218,6 +218,28 @@ TEST(Materials, ASharedVertexIsLitWithEachTrianglesMaterial)
     EXPECT_EQ(fb.color[index_of(fb, 19, 4)], glm::vec4(0, 0, 1, 1));
 }
 
+TEST(Materials, TrianglesPastTheEndOfTheMaterialListUseGlsDefault)
+{
+    // triangle_material shorter than the triangle list: the rest get material -1 (GL's default
+    // material, lit by no light: 0.2 ambient × 0.2 global ambient = 0.04), even where they share
+    // a vertex with a listed triangle.
+    Scene scene = unlit_scene(32, 16);
+    scene.lighting = true;
+    Material red;
+    red.emission = glm::vec4(1, 0, 0, 1);
+    red.ambient = glm::vec4(0.0f);
+    scene.materials = {red};
+    test::OwnedMesh mesh;
+    mesh.positions = {{-1.5f, -1, 0}, {0, -1, 0}, {0, 1, 0}, {1.5f, 1, 0}};
+    mesh.indices = {0, 1, 2, 1, 3, 2};
+    mesh.materials = {0};
+    Framebuffer fb;
+    render(mesh.view(), scene, {}, fb);
+    EXPECT_EQ(fb.color[index_of(fb, 12, 11)], glm::vec4(1, 0, 0, 1));
+    EXPECT_NEAR(fb.color[index_of(fb, 19, 4)].r, 0.04f, 1e-6f);
+    EXPECT_NEAR(fb.color[index_of(fb, 19, 4)].g, 0.04f, 1e-6f);
+}
+
 TEST(DebugViews, TriangleIdsReadBackFromTheBytes)
 {
     Scene scene = unlit_scene(96, 64);
