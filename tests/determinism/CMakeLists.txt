@@ -14,6 +14,8 @@ target_link_libraries(mmm-det-dump PRIVATE mmm_det_host mmm::build_flags)
 file(GLOB MMM_DET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(determinism_tests ${MMM_DET_TEST_SOURCES})
 target_link_libraries(determinism_tests PRIVATE mmm_det_core mmm::build_flags GTest::gtest_main)
+target_compile_definitions(determinism_tests PRIVATE MMM_DET_DRIVER="$<TARGET_FILE:mmm-det-driver>")
+add_dependencies(determinism_tests mmm-det-driver)
 gtest_discover_tests(determinism_tests PROPERTIES LABELS determinism)
 
 # The matrix itself: GCC -O0, GCC -O3 -march=native, Clang -O2, each with 1, 2 and 7 threads,

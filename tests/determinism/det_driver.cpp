@@ -1,7 +1,9 @@
 // mmm-det-driver: redoes the morph and the render of scene dumps and prints their hashes.
 //
-//   mmm-det-driver [--threads N] DUMP...
+//   mmm-det-driver [--threads N] [--ppm DIR] DUMP...
 //
+// --ppm DIR writes each picture as DIR/<name>.ppm (RGB of to_rgba8, alpha dropped), to look at
+// a scene that differs without needing an image library here.
 // Links only mmm::raster and mmm::morph, so it builds quickly with any compiler and flags and
 // cross-compiles without OpenImageIO. One line per dump:
 //   <name> rgba8=<16 hex> color=<16 hex> depth=<16 hex> morph=<16 hex> sweep=<16 hex> <verdict>
@@ -11,7 +13,8 @@
 #include <charconv>
 #include <cinttypes>
 #include <cstdio>
-#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,8 +47,16 @@ void print_line(const mmm::determinism::SceneDump& dump, const Hashes& h, const 
                 dump.name.c_str(), h.rgba8, h.color, h.depth, h.morph, h.morph_sweep, verdict.c_str());
 }
 
+bool write_ppm(const std::filesystem::path& path, const mmm::raster::Framebuffer& fb) {
+    const std::vector<std::uint8_t> rgba = fb.to_rgba8();
+    std::ofstream out(path, std::ios::binary);
+    out << "P6\n" << fb.width << ' ' << fb.height << "\n255\n";
+    for (std::size_t i = 0; i < rgba.size(); i += 4) out.write(reinterpret_cast<const char*>(&rgba[i]), 3);
+    return static_cast<bool>(out);
+}
+
 int usage() {
-    std::fputs("usage: mmm-det-driver [--threads N] DUMP...\n", stderr);
+    std::fputs("usage: mmm-det-driver [--threads N] [--ppm DIR] DUMP...\n", stderr);
     return 2;
 }
 
@@ -53,6 +64,7 @@ int usage() {
 
 int main(int argc, char** argv) {
     int threads = 1;
+    std::filesystem::path ppm_dir;
     std::vector<const char*> dumps;
     for (int i = 1; i < argc; ++i) {
         const std::string_view arg = argv[i];
@@ -63,6 +75,8 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "mmm-det-driver: error: --threads wants 1..256, got '%s'\n", argv[i]);
                 return 2;
             }
+        } else if (arg == "--ppm" && i + 1 < argc) {
+            ppm_dir = argv[++i];
         } else if (arg.starts_with("-")) {
             return usage();
         } else {
@@ -78,7 +92,13 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "mmm-det-driver: error: %s\n", read.error.c_str());
             return 2;
         }
-        const Hashes got = mmm::determinism::compute_hashes(read.dump, threads);
+        mmm::raster::Framebuffer picture;
+        const Hashes got = mmm::determinism::compute_hashes(read.dump, threads, &picture);
+        if (!ppm_dir.empty() && !write_ppm(ppm_dir / (read.dump.name + ".ppm"), picture)) {
+            std::fprintf(stderr, "mmm-det-driver: error: cannot write %s.ppm in %s\n", read.dump.name.c_str(),
+                         ppm_dir.string().c_str());
+            return 2;
+        }
         std::string verdict = "no-reference";
         if (read.dump.reference) {
             const std::string differs = differing_buffers(got, *read.dump.reference);

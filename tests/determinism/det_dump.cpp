@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
         ok = report_and_write(det::dump_scene_file(file, options.max_side), file.string(), options) && ok;
     }
     if (!options.data.empty()) {
-        for (const det::HostResult& result : det::dump_builtin_scenes(options.data, options.max_side)) {
+        for (const det::HostResult& result : det::dump_builtin_scenes(options.data, options.out / "scratch", options.max_side)) {
             ok = report_and_write(result, "built-in scene", options) && ok;
         }
     }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "demo_assets.hpp"
 #include "fnv1a.hpp"
 #include "scene_hashes.hpp"
 
@@ -161,8 +162,32 @@ HostResult dump_scene_file(const fs::path& file, int max_side) {
     return result;
 }
 
-std::vector<HostResult> dump_builtin_scenes(const fs::path& data, int max_side) {
+HostResult dump_demo(const fs::path& scratch, float t, int max_side, const std::string& name) {
+    std::error_code ec;
+    fs::create_directories(scratch, ec);
+    if (const std::string error = cli::write_demo_assets(scratch); !error.empty()) {
+        HostResult failed;
+        loaders::Diagnostic d;
+        d.code = loaders::DiagCode::file_unreadable;
+        d.where.file = scratch.string();
+        d.message = "cannot write the demo assets: " + error;
+        failed.diagnostics.push_back(d);
+        return failed;
+    }
+    cli::SceneSpecResult loaded = cli::load_scene_json(scratch / "scene.json");
+    if (!loaded.ok()) {
+        HostResult failed;
+        failed.diagnostics = loaded.diagnostics;
+        return failed;
+    }
+    loaded.spec.t = t;
+    limit_size(loaded.spec, max_side);
+    return dump_from_spec(loaded.spec, name);
+}
+
+std::vector<HostResult> dump_builtin_scenes(const fs::path& data, const fs::path& scratch, int max_side) {
     std::vector<HostResult> results;
+    results.push_back(dump_demo(scratch / "demo-assets", 0.5f, max_side, "demo_t0.5"));
 
     cli::SceneSpec blend = khronos_cube_spec(data);
     limit_size(blend, max_side);

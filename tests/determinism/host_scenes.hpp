@@ -32,9 +32,13 @@ void limit_size(cli::SceneSpec& spec, int max_side);
 /// A scene file (tools/mmm/SCENE.md); golden/<name>/scene.json is named <name>.
 [[nodiscard]] HostResult dump_scene_file(const std::filesystem::path& file, int max_side);
 
-/// The matrix's own scenes, with their files under `data` (tests/data/determinism):
-/// a Khronos blend-shape cube, a Khronos cube morph at t = 0.5, and Spot, textured, under
-/// three kinds of lights with separate specular.
-[[nodiscard]] std::vector<HostResult> dump_builtin_scenes(const std::filesystem::path& data, int max_side);
+/// `mmm demo`'s scene (its embedded assets written to `scratch`) at morph factor t.
+[[nodiscard]] HostResult dump_demo(const std::filesystem::path& scratch, float t, int max_side, const std::string& name);
+
+/// The matrix's own scenes: `mmm demo` at t = 0.5 (assets written under `scratch`), and with
+/// their files under `data` (tests/data/determinism) a Khronos blend-shape cube, a Khronos cube
+/// morph at t = 0.5, and Spot, textured, under three kinds of lights with separate specular.
+[[nodiscard]] std::vector<HostResult> dump_builtin_scenes(const std::filesystem::path& data,
+                                                          const std::filesystem::path& scratch, int max_side);
 
 }  // namespace mmm::determinism

@@ -1,6 +1,8 @@
 // Morph, draw, hash. Every step is a library call: nothing here may change a bit on its own.
 #include "scene_hashes.hpp"
 
+#include <utility>
+
 #include "fnv1a.hpp"
 
 namespace mmm::determinism {
@@ -49,7 +51,7 @@ std::uint64_t hash_morph_sweep(const SceneDump& dump, int threads) {
     return h.value();
 }
 
-Hashes compute_hashes(const SceneDump& dump, int threads) {
+Hashes compute_hashes(const SceneDump& dump, int threads, raster::Framebuffer* picture) {
     const morph::Frame frame = morphed_frame(dump, dump.t, 1.0f, threads);
     raster::DrawMesh mesh;
     mesh.positions = frame.positions;
@@ -75,6 +77,7 @@ Hashes compute_hashes(const SceneDump& dump, int threads) {
     hashes.depth = depth.value();
     hashes.morph = hash_frame(frame);
     hashes.morph_sweep = hash_morph_sweep(dump, threads);
+    if (picture) *picture = std::move(target);
     return hashes;
 }
 

@@ -17,7 +17,8 @@ namespace mmm::determinism {
 /// blend shapes. Covers the kernel at more than the one factor that is drawn.
 [[nodiscard]] std::uint64_t hash_morph_sweep(const SceneDump& dump, int threads);
 
-/// Morphs at dump.t, renders with `threads` and hashes everything (see Hashes).
-[[nodiscard]] Hashes compute_hashes(const SceneDump& dump, int threads);
+/// Morphs at dump.t, renders with `threads` and hashes everything (see Hashes). The picture is
+/// left in `picture` when given.
+[[nodiscard]] Hashes compute_hashes(const SceneDump& dump, int threads, raster::Framebuffer* picture = nullptr);
 
 }  // namespace mmm::determinism
