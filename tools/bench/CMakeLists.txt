@@ -14,3 +14,8 @@ if(TARGET bench_loaders)
     target_compile_definitions(bench_loaders PRIVATE MMM_HAVE_TINYOBJLOADER=1)
   endif()
 endif()
+# bench_raster times Mesa's llvmpipe and softpipe on the same scenes in the same run when the
+# Mesa cross-check library (tests/conformance) is part of the build.
+if(TARGET bench_raster)
+  target_link_libraries(bench_raster PRIVATE $<TARGET_NAME_IF_EXISTS:mmm_osmesa>)
+endif()
