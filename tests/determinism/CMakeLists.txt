@@ -36,3 +36,15 @@ add_test(NAME determinism.fma_build_is_caught
 set_tests_properties(determinism.fma_build_is_caught PROPERTIES LABELS determinism TIMEOUT 600 RUN_SERIAL ON
   DEPENDS determinism.matrix PASS_REGULAR_EXPRESSION "FMA build: [1-9][0-9]* of [0-9]+ scenes changed"
   SKIP_REGULAR_EXPRESSION "FMA build: skipped")
+
+# The AArch64 leg (cross g++ + qemu-aarch64) as its own test; off by default to keep CI's time
+# (see README.md: tools/determinism.sh runs it). Measured: about 1.5 min to build, 15 s a run.
+option(MMM_DETERMINISM_AARCH64 "Also run the AArch64 determinism leg under qemu in CTest" OFF)
+find_program(MMM_AARCH64_CXX aarch64-linux-gnu-g++)
+find_program(MMM_QEMU_AARCH64 qemu-aarch64)
+if(MMM_DETERMINISM_AARCH64 AND MMM_AARCH64_CXX AND MMM_QEMU_AARCH64)
+  add_test(NAME determinism.aarch64
+    COMMAND bash ${MMM_DET_SCRIPT} --only aarch64-gcc-O2 --work ${CMAKE_CURRENT_BINARY_DIR}/matrix
+            --dump-tool $<TARGET_FILE:mmm-det-dump> --reference-driver $<TARGET_FILE:mmm-det-driver>)
+  set_tests_properties(determinism.aarch64 PROPERTIES LABELS determinism TIMEOUT 900 RUN_SERIAL ON)
+endif()
