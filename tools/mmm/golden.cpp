@@ -35,6 +35,7 @@ struct GoldenArgs {
     fs::path report_dir = "golden-report";
     int threads = 0;
     bool all = false;
+    bool report_all = false;  ///< check: write the report with a contact sheet even if all pass
 };
 
 /// One reference image of a scene and the render it is compared with.
@@ -212,26 +213,43 @@ std::vector<ReportEntry> check_scene(const GoldenArgs& args, const RenderedScene
     return failures;
 }
 
-int run_check(const GoldenArgs& args, const std::vector<std::string>& names) {
-    std::vector<ReportEntry> failures;
-    int failed_scenes = 0;
-    for (const std::string& name : names) {
-        const std::vector<ReportEntry> f = check_scene(args, render_golden_scene(args, name));
-        failed_scenes += f.empty() ? 0 : 1;
-        failures.insert(failures.end(), f.begin(), f.end());
-    }
-    if (failures.empty()) {
-        std::printf("golden: all %zu scenes match exactly\n", names.size());
-        return k_exit_ok;
-    }
+/// The contact-sheet entry of a scene that matched: its render, written into the report folder.
+PassedEntry passed_entry(const GoldenArgs& args, const RenderedScene& scene) {
+    const fs::path folder = args.report_dir / scene.name;
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    PassedEntry entry{scene.name, scene.description, ""};
+    if (loaders::write_image(folder / "render.png", scene.references.front().actual).empty())
+        entry.image = scene.name + "/render.png";
+    return entry;
+}
+
+std::string write_report(const GoldenArgs& args, const std::vector<ReportEntry>& failures, int total,
+                         const std::vector<PassedEntry>& passed) {
     const fs::path page = args.report_dir / "index.html";
     std::error_code ec;
     fs::create_directories(args.report_dir, ec);
-    const std::string error = loaders::write_file_atomically(page, report_html(failures, static_cast<int>(names.size())));
-    std::printf("golden: %d of %zu scenes failed\n", failed_scenes, names.size());
+    const std::string error = loaders::write_file_atomically(page, report_html(failures, total, passed));
     if (error.empty()) std::printf("golden: report: %s\n", fs::absolute(page).c_str());
     else std::fprintf(stderr, "mmm golden: error: cannot write the report %s: %s\n", page.c_str(), error.c_str());
-    return k_exit_failed;
+    return error;
+}
+
+int run_check(const GoldenArgs& args, const std::vector<std::string>& names) {
+    std::vector<ReportEntry> failures;
+    std::vector<PassedEntry> passed;
+    int failed_scenes = 0;
+    for (const std::string& name : names) {
+        const RenderedScene scene = render_golden_scene(args, name);
+        const std::vector<ReportEntry> f = check_scene(args, scene);
+        failed_scenes += f.empty() ? 0 : 1;
+        failures.insert(failures.end(), f.begin(), f.end());
+        if (f.empty() && args.report_all) passed.push_back(passed_entry(args, scene));
+    }
+    if (failures.empty()) std::printf("golden: all %zu scenes match exactly\n", names.size());
+    else std::printf("golden: %d of %zu scenes failed\n", failed_scenes, names.size());
+    if (!failures.empty() || args.report_all) write_report(args, failures, static_cast<int>(names.size()), passed);
+    return failures.empty() ? k_exit_ok : k_exit_failed;
 }
 
 // ---- update --------------------------------------------------------------------------------
@@ -325,6 +343,8 @@ int cmd_golden(int argc, char** argv) {
     CLI::App* check = app.add_subcommand("check", "render every scene (or the named ones) and compare exactly");
     add_common_options(*check, args);
     check->add_option("--report-dir", args.report_dir, "where the HTML report goes on failure")->capture_default_str();
+    check->add_flag("--report-all", args.report_all,
+                    "always write the report, with a contact sheet of every scene that matched");
     CLI::App* update = app.add_subcommand("update", "re-render the named scenes and rewrite their references");
     add_common_options(*update, args);
     update->add_flag("--all", args.all, "update every scene (required when no SCENE is named)");

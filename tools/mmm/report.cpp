@@ -3,6 +3,7 @@
 #include "report.hpp"
 
 #include <cstdio>
+#include <set>
 #include <sstream>
 
 namespace mmm::cli {
@@ -27,6 +28,9 @@ th, td { padding: 2px 10px; border-bottom: 1px solid #333; text-align: left; }
 td.n { text-align: right; font-variant-numeric: tabular-nums; }
 .fail { color: #ff6b6b; } .warn { color: #ffc857; } .pass { color: #7bd88f; }
 #image-check.bad { color: #ff6b6b; font-weight: bold; }
+.sheet { display: grid; grid-template-columns: repeat(auto-fill, 272px); gap: 14px; }
+.sheet figcaption { font-size: 11px; }
+.sheet b { color: #ddd; }
 )";
 
 // The swipe shows `actual` left of the slider and `expected` right of it; the flip button
@@ -159,15 +163,26 @@ std::string html_escape(const std::string& text) {
     return out;
 }
 
-std::string report_html(const std::vector<ReportEntry>& failures, int total) {
+std::string report_html(const std::vector<ReportEntry>& failures, int total, const std::vector<PassedEntry>& passed) {
     std::ostringstream out;
+    std::set<std::string> failed_scenes;  // a scene can fail on both its PNG and its EXR
+    for (const ReportEntry& e : failures) failed_scenes.insert(e.scene);
     const std::string title =
-        "mmm golden check: " + std::to_string(failures.size()) + " of " + std::to_string(total) + " scenes failed";
+        "mmm golden check: " + std::to_string(failed_scenes.size()) + " of " + std::to_string(total) + " scenes failed";
     out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << title
         << "</title>\n<style>" << k_style << "</style>\n</head>\n<body>\n<h1>" << title << "</h1>\n"
         << "<p>mmm's own goldens compare exactly: any pixel whose decoded value differs counts.</p>\n"
         << "<p id=\"image-check\" data-loaded=\"0\" data-total=\"0\">Checking that the images load&hellip;</p>\n";
     for (const ReportEntry& e : failures) scene_section(out, e);
+    if (!passed.empty()) {
+        out << "<h2>Contact sheet: the " << passed.size() << " scenes that match</h2>\n<div class=\"sheet\">\n";
+        for (const PassedEntry& p : passed) {
+            out << "<figure><img src=\"" << html_escape(p.image) << "\" alt=\"" << html_escape(p.scene)
+                << "\" style=\"width:256px\"><figcaption><b>" << html_escape(p.scene) << "</b> "
+                << html_escape(p.description) << "</figcaption></figure>\n";
+        }
+        out << "</div>\n";
+    }
     out << "<script>" << k_script << "</script>\n</body>\n</html>\n";
     return out.str();
 }

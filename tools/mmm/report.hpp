@@ -24,13 +24,22 @@ struct ReportEntry {
     std::string problem;         ///< why the scene failed when it was not a pixel difference
 };
 
-/// The page for `failures` out of `total` scenes checked.
+/// A scene that matched, shown in the contact sheet at the end of the page.
+struct PassedEntry {
+    std::string scene;
+    std::string description;
+    std::string image;  ///< relative to the report's folder
+};
+
+/// The page for `failures` out of `total` scenes checked, followed by a contact sheet of
+/// `passed` (empty unless `mmm golden check --report-all`).
 ///
 /// When loaded, an inline script checks that every <img> decoded (naturalWidth > 0) and writes
 /// the outcome into the page: the element with id "image-check" gets the attributes
 /// data-loaded and data-total and a sentence saying how many loaded, so both a reader and a
 /// headless browser (`chromium --dump-dom`) can tell whether the report is complete.
-[[nodiscard]] std::string report_html(const std::vector<ReportEntry>& failures, int total);
+[[nodiscard]] std::string report_html(const std::vector<ReportEntry>& failures, int total,
+                                      const std::vector<PassedEntry>& passed = {});
 
 /// Escapes & < > " ' for HTML text and attribute values.
 [[nodiscard]] std::string html_escape(const std::string& text);

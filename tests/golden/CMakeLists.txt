@@ -1,0 +1,38 @@
+# The golden suite and the tools that compare images.
+#
+#  golden.<scene>   one CTest per folder golden/<scene>/ holding a scene.json: `mmm golden check
+#                   <scene>` renders it and compares with its references exactly. On failure the
+#                   HTML report is in <build>/golden-report/<scene>/index.html.
+#  golden_tests     gtest: the comparison maths (imagediff_test), `mmm diff` against OpenImageIO's
+#                   idiff (idiff_agreement_test), `mmm golden` and its report in headless Chromium
+#                   (report_test). idiff and chromium are optional: their tests skip, saying so.
+file(GLOB MMM_GOLDEN_SCENE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/golden/*/scene.json)
+foreach(scene_file IN LISTS MMM_GOLDEN_SCENE_FILES)
+  get_filename_component(scene_dir ${scene_file} DIRECTORY)
+  get_filename_component(scene ${scene_dir} NAME)
+  add_test(NAME golden.${scene}
+    COMMAND mmm golden check ${scene} --golden-dir ${PROJECT_SOURCE_DIR}/golden
+            --report-dir ${CMAKE_BINARY_DIR}/golden-report/${scene})
+  set_tests_properties(golden.${scene} PROPERTIES LABELS golden TIMEOUT 120)
+endforeach()
+
+find_program(MMM_IDIFF_EXECUTABLE idiff)
+find_program(MMM_CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
+if(NOT MMM_IDIFF_EXECUTABLE)
+  set(MMM_IDIFF_EXECUTABLE "")
+endif()
+if(NOT MMM_CHROMIUM_EXECUTABLE)
+  set(MMM_CHROMIUM_EXECUTABLE "")
+endif()
+
+file(GLOB MMM_GOLDEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(golden_tests ${MMM_GOLDEN_TEST_SOURCES})
+target_link_libraries(golden_tests PRIVATE mmm_cli mmm::loaders mmm::build_flags GTest::gtest_main)
+target_compile_definitions(golden_tests PRIVATE
+  MMM_EXE="$<TARGET_FILE:mmm>"
+  MMM_IDIFF="${MMM_IDIFF_EXECUTABLE}"
+  MMM_CHROMIUM="${MMM_CHROMIUM_EXECUTABLE}"
+  MMM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(golden_tests mmm)
+# The browser and idiff tests start processes (OpenImageIO's start-up alone is about a second).
+gtest_discover_tests(golden_tests PROPERTIES LABELS golden TIMEOUT 300)
