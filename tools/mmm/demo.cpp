@@ -1,5 +1,5 @@
 // `mmm demo`: the built-in cube → twisted cube morph, checker dissolving into bricks.
-//   mmm demo                      writes ./mmm-demo.png (t = 0.5)
+//   mmm demo                      writes ./mmm-demo.png (t = 0.4)
 //   mmm demo --frames 24 -o DIR   writes DIR/frame_0000.png ... (t from 0 to 1)
 //   mmm demo --assets DIR         also leaves the OBJ/MTL/PNG files and scene.json in DIR
 #include <stdlib.h>  // mkdtemp (POSIX)

@@ -47,8 +47,8 @@ f 5/1/6 2/3/6 1/4/6
 
 const std::string_view k_demo_cube_mtl = R"(# mmm demo: a shiny, checker-textured material.
 newmtl shell
-Ka 0.3 0.3 0.3
-Kd 0.9 0.9 0.9
+Ka 0.4 0.4 0.4
+Kd 1 1 1
 Ks 0.5 0.5 0.5
 Ns 250
 map_Kd checker.png
@@ -96,26 +96,27 @@ f 5/1/6 2/3/6 1/4/6
 
 const std::string_view k_demo_twisted_mtl = R"(# mmm demo: the twisted shape's material; only its map_Kd is used (texture1).
 newmtl shell
-Ka 0.3 0.3 0.3
-Kd 0.9 0.9 0.9
+Ka 0.4 0.4 0.4
+Kd 1 1 1
 Ks 0.5 0.5 0.5
 Ns 250
 map_Kd bricks.png
 )";
 
-// The demo's view: a three-quarter view from above right, a warm key light and a cool fill.
+// The demo's view: a three-quarter view from above right; a warm key light from above left, so
+// the top, front and right faces get clearly different shades, and a cool fill from the right.
 const std::string_view k_demo_scene_json = R"({
   "description": "mmm demo: the cube morphing into a twisted cube, checker dissolving into bricks",
   "mesh_a": "cube.obj",
   "mesh_b": "twisted.obj",
-  "t": 0.5,
+  "t": 0.4,
   "size": [512, 512],
   "camera": {"frame_from": [1.3, 1.0, 1.8], "fovy": 40},
   "lights": [
-    {"direction": [0.6, 1.0, 0.9], "diffuse": [1.0, 0.95, 0.85], "specular": [1.0, 1.0, 1.0]},
-    {"direction": [-1.0, 0.2, 0.4], "diffuse": [0.3, 0.38, 0.5], "specular": [0.0, 0.0, 0.0]}
+    {"direction": [-0.3, 1.0, 0.55], "diffuse": [1.0, 0.96, 0.9], "specular": [1.0, 1.0, 1.0]},
+    {"direction": [1.0, 0.15, -0.2], "diffuse": [0.3, 0.38, 0.55], "specular": [0.0, 0.0, 0.0]}
   ],
-  "global_ambient": [0.2, 0.2, 0.22, 1.0],
+  "global_ambient": [0.25, 0.25, 0.28, 1.0],
   "background": [0.07, 0.08, 0.11, 1.0],
   "cull_back_faces": true,
   "output": "mmm-demo.png"
@@ -158,9 +159,9 @@ loaders::Image checker_texture(int size) {
         for (int x = 0; x < size; ++x) {
             const bool seam = x % cell == 0 || y % cell == 0;
             const bool gold = ((x / cell) + (y / cell)) % 2 == 0;
-            if (seam) put(image, x, y, 0.1f, 0.1f, 0.12f);
-            else if (gold) put(image, x, y, 0.96f, 0.76f, 0.30f);
-            else put(image, x, y, 0.14f, 0.34f, 0.60f);
+            if (seam) put(image, x, y, 0.2f, 0.2f, 0.22f);
+            else if (gold) put(image, x, y, 1.0f, 0.84f, 0.42f);
+            else put(image, x, y, 0.18f, 0.52f, 0.62f);
         }
     }
     return image;
@@ -181,7 +182,7 @@ loaders::Image brick_texture(int size) {
             }
             const std::uint32_t h = hash(static_cast<std::uint32_t>(row * 64 + xs / brick_w));
             const float vary = static_cast<float>(h % 64) / 64.0f * 0.16f - 0.08f;  // -0.08 .. +0.08
-            put(image, x, y, 0.64f + vary, 0.24f + vary * 0.5f, 0.16f);
+            put(image, x, y, 0.76f + vary, 0.32f + vary * 0.5f, 0.20f);
         }
     }
     return image;

@@ -58,7 +58,12 @@ int cmd_morph(int argc, char** argv) {
     const morph::Frame frame_a = frame_from_mesh(a.mesh);
     const morph::Frame frame_b = frame_from_mesh(b.mesh);
     if (const std::string problem = morph::check_compatible(frame_a, frame_b, path_a, path_b); !problem.empty()) {
-        print_file_error(path_b, "cannot morph: " + problem);
+        // The same diagnostic `mmm render` gives for this pair (see load_assets).
+        loaders::Diagnostic d;
+        d.code = loaders::DiagCode::malformed_statement;
+        d.where.file = path_b;
+        d.message = "cannot morph: " + problem;
+        print_diagnostics({d});
         return k_exit_failed;
     }
     morph::MorphOptions options;

@@ -1,0 +1,80 @@
+// `mmm morph`: the written OBJ reads back to exactly the morph's floats.
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "demo_assets.hpp"
+#include "mmm/loaders/obj.hpp"
+#include "mmm/morph/morph.hpp"
+#include "run_mmm.hpp"
+#include "scene.hpp"
+
+namespace mmm::test {
+namespace {
+
+class Morph : public ::testing::Test {
+protected:
+    TempDir dir;
+    void SetUp() override { ASSERT_EQ(cli::write_demo_assets(dir.path()), ""); }
+    RunResult mmm(std::vector<std::string> args) { return run_mmm(args, dir.path()); }
+};
+
+template <typename T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+TEST_F(Morph, WrittenMeshReadsBackToTheSameFloatBits) {
+    const RunResult r = mmm({"morph", "cube.obj", "twisted.obj", "--t", "0.3", "-o", "out/m.obj"});
+    ASSERT_EQ(r.exit_code, 1) << "the folder out/ does not exist: " << r.err;
+    std::filesystem::create_directory(dir / "out");
+    const RunResult ok = mmm({"morph", "cube.obj", "twisted.obj", "--t", "0.3", "-o", "out/m.obj"});
+    ASSERT_EQ(ok.exit_code, 0) << ok.err;
+    EXPECT_EQ(ok.out, "wrote out/m.obj (24 vertices, 12 triangles)\n");
+    EXPECT_EQ(ok.err, "");
+
+    const loaders::ObjResult a = loaders::read_obj(dir / "cube.obj");
+    const loaders::ObjResult b = loaders::read_obj(dir / "twisted.obj");
+    const morph::Frame expected = morph::morph(cli::frame_from_mesh(a.mesh), cli::frame_from_mesh(b.mesh), 0.3f);
+    const loaders::ObjResult written = loaders::read_obj(dir / "out/m.obj");
+    ASSERT_TRUE(written.ok());
+    EXPECT_TRUE(same_bits(written.mesh.positions, expected.positions));
+    EXPECT_TRUE(same_bits(written.mesh.normals, expected.normals));
+    EXPECT_TRUE(same_bits(written.mesh.texcoords, expected.texcoords));
+    EXPECT_EQ(written.mesh.indices, expected.indices);
+    // mtllib points back at A's MTL from the output's folder, so the material comes along.
+    ASSERT_EQ(written.mesh.materials.size(), 1u);
+    EXPECT_EQ(written.mesh.materials[0].name, "shell");
+    EXPECT_NE(read_text(dir / "out/m.obj").find("mtllib ../cube.mtl\n"), std::string::npos);
+}
+
+TEST_F(Morph, AtTOneTheWrittenPositionsAreBs) {
+    ASSERT_EQ(mmm({"morph", "cube.obj", "twisted.obj", "--t", "1", "-o", "m.obj", "-q"}).exit_code, 0);
+    const loaders::ObjResult b = loaders::read_obj(dir / "twisted.obj");
+    EXPECT_TRUE(same_bits(loaders::read_obj(dir / "m.obj").mesh.positions, b.mesh.positions));
+}
+
+TEST_F(Morph, MismatchedPairIsRefused) {
+    write_text(dir / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nf 1/1/1 2/1/1 3/1/1\n");
+    write_text(dir / "m.obj", "untouched");
+    const RunResult r = mmm({"morph", "cube.obj", "tri.obj", "--t", "0.5", "-o", "m.obj"});
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err, "tri.obj: error: cannot morph: cube.obj has 24 vertices, tri.obj has 3 [malformed-statement]\n");
+    EXPECT_EQ(read_text(dir / "m.obj"), "untouched");
+}
+
+TEST_F(Morph, UsageErrors) {
+    RunResult r = mmm({"morph", "cube.obj", "twisted.obj", "-o", "m.obj"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "mmm morph: error: --t is required\nrun 'mmm morph --help' for usage\n");
+    r = mmm({"morph", "cube.obj", "twisted.obj", "--t", "half", "-o", "m.obj"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "mmm morph: error: --t: expected a number, got 'half'\nrun 'mmm morph --help' for usage\n");
+    r = mmm({"morph", "cube.obj", "--t", "0.5", "-o", "m.obj"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "mmm morph: error: B is required\nrun 'mmm morph --help' for usage\n");
+    EXPECT_FALSE(std::filesystem::exists(dir / "m.obj"));
+}
+
+}  // namespace
+}  // namespace mmm::test

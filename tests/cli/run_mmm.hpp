@@ -1,0 +1,50 @@
+#pragma once
+// Runs the built `mmm` binary the way a user does and captures what it says, for the CLI tests.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "mmm/loaders/image.hpp"
+
+namespace mmm::test {
+
+struct RunResult {
+    int exit_code = -1;  ///< the process exit code; 128 + signal when killed by one
+    std::string out;     ///< everything written to stdout
+    std::string err;     ///< everything written to stderr
+};
+
+/// Runs `mmm args...` in `cwd` (stdin closed, stdout/stderr captured through files, not a TTY).
+RunResult run_mmm(const std::vector<std::string>& args, const std::filesystem::path& cwd);
+
+/// A fresh empty folder for one test, removed when the object goes.
+class TempDir {
+public:
+    TempDir();
+    ~TempDir();
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    const std::filesystem::path& path() const { return path_; }
+    std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+private:
+    std::filesystem::path path_;
+};
+
+/// Writes `text` to `path` (creating folders), for inputs the tests build themselves.
+void write_text(const std::filesystem::path& path, const std::string& text);
+std::string read_text(const std::filesystem::path& path);
+
+/// Names of the files in `dir`, sorted.
+std::vector<std::string> list_dir(const std::filesystem::path& dir);
+
+/// FNV-1a 64 of the decoded pixels (the float bits, RGBA, top row first) plus the size, as hex:
+/// the same picture gives the same hash whatever the file's compression.
+std::string pixel_hash(const loaders::Image& image);
+/// Reads an image with loaders::read_image and hashes it; "unreadable" when it cannot be read.
+std::string pixel_hash(const std::filesystem::path& image_file);
+
+/// The test data folder (tests/data/cli).
+std::filesystem::path data_dir();
+
+}  // namespace mmm::test
