@@ -16,6 +16,17 @@ foreach(scene_file IN LISTS MMM_GOLDEN_SCENE_FILES)
   set_tests_properties(golden.${scene} PROPERTIES LABELS golden TIMEOUT 120)
 endforeach()
 
+# The pixels never depend on the thread count: the same references must match with 1 thread and
+# with an odd count that splits the 64x64 tiles unevenly (scenes with many small triangles,
+# clipping and texturing).
+foreach(threads 1 7)
+  add_test(NAME golden.threads_${threads}
+    COMMAND mmm golden check fill_rule_fan near_plane_corridor spot_dissolve_half smpl_man_to_woman
+            --threads ${threads} --golden-dir ${PROJECT_SOURCE_DIR}/golden
+            --report-dir ${CMAKE_BINARY_DIR}/golden-report/threads_${threads})
+  set_tests_properties(golden.threads_${threads} PROPERTIES LABELS golden TIMEOUT 120)
+endforeach()
+
 find_program(MMM_IDIFF_EXECUTABLE idiff)
 find_program(MMM_CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
 if(NOT MMM_IDIFF_EXECUTABLE)
