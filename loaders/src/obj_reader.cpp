@@ -109,8 +109,15 @@ private:
     void parse_position(FieldCursor& fields, std::string_view keyword) {
         float x[7];
         const int n = read_floats(fields, keyword, x, 7);
-        if (n < 0) return;
-        if (n != 3 && n != 4 && n != 6) return bad_count(keyword, n, "3 (x y z), 4 (x y z w) or 6 (x y z r g b)");
+        // A bad statement still takes its place in the list, so the indices after it do not
+        // shift and report a cascade of out-of-range errors (the parse has failed anyway).
+        const bool good = n == 3 || n == 4 || n == 6;
+        if (n >= 0 && !good) bad_count(keyword, n, "3 (x y z), 4 (x y z w) or 6 (x y z r g b)");
+        if (!good) {
+            mesh().positions_raw.emplace_back(0.0f);
+            ++result_.mesh.position_count;
+            return;
+        }
         mesh().positions_raw.emplace_back(x[0], x[1], x[2]);
         ++result_.mesh.position_count;
         if (n == 4 && x[3] != 1.0f) vertex_w_.note(where(keyword.data()));
@@ -120,18 +127,18 @@ private:
     void parse_texcoord(FieldCursor& fields, std::string_view keyword) {
         float x[3] = {0, 0, 0};
         const int n = read_floats(fields, keyword, x, 3);
-        if (n < 0) return;
         // vt u [v [w]]: w (3D textures) is dropped silently, as many exporters write w = 0.
-        if (n < 1) return bad_count(keyword, n, "1 to 3 (u [v [w]])");
+        if (n == 0) bad_count(keyword, n, "1 to 3 (u [v [w]])");
+        if (n < 1) x[0] = x[1] = 0.0f;  // a placeholder keeps the later indices right
         mesh().texcoords_raw.emplace_back(x[0], x[1]);
         ++result_.mesh.texcoord_count;
     }
 
     void parse_normal(FieldCursor& fields, std::string_view keyword) {
-        float x[3];
+        float x[3] = {0, 0, 0};
         const int n = read_floats(fields, keyword, x, 3);
-        if (n < 0) return;
-        if (n != 3) return bad_count(keyword, n, "3 (x y z)");
+        if (n >= 0 && n != 3) bad_count(keyword, n, "3 (x y z)");
+        if (n != 3) x[0] = x[1] = x[2] = 0.0f;  // a placeholder keeps the later indices right
         mesh().normals_raw.emplace_back(x[0], x[1], x[2]);
         ++result_.mesh.normal_count;
     }
@@ -511,7 +518,8 @@ void ObjParser::finish() {
     builder_.build(out, generate);
     if (out.normals_generated)
         sink_.warning(DiagCode::normals_generated, 0, 0,
-                      "the file has no normals for some faces; generated area-weighted per smoothing group");
+                      std::string(out.normal_count == 0 ? "the file has no normals" : "some face corners have no normal") +
+                          "; generated area-weighted per smoothing group");
     while (!out.groups.empty() && out.groups.back().triangle_count == 0) out.groups.pop_back();
     resolve_materials();
     report_once_warnings();

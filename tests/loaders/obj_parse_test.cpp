@@ -271,3 +271,22 @@ TEST(ObjParse, MtllibPathsRelativeToTheObjAndMissingLibraries) {
 
 }  // namespace
 }  // namespace mmm::loaders
+
+namespace mmm::loaders {
+namespace {
+
+TEST(ObjParse, ABadVertexDoesNotShiftTheIndicesAfterIt) {
+    // Without a placeholder for line 2, "f 1 2 3" and "f -1 -2 -3" would report cascading
+    // out-of-range errors that are not in the file.
+    const ObjResult r = parse_obj("v 0 0 0\nv x 0 0\nv 0 1 0\nvt 1\nvt\nvn 0 0\nf 1/2/1 2/1/1 3/2/1\nf -1 -2 -3\n", "t.obj", {});
+    std::vector<std::string> got;
+    for (const Diagnostic& d : r.diagnostics)
+        got.push_back(std::to_string(d.where.line) + ":" + std::to_string(d.where.column) + " " + std::string(code_name(d.code)));
+    EXPECT_EQ(got, (std::vector<std::string>{"2:3 malformed-number", "5:1 malformed-statement", "6:1 malformed-statement"}));
+    EXPECT_EQ(r.mesh.position_count, 3u);
+    EXPECT_EQ(r.mesh.texcoord_count, 2u);
+    EXPECT_EQ(r.mesh.normal_count, 1u);
+}
+
+}  // namespace
+}  // namespace mmm::loaders
