@@ -24,4 +24,14 @@ if(MMM_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
+  # A bounded run in CTest (fuzz builds only): 60 s each, from the corpus and the real test files.
+  # A scratch corpus folder keeps the checked-in corpus unchanged.
+  foreach(kind obj mtl)
+    set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch_${kind})
+    file(MAKE_DIRECTORY ${scratch})
+    add_test(NAME fuzz_${kind}_60s
+      COMMAND fuzz_${kind} -max_total_time=60 -max_len=4096 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/
+              ${scratch} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${kind})
+    set_tests_properties(fuzz_${kind}_60s PROPERTIES TIMEOUT 120 LABELS fuzz)
+  endforeach()
 endif()

@@ -1,5 +1,6 @@
 // write_image / read_image round trips, GL's 8-bit conversion, EXR with a Z channel, and the
 // atomic write (no temporary left behind, nothing written on failure).
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -85,6 +86,21 @@ TEST_F(ImageIo, ExrFloatRoundTripIsExactAndZStaysFloat) {
     ASSERT_TRUE(half.ok());
     EXPECT_EQ(half.image.rgba[0], 0.333251953125f);  // 1/3 rounded to half (11 significant bits)
     EXPECT_EQ(half.image.rgba[4], 0.25f);
+}
+
+TEST_F(ImageIo, BottomUpFormatsStillGiveTheTopRowFirst) {
+    // TGA and BMP store rows bottom-up; OpenImageIO turns them around, so every format reads
+    // back exactly what was written, row 0 first.
+    Image image = gradient(7, 5);
+    for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 1.0f;  // BMP keeps no alpha
+    for (const char* name : {"g.tga", "g.bmp", "g.png", "g.tif"}) {
+        ASSERT_EQ(write_image(dir_ / name, image), "") << name;
+        const ImageResult back = read_image(dir_ / name);
+        ASSERT_TRUE(back.ok()) << name;
+        ASSERT_EQ(back.image.rgba.size(), image.rgba.size()) << name;
+        for (std::size_t i = 0; i < image.rgba.size(); ++i)
+            ASSERT_EQ(back.image.rgba[i], std::floor(image.rgba[i] * 255.0f + 0.5f) / 255.0f) << name << " value " << i;
+    }
 }
 
 TEST_F(ImageIo, MissingAndUndecodableFilesAreDiagnostics) {
