@@ -114,7 +114,7 @@ else
   fi
 fi
 
-build_leg() {  # name compiler flags extra → prints the driver path
+build_leg() {  # name compiler flags extra: builds WORK/NAME/bin/mmm-det-driver
   local name=$1 compiler=$2 flags=$3 extra=$4 dir=$work/$1
   local compiler_args=(-DCMAKE_CXX_COMPILER="$compiler")
   [[ $compiler == toolchain:* ]] && compiler_args=(-DCMAKE_TOOLCHAIN_FILE="${compiler#toolchain:}")
