@@ -38,7 +38,8 @@ set_tests_properties(determinism.fma_build_is_caught PROPERTIES LABELS determini
   SKIP_REGULAR_EXPRESSION "FMA build: skipped")
 
 # The AArch64 leg (cross g++ + qemu-aarch64) as its own test; off by default to keep CI's time
-# (see README.md: tools/determinism.sh runs it). Measured: about 1.5 min to build, 15 s a run.
+# (see README.md: tools/determinism.sh runs it). Measured: 89 s for the cross build and the
+# three qemu runs (determinism.matrix: 172 s, determinism.fma_build_is_caught: 55 s).
 option(MMM_DETERMINISM_AARCH64 "Also run the AArch64 determinism leg under qemu in CTest" OFF)
 find_program(MMM_AARCH64_CXX aarch64-linux-gnu-g++)
 find_program(MMM_QEMU_AARCH64 qemu-aarch64)
