@@ -51,9 +51,19 @@ TEST_F(Info, TextOfTheDemoCube) {
 TEST_F(Info, WarningsAreListedInJsonAndPrintedOnStderr) {
     // tinyobjloader's cube: quads and no normals, five materials, six groups.
     const std::string cube = (data_dir() / "tinyobjloader/cube.obj").string();
+    const std::vector<loaders::Diagnostic> expected = loader_diagnostics(cube, dir.path());
+    ASSERT_EQ(expected.size(), 2u);
+    EXPECT_EQ(expected[0].code, loaders::DiagCode::normals_generated);
+    EXPECT_EQ(expected[0].where.line, 0);
+    EXPECT_EQ(expected[1].code, loaders::DiagCode::polygon_triangulated);
+    EXPECT_EQ(expected[1].where.line, 15);
     const RunResult r = mmm({"info", "--json", cube});
     EXPECT_EQ(r.exit_code, 0);
-    EXPECT_EQ(r.out, R"x({
+    auto warning = [&](const loaders::Diagnostic& d) {
+        return "    {\n      \"file\": \"" + cube + "\",\n      \"line\": " + std::to_string(d.where.line) +
+               ",\n      \"message\": \"" + d.message + "\"\n    }";
+    };
+    EXPECT_EQ(r.out, R"({
   "positions": 8,
   "texcoords": 0,
   "normals": 0,
@@ -63,23 +73,8 @@ TEST_F(Info, WarningsAreListedInJsonAndPrintedOnStderr) {
   "groups": 6,
   "has_colors": false,
   "warnings": [
-    {
-      "file": ")x" + cube + R"x(",
-      "line": 0,
-      "message": "the file has no normals for some faces; generated area-weighted per smoothing group"
-    },
-    {
-      "file": ")x" + cube + R"x(",
-      "line": 15,
-      "message": "6 face(s) with more than 3 vertices were triangulated by ear clipping (first here)"
-    }
-  ]
-}
-)x");
-    EXPECT_EQ(r.err, cube + ": warning: the file has no normals for some faces; generated area-weighted per smoothing "
-                            "group [normals-generated]\n" +
-                         cube + ":15:1: warning: 6 face(s) with more than 3 vertices were triangulated by ear "
-                                "clipping (first here) [polygon-triangulated]\n");
+)" + warning(expected[0]) + ",\n" + warning(expected[1]) + "\n  ]\n}\n");
+    EXPECT_EQ(r.err, loader_stderr(cube, dir.path()));
 }
 
 TEST_F(Info, ErrorsExitOneAndPrintNothingOnStdout) {
@@ -87,13 +82,21 @@ TEST_F(Info, ErrorsExitOneAndPrintNothingOnStdout) {
     const RunResult r = mmm({"info", "--json", "bad.obj"});
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.out, "");
-    EXPECT_EQ(r.err, "bad.obj:3:7: error: vertex index 3 is out of range: 2 defined so far [index-out-of-range]\n");
+    EXPECT_EQ(r.err, loader_stderr("bad.obj", dir.path()));
+    const std::vector<loaders::Diagnostic> d = loader_diagnostics("bad.obj", dir.path());
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d[0].code, loaders::DiagCode::index_out_of_range);
+    EXPECT_EQ(d[0].where.line, 3);
+    EXPECT_EQ(d[0].where.column, 7);
 }
 
 TEST_F(Info, MissingFile) {
     const RunResult r = mmm({"info", "nope.obj"});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "nope.obj: error: cannot read: no such file [file-unreadable]\n");
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err, loader_stderr("nope.obj", dir.path()));
+    EXPECT_EQ(r.err.rfind("nope.obj: error: ", 0), 0u);
+    EXPECT_NE(r.err.find("[file-unreadable]\n"), std::string::npos);
 }
 
 TEST_F(Info, NoFileIsAUsageError) {

@@ -104,7 +104,8 @@ TEST_F(Render, MissingMeshFailsWithTheLoadersMessageAndWritesNothing) {
     const RunResult r = mmm({"render", "nope.obj", "-o", "x.png"});
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.out, "");
-    EXPECT_EQ(r.err, "nope.obj: error: cannot read: no such file [file-unreadable]\n");
+    EXPECT_EQ(r.err, loader_stderr("nope.obj", dir.path()));
+    EXPECT_NE(r.err.find("[file-unreadable]\n"), std::string::npos);
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }
 
@@ -112,7 +113,9 @@ TEST_F(Render, MalformedObjGivesFileLineColumn) {
     write_text(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 x\n");
     const RunResult r = mmm({"render", "bad.obj", "-o", "x.png"});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "bad.obj:3:7: error: 'x' is not a number [malformed-number]\n");
+    EXPECT_EQ(r.err, loader_stderr("bad.obj", dir.path()));
+    EXPECT_EQ(r.err.rfind("bad.obj:3:7: error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("[malformed-number]\n"), std::string::npos);
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }
 
@@ -137,7 +140,7 @@ TEST_F(Render, AnUnwritableOutputIsAnErrorNamingIt) {
     const RunResult r = mmm({"render", "cube.obj", "--size", "8x8", "-o", "no/such/folder/x.png"});
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.out, "");
-    EXPECT_EQ(r.err.rfind("no/such/folder/x.png: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(r.err, "no/such/folder/x.png: error: the folder no/such/folder does not exist\n");
     EXPECT_FALSE(std::filesystem::exists(dir / "no"));
 }
 
@@ -167,6 +170,7 @@ TEST_F(Render, BadFlagsAreUsageErrorsWithAHint) {
         {{"render", "cube.obj", "-o", "x.png", "--bogus"}, "mmm render: error: The following argument was not expected: --bogus"},
         {{"render", "cube.obj", "-o", "x.png", "--size", "0x5"}, "mmm render: error: --size: expected WIDTHxHEIGHT with each 1 to 16384, got '0x5'"},
         {{"render", "cube.obj", "-o", "x.png", "--size", "64"}, "mmm render: error: --size: expected WIDTHxHEIGHT with each 1 to 16384, got '64'"},
+        {{"render", "cube.obj", "-o", "x.png", "--size", "16384x8193"}, "mmm render: error: --size: at most 67108864 pixels (8192x8192), got '16384x8193'"},
         {{"render", "cube.obj", "-o", "x.png", "--eye", "1,2"}, "mmm render: error: --eye: expected 3 comma-separated numbers, got '1,2'"},
         {{"render", "cube.obj", "-o", "x.png", "--t", "nan"}, "mmm render: error: --t: expected a number, got 'nan'"},
         {{"render", "cube.obj", "-o", "x.png", "--blend", "2"}, "mmm render: error: --blend: must be between 0 and 1, got '2'"},

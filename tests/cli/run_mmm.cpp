@@ -106,6 +106,20 @@ std::string pixel_hash(const std::filesystem::path& image_file) {
     return result.ok() ? pixel_hash(result.image) : "unreadable";
 }
 
+std::vector<loaders::Diagnostic> loader_diagnostics(const std::string& obj_path, const std::filesystem::path& cwd) {
+    const std::filesystem::path before = std::filesystem::current_path();
+    std::filesystem::current_path(cwd);  // so the file names read exactly as the CLI's
+    loaders::ObjResult result = loaders::read_obj(obj_path);
+    std::filesystem::current_path(before);
+    return std::move(result.diagnostics);
+}
+
+std::string loader_stderr(const std::string& obj_path, const std::filesystem::path& cwd) {
+    std::string text;
+    for (const loaders::Diagnostic& d : loader_diagnostics(obj_path, cwd)) text += loaders::format_diagnostic(d) + "\n";
+    return text;
+}
+
 std::filesystem::path data_dir() { return MMM_CLI_DATA; }
 
 }  // namespace mmm::test

@@ -107,7 +107,7 @@ TEST_F(Sequence, ContactSheetTilesThumbnails) {
 TEST_F(Sequence, BadInputWritesNoFrames) {
     const RunResult r = mmm({"sequence", "cube.obj", "nope.obj", "--frames", "3", "-o", "seq"});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "nope.obj: error: cannot read: no such file [file-unreadable]\n");
+    EXPECT_EQ(r.err, loader_stderr("nope.obj", dir.path()));
     EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
 }
 

@@ -76,6 +76,10 @@ bool parse_size(std::string_view text, int& width, int& height, std::string& err
         error = "expected WIDTHxHEIGHT with each 1 to 16384, got '" + std::string(text) + "'";
         return false;
     }
+    if (std::int64_t{w} * h > k_max_pixels) {
+        error = "at most " + std::to_string(k_max_pixels) + " pixels (8192x8192), got '" + std::string(text) + "'";
+        return false;
+    }
     width = w;
     height = h;
     return true;

@@ -1,5 +1,7 @@
 // `mmm render A.obj [B.obj] -o OUT`: one image of the morph at t.
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,12 @@ int cmd_render(int argc, char** argv) {
     if (spec.mesh_a.empty()) return usage_error(app, "no mesh given (A.obj, or mesh_a in --scene)");
     if (spec.output.path.empty()) return usage_error(app, "no output given (-o OUT, or output in --scene)");
 
+    // Checked before drawing, so a typo in the folder does not cost a whole render.
+    const std::filesystem::path folder = spec.output.path.parent_path();
+    if (std::error_code ec; !folder.empty() && !std::filesystem::is_directory(folder, ec)) {
+        print_file_error(spec.output.path.string(), "the folder " + folder.string() + " does not exist");
+        return k_exit_failed;
+    }
     const PreparedScene prepared = prepare_scene(spec);
     print_diagnostics(prepared.diagnostics);
     if (!prepared.ok()) return k_exit_failed;

@@ -59,6 +59,9 @@ struct OutputSpec {
     std::optional<bool> depth;   ///< write depth as an extra "Z" channel (EXR); default: EXR only
 };
 
+/// Largest image (8192 × 8192: about 1.3 GB of colour and depth); either side may be up to 16384.
+constexpr std::int64_t k_max_pixels = std::int64_t{8192} * 8192;
+
 /// Every render option. Member initialisers are the defaults (those of `mmm render`).
 struct SceneSpec {
     std::filesystem::path mesh_a;
