@@ -47,3 +47,21 @@ target_compile_definitions(golden_tests PRIVATE
 add_dependencies(golden_tests mmm)
 # The browser and idiff tests start processes (OpenImageIO's start-up alone is about a second).
 gtest_discover_tests(golden_tests PROPERTIES LABELS golden TIMEOUT 300)
+
+# `mmm morph` output against golden/morph/*.obj (cases in golden/morph/cases.cmake).
+include(${PROJECT_SOURCE_DIR}/golden/morph/cases.cmake)
+foreach(case IN LISTS MMM_MORPH_GOLDEN_CASES)
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 a)
+  list(GET fields 2 b)
+  list(GET fields 3 t)
+  add_test(NAME golden.morph.${name}
+    COMMAND ${CMAKE_COMMAND} -DMMM=$<TARGET_FILE:mmm>
+      -DA=${PROJECT_SOURCE_DIR}/golden/assets/${a} -DB=${PROJECT_SOURCE_DIR}/golden/assets/${b} -DT=${t}
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/morph_${name}.obj
+      -DREFERENCE=${PROJECT_SOURCE_DIR}/golden/morph/${name}.obj
+      -P ${PROJECT_SOURCE_DIR}/golden/morph/check_morph.cmake)
+  set_tests_properties(golden.morph.${name} PROPERTIES LABELS golden TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "matches")
+endforeach()
