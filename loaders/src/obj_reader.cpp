@@ -518,7 +518,8 @@ void ObjParser::finish() {
     builder_.build(out, generate);
     if (out.normals_generated)
         sink_.warning(DiagCode::normals_generated, 0, 0,
-                      "the file has no normals for some faces; generated area-weighted per smoothing group");
+                      std::string(out.normal_count == 0 ? "the file has no normals" : "some faces have no normals") +
+                          "; generated area-weighted per smoothing group");
     while (!out.groups.empty() && out.groups.back().triangle_count == 0) out.groups.pop_back();
     resolve_materials();
     report_once_warnings();
