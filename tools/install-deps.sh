@@ -5,7 +5,7 @@
 #           OSMesa (Mesa cross-check), openimageio-tools (idiff cross-check), chromium (report test)
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build clang lld
+  build-essential cmake ninja-build pkg-config clang lld
   libglm-dev libopenimageio-dev libopenexr-dev openimageio-tools
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
