@@ -159,6 +159,33 @@ TEST(SceneJson, ErrorsNameTheJsonPathAndWhereItIs) {
     }
 }
 
+TEST(SceneJson, BlendShapesReadTargetsAndWeightsInOrder) {
+    const SceneSpecResult r = parse(R"({"blend_shapes": {"targets": ["k1.obj", "k2.obj"], "weights": [0.5, -0.25]}})");
+    ASSERT_TRUE(r.ok()) << errors(r);
+    ASSERT_EQ(r.spec.blend_targets.size(), 2u);
+    EXPECT_EQ(r.spec.blend_targets[1].filename(), "k2.obj");
+    EXPECT_EQ(r.spec.blend_weights, (std::vector<float>{0.5f, -0.25f}));
+}
+
+TEST(SceneJson, BlendShapeErrorsNameThePath) {
+    const BadScene cases[] = {
+        {R"({"mesh_b": "b.obj", "blend_shapes": {"targets": ["k.obj"], "weights": [1]}})", 
+         "s.json:1:21: error: blend_shapes: give either mesh_b (a morph) or blend_shapes, not both [malformed-statement]\n"},
+        {R"({"blend_shapes": {"targets": ["k.obj"], "weights": [1, 2]}})", 
+         "s.json:1:41: error: blend_shapes.weights: 2 weights for 1 targets: give one weight per target [malformed-statement]\n"},
+        {R"({"blend_shapes": {"targets": [], "weights": []}})", 
+         "s.json:1:19: error: blend_shapes.targets: expected a non-empty array of mesh paths [malformed-statement]\n"},
+        {R"({"blend_shapes": {"targets": [3], "weights": ["w"]}})", 
+         "s.json:1:31: error: blend_shapes.targets[0]: expected a mesh path [malformed-statement]\n"
+         "s.json:1:47: error: blend_shapes.weights[0]: expected a finite number [malformed-statement]\n"},
+    };
+    for (const BadScene& c : cases) {
+        const SceneSpecResult r = parse(c.text);
+        EXPECT_FALSE(r.ok()) << c.text;
+        EXPECT_EQ(errors(r), c.expected) << c.text;
+    }
+}
+
 TEST(SceneJson, AllErrorsAreReportedNotJustTheFirst) {
     const SceneSpecResult r = parse(R"({"tt": 1, "size": "big", "camera": {"fov": 40}})");
     EXPECT_EQ(errors(r),

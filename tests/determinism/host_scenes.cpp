@@ -157,7 +157,9 @@ HostResult dump_scene_file(const fs::path& file, int max_side) {
     limit_size(loaded.spec, max_side);
     const bool golden_layout = file.filename() == "scene.json";
     const std::string name = golden_layout ? fs::absolute(file).parent_path().filename().string() : file.stem().string();
-    HostResult result = dump_from_spec(loaded.spec, name);
+    HostResult result = loaded.spec.blend_targets.empty()
+                            ? dump_from_spec(loaded.spec, name)
+                            : dump_blend_shapes(loaded.spec, loaded.spec.blend_targets, loaded.spec.blend_weights, name);
     result.diagnostics.insert(result.diagnostics.begin(), loaded.diagnostics.begin(), loaded.diagnostics.end());
     return result;
 }

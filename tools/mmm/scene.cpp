@@ -341,7 +341,26 @@ PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, st
     return prepared;
 }
 
+/// The glTF morph-target path: A plus weighted full-mesh targets (morph::blend_shapes).
+static PreparedScene prepare_blend_shapes(const SceneSpec& spec) {
+    SceneSpec base_only = spec;
+    base_only.mesh_b.clear();
+    SceneAssets assets = load_assets(base_only, spec.blend_targets);
+    PreparedScene prepared;
+    prepared.diagnostics = assets.diagnostics;
+    if (!assets.ok()) return prepared;
+    prepared.scene = assets.scene;
+    prepared.scene.blend = spec.effective_blend();
+    prepared.triangle_material = assets.triangle_material;
+    morph::MorphOptions options;
+    options.morph_texcoords = spec.morph_texcoords;
+    const std::span<const morph::Frame> targets(assets.keys.data() + 1, assets.keys.size() - 1);
+    prepared.frame = morph::blend_shapes(assets.keys[0], targets, spec.blend_weights, options);
+    return prepared;
+}
+
 PreparedScene prepare_scene(const SceneSpec& spec) {
+    if (!spec.blend_targets.empty()) return prepare_blend_shapes(spec);
     SceneAssets assets = load_assets(spec);
     if (!assets.ok()) {
         PreparedScene failed;

@@ -66,6 +66,10 @@ constexpr std::int64_t k_max_pixels = std::int64_t{8192} * 8192;
 struct SceneSpec {
     std::filesystem::path mesh_a;
     std::filesystem::path mesh_b;      ///< empty: draw A alone (no morph)
+    /// glTF 2.0 morph targets (full meshes with A's layout) and their weights: the frame is
+    /// morph::blend_shapes(A, targets, weights) instead of the A→B morph. Excludes mesh_b.
+    std::vector<std::filesystem::path> blend_targets;
+    std::vector<float> blend_weights;
     float t = 0.0f;                    ///< morph factor: 0 = A, 1 = B, bit for bit
     int width = 512;
     int height = 512;

@@ -168,11 +168,13 @@ public:
                    {"mesh_a", "mesh_b", "t", "size", "camera", "lights", "global_ambient", "lighting",
                     "local_viewer", "two_sided", "color_control", "color_material", "texture0", "texture1",
                     "blend", "background", "threads", "morph_texcoords", "cull_back_faces", "debug_view",
-                    "materials", "output", "description"},
+                    "materials", "output", "description", "blend_shapes"},
                    ignored_keys);
         read_path(root, "mesh_a", spec.mesh_a);
         read_path(root, "mesh_b", spec.mesh_b);
         read_float(root, "", "t", spec.t, -1e6f, 1e6f);
+        if (root.contains("blend_shapes") && root.contains("mesh_b"))
+            error("blend_shapes", "give either mesh_b (a morph) or blend_shapes, not both");
         read_size(root, spec);
         if (root.contains("camera")) read_camera(root["camera"], "camera", spec.camera);
         if (root.contains("lights")) read_lights(root["lights"], spec.lights);
@@ -204,6 +206,7 @@ public:
                    {"wireframe", raster::DebugView::wireframe},
                    {"triangle_id", raster::DebugView::triangle_id}});
         if (root.contains("materials")) read_materials(root["materials"], spec.material_overrides);
+        if (root.contains("blend_shapes")) read_blend_shapes(root["blend_shapes"], spec);
         if (root.contains("output")) read_output(root["output"], spec.output);
         if (root.contains("description") && !root["description"].is_string()) error("description", "expected a string");
     }
@@ -441,6 +444,40 @@ private:
         unit.sampler.wrap_t = unit.sampler.wrap_s;
         read_enum(j, path, "wrap_s", unit.sampler.wrap_s, wraps);
         read_enum(j, path, "wrap_t", unit.sampler.wrap_t, wraps);
+    }
+
+    /// "blend_shapes": {"targets": [paths], "weights": [numbers]}, one weight per target.
+    void read_blend_shapes(const json& j, SceneSpec& spec) {
+        const std::string path = "blend_shapes";
+        if (!j.is_object()) return error(path, "expected an object with targets and weights");
+        check_keys(j, path, {"targets", "weights"});
+        if (!j.contains("targets") || !j["targets"].is_array() || j["targets"].empty())
+            return error(join(path, "targets"), "expected a non-empty array of mesh paths");
+        if (!j.contains("weights") || !j["weights"].is_array())
+            return error(join(path, "weights"), "expected an array of numbers");
+        const json& targets = j["targets"];
+        const json& weights = j["weights"];
+        if (weights.size() != targets.size())
+            return error(join(path, "weights"), std::to_string(weights.size()) + " weights for " +
+                                                    std::to_string(targets.size()) + " targets: give one weight per target");
+        spec.blend_targets.clear();
+        spec.blend_weights.clear();
+        for (std::size_t i = 0; i < targets.size(); ++i) {
+            const std::string at = index_path(join(path, "targets"), i);
+            if (!targets[i].is_string() || targets[i].get<std::string>().empty()) {
+                error(at, "expected a mesh path");
+                continue;
+            }
+            spec.blend_targets.push_back(resolve(targets[i].get<std::string>()));
+        }
+        for (std::size_t i = 0; i < weights.size(); ++i) {
+            const json& w = weights[i];
+            if (!w.is_number() || !std::isfinite(w.get<double>()) || std::fabs(w.get<double>()) > 1e6) {
+                error(index_path(join(path, "weights"), i), "expected a finite number");
+                continue;
+            }
+            spec.blend_weights.push_back(static_cast<float>(w.get<double>()));
+        }
     }
 
     void read_materials(const json& j, std::vector<MaterialOverride>& overrides) {
