@@ -44,10 +44,13 @@ morph::Frame triangle(float x) {
 
 class DriverTest : public ::testing::Test {
 protected:
-    fs::path dir = fs::path(::testing::TempDir()) / "mmm_det_driver_test";
+    fs::path dir;
     SceneDump dump;
 
     void SetUp() override {
+        // One folder per test: ctest -j runs these tests as parallel processes.
+        dir = fs::path(::testing::TempDir()) /
+              (std::string("mmm_det_driver_test_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(dir);
         fs::create_directories(dir);
         dump.name = "triangle";
