@@ -12,6 +12,7 @@
 #include <cstring>
 #include <map>
 #include <string>
+#include <thread>
 
 #include "mmm/morph/morph.hpp"
 
@@ -131,8 +132,26 @@ void BM_Memcpy(benchmark::State& state) {
     set_counters(state, vertices, 2 * k_bytes_per_vertex);
 }
 
+/// The bound for the two-thread morph: the same copy split in two halves, one per thread
+/// (a thread started per iteration, as morph_into does, so both pay the same start-up cost).
+void BM_Memcpy2Threads(benchmark::State& state) {
+    const auto vertices = static_cast<std::size_t>(state.range(0));
+    const std::size_t bytes = vertices * static_cast<std::size_t>(k_bytes_per_vertex);
+    const std::size_t half = bytes / 2;
+    std::vector<char> from(bytes, 1), to(bytes, 2);
+    for (auto _ : state) {
+        std::thread second([&] { std::memcpy(to.data() + half, from.data() + half, bytes - half); });
+        std::memcpy(to.data(), from.data(), half);
+        second.join();
+        benchmark::DoNotOptimize(to.data());
+        benchmark::ClobberMemory();
+    }
+    set_counters(state, vertices, 2 * k_bytes_per_vertex);
+}
+
 // Wall-clock time: the morph's worker threads do not show in the main thread's CPU time.
 BENCHMARK(BM_Memcpy)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->UseRealTime();
+BENCHMARK(BM_Memcpy2Threads)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->UseRealTime();
 BENCHMARK(BM_Morph)
     ->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, 2}})
     ->ArgNames({"vertices", "threads"})
@@ -160,10 +179,15 @@ public:
         for (const auto& [name, rate] : rates_) {
             if (name.rfind("BM_Memcpy", 0) == 0) continue;
             const std::string vertices = vertex_count_of(name);
-            const auto peer = rates_.find("BM_Memcpy/" + vertices);
+            // A two-thread morph is measured against the two-thread copy, everything else
+            // against the one-thread copy.
+            const bool two_threads = name.find("threads:2") != std::string::npos;
+            const std::string peer_name = two_threads ? "BM_Memcpy2Threads/" : "BM_Memcpy/";
+            const auto peer = rates_.find(peer_name + vertices);
             if (peer == rates_.end() || peer->second <= 0) continue;
-            std::printf("  %-40s %6.2f GB/s  memcpy %6.2f GB/s  ratio %.2f\n", name.c_str(), rate,
-                        peer->second, rate / peer->second);
+            std::printf("  %-40s %6.2f GB/s  %s %6.2f GB/s  ratio %.2f\n", name.c_str(), rate,
+                        two_threads ? "memcpy, 2 threads" : "memcpy           ", peer->second,
+                        rate / peer->second);
         }
     }
 
