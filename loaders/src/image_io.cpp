@@ -2,11 +2,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 
 #include <OpenImageIO/imageio.h>
 
 #include "file_io.hpp"
 #include "mmm/loaders/image.hpp"
+#include "softimage_pic.hpp"
 
 namespace mmm::loaders {
 
@@ -57,6 +59,43 @@ std::uint8_t to_unorm8(float v) {
     return static_cast<std::uint8_t>(std::floor(clamped * 255.0f + 0.5f));
 }
 
+/// The first four bytes of the file (fewer if it is shorter), to pick the decoder.
+std::string file_head(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(4, '\0');
+    in.read(head.data(), 4);
+    head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+    return head;
+}
+
+/// Softimage PIC through mmm's own decoder (softimage_pic.hpp says why not OpenImageIO's).
+/// Samples become floats by the same rule as every other 8/16-bit format: v / 255, v / 65535.
+ImageResult read_softimage_pic(const std::filesystem::path& path) {
+    // The largest possible PIC: 2^28 pixels, 4 channels of 16 bits, uncompressed, plus headers.
+    constexpr std::uint64_t max_bytes = k_max_pixels * 8 + 4096;
+    std::string bytes;
+    std::string message;
+    const detail::ReadStatus status = detail::read_whole_file(path, max_bytes, bytes, message);
+    if (status == detail::ReadStatus::too_large) return failure(DiagCode::too_large, path, message);
+    if (status != detail::ReadStatus::ok) return failure(DiagCode::file_unreadable, path, message);
+    detail::PicImage pic;
+    const detail::PicResult decoded = detail::decode_softimage_pic(bytes, k_max_pixels, pic);
+    if (decoded.status == detail::PicStatus::too_large) return failure(DiagCode::too_large, path, decoded.message);
+    if (decoded.status != detail::PicStatus::ok)
+        return failure(DiagCode::image_unreadable, path, "cannot decode Softimage PIC: " + decoded.message);
+    const float max = pic.bits == 8 ? 255.0f : 65535.0f;
+    std::vector<float> values(pic.samples.size());
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<float>(pic.samples[i]) / max;
+    ImageResult result;
+    result.image.width = pic.width;
+    result.image.height = pic.height;
+    result.channels = pic.channels;
+    result.format = "softimage";
+    const std::size_t pixels = std::size_t(pic.width) * std::size_t(pic.height);
+    expand_to_rgba(values, pic.channels, pixels, result.image.rgba);
+    return result;
+}
+
 std::string lowercase_extension(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
     for (char& c : ext) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
@@ -68,6 +107,7 @@ std::string lowercase_extension(const std::filesystem::path& path) {
 ImageResult read_image(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return failure(DiagCode::file_unreadable, path, "no such image file");
+    if (detail::is_softimage_pic(file_head(path))) return read_softimage_pic(path);
     // Values as stored: PNG/TGA alpha is unassociated and must not be premultiplied on read.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
@@ -93,6 +133,8 @@ ImageResult read_image(const std::filesystem::path& path) {
     ImageResult result;
     result.image.width = spec.width;
     result.image.height = spec.height;
+    result.channels = channels;
+    result.format = in->format_name();
     expand_to_rgba(values, channels, static_cast<std::size_t>(pixels), result.image.rgba);
     return result;
 }

@@ -1,11 +1,13 @@
 # Tests of mmm::loaders: every *_test.cpp here goes into one gtest executable. They see the
 # library's internal headers (loaders/src) so the number parser and ear clipping are tested alone.
-# Data files live in tests/data/loaders (copied from ../shared/models with their licenses).
+# Data files live in tests/data/loaders (copied from ../shared/models with their licenses) and
+# tests/data/textures (written by make_textures.py there).
 file(GLOB MMM_LOADERS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(loaders_tests ${MMM_LOADERS_TEST_SOURCES})
 target_include_directories(loaders_tests PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src)
 target_compile_definitions(loaders_tests PRIVATE
   MMM_LOADERS_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/loaders"
+  MMM_TEXTURE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/textures"
   MMM_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
 target_link_libraries(loaders_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
 find_package(tinyobjloader QUIET)

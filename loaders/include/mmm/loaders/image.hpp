@@ -24,10 +24,15 @@ struct Image {
 struct ImageResult {
     Image image;
     std::vector<Diagnostic> diagnostics;
+    int channels = 0;    ///< channels the file stores (1 grey, 2 grey+alpha, 3 RGB, 4 RGBA), before expansion
+    std::string format;  ///< the decoder's name, OpenImageIO's ("png", "targa", "bmp", "jpeg", "openexr", ...) or "softimage"
     bool ok() const { return !has_errors(diagnostics); }
 };
 
-/// Reads any format OpenImageIO reads (PNG, JPEG, TGA, BMP, EXR, Softimage PIC, ...).
+/// Reads any format OpenImageIO reads (PNG, JPEG, TGA, BMP, EXR, TIFF, ...) and Softimage PIC,
+/// which mmm decodes itself (OpenImageIO 2.4's PIC reader loses or crashes on some valid files).
+/// A file is taken as PIC by its magic number, whatever its extension. The formats and encodings
+/// proven value for value are listed in loaders/README.md ("Images").
 [[nodiscard]] ImageResult read_image(const std::filesystem::path& path);
 
 enum class PixelType { uint8, half, float32 };
