@@ -3,12 +3,14 @@
 
 Run it from anywhere: `python3 golden/assets/generated/make_assets.py`. The output is checked in;
 the script is kept so anyone can see how each asset was made and regenerate it. Only the standard
-library is used (PNGs are written by hand: zlib + CRC chunks). Numbers are printed with %.6f so the
+library is used (PNGs are written by hand: zlib + CRC chunks; the Softimage PIC face by the encoder in
+tests/data/textures/make_textures.py). Numbers are printed with %.6f so the
 files are the same on every machine.
 """
 import math
 import os
 import struct
+import sys
 import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -222,6 +224,44 @@ def make_textures():
     png("stripes.png", 64, 64, stripes)
 
 
+# ---- the classic "map_Kd FACE.pic": a Softimage PIC texture on a quad -------------------------
+
+def make_pic_face():
+    # The PIC encoder is the one the loader tests use (tests/data/textures/make_textures.py), so
+    # there is one description of the format in the repository.
+    sys.dont_write_bytecode = True  # no __pycache__ left in tests/data/textures
+    sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "tests", "data", "textures"))
+    import make_textures
+
+    # 32 x 32, row 0 on top: a yellow face on light blue, its left eye open and its right eye
+    # winking (seen from the front: a mirror swaps them), a smile below the centre (a flip puts it
+    # above), and a black "F" in the upper left corner, outside the face.
+    def face(x, y):
+        def within(cx, cy, r):
+            return (x - cx) ** 2 + (y - cy) ** 2 <= r * r
+        f_glyph = (y == 1 and 1 <= x <= 4) or (x == 1 and 1 <= y <= 6) or (y == 3 and 1 <= x <= 3)
+        if f_glyph:
+            return (0, 0, 0, 255)
+        if not within(15.5, 15.5, 14):
+            return (110, 160, 220, 255)
+        if within(10.5, 11.5, 2.6):
+            return (40, 30, 30, 255)  # open eye
+        if y == 12 and 18 <= x <= 23:
+            return (40, 30, 30, 255)  # winking eye
+        if y >= 19 and 7.5 ** 2 <= (x - 15.5) ** 2 + (y - 13.5) ** 2 <= 9.5 ** 2:
+            return (200, 40, 40, 255)  # smile
+        return (245, 200, 40, 255)
+
+    with open(os.path.join(HERE, "face.pic"), "wb") as f:
+        f.write(make_textures.pic(32, 32, face, make_textures.MIXED_RUN_LENGTH, comment=b"mmm golden face"))
+    write("face.mtl", "newmtl face\nKa 0.2 0.2 0.2\nKd 0.8 0.8 0.8\nKs 0 0 0\nNs 10\nmap_Kd face.pic\n")
+    pos = [(-1, -1, 0), (1, -1, 0), (1, 1, 0), (-1, 1, 0)]
+    uv = [(0, 0), (1, 0), (1, 1), (0, 1)]
+    nrm = [(0, 0, 1)] * 4
+    obj("quad_face.obj", pos, [[0, 1, 2], [0, 2, 3]], nrm, uv, mtl="face.mtl",
+        comment="2x2 quad facing +z as two triangles, uv 0..1 (v = 0 at the bottom), map_Kd face.pic")
+
+
 if __name__ == "__main__":
     make_cubes()
     make_sphere()
@@ -230,3 +270,4 @@ if __name__ == "__main__":
     make_corridor()
     make_fan()
     make_textures()
+    make_pic_face()
