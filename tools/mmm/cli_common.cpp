@@ -90,6 +90,7 @@ bool parse_size(std::string_view text, int& width, int& height, std::string& err
 void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
     if (with_scene) app.add_option("--scene", scene_path, "scene file (JSON, see tools/mmm/SCENE.md); flags override its keys");
     if (with_t) app.add_option("--t", t_, "morph factor: 0 = A, 1 = B (default 0)");
+    if (with_t && with_scene) app.add_option("--frame", frame_, "display frame of the --scene's keyframes");
     app.add_option("--blend", blend_, "texture dissolve: 0 = texture0, 1 = texture1 (default: follows t)");
     app.add_option("--size", size_, "image size WxH (default 512x512)");
     app.add_option("--eye", eye_, "camera position x,y,z (default: frame A's bounding sphere)");
@@ -164,7 +165,13 @@ Enum enum_value(const char* flag, const std::string& text, std::initializer_list
 }  // namespace
 
 void RenderFlags::apply(SceneSpec& spec) const {
+    if (spec.keyframes.active() && !t_.empty()) throw UsageError{"--t: the scene has keyframes; pick the frame with --frame"};
+    if (!spec.keyframes.active() && !frame_.empty()) throw UsageError{"--frame: needs a --scene with keyframes"};
     if (!t_.empty()) spec.t = float_flag("--t", t_, -1e6f, 1e6f);
+    if (!frame_.empty()) {
+        spec.keyframes.frame = int_flag("--frame", frame_, -1000000000, 1000000000);
+        resolve_keyframes(spec);
+    }
     if (!blend_.empty()) spec.blend = float_flag("--blend", blend_, 0.0f, 1.0f);
     if (!size_.empty()) {
         std::string error;

@@ -54,7 +54,7 @@ public:
     void apply(SceneSpec& spec) const;
     std::string scene_path;  ///< --scene
 private:
-    std::string t_, size_, eye_, target_, up_, fovy_, near_, far_, frame_from_;
+    std::string t_, frame_, size_, eye_, target_, up_, fovy_, near_, far_, frame_from_;
     std::vector<std::string> lights_;
     std::string texture0_, texture1_, blend_, background_, threads_, filter_, wrap_, debug_view_, pixel_type_;
     bool cull_ = false, two_sided_ = false, local_viewer_ = false, separate_specular_ = false;

@@ -29,6 +29,9 @@ int cmd_render(int argc, char** argv) {
     SceneSpec spec;
     int exit_code = k_exit_ok;
     if (!build_spec(app, flags, spec, exit_code)) return exit_code;
+    if (spec.keyframes.active() && (!path_a.empty() || !path_b.empty())) {
+        return usage_error(app, "the scene has keyframes: its meshes are keyframes.meshes, give no A.obj or B.obj");
+    }
     if (!path_a.empty()) spec.mesh_a = path_a;
     if (!path_b.empty()) spec.mesh_b = path_b;
     if (!output.empty()) spec.output.path = output;

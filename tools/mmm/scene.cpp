@@ -212,7 +212,29 @@ std::string lower_extension(const std::filesystem::path& path) {
     return ext;
 }
 
+/// The sphere auto-framing fits: A's, or for a keyframe scene the first key's, so that display
+/// frames between different keys share one camera (as `mmm sequence` does) and never jump.
+BoundingSphere framing_sphere(const SceneSpec& spec, const morph::Frame& a, std::vector<loaders::Diagnostic>& diagnostics) {
+    if (!spec.keyframes.active() || spec.keyframes.meshes.front() == spec.mesh_a) return bounding_sphere(a.positions);
+    loaders::ObjResult first = loaders::read_obj(spec.keyframes.meshes.front());
+    append(diagnostics, first.diagnostics);
+    return bounding_sphere(first.mesh.positions);
+}
+
 }  // namespace
+
+morph::KeySample keyframe_sample(const KeyframesSpec& keyframes) {
+    return morph::sample_keys(keyframes.frame, keyframes.meshes.size(), keyframes.source_fps, keyframes.display_fps,
+                              keyframes.end);
+}
+
+void resolve_keyframes(SceneSpec& spec) {
+    if (!spec.keyframes.active()) return;
+    const morph::KeySample s = keyframe_sample(spec.keyframes);
+    spec.mesh_a = spec.keyframes.meshes[s.key];
+    spec.mesh_b = spec.keyframes.meshes[s.next];
+    spec.t = s.t;
+}
 
 morph::Frame frame_from_mesh(const loaders::Mesh& mesh) {
     morph::Frame frame;
@@ -309,7 +331,8 @@ SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem
     convert_materials(spec, meshes[0], meshes.size() > 1 ? &meshes[1] : nullptr, out);
     fill_scene_options(spec, out.scene);
     fill_lights(spec, out.scene);
-    const BoundingSphere sphere = bounding_sphere(out.keys[0].positions);
+    const BoundingSphere sphere = framing_sphere(spec, out.keys[0], out.diagnostics);
+    if (!out.ok()) return out;
     const float aspect = static_cast<float>(spec.width) / static_cast<float>(spec.height);
     out.scene.camera = frame_camera(spec.camera, sphere.centre, sphere.radius, aspect);
     return out;

@@ -59,6 +59,19 @@ struct OutputSpec {
     std::optional<bool> depth;   ///< write depth as an extra "Z" channel (EXR); default: EXR only
 };
 
+/// Keyframe meshes authored at `source_fps` and played at `display_fps` (Quake MD2 style): the
+/// scene draws display frame `frame` through morph::sample_keys. resolve_keyframes() turns that
+/// into mesh_a = key, mesh_b = next key and t = the local t, so everything that draws a
+/// SceneSpec draws a keyframe scene unchanged. The camera is framed on meshes[0] for every frame.
+struct KeyframesSpec {
+    std::vector<std::filesystem::path> meshes;  ///< empty: not a keyframe scene; else at least 2
+    double source_fps = 0.0;                    ///< keys per second
+    double display_fps = 0.0;                   ///< frames shown per second
+    std::int64_t frame = 0;                     ///< display frame drawn (negative: before the start)
+    morph::EndMode end = morph::EndMode::clamp;
+    bool active() const { return !meshes.empty(); }
+};
+
 /// Largest image (8192 × 8192: about 1.3 GB of colour and depth); either side may be up to 16384.
 constexpr std::int64_t k_max_pixels = std::int64_t{8192} * 8192;
 
@@ -71,6 +84,8 @@ struct SceneSpec {
     std::vector<std::filesystem::path> blend_targets;
     std::vector<float> blend_weights;
     float t = 0.0f;                    ///< morph factor: 0 = A, 1 = B, bit for bit
+    /// Active: mesh_a, mesh_b and t are derived from it (resolve_keyframes), never set directly.
+    KeyframesSpec keyframes;
     int width = 512;
     int height = 512;
     CameraSpec camera;
@@ -96,6 +111,15 @@ struct SceneSpec {
     float effective_blend() const { return blend.value_or(t); }
 };
 
+/// Which keys and local t the keyframe scene's display frame shows (morph::sample_keys).
+/// Precondition: keyframes.active().
+[[nodiscard]] morph::KeySample keyframe_sample(const KeyframesSpec& keyframes);
+
+/// For a keyframe scene: mesh_a = meshes[key], mesh_b = meshes[next], t = the local t of
+/// keyframe_sample (blend, when not given, follows that t as in any A→B scene, so the texture
+/// dissolves from each key's map_Kd to the next one's). Does nothing when keyframes are off.
+void resolve_keyframes(SceneSpec& spec);
+
 struct SceneSpecResult {
     SceneSpec spec;
     std::vector<loaders::Diagnostic> diagnostics;
@@ -103,7 +127,7 @@ struct SceneSpecResult {
 };
 
 /// Reads a scene file (format: tools/mmm/SCENE.md). Paths in it are made relative to the
-/// file's folder. Unknown keys and wrong types are errors naming the place and the JSON path,
+/// file's folder. A keyframe scene comes back resolved (resolve_keyframes). Unknown keys and wrong types are errors naming the place and the JSON path,
 /// e.g. `scene.json:7:9: error: lights[1].colour: unknown key`. Keys the file does not set keep
 /// their value from `base`. Top-level keys listed in `ignored_keys` are allowed and skipped (the
 /// golden suite keeps its tolerances next to the scene).
@@ -127,9 +151,10 @@ struct SceneAssets {
 };
 
 /// Loads spec.mesh_a, spec.mesh_b and `extra_keys` (in this order), checks that each key can
-/// be morphed with the first (morph::check_compatible; its message becomes an error), converts
-/// materials (MTL → GL, Ns through raster::shininess_from_ns), loads textures, fills lights and
-/// camera. A missing map_Kd file is a warning and samples as white; a missing --texture file
+/// be morphed with the first (morph::check_compatible; its message becomes a mesh-mismatch
+/// error), converts materials (MTL → GL, Ns through raster::shininess_from_ns), loads textures,
+/// fills lights and camera. The camera is framed on A, or for a keyframe scene on its first key
+/// (loaded for that when it is not A), so every display frame of an animation has one camera. A missing map_Kd file is a warning and samples as white; a missing --texture file
 /// or an unreadable image is an error.
 [[nodiscard]] SceneAssets load_assets(const SceneSpec& spec,
                                       const std::vector<std::filesystem::path>& extra_keys = {});

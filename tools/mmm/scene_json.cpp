@@ -168,7 +168,7 @@ public:
                    {"mesh_a", "mesh_b", "t", "size", "camera", "lights", "global_ambient", "lighting",
                     "local_viewer", "two_sided", "color_control", "color_material", "texture0", "texture1",
                     "blend", "background", "threads", "morph_texcoords", "cull_back_faces", "debug_view",
-                    "materials", "output", "description", "blend_shapes"},
+                    "materials", "output", "description", "blend_shapes", "keyframes"},
                    ignored_keys);
         read_path(root, "mesh_a", spec.mesh_a);
         read_path(root, "mesh_b", spec.mesh_b);
@@ -207,6 +207,7 @@ public:
                    {"triangle_id", raster::DebugView::triangle_id}});
         if (root.contains("materials")) read_materials(root["materials"], spec.material_overrides);
         if (root.contains("blend_shapes")) read_blend_shapes(root["blend_shapes"], spec);
+        if (root.contains("keyframes")) read_keyframes(root, spec);
         if (root.contains("output")) read_output(root["output"], spec.output);
         if (root.contains("description") && !root["description"].is_string()) error("description", "expected a string");
     }
@@ -480,6 +481,54 @@ private:
         }
     }
 
+    /// "keyframes": {"meshes": [paths], "source_fps": S, "display_fps": D, "frame": f, "end":
+    /// "clamp" | "loop"}. The keys and t come from the frame, so mesh_a, mesh_b, t and
+    /// blend_shapes, which would say the same thing a second way, are refused beside it.
+    void read_keyframes(const json& root, SceneSpec& spec) {
+        const std::string path = "keyframes";
+        const json& j = root["keyframes"];
+        if (!j.is_object()) return error(path, "expected an object with meshes, source_fps and display_fps");
+        const std::size_t errors_before = diagnostics_.size();
+        for (const char* key : {"mesh_a", "mesh_b", "t"}) {
+            if (root.contains(key)) error(key, "not allowed with keyframes (keyframes.meshes and frame choose the keys and t)");
+        }
+        if (root.contains("blend_shapes")) error("blend_shapes", "give either keyframes or blend_shapes, not both");
+        check_keys(j, path, {"meshes", "source_fps", "display_fps", "frame", "end"});
+        KeyframesSpec keyframes;
+        read_keyframe_meshes(j, path, keyframes.meshes);
+        read_rate(j, path, "source_fps", keyframes.source_fps);
+        read_rate(j, path, "display_fps", keyframes.display_fps);
+        int frame = 0;
+        read_int(j, path, "frame", frame, -k_max_frame, k_max_frame);
+        keyframes.frame = frame;
+        read_enum(j, path, "end", keyframes.end, {{"clamp", morph::EndMode::clamp}, {"loop", morph::EndMode::loop}});
+        if (diagnostics_.size() != errors_before) return;
+        spec.keyframes = std::move(keyframes);
+    }
+
+    static constexpr int k_max_frame = 1000000000;  // a billion frames: 193 days at 60 FPS
+
+    void read_keyframe_meshes(const json& j, const std::string& path, std::vector<std::filesystem::path>& meshes) {
+        const std::string at = join(path, "meshes");
+        if (!j.contains("meshes")) return error(path, "meshes is required (at least 2 mesh paths)");
+        const json& list = j["meshes"];
+        if (!list.is_array() || list.size() < 2) return error(at, "expected an array of at least 2 mesh paths");
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            if (!list[i].is_string() || list[i].get<std::string>().empty()) {
+                error(index_path(at, i), "expected a mesh path");
+                continue;
+            }
+            meshes.push_back(resolve(list[i].get<std::string>()));
+        }
+    }
+
+    /// A frame rate: required, 0.001..10000 per second (the range of `mmm sequence`'s flags).
+    void read_rate(const json& j, const std::string& path, const char* key, double& out) {
+        if (!j.contains(key)) return error(path, std::string(key) + " is required (frames per second)");
+        float rate = 0.0f;
+        if (number(j[key], join(path, key), 0.001f, 10000.0f, rate)) out = j[key].get<double>();
+    }
+
     void read_materials(const json& j, std::vector<MaterialOverride>& overrides) {
         if (!j.is_array()) return error("materials", "expected an array of material overrides");
         overrides.clear();
@@ -569,6 +618,7 @@ SceneSpecResult parse_scene_json(std::string_view text, const std::string& file_
     }
     SceneReader reader(text, file_name, base_dir, result.diagnostics);
     reader.read(root, result.spec, ignored_keys);
+    if (result.ok()) resolve_keyframes(result.spec);
     return result;
 }
 

@@ -263,6 +263,9 @@ int cmd_sequence(int argc, char** argv) {
     SceneSpec spec;
     int exit_code = k_exit_ok;
     if (!build_spec(app, flags, spec, exit_code)) return exit_code;
+    if (spec.keyframes.active()) {
+        return usage_error(app, "the scene has keyframes: mmm sequence takes its keys from the command line");
+    }
     spec.mesh_a = args.meshes[0];
     spec.mesh_b = args.meshes[1];
     const std::vector<std::filesystem::path> extra(args.meshes.begin() + 2, args.meshes.end());

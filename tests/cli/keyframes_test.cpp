@@ -1,0 +1,239 @@
+// Keyframe scenes ("keyframes" in a scene file, `mmm render --frame`): which keys and local t a
+// display frame shows at both ends (clamp and loop), that the frame is drawn exactly like the
+// explicit A → B scene, one camera for every frame, and every error message.
+#include <gtest/gtest.h>
+
+#include "demo_assets.hpp"
+#include "run_mmm.hpp"
+#include "scene.hpp"
+
+namespace mmm::test {
+namespace {
+
+using cli::parse_scene_json;
+using cli::SceneSpecResult;
+
+std::string errors(const SceneSpecResult& r) {
+    std::string all;
+    for (const loaders::Diagnostic& d : r.diagnostics) all += loaders::format_diagnostic(d) + "\n";
+    return all;
+}
+
+/// Three keys k0, k1, k2 authored at 10 FPS shown at 60: six display frames per key.
+std::string three_keys(const std::string& end, long frame) {
+    return R"({"keyframes": {"meshes": ["k0.obj", "k1.obj", "k2.obj"], "source_fps": 10, "display_fps": 60, "end": ")" +
+           end + R"(", "frame": )" + std::to_string(frame) + "}}";
+}
+
+struct Expected {
+    const char* end;
+    long frame;
+    const char* a;
+    const char* b;
+    float t;
+};
+
+TEST(KeyframeScene, EachFrameResolvesToItsKeyPairAndLocalT) {
+    const Expected cases[] = {
+        {"clamp", 0, "k0.obj", "k1.obj", 0.0f},
+        {"clamp", 1, "k0.obj", "k1.obj", 1.0f / 6.0f},  // IEEE division: the float nearest 1/6
+        {"clamp", 3, "k0.obj", "k1.obj", 0.5f},
+        {"clamp", 5, "k0.obj", "k1.obj", 5.0f / 6.0f},
+        {"clamp", 6, "k1.obj", "k2.obj", 0.0f},  // exactly key 1, not key 0 at t = 0.99999994
+        {"clamp", 11, "k1.obj", "k2.obj", 5.0f / 6.0f},
+        {"clamp", 12, "k2.obj", "k2.obj", 0.0f},  // the last key, held
+        {"clamp", 1000, "k2.obj", "k2.obj", 0.0f},
+        {"clamp", -4, "k0.obj", "k1.obj", 0.0f},  // before the start: the first key, held
+        {"loop", 12, "k2.obj", "k0.obj", 0.0f},   // after the last key: back towards the first
+        {"loop", 13, "k2.obj", "k0.obj", 1.0f / 6.0f},
+        {"loop", 18, "k0.obj", "k1.obj", 0.0f},   // the second time round
+        {"loop", 27, "k1.obj", "k2.obj", 0.5f},
+        {"loop", -1, "k2.obj", "k0.obj", 5.0f / 6.0f},  // negative frames wrap too
+    };
+    for (const Expected& c : cases) {
+        const SceneSpecResult r = parse_scene_json(three_keys(c.end, c.frame), "s.json", "/scenes");
+        ASSERT_TRUE(r.ok()) << errors(r);
+        const std::string what = std::string(c.end) + " frame " + std::to_string(c.frame);
+        EXPECT_EQ(r.spec.mesh_a, std::filesystem::path("/scenes") / c.a) << what;
+        EXPECT_EQ(r.spec.mesh_b, std::filesystem::path("/scenes") / c.b) << what;
+        EXPECT_EQ(r.spec.t, c.t) << what;
+        EXPECT_FALSE(r.spec.blend.has_value()) << what;  // the dissolve follows the local t
+    }
+}
+
+TEST(KeyframeScene, FrameAndEndDefaultToZeroAndClamp) {
+    const SceneSpecResult r =
+        parse_scene_json(R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 25}})",
+                         "s.json", "/s");
+    ASSERT_TRUE(r.ok()) << errors(r);
+    EXPECT_EQ(r.spec.keyframes.frame, 0);
+    EXPECT_EQ(r.spec.keyframes.end, morph::EndMode::clamp);
+    EXPECT_EQ(r.spec.keyframes.source_fps, 10.0);
+    EXPECT_EQ(r.spec.keyframes.display_fps, 25.0);
+    EXPECT_EQ(r.spec.mesh_a, std::filesystem::path("/s/a.obj"));
+    EXPECT_EQ(r.spec.mesh_b, std::filesystem::path("/s/b.obj"));
+    EXPECT_EQ(r.spec.t, 0.0f);
+}
+
+TEST(KeyframeScene, FractionalRatesKeepTheirDigits) {
+    // 29.97 is kept as the double the JSON gives (not rounded to float), and a fractional rate
+    // goes through sample_keys' double path.
+    const SceneSpecResult r = parse_scene_json(
+        R"({"keyframes": {"meshes": ["a.obj", "b.obj", "c.obj"], "source_fps": 10, "display_fps": 29.97, "frame": 3}})", "s.json", "/");
+    ASSERT_TRUE(r.ok()) << errors(r);
+    EXPECT_EQ(r.spec.keyframes.display_fps, 29.97);
+    const morph::KeySample s = cli::keyframe_sample(r.spec.keyframes);
+    EXPECT_EQ(s.key, 1u);  // key time 30 / 29.97 = 1.001
+    EXPECT_EQ(r.spec.t, s.t);
+    EXPECT_GT(s.t, 0.0f);
+    EXPECT_LT(s.t, 0.002f);
+}
+
+struct BadScene {
+    const char* text;
+    const char* expected;
+};
+
+TEST(KeyframeScene, ErrorsNameTheJsonPathAndWhereItIs) {
+    const BadScene cases[] = {
+        {R"({"keyframes": ["a.obj", "b.obj"]})",
+         "s.json:1:2: error: keyframes: expected an object with meshes, source_fps and display_fps [malformed-statement]\n"},
+        {R"({"keyframes": {"source_fps": 10, "display_fps": 60}})",
+         "s.json:1:2: error: keyframes: meshes is required (at least 2 mesh paths) [malformed-statement]\n"},
+        {R"({"keyframes": {"meshes": ["a.obj"], "source_fps": 10, "display_fps": 60}})",
+         "s.json:1:16: error: keyframes.meshes: expected an array of at least 2 mesh paths [malformed-statement]\n"},
+        {R"({"keyframes": {"meshes": "a.obj", "source_fps": 10, "display_fps": 60}})",
+         "s.json:1:16: error: keyframes.meshes: expected an array of at least 2 mesh paths [malformed-statement]\n"},
+        {R"({"keyframes": {"meshes": ["a.obj", 7, ""], "source_fps": 10, "display_fps": 60}})",
+         "s.json:1:36: error: keyframes.meshes[1]: expected a mesh path [malformed-statement]\n"
+         "s.json:1:39: error: keyframes.meshes[2]: expected a mesh path [malformed-statement]\n"},
+        {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "display_fps": 60}})",
+         "s.json:1:2: error: keyframes: source_fps is required (frames per second) [malformed-statement]\n"},
+        {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10}})",
+         "s.json:1:2: error: keyframes: display_fps is required (frames per second) [malformed-statement]\n"},
+        {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 0, "display_fps": "60"}})",
+         "s.json:1:46: error: keyframes.source_fps: must be between 0.001 and 10000 [malformed-statement]\n"
+         "s.json:1:63: error: keyframes.display_fps: expected a number [malformed-statement]\n"},
+        {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60, "frame": 1.5}})",
+         "s.json:1:83: error: keyframes.frame: expected an integer [malformed-statement]\n"},
+        {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60, "frame": 2000000000}})",
+         "s.json:1:83: error: keyframes.frame: must be between -1000000000 and 1000000000 [malformed-statement]\n"},
+        {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60, "end": "wrap"}})",
+         "s.json:1:83: error: keyframes.end: unknown value 'wrap' (expected clamp, loop) [malformed-statement]\n"},
+        {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60, "fps": 60}})",
+         "s.json:1:83: error: keyframes.fps: unknown key [malformed-statement]\n"},
+        {R"({"mesh_a": "a.obj", "t": 0.5, "keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60}})",
+         "s.json:1:2: error: mesh_a: not allowed with keyframes (keyframes.meshes and frame choose the keys and t) [malformed-statement]\n"
+         "s.json:1:21: error: t: not allowed with keyframes (keyframes.meshes and frame choose the keys and t) [malformed-statement]\n"},
+        {R"({"mesh_b": "b.obj", "keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60}})",
+         "s.json:1:2: error: mesh_b: not allowed with keyframes (keyframes.meshes and frame choose the keys and t) [malformed-statement]\n"},
+        {R"({"blend_shapes": {"targets": ["k.obj"], "weights": [1]},)"
+         R"( "keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60}})",
+         "s.json:1:2: error: blend_shapes: give either keyframes or blend_shapes, not both [malformed-statement]\n"},
+    };
+    for (const BadScene& c : cases) {
+        const SceneSpecResult r = parse_scene_json(c.text, "s.json", "/");
+        EXPECT_FALSE(r.ok()) << c.text;
+        EXPECT_EQ(errors(r), c.expected) << c.text;
+        EXPECT_FALSE(r.spec.keyframes.active()) << c.text;
+    }
+}
+
+/// A folder with the demo's cube.obj and twisted.obj (same layout, different shape).
+class KeyframeRender : public ::testing::Test {
+protected:
+    TempDir dir;
+    void SetUp() override {
+        ASSERT_EQ(cli::write_demo_assets(dir.path()), "");
+        // cube → twisted → cube, 10 → 60 FPS.
+        write_text(dir / "keys.json", R"({"keyframes": {"meshes": ["cube.obj", "twisted.obj", "cube.obj"],
+            "source_fps": 10, "display_fps": 60, "frame": 2}, "size": [48, 40]})");
+    }
+    RunResult mmm(const std::vector<std::string>& args) { return run_mmm(args, dir.path()); }
+    std::string render_hash(std::vector<std::string> args) {
+        for (const char* a : {"-q", "-o", "out.png"}) args.push_back(a);
+        const RunResult r = mmm(args);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_EQ(r.err, "");
+        return pixel_hash(dir / "out.png");
+    }
+};
+
+TEST_F(KeyframeRender, AFrameIsDrawnExactlyLikeTheExplicitPairAtItsLocalT) {
+    // Frame 2 = key 0 → key 1 at t = float(1/3) = 0.3333333432674408 (exact in decimal).
+    write_text(dir / "pair.json", R"({"mesh_a": "cube.obj", "mesh_b": "twisted.obj", "t": 0.3333333432674408,
+        "size": [48, 40]})");
+    const std::string frame2 = render_hash({"render", "--scene", "keys.json"});
+    EXPECT_EQ(frame2, render_hash({"render", "--scene", "pair.json"}));
+    EXPECT_NE(frame2, render_hash({"render", "--scene", "keys.json", "--frame", "3"}));
+}
+
+TEST_F(KeyframeRender, FrameFlagOverridesTheSceneFrame) {
+    // --frame 9 is key 1 → key 2 at t = 0.5: twisted → cube halfway. The keyframe scene frames
+    // the first key (the cube), the explicit pair would frame twisted.obj: one fixed camera.
+    const std::string frame9 =
+        render_hash({"render", "--scene", "keys.json", "--frame", "9", "--eye", "2,1,3", "--target", "0,0,0"});
+    EXPECT_EQ(frame9, render_hash({"render", "twisted.obj", "cube.obj", "--t", "0.5", "--eye", "2,1,3", "--target",
+                                   "0,0,0", "--size", "48x40"}));
+    // Past the end (clamped): the last key alone.
+    EXPECT_EQ(render_hash({"render", "--scene", "keys.json", "--frame", "500", "--eye", "2,1,3"}),
+              render_hash({"render", "cube.obj", "--eye", "2,1,3", "--size", "48x40"}));
+}
+
+TEST_F(KeyframeRender, EveryFrameIsFramedOnTheFirstKey) {
+    // Frame 6 draws twisted.obj (key 1) alone, but with the camera of frame 0 (the cube's sphere).
+    const cli::SceneSpecResult key1 = cli::load_scene_json(dir / "keys.json");
+    ASSERT_TRUE(key1.ok()) << errors(key1);
+    cli::SceneSpec at6 = key1.spec, at0 = key1.spec;
+    at6.keyframes.frame = 6;
+    at0.keyframes.frame = 0;
+    cli::resolve_keyframes(at6);
+    cli::resolve_keyframes(at0);
+    ASSERT_EQ(at6.mesh_a.filename(), "twisted.obj");
+    const cli::SceneAssets a6 = cli::load_assets(at6), a0 = cli::load_assets(at0);
+    ASSERT_TRUE(a6.ok() && a0.ok());
+    EXPECT_EQ(a6.scene.camera.eye, a0.scene.camera.eye);
+    EXPECT_EQ(a6.scene.camera.target, a0.scene.camera.target);
+    EXPECT_EQ(a6.scene.camera.z_near, a0.scene.camera.z_near);
+    EXPECT_EQ(a6.scene.camera.z_far, a0.scene.camera.z_far);
+    // The twisted mesh's own framing would be another camera.
+    cli::SceneSpec alone;
+    alone.mesh_a = at6.mesh_a;
+    EXPECT_NE(cli::load_assets(alone).scene.camera.eye, a0.scene.camera.eye);
+}
+
+TEST_F(KeyframeRender, MismatchedKeyIsRefused) {
+    write_text(dir / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    write_text(dir / "bad.json", R"({"keyframes": {"meshes": ["cube.obj", "tri.obj"], "source_fps": 10,
+        "display_fps": 60, "frame": 1}})");
+    const RunResult r = mmm({"render", "--scene", "bad.json", "-o", "x.png"});
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err, loader_stderr("tri.obj", dir.path()) +
+                         "tri.obj: error: cannot morph: cube.obj has 24 vertices, tri.obj has 3 [malformed-statement]\n");
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+}
+
+TEST_F(KeyframeRender, FlagsThatWouldSayTheKeysTwiceAreUsageErrors) {
+    const std::pair<std::vector<std::string>, std::string> cases[] = {
+        {{"render", "--scene", "keys.json", "--t", "0.5", "-o", "x.png"},
+         "mmm render: error: --t: the scene has keyframes; pick the frame with --frame"},
+        {{"render", "cube.obj", "--frame", "2", "-o", "x.png"}, "mmm render: error: --frame: needs a --scene with keyframes"},
+        {{"render", "--scene", "keys.json", "--frame", "1.5", "-o", "x.png"},
+         "mmm render: error: --frame: expected a whole number from -1000000000 to 1000000000, got '1.5'"},
+        {{"render", "--scene", "keys.json", "cube.obj", "-o", "x.png"},
+         "mmm render: error: the scene has keyframes: its meshes are keyframes.meshes, give no A.obj or B.obj"},
+        {{"sequence", "cube.obj", "twisted.obj", "--scene", "keys.json", "-o", "seq"},
+         "mmm sequence: error: the scene has keyframes: mmm sequence takes its keys from the command line"},
+    };
+    for (const auto& [args, first_line] : cases) {
+        const RunResult r = mmm(args);
+        EXPECT_EQ(r.exit_code, 2) << first_line;
+        EXPECT_EQ(r.out, "");
+        EXPECT_EQ(r.err, first_line + "\nrun '" + first_line.substr(0, first_line.find(':')) + " --help' for usage\n");
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
+}
+
+}  // namespace
+}  // namespace mmm::test
