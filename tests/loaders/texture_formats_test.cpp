@@ -1,5 +1,5 @@
 // Every texture format of issue 3, read through loaders::read_image and checked texel for texel:
-// Softimage PIC (uncompressed, pure and mixed run length, long counts, no alpha), TGA (raw and
+// Softimage PIC (uncompressed, pure and mixed run length, long counts, no alpha, 16 bit), TGA (raw and
 // RLE, bottom-up and top-down, 24 and 32 bit), BMP (24 bit both row orders, 32 bit), PNG (8 and
 // 16 bit RGBA, grey, grey + alpha), JPEG and half-float EXR. The files are in tests/data/textures,
 // written by make_textures.py there; all but the JPEG hold the same 15 x 8 "marker" image, which
@@ -161,19 +161,29 @@ TEST(TextureFormats, Bmp24BothRowOrdersAnd32BitWithAlpha) {
     expect_marker(read_checked("marker_32.bmp", 4, "bmp"), "marker_32.bmp", true);
 }
 
-TEST(TextureFormats, Png16BitIsVOver65535WithTheLowByteKept) {
-    const Image image = read_checked("marker_rgba16.png", 4, "png");
-    ASSERT_EQ(image.width, k_width);
-    ASSERT_EQ(image.height, k_height);
+/// make_textures.py's marker16: the 8-bit marker in the high byte, a low byte of its own per
+/// texel and channel; every value must read as v / 65535 exactly.
+void expect_marker16(const Image& image, const std::string& name) {
+    ASSERT_EQ(image.width, k_width) << name;
+    ASSERT_EQ(image.height, k_height) << name;
     for (int y = 0; y < k_height; ++y)
         for (int x = 0; x < k_width; ++x) {
             const Rgba m = marker(x, y);
             const int high[4] = {m.r, m.g, m.b, m.a};
             for (int c = 0; c < 4; ++c) {
-                const int v = high[c] * 256 + (x * 16 + y * 2 + c) % 256;  // make_textures.py's marker16
-                ASSERT_EQ(texel(image, x, y)[c], float(v) / 65535.0f) << x << ", " << y << " channel " << c;
+                const int v = high[c] * 256 + (x * 16 + y * 2 + c) % 256;
+                ASSERT_EQ(texel(image, x, y)[c], float(v) / 65535.0f) << name << " " << x << ", " << y << " channel " << c;
             }
         }
+}
+
+TEST(TextureFormats, Png16BitIsVOver65535WithTheLowByteKept) {
+    expect_marker16(read_checked("marker_rgba16.png", 4, "png"), "marker_rgba16.png");
+}
+
+TEST(TextureFormats, SoftimagePic16BitIsVOver65535BigEndian) {
+    for (const char* name : {"marker16_uncompressed.pic", "marker16_mixed_rle.pic"})
+        expect_marker16(read_checked(name, 4, "softimage"), name);
 }
 
 TEST(TextureFormats, GreyPngsExpandToRgbWithTheirOwnAlpha) {

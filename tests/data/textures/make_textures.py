@@ -86,19 +86,19 @@ def pic_runs(values):
     return runs
 
 
-def pic_pure_run_length(values):
+def pic_pure_run_length(values, enc):
     out = bytearray()
     for v, n in pic_runs(values):
         while n > 0:
             k = min(n, 255)
-            out += bytes([k]) + bytes(v)
+            out += bytes([k]) + enc(v)
             n -= k
     return out
 
 
-def pic_mixed_run_length(values):
+def pic_mixed_run_length(values, enc):
     """Runs of 2 or more become run packets (short up to 128, long above); single pixels are
-    gathered into literal packets of up to 128."""
+    gathered into literal packets of up to 128. `enc(pixel)` gives a pixel's bytes."""
     out = bytearray()
     literal = []
 
@@ -106,7 +106,7 @@ def pic_mixed_run_length(values):
         while literal:
             chunk = literal[:128]
             del literal[:128]
-            out.extend(bytes([len(chunk) - 1]) + b"".join(bytes(v) for v in chunk))
+            out.extend(bytes([len(chunk) - 1]) + b"".join(enc(v) for v in chunk))
 
     for v, n in pic_runs(values):
         if n == 1:
@@ -114,26 +114,31 @@ def pic_mixed_run_length(values):
             continue
         flush()
         if n <= 128:
-            out += bytes([127 + n]) + bytes(v)
+            out += bytes([127 + n]) + enc(v)
         else:
             assert n <= 0xFFFF
-            out += bytes([128]) + struct.pack(">H", n) + bytes(v)
+            out += bytes([128]) + struct.pack(">H", n) + enc(v)
     flush()
     return out
 
 
-def pic(width, height, pixel, encoding, comment=b"mmm test texture", alpha=True):
-    """A PIC file with an RGB packet and (if `alpha`) an A packet, both in `encoding`."""
+def pic(width, height, pixel, encoding, comment=b"mmm test texture", alpha=True, bits=8):
+    """A PIC file with an RGB packet and (if `alpha`) an A packet, both in `encoding`, with
+    `bits` (8 or 16, big-endian) per channel."""
     header = struct.pack(">If80s4sHHfHH", PIC_MAGIC, 3.71, comment, b"PICT", width, height, 1.0, 3, 0)
     packets = [(RED | GREEN | BLUE, (0, 1, 2))] + ([(ALPHA, (3,))] if alpha else [])
     data = bytearray(header)
-    for i, (bits, _) in enumerate(packets):
-        data += struct.pack("BBBB", 1 if i + 1 < len(packets) else 0, 8, encoding, bits)
-    encode = {UNCOMPRESSED: lambda vs: b"".join(bytes(v) for v in vs),
+    for i, (channel_bits, _) in enumerate(packets):
+        data += struct.pack("BBBB", 1 if i + 1 < len(packets) else 0, bits, encoding, channel_bits)
+
+    def enc(v):
+        return struct.pack((">%dB" if bits == 8 else ">%dH") % len(v), *v)
+
+    encode = {UNCOMPRESSED: lambda vs, enc: b"".join(enc(v) for v in vs),
               PURE_RUN_LENGTH: pic_pure_run_length, MIXED_RUN_LENGTH: pic_mixed_run_length}[encoding]
     for row in rows(width, height, pixel):  # first scanline = top row
         for _, channels in packets:
-            data += encode([tuple(p[c] for c in channels) for p in row])
+            data += encode([tuple(p[c] for c in channels) for p in row], enc)
     return bytes(data)
 
 
@@ -254,6 +259,8 @@ def main():
     save("marker_pure_rle.pic", pic(W, H, marker, PURE_RUN_LENGTH))
     save("marker_rgb_mixed_rle.pic", pic(W, H, marker, MIXED_RUN_LENGTH, alpha=False))
     save("long_run.pic", pic(300, 2, long_run, MIXED_RUN_LENGTH))
+    save("marker16_uncompressed.pic", pic(W, H, marker16, UNCOMPRESSED, bits=16))
+    save("marker16_mixed_rle.pic", pic(W, H, marker16, MIXED_RUN_LENGTH, bits=16))
     save("marker.png", png(W, H, marker, 8, 6))
     save("marker_rgba16.png", png(W, H, marker16, 16, 6))
     # gAMA 1/2.2 and sRGB chunks: a reader that converted colour spaces would change the values.
