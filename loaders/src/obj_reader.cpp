@@ -15,11 +15,14 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <unordered_map>
 
 #include "file_io.hpp"
 #include "mesh_build.hpp"
 #include "mmm/loaders/obj.hpp"
+#include "obj_chunk.hpp"
 #include "polygon.hpp"
 #include "text_scan.hpp"
 
@@ -63,7 +66,110 @@ public:
         if (has_errors(result_.diagnostics)) finish_failed();  // an error in a material library
     }
 
+    /// The chunked parse (obj_chunk.hpp) on `threads` threads. False, with `result_` to be
+    /// discarded, when the one-thread parser must do the file instead (a chunk met something the
+    /// scan does not handle, or the replay met an error).
+    bool run_chunked(std::size_t threads) {
+        if (!detail::check_text(text_, sink_)) return false;
+        std::vector<detail::ObjChunk> chunks;
+        for (std::string_view piece : detail::split_at_lines(text_, threads)) {
+            chunks.emplace_back();
+            chunks.back().text = piece;
+        }
+        scan_in_parallel(chunks);
+        detail::StatementCounts counts;
+        for (const detail::ObjChunk& chunk : chunks) {
+            if (!chunk.ok) return false;
+            counts.v += chunk.positions.size();
+            counts.vt += chunk.texcoords.size();
+            counts.vn += chunk.normals.size();
+            counts.f += chunk.faces;
+        }
+        builder_.reserve(counts);
+        result_.mesh.indices.reserve(3 * counts.f);
+        result_.mesh.triangle_material.reserve(counts.f);
+        int first_line = 1;
+        for (const detail::ObjChunk& chunk : chunks) {
+            if (!replay(chunk, first_line)) return false;
+            first_line += chunk.lines;
+        }
+        if (sink_.failed()) return false;
+        finish();
+        if (has_errors(result_.diagnostics)) finish_failed();  // an error in a material library
+        return true;
+    }
+
 private:
+    /// Chunk 0 on this thread, the others on their own (or here too when no thread can start).
+    static void scan_in_parallel(std::vector<detail::ObjChunk>& chunks) {
+        std::vector<std::jthread> workers;
+        for (std::size_t i = 1; i < chunks.size(); ++i) {
+            try {
+                workers.emplace_back([&chunks, i] { detail::scan_chunk(chunks[i]); });
+            } catch (const std::system_error&) {
+                detail::scan_chunk(chunks[i]);
+            }
+        }
+        if (!chunks.empty()) detail::scan_chunk(chunks[0]);
+    }  // the jthreads join here
+
+    /// Feeds one scanned chunk, whose first line is `first_line` of the file, through the same
+    /// order-dependent steps as the one-thread parser. False on the first problem.
+    bool replay(const detail::ObjChunk& chunk, int first_line) {
+        detail::RawMesh& raw = mesh();
+        raw.positions_raw.insert(raw.positions_raw.end(), chunk.positions.begin(), chunk.positions.end());
+        raw.texcoords_raw.insert(raw.texcoords_raw.end(), chunk.texcoords.begin(), chunk.texcoords.end());
+        raw.normals_raw.insert(raw.normals_raw.end(), chunk.normals.begin(), chunk.normals.end());
+        Mesh& out = result_.mesh;
+        const std::vector<std::int32_t>& ops = chunk.ops;
+        for (std::size_t i = 0; i < ops.size();) {
+            switch (ops[i]) {
+                case detail::op_positions: out.position_count += static_cast<std::size_t>(ops[i + 1]); i += 2; break;
+                case detail::op_texcoords: out.texcoord_count += static_cast<std::size_t>(ops[i + 1]); i += 2; break;
+                case detail::op_normals: out.normal_count += static_cast<std::size_t>(ops[i + 1]); i += 2; break;
+                case detail::op_face: {
+                    const Location at{first_line + ops[i + 1] - 1, ops[i + 2]};
+                    const auto corners = static_cast<std::size_t>(ops[i + 3]);
+                    if (!resolve_raw_corners(&ops[i + 4], corners)) return false;
+                    add_face(at);
+                    i += 4 + 3 * corners;
+                    break;
+                }
+                default: {  // op_statement
+                    cursor_ = detail::LineCursor(chunk.text.substr(static_cast<std::size_t>(ops[i + 2])),
+                                                 first_line + ops[i + 1] - 1);
+                    std::string_view line;
+                    cursor_.next(line);
+                    parse_line(line);
+                    if (sink_.failed()) return false;
+                    i += 3;
+                }
+            }
+        }
+        return true;
+    }
+
+    /// polygon_corners_ = the raw (v, vt, vn) triples resolved against the counts so far; false
+    /// when one is out of range (the one-thread parser then reports it).
+    bool resolve_raw_corners(const std::int32_t* raw, std::size_t corners) {
+        const Mesh& out = result_.mesh;
+        const auto resolve = [](std::int32_t value, std::size_t count, std::int32_t& index) {
+            if (value == 0) return true;  // absent
+            const std::int64_t resolved = value > 0 ? std::int64_t{value} - 1 : static_cast<std::int64_t>(count) + value;
+            index = static_cast<std::int32_t>(resolved);
+            return resolved >= 0 && resolved < static_cast<std::int64_t>(count);
+        };
+        polygon_corners_.clear();
+        for (std::size_t c = 0; c < corners; ++c, raw += 3) {
+            CornerRef corner;
+            if (!resolve(raw[0], out.position_count, corner.v) || !resolve(raw[1], out.texcoord_count, corner.vt) ||
+                !resolve(raw[2], out.normal_count, corner.vn))
+                return false;
+            polygon_corners_.push_back(corner);
+        }
+        return true;
+    }
+
     /// A quick scan of the line starts, so the big arrays are allocated once instead of grown
     /// by doubling (which copies them and touches twice the memory).
     void reserve_memory() {
@@ -83,7 +189,7 @@ private:
         }
         builder_.reserve(counts);
         result_.mesh.indices.reserve(3 * counts.f);
-        triangle_material_names_.reserve(counts.f);
+        result_.mesh.triangle_material.reserve(counts.f);
     }
 
     // ---- statements -----------------------------------------------------------------------
@@ -159,15 +265,20 @@ private:
                         "a face needs at least 3 vertices, this one has " + std::to_string(polygon_corners_.size()));
             return;
         }
+        add_face(where(keyword.data()));
+    }
+
+    /// The face of polygon_corners_ (resolved, at least 3), whose keyword is at `at`.
+    void add_face(Location at) {
         ++face_count_;
         const std::uint32_t smooth =
             faceted_ ? (k_faceted_bit | static_cast<std::uint32_t>(face_count_ & 0x7fffffffu)) : smoothing_group_;
         polygon_.clear();
         for (const CornerRef& corner : polygon_corners_) {
-            note_face_form(corner, keyword);
+            note_face_form(corner, at);
             polygon_.push_back(builder_.unify(UnifiedKey{corner.v, corner.vt, corner.vn, smooth}));
         }
-        emit_polygon(keyword);
+        emit_polygon(at);
     }
 
     void parse_group(FieldCursor& fields) {
@@ -346,15 +457,15 @@ private:
         return true;
     }
 
-    void emit_polygon(std::string_view keyword) {
+    void emit_polygon(Location at) {
         if (polygon_.size() > 3) {
             polygon_points_.clear();
             for (const CornerRef& corner : polygon_corners_)
                 polygon_points_.push_back(mesh().positions_raw[static_cast<std::size_t>(corner.v)]);
-            triangulated_.note(where(keyword.data()));
+            triangulated_.note(at);
             local_triangles_.clear();
             if (!detail::triangulate_polygon(polygon_points_, scratch_, local_triangles_))
-                degenerate_.note(where(keyword.data()));
+                degenerate_.note(at);
             for (std::size_t i = 0; i < local_triangles_.size(); i += 3)
                 emit_triangle(polygon_[local_triangles_[i]], polygon_[local_triangles_[i + 1]],
                               polygon_[local_triangles_[i + 2]]);
@@ -369,7 +480,7 @@ private:
         out.indices.push_back(a);
         out.indices.push_back(b);
         out.indices.push_back(c);
-        triangle_material_names_.push_back(current_material_);
+        out.triangle_material.push_back(current_material_);  // a used_materials_ index until the end
         ++out.groups.back().triangle_count;
     }
 
@@ -392,14 +503,14 @@ private:
         else if (!raw.colors_raw.empty()) raw.colors_raw.emplace_back(1.0f);
     }
 
-    void note_face_form(const CornerRef& corner, std::string_view keyword) {
+    void note_face_form(const CornerRef& corner, Location at) {
         const bool has_vt = corner.vt != k_absent, has_vn = corner.vn != k_absent;
         if (!form_known_) {
             first_has_vt_ = has_vt;
             first_has_vn_ = has_vn;
             form_known_ = true;
         } else if (has_vt != first_has_vt_ || has_vn != first_has_vn_) {
-            mixed_forms_.note(where(keyword.data()));
+            mixed_forms_.note(at);
         }
     }
 
@@ -454,7 +565,6 @@ private:
     std::int32_t current_material_ = -1;  // index into used_materials_
     std::vector<UsedMaterial> used_materials_;
     std::unordered_map<std::string, std::int32_t> material_ids_;
-    std::vector<std::int32_t> triangle_material_names_;
     std::vector<std::string> loaded_mtl_files_;
 
     OnceWarning triangulated_, degenerate_, vertex_w_, colors_partial_, mixed_forms_;
@@ -543,11 +653,8 @@ void ObjParser::resolve_materials() {
                           "material " + detail::quote(used_materials_[i].name) +
                               " is not defined by any material library; default material used");
     }
-    out.triangle_material.resize(triangle_material_names_.size());
-    for (std::size_t t = 0; t < triangle_material_names_.size(); ++t) {
-        const std::int32_t name = triangle_material_names_[t];
-        out.triangle_material[t] = name < 0 ? -1 : material_of_name[static_cast<std::size_t>(name)];
-    }
+    for (std::int32_t& material : out.triangle_material)  // used_materials_ index -> material
+        material = material < 0 ? -1 : material_of_name[static_cast<std::size_t>(material)];
 }
 
 void ObjParser::report_once_warnings() {
@@ -576,11 +683,162 @@ void ObjParser::report_once_warnings() {
 
 }  // namespace
 
-ObjResult parse_obj(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
-                    const ObjOptions& options) {
+namespace detail {
+
+namespace {
+
+/// `[-]digits` with 1 to 9 digits and not 0, the plain form of a face index.
+bool scan_raw_index(const char*& p, const char* end, std::int32_t& out) {
+    const bool negative = p != end && *p == '-';
+    if (negative) ++p;
+    const char* digits = p;
+    std::int32_t value = 0;
+    for (; p != end && static_cast<unsigned>(*p - '0') <= 9; ++p) {
+        if (p - digits == 9) return false;
+        value = value * 10 + (*p - '0');
+    }
+    if (p == digits || value == 0) return false;
+    out = negative ? -value : value;
+    return true;
+}
+
+/// The corners of an `f` line after its keyword: v, v/t, v//n or v/t/n fields, at least 3.
+bool scan_face(const char* p, const char* end, int line, int column, ObjChunk& chunk) {
+    std::vector<std::int32_t>& ops = chunk.ops;
+    const std::size_t header = ops.size();
+    ops.insert(ops.end(), {op_face, line, column, 0});
+    std::int32_t corners = 0;
+    for (;;) {
+        while (p != end && is_blank(*p)) ++p;
+        if (p == end || *p == '#') break;
+        std::int32_t v = 0, vt = 0, vn = 0;
+        if (!scan_raw_index(p, end, v)) return false;
+        if (p != end && *p == '/') {
+            ++p;
+            if (p == end || *p != '/') {
+                if (!scan_raw_index(p, end, vt)) return false;
+                if (p != end && *p == '/' && !scan_raw_index(++p, end, vn)) return false;
+            } else if (!scan_raw_index(++p, end, vn)) {
+                return false;
+            }
+        }
+        if (p != end && !is_blank(*p)) return false;
+        ops.insert(ops.end(), {v, vt, vn});
+        ++corners;
+    }
+    ops[header + 3] = corners;
+    ++chunk.faces;
+    return corners >= 3;
+}
+
+/// Reads the floats after a v / vt / vn keyword; false unless there are between `least` and
+/// `most` and all are plain finite numbers (the one-thread parser's read_floats, minus errors).
+bool scan_floats(const char* p, const char* end, int least, int most, float* out) {
+    FieldCursor fields(std::string_view(p, static_cast<std::size_t>(end - p)));
+    std::string_view field;
+    NumberStatus status;
+    int n = 0;
+    while (fields.next_float(field, out[n < most ? n : 0], status)) {
+        if (status != NumberStatus::ok || ++n > most) return false;
+    }
+    return n >= least;
+}
+
+/// Adds one line of kind `op` to the run at the end of the stream, or starts a run.
+void add_to_run(std::vector<std::int32_t>& ops, std::int32_t op, std::size_t& run_at) {
+    if (run_at != std::size_t(-1) && ops[run_at] == op && run_at + 2 == ops.size()) {
+        ++ops[run_at + 1];
+        return;
+    }
+    run_at = ops.size();
+    ops.insert(ops.end(), {op, 1});
+}
+
+bool scan_line(const char* begin, const char* end, int line, std::size_t& run_at, ObjChunk& chunk) {
+    const char* p = begin;
+    while (p != end && is_blank(*p)) ++p;
+    if (p == end || *p == '#') return true;  // blank or comment
+    const char* keyword = p;
+    while (p != end && !is_blank(*p)) ++p;
+    const std::string_view word(keyword, static_cast<std::size_t>(p - keyword));
+    float x[3] = {0.0f, 0.0f, 0.0f};
+    if (word == "v") {
+        if (!scan_floats(p, end, 3, 3, x)) return false;
+        chunk.positions.emplace_back(x[0], x[1], x[2]);
+        add_to_run(chunk.ops, op_positions, run_at);
+        return true;
+    }
+    if (word == "vt") {
+        if (!scan_floats(p, end, 1, 3, x)) return false;
+        chunk.texcoords.emplace_back(x[0], x[1]);
+        add_to_run(chunk.ops, op_texcoords, run_at);
+        return true;
+    }
+    if (word == "vn") {
+        if (!scan_floats(p, end, 3, 3, x)) return false;
+        chunk.normals.emplace_back(x[0], x[1], x[2]);
+        add_to_run(chunk.ops, op_normals, run_at);
+        return true;
+    }
+    if (word == "f") return scan_face(p, end, line, static_cast<int>(keyword - begin) + 1, chunk);
+    if (word == "g" || word == "o" || word == "s" || word == "usemtl" || word == "mtllib") {
+        chunk.ops.insert(chunk.ops.end(), {op_statement, line, static_cast<std::int32_t>(begin - chunk.text.data())});
+        return true;
+    }
+    return false;  // fo, l, p, curves, unknown statements: the one-thread parser reports them
+}
+
+}  // namespace
+
+void scan_chunk(ObjChunk& chunk) {
+    // Offsets are int32 in the stream; the chunk must fit (a 4 GiB file needs 3 chunks).
+    if (chunk.text.size() >= std::size_t{0x7fffffff}) {
+        chunk.ok = false;
+        return;
+    }
+    const char* p = chunk.text.data();
+    const char* const end = p + chunk.text.size();
+    std::size_t run_at = std::size_t(-1);
+    while (p != end) {
+        const void* newline = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+        const char* line_end = newline != nullptr ? static_cast<const char*>(newline) : end;
+        const char* next = newline != nullptr ? line_end + 1 : end;
+        if (line_end != p && line_end[-1] == '\r') --line_end;
+        ++chunk.lines;
+        // A continued line (even a comment, which is never continued) is left to the one-thread parser.
+        if ((line_end != p && line_end[-1] == '\\') || !scan_line(p, line_end, chunk.lines, run_at, chunk)) {
+            chunk.ok = false;
+            return;
+        }
+        p = next;
+    }
+}
+
+ObjResult parse_obj_chunked(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
+                            const ObjOptions& options, std::size_t min_chunked_bytes, ParseStats* stats) {
+    std::size_t threads = 1;
+    if (options.threads > 1) threads = static_cast<std::size_t>(options.threads);
+    if (options.threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    threads = std::min<std::size_t>(threads, 256);
+    if (stats != nullptr) stats->chunked = false;
+    if (threads > 1 && text.size() >= min_chunked_bytes) {
+        ObjResult result;
+        if (ObjParser(text, file_name, base_dir, options, result).run_chunked(threads)) {
+            if (stats != nullptr) stats->chunked = true;
+            return result;
+        }
+    }
     ObjResult result;
     ObjParser(text, file_name, base_dir, options, result).run();
     return result;
+}
+
+}  // namespace detail
+
+ObjResult parse_obj(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
+                    const ObjOptions& options) {
+    constexpr std::size_t k_min_chunked_bytes = std::size_t{1} << 20;  // below, threads cost more than they save
+    return detail::parse_obj_chunked(text, file_name, base_dir, options, k_min_chunked_bytes);
 }
 
 ObjResult read_obj(const std::filesystem::path& path, const ObjOptions& options) {

@@ -116,6 +116,13 @@ Location LineCursor::locate(const char* p) const {
 bool FieldCursor::next_float(std::string_view& field, float& value, NumberStatus& status) {
     skip_blanks();
     if (p_ == end_ || *p_ == '#') return false;
+    // Fastest path: a short decimal, one correctly rounded float operation.
+    if (const char* stop = nullptr; parse_float_fast(p_, end_, stop, value)) {
+        field = std::string_view(p_, static_cast<std::size_t>(stop - p_));
+        p_ = stop;
+        status = NumberStatus::ok;
+        return true;
+    }
     // Fast path: a plain number ending at a blank or the line end, parsed in place.
     if (*p_ != '+') {
         const auto [stop, error] = std::from_chars(p_, end_, value, std::chars_format::general);
@@ -151,6 +158,7 @@ NumberStatus parse_float(std::string_view field, float& out) {
         ++p;
         if (p == end || *p == '-' || *p == '+') return NumberStatus::malformed;
     }
+    if (const char* stop = nullptr; parse_float_fast(p, end, stop, out) && stop == end) return NumberStatus::ok;
     const auto [stop, error] = std::from_chars(p, end, out, std::chars_format::general);
     if (error == std::errc::invalid_argument || stop != end) return NumberStatus::malformed;
     if (error == std::errc::result_out_of_range) {

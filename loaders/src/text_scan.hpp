@@ -73,6 +73,8 @@ struct OnceWarning {
 class LineCursor {
 public:
     explicit LineCursor(std::string_view text) : rest_(text) {}
+    /// A cursor over text that starts at physical line `first_line` of its file.
+    LineCursor(std::string_view text, int first_line) : rest_(text), next_line_(first_line) {}
 
     /// The next logical line without its terminator, or false at the end of the text.
     bool next(std::string_view& line);
@@ -133,6 +135,58 @@ private:
     const char* p_;
     const char* end_;
 };
+
+/// Clinger's fast path, done in float: parses `[-]digits[.digits][(e|E)[+-]digits]` at `p` when
+/// the decimal significand (all digits, leading zeros ignored) is below 2^24 and the decimal
+/// exponent e (after moving the point behind the last digit) satisfies |e| <= 10. Then
+/// float(significand) is exact, 10^|e| is exact in float (5^10 < 2^24), and one IEEE float
+/// multiply or divide gives the correctly rounded result, the very float std::from_chars returns.
+/// (Going through double and then float would round twice and could differ.) The number must end
+/// at a blank or `end`. Returns false, touching nothing, for anything else (a leading '+', more
+/// digits, larger exponents, nan, malformed text): the caller then takes the general path.
+inline bool parse_float_fast(const char* p, const char* end, const char*& stop, float& out) {
+    constexpr std::uint32_t k_exact_limit = std::uint32_t{1} << 24;
+    static constexpr float k_pow10[11] = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f, 1e10f};
+    const bool negative = p != end && *p == '-';
+    p += negative ? 1 : 0;
+    std::uint32_t significand = 0;
+    int exponent = 0;
+    const char* digits = p;
+    for (; p != end && static_cast<unsigned>(*p - '0') <= 9; ++p) {
+        significand = significand * 10 + static_cast<std::uint32_t>(*p - '0');
+        if (significand >= k_exact_limit) return false;
+    }
+    bool any_digit = p != digits;
+    if (p != end && *p == '.') {
+        const char* fraction = ++p;
+        for (; p != end && static_cast<unsigned>(*p - '0') <= 9; ++p) {
+            significand = significand * 10 + static_cast<std::uint32_t>(*p - '0');
+            if (significand >= k_exact_limit) return false;
+            --exponent;
+        }
+        any_digit = any_digit || p != fraction;
+    }
+    if (!any_digit) return false;
+    if (p != end && (*p == 'e' || *p == 'E')) {
+        ++p;
+        const bool exponent_negative = p != end && *p == '-';
+        if (p != end && (*p == '-' || *p == '+')) ++p;
+        const char* exponent_digits = p;
+        int written = 0;
+        for (; p != end && static_cast<unsigned>(*p - '0') <= 9; ++p) {
+            written = written * 10 + (*p - '0');
+            if (written > 100) return false;
+        }
+        if (p == exponent_digits) return false;
+        exponent += exponent_negative ? -written : written;
+    }
+    if ((p != end && !is_blank(*p)) || exponent < -10 || exponent > 10) return false;
+    float value = static_cast<float>(significand);  // exact: below 2^24
+    value = exponent < 0 ? value / k_pow10[-exponent] : value * k_pow10[exponent];
+    out = negative ? -value : value;
+    stop = p;
+    return true;
+}
 
 /// Parses a whole field as a float, correctly rounded (std::from_chars, which libstdc++ 12
 /// implements exactly). Accepts a leading '+', ".5", "1e-010", "-0". Values too small for a

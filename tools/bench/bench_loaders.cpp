@@ -74,10 +74,11 @@ const std::string& real_obj() {
     return text;
 }
 
-void run_mmm(benchmark::State& state, const std::string& text, bool generate_normals) {
+void run_mmm(benchmark::State& state, const std::string& text, bool generate_normals, int threads = 1) {
     if (text.empty()) return state.SkipWithError(("cannot read " + real_obj_path()).c_str());
     mmm::loaders::ObjOptions options;
     options.generate_normals = generate_normals;
+    options.threads = threads;
     std::size_t triangles = 0;
     for (auto _ : state) {
         const mmm::loaders::ObjResult result = mmm::loaders::parse_obj(text, "bench.obj", {}, options);
@@ -95,6 +96,12 @@ void BM_mmm_real_no_normal_generation(benchmark::State& state) { run_mmm(state, 
 BENCHMARK(BM_mmm_grid)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_mmm_real)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_mmm_real_no_normal_generation)->Unit(benchmark::kMillisecond);
+
+// Two threads: wall-clock time (CPU time would add up both threads' work).
+void BM_mmm_grid_2_threads(benchmark::State& state) { run_mmm(state, grid_obj(), true, 2); }
+void BM_mmm_real_2_threads(benchmark::State& state) { run_mmm(state, real_obj(), true, 2); }
+BENCHMARK(BM_mmm_grid_2_threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_mmm_real_2_threads)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 #ifdef MMM_HAVE_TINYOBJLOADER
 void run_tinyobj(benchmark::State& state, const std::string& text) {

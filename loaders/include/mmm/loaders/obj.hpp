@@ -105,6 +105,9 @@ struct Mesh {
 struct ObjOptions {
     bool load_materials = true;   ///< read mtllib files
     bool generate_normals = true; ///< when the file has none: area-weighted, per smoothing group
+    /// Threads that scan the text (0 = all cores). Files under 1 MiB use one. The result,
+    /// diagnostics included, never depends on it.
+    int threads = 1;
     /// Refuse files larger than this many bytes (never allocate in proportion to a number read
     /// from the file; the file size itself is the only bound).
     std::uint64_t max_file_bytes = std::uint64_t{1} << 32;
