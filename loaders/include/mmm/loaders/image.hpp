@@ -1,11 +1,13 @@
 #pragma once
-// Image file I/O, the one place that talks to OpenImageIO/OpenEXR.
+// Image file I/O, the one place that talks to OpenImageIO/OpenEXR (Softimage PIC excepted: mmm
+// decodes it itself, see src/softimage_pic.hpp).
 //
 // Conventions (OpenGL 1.x semantics): 8-bit values become v / 255 exactly as stored (16-bit:
 // v / 65535), with no colour-space conversion and alpha never premultiplied; float formats (EXR)
-// are kept as stored. Row 0 of `Image` is the *top* row of the file (OpenImageIO turns bottom-up
-// formats such as TGA and BMP around; JPEG EXIF orientation is not applied). Channels are expanded
-// to RGBA (grey → RGB, alpha 1 when absent). Images over 2^28 pixels are refused (`too_large`).
+// are kept as stored. Row 0 of `Image` is the *top* row of the picture (bottom-up TGA and BMP are
+// turned around, PIC stores the top row first; JPEG EXIF orientation is not applied); OBJ's
+// v = 0 is the bottom row, so the sampler flips v. Channels are expanded to RGBA (grey → RGB,
+// alpha 1 when absent). Images over 2^28 pixels are refused (`too_large`).
 #include <cstdint>
 #include <filesystem>
 #include <string>
