@@ -15,7 +15,9 @@ void MeshBuilder::reserve(const StatementCounts& counts) {
     if (key_by_texcoord_) texcoord_heads_.reserve(counts.vt);
     else heads_.reserve(counts.v);
     // At least one vertex per position, usually a little more (seams): a guess, not a bound.
-    keys_.reserve(std::max({counts.v, counts.vt, counts.vn}));
+    const std::size_t vertices = std::max({counts.v, counts.vt, counts.vn});
+    keys_.reserve(vertices);
+    next_.reserve(vertices);
 }
 
 namespace {

@@ -40,26 +40,28 @@ public:
     /// The unified vertex of `key`, created (numbered next) on first sight.
     ///
     /// Each `v` (or each `vt`, in files with more texcoords than positions, where a texcoord is
-    /// usually used by one vertex only) owns an 8-byte head entry naming its first vertex, whose
-    /// key is then compared: in a file written in order that vertex was made a few faces ago, so
-    /// both loads hit the cache. The other vertices of that entry (UV or normal seams, typically
-    /// 1-8) hang off it in a short list of chain nodes, allocated only for them. The numbering
-    /// does not depend on which attribute keys the table.
+    /// usually used by one vertex only) owns a 16-byte head entry holding the rest of its first
+    /// vertex's key inline (the index that selects the entry is not repeated), so the common case
+    /// costs one memory access even when faces visit the table in random order (texture atlases).
+    /// The other vertices of that entry hang off it in a short list (UV or normal seams,
+    /// typically 1-8). The numbering does not depend on which attribute keys the table.
     std::uint32_t unify(UnifiedKey key) {
         if (key.vn >= 0) key.smooth = 0;
-        Head& head = head_of(key);
+        std::int32_t other = 0;
+        Head& head = head_of(key, other);
         if (head.first_plus_1 != 0) {
+            if (head.other == other && head.vn == key.vn && head.smooth == key.smooth) return head.first_plus_1 - 1;
             const std::uint32_t first = head.first_plus_1 - 1;
-            if (same(keys_[first], key)) return first;
-            for (std::uint32_t c = head.chain_plus_1; c != 0; c = chain_[c - 1].next_plus_1)
-                if (same(keys_[chain_[c - 1].vertex], key)) return chain_[c - 1].vertex;
+            for (std::int32_t u = next_[first]; u >= 0; u = next_[static_cast<std::size_t>(u)])
+                if (same(keys_[static_cast<std::size_t>(u)], key)) return static_cast<std::uint32_t>(u);
             const std::uint32_t u = add_vertex(key);
-            chain_.push_back(ChainNode{u, head.chain_plus_1});  // insert after the head
-            head.chain_plus_1 = static_cast<std::uint32_t>(chain_.size());
+            next_.push_back(next_[first]);  // insert after the head
+            next_[first] = static_cast<std::int32_t>(u);
             return u;
         }
         const std::uint32_t u = add_vertex(key);
-        head.first_plus_1 = u + 1;
+        next_.push_back(-1);
+        head = Head{other, key.vn, key.smooth, u + 1};
         return u;
     }
 
@@ -69,24 +71,25 @@ public:
 
 private:
     struct Head {
+        std::int32_t other;          // of the first vertex: v when the table is keyed by vt, else vt
+        std::int32_t vn;             // of the first vertex
+        std::uint32_t smooth;        // of the first vertex
         std::uint32_t first_plus_1;  // the entry's first unified vertex + 1, or 0
-        std::uint32_t chain_plus_1;  // its first chain node + 1, or 0
-    };
-    struct ChainNode {
-        std::uint32_t vertex;
-        std::uint32_t next_plus_1;
     };
     static bool same(const UnifiedKey& a, const UnifiedKey& b) {
         return a.v == b.v && a.vt == b.vt && a.vn == b.vn && a.smooth == b.smooth;
     }
-    Head& head_of(const UnifiedKey& key) {
+    /// The entry of `key`, and in `other` the index of the key the entry does not imply.
+    Head& head_of(const UnifiedKey& key, std::int32_t& other) {
         if (key_by_texcoord_ && key.vt >= 0) {
             const auto t = static_cast<std::size_t>(key.vt);
-            if (t >= texcoord_heads_.size()) texcoord_heads_.resize(raw.texcoords_raw.size(), Head{0, 0});
+            if (t >= texcoord_heads_.size()) texcoord_heads_.resize(raw.texcoords_raw.size(), Head{0, 0, 0, 0});
+            other = key.v;
             return texcoord_heads_[t];
         }
         const auto v = static_cast<std::size_t>(key.v);
-        if (v >= heads_.size()) heads_.resize(raw.positions_raw.size(), Head{0, 0});
+        if (v >= heads_.size()) heads_.resize(raw.positions_raw.size(), Head{0, 0, 0, 0});
+        other = key.vt;
         return heads_[v];
     }
     std::uint32_t add_vertex(const UnifiedKey& key) {
@@ -105,7 +108,7 @@ private:
     bool key_by_texcoord_ = false;
     std::vector<Head> heads_;           // per position
     std::vector<Head> texcoord_heads_;  // per texcoord, when key_by_texcoord_
-    std::vector<ChainNode> chain_;      // the vertices after an entry's first
+    std::vector<std::int32_t> next_;    // per unified vertex: the next one of its entry, or -1
     bool any_vt_ = false, any_vn_ = false, any_missing_vn_ = false;
     bool several_groups_ = false;       // a corner without vn has a smoothing key other than 0
 };

@@ -250,6 +250,7 @@ private:
     }
 
     void parse_face(FieldCursor& fields, std::string_view keyword) {
+        if (parse_face_fast(fields.position(), fields.line_end())) return add_face(where(keyword.data()));
         polygon_corners_.clear();
         std::string_view field;
         bool ok = true;
@@ -373,13 +374,46 @@ private:
         const bool negative = p != end && *p == '-';
         if (negative) ++p;
         const char* digits = p;
+        const char* limit = end - p > 10 ? p + 10 : end;  // 10 digits cannot overflow int64
         std::int64_t value = 0;
-        while (p != end && static_cast<unsigned>(*p - '0') <= 9 && p - digits < 10) value = value * 10 + (*p++ - '0');
+        for (; p != limit; ++p) {
+            const unsigned digit = static_cast<unsigned char>(*p) - unsigned{'0'};
+            if (digit > 9) break;
+            value = value * 10 + digit;
+        }
         if (p == digits || (p != end && static_cast<unsigned>(*p - '0') <= 9)) return false;
         const std::int64_t resolved = negative ? static_cast<std::int64_t>(count) - value : value - 1;
         if (value == 0 || resolved < 0 || resolved >= static_cast<std::int64_t>(count)) return false;
         out = static_cast<std::int32_t>(resolved);
         return true;
+    }
+
+    /// The whole face in one pass over its text when every corner is a well-formed v, v/t, v//n
+    /// or v/t/n with valid indices and there are at least 3 (polygon_corners_ then holds them).
+    /// False for anything else; parse_face then goes corner by corner and says what is wrong.
+    bool parse_face_fast(const char* p, const char* end) {
+        const detail::RawMesh& raw = mesh();
+        const std::size_t v_count = raw.positions_raw.size(), vt_count = raw.texcoords_raw.size(),
+                          vn_count = raw.normals_raw.size();
+        polygon_corners_.clear();
+        for (;;) {
+            while (p != end && detail::is_blank(*p)) ++p;
+            if (p == end || *p == '#') break;
+            CornerRef corner;
+            if (!index_fast(p, end, v_count, corner.v)) return false;
+            if (p != end && *p == '/') {
+                ++p;
+                if (p != end && *p == '/') {
+                    if (!index_fast(++p, end, vn_count, corner.vn)) return false;  // v//n
+                } else {
+                    if (!index_fast(p, end, vt_count, corner.vt)) return false;    // v/t
+                    if (p != end && *p == '/' && !index_fast(++p, end, vn_count, corner.vn)) return false;  // v/t/n
+                }
+            }
+            if (p != end && !detail::is_blank(*p)) return false;
+            polygon_corners_.push_back(corner);
+        }
+        return polygon_corners_.size() >= 3;
     }
 
     /// The fast path of parse_corner: a well-formed v, v/t, v//n or v/t/n with valid indices,

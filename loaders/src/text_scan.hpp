@@ -127,6 +127,7 @@ public:
         return p_ == end_ || *p_ == '#';
     }
     const char* position() const { return p_; }
+    const char* line_end() const { return end_; }
 
 private:
     void skip_blanks() {
