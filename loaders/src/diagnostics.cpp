@@ -29,6 +29,8 @@ std::string_view code_name(DiagCode code) {
         case DiagCode::normals_generated: return "normals-generated";
         case DiagCode::ignored_value: return "ignored-value";
         case DiagCode::vertex_colors_partial: return "vertex-colors-partial";
+        case DiagCode::invalid_scene: return "invalid-scene";
+        case DiagCode::mesh_mismatch: return "mesh-mismatch";
     }
     return "unknown";
 }

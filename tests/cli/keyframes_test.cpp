@@ -97,39 +97,39 @@ struct BadScene {
 TEST(KeyframeScene, ErrorsNameTheJsonPathAndWhereItIs) {
     const BadScene cases[] = {
         {R"({"keyframes": ["a.obj", "b.obj"]})",
-         "s.json:1:2: error: keyframes: expected an object with meshes, source_fps and display_fps [malformed-statement]\n"},
+         "s.json:1:2: error: keyframes: expected an object with meshes, source_fps and display_fps [invalid-scene]\n"},
         {R"({"keyframes": {"source_fps": 10, "display_fps": 60}})",
-         "s.json:1:2: error: keyframes: meshes is required (at least 2 mesh paths) [malformed-statement]\n"},
+         "s.json:1:2: error: keyframes: meshes is required (at least 2 mesh paths) [invalid-scene]\n"},
         {R"({"keyframes": {"meshes": ["a.obj"], "source_fps": 10, "display_fps": 60}})",
-         "s.json:1:16: error: keyframes.meshes: expected an array of at least 2 mesh paths [malformed-statement]\n"},
+         "s.json:1:16: error: keyframes.meshes: expected an array of at least 2 mesh paths [invalid-scene]\n"},
         {R"({"keyframes": {"meshes": "a.obj", "source_fps": 10, "display_fps": 60}})",
-         "s.json:1:16: error: keyframes.meshes: expected an array of at least 2 mesh paths [malformed-statement]\n"},
+         "s.json:1:16: error: keyframes.meshes: expected an array of at least 2 mesh paths [invalid-scene]\n"},
         {R"({"keyframes": {"meshes": ["a.obj", 7, ""], "source_fps": 10, "display_fps": 60}})",
-         "s.json:1:36: error: keyframes.meshes[1]: expected a mesh path [malformed-statement]\n"
-         "s.json:1:39: error: keyframes.meshes[2]: expected a mesh path [malformed-statement]\n"},
+         "s.json:1:36: error: keyframes.meshes[1]: expected a mesh path [invalid-scene]\n"
+         "s.json:1:39: error: keyframes.meshes[2]: expected a mesh path [invalid-scene]\n"},
         {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "display_fps": 60}})",
-         "s.json:1:2: error: keyframes: source_fps is required (frames per second) [malformed-statement]\n"},
+         "s.json:1:2: error: keyframes: source_fps is required (frames per second) [invalid-scene]\n"},
         {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10}})",
-         "s.json:1:2: error: keyframes: display_fps is required (frames per second) [malformed-statement]\n"},
+         "s.json:1:2: error: keyframes: display_fps is required (frames per second) [invalid-scene]\n"},
         {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 0, "display_fps": "60"}})",
-         "s.json:1:46: error: keyframes.source_fps: must be between 0.001 and 10000 [malformed-statement]\n"
-         "s.json:1:63: error: keyframes.display_fps: expected a number [malformed-statement]\n"},
+         "s.json:1:46: error: keyframes.source_fps: must be between 0.001 and 10000 [invalid-scene]\n"
+         "s.json:1:63: error: keyframes.display_fps: expected a number [invalid-scene]\n"},
         {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60, "frame": 1.5}})",
-         "s.json:1:83: error: keyframes.frame: expected an integer [malformed-statement]\n"},
+         "s.json:1:83: error: keyframes.frame: expected an integer [invalid-scene]\n"},
         {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60, "frame": 2000000000}})",
-         "s.json:1:83: error: keyframes.frame: must be between -1000000000 and 1000000000 [malformed-statement]\n"},
+         "s.json:1:83: error: keyframes.frame: must be between -1000000000 and 1000000000 [invalid-scene]\n"},
         {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60, "end": "wrap"}})",
-         "s.json:1:83: error: keyframes.end: unknown value 'wrap' (expected clamp, loop) [malformed-statement]\n"},
+         "s.json:1:83: error: keyframes.end: unknown value 'wrap' (expected clamp, loop) [invalid-scene]\n"},
         {R"({"keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60, "fps": 60}})",
-         "s.json:1:83: error: keyframes.fps: unknown key [malformed-statement]\n"},
+         "s.json:1:83: error: keyframes.fps: unknown key [invalid-scene]\n"},
         {R"({"mesh_a": "a.obj", "t": 0.5, "keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60}})",
-         "s.json:1:2: error: mesh_a: not allowed with keyframes (keyframes.meshes and frame choose the keys and t) [malformed-statement]\n"
-         "s.json:1:21: error: t: not allowed with keyframes (keyframes.meshes and frame choose the keys and t) [malformed-statement]\n"},
+         "s.json:1:2: error: mesh_a: not allowed with keyframes (keyframes.meshes and frame choose the keys and t) [invalid-scene]\n"
+         "s.json:1:21: error: t: not allowed with keyframes (keyframes.meshes and frame choose the keys and t) [invalid-scene]\n"},
         {R"({"mesh_b": "b.obj", "keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60}})",
-         "s.json:1:2: error: mesh_b: not allowed with keyframes (keyframes.meshes and frame choose the keys and t) [malformed-statement]\n"},
+         "s.json:1:2: error: mesh_b: not allowed with keyframes (keyframes.meshes and frame choose the keys and t) [invalid-scene]\n"},
         {R"({"blend_shapes": {"targets": ["k.obj"], "weights": [1]},)"
          R"( "keyframes": {"meshes": ["a.obj", "b.obj"], "source_fps": 10, "display_fps": 60}})",
-         "s.json:1:2: error: blend_shapes: give either keyframes or blend_shapes, not both [malformed-statement]\n"},
+         "s.json:1:2: error: blend_shapes: give either keyframes or blend_shapes, not both [invalid-scene]\n"},
     };
     for (const BadScene& c : cases) {
         const SceneSpecResult r = parse_scene_json(c.text, "s.json", "/");
@@ -209,7 +209,7 @@ TEST_F(KeyframeRender, MismatchedKeyIsRefused) {
     const RunResult r = mmm({"render", "--scene", "bad.json", "-o", "x.png"});
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.err, loader_stderr("tri.obj", dir.path()) +
-                         "tri.obj: error: cannot morph: cube.obj has 24 vertices, tri.obj has 3 [malformed-statement]\n");
+                         "tri.obj: error: cannot morph: cube.obj has 24 vertices, tri.obj has 3 [mesh-mismatch]\n");
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }
 

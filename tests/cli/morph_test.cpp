@@ -59,7 +59,7 @@ TEST_F(Morph, MismatchedPairIsRefused) {
     write_text(dir / "m.obj", "untouched");
     const RunResult r = mmm({"morph", "cube.obj", "tri.obj", "--t", "0.5", "-o", "m.obj"});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "tri.obj: error: cannot morph: cube.obj has 24 vertices, tri.obj has 3 [malformed-statement]\n");
+    EXPECT_EQ(r.err, "tri.obj: error: cannot morph: cube.obj has 24 vertices, tri.obj has 3 [mesh-mismatch]\n");
     EXPECT_EQ(read_text(dir / "m.obj"), "untouched");
 }
 

@@ -123,7 +123,7 @@ TEST_F(Render, MismatchedPairIsRefusedWithTheFirstDifference) {
     write_text(dir / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nf 1/1/1 2/1/1 3/1/1\n");
     const RunResult r = mmm({"render", "cube.obj", "tri.obj", "-o", "x.png"});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "tri.obj: error: cannot morph: cube.obj has 24 vertices, tri.obj has 3 [malformed-statement]\n");
+    EXPECT_EQ(r.err, "tri.obj: error: cannot morph: cube.obj has 24 vertices, tri.obj has 3 [mesh-mismatch]\n");
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }
 
@@ -156,7 +156,7 @@ TEST_F(Render, SceneErrorsNameThePathLineAndColumn) {
                                    "    {\"direction\": [0, 1, 0], \"colour\": [1, 1, 1]}\n  ]\n}\n");
     const RunResult r = mmm({"render", "--scene", "scene.json", "-o", "x.png"});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "scene.json:5:30: error: lights[1].colour: unknown key [malformed-statement]\n");
+    EXPECT_EQ(r.err, "scene.json:5:30: error: lights[1].colour: unknown key [invalid-scene]\n");
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }
 

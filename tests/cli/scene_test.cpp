@@ -126,31 +126,34 @@ struct BadScene {
 
 TEST(SceneJson, ErrorsNameTheJsonPathAndWhereItIs) {
     const BadScene cases[] = {
-        {R"({"lights": [{}, {"colour": [1, 1, 1]}]})", "s.json:1:18: error: lights[1].colour: unknown key [malformed-statement]\n"},
-        {"{\n  \"t\": \"half\"\n}", "s.json:2:3: error: t: expected a number [malformed-statement]\n"},
-        {R"({"size": [0, 10]})", "s.json:1:2: error: size: width and height must be 1 to 16384 [malformed-statement]\n"},
-        {R"({"size": [16384, 16384]})", "s.json:1:2: error: size: at most 67108864 pixels (8192x8192) [malformed-statement]\n"},
-        {R"({"size": [10.5, 10]})", "s.json:1:2: error: size: expected [width, height] in pixels [malformed-statement]\n"},
-        {R"({"camera": {"eye": [1, 2]}})", "s.json:1:13: error: camera.eye: expected an array of 3 numbers [malformed-statement]\n"},
-        {R"({"camera": {"fovy": 180}})", "s.json:1:13: error: camera.fovy: must be between 0.001 and 179 [malformed-statement]\n"},
-        {R"({"camera": {"near": 10, "far": 1}})", "s.json:1:25: error: camera.far: must be greater than near [malformed-statement]\n"},
-        {R"({"background": [1, 1, "red"]})", "s.json:1:23: error: background[2]: expected a number [malformed-statement]\n"},
-        {R"({"blend": 1.5})", "s.json:1:2: error: blend: must be between 0 and 1 [malformed-statement]\n"},
-        {R"({"threads": 2.5})", "s.json:1:2: error: threads: expected an integer [malformed-statement]\n"},
+        {R"({"lights": [{}, {"colour": [1, 1, 1]}]})", "s.json:1:18: error: lights[1].colour: unknown key [invalid-scene]\n"},
+        {"{\n  \"t\": \"half\"\n}", "s.json:2:3: error: t: expected a number [invalid-scene]\n"},
+        {R"({"size": [0, 10]})", "s.json:1:2: error: size: width and height must be 1 to 16384 [invalid-scene]\n"},
+        {R"({"size": [16384, 16384]})", "s.json:1:2: error: size: at most 67108864 pixels (8192x8192) [invalid-scene]\n"},
+        {R"({"size": [10.5, 10]})", "s.json:1:2: error: size: expected [width, height] in pixels [invalid-scene]\n"},
+        {R"({"camera": {"eye": [1, 2]}})", "s.json:1:13: error: camera.eye: expected an array of 3 numbers [invalid-scene]\n"},
+        {R"({"camera": {"fovy": 180}})", "s.json:1:13: error: camera.fovy: must be between 0.001 and 179 [invalid-scene]\n"},
+        {R"({"camera": {"near": 10, "far": 1}})", "s.json:1:25: error: camera.far: must be greater than near [invalid-scene]\n"},
+        {R"({"background": [1, 1, "red"]})", "s.json:1:23: error: background[2]: expected a number [invalid-scene]\n"},
+        {R"({"blend": 1.5})", "s.json:1:2: error: blend: must be between 0 and 1 [invalid-scene]\n"},
+        {R"({"threads": 2.5})", "s.json:1:2: error: threads: expected an integer [invalid-scene]\n"},
         {R"({"debug_view": "x-ray"})",
          "s.json:1:2: error: debug_view: unknown value 'x-ray' (expected none, depth, normals, uv, coverage, overdraw, "
-         "wireframe, triangle_id) [malformed-statement]\n"},
+         "wireframe, triangle_id) [invalid-scene]\n"},
         {R"({"lights": [{"direction": [0, 0, 1], "position": [0, 0, 1]}]})",
-         "s.json:1:38: error: lights[0].position: give direction or position, not both [malformed-statement]\n"},
-        {R"({"lights": [{"spot_cutoff": 120}]})", "s.json:1:14: error: lights[0].spot_cutoff: must be 0 to 90, or 180 (GL) [malformed-statement]\n"},
-        {R"({"lights": {"direction": [0, 0, 1]}})", "s.json:1:2: error: lights: expected an array of lights [malformed-statement]\n"},
+         "s.json:1:38: error: lights[0].position: give direction or position, not both [invalid-scene]\n"},
+        {R"({"lights": [{"spot_cutoff": 120}]})", "s.json:1:14: error: lights[0].spot_cutoff: must be 0 to 90, or 180 (GL) [invalid-scene]\n"},
+        {R"({"lights": {"direction": [0, 0, 1]}})", "s.json:1:2: error: lights: expected an array of lights [invalid-scene]\n"},
         {R"({"texture0": {"wrap": "clamp"}})",
-         "s.json:1:15: error: texture0.wrap: unknown value 'clamp' (expected repeat, clamp_to_edge, mirrored_repeat) [malformed-statement]\n"},
+         "s.json:1:15: error: texture0.wrap: unknown value 'clamp' (expected repeat, clamp_to_edge, mirrored_repeat) [invalid-scene]\n"},
         {R"({"output": {"pixel_type": "int16"}})",
-         "s.json:1:13: error: output.pixel_type: unknown value 'int16' (expected uint8, half, float) [malformed-statement]\n"},
-        {R"({"mesh_a": ""})", "s.json:1:2: error: mesh_a: empty path [malformed-statement]\n"},
-        {R"([1, 2])", "s.json: error: expected an object [malformed-statement]\n"},
-        {"{\n  \"t\": 0.5,\n  \"size\": [1, 2\n}", "s.json:4:1: error: invalid JSON: syntax error while parsing array - unexpected '}'; expected ']' [malformed-statement]\n"},
+         "s.json:1:13: error: output.pixel_type: unknown value 'int16' (expected uint8, half, float) [invalid-scene]\n"},
+        {R"({"mesh_a": ""})", "s.json:1:2: error: mesh_a: empty path [invalid-scene]\n"},
+        {R"([1, 2])", "s.json: error: expected an object [invalid-scene]\n"},
+        {"{\n  \"t\": 0.5,\n  \"size\": [1, 2\n}", "s.json:4:1: error: invalid JSON: syntax error while parsing array - unexpected '}'; expected ']' [invalid-scene]\n"},
+        // Regression (a hand-written input to fuzz_scene before its first run): nlohmann throws out_of_range, not
+        // parse_error, for a number beyond double; that escaped and terminated mmm.
+        {"{\"size\": [4, 4],\n \"t\": -1e999}", "s.json:2:7: error: invalid JSON: number overflow parsing '-1e999' [invalid-scene]\n"},
     };
     for (const BadScene& c : cases) {
         const SceneSpecResult r = parse(c.text);
@@ -170,14 +173,14 @@ TEST(SceneJson, BlendShapesReadTargetsAndWeightsInOrder) {
 TEST(SceneJson, BlendShapeErrorsNameThePath) {
     const BadScene cases[] = {
         {R"({"mesh_b": "b.obj", "blend_shapes": {"targets": ["k.obj"], "weights": [1]}})", 
-         "s.json:1:21: error: blend_shapes: give either mesh_b (a morph) or blend_shapes, not both [malformed-statement]\n"},
+         "s.json:1:21: error: blend_shapes: give either mesh_b (a morph) or blend_shapes, not both [invalid-scene]\n"},
         {R"({"blend_shapes": {"targets": ["k.obj"], "weights": [1, 2]}})", 
-         "s.json:1:41: error: blend_shapes.weights: 2 weights for 1 targets: give one weight per target [malformed-statement]\n"},
+         "s.json:1:41: error: blend_shapes.weights: 2 weights for 1 targets: give one weight per target [invalid-scene]\n"},
         {R"({"blend_shapes": {"targets": [], "weights": []}})", 
-         "s.json:1:19: error: blend_shapes.targets: expected a non-empty array of mesh paths [malformed-statement]\n"},
+         "s.json:1:19: error: blend_shapes.targets: expected a non-empty array of mesh paths [invalid-scene]\n"},
         {R"({"blend_shapes": {"targets": [3], "weights": ["w"]}})", 
-         "s.json:1:31: error: blend_shapes.targets[0]: expected a mesh path [malformed-statement]\n"
-         "s.json:1:47: error: blend_shapes.weights[0]: expected a finite number [malformed-statement]\n"},
+         "s.json:1:31: error: blend_shapes.targets[0]: expected a mesh path [invalid-scene]\n"
+         "s.json:1:47: error: blend_shapes.weights[0]: expected a finite number [invalid-scene]\n"},
     };
     for (const BadScene& c : cases) {
         const SceneSpecResult r = parse(c.text);
@@ -189,9 +192,9 @@ TEST(SceneJson, BlendShapeErrorsNameThePath) {
 TEST(SceneJson, AllErrorsAreReportedNotJustTheFirst) {
     const SceneSpecResult r = parse(R"({"tt": 1, "size": "big", "camera": {"fov": 40}})");
     EXPECT_EQ(errors(r),
-              "s.json:1:2: error: tt: unknown key [malformed-statement]\n"
-              "s.json:1:11: error: size: expected [width, height] in pixels [malformed-statement]\n"
-              "s.json:1:37: error: camera.fov: unknown key [malformed-statement]\n");
+              "s.json:1:2: error: tt: unknown key [invalid-scene]\n"
+              "s.json:1:11: error: size: expected [width, height] in pixels [invalid-scene]\n"
+              "s.json:1:37: error: camera.fov: unknown key [invalid-scene]\n");
 }
 
 TEST(SceneJson, IgnoredKeysAreAllowedAtTheTopOnly) {
@@ -204,7 +207,7 @@ TEST(SceneJson, IgnoredKeysAreAllowedAtTheTopOnly) {
 TEST(SceneJson, DeepNestingIsRefusedBeforeParsing) {
     const std::string deep = "{\"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
     const SceneSpecResult r = parse(deep);
-    EXPECT_EQ(errors(r), "s.json: error: nested deeper than 64 levels [malformed-statement]\n");
+    EXPECT_EQ(errors(r), "s.json: error: nested deeper than 64 levels [invalid-scene]\n");
 }
 
 TEST(SceneJson, MissingFileIsUnreadable) {

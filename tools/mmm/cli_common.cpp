@@ -111,14 +111,22 @@ void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
     app.add_option("--debug-view", debug_view_,
                    "none, depth, normals, uv, coverage, overdraw, wireframe, triangle_id");
     app.add_option("--pixel-type", pixel_type_, "uint8, half or float (default: float for EXR, else uint8)");
-    app.add_flag("--depth", depth_, "also write depth as a Z channel (EXR; the default for EXR)");
-    app.add_flag("--cull", cull_, "cull back faces");
-    app.add_flag("--two-sided", two_sided_, "two-sided lighting (GL_LIGHT_MODEL_TWO_SIDE)");
-    app.add_flag("--local-viewer", local_viewer_, "GL_LIGHT_MODEL_LOCAL_VIEWER");
-    app.add_flag("--separate-specular", separate_specular_, "GL_SEPARATE_SPECULAR_COLOR");
-    app.add_flag("--color-material", color_material_, "vertex colors replace ambient and diffuse");
-    app.add_flag("--no-lighting", no_lighting_, "draw vertex colors (or white) unlit");
-    app.add_flag("--no-morph-texcoords", no_morph_texcoords_, "keep A's texcoords (pure texture dissolve)");
+    add_switch(app, depth_, "--depth,!--no-depth", "also write depth as a Z channel (default: EXR only)");
+    add_switch(app, cull_, "--cull,!--no-cull", "cull back faces (default off)");
+    add_switch(app, two_sided_, "--two-sided,!--no-two-sided", "two-sided lighting (GL_LIGHT_MODEL_TWO_SIDE, default off)");
+    add_switch(app, local_viewer_, "--local-viewer,!--no-local-viewer", "GL_LIGHT_MODEL_LOCAL_VIEWER (default off)");
+    add_switch(app, separate_specular_, "--separate-specular,!--no-separate-specular",
+               "GL_SEPARATE_SPECULAR_COLOR; --no-: GL_SINGLE_COLOR (the default)");
+    add_switch(app, color_material_, "--color-material,!--no-color-material",
+               "vertex colors replace ambient and diffuse (default off)");
+    add_switch(app, lighting_, "--lighting,!--no-lighting", "lighting (default on); --no-: vertex colors (or white) unlit");
+    add_switch(app, morph_texcoords_, "--morph-texcoords,!--no-morph-texcoords",
+               "morph texcoords (default on); --no-: keep A's (pure texture dissolve)");
+}
+
+void RenderFlags::add_switch(CLI::App& app, Switch& s, const std::string& names, const std::string& help) {
+    // CLI11 sets a bool flag to false for the "!" name; with both given the last one wins.
+    s.option = app.add_flag(names, s.on, help)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 }
 
 float float_flag(const char* flag, const std::string& text, float lo, float hi) {
@@ -236,14 +244,16 @@ void RenderFlags::apply(SceneSpec& spec) const {
             {{"uint8", loaders::PixelType::uint8}, {"half", loaders::PixelType::half},
              {"float", loaders::PixelType::float32}});
     }
-    if (depth_) spec.output.depth = true;
-    if (cull_) spec.cull_back_faces = true;
-    if (two_sided_) spec.two_sided = true;
-    if (local_viewer_) spec.local_viewer = true;
-    if (separate_specular_) spec.color_control = raster::ColorControl::separate_specular;
-    if (color_material_) spec.color_material = true;
-    if (no_lighting_) spec.lighting = false;
-    if (no_morph_texcoords_) spec.morph_texcoords = false;
+    if (depth_.given()) spec.output.depth = depth_.on;
+    if (cull_.given()) spec.cull_back_faces = cull_.on;
+    if (two_sided_.given()) spec.two_sided = two_sided_.on;
+    if (local_viewer_.given()) spec.local_viewer = local_viewer_.on;
+    if (separate_specular_.given()) {
+        spec.color_control = separate_specular_.on ? raster::ColorControl::separate_specular : raster::ColorControl::single_color;
+    }
+    if (color_material_.given()) spec.color_material = color_material_.on;
+    if (lighting_.given()) spec.lighting = lighting_.on;
+    if (morph_texcoords_.given()) spec.morph_texcoords = morph_texcoords_.on;
 }
 
 bool build_spec(const CLI::App& app, const RenderFlags& flags, SceneSpec& spec, int& exit_code) {
@@ -263,6 +273,19 @@ bool build_spec(const CLI::App& app, const RenderFlags& flags, SceneSpec& spec, 
         return false;
     }
     return true;
+}
+
+int render_to_file(const SceneSpec& spec, bool quiet) {
+    const PreparedScene prepared = prepare_scene(spec);
+    print_diagnostics(prepared.diagnostics);
+    if (!prepared.ok()) return k_exit_failed;
+    const raster::Framebuffer fb = render_scene(prepared, spec.threads);
+    if (const std::string error = write_framebuffer(spec.output.path, fb, spec.output); !error.empty()) {
+        print_file_error(spec.output.path.string(), error);
+        return k_exit_failed;
+    }
+    if (!quiet) std::printf("wrote %s (%dx%d)\n", spec.output.path.string().c_str(), fb.width, fb.height);
+    return k_exit_ok;
 }
 
 // ---- Progress -------------------------------------------------------------------------------

@@ -57,14 +57,26 @@ private:
     std::string t_, frame_, size_, eye_, target_, up_, fovy_, near_, far_, frame_from_;
     std::vector<std::string> lights_;
     std::string texture0_, texture1_, blend_, background_, threads_, filter_, wrap_, debug_view_, pixel_type_;
-    bool cull_ = false, two_sided_ = false, local_viewer_ = false, separate_specular_ = false;
-    bool color_material_ = false, no_lighting_ = false, no_morph_texcoords_ = false, depth_ = false;
+    /// A boolean flag and its negation ("--cull,!--no-cull"): when either is given, `on` says
+    /// which came last, and it overrides the scene key in both directions.
+    struct Switch {
+        bool on = false;
+        CLI::Option* option = nullptr;
+        bool given() const { return option != nullptr && option->count() > 0; }
+    };
+    Switch cull_, two_sided_, local_viewer_, separate_specular_, color_material_, lighting_, morph_texcoords_, depth_;
+    static void add_switch(CLI::App& app, Switch& s, const std::string& names, const std::string& help);
 };
 
 /// Builds the spec of a render: defaults, then --scene (if given), then the flags.
 /// Returns false after printing the problems (exit code in `exit_code`: 1 for a bad scene file,
 /// 2 for a bad flag).
 bool build_spec(const CLI::App& app, const RenderFlags& flags, SceneSpec& spec, int& exit_code);
+
+/// prepare_scene + render_scene + write_framebuffer to spec.output.path, printing the
+/// diagnostics and, unless `quiet`, "wrote PATH (WxH)". Returns the exit code (0, or 1 after
+/// printing why). Shared by `mmm render` and `mmm demo`.
+int render_to_file(const SceneSpec& spec, bool quiet);
 
 /// A one-line progress display: a bar redrawn in place on a terminal, plain lines otherwise.
 class Progress {

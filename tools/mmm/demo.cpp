@@ -57,19 +57,6 @@ bool load_demo_spec(const std::filesystem::path& dir, SceneSpec& spec) {
     return true;
 }
 
-int render_demo_image(const SceneSpec& spec, bool quiet) {
-    const PreparedScene prepared = prepare_scene(spec);
-    print_diagnostics(prepared.diagnostics);
-    if (!prepared.ok()) return k_exit_failed;
-    const raster::Framebuffer fb = render_scene(prepared, spec.threads);
-    if (const std::string error = write_framebuffer(spec.output.path, fb, spec.output); !error.empty()) {
-        print_file_error(spec.output.path.string(), error);
-        return k_exit_failed;
-    }
-    if (!quiet) std::printf("wrote %s (%dx%d)\n", spec.output.path.string().c_str(), fb.width, fb.height);
-    return k_exit_ok;
-}
-
 int render_demo_sequence(const SceneSpec& spec, int frames, const DemoArgs& args) {
     const SceneAssets assets = load_assets(spec);
     print_diagnostics(assets.diagnostics);
@@ -129,7 +116,7 @@ int cmd_demo(int argc, char** argv) {
     } catch (const UsageError& e) {
         return usage_error(app, e.message);
     }
-    return frames > 0 ? render_demo_sequence(spec, frames, args) : render_demo_image(spec, args.quiet);
+    return frames > 0 ? render_demo_sequence(spec, frames, args) : render_to_file(spec, args.quiet);
 }
 
 }  // namespace mmm::cli

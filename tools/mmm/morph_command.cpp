@@ -60,7 +60,7 @@ int cmd_morph(int argc, char** argv) {
     if (const std::string problem = morph::check_compatible(frame_a, frame_b, path_a, path_b); !problem.empty()) {
         // The same diagnostic `mmm render` gives for this pair (see load_assets).
         loaders::Diagnostic d;
-        d.code = loaders::DiagCode::malformed_statement;
+        d.code = loaders::DiagCode::mesh_mismatch;
         d.where.file = path_b;
         d.message = "cannot morph: " + problem;
         print_diagnostics({d});

@@ -44,16 +44,7 @@ int cmd_render(int argc, char** argv) {
         print_file_error(spec.output.path.string(), "the folder " + folder.string() + " does not exist");
         return k_exit_failed;
     }
-    const PreparedScene prepared = prepare_scene(spec);
-    print_diagnostics(prepared.diagnostics);
-    if (!prepared.ok()) return k_exit_failed;
-    const raster::Framebuffer fb = render_scene(prepared, spec.threads);
-    if (const std::string error = write_framebuffer(spec.output.path, fb, spec.output); !error.empty()) {
-        print_file_error(spec.output.path.string(), error);
-        return k_exit_failed;
-    }
-    if (!quiet) std::printf("wrote %s (%dx%d)\n", spec.output.path.string().c_str(), fb.width, fb.height);
-    return k_exit_ok;
+    return render_to_file(spec, quiet);
 }
 
 }  // namespace mmm::cli

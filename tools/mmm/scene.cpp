@@ -223,19 +223,6 @@ BoundingSphere framing_sphere(const SceneSpec& spec, const morph::Frame& a, std:
 
 }  // namespace
 
-morph::KeySample keyframe_sample(const KeyframesSpec& keyframes) {
-    return morph::sample_keys(keyframes.frame, keyframes.meshes.size(), keyframes.source_fps, keyframes.display_fps,
-                              keyframes.end);
-}
-
-void resolve_keyframes(SceneSpec& spec) {
-    if (!spec.keyframes.active()) return;
-    const morph::KeySample s = keyframe_sample(spec.keyframes);
-    spec.mesh_a = spec.keyframes.meshes[s.key];
-    spec.mesh_b = spec.keyframes.meshes[s.next];
-    spec.t = s.t;
-}
-
 morph::Frame frame_from_mesh(const loaders::Mesh& mesh) {
     morph::Frame frame;
     frame.positions = mesh.positions;
@@ -321,7 +308,7 @@ SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem
     for (std::size_t i = 1; i < out.keys.size(); ++i) {
         std::string problem = morph::check_compatible(out.keys[0], out.keys[i], out.key_names[0], out.key_names[i]);
         if (!problem.empty()) {
-            out.diagnostics.push_back(make_error(loaders::DiagCode::malformed_statement, out.key_names[i],
+            out.diagnostics.push_back(make_error(loaders::DiagCode::mesh_mismatch, out.key_names[i],
                                                  "cannot morph: " + problem));
         }
     }

@@ -221,7 +221,7 @@ private:
     void error(const std::string& path, const std::string& message) {
         loaders::Diagnostic d;
         d.severity = loaders::Severity::error;
-        d.code = loaders::DiagCode::malformed_statement;
+        d.code = loaders::DiagCode::invalid_scene;
         d.where.file = file_;
         const Position p = locator_.find(path);
         d.where.line = p.line;
@@ -591,7 +591,34 @@ loaders::Diagnostic file_error(loaders::DiagCode code, const std::string& file, 
     return d;
 }
 
+/// "[json.exception.out_of_range.406] number overflow parsing '1e999'" → an error at the literal.
+loaders::Diagnostic number_overflow(std::string_view text, const std::string& file, std::string what) {
+    Position at;
+    const std::size_t open = what.find(" '"), close = what.rfind('\'');
+    if (open != std::string::npos && close > open + 2) {
+        const std::string literal = what.substr(open + 2, close - open - 2);
+        if (const std::size_t offset = text.find(literal); offset != std::string_view::npos) at = position_of_offset(text, offset);
+    }
+    if (auto colon = what.find("] "); colon != std::string::npos) what = what.substr(colon + 2);
+    return file_error(loaders::DiagCode::invalid_scene, file, at, "invalid JSON: " + what);
+}
+
 }  // namespace
+
+// Here rather than in scene.cpp so that the reader (and its fuzz target) needs only morph's
+// sample_keys, not the loaders and the rasterizer.
+morph::KeySample keyframe_sample(const KeyframesSpec& keyframes) {
+    return morph::sample_keys(keyframes.frame, keyframes.meshes.size(), keyframes.source_fps, keyframes.display_fps,
+                              keyframes.end);
+}
+
+void resolve_keyframes(SceneSpec& spec) {
+    if (!spec.keyframes.active()) return;
+    const morph::KeySample s = keyframe_sample(spec.keyframes);
+    spec.mesh_a = spec.keyframes.meshes[s.key];
+    spec.mesh_b = spec.keyframes.meshes[s.next];
+    spec.t = s.t;
+}
 
 SceneSpecResult parse_scene_json(std::string_view text, const std::string& file_name,
                                  const std::filesystem::path& base_dir, const SceneSpec& base,
@@ -599,7 +626,7 @@ SceneSpecResult parse_scene_json(std::string_view text, const std::string& file_
     SceneSpecResult result;
     result.spec = base;
     if (max_depth(text) > k_max_depth) {
-        result.diagnostics.push_back(file_error(loaders::DiagCode::malformed_statement, file_name, {},
+        result.diagnostics.push_back(file_error(loaders::DiagCode::invalid_scene, file_name, {},
                                                 "nested deeper than " + std::to_string(k_max_depth) + " levels"));
         return result;
     }
@@ -612,8 +639,13 @@ SceneSpecResult parse_scene_json(std::string_view text, const std::string& file_
         std::string what = e.what();
         if (auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
         const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
-        result.diagnostics.push_back(file_error(loaders::DiagCode::malformed_statement, file_name,
+        result.diagnostics.push_back(file_error(loaders::DiagCode::invalid_scene, file_name,
                                                 position_of_offset(text, offset), "invalid JSON: " + what));
+        return result;
+    } catch (const json::out_of_range& e) {
+        // A number beyond double ("1e999"): nlohmann throws out_of_range.406 with the literal in
+        // the message but no offset; the first occurrence of the literal is the place.
+        result.diagnostics.push_back(number_overflow(text, file_name, e.what()));
         return result;
     }
     SceneReader reader(text, file_name, base_dir, result.diagnostics);

@@ -35,6 +35,9 @@ enum class DiagCode {
     normals_generated,      ///< the file has no normals; they were generated
     ignored_value,          ///< a value that was read but cannot be used (e.g. v w component)
     vertex_colors_partial,  ///< only some `v` lines have r g b; the others were given white
+    // errors of the tools' inputs (appended here so no earlier value changes)
+    invalid_scene,          ///< a scene file that is not valid JSON or breaks the scene format
+    mesh_mismatch,          ///< two meshes that cannot be morphed (vertex count, attributes, faces)
 };
 
 /// The stable name of a code, e.g. "index-out-of-range".
