@@ -6,6 +6,7 @@ add_test(NAME install.consumer
     -DMMM_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DMMM_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch
     -DMMM_GENERATOR=${CMAKE_GENERATOR}
+    -DMMM_SANITIZE=${MMM_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600
   PASS_REGULAR_EXPRESSION "consumer: loaded 1 triangle, morphed, drew [0-9]+ fragments")

@@ -8,8 +8,15 @@ function(run)
   set(last_output "${out}" PARENT_SCOPE)
 endfunction()
 run(${CMAKE_COMMAND} --install ${MMM_BUILD_DIR} --prefix ${MMM_SCRATCH}/prefix)
+# The libraries of a sanitized tree (the debug preset) are instrumented static archives, so the
+# consumer must link the ASan/UBSan runtimes too, as any user of such a build would.
+set(consumer_flags "")
+if(MMM_SANITIZE)
+  set(consumer_flags -DCMAKE_CXX_FLAGS=-fsanitize=address,undefined
+                     -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)
+endif()
 run(${CMAKE_COMMAND} -S ${MMM_CONSUMER_SOURCE} -B ${MMM_SCRATCH}/build -G ${MMM_GENERATOR}
-    -DCMAKE_PREFIX_PATH=${MMM_SCRATCH}/prefix -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_PREFIX_PATH=${MMM_SCRATCH}/prefix -DCMAKE_BUILD_TYPE=Release ${consumer_flags})
 run(${CMAKE_COMMAND} --build ${MMM_SCRATCH}/build)
 run(${MMM_SCRATCH}/build/consumer ${MMM_SCRATCH}/tri.obj)
 message("${last_output}")
