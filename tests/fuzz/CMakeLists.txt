@@ -1,14 +1,23 @@
-# Fuzzing of the OBJ and MTL parsers.
+# Fuzzing of the OBJ and MTL parsers and of the scene file reader.
 #  - Always: fuzz_corpus_tests replays tests/fuzz/corpus/{obj,mtl}/* through the same checks as
 #    the fuzz targets (fuzz_check.hpp), so every input that once broke a parser stays a test.
 #  - MMM_FUZZ=ON with clang: fuzz_obj and fuzz_mtl, libFuzzer + ASan + UBSan, built from the
 #    parser sources directly so the sanitizers and coverage reach into them. Run for example:
 #      build/bin/fuzz_obj -max_total_time=300 -max_len=4096 tests/fuzz/corpus/obj tests/data/loaders
 #    and copy each crash-* file it writes into corpus/obj (or corpus/mtl).
+#  - fuzz_scene / fuzz_scene_corpus_tests: the same for the scene file reader, with corpus/scene
+#    (checks in fuzz_scene_check.hpp; keys and enum values in scene.dict).
 add_executable(fuzz_corpus_tests corpus_replay_test.cpp)
 target_compile_definitions(fuzz_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 target_link_libraries(fuzz_corpus_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(fuzz_corpus_tests)
+
+# The scene file reader (tools/mmm/scene_json.cpp): corpus/scene holds the golden scenes as seeds
+# (seed-<golden scene>.json) and every input that once broke the reader.
+add_executable(fuzz_scene_corpus_tests scene_corpus_replay_test.cpp)
+target_compile_definitions(fuzz_scene_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+target_link_libraries(fuzz_scene_corpus_tests PRIVATE mmm_cli mmm::build_flags GTest::gtest_main)
+gtest_discover_tests(fuzz_scene_corpus_tests)
 
 if(MMM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -24,9 +33,20 @@ if(MMM_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
+  # fuzz_scene: the reader alone, instrumented: scene_json.cpp needs only nlohmann-json, the
+  # diagnostics and morph's sample_keys (the rest of scene.hpp is types with inline defaults).
+  #   build/bin/fuzz_scene -max_total_time=300 -max_len=8192 -dict=tests/fuzz/scene.dict SCRATCH tests/fuzz/corpus/scene
+  find_package(nlohmann_json REQUIRED)
+  add_executable(fuzz_scene fuzz_scene.cpp ${PROJECT_SOURCE_DIR}/tools/mmm/scene_json.cpp
+                 ${PROJECT_SOURCE_DIR}/loaders/src/diagnostics.cpp ${PROJECT_SOURCE_DIR}/morph/src/keyframes.cpp)
+  target_include_directories(fuzz_scene PRIVATE ${PROJECT_SOURCE_DIR}/tools/mmm ${PROJECT_SOURCE_DIR}/loaders/include
+                             ${PROJECT_SOURCE_DIR}/morph/include ${PROJECT_SOURCE_DIR}/raster/include)
+  target_link_libraries(fuzz_scene PRIVATE glm::glm nlohmann_json::nlohmann_json mmm::build_flags)
+  target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
+  target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
   # A bounded run in CTest (fuzz builds only): 60 s each, from the corpus and the real test files.
   # A scratch corpus folder keeps the checked-in corpus unchanged.
-  foreach(kind obj mtl)
+  foreach(kind obj mtl scene)
     set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch_${kind})
     file(MAKE_DIRECTORY ${scratch})
     add_test(NAME fuzz_${kind}_60s

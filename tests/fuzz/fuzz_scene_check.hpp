@@ -1,0 +1,65 @@
+#pragma once
+// The checks every scene-file fuzz input goes through, shared by the libFuzzer target
+// (fuzz_scene.cpp) and the corpus replay (scene_corpus_replay_test.cpp): parse_scene_json must
+// return (never throw or crash), every diagnostic must be well formed, and a scene it accepts
+// must hold only values in the ranges SCENE.md promises. A violated invariant aborts.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string_view>
+
+#include "scene.hpp"
+
+namespace mmm::cli::fuzz {
+
+inline void require(bool condition, const char* what) {
+    if (condition) return;
+    std::fprintf(stderr, "fuzz invariant violated: %s\n", what);
+    std::abort();
+}
+
+inline bool finite(glm::vec4 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
+inline bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+inline void check_accepted(const SceneSpec& s) {
+    require(s.width >= 1 && s.height >= 1 && s.width <= 16384 && s.height <= 16384, "size range");
+    require(std::int64_t{s.width} * s.height <= k_max_pixels, "pixel count");
+    require(s.threads >= 0 && s.threads <= 1024, "threads range");
+    require(std::isfinite(s.t), "t not finite");
+    require(!s.blend || (*s.blend >= 0.0f && *s.blend <= 1.0f), "blend range");
+    require(s.camera.fovy_degrees >= 0.001f && s.camera.fovy_degrees <= 179.0f, "fovy range");
+    require(!s.camera.z_near || *s.camera.z_near > 0.0f, "near not positive");
+    require(!(s.camera.z_near && s.camera.z_far) || *s.camera.z_near < *s.camera.z_far, "far not beyond near");
+    require(finite(s.camera.up) && finite(s.camera.frame_from), "camera vector not finite");
+    require(finite(s.global_ambient) && finite(s.background), "colour not finite");
+    for (const raster::Light& l : s.lights) {
+        require(finite(l.position) && finite(l.ambient) && finite(l.diffuse) && finite(l.specular), "light not finite");
+        require(l.spot_cutoff_degrees == 180.0f || (l.spot_cutoff_degrees >= 0.0f && l.spot_cutoff_degrees <= 90.0f),
+                "spot cutoff range");
+    }
+    require(s.blend_targets.size() == s.blend_weights.size(), "one weight per blend target");
+    for (float w : s.blend_weights) require(std::isfinite(w), "blend weight not finite");
+    require(s.blend_targets.empty() || s.mesh_b.empty(), "blend_shapes together with mesh_b");
+    if (s.keyframes.active()) {
+        const KeyframesSpec& k = s.keyframes;
+        require(k.meshes.size() >= 2, "fewer than 2 keyframes");
+        require(k.source_fps > 0.0 && k.display_fps > 0.0, "keyframe rate not positive");
+        require(s.t >= 0.0f && s.t < 1.0f, "keyframe t outside [0, 1)");
+        const morph::KeySample sample = keyframe_sample(k);
+        require(sample.key < k.meshes.size() && sample.next < k.meshes.size(), "keyframe index out of range");
+        require(s.mesh_a == k.meshes[sample.key] && s.mesh_b == k.meshes[sample.next], "keyframes not resolved");
+    }
+}
+
+inline void check_scene(std::string_view text) {
+    const SceneSpecResult r = parse_scene_json(text, "fuzz.json", "/fuzz");
+    for (const loaders::Diagnostic& d : r.diagnostics) {
+        require(d.where.line >= 0 && d.where.column >= 0, "negative location");
+        require(d.where.file == "fuzz.json", "diagnostic names another file");
+        require(loaders::code_name(d.code) != "unknown", "code without a name");
+        require(!d.message.empty(), "empty message");
+    }
+    if (r.ok()) check_accepted(r.spec);
+}
+
+}  // namespace mmm::cli::fuzz
