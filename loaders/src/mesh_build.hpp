@@ -45,7 +45,7 @@ public:
     /// costs one memory access even when faces visit the table in random order (texture atlases).
     /// The other vertices of that entry hang off it in a short list (UV or normal seams,
     /// typically 1-8). The numbering does not depend on which attribute keys the table.
-    std::uint32_t unify(UnifiedKey key) {
+    [[gnu::always_inline]] std::uint32_t unify(UnifiedKey key) {
         if (key.vn >= 0) key.smooth = 0;
         std::int32_t other = 0;
         Head& head = head_of(key, other);

@@ -370,7 +370,7 @@ private:
 
     /// Parses one index of a corner in place: [-]digits, at most 10 digits, resolved against
     /// `count` and in range. False for anything else (the careful path then says what is wrong).
-    static bool index_fast(const char*& p, const char* end, std::size_t count, std::int32_t& out) {
+    [[gnu::always_inline]] static bool index_fast(const char*& p, const char* end, std::size_t count, std::int32_t& out) {
         const bool negative = p != end && *p == '-';
         if (negative) ++p;
         const char* digits = p;
@@ -508,7 +508,7 @@ private:
         emit_triangle(polygon_[0], polygon_[1], polygon_[2]);
     }
 
-    void emit_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    [[gnu::always_inline]] void emit_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         Mesh& out = result_.mesh;
         if (out.groups.empty()) out.groups.push_back(Group{"default", 0, 0});
         out.indices.push_back(a);

@@ -113,16 +113,7 @@ Location LineCursor::locate(const char* p) const {
     return Location{segment->line, static_cast<int>(offset - segment->offset) + 1};
 }
 
-bool FieldCursor::next_float(std::string_view& field, float& value, NumberStatus& status) {
-    skip_blanks();
-    if (p_ == end_ || *p_ == '#') return false;
-    // Fastest path: a short decimal, one correctly rounded float operation.
-    if (const char* stop = nullptr; parse_float_fast(p_, end_, stop, value)) {
-        field = std::string_view(p_, static_cast<std::size_t>(stop - p_));
-        p_ = stop;
-        status = NumberStatus::ok;
-        return true;
-    }
+bool FieldCursor::next_float_general(std::string_view& field, float& value, NumberStatus& status) {
     // Fast path: a plain number ending at a blank or the line end, parsed in place.
     if (*p_ != '+') {
         const auto [stop, error] = std::from_chars(p_, end_, value, std::chars_format::general);

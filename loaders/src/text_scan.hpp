@@ -99,44 +99,6 @@ private:
     std::vector<Segment> segments_;
 };
 
-enum class NumberStatus { ok, malformed, non_finite };
-
-/// Splits a line into whitespace-separated fields. A `#` at the start of a field begins a comment
-/// that runs to the end of the line.
-class FieldCursor {
-public:
-    explicit FieldCursor(std::string_view line) : p_(line.data()), end_(line.data() + line.size()) {}
-
-    /// The next field, or false when the line (before any comment) is exhausted.
-    bool next(std::string_view& field) {
-        skip_blanks();
-        if (p_ == end_ || *p_ == '#') return false;
-        const char* begin = p_;
-        while (p_ != end_ && !is_blank(*p_)) ++p_;
-        field = std::string_view(begin, static_cast<std::size_t>(p_ - begin));
-        return true;
-    }
-    /// The next field parsed as a float. Returns false at the end of the line. `field` is set
-    /// to the field either way, so callers can report it.
-    bool next_float(std::string_view& field, float& value, NumberStatus& status);
-
-    /// Everything left before a comment, with surrounding blanks trimmed (names with spaces).
-    std::string_view rest();
-    bool at_end() {
-        skip_blanks();
-        return p_ == end_ || *p_ == '#';
-    }
-    const char* position() const { return p_; }
-    const char* line_end() const { return end_; }
-
-private:
-    void skip_blanks() {
-        while (p_ != end_ && is_blank(*p_)) ++p_;
-    }
-    const char* p_;
-    const char* end_;
-};
-
 /// Clinger's fast path, done in float: parses `[-]digits[.digits][(e|E)[+-]digits]` at `p` when
 /// the decimal significand (all digits, leading zeros ignored) is below 2^24 and the decimal
 /// exponent e (after moving the point behind the last digit) satisfies |e| <= 10. Then
@@ -188,6 +150,56 @@ inline bool parse_float_fast(const char* p, const char* end, const char*& stop, 
     stop = p;
     return true;
 }
+
+enum class NumberStatus { ok, malformed, non_finite };
+
+/// Splits a line into whitespace-separated fields. A `#` at the start of a field begins a comment
+/// that runs to the end of the line.
+class FieldCursor {
+public:
+    explicit FieldCursor(std::string_view line) : p_(line.data()), end_(line.data() + line.size()) {}
+
+    /// The next field, or false when the line (before any comment) is exhausted.
+    bool next(std::string_view& field) {
+        skip_blanks();
+        if (p_ == end_ || *p_ == '#') return false;
+        const char* begin = p_;
+        while (p_ != end_ && !is_blank(*p_)) ++p_;
+        field = std::string_view(begin, static_cast<std::size_t>(p_ - begin));
+        return true;
+    }
+    /// The next field parsed as a float. Returns false at the end of the line. `field` is set
+    /// to the field either way, so callers can report it.
+    bool next_float(std::string_view& field, float& value, NumberStatus& status) {
+        skip_blanks();
+        if (p_ == end_ || *p_ == '#') return false;
+        // Fastest path: a short decimal, one correctly rounded float operation.
+        if (const char* stop = nullptr; parse_float_fast(p_, end_, stop, value)) {
+            field = std::string_view(p_, static_cast<std::size_t>(stop - p_));
+            p_ = stop;
+            status = NumberStatus::ok;
+            return true;
+        }
+        return next_float_general(field, value, status);
+    }
+
+    /// Everything left before a comment, with surrounding blanks trimmed (names with spaces).
+    std::string_view rest();
+    bool at_end() {
+        skip_blanks();
+        return p_ == end_ || *p_ == '#';
+    }
+    const char* position() const { return p_; }
+    const char* line_end() const { return end_; }
+
+private:
+    bool next_float_general(std::string_view& field, float& value, NumberStatus& status);
+    void skip_blanks() {
+        while (p_ != end_ && is_blank(*p_)) ++p_;
+    }
+    const char* p_;
+    const char* end_;
+};
 
 /// Parses a whole field as a float, correctly rounded (std::from_chars, which libstdc++ 12
 /// implements exactly). Accepts a leading '+', ".5", "1e-010", "-0". Values too small for a
