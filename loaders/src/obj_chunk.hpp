@@ -1,17 +1,18 @@
 #pragma once
 // Internal: the parallel half of multi-threaded OBJ parsing.
 //
-// The text is cut at line boundaries into contiguous chunks. Each chunk is scanned on its own
-// thread: numbers of `v` / `vt` / `vn` lines go into local arrays, `f` corners become raw
-// integers, and the few order-dependent statements (g, o, s, usemtl, mtllib) are only located.
-// Everything that depends on what came before (negative indices against the counts so far,
-// range checks, the unified vertex numbering, groups, materials, diagnostics) is then done by
-// one sequential replay of the chunks in file order, by the same code as the one-thread parser.
+// The text is cut at line boundaries into contiguous chunks, and each chunk is scanned on its
+// own thread for its `v` / `vt` / `vn` lines, whose numbers (the costly part of parsing: a third
+// of the time) go into local arrays. Then the one-thread parser makes its usual pass over the
+// whole text with those lists already filled: a v / vt / vn line only counts, everything else
+// (faces and their checks, the unified vertex numbering, groups, materials, diagnostics) is the
+// same code in the same order, so errors in faces or statements are reported exactly as with
+// one thread.
 //
-// The scan accepts only the plain, error-free forms. Anything else (a line continuation, a
-// statement it does not know, a malformed or unusual number of values, index 0, ...) marks the
-// chunk as not handled, and the whole file is parsed by the one-thread parser instead. That is
-// what keeps the result, diagnostics included, bit-identical for every thread count.
+// The scan accepts only v / vt / vn lines of the plain, error-free form (v x y z, vt u [v [w]],
+// vn x y z, finite numbers) and no line continuation anywhere. Anything else marks the chunk as
+// not handled, and the whole file is parsed by the one-thread parser instead. That is what
+// keeps the result, diagnostics included, bit-identical for every thread count.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -27,22 +28,13 @@
 
 namespace mmm::loaders::detail {
 
-/// The statement stream of a chunk, a flat list of int32:
-///   op_positions k / op_texcoords k / op_normals k: k consecutive lines of that kind
-///   op_face line column n, then n times (v, vt, vn): raw indices as written, 0 when absent
-///   op_statement line offset: a g / o / s / usemtl / mtllib line, replayed from the text
-/// `line` counts from 1 at the chunk's first line, `offset` is the line's byte offset in it.
-enum ChunkOp : std::int32_t { op_positions = 1, op_texcoords, op_normals, op_face, op_statement };
-
 struct ObjChunk {
     std::string_view text;
     std::vector<glm::vec3> positions;
     std::vector<glm::vec2> texcoords;
     std::vector<glm::vec3> normals;
-    std::vector<std::int32_t> ops;
-    std::size_t faces = 0;
-    int lines = 0;     ///< physical lines in the chunk
-    bool ok = true;    ///< false: the chunk holds something only the one-thread parser handles
+    std::size_t faces = 0;  ///< lines starting with 'f' (only to reserve memory)
+    bool ok = true;         ///< false: the chunk holds a line only the one-thread parser handles
 };
 
 /// Splits `text` into at most `count` chunks, each ending after a '\n' (the last one at the end).

@@ -67,8 +67,8 @@ public:
     }
 
     /// The chunked parse (obj_chunk.hpp) on `threads` threads. False, with `result_` to be
-    /// discarded, when the one-thread parser must do the file instead (a chunk met something the
-    /// scan does not handle, or the replay met an error).
+    /// discarded, when the one-thread parser must do the file instead (a chunk met a line it
+    /// does not handle).
     bool run_chunked(std::size_t threads) {
         if (!detail::check_text(text_, sink_)) return false;
         std::vector<detail::ObjChunk> chunks;
@@ -88,12 +88,21 @@ public:
         builder_.reserve(counts);
         result_.mesh.indices.reserve(3 * counts.f);
         result_.mesh.triangle_material.reserve(counts.f);
-        int first_line = 1;
+        detail::RawMesh& raw = mesh();
         for (const detail::ObjChunk& chunk : chunks) {
-            if (!replay(chunk, first_line)) return false;
-            first_line += chunk.lines;
+            raw.positions_raw.insert(raw.positions_raw.end(), chunk.positions.begin(), chunk.positions.end());
+            raw.texcoords_raw.insert(raw.texcoords_raw.end(), chunk.texcoords.begin(), chunk.texcoords.end());
+            raw.normals_raw.insert(raw.normals_raw.end(), chunk.normals.begin(), chunk.normals.end());
         }
-        if (sink_.failed()) return false;
+        // The same pass as run(), except that v / vt / vn lines only count: their values are in.
+        prefilled_ = true;
+        cursor_ = detail::LineCursor(text_);
+        std::string_view line;
+        while (!sink_.must_stop() && cursor_.next(line)) parse_line(line);
+        if (sink_.failed()) {
+            finish_failed();
+            return true;
+        }
         finish();
         if (has_errors(result_.diagnostics)) finish_failed();  // an error in a material library
         return true;
@@ -112,63 +121,6 @@ private:
         }
         if (!chunks.empty()) detail::scan_chunk(chunks[0]);
     }  // the jthreads join here
-
-    /// Feeds one scanned chunk, whose first line is `first_line` of the file, through the same
-    /// order-dependent steps as the one-thread parser. False on the first problem.
-    bool replay(const detail::ObjChunk& chunk, int first_line) {
-        detail::RawMesh& raw = mesh();
-        raw.positions_raw.insert(raw.positions_raw.end(), chunk.positions.begin(), chunk.positions.end());
-        raw.texcoords_raw.insert(raw.texcoords_raw.end(), chunk.texcoords.begin(), chunk.texcoords.end());
-        raw.normals_raw.insert(raw.normals_raw.end(), chunk.normals.begin(), chunk.normals.end());
-        Mesh& out = result_.mesh;
-        const std::vector<std::int32_t>& ops = chunk.ops;
-        for (std::size_t i = 0; i < ops.size();) {
-            switch (ops[i]) {
-                case detail::op_positions: out.position_count += static_cast<std::size_t>(ops[i + 1]); i += 2; break;
-                case detail::op_texcoords: out.texcoord_count += static_cast<std::size_t>(ops[i + 1]); i += 2; break;
-                case detail::op_normals: out.normal_count += static_cast<std::size_t>(ops[i + 1]); i += 2; break;
-                case detail::op_face: {
-                    const Location at{first_line + ops[i + 1] - 1, ops[i + 2]};
-                    const auto corners = static_cast<std::size_t>(ops[i + 3]);
-                    if (!resolve_raw_corners(&ops[i + 4], corners)) return false;
-                    add_face(at);
-                    i += 4 + 3 * corners;
-                    break;
-                }
-                default: {  // op_statement
-                    cursor_ = detail::LineCursor(chunk.text.substr(static_cast<std::size_t>(ops[i + 2])),
-                                                 first_line + ops[i + 1] - 1);
-                    std::string_view line;
-                    cursor_.next(line);
-                    parse_line(line);
-                    if (sink_.failed()) return false;
-                    i += 3;
-                }
-            }
-        }
-        return true;
-    }
-
-    /// polygon_corners_ = the raw (v, vt, vn) triples resolved against the counts so far; false
-    /// when one is out of range (the one-thread parser then reports it).
-    bool resolve_raw_corners(const std::int32_t* raw, std::size_t corners) {
-        const Mesh& out = result_.mesh;
-        const auto resolve = [](std::int32_t value, std::size_t count, std::int32_t& index) {
-            if (value == 0) return true;  // absent
-            const std::int64_t resolved = value > 0 ? std::int64_t{value} - 1 : static_cast<std::int64_t>(count) + value;
-            index = static_cast<std::int32_t>(resolved);
-            return resolved >= 0 && resolved < static_cast<std::int64_t>(count);
-        };
-        polygon_corners_.clear();
-        for (std::size_t c = 0; c < corners; ++c, raw += 3) {
-            CornerRef corner;
-            if (!resolve(raw[0], out.position_count, corner.v) || !resolve(raw[1], out.texcoord_count, corner.vt) ||
-                !resolve(raw[2], out.normal_count, corner.vn))
-                return false;
-            polygon_corners_.push_back(corner);
-        }
-        return true;
-    }
 
     /// A quick scan of the line starts, so the big arrays are allocated once instead of grown
     /// by doubling (which copies them and touches twice the memory).
@@ -213,6 +165,10 @@ private:
     }
 
     void parse_position(FieldCursor& fields, std::string_view keyword) {
+        if (prefilled_) {  // a chunk read it: exactly x y z (see obj_chunk.hpp)
+            ++result_.mesh.position_count;
+            return;
+        }
         float x[7];
         const int n = read_floats(fields, keyword, x, 7);
         // A bad statement still takes its place in the list, so the indices after it do not
@@ -231,6 +187,10 @@ private:
     }
 
     void parse_texcoord(FieldCursor& fields, std::string_view keyword) {
+        if (prefilled_) {
+            ++result_.mesh.texcoord_count;
+            return;
+        }
         float x[3] = {0, 0, 0};
         const int n = read_floats(fields, keyword, x, 3);
         // vt u [v [w]]: w (3D textures) is dropped silently, as many exporters write w = 0.
@@ -241,6 +201,10 @@ private:
     }
 
     void parse_normal(FieldCursor& fields, std::string_view keyword) {
+        if (prefilled_) {
+            ++result_.mesh.normal_count;
+            return;
+        }
         float x[3] = {0, 0, 0};
         const int n = read_floats(fields, keyword, x, 3);
         if (n >= 0 && n != 3) bad_count(keyword, n, "3 (x y z)");
@@ -392,9 +356,9 @@ private:
     /// or v/t/n with valid indices and there are at least 3 (polygon_corners_ then holds them).
     /// False for anything else; parse_face then goes corner by corner and says what is wrong.
     bool parse_face_fast(const char* p, const char* end) {
-        const detail::RawMesh& raw = mesh();
-        const std::size_t v_count = raw.positions_raw.size(), vt_count = raw.texcoords_raw.size(),
-                          vn_count = raw.normals_raw.size();
+        const Mesh& counts = result_.mesh;  // the lists so far (chunked parses fill them ahead)
+        const std::size_t v_count = counts.position_count, vt_count = counts.texcoord_count,
+                          vn_count = counts.normal_count;
         polygon_corners_.clear();
         for (;;) {
             while (p != end && detail::is_blank(*p)) ++p;
@@ -421,17 +385,17 @@ private:
     bool parse_corner_fast(std::string_view field, CornerRef& corner) {
         const char* p = field.data();
         const char* end = p + field.size();
-        const detail::RawMesh& raw = mesh();
-        if (!index_fast(p, end, raw.positions_raw.size(), corner.v)) return false;
+        const Mesh& counts = result_.mesh;
+        if (!index_fast(p, end, counts.position_count, corner.v)) return false;
         if (p == end) return true;                     // v
         if (*p++ != '/' || p == end) return false;
         if (*p != '/') {
-            if (!index_fast(p, end, raw.texcoords_raw.size(), corner.vt)) return false;
+            if (!index_fast(p, end, counts.texcoord_count, corner.vt)) return false;
             if (p == end) return true;                 // v/t
             if (*p != '/') return false;
         }
         ++p;                                           // v//n or v/t/n
-        return index_fast(p, end, raw.normals_raw.size(), corner.vn) && p == end;
+        return index_fast(p, end, counts.normal_count, corner.vn) && p == end;
     }
 
     /// Splits "v", "v/t", "v//n" or "v/t/n" and resolves each index.
@@ -455,9 +419,10 @@ private:
                         "face vertex " + detail::quote(field) + " is not v, v/t, v//n or v/t/n");
             return false;
         }
-        bool ok = resolve(v, mesh().positions_raw.size(), corner.v, "vertex");
-        if (has_t) ok = resolve(t, mesh().texcoords_raw.size(), corner.vt, "texture coordinate") && ok;
-        if (has_n) ok = resolve(n, mesh().normals_raw.size(), corner.vn, "normal") && ok;
+        const Mesh& counts = result_.mesh;
+        bool ok = resolve(v, counts.position_count, corner.v, "vertex");
+        if (has_t) ok = resolve(t, counts.texcoord_count, corner.vt, "texture coordinate") && ok;
+        if (has_n) ok = resolve(n, counts.normal_count, corner.vn, "normal") && ok;
         return ok;
     }
 
@@ -590,6 +555,7 @@ private:
     std::vector<std::uint32_t> local_triangles_;
     detail::EarClipScratch scratch_;
 
+    bool prefilled_ = false;  // the v / vt / vn lists were read ahead by a chunked scan
     std::uint64_t face_count_ = 0;
     std::uint32_t smoothing_group_ = 0;
     bool faceted_ = false;
@@ -721,50 +687,6 @@ namespace detail {
 
 namespace {
 
-/// `[-]digits` with 1 to 9 digits and not 0, the plain form of a face index.
-bool scan_raw_index(const char*& p, const char* end, std::int32_t& out) {
-    const bool negative = p != end && *p == '-';
-    if (negative) ++p;
-    const char* digits = p;
-    std::int32_t value = 0;
-    for (; p != end && static_cast<unsigned>(*p - '0') <= 9; ++p) {
-        if (p - digits == 9) return false;
-        value = value * 10 + (*p - '0');
-    }
-    if (p == digits || value == 0) return false;
-    out = negative ? -value : value;
-    return true;
-}
-
-/// The corners of an `f` line after its keyword: v, v/t, v//n or v/t/n fields, at least 3.
-bool scan_face(const char* p, const char* end, int line, int column, ObjChunk& chunk) {
-    std::vector<std::int32_t>& ops = chunk.ops;
-    const std::size_t header = ops.size();
-    ops.insert(ops.end(), {op_face, line, column, 0});
-    std::int32_t corners = 0;
-    for (;;) {
-        while (p != end && is_blank(*p)) ++p;
-        if (p == end || *p == '#') break;
-        std::int32_t v = 0, vt = 0, vn = 0;
-        if (!scan_raw_index(p, end, v)) return false;
-        if (p != end && *p == '/') {
-            ++p;
-            if (p == end || *p != '/') {
-                if (!scan_raw_index(p, end, vt)) return false;
-                if (p != end && *p == '/' && !scan_raw_index(++p, end, vn)) return false;
-            } else if (!scan_raw_index(++p, end, vn)) {
-                return false;
-            }
-        }
-        if (p != end && !is_blank(*p)) return false;
-        ops.insert(ops.end(), {v, vt, vn});
-        ++corners;
-    }
-    ops[header + 3] = corners;
-    ++chunk.faces;
-    return corners >= 3;
-}
-
 /// Reads the floats after a v / vt / vn keyword; false unless there are between `least` and
 /// `most` and all are plain finite numbers (the one-thread parser's read_floats, minus errors).
 bool scan_floats(const char* p, const char* end, int least, int most, float* out) {
@@ -778,69 +700,65 @@ bool scan_floats(const char* p, const char* end, int least, int most, float* out
     return n >= least;
 }
 
-/// Adds one line of kind `op` to the run at the end of the stream, or starts a run.
-void add_to_run(std::vector<std::int32_t>& ops, std::int32_t op, std::size_t& run_at) {
-    if (run_at != std::size_t(-1) && ops[run_at] == op && run_at + 2 == ops.size()) {
-        ++ops[run_at + 1];
-        return;
-    }
-    run_at = ops.size();
-    ops.insert(ops.end(), {op, 1});
-}
-
-bool scan_line(const char* begin, const char* end, int line, std::size_t& run_at, ObjChunk& chunk) {
-    const char* p = begin;
+/// One line: the numbers of a v / vt / vn line, nothing for the others (the sequential pass
+/// reads them). False when a v / vt / vn line is not the plain form.
+bool scan_line(const char* p, const char* end, ObjChunk& chunk) {
     while (p != end && is_blank(*p)) ++p;
-    if (p == end || *p == '#') return true;  // blank or comment
+    if (p == end || p[0] != 'v') return true;  // not a v / vt / vn line
     const char* keyword = p;
     while (p != end && !is_blank(*p)) ++p;
-    const std::string_view word(keyword, static_cast<std::size_t>(p - keyword));
+    const std::size_t k = static_cast<std::size_t>(p - keyword);
     float x[3] = {0.0f, 0.0f, 0.0f};
-    if (word == "v") {
+    if (k == 1) {
         if (!scan_floats(p, end, 3, 3, x)) return false;
         chunk.positions.emplace_back(x[0], x[1], x[2]);
-        add_to_run(chunk.ops, op_positions, run_at);
-        return true;
-    }
-    if (word == "vt") {
+    } else if (k == 2 && keyword[1] == 't') {
         if (!scan_floats(p, end, 1, 3, x)) return false;
         chunk.texcoords.emplace_back(x[0], x[1]);
-        add_to_run(chunk.ops, op_texcoords, run_at);
-        return true;
-    }
-    if (word == "vn") {
+    } else if (k == 2 && keyword[1] == 'n') {
         if (!scan_floats(p, end, 3, 3, x)) return false;
         chunk.normals.emplace_back(x[0], x[1], x[2]);
-        add_to_run(chunk.ops, op_normals, run_at);
-        return true;
     }
-    if (word == "f") return scan_face(p, end, line, static_cast<int>(keyword - begin) + 1, chunk);
-    if (word == "g" || word == "o" || word == "s" || word == "usemtl" || word == "mtllib") {
-        chunk.ops.insert(chunk.ops.end(), {op_statement, line, static_cast<std::int32_t>(begin - chunk.text.data())});
-        return true;
+    return true;  // vp, vertex-like unknown words: the sequential pass reports them
+}
+
+/// Counts the line starts of the chunk (as ObjParser::reserve_memory does for the whole file) so
+/// its arrays are allocated once: growing by doubling would copy them and touch twice the memory.
+void reserve_chunk(ObjChunk& chunk) {
+    std::size_t v = 0, vt = 0, vn = 0, f = 0;
+    const char* p = chunk.text.data();
+    const char* const end = p + chunk.text.size();
+    while (p < end) {
+        if (end - p >= 2 && p[0] == 'v') {
+            v += p[1] == ' ' || p[1] == '\t';
+            vt += p[1] == 't';
+            vn += p[1] == 'n';
+        }
+        f += *p == 'f';
+        const void* newline = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+        if (newline == nullptr) break;
+        p = static_cast<const char*>(newline) + 1;
     }
-    return false;  // fo, l, p, curves, unknown statements: the one-thread parser reports them
+    chunk.positions.reserve(v);
+    chunk.texcoords.reserve(vt);
+    chunk.normals.reserve(vn);
+    chunk.faces = f;
 }
 
 }  // namespace
 
 void scan_chunk(ObjChunk& chunk) {
-    // Offsets are int32 in the stream; the chunk must fit (a 4 GiB file needs 3 chunks).
-    if (chunk.text.size() >= std::size_t{0x7fffffff}) {
-        chunk.ok = false;
-        return;
-    }
+    reserve_chunk(chunk);
     const char* p = chunk.text.data();
     const char* const end = p + chunk.text.size();
-    std::size_t run_at = std::size_t(-1);
     while (p != end) {
         const void* newline = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
         const char* line_end = newline != nullptr ? static_cast<const char*>(newline) : end;
         const char* next = newline != nullptr ? line_end + 1 : end;
         if (line_end != p && line_end[-1] == '\r') --line_end;
-        ++chunk.lines;
-        // A continued line (even a comment, which is never continued) is left to the one-thread parser.
-        if ((line_end != p && line_end[-1] == '\\') || !scan_line(p, line_end, chunk.lines, run_at, chunk)) {
+        // A continued line (even a comment, which is never continued) is left to the one-thread
+        // parser: the sequential pass would join lines the chunks split.
+        if ((line_end != p && line_end[-1] == '\\') || !scan_line(p, line_end, chunk)) {
             chunk.ok = false;
             return;
         }
