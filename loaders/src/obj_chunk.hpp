@@ -14,6 +14,7 @@
 // not handled, and the whole file is parsed by the one-thread parser instead. That is what
 // keeps the result, diagnostics included, bit-identical for every thread count.
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -34,6 +35,7 @@ struct ObjChunk {
     std::vector<glm::vec2> texcoords;
     std::vector<glm::vec3> normals;
     std::size_t faces = 0;  ///< lines starting with 'f' (only to reserve memory)
+    int lines = 0;          ///< physical lines
     bool ok = true;         ///< false: the chunk holds a line only the one-thread parser handles
 };
 
@@ -57,6 +59,48 @@ inline std::vector<std::string_view> split_at_lines(std::string_view text, std::
 /// Scans one chunk (see the file comment). Sets `chunk.ok = false` and stops at the first line
 /// it does not handle.
 void scan_chunk(ObjChunk& chunk);
+
+/// The chunks of a text, scanned by whichever thread claims them first, in order. The parsing
+/// thread takes them in file order with get(), which scans unclaimed chunks itself instead of
+/// waiting, so the sequential pass over chunk k overlaps the scanning of the chunks after it.
+class ChunkQueue {
+public:
+    ChunkQueue(std::string_view text, std::size_t count) : done_(split_at_lines(text, count).size()) {
+        for (std::string_view piece : split_at_lines(text, count)) {
+            chunks_.emplace_back();
+            chunks_.back().text = piece;
+        }
+    }
+    std::size_t size() const { return chunks_.size(); }
+
+    /// A worker: scans unclaimed chunks until none is left or stop() was called.
+    void work() {
+        while (!stopped_.load(std::memory_order_relaxed) && claim_and_scan()) {
+        }
+    }
+    /// Chunk `i`, scanned.
+    const ObjChunk& get(std::size_t i) {
+        while (!done_[i].load(std::memory_order_acquire)) {
+            if (!claim_and_scan()) done_[i].wait(false, std::memory_order_acquire);
+        }
+        return chunks_[i];
+    }
+    void stop() { stopped_.store(true, std::memory_order_relaxed); }
+
+private:
+    bool claim_and_scan() {
+        const std::size_t i = next_.fetch_add(1, std::memory_order_relaxed);
+        if (i >= chunks_.size()) return false;
+        scan_chunk(chunks_[i]);
+        done_[i].store(true, std::memory_order_release);
+        done_[i].notify_all();
+        return true;
+    }
+    std::vector<ObjChunk> chunks_;
+    std::vector<std::atomic<bool>> done_;
+    std::atomic<std::size_t> next_{0};
+    std::atomic<bool> stopped_{false};
+};
 
 /// What parse_obj did, for tests: whether the chunked path produced the result.
 struct ParseStats {

@@ -66,39 +66,41 @@ public:
         if (has_errors(result_.diagnostics)) finish_failed();  // an error in a material library
     }
 
-    /// The chunked parse (obj_chunk.hpp) on `threads` threads. False, with `result_` to be
-    /// discarded, when the one-thread parser must do the file instead (a chunk met a line it
-    /// does not handle).
-    bool run_chunked(std::size_t threads) {
+    /// The chunked parse (obj_chunk.hpp): `chunks` pieces scanned by `threads` threads while
+    /// this one makes the sequential pass. False, with `result_` to be discarded, when the
+    /// one-thread parser must do the file instead (a chunk met a line it does not handle).
+    bool run_chunked(std::size_t threads, std::size_t chunks) {
         if (!detail::check_text(text_, sink_)) return false;
-        std::vector<detail::ObjChunk> chunks;
-        for (std::string_view piece : detail::split_at_lines(text_, threads)) {
-            chunks.emplace_back();
-            chunks.back().text = piece;
+        detail::ChunkQueue queue(text_, chunks);
+        std::vector<std::jthread> workers;  // declared after the queue: joined before it goes
+        for (std::size_t i = 1; i < threads && i < queue.size(); ++i) {
+            try {
+                workers.emplace_back([&queue] { queue.work(); });
+            } catch (const std::system_error&) {
+                break;  // no more threads: this one scans the rest in get()
+            }
         }
-        scan_in_parallel(chunks);
-        detail::StatementCounts counts;
-        for (const detail::ObjChunk& chunk : chunks) {
-            if (!chunk.ok) return false;
-            counts.v += chunk.positions.size();
-            counts.vt += chunk.texcoords.size();
-            counts.vn += chunk.normals.size();
-            counts.f += chunk.faces;
-        }
-        builder_.reserve(counts);
-        result_.mesh.indices.reserve(3 * counts.f);
-        result_.mesh.triangle_material.reserve(counts.f);
+        reserve_memory();
+        // The same pass as run(), chunk by chunk, except that v / vt / vn lines only count:
+        // their values were read by the scan and are appended before the chunk's lines.
+        prefilled_ = true;
         detail::RawMesh& raw = mesh();
-        for (const detail::ObjChunk& chunk : chunks) {
+        int first_line = 1;
+        for (std::size_t k = 0; k < queue.size() && !sink_.must_stop(); ++k) {
+            const detail::ObjChunk& chunk = queue.get(k);
+            if (!chunk.ok) {
+                queue.stop();
+                return false;
+            }
             raw.positions_raw.insert(raw.positions_raw.end(), chunk.positions.begin(), chunk.positions.end());
             raw.texcoords_raw.insert(raw.texcoords_raw.end(), chunk.texcoords.begin(), chunk.texcoords.end());
             raw.normals_raw.insert(raw.normals_raw.end(), chunk.normals.begin(), chunk.normals.end());
+            cursor_ = detail::LineCursor(chunk.text, first_line);
+            std::string_view line;
+            while (!sink_.must_stop() && cursor_.next(line)) parse_line(line);
+            first_line += chunk.lines;
         }
-        // The same pass as run(), except that v / vt / vn lines only count: their values are in.
-        prefilled_ = true;
-        cursor_ = detail::LineCursor(text_);
-        std::string_view line;
-        while (!sink_.must_stop() && cursor_.next(line)) parse_line(line);
+        queue.stop();
         if (sink_.failed()) {
             finish_failed();
             return true;
@@ -109,18 +111,6 @@ public:
     }
 
 private:
-    /// Chunk 0 on this thread, the others on their own (or here too when no thread can start).
-    static void scan_in_parallel(std::vector<detail::ObjChunk>& chunks) {
-        std::vector<std::jthread> workers;
-        for (std::size_t i = 1; i < chunks.size(); ++i) {
-            try {
-                workers.emplace_back([&chunks, i] { detail::scan_chunk(chunks[i]); });
-            } catch (const std::system_error&) {
-                detail::scan_chunk(chunks[i]);
-            }
-        }
-        if (!chunks.empty()) detail::scan_chunk(chunks[0]);
-    }  // the jthreads join here
 
     /// A quick scan of the line starts, so the big arrays are allocated once instead of grown
     /// by doubling (which copies them and touches twice the memory).
@@ -756,6 +746,7 @@ void scan_chunk(ObjChunk& chunk) {
         const char* line_end = newline != nullptr ? static_cast<const char*>(newline) : end;
         const char* next = newline != nullptr ? line_end + 1 : end;
         if (line_end != p && line_end[-1] == '\r') --line_end;
+        ++chunk.lines;
         // A continued line (even a comment, which is never continued) is left to the one-thread
         // parser: the sequential pass would join lines the chunks split.
         if ((line_end != p && line_end[-1] == '\\') || !scan_line(p, line_end, chunk)) {
@@ -775,7 +766,10 @@ ObjResult parse_obj_chunked(std::string_view text, const std::string& file_name,
     if (stats != nullptr) stats->chunked = false;
     if (threads > 1 && text.size() >= min_chunked_bytes) {
         ObjResult result;
-        if (ObjParser(text, file_name, base_dir, options, result).run_chunked(threads)) {
+        // Pieces of about 256 KiB, so threads that meet only faces (the end of most files) take
+        // more pieces and the scan stays balanced; at least one per thread.
+        const std::size_t chunks = std::clamp<std::size_t>(text.size() >> 18, threads, 4096);
+        if (ObjParser(text, file_name, base_dir, options, result).run_chunked(threads, chunks)) {
             if (stats != nullptr) stats->chunked = true;
             return result;
         }
