@@ -1,5 +1,5 @@
 // Loader throughput: mmm::loaders::parse_obj against tinyobjloader in the same binary, on the
-// same bytes in memory (no disk time in either), single thread.
+// same bytes in memory (no disk time in either); mmm on one thread and on two (wall time).
 //
 //   bench_loaders                          generated grid (~1M triangles, v/vt/vn) + pizza.obj
 //   MMM_BENCH_OBJ=/path/to/file.obj bench_loaders   another real file instead of pizza.obj
@@ -7,6 +7,14 @@
 // Both sides produce a triangulated indexed mesh. mmm also unifies the (v, vt, vn) triples,
 // validates every index and generates normals when the file has none (pizza.obj has none, so a
 // second mmm run with generate_normals off is shown for the like-for-like figure).
+//
+// Measured 2026-12-13 on the shared 2-core machine (--benchmark_repetitions=3, medians, load
+// average 2.7 from other builds; loaders/README.md has more runs):
+//   grid       mmm 1 thread 253 MB/s, 2 threads 219 MB/s, tinyobjloader 78 MB/s: 3.2x, 2.8x
+//   pizza.obj  mmm 1 thread 359 MB/s, 2 threads 300 MB/s, tinyobjloader 152 MB/s: 2.4x, 2.0x
+// Best one-thread run (load 1.3): grid 4.7x, pizza.obj 3.1x. Before the float fast path and
+// the memory work: grid 5.3x, pizza.obj 2.1x (idle machine). The 4x goal on pizza.obj is not
+// reached. Two threads only help when the second core is free (about 10 % on pizza.obj).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
