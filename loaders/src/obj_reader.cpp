@@ -12,6 +12,7 @@
 // its smoothing group, so the same position in two groups, or in an `s off` face, gives two
 // vertices. Files with no `s` statement at all are treated as one smooth group (the SMPL bodies
 // and most scans have no `s` and are meant to look smooth); `s off` / `s 0` make faces faceted.
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -324,12 +325,44 @@ private:
 
     /// Parses one index of a corner in place: [-]digits, at most 10 digits, resolved against
     /// `count` and in range. False for anything else (the careful path then says what is wrong).
+    /// Reads 1 to 7 decimal digits at `p`, followed by a non-digit, with one 8-byte load (the
+    /// caller guarantees 8 readable bytes): SWAR, eight bytes as the lanes of one 64-bit word.
+    /// False (p unchanged) when there is no digit or 8 digits or more.
+    [[gnu::always_inline]] static bool short_digits(const char*& p, std::int64_t& value) {
+        std::uint64_t word;
+        std::memcpy(&word, p, 8);  // little-endian assumed below: the first byte is the lowest
+        static_assert(std::endian::native == std::endian::little);
+        // Byte b - '0' is 0..9 for a digit; a byte is not a digit when b - '0' wraps (b < '0')
+        // or b + 0x46 reaches 0x80 (b > '9'). Borrows and carries only run towards the bytes
+        // after the first non-digit, which are discarded.
+        const std::uint64_t lanes = word - 0x3030303030303030ull;
+        const std::uint64_t non_digit = (lanes | (word + 0x4646464646464646ull)) & 0x8080808080808080ull;
+        if (non_digit == 0) return false;  // 8 digits or more: the caller's loop
+        const int n = std::countr_zero(non_digit) >> 3;  // leading digits
+        if (n == 0) return false;
+        // Move the n digits to the top lanes (the empty lanes below become leading zeros), then
+        // combine neighbours: pairs (x10), quads (x100), the eight (x10000).
+        std::uint64_t x = lanes << (8 * (8 - n));
+        x = (x * 10 + (x >> 8)) & 0x00FF00FF00FF00FFull;
+        x = (x * 100 + (x >> 16)) & 0x0000FFFF0000FFFFull;
+        x = (x * 10000 + (x >> 32)) & 0x00000000FFFFFFFFull;
+        value = static_cast<std::int64_t>(x);
+        p += n;
+        return true;
+    }
+
     [[gnu::always_inline]] static bool index_fast(const char*& p, const char* end, std::size_t count, std::int32_t& out) {
         const bool negative = p != end && *p == '-';
         if (negative) ++p;
         const char* digits = p;
-        const char* limit = end - p > 10 ? p + 10 : end;  // 10 digits cannot overflow int64
         std::int64_t value = 0;
+        if (end - p >= 8 && short_digits(p, value)) {  // at most 7 digits, then a non-digit
+            const std::int64_t resolved = negative ? static_cast<std::int64_t>(count) - value : value - 1;
+            if (value == 0 || resolved < 0 || resolved >= static_cast<std::int64_t>(count)) return false;
+            out = static_cast<std::int32_t>(resolved);
+            return true;
+        }
+        const char* limit = end - p > 10 ? p + 10 : end;  // 10 digits cannot overflow int64
         for (; p != limit; ++p) {
             const unsigned digit = static_cast<unsigned char>(*p) - unsigned{'0'};
             if (digit > 9) break;
