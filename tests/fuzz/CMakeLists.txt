@@ -7,6 +7,8 @@
 #    and copy each crash-* file it writes into corpus/obj (or corpus/mtl).
 #  - fuzz_scene / fuzz_scene_corpus_tests: the same for the scene file reader, with corpus/scene
 #    (checks in fuzz_scene_check.hpp; keys and enum values in scene.dict).
+#  - fuzz_pic / fuzz_pic_corpus_tests: the same for the Softimage PIC decoder, with corpus/pic
+#    (checks in fuzz_pic_check.hpp).
 add_executable(fuzz_corpus_tests corpus_replay_test.cpp)
 target_compile_definitions(fuzz_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 target_link_libraries(fuzz_corpus_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
@@ -18,6 +20,14 @@ add_executable(fuzz_scene_corpus_tests scene_corpus_replay_test.cpp)
 target_compile_definitions(fuzz_scene_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 target_link_libraries(fuzz_scene_corpus_tests PRIVATE mmm_cli mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(fuzz_scene_corpus_tests)
+
+# mmm's own Softimage PIC decoder (loaders/src/softimage_pic.cpp): corpus/pic holds the decoder's
+# test files as seeds (seed-*.pic) and every input that once broke it.
+add_executable(fuzz_pic_corpus_tests pic_corpus_replay_test.cpp)
+target_compile_definitions(fuzz_pic_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+target_include_directories(fuzz_pic_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src)
+target_link_libraries(fuzz_pic_corpus_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
+gtest_discover_tests(fuzz_pic_corpus_tests)
 
 if(MMM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -44,9 +54,16 @@ if(MMM_FUZZ)
   target_link_libraries(fuzz_scene PRIVATE glm::glm nlohmann_json::nlohmann_json mmm::build_flags)
   target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
   target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
+  # fuzz_pic: the decoder alone, instrumented.
+  #   build/bin/fuzz_pic -max_total_time=300 -max_len=4096 SCRATCH tests/fuzz/corpus/pic
+  add_executable(fuzz_pic fuzz_pic.cpp ${PROJECT_SOURCE_DIR}/loaders/src/softimage_pic.cpp)
+  target_include_directories(fuzz_pic PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src)
+  target_link_libraries(fuzz_pic PRIVATE mmm::build_flags)
+  target_compile_options(fuzz_pic PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
+  target_link_options(fuzz_pic PRIVATE -fsanitize=fuzzer,address,undefined)
   # A bounded run in CTest (fuzz builds only): 60 s each, from the corpus and the real test files.
   # A scratch corpus folder keeps the checked-in corpus unchanged.
-  foreach(kind obj mtl scene)
+  foreach(kind obj mtl scene pic)
     set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch_${kind})
     file(MAKE_DIRECTORY ${scratch})
     add_test(NAME fuzz_${kind}_60s
