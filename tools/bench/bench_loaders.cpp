@@ -8,13 +8,13 @@
 // validates every index and generates normals when the file has none (pizza.obj has none, so a
 // second mmm run with generate_normals off is shown for the like-for-like figure).
 //
-// Measured 2026-12-13 on the shared 2-core machine (--benchmark_repetitions=3, medians, load
-// average 2.7 from other builds; loaders/README.md has more runs):
-//   grid       mmm 1 thread 253 MB/s, 2 threads 219 MB/s, tinyobjloader 78 MB/s: 3.2x, 2.8x
-//   pizza.obj  mmm 1 thread 359 MB/s, 2 threads 300 MB/s, tinyobjloader 152 MB/s: 2.4x, 2.0x
-// Best one-thread run (load 1.3): grid 4.7x, pizza.obj 3.1x. Before the float fast path and
-// the memory work: grid 5.3x, pizza.obj 2.1x (idle machine). The 4x goal on pizza.obj is not
-// reached. Two threads only help when the second core is free (about 10 % on pizza.obj).
+// Measured 2026-12-13 on the shared 2-core machine (--benchmark_repetitions=3, medians, two
+// runs a minute apart, load average 3 to 4 from other builds; details in loaders/README.md):
+//   grid       mmm 1 thread 280-286 MB/s, 2 threads 258-267, tinyobjloader 64-86: 3.3-4.5x, 3.1-4.0x
+//   pizza.obj  mmm 1 thread 420 MB/s,     2 threads 218-272, tinyobjloader 111-161: 2.6-3.8x, 1.7-2.0x
+// Before the float fast path, SWAR face indices and the memory work: grid 5.3x, pizza.obj 2.1x
+// (idle machine); 4.8x and 1.75x on the same loaded machine in the morning. The 4x goal on pizza.obj is not reliably reached, and two threads only help
+// when the second core is free (about 10 % on pizza.obj).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
