@@ -25,6 +25,18 @@ TEST_F(Info, JsonOfTheDemoCube) {
   "vertices": 24,
   "triangles": 12,
   "materials": 1,
+  "material_list": [
+    {
+      "name": "shell",
+      "diffuse": [
+        1.0,
+        1.0,
+        1.0
+      ],
+      "map_Kd": "checker.png",
+      "map_Kd_exists": true
+    }
+  ],
   "groups": 1,
   "has_colors": false,
   "warnings": []
@@ -43,9 +55,23 @@ TEST_F(Info, TextOfTheDemoCube) {
               "  vertices   24 (one per distinct v/vt/vn)\n"
               "  triangles  12\n"
               "  materials  1\n"
+              "    shell  Kd 1 1 1  map_Kd checker.png\n"
               "  groups     1\n"
               "  colors     no\n"
               "  warnings   0\n");
+}
+
+TEST_F(Info, AMissingTextureIsMarkedInTextAndJson) {
+    // The render would warn and draw white; info says so before anyone renders.
+    write_text(dir / "tri.mtl", "newmtl skin\nKd 0.5 0.25 1\nmap_Kd -s 2 2 1 face.pic\n");
+    write_text(dir / "tri.obj", "mtllib tri.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl skin\nf 1 2 3\n");
+    const RunResult text = mmm({"info", "tri.obj"});
+    EXPECT_EQ(text.exit_code, 0);
+    EXPECT_NE(text.out.find("\n  materials  1\n    skin  Kd 0.5 0.25 1  map_Kd face.pic (missing)\n  groups"),
+              std::string::npos)
+        << text.out;
+    const RunResult json = mmm({"info", "--json", "tri.obj"});
+    EXPECT_NE(json.out.find("\"map_Kd\": \"face.pic\",\n      \"map_Kd_exists\": false"), std::string::npos) << json.out;
 }
 
 TEST_F(Info, WarningsAreListedInJsonAndPrintedOnStderr) {
@@ -63,6 +89,10 @@ TEST_F(Info, WarningsAreListedInJsonAndPrintedOnStderr) {
         return "    {\n      \"file\": \"" + cube + "\",\n      \"line\": " + std::to_string(d.where.line) +
                ",\n      \"message\": \"" + d.message + "\"\n    }";
     };
+    auto untextured = [](const std::string& name, const std::string& diffuse) {
+        return "    {\n      \"name\": \"" + name + "\",\n      \"diffuse\": [\n        " + diffuse +
+               "\n      ],\n      \"map_Kd\": null,\n      \"map_Kd_exists\": false\n    }";
+    };
     EXPECT_EQ(r.out, R"({
   "positions": 8,
   "texcoords": 0,
@@ -70,6 +100,13 @@ TEST_F(Info, WarningsAreListedInJsonAndPrintedOnStderr) {
   "vertices": 8,
   "triangles": 12,
   "materials": 5,
+  "material_list": [
+)" + untextured("white", "1.0,\n        1.0,\n        1.0") + ",\n" +
+                         untextured("red", "1.0,\n        0.0,\n        0.0") + ",\n" +
+                         untextured("green", "0.0,\n        1.0,\n        0.0") + ",\n" +
+                         untextured("blue", "0.0,\n        0.0,\n        1.0") + ",\n" +
+                         untextured("light", "1.0,\n        1.0,\n        1.0") + R"(
+  ],
   "groups": 6,
   "has_colors": false,
   "warnings": [

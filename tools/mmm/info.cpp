@@ -1,5 +1,6 @@
 // `mmm info [--json] FILE.obj`: counts and diagnostics of one OBJ file.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -21,6 +22,15 @@ nlohmann::ordered_json info_json(const loaders::Mesh& mesh, const std::vector<lo
     j["vertices"] = mesh.vertex_count();
     j["triangles"] = mesh.triangle_count();
     j["materials"] = mesh.materials.size();
+    j["material_list"] = nlohmann::ordered_json::array();
+    for (const loaders::Material& m : mesh.materials) {
+        nlohmann::ordered_json material;
+        material["name"] = m.name;
+        material["diffuse"] = {m.diffuse.r, m.diffuse.g, m.diffuse.b};
+        material["map_Kd"] = m.map_Kd.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(m.map_Kd.path);
+        material["map_Kd_exists"] = !m.map_Kd.empty() && std::filesystem::is_regular_file(m.map_Kd.path);
+        j["material_list"].push_back(std::move(material));
+    }
     j["groups"] = mesh.groups.size();
     j["has_colors"] = !mesh.colors.empty();
     j["warnings"] = nlohmann::ordered_json::array();
@@ -31,6 +41,17 @@ nlohmann::ordered_json info_json(const loaders::Mesh& mesh, const std::vector<lo
     return j;
 }
 
+/// "    NAME  Kd r g b  map_Kd PATH": the texture is the one `mmm render` samples on unit 0; a
+/// file that is not there is marked, because the render then warns and draws white.
+void print_material(const loaders::Material& m) {
+    std::printf("    %s  Kd %g %g %g", m.name.empty() ? "\"\"" : m.name.c_str(), static_cast<double>(m.diffuse.r),
+                static_cast<double>(m.diffuse.g), static_cast<double>(m.diffuse.b));
+    if (!m.map_Kd.empty())
+        std::printf("  map_Kd %s%s", m.map_Kd.path.c_str(),
+                    std::filesystem::is_regular_file(m.map_Kd.path) ? "" : " (missing)");
+    std::printf("\n");
+}
+
 void print_text(const std::string& path, const loaders::Mesh& mesh, std::size_t warnings) {
     std::printf("%s\n", path.c_str());
     std::printf("  positions  %zu\n", mesh.position_count);
@@ -39,6 +60,7 @@ void print_text(const std::string& path, const loaders::Mesh& mesh, std::size_t 
     std::printf("  vertices   %zu (one per distinct v/vt/vn)\n", mesh.vertex_count());
     std::printf("  triangles  %zu\n", mesh.triangle_count());
     std::printf("  materials  %zu\n", mesh.materials.size());
+    for (const loaders::Material& m : mesh.materials) print_material(m);
     std::printf("  groups     %zu\n", mesh.groups.size());
     std::printf("  colors     %s\n", mesh.colors.empty() ? "no" : "yes");
     std::printf("  warnings   %zu\n", warnings);
@@ -54,7 +76,7 @@ int cmd_info(int argc, char** argv) {
     bool as_json = false;
     app.add_option("FILE", path, "OBJ file")->required();
     app.add_flag("--json", as_json, "print one JSON object (positions, texcoords, normals, vertices, triangles, "
-                                    "materials, groups, has_colors, warnings)");
+                                    "materials, material_list, groups, has_colors, warnings)");
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
 
     const loaders::ObjResult result = loaders::read_obj(path);
