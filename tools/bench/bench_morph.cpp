@@ -5,12 +5,14 @@
 // is 48 bytes, so morph moves 3 · 48 = 144 bytes per vertex and memcpy of one frame moves
 // 2 · 48 = 96. The summary at the end prints morph GB/s ÷ memcpy GB/s for each size.
 //
-// Run: build-*/bin/bench_morph [--benchmark_min_time=0.5]
+// Run: build/release/bin/bench_morph --benchmark_repetitions=8 --benchmark_report_aggregates_only=true
+// (the summary then compares medians; one run of a 48 MB copy varies by ±30% on a shared VM).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -165,11 +167,17 @@ class RatioReporter : public benchmark::ConsoleReporter {
 public:
     void ReportRuns(const std::vector<Run>& runs) override {
         for (const Run& run : runs) {
+            // With --benchmark_repetitions the median is the figure to compare (single runs of a
+            // 48 MB copy vary by ±30% on a shared VM); it replaces the repetitions' own values.
+            const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+            if (run.run_type == Run::RT_Aggregate && !median) continue;
             const auto gbps = run.counters.find("GB/s");
-            std::string name = run.benchmark_name();
+            if (gbps == run.counters.end()) continue;
+            std::string name = run.run_name.str();
             if (const std::size_t suffix = name.find("/real_time"); suffix != std::string::npos)
                 name.erase(suffix);
-            if (gbps != run.counters.end()) rates_[name] = gbps->second.value;
+            if (median || medians_.count(name) == 0) rates_[name] = gbps->second.value;
+            if (median) medians_.insert(name);
         }
         ConsoleReporter::ReportRuns(runs);
     }
@@ -199,6 +207,7 @@ private:
         return rest.substr(0, rest.find('/'));
     }
     std::map<std::string, double> rates_;
+    std::set<std::string> medians_;
 };
 
 }  // namespace
