@@ -21,7 +21,7 @@ add_library(mmm::loaders ALIAS mmm_loaders)
 set_target_properties(mmm_loaders PROPERTIES EXPORT_NAME loaders)
 target_include_directories(mmm_loaders PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mmm_loaders PUBLIC glm::glm PRIVATE OpenImageIO::OpenImageIO mmm::build_flags)
+target_link_libraries(mmm_loaders PUBLIC glm::glm Threads::Threads PRIVATE OpenImageIO::OpenImageIO mmm::build_flags)
 install(TARGETS mmm_loaders EXPORT mmmTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # GCC 12 at -O3 reports a false -Wrestrict inside libstdc++ for `std::string + ...` chains

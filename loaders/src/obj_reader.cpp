@@ -499,9 +499,9 @@ private:
     [[gnu::always_inline]] void emit_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         Mesh& out = result_.mesh;
         if (out.groups.empty()) out.groups.push_back(Group{"default", 0, 0});
-        out.indices.push_back(a);
-        out.indices.push_back(b);
-        out.indices.push_back(c);
+        // One append of three (GCC does not inline three push_backs into this large parser).
+        const std::uint32_t triangle[3] = {a, b, c};
+        out.indices.insert(out.indices.end(), triangle, triangle + 3);
         out.triangle_material.push_back(current_material_);  // a used_materials_ index until the end
         ++out.groups.back().triangle_count;
     }
