@@ -12,6 +12,9 @@
 // runs a minute apart, load average 3 to 4 from other builds; details in loaders/README.md):
 //   grid       mmm 1 thread 280-286 MB/s, 2 threads 258-267, tinyobjloader 64-86: 3.3-4.5x, 3.1-4.0x
 //   pizza.obj  mmm 1 thread 420 MB/s,     2 threads 218-272, tinyobjloader 111-161: 2.6-3.8x, 1.7-2.0x
+// and on the idle machine at the end of the session (run C):
+//   grid       mmm 1 thread 276 MB/s, 2 threads 316, tinyobjloader 81: 3.4x, 3.9x
+//   pizza.obj  mmm 1 thread 406 MB/s, 2 threads 464, tinyobjloader 151: 2.7x, 3.1x
 // Before the float fast path, SWAR face indices and the memory work: grid 5.3x, pizza.obj 2.1x
 // (idle machine); 4.8x and 1.75x on the same loaded machine in the morning. The 4x goal on pizza.obj is not reliably reached, and two threads only help
 // when the second core is free (about 10 % on pizza.obj).
