@@ -79,7 +79,7 @@ void BM_Morph(benchmark::State& state) {
 /// The same without renormalising the normals: what the renormalisation costs.
 void BM_MorphNoRenormalize(benchmark::State& state) {
     const auto vertices = static_cast<std::size_t>(state.range(0));
-    const mmm::morph::MorphOptions options{.renormalize_normals = false};
+    const mmm::morph::MorphOptions options{.renormalize_normals = false, .threads = 1};
     Pair& p = const_cast<Pair&>(pair_of(vertices));
     for (auto _ : state) {
         mmm::morph::morph_into(p.a, p.b, 0.37f, options, p.out);
@@ -112,9 +112,10 @@ void BM_BlendShapes8(benchmark::State& state) {
     for (int i = 0; i < 8; ++i) targets.push_back(make_frame(vertices, 0.1f * static_cast<float>(i + 1)));
     const std::vector<float> weights = {0.5f, -0.25f, 0.75f, 1.0f, 0.125f, 0.3f, 0.6f, 0.05f};
     Frame out;
-    mmm::morph::blend_shapes_into(p.a, targets, weights, {}, out);
+    const mmm::morph::MorphOptions one_thread{.threads = 1};
+    mmm::morph::blend_shapes_into(p.a, targets, weights, one_thread, out);
     for (auto _ : state) {
-        mmm::morph::blend_shapes_into(p.a, targets, weights, {}, out);
+        mmm::morph::blend_shapes_into(p.a, targets, weights, one_thread, out);
         benchmark::DoNotOptimize(out.positions.data());
         benchmark::ClobberMemory();
     }

@@ -64,10 +64,13 @@ struct MorphOptions {
     bool morph_texcoords = true;  ///< false: keep a's texcoords (for a pure texture dissolve)
     bool renormalize_normals = true;
     /// Fixed partition of the N vertices into T contiguous ranges of ⌊N/T⌋ or ⌈N/T⌉ vertices,
-    /// in order; the result never depends on it. 1 = the calling thread only; 0 (or negative) =
-    /// all hardware threads, but at least 32768 vertices each (a thread costs ~50 µs to start);
-    /// n > 1 = exactly min(n, N) threads.
-    int threads = 1;
+    /// in order; the result never depends on it. 0 (the default, or negative) = all hardware
+    /// threads, but at least 32768 vertices each (a thread costs ~50 µs to start, so meshes
+    /// under 65536 vertices stay on the calling thread); 1 = the calling thread only; n > 1 =
+    /// exactly min(n, N) threads. Large meshes are where the second core pays: 1 M vertices
+    /// morph at 0.86-0.89 of a two-thread copy's bandwidth with two threads, 0.69-0.79 of a
+    /// one-thread copy with one (morph/README.md §7).
+    int threads = 0;
 };
 
 /// a→b at t (0..1; values outside extrapolate). Precondition: check_compatible(a, b) == "".
