@@ -6,6 +6,7 @@
 #include "demo_assets.hpp"
 #include "run_mmm.hpp"
 #include "scene.hpp"
+#include "scene_errors.hpp"
 
 namespace mmm::test {
 namespace {
@@ -13,11 +14,6 @@ namespace {
 using cli::parse_scene_json;
 using cli::SceneSpecResult;
 
-std::string errors(const SceneSpecResult& r) {
-    std::string all;
-    for (const loaders::Diagnostic& d : r.diagnostics) all += loaders::format_diagnostic(d) + "\n";
-    return all;
-}
 
 /// Three keys k0, k1, k2 authored at 10 FPS shown at 60: six display frames per key.
 std::string three_keys(const std::string& end, long frame) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "scene.hpp"
+#include "scene_errors.hpp"
 
 namespace mmm::test {
 namespace {
@@ -10,11 +11,6 @@ namespace {
 using cli::parse_scene_json;
 using cli::SceneSpecResult;
 
-std::string errors(const SceneSpecResult& r) {
-    std::string all;
-    for (const loaders::Diagnostic& d : r.diagnostics) all += loaders::format_diagnostic(d) + "\n";
-    return all;
-}
 
 SceneSpecResult parse(const std::string& text, const cli::SceneSpec& base = {}) {
     return parse_scene_json(text, "s.json", "/scenes", base);

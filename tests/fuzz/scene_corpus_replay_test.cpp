@@ -1,29 +1,16 @@
 // Replays every file of tests/fuzz/corpus/scene (the golden scenes as seeds, and the inputs that
 // once broke the scene reader) through the fuzz checks in the regular build.
-#include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
-
 #include <gtest/gtest.h>
 
+#include "corpus_files.hpp"
 #include "fuzz_scene_check.hpp"
 
 namespace mmm::cli {
 namespace {
 
-std::vector<std::filesystem::path> corpus_files() {
-    std::vector<std::filesystem::path> out;
-    for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(MMM_FUZZ_CORPUS) / "scene"))
-        if (entry.is_regular_file()) out.push_back(entry.path());
-    std::sort(out.begin(), out.end());
-    return out;
-}
+using fuzz_corpus::read_bytes;
 
-std::string read_bytes(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+std::vector<std::filesystem::path> corpus_files() { return fuzz_corpus::corpus_files("scene"); }
 
 TEST(FuzzCorpus, SceneInputsKeepTheirInvariants) {
     const auto files = corpus_files();

@@ -63,10 +63,9 @@ void set_counters(benchmark::State& state, std::size_t vertices, double bytes_pe
         iterations * static_cast<double>(vertices) * bytes_per_vertex * 1e-9, benchmark::Counter::kIsRate);
 }
 
-/// The reference path: morph_into at an interior t (the double-evaluated exact lerp).
-void BM_Morph(benchmark::State& state) {
+/// morph_into at an interior t (the double-evaluated exact lerp) with `options`, over and over.
+void run_morph(benchmark::State& state, const mmm::morph::MorphOptions& options) {
     const auto vertices = static_cast<std::size_t>(state.range(0));
-    const mmm::morph::MorphOptions options{.threads = static_cast<int>(state.range(1))};
     Pair& p = const_cast<Pair&>(pair_of(vertices));
     for (auto _ : state) {
         mmm::morph::morph_into(p.a, p.b, 0.37f, options, p.out);
@@ -76,18 +75,11 @@ void BM_Morph(benchmark::State& state) {
     set_counters(state, vertices, 3 * k_bytes_per_vertex);
 }
 
-/// The same without renormalising the normals: what the renormalisation costs.
-void BM_MorphNoRenormalize(benchmark::State& state) {
-    const auto vertices = static_cast<std::size_t>(state.range(0));
-    const mmm::morph::MorphOptions options{.renormalize_normals = false, .threads = 1};
-    Pair& p = const_cast<Pair&>(pair_of(vertices));
-    for (auto _ : state) {
-        mmm::morph::morph_into(p.a, p.b, 0.37f, options, p.out);
-        benchmark::DoNotOptimize(p.out.positions.data());
-        benchmark::ClobberMemory();
-    }
-    set_counters(state, vertices, 3 * k_bytes_per_vertex);
-}
+/// The reference path, on range(1) threads.
+void BM_Morph(benchmark::State& state) { run_morph(state, {.threads = static_cast<int>(state.range(1))}); }
+
+/// The same without renormalising the normals, one thread: what the renormalisation costs.
+void BM_MorphNoRenormalize(benchmark::State& state) { run_morph(state, {.renormalize_normals = false, .threads = 1}); }
 
 /// The seed's fast mode: base + delta · t in float (one delta array instead of b).
 void BM_DeltaEvaluate(benchmark::State& state) {
