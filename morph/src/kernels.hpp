@@ -17,7 +17,7 @@
 // forbids fusing into the FMAs that AVX2/AVX-512 targets make available, and GCC emits no
 // approximate reciprocals without -ffast-math), so the choice changes the speed, never a bit; the
 // golden tests pass on each (checked by running them under qemu-x86_64 -cpu qemu64 for SSE2, and
-// natively on an AVX-512 machine). AVX-512 is worth its clone: on the Zen 4 build machine the
+// natively on an AVX-512 machine). AVX-512 is worth its clone: on the build machine (AMD EPYC, AVX-512F) the
 // division- and sqrt-bound renormalisation of 1 M normals drops from 1.55 to 1.15 ms and the
 // in-cache lerp from 0.21 to 0.13 ns per float (tools/bench/bench_morph).
 // The attribute goes on the definitions only: callers see a plain function (the ifunc symbol).
