@@ -115,12 +115,11 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
                                               1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                               1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
-/// Reads the eight bytes at `p` as digit lanes: `lanes` holds byte i - '0' in byte i (the first
-/// byte lowest, little-endian), and the result is the number of leading digit bytes (0..8).
-[[gnu::always_inline]] inline int leading_digits(const char* p, std::uint64_t& lanes) {
+/// Reads eight bytes (`word`, loaded little-endian: the first byte lowest) as digit lanes:
+/// `lanes` holds byte i - '0' in byte i, and the result is the number of leading digit bytes
+/// (0..8).
+[[gnu::always_inline]] inline int leading_digits(std::uint64_t word, std::uint64_t& lanes) {
     static_assert(std::endian::native == std::endian::little);
-    std::uint64_t word;
-    std::memcpy(&word, p, 8);
     // Byte b - '0' is 0..9 for a digit. A byte is no digit when b - '0' wraps (b < '0', or
     // b >= 0xB0) or when b + 0x46 reaches 0x80 (b > '9'). Borrows and carries only run from a
     // non-digit towards the bytes after it, so the first non-digit is always flagged correctly.
@@ -173,26 +172,48 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
     return true;
 }
 
-/// The common shapes, `[-]d{0,7}[.d{0,7}]` then a blank or '\n', in one or two 8-byte reads and
-/// without a loop. False means "no verdict" (another shape, fewer than 8 bytes left where a
-/// read is needed, or a midpoint): parse_any then decides. At most 14 digits and the exponent
-/// is -7..0, so the significand is below 10^14 < 2^53 and no limit needs checking.
+/// The eight bytes at `p`.
+[[gnu::always_inline]] inline std::uint64_t load8(const char* p) {
+    std::uint64_t word;
+    std::memcpy(&word, p, 8);
+    return word;
+}
+
+/// The common shapes, `[-]d{0,7}[.d{0,7}]` then a blank or '\n', without a digit loop: 8-byte
+/// reads at the sign and after it (one of them holds the integer digits), one more for the
+/// fraction (byte by byte when fewer than 8 bytes are left). False means "no verdict"
+/// (another shape, too few bytes, or a midpoint): parse_any then decides. At most 14 digits and
+/// the exponent is -7..0, so the significand is below 10^14 < 2^53 and no limit needs checking.
+/// The byte after each digit run is taken from the register already loaded, not loaded again
+/// from where the digits end.
 [[gnu::always_inline]] inline bool parse_short(const char* p, const char* end, const char*& stop, float& out) {
     if (end - p < 9) return false;  // the sign and 8 bytes
     const bool negative = *p == '-';
+    const std::uint64_t at_sign = load8(p), after_sign = load8(p + 1);
     p += negative ? 1 : 0;
     std::uint64_t integer_lanes;
-    const int integer_digits = leading_digits(p, integer_lanes);
+    const int integer_digits = leading_digits(negative ? after_sign : at_sign, integer_lanes);
     if (integer_digits == 8) return false;
-    p += integer_digits;  // still before `end`: 8 bytes were there
+    // The byte after the integer digits, from the register: "+ '0'" undoes the lanes' "- '0'".
+    auto next_byte = static_cast<unsigned char>((integer_lanes >> (8 * integer_digits)) + '0');
+    p += integer_digits;
     std::uint64_t significand;
     int fraction_digits = 0;
-    if (*p == '.') {
+    if (next_byte == '.') {
         ++p;
-        if (end - p < 8) return false;
-        std::uint64_t fraction_lanes;
-        fraction_digits = leading_digits(p, fraction_lanes);
-        if (fraction_digits == 8) return false;
+        std::uint64_t fraction_lanes = 0;
+        if (end - p >= 8) {
+            fraction_digits = leading_digits(load8(p), fraction_lanes);
+            if (fraction_digits == 8) return false;
+            next_byte = static_cast<unsigned char>((fraction_lanes >> (8 * fraction_digits)) + '0');
+        } else {  // at most 7 bytes left: at most 7 digits, then `end` or another byte
+            for (; p + fraction_digits != end; ++fraction_digits) {
+                const unsigned digit = static_cast<unsigned char>(p[fraction_digits]) - unsigned{'0'};
+                if (digit > 9) break;
+                fraction_lanes |= std::uint64_t{digit} << (8 * fraction_digits);
+            }
+            next_byte = p + fraction_digits == end ? ' ' : static_cast<unsigned char>(p[fraction_digits]);
+        }
         p += fraction_digits;
         if (integer_digits + fraction_digits <= 8) {  // "-0.510865": one word, one conversion
             const std::uint64_t integer_only = integer_lanes & ((std::uint64_t{1} << (8 * integer_digits)) - 1);
@@ -205,7 +226,7 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
     } else {
         significand = lanes_value(integer_lanes, integer_digits);
     }
-    if (integer_digits + fraction_digits == 0 || !ends_number(*p)) return false;
+    if (integer_digits + fraction_digits == 0 || !ends_number(static_cast<char>(next_byte))) return false;
     if (!round_to_float(significand, -fraction_digits, negative, out)) return false;
     stop = p;
     return true;
@@ -217,7 +238,7 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
 inline bool append_digits(const char*& p, const char* end, std::uint64_t& significand, int& digits) {
     while (end - p >= 8) {
         std::uint64_t lanes;
-        const int n = leading_digits(p, lanes);
+        const int n = leading_digits(load8(p), lanes);
         if (digits + n > k_max_digits) return false;
         significand = significand * k_pow10_int[n] + lanes_value(lanes, n);
         digits += n;
@@ -303,8 +324,8 @@ inline bool add_written_exponent(const char*& p, const char* end, int& exponent)
 ///     Every other d rounds to float correctly. Example: "1.0000000596046448" lies a little
 ///     above the midpoint 1 + 2^-24 of the floats 1 and 1 + 2^-23, so RN_float(x) = 1 + 2^-23;
 ///     but d is that midpoint, and float(d) ties to the even 1, one float too low.
-/// Two routes give the same verdict on every text: parse_short for `[-]d{0,7}[.d{0,7}]` with 16
-/// bytes in reach (inlined, two 8-byte reads, no loop), parse_any for all the rest.
+/// Two routes give the same verdict on every text: parse_short (inlined, no digit loop) for
+/// `[-]d{0,7}[.d{0,7}]` with 9 bytes or more in reach, parse_any (out of line) for the rest.
 inline bool parse_float_fast(const char* p, const char* end, const char*& stop, float& out) {
     return float_fast::parse_short(p, end, stop, out) || float_fast::parse_any(p, end, stop, out);
 }
