@@ -3,6 +3,7 @@
 // diagnostic sink that knows the file name. Nothing here allocates in proportion to a number
 // read from the file.
 #include <bit>
+#include <cfloat>
 #include <charconv>
 #include <cstddef>
 #include <cstdint>
@@ -162,6 +163,8 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
 /// The last step shared by both routes: x = significand * 10^exponent, |exponent| <= 22,
 /// significand < 2^53 (see parse_float_fast for why this is correctly rounded).
 [[gnu::always_inline]] inline bool round_to_float(std::uint64_t significand, int exponent, bool negative, float& out) {
+    // The proof needs the multiply or divide rounded once, to double (no x87 extended precision).
+    static_assert(FLT_EVAL_METHOD == 0);
     // Exact: below 2^53. Converted as signed, which x86-64 does in one instruction.
     double value = static_cast<double>(static_cast<std::int64_t>(significand));
     value = exponent < 0 ? value / k_pow10_double[-exponent] : value * k_pow10_double[exponent];

@@ -300,8 +300,12 @@ TEST(FloatFastPath, DoubleRoundingExampleOfTheComment) {
     EXPECT_EQ(reference(text), 1.0f + 0x1p-23f);
     EXPECT_EQ(reference_double(text), 1.0 + 0x1p-24);
     EXPECT_EQ(static_cast<float>(reference_double(text)), 1.0f);
-    float value = 0;
-    EXPECT_FALSE(fast(text, value));
+    const ExactBuffer buffer(text);
+    const char* stop = text;  // sentinels: a refusal must leave both alone
+    float value = 42.0f;
+    EXPECT_FALSE(parse_float_fast(buffer.begin(), buffer.end(), stop, value));
+    EXPECT_EQ(stop, text);
+    EXPECT_EQ(value, 42.0f);
 }
 
 TEST(FloatFastPath, EdgeCases) {
