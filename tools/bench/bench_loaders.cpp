@@ -31,8 +31,29 @@
 // whole process, so both of mmm's threads count), and the summary at the end prints each mmm
 // run's throughput over tinyobjloader's on the same input, with faults per parse.
 //
-// Numbers for this version of the benchmark: not measured yet (earlier figures were with an
-// istringstream copy for tinyobjloader and an uncontrolled heap, so they are not comparable).
+// Measured 2026-12-13 on the shared 2-core VM while other engineers built (load average 1 to 5,
+// so single figures move by 30 % and more; two threads suffer most). Each figure: the median of
+// 7 runs, each run --benchmark_repetitions=5 (the summary's medians); brackets: the 7 runs'
+// range; MiB/s as the console prints them (one thread: CPU time, two threads: wall time);
+// f = minor faults per parse. Parser: loaders/ as committed at 881bba7, 11:18-11:32 UTC, load
+// 1.6-5.0; after "|" the ratio medians of the parser at 38ddd32, 10:57-11:14 UTC, load 1.0-3.7.
+// tinyobjloader is Debian's libtinyobjloader 2.0.0~rc10 (a shared library, triangulating).
+//                         cold heap (default)                    --keep-heap
+//   grid   mmm 1 thread   268 MiB/s 16143 f  3.0x (2.6-3.1) | 2.7x   595 MiB/s     0 f  3.7x (2.6-5.7) | 4.2x
+//          mmm 2 threads  161       16169 f  1.9x (1.6-2.8) | 2.3x   335           5 f  2.1x (1.7-3.5) | 4.5x
+//          tinyobjloader   90       55351 f                          160       17574 f
+//   pizza  mmm 1 thread   130        1315 f  2.0x (1.5-2.3) | 1.8x   384           0 f  2.5x (2.2-3.5) | 2.6x
+//          mmm 2 threads   83        1357 f  1.3x (1.1-2.2) | 1.5x   193           0 f  1.5x (1.0-2.2) | 2.1x
+//          no normals     155        1027 f  2.5x (1.9-2.8) | 2.4x   416           0 f  2.7x (2.3-3.8) | 2.8x
+//          tinyobjloader   64        2497 f                          156           0 f
+// So the 4x goal on one thread is met only on the grid with a warm heap, and not in every run;
+// on pizza.obj mmm is about 2.5x tinyobjloader warm and 2x cold. Cold, faults are two thirds of
+// a parse (pizza.obj: mmm 26 ms cold, 8.8 ms warm, i.e. ~13 us per fault; tinyobjloader 53 ms
+// and 22 ms, the same ~13 us), and mmm takes half as many as tinyobjloader. Two threads were
+// slower than one in most runs at 881bba7: the second core was rarely free.
+// The istringstream tinyobjloader used to read from, pizza.obj, one paired run: cold 41 MiB/s
+// (3541 f) against 48 MiB/s (2682 f) through the streambuf, since the copy faults in 3.5 MB;
+// warm 152 against 150 MiB/s, no measurable difference.
 #include <benchmark/benchmark.h>
 
 #include <malloc.h>
@@ -234,14 +255,16 @@ public:
             if (rate == run.counters.end() || faults == run.counters.end()) continue;
             std::string name = run.run_name.str();
             if (const std::size_t suffix = name.find("/real_time"); suffix != std::string::npos) name.erase(suffix);
-            if (median || medians_.count(name) == 0) figures_[name] = {rate->second.value / (1024.0 * 1024.0), faults->second.value};
+            const Figures figures{rate->second.value / (1024.0 * 1024.0), faults->second.value};
+            if (median || medians_.count(name) == 0) figures_[name] = figures;
             if (median) medians_.insert(name);
         }
         ConsoleReporter::ReportRuns(runs);
     }
     void Finalize() override {
         ConsoleReporter::Finalize();
-        std::printf("\nmmm MiB/s over tinyobjloader's on the same input (goal on one thread: >= 4x); faults per parse\n");
+        std::printf("\nmmm MiB/s over tinyobjloader's on the same input (goal on one thread: >= 4x), "
+                    "faults per parse\n");
         for (const auto& [name, mmm] : figures_) {
             if (name.rfind("BM_mmm_", 0) != 0) continue;
             // "BM_mmm_grid_2_threads" -> "grid"; every real-file run compares with the real file.
