@@ -22,11 +22,14 @@
 //                free hole left in the heap by an earlier benchmark is reused without faults
 //                (measured: tinyobjloader on pizza.obj 2570 faults per parse when run alone,
 //                0 after the mmm benchmarks).
-//   --keep-heap  warm heap: mallopt(M_MMAP_THRESHOLD, 32 MiB), glibc's maximum on 64-bit, and
-//                mallopt(M_TRIM_THRESHOLD, INT_MAX), no trimming: freed memory stays in the
-//                heap and the next parse reuses it, so the steady state measures the parsers'
-//                own work. Blocks over 32 MiB are still mapped afresh on every parse, which the
-//                faults counter shows. (It replaces running under GLIBC_TUNABLES=glibc.malloc.*.)
+//   --keep-heap  warm heap: mallopt(M_MMAP_THRESHOLD, 32 MiB), glibc's maximum on 64-bit,
+//                mallopt(M_MMAP_MAX, 0) because blocks over 32 MiB would still be mapped afresh
+//                each time, and mallopt(M_TRIM_THRESHOLD, INT_MAX); no trimming. Freed memory
+//                stays in the heap and the next parse reuses it, so the steady state measures
+//                the parsers' own work with (almost) no page faults (a few dozen per parse are
+//                left in mmm's two-thread grid run). It replaces GLIBC_TUNABLES=glibc.malloc.*.
+// Each benchmark parses its input once off the clock before timing, so the heap has grown to
+// the input's peak before the first timed parse.
 // Every benchmark reports `faults`, minor page faults per parse (getrusage ru_minflt of the
 // whole process, so both of mmm's threads count), and the summary at the end prints each mmm
 // run's throughput over tinyobjloader's on the same input, with faults per parse.
@@ -46,6 +49,8 @@
 //          mmm 2 threads   83        1357 f  1.3x (1.1-2.2) | 1.5x   193           0 f  1.5x (1.0-2.2) | 2.1x
 //          no normals     155        1027 f  2.5x (1.9-2.8) | 2.4x   416           0 f  2.7x (2.3-3.8) | 2.8x
 //          tinyobjloader   64        2497 f                          156           0 f
+// (The --keep-heap grid figures above predate the warm-up parse and M_MMAP_MAX = 0: they still
+// include tinyobjloader's 17574 faults per parse, about a third of its time. To be re-measured.)
 // So the 4x goal on one thread is met only on the grid with a warm heap, and not in every run;
 // on pizza.obj mmm is about 2.5x tinyobjloader warm and 2x cold. Cold, faults are two thirds of
 // a parse (pizza.obj: mmm 26 ms cold, 8.8 ms warm, i.e. ~13 us per fault; tinyobjloader 53 ms
@@ -163,7 +168,10 @@ long minor_faults() {
 template <class Parse>
 void run_parser(benchmark::State& state, const std::string& text, Parse parse_once) {
     if (text.empty()) return state.SkipWithError(("cannot read " + real_obj_path()).c_str());
-    std::optional<std::size_t> triangles;
+    // One parse off the clock first: with --keep-heap it grows the heap to this input's peak,
+    // or a run of a single iteration (the grid with tinyobjloader) would be the first, cold one.
+    std::optional<std::size_t> triangles = parse_once(text);
+    if (!triangles) return state.SkipWithError("parse failed");
     release_free_pages();
     const long faults_before = minor_faults();
     for (auto _ : state) {
@@ -303,10 +311,12 @@ bool take_flag(int& argc, char** argv, const char* flag) {
 
 /// Warm-heap mode: freed memory stays in the heap for the next parse. Setting M_MMAP_THRESHOLD
 /// also turns off glibc's dynamic thresholds; glibc caps it at 4 MiB * sizeof(long) = 32 MiB on
-/// 64-bit (mallopt(3)). M_TRIM_THRESHOLD is an int: INT_MAX means never trim.
+/// 64-bit (mallopt(3)), so M_MMAP_MAX = 0 keeps the larger blocks (tinyobjloader's face list
+/// for the grid) in the heap as well. M_TRIM_THRESHOLD is an int: INT_MAX means never trim.
 bool keep_heap() {
     constexpr int k_glibc_max_mmap_threshold = 32 * 1024 * 1024;
-    return mallopt(M_MMAP_THRESHOLD, k_glibc_max_mmap_threshold) == 1 && mallopt(M_TRIM_THRESHOLD, INT_MAX) == 1;
+    return mallopt(M_MMAP_THRESHOLD, k_glibc_max_mmap_threshold) == 1 && mallopt(M_MMAP_MAX, 0) == 1 &&
+           mallopt(M_TRIM_THRESHOLD, INT_MAX) == 1;
 }
 
 }  // namespace
