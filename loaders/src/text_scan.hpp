@@ -182,42 +182,44 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
     return word;
 }
 
-/// The common shapes, `[-]d{0,7}[.d{0,7}]` then a blank or '\n', without a digit loop: 8-byte
-/// reads at the sign and after it (one of them holds the integer digits), one more for the
-/// fraction (byte by byte when fewer than 8 bytes are left). False means "no verdict"
-/// (another shape, too few bytes, or a midpoint): parse_any then decides. At most 14 digits and
-/// the exponent is -7..0, so the significand is below 10^14 < 2^53 and no limit needs checking.
-/// The byte after each digit run is taken from the register already loaded, not loaded again
-/// from where the digits end.
+/// The 8 bytes at `p` when 8 are left before `end`; otherwise the `left` (0..7) bytes before
+/// `end` in the low lanes and zero bytes above them (a zero byte is no digit, so a digit run
+/// stops there). The caller makes sure that the 8 bytes before `end` belong to the text.
+[[gnu::always_inline]] inline std::uint64_t load_up_to_8(const char* p, const char* end) {
+    const auto left = end - p;
+    if (left >= 8) return load8(p);
+    const int half_shift = static_cast<int>(4 * (8 - left));  // two shifts: left = 0 shifts by 64
+    return (load8(end - 8) >> half_shift) >> half_shift;
+}
+
+/// The common shapes, `[-]d{0,7}[.d{0,7}]` then a blank, '\n' or `end`, without a digit loop:
+/// 8-byte reads at the sign and after it (one of them holds the integer digits) and one for the
+/// fraction; within 8 bytes of `end` that read is the 8 bytes ending at `end`, moved down. False
+/// means "no verdict" (another shape, fewer than 8 bytes in all, or a midpoint): parse_any then
+/// decides. At most 14 digits and the exponent is -7..0, so the significand is below
+/// 10^14 < 2^53 and no limit needs checking. The byte after each digit run is taken from the
+/// register already loaded, not loaded again from where the digits end.
 [[gnu::always_inline]] inline bool parse_short(const char* p, const char* end, const char*& stop, float& out) {
-    if (end - p < 9) return false;  // the sign and 8 bytes
+    if (end - p < 8) return false;  // so every read below, load_up_to_8's too, stays in [p, end)
     const bool negative = *p == '-';
-    const std::uint64_t at_sign = load8(p), after_sign = load8(p + 1);
+    const std::uint64_t at_sign = load8(p), after_sign = load_up_to_8(p + 1, end);
     p += negative ? 1 : 0;
     std::uint64_t integer_lanes;
     const int integer_digits = leading_digits(negative ? after_sign : at_sign, integer_lanes);
     if (integer_digits == 8) return false;
-    // The byte after the integer digits, from the register: "+ '0'" undoes the lanes' "- '0'".
-    auto next_byte = static_cast<unsigned char>((integer_lanes >> (8 * integer_digits)) + '0');
     p += integer_digits;
+    // The byte after the integer digits, from the register: "+ '0'" undoes the lanes' "- '0'".
+    // At `end` it is a zero byte of load_up_to_8, and the number ends there.
+    unsigned char next_byte = p == end ? ' ' : static_cast<unsigned char>((integer_lanes >> (8 * integer_digits)) + '0');
     std::uint64_t significand;
     int fraction_digits = 0;
     if (next_byte == '.') {
         ++p;
-        std::uint64_t fraction_lanes = 0;
-        if (end - p >= 8) {
-            fraction_digits = leading_digits(load8(p), fraction_lanes);
-            if (fraction_digits == 8) return false;
-            next_byte = static_cast<unsigned char>((fraction_lanes >> (8 * fraction_digits)) + '0');
-        } else {  // at most 7 bytes left: at most 7 digits, then `end` or another byte
-            for (; p + fraction_digits != end; ++fraction_digits) {
-                const unsigned digit = static_cast<unsigned char>(p[fraction_digits]) - unsigned{'0'};
-                if (digit > 9) break;
-                fraction_lanes |= std::uint64_t{digit} << (8 * fraction_digits);
-            }
-            next_byte = p + fraction_digits == end ? ' ' : static_cast<unsigned char>(p[fraction_digits]);
-        }
+        std::uint64_t fraction_lanes;
+        fraction_digits = leading_digits(load_up_to_8(p, end), fraction_lanes);
+        if (fraction_digits == 8) return false;
         p += fraction_digits;
+        next_byte = p == end ? ' ' : static_cast<unsigned char>((fraction_lanes >> (8 * fraction_digits)) + '0');
         if (integer_digits + fraction_digits <= 8) {  // "-0.510865": one word, one conversion
             const std::uint64_t integer_only = integer_lanes & ((std::uint64_t{1} << (8 * integer_digits)) - 1);
             const std::uint64_t joined = integer_only | fraction_lanes << (8 * integer_digits);
@@ -328,7 +330,7 @@ inline bool add_written_exponent(const char*& p, const char* end, int& exponent)
 ///     above the midpoint 1 + 2^-24 of the floats 1 and 1 + 2^-23, so RN_float(x) = 1 + 2^-23;
 ///     but d is that midpoint, and float(d) ties to the even 1, one float too low.
 /// Two routes give the same verdict on every text: parse_short (inlined, no digit loop) for
-/// `[-]d{0,7}[.d{0,7}]` with 9 bytes or more in reach, parse_any (out of line) for the rest.
+/// `[-]d{0,7}[.d{0,7}]` with 8 bytes or more in reach, parse_any (out of line) for the rest.
 inline bool parse_float_fast(const char* p, const char* end, const char*& stop, float& out) {
     return float_fast::parse_short(p, end, stop, out) || float_fast::parse_any(p, end, stop, out);
 }
