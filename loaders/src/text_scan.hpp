@@ -309,8 +309,8 @@ inline bool add_written_exponent(const char*& p, const char* end, int& exponent)
 /// The number must end at `end`, at a blank (is_blank) or at '\n'; `stop` is then set there.
 /// Returns false, touching nothing, for anything else (a leading '+', more digits, larger
 /// exponents, nan, malformed text, junk after the number) and when the guard below fires: the
-/// caller then takes the general path. Reads 8 bytes at a time only where 8 bytes remain
-/// before `end`.
+/// caller then takes the general path. Never reads outside [p, end) (8-byte reads only where
+/// 8 bytes lie inside it).
 ///
 /// Why the result is the float std::from_chars returns (x = s * 10^e exactly, RN = round to
 /// nearest, ties to even):

@@ -11,8 +11,9 @@
 //   to_text_end  `end` is the end of the whole text: every number ends at a blank or '\n' with
 //                8 bytes or more behind it, so the 8-byte (SWAR) digit reads always apply;
 //   to_line_end  `end` is the end of the number's line, as the reader passes it while it still
-//                splits lines: the last number of a line has fewer than 8 bytes to `end` and
-//                takes the byte loop.
+//                splits lines: the last number of a line has fewer than 8 bytes from its
+//                fraction to `end`, so its last read is the 8 bytes that end at `end` (and a
+//                number shorter than 8 bytes in all goes to the out-of-line route).
 // BM_FromChars is the peer: std::from_chars<float> (libstdc++ 12, correctly rounded) on the
 // same numbers, `end` = end of the text. Each value is stored to an array, as the reader
 // stores it (no dependency chain through the values). Counters: sec_per_number (shown as e.g.
@@ -22,25 +23,25 @@
 // BM_FastPathChained walks each line as the reader does: a number starts where the previous one
 // stopped, so it also pays for the dependency of one number's start on the last one's end.
 //
-// Measured 2026-12-13 on the 2.1 GHz EPYC VM (2 cores shared with other engineers' builds, load
-// 1.5-4.7, so single runs moved by up to 30%): Release (-O3), --benchmark_repetitions=9, the
-// minimum of the 9, in ns per number (accepted = 1.00 everywhere):
+// Measured 2026-12-13 11:47 UTC on the 2.1 GHz EPYC VM (2 cores shared with other engineers'
+// builds, load average 2.3-2.6; runs at higher load were up to 30% slower): Release (-O3),
+// --benchmark_repetitions=9, the minimum of the 9, in ns per number (accepted = 1.00 in all):
 //
 //                                 pizza.obj (171,972)   %.6f generated (999,999)
-//   FastPath to_text_end                8.0 - 9.1              8.0 - 10.7
-//   FastPath to_line_end               10.0 - 13.6              9.9 - 10.2
-//   FastPathChained to_text_end         8.3 - 8.6              8.4 - 8.9
-//   FastPathChained to_line_end        10.2 - 10.4             10.2 - 10.6
-//   FromChars (peer)                   11.8 - 12.1             17.3 - 17.8
+//   FastPath to_text_end                   8.2                    8.3
+//   FastPath to_line_end                   9.5                    9.3
+//   FastPathChained to_text_end            8.5                    8.7
+//   FastPathChained to_line_end            9.7                    9.4
+//   FromChars (peer)                      11.6                   17.2
 //
 // For comparison, the previous fast path (Clinger in float, digit by digit: significand below
-// 2^24, |e| <= 10, ending at a blank or `end` only), timed in a scratch copy of this file in
-// the same runs: to_line_end 8.3 - 8.5 independent and 10.4 - 10.9 chained on pizza.obj, but
-// on the generated numbers it took only 58% ("-73.123456" has 8 digits, over 2^24) at 12.5
-// (14.8 chained), and with `end` at the end of the text it refused every number before a
-// '\n' (57% taken on pizza.obj). So on pizza.obj the new path is about as fast for
-// independent numbers and about 20% faster in the reader's chained walk once `end` is the end
-// of the text; on "%.6f" numbers it takes all of them, 1.4-2x faster than from_chars.
+// 2^24, |e| <= 10, ending at a blank or `end` only), timed right after in a scratch copy of
+// this file: to_line_end on pizza.obj 8.2 independent and 10.8 chained; on the generated
+// numbers it took only 58% ("-73.123456" has 8 digits, over 2^24), at 12.5 (18.8 chained);
+// with `end` at the end of the text it refused every number before a '\n' (57% taken on
+// pizza.obj). So on pizza.obj the new path is as fast for independent numbers and 10% (line
+// end) to 21% (text end) faster in the reader's chained walk; it takes every "%.6f" number,
+// 1.4x (pizza.obj) to 2x (generated) faster than from_chars.
 #include <benchmark/benchmark.h>
 
 #include <charconv>
