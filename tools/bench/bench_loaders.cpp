@@ -34,28 +34,28 @@
 // whole process, so both of mmm's threads count), and the summary at the end prints each mmm
 // run's throughput over tinyobjloader's on the same input, with faults per parse.
 //
-// Measured 2026-12-13 on the shared 2-core VM while other engineers built (load average 1 to 5,
-// so single figures move by 30 % and more; two threads suffer most). Each figure: the median of
-// 7 runs, each run --benchmark_repetitions=5 (the summary's medians); brackets: the 7 runs'
-// range; MiB/s as the console prints them (one thread: CPU time, two threads: wall time);
-// f = minor faults per parse. Parser: loaders/ as committed at 881bba7, 11:18-11:32 UTC, load
-// 1.6-5.0; after "|" the ratio medians of the parser at 38ddd32, 10:57-11:14 UTC, load 1.0-3.7.
+// Measured 2026-12-13, 11:37-11:50 UTC, on the shared 2-core VM while other engineers built
+// (load average 2 to 5, so single figures move by 30 % and more; two threads suffer most).
+// Parser: loaders/ as committed at c79efa5. Each figure: the median of 7 runs, each run
+// --benchmark_repetitions=5 (the summary's medians); brackets: the 7 runs' range; MiB/s as the
+// console prints them (one thread: CPU time, two threads: wall time); f = faults per parse.
 // tinyobjloader is Debian's libtinyobjloader 2.0.0~rc10 (a shared library, triangulating).
-//                         cold heap (default)                    --keep-heap
-//   grid   mmm 1 thread   268 MiB/s 16143 f  3.0x (2.6-3.1) | 2.7x   595 MiB/s     0 f  3.7x (2.6-5.7) | 4.2x
-//          mmm 2 threads  161       16169 f  1.9x (1.6-2.8) | 2.3x   335           5 f  2.1x (1.7-3.5) | 4.5x
-//          tinyobjloader   90       55351 f                          160       17574 f
-//   pizza  mmm 1 thread   130        1315 f  2.0x (1.5-2.3) | 1.8x   384           0 f  2.5x (2.2-3.5) | 2.6x
-//          mmm 2 threads   83        1357 f  1.3x (1.1-2.2) | 1.5x   193           0 f  1.5x (1.0-2.2) | 2.1x
-//          no normals     155        1027 f  2.5x (1.9-2.8) | 2.4x   416           0 f  2.7x (2.3-3.8) | 2.8x
-//          tinyobjloader   64        2497 f                          156           0 f
-// (The --keep-heap grid figures above predate the warm-up parse and M_MMAP_MAX = 0: they still
-// include tinyobjloader's 17574 faults per parse, about a third of its time. To be re-measured.)
-// So the 4x goal on one thread is met only on the grid with a warm heap, and not in every run;
-// on pizza.obj mmm is about 2.5x tinyobjloader warm and 2x cold. Cold, faults are two thirds of
-// a parse (pizza.obj: mmm 26 ms cold, 8.8 ms warm, i.e. ~13 us per fault; tinyobjloader 53 ms
-// and 22 ms, the same ~13 us), and mmm takes half as many as tinyobjloader. Two threads were
-// slower than one in most runs at 881bba7: the second core was rarely free.
+//                         cold heap (default)                --keep-heap
+//   grid   mmm 1 thread   251 MiB/s 16143 f  3.1x (2.3-3.7)   457 MiB/s  0 f  2.6x (1.9-3.5)
+//          mmm 2 threads  174       16169 f  2.1x (1.8-3.6)   400        0 f  2.0x (1.5-3.1)
+//          tinyobjloader   87       55349 f                   184        0 f
+//   pizza  mmm 1 thread   122        1315 f  2.0x (1.3-2.2)   287        0 f  2.2x (1.7-3.4)
+//          mmm 2 threads   81        1347 f  1.3x (1.1-2.3)   261        0 f  2.0x (1.2-3.8)
+//          no normals     129        1027 f  2.4x (1.7-2.6)   333        0 f  2.6x (2.0-3.6)
+//          tinyobjloader   62        2487 f                   156        0 f
+// So the 4x goal on one thread is not met: grid 2.6x warm, 3.1x cold (tinyobjloader faults 3.4
+// times as often), pizza.obj 2.2x warm, 2.0x cold. Cold, faults cost ~12-13 us each and take
+// more than half of a parse (pizza.obj: mmm 28 ms cold, 12 ms warm; tinyobjloader 54 and 22).
+// Two threads were slower than one (medians): the second core was rarely free.
+// Earlier runs the same day (parser 38ddd32 and 881bba7, load 1 to 5) gave the same cold ratios
+// within these ranges and higher warm mmm figures (grid 595-627 MiB/s, pizza.obj 384-402), but
+// their warm grid ratio (3.7-4.2x) was unfair: tinyobjloader still faulted 17574 times a parse
+// there, before the warm-up parse and M_MMAP_MAX = 0.
 // The istringstream tinyobjloader used to read from, pizza.obj, one paired run: cold 41 MiB/s
 // (3541 f) against 48 MiB/s (2682 f) through the streambuf, since the copy faults in 3.5 MB;
 // warm 152 against 150 MiB/s, no measurable difference.
