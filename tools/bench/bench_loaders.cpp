@@ -328,7 +328,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     benchmark::AddCustomContext("malloc", cold_heap ? "cold: malloc_trim(0) between parses (untimed)"
-                                                    : "--keep-heap: warm (mmap threshold 32 MiB, never trim)");
+                                                    : "--keep-heap: warm (no mmap, never trim)");
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     RatioReporter reporter;
