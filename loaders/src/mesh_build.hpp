@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include "mmm/loaders/obj.hpp"
+#include "text_scan.hpp"
 
 namespace mmm::loaders::detail {
 
@@ -25,11 +26,6 @@ struct UnifiedKey {
     std::uint32_t smooth;
 };
 
-/// Counts of the statements in a file, from a quick pre-scan, used only to reserve memory
-/// (never trusted: the arrays still grow if the guess is short).
-struct StatementCounts {
-    std::size_t v = 0, vt = 0, vn = 0, f = 0;
-};
 
 class MeshBuilder {
 public:

@@ -34,7 +34,6 @@ struct ObjChunk {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec2> texcoords;
     std::vector<glm::vec3> normals;
-    std::size_t faces = 0;  ///< lines starting with 'f' (only to reserve memory)
     int lines = 0;          ///< physical lines
     bool ok = true;         ///< false: the chunk holds a line only the one-thread parser handles
 };

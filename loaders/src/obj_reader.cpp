@@ -57,11 +57,10 @@ public:
           sink_(result.diagnostics, file_name), cursor_(text) {}
 
     void run() {
-        if (!detail::check_text(text_, sink_)) return finish_failed();
-        cursor_ = detail::LineCursor(text_);
-        reserve_memory();
-        std::string_view line;
-        while (!sink_.must_stop() && cursor_.next(line)) parse_line(line);
+        detail::StatementCounts counts;
+        if (!detail::check_text(text_, sink_, &counts)) return finish_failed();
+        reserve_memory(counts);
+        parse_lines(text_, 1);
         if (sink_.failed()) return finish_failed();
         finish();
         if (has_errors(result_.diagnostics)) finish_failed();  // an error in a material library
@@ -71,7 +70,8 @@ public:
     /// this one makes the sequential pass. False, with `result_` to be discarded, when the
     /// one-thread parser must do the file instead (a chunk met a line it does not handle).
     bool run_chunked(std::size_t threads, std::size_t chunks) {
-        if (!detail::check_text(text_, sink_)) return false;
+        detail::StatementCounts counts;
+        if (!detail::check_text(text_, sink_, &counts)) return false;
         detail::ChunkQueue queue(text_, chunks);
         std::vector<std::jthread> workers;  // declared after the queue: joined before it goes
         for (std::size_t i = 1; i < threads && i < queue.size(); ++i) {
@@ -81,7 +81,7 @@ public:
                 break;  // no more threads: this one scans the rest in get()
             }
         }
-        reserve_memory();
+        reserve_memory(counts);
         // The same pass as run(), chunk by chunk, except that v / vt / vn lines only count:
         // their values were read by the scan and are appended before the chunk's lines.
         prefilled_ = true;
@@ -96,9 +96,7 @@ public:
             raw.positions_raw.insert(raw.positions_raw.end(), chunk.positions.begin(), chunk.positions.end());
             raw.texcoords_raw.insert(raw.texcoords_raw.end(), chunk.texcoords.begin(), chunk.texcoords.end());
             raw.normals_raw.insert(raw.normals_raw.end(), chunk.normals.begin(), chunk.normals.end());
-            cursor_ = detail::LineCursor(chunk.text, first_line);
-            std::string_view line;
-            while (!sink_.must_stop() && cursor_.next(line)) parse_line(line);
+            parse_lines(chunk.text, first_line);
             first_line += chunk.lines;
         }
         queue.stop();
@@ -113,26 +111,123 @@ public:
 
 private:
 
-    /// A quick scan of the line starts, so the big arrays are allocated once instead of grown
-    /// by doubling (which copies them and touches twice the memory).
-    void reserve_memory() {
-        detail::StatementCounts counts;
-        const char* p = text_.data();
-        const char* end = p + text_.size();
-        while (p < end) {
-            if (end - p >= 2 && p[0] == 'v') {
-                counts.v += p[1] == ' ' || p[1] == '\t';
-                counts.vt += p[1] == 't';
-                counts.vn += p[1] == 'n';
-            }
-            counts.f += *p == 'f';
-            const void* newline = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
-            if (newline == nullptr) break;
-            p = static_cast<const char*>(newline) + 1;
-        }
+    /// The big arrays are allocated once from the line counts of the text check, instead of
+    /// grown by doubling (which copies them and touches twice the memory).
+    void reserve_memory(const detail::StatementCounts& counts) {
         builder_.reserve(counts);
         result_.mesh.indices.reserve(3 * counts.f);
         result_.mesh.triangle_material.reserve(counts.f);
+    }
+
+    // ---- the line loop ----------------------------------------------------------------------
+    /// Parses `text`, whose first line is physical line `first_line` of the file. Most lines of
+    /// real files are plain `v`, `vt`, `vn` and `f` statements, comments and blank lines: those are
+    /// read in place, straight from the text, without finding the line end first (plain_line).
+    /// Every other line, and any line that turns out not to be plain halfway through, is read
+    /// again from its start by the general path (LineCursor + FieldCursor + parse_line), which
+    /// handles continuation lines and reports errors with their columns. Both paths give the same
+    /// result for a plain line; the plain path only ever *declines*, it never reports.
+    void parse_lines(std::string_view text, int first_line) {
+        const char* p = text.data();
+        const char* const end = p + text.size();
+        int line = first_line;
+        while (p != end && !sink_.must_stop()) {
+            if (const char* next = plain_line(p, end, line)) {
+                p = next;
+                ++line;
+                continue;
+            }
+            cursor_.restart(std::string_view(p, static_cast<std::size_t>(end - p)), line);
+            std::string_view logical;
+            cursor_.next(logical);
+            parse_line(logical);
+            p = cursor_.rest_begin();
+            line = cursor_.next_line_number();
+        }
+    }
+
+    /// The line at `p` (physical line `line`) when it is plain, and then the start of the next
+    /// line; nullptr, with nothing changed, for every other line.
+    const char* plain_line(const char* p, const char* end, int line) {
+        if (*p == '#') {  // a comment line is never continued
+            const void* newline = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+            return newline != nullptr ? static_cast<const char*>(newline) + 1 : end;
+        }
+        if (*p == '\n') return p + 1;
+        if (end - p < 3) return nullptr;
+        const Location at{line, 1};
+        const char* stop = nullptr;
+        if (p[0] == 'v' && detail::is_blank(p[1])) stop = plain_position(p + 2, end, at);
+        else if (p[0] == 'f' && detail::is_blank(p[1])) stop = plain_face(p + 2, end, at);
+        else if (p[0] == 'v' && p[1] == 't' && detail::is_blank(p[2])) stop = plain_texcoord(p + 3, end);
+        else if (p[0] == 'v' && p[1] == 'n' && detail::is_blank(p[2])) stop = plain_normal(p + 3, end);
+        if (stop == nullptr) return nullptr;
+        return stop == end ? end : stop + 1;  // stop is at the '\n' or the end
+    }
+
+    /// Up to `most` plain numbers (parse_float_fast) from `p` to the line end, which `p` is left
+    /// at (its '\n' or the end of the text). -1 when the rest of the line is anything else:
+    /// another field, a comment, a backslash, more numbers, a number the fast path declines.
+    static int plain_floats(const char*& p, const char* end, float* out, int most) {
+        for (int n = 0;; ++n) {
+            while (p != end && detail::is_blank(*p)) ++p;
+            if (p == end || *p == '\n') return n;
+            if (n == most || !detail::parse_float_fast(p, end, p, out[n])) return -1;
+        }
+    }
+
+    /// In a chunked parse the chunk scan has read v / vt / vn lines already (obj_chunk.hpp):
+    /// they only count, and a comment or a continuation is impossible on them (the scan declines
+    /// continued lines), so the line end is the next '\n'.
+    static const char* line_end(const char* p, const char* end) {
+        const void* newline = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+        return newline != nullptr ? static_cast<const char*>(newline) : end;
+    }
+
+    const char* plain_position(const char* p, const char* end, Location at) {
+        if (prefilled_) {
+            ++result_.mesh.position_count;
+            return line_end(p, end);
+        }
+        float x[3];
+        if (plain_floats(p, end, x, 3) != 3) return nullptr;  // w, colors, errors: the general path
+        mesh().positions_raw.emplace_back(x[0], x[1], x[2]);
+        ++result_.mesh.position_count;
+        note_color(nullptr, at);
+        return p;
+    }
+
+    const char* plain_texcoord(const char* p, const char* end) {
+        if (prefilled_) {
+            ++result_.mesh.texcoord_count;
+            return line_end(p, end);
+        }
+        float x[3] = {0.0f, 0.0f, 0.0f};
+        if (plain_floats(p, end, x, 3) < 1) return nullptr;
+        mesh().texcoords_raw.emplace_back(x[0], x[1]);
+        ++result_.mesh.texcoord_count;
+        return p;
+    }
+
+    const char* plain_normal(const char* p, const char* end) {
+        if (prefilled_) {
+            ++result_.mesh.normal_count;
+            return line_end(p, end);
+        }
+        float x[3];
+        if (plain_floats(p, end, x, 3) != 3) return nullptr;
+        mesh().normals_raw.emplace_back(x[0], x[1], x[2]);
+        ++result_.mesh.normal_count;
+        return p;
+    }
+
+    const char* plain_face(const char* p, const char* end, Location at) {
+        const char* stop = parse_face_fast(p, end);
+        // A comment after the corners may end in a backslash that continues the line: the
+        // general path decides.
+        if (stop == nullptr || (stop != end && *stop == '#')) return nullptr;
+        add_face(at);
+        return stop;
     }
 
     // ---- statements -----------------------------------------------------------------------
@@ -174,7 +269,7 @@ private:
         mesh().positions_raw.emplace_back(x[0], x[1], x[2]);
         ++result_.mesh.position_count;
         if (n == 4 && x[3] != 1.0f) vertex_w_.note(where(keyword.data()));
-        note_color(n == 6 ? &x[3] : nullptr, keyword);
+        note_color(n == 6 ? &x[3] : nullptr, where(keyword.data()));
     }
 
     void parse_texcoord(FieldCursor& fields, std::string_view keyword) {
@@ -205,7 +300,7 @@ private:
     }
 
     void parse_face(FieldCursor& fields, std::string_view keyword) {
-        if (parse_face_fast(fields.position(), fields.line_end())) return add_face(where(keyword.data()));
+        if (parse_face_fast(fields.position(), fields.line_end()) != nullptr) return add_face(where(keyword.data()));
         polygon_corners_.clear();
         std::string_view field;
         bool ok = true;
@@ -229,11 +324,17 @@ private:
         ++face_count_;
         const std::uint32_t smooth =
             faceted_ ? (k_faceted_bit | static_cast<std::uint32_t>(face_count_ & 0x7fffffffu)) : smoothing_group_;
-        polygon_.clear();
-        for (const CornerRef& corner : polygon_corners_) {
+        const auto unify = [&](const CornerRef& corner) {
             note_face_form(corner, at);
-            polygon_.push_back(builder_.unify(UnifiedKey{corner.v, corner.vt, corner.vn, smooth}));
+            return builder_.unify(UnifiedKey{corner.v, corner.vt, corner.vn, smooth});
+        };
+        if (polygon_corners_.size() == 3) {  // most faces: no polygon buffers
+            const std::uint32_t a = unify(polygon_corners_[0]);
+            const std::uint32_t b = unify(polygon_corners_[1]);
+            return emit_triangle(a, b, unify(polygon_corners_[2]));
         }
+        polygon_.clear();
+        for (const CornerRef& corner : polygon_corners_) polygon_.push_back(unify(corner));
         emit_polygon(at);
     }
 
@@ -376,31 +477,32 @@ private:
     }
 
     /// The whole face in one pass over its text when every corner is a well-formed v, v/t, v//n
-    /// or v/t/n with valid indices and there are at least 3 (polygon_corners_ then holds them).
-    /// False for anything else; parse_face then goes corner by corner and says what is wrong.
-    bool parse_face_fast(const char* p, const char* end) {
+    /// or v/t/n with valid indices and there are at least 3 (polygon_corners_ then holds them):
+    /// returns where the face ends (`end`, a '\n' or a '#'). nullptr for anything else;
+    /// parse_face then goes corner by corner and says what is wrong.
+    const char* parse_face_fast(const char* p, const char* end) {
         const Mesh& counts = result_.mesh;  // the lists so far (chunked parses fill them ahead)
         const std::size_t v_count = counts.position_count, vt_count = counts.texcoord_count,
                           vn_count = counts.normal_count;
         polygon_corners_.clear();
         for (;;) {
             while (p != end && detail::is_blank(*p)) ++p;
-            if (p == end || *p == '#') break;
+            if (p == end || *p == '\n' || *p == '#') break;
             CornerRef corner;
-            if (!index_fast(p, end, v_count, corner.v)) return false;
+            if (!index_fast(p, end, v_count, corner.v)) return nullptr;
             if (p != end && *p == '/') {
                 ++p;
                 if (p != end && *p == '/') {
-                    if (!index_fast(++p, end, vn_count, corner.vn)) return false;  // v//n
+                    if (!index_fast(++p, end, vn_count, corner.vn)) return nullptr;  // v//n
                 } else {
-                    if (!index_fast(p, end, vt_count, corner.vt)) return false;    // v/t
-                    if (p != end && *p == '/' && !index_fast(++p, end, vn_count, corner.vn)) return false;  // v/t/n
+                    if (!index_fast(p, end, vt_count, corner.vt)) return nullptr;    // v/t
+                    if (p != end && *p == '/' && !index_fast(++p, end, vn_count, corner.vn)) return nullptr;  // v/t/n
                 }
             }
-            if (p != end && !detail::is_blank(*p)) return false;
+            if (p != end && !detail::is_blank(*p) && *p != '\n') return nullptr;
             polygon_corners_.push_back(corner);
         }
-        return polygon_corners_.size() >= 3;
+        return polygon_corners_.size() >= 3 ? p : nullptr;
     }
 
     /// The fast path of parse_corner: a well-formed v, v/t, v//n or v/t/n with valid indices,
@@ -515,25 +617,22 @@ private:
         groups.push_back(Group{std::move(name), static_cast<std::uint32_t>(result_.mesh.triangle_count()), 0});
     }
 
-    void note_color(const float* rgb, std::string_view keyword) {
+    void note_color(const float* rgb, Location at) {
         detail::RawMesh& raw = mesh();
         const bool has = rgb != nullptr;
         if (raw.positions_raw.size() == 1) first_v_has_color_ = has;
-        else if (has != first_v_has_color_) colors_partial_.note(where(keyword.data()));
+        else if (has != first_v_has_color_) colors_partial_.note(at);
         if (has && raw.colors_raw.empty()) raw.colors_raw.assign(raw.positions_raw.size() - 1, glm::vec3(1.0f));
         if (has) raw.colors_raw.emplace_back(rgb[0], rgb[1], rgb[2]);
         else if (!raw.colors_raw.empty()) raw.colors_raw.emplace_back(1.0f);
     }
 
+    /// Counts the corners that differ from the file's first in having vt or vn.
     void note_face_form(const CornerRef& corner, Location at) {
-        const bool has_vt = corner.vt != k_absent, has_vn = corner.vn != k_absent;
-        if (!form_known_) {
-            first_has_vt_ = has_vt;
-            first_has_vn_ = has_vn;
-            form_known_ = true;
-        } else if (has_vt != first_has_vt_ || has_vn != first_has_vn_) {
-            mixed_forms_.note(at);
-        }
+        const int form = (corner.vt != k_absent ? 1 : 0) | (corner.vn != k_absent ? 2 : 0);
+        if (form == first_form_) return;
+        if (first_form_ < 0) first_form_ = form;
+        else mixed_forms_.note(at);
     }
 
     void note_unsupported(std::string_view keyword) {
@@ -583,7 +682,7 @@ private:
     std::uint32_t smoothing_group_ = 0;
     bool faceted_ = false;
     bool first_v_has_color_ = false;
-    bool form_known_ = false, first_has_vt_ = false, first_has_vn_ = false;
+    int first_form_ = -1;  // of the first face corner: 1 = has vt, 2 = has vn; -1 before any
 
     std::int32_t current_material_ = -1;  // index into used_materials_
     std::vector<UsedMaterial> used_materials_;
@@ -745,27 +844,15 @@ bool scan_line(const char* p, const char* end, ObjChunk& chunk) {
     return true;  // vp, vertex-like unknown words: the sequential pass reports them
 }
 
-/// Counts the line starts of the chunk (as ObjParser::reserve_memory does for the whole file) so
-/// its arrays are allocated once: growing by doubling would copy them and touch twice the memory.
+/// Reserves the chunk's arrays from its line counts (the text check's counting pass; the text is
+/// known to be valid by now), so they are allocated once: growing by doubling would copy them
+/// and touch twice the memory.
 void reserve_chunk(ObjChunk& chunk) {
-    std::size_t v = 0, vt = 0, vn = 0, f = 0;
-    const char* p = chunk.text.data();
-    const char* const end = p + chunk.text.size();
-    while (p < end) {
-        if (end - p >= 2 && p[0] == 'v') {
-            v += p[1] == ' ' || p[1] == '\t';
-            vt += p[1] == 't';
-            vn += p[1] == 'n';
-        }
-        f += *p == 'f';
-        const void* newline = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
-        if (newline == nullptr) break;
-        p = static_cast<const char*>(newline) + 1;
-    }
-    chunk.positions.reserve(v);
-    chunk.texcoords.reserve(vt);
-    chunk.normals.reserve(vn);
-    chunk.faces = f;
+    StatementCounts counts;
+    find_invalid_text(chunk.text, &counts);
+    chunk.positions.reserve(counts.v);
+    chunk.texcoords.reserve(counts.vt);
+    chunk.normals.reserve(counts.vn);
 }
 
 }  // namespace

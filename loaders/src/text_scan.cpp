@@ -1,6 +1,7 @@
 // Lines, fields, numbers and text validation for the OBJ and MTL parsers.
 #include "text_scan.hpp"
 
+#include <bit>
 #include <cmath>
 
 namespace mmm::loaders::detail {
@@ -161,52 +162,144 @@ NumberStatus parse_float(std::string_view field, float& out) {
     return std::isfinite(out) ? NumberStatus::ok : NumberStatus::non_finite;
 }
 
-std::size_t find_invalid_text(std::string_view text) {
+namespace {
+
+/// Counts the statement a line starting at `q` begins (v, vt, vn or f), judged by its first two
+/// bytes as ObjParser's reserve guess needs (a guess: never trusted as a bound). Both bytes must
+/// be readable. Branch-free: line kinds alternate unpredictably in real files.
+inline void count_line_start(const unsigned char* q, StatementCounts& counts) {
+    const unsigned c0 = q[0], c1 = q[1];
+    const bool v = c0 == 'v';
+    counts.f += c0 == 'f';
+    counts.v += v & ((c1 == ' ') | (c1 == '\t'));
+    counts.vt += v & (c1 == 't');
+    counts.vn += v & (c1 == 'n');
+}
+
+/// count_line_start for a line that may start at or just before the end of the text.
+void count_line_start(const unsigned char* s, std::size_t n, std::size_t offset, StatementCounts& counts) {
+    if (offset >= n) return;
+    const unsigned char two[2] = {s[offset], offset + 1 < n ? s[offset + 1] : static_cast<unsigned char>(0)};
+    count_line_start(two, counts);
+}
+
+/// The length of the valid UTF-8 sequence whose lead byte is at `i` (not ASCII), or 0.
+std::size_t utf8_sequence_length(const unsigned char* s, std::size_t n, std::size_t i) {
+    const unsigned c = s[i];
+    // The lead byte gives the length, its payload bits and the smallest code point that needs
+    // that length (anything smaller is an overlong encoding).
+    std::size_t length = 0;
+    std::uint32_t code = 0, smallest = 0;
+    if ((c & 0xE0u) == 0xC0u) {
+        length = 2, code = c & 0x1Fu, smallest = 0x80;
+    } else if ((c & 0xF0u) == 0xE0u) {
+        length = 3, code = c & 0x0Fu, smallest = 0x800;
+    } else if ((c & 0xF8u) == 0xF0u) {
+        length = 4, code = c & 0x07u, smallest = 0x10000;
+    } else {
+        return 0;
+    }
+    if (n - i < length) return 0;
+    for (std::size_t k = 1; k < length; ++k) {
+        const unsigned b = s[i + k];
+        if ((b & 0xC0u) != 0x80u) return 0;
+        code = (code << 6) | (b & 0x3Fu);
+    }
+    if (code < smallest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
+    return length;
+}
+
+}  // namespace
+
+namespace {
+
+// Sixteen bytes as one vector (a GCC/Clang vector extension: SSE2 on x86-64, NEON on AArch64).
+// A comparison gives 0xFF in the lanes where it holds and 0 elsewhere.
+using Bytes16 = unsigned char __attribute__((vector_size(16)));
+
+Bytes16 load16(const unsigned char* p) {
+    Bytes16 x;
+    std::memcpy(&x, p, sizeof x);
+    return x;
+}
+
+bool any_lane(Bytes16 x) {
+    std::uint64_t half[2];
+    std::memcpy(half, &x, sizeof half);
+    return (half[0] | half[1]) != 0;
+}
+
+std::size_t lane_sum(Bytes16 x) {
+    std::size_t sum = 0;
+    for (int k = 0; k < 16; ++k) sum += x[k];
+    return sum;
+}
+
+/// Per-lane statement counters of the vector loop: each block adds 0 or 1 to a lane, so they
+/// are added to the totals (and cleared) at least every 255 blocks, before a lane can wrap.
+struct LaneCounts {
+    Bytes16 v{}, vt{}, vn{}, f{};
+    int blocks = 0;
+    void flush(StatementCounts& c) {
+        c.v += lane_sum(v), c.vt += lane_sum(vt), c.vn += lane_sum(vn), c.f += lane_sum(f);
+        *this = LaneCounts{};
+    }
+};
+
+/// The block of 16 bytes at `q` when it is all ASCII without NUL: counts the lines that start
+/// in it (after each '\n', judged by the two bytes after it, which must be readable) and
+/// returns true. False, counting nothing, for any other block.
+bool count_ascii_block(const unsigned char* q, LaneCounts& lanes) {
+    const Bytes16 w = load16(q);
+    if (any_lane((w >= 0x80) | (w == 0))) return false;
+    const Bytes16 first = load16(q + 1), second = load16(q + 2);  // the bytes after each lane
+    const Bytes16 newline = w == '\n';
+    const Bytes16 v = newline & (first == 'v');
+    // Comparison results are all-ones lanes: subtracting one adds 1 where it holds.
+    lanes.f -= newline & (first == 'f');
+    lanes.v -= v & ((second == ' ') | (second == '\t'));
+    lanes.vt -= v & (second == 't');
+    lanes.vn -= v & (second == 'n');
+    return true;
+}
+
+}  // namespace
+
+std::size_t find_invalid_text(std::string_view text, StatementCounts* counts) {
     const auto* s = reinterpret_cast<const unsigned char*>(text.data());
     const std::size_t n = text.size();
-    constexpr std::uint64_t k_high = 0x8080808080808080ull;
-    constexpr std::uint64_t k_ones = 0x0101010101010101ull;
+    // Counted in locals (the byte pointer may alias anything, so counting through `counts`
+    // would store and reload the counts at every line) and added at the end.
+    StatementCounts c;
+    LaneCounts lanes;
+    const auto done = [&](std::size_t result) {
+        lanes.flush(c);
+        if (counts != nullptr) {
+            counts->v += c.v, counts->vt += c.vt, counts->vn += c.vn, counts->f += c.f;
+        }
+        return result;
+    };
+    count_line_start(s, n, 0, c);
     std::size_t i = 0;
     while (i < n) {
-        if (i + 8 <= n) {
-            // Eight bytes at once: all ASCII (no high bit) and no zero byte (the classic
-            // "has a zero byte" bit trick) is the common case.
-            std::uint64_t w;
-            std::memcpy(&w, s + i, 8);
-            if (((w & k_high) | ((w - k_ones) & ~w & k_high)) == 0) {
-                i += 8;
-                continue;
-            }
+        // The common case, sixteen ASCII bytes at once (and the two after them, for the counts).
+        if (i + 18 <= n && count_ascii_block(s + i, lanes)) {
+            if (++lanes.blocks == 255) lanes.flush(c);
+            i += 16;
+            continue;
         }
-        const unsigned c = s[i];
-        if (c == 0) return i;
-        if (c < 0x80) {
+        const unsigned byte = s[i];
+        if (byte == 0) return done(i);
+        if (byte < 0x80) {
+            if (byte == '\n') count_line_start(s, n, i + 1, c);
             ++i;
             continue;
         }
-        // A UTF-8 lead byte: its length, its payload bits and the smallest code point that
-        // needs that length (anything smaller is an overlong encoding).
-        std::size_t length = 0;
-        std::uint32_t code = 0, smallest = 0;
-        if ((c & 0xE0u) == 0xC0u) {
-            length = 2, code = c & 0x1Fu, smallest = 0x80;
-        } else if ((c & 0xF0u) == 0xE0u) {
-            length = 3, code = c & 0x0Fu, smallest = 0x800;
-        } else if ((c & 0xF8u) == 0xF0u) {
-            length = 4, code = c & 0x07u, smallest = 0x10000;
-        } else {
-            return i;
-        }
-        if (n - i < length) return i;
-        for (std::size_t k = 1; k < length; ++k) {
-            const unsigned b = s[i + k];
-            if ((b & 0xC0u) != 0x80u) return i;
-            code = (code << 6) | (b & 0x3Fu);
-        }
-        if (code < smallest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return i;
+        const std::size_t length = utf8_sequence_length(s, n, i);
+        if (length == 0) return done(i);
         i += length;
     }
-    return std::string_view::npos;
+    return done(std::string_view::npos);
 }
 
 Location locate_offset(std::string_view text, std::size_t offset) {
@@ -222,14 +315,14 @@ Location locate_offset(std::string_view text, std::size_t offset) {
     return at;
 }
 
-bool check_text(std::string_view& text, DiagSink& sink) {
+bool check_text(std::string_view& text, DiagSink& sink, StatementCounts* counts) {
     const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
     if (text.size() >= 2 && ((byte(0) == 0xFE && byte(1) == 0xFF) || (byte(0) == 0xFF && byte(1) == 0xFE))) {
         sink.error(DiagCode::not_text, 1, 1, "UTF-16 text (byte-order mark); save the file as UTF-8");
         return false;
     }
     if (text.size() >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF) text.remove_prefix(3);
-    const std::size_t bad = find_invalid_text(text);
+    const std::size_t bad = find_invalid_text(text, counts);
     if (bad == std::string_view::npos) return true;
     const Location at = locate_offset(text, bad);
     sink.error(DiagCode::not_text, at.line, at.column,

@@ -85,6 +85,18 @@ public:
     /// The physical line number of the first line of the last logical line.
     int line_number() const { return line_number_; }
 
+    /// Where the cursor stands: the text not yet returned, and the number of its first line.
+    const char* rest_begin() const { return rest_.data(); }
+    int next_line_number() const { return next_line_; }
+
+    /// Moves the cursor to `text`, whose first line is physical line `first_line` (keeps the
+    /// join buffers, so restarting costs no allocation).
+    void restart(std::string_view text, int first_line) {
+        rest_ = text;
+        next_line_ = first_line;
+        joined_active_ = false;
+    }
+
 private:
     struct Segment {
         std::size_t offset;  // in joined_
@@ -143,7 +155,7 @@ inline bool parse_float_fast(const char* p, const char* end, const char*& stop, 
         if (p == exponent_digits) return false;
         exponent += exponent_negative ? -written : written;
     }
-    if ((p != end && !is_blank(*p)) || exponent < -10 || exponent > 10) return false;
+    if ((p != end && !is_blank(*p) && *p != '\n') || exponent < -10 || exponent > 10) return false;
     float value = static_cast<float>(significand);  // exact: below 2^24
     value = exponent < 0 ? value / k_pow10[-exponent] : value * k_pow10[exponent];
     out = negative ? -value : value;
@@ -228,15 +240,23 @@ inline IndexStatus parse_index(std::string_view field, std::int64_t& out) {
     return IndexStatus::ok;
 }
 
-/// Byte offset of the first NUL or invalid UTF-8 sequence, or npos when the text is clean.
-std::size_t find_invalid_text(std::string_view text);
+/// Counts of the statements in a file, judged by the first two bytes of each line, used only to
+/// reserve memory (never trusted: the arrays still grow if the guess is short).
+struct StatementCounts {
+    std::size_t v = 0, vt = 0, vn = 0, f = 0;
+};
+
+/// Byte offset of the first NUL or invalid UTF-8 sequence, or npos when the text is clean. In the
+/// same pass, adds the lines that start with v, vt, vn and f to `counts` (when given).
+std::size_t find_invalid_text(std::string_view text, StatementCounts* counts = nullptr);
 
 /// The 1-based line and byte column of `offset` in `text` (slow; for error reports only).
 Location locate_offset(std::string_view text, std::size_t offset);
 
 /// Checks the start of a file: strips a UTF-8 byte-order mark, rejects UTF-16 and anything that
 /// is not UTF-8 text. Returns false (after reporting not_text) when the text cannot be parsed.
-bool check_text(std::string_view& text, DiagSink& sink);
+/// `counts`, when given, gets the statement counts of find_invalid_text.
+bool check_text(std::string_view& text, DiagSink& sink, StatementCounts* counts = nullptr);
 
 /// "field" → "'field'" shortened to a readable length for messages.
 std::string quote(std::string_view field);

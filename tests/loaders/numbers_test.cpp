@@ -99,3 +99,17 @@ TEST(TextCheck, FindsTheFirstInvalidByte) {
 
 }  // namespace
 }  // namespace mmm::loaders::detail
+
+// The text check counts the statements its reserve guess needs in the same pass: lines that start
+// with "v " / "v\t", "vt", "vn" and "f", across the 8-byte word loop, the byte loop after a UTF-8
+// sequence, CRLF endings and a last line without a newline.
+TEST(TextCheck, CountsStatementLinesInTheSamePass) {
+    const std::string text =
+        "v 1 2 3\nv\t4 5 6\r\nvt 0 0\n# caf\xC3\xA9\nvn 0 0 1\nvp 1\nf 1 2 3\n  f 1 2 3\nvx\ng f\nf 1/1 2/2 3/3";
+    mmm::loaders::detail::StatementCounts counts;
+    EXPECT_EQ(find_invalid_text(text, &counts), std::string_view::npos);
+    EXPECT_EQ(counts.v, 2u);
+    EXPECT_EQ(counts.vt, 1u);
+    EXPECT_EQ(counts.vn, 1u);
+    EXPECT_EQ(counts.f, 2u);  // "  f" does not start with f, "g f" is a group
+}
