@@ -58,16 +58,27 @@ void accumulate_face_normals(const Mesh& out, SlotOf slot_of, std::vector<double
     }
 }
 
-/// The normalised sums; a zero sum (only degenerate triangles) gives (0,0,1).
+/// Normalises each accumulator in place, once per slot however many vertices share it: the
+/// three doubles become the unit normal's floats (held exactly as doubles). A zero sum (only
+/// degenerate triangles) gives (0,0,1).
+void normalise_sums(std::vector<double>& sum) {
+    for (std::size_t i = 0; i + 2 < sum.size(); i += 3) {
+        double* s = &sum[i];
+        const double length = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);  // sqrt is exact-rounded IEEE
+        const glm::vec3 unit = length > 0 ? glm::vec3(float(s[0] / length), float(s[1] / length), float(s[2] / length))
+                                          : glm::vec3(0.0f, 0.0f, 1.0f);
+        s[0] = unit.x, s[1] = unit.y, s[2] = unit.z;
+    }
+}
+
+/// Each vertex with a slot gets its slot's unit normal.
 template <class SlotOf>
-void normalise_sums(std::size_t n, SlotOf slot_of, const std::vector<double>& sum, std::vector<glm::vec3>& normals) {
+void gather_normals(std::size_t n, SlotOf slot_of, const std::vector<double>& unit, std::vector<glm::vec3>& normals) {
     for (std::size_t u = 0; u < n; ++u) {
         const std::uint32_t slot = slot_of(static_cast<std::uint32_t>(u));
         if (slot == k_no_slot) continue;
-        const double* s = &sum[std::size_t{3} * slot];
-        const double length = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);  // sqrt is exact-rounded IEEE
-        normals[u] = length > 0 ? glm::vec3(float(s[0] / length), float(s[1] / length), float(s[2] / length))
-                                : glm::vec3(0.0f, 0.0f, 1.0f);
+        const double* s = &unit[std::size_t{3} * slot];
+        normals[u] = glm::vec3(float(s[0]), float(s[1]), float(s[2]));
     }
 }
 
@@ -109,14 +120,16 @@ void MeshBuilder::generate_normals(const Mesh& out, std::vector<glm::vec3>& norm
         };
         std::vector<double> sum(std::size_t{3} * raw.positions_raw.size(), 0.0);
         accumulate_face_normals(out, slot_of, sum);
-        return normalise_sums(n, slot_of, sum, normals);
+        normalise_sums(sum);
+        return gather_normals(n, slot_of, sum, normals);
     }
     std::uint32_t slot_count = 0;
     const std::vector<std::uint32_t> slots = normal_slots(slot_count);
     const auto slot_of = [&](std::uint32_t u) { return slots[u]; };
     std::vector<double> sum(std::size_t{3} * slot_count, 0.0);
     accumulate_face_normals(out, slot_of, sum);
-    normalise_sums(n, slot_of, sum, normals);
+    normalise_sums(sum);
+    gather_normals(n, slot_of, sum, normals);
 }
 
 // With `s` groups: one accumulator per distinct (position, smoothing key) among the corners

@@ -61,6 +61,15 @@ public:
         return u;
     }
 
+    /// Starts loading the table entry unify() will read for this corner, so that the cache miss
+    /// (the entries are visited in random order in texture atlases) overlaps parsing the rest
+    /// of the face. Only a hint: no effect on any result.
+    void prefetch(std::int32_t v, std::int32_t vt) const {
+        const std::vector<Head>& table = key_by_texcoord_ && vt >= 0 ? texcoord_heads_ : heads_;
+        const auto i = static_cast<std::size_t>(key_by_texcoord_ && vt >= 0 ? vt : v);
+        if (i < table.size()) __builtin_prefetch(table.data() + i);
+    }
+
     /// Fills the unified arrays of `out` (whose indices are complete). Corners without vn get
     /// generated normals when `generate`, else (0,0,0) if other corners have normals.
     void build(Mesh& out, bool generate) const;

@@ -500,6 +500,7 @@ private:
                 }
             }
             if (p != end && !detail::is_blank(*p) && *p != '\n') return nullptr;
+            builder_.prefetch(corner.v, corner.vt);
             polygon_corners_.push_back(corner);
         }
         return polygon_corners_.size() >= 3 ? p : nullptr;
