@@ -88,12 +88,12 @@ private:
     Head& head_of(const UnifiedKey& key, std::int32_t& other) {
         if (key_by_texcoord_ && key.vt >= 0) {
             const auto t = static_cast<std::size_t>(key.vt);
-            if (t >= texcoord_heads_.size()) texcoord_heads_.resize(raw.texcoords_raw.size(), Head{0, 0, 0, 0});
+            if (t >= texcoord_heads_.size()) texcoord_heads_.resize(raw.texcoords_raw.size());  // zeroed: empty
             other = key.v;
             return texcoord_heads_[t];
         }
         const auto v = static_cast<std::size_t>(key.v);
-        if (v >= heads_.size()) heads_.resize(raw.positions_raw.size(), Head{0, 0, 0, 0});
+        if (v >= heads_.size()) heads_.resize(raw.positions_raw.size());  // zeroed: empty
         other = key.vt;
         return heads_[v];
     }
