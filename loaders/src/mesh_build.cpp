@@ -8,14 +8,21 @@
 namespace mmm::loaders::detail {
 
 void MeshBuilder::reserve(const StatementCounts& counts) {
+    // At least one vertex per position, usually a little more (seams): a guess, not a bound.
+    const std::size_t vertices = std::max({counts.v, counts.vt, counts.vn});
+    key_by_texcoord_ = counts.vt > counts.v;
+    // The arena holds what is reserved below, plus the normal sums when the file has no normals.
+    const std::size_t table_bytes = counts.v * sizeof(glm::vec3) + counts.vt * sizeof(glm::vec2) +
+                                    counts.vn * sizeof(glm::vec3) +
+                                    (key_by_texcoord_ ? counts.vt : counts.v) * sizeof(Head) +
+                                    vertices * (sizeof(UnifiedKey) + sizeof(std::int32_t)) +
+                                    (counts.vn == 0 ? 3 * sizeof(double) * counts.v : 0) + 4096;
+    arena_.map(table_bytes);
     raw.positions_raw.reserve(counts.v);
     raw.texcoords_raw.reserve(counts.vt);
     raw.normals_raw.reserve(counts.vn);
-    key_by_texcoord_ = counts.vt > counts.v;
     if (key_by_texcoord_) texcoord_heads_.reserve(counts.vt);
     else heads_.reserve(counts.v);
-    // At least one vertex per position, usually a little more (seams): a guess, not a bound.
-    const std::size_t vertices = std::max({counts.v, counts.vt, counts.vn});
     keys_.reserve(vertices);
     next_.reserve(vertices);
 }
@@ -36,7 +43,7 @@ constexpr std::uint32_t k_no_slot = std::numeric_limits<std::uint32_t>::max();
 /// Adds each triangle's unnormalised normal (twice its area times the unit normal) to the slots
 /// of its corners, in triangle order, in double.
 template <class SlotOf>
-void accumulate_face_normals(const Mesh& out, SlotOf slot_of, std::vector<double>& sum) {
+void accumulate_face_normals(const Mesh& out, SlotOf slot_of, ScratchVector<double>& sum) {
     for (std::size_t t = 0; t + 2 < out.indices.size(); t += 3) {
         const std::uint32_t corner[3] = {out.indices[t], out.indices[t + 1], out.indices[t + 2]};
         const glm::vec3& a = out.positions[corner[0]];
@@ -61,7 +68,7 @@ void accumulate_face_normals(const Mesh& out, SlotOf slot_of, std::vector<double
 /// Normalises each accumulator in place, once per slot however many vertices share it: the
 /// three doubles become the unit normal's floats (held exactly as doubles). A zero sum (only
 /// degenerate triangles) gives (0,0,1).
-void normalise_sums(std::vector<double>& sum) {
+void normalise_sums(ScratchVector<double>& sum) {
     for (std::size_t i = 0; i + 2 < sum.size(); i += 3) {
         double* s = &sum[i];
         const double length = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);  // sqrt is exact-rounded IEEE
@@ -73,7 +80,7 @@ void normalise_sums(std::vector<double>& sum) {
 
 /// Each vertex with a slot gets its slot's unit normal.
 template <class SlotOf>
-void gather_normals(std::size_t n, SlotOf slot_of, const std::vector<double>& unit, std::vector<glm::vec3>& normals) {
+void gather_normals(std::size_t n, SlotOf slot_of, const ScratchVector<double>& unit, std::vector<glm::vec3>& normals) {
     for (std::size_t u = 0; u < n; ++u) {
         const std::uint32_t slot = slot_of(static_cast<std::uint32_t>(u));
         if (slot == k_no_slot) continue;
@@ -118,15 +125,15 @@ void MeshBuilder::generate_normals(const Mesh& out, std::vector<glm::vec3>& norm
         const auto slot_of = [&](std::uint32_t u) {
             return keys_[u].vn >= 0 ? k_no_slot : static_cast<std::uint32_t>(keys_[u].v);
         };
-        std::vector<double> sum(std::size_t{3} * raw.positions_raw.size(), 0.0);
+        ScratchVector<double> sum = scratch(std::size_t{3} * raw.positions_raw.size(), 0.0);
         accumulate_face_normals(out, slot_of, sum);
         normalise_sums(sum);
         return gather_normals(n, slot_of, sum, normals);
     }
     std::uint32_t slot_count = 0;
-    const std::vector<std::uint32_t> slots = normal_slots(slot_count);
+    const ScratchVector<std::uint32_t> slots = normal_slots(slot_count);
     const auto slot_of = [&](std::uint32_t u) { return slots[u]; };
-    std::vector<double> sum(std::size_t{3} * slot_count, 0.0);
+    ScratchVector<double> sum = scratch(std::size_t{3} * slot_count, 0.0);
     accumulate_face_normals(out, slot_of, sum);
     normalise_sums(sum);
     gather_normals(n, slot_of, sum, normals);
@@ -135,12 +142,12 @@ void MeshBuilder::generate_normals(const Mesh& out, std::vector<glm::vec3>& norm
 // With `s` groups: one accumulator per distinct (position, smoothing key) among the corners
 // without vn, found through a list per position (as the unified-vertex table does), numbered in
 // vertex order.
-std::vector<std::uint32_t> MeshBuilder::normal_slots(std::uint32_t& slot_count) const {
+ScratchVector<std::uint32_t> MeshBuilder::normal_slots(std::uint32_t& slot_count) const {
     struct SlotNode {
         std::uint32_t smooth, next_plus_1;  // node i is slot i
     };
-    std::vector<std::uint32_t> slots(keys_.size(), k_no_slot);
-    std::vector<std::uint32_t> first_plus_1(raw.positions_raw.size(), 0);
+    ScratchVector<std::uint32_t> slots = scratch(keys_.size(), k_no_slot);
+    ScratchVector<std::uint32_t> first_plus_1 = scratch(raw.positions_raw.size(), std::uint32_t{0});
     std::vector<SlotNode> nodes;
     for (std::size_t u = 0; u < keys_.size(); ++u) {
         const UnifiedKey& k = keys_[u];

@@ -7,16 +7,21 @@
 #include <glm/vec3.hpp>
 
 #include "mmm/loaders/obj.hpp"
+#include "scratch_arena.hpp"
 #include "text_scan.hpp"
 
 namespace mmm::loaders::detail {
 
 /// The v / vt / vn lists as read (0-based). colors_raw is empty or parallel to positions_raw.
+/// Scratch: they live in the parse's arena (scratch_arena.hpp).
 struct RawMesh {
-    std::vector<glm::vec3> positions_raw;
-    std::vector<glm::vec2> texcoords_raw;
-    std::vector<glm::vec3> normals_raw;
-    std::vector<glm::vec3> colors_raw;
+    explicit RawMesh(ScratchArena* arena)
+        : positions_raw(ArenaAllocator<glm::vec3>(arena)), texcoords_raw(ArenaAllocator<glm::vec2>(arena)),
+          normals_raw(ArenaAllocator<glm::vec3>(arena)), colors_raw(ArenaAllocator<glm::vec3>(arena)) {}
+    ScratchVector<glm::vec3> positions_raw;
+    ScratchVector<glm::vec2> texcoords_raw;
+    ScratchVector<glm::vec3> normals_raw;
+    ScratchVector<glm::vec3> colors_raw;
 };
 
 /// What makes a unified vertex distinct. vt / vn are -1 when absent; `smooth` separates corners
@@ -28,7 +33,17 @@ struct UnifiedKey {
 
 
 class MeshBuilder {
+    // First, so that it is destroyed after every vector that lives in it. Mutable: the const
+    // normal generation takes its sums from it too.
+    mutable ScratchArena arena_;
+
 public:
+    MeshBuilder()
+        : raw(&arena_), keys_(ArenaAllocator<UnifiedKey>(&arena_)), heads_(ArenaAllocator<Head>(&arena_)),
+          texcoord_heads_(ArenaAllocator<Head>(&arena_)), next_(ArenaAllocator<std::int32_t>(&arena_)) {}
+    MeshBuilder(const MeshBuilder&) = delete;
+    MeshBuilder& operator=(const MeshBuilder&) = delete;
+
     RawMesh raw;
 
     void reserve(const StatementCounts& counts);
@@ -65,7 +80,7 @@ public:
     /// (the entries are visited in random order in texture atlases) overlaps parsing the rest
     /// of the face. Only a hint: no effect on any result.
     void prefetch(std::int32_t v, std::int32_t vt) const {
-        const std::vector<Head>& table = key_by_texcoord_ && vt >= 0 ? texcoord_heads_ : heads_;
+        const ScratchVector<Head>& table = key_by_texcoord_ && vt >= 0 ? texcoord_heads_ : heads_;
         const auto i = static_cast<std::size_t>(key_by_texcoord_ && vt >= 0 ? vt : v);
         if (i < table.size()) __builtin_prefetch(table.data() + i);
     }
@@ -107,13 +122,17 @@ private:
         return u;
     }
     void generate_normals(const Mesh& out, std::vector<glm::vec3>& normals) const;
-    std::vector<std::uint32_t> normal_slots(std::uint32_t& slot_count) const;
+    ScratchVector<std::uint32_t> normal_slots(std::uint32_t& slot_count) const;
+    template <class T>
+    ScratchVector<T> scratch(std::size_t n, T value) const {
+        return ScratchVector<T>(n, value, ArenaAllocator<T>(&arena_));
+    }
 
-    std::vector<UnifiedKey> keys_;      // per unified vertex
+    ScratchVector<UnifiedKey> keys_;      // per unified vertex
     bool key_by_texcoord_ = false;
-    std::vector<Head> heads_;           // per position
-    std::vector<Head> texcoord_heads_;  // per texcoord, when key_by_texcoord_
-    std::vector<std::int32_t> next_;    // per unified vertex: the next one of its entry, or -1
+    ScratchVector<Head> heads_;           // per position
+    ScratchVector<Head> texcoord_heads_;  // per texcoord, when key_by_texcoord_
+    ScratchVector<std::int32_t> next_;    // per unified vertex: the next one of its entry, or -1
     bool any_vt_ = false, any_vn_ = false, any_missing_vn_ = false;
     bool several_groups_ = false;       // a corner without vn has a smoothing key other than 0
 };
