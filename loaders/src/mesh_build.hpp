@@ -85,6 +85,8 @@ public:
         if (i < table.size()) __builtin_prefetch(table.data() + i);
     }
 
+    std::size_t arena_bytes() const { return arena_.size(); }
+
     /// Fills the unified arrays of `out` (whose indices are complete). Corners without vn get
     /// generated normals when `generate`, else (0,0,0) if other corners have normals.
     void build(Mesh& out, bool generate) const;

@@ -109,6 +109,9 @@ public:
         return true;
     }
 
+    /// The size of the scratch mapping the tables lived in (0: the heap held them).
+    std::size_t arena_bytes() const { return builder_.arena_bytes(); }
+
 private:
 
     /// The big arrays are allocated once from the line counts of the text check, instead of
@@ -890,13 +893,17 @@ ObjResult parse_obj_chunked(std::string_view text, const std::string& file_name,
         // Pieces of about 256 KiB, so threads that meet only faces (the end of most files) take
         // more pieces and the scan stays balanced; at least one per thread.
         const std::size_t chunks = std::clamp<std::size_t>(text.size() >> 18, threads, 4096);
-        if (ObjParser(text, file_name, base_dir, options, result).run_chunked(threads, chunks)) {
+        ObjParser parser(text, file_name, base_dir, options, result);
+        if (parser.run_chunked(threads, chunks)) {
             if (stats != nullptr) stats->chunked = true;
+            if (stats != nullptr) stats->arena_bytes = parser.arena_bytes();
             return result;
         }
     }
     ObjResult result;
-    ObjParser(text, file_name, base_dir, options, result).run();
+    ObjParser parser(text, file_name, base_dir, options, result);
+    parser.run();
+    if (stats != nullptr) stats->arena_bytes = parser.arena_bytes();
     return result;
 }
 

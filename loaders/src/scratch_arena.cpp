@@ -3,8 +3,22 @@
 
 #include <cstdint>
 
-#if defined(__linux__)
+// Under AddressSanitizer the heap serves everything, so ASan still sees every table's bounds.
+#if defined(__SANITIZE_ADDRESS__)
+#define MMM_SCRATCH_ARENA 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MMM_SCRATCH_ARENA 0
+#endif
+#endif
+#if !defined(MMM_SCRATCH_ARENA) && defined(__linux__)
 #include <sys/mman.h>
+#if defined(MADV_HUGEPAGE)
+#define MMM_SCRATCH_ARENA 1
+#endif
+#endif
+#if !defined(MMM_SCRATCH_ARENA)
+#define MMM_SCRATCH_ARENA 0
 #endif
 
 namespace mmm::loaders::detail {
@@ -15,7 +29,7 @@ constexpr std::size_t k_huge_page = std::size_t{2} << 20;  // x86-64 and AArch64
 
 void ScratchArena::map(std::size_t bytes) {
     release();
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
+#if MMM_SCRATCH_ARENA
     if (bytes < k_min_bytes || bytes > (std::size_t{1} << 40)) return;  // the caps are sizes of tables, not of input
     const std::size_t size = (bytes + k_huge_page - 1) & ~(k_huge_page - 1);
     // One huge page of slack, so a 2 MiB aligned range of `size` bytes lies inside the mapping:
@@ -35,8 +49,10 @@ void ScratchArena::map(std::size_t bytes) {
 #endif
 }
 
+bool ScratchArena::available() { return MMM_SCRATCH_ARENA != 0; }
+
 void ScratchArena::release() {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
+#if MMM_SCRATCH_ARENA
     if (mapping_ != nullptr) munmap(mapping_, mapping_size_);
 #endif
     mapping_ = base_ = nullptr;

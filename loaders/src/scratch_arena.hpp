@@ -47,6 +47,9 @@ public:
         return base_ != nullptr && b >= base_ && b < base_ + size_;
     }
     std::size_t size() const { return size_; }
+    /// False where map() never maps (off Linux, or under AddressSanitizer, which should see the
+    /// bounds of every table).
+    static bool available();
 
 private:
     void release();
