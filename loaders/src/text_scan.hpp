@@ -3,6 +3,7 @@
 // diagnostic sink that knows the file name. Nothing here allocates in proportion to a number
 // read from the file.
 #include <bit>
+#include <cfloat>
 #include <charconv>
 #include <cstddef>
 #include <cstdint>
@@ -127,12 +128,11 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
                                               1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                               1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
-/// Reads the eight bytes at `p` as digit lanes: `lanes` holds byte i - '0' in byte i (the first
-/// byte lowest, little-endian), and the result is the number of leading digit bytes (0..8).
-[[gnu::always_inline]] inline int leading_digits(const char* p, std::uint64_t& lanes) {
+/// Reads eight bytes (`word`, loaded little-endian: the first byte lowest) as digit lanes:
+/// `lanes` holds byte i - '0' in byte i, and the result is the number of leading digit bytes
+/// (0..8).
+[[gnu::always_inline]] inline int leading_digits(std::uint64_t word, std::uint64_t& lanes) {
     static_assert(std::endian::native == std::endian::little);
-    std::uint64_t word;
-    std::memcpy(&word, p, 8);
     // Byte b - '0' is 0..9 for a digit. A byte is no digit when b - '0' wraps (b < '0', or
     // b >= 0xB0) or when b + 0x46 reaches 0x80 (b > '9'). Borrows and carries only run from a
     // non-digit towards the bytes after it, so the first non-digit is always flagged correctly.
@@ -175,6 +175,8 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
 /// The last step shared by both routes: x = significand * 10^exponent, |exponent| <= 22,
 /// significand < 2^53 (see parse_float_fast for why this is correctly rounded).
 [[gnu::always_inline]] inline bool round_to_float(std::uint64_t significand, int exponent, bool negative, float& out) {
+    // The proof needs the multiply or divide rounded once, to double (no x87 extended precision).
+    static_assert(FLT_EVAL_METHOD == 0);
     // Exact: below 2^53. Converted as signed, which x86-64 does in one instruction.
     double value = static_cast<double>(static_cast<std::int64_t>(significand));
     value = exponent < 0 ? value / k_pow10_double[-exponent] : value * k_pow10_double[exponent];
@@ -185,27 +187,51 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
     return true;
 }
 
-/// The common shapes, `[-]d{0,7}[.d{0,7}]` then a blank or '\n', in one or two 8-byte reads and
-/// without a loop. False means "no verdict" (another shape, fewer than 8 bytes left where a
-/// read is needed, or a midpoint): parse_any then decides. At most 14 digits and the exponent
-/// is -7..0, so the significand is below 10^14 < 2^53 and no limit needs checking.
+/// The eight bytes at `p`.
+[[gnu::always_inline]] inline std::uint64_t load8(const char* p) {
+    std::uint64_t word;
+    std::memcpy(&word, p, 8);
+    return word;
+}
+
+/// The 8 bytes at `p` when 8 are left before `end`; otherwise the `left` (0..7) bytes before
+/// `end` in the low lanes and zero bytes above them (a zero byte is no digit, so a digit run
+/// stops there). The caller makes sure that the 8 bytes before `end` belong to the text.
+[[gnu::always_inline]] inline std::uint64_t load_up_to_8(const char* p, const char* end) {
+    const auto left = end - p;
+    if (left >= 8) return load8(p);
+    const int half_shift = static_cast<int>(4 * (8 - left));  // two shifts: left = 0 shifts by 64
+    return (load8(end - 8) >> half_shift) >> half_shift;
+}
+
+/// The common shapes, `[-]d{0,7}[.d{0,7}]` then a blank, '\n' or `end`, without a digit loop:
+/// 8-byte reads at the sign and after it (one of them holds the integer digits) and one for the
+/// fraction; within 8 bytes of `end` that read is the 8 bytes ending at `end`, moved down. False
+/// means "no verdict" (another shape, fewer than 8 bytes in all, or a midpoint): parse_any then
+/// decides. At most 14 digits and the exponent is -7..0, so the significand is below
+/// 10^14 < 2^53 and no limit needs checking. The byte after each digit run is taken from the
+/// register already loaded, not loaded again from where the digits end.
 [[gnu::always_inline]] inline bool parse_short(const char* p, const char* end, const char*& stop, float& out) {
-    if (end - p < 9) return false;  // the sign and 8 bytes
+    if (end - p < 8) return false;  // so every read below, load_up_to_8's too, stays in [p, end)
     const bool negative = *p == '-';
+    const std::uint64_t at_sign = load8(p), after_sign = load_up_to_8(p + 1, end);
     p += negative ? 1 : 0;
     std::uint64_t integer_lanes;
-    const int integer_digits = leading_digits(p, integer_lanes);
+    const int integer_digits = leading_digits(negative ? after_sign : at_sign, integer_lanes);
     if (integer_digits == 8) return false;
-    p += integer_digits;  // still before `end`: 8 bytes were there
+    p += integer_digits;
+    // The byte after the integer digits, from the register: "+ '0'" undoes the lanes' "- '0'".
+    // At `end` it is a zero byte of load_up_to_8, and the number ends there.
+    unsigned char next_byte = p == end ? ' ' : static_cast<unsigned char>((integer_lanes >> (8 * integer_digits)) + '0');
     std::uint64_t significand;
     int fraction_digits = 0;
-    if (*p == '.') {
+    if (next_byte == '.') {
         ++p;
-        if (end - p < 8) return false;
         std::uint64_t fraction_lanes;
-        fraction_digits = leading_digits(p, fraction_lanes);
+        fraction_digits = leading_digits(load_up_to_8(p, end), fraction_lanes);
         if (fraction_digits == 8) return false;
         p += fraction_digits;
+        next_byte = p == end ? ' ' : static_cast<unsigned char>((fraction_lanes >> (8 * fraction_digits)) + '0');
         if (integer_digits + fraction_digits <= 8) {  // "-0.510865": one word, one conversion
             const std::uint64_t integer_only = integer_lanes & ((std::uint64_t{1} << (8 * integer_digits)) - 1);
             const std::uint64_t joined = integer_only | fraction_lanes << (8 * integer_digits);
@@ -217,7 +243,7 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
     } else {
         significand = lanes_value(integer_lanes, integer_digits);
     }
-    if (integer_digits + fraction_digits == 0 || !ends_number(*p)) return false;
+    if (integer_digits + fraction_digits == 0 || !ends_number(static_cast<char>(next_byte))) return false;
     if (!round_to_float(significand, -fraction_digits, negative, out)) return false;
     stop = p;
     return true;
@@ -229,7 +255,7 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
 inline bool append_digits(const char*& p, const char* end, std::uint64_t& significand, int& digits) {
     while (end - p >= 8) {
         std::uint64_t lanes;
-        const int n = leading_digits(p, lanes);
+        const int n = leading_digits(load8(p), lanes);
         if (digits + n > k_max_digits) return false;
         significand = significand * k_pow10_int[n] + lanes_value(lanes, n);
         digits += n;
@@ -315,8 +341,8 @@ inline bool add_written_exponent(const char*& p, const char* end, int& exponent)
 ///     Every other d rounds to float correctly. Example: "1.0000000596046448" lies a little
 ///     above the midpoint 1 + 2^-24 of the floats 1 and 1 + 2^-23, so RN_float(x) = 1 + 2^-23;
 ///     but d is that midpoint, and float(d) ties to the even 1, one float too low.
-/// Two routes give the same verdict on every text: parse_short for `[-]d{0,7}[.d{0,7}]` with 16
-/// bytes in reach (inlined, two 8-byte reads, no loop), parse_any for all the rest.
+/// Two routes give the same verdict on every text: parse_short (inlined, no digit loop) for
+/// `[-]d{0,7}[.d{0,7}]` with 8 bytes or more in reach, parse_any (out of line) for the rest.
 inline bool parse_float_fast(const char* p, const char* end, const char*& stop, float& out) {
     return float_fast::parse_short(p, end, stop, out) || float_fast::parse_any(p, end, stop, out);
 }
