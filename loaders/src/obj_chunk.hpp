@@ -104,7 +104,7 @@ private:
 /// What parse_obj did, for tests: whether the chunked path produced the result.
 struct ParseStats {
     bool chunked = false;
-    std::size_t arena_bytes = 0;  ///< the scratch mapping's size (scratch_arena.hpp), 0 when none
+    std::size_t arena_bytes = 0;  ///< the scratch arena's size (scratch_arena.hpp), 0 when none
 };
 
 /// parse_obj with the size below which one thread is used made explicit (parse_obj uses 1 MiB),

@@ -109,7 +109,7 @@ public:
         return true;
     }
 
-    /// The size of the scratch mapping the tables lived in (0: the heap held them).
+    /// The size of the scratch arena the tables lived in (0: plain vectors held them).
     std::size_t arena_bytes() const { return builder_.arena_bytes(); }
 
 private:

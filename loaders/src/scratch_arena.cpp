@@ -1,7 +1,8 @@
-// The scratch arena's mapping (see scratch_arena.hpp for why).
+// The scratch arena's block (see scratch_arena.hpp for why).
 #include "scratch_arena.hpp"
 
 #include <cstdint>
+#include <cstdlib>
 
 // Under AddressSanitizer the heap serves everything, so ASan still sees every table's bounds.
 #if defined(__SANITIZE_ADDRESS__)
@@ -32,18 +33,20 @@ void ScratchArena::map(std::size_t bytes) {
 #if MMM_SCRATCH_ARENA
     if (bytes < k_min_bytes || bytes > (std::size_t{1} << 40)) return;  // the caps are sizes of tables, not of input
     const std::size_t size = (bytes + k_huge_page - 1) & ~(k_huge_page - 1);
-    // One huge page of slack, so a 2 MiB aligned range of `size` bytes lies inside the mapping:
-    // the kernel can only use a huge page for an aligned 2 MiB range.
-    const std::size_t mapping_size = size + k_huge_page;
-    void* p = mmap(nullptr, mapping_size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
-    if (p == MAP_FAILED) return;
-    mapping_ = static_cast<std::byte*>(p);
-    mapping_size_ = mapping_size;
-    const auto address = reinterpret_cast<std::uintptr_t>(p);
-    base_ = mapping_ + (((address + k_huge_page - 1) & ~(k_huge_page - 1)) - address);
+    // From malloc, not mmap: in a long-running process malloc often hands back memory that is
+    // already mapped (no faults, no zeroing at all), while fresh memory from it faults like
+    // any other. One huge page of slack, so that a 2 MiB aligned range of `size` bytes lies
+    // inside the block: the kernel can only use a huge page for an aligned 2 MiB range.
+    void* block = std::malloc(size + k_huge_page);
+    if (block == nullptr) return;
+    storage_ = block;
+    const auto address = reinterpret_cast<std::uintptr_t>(block);
+    base_ = static_cast<std::byte*>(block) + (((address + k_huge_page - 1) & ~(k_huge_page - 1)) - address);
     size_ = size;
     used_ = 0;
-    madvise(base_, size_, MADV_HUGEPAGE);  // a hint: without THP the small pages serve as well
+    // A hint for the pages not mapped yet: fault them in as huge pages. Pages already mapped stay
+    // as they are, and without THP the call fails and small pages serve as well.
+    madvise(base_, size_, MADV_HUGEPAGE);
 #else
     (void)bytes;  // elsewhere the heap serves every allocation
 #endif
@@ -52,11 +55,10 @@ void ScratchArena::map(std::size_t bytes) {
 bool ScratchArena::available() { return MMM_SCRATCH_ARENA != 0; }
 
 void ScratchArena::release() {
-#if MMM_SCRATCH_ARENA
-    if (mapping_ != nullptr) munmap(mapping_, mapping_size_);
-#endif
-    mapping_ = base_ = nullptr;
-    mapping_size_ = size_ = used_ = 0;
+    std::free(storage_);
+    storage_ = nullptr;
+    base_ = nullptr;
+    size_ = used_ = 0;
 }
 
 }  // namespace mmm::loaders::detail

@@ -7,14 +7,17 @@
 // 11 us a page (mmap + touch of 64 MiB), so for pizza.obj's 3 MB of tables the faults cost more
 // than the parse itself. One 2 MiB transparent huge page costs one fault, about 115 us, for 512
 // small pages' worth (measured the same way). So the tables of a big parse are carved out of one
-// mapping that asks for huge pages (madvise MADV_HUGEPAGE: Debian's default THP mode is
-// "madvise"), and the whole mapping is returned at the end. Where huge pages are not available
-// the mapping still works, with small pages, as malloc would.
+// malloc block whose 2 MiB aligned middle is marked for huge pages (madvise MADV_HUGEPAGE;
+// Debian's default THP mode is "madvise"). When malloc hands back memory that is already mapped
+// (a warm heap in a long-running process), nothing faults and nothing is zeroed; when the memory
+// is fresh, it faults in as huge pages. Where huge pages are not available the block still
+// works, with small pages, as plain vectors would.
 //
-// The arena only bump-allocates. A vector that outgrows its reserve gets a new block (from the
-// arena while it has room, then from the normal heap) and its old block is simply abandoned,
-// so the arena never holds more than the reserve guesses plus that growth. Nothing here changes
-// any result: it decides only where bytes live.
+// Measured on pizza.obj (bench_loaders, 12:00 UTC): cold heap, faults per parse 1316 -> 578
+// (what is left are the output arrays, which belong to the caller); warm heap, no change (an
+// earlier version that mapped the arena with mmap cost 0.4 ms a parse there: the kernel zeroes
+// every fresh huge page).
+
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -28,11 +31,11 @@ public:
     ScratchArena& operator=(const ScratchArena&) = delete;
     ~ScratchArena() { release(); }
 
-    /// Below this many bytes of tables the heap is cheaper than a mapping of its own.
+    /// Below this many bytes of tables plain vectors are as good.
     static constexpr std::size_t k_min_bytes = std::size_t{1} << 20;
 
-    /// Maps about `bytes` (rounded up to whole 2 MiB pages) when at least k_min_bytes; else, or
-    /// when the mapping fails, the arena stays empty and every allocation goes to the heap.
+    /// Takes about `bytes` (rounded up to whole 2 MiB pages) when at least k_min_bytes; else, or
+    /// when malloc fails, the arena stays empty and every allocation goes to the heap.
     void map(std::size_t bytes);
 
     /// `bytes` aligned to `align` from the arena, or nullptr when it has no room.
@@ -53,11 +56,10 @@ public:
 
 private:
     void release();
-    std::byte* base_ = nullptr;     // 2 MiB aligned
+    void* storage_ = nullptr;    // the malloc block
+    std::byte* base_ = nullptr;  // in it, 2 MiB aligned
     std::size_t size_ = 0;
     std::size_t used_ = 0;
-    std::byte* mapping_ = nullptr;  // what mmap returned (base_ rounded down), for munmap
-    std::size_t mapping_size_ = 0;
 };
 
 /// A std::allocator that takes from a ScratchArena first. Allocators of the same arena are

@@ -49,7 +49,7 @@ ObjResult parse_one_thread(const std::string& text, ParseStats& stats) {
 }
 
 TEST(ScratchArena, ABigParseUsesItAndGivesTheSameMeshWhenTheReserveGuessIsShort) {
-    if (!ScratchArena::available()) GTEST_SKIP() << "no scratch mapping in this build (ASan or not Linux)";
+    if (!ScratchArena::available()) GTEST_SKIP() << "no scratch arena in this build (ASan or not Linux)";
     const int n = 200;  // 40401 vertices, 80000 triangles: 1.8 to 3.5 MB of tables
     ParseStats exact_stats, short_stats;
     const ObjResult exact = parse_one_thread(grid_text(n, false), exact_stats);
@@ -73,7 +73,7 @@ TEST(ScratchArena, ASmallParseLeavesItUnmapped) {
 }
 
 TEST(ScratchArena, AVectorThatOutgrowsItMovesToTheHeapWithItsContents) {
-    if (!ScratchArena::available()) GTEST_SKIP() << "no scratch mapping in this build (ASan or not Linux)";
+    if (!ScratchArena::available()) GTEST_SKIP() << "no scratch arena in this build (ASan or not Linux)";
     ScratchArena arena;
     arena.map(ScratchArena::k_min_bytes);
     ASSERT_EQ(arena.size(), std::size_t{2} << 20);  // rounded up to one huge page
