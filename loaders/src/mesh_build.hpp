@@ -7,15 +7,21 @@
 #include <glm/vec3.hpp>
 
 #include "mmm/loaders/obj.hpp"
+#include "scratch_arena.hpp"
+#include "text_scan.hpp"
 
 namespace mmm::loaders::detail {
 
 /// The v / vt / vn lists as read (0-based). colors_raw is empty or parallel to positions_raw.
+/// Scratch: they live in the parse's arena (scratch_arena.hpp).
 struct RawMesh {
-    std::vector<glm::vec3> positions_raw;
-    std::vector<glm::vec2> texcoords_raw;
-    std::vector<glm::vec3> normals_raw;
-    std::vector<glm::vec3> colors_raw;
+    explicit RawMesh(ScratchArena* arena)
+        : positions_raw(ArenaAllocator<glm::vec3>(arena)), texcoords_raw(ArenaAllocator<glm::vec2>(arena)),
+          normals_raw(ArenaAllocator<glm::vec3>(arena)), colors_raw(ArenaAllocator<glm::vec3>(arena)) {}
+    ScratchVector<glm::vec3> positions_raw;
+    ScratchVector<glm::vec2> texcoords_raw;
+    ScratchVector<glm::vec3> normals_raw;
+    ScratchVector<glm::vec3> colors_raw;
 };
 
 /// What makes a unified vertex distinct. vt / vn are -1 when absent; `smooth` separates corners
@@ -25,14 +31,19 @@ struct UnifiedKey {
     std::uint32_t smooth;
 };
 
-/// Counts of the statements in a file, from a quick pre-scan, used only to reserve memory
-/// (never trusted: the arrays still grow if the guess is short).
-struct StatementCounts {
-    std::size_t v = 0, vt = 0, vn = 0, f = 0;
-};
 
 class MeshBuilder {
+    // First, so that it is destroyed after every vector that lives in it. Mutable: the const
+    // normal generation takes its sums from it too.
+    mutable ScratchArena arena_;
+
 public:
+    MeshBuilder()
+        : raw(&arena_), keys_(ArenaAllocator<UnifiedKey>(&arena_)), heads_(ArenaAllocator<Head>(&arena_)),
+          texcoord_heads_(ArenaAllocator<Head>(&arena_)), next_(ArenaAllocator<std::int32_t>(&arena_)) {}
+    MeshBuilder(const MeshBuilder&) = delete;
+    MeshBuilder& operator=(const MeshBuilder&) = delete;
+
     RawMesh raw;
 
     void reserve(const StatementCounts& counts);
@@ -65,6 +76,17 @@ public:
         return u;
     }
 
+    /// Starts loading the table entry unify() will read for this corner, so that the cache miss
+    /// (the entries are visited in random order in texture atlases) overlaps parsing the rest
+    /// of the face. Only a hint: no effect on any result.
+    void prefetch(std::int32_t v, std::int32_t vt) const {
+        const ScratchVector<Head>& table = key_by_texcoord_ && vt >= 0 ? texcoord_heads_ : heads_;
+        const auto i = static_cast<std::size_t>(key_by_texcoord_ && vt >= 0 ? vt : v);
+        if (i < table.size()) __builtin_prefetch(table.data() + i);
+    }
+
+    std::size_t arena_bytes() const { return arena_.size(); }
+
     /// Fills the unified arrays of `out` (whose indices are complete). Corners without vn get
     /// generated normals when `generate`, else (0,0,0) if other corners have normals.
     void build(Mesh& out, bool generate) const;
@@ -83,12 +105,12 @@ private:
     Head& head_of(const UnifiedKey& key, std::int32_t& other) {
         if (key_by_texcoord_ && key.vt >= 0) {
             const auto t = static_cast<std::size_t>(key.vt);
-            if (t >= texcoord_heads_.size()) texcoord_heads_.resize(raw.texcoords_raw.size(), Head{0, 0, 0, 0});
+            if (t >= texcoord_heads_.size()) texcoord_heads_.resize(raw.texcoords_raw.size());  // zeroed: empty
             other = key.v;
             return texcoord_heads_[t];
         }
         const auto v = static_cast<std::size_t>(key.v);
-        if (v >= heads_.size()) heads_.resize(raw.positions_raw.size(), Head{0, 0, 0, 0});
+        if (v >= heads_.size()) heads_.resize(raw.positions_raw.size());  // zeroed: empty
         other = key.vt;
         return heads_[v];
     }
@@ -102,13 +124,17 @@ private:
         return u;
     }
     void generate_normals(const Mesh& out, std::vector<glm::vec3>& normals) const;
-    std::vector<std::uint32_t> normal_slots(std::uint32_t& slot_count) const;
+    ScratchVector<std::uint32_t> normal_slots(std::uint32_t& slot_count) const;
+    template <class T>
+    ScratchVector<T> scratch(std::size_t n, T value) const {
+        return ScratchVector<T>(n, value, ArenaAllocator<T>(&arena_));
+    }
 
-    std::vector<UnifiedKey> keys_;      // per unified vertex
+    ScratchVector<UnifiedKey> keys_;      // per unified vertex
     bool key_by_texcoord_ = false;
-    std::vector<Head> heads_;           // per position
-    std::vector<Head> texcoord_heads_;  // per texcoord, when key_by_texcoord_
-    std::vector<std::int32_t> next_;    // per unified vertex: the next one of its entry, or -1
+    ScratchVector<Head> heads_;           // per position
+    ScratchVector<Head> texcoord_heads_;  // per texcoord, when key_by_texcoord_
+    ScratchVector<std::int32_t> next_;    // per unified vertex: the next one of its entry, or -1
     bool any_vt_ = false, any_vn_ = false, any_missing_vn_ = false;
     bool several_groups_ = false;       // a corner without vn has a smoothing key other than 0
 };

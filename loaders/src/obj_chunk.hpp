@@ -34,7 +34,6 @@ struct ObjChunk {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec2> texcoords;
     std::vector<glm::vec3> normals;
-    std::size_t faces = 0;  ///< lines starting with 'f' (only to reserve memory)
     int lines = 0;          ///< physical lines
     bool ok = true;         ///< false: the chunk holds a line only the one-thread parser handles
 };
@@ -105,6 +104,7 @@ private:
 /// What parse_obj did, for tests: whether the chunked path produced the result.
 struct ParseStats {
     bool chunked = false;
+    std::size_t arena_bytes = 0;  ///< the scratch arena's size (scratch_arena.hpp), 0 when none
 };
 
 /// parse_obj with the size below which one thread is used made explicit (parse_obj uses 1 MiB),

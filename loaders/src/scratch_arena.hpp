@@ -1,0 +1,96 @@
+#pragma once
+// Internal: one parse's scratch memory, in huge pages where the system gives them.
+//
+// Why: a parse of a big OBJ builds a few megabytes of intermediate tables (the raw v / vt / vn
+// lists, the unified-vertex table, the normal sums) and frees them when it returns. Fresh memory
+// costs a page fault per 4 KiB page on first touch; on the VMs we measure on, that is about
+// 11 us a page (mmap + touch of 64 MiB), so for pizza.obj's 3 MB of tables the faults cost more
+// than the parse itself. One 2 MiB transparent huge page costs one fault, about 115 us, for 512
+// small pages' worth (measured the same way). So the tables of a big parse are carved out of one
+// malloc block whose 2 MiB aligned middle is marked for huge pages (madvise MADV_HUGEPAGE;
+// Debian's default THP mode is "madvise"). When malloc hands back memory that is already mapped
+// (a warm heap in a long-running process), nothing faults and nothing is zeroed; when the memory
+// is fresh, it faults in as huge pages. Where huge pages are not available the block still
+// works, with small pages, as plain vectors would.
+//
+// Measured on pizza.obj (bench_loaders, 12:00 UTC): cold heap, faults per parse 1316 -> 578
+// (what is left are the output arrays, which belong to the caller); warm heap, no change (an
+// earlier version that mapped the arena with mmap cost 0.4 ms a parse there: the kernel zeroes
+// every fresh huge page).
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace mmm::loaders::detail {
+
+class ScratchArena {
+public:
+    ScratchArena() = default;
+    ScratchArena(const ScratchArena&) = delete;
+    ScratchArena& operator=(const ScratchArena&) = delete;
+    ~ScratchArena() { release(); }
+
+    /// Below this many bytes of tables plain vectors are as good.
+    static constexpr std::size_t k_min_bytes = std::size_t{1} << 20;
+
+    /// Takes about `bytes` (rounded up to whole 2 MiB pages) when at least k_min_bytes; else, or
+    /// when malloc fails, the arena stays empty and every allocation goes to the heap.
+    void map(std::size_t bytes);
+
+    /// `bytes` aligned to `align` from the arena, or nullptr when it has no room.
+    void* allocate(std::size_t bytes, std::size_t align) {
+        const std::size_t begin = (used_ + align - 1) & ~(align - 1);
+        if (base_ == nullptr || begin > size_ || bytes > size_ - begin) return nullptr;
+        used_ = begin + bytes;
+        return base_ + begin;
+    }
+    bool owns(const void* p) const {
+        const auto* b = static_cast<const std::byte*>(p);
+        return base_ != nullptr && b >= base_ && b < base_ + size_;
+    }
+    std::size_t size() const { return size_; }
+    /// False where map() never maps (off Linux, or under AddressSanitizer, which should see the
+    /// bounds of every table).
+    static bool available();
+
+private:
+    void release();
+    void* storage_ = nullptr;    // the malloc block
+    std::byte* base_ = nullptr;  // in it, 2 MiB aligned
+    std::size_t size_ = 0;
+    std::size_t used_ = 0;
+};
+
+/// A std::allocator that takes from a ScratchArena first. Allocators of the same arena are
+/// equal, so vectors of one builder can swap and move.
+template <class T>
+struct ArenaAllocator {
+    using value_type = T;
+    ScratchArena* arena = nullptr;
+
+    ArenaAllocator() = default;
+    explicit ArenaAllocator(ScratchArena* a) : arena(a) {}
+    template <class U>
+    ArenaAllocator(const ArenaAllocator<U>& other) : arena(other.arena) {}  // NOLINT: rebinding is implicit
+
+    T* allocate(std::size_t n) {
+        if (arena != nullptr && n <= static_cast<std::size_t>(-1) / sizeof(T)) {
+            if (void* p = arena->allocate(n * sizeof(T), alignof(T))) return static_cast<T*>(p);
+        }
+        return std::allocator<T>().allocate(n);
+    }
+    void deallocate(T* p, std::size_t n) {
+        if (arena != nullptr && arena->owns(p)) return;  // returned with the whole arena
+        std::allocator<T>().deallocate(p, n);
+    }
+    template <class U>
+    bool operator==(const ArenaAllocator<U>& other) const {
+        return arena == other.arena;
+    }
+};
+
+template <class T>
+using ScratchVector = std::vector<T, ArenaAllocator<T>>;
+
+}  // namespace mmm::loaders::detail
