@@ -49,6 +49,17 @@ struct CornerRef {
 /// set, unique per face (up to 2^31 faces, far beyond the 4 GiB file limit).
 constexpr std::uint32_t k_faceted_bit = std::uint32_t{1} << 31;
 
+/// Up to `most` plain numbers (parse_float_fast) from `p` to the line end, which `p` is left at
+/// (its '\n' or the end of the text). -1 when the rest of the line is anything else: another
+/// field, a comment, a backslash, more numbers, a number the fast path declines.
+int plain_floats(const char*& p, const char* end, float* out, int most) {
+    for (int n = 0;; ++n) {
+        while (p != end && detail::is_blank(*p)) ++p;
+        if (p == end || *p == '\n') return n;
+        if (n == most || !detail::parse_float_fast(p, end, p, out[n])) return -1;
+    }
+}
+
 class ObjParser {
 public:
     ObjParser(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
@@ -166,17 +177,6 @@ private:
         else if (p[0] == 'v' && p[1] == 'n' && detail::is_blank(p[2])) stop = plain_normal(p + 3, end);
         if (stop == nullptr) return nullptr;
         return stop == end ? end : stop + 1;  // stop is at the '\n' or the end
-    }
-
-    /// Up to `most` plain numbers (parse_float_fast) from `p` to the line end, which `p` is left
-    /// at (its '\n' or the end of the text). -1 when the rest of the line is anything else:
-    /// another field, a comment, a backslash, more numbers, a number the fast path declines.
-    static int plain_floats(const char*& p, const char* end, float* out, int most) {
-        for (int n = 0;; ++n) {
-            while (p != end && detail::is_blank(*p)) ++p;
-            if (p == end || *p == '\n') return n;
-            if (n == most || !detail::parse_float_fast(p, end, p, out[n])) return -1;
-        }
     }
 
     /// In a chunked parse the chunk scan has read v / vt / vn lines already (obj_chunk.hpp):
@@ -861,11 +861,38 @@ void reserve_chunk(ObjChunk& chunk) {
 
 }  // namespace
 
+/// A plain v / vt / vn line at `p`, read in place as the one-thread parser's plain path reads it:
+/// the start of the next line, or nullptr (nothing added) for any other line.
+const char* scan_plain_line(const char* p, const char* end, ObjChunk& chunk) {
+    if (end - p < 3 || p[0] != 'v') return nullptr;
+    float x[3] = {0.0f, 0.0f, 0.0f};
+    const char* q = p + 3;
+    if (is_blank(p[1])) {
+        q = p + 2;
+        if (plain_floats(q, end, x, 3) != 3) return nullptr;
+        chunk.positions.emplace_back(x[0], x[1], x[2]);
+    } else if (p[1] == 't' && is_blank(p[2])) {
+        if (plain_floats(q, end, x, 3) < 1) return nullptr;
+        chunk.texcoords.emplace_back(x[0], x[1]);
+    } else if (p[1] == 'n' && is_blank(p[2])) {
+        if (plain_floats(q, end, x, 3) != 3) return nullptr;
+        chunk.normals.emplace_back(x[0], x[1], x[2]);
+    } else {
+        return nullptr;
+    }
+    return q == end ? end : q + 1;
+}
+
 void scan_chunk(ObjChunk& chunk) {
     reserve_chunk(chunk);
     const char* p = chunk.text.data();
     const char* const end = p + chunk.text.size();
     while (p != end) {
+        if (const char* next_line = scan_plain_line(p, end, chunk)) {  // most lines of the chunks that matter
+            ++chunk.lines;
+            p = next_line;
+            continue;
+        }
         const void* newline = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
         const char* line_end = newline != nullptr ? static_cast<const char*>(newline) : end;
         const char* next = newline != nullptr ? line_end + 1 : end;
