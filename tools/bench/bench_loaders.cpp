@@ -34,28 +34,31 @@
 // whole process, so both of mmm's threads count), and the summary at the end prints each mmm
 // run's throughput over tinyobjloader's on the same input, with faults per parse.
 //
-// Measured 2026-12-13, 11:37-11:50 UTC, on the shared 2-core VM while other engineers built
-// (load average 2 to 5, so single figures move by 30 % and more; two threads suffer most).
-// Parser: loaders/ as committed at c79efa5. Each figure: the median of 7 runs, each run
-// --benchmark_repetitions=5 (the summary's medians); brackets: the 7 runs' range; MiB/s as the
-// console prints them (one thread: CPU time, two threads: wall time); f = faults per parse.
-// tinyobjloader is Debian's libtinyobjloader 2.0.0~rc10 (a shared library, triangulating).
-//                         cold heap (default)                --keep-heap
-//   grid   mmm 1 thread   251 MiB/s 16143 f  3.1x (2.3-3.7)   457 MiB/s  0 f  2.6x (1.9-3.5)
-//          mmm 2 threads  174       16169 f  2.1x (1.8-3.6)   400        0 f  2.0x (1.5-3.1)
-//          tinyobjloader   87       55349 f                   184        0 f
-//   pizza  mmm 1 thread   122        1315 f  2.0x (1.3-2.2)   287        0 f  2.2x (1.7-3.4)
-//          mmm 2 threads   81        1347 f  1.3x (1.1-2.3)   261        0 f  2.0x (1.2-3.8)
-//          no normals     129        1027 f  2.4x (1.7-2.6)   333        0 f  2.6x (2.0-3.6)
-//          tinyobjloader   62        2487 f                   156        0 f
-// So the 4x goal on one thread is not met: grid 2.6x warm, 3.1x cold (tinyobjloader faults 3.4
-// times as often), pizza.obj 2.2x warm, 2.0x cold. Cold, faults cost ~12-13 us each and take
-// more than half of a parse (pizza.obj: mmm 28 ms cold, 12 ms warm; tinyobjloader 54 and 22).
-// Two threads were slower than one (medians): the second core was rarely free.
-// Earlier runs the same day (parser 38ddd32 and 881bba7, load 1 to 5) gave the same cold ratios
-// within these ranges and higher warm mmm figures (grid 595-627 MiB/s, pizza.obj 384-402), but
-// their warm grid ratio (3.7-4.2x) was unfair: tinyobjloader still faulted 17574 times a parse
-// there, before the warm-up parse and M_MMAP_MAX = 0.
+// Measured 2026-12-13, 12:04-12:07 UTC, parser 497ffa3 (the plain-line parser, one text pass,
+// the scratch arena in huge pages), machine quiet (load 1.2-1.5, no builds): three runs of
+// --benchmark_repetitions=5; each figure the median of the three runs' medians, brackets the
+// three ratios; MiB/s as the console prints them (one thread: CPU time, two threads: wall time);
+// f = faults per parse.
+//                         cold heap (default)                   --keep-heap
+//   grid   mmm 1 thread   482 MiB/s  7839 f  5.1x (5.1-6.9)   926 MiB/s  0 f  3.9x (3.7-3.9)
+//          mmm 2 threads  430        9267 f  4.5x (4.5-5.5)   852        0 f  3.6x (3.0-3.6)
+//          tinyobjloader   94       55350 f                   240        0 f
+//   pizza  mmm 1 thread   267         577 f  4.0x (3.8-5.4)   626        0 f  3.9x (3.7-3.9)
+//          mmm 2 threads  250         631 f  3.7x (3.7-3.8)   549        0 f  3.4x (3.3-3.5)
+//          no normals     334         435 f  5.0x (4.6-6.8)   698        0 f  4.3x (4.1-4.4)
+//          tinyobjloader   68        2485 f                   162        0 f
+// One run on db8c63c (the chunk scan reads plain lines in place too), 12:08, a slower minute
+// (tinyobjloader 51 / 110 MiB/s): pizza.obj 1 thread 3.75x cold / 3.47x warm, 2 threads 3.77x /
+// 3.63x, no normals 4.70x / 3.98x.
+// So on one thread: cold, mmm is 4.0x tinyobjloader on pizza.obj and 5.1x on the grid; warm,
+// 3.9x on both, and 4.3x on pizza.obj without the normal generation tinyobjloader does not do
+// (the like-for-like figure: mmm still unifies vertices and checks every index and byte). The
+// tables' huge pages took mmm's cold faults from 1316 to 577 per pizza.obj parse; the rest are
+// the output arrays. Two threads do not beat one here: faces and the vertex table are sequential, and only
+// the number scan runs on the second core.
+//
+// Before the parser work (parser c79efa5, 11:37-11:50 UTC, load 2 to 5, medians of 7 runs): grid
+// 3.1x cold / 2.6x warm, pizza.obj 2.0x / 2.2x (mmm 122 / 287 MiB/s, 1315 faults per parse).
 // The istringstream tinyobjloader used to read from, pizza.obj, one paired run: cold 41 MiB/s
 // (3541 f) against 48 MiB/s (2682 f) through the streambuf, since the copy faults in 3.5 MB;
 // warm 152 against 150 MiB/s, no measurable difference.
