@@ -39,20 +39,26 @@ void append_corner(std::string& out, std::uint32_t u, bool texcoords, bool norma
     append_index(out, u);
 }
 
+/// "keyword name\n". A name that ends in a backslash gets a blank after it: a line ending in a
+/// backslash would continue onto the next one when read back (the reader trims the blank).
+void append_name_line(std::string& out, const char* keyword, const std::string& name) {
+    out += keyword;
+    out += ' ';
+    out += name;
+    if (!name.empty() && name.back() == '\\') out += ' ';
+    out += '\n';
+}
+
 /// The `g` / `usemtl` lines that must precede triangle `t`.
 void append_state_changes(std::string& out, const Mesh& mesh, std::size_t t, std::size_t& next_group,
                           std::int32_t& material) {
     while (next_group < mesh.groups.size() && mesh.groups[next_group].first_triangle == t) {
-        out += "g ";
-        out += mesh.groups[next_group++].name;
-        out += '\n';
+        append_name_line(out, "g", mesh.groups[next_group++].name);
     }
     const std::int32_t m = t < mesh.triangle_material.size() ? mesh.triangle_material[t] : -1;
     // A return to the default material (-1) cannot be written in OBJ; it keeps the previous one.
     if (m >= 0 && m != material && static_cast<std::size_t>(m) < mesh.materials.size()) {
-        out += "usemtl ";
-        out += mesh.materials[static_cast<std::size_t>(m)].name;
-        out += '\n';
+        append_name_line(out, "usemtl", mesh.materials[static_cast<std::size_t>(m)].name);
         material = m;
     }
 }

@@ -73,6 +73,21 @@ TEST(ObjWrite, MaterialsAreWrittenAsUsemtl) {
     EXPECT_NE(format_obj(mesh).find("usemtl blue\nf 1 2 3\nf 1 3 2\nusemtl red\nf 2 3 1\n"), std::string::npos);
 }
 
+// fuzz_obj found this: a group or material name that ends in a backslash was written as the last
+// byte of its line, so reading it back continued the line and swallowed the next face.
+TEST(ObjWrite, NamesEndingInABackslashDoNotContinueTheLine) {
+    Mesh mesh;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    mesh.indices = {0, 1, 2, 0, 2, 1};
+    mesh.groups = {Group{"dir\\", 0, 1}, Group{"next", 1, 1}};
+    mesh.materials.resize(1);
+    mesh.materials[0].name = "mat\\";
+    mesh.triangle_material = {0, 0};
+    const std::string text = format_obj(mesh);
+    EXPECT_NE(text.find("g dir\\ \nusemtl mat\\ \nf 1 2 3\n"), std::string::npos) << text;
+    expect_round_trip(mesh);
+}
+
 class RoundTrip : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RoundTrip, RealMeshReadsBackIdentical) {
