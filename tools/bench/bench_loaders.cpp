@@ -41,7 +41,7 @@
 // f = faults per parse.
 //                         cold heap (default)                   --keep-heap
 //   grid   mmm 1 thread   482 MiB/s  7839 f  5.1x (5.1-6.9)   926 MiB/s  0 f  3.9x (3.7-3.9)
-//          mmm 2 threads  430        9267 f  4.5x (4.5-5.5)   852        0 f  3.6x (3.0-3.6)
+//          mmm 2 threads  430        8982 f  4.5x (4.5-5.5)   852        0 f  3.6x (3.0-3.6)
 //          tinyobjloader   94       55350 f                   240        0 f
 //   pizza  mmm 1 thread   267         577 f  4.0x (3.8-5.4)   626        0 f  3.9x (3.7-3.9)
 //          mmm 2 threads  250         631 f  3.7x (3.7-3.8)   549        0 f  3.4x (3.3-3.5)
