@@ -31,6 +31,8 @@ std::string_view code_name(DiagCode code) {
         case DiagCode::vertex_colors_partial: return "vertex-colors-partial";
         case DiagCode::invalid_scene: return "invalid-scene";
         case DiagCode::mesh_mismatch: return "mesh-mismatch";
+        case DiagCode::wrong_format: return "wrong-format";
+        case DiagCode::format_unavailable: return "format-unavailable";
     }
     return "unknown";
 }

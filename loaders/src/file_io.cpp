@@ -9,7 +9,7 @@
 
 #include <unistd.h>
 
-#include "mmm/loaders/image.hpp"
+#include "mmm/loaders/output.hpp"
 
 namespace mmm::loaders {
 
@@ -77,7 +77,7 @@ std::string commit_temporary(const std::filesystem::path& tmp, const std::filesy
 
 }  // namespace detail
 
-std::string write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
+std::string write_file_atomically(const std::filesystem::path& path, std::string_view bytes, const OutputOptions&) {
     const std::filesystem::path tmp = detail::temporary_sibling(path);
     std::FILE* file = std::fopen(tmp.c_str(), "wb");
     if (file == nullptr) return "cannot create " + tmp.string() + ": " + std::strerror(errno);

@@ -38,6 +38,8 @@ enum class DiagCode {
     // errors of the tools' inputs (appended here so no earlier value changes)
     invalid_scene,          ///< a scene file that is not valid JSON or breaks the scene format
     mesh_mismatch,          ///< two meshes that cannot be morphed (vertex count, attributes, faces)
+    wrong_format,           ///< the content is not the format the file's name says
+    format_unavailable,     ///< the format needs an optional module that is not installed
 };
 
 /// The stable name of a code, e.g. "index-out-of-range".

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "mmm/loaders/diagnostics.hpp"
+#include "mmm/loaders/output.hpp"
 
 namespace mmm::loaders {
 
@@ -46,6 +47,8 @@ struct WriteImageOptions {
     /// empty = none.
     std::vector<float> extra_channel;
     std::string extra_channel_name = "Z";
+    /// How the file reaches its target (see output.hpp).
+    OutputOptions output;
 };
 
 /// Writes RGBA float pixels (top row first). The extension picks the format. For 8-bit formats
@@ -54,9 +57,5 @@ struct WriteImageOptions {
 /// Returns an empty string on success, else the error message.
 [[nodiscard]] std::string write_image(const std::filesystem::path& path, const Image& image,
                                       const WriteImageOptions& options = {});
-
-/// Writes `bytes` to `path` atomically (temporary file in the same folder, then rename).
-/// Returns an empty string on success, else the error message.
-[[nodiscard]] std::string write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
 
 }  // namespace mmm::loaders
