@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The determinism matrix (issue 7): the same scene dumps must give the same pixel, depth and
-# morph bits with every compiler, optimisation level, thread count and CPU, and the same bits as
-# the normal release build that recorded them.
+# The determinism matrix: the same scene dumps must give the same pixel, depth and morph bits
+# with every compiler, optimisation level, thread count, instruction set and CPU, and the same
+# bits as the normal release build that recorded them.
 #
 #   tools/determinism.sh [options]
 #
@@ -19,7 +19,9 @@
 #                           whose bits changed; exit 0 if the matrix caught it, 1 if not
 #
 # Legs: gcc-O0, gcc-O3-native, clang-O2, aarch64-gcc-O2 (cross g++-aarch64-linux-gnu, static,
-# run under qemu-aarch64). Each leg is tests/determinism/matrix (mmm::morph + mmm::raster +
+# run under qemu-aarch64). Every leg runs once per morph-kernel instruction set that its driver
+# and this CPU can run (mmm-det-driver --isas; each forced with MMM_MAX_ISA), so every build of
+# the hot loops is compared, not only the one the machine picks. Each leg is tests/determinism/matrix (mmm::morph + mmm::raster +
 # mmm-det-driver only) configured in its own folder, so reruns are incremental.
 # Exit code: 0 every run gave the reference bits, 1 something differed or failed, 2 usage.
 set -uo pipefail
@@ -128,11 +130,11 @@ build_leg() {  # name compiler flags extra: builds WORK/NAME/bin/mmm-det-driver
 # its reference) or "ERROR" (crash, unreadable dump, missing lines).
 declare -A cell
 failed_scenes=()
-run_leg() {  # name runner driver dumps threads
-  local name=$1 runner=$2 driver=$3 dumps=$4 t=$5 out=$log/$1-threads$5.txt start rc lines
+run_leg() {  # name runner driver dumps threads [isa]
+  local name=$1 runner=$2 driver=$3 dumps=$4 t=$5 isa=${6:-} out=$log/${1//\//-}-threads$5.txt start rc lines
   start=$(now)
   # shellcheck disable=SC2086
-  $runner "$driver" --threads "$t" "$dumps"/*.mmmdump >"$out" 2>"$out.stderr"
+  MMM_MAX_ISA=$isa $runner "$driver" --threads "$t" "$dumps"/*.mmmdump >"$out" 2>"$out.stderr"
   rc=$?
   local elapsed; elapsed=$(seconds_since "$start")
   lines=$(grep -c -E ' (same|DIFFERS\(.*\)|no-reference)$' "$out")
@@ -164,6 +166,7 @@ if [ -n "$only" ]; then
 fi
 
 declare -A build_time
+rows=()  # "leg|row name" per line of the table: a leg once per instruction set it ran with
 for leg in "${legs[@]}"; do
   IFS='|' read -r name compiler flags extra runner dumps <<<"$leg"
   echo "== $name: building"
@@ -172,39 +175,53 @@ for leg in "${legs[@]}"; do
     build_time[$name]="FAILED"
     failed_scenes+=("$name: build failed, see $log/$name-build.txt")
     for t in "${threads[@]}"; do cell[$name,$t]="-"; done
+    rows+=("$name|$name")
     continue
   fi
   build_time[$name]="$(seconds_since "$start")s"
-  for t in "${threads[@]}"; do
-    echo "   $name: running with $t thread(s)"
-    run_leg "$name" "$runner" "$work/$name/bin/mmm-det-driver" "$dumps" "$t"
+  driver=$work/$name/bin/mmm-det-driver
+  # shellcheck disable=SC2086
+  read -r -a isas < <($runner "$driver" --isas)
+  if [ ${#isas[@]} -eq 0 ]; then
+    failed_scenes+=("$name: mmm-det-driver --isas printed nothing")
+    for t in "${threads[@]}"; do cell[$name,$t]="-"; done
+    rows+=("$name|$name")
+    continue
+  fi
+  for isa in "${isas[@]}"; do
+    row="$name/$isa"
+    rows+=("$name|$row")
+    for t in "${threads[@]}"; do
+      echo "   $name: running with $t thread(s), $isa kernels"
+      run_leg "$row" "$runner" "$driver" "$dumps" "$t" "$isa"
+    done
   done
 done
 
 # ---- 4. the table --------------------------------------------------------------------------
 echo
 echo "determinism matrix: $dump_count scenes (reference: $(wc -l <"$work/reference-hashes.txt") from the release build, ${cell[reference,1]})"
-printf '%-20s %-9s' "configuration" "build"
+printf '%-28s %-9s' "configuration/kernels" "build"
 for t in "${threads[@]}"; do printf ' %-16s' "$t thread(s)"; done
 echo
-for leg in "${legs[@]}"; do
-  IFS='|' read -r name _ <<<"$leg"
-  printf '%-20s %-9s' "$name" "${build_time[$name]}"
-  for t in "${threads[@]}"; do printf ' %-16s' "${cell[$name,$t]}"; done
+for r in "${rows[@]}"; do
+  IFS='|' read -r name row <<<"$r"
+  printf '%-28s %-9s' "$row" "${build_time[$name]}"
+  for t in "${threads[@]}"; do printf ' %-16s' "${cell[$row,$t]}"; done
   echo
 done
 if [ "$break_with_fma" = 1 ]; then
   # The twin must pass; then every scene the FMA build changed, once, with the union of the
   # buffers that changed over the thread counts. The last line is what CTest looks for.
-  if printf '%s\n' "${failed_scenes[@]}" | grep -q '^gcc-O3-native '; then
-    echo; printf '  %s\n' "${failed_scenes[@]}" | grep '^  gcc-O3-native '
+  if printf '%s\n' "${failed_scenes[@]}" | grep -q '^gcc-O3-native/'; then
+    echo; printf '  %s\n' "${failed_scenes[@]}" | grep '^  gcc-O3-native/'
     echo "FMA build: no verdict, its twin without FMA already differs"
     exit 1
   fi
   echo
   echo "scenes the FMA build changed (buffers over all thread counts):"
   printf '%s\n' "${failed_scenes[@]}" | awk '
-    $1 == "gcc-O3-native-fma" && $4 ~ /^DIFFERS/ {
+    $1 ~ /^gcc-O3-native-fma\// && $4 ~ /^DIFFERS/ {
       scene = $3; list = $4; gsub(/DIFFERS\(|\)/, "", list)
       n = split(list, parts, ","); for (i = 1; i <= n; ++i) seen[scene, parts[i]] = 1
       scenes[scene] = 1
@@ -217,7 +234,7 @@ if [ "$break_with_fma" = 1 ]; then
         print "  " scene " " line
       }
     }' | sort
-  changed=$(printf '%s\n' "${failed_scenes[@]}" | awk '$1 == "gcc-O3-native-fma" && $4 ~ /^DIFFERS/ { print $3 }' | sort -u | wc -l)
+  changed=$(printf '%s\n' "${failed_scenes[@]}" | awk '$1 ~ /^gcc-O3-native-fma\// && $4 ~ /^DIFFERS/ { print $3 }' | sort -u | wc -l)
   others=$(printf '%s\n' "${failed_scenes[@]}" | grep -vc 'DIFFERS')
   [ "$others" -gt 0 ] && { echo; printf '  %s\n' "${failed_scenes[@]}" | grep -v DIFFERS; }
   echo

@@ -17,11 +17,6 @@ struct WeightedTarget {
 /// Floats per chunk: the double accumulator (2 KiB) stays in L1 while every target streams by.
 constexpr std::size_t k_chunk_floats = 256;
 
-/// sum[i] += w · (double(to[i]) − from[i]) for 0 ≤ i < n: one target's term, in double.
-MMM_MORPH_HOT_LOOP void add_term(double* sum, const float* to, const double* from, double weight, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) sum[i] += weight * (static_cast<double>(to[i]) - from[i]);
-}
-
 /// out[i] = float(base[i] + Σ w·(target[i] − base[i])) for the floats [begin, end) of one attribute.
 template <typename Vec>
 void blend_floats(std::vector<Vec> Frame::*attribute, const Frame& base,
@@ -34,7 +29,7 @@ void blend_floats(std::vector<Vec> Frame::*attribute, const Frame& base,
         for (std::size_t i = 0; i < n; ++i) sum[i] = from_wide[i] = from[chunk + i];
         for (const WeightedTarget& target : targets) {
             const float* to = detail::floats_of(target.frame->*attribute).data() + chunk;
-            add_term(sum.data(), to, from_wide.data(), target.weight, n);
+            detail::add_term(sum.data(), to, from_wide.data(), target.weight, n);
         }
         for (std::size_t i = 0; i < n; ++i) result[chunk + i] = static_cast<float>(sum[i]);
     }

@@ -1,6 +1,6 @@
 #pragma once
-// Internal building blocks of the morph kernel: flat float views of a Frame, the interior lerp
-// loop, the renormalisation loop and the fixed thread partition. Not installed.
+// Internal building blocks of the morph kernel: flat float views of a Frame, the hot loops (through
+// the table of the instruction set in use) and the fixed thread partition. Not installed.
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -10,22 +10,6 @@
 #include <vector>
 
 #include "mmm/morph/morph.hpp"
-
-// The two hot loops are compiled three times on x86-64: for the baseline (SSE2), for AVX2 and for
-// AVX-512F, picked once at load time by the CPU (GCC/Clang function multiversioning). Every
-// version performs the same correctly rounded IEEE operations in the same order (-ffp-contract=off
-// forbids fusing into the FMAs that AVX2/AVX-512 targets make available, and GCC emits no
-// approximate reciprocals without -ffast-math), so the choice changes the speed, never a bit; the
-// golden tests pass on each (checked by running them under qemu-x86_64 -cpu qemu64 for SSE2, and
-// natively on an AVX-512 machine). AVX-512 is worth its clone: on the build machine (AMD EPYC, AVX-512F) the
-// division- and sqrt-bound renormalisation of 1 M normals drops from 1.55 to 1.15 ms and the
-// in-cache lerp from 0.21 to 0.13 ns per float (tools/bench/bench_morph).
-// The attribute goes on the definitions only: callers see a plain function (the ifunc symbol).
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__) && !defined(MMM_MORPH_NO_CLONES)
-#define MMM_MORPH_HOT_LOOP __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define MMM_MORPH_HOT_LOOP
-#endif
 
 namespace mmm::morph::detail {
 
@@ -51,14 +35,34 @@ inline std::array<std::span<float>, 4> attribute_floats(Frame& f) {
     return {floats_of(f.positions), floats_of(f.normals), floats_of(f.texcoords), floats_of(f.colors)};
 }
 
-/// out[i] = float(double(a[i]) + (double(b[i]) - double(a[i])) * t) for 0 ≤ i < n: the interior
-/// branch of lerp_exact (the caller has handled t == 0 and t == 1). Each operation is one
-/// correctly rounded IEEE double operation; no two are fused (-ffp-contract=off) and there is
-/// no reduction, so a vector loop computes exactly what the scalar loop computes.
-void lerp_interior(const float* a, const float* b, double t, float* out, std::size_t n);
+/// The hot loops of one instruction set (dispatch.cpp builds one table per set).
+struct KernelTable {
+    /// out[i] = float(double(a[i]) + (double(b[i]) - double(a[i])) * t) for 0 ≤ i < n: the
+    /// interior branch of lerp_exact (the caller has handled t == 0 and t == 1).
+    void (*lerp_interior)(const float* a, const float* b, double t, float* out, std::size_t n);
+    /// n / sqrt(n·n) for normals[0..count), in place; see mmm::morph::renormalize.
+    void (*renormalize_range)(glm::vec3* normals, std::size_t count);
+    /// sum[i] += w · (double(to[i]) − from[i]) for 0 ≤ i < n: one blend-shape target's term.
+    void (*add_term)(double* sum, const float* to, const double* from, double weight, std::size_t n);
+};
 
-/// n / sqrt(n·n) for normals[0..count), in place; see mmm::morph::renormalize.
-void renormalize_range(glm::vec3* normals, std::size_t count);
+/// The table in use: chosen at the first call (see kernel_isa in morph.hpp), then fixed unless
+/// use_kernel_isa switches it.
+const KernelTable& active_kernels();
+
+/// The set `widest` capped by the value of MMM_MAX_ISA (`cap`; null or empty: no cap; a name
+/// parse_kernel_isa does not know caps at baseline).
+KernelIsa choose_kernel_isa(KernelIsa widest, const char* cap);
+
+inline void lerp_interior(const float* a, const float* b, double t, float* out, std::size_t n) {
+    active_kernels().lerp_interior(a, b, t, out, n);
+}
+inline void renormalize_range(glm::vec3* normals, std::size_t count) {
+    active_kernels().renormalize_range(normals, count);
+}
+inline void add_term(double* sum, const float* to, const double* from, double weight, std::size_t n) {
+    active_kernels().add_term(sum, to, from, weight, n);
+}
 
 /// How many threads MorphOptions::threads means for `vertex_count` vertices.
 int resolve_threads(int requested, std::size_t vertex_count);

@@ -6,11 +6,6 @@
 // within 29 of each other and keeps the rounding error of every intermediate 2^29 times smaller
 // than a float ulp, so one final rounding to float lands on the right side of b (proof in
 // morph/README.md). Each step is a single correctly rounded IEEE operation, hence monotonic.
-#include <bit>
-#include <cfloat>
-#include <cstdint>
-#include <cmath>
-
 #include "kernels.hpp"
 
 namespace mmm::morph {
@@ -37,42 +32,6 @@ void renormalize(std::span<glm::vec3> normals) {
 }
 
 namespace detail {
-
-MMM_MORPH_HOT_LOOP void lerp_interior(const float* a, const float* b, double t, float* out, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) {
-        const double from = a[i];
-        const double to = b[i];
-        out[i] = static_cast<float>(from + (to - from) * t);
-    }
-}
-
-/// `keep ? value : otherwise` on the bit patterns. With an ordinary ?: GCC 12 notices that
-/// x / 1.0f is x, sinks the divisions into a branch, and then will not vectorise a loop with a
-/// (trapping) division under a condition. Integer masks give it nothing to sink.
-float select_bits(bool keep, float value, float otherwise) {
-    const std::uint32_t mask = 0u - static_cast<std::uint32_t>(keep);
-    return std::bit_cast<float>((std::bit_cast<std::uint32_t>(value) & mask) |
-                                (std::bit_cast<std::uint32_t>(otherwise) & ~mask));
-}
-
-MMM_MORPH_HOT_LOOP void renormalize_range(glm::vec3* normals, std::size_t count) {
-    float* f = reinterpret_cast<float*>(normals);
-    for (std::size_t i = 0; i < count; ++i) {
-        const float x = f[3 * i], y = f[3 * i + 1], z = f[3 * i + 2];
-        // GL 1.5 §2.11.3 (Normal Transformation) normalises as n / ‖n‖ without saying how it is
-        // rounded; ours is specified to the last bit so that anyone can reproduce it: the squared
-        // length summed x, y, z in that order in float, then a correctly rounded sqrt and three
-        // correctly rounded divisions (not one reciprocal and three products: x · (1/s) ≠ x / s).
-        const float length_squared = x * x + y * y + z * z;
-        // n·n == 0 (the zero vector, or components so small that their squares underflow) or
-        // inf/NaN: there is no direction to recover, so divide by 1, which keeps the vector.
-        const bool usable = (length_squared > 0.0f) & (length_squared <= FLT_MAX);
-        const float divisor = select_bits(usable, std::sqrt(length_squared), 1.0f);
-        f[3 * i] = x / divisor;
-        f[3 * i + 1] = y / divisor;
-        f[3 * i + 2] = z / divisor;
-    }
-}
 
 int resolve_threads(int requested, std::size_t vertex_count) {
     constexpr std::size_t k_min_vertices_per_thread = 32768;

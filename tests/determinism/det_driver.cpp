@@ -1,9 +1,12 @@
 // mmm-det-driver: redoes the morph and the render of scene dumps and prints their hashes.
 //
 //   mmm-det-driver [--threads N] [--ppm DIR] DUMP...
+//   mmm-det-driver --isas
 //
 // --ppm DIR writes each picture as DIR/<name>.ppm (RGB of to_rgba8, alpha dropped), to look at
-// a scene that differs without needing an image library here.
+// a scene that differs without needing an image library here. The morph kernels run in the
+// instruction set mmm::morph chooses (MMM_MAX_ISA caps it); it is named on stderr. --isas prints
+// the sets this build and CPU can run, one line, widest last.
 // Links only mmm::raster and mmm::morph, so it builds quickly with any compiler and flags and
 // cross-compiles without OpenImageIO. One line per dump:
 //   <name> rgba8=<16 hex> color=<16 hex> depth=<16 hex> morph=<16 hex> sweep=<16 hex> <verdict>
@@ -19,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mmm/morph/morph.hpp"
 #include "scene_dump.hpp"
 #include "scene_hashes.hpp"
 
@@ -55,8 +59,18 @@ bool write_ppm(const std::filesystem::path& path, const mmm::raster::Framebuffer
     return static_cast<bool>(out);
 }
 
+void print_runnable_isas() {
+    const char* separator = "";
+    for (auto isa : {mmm::morph::KernelIsa::baseline, mmm::morph::KernelIsa::avx2, mmm::morph::KernelIsa::avx512f}) {
+        if (!mmm::morph::cpu_runs(isa)) continue;
+        std::printf("%s%s", separator, std::string(mmm::morph::kernel_isa_name(isa)).c_str());
+        separator = " ";
+    }
+    std::printf("\n");
+}
+
 int usage() {
-    std::fputs("usage: mmm-det-driver [--threads N] [--ppm DIR] DUMP...\n", stderr);
+    std::fputs("usage: mmm-det-driver [--threads N] [--ppm DIR] DUMP...\n       mmm-det-driver --isas\n", stderr);
     return 2;
 }
 
@@ -75,6 +89,9 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "mmm-det-driver: error: --threads wants 1..256, got '%s'\n", argv[i]);
                 return 2;
             }
+        } else if (arg == "--isas" && argc == 2) {
+            print_runnable_isas();
+            return 0;
         } else if (arg == "--ppm" && i + 1 < argc) {
             ppm_dir = argv[++i];
         } else if (arg.starts_with("-")) {
@@ -84,6 +101,8 @@ int main(int argc, char** argv) {
         }
     }
     if (dumps.empty()) return usage();
+    std::fprintf(stderr, "mmm-det-driver: morph kernels: %s\n",
+                 std::string(mmm::morph::kernel_isa_name(mmm::morph::kernel_isa())).c_str());
 
     bool all_same = true;
     for (const char* path : dumps) {

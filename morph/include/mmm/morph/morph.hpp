@@ -23,8 +23,10 @@
 // the vector width; loops are written so that vectorisation cannot change a bit.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -80,6 +82,27 @@ struct MorphOptions {
 /// Same as morph() but writes into `out` (resized as needed), for allocation-free animation.
 /// `out` must not be `a` or `b`.
 void morph_into(const Frame& a, const Frame& b, float t, const MorphOptions& options, Frame& out);
+
+/// The instruction sets the hot loops (lerp, renormalisation, blend-shape sums) are built for.
+/// On x86-64 there is one build each for the baseline (SSE2), AVX2 and AVX-512F; elsewhere only
+/// the baseline. Every build performs the same correctly rounded IEEE operations in the same
+/// order, so the choice changes the speed, never a bit. At the first morph the widest set this
+/// CPU (and its OS) runs is chosen, capped by the environment variable MMM_MAX_ISA
+/// (`baseline`, `avx2` or `avx512f`; any other value caps at `baseline`).
+enum class KernelIsa { baseline, avx2, avx512f };
+
+/// "baseline", "avx2", "avx512f".
+std::string_view kernel_isa_name(KernelIsa isa);
+/// The set a name (as kernel_isa_name gives it) stands for; nullopt for anything else.
+std::optional<KernelIsa> parse_kernel_isa(std::string_view name);
+/// True if this build has the set and this CPU can run it.
+bool cpu_runs(KernelIsa isa);
+/// The set in use (choosing it now if no morph has run yet).
+KernelIsa kernel_isa();
+/// Switches the whole process to `isa`, for tests and benchmarks that compare the builds.
+/// Returns false, and changes nothing, when !cpu_runs(isa). Not to be called while another
+/// thread morphs.
+bool use_kernel_isa(KernelIsa isa);
 
 /// Renormalises every normal in place: n / sqrt(n·n), each in float, the dot product summed
 /// x, y, z in that order; a normal whose n·n is 0 or not finite is left as it is.
