@@ -12,6 +12,9 @@ if(TARGET bench_loaders)
   if(tinyobjloader_FOUND)
     target_link_libraries(bench_loaders PRIVATE tinyobjloader::tinyobjloader)
     target_compile_definitions(bench_loaders PRIVATE MMM_HAVE_TINYOBJLOADER=1)
+    # The whole-process peer of `mmm info` (tools/bench/edges.sh).
+    add_executable(peer-tinyobj-load peer_tinyobj_load.cpp)
+    target_link_libraries(peer-tinyobj-load PRIVATE tinyobjloader::tinyobjloader)
   endif()
 endif()
 # bench_raster times Mesa's llvmpipe and softpipe on the same scenes in the same run when the

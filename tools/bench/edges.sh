@@ -1,0 +1,115 @@
+#!/usr/bin/env bash
+# What a user waits for: whole mmm processes, timed from outside with /usr/bin/time, in paired
+# runs against a peer process doing the same job (alternating, so both see the same machine),
+# medians of the runs. The rows and their goals:
+#
+#   mmm --help, mmm info on a 2-triangle OBJ    at most 20 ms wall and 25 MiB peak
+#   mmm render of a morphed sphere pair at 1024x1024, two bilinear textures, 2 threads, to PNG,
+#     10k / 100k / 1M triangles                 vs llvmpipe (mmm-osmesa: the same scene drawn by
+#                                               Mesa, 2 threads, also writing a PNG): at least
+#                                               1.2x / 1.5x / 1.2x faster
+#   mmm info on a 1M-triangle v/vt/vn OBJ       vs tinyobjloader loading it once in its own
+#                                               process (peer-tinyobj-load): at least 5x faster
+#
+#   tools/bench/edges.sh [--build DIR] [--work DIR] [--runs N] [--write FILE]
+#
+#   --build DIR   the build tree with bin/mmm, bin/mmm-osmesa, bin/peer-tinyobj-load
+#                 (default build/release)
+#   --work DIR    generated inputs and outputs (default build/edges; make_edge_scenes.py fills it)
+#   --runs N      paired runs per row (default 7)
+#   --write FILE  also write the table there (tools/bench/edges-results.md is the file the
+#                 README quotes)
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=$repo/build/release
+work=""
+runs=7
+write=""
+while [ $# -gt 0 ]; do
+  case $1 in
+    --build) build=$(cd "$2" && pwd); shift ;;
+    --work) work=$2; shift ;;
+    --runs) runs=$2; shift ;;
+    --write) write=$2; shift ;;
+    -h|--help) sed -n '2,24p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "edges: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+[ -n "$work" ] || work=$build/../edges
+mkdir -p "$work"
+work=$(cd "$work" && pwd)
+mmm=$build/bin/mmm
+osmesa=$build/bin/mmm-osmesa
+tinyobj=$build/bin/peer-tinyobj-load
+for tool in "$mmm" "$osmesa" "$tinyobj"; do
+  [ -x "$tool" ] || { echo "edges: error: $tool is not built" >&2; exit 1; }
+done
+[ -x /usr/bin/time ] || { echo "edges: error: /usr/bin/time is missing (Debian package time)" >&2; exit 1; }
+python3 "$repo/tools/bench/make_edge_scenes.py" "$mmm" "$work"
+cd "$work"
+
+# measure NAME CMD...: one run; appends "wall_s max_rss_kib" to $work/NAME.times.
+measure() {
+  local name=$1; shift
+  /usr/bin/time -f '%e %M' -o "$work/.time" "$@" >/dev/null 2>"$work/$name.stderr" ||
+    { echo "edges: error: $name failed: $(tail -3 "$work/$name.stderr")" >&2; exit 1; }
+  cat "$work/.time" >>"$work/$name.times"
+}
+median() {  # column of NAME.times
+  awk -v c="$2" '{ print $c }' "$work/$1.times" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
+}
+paired() {  # NAME_A NAME_B: CMD_A is in a_cmd, CMD_B in b_cmd (arrays)
+  rm -f "$work/$1.times" "$work/$2.times"
+  measure "$1" "${a_cmd[@]}"; measure "$2" "${b_cmd[@]}"  # warm the page cache, not counted
+  rm -f "$work/$1.times" "$work/$2.times"
+  for ((i = 0; i < runs; ++i)); do
+    measure "$1" "${a_cmd[@]}"
+    measure "$2" "${b_cmd[@]}"
+  done
+}
+single() {
+  rm -f "$work/$1.times"
+  measure "$1" "${a_cmd[@]}"
+  rm -f "$work/$1.times"
+  for ((i = 0; i < runs; ++i)); do measure "$1" "${a_cmd[@]}"; done
+}
+
+rows=()
+row_alone() {  # label name goal
+  local wall rss; wall=$(median "$2" 1); rss=$(median "$2" 2)
+  rows+=("| $1 | $(awk -v w="$wall" 'BEGIN { printf "%.0f ms", w * 1000 }') | $(awk -v r="$rss" 'BEGIN { printf "%.1f MiB", r / 1024 }') | | | | $3 |")
+}
+row_pair() {  # label name_mmm name_peer goal
+  local w1 r1 w2 r2; w1=$(median "$2" 1); r1=$(median "$2" 2); w2=$(median "$3" 1); r2=$(median "$3" 2)
+  rows+=("| $1 | $(awk -v w="$w1" 'BEGIN { printf "%.3f s", w }') | $(awk -v r="$r1" 'BEGIN { printf "%.0f MiB", r / 1024 }') | $(awk -v w="$w2" 'BEGIN { printf "%.3f s", w }') | $(awk -v r="$r2" 'BEGIN { printf "%.0f MiB", r / 1024 }') | **$(awk -v a="$w1" -v b="$w2" 'BEGIN { printf "%.2f×", b / a }')** | $4 |")
+}
+
+echo "edges: $runs paired runs per row in $work"
+a_cmd=("$mmm" --help); single help
+row_alone '`mmm --help`' help '≤ 20 ms, ≤ 25 MiB'
+a_cmd=("$mmm" info small.obj); single info_small
+row_alone '`mmm info` on a 2-triangle OBJ' info_small '≤ 20 ms, ≤ 25 MiB'
+for k in 10 100 1000; do
+  label="${k}k"; [ "$k" = 1000 ] && label="1M"
+  a_cmd=("$mmm" render --scene "scene_${k}k.json" -o "out_${k}k.png" -q)
+  b_cmd=(env GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=2 "$osmesa" "scene_${k}k.json" -o "peer_${k}k.png")
+  paired "render_${k}k" "llvmpipe_${k}k"
+  goal='≥ 1.2×'; [ "$k" = 100 ] && goal='≥ 1.5×'
+  row_pair "render, $label triangles, 1024², 2 textures, 2 threads, PNG" "render_${k}k" "llvmpipe_${k}k" "$goal"
+done
+a_cmd=("$mmm" info grid_1m.obj); b_cmd=("$tinyobj" grid_1m.obj)
+paired info_1m tinyobj_1m
+row_pair '`mmm info`, 1M-triangle v/vt/vn OBJ (104 MB) vs tinyobjloader' info_1m tinyobj_1m '≥ 5×'
+
+{
+  echo "Measured by \`tools/bench/edges.sh\` on $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$repo" rev-parse --short HEAD)$(git -C "$repo" diff --quiet HEAD -- . 2>/dev/null || echo '+changes'),"
+  echo "$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg);"
+  echo "medians of $runs paired runs, wall clock and peak RSS of the whole process (\`/usr/bin/time\`)."
+  echo
+  echo "| whole process | mmm | mmm peak | peer | peer peak | mmm faster by | goal |"
+  echo "|---|---:|---:|---:|---:|---:|---|"
+  printf '%s\n' "${rows[@]}"
+} >"$work/edges-results.md"
+cat "$work/edges-results.md"
+[ -z "$write" ] || cp "$work/edges-results.md" "$write"
