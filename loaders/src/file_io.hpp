@@ -15,12 +15,22 @@ ReadStatus read_whole_file(const std::filesystem::path& path, std::uint64_t max_
 
 }  // namespace mmm::loaders::detail
 
+#include "mmm/loaders/output.hpp"
+
 namespace mmm::loaders::detail {
 
-/// A unique temporary path in the same folder as `path` (hidden, same extension).
+/// A unique temporary path for a writer that must be given a file name (OpenImageIO): hidden,
+/// same extension, in the folder of the file `path` finally names (symbolic links followed), or
+/// in the system's temporary folder when `path` is a stream (FIFO, device, "-"). The path is
+/// registered for removal on a signal or exit (install_cleanup_on_signal) until
+/// commit_temporary.
 std::filesystem::path temporary_sibling(const std::filesystem::path& path);
 
-/// Renames `tmp` over `path`; on failure removes `tmp`. Empty string on success.
-std::string commit_temporary(const std::filesystem::path& tmp, const std::filesystem::path& path);
+/// Writes the content of `tmp` to `path` through write_file_atomically, then removes `tmp` and
+/// unregisters it, whether that succeeded or not. A temporary exactly as long as the file size
+/// limit (RLIMIT_FSIZE) counts as cut short by it: the writer may not have checked its writes.
+/// Empty string on success.
+std::string commit_temporary(const std::filesystem::path& tmp, const std::filesystem::path& path,
+                             const OutputOptions& options = {});
 
 }  // namespace mmm::loaders::detail

@@ -194,7 +194,7 @@ std::string write_image(const std::filesystem::path& path, const Image& image, c
         std::filesystem::remove(tmp, ec);
         return "cannot write " + path.string() + ": " + why;
     }
-    return detail::commit_temporary(tmp, path);
+    return detail::commit_temporary(tmp, path, options.output);
 }
 
 }  // namespace mmm::loaders

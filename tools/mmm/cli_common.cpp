@@ -40,6 +40,17 @@ void print_file_error(const std::string& file, const std::string& message) {
     std::fprintf(stderr, "%s: error: %s\n", file.c_str(), message.c_str());
 }
 
+void add_force_flag(CLI::App& app, bool& force) {
+    app.add_flag("--force", force, "replace an output file even if it is read-only");
+}
+
+std::string image_target_problem(const std::filesystem::path& path, bool force) {
+    if (path == "-") return "cannot tell the format of -: write images to a file whose extension names the format";
+    loaders::OutputOptions options;
+    options.force = force;
+    return loaders::check_output_target(path, options);
+}
+
 bool parse_floats(std::string_view text, std::size_t n, float* out, std::string& error) {
     std::size_t count = 0;
     const char* p = text.data();
@@ -111,6 +122,7 @@ void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
     app.add_option("--debug-view", debug_view_,
                    "none, depth, normals, uv, coverage, overdraw, wireframe, triangle_id");
     app.add_option("--pixel-type", pixel_type_, "uint8, half or float (default: float for EXR, else uint8)");
+    add_force_flag(app, force);
     add_switch(app, depth_, "--depth,!--no-depth", "also write depth as a Z channel (default: EXR only)");
     add_switch(app, cull_, "--cull,!--no-cull", "cull back faces (default off)");
     add_switch(app, two_sided_, "--two-sided,!--no-two-sided", "two-sided lighting (GL_LIGHT_MODEL_TWO_SIDE, default off)");
@@ -245,6 +257,7 @@ void RenderFlags::apply(SceneSpec& spec) const {
              {"float", loaders::PixelType::float32}});
     }
     if (depth_.given()) spec.output.depth = depth_.on;
+    spec.output.force = force;
     if (cull_.given()) spec.cull_back_faces = cull_.on;
     if (two_sided_.given()) spec.two_sided = two_sided_.on;
     if (local_viewer_.given()) spec.local_viewer = local_viewer_.on;
@@ -276,6 +289,10 @@ bool build_spec(const CLI::App& app, const RenderFlags& flags, SceneSpec& spec, 
 }
 
 int render_to_file(const SceneSpec& spec, bool quiet) {
+    if (const std::string problem = image_target_problem(spec.output.path, spec.output.force); !problem.empty()) {
+        print_file_error(spec.output.path.string(), problem);
+        return k_exit_failed;
+    }
     const PreparedScene prepared = prepare_scene(spec);
     print_diagnostics(prepared.diagnostics);
     if (!prepared.ok()) return k_exit_failed;

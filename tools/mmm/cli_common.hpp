@@ -3,6 +3,7 @@
 // error), printing diagnostics, parsing "x,y,z" and "WxH" values, the flags of a render (used by
 // render, sequence and demo), and progress output.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "mmm/loaders/diagnostics.hpp"
+#include "mmm/loaders/output.hpp"
 #include "scene.hpp"
 
 namespace mmm::cli {
@@ -33,6 +35,14 @@ void print_diagnostics(const std::vector<loaders::Diagnostic>& diagnostics);
 /// Prints "FILE: error: MESSAGE" to stderr (an output that could not be written, ...).
 void print_file_error(const std::string& file, const std::string& message);
 
+/// Adds --force (replace a read-only output file) to a command that writes files.
+void add_force_flag(CLI::App& app, bool& force);
+
+/// Why an image cannot be written to `path`, checked before the work of making it: "-" (an
+/// image's format comes from the extension, and standard output has none), or what
+/// loaders::check_output_target refuses. Empty when it can be written.
+std::string image_target_problem(const std::filesystem::path& path, bool force);
+
 /// "x,y,z" → numbers; exactly `n` finite floats separated by commas, no spaces needed.
 /// Returns false (and sets `error`) when the text is not that.
 bool parse_floats(std::string_view text, std::size_t n, float* out, std::string& error);
@@ -53,6 +63,7 @@ public:
     /// Throws UsageError for a malformed value.
     void apply(SceneSpec& spec) const;
     std::string scene_path;  ///< --scene
+    bool force = false;      ///< --force (also applied to the spec's output)
 private:
     std::string t_, frame_, size_, eye_, target_, up_, fovy_, near_, far_, frame_from_;
     std::vector<std::string> lights_;

@@ -41,6 +41,7 @@ private:
 struct DemoArgs {
     std::string output, frames, assets_dir, gif;
     bool quiet = false;
+    bool clean = false;
 };
 
 /// Writes the embedded assets into a folder (the kept --assets one or a temporary one) and reads
@@ -67,6 +68,7 @@ int render_demo_sequence(const SceneSpec& spec, int frames, const DemoArgs& args
     outputs.dir = args.output.empty() ? "mmm-demo" : args.output;
     outputs.gif = args.gif;
     outputs.quiet = args.quiet;
+    outputs.clean = args.clean;
     const int code = render_sequence(spec, assets, plan, outputs);
     if (code == k_exit_ok && !args.quiet) std::printf("wrote %d frames to %s\n", frames, outputs.dir.string().c_str());
     return code;
@@ -85,6 +87,7 @@ int cmd_demo(int argc, char** argv) {
     app.add_option("--gif", args.gif, "with --frames: also write an animated GIF");
     app.add_option("--assets", args.assets_dir, "write the demo's OBJ, MTL, PNG and scene.json files here and keep them");
     app.add_flag("-q,--quiet", args.quiet, "print nothing on success");
+    app.add_flag("--clean", args.clean, "with --frames: remove frame files left in the folder by an earlier, longer run");
     flags.add_to(app, /*with_t=*/true, /*with_scene=*/false);
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
 

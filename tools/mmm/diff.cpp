@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "imagediff.hpp"
 #include "mmm/loaders/diagnostics.hpp"
@@ -23,6 +24,7 @@ struct DiffArgs {
     double scale = 0.0;
     bool json = false;
     bool quiet = false;
+    bool force = false;
 };
 
 /// Reads one image, printing its diagnostics as `file:line:col: error: message [code]`.
@@ -75,12 +77,19 @@ void add_options(CLI::App& app, DiffArgs& args) {
     app.add_option("--mask", args.mask_path,
                    "image of pixels to ignore: a pixel whose mask R, G or B is nonzero is not compared");
     app.add_option("-o,--output", args.diff_path, "write the amplified difference picture with a legend strip");
+    add_force_flag(app, args.force);
     app.add_option("--scale", args.scale, "error shown at full brightness in -o (default: the largest error)");
     app.add_flag("--json", args.json, "print one JSON object instead of the text report");
     app.add_flag("-q,--quiet", args.quiet, "print nothing; only the exit code");
 }
 
 int run_diff(const DiffArgs& args) {
+    if (!args.diff_path.empty()) {  // before reading: a refused -o must not cost the comparison
+        if (const std::string problem = image_target_problem(args.diff_path, args.force); !problem.empty()) {
+            std::fprintf(stderr, "mmm diff: error: %s: %s\n", args.diff_path.c_str(), problem.c_str());
+            return k_exit_usage;
+        }
+    }
     loaders::Image a, b, mask;
     if (!read_or_report(args.a_path, a) || !read_or_report(args.b_path, b)) return k_exit_usage;
     if (const std::string m = size_mismatch(a, args.a_path, b, args.b_path); !m.empty()) {
@@ -100,7 +109,9 @@ int run_diff(const DiffArgs& args) {
     if (!args.diff_path.empty()) {
         DiffImageOptions picture;
         picture.full_scale = args.scale;
-        const std::string error = loaders::write_image(args.diff_path, difference_image(a, b, picture, mask_ptr));
+        loaders::WriteImageOptions options;
+        options.output.force = args.force;
+        const std::string error = loaders::write_image(args.diff_path, difference_image(a, b, picture, mask_ptr), options);
         if (!error.empty()) {
             std::fprintf(stderr, "mmm diff: error: %s: %s\n", args.diff_path.c_str(), error.c_str());
             return k_exit_usage;

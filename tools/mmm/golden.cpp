@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "imagediff.hpp"
 #include "mmm/loaders/image.hpp"
@@ -36,6 +37,7 @@ struct GoldenArgs {
     int threads = 0;
     bool all = false;
     bool report_all = false;  ///< check: write the report with a contact sheet even if all pass
+    bool force = false;       ///< update: replace read-only reference files
 };
 
 /// One reference image of a scene and the render it is compared with.
@@ -297,6 +299,7 @@ int run_update(const GoldenArgs& args, const std::vector<std::string>& names) {
             if (change == "unchanged") continue;  // keep the file's bytes: no churn in git
             OutputSpec output;
             output.pixel_type = ref.pixel_type;
+            output.force = args.force;
             const std::string error = write_framebuffer(path, scene.framebuffer, output);
             if (!error.empty()) {
                 std::fprintf(stderr, "mmm golden: error: %s: %s\n", path.c_str(), error.c_str());
@@ -348,6 +351,7 @@ int cmd_golden(int argc, char** argv) {
     CLI::App* update = app.add_subcommand("update", "re-render the named scenes and rewrite their references");
     add_common_options(*update, args);
     update->add_flag("--all", args.all, "update every scene (required when no SCENE is named)");
+    add_force_flag(*update, args.force);
     app.require_subcommand(1);
     try {
         app.parse(argc, argv);

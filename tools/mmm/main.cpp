@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "commands.hpp"
+#include "mmm/loaders/output.hpp"
 
 namespace {
 
@@ -31,6 +32,7 @@ void print_usage(std::FILE* to) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    mmm::loaders::install_cleanup_on_signal();  // no temporary file outlives an interrupted write
     if (argc < 2) {
         print_usage(stderr);
         return mmm::cli::k_exit_usage;

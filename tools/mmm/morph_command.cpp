@@ -36,12 +36,14 @@ int cmd_morph(int argc, char** argv) {
                  "mmm morph"};
     std::string path_a, path_b, output, t_text;
     bool no_morph_texcoords = false, quiet = false;
+    loaders::OutputOptions output_options;
     app.add_option("A", path_a, "first mesh (t = 0)")->required();
     app.add_option("B", path_b, "second mesh (t = 1), same face list as A")->required();
     app.add_option("--t", t_text, "morph factor: 0 = A, 1 = B")->required();
-    app.add_option("-o,--output", output, "output OBJ file")->required();
+    app.add_option("-o,--output", output, "output OBJ file, - for standard output")->required();
     app.add_flag("--no-morph-texcoords", no_morph_texcoords, "keep A's texcoords");
     app.add_flag("-q,--quiet", quiet, "print nothing on success");
+    add_force_flag(app, output_options.force);
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
     float t = 0.0f;
     try {
@@ -76,11 +78,11 @@ int cmd_morph(int argc, char** argv) {
     out.texcoords = std::move(morphed.texcoords);
     out.colors = std::move(morphed.colors);
     const std::string text = loaders::format_obj(out, mtllib_for(out, output));
-    if (const std::string error = loaders::write_file_atomically(output, text); !error.empty()) {
+    if (const std::string error = loaders::write_file_atomically(output, text, output_options); !error.empty()) {
         print_file_error(output, error);
         return k_exit_failed;
     }
-    if (!quiet) {
+    if (!quiet && output != "-") {  // on standard output only the OBJ text
         std::printf("wrote %s (%zu vertices, %zu triangles)\n", output.c_str(), out.vertex_count(),
                     out.triangle_count());
     }

@@ -403,6 +403,7 @@ std::string write_framebuffer(const std::filesystem::path& path, const raster::F
     if (output.depth.value_or(exr)) {
         options.extra_channel = fb.depth;
     }
+    options.output.force = output.force;
     return loaders::write_image(path, image, options);
 }
 

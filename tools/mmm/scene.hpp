@@ -57,6 +57,7 @@ struct OutputSpec {
     /// Not given: float32 for EXR (with depth as a "Z" channel), uint8 for everything else.
     std::optional<loaders::PixelType> pixel_type;
     std::optional<bool> depth;   ///< write depth as an extra "Z" channel (EXR); default: EXR only
+    bool force = false;          ///< --force: replace a read-only file (never from a scene file)
 };
 
 /// Keyframe meshes authored at `source_fps` and played at `display_fps` (Quake MD2 style): the

@@ -5,6 +5,7 @@
 #include "sequence.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -38,6 +39,24 @@ std::string frame_name(int k, const std::string& extension) {
     char name[64];
     std::snprintf(name, sizeof name, "frame_%04d.%s", k, extension.c_str());
     return name;
+}
+
+std::vector<std::filesystem::path> stale_frames(const std::filesystem::path& dir, int frames, const std::string& extension) {
+    std::vector<std::filesystem::path> stale;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        constexpr std::string_view prefix = "frame_";
+        if (name.compare(0, prefix.size(), prefix) != 0 || entry.is_directory(ec)) continue;
+        int k = -1;
+        const char* digits = name.data() + prefix.size();
+        const auto [end, error] = std::from_chars(digits, name.data() + name.size(), k);
+        // Round trip through frame_name: exactly the names a run writes, nothing that only looks alike.
+        if (error != std::errc() || end == digits || k < frames || frame_name(k, extension) != name) continue;
+        stale.push_back(entry.path());
+    }
+    std::sort(stale.begin(), stale.end());
+    return stale;
 }
 
 namespace {
@@ -115,7 +134,8 @@ public:
             if (!out_.quiet) progress.update(k + 1, path.string());
         }
         if (!out_.quiet) progress.finish();
-        return write_extras();
+        if (const int code = write_extras(); code != k_exit_ok) return code;
+        return handle_stale_frames();
     }
 
 private:
@@ -136,7 +156,9 @@ private:
     int write_extras() {
         if (!out_.gif.empty()) {
             const std::string bytes = encode_gif(gif_frames_, out_.gif_fps);
-            if (const std::string error = loaders::write_file_atomically(out_.gif, bytes); !error.empty()) {
+            loaders::OutputOptions options;
+            options.force = spec_.output.force;
+            if (const std::string error = loaders::write_file_atomically(out_.gif, bytes, options); !error.empty()) {
                 print_file_error(out_.gif.string(), error);
                 return k_exit_failed;
             }
@@ -146,7 +168,9 @@ private:
             const int n = static_cast<int>(thumbs_.size());
             const int columns = out_.columns > 0 ? out_.columns : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
             const loaders::Image sheet = contact_sheet(thumbs_, std::min(columns, n), spec_.background);
-            if (const std::string error = loaders::write_image(out_.contact_sheet, sheet); !error.empty()) {
+            loaders::WriteImageOptions options;
+            options.output.force = spec_.output.force;
+            if (const std::string error = loaders::write_image(out_.contact_sheet, sheet, options); !error.empty()) {
                 print_file_error(out_.contact_sheet.string(), error);
                 return k_exit_failed;
             }
@@ -154,6 +178,26 @@ private:
                 std::printf("wrote %s (%dx%d)\n", out_.contact_sheet.string().c_str(), sheet.width, sheet.height);
             }
         }
+        return k_exit_ok;
+    }
+
+    /// Only after every file of this run is written: a failed run removes nothing.
+    int handle_stale_frames() const {
+        const std::vector<std::filesystem::path> stale = stale_frames(out_.dir, plan_.frames, out_.extension);
+        if (stale.empty()) return k_exit_ok;
+        if (!out_.clean) {
+            std::fprintf(stderr, "%s: warning: %zu stale frames from an earlier run remain (%s to %s); --clean removes them\n",
+                         out_.dir.string().c_str(), stale.size(), stale.front().filename().string().c_str(),
+                         stale.back().filename().string().c_str());
+            return k_exit_ok;
+        }
+        for (const std::filesystem::path& path : stale) {
+            if (std::error_code ec; !std::filesystem::remove(path, ec) && ec) {
+                print_file_error(path.string(), "cannot remove the stale frame: " + ec.message());
+                return k_exit_failed;
+            }
+        }
+        if (!out_.quiet) std::printf("removed %zu stale frames from %s\n", stale.size(), out_.dir.string().c_str());
         return k_exit_ok;
     }
 };
@@ -166,6 +210,7 @@ struct SequenceArgs {
     std::string gif_path, sheet_path;
     bool loop = false;
     bool quiet = false;
+    bool clean = false;
 };
 
 /// Throws UsageError.
@@ -215,7 +260,11 @@ SequenceOutputs make_outputs(const SequenceArgs& args, const SequencePlan& plan)
     out.contact_sheet = args.sheet_path;
     if (!args.columns.empty()) out.columns = int_flag("--columns", args.columns, 1, 1000);
     if (!args.thumb_width.empty()) out.thumb_width = int_flag("--thumb-width", args.thumb_width, 1, 16384);
+    if (out.contact_sheet == "-") {
+        throw UsageError{"--contact-sheet: cannot tell the format of -: write images to a file whose extension names the format"};
+    }
     out.quiet = args.quiet;
+    out.clean = args.clean;
     return out;
 }
 
@@ -233,6 +282,7 @@ void add_arguments(CLI::App& app, SequenceArgs& args, RenderFlags& flags) {
     app.add_option("--columns", args.columns, "contact sheet columns (default: about the square root of the frames)");
     app.add_option("--thumb-width", args.thumb_width, "largest thumbnail width on the contact sheet (default 128)");
     app.add_flag("-q,--quiet", args.quiet, "no progress output");
+    app.add_flag("--clean", args.clean, "remove frame files of this --format left in the folder by an earlier, longer run");
     flags.add_to(app, /*with_t=*/false);
 }
 

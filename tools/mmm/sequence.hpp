@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "mmm/morph/morph.hpp"
 #include "scene.hpp"
@@ -37,14 +38,22 @@ struct SequenceOutputs {
     int columns = 0;                      ///< 0: about the square root of the frame count
     int thumb_width = 128;                ///< thumbnails are the frame shrunk by a whole factor to fit
     bool quiet = false;                   ///< no progress output
+    bool clean = false;                   ///< remove frames of an earlier, longer run (see stale_frames)
 };
 
-/// Renders and writes every frame (progress on stdout), then the GIF and the contact sheet.
-/// Returns the exit code (0, or 1 after printing why a file could not be written).
+/// Renders and writes every frame (progress on stdout), then the GIF and the contact sheet,
+/// then removes the stale frames (`clean`) or warns that they remain. The files are written
+/// with spec.output.force. Returns the exit code (0, or 1 after printing why a file could not
+/// be written or removed).
 int render_sequence(const SceneSpec& spec, const SceneAssets& assets, const SequencePlan& plan,
                     const SequenceOutputs& outputs);
 
 /// "frame_0007.png" for k = 7.
 std::string frame_name(int k, const std::string& extension);
+
+/// The files in `dir` named exactly as frame_name(k, extension) names them for some k >= frames:
+/// what an earlier, longer run left behind. Nothing else (other names, other extensions) is
+/// ever listed. Sorted by name.
+std::vector<std::filesystem::path> stale_frames(const std::filesystem::path& dir, int frames, const std::string& extension);
 
 }  // namespace mmm::cli
