@@ -2,7 +2,9 @@
 #include "run_mmm.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +15,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+extern char** environ;  // POSIX: the process environment, copied for the child
 
 namespace mmm::test {
 
@@ -28,33 +32,66 @@ std::string slurp(const std::filesystem::path& path) {
 }  // namespace
 
 RunResult run_mmm(const std::vector<std::string>& args, const std::filesystem::path& cwd) {
-    TempDir capture;
-    const std::string out_path = (capture / "stdout").string(), err_path = (capture / "stderr").string();
+    return run_mmm(args, cwd, RunOptions{});
+}
+
+RunResult run_mmm(const std::vector<std::string>& args, const std::filesystem::path& cwd, const RunOptions& options) {
+    return MmmProcess(args, cwd, options).wait();
+}
+
+MmmProcess::MmmProcess(const std::vector<std::string>& args, const std::filesystem::path& cwd, const RunOptions& options) {
+    const std::string out_path = (capture_ / "stdout").string(), err_path = (capture_ / "stderr").string();
     std::vector<std::string> argv_strings{MMM_EXE};
     argv_strings.insert(argv_strings.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& s : argv_strings) argv.push_back(s.data());
     argv.push_back(nullptr);
+    // The environment is built before fork: the child may only make async-signal-safe calls.
+    std::vector<std::string> env_strings;
+    for (char** e = environ; *e != nullptr; ++e) {
+        if (options.tmpdir.empty() || std::strncmp(*e, "TMPDIR=", 7) != 0) env_strings.emplace_back(*e);
+    }
+    if (!options.tmpdir.empty()) env_strings.push_back("TMPDIR=" + options.tmpdir.string());
+    std::vector<char*> envp;
+    for (std::string& s : env_strings) envp.push_back(s.data());
+    envp.push_back(nullptr);
+    struct rlimit limit {};
+    limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(options.file_size_limit);
 
-    const pid_t pid = fork();
-    if (pid == 0) {
-        // Child: only async-signal-safe calls until exec.
+    pid_ = fork();
+    if (pid_ == 0) {
         const int in = open("/dev/null", O_RDONLY);
         const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         if (in < 0 || out < 0 || err < 0 || chdir(cwd.c_str()) != 0) _exit(127);
+        if (options.file_size_limit != 0 && setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(127);
         dup2(in, 0);
         dup2(out, 1);
         dup2(err, 2);
-        execv(argv[0], argv.data());
+        execve(argv[0], argv.data(), envp.data());
         _exit(127);
     }
+}
+
+MmmProcess::~MmmProcess() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+}
+
+void MmmProcess::signal(int signal_number) const {
+    if (pid_ > 0) kill(pid_, signal_number);
+}
+
+RunResult MmmProcess::wait() {
     RunResult result;
     int status = 0;
+    const pid_t pid = pid_;
+    pid_ = -1;
     if (pid < 0 || waitpid(pid, &status, 0) != pid) return result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    result.out = slurp(out_path);
-    result.err = slurp(err_path);
+    result.out = slurp(capture_ / "stdout");
+    result.err = slurp(capture_ / "stderr");
     return result;
 }
 

@@ -1,5 +1,8 @@
 #pragma once
 // Runs the built `mmm` binary the way a user does and captures what it says, for the CLI tests.
+#include <sys/types.h>
+
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -15,8 +18,15 @@ struct RunResult {
     std::string err;     ///< everything written to stderr
 };
 
+/// What the child's surroundings may differ in, for the tests of failing writes.
+struct RunOptions {
+    std::uint64_t file_size_limit = 0;  ///< RLIMIT_FSIZE in bytes (as `ulimit -f`); 0: inherited
+    std::filesystem::path tmpdir;       ///< TMPDIR for the child; empty: inherited
+};
+
 /// Runs `mmm args...` in `cwd` (stdin closed, stdout/stderr captured through files, not a TTY).
 RunResult run_mmm(const std::vector<std::string>& args, const std::filesystem::path& cwd);
+RunResult run_mmm(const std::vector<std::string>& args, const std::filesystem::path& cwd, const RunOptions& options);
 
 /// A fresh empty folder for one test, removed when the object goes.
 class TempDir {
@@ -30,6 +40,23 @@ public:
 
 private:
     std::filesystem::path path_;
+};
+
+/// `mmm args...` started in the background, captured as run_mmm does, for sending it a signal.
+class MmmProcess {
+public:
+    MmmProcess(const std::vector<std::string>& args, const std::filesystem::path& cwd, const RunOptions& options = {});
+    ~MmmProcess();  ///< kills and reaps a child that is still running
+    MmmProcess(const MmmProcess&) = delete;
+    MmmProcess& operator=(const MmmProcess&) = delete;
+    /// Sends `signal_number` to the child.
+    void signal(int signal_number) const;
+    /// Waits for the child to end; what it printed and how it ended.
+    RunResult wait();
+
+private:
+    TempDir capture_;
+    pid_t pid_ = -1;
 };
 
 /// Writes `text` to `path` (creating folders), for inputs the tests build themselves.
