@@ -220,6 +220,22 @@ TEST_F(OutputSafety, AReadOnlyFileIsReplacedOnlyWithForce) {
     EXPECT_EQ(list_dir(dir.path()), assets_and({"plain.png", "ro.obj", "ro.png"}));
 }
 
+TEST_F(OutputSafety, DiffOutputToAReadOnlyFileIsRefusedBeforeComparing) {
+    write_text(dir / "ro.png", "OLD\n");
+    fs::permissions(dir / "ro.png", fs::perms::owner_read);
+    const std::vector<std::string> args{"diff", "checker.png", "checker.png", "-q", "-o", "ro.png"};
+    const RunResult refused = mmm(args);
+    EXPECT_EQ(refused.exit_code, 2);
+    EXPECT_EQ(refused.err, "mmm diff: error: ro.png: read-only file (use --force to replace it)\n");
+    EXPECT_EQ(read_text(dir / "ro.png"), "OLD\n");
+    std::vector<std::string> forced_args = args;
+    forced_args.push_back("--force");
+    const RunResult forced = mmm(forced_args);
+    EXPECT_EQ(forced.exit_code, 0) << forced.err;
+    EXPECT_NE(pixel_hash(dir / "ro.png"), "unreadable");
+    EXPECT_EQ(list_dir(dir.path()), assets_and({"ro.png"}));
+}
+
 /// Waits (a bounded while, not a timing assertion) until `path` exists.
 bool appears(const fs::path& path) {
     for (int i = 0; i < 6000; ++i) {
