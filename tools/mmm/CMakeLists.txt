@@ -11,5 +11,6 @@ target_include_directories(mmm_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mmm_cli PUBLIC mmm::loaders mmm::morph mmm::raster nlohmann_json::nlohmann_json
   CLI11::CLI11 PRIVATE mmm::build_flags)
 add_executable(mmm main.cpp)
+target_compile_definitions(mmm PRIVATE MMM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mmm PRIVATE mmm_cli mmm::build_flags)
 install(TARGETS mmm)

@@ -1,12 +1,22 @@
 // Argument parsing, diagnostics printing and the render flags shared by the subcommands.
 #include "cli_common.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <cctype>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <cmath>
+#include <filesystem>
 #include <initializer_list>
+#include <map>
+#include <new>
+#include <system_error>
 #include <utility>
+
+#include <glm/geometric.hpp>
 
 #include "commands.hpp"
 
@@ -33,7 +43,27 @@ int parse_arguments(CLI::App& app, int argc, char** argv) {
 }
 
 void print_diagnostics(const std::vector<loaders::Diagnostic>& diagnostics) {
-    for (const loaders::Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", loaders::format_diagnostic(d).c_str());
+    // Files in the order they first appear; per file, errors all (the reader stops at its own
+    // cap) and warnings up to k_max_warnings_shown, then one line saying how many were left out.
+    std::vector<std::string> files;
+    std::map<std::string, std::pair<int, int>> counts;  // file → errors, warnings
+    for (const loaders::Diagnostic& d : diagnostics) {
+        auto [it, added] = counts.try_emplace(d.where.file, 0, 0);
+        if (added) files.push_back(d.where.file);
+        int& count = d.severity == loaders::Severity::error ? it->second.first : it->second.second;
+        if (++count > k_max_warnings_shown && d.severity != loaders::Severity::error) continue;
+        std::fprintf(stderr, "%s\n", loaders::format_diagnostic(d).c_str());
+    }
+    for (const std::string& file : files) {
+        const auto [errors, warnings] = counts[file];
+        if (warnings > k_max_warnings_shown) {
+            std::fprintf(stderr, "%s: warning: %d more warnings not shown\n", file.c_str(), warnings - k_max_warnings_shown);
+        }
+        if (errors >= k_reader_error_cap) {
+            std::fprintf(stderr, "%s: error: stopped after %d errors; the rest of the file was not checked\n",
+                         file.c_str(), k_reader_error_cap);
+        }
+    }
 }
 
 void print_file_error(const std::string& file, const std::string& message) {
@@ -85,6 +115,41 @@ bool parse_size(std::string_view text, int& width, int& height, std::string& err
     return true;
 }
 
+bool parse_memory_size(std::string_view text, std::uint64_t& bytes, std::string& error) {
+    std::uint64_t value = 0;
+    const char* end = text.data() + text.size();
+    const auto [p, ec] = std::from_chars(text.data(), end, value);
+    int shift = 0;
+    if (ec == std::errc() && p + 1 == end) {
+        const std::string_view units = "KMGT";
+        const std::size_t unit = units.find(static_cast<char>(std::toupper(static_cast<unsigned char>(*p))));
+        shift = unit == std::string_view::npos ? -1 : 10 * (static_cast<int>(unit) + 1);
+    }
+    const bool ok = ec == std::errc() && (p == end || shift > 0) && value > 0 && value <= (std::uint64_t{1} << (50 - shift));
+    if (!ok) {
+        error = "expected a size such as 512M or 4G (K, M, G, T: powers of 1024; no unit: bytes), at most 1024T, got '" +
+                std::string(text) + "'";
+        return false;
+    }
+    bytes = value << shift;
+    return true;
+}
+
+bool apply_memory_limit(std::uint64_t bytes, std::string& error) {
+    rlimit limit{};
+    if (getrlimit(RLIMIT_AS, &limit) != 0) limit.rlim_max = RLIM_INFINITY;
+    if (limit.rlim_max != RLIM_INFINITY && bytes > limit.rlim_max) {
+        error = "above the hard limit of " + std::to_string(limit.rlim_max >> 20) + " MiB";
+        return false;
+    }
+    limit.rlim_cur = bytes;
+    if (setrlimit(RLIMIT_AS, &limit) != 0) {
+        error = std::string("cannot set the limit: ") + std::strerror(errno);
+        return false;
+    }
+    return true;
+}
+
 // ---- RenderFlags ----------------------------------------------------------------------------
 
 void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
@@ -111,6 +176,8 @@ void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
     app.add_option("--debug-view", debug_view_,
                    "none, depth, normals, uv, coverage, overdraw, wireframe, triangle_id");
     app.add_option("--pixel-type", pixel_type_, "uint8, half or float (default: float for EXR, else uint8)");
+    app.add_option("--max-memory", max_memory,
+                   "cap the address space of the run (RLIMIT_AS), e.g. 4G; beyond it: an error, exit 1 (default: no cap)");
     add_switch(app, depth_, "--depth,!--no-depth", "also write depth as a Z channel (default: EXR only)");
     add_switch(app, cull_, "--cull,!--no-cull", "cull back faces (default off)");
     add_switch(app, two_sided_, "--two-sided,!--no-two-sided", "two-sided lighting (GL_LIGHT_MODEL_TWO_SIDE, default off)");
@@ -200,6 +267,9 @@ void RenderFlags::apply(SceneSpec& spec) const {
         for (const std::string& text : lights_) {
             raster::Light light;  // white; w = 0: a direction towards the light, world space
             light.position = glm::vec4(three_floats("--light", text), 0.0f);
+            if (glm::vec3(light.position) == glm::vec3(0.0f)) {
+                throw UsageError{"--light " + text + " is the zero vector (the direction towards the light)"};
+            }
             light.ambient = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
             light.diffuse = light.specular = glm::vec4(1.0f);
             spec.lights.push_back(light);
@@ -254,9 +324,76 @@ void RenderFlags::apply(SceneSpec& spec) const {
     if (color_material_.given()) spec.color_material = color_material_.on;
     if (lighting_.given()) spec.lighting = lighting_.on;
     if (morph_texcoords_.given()) spec.morph_texcoords = morph_texcoords_.on;
+    check_camera(spec.camera);
+}
+
+namespace {
+
+std::string vec3_text(glm::vec3 v) {
+    char text[96];
+    std::snprintf(text, sizeof text, "%g,%g,%g", static_cast<double>(v.x), static_cast<double>(v.y), static_cast<double>(v.z));
+    return text;
+}
+
+/// How a message names a camera vector: the flag and the text given, else the scene key (with
+/// a --scene) or the default.
+std::string named(const std::string& flag, const std::string& given, const char* key, glm::vec3 value, bool scene) {
+    if (!given.empty()) return flag + " " + given;
+    return (scene ? std::string("camera.") + key : "the default " + flag) + " " + vec3_text(value);
+}
+
+}  // namespace
+
+void RenderFlags::check_camera(const CameraSpec& camera) const {
+    // Only combinations a flag took part in: the scene reader checked the file's own.
+    const std::string up = named("--up", up_, "up", camera.up, !scene_path.empty());
+    if (!up_.empty() && camera.up == glm::vec3(0.0f)) throw UsageError{up + " is the zero vector"};
+    if (!frame_from_.empty() && camera.frame_from == glm::vec3(0.0f)) {
+        throw UsageError{"--frame-from " + frame_from_ + " is the zero vector"};
+    }
+    glm::vec3 view(0.0f);
+    std::string from;
+    bool flag_involved = !up_.empty();
+    if (camera.eye && camera.target) {
+        const std::string eye = named("--eye", eye_, "eye", *camera.eye, !scene_path.empty());
+        const std::string target = named("--target", target_, "target", *camera.target, !scene_path.empty());
+        flag_involved = flag_involved || !eye_.empty() || !target_.empty();
+        if (*camera.eye == *camera.target && (!eye_.empty() || !target_.empty())) {
+            throw UsageError{eye + " equals " + target + ": the camera has no view direction"};
+        }
+        view = *camera.target - *camera.eye;
+        from = eye + " → " + target;
+    } else if (!camera.eye) {
+        flag_involved = flag_involved || !frame_from_.empty();
+        view = -camera.frame_from;
+        from = "from " + named("--frame-from", frame_from_, "frame_from", camera.frame_from, !scene_path.empty());
+    } else {
+        return;  // the target is the mesh's centre: load_assets checks once it is known
+    }
+    if (flag_involved && view != glm::vec3(0.0f) && vectors_parallel(camera.up, view)) {
+        if (up_.empty()) {
+            throw UsageError{"the up vector " + vec3_text(camera.up) + " is parallel to the view direction (" + from +
+                             "); give --up"};
+        }
+        throw UsageError{up + " is parallel to the view direction (" + from + ")"};
+    }
+}
+
+int apply_max_memory(const CLI::App& app, const RenderFlags& flags) {
+    if (flags.max_memory.empty()) return -1;
+    std::uint64_t bytes = 0;
+    std::string error;
+    if (!parse_memory_size(flags.max_memory, bytes, error) || !apply_memory_limit(bytes, error)) {
+        return usage_error(app, "--max-memory: " + error);
+    }
+    return -1;
 }
 
 bool build_spec(const CLI::App& app, const RenderFlags& flags, SceneSpec& spec, int& exit_code) {
+    if (const int code = apply_max_memory(app, flags); code >= 0) {
+        exit_code = code;
+        return false;
+    }
     if (!flags.scene_path.empty()) {
         SceneSpecResult scene = load_scene_json(flags.scene_path, spec);
         print_diagnostics(scene.diagnostics);
@@ -275,17 +412,50 @@ bool build_spec(const CLI::App& app, const RenderFlags& flags, SceneSpec& spec, 
     return true;
 }
 
-int render_to_file(const SceneSpec& spec, bool quiet) {
+std::string out_of_memory_message(const char* doing, int width, int height) {
+    const std::int64_t mib = (std::int64_t{width} * height * k_peak_bytes_per_pixel + (1 << 20) - 1) >> 20;
+    return "out of memory while " + std::string(doing) + " " + std::to_string(width) + "x" + std::to_string(height) +
+           " (the image buffers alone need about " + std::to_string(mib) + " MiB)";
+}
+
+void remove_own_temporaries(const std::filesystem::path& output) {
+    // loaders::write_image writes ".NAME.tmpPID-N.EXT" beside the output and renames it; memory
+    // running out between the two leaves it behind.
+    const std::string prefix = "." + output.filename().string() + ".tmp" + std::to_string(::getpid()) + "-";
+    std::filesystem::path folder = output.parent_path();
+    if (folder.empty()) folder = ".";
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+        if (entry.path().filename().string().rfind(prefix, 0) == 0) std::filesystem::remove(entry.path(), ec);
+    }
+}
+
+namespace {
+
+int render_and_write(const SceneSpec& spec, bool quiet) {
     const PreparedScene prepared = prepare_scene(spec);
     print_diagnostics(prepared.diagnostics);
     if (!prepared.ok()) return k_exit_failed;
-    const raster::Framebuffer fb = render_scene(prepared, spec.threads);
-    if (const std::string error = write_framebuffer(spec.output.path, fb, spec.output); !error.empty()) {
+    raster::Framebuffer fb = render_scene(prepared, spec.threads);
+    const int width = fb.width, height = fb.height;
+    if (const std::string error = write_framebuffer(spec.output.path, std::move(fb), spec.output); !error.empty()) {
         print_file_error(spec.output.path.string(), error);
         return k_exit_failed;
     }
-    if (!quiet) std::printf("wrote %s (%dx%d)\n", spec.output.path.string().c_str(), fb.width, fb.height);
+    if (!quiet) std::printf("wrote %s (%dx%d)\n", spec.output.path.string().c_str(), width, height);
     return k_exit_ok;
+}
+
+}  // namespace
+
+int render_to_file(const SceneSpec& spec, bool quiet, const char* command) {
+    try {
+        return render_and_write(spec, quiet);
+    } catch (const std::bad_alloc&) {
+        remove_own_temporaries(spec.output.path);
+        std::fprintf(stderr, "mmm %s: error: %s\n", command, out_of_memory_message("rendering", spec.width, spec.height).c_str());
+        return k_exit_failed;
+    }
 }
 
 // ---- Progress -------------------------------------------------------------------------------

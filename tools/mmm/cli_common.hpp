@@ -2,7 +2,9 @@
 // What every subcommand shares: argument parsing with CLI11 (exit 2 + a one-line hint on a usage
 // error), printing diagnostics, parsing "x,y,z" and "WxH" values, the flags of a render (used by
 // render, sequence and demo), and progress output.
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,8 +29,12 @@ int parse_arguments(CLI::App& app, int argc, char** argv);
 /// Prints "mmm NAME: error: MESSAGE" and the hint line to stderr; returns 2.
 int usage_error(const CLI::App& app, const std::string& message);
 
-/// Prints each diagnostic on its own line to stderr (loaders::format_diagnostic).
+/// Prints each diagnostic on its own line to stderr (loaders::format_diagnostic), at most
+/// k_max_warnings_shown warnings per file and then "FILE: warning: N more warnings not shown";
+/// a file with k_reader_error_cap errors (where the OBJ/MTL reader stops) gets a line saying so.
 void print_diagnostics(const std::vector<loaders::Diagnostic>& diagnostics);
+constexpr int k_max_warnings_shown = 50;
+constexpr int k_reader_error_cap = 50;
 
 /// Prints "FILE: error: MESSAGE" to stderr (an output that could not be written, ...).
 void print_file_error(const std::string& file, const std::string& message);
@@ -44,6 +50,22 @@ bool parse_size(std::string_view text, int& width, int& height, std::string& err
 float float_flag(const char* flag, const std::string& text, float lo, float hi);
 int int_flag(const char* flag, const std::string& text, int lo, int hi);
 
+/// "512M", "4G", "1048576" → bytes (K, M, G, T are powers of 1024).
+bool parse_memory_size(std::string_view text, std::uint64_t& bytes, std::string& error);
+/// Sets the soft RLIMIT_AS of this process to `bytes`: allocations beyond it fail (std::bad_alloc,
+/// reported as "out of memory") instead of the machine swapping.
+bool apply_memory_limit(std::uint64_t bytes, std::string& error);
+
+/// Peak memory of `mmm render` per output pixel, beyond the meshes and textures: the
+/// framebuffer (colour 16 B + depth 4 B) while drawing, then the float image (16 B) and the
+/// image writer's interleaved copy (16 B) and 8-bit copy (4 B) while writing. Measured with
+/// /usr/bin/time -v at 4096x4096 and 8192x8192 (README.md, "Memory").
+constexpr std::int64_t k_peak_bytes_per_pixel = 36;
+/// "out of memory while rendering 8192x8192 (the image buffers alone need about 2304 MiB)".
+std::string out_of_memory_message(const char* doing, int width, int height);
+/// Removes the temporary files loaders::write_image of this process left beside `output`.
+void remove_own_temporaries(const std::filesystem::path& output);
+
 /// The flags shared by `render`, `sequence` and `demo`: every SceneSpec field. Registered on an
 /// app; after parsing, apply() writes the given ones (and only those) over a spec, which is how
 /// flags override a --scene file.
@@ -53,7 +75,11 @@ public:
     /// Throws UsageError for a malformed value.
     void apply(SceneSpec& spec) const;
     std::string scene_path;  ///< --scene
+    std::string max_memory;  ///< --max-memory, applied by build_spec
 private:
+    /// Throws UsageError for a camera a flag made degenerate (zero or parallel up vector, eye on
+    /// the target, zero --frame-from), naming the flags.
+    void check_camera(const CameraSpec& camera) const;
     std::string t_, frame_, size_, eye_, target_, up_, fovy_, near_, far_, frame_from_;
     std::vector<std::string> lights_;
     std::string texture0_, texture1_, blend_, background_, threads_, filter_, wrap_, debug_view_, pixel_type_;
@@ -68,6 +94,10 @@ private:
     static void add_switch(CLI::App& app, Switch& s, const std::string& names, const std::string& help);
 };
 
+/// Applies --max-memory (apply_memory_limit). Returns -1 to go on, else the exit code after a
+/// usage error. build_spec calls it first.
+int apply_max_memory(const CLI::App& app, const RenderFlags& flags);
+
 /// Builds the spec of a render: defaults, then --scene (if given), then the flags.
 /// Returns false after printing the problems (exit code in `exit_code`: 1 for a bad scene file,
 /// 2 for a bad flag).
@@ -75,8 +105,9 @@ bool build_spec(const CLI::App& app, const RenderFlags& flags, SceneSpec& spec, 
 
 /// prepare_scene + render_scene + write_framebuffer to spec.output.path, printing the
 /// diagnostics and, unless `quiet`, "wrote PATH (WxH)". Returns the exit code (0, or 1 after
-/// printing why). Shared by `mmm render` and `mmm demo`.
-int render_to_file(const SceneSpec& spec, bool quiet);
+/// printing why; also when memory runs out, as "mmm COMMAND: error: out of memory while ...").
+/// Shared by `mmm render` and `mmm demo`.
+int render_to_file(const SceneSpec& spec, bool quiet, const char* command = "render");
 
 /// A one-line progress display: a bar redrawn in place on a terminal, plain lines otherwise.
 class Progress {

@@ -41,6 +41,7 @@ private:
 struct DemoArgs {
     std::string output, frames, assets_dir, gif;
     bool quiet = false;
+    bool force = false;
 };
 
 /// Writes the embedded assets into a folder (the kept --assets one or a temporary one) and reads
@@ -54,6 +55,18 @@ bool load_demo_spec(const std::filesystem::path& dir, SceneSpec& spec) {
     print_diagnostics(scene.diagnostics);
     if (!scene.ok()) return false;
     spec = std::move(scene.spec);
+    return true;
+}
+
+/// False after naming the first demo file already in `dir` (kept unless --force).
+bool refuse_existing_assets(const std::filesystem::path& dir) {
+    for (const std::string_view name : k_demo_asset_names) {
+        std::error_code ec;
+        if (std::filesystem::exists(dir / name, ec)) {
+            print_file_error((dir / name).string(), "already exists; give --force to overwrite the demo files");
+            return false;
+        }
+    }
     return true;
 }
 
@@ -84,6 +97,7 @@ int cmd_demo(int argc, char** argv) {
     app.add_option("--frames", args.frames, "write a sequence of N frames (t from 0 to 1) instead of one image");
     app.add_option("--gif", args.gif, "with --frames: also write an animated GIF");
     app.add_option("--assets", args.assets_dir, "write the demo's OBJ, MTL, PNG and scene.json files here and keep them");
+    app.add_flag("--force", args.force, "with --assets: overwrite files of those names already in the folder");
     app.add_flag("-q,--quiet", args.quiet, "print nothing on success");
     flags.add_to(app, /*with_t=*/true, /*with_scene=*/false);
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
@@ -107,7 +121,10 @@ int cmd_demo(int argc, char** argv) {
     } else if (std::error_code ec; !std::filesystem::create_directories(dir, ec) && ec) {
         print_file_error(dir.string(), "cannot create the folder: " + ec.message());
         return k_exit_failed;
+    } else if (!args.force && !refuse_existing_assets(dir)) {
+        return k_exit_failed;
     }
+    if (const int code = apply_max_memory(app, flags); code >= 0) return code;
     SceneSpec spec;
     if (!load_demo_spec(dir, spec)) return k_exit_failed;
     spec.output.path = args.output.empty() ? "mmm-demo.png" : args.output;
@@ -116,7 +133,7 @@ int cmd_demo(int argc, char** argv) {
     } catch (const UsageError& e) {
         return usage_error(app, e.message);
     }
-    return frames > 0 ? render_demo_sequence(spec, frames, args) : render_to_file(spec, args.quiet);
+    return frames > 0 ? render_demo_sequence(spec, frames, args) : render_to_file(spec, args.quiet, "demo");
 }
 
 }  // namespace mmm::cli

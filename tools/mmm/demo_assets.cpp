@@ -188,6 +188,9 @@ loaders::Image brick_texture(int size) {
     return image;
 }
 
+const std::string_view k_demo_asset_names[7] = {"cube.obj",    "cube.mtl",    "twisted.obj", "twisted.mtl",
+                                                 "scene.json", "checker.png", "bricks.png"};
+
 std::string write_demo_assets(const std::filesystem::path& dir) {
     const std::pair<const char*, std::string_view> texts[] = {
         {"cube.obj", k_demo_cube_obj},       {"cube.mtl", k_demo_cube_mtl},

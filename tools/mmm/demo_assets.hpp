@@ -22,6 +22,9 @@ extern const std::string_view k_demo_scene_json;    ///< scene.json: the demo's 
 /// Running-bond bricks (each brick's red varies by a hash of its row and column) in pale mortar.
 [[nodiscard]] loaders::Image brick_texture(int size);
 
+/// The names of the files write_demo_assets writes.
+extern const std::string_view k_demo_asset_names[7];
+
 /// Writes cube.obj, cube.mtl, twisted.obj, twisted.mtl, checker.png, bricks.png and scene.json
 /// into `dir` (which must exist). Returns "" or the first error.
 [[nodiscard]] std::string write_demo_assets(const std::filesystem::path& dir);

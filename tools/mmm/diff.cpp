@@ -1,11 +1,13 @@
 // `mmm diff A B`: compares two images the way OpenImageIO's idiff does, plus SSIM and a
 // visible difference picture. Exit codes: 0 pass or warn, 1 fail, 2 unreadable input, images
 // of different sizes, or a usage error.
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "imagediff.hpp"
 #include "mmm/loaders/diagnostics.hpp"
@@ -25,13 +27,54 @@ struct DiffArgs {
     bool quiet = false;
 };
 
-/// Reads one image, printing its diagnostics as `file:line:col: error: message [code]`.
-bool read_or_report(const std::string& path, loaders::Image& image) {
+/// Reads one image, printing its diagnostics as `file:line:col: error: message [code]`;
+/// `channels` gets what the file stores (1 to 4) before the expansion to RGBA.
+bool read_or_report(const std::string& path, loaders::Image& image, int& channels) {
+    if (const std::string problem = input_file_problem(path); !problem.empty()) {
+        std::fprintf(stderr, "%s: error: %s\n", path.c_str(), problem.c_str());
+        return false;
+    }
     loaders::ImageResult result = loaders::read_image(path);
     for (const loaders::Diagnostic& d : result.diagnostics) std::fprintf(stderr, "%s\n", loaders::format_diagnostic(d).c_str());
     if (!result.ok()) return false;
     image = std::move(result.image);
+    channels = result.channels;
     return true;
+}
+
+/// Images are compared as RGBA; one that stores fewer channels than the other was expanded
+/// (grey to R = G = B, alpha 1), which the reader should know about.
+void warn_expanded(const std::string& path, int channels, int other_channels) {
+    if (channels >= other_channels || channels < 1 || channels > 3) return;
+    static const char* const how[] = {"1 channel (grey) compared as RGBA (R = G = B, alpha 1)",
+                                      "2 channels (grey, alpha) compared as RGBA (R = G = B)",
+                                      "3 channels compared as RGBA (alpha 1)"};
+    std::fprintf(stderr, "%s: warning: %s\n", path.c_str(), how[channels - 1]);
+}
+
+/// Throws UsageError unless every threshold is a number >= 0 (finite, except the hard limits,
+/// whose default is inf) and the percentages are 0 to 100.
+void check_ranges(const DiffArgs& args) {
+    const DiffOptions& t = args.thresholds;
+    auto at_least_zero = [](const char* flag, double v, bool inf_allowed) {
+        if (v >= 0.0 && (inf_allowed || std::isfinite(v))) return;
+        char text[160];
+        std::snprintf(text, sizeof text, "%s: must be a %snumber >= 0, got %g", flag, inf_allowed ? "" : "finite ", v);
+        throw UsageError{text};
+    };
+    auto percent = [](const char* flag, double v) {
+        if (v >= 0.0 && v <= 100.0) return;
+        char text[160];
+        std::snprintf(text, sizeof text, "%s: must be between 0 and 100, got %g", flag, v);
+        throw UsageError{text};
+    };
+    at_least_zero("--fail", t.fail, false);
+    at_least_zero("--warn", t.warn, false);
+    percent("--fail-percent", t.fail_percent);
+    percent("--warn-percent", t.warn_percent);
+    at_least_zero("--hard-fail", t.hard_fail, true);
+    at_least_zero("--hard-warn", t.hard_warn, true);
+    at_least_zero("--scale", args.scale, false);
 }
 
 const char* channel_name(int channel) {
@@ -82,14 +125,19 @@ void add_options(CLI::App& app, DiffArgs& args) {
 
 int run_diff(const DiffArgs& args) {
     loaders::Image a, b, mask;
-    if (!read_or_report(args.a_path, a) || !read_or_report(args.b_path, b)) return k_exit_usage;
+    int a_channels = 0, b_channels = 0, mask_channels = 0;
+    if (!read_or_report(args.a_path, a, a_channels) || !read_or_report(args.b_path, b, b_channels)) return k_exit_usage;
+    if (!args.quiet) {
+        warn_expanded(args.a_path, a_channels, b_channels);
+        warn_expanded(args.b_path, b_channels, a_channels);
+    }
     if (const std::string m = size_mismatch(a, args.a_path, b, args.b_path); !m.empty()) {
         std::fprintf(stderr, "mmm diff: error: %s\n", m.c_str());
         return k_exit_usage;
     }
     const bool has_mask = !args.mask_path.empty();
     if (has_mask) {
-        if (!read_or_report(args.mask_path, mask)) return k_exit_usage;
+        if (!read_or_report(args.mask_path, mask, mask_channels)) return k_exit_usage;
         if (const std::string m = size_mismatch(mask, args.mask_path, a, args.a_path); !m.empty()) {
             std::fprintf(stderr, "mmm diff: error: %s\n", m.c_str());
             return k_exit_usage;
@@ -130,6 +178,11 @@ int cmd_diff(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         std::fprintf(stderr, "mmm diff: error: %s\n", e.what());
         return k_exit_usage;
+    }
+    try {
+        check_ranges(args);
+    } catch (const UsageError& e) {
+        return usage_error(app, e.message);
     }
     return run_diff(args);
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <utility>
 
 namespace mmm::cli {
 
@@ -124,12 +125,12 @@ void put_lzw(std::string& out, const std::vector<std::uint8_t>& indices) {
     writer.finish();
 }
 
-std::vector<std::uint8_t> palette_indices(const GifFrame& frame) {
-    std::vector<std::uint8_t> indices(static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height));
-    for (int y = 0; y < frame.height; ++y) {
-        for (int x = 0; x < frame.width; ++x) {
-            const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(frame.width) + static_cast<std::size_t>(x);
-            indices[i] = gif_palette_index(frame.rgba[i * 4], frame.rgba[i * 4 + 1], frame.rgba[i * 4 + 2], x, y);
+std::vector<std::uint8_t> palette_indices(const std::uint8_t* rgba, int width, int height) {
+    std::vector<std::uint8_t> indices(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+            indices[i] = gif_palette_index(rgba[i * 4], rgba[i * 4 + 1], rgba[i * 4 + 2], x, y);
         }
     }
     return indices;
@@ -145,20 +146,28 @@ std::uint8_t gif_palette_index(std::uint8_t r, std::uint8_t g, std::uint8_t b, i
     return static_cast<std::uint8_t>(level(r) * 36 + level(g) * 6 + level(b));
 }
 
+GifEncoder::GifEncoder(int width, int height, double fps) : width_(width), height_(height), fps_(fps) {
+    put_header(out_, width, height);
+}
+
+void GifEncoder::add(const std::uint8_t* rgba) {
+    const long until = std::lround(static_cast<double>(frames_ + 1) * 100.0 / fps_);
+    const int delay = static_cast<int>(std::clamp(until - shown_cs_, 1L, 65535L));
+    shown_cs_ += delay;
+    ++frames_;
+    put_frame_header(out_, width_, height_, delay);
+    put_lzw(out_, palette_indices(rgba, width_, height_));
+}
+
+std::string GifEncoder::finish() {
+    out_ += '\x3B';  // trailer
+    return std::move(out_);
+}
+
 std::string encode_gif(const std::vector<GifFrame>& frames, double fps) {
-    std::string out;
-    const int width = frames.front().width, height = frames.front().height;
-    put_header(out, width, height);
-    long shown_cs = 0;  // centiseconds shown so far
-    for (std::size_t k = 0; k < frames.size(); ++k) {
-        const long until = std::lround(static_cast<double>(k + 1) * 100.0 / fps);
-        const int delay = static_cast<int>(std::clamp(until - shown_cs, 1L, 65535L));
-        shown_cs += delay;
-        put_frame_header(out, width, height, delay);
-        put_lzw(out, palette_indices(frames[k]));
-    }
-    out += '\x3B';  // trailer
-    return out;
+    GifEncoder encoder(frames.front().width, frames.front().height, fps);
+    for (const GifFrame& frame : frames) encoder.add(frame.rgba.data());
+    return encoder.finish();
 }
 
 }  // namespace mmm::cli

@@ -17,6 +17,25 @@ struct GifFrame {
     std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes, top row first (alpha ignored)
 };
 
+/// Encodes frame by frame, so an animation never holds more than one frame's palette
+/// indices: add() dithers and compresses each frame as it comes; finish() returns the bytes.
+class GifEncoder {
+public:
+    /// Precondition: 1..65535 pixels wide and high, fps > 0.
+    GifEncoder(int width, int height, double fps);
+    /// `rgba`: width * height * 4 bytes, top row first (alpha ignored).
+    void add(const std::uint8_t* rgba);
+    [[nodiscard]] std::string finish();
+    int frames() const { return frames_; }
+
+private:
+    std::string out_;
+    int width_, height_;
+    double fps_;
+    int frames_ = 0;
+    long shown_cs_ = 0;  ///< centiseconds shown so far
+};
+
 /// Encodes `frames` (all the size of the first) shown at `fps` frames per second, looping
 /// forever. GIF delays are whole centiseconds; each frame's delay is chosen so that the running
 /// total stays as close as possible to k * 100 / fps (60 FPS → 2, 2, 1, 2, 2, 1, ... cs).

@@ -79,6 +79,10 @@ int cmd_info(int argc, char** argv) {
                                     "materials, material_list, groups, has_colors, warnings)");
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
 
+    if (const std::optional<loaders::Diagnostic> problem = mesh_file_problem(path)) {
+        print_diagnostics({*problem});
+        return k_exit_failed;
+    }
     const loaders::ObjResult result = loaders::read_obj(path);
     print_diagnostics(result.diagnostics);
     if (!result.ok()) return k_exit_failed;

@@ -1,9 +1,11 @@
 // mmm — the Mighty Morphing Mesh Machine: dispatches to one function per subcommand.
 #include <cstdio>
 #include <cstring>
+#include <new>
 #include <string_view>
 
 #include "commands.hpp"
+#include "version.hpp"
 
 namespace {
 
@@ -24,8 +26,20 @@ constexpr Command k_commands[] = {
 };
 
 void print_usage(std::FILE* to) {
-    std::fputs("usage: mmm <command> [options]   (mmm <command> --help for details)\n\ncommands:\n", to);
+    std::fputs("usage: mmm <command> [options]   (mmm <command> --help for details)\n"
+               "       mmm --version\n\ncommands:\n", to);
     for (const Command& c : k_commands) std::fprintf(to, "  %-9s %s\n", c.name, c.summary);
+}
+
+/// Runs one command. Memory running out is reported, never an abort: the commands that know
+/// what they were doing report it more precisely themselves (see render_to_file).
+int run_command(const Command& c, int argc, char** argv) {
+    try {
+        return c.run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "mmm %s: error: out of memory\n", c.name);
+        return mmm::cli::k_exit_failed;
+    }
 }
 
 }  // namespace
@@ -40,8 +54,12 @@ int main(int argc, char** argv) {
         print_usage(stdout);
         return mmm::cli::k_exit_ok;
     }
+    if (name == "--version") {
+        std::printf("mmm %s\npixel contract %d\n", mmm::cli::k_version, mmm::cli::k_pixel_contract_version);
+        return mmm::cli::k_exit_ok;
+    }
     for (const Command& c : k_commands) {
-        if (name == c.name) return c.run(argc - 1, argv + 1);
+        if (name == c.name) return run_command(c, argc - 1, argv + 1);
     }
     std::fprintf(stderr, "mmm: error: unknown command '%s'\n", argv[1]);
     print_usage(stderr);

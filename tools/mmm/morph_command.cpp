@@ -1,8 +1,10 @@
 // `mmm morph A.obj B.obj --t T -o OUT.obj`: the morphed, triangulated mesh as OBJ text.
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -50,6 +52,14 @@ int cmd_morph(int argc, char** argv) {
         return usage_error(app, e.message);
     }
 
+    std::vector<loaders::Diagnostic> refused;
+    for (const std::string& path : {path_a, path_b}) {
+        if (std::optional<loaders::Diagnostic> problem = mesh_file_problem(path)) refused.push_back(std::move(*problem));
+    }
+    if (!refused.empty()) {
+        print_diagnostics(refused);
+        return k_exit_failed;
+    }
     loaders::ObjResult a = loaders::read_obj(path_a);
     loaders::ObjResult b = loaders::read_obj(path_b);
     print_diagnostics(a.diagnostics);
@@ -69,6 +79,10 @@ int cmd_morph(int argc, char** argv) {
     morph::MorphOptions options;
     options.morph_texcoords = !no_morph_texcoords;
     morph::Frame morphed = morph::morph(frame_a, frame_b, t, options);
+    if (const std::string problem = morph_overflow(morphed, t); !problem.empty()) {
+        std::fprintf(stderr, "mmm morph: error: %s\n", problem.c_str());
+        return k_exit_failed;
+    }
 
     loaders::Mesh out = std::move(a.mesh);  // A's materials, groups and face list
     out.positions = std::move(morphed.positions);

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <map>
 #include <system_error>
 
@@ -30,6 +32,63 @@ loaders::Diagnostic make_warning(loaders::DiagCode code, const std::string& file
 
 void append(std::vector<loaders::Diagnostic>& to, const std::vector<loaders::Diagnostic>& from) {
     to.insert(to.end(), from.begin(), from.end());
+}
+
+std::string lower_extension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+/// A control byte other than tab, line feed, form feed, carriage return or escape in the first
+/// 4 KiB: OBJ is text, so such a file is some binary format (glTF .glb, a zip, an image...).
+bool starts_binary(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    char head[4096];
+    in.read(head, sizeof head);
+    const auto n = static_cast<std::size_t>(in.gcount());
+    return std::any_of(head, head + n, [](char c) {
+        const auto u = static_cast<unsigned char>(c);
+        return (u < 0x20 && u != '\t' && u != '\n' && u != '\f' && u != '\r' && u != 0x1b) || u == 0x7f;
+    });
+}
+
+/// The first non-finite position of a morphed frame, as an error (an extrapolating t can
+/// overflow float). "" when every position is finite.
+std::string first_non_finite(const morph::Frame& frame) {
+    for (std::size_t i = 0; i < frame.positions.size(); ++i) {
+        const glm::vec3& p = frame.positions[i];
+        for (int c = 0; c < 3; ++c) {
+            if (!std::isfinite(p[c])) {
+                return "vertex " + std::to_string(i) + " position is " + (std::isnan(p[c]) ? "nan" : "inf");
+            }
+        }
+    }
+    return {};
+}
+
+std::string format_vec3(glm::vec3 v) {
+    char text[96];
+    std::snprintf(text, sizeof text, "%g,%g,%g", static_cast<double>(v.x), static_cast<double>(v.y), static_cast<double>(v.z));
+    return text;
+}
+
+/// A camera gluLookAt/gluPerspective cannot build (they would give NaN matrices, so a blank
+/// image): "" when it is fine. Called with the camera after auto-framing.
+std::string camera_problem(const raster::Camera& camera) {
+    const glm::vec3 view = camera.target - camera.eye;
+    if (view == glm::vec3(0.0f)) return "the camera's eye " + format_vec3(camera.eye) + " is its target";
+    if (vectors_parallel(camera.up, view)) {
+        return "the up vector " + format_vec3(camera.up) + " is parallel to the view direction (eye " +
+               format_vec3(camera.eye) + " → target " + format_vec3(camera.target) + ")";
+    }
+    if (!(camera.z_near > 0.0f && camera.z_near < camera.z_far)) {
+        char planes[128];
+        std::snprintf(planes, sizeof planes, "the near plane (%g) must be nearer than the far plane (%g) and beyond 0",
+                      static_cast<double>(camera.z_near), static_cast<double>(camera.z_far));
+        return planes;
+    }
+    return {};
 }
 
 bool file_exists(const std::filesystem::path& path) {
@@ -206,12 +265,6 @@ void fill_scene_options(const SceneSpec& spec, raster::Scene& scene) {
     scene.debug_view = spec.debug_view;
 }
 
-std::string lower_extension(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext;
-}
-
 /// The sphere auto-framing fits: A's, or for a keyframe scene the first key's, so that display
 /// frames between different keys share one camera (as `mmm sequence` does) and never jump.
 BoundingSphere framing_sphere(const SceneSpec& spec, const morph::Frame& a, std::vector<loaders::Diagnostic>& diagnostics) {
@@ -222,6 +275,22 @@ BoundingSphere framing_sphere(const SceneSpec& spec, const morph::Frame& a, std:
 }
 
 }  // namespace
+
+std::optional<loaders::Diagnostic> mesh_file_problem(const std::filesystem::path& path) {
+    const std::string name = path.string();
+    if (const std::string problem = input_file_problem(path); !problem.empty()) {
+        return make_error(loaders::DiagCode::file_unreadable, name, problem);
+    }
+    const std::string ext = lower_extension(path);
+    if (ext != ".obj") {
+        return make_error(loaders::DiagCode::wrong_format, name,
+                          "mmm reads Wavefront OBJ meshes (.obj); this file's extension is '" + ext + "'");
+    }
+    if (starts_binary(path)) {
+        return make_error(loaders::DiagCode::wrong_format, name, "not a Wavefront OBJ file: the content is binary");
+    }
+    return std::nullopt;
+}
 
 morph::Frame frame_from_mesh(const loaders::Mesh& mesh) {
     morph::Frame frame;
@@ -297,10 +366,18 @@ SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem
 
     std::vector<loaders::Mesh> meshes;
     for (const std::filesystem::path& path : paths) {
+        out.key_names.push_back(path.string());
+        if (std::optional<loaders::Diagnostic> problem = mesh_file_problem(path)) {
+            out.diagnostics.push_back(std::move(*problem));
+            meshes.emplace_back();
+            continue;
+        }
         loaders::ObjResult result = loaders::read_obj(path);
         append(out.diagnostics, result.diagnostics);
+        if (result.ok() && result.mesh.indices.empty()) {
+            out.diagnostics.push_back(make_error(loaders::DiagCode::invalid_scene, path.string(), "no triangles to draw"));
+        }
         meshes.push_back(std::move(result.mesh));
-        out.key_names.push_back(path.string());
     }
     if (!out.ok()) return out;
 
@@ -322,6 +399,9 @@ SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem
     if (!out.ok()) return out;
     const float aspect = static_cast<float>(spec.width) / static_cast<float>(spec.height);
     out.scene.camera = frame_camera(spec.camera, sphere.centre, sphere.radius, aspect);
+    if (const std::string problem = camera_problem(out.scene.camera); !problem.empty()) {
+        out.diagnostics.push_back(make_error(loaders::DiagCode::invalid_scene, out.key_names[0], problem));
+    }
     return out;
 }
 
@@ -336,6 +416,25 @@ raster::DrawMesh PreparedScene::mesh() const {
     return m;
 }
 
+/// Positions beyond float (an extrapolating t) would be skipped by the rasterizer, drawing a
+/// picture with holes: refused instead.
+static void check_finite(PreparedScene& prepared, float t, const std::string& file) {
+    if (const std::string problem = first_non_finite(prepared.frame); !problem.empty()) {
+        prepared.diagnostics.push_back(make_error(loaders::DiagCode::invalid_scene, file, morph_overflow_message(t, problem)));
+    }
+}
+
+std::string morph_overflow_message(float t, const std::string& problem) {
+    char text[64];
+    std::snprintf(text, sizeof text, "the morph at t = %g overflows: ", static_cast<double>(t));
+    return text + problem;
+}
+
+std::string morph_overflow(const morph::Frame& frame, float t) {
+    const std::string problem = first_non_finite(frame);
+    return problem.empty() ? problem : morph_overflow_message(t, problem);
+}
+
 PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, std::size_t from, std::size_t to,
                             float t, float blend) {
     PreparedScene prepared;
@@ -348,6 +447,7 @@ PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, st
     morph::MorphOptions options;
     options.morph_texcoords = spec.morph_texcoords;
     prepared.frame = morph::morph(assets.keys[from], assets.keys[to], t, options);
+    check_finite(prepared, t, assets.key_names[to]);
     return prepared;
 }
 
@@ -366,6 +466,10 @@ static PreparedScene prepare_blend_shapes(const SceneSpec& spec) {
     options.morph_texcoords = spec.morph_texcoords;
     const std::span<const morph::Frame> targets(assets.keys.data() + 1, assets.keys.size() - 1);
     prepared.frame = morph::blend_shapes(assets.keys[0], targets, spec.blend_weights, options);
+    if (const std::string problem = first_non_finite(prepared.frame); !problem.empty()) {
+        prepared.diagnostics.push_back(make_error(loaders::DiagCode::invalid_scene, spec.mesh_a.string(),
+                                                  "the blend shapes overflow: " + problem));
+    }
     return prepared;
 }
 
@@ -390,19 +494,49 @@ raster::Framebuffer render_scene(const PreparedScene& prepared, int threads, ras
     return fb;
 }
 
-std::string write_framebuffer(const std::filesystem::path& path, const raster::Framebuffer& fb,
-                              const OutputSpec& output) {
-    const bool exr = lower_extension(path) == ".exr";
+namespace {
+
+loaders::Image image_of(const raster::Framebuffer& fb) {
     loaders::Image image;
     image.width = fb.width;
     image.height = fb.height;
     image.rgba.reserve(fb.color.size() * 4);
     for (const glm::vec4& c : fb.color) image.rgba.insert(image.rgba.end(), {c.r, c.g, c.b, c.a});
+    return image;
+}
+
+loaders::WriteImageOptions write_options(const std::filesystem::path& path, const OutputSpec& output, bool& depth) {
+    const bool exr = lower_extension(path) == ".exr";
     loaders::WriteImageOptions options;
     options.pixel_type = output.pixel_type.value_or(exr ? loaders::PixelType::float32 : loaders::PixelType::uint8);
-    if (output.depth.value_or(exr)) {
-        options.extra_channel = fb.depth;
-    }
+    depth = output.depth.value_or(exr);
+    return options;
+}
+
+template <typename T>
+void release(std::vector<T>& v) {
+    std::vector<T>().swap(v);
+}
+
+}  // namespace
+
+std::string write_framebuffer(const std::filesystem::path& path, const raster::Framebuffer& fb,
+                              const OutputSpec& output) {
+    bool depth = false;
+    loaders::WriteImageOptions options = write_options(path, output, depth);
+    if (depth) options.extra_channel = fb.depth;
+    return loaders::write_image(path, image_of(fb), options);
+}
+
+std::string write_framebuffer(const std::filesystem::path& path, raster::Framebuffer&& fb, const OutputSpec& output) {
+    bool depth = false;
+    loaders::WriteImageOptions options = write_options(path, output, depth);
+    // The framebuffer goes as soon as its copy is made, so the writer's own buffers do not come
+    // on top of it: the peak is the float image plus what write_image needs.
+    if (depth) options.extra_channel = std::move(fb.depth);
+    release(fb.depth);
+    const loaders::Image image = image_of(fb);
+    release(fb.color);
     return loaders::write_image(path, image, options);
 }
 

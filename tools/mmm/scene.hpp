@@ -201,6 +201,27 @@ struct BoundingSphere {
 [[nodiscard]] std::string write_framebuffer(const std::filesystem::path& path, const raster::Framebuffer& fb,
                                             const OutputSpec& output = {});
 
+/// The same, releasing the framebuffer's memory before the file is encoded (a smaller peak).
+[[nodiscard]] std::string write_framebuffer(const std::filesystem::path& path, raster::Framebuffer&& fb,
+                                            const OutputSpec& output = {});
+
+/// Why `path` cannot be read as an input file: "not found", "is a directory", "is not a
+/// regular file" (a device, a FIFO...), or "" when it is a regular file.
+[[nodiscard]] std::string input_file_problem(const std::filesystem::path& path);
+
+/// Refuses, before the OBJ reader sees it, a mesh file it would misread: anything that is not
+/// a regular file, a name without the .obj extension (wrong-format), binary content.
+[[nodiscard]] std::optional<loaders::Diagnostic> mesh_file_problem(const std::filesystem::path& path);
+
+/// True when a and b are parallel (or either is zero), within float rounding: a camera whose
+/// up vector is parallel to its view direction has no defined orientation.
+[[nodiscard]] bool vectors_parallel(glm::vec3 a, glm::vec3 b);
+
+/// "the morph at t = 1e+06 overflows: vertex 0 position is inf" when a position of `frame` is
+/// not finite, else "".
+[[nodiscard]] std::string morph_overflow(const morph::Frame& frame, float t);
+[[nodiscard]] std::string morph_overflow_message(float t, const std::string& problem);
+
 /// morph::Frame view of a loaded mesh (the vertex arrays and indices, copied).
 [[nodiscard]] morph::Frame frame_from_mesh(const loaders::Mesh& mesh);
 

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string_view>
 
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
 #include "scene.hpp"
@@ -40,6 +41,14 @@ public:
         auto it = positions_.find(path);
         return it == positions_.end() ? Position{} : it->second;
     }
+    struct Duplicate {
+        std::string path;
+        Position at;     ///< the repeated key
+        Position first;  ///< where the key first appeared
+    };
+    /// Keys given twice in one object (nlohmann::json would silently keep the last), outermost
+    /// only: the members of a repeated object are not repeated again.
+    const std::vector<Duplicate>& duplicates() const { return duplicates_; }
 
 private:
     std::string_view text_;
@@ -47,6 +56,7 @@ private:
     int line_ = 1;
     int column_ = 1;
     std::map<std::string, Position> positions_;
+    std::vector<Duplicate> duplicates_;
 
     char peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
     void advance() {
@@ -91,7 +101,7 @@ private:
             if (peek() != '"') break;
             const Position at{line_, column_};
             const std::string key = path.empty() ? string_token() : path + "." + string_token();
-            positions_.emplace(key, at);
+            if (auto [it, added] = positions_.emplace(key, at); !added) note_duplicate(key, at, it->second);
             skip_space();
             advance();  // ':'
             value(key, depth + 1);
@@ -100,6 +110,15 @@ private:
             advance();
         }
         advance();  // '}'
+    }
+    void note_duplicate(const std::string& path, Position at, Position first) {
+        for (const Duplicate& d : duplicates_) {
+            if (path.size() > d.path.size() && path.compare(0, d.path.size(), d.path) == 0 &&
+                (path[d.path.size()] == '.' || path[d.path.size()] == '[')) {
+                return;
+            }
+        }
+        duplicates_.push_back(Duplicate{path, at, first});
     }
     void array(const std::string& path, int depth) {
         advance();
@@ -163,6 +182,10 @@ public:
         : locator_(text), file_(std::move(file)), base_dir_(std::move(base_dir)), diagnostics_(diagnostics) {}
 
     void read(const json& root, SceneSpec& spec, const std::vector<std::string>& ignored_keys) {
+        for (const JsonLocator::Duplicate& d : locator_.duplicates()) {
+            error_at(d.at, d.path + ": duplicate key (first at line " + std::to_string(d.first.line) + ", column " +
+                               std::to_string(d.first.column) + ")");
+        }
         if (!root.is_object()) return error("", "expected an object");
         check_keys(root, "",
                    {"mesh_a", "mesh_b", "t", "size", "camera", "lights", "global_ambient", "lighting",
@@ -219,16 +242,20 @@ private:
     std::vector<loaders::Diagnostic>& diagnostics_;
 
     void error(const std::string& path, const std::string& message) {
+        error_at(locator_.find(path), path.empty() ? message : path + ": " + message);
+    }
+    void error_at(Position p, std::string message) {
         loaders::Diagnostic d;
         d.severity = loaders::Severity::error;
         d.code = loaders::DiagCode::invalid_scene;
         d.where.file = file_;
-        const Position p = locator_.find(path);
         d.where.line = p.line;
         d.where.column = p.column;
-        d.message = path.empty() ? message : path + ": " + message;
+        d.message = std::move(message);
         diagnostics_.push_back(std::move(d));
     }
+    /// "lights[0].direction is the zero vector", placed at the key.
+    void sentence(const std::string& path, const std::string& rest) { error_at(locator_.find(path), path + " " + rest); }
 
     void check_keys(const json& object, const std::string& path, std::initializer_list<std::string_view> known,
                     const std::vector<std::string>& ignored = {}) {
@@ -375,6 +402,32 @@ private:
         if (read_float(j, path, "near", f, 1e-30f, k_big)) camera.z_near = f;
         if (read_float(j, path, "far", f, 1e-30f, k_big)) camera.z_far = f;
         if (camera.z_near && camera.z_far && !(*camera.z_near < *camera.z_far)) error(join(path, "far"), "must be greater than near");
+        check_view(j, path, camera);
+    }
+
+    /// A camera gluLookAt cannot orient: zero up or frame_from, eye on target, up parallel to
+    /// the view direction. (With an eye but no target the target is the mesh's centre, which
+    /// load_assets checks.)
+    void check_view(const json& j, const std::string& path, const CameraSpec& camera) {
+        if (j.contains("up") && camera.up == glm::vec3(0.0f)) return sentence(join(path, "up"), "is the zero vector");
+        if (j.contains("frame_from") && camera.frame_from == glm::vec3(0.0f)) {
+            return sentence(join(path, "frame_from"), "is the zero vector");
+        }
+        glm::vec3 view(0.0f);
+        std::string from;
+        if (camera.eye && camera.target) {
+            if (*camera.eye == *camera.target) return sentence(join(path, "target"), "equals " + join(path, "eye"));
+            view = *camera.target - *camera.eye;
+            from = join(path, "eye") + " → " + join(path, "target");
+        } else if (!camera.eye) {
+            view = -camera.frame_from;
+            from = "from " + join(path, "frame_from");
+        } else {
+            return;
+        }
+        if (!vectors_parallel(camera.up, view)) return;
+        if (j.contains("up")) return sentence(join(path, "up"), "is parallel to the view direction (" + from + ")");
+        error(path, "the default up [0, 1, 0] is parallel to the view direction (" + from + "); give " + join(path, "up"));
     }
 
     void read_lights(const json& j, std::vector<raster::Light>& lights) {
@@ -399,10 +452,12 @@ private:
         glm::vec3 v(0.0f);
         if (j.contains("direction") && read_numbers<3>(j["direction"], join(path, "direction"), 3, -k_big, k_big, v)) {
             light.position = glm::vec4(v, 0.0f);
+            if (v == glm::vec3(0.0f)) sentence(join(path, "direction"), "is the zero vector");
         }
         if (j.contains("position")) {
             glm::vec4 p(0.0f, 0.0f, 0.0f, 1.0f);  // [x, y, z] is a point light; [x, y, z, w] as GL_POSITION
             if (read_numbers<4>(j["position"], join(path, "position"), 3, -k_big, k_big, p)) light.position = p;
+            if (p == glm::vec4(0.0f)) sentence(join(path, "position"), "is a direction (w = 0) of zero length");
         }
         read_bool(j, path, "eye_space", light.eye_space);
         read_color(j, path, "ambient", light.ambient);
@@ -605,6 +660,23 @@ loaders::Diagnostic number_overflow(std::string_view text, const std::string& fi
 
 }  // namespace
 
+// Here rather than in scene.cpp: the reader uses them, and its fuzz target links only this file.
+std::string input_file_problem(const std::filesystem::path& path) {
+    std::error_code ec;
+    const std::filesystem::file_status status = std::filesystem::status(path, ec);
+    if (!std::filesystem::exists(status)) return "not found";
+    if (std::filesystem::is_directory(status)) return "is a directory";
+    if (!std::filesystem::is_regular_file(status)) return "is not a regular file";
+    return {};
+}
+
+bool vectors_parallel(glm::vec3 a, glm::vec3 b) {
+    // |a × b| = |a| |b| sin(angle); double, so the squares of large coordinates do not overflow.
+    const glm::dvec3 da(a), db(b);
+    const glm::dvec3 c = glm::cross(da, db);
+    return glm::dot(c, c) <= 1e-12 * glm::dot(da, da) * glm::dot(db, db);
+}
+
 // Here rather than in scene.cpp so that the reader (and its fuzz target) needs only morph's
 // sample_keys, not the loaders and the rasterizer.
 morph::KeySample keyframe_sample(const KeyframesSpec& keyframes) {
@@ -657,6 +729,12 @@ SceneSpecResult parse_scene_json(std::string_view text, const std::string& file_
 SceneSpecResult load_scene_json(const std::filesystem::path& path, const SceneSpec& base,
                                 const std::vector<std::string>& ignored_keys) {
     const std::string name = path.string();
+    if (const std::string problem = input_file_problem(path); !problem.empty() && problem != "not found") {
+        SceneSpecResult result;
+        result.spec = base;
+        result.diagnostics.push_back(file_error(loaders::DiagCode::file_unreadable, name, {}, problem));
+        return result;
+    }
     std::error_code ec;
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
     std::ifstream in(path, std::ios::binary);

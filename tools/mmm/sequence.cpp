@@ -5,8 +5,12 @@
 #include "sequence.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <new>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -46,47 +50,99 @@ std::size_t at(int x, int y, int width) {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
 }
 
-/// Box-filtered thumbnail: each thumbnail pixel averages a factor × factor block (edge blocks
-/// average what is inside the image). Summed in a fixed order, so the same bits everywhere.
-loaders::Image thumbnail(const raster::Framebuffer& fb, int factor) {
-    loaders::Image thumb;
-    thumb.width = (fb.width + factor - 1) / factor;
-    thumb.height = (fb.height + factor - 1) / factor;
-    thumb.rgba.assign(at(0, thumb.height, thumb.width) * 4, 0.0f);
-    for (int ty = 0; ty < thumb.height; ++ty) {
-        for (int tx = 0; tx < thumb.width; ++tx) {
-            glm::vec4 sum(0.0f);
-            int n = 0;
-            for (int y = ty * factor; y < std::min(fb.height, (ty + 1) * factor); ++y) {
-                for (int x = tx * factor; x < std::min(fb.width, (tx + 1) * factor); ++x, ++n) sum += fb.color[at(x, y, fb.width)];
+void print_errors(const std::vector<loaders::Diagnostic>& diagnostics) {
+    std::vector<loaders::Diagnostic> errors;
+    std::copy_if(diagnostics.begin(), diagnostics.end(), std::back_inserter(errors),
+                 [](const loaders::Diagnostic& d) { return d.severity == loaders::Severity::error; });
+    print_diagnostics(errors);
+}
+
+/// The size of one thumbnail: the frame shrunk by the whole factor that fits `thumb_width`.
+struct ThumbSize {
+    int factor = 1, width = 0, height = 0;
+};
+ThumbSize thumb_size(int frame_width, int frame_height, int thumb_width) {
+    ThumbSize t;
+    t.factor = std::max(1, (frame_width + thumb_width - 1) / thumb_width);
+    t.width = (frame_width + t.factor - 1) / t.factor;
+    t.height = (frame_height + t.factor - 1) / t.factor;
+    return t;
+}
+
+/// The contact sheet, 8 bits per channel, filled as the frames come: thumbnails in rows of
+/// `columns`, left to right, top to bottom, on the background colour. Each thumbnail pixel
+/// averages a factor × factor block (edge blocks average what is inside the image), summed in a
+/// fixed order, so the same bits everywhere; it is rounded to 8 bits as write_image rounds.
+class ContactSheet {
+public:
+    ContactSheet(ThumbSize thumb, int columns, int rows, glm::vec4 background)
+        : thumb_(thumb), columns_(columns), width_(thumb.width * columns), height_(thumb.height * rows) {
+        const std::array<std::uint8_t, 4> fill{unorm8(background.r), unorm8(background.g), unorm8(background.b),
+                                               unorm8(background.a)};
+        rgba_.resize(at(0, height_, width_) * 4);
+        for (std::size_t i = 0; i < rgba_.size(); i += 4) std::copy(fill.begin(), fill.end(), &rgba_[i]);
+    }
+
+    void paste(const raster::Framebuffer& fb, int k) {
+        const int x0 = k % columns_ * thumb_.width, y0 = k / columns_ * thumb_.height;
+        const int f = thumb_.factor;
+        for (int ty = 0; ty < thumb_.height; ++ty) {
+            for (int tx = 0; tx < thumb_.width; ++tx) {
+                glm::vec4 sum(0.0f);
+                int n = 0;
+                for (int y = ty * f; y < std::min(fb.height, (ty + 1) * f); ++y) {
+                    for (int x = tx * f; x < std::min(fb.width, (tx + 1) * f); ++x, ++n) sum += fb.color[at(x, y, fb.width)];
+                }
+                const glm::vec4 mean = sum / static_cast<float>(n);
+                std::uint8_t* out = &rgba_[at(x0 + tx, y0 + ty, width_) * 4];
+                for (int c = 0; c < 4; ++c) out[c] = unorm8(mean[c]);
             }
-            const glm::vec4 mean = sum / static_cast<float>(n);
-            std::copy(&mean.x, &mean.x + 4, &thumb.rgba[at(tx, ty, thumb.width) * 4]);
         }
     }
-    return thumb;
-}
 
-/// Thumbnails in rows of `columns`, left to right, top to bottom, on the background colour.
-loaders::Image contact_sheet(const std::vector<loaders::Image>& thumbs, int columns, glm::vec4 background) {
-    loaders::Image sheet;
-    const int rows = (static_cast<int>(thumbs.size()) + columns - 1) / columns;
-    const int tw = thumbs.front().width, th = thumbs.front().height;
-    sheet.width = tw * columns;
-    sheet.height = th * rows;
-    sheet.rgba.resize(at(0, sheet.height, sheet.width) * 4);
-    for (std::size_t i = 0; i < sheet.rgba.size(); i += 4) std::copy(&background.x, &background.x + 4, &sheet.rgba[i]);
-    for (std::size_t k = 0; k < thumbs.size(); ++k) {
-        const int x0 = static_cast<int>(k) % columns * tw, y0 = static_cast<int>(k) / columns * th;
-        for (int y = 0; y < th; ++y) {
-            const float* row = &thumbs[k].rgba[at(0, y, tw) * 4];
-            std::copy(row, row + static_cast<std::size_t>(tw) * 4, &sheet.rgba[at(x0, y0 + y, sheet.width) * 4]);
-        }
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+    /// The float image write_image takes (v / 255, which it rounds back to the same bytes);
+    /// the 8-bit sheet is released, so it does not add to the writer's peak.
+    loaders::Image take_image() {
+        loaders::Image image;
+        image.width = width_;
+        image.height = height_;
+        image.rgba.resize(rgba_.size());
+        std::transform(rgba_.begin(), rgba_.end(), image.rgba.begin(),
+                       [](std::uint8_t v) { return static_cast<float>(v) / 255.0f; });
+        std::vector<std::uint8_t>().swap(rgba_);
+        return image;
     }
-    return sheet;
+
+private:
+    ThumbSize thumb_;
+    int columns_, width_, height_;
+    std::vector<std::uint8_t> rgba_;
+
+    /// loaders::write_image's 8-bit conversion: clamp to 0..1, round(v * 255).
+    static std::uint8_t unorm8(float v) {
+        const float clamped = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+        return static_cast<std::uint8_t>(std::floor(clamped * 255.0f + 0.5f));
+    }
+};
+
+struct SheetLayout {
+    ThumbSize thumb;
+    int columns = 1, rows = 1;
+};
+
+SheetLayout sheet_layout(const SequenceOutputs& out, int frames, int width, int height) {
+    SheetLayout layout;
+    layout.thumb = thumb_size(width, height, out.thumb_width);
+    const int columns = out.columns > 0 ? out.columns : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(frames))));
+    layout.columns = std::min(columns, frames);
+    layout.rows = (frames + layout.columns - 1) / layout.columns;
+    return layout;
 }
 
-/// Renders every frame and writes it; keeps what the GIF and the contact sheet need.
+/// Renders every frame and writes it; the GIF and the contact sheet are built as frames come.
 class SequenceRenderer {
 public:
     SequenceRenderer(const SceneSpec& spec, const SceneAssets& assets, const SequencePlan& plan,
@@ -104,54 +160,71 @@ public:
         for (int k = 0; k < plan_.frames; ++k) {
             const FrameChoice c = plan_.frame(k, spec_);
             const PreparedScene prepared = prepare_frame(assets_, spec_, c.from, c.to, c.t, c.blend);
-            const raster::Framebuffer fb = render_scene(prepared, spec_.threads);
+            if (!prepared.ok()) {
+                if (!out_.quiet) progress.finish();
+                print_errors(prepared.diagnostics);  // the warnings were printed with the assets
+                return k_exit_failed;
+            }
+            raster::Framebuffer fb = render_scene(prepared, spec_.threads);
+            keep(fb, k);
             const std::filesystem::path path = out_.dir / frame_name(k, out_.extension);
-            if (const std::string error = write_framebuffer(path, fb, spec_.output); !error.empty()) {
+            current_ = path;
+            if (const std::string error = write_framebuffer(path, std::move(fb), spec_.output); !error.empty()) {
                 if (!out_.quiet) progress.finish();
                 print_file_error(path.string(), error);
                 return k_exit_failed;
             }
-            keep(fb);
             if (!out_.quiet) progress.update(k + 1, path.string());
         }
         if (!out_.quiet) progress.finish();
         return write_extras();
     }
 
+    /// The file being written when memory ran out (its temporary is removed).
+    const std::filesystem::path& current() const { return current_; }
+
 private:
     const SceneSpec& spec_;
     const SceneAssets& assets_;
     const SequencePlan& plan_;
     const SequenceOutputs& out_;
-    std::vector<GifFrame> gif_frames_;
-    std::vector<loaders::Image> thumbs_;
+    std::optional<GifEncoder> gif_;
+    std::optional<ContactSheet> sheet_;
+    std::filesystem::path current_;
 
-    void keep(const raster::Framebuffer& fb) {
-        if (!out_.gif.empty()) gif_frames_.push_back(GifFrame{fb.width, fb.height, fb.to_rgba8()});
+    void keep(const raster::Framebuffer& fb, int k) {
+        if (!out_.gif.empty()) {
+            if (!gif_) gif_.emplace(fb.width, fb.height, out_.gif_fps);
+            gif_->add(fb.to_rgba8().data());
+        }
         if (!out_.contact_sheet.empty()) {
-            thumbs_.push_back(thumbnail(fb, std::max(1, (fb.width + out_.thumb_width - 1) / out_.thumb_width)));
+            if (!sheet_) {
+                const SheetLayout layout = sheet_layout(out_, plan_.frames, fb.width, fb.height);
+                sheet_.emplace(layout.thumb, layout.columns, layout.rows, spec_.background);
+            }
+            sheet_->paste(fb, k);
         }
     }
 
     int write_extras() {
-        if (!out_.gif.empty()) {
-            const std::string bytes = encode_gif(gif_frames_, out_.gif_fps);
+        if (gif_) {
+            current_ = out_.gif;
+            const int frames = gif_->frames();
+            const std::string bytes = gif_->finish();
             if (const std::string error = loaders::write_file_atomically(out_.gif, bytes); !error.empty()) {
                 print_file_error(out_.gif.string(), error);
                 return k_exit_failed;
             }
-            if (!out_.quiet) std::printf("wrote %s (%zu frames)\n", out_.gif.string().c_str(), gif_frames_.size());
+            if (!out_.quiet) std::printf("wrote %s (%d frames)\n", out_.gif.string().c_str(), frames);
         }
-        if (!out_.contact_sheet.empty()) {
-            const int n = static_cast<int>(thumbs_.size());
-            const int columns = out_.columns > 0 ? out_.columns : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-            const loaders::Image sheet = contact_sheet(thumbs_, std::min(columns, n), spec_.background);
-            if (const std::string error = loaders::write_image(out_.contact_sheet, sheet); !error.empty()) {
+        if (sheet_) {
+            current_ = out_.contact_sheet;
+            if (const std::string error = loaders::write_image(out_.contact_sheet, sheet_->take_image()); !error.empty()) {
                 print_file_error(out_.contact_sheet.string(), error);
                 return k_exit_failed;
             }
             if (!out_.quiet) {
-                std::printf("wrote %s (%dx%d)\n", out_.contact_sheet.string().c_str(), sheet.width, sheet.height);
+                std::printf("wrote %s (%dx%d)\n", out_.contact_sheet.string().c_str(), sheet_->width(), sheet_->height());
             }
         }
         return k_exit_ok;
@@ -238,9 +311,29 @@ void add_arguments(CLI::App& app, SequenceArgs& args, RenderFlags& flags) {
 
 }  // namespace
 
+std::string contact_sheet_problem(const SequenceOutputs& outputs, int frames, int width, int height) {
+    if (outputs.contact_sheet.empty()) return {};
+    const SheetLayout layout = sheet_layout(outputs, frames, width, height);
+    const std::int64_t w = std::int64_t{layout.thumb.width} * layout.columns;
+    const std::int64_t h = std::int64_t{layout.thumb.height} * layout.rows;
+    if (w <= 16384 && h <= 16384 && w * h <= k_max_pixels) return {};
+    return "--contact-sheet: " + std::to_string(frames) + " thumbnails of " + std::to_string(layout.thumb.width) + "x" +
+           std::to_string(layout.thumb.height) + " in " + std::to_string(layout.columns) + " columns make a " +
+           std::to_string(w) + "x" + std::to_string(h) +
+           " sheet, over the limit of 8192x8192 pixels (16384 a side); lower --thumb-width or --frames, or change --columns";
+}
+
 int render_sequence(const SceneSpec& spec, const SceneAssets& assets, const SequencePlan& plan,
                     const SequenceOutputs& outputs) {
-    return SequenceRenderer(spec, assets, plan, outputs).run();
+    SequenceRenderer renderer(spec, assets, plan, outputs);
+    try {
+        return renderer.run();
+    } catch (const std::bad_alloc&) {
+        if (!renderer.current().empty()) remove_own_temporaries(renderer.current());
+        std::fprintf(stderr, "mmm sequence: error: %s\n",
+                     out_of_memory_message("rendering frames of", spec.width, spec.height).c_str());
+        return k_exit_failed;
+    }
 }
 
 int cmd_sequence(int argc, char** argv) {
@@ -265,6 +358,9 @@ int cmd_sequence(int argc, char** argv) {
     if (!build_spec(app, flags, spec, exit_code)) return exit_code;
     if (spec.keyframes.active()) {
         return usage_error(app, "the scene has keyframes: mmm sequence takes its keys from the command line");
+    }
+    if (const std::string problem = contact_sheet_problem(outputs, plan.frames, spec.width, spec.height); !problem.empty()) {
+        return usage_error(app, problem);
     }
     spec.mesh_a = args.meshes[0];
     spec.mesh_b = args.meshes[1];

@@ -44,6 +44,10 @@ struct SequenceOutputs {
 int render_sequence(const SceneSpec& spec, const SceneAssets& assets, const SequencePlan& plan,
                     const SequenceOutputs& outputs);
 
+/// Why the contact sheet of `frames` frames of width × height cannot be made (over
+/// k_max_pixels, or a side over 16384), naming the flags that size it; "" when it can.
+std::string contact_sheet_problem(const SequenceOutputs& outputs, int frames, int width, int height);
+
 /// "frame_0007.png" for k = 7.
 std::string frame_name(int k, const std::string& extension);
 
