@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -27,7 +28,7 @@ std::string slurp(const std::filesystem::path& path) {
 
 }  // namespace
 
-RunResult run_mmm(const std::vector<std::string>& args, const std::filesystem::path& cwd) {
+RunResult run_mmm(const std::vector<std::string>& args, const std::filesystem::path& cwd, const RunLimits& limits) {
     TempDir capture;
     const std::string out_path = (capture / "stdout").string(), err_path = (capture / "stderr").string();
     std::vector<std::string> argv_strings{MMM_EXE};
@@ -43,6 +44,10 @@ RunResult run_mmm(const std::vector<std::string>& args, const std::filesystem::p
         const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         if (in < 0 || out < 0 || err < 0 || chdir(cwd.c_str()) != 0) _exit(127);
+        if (limits.address_space != 0) {
+            const rlimit limit{limits.address_space, limits.address_space};
+            if (setrlimit(RLIMIT_AS, &limit) != 0) _exit(127);
+        }
         dup2(in, 0);
         dup2(out, 1);
         dup2(err, 2);

@@ -1,5 +1,6 @@
 #pragma once
 // Runs the built `mmm` binary the way a user does and captures what it says, for the CLI tests.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -15,8 +16,14 @@ struct RunResult {
     std::string err;     ///< everything written to stderr
 };
 
+/// Limits set in the child before it runs mmm.
+struct RunLimits {
+    std::uint64_t address_space = 0;  ///< RLIMIT_AS in bytes (0: inherited), for out-of-memory tests
+};
+
 /// Runs `mmm args...` in `cwd` (stdin closed, stdout/stderr captured through files, not a TTY).
-RunResult run_mmm(const std::vector<std::string>& args, const std::filesystem::path& cwd);
+RunResult run_mmm(const std::vector<std::string>& args, const std::filesystem::path& cwd,
+                  const RunLimits& limits = {});
 
 /// A fresh empty folder for one test, removed when the object goes.
 class TempDir {

@@ -278,13 +278,15 @@ BoundingSphere framing_sphere(const SceneSpec& spec, const morph::Frame& a, std:
 
 std::optional<loaders::Diagnostic> mesh_file_problem(const std::filesystem::path& path) {
     const std::string name = path.string();
-    if (const std::string problem = input_file_problem(path); !problem.empty()) {
+    // A missing file is left to the reader, which says so in its own words.
+    if (const std::string problem = input_file_problem(path); !problem.empty() && problem != "not found") {
         return make_error(loaders::DiagCode::file_unreadable, name, problem);
     }
     const std::string ext = lower_extension(path);
     if (ext != ".obj") {
         return make_error(loaders::DiagCode::wrong_format, name,
-                          "mmm reads Wavefront OBJ meshes (.obj); this file's extension is '" + ext + "'");
+                          "mmm reads Wavefront OBJ meshes (.obj); " +
+                              (ext.empty() ? std::string("this file has no extension") : "this file's extension is '" + ext + "'"));
     }
     if (starts_binary(path)) {
         return make_error(loaders::DiagCode::wrong_format, name, "not a Wavefront OBJ file: the content is binary");
