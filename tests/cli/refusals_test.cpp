@@ -255,8 +255,13 @@ TEST_F(Refusals, AMeshThatIsNotObj) {
         EXPECT_EQ(r.err, message);
         EXPECT_EQ(r.out, "");
     }
-    std::filesystem::remove(dir / "cube.gltf");
-    std::filesystem::remove(dir / "blob.obj");
+    // A NUL byte is the reader's to report, with its line and column.
+    write_text(dir / "nul.obj", std::string("v 0 0 0\nv 1\0 0 0\n", 16));
+    const RunResult nul = mmm({"render", "nul.obj", "-o", "out.png"});
+    EXPECT_EQ(nul.exit_code, 1);
+    EXPECT_EQ(nul.err, loader_stderr("nul.obj", dir.path()));
+    EXPECT_NE(nul.err.find("nul.obj:2:4: error: "), std::string::npos) << nul.err;
+    for (const char* name : {"cube.gltf", "blob.obj", "nul.obj"}) std::filesystem::remove(dir / name);
     expect_untouched();
 }
 

@@ -40,8 +40,10 @@ std::string lower_extension(const std::filesystem::path& path) {
     return ext;
 }
 
-/// A control byte other than tab, line feed, form feed, carriage return or escape in the first
-/// 4 KiB: OBJ is text, so such a file is some binary format (glTF .glb, a zip, an image...).
+/// A control byte other than the blanks and line ends (tab, vertical tab, form feed, line feed,
+/// carriage return) or escape in the first 4 KiB: OBJ is text, so such a file is some binary
+/// format (glTF .glb, a zip, an image...). NUL is left to the OBJ reader, which reports it with
+/// its line and column.
 bool starts_binary(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     char head[4096];
@@ -49,7 +51,7 @@ bool starts_binary(const std::filesystem::path& path) {
     const auto n = static_cast<std::size_t>(in.gcount());
     return std::any_of(head, head + n, [](char c) {
         const auto u = static_cast<unsigned char>(c);
-        return (u < 0x20 && u != '\t' && u != '\n' && u != '\f' && u != '\r' && u != 0x1b) || u == 0x7f;
+        return (u > 0 && u < 0x20 && u != '\t' && u != '\v' && u != '\n' && u != '\f' && u != '\r' && u != 0x1b) || u == 0x7f;
     });
 }
 
