@@ -432,10 +432,7 @@ void remove_own_temporaries(const std::filesystem::path& output) {
 
 namespace {
 
-int render_and_write(const SceneSpec& spec, bool quiet) {
-    const PreparedScene prepared = prepare_scene(spec);
-    print_diagnostics(prepared.diagnostics);
-    if (!prepared.ok()) return k_exit_failed;
+int draw_and_write(const PreparedScene& prepared, const SceneSpec& spec, bool quiet) {
     raster::Framebuffer fb = render_scene(prepared, spec.threads);
     const int width = fb.width, height = fb.height;
     if (const std::string error = write_framebuffer(spec.output.path, std::move(fb), spec.output); !error.empty()) {
@@ -449,8 +446,17 @@ int render_and_write(const SceneSpec& spec, bool quiet) {
 }  // namespace
 
 int render_to_file(const SceneSpec& spec, bool quiet, const char* command) {
+    PreparedScene prepared;
     try {
-        return render_and_write(spec, quiet);
+        prepared = prepare_scene(spec);
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "mmm %s: error: out of memory while loading the meshes and textures\n", command);
+        return k_exit_failed;
+    }
+    print_diagnostics(prepared.diagnostics);
+    if (!prepared.ok()) return k_exit_failed;
+    try {
+        return draw_and_write(prepared, spec, quiet);
     } catch (const std::bad_alloc&) {
         remove_own_temporaries(spec.output.path);
         std::fprintf(stderr, "mmm %s: error: %s\n", command, out_of_memory_message("rendering", spec.width, spec.height).c_str());
