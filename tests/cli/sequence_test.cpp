@@ -1,9 +1,12 @@
 // `mmm sequence`: morph and keyframe timing, exact end frames, GIF and contact sheet, errors.
+#include <array>
+
 #include <gtest/gtest.h>
 
 #include "demo_assets.hpp"
 #include "gif_writer.hpp"
 #include "run_mmm.hpp"
+#include "sequence.hpp"
 
 namespace mmm::test {
 namespace {
@@ -102,6 +105,32 @@ TEST_F(Sequence, ContactSheetTilesThumbnails) {
     const loaders::Image row = loaders::read_image(dir / "row.png").image;
     EXPECT_EQ(row.width, 96);
     EXPECT_EQ(row.height, 24);
+}
+
+TEST_F(Sequence, ContactSheetAtFullSizeHoldsTheFramesThemselves) {
+    // --thumb-width 64 = the frame width: factor 1, so each tile is its frame's 8-bit pixels, in
+    // rows of 2, and the empty fourth tile is the background.
+    const RunResult r = mmm(with_view({"sequence", "cube.obj", "twisted.obj", "--frames", "3", "-q", "-o", "seq",
+                                       "--contact-sheet", "sheet.png", "--thumb-width", "64", "--background", "0.2,0.4,0.6"}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const loaders::Image sheet = loaders::read_image(dir / "sheet.png").image;
+    ASSERT_EQ(sheet.width, 128);
+    ASSERT_EQ(sheet.height, 96);
+    std::size_t wrong = 0;
+    for (int k = 0; k < 4; ++k) {
+        const loaders::Image frame = k < 3 ? loaders::read_image(dir / "seq" / cli::frame_name(k, "png")).image : loaders::Image{};
+        for (int y = 0; y < 48; ++y) {
+            for (int x = 0; x < 64; ++x) {
+                const std::size_t at = (static_cast<std::size_t>(k / 2 * 48 + y) * 128 + static_cast<std::size_t>(k % 2 * 64 + x)) * 4;
+                for (std::size_t c = 0; c < 4; ++c) {
+                    const float expected = k < 3 ? frame.rgba[(static_cast<std::size_t>(y) * 64 + static_cast<std::size_t>(x)) * 4 + c]
+                                                 : std::array<float, 4>{51 / 255.0f, 102 / 255.0f, 153 / 255.0f, 1.0f}[c];
+                    wrong += sheet.rgba[at + c] != expected;
+                }
+            }
+        }
+    }
+    EXPECT_EQ(wrong, 0u);
 }
 
 TEST_F(Sequence, BadInputWritesNoFrames) {
