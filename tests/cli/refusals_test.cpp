@@ -90,6 +90,12 @@ TEST_F(Refusals, SequenceOutOfMemoryWritesNoFrame) {
     EXPECT_EQ(r.err, "mmm sequence: error: out of memory while rendering frames of 8192x8192 (the image buffers alone "
                      "need about 2304 MiB)\n");
     EXPECT_EQ(list_dir(dir / "seq"), std::vector<std::string>{});
+    const RunResult demo = mmm({"demo", "--frames", "2", "--size", "8192x8192", "--threads", "1", "-q", "-o", "demo"},
+                               RunLimits{k_one_gib});
+    EXPECT_EQ(demo.exit_code, 1);
+    EXPECT_EQ(demo.err, "mmm demo: error: out of memory while rendering frames of 8192x8192 (the image buffers alone "
+                        "need about 2304 MiB)\n");
+    EXPECT_EQ(list_dir(dir / "demo"), std::vector<std::string>{});
 }
 
 TEST_F(Refusals, ContactSheetOverTheImageLimit) {

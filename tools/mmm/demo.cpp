@@ -80,6 +80,7 @@ int render_demo_sequence(const SceneSpec& spec, int frames, const DemoArgs& args
     outputs.dir = args.output.empty() ? "mmm-demo" : args.output;
     outputs.gif = args.gif;
     outputs.quiet = args.quiet;
+    outputs.command = "demo";
     const int code = render_sequence(spec, assets, plan, outputs);
     if (code == k_exit_ok && !args.quiet) std::printf("wrote %d frames to %s\n", frames, outputs.dir.string().c_str());
     return code;

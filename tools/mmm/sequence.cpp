@@ -330,7 +330,7 @@ int render_sequence(const SceneSpec& spec, const SceneAssets& assets, const Sequ
         return renderer.run();
     } catch (const std::bad_alloc&) {
         if (!renderer.current().empty()) remove_own_temporaries(renderer.current());
-        std::fprintf(stderr, "mmm sequence: error: %s\n",
+        std::fprintf(stderr, "mmm %s: error: %s\n", outputs.command.c_str(),
                      out_of_memory_message("rendering frames of", spec.width, spec.height).c_str());
         return k_exit_failed;
     }

@@ -37,6 +37,7 @@ struct SequenceOutputs {
     int columns = 0;                      ///< 0: about the square root of the frame count
     int thumb_width = 128;                ///< thumbnails are the frame shrunk by a whole factor to fit
     bool quiet = false;                   ///< no progress output
+    std::string command = "sequence";     ///< names the command in an out-of-memory error
 };
 
 /// Renders and writes every frame (progress on stdout), then the GIF and the contact sheet.
