@@ -65,6 +65,10 @@ MmmProcess::MmmProcess(const std::vector<std::string>& args, const std::filesyst
         const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         if (in < 0 || out < 0 || err < 0 || chdir(cwd.c_str()) != 0) _exit(127);
         if (options.file_size_limit != 0 && setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(127);
+        if (options.address_space != 0) {
+            const rlimit address_space{options.address_space, options.address_space};
+            if (setrlimit(RLIMIT_AS, &address_space) != 0) _exit(127);
+        }
         dup2(in, 0);
         dup2(out, 1);
         dup2(err, 2);

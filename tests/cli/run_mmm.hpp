@@ -18,10 +18,12 @@ struct RunResult {
     std::string err;     ///< everything written to stderr
 };
 
-/// What the child's surroundings may differ in, for the tests of failing writes.
+/// What the child's surroundings may differ in, for the tests of failing writes and of running
+/// out of memory.
 struct RunOptions {
     std::uint64_t file_size_limit = 0;  ///< RLIMIT_FSIZE in bytes (as `ulimit -f`); 0: inherited
     std::filesystem::path tmpdir;       ///< TMPDIR for the child; empty: inherited
+    std::uint64_t address_space = 0;    ///< RLIMIT_AS in bytes (0: inherited), for out-of-memory tests
 };
 
 /// Runs `mmm args...` in `cwd` (stdin closed, stdout/stderr captured through files, not a TTY).

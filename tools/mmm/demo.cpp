@@ -58,6 +58,18 @@ bool load_demo_spec(const std::filesystem::path& dir, SceneSpec& spec) {
     return true;
 }
 
+/// False after naming the first demo file already in `dir` (kept unless --force).
+bool refuse_existing_assets(const std::filesystem::path& dir) {
+    for (const std::string_view name : k_demo_asset_names) {
+        std::error_code ec;
+        if (std::filesystem::exists(dir / name, ec)) {
+            print_file_error((dir / name).string(), "already exists; give --force to overwrite the demo files");
+            return false;
+        }
+    }
+    return true;
+}
+
 int render_demo_sequence(const SceneSpec& spec, int frames, const DemoArgs& args) {
     const SceneAssets assets = load_assets(spec);
     print_diagnostics(assets.diagnostics);
@@ -69,6 +81,7 @@ int render_demo_sequence(const SceneSpec& spec, int frames, const DemoArgs& args
     outputs.gif = args.gif;
     outputs.quiet = args.quiet;
     outputs.clean = args.clean;
+    outputs.command = "demo";
     const int code = render_sequence(spec, assets, plan, outputs);
     if (code == k_exit_ok && !args.quiet) std::printf("wrote %d frames to %s\n", frames, outputs.dir.string().c_str());
     return code;
@@ -110,7 +123,10 @@ int cmd_demo(int argc, char** argv) {
     } else if (std::error_code ec; !std::filesystem::create_directories(dir, ec) && ec) {
         print_file_error(dir.string(), "cannot create the folder: " + ec.message());
         return k_exit_failed;
+    } else if (!flags.force && !refuse_existing_assets(dir)) {  // --force (RenderFlags) covers the assets too
+        return k_exit_failed;
     }
+    if (const int code = apply_max_memory(app, flags); code >= 0) return code;
     SceneSpec spec;
     if (!load_demo_spec(dir, spec)) return k_exit_failed;
     spec.output.path = args.output.empty() ? "mmm-demo.png" : args.output;
@@ -119,7 +135,7 @@ int cmd_demo(int argc, char** argv) {
     } catch (const UsageError& e) {
         return usage_error(app, e.message);
     }
-    return frames > 0 ? render_demo_sequence(spec, frames, args) : render_to_file(spec, args.quiet);
+    return frames > 0 ? render_demo_sequence(spec, frames, args) : render_to_file(spec, args.quiet, "demo");
 }
 
 }  // namespace mmm::cli

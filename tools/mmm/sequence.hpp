@@ -39,6 +39,7 @@ struct SequenceOutputs {
     int thumb_width = 128;                ///< thumbnails are the frame shrunk by a whole factor to fit
     bool quiet = false;                   ///< no progress output
     bool clean = false;                   ///< remove frames of an earlier, longer run (see stale_frames)
+    std::string command = "sequence";     ///< names the command in an out-of-memory error
 };
 
 /// Renders and writes every frame (progress on stdout), then the GIF and the contact sheet,
@@ -47,6 +48,10 @@ struct SequenceOutputs {
 /// be written or removed).
 int render_sequence(const SceneSpec& spec, const SceneAssets& assets, const SequencePlan& plan,
                     const SequenceOutputs& outputs);
+
+/// Why the contact sheet of `frames` frames of width × height cannot be made (over
+/// k_max_pixels, or a side over 16384), naming the flags that size it; "" when it can.
+std::string contact_sheet_problem(const SequenceOutputs& outputs, int frames, int width, int height);
 
 /// "frame_0007.png" for k = 7.
 std::string frame_name(int k, const std::string& extension);
