@@ -16,9 +16,9 @@ namespace {
 
 namespace OIIO = OIIO_NAMESPACE;
 
-/// Textures larger than this many pixels are refused instead of allocated (256 Mpixel: 4 GiB
-/// of float RGBA). The header of a corrupt file must not decide how much memory we take.
-constexpr std::uint64_t k_max_pixels = std::uint64_t{1} << 28;
+/// Textures larger than this many pixels are refused instead of allocated (limits.hpp). The
+/// header of a corrupt file must not decide how much memory we take.
+constexpr std::uint64_t k_max_pixels = Limits::k_default_texture_pixels;
 
 ImageResult failure(DiagCode code, const std::filesystem::path& path, std::string message) {
     ImageResult result;
@@ -71,7 +71,7 @@ std::string file_head(const std::filesystem::path& path) {
 /// Softimage PIC through mmm's own decoder (softimage_pic.hpp says why not OpenImageIO's).
 /// Samples become floats by the same rule as every other 8/16-bit format: v / 255, v / 65535.
 ImageResult read_softimage_pic(const std::filesystem::path& path) {
-    // The largest possible PIC: 2^28 pixels, 4 channels of 16 bits, uncompressed, plus headers.
+    // The largest possible PIC: k_max_pixels pixels, 4 channels of 16 bits, uncompressed, plus headers.
     constexpr std::uint64_t max_bytes = k_max_pixels * 8 + 4096;
     std::string bytes;
     std::string message;

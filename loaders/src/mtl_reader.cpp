@@ -23,14 +23,15 @@ using detail::OnceWarning;
 class MtlParser {
 public:
     MtlParser(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
-              MtlResult& result)
-        : text_(text), base_dir_(base_dir), result_(result), sink_(result.diagnostics, file_name), cursor_(text) {}
+              const Limits& limits, MtlResult& result)
+        : text_(text), base_dir_(base_dir), limits_(limits), result_(result), sink_(result.diagnostics, file_name),
+          cursor_(text) {}
 
     void run() {
         if (!detail::check_text(text_, sink_)) return;
         cursor_ = detail::LineCursor(text_);
         std::string_view line;
-        while (!sink_.must_stop() && cursor_.next(line)) parse_line(line);
+        while (!sink_.must_stop() && !over_limit_ && cursor_.next(line)) parse_line(line);
         if (sink_.failed()) result_.materials.clear();
         for (const auto& [keyword, once] : unsupported_)
             sink_.warning(DiagCode::unsupported_statement, once.line, once.column,
@@ -72,6 +73,12 @@ private:
     void parse_newmtl(FieldCursor& fields) {
         const char* at = fields.position();
         const std::string_view name = fields.rest();  // may be empty: Blender's unnamed material
+        if (result_.materials.size() >= limits_.max_materials) {  // each costs about a kilobyte
+            over_limit_ = true;
+            return error(DiagCode::too_large, at,
+                         "more than " + std::to_string(limits_.max_materials) +
+                             " materials, the limit (ObjOptions::limits.max_materials)");
+        }
         Material m;
         m.name = std::string(name);
         const Location loc = where(name.empty() ? at : name.data());
@@ -195,6 +202,8 @@ private:
 
     std::string_view text_;
     std::filesystem::path base_dir_;
+    const Limits& limits_;
+    bool over_limit_ = false;  // the material limit was reached: the rest is not read
     MtlResult& result_;
     DiagSink sink_;
     detail::LineCursor cursor_;
@@ -356,9 +365,10 @@ bool MtlParser::read_floats_upto(FieldCursor& fields, std::string_view option, i
 
 }  // namespace
 
-MtlResult parse_mtl(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir) {
+MtlResult parse_mtl(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
+                    const Limits& limits) {
     MtlResult result;
-    MtlParser(text, file_name, base_dir, result).run();
+    MtlParser(text, file_name, base_dir, limits, result).run();
     return result;
 }
 

@@ -19,13 +19,12 @@
 #include <cstring>
 #include <string>
 #include <system_error>
-#include <thread>
 #include <unordered_map>
 
-#include "file_io.hpp"
+#include "input_file.hpp"
 #include "mesh_build.hpp"
 #include "mmm/loaders/obj.hpp"
-#include "obj_chunk.hpp"
+#include "obj_parse.hpp"
 #include "polygon.hpp"
 #include "text_scan.hpp"
 
@@ -40,6 +39,10 @@ using detail::OnceWarning;
 using detail::UnifiedKey;
 
 constexpr std::int32_t k_absent = -1;
+
+/// How far the parse moves between two hand-backs of the text's pages behind it: few enough
+/// system calls, little enough memory.
+constexpr std::ptrdiff_t k_release_step = std::ptrdiff_t{4} << 20;
 
 /// One face corner as raw 0-based indices into the v / vt / vn lists.
 struct CornerRef {
@@ -64,62 +67,23 @@ int plain_floats(const char*& p, const char* end, float* out, int most) {
 
 class ObjParser {
 public:
+    /// `pages`, when given, holds `text` and is told which of it has been read (may be null).
     ObjParser(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
-              const ObjOptions& options, ObjResult& result)
-        : text_(text), base_dir_(base_dir), options_(options), result_(result),
+              const ObjOptions& options, detail::InputFile* pages, ObjResult& result)
+        : text_(text), base_dir_(base_dir), options_(options), pages_(pages), result_(result),
           sink_(result.diagnostics, file_name), cursor_(text) {}
 
     void run() {
         detail::StatementCounts counts;
-        if (!detail::check_text(text_, sink_, &counts)) return finish_failed();
+        if (!detail::check_text(text_, sink_, &counts, pages_)) return finish_failed();
+        if (pages_ != nullptr) pages_->reread();
         reserve_memory(counts);
         parse_lines(text_, 1);
+        // The text is not read again: its pages go before the output arrays are filled.
+        if (pages_ != nullptr) pages_->release_before(text_.data() + text_.size());
         if (sink_.failed()) return finish_failed();
         finish();
         if (has_errors(result_.diagnostics)) finish_failed();  // an error in a material library
-    }
-
-    /// The chunked parse (obj_chunk.hpp): `chunks` pieces scanned by `threads` threads while
-    /// this one makes the sequential pass. False, with `result_` to be discarded, when the
-    /// one-thread parser must do the file instead (a chunk met a line it does not handle).
-    bool run_chunked(std::size_t threads, std::size_t chunks) {
-        detail::StatementCounts counts;
-        if (!detail::check_text(text_, sink_, &counts)) return false;
-        detail::ChunkQueue queue(text_, chunks);
-        std::vector<std::jthread> workers;  // declared after the queue: joined before it goes
-        for (std::size_t i = 1; i < threads && i < queue.size(); ++i) {
-            try {
-                workers.emplace_back([&queue] { queue.work(); });
-            } catch (const std::system_error&) {
-                break;  // no more threads: this one scans the rest in get()
-            }
-        }
-        reserve_memory(counts);
-        // The same pass as run(), chunk by chunk, except that v / vt / vn lines only count:
-        // their values were read by the scan and are appended before the chunk's lines.
-        prefilled_ = true;
-        detail::RawMesh& raw = mesh();
-        int first_line = 1;
-        for (std::size_t k = 0; k < queue.size() && !sink_.must_stop(); ++k) {
-            const detail::ObjChunk& chunk = queue.get(k);
-            if (!chunk.ok) {
-                queue.stop();
-                return false;
-            }
-            raw.positions_raw.insert(raw.positions_raw.end(), chunk.positions.begin(), chunk.positions.end());
-            raw.texcoords_raw.insert(raw.texcoords_raw.end(), chunk.texcoords.begin(), chunk.texcoords.end());
-            raw.normals_raw.insert(raw.normals_raw.end(), chunk.normals.begin(), chunk.normals.end());
-            parse_lines(chunk.text, first_line);
-            first_line += chunk.lines;
-        }
-        queue.stop();
-        if (sink_.failed()) {
-            finish_failed();
-            return true;
-        }
-        finish();
-        if (has_errors(result_.diagnostics)) finish_failed();  // an error in a material library
-        return true;
     }
 
     /// The size of the scratch arena the tables lived in (0: plain vectors held them).
@@ -147,7 +111,12 @@ private:
         const char* p = text.data();
         const char* const end = p + text.size();
         int line = first_line;
+        const char* released = p;
         while (p != end && !sink_.must_stop()) {
+            if (pages_ != nullptr && p - released >= k_release_step) {  // between lines: nothing before p is read again
+                pages_->release_before(p);
+                released = p;
+            }
             if (const char* next = plain_line(p, end, line)) {
                 p = next;
                 ++line;
@@ -181,19 +150,7 @@ private:
         return stop == end ? end : stop + 1;  // stop is at the '\n' or the end
     }
 
-    /// In a chunked parse the chunk scan has read v / vt / vn lines already (obj_chunk.hpp):
-    /// they only count, and a comment or a continuation is impossible on them (the scan declines
-    /// continued lines), so the line end is the next '\n'.
-    static const char* line_end(const char* p, const char* end) {
-        const void* newline = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
-        return newline != nullptr ? static_cast<const char*>(newline) : end;
-    }
-
     const char* plain_position(const char* p, const char* end, Location at) {
-        if (prefilled_) {
-            ++result_.mesh.position_count;
-            return line_end(p, end);
-        }
         float x[3];
         if (plain_floats(p, end, x, 3) != 3) return nullptr;  // w, colors, errors: the general path
         mesh().positions_raw.emplace_back(x[0], x[1], x[2]);
@@ -203,10 +160,6 @@ private:
     }
 
     const char* plain_texcoord(const char* p, const char* end) {
-        if (prefilled_) {
-            ++result_.mesh.texcoord_count;
-            return line_end(p, end);
-        }
         float x[3] = {0.0f, 0.0f, 0.0f};
         if (plain_floats(p, end, x, 3) < 1) return nullptr;
         mesh().texcoords_raw.emplace_back(x[0], x[1]);
@@ -215,10 +168,6 @@ private:
     }
 
     const char* plain_normal(const char* p, const char* end) {
-        if (prefilled_) {
-            ++result_.mesh.normal_count;
-            return line_end(p, end);
-        }
         float x[3];
         if (plain_floats(p, end, x, 3) != 3) return nullptr;
         mesh().normals_raw.emplace_back(x[0], x[1], x[2]);
@@ -256,10 +205,6 @@ private:
     }
 
     void parse_position(FieldCursor& fields, std::string_view keyword) {
-        if (prefilled_) {  // a chunk read it: exactly x y z (see obj_chunk.hpp)
-            ++result_.mesh.position_count;
-            return;
-        }
         float x[7];
         const int n = read_floats(fields, keyword, x, 7);
         // A bad statement still takes its place in the list, so the indices after it do not
@@ -278,10 +223,6 @@ private:
     }
 
     void parse_texcoord(FieldCursor& fields, std::string_view keyword) {
-        if (prefilled_) {
-            ++result_.mesh.texcoord_count;
-            return;
-        }
         float x[3] = {0, 0, 0};
         const int n = read_floats(fields, keyword, x, 3);
         // vt u [v [w]]: w (3D textures) is dropped silently, as many exporters write w = 0.
@@ -292,10 +233,6 @@ private:
     }
 
     void parse_normal(FieldCursor& fields, std::string_view keyword) {
-        if (prefilled_) {
-            ++result_.mesh.normal_count;
-            return;
-        }
         float x[3] = {0, 0, 0};
         const int n = read_floats(fields, keyword, x, 3);
         if (n >= 0 && n != 3) bad_count(keyword, n, "3 (x y z)");
@@ -486,7 +423,7 @@ private:
     /// returns where the face ends (`end`, a '\n' or a '#'). nullptr for anything else;
     /// parse_face then goes corner by corner and says what is wrong.
     const char* parse_face_fast(const char* p, const char* end) {
-        const Mesh& counts = result_.mesh;  // the lists so far (chunked parses fill them ahead)
+        const Mesh& counts = result_.mesh;  // the lists so far
         const std::size_t v_count = counts.position_count, vt_count = counts.texcoord_count,
                           vn_count = counts.normal_count;
         polygon_corners_.clear();
@@ -672,6 +609,7 @@ private:
     std::string_view text_;
     std::filesystem::path base_dir_;
     const ObjOptions& options_;
+    detail::InputFile* pages_;
     ObjResult& result_;
     DiagSink sink_;
     detail::LineCursor cursor_;
@@ -683,7 +621,6 @@ private:
     std::vector<std::uint32_t> local_triangles_;
     detail::EarClipScratch scratch_;
 
-    bool prefilled_ = false;  // the v / vt / vn lists were read ahead by a chunked scan
     std::uint64_t face_count_ = 0;
     std::uint32_t smoothing_group_ = 0;
     bool faceted_ = false;
@@ -740,12 +677,19 @@ void ObjParser::load_mtl(const std::filesystem::path& given) {
         if (done == key) return;  // the same library named twice
     }
     loaded_mtl_files_.push_back(key);
-    std::string bytes, why;
-    if (detail::read_whole_file(path, options_.max_file_bytes, bytes, why) != detail::ReadStatus::ok) {
+    detail::InputFile file;
+    std::string why;
+    const detail::InputStatus status =
+        file.open(path, options_.limits.max_mtl_bytes, "ObjOptions::limits.max_mtl_bytes", why);
+    if (status == detail::InputStatus::too_large) {  // a limit is an error, as for the OBJ itself
+        sink_.error(DiagCode::too_large, line(), 0, "material library " + path.generic_string() + ": " + why);
+        return;
+    }
+    if (status != detail::InputStatus::ok) {
         sink_.warning(DiagCode::mtl_missing, line(), 0, "material library " + path.generic_string() + ": " + why);
         return;
     }
-    MtlResult mtl = parse_mtl(bytes, path.generic_string(), path.parent_path());
+    MtlResult mtl = parse_mtl(file.text(), path.generic_string(), path.parent_path(), options_.limits);
     for (Diagnostic& d : mtl.diagnostics) result_.diagnostics.push_back(std::move(d));
     for (Material& m : mtl.materials) result_.mesh.materials.push_back(std::move(m));
 }
@@ -813,124 +757,10 @@ void ObjParser::report_once_warnings() {
 
 namespace detail {
 
-namespace {
-
-/// Reads the floats after a v / vt / vn keyword; false unless there are between `least` and
-/// `most` and all are plain finite numbers (the one-thread parser's read_floats, minus errors).
-bool scan_floats(const char* p, const char* end, int least, int most, float* out) {
-    FieldCursor fields(std::string_view(p, static_cast<std::size_t>(end - p)));
-    std::string_view field;
-    NumberStatus status;
-    int n = 0;
-    while (fields.next_float(field, out[n < most ? n : 0], status)) {
-        if (status != NumberStatus::ok || ++n > most) return false;
-    }
-    return n >= least;
-}
-
-/// One line: the numbers of a v / vt / vn line, nothing for the others (the sequential pass
-/// reads them). False when a v / vt / vn line is not the plain form.
-bool scan_line(const char* p, const char* end, ObjChunk& chunk) {
-    while (p != end && is_blank(*p)) ++p;
-    if (p == end || p[0] != 'v') return true;  // not a v / vt / vn line
-    const char* keyword = p;
-    while (p != end && !is_blank(*p)) ++p;
-    const std::size_t k = static_cast<std::size_t>(p - keyword);
-    float x[3] = {0.0f, 0.0f, 0.0f};
-    if (k == 1) {
-        if (!scan_floats(p, end, 3, 3, x)) return false;
-        chunk.positions.emplace_back(x[0], x[1], x[2]);
-    } else if (k == 2 && keyword[1] == 't') {
-        if (!scan_floats(p, end, 1, 3, x)) return false;
-        chunk.texcoords.emplace_back(x[0], x[1]);
-    } else if (k == 2 && keyword[1] == 'n') {
-        if (!scan_floats(p, end, 3, 3, x)) return false;
-        chunk.normals.emplace_back(x[0], x[1], x[2]);
-    }
-    return true;  // vp, vertex-like unknown words: the sequential pass reports them
-}
-
-/// Reserves the chunk's arrays from its line counts (the text check's counting pass; the text is
-/// known to be valid by now), so they are allocated once: growing by doubling would copy them
-/// and touch twice the memory.
-void reserve_chunk(ObjChunk& chunk) {
-    StatementCounts counts;
-    find_invalid_text(chunk.text, &counts);
-    chunk.positions.reserve(counts.v);
-    chunk.texcoords.reserve(counts.vt);
-    chunk.normals.reserve(counts.vn);
-}
-
-}  // namespace
-
-/// A plain v / vt / vn line at `p`, read in place as the one-thread parser's plain path reads it:
-/// the start of the next line, or nullptr (nothing added) for any other line.
-const char* scan_plain_line(const char* p, const char* end, ObjChunk& chunk) {
-    if (end - p < 3 || p[0] != 'v') return nullptr;
-    float x[3] = {0.0f, 0.0f, 0.0f};
-    const char* q = p + 3;
-    if (is_blank(p[1])) {
-        q = p + 2;
-        if (plain_floats(q, end, x, 3) != 3) return nullptr;
-        chunk.positions.emplace_back(x[0], x[1], x[2]);
-    } else if (p[1] == 't' && is_blank(p[2])) {
-        if (plain_floats(q, end, x, 3) < 1) return nullptr;
-        chunk.texcoords.emplace_back(x[0], x[1]);
-    } else if (p[1] == 'n' && is_blank(p[2])) {
-        if (plain_floats(q, end, x, 3) != 3) return nullptr;
-        chunk.normals.emplace_back(x[0], x[1], x[2]);
-    } else {
-        return nullptr;
-    }
-    return q == end ? end : q + 1;
-}
-
-void scan_chunk(ObjChunk& chunk) {
-    reserve_chunk(chunk);
-    const char* p = chunk.text.data();
-    const char* const end = p + chunk.text.size();
-    while (p != end) {
-        if (const char* next_line = scan_plain_line(p, end, chunk)) {  // most lines of the chunks that matter
-            ++chunk.lines;
-            p = next_line;
-            continue;
-        }
-        const void* newline = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
-        const char* line_end = newline != nullptr ? static_cast<const char*>(newline) : end;
-        const char* next = newline != nullptr ? line_end + 1 : end;
-        if (line_end != p && line_end[-1] == '\r') --line_end;
-        ++chunk.lines;
-        // A continued line (even a comment, which is never continued) is left to the one-thread
-        // parser: the sequential pass would join lines the chunks split.
-        if ((line_end != p && line_end[-1] == '\\') || !scan_line(p, line_end, chunk)) {
-            chunk.ok = false;
-            return;
-        }
-        p = next;
-    }
-}
-
-ObjResult parse_obj_chunked(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
-                            const ObjOptions& options, std::size_t min_chunked_bytes, ParseStats* stats) {
-    std::size_t threads = 1;
-    if (options.threads > 1) threads = static_cast<std::size_t>(options.threads);
-    if (options.threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    threads = std::min<std::size_t>(threads, 256);
-    if (stats != nullptr) stats->chunked = false;
-    if (threads > 1 && text.size() >= min_chunked_bytes) {
-        ObjResult result;
-        // Pieces of about 256 KiB, so threads that meet only faces (the end of most files) take
-        // more pieces and the scan stays balanced; at least one per thread.
-        const std::size_t chunks = std::clamp<std::size_t>(text.size() >> 18, threads, 4096);
-        ObjParser parser(text, file_name, base_dir, options, result);
-        if (parser.run_chunked(threads, chunks)) {
-            if (stats != nullptr) stats->chunked = true;
-            if (stats != nullptr) stats->arena_bytes = parser.arena_bytes();
-            return result;
-        }
-    }
+ObjResult parse_obj_text(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
+                         const ObjOptions& options, InputFile* pages, ParseStats* stats) {
     ObjResult result;
-    ObjParser parser(text, file_name, base_dir, options, result);
+    ObjParser parser(text, file_name, base_dir, options, pages, result);
     parser.run();
     if (stats != nullptr) stats->arena_bytes = parser.arena_bytes();
     return result;
@@ -940,22 +770,29 @@ ObjResult parse_obj_chunked(std::string_view text, const std::string& file_name,
 
 ObjResult parse_obj(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
                     const ObjOptions& options) {
-    constexpr std::size_t k_min_chunked_bytes = std::size_t{1} << 20;  // below, threads cost more than they save
-    return detail::parse_obj_chunked(text, file_name, base_dir, options, k_min_chunked_bytes);
+    return detail::parse_obj_text(text, file_name, base_dir, options, nullptr);
 }
 
 ObjResult read_obj(const std::filesystem::path& path, const ObjOptions& options) {
-    std::string bytes, why;
-    const detail::ReadStatus status = detail::read_whole_file(path, options.max_file_bytes, bytes, why);
-    if (status != detail::ReadStatus::ok) {
+    detail::InputFile file;
+    std::string why;
+    const detail::InputStatus status =
+        file.open(path, options.limits.max_file_bytes, "ObjOptions::limits.max_file_bytes", why);
+    if (status != detail::InputStatus::ok) {
         ObjResult result;
-        const DiagCode code = status == detail::ReadStatus::too_large ? DiagCode::too_large : DiagCode::file_unreadable;
+        const DiagCode code = status == detail::InputStatus::too_large ? DiagCode::too_large : DiagCode::file_unreadable;
         result.diagnostics.push_back(Diagnostic{Severity::error, code, SourceLoc{path.string(), 0, 0}, "cannot read: " + why});
         return result;
     }
     std::filesystem::path base = path.parent_path();
     if (base.empty()) base = ".";
-    return parse_obj(bytes, path.string(), base, options);
+    ObjResult result = detail::parse_obj_text(file.text(), path.string(), base, options, &file);
+    if (file.changed()) {
+        result = ObjResult{};
+        result.diagnostics.push_back(Diagnostic{Severity::error, DiagCode::file_unreadable, SourceLoc{path.string(), 0, 0},
+                                                "cannot read: the file changed size while it was read"});
+    }
+    return result;
 }
 
 }  // namespace mmm::loaders

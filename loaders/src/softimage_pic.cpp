@@ -215,7 +215,10 @@ PicResult decode_softimage_pic(std::string_view bytes, std::uint64_t max_pixels,
     const int height = int(read_u16(header + k_width_at + 2));
     if (width == 0 || height == 0) return corrupt("width or height is 0");
     if (std::uint64_t(width) * std::uint64_t(height) > max_pixels)
-        return PicResult{PicStatus::too_large, "image too large: " + std::to_string(std::uint64_t(width) * std::uint64_t(height)) + " pixels"};
+        return PicResult{PicStatus::too_large, "image too large: " + std::to_string(width) + " x " + std::to_string(height) +
+                                                   " = " + std::to_string(std::uint64_t(width) * std::uint64_t(height)) +
+                                                   " pixels, more than the limit of " + std::to_string(max_pixels) +
+                                                   " (Limits::max_texture_pixels)"};
 
     std::vector<Packet> packets;
     int bits = 8;

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "mmm/loaders/limits.hpp"
+
 namespace mmm::loaders::detail {
 
 /// True when `bytes` starts with PIC's big-endian magic number 0x5380F634.
@@ -35,8 +37,9 @@ struct PicResult {
 };
 
 /// Decodes a whole PIC file held in memory into `out`. Never reads outside `bytes`: every count
-/// is checked against the bytes left and every run against the scanline width. An image of more
-/// than `max_pixels` pixels is refused (`too_large`) from its header, before any allocation; the
+/// is checked against the bytes left and every run against what is left of its scanline, so no
+/// run writes past the output. An image of more than `max_pixels` pixels (the caller passes
+/// Limits::max_texture_pixels) is refused (`too_large`) from its header, before any allocation; the
 /// sample array then grows one decoded scanline at a time, so a truncated file never makes it
 /// allocate for pixels it does not have. Requires R, G and B (each in exactly one packet), A
 /// optional, the same 8 or 16 bits in every packet, unsigned-integer data, encodings 0..2.

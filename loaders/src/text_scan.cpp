@@ -3,6 +3,9 @@
 
 #include <bit>
 #include <cmath>
+#include <string.h>  // memrchr (GNU)
+
+#include "input_file.hpp"
 
 namespace mmm::loaders::detail {
 
@@ -315,14 +318,42 @@ Location locate_offset(std::string_view text, std::size_t offset) {
     return at;
 }
 
-bool check_text(std::string_view& text, DiagSink& sink, StatementCounts* counts) {
+namespace {
+
+/// find_invalid_text over `text` in windows of at most `window` bytes that end just after their
+/// last '\n' (a line, hence a UTF-8 sequence, never spans two windows, and each window begins a
+/// line, so the counts are those of one pass), handing each window's pages back once checked.
+/// A window without a '\n' (a line longer than the window) is checked with the rest of the text
+/// in one go, which still stops at its first bad byte: finding the window's end never reads
+/// ahead of the check.
+std::size_t find_invalid_text_windowed(std::string_view text, StatementCounts* counts, InputFile& pages) {
+    constexpr std::size_t window = std::size_t{4} << 20;
+    std::size_t begin = 0;
+    while (begin < text.size()) {
+        std::size_t end = text.size();
+        if (text.size() - begin > window) {
+            const void* newline = ::memrchr(text.data() + begin, '\n', window);
+            if (newline != nullptr) end = static_cast<std::size_t>(static_cast<const char*>(newline) - text.data()) + 1;
+        }
+        const std::size_t bad = find_invalid_text(text.substr(begin, end - begin), counts);
+        if (bad != std::string_view::npos) return begin + bad;
+        pages.release_before(text.data() + end);
+        begin = end;
+    }
+    return std::string_view::npos;
+}
+
+}  // namespace
+
+bool check_text(std::string_view& text, DiagSink& sink, StatementCounts* counts, InputFile* pages) {
     const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
     if (text.size() >= 2 && ((byte(0) == 0xFE && byte(1) == 0xFF) || (byte(0) == 0xFF && byte(1) == 0xFE))) {
         sink.error(DiagCode::not_text, 1, 1, "UTF-16 text (byte-order mark); save the file as UTF-8");
         return false;
     }
     if (text.size() >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF) text.remove_prefix(3);
-    const std::size_t bad = find_invalid_text(text, counts);
+    const std::size_t bad = pages != nullptr ? find_invalid_text_windowed(text, counts, *pages)
+                                             : find_invalid_text(text, counts);
     if (bad == std::string_view::npos) return true;
     const Location at = locate_offset(text, bad);
     sink.error(DiagCode::not_text, at.line, at.column,

@@ -437,10 +437,14 @@ std::size_t find_invalid_text(std::string_view text, StatementCounts* counts = n
 /// The 1-based line and byte column of `offset` in `text` (slow; for error reports only).
 Location locate_offset(std::string_view text, std::size_t offset);
 
+class InputFile;
+
 /// Checks the start of a file: strips a UTF-8 byte-order mark, rejects UTF-16 and anything that
 /// is not UTF-8 text. Returns false (after reporting not_text) when the text cannot be parsed.
-/// `counts`, when given, gets the statement counts of find_invalid_text.
-bool check_text(std::string_view& text, DiagSink& sink, StatementCounts* counts = nullptr);
+/// `counts`, when given, gets the statement counts of find_invalid_text. The check stops at the
+/// first bad byte. With `pages` (the file holding `text`) it goes window by window and hands
+/// each window's pages back when it is done, so checking costs a window of memory.
+bool check_text(std::string_view& text, DiagSink& sink, StatementCounts* counts = nullptr, InputFile* pages = nullptr);
 
 /// "field" → "'field'" shortened to a readable length for messages.
 std::string quote(std::string_view field);

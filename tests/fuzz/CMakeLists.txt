@@ -33,7 +33,7 @@ if(MMM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "MMM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  set(parser_sources diagnostics.cpp file_io.cpp mesh_build.cpp mtl_reader.cpp obj_reader.cpp obj_writer.cpp
+  set(parser_sources diagnostics.cpp file_io.cpp input_file.cpp mesh_build.cpp mtl_reader.cpp obj_reader.cpp obj_writer.cpp
       polygon.cpp scratch_arena.cpp text_scan.cpp)
   list(TRANSFORM parser_sources PREPEND ${PROJECT_SOURCE_DIR}/loaders/src/)
   foreach(target fuzz_obj fuzz_mtl)

@@ -236,7 +236,7 @@ TEST(ObjRead, UnreadableAndTooLargeFilesAreErrorsWithoutALine) {
     ASSERT_EQ(folder.diagnostics.size(), 1u);
     EXPECT_EQ(folder.diagnostics[0].code, DiagCode::file_unreadable);
     ObjOptions small;
-    small.max_file_bytes = 100;
+    small.limits.max_file_bytes = 100;
     const ObjResult big = read_obj(std::filesystem::path(MMM_LOADERS_TEST_DATA) / "smpl/human_man.obj", small);
     ASSERT_EQ(big.diagnostics.size(), 1u);
     EXPECT_EQ(big.diagnostics[0].code, DiagCode::too_large);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "mesh_build.hpp"
-#include "obj_chunk.hpp"
+#include "obj_parse.hpp"
 #include "scratch_arena.hpp"
 
 namespace mmm::loaders::detail {
@@ -42,18 +42,16 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
     return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
-ObjResult parse_one_thread(const std::string& text, ParseStats& stats) {
-    ObjOptions options;
-    options.threads = 1;
-    return parse_obj_chunked(text, "grid.obj", {}, options, std::size_t{1} << 40, &stats);
+ObjResult parse_with_stats(const std::string& text, ParseStats& stats) {
+    return parse_obj_text(text, "grid.obj", {}, ObjOptions{}, nullptr, &stats);
 }
 
 TEST(ScratchArena, ABigParseUsesItAndGivesTheSameMeshWhenTheReserveGuessIsShort) {
     if (!ScratchArena::available()) GTEST_SKIP() << "no scratch arena in this build (ASan or not Linux)";
     const int n = 200;  // 40401 vertices, 80000 triangles: 1.8 to 3.5 MB of tables
     ParseStats exact_stats, short_stats;
-    const ObjResult exact = parse_one_thread(grid_text(n, false), exact_stats);
-    const ObjResult spilled = parse_one_thread(grid_text(n, true), short_stats);  // positions grow past the guess
+    const ObjResult exact = parse_with_stats(grid_text(n, false), exact_stats);
+    const ObjResult spilled = parse_with_stats(grid_text(n, true), short_stats);  // positions grow past the guess
     ASSERT_TRUE(exact.ok());
     ASSERT_TRUE(spilled.ok());
     EXPECT_GE(exact_stats.arena_bytes, std::size_t{2} << 20);
@@ -68,7 +66,7 @@ TEST(ScratchArena, ABigParseUsesItAndGivesTheSameMeshWhenTheReserveGuessIsShort)
 
 TEST(ScratchArena, ASmallParseLeavesItUnmapped) {
     ParseStats stats;
-    ASSERT_TRUE(parse_one_thread(grid_text(4, false), stats).ok());
+    ASSERT_TRUE(parse_with_stats(grid_text(4, false), stats).ok());
     EXPECT_EQ(stats.arena_bytes, 0u);
 }
 

@@ -331,7 +331,7 @@ TEST_F(CorruptPic, BadHeadersAndPacketsAreDiagnostics) {
 
 TEST_F(CorruptPic, HugeDimensionsAreRefusedBeforeAllocating) {
     std::string huge = good_;
-    for (std::size_t i = 92; i < 96; ++i) huge[i] = '\xff';  // 65535 x 65535 > 2^28 pixels
+    for (std::size_t i = 92; i < 96; ++i) huge[i] = '\xff';  // 65535 x 65535 > the pixel limit
     EXPECT_EQ(read_bad(huge).code, DiagCode::too_large);
 }
 

@@ -188,10 +188,9 @@ void run_parser(benchmark::State& state, const std::string& text, Parse parse_on
     state.counters["triangles"] = static_cast<double>(*triangles);
 }
 
-void run_mmm(benchmark::State& state, const std::string& text, bool generate_normals, int threads = 1) {
+void run_mmm(benchmark::State& state, const std::string& text, bool generate_normals) {
     mmm::loaders::ObjOptions options;
     options.generate_normals = generate_normals;
-    options.threads = threads;
     run_parser(state, text, [&](const std::string& bytes) -> std::optional<std::size_t> {
         const mmm::loaders::ObjResult result = mmm::loaders::parse_obj(bytes, "bench.obj", {}, options);
         if (!result.ok()) return std::nullopt;
@@ -206,12 +205,6 @@ void BM_mmm_real_no_normal_generation(benchmark::State& state) { run_mmm(state, 
 BENCHMARK(BM_mmm_grid)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_mmm_real)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_mmm_real_no_normal_generation)->Unit(benchmark::kMillisecond);
-
-// Two threads: wall-clock time (CPU time would add up both threads' work).
-void BM_mmm_grid_2_threads(benchmark::State& state) { run_mmm(state, grid_obj(), true, 2); }
-void BM_mmm_real_2_threads(benchmark::State& state) { run_mmm(state, real_obj(), true, 2); }
-BENCHMARK(BM_mmm_grid_2_threads)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_mmm_real_2_threads)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 #ifdef MMM_HAVE_TINYOBJLOADER
 /// A read-only stream buffer over bytes someone else owns: the get area is the bytes themselves,

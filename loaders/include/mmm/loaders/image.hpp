@@ -7,7 +7,7 @@
 // are kept as stored. Row 0 of `Image` is the *top* row of the picture (bottom-up TGA and BMP are
 // turned around, PIC stores the top row first; JPEG EXIF orientation is not applied); OBJ's
 // v = 0 is the bottom row, so the sampler flips v. Channels are expanded to RGBA (grey → RGB,
-// alpha 1 when absent). Images over 2^28 pixels are refused (`too_large`).
+// alpha 1 when absent). Images over Limits::k_default_texture_pixels (limits.hpp) are refused (`too_large`).
 #include <cstdint>
 #include <filesystem>
 #include <string>

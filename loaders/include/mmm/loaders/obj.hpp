@@ -39,6 +39,7 @@
 #include <glm/vec4.hpp>
 
 #include "mmm/loaders/diagnostics.hpp"
+#include "mmm/loaders/limits.hpp"
 
 namespace mmm::loaders {
 
@@ -105,12 +106,10 @@ struct Mesh {
 struct ObjOptions {
     bool load_materials = true;   ///< read mtllib files
     bool generate_normals = true; ///< when the file has none: area-weighted, per smoothing group
-    /// Threads that scan the text (0 = all cores). Files under 1 MiB use one. The result,
-    /// diagnostics included, never depends on it.
-    int threads = 1;
-    /// Refuse files larger than this many bytes (never allocate in proportion to a number read
-    /// from the file; the file size itself is the only bound).
-    std::uint64_t max_file_bytes = std::uint64_t{1} << 32;
+    /// Files over limits.max_file_bytes (the OBJ) or limits.max_mtl_bytes (each MTL), or an MTL
+    /// with more than limits.max_materials materials, are `too_large` errors, found before the
+    /// work (limits.hpp). Nothing is allocated in proportion to a number read from the file.
+    Limits limits;
 };
 
 struct ObjResult {
@@ -119,7 +118,10 @@ struct ObjResult {
     bool ok() const { return !has_errors(diagnostics); }
 };
 
-/// Reads an OBJ file and the MTL files it names.
+/// Reads an OBJ file and the MTL files it names. The file is mapped, not copied, and the pages
+/// the parse has passed are handed back as it goes, so the text costs a window of memory, not
+/// its size. The file must not shrink while it is read (another process truncating it raises
+/// SIGBUS, as with any mapped file); a change of size is reported as `file_unreadable`.
 [[nodiscard]] ObjResult read_obj(const std::filesystem::path& path, const ObjOptions& options = {});
 
 /// Parses OBJ text. `file_name` is used in diagnostics; `base_dir` resolves mtllib paths
@@ -132,9 +134,10 @@ struct MtlResult {
     std::vector<Diagnostic> diagnostics;
 };
 
-/// Parses MTL text; texture paths are resolved against `base_dir`.
+/// Parses MTL text; texture paths are resolved against `base_dir`. More than
+/// `limits.max_materials` materials is a `too_large` error (the rest is not read).
 [[nodiscard]] MtlResult parse_mtl(std::string_view text, const std::string& file_name,
-                                  const std::filesystem::path& base_dir);
+                                  const std::filesystem::path& base_dir, const Limits& limits = {});
 
 /// Writes `mesh` as OBJ text: v, vt, vn, (v r g b when colors), and `f v/t/n` triangles with
 /// one index per unified vertex, in the mesh's own vertex order. Floats are printed

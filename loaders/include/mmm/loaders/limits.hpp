@@ -1,0 +1,32 @@
+#pragma once
+// The input limits of the readers, in one place. Every reader checks its limit before it does
+// the work the limit bounds: a file's size from fstat before it is mapped or read, an image's
+// pixel count from its header before any pixel is allocated. A file over a limit is a
+// `too_large` error whose message names the limit; a caller that trusts its inputs raises the
+// field (e.g. `ObjOptions options; options.limits.max_file_bytes = std::uint64_t{8} << 30;`).
+//
+// The defaults are sized for one mmm run on an ordinary machine: the largest real OBJ in the
+// test data is 71 MB, and a texture of 64 Mpixel (8192 x 8192) already takes 1 GiB as float RGBA.
+#include <cstdint>
+
+namespace mmm::loaders {
+
+struct Limits {
+    /// An OBJ file: 2 GiB. The text is mapped, not copied, and released as the parse passes, so
+    /// this bounds time more than memory; the mesh built from it is about a third of its size.
+    static constexpr std::uint64_t k_default_file_bytes = std::uint64_t{1} << 31;
+    /// An MTL file: 16 MiB (real libraries are kilobytes; each material is about a kilobyte of
+    /// output, so a file of nothing but `newmtl` lines must stay small).
+    static constexpr std::uint64_t k_default_mtl_bytes = std::uint64_t{1} << 24;
+    /// Materials in one MTL file: 65536.
+    static constexpr std::uint64_t k_default_materials = std::uint64_t{1} << 16;
+    /// A texture: 2^26 = 64 Mpixel, 1 GiB of float RGBA (width x height from the header).
+    static constexpr std::uint64_t k_default_texture_pixels = std::uint64_t{1} << 26;
+
+    std::uint64_t max_file_bytes = k_default_file_bytes;
+    std::uint64_t max_mtl_bytes = k_default_mtl_bytes;
+    std::uint64_t max_materials = k_default_materials;
+    std::uint64_t max_texture_pixels = k_default_texture_pixels;
+};
+
+}  // namespace mmm::loaders
