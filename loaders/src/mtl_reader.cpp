@@ -75,7 +75,7 @@ private:
         const std::string_view name = fields.rest();  // may be empty: Blender's unnamed material
         if (result_.materials.size() >= limits_.max_materials) {  // each costs about a kilobyte
             over_limit_ = true;
-            return error(DiagCode::too_large, at,
+            return error(DiagCode::too_large, name.empty() ? at : name.data(),
                          "more than " + std::to_string(limits_.max_materials) +
                              " materials, the limit (ObjOptions::limits.max_materials)");
         }
