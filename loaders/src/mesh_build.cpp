@@ -35,6 +35,7 @@ template <class T, class Make>
 void fill(std::vector<T>& out, std::size_t n, Make make) {
     out.clear();
     out.reserve(n);
+    advise_huge_pages(out);
     for (std::size_t u = 0; u < n; ++u) out.push_back(make(u));
 }
 

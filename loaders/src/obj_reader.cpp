@@ -97,6 +97,8 @@ private:
         builder_.reserve(counts);
         result_.mesh.indices.reserve(3 * counts.f);
         result_.mesh.triangle_material.reserve(counts.f);
+        detail::advise_huge_pages(result_.mesh.indices);
+        detail::advise_huge_pages(result_.mesh.triangle_material);
     }
 
     // ---- the line loop ----------------------------------------------------------------------

@@ -52,6 +52,17 @@ void ScratchArena::map(std::size_t bytes) {
 #endif
 }
 
+void advise_huge_pages(const void* p, std::size_t bytes) {
+#if MMM_SCRATCH_ARENA
+    const auto begin = (reinterpret_cast<std::uintptr_t>(p) + k_huge_page - 1) & ~(k_huge_page - 1);
+    const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(k_huge_page - 1);
+    if (p == nullptr || end <= begin) return;
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+    (void)p, (void)bytes;
+#endif
+}
+
 bool ScratchArena::available() { return MMM_SCRATCH_ARENA != 0; }
 
 void ScratchArena::release() {

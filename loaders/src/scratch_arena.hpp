@@ -62,6 +62,18 @@ private:
     std::size_t used_ = 0;
 };
 
+/// Marks the whole 2 MiB pages inside [p, p + bytes) for huge pages (MADV_HUGEPAGE), so that
+/// filling a big output array that was just reserved costs one fault per 2 MiB instead of one
+/// per 4 KiB (the same trade as the arena's, see above). Only a hint: no effect on the bytes,
+/// on pages already mapped, where huge pages are off, or under AddressSanitizer.
+void advise_huge_pages(const void* p, std::size_t bytes);
+
+/// advise_huge_pages for the capacity of `v` (call it right after reserve).
+template <class Vector>
+void advise_huge_pages(const Vector& v) {
+    advise_huge_pages(v.data(), v.capacity() * sizeof(typename Vector::value_type));
+}
+
 /// A std::allocator that takes from a ScratchArena first. Allocators of the same arena are
 /// equal, so vectors of one builder can swap and move.
 template <class T>
