@@ -222,7 +222,7 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
     p += integer_digits;
     // The byte after the integer digits, from the register: "+ '0'" undoes the lanes' "- '0'".
     // At `end` it is a zero byte of load_up_to_8, and the number ends there.
-    unsigned char next_byte = p == end ? ' ' : static_cast<unsigned char>((integer_lanes >> (8 * integer_digits)) + '0');
+    unsigned char next_byte = p == end ? static_cast<unsigned char>(' ') : static_cast<unsigned char>((integer_lanes >> (8 * integer_digits)) + '0');
     std::uint64_t significand;
     int fraction_digits = 0;
     if (next_byte == '.') {
@@ -231,7 +231,7 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
         fraction_digits = leading_digits(load_up_to_8(p, end), fraction_lanes);
         if (fraction_digits == 8) return false;
         p += fraction_digits;
-        next_byte = p == end ? ' ' : static_cast<unsigned char>((fraction_lanes >> (8 * fraction_digits)) + '0');
+        next_byte = p == end ? static_cast<unsigned char>(' ') : static_cast<unsigned char>((fraction_lanes >> (8 * fraction_digits)) + '0');
         if (integer_digits + fraction_digits <= 8) {  // "-0.510865": one word, one conversion
             const std::uint64_t integer_only = integer_lanes & ((std::uint64_t{1} << (8 * integer_digits)) - 1);
             const std::uint64_t joined = integer_only | fraction_lanes << (8 * integer_digits);
