@@ -1,5 +1,6 @@
 // Loader throughput: mmm::loaders::parse_obj against tinyobjloader in the same binary, on the
-// same bytes in memory (no disk time in either); mmm on one thread and on two (wall time).
+// same bytes in memory (no disk time in either). Whole-process figures (read_obj on the grid
+// written to a file, against tinyobjloader's own process) are in loaders/README.md, "Speed".
 //
 //   bench_loaders                          generated grid (~1M triangles, v/vt/vn) + pizza.obj
 //   MMM_BENCH_OBJ=/path/to/file.obj bench_loaders   another real file instead of pizza.obj
@@ -31,7 +32,7 @@
 // Each benchmark parses its input once off the clock before timing, so the heap has grown to
 // the input's peak before the first timed parse.
 // Every benchmark reports `faults`, minor page faults per parse (getrusage ru_minflt of the
-// whole process, so both of mmm's threads count), and the summary at the end prints each mmm
+// whole process), and the summary at the end prints each mmm
 // run's throughput over tinyobjloader's on the same input, with faults per parse.
 //
 // Measured 2026-12-13, 12:04-12:07 UTC, parser 497ffa3 (the plain-line parser, one text pass,
@@ -56,6 +57,10 @@
 // tables' huge pages took mmm's cold faults from 1316 to 577 per pizza.obj parse; the rest are
 // the output arrays. Two threads do not beat one here: faces and the vertex table are sequential, and only
 // the number scan runs on the second core.
+//
+// The "2 threads" rows measured the chunked two-thread parse, since removed (it never beat one
+// thread). 2026-12-17 08:30 UTC, load about 2, medians of 5, cold heap: grid 544 MiB/s against
+// tinyobjloader's 106 (5.1x), 2218 faults per parse (the output arrays now in huge pages).
 //
 // Before the parser work (parser c79efa5, 11:37-11:50 UTC, load 2 to 5, medians of 7 runs): grid
 // 3.1x cold / 2.6x warm, pizza.obj 2.0x / 2.2x (mmm 122 / 287 MiB/s, 1315 faults per parse).
@@ -271,7 +276,7 @@ public:
                     "faults per parse\n");
         for (const auto& [name, mmm] : figures_) {
             if (name.rfind("BM_mmm_", 0) != 0) continue;
-            // "BM_mmm_grid_2_threads" -> "grid"; every real-file run compares with the real file.
+            // "BM_mmm_grid" -> "grid"; every real-file run compares with the real file.
             const std::string input = name.find("_grid") != std::string::npos ? "grid" : "real";
             const auto peer = figures_.find("BM_tinyobjloader_" + input);
             if (peer == figures_.end() || peer->second.mib_per_s <= 0) continue;
