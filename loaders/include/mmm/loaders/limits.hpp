@@ -5,8 +5,9 @@
 // `too_large` error whose message names the limit; a caller that trusts its inputs raises the
 // field (e.g. `ObjOptions options; options.limits.max_file_bytes = std::uint64_t{8} << 30;`).
 //
-// The defaults are sized for one mmm run on an ordinary machine: the largest real OBJ in the
-// test data is 71 MB, and a texture of 64 Mpixel (8192 x 8192) already takes 1 GiB as float RGBA.
+// The defaults are sized for one mmm run on an ordinary machine: the real models mmm is used on
+// are a few megabytes (pizza.obj 3.5 MB), a 1M-triangle OBJ is about 100 MB, and a texture of
+// 64 Mpixel (8192 x 8192) already takes 1 GiB as float RGBA.
 #include <cstdint>
 
 namespace mmm::loaders {
