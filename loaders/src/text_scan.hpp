@@ -222,7 +222,7 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
     p += integer_digits;
     // The byte after the integer digits, from the register: "+ '0'" undoes the lanes' "- '0'".
     // At `end` it is a zero byte of load_up_to_8, and the number ends there.
-    unsigned char next_byte = p == end ? ' ' : static_cast<unsigned char>((integer_lanes >> (8 * integer_digits)) + '0');
+    unsigned char next_byte = p == end ? static_cast<unsigned char>(' ') : static_cast<unsigned char>((integer_lanes >> (8 * integer_digits)) + '0');
     std::uint64_t significand;
     int fraction_digits = 0;
     if (next_byte == '.') {
@@ -231,7 +231,7 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
         fraction_digits = leading_digits(load_up_to_8(p, end), fraction_lanes);
         if (fraction_digits == 8) return false;
         p += fraction_digits;
-        next_byte = p == end ? ' ' : static_cast<unsigned char>((fraction_lanes >> (8 * fraction_digits)) + '0');
+        next_byte = p == end ? static_cast<unsigned char>(' ') : static_cast<unsigned char>((fraction_lanes >> (8 * fraction_digits)) + '0');
         if (integer_digits + fraction_digits <= 8) {  // "-0.510865": one word, one conversion
             const std::uint64_t integer_only = integer_lanes & ((std::uint64_t{1} << (8 * integer_digits)) - 1);
             const std::uint64_t joined = integer_only | fraction_lanes << (8 * integer_digits);
@@ -437,10 +437,14 @@ std::size_t find_invalid_text(std::string_view text, StatementCounts* counts = n
 /// The 1-based line and byte column of `offset` in `text` (slow; for error reports only).
 Location locate_offset(std::string_view text, std::size_t offset);
 
+class InputFile;
+
 /// Checks the start of a file: strips a UTF-8 byte-order mark, rejects UTF-16 and anything that
 /// is not UTF-8 text. Returns false (after reporting not_text) when the text cannot be parsed.
-/// `counts`, when given, gets the statement counts of find_invalid_text.
-bool check_text(std::string_view& text, DiagSink& sink, StatementCounts* counts = nullptr);
+/// `counts`, when given, gets the statement counts of find_invalid_text. The check stops at the
+/// first bad byte. With `pages` (the file holding `text`) it goes window by window and hands
+/// each window's pages back when it is done, so checking costs a window of memory.
+bool check_text(std::string_view& text, DiagSink& sink, StatementCounts* counts = nullptr, InputFile* pages = nullptr);
 
 /// "field" → "'field'" shortened to a readable length for messages.
 std::string quote(std::string_view field);
