@@ -44,12 +44,18 @@ private:
 // ---- memory ----------------------------------------------------------------------------------
 
 constexpr std::uint64_t k_one_gib = std::uint64_t{1} << 30;
+
+RunOptions address_space_limit(std::uint64_t bytes) {
+    RunOptions options;
+    options.address_space = bytes;
+    return options;
+}
 const std::string k_oom_8192 = "out of memory while rendering 8192x8192 (the image buffers alone need about 2304 MiB)";
 
 TEST_F(Refusals, OutOfMemoryIsAnErrorNotAnAbort) {
     // 1 GiB of address space cannot hold an 8192x8192 framebuffer (1.25 GiB of colour and depth).
     const RunResult r = mmm({"render", "cube.obj", "--size", "8192x8192", "--threads", "1", "-o", "out.png"},
-                            RunOptions{.address_space = k_one_gib});
+                            address_space_limit(k_one_gib));
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.err, "mmm render: error: " + k_oom_8192 + "\n");
     EXPECT_EQ(r.out, "");
@@ -85,13 +91,13 @@ TEST_F(Refusals, MaxMemoryValues) {
 TEST_F(Refusals, SequenceOutOfMemoryWritesNoFrame) {
     const RunResult r = mmm({"sequence", "cube.obj", "twisted.obj", "--frames", "2", "--size", "8192x8192", "--threads",
                              "1", "-q", "-o", "seq"},
-                            RunOptions{.address_space = k_one_gib});
+                            address_space_limit(k_one_gib));
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.err, "mmm sequence: error: out of memory while rendering frames of 8192x8192 (the image buffers alone "
                      "need about 2304 MiB)\n");
     EXPECT_EQ(list_dir(dir / "seq"), std::vector<std::string>{});
     const RunResult demo = mmm({"demo", "--frames", "2", "--size", "8192x8192", "--threads", "1", "-q", "-o", "demo"},
-                               RunOptions{.address_space = k_one_gib});
+                               address_space_limit(k_one_gib));
     EXPECT_EQ(demo.exit_code, 1);
     EXPECT_EQ(demo.err, "mmm demo: error: out of memory while rendering frames of 8192x8192 (the image buffers alone "
                         "need about 2304 MiB)\n");
