@@ -1,6 +1,7 @@
 // Mapped input files (see input_file.hpp).
 #include "input_file.hpp"
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 
@@ -23,7 +24,58 @@ std::string too_large_message(std::uint64_t size, bool at_least, std::uint64_t m
            " bytes, more than the limit of " + std::to_string(max_bytes) + " (" + limit_name + ")";
 }
 
+// ---- The mappings a SIGBUS handler may ask about ---------------------------------------------
+// A fixed table, as for the output temporaries: a slot is claimed by compare-and-swap, filled,
+// then marked live; mapped_input_at reads only live slots. A full table or a path too long
+// only costs the error message (the signal then ends the process as it would have).
+
+constexpr std::size_t k_map_slots = 16;
+constexpr std::size_t k_map_path = 4096;
+enum MapSlotState : int { k_map_free, k_map_filling, k_map_live };
+
+struct MapSlot {
+    std::atomic<int> state{k_map_free};
+    const char* begin = nullptr;
+    std::size_t size = 0;  ///< the mapped length: whole pages
+    char path[k_map_path];
+};
+
+MapSlot g_map_slots[k_map_slots];
+
+void register_mapping(const std::filesystem::path& path, const char* begin, std::size_t size) {
+    const std::string& text = path.native();
+    if (text.size() >= k_map_path) return;
+    for (MapSlot& slot : g_map_slots) {
+        int expected = k_map_free;
+        if (!slot.state.compare_exchange_strong(expected, k_map_filling)) continue;
+        slot.begin = begin;
+        slot.size = (size + page_size() - 1) / page_size() * page_size();  // the kernel maps whole pages
+        std::memcpy(slot.path, text.c_str(), text.size() + 1);
+        slot.state.store(k_map_live);
+        return;
+    }
+}
+
+void unregister_mapping(const char* begin) {
+    for (MapSlot& slot : g_map_slots) {
+        int expected = k_map_live;
+        if (slot.begin != begin || !slot.state.compare_exchange_strong(expected, k_map_filling)) continue;
+        slot.begin = nullptr;
+        slot.state.store(k_map_free);
+        return;
+    }
+}
+
 }  // namespace
+
+const char* mapped_input_at(const void* address) noexcept {
+    const auto* p = static_cast<const char*>(address);
+    for (const MapSlot& slot : g_map_slots) {
+        if (slot.state.load() != k_map_live) continue;
+        if (p >= slot.begin && p < slot.begin + slot.size) return slot.path;
+    }
+    return nullptr;
+}
 
 InputStatus InputFile::open(const std::filesystem::path& path, std::uint64_t max_bytes, const char* limit_name,
                             std::string& message) {
@@ -85,6 +137,7 @@ InputStatus InputFile::open(const std::filesystem::path& path, std::uint64_t max
     ::madvise(map, size_, MADV_SEQUENTIAL);
     data_ = static_cast<const char*>(map);
     mapped_ = true;
+    register_mapping(path, data_, size_);
     return InputStatus::ok;
 }
 
@@ -108,7 +161,10 @@ bool InputFile::changed() const {
 }
 
 void InputFile::close() {
-    if (mapped_) ::munmap(const_cast<char*>(data_), size_);
+    if (mapped_) {
+        unregister_mapping(data_);
+        ::munmap(const_cast<char*>(data_), size_);
+    }
     if (fd_ >= 0) ::close(fd_);
     fd_ = -1;
     data_ = nullptr;

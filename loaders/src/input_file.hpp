@@ -10,11 +10,13 @@
 // Anything else that opens as a file (a pipe, a FIFO) is read with read(2) into memory, up to
 // the same limit.
 //
-// Assumption: a mapped file does not shrink while it is parsed. If another process truncates it
-// meanwhile, reading the lost pages raises SIGBUS, as with any mapped reader (a handler for a
-// process-wide signal does not belong in a library). A change of size that does not hit the
-// pages still being read is caught afterwards: changed() compares fstat's size with the mapped
-// size, and the readers then report the file as unreadable.
+// A mapped file that another process truncates while it is parsed raises SIGBUS when the lost
+// pages are read, as with any mapped reader. A handler for a process-wide signal does not belong
+// in a library, so the library only keeps a signal-safe table of what it has mapped
+// (mapped_input_at); a program's handler (loaders::install_cleanup_on_signal) uses it to turn
+// that SIGBUS into "FILE: error: the file shrank while it was being read" and exit 1. A change
+// of size that does not hit the pages still being read is caught afterwards: changed() compares
+// fstat's size with the mapped size, and the readers then report the file as unreadable.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -24,6 +26,10 @@
 namespace mmm::loaders::detail {
 
 enum class InputStatus { ok, unreadable, too_large };
+
+/// The path of the mapped input file whose mapping holds `address`, or nullptr. Async-signal-
+/// safe (for a SIGBUS handler): reads a fixed table without locks or allocation.
+const char* mapped_input_at(const void* address) noexcept;
 
 class InputFile {
 public:

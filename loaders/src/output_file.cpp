@@ -17,6 +17,7 @@
 #include <system_error>
 
 #include "file_io.hpp"
+#include "input_file.hpp"
 #include "mmm/loaders/output.hpp"
 
 namespace mmm::loaders {
@@ -93,6 +94,31 @@ extern "C" void remove_temporaries_and_die(int signal_number) {
 }
 
 void remove_temporaries_at_exit() { remove_live_temporaries(); }
+
+void write_stderr(const char* text) noexcept {
+    for (std::size_t left = std::strlen(text); left > 0;) {
+        const ssize_t put = ::write(STDERR_FILENO, text, left);
+        if (put <= 0) return;
+        text += put;
+        left -= static_cast<std::size_t>(put);
+    }
+}
+
+/// SIGBUS from reading a mapped input file (detail::mapped_input_at knows it) means another
+/// program truncated the file while it was read: an input error like any other, exit 1. Any
+/// other SIGBUS is a crash: the temporaries go, and the signal, raised again under the default
+/// action (SA_RESETHAND restored it), ends the process as it would have.
+extern "C" void report_shrunk_input(int signal_number, siginfo_t* info, void*) {
+    remove_live_temporaries();
+    const char* path = detail::mapped_input_at(info->si_addr);
+    if (path == nullptr) {
+        ::raise(signal_number);  // pending until this returns (the signal is blocked in here)
+        return;
+    }
+    write_stderr(path);
+    write_stderr(": error: the file shrank while it was being read (another program truncated it) [file-unreadable]\n");
+    ::_exit(1);
+}
 
 // ---- What the target is ---------------------------------------------------------------------
 
@@ -324,6 +350,11 @@ void install_cleanup_on_signal() {
         struct sigaction old {};
         if (::sigaction(s, nullptr, &old) == 0 && old.sa_handler != SIG_IGN) ::sigaction(s, &action, nullptr);
     }
+    struct sigaction bus {};
+    bus.sa_sigaction = report_shrunk_input;
+    bus.sa_flags = SA_SIGINFO | SA_RESETHAND;
+    sigemptyset(&bus.sa_mask);
+    ::sigaction(SIGBUS, &bus, nullptr);
     ::signal(SIGXFSZ, SIG_IGN);
     static std::once_flag at_exit;
     std::call_once(at_exit, [] { std::atexit(remove_temporaries_at_exit); });

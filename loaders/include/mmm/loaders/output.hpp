@@ -38,6 +38,9 @@ struct OutputOptions {
 /// it would have; at exit() (also one called from inside a codec library) removes them too.
 /// Ignores SIGXFSZ, so a write over the file size limit fails with EFBIG and is reported
 /// instead of killing the process. A signal that was ignored when this is called stays ignored.
+/// Turns the SIGBUS of an input file that another program truncated while the loaders had it
+/// mapped into "FILE: error: the file shrank while it was being read ... [file-unreadable]" on
+/// stderr and exit status 1 (temporaries removed); any other SIGBUS still ends the process.
 void install_cleanup_on_signal();
 
 }  // namespace mmm::loaders
