@@ -1,27 +1,26 @@
-# mmm::loaders — OBJ/MTL reading and writing, image file I/O (the one place OpenImageIO is used).
-find_package(OpenImageIO REQUIRED GLOBAL)
-# Debian 12's OpenImageIOTargets.cmake lists /usr/include/opencv4 even when OpenCV's headers are
-# not installed, and CMake refuses to generate with a missing include path. Drop the missing
-# paths once here; GLOBAL makes this fixed target the one every later find_package sees.
-foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
-  get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
-  if(dirs)
-    set(existing)
-    foreach(dir IN LISTS dirs)
-      if(EXISTS "${dir}")
-        list(APPEND existing "${dir}")
-      endif()
-    endforeach()
-    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${existing}")
-  endif()
-endforeach()
+# mmm::loaders — OBJ/MTL reading and writing, image file I/O. PNG goes through libpng and OpenEXR
+# through OpenEXR, directly; every other image format through OpenImageIO in the mmm_oiio module
+# (oiio_module/), which the loaders open with dlopen only when such a file is met, so no program
+# that links the loaders maps OpenImageIO's few hundred libraries before it needs them.
+find_package(PNG REQUIRED)
+find_package(OpenEXR 3 REQUIRED CONFIG)
 file(GLOB MMM_LOADERS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(mmm_loaders ${MMM_LOADERS_SOURCES})
 add_library(mmm::loaders ALIAS mmm_loaders)
 set_target_properties(mmm_loaders PROPERTIES EXPORT_NAME loaders)
 target_include_directories(mmm_loaders PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mmm_loaders PUBLIC glm::glm Threads::Threads PRIVATE OpenImageIO::OpenImageIO mmm::build_flags)
+target_include_directories(mmm_loaders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/oiio_module)
+target_link_libraries(mmm_loaders PUBLIC glm::glm Threads::Threads
+  PRIVATE PNG::PNG OpenEXR::OpenEXR ${CMAKE_DL_LIBS} mmm::build_flags)
+# Where the module is looked for besides MMM_MODULE_DIR and the executable's own folder: the
+# install's module folder, relative to the executable's (bin/../lib/mmm) and absolute.
+set(MMM_MODULE_INSTALL_SUBDIR ${CMAKE_INSTALL_LIBDIR}/mmm)
+file(RELATIVE_PATH mmm_module_from_bindir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${MMM_MODULE_INSTALL_SUBDIR})
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/oiio_module.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  MMM_MODULE_DIR_FROM_BINDIR="${mmm_module_from_bindir}"
+  MMM_MODULE_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${MMM_MODULE_INSTALL_SUBDIR}")
 install(TARGETS mmm_loaders EXPORT mmmTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # GCC 12 at -O3 reports a false -Wrestrict inside libstdc++ for `std::string + ...` chains
@@ -29,3 +28,4 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(mmm_loaders PRIVATE -Wno-restrict)
 endif()
+add_subdirectory(oiio_module)

@@ -1,24 +1,28 @@
-// Image file I/O through OpenImageIO: the only file in mmm that includes it.
+// Image file I/O: the extension picks the codec. PNG (libpng), OpenEXR (OpenEXR) and Softimage
+// PIC (mmm's own) are decoded here; every other format goes through the mmm_oiio module, which
+// is loaded only when such a file is met (oiio_module.hpp). Every write is encoded in memory and
+// handed to write_file_atomically.
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <fstream>
 
-#include <OpenImageIO/imageio.h>
-
+#include "codecs.hpp"
 #include "file_io.hpp"
 #include "mmm/loaders/image.hpp"
+#include "oiio_module.hpp"
 #include "softimage_pic.hpp"
 
 namespace mmm::loaders {
 
 namespace {
 
-namespace OIIO = OIIO_NAMESPACE;
-
 /// Textures larger than this many pixels are refused instead of allocated (256 Mpixel: 4 GiB
 /// of float RGBA). The header of a corrupt file must not decide how much memory we take.
 constexpr std::uint64_t k_max_pixels = std::uint64_t{1} << 28;
+
+/// The largest file read whole: 2^28 pixels of 16-bit RGBA stored uncompressed, plus room for
+/// the headers, filter bytes and deflate's block framing.
+constexpr std::uint64_t k_max_file_bytes = k_max_pixels * 9 + (std::uint64_t{1} << 24);
 
 ImageResult failure(DiagCode code, const std::filesystem::path& path, std::string message) {
     ImageResult result;
@@ -26,14 +30,27 @@ ImageResult failure(DiagCode code, const std::filesystem::path& path, std::strin
     return result;
 }
 
-/// Reads all channels as `T` and maps them to floats with `scale`: v * (1 / max) is *not* used,
-/// v / max is (one correctly rounded division, so 255 → exactly 1 and 128 → 128/255).
-template <typename T>
-bool read_scaled(OIIO::ImageInput& in, int channels, float max, std::vector<float>& out) {
-    std::vector<T> raw(out.size());
-    if (!in.read_image(0, 0, 0, channels, OIIO::TypeDesc(OIIO::BaseTypeFromC<T>::value), raw.data())) return false;
-    for (std::size_t i = 0; i < raw.size(); ++i) out[i] = static_cast<float>(raw[i]) / max;
-    return true;
+/// The first eight bytes of the file (fewer if it is shorter), to check the magic number before
+/// reading the rest: a file that is not what its name says is refused without reading it.
+std::string file_head(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(8, '\0');
+    in.read(head.data(), 8);
+    head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+    return head;
+}
+
+std::string lowercase_extension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    return ext;
+}
+
+/// "TGA" for "x.tga": how messages name a format.
+std::string format_label(const std::string& ext) {
+    std::string label = ext.empty() ? std::string("extensionless") : ext.substr(1);
+    for (char& c : label) c = static_cast<char>(c >= 'a' && c <= 'z' ? c - 'a' + 'A' : c);
+    return label;
 }
 
 /// grey → (g, g, g, 1), grey+alpha → (g, g, g, a), RGB → (r, g, b, 1), more → the first four.
@@ -51,21 +68,6 @@ void expand_to_rgba(const std::vector<float>& in, int channels, std::size_t pixe
             d[3] = c >= 4 ? s[3] : 1.0f;
         }
     }
-}
-
-/// GL's float → 8-bit conversion: clamp to [0, 1], then round(v * 255). NaN becomes 0.
-std::uint8_t to_unorm8(float v) {
-    const float clamped = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-    return static_cast<std::uint8_t>(std::floor(clamped * 255.0f + 0.5f));
-}
-
-/// The first four bytes of the file (fewer if it is shorter), to pick the decoder.
-std::string file_head(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::string head(4, '\0');
-    in.read(head.data(), 4);
-    head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
-    return head;
 }
 
 /// Softimage PIC through mmm's own decoder (softimage_pic.hpp says why not OpenImageIO's).
@@ -96,10 +98,98 @@ ImageResult read_softimage_pic(const std::filesystem::path& path) {
     return result;
 }
 
-std::string lowercase_extension(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    for (char& c : ext) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-    return ext;
+using Decoder = detail::DecodeResult (*)(std::string_view, std::uint64_t, detail::DecodedImage&);
+
+/// PNG and EXR: the whole file in memory, then the codec.
+ImageResult read_with(Decoder decode, const char* format, const std::filesystem::path& path) {
+    std::string bytes;
+    std::string message;
+    const detail::ReadStatus status = detail::read_whole_file(path, k_max_file_bytes, bytes, message);
+    if (status == detail::ReadStatus::too_large) return failure(DiagCode::too_large, path, message);
+    if (status != detail::ReadStatus::ok) return failure(DiagCode::file_unreadable, path, message);
+    detail::DecodedImage decoded;
+    const detail::DecodeResult r = decode(bytes, k_max_pixels, decoded);
+    if (r.status == detail::DecodeStatus::too_large) return failure(DiagCode::too_large, path, r.message);
+    if (r.status != detail::DecodeStatus::ok) return failure(DiagCode::image_unreadable, path, r.message);
+    ImageResult result;
+    result.image = std::move(decoded.image);
+    result.channels = decoded.channels;
+    result.format = format;
+    return result;
+}
+
+float* grow_floats(void* context, std::size_t floats) {
+    try {
+        auto* rgba = static_cast<std::vector<float>*>(context);
+        rgba->resize(floats);
+        return rgba->data();
+    } catch (const std::bad_alloc&) {
+        return nullptr;
+    }
+}
+
+/// Every other format, through the module, with the reader the extension names.
+ImageResult read_with_module(const std::filesystem::path& path, const std::string& ext) {
+    std::string why;
+    const detail::OiioModule* module = detail::oiio_module(why);
+    if (module == nullptr)
+        return failure(DiagCode::format_unavailable, path,
+                       "reading " + format_label(ext) + " files needs the OpenImageIO module (" + why + ")");
+    ImageResult result;
+    char name[64] = "";
+    char error[1024] = "";
+    const int status = module->read(path.c_str(), ext.empty() ? "" : ext.c_str() + 1, k_max_pixels, grow_floats,
+                                    &result.image.rgba, &result.image.width, &result.image.height, &result.channels,
+                                    name, sizeof name, error, sizeof error);
+    if (status == 2) return failure(DiagCode::too_large, path, error);
+    if (status == 3) return failure(DiagCode::image_unreadable, path, "no reader for " + format_label(ext) + " files: " + error);
+    if (status != 0) return failure(DiagCode::image_unreadable, path, std::string("cannot decode: ") + error);
+    result.format = name;
+    return result;
+}
+
+int append_bytes(void* context, const void* bytes, std::size_t size) {
+    try {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(bytes), size);
+        return 1;
+    } catch (const std::bad_alloc&) {
+        return 0;
+    }
+}
+
+/// Encodes through the module into `bytes`: 8-bit values converted here (GL's rounding, not
+/// OpenImageIO's), floats passed as they are when there is no extra channel to interleave.
+std::string encode_with_module(const std::string& ext, const Image& image, PixelType type,
+                               const WriteImageOptions& options, std::string& bytes) {
+    std::string why;
+    const detail::OiioModule* module = detail::oiio_module(why);
+    if (module == nullptr) return "writing " + format_label(ext) + " files needs the OpenImageIO module (" + why + ")";
+    const bool extra = !options.extra_channel.empty();
+    const std::size_t channels = extra ? 5 : 4;
+    const std::size_t pixels = image.rgba.size() / 4;
+    const auto value = [&](std::size_t p, std::size_t c) { return c < 4 ? image.rgba[p * 4 + c] : options.extra_channel[p]; };
+    std::vector<std::uint8_t> unorm8;
+    std::vector<float> interleaved;
+    const void* data = image.rgba.data();
+    if (type == PixelType::uint8) {
+        unorm8.resize(pixels * channels);
+        for (std::size_t p = 0; p < pixels; ++p)
+            for (std::size_t c = 0; c < channels; ++c) unorm8[p * channels + c] = detail::to_unorm8(value(p, c));
+        data = unorm8.data();
+    } else if (extra) {
+        interleaved.resize(pixels * channels);
+        for (std::size_t p = 0; p < pixels; ++p)
+            for (std::size_t c = 0; c < channels; ++c) interleaved[p * channels + c] = value(p, c);
+        data = interleaved.data();
+    }
+    const int file_type = type == PixelType::uint8 ? 0 : type == PixelType::half ? 1 : 2;
+    char error[1024] = "";
+    const int status = module->write(ext.empty() ? "" : ext.c_str() + 1, image.width, image.height, static_cast<int>(channels),
+                                     data, type == PixelType::uint8, file_type, options.extra_channel_name.c_str(),
+                                     append_bytes, &bytes, error, sizeof error);
+    if (status == 3) return std::string("no image writer for ") + format_label(ext) + " files: " + error;
+    if (status != 0) return std::string("cannot encode ") + format_label(ext) + ": " + error;
+    return {};
 }
 
 }  // namespace
@@ -107,36 +197,19 @@ std::string lowercase_extension(const std::filesystem::path& path) {
 ImageResult read_image(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return failure(DiagCode::file_unreadable, path, "no such image file");
-    if (detail::is_softimage_pic(file_head(path))) return read_softimage_pic(path);
-    // Values as stored: PNG/TGA alpha is unassociated and must not be premultiplied on read.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(path.string(), &config);
-    if (!in) return failure(DiagCode::image_unreadable, path, "cannot decode: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    const std::uint64_t pixels = std::uint64_t(std::max(spec.width, 0)) * std::uint64_t(std::max(spec.height, 0));
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
-        return failure(DiagCode::image_unreadable, path, "not a 2D image");
-    if (pixels > k_max_pixels) return failure(DiagCode::too_large, path, "image too large: " + std::to_string(pixels) + " pixels");
-    const int channels = spec.nchannels;
-    std::vector<float> values(static_cast<std::size_t>(pixels) * static_cast<std::size_t>(channels));
-    bool ok = false;
-    if (spec.format == OIIO::TypeDesc::UINT8 && spec.channelformats.empty()) {
-        ok = read_scaled<std::uint8_t>(*in, channels, 255.0f, values);
-    } else if (spec.format == OIIO::TypeDesc::UINT16 && spec.channelformats.empty()) {
-        ok = read_scaled<std::uint16_t>(*in, channels, 65535.0f, values);
-    } else {  // float, half, and anything else OpenImageIO converts to float itself
-        ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, values.data());
+    const std::string head = file_head(path);
+    if (detail::is_softimage_pic(head)) return read_softimage_pic(path);
+    const std::string ext = lowercase_extension(path);
+    if (ext == ".png") {
+        if (!detail::is_png(head)) return failure(DiagCode::wrong_format, path, "not a PNG file");
+        return read_with(detail::decode_png, "png", path);
     }
-    if (!ok) return failure(DiagCode::image_unreadable, path, "cannot decode pixels: " + in->geterror());
-    in->close();
-    ImageResult result;
-    result.image.width = spec.width;
-    result.image.height = spec.height;
-    result.channels = channels;
-    result.format = in->format_name();
-    expand_to_rgba(values, channels, static_cast<std::size_t>(pixels), result.image.rgba);
-    return result;
+    if (ext == ".exr") {
+        if (!detail::is_exr(head)) return failure(DiagCode::wrong_format, path, "not an OpenEXR file");
+        return read_with(detail::decode_exr, "openexr", path);
+    }
+    if (ext == ".pic") return failure(DiagCode::wrong_format, path, "not a Softimage PIC file");
+    return read_with_module(path, ext);
 }
 
 std::string write_image(const std::filesystem::path& path, const Image& image, const WriteImageOptions& options) {
@@ -145,56 +218,22 @@ std::string write_image(const std::filesystem::path& path, const Image& image, c
         return "image size does not match its pixel array";
     const bool extra = !options.extra_channel.empty();
     if (extra && options.extra_channel.size() != pixels) return "extra channel size does not match the image";
-    const bool exr = lowercase_extension(path) == ".exr";
-    PixelType type = options.pixel_type;
-    if (exr && type == PixelType::uint8) type = PixelType::half;
-
-    const int channels = extra ? 5 : 4;
-    const OIIO::TypeDesc file_type = type == PixelType::uint8 ? OIIO::TypeDesc::UINT8
-                                     : type == PixelType::half ? OIIO::TypeDesc::HALF
-                                                               : OIIO::TypeDesc::FLOAT;
-    OIIO::ImageSpec spec(image.width, image.height, channels, file_type);
-    spec.channelnames = {"R", "G", "B", "A"};
-    spec.alpha_channel = 3;
-    if (extra) {
-        spec.channelnames.push_back(options.extra_channel_name);
-        if (options.extra_channel_name == "Z") spec.z_channel = 4;
-        // Depth in half precision would lose most of its bits: EXR keeps the extra channel float.
-        if (exr) spec.channelformats = {file_type, file_type, file_type, file_type, OIIO::TypeDesc::FLOAT};
-    }
-    // Our RGBA is straight (unassociated) alpha, as GL stores it: without this the PNG writer
-    // would divide colour by alpha.
-    spec.attribute("oiio:UnassociatedAlpha", 1);
-    if (exr) spec.attribute("compression", "zip");  // explicit: the default differs between versions
-
-    // Interleave RGBA and the extra channel.
-    std::vector<float> interleaved(pixels * static_cast<std::size_t>(channels));
-    for (std::size_t p = 0; p < pixels; ++p) {
-        for (std::size_t c = 0; c < 4; ++c) interleaved[p * channels + c] = image.rgba[p * 4 + c];
-        if (extra) interleaved[p * channels + 4] = options.extra_channel[p];
-    }
-
-    auto out = OIIO::ImageOutput::create(path.string());
-    if (!out) return "no image writer for " + path.string() + ": " + OIIO::geterror();
-    const std::filesystem::path tmp = detail::temporary_sibling(path);
-    if (!out->open(tmp.string(), spec)) return "cannot create " + tmp.string() + ": " + out->geterror();
-    bool ok = false;
-    if (file_type == OIIO::TypeDesc::UINT8) {
-        // Our own conversion (GL's), not OpenImageIO's, so the rounding is the documented one.
-        std::vector<std::uint8_t> bytes(interleaved.size());
-        std::transform(interleaved.begin(), interleaved.end(), bytes.begin(), to_unorm8);
-        ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+    if (options.png_compression < -1 || options.png_compression > 9) return "PNG compression level must be 0..9 (or -1)";
+    const std::string ext = lowercase_extension(path);
+    std::string bytes;
+    std::string error;
+    if (ext == ".png") {
+        // PNG keeps 8-bit RGBA whatever the pixel type, and no extra channel (as OpenImageIO did).
+        error = detail::encode_png(image, options.png_compression, bytes);
+    } else if (ext == ".exr") {
+        // uint8 means "the format's default", which for EXR is half.
+        error = detail::encode_exr(image, options.pixel_type != PixelType::float32,
+                                   extra ? options.extra_channel.data() : nullptr, options.extra_channel_name, bytes);
     } else {
-        ok = out->write_image(OIIO::TypeDesc::FLOAT, interleaved.data());
+        error = encode_with_module(ext, image, options.pixel_type, options, bytes);
     }
-    const std::string why = ok ? std::string() : out->geterror();
-    ok = out->close() && ok;
-    if (!ok) {
-        std::error_code ec;
-        std::filesystem::remove(tmp, ec);
-        return "cannot write " + path.string() + ": " + why;
-    }
-    return detail::commit_temporary(tmp, path);
+    if (!error.empty()) return "cannot write " + path.string() + ": " + error;
+    return write_file_atomically(path, bytes, options.output);
 }
 
 }  // namespace mmm::loaders

@@ -1,6 +1,8 @@
 #pragma once
-// Image file I/O, the one place that talks to OpenImageIO/OpenEXR (Softimage PIC excepted: mmm
-// decodes it itself, see src/softimage_pic.hpp).
+// Image file I/O. PNG (libpng), OpenEXR (OpenEXR) and Softimage PIC (mmm's own decoder, see
+// src/softimage_pic.hpp) are built in; every other format goes through OpenImageIO in the
+// optional mmm_oiio module, loaded only when such a file is read or written (loaders/README.md,
+// "Images").
 //
 // Conventions (OpenGL 1.x semantics): 8-bit values become v / 255 exactly as stored (16-bit:
 // v / 65535), with no colour-space conversion and alpha never premultiplied; float formats (EXR)
@@ -28,14 +30,16 @@ struct ImageResult {
     Image image;
     std::vector<Diagnostic> diagnostics;
     int channels = 0;    ///< channels the file stores (1 grey, 2 grey+alpha, 3 RGB, 4 RGBA), before expansion
-    std::string format;  ///< the decoder's name, OpenImageIO's ("png", "targa", "bmp", "jpeg", "openexr", ...) or "softimage"
+    std::string format;  ///< the decoder's name: "png", "openexr", "softimage", or OpenImageIO's ("targa", "bmp", "jpeg", ...)
     bool ok() const { return !has_errors(diagnostics); }
 };
 
-/// Reads any format OpenImageIO reads (PNG, JPEG, TGA, BMP, EXR, TIFF, ...) and Softimage PIC,
-/// which mmm decodes itself (OpenImageIO 2.4's PIC reader loses or crashes on some valid files).
-/// A file is taken as PIC by its magic number, whatever its extension. The formats and encodings
-/// proven value for value are listed in loaders/README.md ("Images").
+/// Reads PNG, OpenEXR and Softimage PIC itself, and any other format OpenImageIO reads (JPEG, TGA,
+/// BMP, TIFF, HDR, GIF, ...) through the mmm_oiio module. A file is taken as PIC by its magic
+/// number, whatever its extension; otherwise the extension alone picks the reader, and no other
+/// reader is tried: a .png or .exr whose bytes are not that format is `wrong_format`, a format
+/// whose module is not installed `format_unavailable`. The formats and encodings proven value for
+/// value are listed in loaders/README.md ("Images").
 [[nodiscard]] ImageResult read_image(const std::filesystem::path& path);
 
 enum class PixelType { uint8, half, float32 };
@@ -47,13 +51,18 @@ struct WriteImageOptions {
     /// empty = none.
     std::vector<float> extra_channel;
     std::string extra_channel_name = "Z";
+    /// PNG only: zlib's level 0 (store) .. 9 (smallest), or -1 for the default, a fast level
+    /// (loaders/README.md, "PNG output"). The decoded pixels are the same at every level.
+    int png_compression = -1;
     /// How the file reaches its target (see output.hpp).
     OutputOptions output;
 };
 
-/// Writes RGBA float pixels (top row first). The extension picks the format. For 8-bit formats
-/// each value is clamped to 0..1 and rounded as round(v * 255) (GL's conversion, §2.14.9).
-/// Written to a temporary file beside `path`, then renamed: a failed write leaves nothing.
+/// Writes RGBA float pixels (top row first). The extension picks the format: PNG is 8-bit RGBA
+/// (the extra channel is not kept), EXR is ZIP-compressed half or float with the extra channel in
+/// float, others go through the mmm_oiio module. For 8-bit formats each value is clamped to 0..1
+/// and rounded as round(v * 255) (GL's conversion, §2.14.9). The file is encoded in memory and
+/// written by write_file_atomically(path, bytes, options.output): a failed write leaves nothing.
 /// Returns an empty string on success, else the error message.
 [[nodiscard]] std::string write_image(const std::filesystem::path& path, const Image& image,
                                       const WriteImageOptions& options = {});

@@ -1,0 +1,223 @@
+// OpenEXR through the OpenEXR library, from and to memory (codecs.hpp gives the contract).
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfCompression.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfThreading.h>
+
+#include <Iex.h>
+
+#include <climits>
+#include <cstring>
+#include <mutex>
+#include <vector>
+
+#include "codecs.hpp"
+
+namespace mmm::loaders::detail {
+
+namespace {
+
+/// Reads a file held in memory; reading past its end throws, as OpenEXR expects of a stream.
+class MemoryInput : public Imf::IStream {
+public:
+    explicit MemoryInput(std::string_view bytes) : Imf::IStream("memory"), bytes_(bytes) {}
+    bool read(char c[], int n) override {
+        if (n < 0 || static_cast<std::size_t>(n) > bytes_.size() - position_) throw Iex::InputExc("the file is truncated");
+        std::memcpy(c, bytes_.data() + position_, static_cast<std::size_t>(n));
+        position_ += static_cast<std::size_t>(n);
+        return position_ < bytes_.size();
+    }
+    std::uint64_t tellg() override { return position_; }
+    void seekg(std::uint64_t position) override { position_ = position < bytes_.size() ? position : bytes_.size(); }
+
+private:
+    std::string_view bytes_;
+    std::size_t position_ = 0;
+};
+
+/// Collects a file in memory; OpenEXR seeks back to fill in the chunk offsets at the end.
+class MemoryOutput : public Imf::OStream {
+public:
+    explicit MemoryOutput(std::string& bytes) : Imf::OStream("memory"), bytes_(bytes) {}
+    void write(const char c[], int n) override {
+        const auto size = static_cast<std::size_t>(n);
+        if (position_ + size > bytes_.size()) bytes_.resize(position_ + size);
+        std::memcpy(bytes_.data() + position_, c, size);
+        position_ += size;
+    }
+    std::uint64_t tellp() override { return position_; }
+    void seekp(std::uint64_t position) override { position_ = static_cast<std::size_t>(position); }
+
+private:
+    std::string& bytes_;
+    std::size_t position_ = 0;
+};
+
+/// OpenEXR's own worker threads stay off: the renderer owns the machine's threads, and a decode
+/// on the calling thread is deterministic in its memory use.
+void configure_openexr() {
+    static std::once_flag once;
+    std::call_once(once, [] { Imf::setGlobalThreadCount(0); });
+}
+
+/// The data window's size, or false when it is empty or does not fit an int.
+bool window_size(const Imath::Box2i& window, std::int64_t& width, std::int64_t& height) {
+    width = std::int64_t(window.max.x) - window.min.x + 1;
+    height = std::int64_t(window.max.y) - window.min.y + 1;
+    return width > 0 && height > 0 && width <= INT_MAX && height <= INT_MAX;
+}
+
+/// Checks the first header (read alone, before OpenEXR allocates its chunk tables from it).
+DecodeResult check_header(std::string_view bytes, std::uint64_t max_pixels) {
+    MemoryInput stream(bytes);
+    char magic_and_version[8];
+    stream.read(magic_and_version, 8);
+    int version = 0;
+    std::memcpy(&version, magic_and_version + 4, 4);  // little-endian, as x86 and ARM Linux are
+    Imf::Header header;
+    header.readFrom(stream, version);
+    std::int64_t width = 0, height = 0;
+    if (!window_size(header.dataWindow(), width, height))
+        return {DecodeStatus::corrupt, "cannot decode OpenEXR: the data window is empty or overflows"};
+    const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
+    if (pixels > max_pixels)
+        return {DecodeStatus::too_large, "image too large: " + std::to_string(width) + " x " + std::to_string(height) + " pixels"};
+    std::uint64_t sample_bytes = 0;
+    for (auto c = header.channels().begin(); c != header.channels().end(); ++c) {
+        if (c.channel().xSampling != 1 || c.channel().ySampling != 1)
+            return {DecodeStatus::corrupt, "cannot decode OpenEXR: subsampled channels are not supported"};
+        sample_bytes += c.channel().type == Imf::HALF ? 2 : 4;
+    }
+    if (sample_bytes == 0) return {DecodeStatus::corrupt, "cannot decode OpenEXR: no channels"};
+    // The lossless codecs (and B44) cannot expand past deflate's ratio; DWA's DCT of a flat image
+    // can, and is bounded by the pixel limit alone.
+    const Imf::Compression compression = header.compression();
+    const bool bounded = compression != Imf::DWAA_COMPRESSION && compression != Imf::DWAB_COMPRESSION;
+    if (bounded && pixels * sample_bytes > k_max_deflate_ratio * bytes.size())
+        return {DecodeStatus::corrupt, "cannot decode OpenEXR: the header's " + std::to_string(width) + " x " +
+                                           std::to_string(height) + " pixels cannot come from a file of " +
+                                           std::to_string(bytes.size()) + " bytes (truncated or corrupt)"};
+    return {};
+}
+
+/// Which file channel fills each RGBA slot (empty: none), following image.hpp's expansion.
+struct ChannelMap {
+    std::string slot[4];
+    bool grey = false;  ///< slot 0 is copied to 1 and 2 after reading
+    int channels = 0;   ///< as stored
+};
+
+ChannelMap map_channels(const Imf::ChannelList& list) {
+    ChannelMap map;
+    std::vector<std::string> names;
+    for (auto c = list.begin(); c != list.end(); ++c) names.emplace_back(c.name());
+    map.channels = static_cast<int>(names.size());
+    const auto has = [&](const char* name) { return list.findChannel(name) != nullptr; };
+    if (has("R") && has("G") && has("B")) {
+        map.slot[0] = "R", map.slot[1] = "G", map.slot[2] = "B";
+        if (has("A")) map.slot[3] = "A";
+    } else if (has("Y")) {
+        map.slot[0] = "Y", map.grey = true;
+        if (has("A")) map.slot[3] = "A";
+    } else if (names.size() <= 2) {  // channels in the file's (alphabetical) order
+        map.slot[0] = names[0], map.grey = true;
+        if (names.size() == 2) map.slot[3] = names[1];
+    } else {
+        for (std::size_t i = 0; i < 4 && i < names.size(); ++i) map.slot[i] = names[i];
+    }
+    return map;
+}
+
+}  // namespace
+
+bool is_exr(std::string_view bytes) {
+    return bytes.size() >= 4 && std::memcmp(bytes.data(), "\x76\x2f\x31\x01", 4) == 0;
+}
+
+DecodeResult decode_exr(std::string_view bytes, std::uint64_t max_pixels, DecodedImage& out) {
+    out = {};
+    if (!is_exr(bytes)) return {DecodeStatus::corrupt, "not an OpenEXR file"};
+    configure_openexr();
+    try {
+        if (DecodeResult checked = check_header(bytes, max_pixels); checked.status != DecodeStatus::ok) return checked;
+        MemoryInput stream(bytes);
+        Imf::InputFile file(stream, 0);
+        const Imath::Box2i window = file.header().dataWindow();
+        std::int64_t width = 0, height = 0;
+        if (!window_size(window, width, height)) return {DecodeStatus::corrupt, "cannot decode OpenEXR: bad data window"};
+        const ChannelMap map = map_channels(file.header().channels());
+        std::vector<float>& rgba = out.image.rgba;
+        const std::size_t row_floats = static_cast<std::size_t>(width) * 4;
+        // Reserved, then filled a band of rows at a time: a truncated file fails having touched
+        // only the rows it held. The frame buffer points into the reserved room, which resize()
+        // within the capacity never moves.
+        rgba.reserve(row_floats * static_cast<std::size_t>(height));
+        Imf::FrameBuffer frame;
+        for (int slot = 0; slot < 4; ++slot) {
+            if (map.slot[slot].empty()) continue;
+            frame.insert(map.slot[slot], Imf::Slice::Make(Imf::FLOAT, rgba.data() + slot, window, 4 * sizeof(float),
+                                                          row_floats * sizeof(float)));
+        }
+        file.setFrameBuffer(frame);
+        constexpr int band = 64;
+        for (std::int64_t y = window.min.y; y <= window.max.y; y += band) {
+            const std::int64_t last = std::min<std::int64_t>(y + band - 1, window.max.y);
+            const std::size_t filled = rgba.size();
+            rgba.resize(static_cast<std::size_t>(last - window.min.y + 1) * row_floats);
+            for (std::size_t i = filled; i < rgba.size(); i += 4) rgba[i + 3] = 1.0f;  // alpha when absent
+            file.readPixels(static_cast<int>(y), static_cast<int>(last));
+            if (map.grey)
+                for (std::size_t i = filled; i < rgba.size(); i += 4) rgba[i + 1] = rgba[i + 2] = rgba[i];
+        }
+        out.image.width = static_cast<int>(width);
+        out.image.height = static_cast<int>(height);
+        out.channels = map.channels;
+        return {};
+    } catch (const std::exception& e) {
+        out = {};
+        return {DecodeStatus::corrupt, std::string("cannot decode OpenEXR: ") + e.what()};
+    }
+}
+
+std::string encode_exr(const Image& image, bool half, const float* extra, const std::string& extra_name,
+                       std::string& bytes) {
+    bytes.clear();
+    configure_openexr();
+    try {
+        Imf::Header header(image.width, image.height);
+        header.compression() = Imf::ZIP_COMPRESSION;
+        const Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
+        Imf::FrameBuffer frame;
+        const std::size_t x_stride = 4 * sizeof(float);
+        const std::size_t y_stride = x_stride * static_cast<std::size_t>(image.width);
+        // OpenEXR only reads through the frame buffer of an OutputFile; Slice wants char*.
+        char* base = const_cast<char*>(reinterpret_cast<const char*>(image.rgba.data()));
+        const char* names[4] = {"R", "G", "B", "A"};
+        for (int c = 0; c < 4; ++c) {
+            header.channels().insert(names[c], Imf::Channel(type));
+            frame.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), x_stride, y_stride));
+        }
+        if (extra != nullptr) {
+            // Depth in half precision would lose most of its bits: the extra channel stays float.
+            header.channels().insert(extra_name, Imf::Channel(Imf::FLOAT));
+            frame.insert(extra_name, Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(extra)),
+                                                sizeof(float), sizeof(float) * static_cast<std::size_t>(image.width)));
+        }
+        MemoryOutput stream(bytes);
+        {
+            Imf::OutputFile file(stream, header, 0);
+            file.setFrameBuffer(frame);
+            file.writePixels(image.height);
+        }  // the destructor writes the chunk offsets
+        return {};
+    } catch (const std::exception& e) {
+        bytes.clear();
+        return std::string("cannot encode OpenEXR: ") + e.what();
+    }
+}
+
+}  // namespace mmm::loaders::detail
