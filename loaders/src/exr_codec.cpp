@@ -9,7 +9,9 @@
 #include <OpenEXR/ImfThreading.h>
 
 #include <Iex.h>
+#include <half.h>
 
+#include <algorithm>
 #include <climits>
 #include <cstring>
 #include <mutex>
@@ -190,28 +192,40 @@ std::string encode_exr(const Image& image, bool half, const float* extra, const 
     try {
         Imf::Header header(image.width, image.height);
         header.compression() = Imf::ZIP_COMPRESSION;
-        const Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
-        Imf::FrameBuffer frame;
-        const std::size_t x_stride = 4 * sizeof(float);
-        const std::size_t y_stride = x_stride * static_cast<std::size_t>(image.width);
-        // OpenEXR only reads through the frame buffer of an OutputFile; Slice wants char*.
-        char* base = const_cast<char*>(reinterpret_cast<const char*>(image.rgba.data()));
         const char* names[4] = {"R", "G", "B", "A"};
-        for (int c = 0; c < 4; ++c) {
-            header.channels().insert(names[c], Imf::Channel(type));
-            frame.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), x_stride, y_stride));
-        }
-        if (extra != nullptr) {
-            // Depth in half precision would lose most of its bits: the extra channel stays float.
-            header.channels().insert(extra_name, Imf::Channel(Imf::FLOAT));
-            frame.insert(extra_name, Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(extra)),
-                                                sizeof(float), sizeof(float) * static_cast<std::size_t>(image.width)));
-        }
+        for (const char* name : names) header.channels().insert(name, Imf::Channel(half ? Imf::HALF : Imf::FLOAT));
+        // Depth in half precision would lose most of its bits: the extra channel stays float.
+        if (extra != nullptr) header.channels().insert(extra_name, Imf::Channel(Imf::FLOAT));
+        const auto width = static_cast<std::size_t>(image.width);
+        // OpenEXR converts types when reading but not when writing: half channels are written
+        // from a band of rows converted here (one ZIP block of 16 rows), never the whole image.
+        constexpr int band = 16;
+        std::vector<Imath::half> halves(half ? width * 4 * band : 0);
         MemoryOutput stream(bytes);
         {
             Imf::OutputFile file(stream, header, 0);
-            file.setFrameBuffer(frame);
-            file.writePixels(image.height);
+            for (int y = 0; y < image.height; y += band) {
+                const int rows = std::min(band, image.height - y);
+                const float* src = image.rgba.data() + static_cast<std::size_t>(y) * width * 4;
+                const Imath::V2i origin(0, y);
+                Imf::FrameBuffer frame;
+                for (int c = 0; c < 4; ++c) {
+                    if (half) {
+                        frame.insert(names[c], Imf::Slice::Make(Imf::HALF, halves.data() + c, origin, image.width, rows,
+                                                                4 * sizeof(Imath::half), 4 * sizeof(Imath::half) * width));
+                    } else {
+                        frame.insert(names[c], Imf::Slice::Make(Imf::FLOAT, src + c, origin, image.width, rows,
+                                                                4 * sizeof(float), 4 * sizeof(float) * width));
+                    }
+                }
+                if (half)
+                    for (std::size_t i = 0; i < width * 4 * static_cast<std::size_t>(rows); ++i) halves[i] = Imath::half(src[i]);
+                if (extra != nullptr)
+                    frame.insert(extra_name, Imf::Slice::Make(Imf::FLOAT, extra + static_cast<std::size_t>(y) * width, origin,
+                                                              image.width, rows, sizeof(float), sizeof(float) * width));
+                file.setFrameBuffer(frame);
+                file.writePixels(rows);
+            }
         }  // the destructor writes the chunk offsets
         return {};
     } catch (const std::exception& e) {

@@ -110,7 +110,8 @@ TEST_F(ImageIo, MissingAndUndecodableFilesAreDiagnostics) {
     std::ofstream(dir_ / "bad.png") << "this is not a png";
     const ImageResult bad = read_image(dir_ / "bad.png");
     ASSERT_EQ(bad.diagnostics.size(), 1u);
-    EXPECT_EQ(bad.diagnostics[0].code, DiagCode::image_unreadable);
+    EXPECT_EQ(bad.diagnostics[0].code, DiagCode::wrong_format);
+    EXPECT_EQ(format_diagnostic(bad.diagnostics[0]), (dir_ / "bad.png").string() + ": error: not a PNG file [wrong-format]");
 }
 
 TEST_F(ImageIo, FailedWritesLeaveNothing) {

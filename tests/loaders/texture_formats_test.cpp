@@ -291,10 +291,10 @@ TEST_F(CorruptPic, EveryTruncationIsOneDiagnosticNamingTheFile) {
 }
 
 TEST_F(CorruptPic, AFileTooShortForTheMagicIsNotTakenForPic) {
-    // Three bytes of the magic are just an unknown file: OpenImageIO's "cannot decode".
+    // Three bytes of the magic are a file that is not PIC, not a truncated PIC.
     const Diagnostic d = read_bad(good_.substr(0, 3));
-    EXPECT_EQ(d.code, DiagCode::image_unreadable);
-    EXPECT_EQ(d.message.find("Softimage"), std::string::npos) << d.message;
+    EXPECT_EQ(d.code, DiagCode::wrong_format);
+    EXPECT_EQ(d.message, "not a Softimage PIC file");
 }
 
 TEST_F(CorruptPic, ARunPastTheScanlineIsRefusedNotWritten) {
