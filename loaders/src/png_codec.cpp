@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <new>
 #include <vector>
 
 #include "codecs.hpp"
@@ -153,9 +154,15 @@ DecodeResult decode_png(std::string_view bytes, std::uint64_t max_pixels, Decode
         return {DecodeStatus::corrupt, "cannot decode PNG: the header's " + std::to_string(h.width) + " x " +
                                            std::to_string(h.height) + " pixels cannot come from a file of " +
                                            std::to_string(bytes.size()) + " bytes (truncated or corrupt)"};
-    std::vector<png_byte> row(h.passes == 1 ? h.rowbytes : 0);
-    std::vector<png_byte> rows(h.passes == 1 ? 0 : h.rowbytes * h.height);
-    out.image.rgba.reserve(static_cast<std::size_t>(pixels) * 4);  // reserved, touched as rows arrive
+    std::vector<png_byte> row;
+    std::vector<png_byte> rows;
+    try {
+        row.resize(h.passes == 1 ? h.rowbytes : 0);
+        rows.resize(h.passes == 1 ? 0 : h.rowbytes * h.height);
+        out.image.rgba.reserve(static_cast<std::size_t>(pixels) * 4);  // reserved, touched as rows arrive
+    } catch (const std::bad_alloc&) {
+        return {DecodeStatus::too_large, "cannot allocate " + std::to_string(pixels) + " pixels"};
+    }
     if (!read_pixels(r, h, row.data(), rows.data(), out.image.rgba)) {
         out = {};
         return {DecodeStatus::corrupt, std::string("cannot decode PNG: ") + context.message};
@@ -182,9 +189,9 @@ bool write_rows(PngWriter& w, PngContext& context, const Image& image, int level
     png_set_IHDR(w.png, w.info, png_uint_32(image.width), png_uint_32(image.height), 8, PNG_COLOR_TYPE_RGB_ALPHA,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_set_compression_level(w.png, level);
-    // One cheap filter for every row (see loaders/README.md, "PNG output"): libpng's default
-    // tries all five per row, which costs more than it saves on renders.
-    png_set_filter(w.png, PNG_FILTER_TYPE_BASE, level == 0 ? PNG_FILTER_NONE : PNG_FILTER_UP);
+    // Fast levels use one cheap filter (SUB) for every row; libpng's default tries all five per
+    // row, which only pays at the slow, small levels (loaders/README.md, "PNG output").
+    png_set_filter(w.png, PNG_FILTER_TYPE_BASE, level == 0 ? PNG_FILTER_NONE : level < 7 ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
     png_write_info(w.png, w.info);
     const std::size_t values = std::size_t(image.width) * 4;
     for (int y = 0; y < image.height; ++y) {

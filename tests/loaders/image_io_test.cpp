@@ -1,12 +1,32 @@
 // write_image / read_image round trips, GL's 8-bit conversion, EXR with a Z channel, and the
-// atomic write (no temporary left behind, nothing written on failure).
+// atomic write (no temporary left behind, nothing written on failure). The PNG and EXR codecs:
+// every PNG colour type and bit depth libpng's transforms expand (built here byte by byte),
+// compression levels, and files that lie: wrong magic, truncation, headers claiming more pixels
+// than the file could hold.
+#include <sys/resource.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <climits>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
+#include "codecs.hpp"
 #include "mmm/loaders/image.hpp"
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MMM_HAS_ASAN 1
+#endif
+#endif
+#ifndef MMM_HAS_ASAN
+#define MMM_HAS_ASAN 0
+#endif
 
 namespace mmm::loaders {
 namespace {
@@ -132,6 +152,246 @@ TEST_F(ImageIo, WriteFileAtomicallyReplacesTheWholeFile) {
     EXPECT_EQ(text, "second");
     EXPECT_EQ(file_count(), 1u);
     EXPECT_NE(write_file_atomically(dir_ / "missing_dir" / "f.txt", "x"), "");
+}
+
+// ---- PNG built by hand -------------------------------------------------------------------
+
+std::string be32(std::uint32_t v) {
+    return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+}
+
+std::string chunk(const std::string& type, const std::string& data) {
+    const std::string body = type + data;
+    const auto crc = static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size())));
+    return be32(static_cast<std::uint32_t>(data.size())) + body + be32(crc);
+}
+
+std::string deflate(const std::string& raw) {
+    uLongf size = compressBound(static_cast<uLong>(raw.size()));
+    std::string out(size, '\0');
+    compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()), 9);
+    out.resize(size);
+    return out;
+}
+
+/// A PNG of `scanlines` (filter byte 0 + packed samples per row, already in Adam7 pass order for
+/// an interlaced file) with the chunks in `extra` between IHDR and IDAT.
+std::string make_png(std::uint32_t w, std::uint32_t h, int depth, int colour, int interlace, const std::string& scanlines,
+                     const std::string& extra = "") {
+    const std::string ihdr = be32(w) + be32(h) + char(depth) + char(colour) + '\0' + '\0' + char(interlace);
+    return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + extra + chunk("IDAT", deflate(scanlines)) + chunk("IEND", "");
+}
+
+std::vector<float> rgba_over_255(std::initializer_list<int> values) {
+    std::vector<float> out;
+    for (int v : values) out.push_back(float(v) / 255.0f);
+    return out;
+}
+
+TEST_F(ImageIo, PngPaletteAndTrnsExpandToTheirColours) {
+    // 2 x 2 with a 2-bit palette of four entries.
+    const std::string plte = chunk("PLTE", std::string("\x0a\x14\x1e\x28\x32\x3c\x46\x50\x5a\x64\x6e\x78", 12));
+    // 2 bits per index: row 0 holds 0, 1 (0b00'01'0000), row 1 holds 2, 3 (0b10'11'0000).
+    std::ofstream(dir_ / "p.png", std::ios::binary) << make_png(2, 2, 2, 3, 0, std::string("\x00\x10\x00\xb0", 4), plte);
+    const ImageResult p = read_image(dir_ / "p.png");
+    ASSERT_TRUE(p.ok()) << p.diagnostics[0].message;
+    EXPECT_EQ(p.channels, 3);
+    EXPECT_EQ(p.image.rgba, rgba_over_255({10, 20, 30, 255, 40, 50, 60, 255, 70, 80, 90, 255, 100, 110, 120, 255}));
+    // tRNS gives the first two entries alpha 0 and 128; the others stay opaque.
+    const std::string trns = plte + chunk("tRNS", std::string("\x00\x80", 2));
+    std::ofstream(dir_ / "t.png", std::ios::binary) << make_png(2, 2, 2, 3, 0, std::string("\x00\x10\x00\xb0", 4), trns);
+    const ImageResult t = read_image(dir_ / "t.png");
+    ASSERT_TRUE(t.ok());
+    EXPECT_EQ(t.channels, 4);
+    EXPECT_EQ(t.image.rgba, rgba_over_255({10, 20, 30, 0, 40, 50, 60, 128, 70, 80, 90, 255, 100, 110, 120, 255}));
+}
+
+TEST_F(ImageIo, PngLowBitGreyTrnsAnd16BitGrey) {
+    // 1-bit grey scales 1 to 255; grey tRNS (value 0) makes those pixels transparent.
+    std::ofstream(dir_ / "g1.png", std::ios::binary)
+        << make_png(3, 1, 1, 0, 0, std::string("\x00\xa0", 2), chunk("tRNS", std::string("\x00\x00", 2)));
+    const ImageResult g1 = read_image(dir_ / "g1.png");
+    ASSERT_TRUE(g1.ok());
+    EXPECT_EQ(g1.channels, 2);
+    EXPECT_EQ(g1.image.rgba, rgba_over_255({255, 255, 255, 255, 0, 0, 0, 0, 255, 255, 255, 255}));
+    // 16-bit grey: v / 65535 with the low byte kept.
+    std::ofstream(dir_ / "g16.png", std::ios::binary) << make_png(2, 1, 16, 0, 0, std::string("\x00\x12\x34\xff\xff", 5));
+    const ImageResult g16 = read_image(dir_ / "g16.png");
+    ASSERT_TRUE(g16.ok());
+    EXPECT_EQ(g16.channels, 1);
+    const float v = float(0x1234) / 65535.0f;
+    EXPECT_EQ(g16.image.rgba, (std::vector<float>{v, v, v, 1, 1, 1, 1, 1}));
+}
+
+TEST_F(ImageIo, InterlacedPngGivesTheSamePixelsAsItsPlainTwin) {
+    // 3 x 3 8-bit grey, pixel (x, y) = 10 * (3y + x) + 5. Adam7 on 3 x 3: pass 1 has (0,0), pass
+    // 4 (2,0), pass 5 (0,2), (2,2), pass 6 (1,0), (1,2), pass 7 the whole of row 1.
+    const auto px = [](int x, int y) { return char(10 * (3 * y + x) + 5); };
+    std::string plain;
+    for (int y = 0; y < 3; ++y) plain += std::string(1, '\0') + px(0, y) + px(1, y) + px(2, y);
+    std::string adam7;
+    adam7 += std::string(1, '\0') + px(0, 0);                               // pass 1
+    adam7 += std::string(1, '\0') + px(2, 0);                               // pass 4
+    adam7 += std::string(1, '\0') + px(0, 2) + px(2, 2);                    // pass 5
+    adam7 += std::string(1, '\0') + px(1, 0) + std::string(1, '\0') + px(1, 2);  // pass 6
+    adam7 += std::string(1, '\0') + px(0, 1) + px(1, 1) + px(2, 1);         // pass 7
+    std::ofstream(dir_ / "plain.png", std::ios::binary) << make_png(3, 3, 8, 0, 0, plain);
+    std::ofstream(dir_ / "adam7.png", std::ios::binary) << make_png(3, 3, 8, 0, 1, adam7);
+    const ImageResult a = read_image(dir_ / "plain.png");
+    const ImageResult b = read_image(dir_ / "adam7.png");
+    ASSERT_TRUE(a.ok());
+    ASSERT_TRUE(b.ok()) << b.diagnostics[0].message;
+    EXPECT_EQ(a.image.rgba, b.image.rgba);
+    EXPECT_EQ(b.image.rgba[4 * 4], 45.0f / 255.0f);  // the centre
+}
+
+TEST_F(ImageIo, PngCompressionLevelsKeepThePixels) {
+    const Image image = gradient(61, 37);
+    std::vector<std::uintmax_t> sizes;
+    for (int level : {0, 1, 2, 6, 9, -1}) {
+        WriteImageOptions options;
+        options.png_compression = level;
+        const fs::path path = dir_ / ("l" + std::to_string(level) + ".png");
+        ASSERT_EQ(write_image(path, image, options), "") << level;
+        const ImageResult back = read_image(path);
+        ASSERT_TRUE(back.ok());
+        for (std::size_t i = 0; i < image.rgba.size(); ++i)
+            ASSERT_EQ(back.image.rgba[i], std::floor(image.rgba[i] * 255.0f + 0.5f) / 255.0f) << level << " " << i;
+        sizes.push_back(fs::file_size(path));
+    }
+    EXPECT_GT(sizes[0], 61u * 37u * 4u);  // stored
+    EXPECT_LT(sizes[4], sizes[2]);        // 9 is smaller than the default level
+    WriteImageOptions bad;
+    bad.png_compression = 10;
+    EXPECT_EQ(write_image(dir_ / "bad.png", image, bad), "PNG compression level must be 0..9 (or -1)");
+    EXPECT_FALSE(fs::exists(dir_ / "bad.png"));
+}
+
+/// Reads `bytes` saved as NAME; expects exactly one error and returns it.
+Diagnostic read_one_error(const fs::path& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+    const ImageResult r = read_image(path);
+    EXPECT_TRUE(r.image.rgba.empty());
+    if (r.diagnostics.size() != 1) {
+        ADD_FAILURE() << r.diagnostics.size() << " diagnostics";
+        return {};
+    }
+    return r.diagnostics[0];
+}
+
+std::string read_bytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+/// 16384 x 16384 8-bit RGBA (1 GiB of samples, 4 GiB as floats) in a 74-byte file.
+std::string png_bomb() {
+    const std::string ihdr = be32(16384) + be32(16384) + std::string("\x08\x06\x00\x00\x00", 5);
+    const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", std::string(17, 'x')) +
+                            chunk("IEND", "");
+    EXPECT_EQ(png.size(), 74u);
+    return png;
+}
+
+TEST_F(ImageIo, PngHeaderClaimingMoreThanTheFileHoldsIsRefusedBeforeAllocating) {
+    const Diagnostic d = read_one_error(dir_ / "bomb.png", png_bomb());
+    EXPECT_EQ(d.code, DiagCode::image_unreadable);
+    EXPECT_EQ(d.message, "cannot decode PNG: the header's 16384 x 16384 pixels cannot come from a file of 74 bytes "
+                         "(truncated or corrupt)");
+    // The same in a child with 512 MiB of address space: any allocation of the image would fail.
+    // (Not under AddressSanitizer, whose shadow memory needs terabytes of address space.)
+#if !defined(__SANITIZE_ADDRESS__) && !MMM_HAS_ASAN
+    // "threadsafe": the child is a fresh run of this test, not a fork of a process whose other
+    // threads (OpenImageIO's, after the TGA tests) may hold locks.
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    const fs::path path = dir_ / "bomb.png";
+    const auto child = [&] {
+            const rlimit limit{512u << 20, 512u << 20};
+            setrlimit(RLIMIT_AS, &limit);
+            const ImageResult r = read_image(path);
+            std::exit(r.diagnostics.size() == 1 && r.diagnostics[0].code == DiagCode::image_unreadable ? 0 : 1);
+    };
+    EXPECT_EXIT(child(), ::testing::ExitedWithCode(0), "");
+#endif
+    // Over the pixel limit: too large, whatever the file holds.
+    EXPECT_EQ(read_one_error(dir_ / "huge.png", make_png(65536, 65536, 1, 0, 0, std::string(9, '\0'))).code, DiagCode::too_large);
+}
+
+TEST_F(ImageIo, AZeroFilledPngIsWrongFormatWithoutBeingRead) {
+    // 400 MB, sparse: only the first bytes are looked at.
+    const fs::path path = dir_ / "zeros.png";
+    std::ofstream(path).close();
+    fs::resize_file(path, 400u << 20);
+    const ImageResult r = read_image(path);
+    ASSERT_EQ(r.diagnostics.size(), 1u);
+    EXPECT_EQ(format_diagnostic(r.diagnostics[0]), path.string() + ": error: not a PNG file [wrong-format]");
+    // And an EXR's bytes named .png, a PNG's named .exr.
+    std::ofstream(dir_ / "exr.png", std::ios::binary) << read_bytes(MMM_TEXTURE_TEST_DATA "/marker_rgb_half.exr");
+    EXPECT_EQ(read_image(dir_ / "exr.png").diagnostics.at(0).code, DiagCode::wrong_format);
+    std::ofstream(dir_ / "png.exr", std::ios::binary) << read_bytes(MMM_TEXTURE_TEST_DATA "/marker.png");
+    EXPECT_EQ(read_image(dir_ / "png.exr").diagnostics.at(0).message, "not an OpenEXR file");
+}
+
+TEST_F(ImageIo, EveryTruncatedPngIsOneError) {
+    ASSERT_EQ(write_image(dir_ / "whole.png", gradient(9, 7)), "");
+    const std::string whole = read_bytes(dir_ / "whole.png");
+    for (std::size_t n = 0; n < whole.size(); ++n) {
+        const Diagnostic d = read_one_error(dir_ / "cut.png", whole.substr(0, n));
+        ASSERT_EQ(d.code, n < 8 ? DiagCode::wrong_format : DiagCode::image_unreadable) << n << ": " << d.message;
+    }
+    EXPECT_EQ(read_one_error(dir_ / "cut.png", whole.substr(0, 40)).message, "cannot decode PNG: the file is truncated");
+    // A damaged IDAT is libpng's error, in the diagnostic (never printed by libpng itself).
+    std::string damaged = whole;
+    damaged[damaged.size() - 20] ^= 0x55;
+    EXPECT_EQ(read_one_error(dir_ / "cut.png", damaged).code, DiagCode::image_unreadable);
+}
+
+TEST_F(ImageIo, EveryTruncatedExrIsOneError) {
+    WriteImageOptions options;
+    options.extra_channel.assign(9 * 7, 0.5f);
+    ASSERT_EQ(write_image(dir_ / "whole.exr", gradient(9, 7), options), "");
+    const std::string whole = read_bytes(dir_ / "whole.exr");
+    for (std::size_t n = 0; n < whole.size(); ++n) {
+        const Diagnostic d = read_one_error(dir_ / "cut.exr", whole.substr(0, n));
+        ASSERT_EQ(d.code, n < 4 ? DiagCode::wrong_format : DiagCode::image_unreadable) << n << ": " << d.message;
+    }
+}
+
+/// `exr` with its dataWindow attribute's four ints replaced.
+std::string with_data_window(std::string exr, int min_x, int min_y, int max_x, int max_y) {
+    const std::string key("dataWindow\0box2i\0", 17);
+    const std::size_t at = exr.find(key);
+    EXPECT_NE(at, std::string::npos);
+    const int box[4] = {min_x, min_y, max_x, max_y};
+    std::memcpy(exr.data() + at + key.size() + 4, box, sizeof box);  // after the 4-byte size
+    return exr;
+}
+
+TEST_F(ImageIo, ExrDataWindowLiesAreRefusedBeforeAllocating) {
+    ASSERT_EQ(write_image(dir_ / "whole.exr", gradient(9, 7)), "");
+    const std::string whole = read_bytes(dir_ / "whole.exr");
+    const Diagnostic big = read_one_error(dir_ / "big.exr", with_data_window(whole, 0, 0, 16383, 16383));
+    EXPECT_EQ(big.code, DiagCode::image_unreadable);
+    EXPECT_NE(big.message.find("16384 x 16384 pixels cannot come from a file of"), std::string::npos) << big.message;
+    const Diagnostic overflow = read_one_error(dir_ / "overflow.exr", with_data_window(whole, INT_MIN, 0, INT_MAX, 6));
+    EXPECT_EQ(overflow.message, "cannot decode OpenEXR: the data window is empty or overflows");
+    EXPECT_EQ(read_one_error(dir_ / "empty.exr", with_data_window(whole, 5, 0, 4, 6)).code, DiagCode::image_unreadable);
+    EXPECT_EQ(read_one_error(dir_ / "huge.exr", with_data_window(whole, 0, 0, 65535, 65535)).code, DiagCode::too_large);
+}
+
+TEST_F(ImageIo, ExrOffsetDataWindowAndHalfRoundTrip) {
+    // A data window that does not start at x = 0 reads as its own size, the same pixels.
+    ASSERT_EQ(write_image(dir_ / "w.exr", gradient(9, 7)), "");
+    std::ofstream(dir_ / "m.exr", std::ios::binary) << with_data_window(read_bytes(dir_ / "w.exr"), 100, 0, 108, 6);
+    const ImageResult a = read_image(dir_ / "w.exr");
+    const ImageResult b = read_image(dir_ / "m.exr");
+    ASSERT_TRUE(a.ok());
+    ASSERT_TRUE(b.ok()) << b.diagnostics[0].message;
+    EXPECT_EQ(b.image.width, 9);
+    EXPECT_EQ(b.image.height, 7);
+    EXPECT_EQ(a.image.rgba, b.image.rgba);
+    EXPECT_EQ(a.channels, 4);
+    EXPECT_EQ(a.format, "openexr");
 }
 
 }  // namespace

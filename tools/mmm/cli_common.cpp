@@ -112,6 +112,7 @@ void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
                    "none, depth, normals, uv, coverage, overdraw, wireframe, triangle_id");
     app.add_option("--pixel-type", pixel_type_, "uint8, half or float (default: float for EXR, else uint8)");
     add_switch(app, depth_, "--depth,!--no-depth", "also write depth as a Z channel (default: EXR only)");
+    app.add_option("--png-compression", png_compression_, k_png_compression_help);
     add_switch(app, cull_, "--cull,!--no-cull", "cull back faces (default off)");
     add_switch(app, two_sided_, "--two-sided,!--no-two-sided", "two-sided lighting (GL_LIGHT_MODEL_TWO_SIDE, default off)");
     add_switch(app, local_viewer_, "--local-viewer,!--no-local-viewer", "GL_LIGHT_MODEL_LOCAL_VIEWER (default off)");
@@ -245,6 +246,7 @@ void RenderFlags::apply(SceneSpec& spec) const {
              {"float", loaders::PixelType::float32}});
     }
     if (depth_.given()) spec.output.depth = depth_.on;
+    if (!png_compression_.empty()) spec.output.png_compression = int_flag("--png-compression", png_compression_, 0, 9);
     if (cull_.given()) spec.cull_back_faces = cull_.on;
     if (two_sided_.given()) spec.two_sided = two_sided_.on;
     if (local_viewer_.given()) spec.local_viewer = local_viewer_.on;

@@ -40,6 +40,10 @@ bool parse_floats(std::string_view text, std::size_t n, float* out, std::string&
 /// "WxH" → width, height in 1..16384.
 bool parse_size(std::string_view text, int& width, int& height, std::string& error);
 
+/// The help of every --png-compression flag.
+inline constexpr const char* k_png_compression_help =
+    "PNG zlib level 0 (fastest) .. 9 (smallest); same pixels at every level (default: a fast level)";
+
 /// A flag's single number in lo..hi; throws UsageError naming the flag otherwise.
 float float_flag(const char* flag, const std::string& text, float lo, float hi);
 int int_flag(const char* flag, const std::string& text, int lo, int hi);
@@ -56,7 +60,8 @@ public:
 private:
     std::string t_, frame_, size_, eye_, target_, up_, fovy_, near_, far_, frame_from_;
     std::vector<std::string> lights_;
-    std::string texture0_, texture1_, blend_, background_, threads_, filter_, wrap_, debug_view_, pixel_type_;
+    std::string texture0_, texture1_, blend_, background_, threads_, filter_, wrap_, debug_view_, pixel_type_,
+        png_compression_;
     /// A boolean flag and its negation ("--cull,!--no-cull"): when either is given, `on` says
     /// which came last, and it overrides the scene key in both directions.
     struct Switch {

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "imagediff.hpp"
 #include "mmm/loaders/diagnostics.hpp"
@@ -21,6 +22,7 @@ struct DiffArgs {
     std::string diff_path;
     DiffOptions thresholds;
     double scale = 0.0;
+    int png_compression = -1;
     bool json = false;
     bool quiet = false;
 };
@@ -75,6 +77,7 @@ void add_options(CLI::App& app, DiffArgs& args) {
     app.add_option("--mask", args.mask_path,
                    "image of pixels to ignore: a pixel whose mask R, G or B is nonzero is not compared");
     app.add_option("-o,--output", args.diff_path, "write the amplified difference picture with a legend strip");
+    app.add_option("--png-compression", args.png_compression, k_png_compression_help)->check(CLI::Range(0, 9));
     app.add_option("--scale", args.scale, "error shown at full brightness in -o (default: the largest error)");
     app.add_flag("--json", args.json, "print one JSON object instead of the text report");
     app.add_flag("-q,--quiet", args.quiet, "print nothing; only the exit code");
@@ -100,7 +103,9 @@ int run_diff(const DiffArgs& args) {
     if (!args.diff_path.empty()) {
         DiffImageOptions picture;
         picture.full_scale = args.scale;
-        const std::string error = loaders::write_image(args.diff_path, difference_image(a, b, picture, mask_ptr));
+        loaders::WriteImageOptions options;
+        options.png_compression = args.png_compression;
+        const std::string error = loaders::write_image(args.diff_path, difference_image(a, b, picture, mask_ptr), options);
         if (!error.empty()) {
             std::fprintf(stderr, "mmm diff: error: %s: %s\n", args.diff_path.c_str(), error.c_str());
             return k_exit_usage;

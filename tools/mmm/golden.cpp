@@ -34,6 +34,7 @@ struct GoldenArgs {
     fs::path golden_dir = "golden";
     fs::path report_dir = "golden-report";
     int threads = 0;
+    std::optional<int> png_compression;  ///< not given: the fast default for reports, 9 for references
     bool all = false;
     bool report_all = false;  ///< check: write the report with a contact sheet even if all pass
 };
@@ -162,7 +163,9 @@ void write_report_images(const GoldenArgs& args, const RenderedScene& scene, con
     std::error_code ec;
     fs::create_directories(folder, ec);
     const auto write = [&](const std::string& file, const loaders::Image& image) -> std::string {
-        const std::string error = loaders::write_image(folder / file, image);
+        loaders::WriteImageOptions options;
+        options.png_compression = args.png_compression.value_or(-1);
+        const std::string error = loaders::write_image(folder / file, image, options);
         if (!error.empty()) std::fprintf(stderr, "mmm golden: error: %s: %s\n", (folder / file).c_str(), error.c_str());
         return error.empty() ? scene.name + "/" + file : "";
     };
@@ -219,7 +222,9 @@ PassedEntry passed_entry(const GoldenArgs& args, const RenderedScene& scene) {
     std::error_code ec;
     fs::create_directories(folder, ec);
     PassedEntry entry{scene.name, scene.description, ""};
-    if (loaders::write_image(folder / "render.png", scene.references.front().actual).empty())
+    loaders::WriteImageOptions options;
+    options.png_compression = args.png_compression.value_or(-1);
+    if (loaders::write_image(folder / "render.png", scene.references.front().actual, options).empty())
         entry.image = scene.name + "/render.png";
     return entry;
 }
@@ -297,6 +302,8 @@ int run_update(const GoldenArgs& args, const std::vector<std::string>& names) {
             if (change == "unchanged") continue;  // keep the file's bytes: no churn in git
             OutputSpec output;
             output.pixel_type = ref.pixel_type;
+            // References live in the repository: the smallest files, whatever the time.
+            output.png_compression = args.png_compression.value_or(9);
             const std::string error = write_framebuffer(path, scene.framebuffer, output);
             if (!error.empty()) {
                 std::fprintf(stderr, "mmm golden: error: %s: %s\n", path.c_str(), error.c_str());
@@ -331,6 +338,10 @@ void add_common_options(CLI::App& cmd, GoldenArgs& args) {
     cmd.add_option("SCENE", args.scenes, "scene folder names (default: every folder with a scene.json)");
     cmd.add_option("--golden-dir", args.golden_dir, "folder holding the scene folders")->capture_default_str();
     cmd.add_option("--threads", args.threads, "render threads, 0 = all cores (the pixels never depend on it)");
+    cmd.add_option("--png-compression", args.png_compression,
+                   "PNG zlib level 0..9 of the files written (default: 9 for update's references, "
+                   "a fast level for check's report)")
+        ->check(CLI::Range(0, 9));
 }
 
 }  // namespace

@@ -403,6 +403,7 @@ std::string write_framebuffer(const std::filesystem::path& path, const raster::F
     if (output.depth.value_or(exr)) {
         options.extra_channel = fb.depth;
     }
+    options.png_compression = output.png_compression.value_or(-1);
     return loaders::write_image(path, image, options);
 }
 

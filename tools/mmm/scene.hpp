@@ -57,6 +57,7 @@ struct OutputSpec {
     /// Not given: float32 for EXR (with depth as a "Z" channel), uint8 for everything else.
     std::optional<loaders::PixelType> pixel_type;
     std::optional<bool> depth;   ///< write depth as an extra "Z" channel (EXR); default: EXR only
+    std::optional<int> png_compression;  ///< zlib level 0..9 for PNG; default: loaders' fast level
 };
 
 /// Keyframe meshes authored at `source_fps` and played at `display_fps` (Quake MD2 style): the

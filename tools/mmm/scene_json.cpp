@@ -563,7 +563,7 @@ private:
             return;
         }
         if (!j.is_object()) return error("output", "expected a file name or an object");
-        check_keys(j, "output", {"path", "pixel_type", "depth"});
+        check_keys(j, "output", {"path", "pixel_type", "depth", "png_compression"});
         read_path(j, "path", output.path, "output");
         if (j.contains("pixel_type")) {
             loaders::PixelType type = loaders::PixelType::uint8;
@@ -578,6 +578,12 @@ private:
             bool depth = false;
             read_bool(j, "output", "depth", depth);
             if (j["depth"].is_boolean()) output.depth = depth;
+        }
+        if (j.contains("png_compression")) {
+            int level = -1;
+            const std::size_t before = diagnostics_.size();
+            read_int(j, "output", "png_compression", level, 0, 9);
+            if (diagnostics_.size() == before) output.png_compression = level;
         }
     }
 };

@@ -146,7 +146,9 @@ private:
             const int n = static_cast<int>(thumbs_.size());
             const int columns = out_.columns > 0 ? out_.columns : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
             const loaders::Image sheet = contact_sheet(thumbs_, std::min(columns, n), spec_.background);
-            if (const std::string error = loaders::write_image(out_.contact_sheet, sheet); !error.empty()) {
+            loaders::WriteImageOptions options;
+            options.png_compression = spec_.output.png_compression.value_or(-1);
+            if (const std::string error = loaders::write_image(out_.contact_sheet, sheet, options); !error.empty()) {
                 print_file_error(out_.contact_sheet.string(), error);
                 return k_exit_failed;
             }
