@@ -1,5 +1,6 @@
 # Installs the build tree into a scratch prefix, then configures and builds a tiny consumer with
-# find_package(mmm CONFIG) and runs it: proves the exported package gives the three targets.
+# find_package(mmm CONFIG) and runs it: proves the exported package gives the three targets. Then
+# runs the installed mmm on a TGA: proves the OpenImageIO module is installed where it looks.
 add_test(NAME install.consumer
   COMMAND ${CMAKE_COMMAND}
     -DMMM_BUILD_DIR=${CMAKE_BINARY_DIR}
@@ -7,6 +8,8 @@ add_test(NAME install.consumer
     -DMMM_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch
     -DMMM_GENERATOR=${CMAKE_GENERATOR}
     -DMMM_SANITIZE=${MMM_SANITIZE}
+    -DMMM_MODULE_SUBDIR=${CMAKE_INSTALL_LIBDIR}/mmm
+    -DMMM_TGA=${PROJECT_SOURCE_DIR}/tests/data/textures/marker_rgb24.tga
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600
-  PASS_REGULAR_EXPRESSION "consumer: loaded 1 triangle, morphed, drew [0-9]+ fragments")
+  PASS_REGULAR_EXPRESSION "consumer: loaded 1 triangle, morphed, drew [0-9]+ fragments.*installed mmm read a TGA")

@@ -1,4 +1,5 @@
-# cmake -P script: install, configure the consumer against the install, build it, run it.
+# cmake -P script: install, configure the consumer against the install, build it, run it; then
+# run the installed mmm on a TGA.
 file(REMOVE_RECURSE ${MMM_SCRATCH})
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -19,4 +20,17 @@ run(${CMAKE_COMMAND} -S ${MMM_CONSUMER_SOURCE} -B ${MMM_SCRATCH}/build -G ${MMM_
     -DCMAKE_PREFIX_PATH=${MMM_SCRATCH}/prefix -DCMAKE_BUILD_TYPE=Release ${consumer_flags})
 run(${CMAKE_COMMAND} --build ${MMM_SCRATCH}/build)
 run(${MMM_SCRATCH}/build/consumer ${MMM_SCRATCH}/tri.obj)
-message("${last_output}")
+set(consumer_output "${last_output}")
+# The installed mmm finds the installed OpenImageIO module (lib/mmm, relative to its bin/), not
+# the build tree's: it reads a TGA, which only the module decodes, with no MMM_MODULE_DIR set.
+set(module ${MMM_SCRATCH}/prefix/${MMM_MODULE_SUBDIR}/mmm_oiio.so)
+if(NOT EXISTS ${module})
+  message(FATAL_ERROR "the install has no ${module}")
+endif()
+run(${CMAKE_COMMAND} -E env --unset=MMM_MODULE_DIR
+    ${MMM_SCRATCH}/prefix/bin/mmm diff ${MMM_TGA} ${MMM_TGA})
+if(NOT last_output MATCHES "PASS")
+  message(FATAL_ERROR "the installed mmm did not read ${MMM_TGA}:\n${last_output}")
+endif()
+message("${consumer_output}")
+message("installed mmm read a TGA through ${MMM_MODULE_SUBDIR}/mmm_oiio.so")
