@@ -9,6 +9,9 @@
 #    (checks in fuzz_scene_check.hpp; keys and enum values in scene.dict).
 #  - fuzz_pic / fuzz_pic_corpus_tests: the same for the Softimage PIC decoder, with corpus/pic
 #    (checks in fuzz_pic_check.hpp).
+#  - fuzz_png, fuzz_exr / fuzz_image_corpus_tests: the same for the PNG (libpng) and OpenEXR
+#    codecs, with corpus/png and corpus/exr (checks in fuzz_image_check.hpp; seeds written by
+#    make_image_seeds.py).
 add_executable(fuzz_corpus_tests corpus_replay_test.cpp)
 target_compile_definitions(fuzz_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 target_link_libraries(fuzz_corpus_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
@@ -28,6 +31,13 @@ target_compile_definitions(fuzz_pic_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAK
 target_include_directories(fuzz_pic_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src)
 target_link_libraries(fuzz_pic_corpus_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(fuzz_pic_corpus_tests)
+
+# The PNG and OpenEXR codecs (loaders/src/png_codec.cpp, exr_codec.cpp), from memory.
+add_executable(fuzz_image_corpus_tests image_corpus_replay_test.cpp)
+target_compile_definitions(fuzz_image_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+target_include_directories(fuzz_image_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src)
+target_link_libraries(fuzz_image_corpus_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
+gtest_discover_tests(fuzz_image_corpus_tests)
 
 if(MMM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -61,9 +71,23 @@ if(MMM_FUZZ)
   target_link_libraries(fuzz_pic PRIVATE mmm::build_flags)
   target_compile_options(fuzz_pic PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
   target_link_options(fuzz_pic PRIVATE -fsanitize=fuzzer,address,undefined)
+  # fuzz_png, fuzz_exr: one codec each, instrumented with the library it wraps linked as is.
+  #   build/bin/fuzz_png -max_total_time=300 -max_len=4096 SCRATCH tests/fuzz/corpus/png
+  find_package(PNG REQUIRED)
+  find_package(OpenEXR 3 REQUIRED CONFIG)
+  add_executable(fuzz_png fuzz_png.cpp ${PROJECT_SOURCE_DIR}/loaders/src/png_codec.cpp)
+  target_link_libraries(fuzz_png PRIVATE PNG::PNG)
+  add_executable(fuzz_exr fuzz_exr.cpp ${PROJECT_SOURCE_DIR}/loaders/src/exr_codec.cpp)
+  target_link_libraries(fuzz_exr PRIVATE OpenEXR::OpenEXR)
+  foreach(target fuzz_png fuzz_exr)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src ${PROJECT_SOURCE_DIR}/loaders/include)
+    target_link_libraries(${target} PRIVATE glm::glm mmm::build_flags)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
   # A bounded run in CTest (fuzz builds only): 60 s each, from the corpus and the real test files.
   # A scratch corpus folder keeps the checked-in corpus unchanged.
-  foreach(kind obj mtl scene pic)
+  foreach(kind obj mtl scene pic png exr)
     set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch_${kind})
     file(MAKE_DIRECTORY ${scratch})
     add_test(NAME fuzz_${kind}_60s
