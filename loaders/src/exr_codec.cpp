@@ -7,6 +7,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfThreading.h>
+#include <OpenEXR/ImfTileDescriptionAttribute.h>
 
 #include <Iex.h>
 #include <half.h>
@@ -73,6 +74,49 @@ bool window_size(const Imath::Box2i& window, std::int64_t& width, std::int64_t& 
     return width > 0 && height > 0 && width <= INT_MAX && height <= INT_MAX;
 }
 
+DecodeResult corrupt_exr(const std::string& why) { return {DecodeStatus::corrupt, "cannot decode OpenEXR: " + why}; }
+
+/// Walks the attributes of every header, as the file stores them (name, type, 32-bit size,
+/// value), before OpenEXR reads them: OpenEXR allocates an attribute's value (and a preview
+/// image's pixels) from the sizes the file states, so a size beyond the file, or a preview larger
+/// than its attribute, is refused here.
+DecodeResult scan_attributes(std::string_view bytes, int version) {
+    const bool multipart = (version & 0x1000) != 0;
+    std::size_t at = 8;
+    const auto read_name = [&](std::string& name) {
+        const std::size_t end = bytes.find('\0', at);
+        if (end == std::string_view::npos || end - at > 255) return false;
+        name.assign(bytes.substr(at, end - at));
+        at = end + 1;
+        return true;
+    };
+    for (;;) {
+        std::string name, type;
+        if (!read_name(name)) return corrupt_exr("the file is truncated in its header");
+        // An empty header: none at all (OpenEXR will say so), or the end of a multi-part list.
+        if (name.empty()) return {};
+        for (;;) {
+            if (!read_name(type) || bytes.size() - at < 4) return corrupt_exr("the file is truncated in its header");
+            std::int32_t size = 0;
+            std::memcpy(&size, bytes.data() + at, 4);  // little-endian, as x86 and ARM Linux are
+            at += 4;
+            if (size < 0 || static_cast<std::size_t>(size) > bytes.size() - at)
+                return corrupt_exr("attribute " + name + " claims " + std::to_string(size) + " bytes, more than the file holds");
+            if (type == "preview") {
+                std::uint32_t wh[2] = {0, 0};
+                if (size < 8) return corrupt_exr("bad preview attribute");
+                std::memcpy(wh, bytes.data() + at, 8);
+                if (std::uint64_t(wh[0]) * wh[1] * 4 + 8 != static_cast<std::uint64_t>(size))
+                    return corrupt_exr("the preview image does not fit its attribute");
+            }
+            at += static_cast<std::size_t>(size);
+            if (!read_name(name)) return corrupt_exr("the file is truncated in its header");
+            if (name.empty()) break;
+        }
+        if (!multipart) return {};
+    }
+}
+
 /// Checks the first header (read alone, before OpenEXR allocates its chunk tables from it).
 DecodeResult check_header(std::string_view bytes, std::uint64_t max_pixels) {
     MemoryInput stream(bytes);
@@ -80,6 +124,7 @@ DecodeResult check_header(std::string_view bytes, std::uint64_t max_pixels) {
     stream.read(magic_and_version, 8);
     int version = 0;
     std::memcpy(&version, magic_and_version + 4, 4);  // little-endian, as x86 and ARM Linux are
+    if (DecodeResult scanned = scan_attributes(bytes, version); scanned.status != DecodeStatus::ok) return scanned;
     Imf::Header header;
     header.readFrom(stream, version);
     std::int64_t width = 0, height = 0;
@@ -95,6 +140,14 @@ DecodeResult check_header(std::string_view bytes, std::uint64_t max_pixels) {
         sample_bytes += c.channel().type == Imf::HALF ? 2 : 4;
     }
     if (sample_bytes == 0) return {DecodeStatus::corrupt, "cannot decode OpenEXR: no channels"};
+    // OpenEXR allocates a whole tile's samples per tile, whatever the data window.
+    if (header.hasTileDescription()) {
+        const Imf::TileDescription& tile = header.tileDescription();
+        const std::uint64_t tile_pixels = std::uint64_t(tile.xSize) * tile.ySize;
+        if (tile_pixels > max_pixels || tile_pixels * sample_bytes > k_max_deflate_ratio * bytes.size())
+            return corrupt_exr("tiles of " + std::to_string(tile.xSize) + " x " + std::to_string(tile.ySize) +
+                               " pixels cannot come from this file");
+    }
     // The lossless codecs (and B44) cannot expand past deflate's ratio; DWA's DCT of a flat image
     // can, and is bounded by the pixel limit alone.
     const Imf::Compression compression = header.compression();

@@ -377,6 +377,14 @@ TEST_F(ImageIo, ExrDataWindowLiesAreRefusedBeforeAllocating) {
     EXPECT_EQ(overflow.message, "cannot decode OpenEXR: the data window is empty or overflows");
     EXPECT_EQ(read_one_error(dir_ / "empty.exr", with_data_window(whole, 5, 0, 4, 6)).code, DiagCode::image_unreadable);
     EXPECT_EQ(read_one_error(dir_ / "huge.exr", with_data_window(whole, 0, 0, 65535, 65535)).code, DiagCode::too_large);
+    // An attribute claiming 2 GiB (OpenEXR would allocate it) is refused from the header walk.
+    std::string claims = whole;
+    const std::string key("compression\0compression\0", 24);
+    const std::size_t at = claims.find(key);
+    ASSERT_NE(at, std::string::npos);
+    std::memcpy(claims.data() + at + key.size(), "\xff\xff\xff\x7f", 4);
+    EXPECT_EQ(read_one_error(dir_ / "claims.exr", claims).message,
+              "cannot decode OpenEXR: attribute compression claims 2147483647 bytes, more than the file holds");
 }
 
 TEST_F(ImageIo, ExrOffsetDataWindowAndHalfRoundTrip) {
