@@ -76,10 +76,45 @@ bool window_size(const Imath::Box2i& window, std::int64_t& width, std::int64_t& 
 
 DecodeResult corrupt_exr(const std::string& why) { return {DecodeStatus::corrupt, "cannot decode OpenEXR: " + why}; }
 
+/// The size a fixed-size attribute type must have (OpenEXR reads that much, whatever the stated
+/// size), or 0 for types whose reader is bounded by the stated size.
+std::size_t fixed_size(const std::string& type) {
+    static const std::pair<const char*, std::size_t> sizes[] = {
+        {"box2i", 16}, {"box2f", 16}, {"int", 4}, {"float", 4}, {"double", 8}, {"v2i", 8}, {"v2f", 8}, {"v2d", 16},
+        {"v3i", 12}, {"v3f", 12}, {"v3d", 24}, {"m33f", 36}, {"m33d", 72}, {"m44f", 64}, {"m44d", 128},
+        {"compression", 1}, {"lineOrder", 1}, {"envmap", 1}, {"deepImageState", 1}, {"tiledesc", 9},
+        {"chromaticities", 32}, {"keycode", 28}, {"timecode", 8}, {"rational", 8}};
+    for (const auto& [name, size] : sizes)
+        if (type == name) return size;
+    return 0;
+}
+
+/// Whether OpenEXR's reader of `type` consumes exactly `value`: a reader that reads past its
+/// attribute would take the following bytes for the next attributes (and their sizes).
+bool value_fits(const std::string& type, std::string_view value) {
+    if (const std::size_t fixed = fixed_size(type); fixed != 0) return value.size() == fixed;
+    if (type == "chlist") {  // entries of name, NUL, 16 bytes, up to an empty name
+        std::size_t at = 0;
+        while (at < value.size() && value[at] != '\0') {
+            const std::size_t end = value.find('\0', at);
+            if (end == std::string_view::npos || value.size() - end - 1 < 16) return false;
+            at = end + 1 + 16;
+        }
+        return at + 1 == value.size();
+    }
+    if (type == "preview") {  // width, height, then width * height RGBA bytes
+        std::uint32_t wh[2] = {0, 0};
+        if (value.size() < 8) return false;
+        std::memcpy(wh, value.data(), 8);
+        return std::uint64_t(wh[0]) * wh[1] * 4 + 8 == value.size();
+    }
+    return true;  // string, stringvector, floatvector, unknown types: read within their size
+}
+
 /// Walks the attributes of every header, as the file stores them (name, type, 32-bit size,
 /// value), before OpenEXR reads them: OpenEXR allocates an attribute's value (and a preview
-/// image's pixels) from the sizes the file states, so a size beyond the file, or a preview larger
-/// than its attribute, is refused here.
+/// image's pixels) from the sizes the file states, and some of its readers ignore the size, so
+/// a size beyond the file, or a value that is not its type's size, is refused here.
 DecodeResult scan_attributes(std::string_view bytes, int version) {
     const bool multipart = (version & 0x1000) != 0;
     std::size_t at = 8;
@@ -102,13 +137,8 @@ DecodeResult scan_attributes(std::string_view bytes, int version) {
             at += 4;
             if (size < 0 || static_cast<std::size_t>(size) > bytes.size() - at)
                 return corrupt_exr("attribute " + name + " claims " + std::to_string(size) + " bytes, more than the file holds");
-            if (type == "preview") {
-                std::uint32_t wh[2] = {0, 0};
-                if (size < 8) return corrupt_exr("bad preview attribute");
-                std::memcpy(wh, bytes.data() + at, 8);
-                if (std::uint64_t(wh[0]) * wh[1] * 4 + 8 != static_cast<std::uint64_t>(size))
-                    return corrupt_exr("the preview image does not fit its attribute");
-            }
+            if (!value_fits(type, bytes.substr(at, static_cast<std::size_t>(size))))
+                return corrupt_exr("attribute " + name + " of type " + type + " does not fit its " + std::to_string(size) + " bytes");
             at += static_cast<std::size_t>(size);
             if (!read_name(name)) return corrupt_exr("the file is truncated in its header");
             if (name.empty()) break;

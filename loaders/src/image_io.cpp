@@ -46,9 +46,9 @@ std::string lowercase_extension(const std::filesystem::path& path) {
     return ext;
 }
 
-/// "TGA" for "x.tga": how messages name a format.
+/// "TGA" for ".tga": how messages name a format.
 std::string format_label(const std::string& ext) {
-    std::string label = ext.empty() ? std::string("extensionless") : ext.substr(1);
+    std::string label = ext.substr(1);
     for (char& c : label) c = static_cast<char>(c >= 'a' && c <= 'z' ? c - 'a' + 'A' : c);
     return label;
 }
@@ -138,7 +138,7 @@ ImageResult read_with_module(const std::filesystem::path& path, const std::strin
     ImageResult result;
     char name[64] = "";
     char error[1024] = "";
-    const int status = module->read(path.c_str(), ext.empty() ? "" : ext.c_str() + 1, k_max_pixels, grow_floats,
+    const int status = module->read(path.c_str(), ext.c_str() + 1, k_max_pixels, grow_floats,
                                     &result.image.rgba, &result.image.width, &result.image.height, &result.channels,
                                     name, sizeof name, error, sizeof error);
     if (status == 2) return failure(DiagCode::too_large, path, error);
@@ -184,7 +184,7 @@ std::string encode_with_module(const std::string& ext, const Image& image, Pixel
     }
     const int file_type = type == PixelType::uint8 ? 0 : type == PixelType::half ? 1 : 2;
     char error[1024] = "";
-    const int status = module->write(ext.empty() ? "" : ext.c_str() + 1, image.width, image.height, static_cast<int>(channels),
+    const int status = module->write(ext.c_str() + 1, image.width, image.height, static_cast<int>(channels),
                                      data, type == PixelType::uint8, file_type, options.extra_channel_name.c_str(),
                                      append_bytes, &bytes, error, sizeof error);
     if (status == 3) return std::string("no image writer for ") + format_label(ext) + " files: " + error;
@@ -209,6 +209,7 @@ ImageResult read_image(const std::filesystem::path& path) {
         return read_with(detail::decode_exr, "openexr", path);
     }
     if (ext == ".pic") return failure(DiagCode::wrong_format, path, "not a Softimage PIC file");
+    if (ext.size() < 2) return failure(DiagCode::image_unreadable, path, "no image format: the name has no extension");
     return read_with_module(path, ext);
 }
 
@@ -229,6 +230,8 @@ std::string write_image(const std::filesystem::path& path, const Image& image, c
         // uint8 means "the format's default", which for EXR is half.
         error = detail::encode_exr(image, options.pixel_type != PixelType::float32,
                                    extra ? options.extra_channel.data() : nullptr, options.extra_channel_name, bytes);
+    } else if (ext.size() < 2) {
+        error = "no image format: the name has no extension";
     } else {
         error = encode_with_module(ext, image, options.pixel_type, options, bytes);
     }

@@ -140,6 +140,8 @@ TEST_F(ImageIo, FailedWritesLeaveNothing) {
     EXPECT_NE(write_image(dir_ / "short.png", image), "");
     EXPECT_NE(write_image(dir_ / "no_such_folder" / "x.png", gradient(2, 2)), "");
     EXPECT_NE(write_image(dir_ / "x.unknownformat", gradient(2, 2)), "");
+    EXPECT_EQ(write_image(dir_ / "noext", gradient(2, 2)),
+              "cannot write " + (dir_ / "noext").string() + ": no image format: the name has no extension");
     EXPECT_EQ(file_count(), 0u);
 }
 
