@@ -221,7 +221,8 @@ TEST(MmmDiff, UnreadableInputExitsTwoWithTheFileName) {
     const auto out = run(quoted(MMM_EXE) + " diff " + quoted(dir / "a.png") + " " + quoted(dir / "junk.png") + " 2>&1");
     EXPECT_EQ(out.exit_code, 2);
     EXPECT_NE(out.text.find("junk.png"), std::string::npos) << out.text;
-    EXPECT_NE(out.text.find("[image-unreadable]"), std::string::npos) << out.text;
+    // A .png whose bytes are not PNG is refused as such before any decoder sees it.
+    EXPECT_NE(out.text.find("junk.png: error: not a PNG file [wrong-format]"), std::string::npos) << out.text;
 }
 
 TEST(MmmDiff, MaskHidesTheOnlyDifferenceAndDiffPictureHasALegend) {
