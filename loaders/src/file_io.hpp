@@ -19,7 +19,7 @@ ReadStatus read_whole_file(const std::filesystem::path& path, std::uint64_t max_
 
 namespace mmm::loaders::detail {
 
-/// A unique temporary path for a writer that must be given a file name (OpenImageIO): hidden,
+/// A unique temporary path for a writer that must be given a file name: hidden,
 /// same extension, in the folder of the file `path` finally names (symbolic links followed), or
 /// in the system's temporary folder when `path` is a stream (FIFO, device, "-"). The path is
 /// registered for removal on a signal or exit (install_cleanup_on_signal) until

@@ -23,6 +23,7 @@ struct DiffArgs {
     std::string diff_path;
     DiffOptions thresholds;
     double scale = 0.0;
+    int png_compression = -1;
     bool json = false;
     bool quiet = false;
     bool force = false;
@@ -120,6 +121,7 @@ void add_options(CLI::App& app, DiffArgs& args) {
                    "image of pixels to ignore: a pixel whose mask R, G or B is nonzero is not compared");
     app.add_option("-o,--output", args.diff_path, "write the amplified difference picture with a legend strip");
     add_force_flag(app, args.force);
+    app.add_option("--png-compression", args.png_compression, k_png_compression_help)->check(CLI::Range(0, 9));
     app.add_option("--scale", args.scale, "error shown at full brightness in -o (default: the largest error)");
     app.add_flag("--json", args.json, "print one JSON object instead of the text report");
     app.add_flag("-q,--quiet", args.quiet, "print nothing; only the exit code");
@@ -158,6 +160,7 @@ int run_diff(const DiffArgs& args) {
         picture.full_scale = args.scale;
         loaders::WriteImageOptions options;
         options.output.force = args.force;
+        options.png_compression = args.png_compression;
         const std::string error = loaders::write_image(args.diff_path, difference_image(a, b, picture, mask_ptr), options);
         if (!error.empty()) {
             std::fprintf(stderr, "mmm diff: error: %s: %s\n", args.diff_path.c_str(), error.c_str());

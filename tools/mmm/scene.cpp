@@ -515,6 +515,7 @@ loaders::WriteImageOptions write_options(const std::filesystem::path& path, cons
     options.pixel_type = output.pixel_type.value_or(exr ? loaders::PixelType::float32 : loaders::PixelType::uint8);
     depth = output.depth.value_or(exr);
     options.output.force = output.force;
+    options.png_compression = output.png_compression.value_or(-1);
     return options;
 }
 

@@ -58,6 +58,7 @@ struct OutputSpec {
     std::optional<loaders::PixelType> pixel_type;
     std::optional<bool> depth;   ///< write depth as an extra "Z" channel (EXR); default: EXR only
     bool force = false;          ///< --force: replace a read-only file (never from a scene file)
+    std::optional<int> png_compression;  ///< zlib level 0..9 for PNG; default: loaders' fast level
 };
 
 /// Keyframe meshes authored at `source_fps` and played at `display_fps` (Quake MD2 style): the

@@ -236,6 +236,7 @@ private:
         if (sheet_) {
             loaders::WriteImageOptions options;
             options.output.force = spec_.output.force;
+            options.png_compression = spec_.output.png_compression.value_or(-1);
             if (const std::string error = loaders::write_image(out_.contact_sheet, sheet_->take_image(), options);
                 !error.empty()) {
                 print_file_error(out_.contact_sheet.string(), error);
