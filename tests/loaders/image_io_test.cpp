@@ -286,9 +286,10 @@ std::string read_bytes(const fs::path& path) {
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-/// 16384 x 16384 8-bit RGBA (1 GiB of samples, 4 GiB as floats) in a 74-byte file.
+/// 8192 x 8192 8-bit RGBA (256 MiB of samples, 1 GiB as floats: within the pixel limit, so only
+/// the file's size can refuse it) in a 74-byte file.
 std::string png_bomb() {
-    const std::string ihdr = be32(16384) + be32(16384) + std::string("\x08\x06\x00\x00\x00", 5);
+    const std::string ihdr = be32(8192) + be32(8192) + std::string("\x08\x06\x00\x00\x00", 5);
     const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", std::string(17, 'x')) +
                             chunk("IEND", "");
     EXPECT_EQ(png.size(), 74u);
@@ -298,7 +299,7 @@ std::string png_bomb() {
 TEST_F(ImageIo, PngHeaderClaimingMoreThanTheFileHoldsIsRefusedBeforeAllocating) {
     const Diagnostic d = read_one_error(dir_ / "bomb.png", png_bomb());
     EXPECT_EQ(d.code, DiagCode::image_unreadable);
-    EXPECT_EQ(d.message, "cannot decode PNG: the header's 16384 x 16384 pixels cannot come from a file of 74 bytes "
+    EXPECT_EQ(d.message, "cannot decode PNG: the header's 8192 x 8192 pixels cannot come from a file of 74 bytes "
                          "(truncated or corrupt)");
     // The same in a child with 512 MiB of address space: any allocation of the image would fail.
     // (Not under AddressSanitizer, whose shadow memory needs terabytes of address space.)
@@ -372,9 +373,9 @@ std::string with_data_window(std::string exr, int min_x, int min_y, int max_x, i
 TEST_F(ImageIo, ExrDataWindowLiesAreRefusedBeforeAllocating) {
     ASSERT_EQ(write_image(dir_ / "whole.exr", gradient(9, 7)), "");
     const std::string whole = read_bytes(dir_ / "whole.exr");
-    const Diagnostic big = read_one_error(dir_ / "big.exr", with_data_window(whole, 0, 0, 16383, 16383));
+    const Diagnostic big = read_one_error(dir_ / "big.exr", with_data_window(whole, 0, 0, 8191, 8191));
     EXPECT_EQ(big.code, DiagCode::image_unreadable);
-    EXPECT_NE(big.message.find("16384 x 16384 pixels cannot come from a file of"), std::string::npos) << big.message;
+    EXPECT_NE(big.message.find("8192 x 8192 pixels cannot come from a file of"), std::string::npos) << big.message;
     const Diagnostic overflow = read_one_error(dir_ / "overflow.exr", with_data_window(whole, INT_MIN, 0, INT_MAX, 6));
     EXPECT_EQ(overflow.message, "cannot decode OpenEXR: the data window is empty or overflows");
     EXPECT_EQ(read_one_error(dir_ / "empty.exr", with_data_window(whole, 5, 0, 4, 6)).code, DiagCode::image_unreadable);
