@@ -1,5 +1,6 @@
 // mmm_oiio: OpenImageIO behind the C interface of mmm_oiio.h (see there for the contract).
 #include "mmm_oiio.h"
+#include "expand_rgba.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -40,21 +41,6 @@ bool read_scaled(OIIO::ImageInput& in, int channels, float max, std::vector<floa
     if (!in.read_image(0, 0, 0, channels, OIIO::TypeDesc(OIIO::BaseTypeFromC<T>::value), raw.data())) return false;
     for (std::size_t i = 0; i < raw.size(); ++i) out[i] = static_cast<float>(raw[i]) / max;
     return true;
-}
-
-/// grey → (g, g, g, 1), grey+alpha → (g, g, g, a), RGB → (r, g, b, 1), more → the first four.
-void expand_to_rgba(const std::vector<float>& in, std::size_t channels, std::size_t pixels, float* rgba) {
-    for (std::size_t p = 0; p < pixels; ++p) {
-        const float* s = &in[p * channels];
-        float* d = &rgba[p * 4];
-        if (channels <= 2) {
-            d[0] = d[1] = d[2] = s[0];
-            d[3] = channels == 2 ? s[1] : 1.0f;
-        } else {
-            d[0] = s[0], d[1] = s[1], d[2] = s[2];
-            d[3] = channels >= 4 ? s[3] : 1.0f;
-        }
-    }
 }
 
 /// Collects what an ImageOutput writes, for a sink that wants the bytes in one piece.
@@ -106,7 +92,7 @@ int mmm_oiio_read(const char* path, const char* format, unsigned long long max_p
     in->close();
     float* rgba = alloc(alloc_context, static_cast<std::size_t>(pixels) * 4);
     if (rgba == nullptr) return fail(2, "cannot allocate " + std::to_string(pixels) + " pixels", error, error_size);
-    expand_to_rgba(values, static_cast<std::size_t>(channels), static_cast<std::size_t>(pixels), rgba);
+    mmm::loaders::detail::expand_to_rgba(values.data(), static_cast<std::size_t>(channels), static_cast<std::size_t>(pixels), rgba);
     *width = spec.width;
     *height = spec.height;
     *channels_out = channels;

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "codecs.hpp"
+#include "expand_rgba.hpp"
 #include "file_io.hpp"
 #include "mmm/loaders/image.hpp"
 #include "oiio_module.hpp"
@@ -53,23 +54,6 @@ std::string format_label(const std::string& ext) {
     return label;
 }
 
-/// grey → (g, g, g, 1), grey+alpha → (g, g, g, a), RGB → (r, g, b, 1), more → the first four.
-void expand_to_rgba(const std::vector<float>& in, int channels, std::size_t pixels, std::vector<float>& rgba) {
-    rgba.resize(pixels * 4);
-    const auto c = static_cast<std::size_t>(channels);
-    for (std::size_t p = 0; p < pixels; ++p) {
-        const float* s = &in[p * c];
-        float* d = &rgba[p * 4];
-        if (c <= 2) {
-            d[0] = d[1] = d[2] = s[0];
-            d[3] = c == 2 ? s[1] : 1.0f;
-        } else {
-            d[0] = s[0], d[1] = s[1], d[2] = s[2];
-            d[3] = c >= 4 ? s[3] : 1.0f;
-        }
-    }
-}
-
 /// Softimage PIC through mmm's own decoder (softimage_pic.hpp says why not OpenImageIO's).
 /// Samples become floats by the same rule as every other 8/16-bit format: v / 255, v / 65535.
 ImageResult read_softimage_pic(const std::filesystem::path& path) {
@@ -94,7 +78,8 @@ ImageResult read_softimage_pic(const std::filesystem::path& path) {
     result.channels = pic.channels;
     result.format = "softimage";
     const std::size_t pixels = std::size_t(pic.width) * std::size_t(pic.height);
-    expand_to_rgba(values, pic.channels, pixels, result.image.rgba);
+    result.image.rgba.resize(pixels * 4);
+    detail::expand_to_rgba(values.data(), static_cast<std::size_t>(pic.channels), pixels, result.image.rgba.data());
     return result;
 }
 
