@@ -49,12 +49,16 @@ done
 python3 "$repo/tools/bench/make_edge_scenes.py" "$mmm" "$work"
 cd "$work"
 
-# measure NAME CMD...: one run; appends "wall_s max_rss_kib" to $work/NAME.times.
+# measure NAME CMD...: one run; appends "wall_s max_rss_kib" to $work/NAME.times. The wall time
+# is bash's microsecond clock around the run (/usr/bin/time's own %e has 10 ms steps), so it
+# includes starting /usr/bin/time, about a millisecond; the peak is /usr/bin/time's %M.
 measure() {
-  local name=$1; shift
-  /usr/bin/time -f '%e %M' -o "$work/.time" "$@" >/dev/null 2>"$work/$name.stderr" ||
+  local name=$1 start end; shift
+  start=$EPOCHREALTIME
+  /usr/bin/time -f '%M' -o "$work/.time" "$@" >/dev/null 2>"$work/$name.stderr" ||
     { echo "edges: error: $name failed: $(tail -3 "$work/$name.stderr")" >&2; exit 1; }
-  cat "$work/.time" >>"$work/$name.times"
+  end=$EPOCHREALTIME
+  echo "$(awk -v a="${start/,/.}" -v b="${end/,/.}" 'BEGIN { printf "%.6f", b - a }') $(cat "$work/.time")" >>"$work/$name.times"
 }
 median() {  # column of NAME.times
   awk -v c="$2" '{ print $c }' "$work/$1.times" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
@@ -78,7 +82,7 @@ single() {
 rows=()
 row_alone() {  # label name goal
   local wall rss; wall=$(median "$2" 1); rss=$(median "$2" 2)
-  rows+=("| $1 | $(awk -v w="$wall" 'BEGIN { printf "%.0f ms", w * 1000 }') | $(awk -v r="$rss" 'BEGIN { printf "%.1f MiB", r / 1024 }') | | | | $3 |")
+  rows+=("| $1 | $(awk -v w="$wall" 'BEGIN { printf "%.1f ms", w * 1000 }') | $(awk -v r="$rss" 'BEGIN { printf "%.1f MiB", r / 1024 }') | | | | $3 |")
 }
 row_pair() {  # label name_mmm name_peer goal
   local w1 r1 w2 r2; w1=$(median "$2" 1); r1=$(median "$2" 2); w2=$(median "$3" 1); r2=$(median "$3" 2)
