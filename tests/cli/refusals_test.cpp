@@ -4,8 +4,11 @@
 // appeared or an existing one kept its bytes.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "demo_assets.hpp"
 #include "mmm/loaders/image.hpp"
+#include "mmm/morph/morph.hpp"
 #include "run_mmm.hpp"
 #include "version.hpp"
 
@@ -430,10 +433,23 @@ TEST(Version, PrintsTheVersionAndThePixelContract) {
     TempDir dir;
     const RunResult r = run_mmm({"--version"}, dir.path());
     EXPECT_EQ(r.exit_code, 0);
+    // The child runs on this CPU with this environment, so it picks the kernels this process does.
     EXPECT_EQ(r.out, std::string("mmm ") + MMM_PROJECT_VERSION + "\npixel contract " +
-                         std::to_string(cli::k_pixel_contract_version) + "\n");
+                         std::to_string(cli::k_pixel_contract_version) + "\nmorph kernels " +
+                         std::string(morph::kernel_isa_name(morph::kernel_isa())) + "\n");
     EXPECT_EQ(r.err, "");
     EXPECT_EQ(cli::k_pixel_contract_version, 1);  // raising it means every golden is re-rendered
+}
+
+TEST(Version, MmmMaxIsaCapsTheMorphKernels) {
+    TempDir dir;
+    const char* before = std::getenv("MMM_MAX_ISA");
+    const std::string saved = before != nullptr ? before : "";
+    ::setenv("MMM_MAX_ISA", "baseline", 1);
+    const RunResult r = run_mmm({"--version"}, dir.path());
+    if (before != nullptr) ::setenv("MMM_MAX_ISA", saved.c_str(), 1); else ::unsetenv("MMM_MAX_ISA");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.out.find("\nmorph kernels baseline\n"), std::string::npos) << r.out;
 }
 
 }  // namespace

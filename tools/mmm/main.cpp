@@ -2,9 +2,11 @@
 #include <cstdio>
 #include <cstring>
 #include <new>
+#include <string>
 #include <string_view>
 
 #include "commands.hpp"
+#include "mmm/morph/morph.hpp"
 #include "mmm/loaders/output.hpp"
 #include "version.hpp"
 
@@ -57,7 +59,11 @@ int main(int argc, char** argv) {
         return mmm::cli::k_exit_ok;
     }
     if (name == "--version") {
-        std::printf("mmm %s\npixel contract %d\n", mmm::cli::k_version, mmm::cli::k_pixel_contract_version);
+        // The kernels line says which build of the morph loops this CPU runs (MMM_MAX_ISA caps
+        // it); every build gives the same bits, so it is for speed reports, not for goldens.
+        std::printf("mmm %s\npixel contract %d\nmorph kernels %s\n", mmm::cli::k_version,
+                    mmm::cli::k_pixel_contract_version,
+                    std::string(mmm::morph::kernel_isa_name(mmm::morph::kernel_isa())).c_str());
         return mmm::cli::k_exit_ok;
     }
     for (const Command& c : k_commands) {
