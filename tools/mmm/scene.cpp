@@ -3,11 +3,15 @@
 #include "scene.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <map>
+#include <new>
 #include <system_error>
+#include <thread>
 
 #include <glm/geometric.hpp>
 
@@ -267,13 +271,78 @@ void fill_scene_options(const SceneSpec& spec, raster::Scene& scene) {
     scene.debug_view = spec.debug_view;
 }
 
+/// One mesh file as load_assets takes it: the reader's mesh and, in order, what was said about it.
+struct LoadedMesh {
+    loaders::Mesh mesh;
+    std::vector<loaders::Diagnostic> diagnostics;
+};
+
+/// A key of the morph: the file checks (mesh_file_problem), the OBJ reader, and "no triangles".
+/// `as_key` false is the framing-only read, the reader alone.
+LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key) {
+    LoadedMesh out;
+    if (as_key) {
+        if (std::optional<loaders::Diagnostic> problem = mesh_file_problem(path)) {
+            out.diagnostics.push_back(std::move(*problem));
+            return out;
+        }
+    }
+    loaders::ObjResult result = loaders::read_obj(path);
+    out.diagnostics = std::move(result.diagnostics);
+    if (as_key && !loaders::has_errors(out.diagnostics) && result.mesh.indices.empty()) {
+        out.diagnostics.push_back(make_error(loaders::DiagCode::invalid_scene, path.string(), "no triangles to draw"));
+    }
+    out.mesh = std::move(result.mesh);
+    return out;
+}
+
+/// Reads `paths` (keys, and the last one framing-only when `last_framing`) on up to `threads`
+/// threads (0 = all cores). Each result lands in its file's slot, so what the caller sees does not
+/// depend on the thread count. An exception from a reader (out of memory) is rethrown here, the
+/// first file's first, once every thread has stopped; when no thread can be started the calling
+/// thread reads everything.
+std::vector<LoadedMesh> load_meshes(const std::vector<std::filesystem::path>& paths, bool last_framing, int threads) {
+    std::vector<LoadedMesh> out(paths.size());
+    std::vector<std::exception_ptr> failures(paths.size());
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t i = next++; i < paths.size(); i = next++) {
+            try {
+                out[i] = load_mesh(paths[i], !(last_framing && i + 1 == paths.size()));
+            } catch (...) {
+                failures[i] = std::current_exception();
+            }
+        }
+    };
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t wanted = std::min<std::size_t>(threads > 0 ? static_cast<std::size_t>(threads) : cores, paths.size());
+    {
+        std::vector<std::jthread> helpers;
+        for (std::size_t t = 1; t < wanted; ++t) {
+            try {
+                helpers.emplace_back(work);
+            } catch (const std::system_error&) {
+                break;  // no more threads (an address-space limit): the started ones take the rest
+            } catch (const std::bad_alloc&) {
+                break;
+            }
+        }
+        work();
+    }  // joins the helpers
+    for (const std::exception_ptr& failure : failures) {
+        if (failure) std::rethrow_exception(failure);
+    }
+    return out;
+}
+
 /// The sphere auto-framing fits: A's, or for a keyframe scene the first key's, so that display
 /// frames between different keys share one camera (as `mmm sequence` does) and never jump.
-BoundingSphere framing_sphere(const SceneSpec& spec, const morph::Frame& a, std::vector<loaders::Diagnostic>& diagnostics) {
-    if (!spec.keyframes.active() || spec.keyframes.meshes.front() == spec.mesh_a) return bounding_sphere(a.positions);
-    loaders::ObjResult first = loaders::read_obj(spec.keyframes.meshes.front());
-    append(diagnostics, first.diagnostics);
-    return bounding_sphere(first.mesh.positions);
+/// `first_key` is that first key's file when it is not A (read by load_meshes).
+BoundingSphere framing_sphere(const morph::Frame& a, const std::optional<LoadedMesh>& first_key,
+                              std::vector<loaders::Diagnostic>& diagnostics) {
+    if (!first_key) return bounding_sphere(a.positions);
+    append(diagnostics, first_key->diagnostics);
+    return bounding_sphere(first_key->mesh.positions);
 }
 
 }  // namespace
@@ -368,21 +437,24 @@ SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem
     if (!spec.mesh_b.empty()) paths.push_back(spec.mesh_b);
     paths.insert(paths.end(), extra_keys.begin(), extra_keys.end());
 
-    std::vector<loaders::Mesh> meshes;
-    for (const std::filesystem::path& path : paths) {
-        out.key_names.push_back(path.string());
-        if (std::optional<loaders::Diagnostic> problem = mesh_file_problem(path)) {
-            out.diagnostics.push_back(std::move(*problem));
-            meshes.emplace_back();
-            continue;
-        }
-        loaders::ObjResult result = loaders::read_obj(path);
-        append(out.diagnostics, result.diagnostics);
-        if (result.ok() && result.mesh.indices.empty()) {
-            out.diagnostics.push_back(make_error(loaders::DiagCode::invalid_scene, path.string(), "no triangles to draw"));
-        }
-        meshes.push_back(std::move(result.mesh));
+    // The first key of a keyframe scene, when it is not A, is read with the others (for framing).
+    const bool framing_file = spec.keyframes.active() && spec.keyframes.meshes.front() != spec.mesh_a;
+    std::vector<std::filesystem::path> files = paths;
+    if (framing_file) files.push_back(spec.keyframes.meshes.front());
+    std::vector<LoadedMesh> loaded = load_meshes(files, framing_file, spec.threads);
+    std::optional<LoadedMesh> framing;
+    if (framing_file) {
+        framing = std::move(loaded.back());
+        loaded.pop_back();
     }
+
+    std::vector<loaders::Mesh> meshes;
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+        out.key_names.push_back(paths[i].string());
+        append(out.diagnostics, loaded[i].diagnostics);
+        meshes.push_back(std::move(loaded[i].mesh));
+    }
+    loaded.clear();
     if (!out.ok()) return out;
 
     for (const loaders::Mesh& mesh : meshes) out.keys.push_back(frame_from_mesh(mesh));
@@ -399,7 +471,7 @@ SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem
     convert_materials(spec, meshes[0], meshes.size() > 1 ? &meshes[1] : nullptr, out);
     fill_scene_options(spec, out.scene);
     fill_lights(spec, out.scene);
-    const BoundingSphere sphere = framing_sphere(spec, out.keys[0], out.diagnostics);
+    const BoundingSphere sphere = framing_sphere(out.keys[0], framing, out.diagnostics);
     if (!out.ok()) return out;
     const float aspect = static_cast<float>(spec.width) / static_cast<float>(spec.height);
     out.scene.camera = frame_camera(spec.camera, sphere.centre, sphere.radius, aspect);
