@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <fstream>
 #include <map>
@@ -335,6 +336,18 @@ std::vector<LoadedMesh> load_meshes(const std::vector<std::filesystem::path>& pa
     return out;
 }
 
+/// frame_from_mesh without the copy: the vertex arrays move into the frame, the materials and
+/// triangle_material stay in `mesh` (for convert_materials).
+morph::Frame take_frame(loaders::Mesh& mesh) {
+    morph::Frame frame;
+    frame.positions = std::move(mesh.positions);
+    frame.normals = std::move(mesh.normals);
+    frame.texcoords = std::move(mesh.texcoords);
+    frame.colors = std::move(mesh.colors);
+    frame.indices = std::move(mesh.indices);
+    return frame;
+}
+
 /// The sphere auto-framing fits: A's, or for a keyframe scene the first key's, so that display
 /// frames between different keys share one camera (as `mmm sequence` does) and never jump.
 /// `first_key` is that first key's file when it is not A (read by load_meshes).
@@ -457,7 +470,7 @@ SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem
     loaded.clear();
     if (!out.ok()) return out;
 
-    for (const loaders::Mesh& mesh : meshes) out.keys.push_back(frame_from_mesh(mesh));
+    for (loaders::Mesh& mesh : meshes) out.keys.push_back(take_frame(mesh));
     for (std::size_t i = 1; i < out.keys.size(); ++i) {
         std::string problem = morph::check_compatible(out.keys[0], out.keys[i], out.key_names[0], out.key_names[i]);
         if (!problem.empty()) {
@@ -511,19 +524,26 @@ std::string morph_overflow(const morph::Frame& frame, float t) {
     return problem.empty() ? problem : morph_overflow_message(t, problem);
 }
 
-PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, std::size_t from, std::size_t to,
-                            float t, float blend) {
+/// prepare_frame but for the raster scene and triangle_material, which the caller copies or moves in.
+static PreparedScene morph_frame(const SceneAssets& assets, const SceneSpec& spec, std::size_t from, std::size_t to,
+                                 float t) {
     PreparedScene prepared;
-    prepared.scene = assets.scene;
-    prepared.scene.blend = blend;
     prepared.diagnostics = assets.diagnostics;
-    prepared.triangle_material = assets.triangle_material;
     // Always through morph(), even for a single mesh (a→a), so `render A.obj` and
     // `render A.obj B.obj --t 0` draw the very same arrays (normals renormalised the same way).
     morph::MorphOptions options;
     options.morph_texcoords = spec.morph_texcoords;
     prepared.frame = morph::morph(assets.keys[from], assets.keys[to], t, options);
     check_finite(prepared, t, assets.key_names[to]);
+    return prepared;
+}
+
+PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, std::size_t from, std::size_t to,
+                            float t, float blend) {
+    PreparedScene prepared = morph_frame(assets, spec, from, to, t);
+    prepared.scene = assets.scene;
+    prepared.scene.blend = blend;
+    prepared.triangle_material = assets.triangle_material;
     return prepared;
 }
 
@@ -535,9 +555,9 @@ static PreparedScene prepare_blend_shapes(const SceneSpec& spec) {
     PreparedScene prepared;
     prepared.diagnostics = assets.diagnostics;
     if (!assets.ok()) return prepared;
-    prepared.scene = assets.scene;
+    prepared.scene = std::move(assets.scene);
     prepared.scene.blend = spec.effective_blend();
-    prepared.triangle_material = assets.triangle_material;
+    prepared.triangle_material = std::move(assets.triangle_material);
     morph::MorphOptions options;
     options.morph_texcoords = spec.morph_texcoords;
     const std::span<const morph::Frame> targets(assets.keys.data() + 1, assets.keys.size() - 1);
@@ -558,7 +578,12 @@ PreparedScene prepare_scene(const SceneSpec& spec) {
         return failed;
     }
     const std::size_t to = assets.keys.size() > 1 ? 1 : 0;
-    return prepare_frame(assets, spec, 0, to, spec.t, spec.effective_blend());
+    // The assets go with this call, so their scene (textures included) moves instead of copying.
+    PreparedScene prepared = morph_frame(assets, spec, 0, to, spec.t);
+    prepared.scene = std::move(assets.scene);
+    prepared.scene.blend = spec.effective_blend();
+    prepared.triangle_material = std::move(assets.triangle_material);
+    return prepared;
 }
 
 raster::Framebuffer render_scene(const PreparedScene& prepared, int threads, raster::DrawStats* stats) {
@@ -576,8 +601,10 @@ loaders::Image image_of(const raster::Framebuffer& fb) {
     loaders::Image image;
     image.width = fb.width;
     image.height = fb.height;
-    image.rgba.reserve(fb.color.size() * 4);
-    for (const glm::vec4& c : fb.color) image.rgba.insert(image.rgba.end(), {c.r, c.g, c.b, c.a});
+    // glm::vec4 is four packed floats, in the order r, g, b, a: one block copy.
+    static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
+    image.rgba.resize(fb.color.size() * 4);
+    if (!fb.color.empty()) std::memcpy(image.rgba.data(), fb.color.data(), fb.color.size() * sizeof(glm::vec4));
     return image;
 }
 
