@@ -157,6 +157,8 @@ struct SceneAssets {
 /// fills lights and camera. The camera is framed on A, or for a keyframe scene on its first key
 /// (loaded for that when it is not A), so every display frame of an animation has one camera. A missing map_Kd file is a warning and samples as white; a missing --texture file
 /// or an unreadable image is an error.
+/// The mesh files are read side by side on up to spec.threads threads (0 = all cores); their
+/// diagnostics are kept per file and come in file order, so nothing depends on the count.
 [[nodiscard]] SceneAssets load_assets(const SceneSpec& spec,
                                       const std::vector<std::filesystem::path>& extra_keys = {});
 
