@@ -28,6 +28,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(loaders)
 add_subdirectory(morph)
 add_subdirectory(raster)
+add_subdirectory(imagediff)
 add_subdirectory(tools)
 
 if(MMM_BUILD_TESTS)

@@ -30,7 +30,7 @@ endif()
 
 file(GLOB MMM_CONFORMANCE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(conformance_tests ${MMM_CONFORMANCE_TESTS} conformance_scenes.cpp agreement.cpp)
-target_link_libraries(conformance_tests PRIVATE mmm_osmesa mmm_cli mmm::build_flags GTest::gtest_main)
+target_link_libraries(conformance_tests PRIVATE mmm_osmesa mmm_cli mmm::imagediff mmm::build_flags GTest::gtest_main)
 target_compile_definitions(conformance_tests PRIVATE
   MMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MMM_CONFORMANCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # Mesa's drivers run in forked children; softpipe on a 1024x1024 textured frame takes seconds.

@@ -17,14 +17,14 @@ loaders::Image image_from_rgba8(const std::vector<std::uint8_t>& rgba8, int widt
     return image;
 }
 
-cli::DiffStats compare_rgba8(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
+imagediff::DiffStats compare_rgba8(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
                              int width, int height) {
-    cli::DiffOptions options;
+    imagediff::DiffOptions options;
     options.fail = k_fail_threshold;
     options.warn = k_warn_threshold;
     options.fail_percent = 100.0;  // the verdict is the test's business, with its stated reason
     options.warn_percent = 100.0;
-    return cli::compare_images(image_from_rgba8(a, width, height), image_from_rgba8(b, width, height), options);
+    return imagediff::compare_images(image_from_rgba8(a, width, height), image_from_rgba8(b, width, height), options);
 }
 
 ThreeWay render_three_ways(const raster::DrawMesh& mesh, const raster::Scene& scene) {
@@ -74,7 +74,7 @@ ThreeWay render_three_ways(const raster::DrawMesh& mesh, const raster::Scene& sc
 
 namespace {
 
-std::string cell(const cli::DiffStats& s) {
+std::string cell(const imagediff::DiffStats& s) {
     char text[96];
     std::snprintf(text, sizeof text, "%.3f%% / %.2f%% / %ld", s.over_fail_percent(), s.over_warn_percent(),
                   std::lround(s.max_diff * 255.0));
@@ -103,9 +103,9 @@ void dump_images_if_asked(const std::string& name, const ThreeWay& three, int wi
         (void)loaders::write_image(base.string() + image.suffix, image_from_rgba8(*image.rgba8, width, height));
     const loaders::Image mmm = image_from_rgba8(three.mmm, width, height);
     (void)loaders::write_image(base.string() + "_diff_softpipe.png",
-                               cli::difference_image(mmm, image_from_rgba8(three.softpipe, width, height)));
+                               imagediff::difference_image(mmm, image_from_rgba8(three.softpipe, width, height)));
     (void)loaders::write_image(base.string() + "_diff_llvmpipe.png",
-                               cli::difference_image(mmm, image_from_rgba8(three.llvmpipe, width, height)));
+                               imagediff::difference_image(mmm, image_from_rgba8(three.llvmpipe, width, height)));
 }
 
 }  // namespace mmm::conformance

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "imagediff.hpp"
+#include "mmm/imagediff/imagediff.hpp"
 #include "mmm/raster/raster.hpp"
 
 namespace mmm::conformance {
@@ -19,7 +19,7 @@ struct ThreeWay {
     std::string error;        ///< non-empty: something went wrong that is a test failure
     std::vector<std::uint8_t> mmm, softpipe, llvmpipe;  ///< RGBA8, row 0 = top
     std::string softpipe_renderer, llvmpipe_renderer;
-    cli::DiffStats mmm_vs_softpipe, mmm_vs_llvmpipe, softpipe_vs_llvmpipe;
+    imagediff::DiffStats mmm_vs_softpipe, mmm_vs_llvmpipe, softpipe_vs_llvmpipe;
 };
 
 /// Mesa's two drivers first (forked children), then mmm, then the comparisons.
@@ -29,7 +29,7 @@ ThreeWay render_three_ways(const raster::DrawMesh& mesh, const raster::Scene& sc
 loaders::Image image_from_rgba8(const std::vector<std::uint8_t>& rgba8, int width, int height);
 
 /// Compares two RGBA8 images with k_fail_threshold / k_warn_threshold.
-cli::DiffStats compare_rgba8(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
+imagediff::DiffStats compare_rgba8(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
                              int width, int height);
 
 /// One Markdown table row: name | mmm-softpipe | mmm-llvmpipe | softpipe-llvmpipe, each as

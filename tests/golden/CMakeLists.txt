@@ -38,7 +38,7 @@ endif()
 
 file(GLOB MMM_GOLDEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(golden_tests ${MMM_GOLDEN_TEST_SOURCES})
-target_link_libraries(golden_tests PRIVATE mmm_cli mmm::loaders mmm::build_flags GTest::gtest_main)
+target_link_libraries(golden_tests PRIVATE mmm_cli mmm::imagediff mmm::loaders mmm::build_flags GTest::gtest_main)
 target_compile_definitions(golden_tests PRIVATE
   MMM_EXE="$<TARGET_FILE:mmm>"
   MMM_IDIFF="${MMM_IDIFF_EXECUTABLE}"

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "imagediff.hpp"
+#include "mmm/imagediff/imagediff.hpp"
 
 namespace {
 
-using mmm::cli::compare_images;
-using mmm::cli::DiffOptions;
-using mmm::cli::DiffVerdict;
+using mmm::imagediff::compare_images;
+using mmm::imagediff::DiffOptions;
+using mmm::imagediff::DiffVerdict;
 using mmm::loaders::Image;
 
 Image solid(int w, int h, float r, float g, float b, float a = 1.0f) {
@@ -182,10 +182,10 @@ TEST(CompareImages, MaskAlphaIsIgnoredBecauseFilesWithoutAlphaReadAsOne) {
 TEST(Ssim, IsOneForIdenticalAndFallsWithNoise) {
     const Image a = pattern(32, 32);
     Image b = a;
-    EXPECT_DOUBLE_EQ(mmm::cli::ssim_luminance(a, b), 1.0);
+    EXPECT_DOUBLE_EQ(mmm::imagediff::ssim_luminance(a, b), 1.0);
     for (int y = 0; y < 32; y += 3)
         for (int x = 0; x < 32; x += 2) at(b, x, y, 1) = 1.0f - at(b, x, y, 1);
-    const double s = mmm::cli::ssim_luminance(a, b);
+    const double s = mmm::imagediff::ssim_luminance(a, b);
     EXPECT_LT(s, 0.95);
     EXPECT_GT(s, -1.0);
 }
@@ -195,25 +195,25 @@ TEST(Ssim, InvertedStructureIsNegative) {
     Image b = a;
     for (float& v : b.rgba) v = 1.0f - v;
     for (std::size_t i = 3; i < b.rgba.size(); i += 4) b.rgba[i] = 1.0f;
-    EXPECT_LT(mmm::cli::ssim_luminance(a, b), 0.0);
+    EXPECT_LT(mmm::imagediff::ssim_luminance(a, b), 0.0);
 }
 
 TEST(Ssim, ImageSmallerThanAWindowIsOneWindow) {
     const Image a = pattern(5, 3);
-    EXPECT_DOUBLE_EQ(mmm::cli::ssim_luminance(a, a), 1.0);
+    EXPECT_DOUBLE_EQ(mmm::imagediff::ssim_luminance(a, a), 1.0);
 }
 
 TEST(SizeMismatch, NamesBothSizes) {
-    EXPECT_EQ(mmm::cli::size_mismatch(solid(64, 64, 0, 0, 0), "a.png", solid(32, 32, 0, 0, 0), "b.png"),
+    EXPECT_EQ(mmm::imagediff::size_mismatch(solid(64, 64, 0, 0, 0), "a.png", solid(32, 32, 0, 0, 0), "b.png"),
               "a.png is 64x64, b.png is 32x32");
-    EXPECT_EQ(mmm::cli::size_mismatch(solid(3, 2, 0, 0, 0), "a", solid(3, 2, 1, 1, 1), "b"), "");
+    EXPECT_EQ(mmm::imagediff::size_mismatch(solid(3, 2, 0, 0, 0), "a", solid(3, 2, 1, 1, 1), "b"), "");
 }
 
 TEST(DifferenceImage, BlackWhereEqualHeatWhereNotAndALegendBelow) {
     const Image a = solid(160, 20, 0.2f, 0.2f, 0.2f);
     Image b = a;
     at(b, 7, 3, 2) = 0.2f + 1.0f / 255.0f;
-    const Image d = mmm::cli::difference_image(a, b);
+    const Image d = mmm::imagediff::difference_image(a, b);
     ASSERT_EQ(d.width, 160);
     EXPECT_EQ(d.height, 20 + 2 + 6 + 2 + 10 + 2);  // image, gap, bar, gap, 2x-scaled digits, margin
     Image copy = d;
@@ -233,10 +233,10 @@ TEST(DifferenceImage, FixedScaleDimsSmallErrors) {
     const Image a = solid(4, 4, 0, 0, 0);
     Image b = a;
     at(b, 1, 1, 0) = 0.5f;
-    mmm::cli::DiffImageOptions o;
+    mmm::imagediff::DiffImageOptions o;
     o.full_scale = 1.0;
     o.legend = false;
-    Image d = mmm::cli::difference_image(a, b, o);
+    Image d = mmm::imagediff::difference_image(a, b, o);
     EXPECT_EQ(d.height, 4);
     // 0.5 of full scale sits between the ramp's red (1/3) and yellow (2/3) stops.
     EXPECT_EQ(at(d, 1, 1, 0), 1.0f);
@@ -247,11 +247,11 @@ TEST(DifferenceImage, FixedScaleDimsSmallErrors) {
 TEST(StatsJson, HasTheKeysMachinesReadAndNullForInfinitePsnr) {
     const Image a = solid(2, 2, 0, 0, 0);
     Image b = a;
-    const auto same = nlohmann::json::parse(mmm::cli::stats_to_json(compare_images(a, b)));
+    const auto same = nlohmann::json::parse(mmm::imagediff::stats_to_json(compare_images(a, b)));
     EXPECT_TRUE(same["psnr"].is_null());
     EXPECT_EQ(same["result"], "pass");
     at(b, 1, 0, 2) = 0.25f;
-    const auto j = nlohmann::json::parse(mmm::cli::stats_to_json(compare_images(a, b)));
+    const auto j = nlohmann::json::parse(mmm::imagediff::stats_to_json(compare_images(a, b)));
     for (const char* key : {"pixels", "over_fail", "over_fail_percent", "max_diff", "max_at", "mean", "rms", "psnr",
                             "ssim", "result"})
         EXPECT_TRUE(j.contains(key)) << key;

@@ -9,12 +9,15 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "imagediff.hpp"
+#include "mmm/imagediff/imagediff.hpp"
 #include "mmm/loaders/diagnostics.hpp"
 #include "mmm/loaders/image.hpp"
 
 namespace mmm::cli {
 namespace {
+
+using imagediff::compare_images, imagediff::difference_image, imagediff::size_mismatch, imagediff::stats_to_json;
+using imagediff::DiffImageOptions, imagediff::DiffOptions, imagediff::DiffStats, imagediff::DiffVerdict;
 
 struct DiffArgs {
     std::string a_path;

@@ -20,13 +20,16 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "imagediff.hpp"
+#include "mmm/imagediff/imagediff.hpp"
+#include "mmm/imagediff/report.hpp"
 #include "mmm/loaders/image.hpp"
-#include "report.hpp"
 #include "scene.hpp"
 
 namespace mmm::cli {
 namespace {
+
+using imagediff::compare_images, imagediff::difference_image, imagediff::report_html, imagediff::size_mismatch;
+using imagediff::DiffOptions, imagediff::DiffStats, imagediff::PassedEntry, imagediff::ReportEntry;
 
 namespace fs = std::filesystem;
 

@@ -7,7 +7,7 @@
 //  - the maximum is replaced only by a strictly larger error, so its location is the first one
 //    in scan order (row by row, then x, then channel);
 //  - comparisons are written `!(e <= threshold)` so that a NaN counts as over every threshold.
-#include "imagediff.hpp"
+#include "mmm/imagediff/imagediff.hpp"
 
 #include <algorithm>
 #include <array>
@@ -20,7 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace mmm::cli {
+namespace mmm::imagediff {
 namespace {
 
 constexpr int k_channels = 4;
@@ -404,4 +404,4 @@ std::string stats_to_json(const DiffStats& stats) {
     return j.dump();
 }
 
-}  // namespace mmm::cli
+}  // namespace mmm::imagediff

@@ -11,7 +11,7 @@
 
 #include "mmm/loaders/image.hpp"
 
-namespace mmm::cli {
+namespace mmm::imagediff {
 
 /// Thresholds, with idiff's defaults and meanings (idiff -fail, -warn, -failpercent, ...).
 struct DiffOptions {
@@ -102,4 +102,4 @@ struct DiffImageOptions {
 /// Shortest text that reads back as the same double ("0.00392157", "1e-06").
 [[nodiscard]] std::string format_number(double value);
 
-}  // namespace mmm::cli
+}  // namespace mmm::imagediff

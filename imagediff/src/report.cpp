@@ -1,12 +1,12 @@
 // The golden report page. Plain string building: the page has to open from a build folder
 // with no server and no network, so everything but the images is inline.
-#include "report.hpp"
+#include "mmm/imagediff/report.hpp"
 
 #include <cstdio>
 #include <set>
 #include <sstream>
 
-namespace mmm::cli {
+namespace mmm::imagediff {
 namespace {
 
 constexpr const char* k_style = R"(
@@ -187,4 +187,4 @@ std::string report_html(const std::vector<ReportEntry>& failures, int total, con
     return out.str();
 }
 
-}  // namespace mmm::cli
+}  // namespace mmm::imagediff

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "imagediff.hpp"
+#include "mmm/imagediff/imagediff.hpp"
 
-namespace mmm::cli {
+namespace mmm::imagediff {
 
 /// One scene in the report. Image paths are relative to the report's folder.
 struct ReportEntry {
@@ -44,4 +44,4 @@ struct PassedEntry {
 /// Escapes & < > " ' for HTML text and attribute values.
 [[nodiscard]] std::string html_escape(const std::string& text);
 
-}  // namespace mmm::cli
+}  // namespace mmm::imagediff
