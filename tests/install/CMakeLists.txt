@@ -1,5 +1,5 @@
 # Installs the build tree into a scratch prefix, then configures and builds a tiny consumer with
-# find_package(mmm CONFIG) and runs it: proves the exported package gives the three targets.
+# find_package(mmm CONFIG) and runs it: proves the exported package gives the four targets.
 add_test(NAME install.consumer
   COMMAND ${CMAKE_COMMAND}
     -DMMM_BUILD_DIR=${CMAKE_BINARY_DIR}
@@ -9,4 +9,4 @@ add_test(NAME install.consumer
     -DMMM_SANITIZE=${MMM_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600
-  PASS_REGULAR_EXPRESSION "consumer: loaded 1 triangle, morphed, drew [0-9]+ fragments")
+  PASS_REGULAR_EXPRESSION "consumer: imagediff same matches, one pixel changed differs: 1 of 16 pixels over, max at \\(2, 1, 1\\)\nconsumer: loaded 1 triangle, morphed, drew [0-9]+ fragments")
