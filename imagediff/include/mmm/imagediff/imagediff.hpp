@@ -1,6 +1,7 @@
 #pragma once
-// Image comparison maths shared by `mmm diff`, `mmm golden` and the tests: idiff-compatible
-// per-channel statistics, SSIM, and a visible difference image. No file I/O, no printing.
+// mmm::imagediff — the image comparison `mmm diff` and `mmm golden` use, for any program:
+// idiff-compatible per-channel statistics, SSIM, and a visible difference image. No file I/O,
+// no printing.
 //
 // Values are compared as OpenImageIO's idiff compares them: as floats (8-bit files give v/255),
 // channel by channel, the error of one value being |a - b| computed in float. Images come from
