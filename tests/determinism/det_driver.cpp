@@ -5,8 +5,8 @@
 //
 // --ppm DIR writes each picture as DIR/<name>.ppm (RGB of to_rgba8, alpha dropped), to look at
 // a scene that differs without needing an image library here. The morph kernels run in the
-// instruction set mmm::morph chooses (MMM_MAX_ISA caps it); it is named on stderr. --isas prints
-// the sets this build and CPU can run, one line, widest last.
+// instruction set mmm::morph chooses (MMM_MAX_ISA caps it). --isas prints the sets this build
+// and CPU can run, one line, widest last.
 // Links only mmm::raster and mmm::morph, so it builds quickly with any compiler and flags and
 // cross-compiles without OpenImageIO. One line per dump:
 //   <name> rgba8=<16 hex> color=<16 hex> depth=<16 hex> morph=<16 hex> sweep=<16 hex> <verdict>
@@ -101,8 +101,6 @@ int main(int argc, char** argv) {
         }
     }
     if (dumps.empty()) return usage();
-    std::fprintf(stderr, "mmm-det-driver: morph kernels: %s\n",
-                 std::string(mmm::morph::kernel_isa_name(mmm::morph::kernel_isa())).c_str());
 
     bool all_same = true;
     for (const char* path : dumps) {
