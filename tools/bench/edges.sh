@@ -30,7 +30,7 @@ while [ $# -gt 0 ]; do
     --build) build=$(cd "$2" && pwd); shift ;;
     --work) work=$2; shift ;;
     --runs) runs=$2; shift ;;
-    --write) write=$2; shift ;;
+    --write) write=$(realpath -m "$2"); shift ;;
     -h|--help) sed -n '2,24p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "edges: unknown option $1" >&2; exit 2 ;;
   esac
