@@ -17,13 +17,13 @@ namespace mmm::loaders {
 
 namespace {
 
-/// Textures larger than this many pixels are refused instead of allocated (limits.hpp). The
-/// header of a corrupt file must not decide how much memory we take.
-constexpr std::uint64_t k_max_pixels = Limits::k_default_texture_pixels;
-
-/// The largest file read whole: 2^28 pixels of 16-bit RGBA stored uncompressed, plus room for
-/// the headers, filter bytes and deflate's block framing.
-constexpr std::uint64_t k_max_file_bytes = k_max_pixels * 9 + (std::uint64_t{1} << 24);
+/// The largest file read whole for a limit of `max_pixels` pixels (Limits::max_texture_pixels:
+/// the header of a corrupt file must not decide how much memory we take): that many pixels of
+/// 16-bit RGBA stored uncompressed, plus room for the headers, filter bytes and deflate's block
+/// framing.
+std::uint64_t max_file_bytes(std::uint64_t max_pixels) {
+    return max_pixels * 9 + (std::uint64_t{1} << 24);
+}
 
 ImageResult failure(DiagCode code, const std::filesystem::path& path, std::string message) {
     ImageResult result;
@@ -56,16 +56,16 @@ std::string format_label(const std::string& ext) {
 
 /// Softimage PIC through mmm's own decoder (softimage_pic.hpp says why not OpenImageIO's).
 /// Samples become floats by the same rule as every other 8/16-bit format: v / 255, v / 65535.
-ImageResult read_softimage_pic(const std::filesystem::path& path) {
-    // The largest possible PIC: k_max_pixels pixels, 4 channels of 16 bits, uncompressed, plus headers.
-    constexpr std::uint64_t max_bytes = k_max_pixels * 8 + 4096;
+ImageResult read_softimage_pic(const std::filesystem::path& path, std::uint64_t max_pixels) {
+    // The largest possible PIC: max_pixels pixels, 4 channels of 16 bits, uncompressed, plus headers.
+    const std::uint64_t max_bytes = max_pixels * 8 + 4096;
     std::string bytes;
     std::string message;
     const detail::ReadStatus status = detail::read_whole_file(path, max_bytes, bytes, message);
     if (status == detail::ReadStatus::too_large) return failure(DiagCode::too_large, path, message);
     if (status != detail::ReadStatus::ok) return failure(DiagCode::file_unreadable, path, message);
     detail::PicImage pic;
-    const detail::PicResult decoded = detail::decode_softimage_pic(bytes, k_max_pixels, pic);
+    const detail::PicResult decoded = detail::decode_softimage_pic(bytes, max_pixels, pic);
     if (decoded.status == detail::PicStatus::too_large) return failure(DiagCode::too_large, path, decoded.message);
     if (decoded.status != detail::PicStatus::ok)
         return failure(DiagCode::image_unreadable, path, "cannot decode Softimage PIC: " + decoded.message);
@@ -86,14 +86,14 @@ ImageResult read_softimage_pic(const std::filesystem::path& path) {
 using Decoder = detail::DecodeResult (*)(std::string_view, std::uint64_t, detail::DecodedImage&);
 
 /// PNG and EXR: the whole file in memory, then the codec.
-ImageResult read_with(Decoder decode, const char* format, const std::filesystem::path& path) {
+ImageResult read_with(Decoder decode, const char* format, const std::filesystem::path& path, std::uint64_t max_pixels) {
     std::string bytes;
     std::string message;
-    const detail::ReadStatus status = detail::read_whole_file(path, k_max_file_bytes, bytes, message);
+    const detail::ReadStatus status = detail::read_whole_file(path, max_file_bytes(max_pixels), bytes, message);
     if (status == detail::ReadStatus::too_large) return failure(DiagCode::too_large, path, message);
     if (status != detail::ReadStatus::ok) return failure(DiagCode::file_unreadable, path, message);
     detail::DecodedImage decoded;
-    const detail::DecodeResult r = decode(bytes, k_max_pixels, decoded);
+    const detail::DecodeResult r = decode(bytes, max_pixels, decoded);
     if (r.status == detail::DecodeStatus::too_large) return failure(DiagCode::too_large, path, r.message);
     if (r.status != detail::DecodeStatus::ok) return failure(DiagCode::image_unreadable, path, r.message);
     ImageResult result;
@@ -114,7 +114,7 @@ float* grow_floats(void* context, std::size_t floats) {
 }
 
 /// Every other format, through the module, with the reader the extension names.
-ImageResult read_with_module(const std::filesystem::path& path, const std::string& ext) {
+ImageResult read_with_module(const std::filesystem::path& path, const std::string& ext, std::uint64_t max_pixels) {
     std::string why;
     const detail::OiioModule* module = detail::oiio_module(why);
     if (module == nullptr)
@@ -123,7 +123,7 @@ ImageResult read_with_module(const std::filesystem::path& path, const std::strin
     ImageResult result;
     char name[64] = "";
     char error[1024] = "";
-    const int status = module->read(path.c_str(), ext.c_str() + 1, k_max_pixels, grow_floats,
+    const int status = module->read(path.c_str(), ext.c_str() + 1, max_pixels, grow_floats,
                                     &result.image.rgba, &result.image.width, &result.image.height, &result.channels,
                                     name, sizeof name, error, sizeof error);
     if (status == 2) return failure(DiagCode::too_large, path, error);
@@ -179,23 +179,24 @@ std::string encode_with_module(const std::string& ext, const Image& image, Pixel
 
 }  // namespace
 
-ImageResult read_image(const std::filesystem::path& path) {
+ImageResult read_image(const std::filesystem::path& path, const Limits& limits) {
+    const std::uint64_t max_pixels = limits.max_texture_pixels;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return failure(DiagCode::file_unreadable, path, "no such image file");
     const std::string head = file_head(path);
-    if (detail::is_softimage_pic(head)) return read_softimage_pic(path);
+    if (detail::is_softimage_pic(head)) return read_softimage_pic(path, max_pixels);
     const std::string ext = lowercase_extension(path);
     if (ext == ".png") {
         if (!detail::is_png(head)) return failure(DiagCode::wrong_format, path, "not a PNG file");
-        return read_with(detail::decode_png, "png", path);
+        return read_with(detail::decode_png, "png", path, max_pixels);
     }
     if (ext == ".exr") {
         if (!detail::is_exr(head)) return failure(DiagCode::wrong_format, path, "not an OpenEXR file");
-        return read_with(detail::decode_exr, "openexr", path);
+        return read_with(detail::decode_exr, "openexr", path, max_pixels);
     }
     if (ext == ".pic") return failure(DiagCode::wrong_format, path, "not a Softimage PIC file");
     if (ext.size() < 2) return failure(DiagCode::image_unreadable, path, "no image format: the name has no extension");
-    return read_with_module(path, ext);
+    return read_with_module(path, ext, max_pixels);
 }
 
 std::string write_image(const std::filesystem::path& path, const Image& image, const WriteImageOptions& options) {

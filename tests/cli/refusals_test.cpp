@@ -231,6 +231,28 @@ TEST_F(Refusals, FlagsNameTheSceneKeyTheyCombineWith) {
 
 // ---- nothing to draw, wrong format -----------------------------------------------------------
 
+TEST_F(Refusals, InputLimitFlagsLowerAndRaiseTheReadersLimits) {
+    const RunResult texture = mmm({"render", "cube.obj", "--max-texture-pixels", "65535", "-o", "out.png"});
+    EXPECT_EQ(texture.exit_code, 1);
+    EXPECT_EQ(texture.err, "checker.png: error: image too large: 256 x 256 pixels [too-large]\n");
+    const RunResult mesh = mmm({"render", "cube.obj", "--max-file-bytes", "100", "-o", "out.png"});
+    EXPECT_EQ(mesh.exit_code, 1);
+    EXPECT_NE(mesh.err.find("cube.obj: error: cannot read: the file has "), std::string::npos) << mesh.err;
+    EXPECT_NE(mesh.err.find(" bytes, more than the limit of 100 "), std::string::npos) << mesh.err;
+    for (const char* bad : {"1e5", "0", "-3", "2x"}) {
+        const RunResult r = mmm({"render", "cube.obj", "--max-texture-pixels", bad, "-o", "out.png"});
+        EXPECT_EQ(r.exit_code, 2) << bad;
+        EXPECT_EQ(r.err.substr(0, 43), "mmm render: error: --max-texture-pixels: ex") << r.err;
+    }
+    EXPECT_EQ(mmm({"render", "cube.obj", "--max-file-bytes", "12x", "-o", "out.png"}).exit_code, 2);
+    expect_untouched();
+    // Exactly at the limits the same render works.
+    const RunResult at = mmm({"render", "cube.obj", "--max-texture-pixels", "65536", "--max-file-bytes", "1M", "-o",
+                              "at.png", "-q"});
+    EXPECT_EQ(at.exit_code, 0) << at.err;
+    EXPECT_TRUE(std::filesystem::exists(dir / "at.png"));
+}
+
 TEST_F(Refusals, NothingToDraw) {
     write_text(dir / "empty.obj", "");
     write_text(dir / "points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");

@@ -146,6 +146,22 @@ bool parse_memory_size(std::string_view text, std::uint64_t& bytes, std::string&
     return true;
 }
 
+void RenderFlags::apply_limits(loaders::Limits& limits) const {
+    std::uint64_t value = 0;
+    std::string error;
+    if (!max_file_bytes_.empty()) {
+        if (!parse_memory_size(max_file_bytes_, value, error)) throw UsageError{"--max-file-bytes: " + error};
+        limits.max_file_bytes = value;
+    }
+    if (!max_texture_pixels_.empty()) {
+        const char* end = max_texture_pixels_.data() + max_texture_pixels_.size();
+        const auto [p, ec] = std::from_chars(max_texture_pixels_.data(), end, value);
+        if (ec != std::errc() || p != end || value == 0 || value > (std::uint64_t{1} << 40))
+            throw UsageError{"--max-texture-pixels: expected a pixel count 1..2^40, got '" + max_texture_pixels_ + "'"};
+        limits.max_texture_pixels = value;
+    }
+}
+
 bool apply_memory_limit(std::uint64_t bytes, std::string& error) {
     rlimit limit{};
     if (getrlimit(RLIMIT_AS, &limit) != 0) limit.rlim_max = RLIM_INFINITY;
@@ -190,6 +206,10 @@ void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
     add_force_flag(app, force);
     app.add_option("--max-memory", max_memory,
                    "cap the address space of the run (RLIMIT_AS), e.g. 4G; beyond it: an error, exit 1 (default: no cap)");
+    app.add_option("--max-file-bytes", max_file_bytes_,
+                   "largest OBJ file read, e.g. 8G (default 2G); a larger one: an error, exit 1");
+    app.add_option("--max-texture-pixels", max_texture_pixels_,
+                   "largest texture, width x height (default 67108864 = 8192 x 8192); a larger one: an error, exit 1");
     add_switch(app, depth_, "--depth,!--no-depth", "also write depth as a Z channel (default: EXR only)");
     app.add_option("--png-compression", png_compression_, k_png_compression_help);
     add_switch(app, cull_, "--cull,!--no-cull", "cull back faces (default off)");
@@ -253,6 +273,7 @@ Enum enum_value(const char* flag, const std::string& text, std::initializer_list
 }  // namespace
 
 void RenderFlags::apply(SceneSpec& spec) const {
+    apply_limits(spec.limits);
     if (spec.keyframes.active() && !t_.empty()) throw UsageError{"--t: the scene has keyframes; pick the frame with --frame"};
     if (!spec.keyframes.active() && !frame_.empty()) throw UsageError{"--frame: needs a --scene with keyframes"};
     if (!t_.empty()) spec.t = float_flag("--t", t_, -1e6f, 1e6f);

@@ -92,7 +92,10 @@ private:
     /// Throws UsageError for a camera a flag made degenerate (zero or parallel up vector, eye on
     /// the target, zero --frame-from), naming the flags.
     void check_camera(const CameraSpec& camera) const;
+    /// --max-file-bytes and --max-texture-pixels over `limits`; throws UsageError when malformed.
+    void apply_limits(loaders::Limits& limits) const;
     std::string t_, frame_, size_, eye_, target_, up_, fovy_, near_, far_, frame_from_;
+    std::string max_file_bytes_, max_texture_pixels_;
     std::vector<std::string> lights_;
     std::string texture0_, texture1_, blend_, background_, threads_, filter_, wrap_, debug_view_, pixel_type_,
         png_compression_;

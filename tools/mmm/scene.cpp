@@ -120,8 +120,9 @@ raster::Texture texture_from_image(const loaders::Image& image) {
 /// looks like); a missing file the user named explicitly is an error.
 class TextureTable {
 public:
-    TextureTable(raster::Scene& scene, std::vector<loaders::Diagnostic>& diagnostics, bool mipmaps)
-        : scene_(scene), diagnostics_(diagnostics), mipmaps_(mipmaps) {}
+    TextureTable(raster::Scene& scene, std::vector<loaders::Diagnostic>& diagnostics, bool mipmaps,
+                 const loaders::Limits& limits)
+        : scene_(scene), diagnostics_(diagnostics), mipmaps_(mipmaps), limits_(limits) {}
 
     int index_of(const std::filesystem::path& path, bool named_by_user, const std::string& named_in) {
         const std::string key = path.generic_string();
@@ -135,6 +136,7 @@ private:
     raster::Scene& scene_;
     std::vector<loaders::Diagnostic>& diagnostics_;
     bool mipmaps_;
+    loaders::Limits limits_;
     std::map<std::string, int> indices_;
     int white_ = -1;
 
@@ -167,7 +169,7 @@ private:
             }
             return white();
         }
-        loaders::ImageResult image = loaders::read_image(path);
+        loaders::ImageResult image = loaders::read_image(path, limits_);
         append(diagnostics_, image.diagnostics);
         if (!image.ok()) return -1;
         return add(texture_from_image(image.image));
@@ -206,7 +208,7 @@ bool needs_sampler_mipmaps(const SceneSpec& spec) {
 /// with the same index (falling back to texture0, so a pair where only A is textured does not
 /// dissolve into nothing); --texture0/--texture1 replace them for every material.
 void convert_materials(const SceneSpec& spec, const loaders::Mesh& a, const loaders::Mesh* b, SceneAssets& out) {
-    TextureTable textures(out.scene, out.diagnostics, needs_sampler_mipmaps(spec));
+    TextureTable textures(out.scene, out.diagnostics, needs_sampler_mipmaps(spec), spec.limits);
     const std::string a_name = spec.mesh_a.string();
     auto unit_textures = [&](const loaders::Material* ma, const loaders::Material* mb, raster::Material& m) {
         std::optional<std::filesystem::path> t0 = spec.texture0.path;
@@ -280,7 +282,7 @@ struct LoadedMesh {
 
 /// A key of the morph: the file checks (mesh_file_problem), the OBJ reader, and "no triangles".
 /// `as_key` false is the framing-only read, the reader alone.
-LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key) {
+LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key, const loaders::Limits& limits) {
     LoadedMesh out;
     if (as_key) {
         if (std::optional<loaders::Diagnostic> problem = mesh_file_problem(path)) {
@@ -288,7 +290,9 @@ LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key) {
             return out;
         }
     }
-    loaders::ObjResult result = loaders::read_obj(path);
+    loaders::ObjOptions options;
+    options.limits = limits;
+    loaders::ObjResult result = loaders::read_obj(path, options);
     out.diagnostics = std::move(result.diagnostics);
     if (as_key && !loaders::has_errors(out.diagnostics) && result.mesh.indices.empty()) {
         out.diagnostics.push_back(make_error(loaders::DiagCode::invalid_scene, path.string(), "no triangles to draw"));
@@ -302,14 +306,15 @@ LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key) {
 /// depend on the thread count. An exception from a reader (out of memory) is rethrown here, the
 /// first file's first, once every thread has stopped; when no thread can be started the calling
 /// thread reads everything.
-std::vector<LoadedMesh> load_meshes(const std::vector<std::filesystem::path>& paths, bool last_framing, int threads) {
+std::vector<LoadedMesh> load_meshes(const std::vector<std::filesystem::path>& paths, bool last_framing, int threads,
+                                    const loaders::Limits& limits) {
     std::vector<LoadedMesh> out(paths.size());
     std::vector<std::exception_ptr> failures(paths.size());
     std::atomic<std::size_t> next{0};
     auto work = [&] {
         for (std::size_t i = next++; i < paths.size(); i = next++) {
             try {
-                out[i] = load_mesh(paths[i], !(last_framing && i + 1 == paths.size()));
+                out[i] = load_mesh(paths[i], !(last_framing && i + 1 == paths.size()), limits);
             } catch (...) {
                 failures[i] = std::current_exception();
             }
@@ -454,7 +459,7 @@ SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem
     const bool framing_file = spec.keyframes.active() && spec.keyframes.meshes.front() != spec.mesh_a;
     std::vector<std::filesystem::path> files = paths;
     if (framing_file) files.push_back(spec.keyframes.meshes.front());
-    std::vector<LoadedMesh> loaded = load_meshes(files, framing_file, spec.threads);
+    std::vector<LoadedMesh> loaded = load_meshes(files, framing_file, spec.threads, spec.limits);
     std::optional<LoadedMesh> framing;
     if (framing_file) {
         framing = std::move(loaded.back());

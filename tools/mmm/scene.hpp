@@ -20,6 +20,7 @@
 
 #include "mmm/loaders/diagnostics.hpp"
 #include "mmm/loaders/image.hpp"
+#include "mmm/loaders/limits.hpp"
 #include "mmm/loaders/obj.hpp"
 #include "mmm/morph/morph.hpp"
 #include "mmm/raster/raster.hpp"
@@ -109,6 +110,8 @@ struct SceneSpec {
     raster::DebugView debug_view = raster::DebugView::none;
     std::vector<MaterialOverride> material_overrides;
     OutputSpec output;
+    /// How large an input may be (--max-file-bytes, --max-texture-pixels; never from a scene file).
+    loaders::Limits limits;
 
     float effective_blend() const { return blend.value_or(t); }
 };

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "mmm/loaders/diagnostics.hpp"
+#include "mmm/loaders/limits.hpp"
 #include "mmm/loaders/output.hpp"
 
 namespace mmm::loaders {
@@ -40,7 +41,9 @@ struct ImageResult {
 /// reader is tried: a .png or .exr whose bytes are not that format is `wrong_format`, a format
 /// whose module is not installed `format_unavailable`. The formats and encodings proven value for
 /// value are listed in loaders/README.md ("Images").
-[[nodiscard]] ImageResult read_image(const std::filesystem::path& path);
+/// `limits.max_texture_pixels` bounds width x height (checked from the header, before any pixel
+/// is allocated; over it: `too_large`).
+[[nodiscard]] ImageResult read_image(const std::filesystem::path& path, const Limits& limits = {});
 
 enum class PixelType { uint8, half, float32 };
 
