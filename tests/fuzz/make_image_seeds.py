@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the seed files of tests/fuzz/corpus/png and corpus/exr (run from the repository root):
+"""Writes the starting inputs of tests/fuzz/corpus/png and corpus/exr (run from the repository root):
 the texture test files, PNG variants libpng's transforms expand (palette, tRNS, low-bit grey,
 16-bit, Adam7), and truncations. The EXR seeds are the texture test file and a render written by
 `mmm` (path in $MMM, default build/release/bin/mmm), whole and cut."""

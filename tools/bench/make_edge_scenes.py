@@ -21,6 +21,15 @@ import sys
 SIZES_K = (10, 100, 1000)
 
 
+def grid_cells(rows, cols):
+    """The 1-based OBJ indices (a, b, c, d) of each cell of a (rows+1) x (cols+1) vertex grid
+    stored row by row: a and b on one row, c and d below them."""
+    for i in range(rows):
+        for j in range(cols):
+            a = i * (cols + 1) + j + 1
+            yield a, a + 1, a + cols + 1, a + cols + 2
+
+
 def sphere_obj(path, mtl, material, stacks, slices, twisted):
     """A (stacks+1) x (slices+1) vertex UV sphere; `twisted` turns each ring by its height and
     adds bumps, keeping the vertex arrangement (the morph needs the same layout)."""
@@ -40,11 +49,8 @@ def sphere_obj(path, mtl, material, stacks, slices, twisted):
                 nx, nz = c * nx - s * nz, s * nx + c * nz
             lines.append(f"v {x:.6f} {y:.6f} {z:.6f}\nvt {j / slices:.6f} {1 - i / stacks:.6f}\n"
                          f"vn {nx:.6f} {ny:.6f} {nz:.6f}\n")
-    for i in range(stacks):
-        for j in range(slices):
-            a = i * (slices + 1) + j + 1
-            b, c, d = a + 1, a + slices + 1, a + slices + 2
-            lines.append(f"f {a}/{a}/{a} {c}/{c}/{c} {b}/{b}/{b}\nf {b}/{b}/{b} {c}/{c}/{c} {d}/{d}/{d}\n")
+    for a, b, c, d in grid_cells(stacks, slices):
+        lines.append(f"f {a}/{a}/{a} {c}/{c}/{c} {b}/{b}/{b}\nf {b}/{b}/{b} {c}/{c}/{c} {d}/{d}/{d}\n")
     with open(path, "w") as f:
         f.writelines(lines)
 
@@ -57,11 +63,8 @@ def grid_obj(path, n=707):
             height = 0.05 * ((x * 7919 + y * 104729) % 1000) / 1000.0
             out.append(f"v {u * 2 - 1:.6f} {height:.6f} {v * 2 - 1:.6f}\nvt {u:.6f} {v:.6f}\n"
                        f"vn {height - 0.025:.6f} {0.998:.6f} {0.031:.6f}\n")
-    for y in range(n):
-        for x in range(n):
-            a = y * (n + 1) + x + 1
-            b, c, d = a + 1, a + n + 1, a + n + 2
-            out.append(f"f {a}/{a}/{a} {b}/{b}/{b} {d}/{d}/{d}\nf {a}/{a}/{a} {d}/{d}/{d} {c}/{c}/{c}\n")
+    for a, b, c, d in grid_cells(n, n):
+        out.append(f"f {a}/{a}/{a} {b}/{b}/{b} {d}/{d}/{d}\nf {a}/{a}/{a} {d}/{d}/{d} {c}/{c}/{c}\n")
     with open(path, "w") as f:
         f.writelines(out)
 

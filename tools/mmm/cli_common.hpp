@@ -69,10 +69,11 @@ bool parse_memory_size(std::string_view text, std::uint64_t& bytes, std::string&
 /// reported as "out of memory") instead of the machine swapping.
 bool apply_memory_limit(std::uint64_t bytes, std::string& error);
 
-/// Peak memory of `mmm render` per output pixel, beyond the meshes and textures: the
-/// framebuffer (colour 16 B + depth 4 B) while drawing, then the float image (16 B) and the
-/// image writer's interleaved copy (16 B) and 8-bit copy (4 B) while writing. Measured with
-/// /usr/bin/time -v at 4096x4096 and 8192x8192 (README.md, "Memory").
+/// Peak memory of `mmm render` per output pixel, beyond the meshes and textures, for the
+/// out-of-memory message: an estimate with a margin. The measured peak is 32 B: the colour
+/// buffer (16 B) and the float image the writer takes (16 B) while the image is copied; depth
+/// (4 B) is freed first and the PNG/EXR encoders add only rows and the compressed bytes
+/// (README.md, "Memory").
 constexpr std::int64_t k_peak_bytes_per_pixel = 36;
 /// "out of memory while rendering 8192x8192 (the image buffers alone need about 2304 MiB)".
 std::string out_of_memory_message(const char* doing, int width, int height);
