@@ -7,8 +7,9 @@ foreach(mode no-display bad-script saved-frame quad-warning settings)
   set_tests_properties(view.${mode} PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS view)
 endforeach()
 
-# In-process: the scene writer against the reader, and the script's state changes.
-add_executable(view_tests scene_writer_test.cpp)
+# In-process: the scene writer against the reader, the script's state changes, and the
+# conversion of the frame into the window's texture against Framebuffer::to_rgba8.
+add_executable(view_tests scene_writer_test.cpp write_rgba8_test.cpp)
 target_link_libraries(view_tests PRIVATE mmm_view mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS view)
 

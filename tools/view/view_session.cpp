@@ -1,7 +1,9 @@
 // Loading, drawing and saving for the viewer (view_session.hpp).
 #include "view_session.hpp"
 
+#include <bit>
 #include <chrono>
+#include <limits>
 #include <cstdio>
 #include <system_error>
 #include <variant>
@@ -32,7 +34,47 @@ bool trilinear(const scene::SceneSpec& spec) {
            spec.texture1.sampler.filter == raster::Filter::trilinear;
 }
 
+std::uint32_t bits_of(float f) { return std::bit_cast<std::uint32_t>(f); }
+
+/// Framebuffer::to_rgba8's byte, round(clamp(c) * 255) with halves up, written so that the
+/// loop vectorizes: every choice is an integer mask (a float comparison or a select before a
+/// float operation would be a branch, with the default trapping math). The float bits order
+/// non-negative floats as their values; below 1 the product c * 255 is the same float as
+/// to_rgba8's, and the part above its integer part (exact, both below 256) decides the rounding.
+std::uint8_t to_byte(float c) {
+    const std::uint32_t u = bits_of(c);
+    const std::uint32_t below_one = 0u - static_cast<std::uint32_t>(u < bits_of(1.0f));  // +0 <= c < 1
+    const std::uint32_t one_or_more = 0u - static_cast<std::uint32_t>((u >= bits_of(1.0f)) & (u <= bits_of(std::numeric_limits<float>::infinity())));
+    const float scaled = std::bit_cast<float>(u & below_one) * 255.0f;  // NaN and negatives: 0
+    const int whole = static_cast<int>(scaled);
+    const std::uint32_t up = static_cast<std::uint32_t>(bits_of(scaled - static_cast<float>(whole)) >= bits_of(0.5f));
+    return static_cast<std::uint8_t>((static_cast<std::uint32_t>(whole) + up) | (one_or_more & 255u));
+}
+
+/// One row; red at byte R and blue at byte B of each pixel (constants, so the loop vectorizes).
+template <int R, int B>
+void write_row(const glm::vec4* in, std::size_t width, std::uint8_t* out) {
+    for (std::size_t x = 0; x < width; ++x) {
+        out[4 * x + R] = to_byte(in[x].r);
+        out[4 * x + 1] = to_byte(in[x].g);
+        out[4 * x + B] = to_byte(in[x].b);
+        out[4 * x + 3] = to_byte(in[x].a);
+    }
+}
+
 }  // namespace
+
+void write_rgba8(const raster::Framebuffer& frame, std::uint8_t* rows, std::size_t pitch, ByteOrder order) {
+    const std::size_t width = static_cast<std::size_t>(frame.width);
+    for (std::size_t y = 0; y < static_cast<std::size_t>(frame.height); ++y) {
+        const glm::vec4* in = frame.color.data() + y * width;
+        if (order == ByteOrder::rgba) {
+            write_row<0, 2>(in, width, rows + y * pitch);
+        } else {
+            write_row<2, 0>(in, width, rows + y * pitch);
+        }
+    }
+}
 
 ViewSession::AssetsKey ViewSession::key_of(const ViewState& state) const {
     AssetsKey key;
@@ -85,15 +127,16 @@ void ViewSession::draw(const ViewState& state) {
     frame_diagnostics_ = prepared_.diagnostics;
     if (!prepared_.ok()) {
         frame_ = {};
-        rgba8_.clear();
         return;
     }
     apply_options(spec, state.camera, prepared_.scene);
-    raster::DrawStats stats;
-    frame_ = scene::render_scene(prepared_, spec.threads, &stats);
+    // scene::render_scene's draw, into the frame kept from the last one: raster::render clears
+    // it, and reusing it saves allocating and faulting in its pages every frame.
+    raster::DrawOptions options;
+    options.threads = spec.threads;
+    const raster::DrawStats stats = raster::render(prepared_.mesh(), prepared_.scene, options, frame_);
     frame_ms_ = ms_since(start);
     triangles_ = stats.triangles_in;
-    rgba8_ = frame_.to_rgba8();
 }
 
 bool ViewSession::update(ViewState& state) {
@@ -104,7 +147,6 @@ bool ViewSession::update(ViewState& state) {
     if (!assets_.ok()) {
         frame_diagnostics_ = assets_.diagnostics;
         frame_ = {};
-        rgba8_.clear();
         return true;
     }
     draw(state);

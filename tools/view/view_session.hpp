@@ -29,9 +29,8 @@ public:
     /// Returns true when a new frame was drawn.
     bool update(ViewState& state);
 
+    /// The frame, drawn into the same buffer every time (no allocation while the size stays).
     const raster::Framebuffer& frame() const { return frame_; }
-    /// The frame as 8-bit RGBA, top row first: the bytes a PNG of it holds.
-    const std::vector<std::uint8_t>& rgba8() const { return rgba8_; }
     bool has_frame() const { return frame_.width > 0; }
     /// Milliseconds the last frame took in mmm (morph + draw), and the last load.
     double frame_ms() const { return frame_ms_; }
@@ -75,13 +74,20 @@ private:
     std::optional<MorphKey> prepared_key_;
     scene::PreparedScene prepared_;
     raster::Framebuffer frame_;
-    std::vector<std::uint8_t> rgba8_;
     std::vector<loaders::Diagnostic> frame_diagnostics_;
     std::vector<Message> notes_;
     double frame_ms_ = 0.0, load_ms_ = 0.0;
     std::uint64_t triangles_ = 0;
     std::uint64_t generation_ = 0;
 };
+
+/// The byte order of the 8-bit pixels write_rgba8 writes.
+enum class ByteOrder { rgba, bgra };
+
+/// Writes `frame` as 8-bit pixels, top row first, each row starting `pitch` bytes after the
+/// previous one (the bytes between rows are left alone): the bytes of raster's to_rgba8 (GL's
+/// round(clamp(c) * 255)), in `order`. For the window's texture, written in place.
+void write_rgba8(const raster::Framebuffer& frame, std::uint8_t* rows, std::size_t pitch, ByteOrder order);
 
 /// The first of BASE-0001.png, BASE-0002.png ... for which neither the .png nor the .json exists.
 std::filesystem::path next_save_path(const std::string& base);

@@ -47,6 +47,7 @@ private:
     void save();
     void play(Clock::time_point now);
     void sync_window_size();
+    Uint32 image_format(ByteOrder& order) const;
     void upload();
     void draw_panel();
     void draw_morph_controls();
@@ -65,6 +66,7 @@ private:
     SDL_Renderer* renderer_ = nullptr;
     SDL_Texture* image_ = nullptr;
     int image_width_ = 0, image_height_ = 0;
+    ByteOrder byte_order_ = ByteOrder::rgba;  ///< of image_'s pixels
     std::uint64_t uploaded_ = ~std::uint64_t{0};
     ImGuiSdlRenderer* ui_ = nullptr;
     bool imgui_ = false;
@@ -101,6 +103,11 @@ std::string Viewer::open() {
     // SDL_VIDEODRIVER, when set, still wins.
     const char* display = std::getenv("DISPLAY");
     SDL_SetHint(SDL_HINT_VIDEODRIVER, display != nullptr && *display != '\0' ? "x11" : "wayland");
+    // With the software renderer, the window's pixels go to the X server as they are (XShm):
+    // SDL's default passes them through an OpenGL texture instead, which without a GPU (Xvfb)
+    // is Mesa's software GL, a second pass over the window every frame. The environment's
+    // SDL_FRAMEBUFFER_ACCELERATION still wins.
+    SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
     if (SDL_Init(SDL_INIT_VIDEO) != 0) return SDL_GetError();
     window_w_ = k_panel_width + state_.spec.width;
     window_h_ = window_height(state_.spec.height);
@@ -279,6 +286,16 @@ void Viewer::sync_window_size() {
     SDL_SetWindowSize(window_, w, h);
 }
 
+/// The texture's pixel format: the window's own when write_rgba8 can write it, so the software
+/// renderer's copy to the window is a plain copy of rows, else RGBA bytes (SDL converts).
+/// The alpha byte is written either way; the texture is copied without blending.
+Uint32 Viewer::image_format(ByteOrder& order) const {
+    const Uint32 window = SDL_GetWindowPixelFormat(window_);
+    const bool bgra_bytes = SDL_BYTEORDER == SDL_LIL_ENDIAN && (window == SDL_PIXELFORMAT_RGB888 || window == SDL_PIXELFORMAT_ARGB8888);
+    order = bgra_bytes ? ByteOrder::bgra : ByteOrder::rgba;
+    return bgra_bytes ? window : static_cast<Uint32>(SDL_PIXELFORMAT_RGBA32);
+}
+
 void Viewer::upload() {
     if (uploaded_ == session_.generation()) return;
     uploaded_ = session_.generation();
@@ -286,13 +303,18 @@ void Viewer::upload() {
     if (!session_.has_frame()) return;
     if (image_ == nullptr || image_width_ != fb.width || image_height_ != fb.height) {
         if (image_ != nullptr) SDL_DestroyTexture(image_);
-        image_ = SDL_CreateTexture(renderer_, SDL_PIXELFORMAT_RGBA32, SDL_TEXTUREACCESS_STREAMING, fb.width, fb.height);
+        image_ = SDL_CreateTexture(renderer_, image_format(byte_order_), SDL_TEXTUREACCESS_STREAMING, fb.width, fb.height);
         if (image_ == nullptr) return;
         SDL_SetTextureBlendMode(image_, SDL_BLENDMODE_NONE);  // the alpha channel is data, not coverage
         image_width_ = fb.width;
         image_height_ = fb.height;
     }
-    SDL_UpdateTexture(image_, nullptr, session_.rgba8().data(), fb.width * 4);
+    // The 8-bit pixels are written straight into the texture's memory: no copy in between.
+    void* pixels = nullptr;
+    int pitch = 0;
+    if (SDL_LockTexture(image_, nullptr, &pixels, &pitch) != 0) return;
+    write_rgba8(fb, static_cast<std::uint8_t*>(pixels), static_cast<std::size_t>(pitch), byte_order_);
+    SDL_UnlockTexture(image_);
 }
 
 void Viewer::present() {
@@ -416,16 +438,23 @@ void Viewer::dump_messages(const std::string& path) {
     for (const Message& m : session_.messages()) out << m.text << '\n';
 }
 
+/// Draws `frames` frames, each orbited by 1 degree and shown, and prints the mean time of
+/// mmm's drawing and of the whole frame (drawn, converted into the texture, widgets, presented).
 void Viewer::bench(int frames) {
-    double total = 0.0;
+    double mmm_ms = 0.0, shown_ms = 0.0;
     for (int i = 0; i < frames; ++i) {
+        const Clock::time_point start = Clock::now();
         orbit(state_, 1.0f, 0.0f);
         session_.update(state_);
-        total += session_.frame_ms();
+        present();
+        shown_ms += std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        mmm_ms += session_.frame_ms();
     }
-    const double ms = total / frames;
-    std::printf("mmm view: bench: %d frames of %dx%d, %.2f ms a frame (%.1f fps), threads %d\n", frames,
-                state_.spec.width, state_.spec.height, ms, 1000.0 / ms, state_.spec.threads);
+    mmm_ms /= frames;
+    shown_ms /= frames;
+    std::printf("mmm view: bench: %d frames of %dx%d, %.2f ms a frame (%.1f fps), shown %.2f ms a frame (%.1f fps), threads %d\n",
+                frames, state_.spec.width, state_.spec.height, mmm_ms, 1000.0 / mmm_ms, shown_ms, 1000.0 / shown_ms,
+                state_.spec.threads);
     std::fflush(stdout);
 }
 
