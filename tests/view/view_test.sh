@@ -10,6 +10,10 @@
 #   view_test.sh settings MMM GOLDEN WORK      every switch of the panel, a resize, pan, zoom and a
 #                                              keyframe step: each saved PNG is its scene's render
 #   view_test.sh bad-script MMM GOLDEN WORK    a script with a typo: FILE:LINE:COL errors, exit 2
+#   view_test.sh keyframe-playback MMM GOLDEN WORK  frames over four key pairs, drawn after the
+#                                              key files are moved away (read once), and keys with
+#                                              materials of their own: each saved PNG is its
+#                                              scene's render
 # Exit 77 (CTest's skip) when Xvfb or ImageMagick is missing, or mmm was built without its window.
 set -euo pipefail
 mode=$1 mmm=$2 golden=$3 work=$4
@@ -163,6 +167,66 @@ SCRIPT
   grep -q '"frame": 13' keys-0002.json || fail "set frame 13 is not in the scene"
   cmp -s spot-0001.png spot-0002.png && fail "the switches changed nothing"
   echo "ok: 5 saved frames equal their scenes' renders"
+  exit 0
+fi
+if [ "$mode" = keyframe-playback ]; then
+  # Four keys (Sydney's two run frames, twice) and a scene playing them at 60 FPS from 10.
+  syd="$golden/assets/md2-irrlicht"
+  keyframe_scene() {  # keyframe_scene FOLDER: FOLDER/scene.json over FOLDER's k0.obj .. k3.obj
+    cat >"$1/scene.json" <<JSON
+{"keyframes": {"meshes": ["k0.obj", "k1.obj", "k2.obj", "k3.obj"], "source_fps": 10, "display_fps": 60, "frame": 3},
+ "camera": {"frame_from": [1, 0.3, 0.6]}, "size": [160, 120]}
+JSON
+  }
+  mkdir keys hidden
+  cp "$syd/sydney.mtl" "$syd/sydney.png" keys/
+  cp "$syd/sydney_f040_run001.obj" keys/k0.obj
+  cp "$syd/sydney_f041_run002.obj" keys/k1.obj
+  cp "$syd/sydney_f040_run001.obj" keys/k2.obj
+  cp "$syd/sydney_f041_run002.obj" keys/k3.obj
+  keyframe_scene keys
+  # Frame 3 is key 0 -> 1 at t = 1/2, 10 is 1 -> 2 at 2/3, 16 is 2 -> 3 at 2/3, 18 the last key.
+  printf 'key S\nready ready.txt\nwait-file go\nset frame 10\nkey S\nstep 6\nkey S\nset frame 18\nkey S\nquit\n' >script.txt
+  "$mmm" view --scene keys/scene.json --script script.txt --save-as shot >out.txt 2>err.txt &
+  viewer=$!
+  for _ in $(seq 600); do [ -s ready.txt ] || ! kill -0 "$viewer" 2>/dev/null && break; sleep 0.1; done
+  if grep -q "built without SDL2" err.txt; then skip "mmm was built without its window"; fi
+  [ -s ready.txt ] || fail "the viewer never got ready: $(cat err.txt)"
+  # The keys were all read for the first frame: the other pairs are drawn with the files gone.
+  mv keys/k*.obj hidden/
+  touch go
+  wait "$viewer" || fail "mmm view exited with $?: $(cat err.txt)"
+  mv hidden/k*.obj keys/
+  [ "$(grep -c saved out.txt)" = 4 ] || fail "stdout: $(cat out.txt) stderr: $(cat err.txt)"
+  for n in 1 2 3 4; do
+    shot=shot-000$n
+    frame=$(case $n in 1) echo 3 ;; 2) echo 10 ;; 3) echo 16 ;; 4) echo 18 ;; esac)
+    grep -q "\"frame\": $frame," $shot.json || fail "$shot.json is not frame $frame"
+    "$mmm" render --scene $shot.json -o $shot-render.png -q
+    cmp $shot.png $shot-render.png || fail "$shot (frame $frame): mmm render --scene draws other bytes"
+  done
+  for a in 1 2 3; do
+    for b in 2 3 4; do
+      [ $a -lt $b ] && cmp -s shot-000$a.png shot-000$b.png && fail "shots $a and $b are the same picture"
+    done
+  done
+  # Keys naming materials of their own (k1 and k3 another texture): each frame is still its
+  # scene's render, whose texture0 is its first key's map_Kd and texture1 its second's.
+  mkdir own
+  cp keys/* own/
+  printf 'newmtl skin\nKd 1 1 1\nmap_Kd stripes.png\n' >own/stripes.mtl
+  cp "$golden/assets/generated/stripes.png" own/
+  for k in 1 3; do sed -i 's/^mtllib sydney.mtl/mtllib stripes.mtl/' own/k$k.obj; done
+  keyframe_scene own
+  printf 'key S\nset frame 10\nkey S\nset frame 16\nkey S\nquit\n' >own.txt
+  "$mmm" view --scene own/scene.json --script own.txt --save-as own >out.txt 2>err.txt || fail "mmm view (own materials): $(cat err.txt)"
+  [ "$(grep -c saved out.txt)" = 3 ] || fail "stdout: $(cat out.txt) stderr: $(cat err.txt)"
+  for shot in own-0001 own-0002 own-0003; do
+    "$mmm" render --scene $shot.json -o $shot-render.png -q
+    cmp $shot.png $shot-render.png || fail "$shot: mmm render --scene draws other bytes"
+  done
+  cmp -s own-0001.png shot-0001.png && fail "the stripes texture changed nothing"
+  echo "ok: 4 frames over 4 key pairs from keys read once, 3 with keys of their own materials, each its scene's render"
   exit 0
 fi
 fail "unknown mode $mode"

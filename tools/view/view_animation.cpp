@@ -114,6 +114,21 @@ void set_display_frame(scene::SceneSpec& spec, std::int64_t frame) {
 
 std::vector<std::filesystem::path> meshes_drawn(const scene::SceneSpec& spec) { return scene::choose_frame(spec).keys; }
 
+std::vector<std::filesystem::path> keyframe_meshes(const scene::SceneSpec& spec) {
+    const auto* keys = std::get_if<scene::Keyframes>(&spec.source);
+    return keys != nullptr ? keys->meshes : std::vector<std::filesystem::path>{};
+}
+
+scene::FrameChoice keyframe_choice(const scene::SceneSpec& spec) {
+    scene::FrameChoice c = scene::choose_frame(spec);
+    if (const auto* keys = std::get_if<scene::Keyframes>(&spec.source)) {
+        const morph::KeySample sample = scene::keyframe_sample(*keys);  // the one choose_frame took
+        c.from = sample.key;
+        c.to = sample.next;
+    }
+    return c;
+}
+
 void write_animation(nlohmann::json& root, const scene::SceneSpec& spec,
                      const std::function<std::string(const std::filesystem::path&)>& relative) {
     std::visit(Overloaded{

@@ -55,6 +55,13 @@ void set_display_frame(scene::SceneSpec& spec, std::int64_t frame);
 /// which is what decides whether the loaded assets still fit.
 std::vector<std::filesystem::path> meshes_drawn(const scene::SceneSpec& spec);
 
+/// Keyframes: every key mesh, in order (what a load of all keys reads); empty for any other source.
+std::vector<std::filesystem::path> keyframe_meshes(const scene::SceneSpec& spec);
+
+/// The frame shown, with from and to indexing keyframe_meshes for keyframes (choose_frame's
+/// t and blend; its from and to index only its own pair of keys).
+scene::FrameChoice keyframe_choice(const scene::SceneSpec& spec);
+
 /// The animation keys of a scene file (mesh_a, mesh_b, t / keyframes / blend_shapes), paths
 /// through `relative` (the scene file's folder).
 void write_animation(nlohmann::json& root, const scene::SceneSpec& spec,

@@ -5,6 +5,9 @@
 #include <chrono>
 #include <limits>
 #include <cstdio>
+#include <fstream>
+#include <optional>
+#include <string_view>
 #include <system_error>
 #include <variant>
 
@@ -32,6 +35,50 @@ void apply_options(const scene::SceneSpec& spec, const raster::Camera& camera, r
 bool trilinear(const scene::SceneSpec& spec) {
     return spec.texture0.sampler.filter == raster::Filter::trilinear ||
            spec.texture1.sampler.filter == raster::Filter::trilinear;
+}
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+/// The statements of an OBJ file that decide its materials, for comparing keys: the folder its
+/// mtllib names are found in, then each mtllib, usemtl, usemap and maplib line as written, after
+/// the count of face lines and face vertices before it (which place it among the triangles).
+/// nullopt when the file cannot be read or has a continuation line (a statement could hide in one).
+std::optional<std::string> material_statements(const std::filesystem::path& obj) {
+    std::ifstream in(obj, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::string out = std::filesystem::absolute(obj).lexically_normal().parent_path().string() + '\n';
+    std::uint64_t faces = 0, vertices = 0;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::size_t end = line.size();
+        while (end > 0 && is_blank(line[end - 1])) --end;
+        if (end > 0 && line[end - 1] == '\\') return std::nullopt;
+        std::size_t begin = 0;
+        while (begin < end && is_blank(line[begin])) ++begin;
+        std::size_t word_end = begin;
+        while (word_end < end && !is_blank(line[word_end])) ++word_end;
+        const std::string_view word(line.data() + begin, word_end - begin);
+        if (word == "f" || word == "fo") {
+            ++faces;
+            for (std::size_t i = word_end; i < end; ++i) vertices += !is_blank(line[i]) && is_blank(line[i - 1]) ? 1 : 0;
+        } else if (word == "usemtl" || word == "mtllib" || word == "usemap" || word == "maplib") {
+            out += std::to_string(faces) + ' ' + std::to_string(vertices) + ' ' + line.substr(begin, end - begin) + '\n';
+        }
+    }
+    if (in.bad()) return std::nullopt;
+    return out;
+}
+
+/// True when every key names the same materials at the same triangles as the first: then
+/// load_assets of all keys gives every pair the materials, textures (texture0 from the pair's
+/// first key, texture1 from its second) and triangle materials a load of that pair gives.
+bool same_materials(const std::vector<std::filesystem::path>& keys) {
+    const std::optional<std::string> first = material_statements(keys.front());
+    if (!first) return false;
+    for (std::size_t i = 1; i < keys.size(); ++i) {
+        if (keys[i] != keys.front() && material_statements(keys[i]) != first) return false;
+    }
+    return true;
 }
 
 std::uint32_t bits_of(float f) { return std::bit_cast<std::uint32_t>(f); }
@@ -78,13 +125,25 @@ void write_rgba8(const raster::Framebuffer& frame, std::uint8_t* rows, std::size
 
 ViewSession::AssetsKey ViewSession::key_of(const ViewState& state) const {
     AssetsKey key;
-    key.meshes = meshes_drawn(state.spec);
+    const std::vector<std::filesystem::path> keys = keyframe_meshes(state.spec);
+    key.meshes = !keys.empty() && keys != pairwise_keys_ ? keys : meshes_drawn(state.spec);
     key.mipmaps = trilinear(state.spec);
     if (!state.camera_moved) {
         key.width = state.spec.width;
         key.height = state.spec.height;
     }
     return key;
+}
+
+bool ViewSession::load_all_keys(const scene::SceneSpec& spec) {
+    const std::vector<std::filesystem::path> keys = keyframe_meshes(spec);
+    if (keys.empty() || keys == pairwise_keys_) return false;
+    assets_ = scene::load_assets(spec, keys);
+    if (assets_.ok() && same_materials(keys)) return true;
+    // A key that cannot be morphed with the first, or keys with materials of their own: the
+    // pair of each frame is loaded as mmm render loads it, and this list is not tried again.
+    pairwise_keys_ = keys;
+    return false;
 }
 
 void ViewSession::load(ViewState& state) {
@@ -94,9 +153,12 @@ void ViewSession::load(ViewState& state) {
     if (!state.camera_moved) spec.camera = state.spec.camera;
     prepared_key_.reset();
     prepared_ = {};
-    // Blend shapes are drawn by prepare_scene (below), so only the base is kept loaded here.
-    assets_ = has_blend_shapes(spec) ? scene::load_assets(spec, {scene::first_mesh(spec.source)})
-                                     : scene::load_assets(spec);
+    all_keys_ = load_all_keys(spec);
+    if (!all_keys_) {
+        // Blend shapes are drawn by prepare_scene (below), so only the base is kept loaded here.
+        assets_ = has_blend_shapes(spec) ? scene::load_assets(spec, {scene::first_mesh(spec.source)})
+                                         : scene::load_assets(spec);
+    }
     ++loads_;
     load_ms_ = ms_since(start);
     loaded_key_ = key_of(state);
@@ -109,17 +171,23 @@ void ViewSession::load(ViewState& state) {
     }
 }
 
+scene::FrameChoice ViewSession::choice(const scene::SceneSpec& spec) const {
+    if (all_keys_) return keyframe_choice(spec);
+    if (const auto* md2 = std::get_if<scene::Md2Keyframes>(&spec.source)) {
+        return scene::choose_md2_frame(spec, *md2, assets_.keys.size());
+    }
+    return scene::choose_frame(spec);
+}
+
 void ViewSession::draw(const ViewState& state) {
     const scene::SceneSpec spec = shown_spec(state);
     const auto start = std::chrono::steady_clock::now();
-    const MorphKey key{loads_, morph_t(spec), spec.morph_texcoords};
+    const scene::FrameChoice c = choice(spec);
+    const MorphKey key{loads_, c.from, c.to, c.t, spec.morph_texcoords};
     if (!prepared_key_ || !(*prepared_key_ == key)) {
         if (has_blend_shapes(spec)) {
             prepared_ = scene::prepare_scene(spec);  // blend shapes: the library's one path, read again
         } else {
-            const auto* md2 = std::get_if<scene::Md2Keyframes>(&spec.source);
-            const scene::FrameChoice c = md2 != nullptr ? scene::choose_md2_frame(spec, *md2, assets_.keys.size())
-                                                        : scene::choose_frame(spec);
             prepared_ = scene::prepare_frame(assets_, spec, c.from, c.to, c.t, c.blend);
         }
         prepared_key_ = key;

@@ -1,6 +1,7 @@
 #pragma once
 // The viewer's drawing, without a window: loads the assets the state needs (once, and again
-// only when the meshes drawn, the texture mipmaps or an untouched camera's framing change),
+// only when the meshes drawn, the texture mipmaps or an untouched camera's framing change; the
+// keys of a keyframe scene all at once, so playing it loads nothing more),
 // draws the state with mmm::scene, keeps the messages of the loaders, and saves the frame as a
 // PNG with the scene file that reproduces it.
 #include <cstdint>
@@ -57,12 +58,18 @@ private:
     };
     AssetsKey key_of(const ViewState& state) const;
     void load(ViewState& state);
+    /// Keyframes: loads every key at once into assets_; false (and assets_ to be loaded the
+    /// usual way) when the keys differ in their materials or cannot all be morphed together.
+    bool load_all_keys(const scene::SceneSpec& spec);
+    /// The keys and t of the frame: indices into assets_.keys.
+    scene::FrameChoice choice(const scene::SceneSpec& spec) const;
     void draw(const ViewState& state);
 
     /// What the morphed vertex arrays depend on: a change of camera or switch draws the
     /// prepared scene again without morphing (or copying the textures) again.
     struct MorphKey {
         std::uint64_t load = 0;
+        std::size_t from = 0, to = 0;
         float t = 0.0f;
         bool morph_texcoords = true;
         bool operator==(const MorphKey&) const = default;
@@ -71,6 +78,10 @@ private:
     std::optional<AssetsKey> loaded_key_;
     std::uint64_t loads_ = 0;
     scene::SceneAssets assets_;
+    /// assets_ holds every key of a keyframe scene, loaded once: a frame morphs its pair out of
+    /// them, and moving to another pair loads nothing.
+    bool all_keys_ = false;
+    std::vector<std::filesystem::path> pairwise_keys_;  ///< keyframes loaded a pair at a time
     std::optional<MorphKey> prepared_key_;
     scene::PreparedScene prepared_;
     raster::Framebuffer frame_;
