@@ -9,6 +9,7 @@
 #include <optional>
 #include <string_view>
 #include <system_error>
+#include <utility>
 #include <variant>
 
 #include "mmm/loaders/output.hpp"
@@ -98,28 +99,26 @@ std::uint8_t to_byte(float c) {
     return static_cast<std::uint8_t>((static_cast<std::uint32_t>(whole) + up) | (one_or_more & 255u));
 }
 
-/// One row; red at byte R and blue at byte B of each pixel (constants, so the loop vectorizes).
-template <int R, int B>
-void write_row(const glm::vec4* in, std::size_t width, std::uint8_t* out) {
-    for (std::size_t x = 0; x < width; ++x) {
-        out[4 * x + R] = to_byte(in[x].r);
-        out[4 * x + 1] = to_byte(in[x].g);
-        out[4 * x + B] = to_byte(in[x].b);
-        out[4 * x + 3] = to_byte(in[x].a);
-    }
+/// One row of RGBA bytes: a plain loop over the floats, which vectorizes well.
+void write_rgba_row(const glm::vec4* in, std::size_t width, std::uint8_t* out) {
+    const float* channels = &in[0].r;  // glm::vec4 is four packed floats, r g b a
+    for (std::size_t i = 0; i < 4 * width; ++i) out[i] = to_byte(channels[i]);
+}
+
+/// RGBA bytes to BGRA, in place.
+void swap_red_blue(std::uint8_t* row, std::size_t width) {
+    for (std::size_t x = 0; x < width; ++x) std::swap(row[4 * x], row[4 * x + 2]);
 }
 
 }  // namespace
 
 void write_rgba8(const raster::Framebuffer& frame, std::uint8_t* rows, std::size_t pitch, ByteOrder order) {
+    static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
     const std::size_t width = static_cast<std::size_t>(frame.width);
     for (std::size_t y = 0; y < static_cast<std::size_t>(frame.height); ++y) {
-        const glm::vec4* in = frame.color.data() + y * width;
-        if (order == ByteOrder::rgba) {
-            write_row<0, 2>(in, width, rows + y * pitch);
-        } else {
-            write_row<2, 0>(in, width, rows + y * pitch);
-        }
+        std::uint8_t* out = rows + y * pitch;
+        write_rgba_row(frame.color.data() + y * width, width, out);
+        if (order == ByteOrder::bgra) swap_red_blue(out, width);
     }
 }
 
