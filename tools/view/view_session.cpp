@@ -3,14 +3,17 @@
 
 #include <bit>
 #include <chrono>
-#include <limits>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <system_error>
-#include <utility>
 #include <variant>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "mmm/loaders/output.hpp"
 #include "scene_writer.hpp"
@@ -84,11 +87,10 @@ bool same_materials(const std::vector<std::filesystem::path>& keys) {
 
 std::uint32_t bits_of(float f) { return std::bit_cast<std::uint32_t>(f); }
 
-/// Framebuffer::to_rgba8's byte, round(clamp(c) * 255) with halves up, written so that the
-/// loop vectorizes: every choice is an integer mask (a float comparison or a select before a
-/// float operation would be a branch, with the default trapping math). The float bits order
-/// non-negative floats as their values; below 1 the product c * 255 is the same float as
-/// to_rgba8's, and the part above its integer part (exact, both below 256) decides the rounding.
+/// Framebuffer::to_rgba8's byte, round(clamp(c) * 255) with halves up, without std::round and
+/// without branches: every choice is an integer mask. The float bits order non-negative floats
+/// as their values; below 1 the product c * 255 is the same float as to_rgba8's, and the part
+/// above its integer part (exact, both below 256) decides the rounding.
 std::uint8_t to_byte(float c) {
     const std::uint32_t u = bits_of(c);
     const std::uint32_t below_one = 0u - static_cast<std::uint32_t>(u < bits_of(1.0f));  // +0 <= c < 1
@@ -99,15 +101,47 @@ std::uint8_t to_byte(float c) {
     return static_cast<std::uint8_t>((static_cast<std::uint32_t>(whole) + up) | (one_or_more & 255u));
 }
 
-/// One row of RGBA bytes: a plain loop over the floats, which vectorizes well.
-void write_rgba_row(const glm::vec4* in, std::size_t width, std::uint8_t* out) {
-    const float* channels = &in[0].r;  // glm::vec4 is four packed floats, r g b a
-    for (std::size_t i = 0; i < 4 * width; ++i) out[i] = to_byte(channels[i]);
+#if defined(__SSE2__)
+/// to_byte of four floats at once, the same steps: maxps with 0 then minps with 1 clamp (maxps
+/// gives its second operand, 0, for a NaN and for -0), then the same product, truncation and
+/// comparison of the fraction with one half (the mask is -1 where it rounds up).
+__m128i to_bytes4(__m128 c) {
+    const __m128 clamped = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    const __m128 scaled = _mm_mul_ps(clamped, _mm_set1_ps(255.0f));
+    const __m128i whole = _mm_cvttps_epi32(scaled);
+    const __m128 fraction = _mm_sub_ps(scaled, _mm_cvtepi32_ps(whole));
+    return _mm_sub_epi32(whole, _mm_castps_si128(_mm_cmpge_ps(fraction, _mm_set1_ps(0.5f))));
 }
 
-/// RGBA bytes to BGRA, in place.
-void swap_red_blue(std::uint8_t* row, std::size_t width) {
-    for (std::size_t x = 0; x < width; ++x) std::swap(row[4 * x], row[4 * x + 2]);
+/// Four pixels, 16 floats, to 16 bytes; with Bgra the floats of each pixel are reordered first.
+template <bool Bgra>
+void write_4_pixels(const float* in, std::uint8_t* out) {
+    __m128i bytes[4];
+    for (int i = 0; i < 4; ++i) {
+        __m128 pixel = _mm_loadu_ps(in + 4 * i);
+        if constexpr (Bgra) pixel = _mm_shuffle_ps(pixel, pixel, _MM_SHUFFLE(3, 0, 1, 2));
+        bytes[i] = to_bytes4(pixel);
+    }
+    const __m128i words = _mm_packs_epi32(bytes[0], bytes[1]), more = _mm_packs_epi32(bytes[2], bytes[3]);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_packus_epi16(words, more));
+}
+#endif
+
+/// One row: four pixels at a time where SSE2 is there, the rest with to_byte.
+template <bool Bgra>
+void write_row(const glm::vec4* in, std::size_t width, std::uint8_t* out) {
+    const float* channels = &in[0].r;  // glm::vec4 is four packed floats, r g b a
+    std::size_t x = 0;
+#if defined(__SSE2__)
+    for (; x + 4 <= width; x += 4) write_4_pixels<Bgra>(channels + 4 * x, out + 4 * x);
+#endif
+    constexpr int red = Bgra ? 2 : 0, blue = 2 - red;
+    for (; x < width; ++x) {
+        out[4 * x + red] = to_byte(channels[4 * x]);
+        out[4 * x + 1] = to_byte(channels[4 * x + 1]);
+        out[4 * x + blue] = to_byte(channels[4 * x + 2]);
+        out[4 * x + 3] = to_byte(channels[4 * x + 3]);
+    }
 }
 
 }  // namespace
@@ -116,9 +150,12 @@ void write_rgba8(const raster::Framebuffer& frame, std::uint8_t* rows, std::size
     static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
     const std::size_t width = static_cast<std::size_t>(frame.width);
     for (std::size_t y = 0; y < static_cast<std::size_t>(frame.height); ++y) {
-        std::uint8_t* out = rows + y * pitch;
-        write_rgba_row(frame.color.data() + y * width, width, out);
-        if (order == ByteOrder::bgra) swap_red_blue(out, width);
+        const glm::vec4* in = frame.color.data() + y * width;
+        if (order == ByteOrder::bgra) {
+            write_row<true>(in, width, rows + y * pitch);
+        } else {
+            write_row<false>(in, width, rows + y * pitch);
+        }
     }
 }
 
