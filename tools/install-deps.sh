@@ -7,7 +7,8 @@
 #   tests:  GoogleTest, Google Benchmark, tinyobjloader (loader cross-check),
 #           OSMesa (Mesa cross-check), openimageio-tools (idiff cross-check), chromium (report test),
 #           NumPy and pytest (the Python module's tests)
-#   view:   SDL2 and Dear ImGui (`mmm view`'s window); Xvfb, xwd and ImageMagick for its tests
+#   view:   SDL2 and Dear ImGui (`mmm view`'s window); Xvfb, xwd and ImageMagick for its tests,
+#           Xlib for its drag-and-drop test
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config clang lld
@@ -16,7 +17,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-wheel python3-pip
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libtinyobjloader-dev libosmesa6-dev
-  libsdl2-dev libimgui-dev xvfb x11-apps imagemagick
+  libsdl2-dev libimgui-dev libx11-dev xvfb x11-apps imagemagick
   g++-aarch64-linux-gnu qemu-user
 )
 if [ "${MMM_WITH_BROWSER:-1}" = 1 ]; then packages+=(chromium); fi

@@ -7,6 +7,19 @@ foreach(mode no-display bad-script saved-frame quad-warning settings keyframe-pl
   set_tests_properties(view.${mode} PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS view)
 endforeach()
 
+# A drag and drop as a file manager does it (XDND, tests/view/xdnd_drop.cpp, an Xlib client).
+find_package(X11 QUIET)
+if(X11_FOUND AND MMM_VIEW_WINDOW)
+  add_executable(xdnd_drop xdnd_drop.cpp)
+  target_link_libraries(xdnd_drop PRIVATE X11::X11 mmm::build_flags)
+  add_test(NAME view.xdnd-drop
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.sh xdnd-drop $<TARGET_FILE:mmm> ${PROJECT_SOURCE_DIR}/golden
+            ${CMAKE_CURRENT_BINARY_DIR}/xdnd-drop $<TARGET_FILE:xdnd_drop>)
+  set_tests_properties(view.xdnd-drop PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS view)
+else()
+  message(STATUS "view.xdnd-drop: Xlib (libx11-dev) or the viewer's window missing, the drag and drop test is not built")
+endif()
+
 # In-process: the scene writer against the reader, the script's state changes, and the
 # conversion of the frame into the window's texture against Framebuffer::to_rgba8.
 add_executable(view_tests scene_writer_test.cpp write_rgba8_test.cpp)

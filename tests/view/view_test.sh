@@ -10,6 +10,9 @@
 #   view_test.sh settings MMM GOLDEN WORK      every switch of the panel, a resize, pan, zoom and a
 #                                              keyframe step: each saved PNG is its scene's render
 #   view_test.sh bad-script MMM GOLDEN WORK    a script with a typo: FILE:LINE:COL errors, exit 2
+#   view_test.sh xdnd-drop MMM GOLDEN WORK XDND_DROP  an OBJ dropped onto the window by the XDND
+#                                              protocol becomes the morph's B; the saved PNG is the
+#                                              saved scene's render
 #   view_test.sh keyframe-playback MMM GOLDEN WORK  frames over four key pairs, drawn after the
 #                                              key files are moved away (read once), and keys with
 #                                              materials of their own: each saved PNG is its
@@ -227,6 +230,32 @@ JSON
   done
   cmp -s own-0001.png shot-0001.png && fail "the stripes texture changed nothing"
   echo "ok: 4 frames over 4 key pairs from keys read once, 3 with keys of their own materials, each its scene's render"
+  exit 0
+fi
+if [ "$mode" = xdnd-drop ]; then
+  # A file manager's drag and drop, by the XDND protocol (xdnd_drop, an Xlib client): the OBJ
+  # dropped onto the window showing cube.obj becomes the B of its morph.
+  xdnd_drop=$5
+  cp "$golden/assets/generated/cube_twisted.obj" "dropped twisted.obj"
+  cp "$golden/assets/generated/cube.mtl" .
+  printf 'ready ready.txt\nwait-file dropped\nset t 0.5\nkey S\nquit\n' >script.txt
+  "$mmm" view "$golden/assets/generated/cube.obj" --script script.txt --save-as shot >out.txt 2>err.txt &
+  viewer=$!
+  for _ in $(seq 600); do [ -s ready.txt ] || ! kill -0 "$viewer" 2>/dev/null && break; sleep 0.1; done
+  if grep -q "built without SDL2" err.txt; then skip "mmm was built without its window"; fi
+  [ -s ready.txt ] || fail "the viewer never got ready: $(cat err.txt)"
+  read -r word x y w h <ready.txt
+  uri="file://$PWD/dropped twisted.obj"
+  "$xdnd_drop" "mmm view" $((x + w / 2)) $((y + h / 2)) "${uri// /%20}" || fail "the drop did not go through"
+  touch dropped
+  wait "$viewer" || fail "mmm view exited with $?: $(cat err.txt)"
+  [ "$(cat out.txt)" = "mmm view: saved shot-0001.png and shot-0001.json" ] || fail "stdout: $(cat out.txt)"
+  grep -q '"mesh_b": "dropped twisted.obj"' shot-0001.json || fail "the dropped file is not mesh_b: $(cat shot-0001.json)"
+  "$mmm" render --scene shot-0001.json -o again.png -q
+  cmp shot-0001.png again.png || fail "mmm render --scene shot-0001.json draws other bytes"
+  "$mmm" render "$golden/assets/generated/cube.obj" -o cube.png -q
+  cmp -s shot-0001.png cube.png && fail "the picture is cube.obj's alone"
+  echo "ok: the OBJ dropped by XDND is the morph's B, and the saved frame is its scene's render"
   exit 0
 fi
 fail "unknown mode $mode"
