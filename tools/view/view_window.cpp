@@ -28,6 +28,8 @@ using Clock = std::chrono::steady_clock;
 
 int window_height(int image_height) { return std::max(image_height, k_min_window_height); }
 
+Uint8 channel(float c) { return static_cast<Uint8>(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f); }
+
 /// The window and what it draws with; the SDL objects are released in reverse order.
 class Viewer {
 public:
@@ -69,6 +71,7 @@ private:
     ByteOrder byte_order_ = ByteOrder::rgba;  ///< of image_'s pixels
     std::uint64_t uploaded_ = ~std::uint64_t{0};
     ImGuiSdlRenderer* ui_ = nullptr;
+    ImVec4 panel_colour_{0.0f, 0.0f, 0.0f, 1.0f};  ///< the style's window background, opaque
     bool imgui_ = false;
     int window_w_ = 0, window_h_ = 0;
     int ui_frames_ = 2;               ///< ImGui frames still to draw after an input
@@ -121,6 +124,12 @@ std::string Viewer::open() {
     imgui_ = true;
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working folder
     ImGui::StyleColorsDark();
+    // The panel's background is filled by present() as one opaque rectangle: drawn by ImGui it
+    // is a textured, blended triangle pair that the software renderer shades pixel by pixel.
+    ImVec4& background = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    panel_colour_ = background;
+    panel_colour_.w = 1.0f;
+    background.w = 0.0f;  // ImGui draws no rectangle with alpha 0
     ImGui_ImplSDL2_InitForSDLRenderer(window_);
     ui_ = new ImGuiSdlRenderer(renderer_);
     if (!ui_->ok()) return SDL_GetError();
@@ -329,6 +338,9 @@ void Viewer::present() {
     ImGui::Render();
     SDL_SetRenderDrawColor(renderer_, 40, 40, 46, 255);
     SDL_RenderClear(renderer_);
+    SDL_SetRenderDrawColor(renderer_, channel(panel_colour_.x), channel(panel_colour_.y), channel(panel_colour_.z), 255);
+    const SDL_Rect panel{0, 0, k_panel_width, window_h_};
+    SDL_RenderFillRect(renderer_, &panel);
     if (image_ != nullptr && session_.has_frame()) {
         const SDL_Rect where{k_panel_width, 0, image_width_, image_height_};
         SDL_RenderCopy(renderer_, image_, nullptr, &where);
