@@ -1,14 +1,28 @@
 # Tests of `mmm view` (tools/view): the real binary in its own Xvfb (view_test.sh says what each
 # checks). Skipped (exit 77) without Xvfb, xwd or ImageMagick, or when mmm has no window.
-foreach(mode no-display bad-script saved-frame quad-warning settings)
+foreach(mode no-display bad-script saved-frame quad-warning settings keyframe-playback)
   add_test(NAME view.${mode}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.sh ${mode} $<TARGET_FILE:mmm> ${PROJECT_SOURCE_DIR}/golden
             ${CMAKE_CURRENT_BINARY_DIR}/${mode})
   set_tests_properties(view.${mode} PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS view)
 endforeach()
 
-# In-process: the scene writer against the reader, and the script's state changes.
-add_executable(view_tests scene_writer_test.cpp)
+# A drag and drop as a file manager does it (XDND, tests/view/xdnd_drop.cpp, an Xlib client).
+find_package(X11 QUIET)
+if(X11_FOUND AND MMM_VIEW_WINDOW)
+  add_executable(xdnd_drop xdnd_drop.cpp)
+  target_link_libraries(xdnd_drop PRIVATE X11::X11 mmm::build_flags)
+  add_test(NAME view.xdnd-drop
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.sh xdnd-drop $<TARGET_FILE:mmm> ${PROJECT_SOURCE_DIR}/golden
+            ${CMAKE_CURRENT_BINARY_DIR}/xdnd-drop $<TARGET_FILE:xdnd_drop>)
+  set_tests_properties(view.xdnd-drop PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS view)
+else()
+  message(STATUS "view.xdnd-drop: Xlib (libx11-dev) or the viewer's window missing, the drag and drop test is not built")
+endif()
+
+# In-process: the scene writer against the reader, the script's state changes, and the
+# conversion of the frame into the window's texture against Framebuffer::to_rgba8.
+add_executable(view_tests scene_writer_test.cpp write_rgba8_test.cpp)
 target_link_libraries(view_tests PRIVATE mmm_view mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS view)
 
