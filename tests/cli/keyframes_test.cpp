@@ -377,6 +377,72 @@ TEST_F(Md2Render, ASequencePlaysTheAnimationThroughInBetweens) {
     EXPECT_FALSE(std::filesystem::exists(dir / "seq2"));
 }
 
+TEST_F(Md2Render, ASceneWithAnMd2SourcePlaysTheSameSequenceByteForByte) {
+    const std::vector<std::string> view = {"--size", "48x64", "--eye", "60,10,40", "--target", "0,0,0", "-q"};
+    std::vector<std::string> flags = {"sequence", "sydney.md2", "--animation", "run", "--source-fps", "10",
+                                      "--display-fps", "60", "-o", "by_flags"};
+    flags.insert(flags.end(), view.begin(), view.end());
+    ASSERT_EQ(mmm(flags).exit_code, 0);
+    write_text(dir / "run.json", R"({"md2": {"file": "sydney.md2", "animation": "run", "source_fps": 10,
+        "display_fps": 60, "frame": 17}})");
+    std::vector<std::string> scene = {"sequence", "--scene", "run.json", "-o", "by_scene"};
+    scene.insert(scene.end(), view.begin(), view.end());
+    const RunResult r = mmm(scene);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    // The scene's frame is not a start: the sequence plays from display frame 0, as the flags do.
+    const std::vector<std::string> names = list_dir(dir / "by_flags");
+    ASSERT_EQ(names.size(), 31u);
+    EXPECT_EQ(list_dir(dir / "by_scene"), names);
+    for (const std::string& name : names)
+        EXPECT_EQ(read_text(dir / "by_scene" / name), read_text(dir / "by_flags" / name)) << name;
+}
+
+TEST_F(Md2Render, ASceneSequenceTakesItsEndAndTheFlagsOverIt) {
+    const std::vector<std::string> view = {"--size", "48x64", "--eye", "60,10,40", "--target", "0,0,0", "-q"};
+    // Looping, one pass is 6 keys * 6 frames = 36 frames; the last one is on the way from run006
+    // back to run001 (5/6 of it), the frame `render` draws for the scene's frame 35.
+    write_text(dir / "loop.json", R"({"md2": {"file": "sydney.md2", "animation": "run", "display_fps": 60, "end": "loop"}})");
+    std::vector<std::string> scene = {"sequence", "--scene", "loop.json", "-o", "loop"};
+    scene.insert(scene.end(), view.begin(), view.end());
+    ASSERT_EQ(mmm(scene).exit_code, 0);
+    ASSERT_EQ(list_dir(dir / "loop").size(), 36u);
+    std::vector<std::string> last = {"render", "--scene", "loop.json", "--frame", "35", "-o", "out.png"};
+    last.insert(last.end(), view.begin(), view.end());
+    ASSERT_EQ(mmm(last).exit_code, 0);
+    EXPECT_EQ(pixel_hash(dir / "loop" / "frame_0035.png"), pixel_hash(dir / "out.png"));
+    // --display-fps, --animation and --frames replace the scene's: 2 frames per key of "pain".
+    scene = {"sequence", "--scene", "loop.json", "--display-fps", "20", "--animation", "pain", "--frames", "3", "-o", "pain"};
+    scene.insert(scene.end(), view.begin(), view.end());
+    ASSERT_EQ(mmm(scene).exit_code, 0);
+    EXPECT_EQ(list_dir(dir / "pain"), (std::vector<std::string>{"frame_0000.png", "frame_0001.png", "frame_0002.png"}));
+    std::vector<std::string> pain = {"render", "sydney.md2", "--animation", "pain", "--frame", "1", "-o", "out.png"};
+    pain.insert(pain.end(), view.begin(), view.end());
+    ASSERT_EQ(mmm(pain).exit_code, 0);
+    EXPECT_EQ(pixel_hash(dir / "pain" / "frame_0002.png"), pixel_hash(dir / "out.png"));
+}
+
+TEST_F(Md2Render, ASequenceNeedsMeshesOrAnMd2Scene) {
+    write_text(dir / "run.json", R"({"md2": {"file": "sydney.md2", "animation": "run"}})");
+    write_text(dir / "plain.json", R"({"size": [8, 8]})");
+    const std::pair<std::vector<std::string>, std::string> cases[] = {
+        {{"sequence", "-o", "seq"},
+         "mmm sequence: error: no meshes given (A.obj B.obj, K0.obj K1.obj ..., A.md2, or md2 in --scene)"},
+        {{"sequence", "--scene", "plain.json", "-o", "seq"},
+         "mmm sequence: error: no meshes given (A.obj B.obj, K0.obj K1.obj ..., A.md2, or md2 in --scene)"},
+        {{"sequence", "cube.obj", "twisted.obj", "--scene", "run.json", "-o", "seq"},
+         "mmm sequence: error: the scene has an md2 model: give no meshes (mmm sequence plays the scene's model)"},
+        {{"sequence", "--scene", "run.json", "--display-fps", "0", "-o", "seq"},
+         "mmm sequence: error: --display-fps: must be between 0.001 and 10000, got '0'"},
+    };
+    for (const auto& [args, first_line] : cases) {
+        const RunResult r = mmm(args);
+        EXPECT_EQ(r.exit_code, 2) << first_line;
+        EXPECT_EQ(r.err, first_line + "\nrun 'mmm sequence --help' for usage\n");
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
+}
+
 TEST_F(Md2Render, UnknownAnimationListsTheNames) {
     const RunResult r = mmm({"render", "sydney.md2", "--animation", "walk", "-o", "x.png"});
     EXPECT_EQ(r.exit_code, 1);

@@ -2,6 +2,8 @@
 //   mmm sequence A.obj B.obj --frames N -o DIR                  the morph A→B, t = k / (N - 1)
 //   mmm sequence K0.obj K1.obj ... --source-fps 10 --display-fps 60 -o DIR
 //                                                               keyframes played through in-betweens
+//   mmm sequence A.md2 --source-fps 10 --display-fps 60 -o DIR  an MD2 model's frames as the keys
+//   mmm sequence --scene S.json -o DIR                          the scene's md2 model, at its rates
 #include "sequence.hpp"
 
 #include <algorithm>
@@ -287,6 +289,23 @@ struct SequenceArgs {
 
 bool is_md2_sequence(const SequenceArgs& args) { return args.meshes.size() == 1 && is_md2_path(args.meshes[0]); }
 
+/// Sets plan.frames: --frames, else one pass through plan.key_count keys, ending on the last key
+/// when clamped; when looping, ending just before the first key comes round again. Throws
+/// UsageError.
+void count_frames(const SequenceArgs& args, SequencePlan& plan) {
+    const bool loop = plan.end == morph::EndMode::loop;
+    const double keys = static_cast<double>(plan.key_count);
+    const double span = (loop ? keys : keys - 1.0) * plan.display_fps / plan.source_fps;
+    const double frames = std::floor(span + 1e-9) + (loop ? 0.0 : 1.0);
+    if (!args.frames.empty()) {
+        plan.frames = int_flag("--frames", args.frames, 1, 100000);
+    } else if (frames >= 1.0 && frames <= 100000.0) {
+        plan.frames = static_cast<int>(frames);
+    } else {
+        throw UsageError{"one pass through the keys would be " + std::to_string(frames) + " frames; give --frames"};
+    }
+}
+
 /// `key_count`: the meshes given, or the frames of an MD2 model's animation. Throws UsageError.
 SequencePlan make_plan(const SequenceArgs& args, std::size_t key_count) {
     SequencePlan plan;
@@ -306,18 +325,7 @@ SequencePlan make_plan(const SequenceArgs& args, std::size_t key_count) {
     plan.source_fps = float_flag("--source-fps", args.source_fps, 0.001f, 10000.0f);
     plan.display_fps = float_flag("--display-fps", args.display_fps, 0.001f, 10000.0f);
     plan.end = args.loop ? morph::EndMode::loop : morph::EndMode::clamp;
-    // By default one pass through the keys: ending on the last key when clamped; when looping,
-    // ending just before the first key comes round again.
-    const double keys = static_cast<double>(plan.key_count);
-    const double span = (args.loop ? keys : keys - 1.0) * plan.display_fps / plan.source_fps;
-    const double frames = std::floor(span + 1e-9) + (args.loop ? 0.0 : 1.0);
-    if (!args.frames.empty()) {
-        plan.frames = int_flag("--frames", args.frames, 1, 100000);
-    } else if (frames >= 1.0 && frames <= 100000.0) {
-        plan.frames = static_cast<int>(frames);
-    } else {
-        throw UsageError{"one pass through the keys would be " + std::to_string(frames) + " frames; give --frames"};
-    }
+    count_frames(args, plan);
     return plan;
 }
 
@@ -344,7 +352,8 @@ SequenceOutputs make_outputs(const SequenceArgs& args, const SequencePlan& plan)
 }
 
 void add_arguments(CLI::App& app, SequenceArgs& args, RenderFlags& flags) {
-    app.add_option("meshes", args.meshes, "A.obj B.obj, the keyframe meshes K0.obj K1.obj ..., or an MD2 model")->required();
+    app.add_option("meshes", args.meshes,
+                   "A.obj B.obj, the keyframe meshes K0.obj K1.obj ..., or an MD2 model (none: the --scene's md2)");
     app.add_option("--animation", args.animation, "MD2 model: the animation played (default: every frame)");
     app.add_option("-o,--output", args.output_dir, "folder for frame_0000.png, frame_0001.png, ... (created)")->required();
     app.add_option("--frames", args.frames, "number of frames (morph: default 30; keyframes: one pass)");
@@ -390,21 +399,20 @@ int render_sequence(const SceneSpec& spec, const SceneAssets& assets, const Sequ
 
 namespace {
 
-/// An MD2 model's animation as the keys: the plan's length is known once the model is read.
-int render_md2_sequence(const CLI::App& app, const SequenceArgs& args, SceneSpec& spec, SequencePlan plan,
-                        const SequenceOutputs& outputs) {
-    Md2Keyframes model;
-    model.path = args.meshes[0];
-    model.animation = args.animation;
+/// Plays spec's MD2 source at the plan's rates and end: its animation's frames are the keys, so
+/// the plan's length is known once the model is read.
+int play_md2(const CLI::App& app, const SequenceArgs& args, SceneSpec& spec, SequencePlan plan,
+             const SequenceOutputs& outputs) {
+    Md2Keyframes& model = std::get<Md2Keyframes>(spec.source);
     model.source_fps = plan.source_fps;
     model.display_fps = plan.display_fps;
     model.end = plan.end;
-    spec.source = model;
     const SceneAssets assets = load_assets(spec);
     print_diagnostics(assets.diagnostics);
     if (!assets.ok()) return k_exit_failed;
     try {
-        plan = make_plan(args, assets.keys.size());
+        plan.key_count = assets.keys.size();
+        count_frames(args, plan);
     } catch (const UsageError& e) {
         return usage_error(app, e.message);
     }
@@ -412,6 +420,43 @@ int render_md2_sequence(const CLI::App& app, const SequenceArgs& args, SceneSpec
         return usage_error(app, problem);
     }
     return render_sequence(spec, assets, plan, outputs);
+}
+
+/// An MD2 model given on the command line, with the rates of --source-fps and --display-fps.
+int render_md2_sequence(const CLI::App& app, const SequenceArgs& args, SceneSpec& spec, const SequencePlan& plan,
+                        const SequenceOutputs& outputs) {
+    Md2Keyframes model;
+    model.path = args.meshes[0];
+    model.animation = args.animation;
+    spec.source = model;
+    return play_md2(app, args, spec, plan, outputs);
+}
+
+/// No meshes on the command line: the --scene's md2 source is played, from display frame 0 (its
+/// `frame` picks the one frame `mmm render` draws), at its rates and end unless --source-fps,
+/// --display-fps, --loop or --animation say otherwise.
+int render_scene_md2_sequence(const CLI::App& app, const SequenceArgs& args, const RenderFlags& flags) {
+    SceneSpec spec;
+    int exit_code = k_exit_ok;
+    if (!build_spec(app, flags, spec, exit_code)) return exit_code;
+    Md2Keyframes* model = std::get_if<Md2Keyframes>(&spec.source);
+    if (!model) return usage_error(app, "no meshes given (A.obj B.obj, K0.obj K1.obj ..., A.md2, or md2 in --scene)");
+    if (!args.animation.empty()) model->animation = args.animation;
+    SequencePlan plan;
+    SequenceOutputs outputs;
+    try {
+        plan.keyframes = true;
+        plan.source_fps = args.source_fps.empty() ? model->source_fps
+                                                  : float_flag("--source-fps", args.source_fps, 0.001f, 10000.0f);
+        plan.display_fps = args.display_fps.empty() ? model->display_fps
+                                                    : float_flag("--display-fps", args.display_fps, 0.001f, 10000.0f);
+        plan.end = args.loop ? morph::EndMode::loop : model->end;
+        if (!args.frames.empty()) plan.frames = int_flag("--frames", args.frames, 1, 100000);
+        outputs = make_outputs(args, plan);
+    } catch (const UsageError& e) {
+        return usage_error(app, e.message);
+    }
+    return play_md2(app, args, spec, plan, outputs);
 }
 
 }  // namespace
@@ -425,6 +470,7 @@ int cmd_sequence(int argc, char** argv) {
     RenderFlags flags;
     add_arguments(app, args, flags);
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
+    if (args.meshes.empty()) return render_scene_md2_sequence(app, args, flags);
     SequencePlan plan;
     SequenceOutputs outputs;
     const bool md2 = is_md2_sequence(args);
@@ -437,8 +483,11 @@ int cmd_sequence(int argc, char** argv) {
     SceneSpec spec;
     int exit_code = k_exit_ok;
     if (!build_spec(app, flags, spec, exit_code)) return exit_code;
-    if (std::holds_alternative<Keyframes>(spec.source) || std::holds_alternative<Md2Keyframes>(spec.source)) {
+    if (std::holds_alternative<Keyframes>(spec.source)) {
         return usage_error(app, "the scene has keyframes: mmm sequence takes its keys from the command line");
+    }
+    if (std::holds_alternative<Md2Keyframes>(spec.source)) {
+        return usage_error(app, "the scene has an md2 model: give no meshes (mmm sequence plays the scene's model)");
     }
     if (md2) return render_md2_sequence(app, args, spec, plan, outputs);
     if (const std::string problem = contact_sheet_problem(outputs, plan.frames, spec.width, spec.height); !problem.empty()) {
