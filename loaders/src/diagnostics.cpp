@@ -34,6 +34,7 @@ std::string_view code_name(DiagCode code) {
         case DiagCode::wrong_format: return "wrong-format";
         case DiagCode::format_unavailable: return "format-unavailable";
         case DiagCode::texture_case_mismatch: return "texture-case-mismatch";
+        case DiagCode::skin_inferred: return "skin-inferred";
     }
     return "unknown";
 }

@@ -1,6 +1,7 @@
 // Whole-file reads (the write side is output_file.cpp).
 #include "file_io.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -10,10 +11,23 @@
 #include <unistd.h>
 
 #include "mmm/loaders/output.hpp"
+#include "text_scan.hpp"
 
 namespace mmm::loaders {
 
 namespace detail {
+
+std::vector<std::string> case_variants(const std::filesystem::path& folder, const std::string& name) {
+    std::vector<std::string> found;
+    std::error_code ec;
+    for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string candidate = it->path().filename().string();
+        std::error_code type_ec;  // an entry that cannot be inspected is skipped, not the folder
+        if (equals_ignore_case(candidate, name) && it->is_regular_file(type_ec)) found.push_back(candidate);
+    }
+    std::sort(found.begin(), found.end());
+    return found;
+}
 
 ReadStatus read_whole_file(const std::filesystem::path& path, std::uint64_t max_bytes, std::string& bytes,
                            std::string& message) {

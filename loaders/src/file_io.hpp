@@ -3,8 +3,14 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace mmm::loaders::detail {
+
+/// The regular files in `folder` whose names equal `name` ignoring ASCII letter case, in byte
+/// order (`name` itself among them when it exists). Files written on case-insensitive systems
+/// often name their textures in another letter case than the files have.
+std::vector<std::string> case_variants(const std::filesystem::path& folder, const std::string& name);
 
 enum class ReadStatus { ok, unreadable, too_large };
 

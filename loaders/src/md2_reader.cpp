@@ -7,15 +7,18 @@
 // st pairs of int16; triangles of 3 uint16 vertex and 3 uint16 st indices; frames of
 // float scale[3], float translate[3], char name[16], then num_xyz of (uint8 x, y, z, normal).
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <unordered_map>
 
 #include "file_io.hpp"
 #include "mesh_build.hpp"
 #include "mmm/loaders/md2.hpp"
+#include "text_scan.hpp"
 
 namespace mmm::loaders {
 
@@ -382,17 +385,79 @@ Md2Result parse(std::string_view bytes, const std::string& file_name, const Md2O
     return result;
 }
 
-/// The skin read_md2 uses when the caller gives none: the header's first, found next to the MD2
-/// file under its stored path or, failing that, under its file name alone (a stored Quake path
-/// such as models/players/male/grunt.pcx rarely exists relative to the model).
-std::string default_skin(const std::filesystem::path& folder, const std::string& stored) {
-    if (stored.empty()) return {};
+/// The image extensions tried, in this order, for a model that names no skin: Quake II's own
+/// PCX first, then the formats skins are usually converted to.
+constexpr std::array<const char*, 5> k_skin_extensions = {".pcx", ".png", ".bmp", ".jpg", ".tga"};
+
+/// The skin read_md2 uses when the caller gives none, and the warning that says how it was found.
+struct SkinChoice {
+    std::string path;  ///< "" when the model names no skin and no image is named after it
+    std::optional<Diagnostic> warning;
+};
+
+/// The file called `name` in `folder` ("" = the working folder): that file, else the first of its
+/// letter-case variants in byte order (`variants` lists them all), else nothing.
+std::optional<std::filesystem::path> find_next_to(const std::filesystem::path& folder, const std::string& name,
+                                                  std::vector<std::string>& variants) {
     std::error_code ec;
-    const std::filesystem::path as_stored = folder / stored;
-    if (std::filesystem::is_regular_file(as_stored, ec)) return as_stored.string();
-    const std::filesystem::path by_name = folder / std::filesystem::path(stored).filename();
-    if (std::filesystem::is_regular_file(by_name, ec)) return by_name.string();
-    return as_stored.string();
+    if (std::filesystem::is_regular_file(folder / name, ec)) return folder / name;
+    variants = detail::case_variants(folder.empty() ? std::filesystem::path(".") : folder, name);
+    if (variants.empty()) return std::nullopt;
+    return folder / variants.front();
+}
+
+/// " (the first in byte order of 'A.pcx' 'a.pcx')" when there were several, else "".
+std::string variants_note(const std::vector<std::string>& variants) {
+    if (variants.size() < 2) return {};
+    std::string note = " (the first in byte order of";
+    for (const std::string& v : variants) note += " " + detail::quote(v);
+    return note + ")";
+}
+
+Diagnostic warning(DiagCode code, const std::filesystem::path& model, std::string message) {
+    return Diagnostic{Severity::warning, code, SourceLoc{model.string(), 0, 0}, std::move(message)};
+}
+
+/// The header's first skin name, under its stored path relative to the model's folder, else by
+/// its file name alone next to the model (a Quake path such as models/players/male/grunt.pcx is
+/// relative to a game folder and rarely exists relative to the model), else in another letter
+/// case there (with a warning naming both). Not found: the stored path, with a warning.
+SkinChoice stored_skin(const std::filesystem::path& model, const std::string& stored) {
+    const std::filesystem::path folder = model.parent_path();
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(folder / stored, ec)) return {(folder / stored).string(), std::nullopt};
+    const std::string name = std::filesystem::path(stored).filename().string();
+    std::vector<std::string> variants;
+    if (const std::optional<std::filesystem::path> found = find_next_to(folder, name, variants)) {
+        if (variants.empty()) return {found->string(), std::nullopt};
+        return {found->string(), warning(DiagCode::texture_case_mismatch, model,
+                                         "skin " + detail::quote(stored) + " not found; using " +
+                                             detail::quote(variants.front()) + " next to the model, whose name "
+                                             "differs only in letter case" + variants_note(variants))};
+    }
+    const std::string where = name == stored ? " next to the model" : ", nor " + detail::quote(name) + " next to the model";
+    return {(folder / stored).string(), warning(DiagCode::texture_missing, model,
+                                                "skin " + detail::quote(stored) + " not found" + where +
+                                                    "; it renders as white")};
+}
+
+/// A model naming no skin: the first image next to it with its stem and one of
+/// k_skin_extensions, in that order (each also in another letter case), with a warning saying
+/// which; "" when there is none.
+SkinChoice skin_named_after(const std::filesystem::path& model) {
+    const std::string stem = model.stem().string();
+    for (const char* extension : k_skin_extensions) {
+        std::vector<std::string> variants;
+        const std::optional<std::filesystem::path> found = find_next_to(model.parent_path(), stem + extension, variants);
+        if (!found) continue;
+        std::string tried;
+        for (const char* e : k_skin_extensions) tried += (tried.empty() ? stem : ", ") + std::string(e);
+        return {found->string(), warning(DiagCode::skin_inferred, model,
+                                         "names no skin; using " + detail::quote(found->filename().string()) +
+                                             " next to it, the first image named after the model (" + tried +
+                                             ", in that order)" + variants_note(variants))};
+    }
+    return {};
 }
 
 }  // namespace
@@ -437,14 +502,18 @@ Md2Result read_md2(const std::filesystem::path& path, const Md2Options& options)
                        SourceLoc{path.string(), 0, 0}, message});
         return failed;
     }
-    // The header's skin needs the file's folder, so it is resolved here, after a first look at the
-    // names (parse validates them; an invalid file fails there whatever the skin).
+    // The skin needs the file's folder, so it is resolved here, after the names are validated
+    // (an invalid file fails in parse whatever the skin).
     Md2Result result = parse(bytes, path.string(), options, options.skin);
-    if (result.ok() && options.skin.empty() && !result.model.skins.empty()) {
-        const std::string skin = default_skin(path.parent_path(), result.model.skins.front());
-        result.model.skin = skin;
-        for (Md2Frame& frame : result.model.frames)
-            for (Material& m : frame.mesh.materials) m.map_Kd.path = skin;
+    if (!result.ok() || !options.skin.empty()) return result;
+    const SkinChoice skin = result.model.skins.empty() ? skin_named_after(path) : stored_skin(path, result.model.skins.front());
+    if (skin.warning) result.diagnostics.push_back(*skin.warning);
+    if (skin.path.empty()) return result;
+    result.model.skin = skin.path;
+    const std::vector<Material> materials = skin_material(skin.path);
+    for (Md2Frame& frame : result.model.frames) {
+        frame.mesh.materials = materials;
+        frame.mesh.triangle_material.assign(frame.mesh.triangle_count(), 0);
     }
     return result;
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "file_io.hpp"
 #include "mmm/loaders/obj.hpp"
 #include "text_scan.hpp"
 
@@ -273,23 +274,6 @@ void MtlParser::parse_texture(FieldCursor& fields, std::string_view keyword, Tex
     map = std::move(parsed);
 }
 
-namespace {
-
-/// The files in `folder` whose names equal `name` ignoring ASCII letter case, in byte order.
-std::vector<std::string> case_variants(const std::filesystem::path& folder, const std::string& name) {
-    std::vector<std::string> found;
-    std::error_code ec;
-    for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
-        const std::string candidate = it->path().filename().string();
-        std::error_code type_ec;  // an entry that cannot be inspected is skipped, not the folder
-        if (equals_ignore_case(candidate, name) && it->is_regular_file(type_ec)) found.push_back(candidate);
-    }
-    std::sort(found.begin(), found.end());
-    return found;
-}
-
-}  // namespace
-
 /// Backslashes become '/', the name is resolved against the MTL's folder, and a missing file is
 /// a warning (the renderer samples white). Files written on case-insensitive systems often name
 /// their textures in another letter case than the files have ("FACE.pic" for face.pic): when
@@ -303,7 +287,7 @@ std::string MtlParser::resolve_texture_path(std::string_view name, const char* k
     std::error_code ec;
     if (std::filesystem::is_regular_file(resolved, ec)) return resolved.generic_string();
     const std::filesystem::path folder = resolved.has_parent_path() ? resolved.parent_path() : std::filesystem::path(".");
-    const std::vector<std::string> variants = case_variants(folder, resolved.filename().string());
+    const std::vector<std::string> variants = detail::case_variants(folder, resolved.filename().string());
     if (variants.empty()) {
         sink_.warning(DiagCode::texture_missing, where(name.data()),
                       "texture " + detail::quote(name) + " not found; it renders as white");

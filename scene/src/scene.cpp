@@ -463,6 +463,8 @@ static std::vector<loaders::Mesh> read_md2_keys(const SceneSpec& spec, const Md2
     loaders::Md2Options options;
     options.normals = md2.normals;
     options.limits = spec.limits;
+    // A given texture0 wins: the model's own skin is then neither looked for nor reported.
+    if (spec.texture0.path) options.skin = spec.texture0.path->string();
     loaders::Md2Result result = loaders::read_md2(md2.path, options);
     append(out.diagnostics, result.diagnostics);
     std::vector<loaders::Mesh> meshes;

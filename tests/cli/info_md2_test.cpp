@@ -48,7 +48,8 @@ TEST_F(InfoMd2, TextOfSydney) {
               "    crdeth     frames 173-177 (5)\n"
               "    death      frames 178-197 (20)\n"
               "  skin size   308 x 193\n"
-              "  skins       0\n");
+              "  skins       0\n"
+              "  skin used   none\n");
 }
 
 TEST_F(InfoMd2, JsonOfSydney) {
@@ -98,6 +99,30 @@ TEST_F(InfoMd2, AStoredQuakePathIsFoundByItsNameNextToTheModel) {
     EXPECT_NE(r.out.find("  skins       1\n    models/players/sydney/skin.pcx\n  skin used   skin.pcx\n"),
               std::string::npos)
         << r.out;
+}
+
+TEST_F(InfoMd2, TheSkinNamedAfterAModelNamingNoneIsShownWithTheWarning) {
+    std::filesystem::copy_file(k_md2_data / "sydney.bmp", dir.path() / "sydney.bmp");
+    std::ofstream(dir.path() / "sydney.jpg") << "found after .bmp";
+    const RunResult r = mmm({"info", "sydney.md2"});
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_EQ(r.err, "sydney.md2: warning: names no skin; using 'sydney.bmp' next to it, the first image named after "
+                     "the model (sydney.pcx, .png, .bmp, .jpg, .tga, in that order) [skin-inferred]\n");
+    EXPECT_NE(r.out.find("  skins       0\n  skin used   sydney.bmp\n"), std::string::npos) << r.out;
+    const RunResult j = mmm({"info", "--json", "sydney.md2"});
+    EXPECT_EQ(j.exit_code, 0);
+    EXPECT_EQ(nlohmann::json::parse(j.out)["skin"], "sydney.bmp");
+}
+
+TEST_F(InfoMd2, AMissingSkinIsShownAsMissing) {
+    std::ifstream in(dir.path() / "sydney.md2", std::ios::binary);
+    const std::string md2((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(dir.path() / "skinned.md2", std::ios::binary) << with_skin(md2, "models/players/sydney/skin.pcx");
+    const RunResult r = mmm({"info", "skinned.md2"});
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_EQ(r.err, "skinned.md2: warning: skin 'models/players/sydney/skin.pcx' not found, nor 'skin.pcx' next to the "
+                     "model; it renders as white [texture-missing]\n");
+    EXPECT_NE(r.out.find("  skin used   models/players/sydney/skin.pcx (missing)\n"), std::string::npos) << r.out;
 }
 
 TEST_F(InfoMd2, ACorruptFileIsOneErrorWithItsByteOffset) {

@@ -443,6 +443,32 @@ TEST_F(Md2Render, ASequenceNeedsMeshesOrAnMd2Scene) {
     EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
 }
 
+TEST_F(Md2Render, AnImageNamedAfterTheModelIsItsSkinUnlessTexture0IsGiven) {
+    const std::vector<std::string> view = {"--frame", "41", "--size", "48x64", "--eye", "60,10,40", "--target", "0,0,0", "-q"};
+    const auto render = [&](std::vector<std::string> args, const std::string& out) {
+        args.insert(args.end(), view.begin(), view.end());
+        args.insert(args.end(), {"-o", out});
+        return mmm(args);
+    };
+    ASSERT_EQ(render({"render", "sydney.md2"}, "plain.png").err, "");  // no skin named, no image: untextured
+    std::filesystem::copy_file(data_dir().parent_path() / "md2" / "sydney.bmp", dir / "sydney.bmp");
+    const RunResult found = render({"render", "sydney.md2"}, "found.png");
+    EXPECT_EQ(found.exit_code, 0);
+    EXPECT_EQ(found.err, "sydney.md2: warning: names no skin; using 'sydney.bmp' next to it, the first image named after "
+                         "the model (sydney.pcx, .png, .bmp, .jpg, .tga, in that order) [skin-inferred]\n");
+    const RunResult given = render({"render", "sydney.md2", "--texture0", "sydney.bmp"}, "given.png");
+    EXPECT_EQ(given.exit_code, 0);
+    EXPECT_EQ(given.err, "");  // a given texture0 wins: nothing is looked for, nothing said
+    EXPECT_EQ(pixel_hash(dir / "found.png"), pixel_hash(dir / "given.png"));
+    EXPECT_NE(pixel_hash(dir / "found.png"), pixel_hash(dir / "plain.png"));
+    write_text(dir / "cube.bmp.json", R"({"md2": {"file": "sydney.md2"}, "texture0": "cube.bmp"})");
+    write_text(dir / "cube.bmp", "not an image");  // a given texture0 is read, and its problems are its own
+    const RunResult scene = render({"render", "--scene", "cube.bmp.json"}, "scene.png");
+    EXPECT_EQ(scene.exit_code, 1);
+    EXPECT_EQ(scene.err.find("sydney.md2"), std::string::npos) << scene.err;
+    EXPECT_NE(scene.err.find("cube.bmp"), std::string::npos) << scene.err;
+}
+
 TEST_F(Md2Render, UnknownAnimationListsTheNames) {
     const RunResult r = mmm({"render", "sydney.md2", "--animation", "walk", "-o", "x.png"});
     EXPECT_EQ(r.exit_code, 1);

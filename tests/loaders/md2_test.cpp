@@ -1,12 +1,16 @@
 // The MD2 reader: sydney.md2 against its frames converted to OBJ by an outside script, the normal
-// table, the animation grouping, and hostile headers built byte by byte, each with its message.
+// table, the animation grouping, hostile headers built byte by byte, each with its message, and
+// which skin is used from the files next to a model.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <set>
 #include <tuple>
+
+#include <unistd.h>
 
 #include <glm/geometric.hpp>
 
@@ -41,7 +45,10 @@ TEST(Md2, SydneyCountsAndAnimations) {
     EXPECT_EQ(m.skin_width, 308);
     EXPECT_EQ(m.skin_height, 193);
     EXPECT_TRUE(m.skins.empty());
-    EXPECT_EQ(m.skin, "");
+    // It names no skin; the BMP beside it in tests/data/md2 is named after it.
+    EXPECT_EQ(m.skin, (k_data / "sydney.bmp").string());
+    ASSERT_EQ(r.diagnostics.size(), 1u);
+    EXPECT_EQ(r.diagnostics[0].code, DiagCode::skin_inferred);
     EXPECT_EQ(m.frames[0].name, "stand1");
     EXPECT_EQ(m.frames[40].name, "run001");
     EXPECT_EQ(m.frames[197].name, "death20");
@@ -340,6 +347,145 @@ TEST(Md2, EveryTruncationIsAnErrorNotACrash) {
     for (std::size_t n = 0; n < whole.size(); ++n) {
         const Md2Result r = parse_md2(whole.substr(0, n), "m.md2");
         EXPECT_FALSE(r.ok()) << n;
+    }
+}
+
+/// A folder holding m.md2 (tiny_md2 with the skin name `skin`, or none when it is empty) and the
+/// files a test touches: how read_md2 picks the skin next to the model.
+class Md2Skin : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = std::filesystem::temp_directory_path() / ("mmm_md2skin_" + std::to_string(::getpid()) + "_" +
+                                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        std::filesystem::create_directories(dir_);
+    }
+    void TearDown() override {
+        std::error_code ec;
+        std::filesystem::remove_all(dir_, ec);
+    }
+    void touch(const std::string& name) const {
+        std::filesystem::create_directories((dir_ / name).parent_path());
+        std::ofstream(dir_ / name) << "x";
+    }
+    Md2Result read(const std::string& skin, const Md2Options& options = {}) const {
+        std::string b = tiny_md2();
+        std::memset(b.data() + 68, 0, 64);
+        std::memcpy(b.data() + 68, skin.data(), skin.size());
+        if (skin.empty()) put32(b, 20, 0);  // num_skins 0: the 64 bytes stay, unused
+        std::ofstream(dir_ / "m.md2", std::ios::binary) << b;
+        return read_md2(dir_ / "m.md2", options);
+    }
+    std::string in_dir(const std::string& name) const { return (dir_ / name).string(); }
+    /// Every diagnostic as format_diagnostic prints it, with the folder written as DIR.
+    std::vector<std::string> messages(const Md2Result& r) const {
+        std::vector<std::string> out;
+        for (const Diagnostic& d : r.diagnostics) {
+            std::string text = format_diagnostic(d);
+            const std::string folder = dir_.string() + "/";
+            for (std::size_t at; (at = text.find(folder)) != std::string::npos;) text.replace(at, folder.size(), "DIR/");
+            out.push_back(text);
+        }
+        return out;
+    }
+    /// The skin and every frame's material agree.
+    static void expect_skin(const Md2Result& r, const std::string& path) {
+        ASSERT_TRUE(r.ok());
+        EXPECT_EQ(r.model.skin, path);
+        for (const Md2Frame& f : r.model.frames) {
+            ASSERT_EQ(f.mesh.materials.size(), 1u);
+            EXPECT_EQ(f.mesh.materials[0].map_Kd.path, path);
+            EXPECT_EQ(f.mesh.triangle_material, std::vector<std::int32_t>{0});
+        }
+    }
+
+    std::filesystem::path dir_;
+};
+
+TEST_F(Md2Skin, TheStoredPathRelativeToTheModelComesFirst) {
+    touch("models/x/skin.pcx");
+    touch("skin.pcx");
+    const Md2Result r = read("models/x/skin.pcx");
+    expect_skin(r, in_dir("models/x/skin.pcx"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{});
+}
+
+TEST_F(Md2Skin, AQuakePathIsFoundByItsNameNextToTheModel) {
+    touch("skin.pcx");
+    touch("Skin.pcx");  // a case variant is not looked at when the name itself is there
+    const Md2Result r = read("models/x/skin.pcx");
+    expect_skin(r, in_dir("skin.pcx"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{});
+}
+
+TEST_F(Md2Skin, ANameInAnotherLetterCaseIsUsedWithAWarningNamingBoth) {
+    touch("Skin.PCX");
+    Md2Result r = read("models/x/skin.pcx");
+    expect_skin(r, in_dir("Skin.PCX"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{
+                               "DIR/m.md2: warning: skin 'models/x/skin.pcx' not found; using 'Skin.PCX' next to the "
+                               "model, whose name differs only in letter case [texture-case-mismatch]"});
+    touch("SKIN.pcx");
+    r = read("skin.pcx");
+    expect_skin(r, in_dir("SKIN.pcx"));  // 'K' (0x4B) sorts before 'k' (0x6B)
+    EXPECT_EQ(messages(r), std::vector<std::string>{
+                               "DIR/m.md2: warning: skin 'skin.pcx' not found; using 'SKIN.pcx' next to the model, "
+                               "whose name differs only in letter case (the first in byte order of 'SKIN.pcx' "
+                               "'Skin.PCX') [texture-case-mismatch]"});
+}
+
+TEST_F(Md2Skin, AMissingSkinIsTheStoredPathWithAWarning) {
+    touch("other.pcx");
+    Md2Result r = read("models/x/skin.pcx");
+    expect_skin(r, in_dir("models/x/skin.pcx"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{
+                               "DIR/m.md2: warning: skin 'models/x/skin.pcx' not found, nor 'skin.pcx' next to the "
+                               "model; it renders as white [texture-missing]"});
+    r = read("skin.pcx");
+    expect_skin(r, in_dir("skin.pcx"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{
+                               "DIR/m.md2: warning: skin 'skin.pcx' not found next to the model; it renders as white "
+                               "[texture-missing]"});
+}
+
+TEST_F(Md2Skin, NoSkinNameTakesTheFirstImageNamedAfterTheModel) {
+    touch("m.tga");
+    touch("m.png");
+    touch("m.jpg");
+    touch("n.pcx");
+    Md2Result r = read("");
+    expect_skin(r, in_dir("m.png"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{
+                               "DIR/m.md2: warning: names no skin; using 'm.png' next to it, the first image named "
+                               "after the model (m.pcx, .png, .bmp, .jpg, .tga, in that order) [skin-inferred]"});
+    EXPECT_EQ(r.diagnostics[0].code, DiagCode::skin_inferred);
+    // The extensions' order comes before the letter case: M.PCX is a .pcx.
+    touch("M.PCX");
+    r = read("");
+    expect_skin(r, in_dir("M.PCX"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{
+                               "DIR/m.md2: warning: names no skin; using 'M.PCX' next to it, the first image named "
+                               "after the model (m.pcx, .png, .bmp, .jpg, .tga, in that order) [skin-inferred]"});
+}
+
+TEST_F(Md2Skin, NoSkinNameAndNoImageIsNoSkin) {
+    touch("n.png");
+    touch("m.gif");
+    const Md2Result r = read("");
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r.model.skin, "");
+    EXPECT_TRUE(r.model.frames[0].mesh.materials.empty());
+    EXPECT_EQ(r.model.frames[0].mesh.triangle_material, std::vector<std::int32_t>{-1});
+    EXPECT_EQ(messages(r), std::vector<std::string>{});
+}
+
+TEST_F(Md2Skin, AGivenSkinIsUsedAsGivenAndNothingIsLookedFor) {
+    touch("m.png");
+    Md2Options options;
+    options.skin = "elsewhere/given.bmp";
+    for (const std::string& stored : {std::string(), std::string("models/x/skin.pcx")}) {
+        const Md2Result r = read(stored, options);
+        expect_skin(r, "elsewhere/given.bmp");
+        EXPECT_EQ(messages(r), std::vector<std::string>{}) << stored;
     }
 }
 

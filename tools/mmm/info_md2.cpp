@@ -48,8 +48,9 @@ void print_md2_text(const std::string& path, const loaders::Md2Model& m) {
     std::printf("  skin size   %d x %d\n", m.skin_width, m.skin_height);
     std::printf("  skins       %zu\n", m.skins.size());
     for (const std::string& s : m.skins) std::printf("    %s\n", s.c_str());
-    if (!m.skin.empty())
-        std::printf("  skin used   %s%s\n", m.skin.c_str(), std::filesystem::is_regular_file(m.skin) ? "" : " (missing)");
+    // The skin a render would sample (read_md2's choice; its warning says how it was found).
+    if (m.skin.empty()) std::printf("  skin used   none\n");
+    else std::printf("  skin used   %s%s\n", m.skin.c_str(), std::filesystem::is_regular_file(m.skin) ? "" : " (missing)");
 }
 
 }  // namespace

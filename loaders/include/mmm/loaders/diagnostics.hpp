@@ -41,6 +41,7 @@ enum class DiagCode {
     wrong_format,           ///< the content is not the format the file's name says
     format_unavailable,     ///< the format needs an optional module that is not installed
     texture_case_mismatch,  ///< a map_* file found only under another letter case: that file is used
+    skin_inferred,          ///< an MD2 model naming no skin: the image named after it, next to it, is used
 };
 
 /// The stable name of a code, e.g. "index-out-of-range".

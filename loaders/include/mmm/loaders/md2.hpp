@@ -45,8 +45,14 @@ enum class Md2Normals {
 struct Md2Options {
     Md2Normals normals = Md2Normals::table;
     bool y_up = true;  ///< convert MD2's Z-up to mmm's Y-up: (x, y, z) -> (x, z, -y)
-    /// The skin every frame's material samples (map_Kd). Empty: the header's first skin, resolved
-    /// against the MD2 file's folder (read_md2 only; parse_md2 keeps it as stored).
+    /// The skin every frame's material samples (map_Kd), used as given. Empty: read_md2 finds one
+    /// next to the file (parse_md2 keeps the header's first name as stored):
+    ///  - the header's first skin name under its stored path relative to the MD2 file's folder,
+    ///    else its file name alone in that folder, else a file there whose name differs from it
+    ///    only in letter case (a `texture_case_mismatch` warning naming both); none: the stored
+    ///    path, with a `texture_missing` warning;
+    ///  - no skin name: the first of STEM.pcx, .png, .bmp, .jpg, .tga in the file's folder (each
+    ///    also in another letter case), with a `skin_inferred` warning naming it; none: no skin.
     std::string skin;
     /// The file is refused (`too_large`) above limits.max_file_bytes, from its size, unread.
     Limits limits;
