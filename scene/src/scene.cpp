@@ -463,8 +463,9 @@ static std::vector<loaders::Mesh> read_md2_keys(const SceneSpec& spec, const Md2
     loaders::Md2Options options;
     options.normals = md2.normals;
     options.limits = spec.limits;
-    // A given texture0 wins: the model's own skin is then neither looked for nor reported.
-    if (spec.texture0.path) options.skin = spec.texture0.path->string();
+    // A given texture0 wins: the model's skin is then neither looked for nor reported, and a
+    // model naming no skin keeps GL's default material (a skin found would bring its own).
+    options.find_skin = !spec.texture0.path;
     loaders::Md2Result result = loaders::read_md2(md2.path, options);
     append(out.diagnostics, result.diagnostics);
     std::vector<loaders::Mesh> meshes;

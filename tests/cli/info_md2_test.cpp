@@ -1,5 +1,6 @@
-// `mmm info FILE.md2`: the counts, animations and skins of sydney.md2 as text and JSON, a skin
-// name found next to the model, and a corrupt file's error with its byte offset.
+// `mmm info FILE.md2`: the counts, animations and skins of sydney.md2 as text and JSON, the skin
+// found next to the model (by a stored name, or named after a model naming none, drawn alike),
+// and a corrupt file's error with its byte offset.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -112,6 +113,22 @@ TEST_F(InfoMd2, TheSkinNamedAfterAModelNamingNoneIsShownWithTheWarning) {
     const RunResult j = mmm({"info", "--json", "sydney.md2"});
     EXPECT_EQ(j.exit_code, 0);
     EXPECT_EQ(nlohmann::json::parse(j.out)["skin"], "sydney.bmp");
+}
+
+TEST_F(InfoMd2, AnInferredSkinDrawsAsTheSameNameStoredInTheFile) {
+    std::filesystem::copy_file(k_md2_data / "sydney.bmp", dir.path() / "sydney.bmp");
+    std::ifstream in(dir.path() / "sydney.md2", std::ios::binary);
+    const std::string md2((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(dir.path() / "skinned.md2", std::ios::binary) << with_skin(md2, "models/players/sydney/sydney.bmp");
+    const std::vector<std::string> view = {"--frame", "41", "--size", "48x64", "--eye", "60,10,40", "--target", "0,0,0", "-q"};
+    std::vector<std::string> inferred = {"render", "sydney.md2", "-o", "inferred.png"}, stored = {"render", "skinned.md2", "-o", "stored.png"};
+    inferred.insert(inferred.end(), view.begin(), view.end());
+    stored.insert(stored.end(), view.begin(), view.end());
+    EXPECT_EQ(mmm(inferred).exit_code, 0);
+    const RunResult r = mmm(stored);
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_EQ(r.err, "");  // found by its file name next to the model: nothing to say
+    EXPECT_EQ(pixel_hash(dir.path() / "inferred.png"), pixel_hash(dir.path() / "stored.png"));
 }
 
 TEST_F(InfoMd2, AMissingSkinIsShownAsMissing) {

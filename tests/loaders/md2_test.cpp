@@ -112,6 +112,46 @@ TEST(Md2, Frame0MatchesTheObjConversion) {
     EXPECT_TRUE(r.model.frames[0].mesh.normals_generated);
 }
 
+/// The largest differences between run001/run002 read from sydney.md2 with area-weighted
+/// normals and their OBJ conversions in golden/assets: what separates the golden
+/// sydney_10to60_frame3_md2 from its OBJ twin sydney_10to60_frame3 (golden/README.md).
+TEST(Md2, TheTwinGoldensKeysDifferFromTheirObjFramesByThePrintPrecision) {
+    const std::filesystem::path assets = k_data.parent_path().parent_path().parent_path() / "golden/assets/md2-irrlicht";
+    const Md2Result r = read_md2(assets / "sydney.md2", [] {
+        Md2Options o;
+        o.normals = Md2Normals::area_weighted;
+        o.skin = "unused.png";
+        return o;
+    }());
+    ASSERT_TRUE(r.ok());
+    double position = 0, normal = 0, texcoord = 0;
+    for (const auto& [frame, file] : {std::pair{40, "sydney_f040_run001.obj"}, std::pair{41, "sydney_f041_run002.obj"}}) {
+        ObjOptions options;
+        options.load_materials = false;
+        const ObjResult obj = read_obj(assets / file, options);
+        ASSERT_TRUE(obj.ok());
+        const Mesh& md2 = r.model.frames[std::size_t(frame)].mesh;
+        ASSERT_EQ(obj.mesh.indices, md2.indices);
+        for (std::size_t u = 0; u < md2.vertex_count(); ++u) {
+            for (int k = 0; k < 3; ++k) {
+                position = std::max(position, std::abs(double(obj.mesh.positions[u][k]) - double(md2.positions[u][k])));
+                normal = std::max(normal, std::abs(double(obj.mesh.normals[u][k]) - double(md2.normals[u][k])));
+            }
+            for (int k = 0; k < 2; ++k)
+                texcoord = std::max(texcoord, std::abs(double(obj.mesh.texcoords[u][k]) - double(md2.texcoords[u][k])));
+        }
+    }
+    // Positions: the OBJ's 6 significant digits on coordinates up to about 30 units (measured
+    // 4.96e-5). Normals: the script's generator against mmm's, same formula, another order of
+    // operations (1.52e-6). Texcoords: s / skinwidth printed to 6 digits (5.4e-7).
+    EXPECT_GT(position, 4.9e-5);
+    EXPECT_LE(position, 5e-5);
+    EXPECT_GT(normal, 1.5e-6);
+    EXPECT_LE(normal, 1.6e-6);
+    EXPECT_GT(texcoord, 5.3e-7);
+    EXPECT_LE(texcoord, 5.4e-7);
+}
+
 TEST(Md2, TableAndGeneratedNormalsShareTheLayoutAndRoughlyAgree) {
     const Md2Result table = read_sydney(Md2Normals::table);
     const Md2Result generated = read_sydney(Md2Normals::area_weighted);
@@ -487,6 +527,18 @@ TEST_F(Md2Skin, AGivenSkinIsUsedAsGivenAndNothingIsLookedFor) {
         expect_skin(r, "elsewhere/given.bmp");
         EXPECT_EQ(messages(r), std::vector<std::string>{}) << stored;
     }
+    // find_skin = false: the stored name as it is, or no skin; nothing looked for, nothing said.
+    touch("skin.pcx");
+    options = {};
+    options.find_skin = false;
+    Md2Result r = read("models/x/skin.pcx", options);
+    expect_skin(r, "models/x/skin.pcx");
+    EXPECT_EQ(messages(r), std::vector<std::string>{});
+    r = read("", options);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r.model.skin, "");
+    EXPECT_TRUE(r.model.frames[0].mesh.materials.empty());
+    EXPECT_EQ(messages(r), std::vector<std::string>{});
 }
 
 }  // namespace
