@@ -120,7 +120,7 @@ HostResult dump_from_spec(const scene::SceneSpec& spec, const std::string& name)
     dump.kind = MorphKind::lerp;
     dump.t = choice.t;
     dump.morph_texcoords = spec.morph_texcoords;
-    dump.a = assets.keys[0];
+    dump.a = assets.keys[choice.from];  // an MD2 frame can start at any key (a loop: the last)
     dump.b = assets.keys[to];
     dump.triangle_material = prepared.triangle_material;
     // The reference is the scene core's own render, not a render of the dump, so the driver's
