@@ -435,7 +435,8 @@ SkinChoice stored_skin(const std::filesystem::path& model, const std::string& st
                                              detail::quote(variants.front()) + " next to the model, whose name "
                                              "differs only in letter case" + variants_note(variants))};
     }
-    const std::string where = name == stored ? " next to the model" : ", nor " + detail::quote(name) + " next to the model";
+    const std::string where =
+        name == stored ? " next to the model" : ", nor " + detail::quote(name) + " next to the model";
     return {(folder / stored).string(), warning(DiagCode::texture_missing, model,
                                                 "skin " + detail::quote(stored) + " not found" + where +
                                                     "; it renders as white")};
@@ -448,7 +449,8 @@ SkinChoice skin_named_after(const std::filesystem::path& model) {
     const std::string stem = model.stem().string();
     for (const char* extension : k_skin_extensions) {
         std::vector<std::string> variants;
-        const std::optional<std::filesystem::path> found = find_next_to(model.parent_path(), stem + extension, variants);
+        const std::optional<std::filesystem::path> found =
+            find_next_to(model.parent_path(), stem + extension, variants);
         if (!found) continue;
         std::string tried;
         for (const char* e : k_skin_extensions) tried += (tried.empty() ? stem : ", ") + std::string(e);
@@ -506,7 +508,8 @@ Md2Result read_md2(const std::filesystem::path& path, const Md2Options& options)
     // (an invalid file fails in parse whatever the skin).
     Md2Result result = parse(bytes, path.string(), options, options.skin);
     if (!result.ok() || !options.skin.empty() || !options.find_skin) return result;
-    const SkinChoice skin = result.model.skins.empty() ? skin_named_after(path) : stored_skin(path, result.model.skins.front());
+    const SkinChoice skin =
+        result.model.skins.empty() ? skin_named_after(path) : stored_skin(path, result.model.skins.front());
     if (skin.warning) result.diagnostics.push_back(*skin.warning);
     if (skin.path.empty()) return result;
     result.model.skin = skin.path;

@@ -121,7 +121,8 @@ TEST_F(InfoMd2, AnInferredSkinDrawsAsTheSameNameStoredInTheFile) {
     const std::string md2((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::ofstream(dir.path() / "skinned.md2", std::ios::binary) << with_skin(md2, "models/players/sydney/sydney.bmp");
     const std::vector<std::string> view = {"--frame", "41", "--size", "48x64", "--eye", "60,10,40", "--target", "0,0,0", "-q"};
-    std::vector<std::string> inferred = {"render", "sydney.md2", "-o", "inferred.png"}, stored = {"render", "skinned.md2", "-o", "stored.png"};
+    std::vector<std::string> inferred = {"render", "sydney.md2", "-o", "inferred.png"};
+    std::vector<std::string> stored = {"render", "skinned.md2", "-o", "stored.png"};
     inferred.insert(inferred.end(), view.begin(), view.end());
     stored.insert(stored.end(), view.begin(), view.end());
     EXPECT_EQ(mmm(inferred).exit_code, 0);
