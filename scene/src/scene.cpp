@@ -463,9 +463,10 @@ static std::vector<loaders::Mesh> read_md2_keys(const SceneSpec& spec, const Md2
     loaders::Md2Options options;
     options.normals = md2.normals;
     options.limits = spec.limits;
-    // A given texture0 wins: the model's skin is then neither looked for nor reported, and a
-    // model naming no skin keeps GL's default material (a skin found would bring its own).
-    options.find_skin = !spec.texture0.path;
+    // A given texture0 is the model's skin: nothing is looked for or reported, and the frames
+    // get the same skin material a skin found next to the file brings, so the pixels do not
+    // depend on how the skin was named.
+    if (spec.texture0.path) options.skin = spec.texture0.path->string();
     loaders::Md2Result result = loaders::read_md2(md2.path, options);
     append(out.diagnostics, result.diagnostics);
     std::vector<loaders::Mesh> meshes;

@@ -457,13 +457,12 @@ TEST_F(Md2Render, AnImageNamedAfterTheModelIsItsSkinUnlessTexture0IsGiven) {
     EXPECT_EQ(found.err, "sydney.md2: warning: names no skin; using 'sydney.bmp' next to it, the first image named after "
                          "the model (sydney.pcx, .png, .bmp, .jpg, .tga, in that order) [skin-inferred]\n");
     EXPECT_NE(pixel_hash(dir / "found.png"), pixel_hash(dir / "plain.png"));
-    // A given texture0 wins: nothing is looked for, nothing said, and the model keeps GL's
-    // default material (the skin found brings the skin's: ambient 0, diffuse 1).
+    // A given texture0 is the skin: nothing is looked for, nothing said, and the same image
+    // draws the same pixels however it was named (the skin's material, ambient 0, diffuse 1).
     const RunResult given = render({"render", "sydney.md2", "--texture0", "sydney.bmp"}, "given.png");
     EXPECT_EQ(given.exit_code, 0);
     EXPECT_EQ(given.err, "");
-    EXPECT_NE(pixel_hash(dir / "given.png"), pixel_hash(dir / "plain.png"));
-    EXPECT_NE(pixel_hash(dir / "given.png"), pixel_hash(dir / "found.png"));
+    EXPECT_EQ(pixel_hash(dir / "given.png"), pixel_hash(dir / "found.png"));
     write_text(dir / "cube.bmp.json", R"({"md2": {"file": "sydney.md2"}, "texture0": "cube.bmp"})");
     write_text(dir / "cube.bmp", "not an image");  // a given texture0 is read, and its problems are its own
     const RunResult scene = render({"render", "--scene", "cube.bmp.json"}, "scene.png");
