@@ -215,7 +215,8 @@ void apply_overrides(scene::SceneSpec& spec, const std::string& overrides, std::
     if (j.empty()) return;
     // The one place this file looks at the animation: a keyframe scene's t comes from its frame.
     const bool own_frames = std::holds_alternative<scene::Keyframes>(spec.source) ||
-                            std::holds_alternative<scene::Md2Keyframes>(spec.source);
+                            std::holds_alternative<scene::Md2Keyframes>(spec.source) ||
+                            std::holds_alternative<scene::GltfScene>(spec.source);
     if (own_frames && j.contains("t"))
         throw_diagnostic(loaders::DiagCode::invalid_scene, "render()", "t: the scene has keyframes; its frame picks t");
     scene::SceneSpecResult result = scene::parse_scene_json(j.dump(), "render()", fs::current_path(), spec);

@@ -2,6 +2,8 @@
 // and writing. The JSON side is in scene_json.cpp.
 #include "mmm/scene/scene.hpp"
 
+#include "scene_internal.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -20,7 +22,7 @@
 
 namespace mmm::scene {
 
-namespace {
+namespace detail {
 
 loaders::Diagnostic make_error(loaders::DiagCode code, const std::string& file, std::string message) {
     loaders::Diagnostic d;
@@ -117,75 +119,6 @@ raster::Texture texture_from_image(const loaders::Image& image) {
     return texture;
 }
 
-/// Loads each texture file once and hands out its index in Scene::textures. A missing file named
-/// by an MTL is a warning and becomes a 1×1 white texture (what GL_MODULATE with "no texture"
-/// looks like); a missing file the user named explicitly is an error.
-class TextureTable {
-public:
-    TextureTable(raster::Scene& scene, std::vector<loaders::Diagnostic>& diagnostics, bool mipmaps,
-                 const loaders::Limits& limits)
-        : scene_(scene), diagnostics_(diagnostics), mipmaps_(mipmaps), limits_(limits) {}
-
-    int index_of(const std::filesystem::path& path, bool named_by_user, const std::string& named_in) {
-        const std::string key = path.generic_string();
-        if (auto it = indices_.find(key); it != indices_.end()) return it->second;
-        const int index = load(path, named_by_user, named_in);
-        indices_.emplace(key, index);
-        return index;
-    }
-
-private:
-    raster::Scene& scene_;
-    std::vector<loaders::Diagnostic>& diagnostics_;
-    bool mipmaps_;
-    loaders::Limits limits_;
-    std::map<std::string, int> indices_;
-    int white_ = -1;
-
-    int add(raster::Texture texture) {
-        if (mipmaps_) raster::prepare_mipmaps(texture);
-        scene_.textures.push_back(std::make_shared<const raster::Texture>(std::move(texture)));
-        return static_cast<int>(scene_.textures.size()) - 1;
-    }
-
-    int white() {
-        if (white_ < 0) {
-            raster::Texture texture;
-            texture.width = texture.height = 1;
-            texture.texels.assign(1, glm::vec4(1.0f));
-            white_ = add(std::move(texture));
-        }
-        return white_;
-    }
-
-    int load(const std::filesystem::path& path, bool named_by_user, const std::string& named_in) {
-        if (!file_exists(path)) {
-            if (named_by_user) {
-                diagnostics_.push_back(make_error(loaders::DiagCode::file_unreadable, path.string(),
-                                                  "cannot open texture file"));
-                return -1;
-            }
-            if (!already_warned(path)) {
-                diagnostics_.push_back(make_warning(loaders::DiagCode::texture_missing, named_in,
-                                                    "texture '" + path.string() + "' not found: sampled as white"));
-            }
-            return white();
-        }
-        loaders::ImageResult image = loaders::read_image(path, limits_);
-        append(diagnostics_, image.diagnostics);
-        if (!image.ok()) return -1;
-        return add(texture_from_image(image.image));
-    }
-
-    /// The OBJ loader may already have reported the missing map_Kd; say it once.
-    bool already_warned(const std::filesystem::path& path) const {
-        const std::string name = path.filename().string();
-        return std::any_of(diagnostics_.begin(), diagnostics_.end(), [&](const loaders::Diagnostic& d) {
-            return d.code == loaders::DiagCode::texture_missing && d.message.find(name) != std::string::npos;
-        });
-    }
-};
-
 bool override_applies(const MaterialOverride& o, const std::string& material_name) {
     return o.name.empty() || o.name == material_name;
 }
@@ -259,7 +192,9 @@ void fill_lights(const SceneSpec& spec, raster::Scene& scene) {
     }
 }
 
-}  // namespace
+}  // namespace detail
+
+using namespace detail;
 
 void fill_scene_options(const SceneSpec& spec, raster::Scene& scene) {
     scene.width = spec.width;
@@ -496,6 +431,7 @@ static void finish_assets(const SceneSpec& spec, std::vector<loaders::Mesh>& mes
                           const std::optional<LoadedMesh>& framing, SceneAssets& out);
 
 SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem::path>& paths) {
+    if (const GltfScene* gltf = std::get_if<GltfScene>(&spec.source)) return load_gltf_assets(spec, *gltf);
     SceneAssets out;
     if (const Md2Keyframes* md2 = std::get_if<Md2Keyframes>(&spec.source)) {
         std::vector<loaders::Mesh> meshes = read_md2_keys(spec, *md2, out);

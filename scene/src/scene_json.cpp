@@ -191,7 +191,7 @@ public:
                    {"mesh_a", "mesh_b", "t", "size", "camera", "lights", "global_ambient", "lighting",
                     "local_viewer", "two_sided", "color_control", "color_material", "texture0", "texture1",
                     "blend", "background", "threads", "morph_texcoords", "cull_back_faces", "debug_view",
-                    "materials", "output", "description", "blend_shapes", "keyframes", "md2"},
+                    "materials", "output", "description", "blend_shapes", "keyframes", "md2", "gltf"},
                    ignored_keys);
         read_morph_pair(root, spec.source);
         if (root.contains("blend_shapes") && root.contains("mesh_b"))
@@ -230,6 +230,7 @@ public:
         if (root.contains("blend_shapes")) read_blend_shapes(root["blend_shapes"], spec.source);
         if (root.contains("keyframes")) read_keyframes(root, spec.source);
         if (root.contains("md2")) read_md2(root, spec.source);
+        if (root.contains("gltf")) read_gltf(root, spec.source);
         if (root.contains("output")) read_output(root["output"], spec.output);
         if (root.contains("description") && !root["description"].is_string()) error("description", "expected a string");
     }
@@ -603,6 +604,62 @@ private:
         source = std::move(md2);
     }
 
+    /// "gltf": {"file": path, "scene": i, "animation": name or index, "frame": f, "display_fps": D,
+    /// "time": seconds, "weights": [w...], "camera": bool}: the file says what is drawn and how
+    /// it moves, so the other sources are refused beside it.
+    void read_gltf(const json& root, AnimationSource& source) {
+        const std::string path = "gltf";
+        const json& j = root["gltf"];
+        if (!j.is_object()) return error(path, "expected an object with file");
+        const std::size_t errors_before = diagnostics_.size();
+        for (const char* key : {"mesh_a", "mesh_b", "t"}) {
+            if (root.contains(key)) error(key, "not allowed with gltf (gltf.file and its animation say what is drawn)");
+        }
+        for (const char* key : {"blend_shapes", "keyframes", "md2"}) {
+            if (root.contains(key)) error(key, std::string("give either gltf or ") + key + ", not both");
+        }
+        check_keys(j, path, {"file", "scene", "animation", "frame", "display_fps", "time", "weights", "camera"});
+        GltfScene gltf;
+        if (!j.contains("file")) error(path, "file is required (a .gltf or .glb path)");
+        read_path(j, "file", gltf.path, path);
+        int scene = -1;
+        read_int(j, path, "scene", scene, 0, 1000000);
+        gltf.scene = scene;
+        if (j.contains("animation")) read_gltf_animation(j["animation"], join(path, "animation"), gltf);
+        int frame = 0;
+        read_int(j, path, "frame", frame, 0, k_max_frame);
+        gltf.frame = frame;
+        if (j.contains("display_fps")) read_rate(j, path, "display_fps", gltf.display_fps);
+        float time = 0.0f;
+        if (read_float(j, path, "time", time, 0.0f, 1e6f)) gltf.time = j["time"].get<double>();
+        if (j.contains("time") && j.contains("frame")) error(join(path, "time"), "give either frame or time, not both");
+        if (j.contains("weights")) read_weights(j["weights"], join(path, "weights"), gltf.weights);
+        read_bool(j, path, "camera", gltf.use_camera);
+        if (diagnostics_.size() != errors_before) return;
+        source = std::move(gltf);
+    }
+
+    void read_gltf_animation(const json& j, const std::string& at, GltfScene& gltf) {
+        if (j.is_string() && !j.get<std::string>().empty()) {
+            gltf.animation = j.get<std::string>();
+        } else if (j.is_number_integer() && j.get<std::int64_t>() >= 0 && j.get<std::int64_t>() <= 1000000) {
+            gltf.animation = "#" + std::to_string(j.get<std::int64_t>());
+        } else {
+            error(at, "expected an animation name or index");
+        }
+    }
+
+    void read_weights(const json& j, const std::string& at, std::vector<float>& weights) {
+        if (!j.is_array() || j.empty()) return error(at, "expected a non-empty array of numbers");
+        for (std::size_t i = 0; i < j.size(); ++i) {
+            if (!j[i].is_number() || !std::isfinite(j[i].get<double>()) || std::fabs(j[i].get<double>()) > 1e6) {
+                error(index_path(at, i), "expected a finite number");
+                continue;
+            }
+            weights.push_back(static_cast<float>(j[i].get<double>()));
+        }
+    }
+
     static constexpr int k_max_frame = 1000000000;  // a billion frames: 193 days at 60 FPS
 
     void read_keyframe_meshes(const json& j, const std::string& path, std::vector<std::filesystem::path>& meshes) {
@@ -752,21 +809,23 @@ const std::filesystem::path& first_mesh(const AnimationSource& source) {
                                      return k.meshes.empty() ? none : k.meshes.front();
                                  },
                                  [](const BlendShapes& b) -> const std::filesystem::path& { return b.base; },
-                                 [](const Md2Keyframes& m) -> const std::filesystem::path& { return m.path; }},
+                                 [](const Md2Keyframes& m) -> const std::filesystem::path& { return m.path; },
+                                 [](const GltfScene& g) -> const std::filesystem::path& { return g.path; }},
                       source);
 }
 
 float source_t(const AnimationSource& source) {
     return std::visit(Overloaded{[](const SingleMesh& s) { return s.t; }, [](const MorphPair& m) { return m.t; },
                                  [](const Keyframes& k) { return k.meshes.size() < 2 ? 0.0f : keyframe_sample(k).t; },
-                                 [](const BlendShapes& b) { return b.t; }, [](const Md2Keyframes&) { return 0.0f; }},
+                                 [](const BlendShapes& b) { return b.t; }, [](const Md2Keyframes&) { return 0.0f; },
+                                 [](const GltfScene&) { return 0.0f; }},
                       source);
 }
 
 void set_mesh_a(AnimationSource& source, const std::filesystem::path& a) {
     std::visit(Overloaded{[&](SingleMesh& s) { s.path = a; }, [&](MorphPair& m) { m.a = a; },
                           [&](Keyframes&) { source = SingleMesh{a, 0.0f}; }, [&](BlendShapes& b) { b.base = a; },
-                          [&](Md2Keyframes& m) { m.path = a; }},
+                          [&](Md2Keyframes& m) { m.path = a; }, [&](GltfScene& g) { g.path = a; }},
                source);
 }
 
@@ -780,7 +839,7 @@ void set_mesh_b(AnimationSource& source, const std::filesystem::path& b) {
 
 void set_t(AnimationSource& source, float t) {
     std::visit(Overloaded{[&](SingleMesh& s) { s.t = t; }, [&](MorphPair& m) { m.t = t; }, [](Keyframes&) {},
-                          [&](BlendShapes& b) { b.t = t; }, [](Md2Keyframes&) {}},
+                          [&](BlendShapes& b) { b.t = t; }, [](Md2Keyframes&) {}, [](GltfScene&) {}},
                source);
 }
 
@@ -797,10 +856,15 @@ FrameChoice choose_frame(const SceneSpec& spec) {
                        shapes.keys.insert(shapes.keys.end(), b.targets.begin(), b.targets.end());
                        return shapes;
                    },
-                   [](const Md2Keyframes& m) { return FrameChoice{{m.path}, 0, 0, 0.0f, 0.0f, {}}; }},
+                   [](const Md2Keyframes& m) { return FrameChoice{{m.path}, 0, 0, 0.0f, 0.0f, {}}; },
+                   [](const GltfScene& g) { return FrameChoice{{g.path}, 0, 0, 0.0f, 0.0f, {}}; }},
         spec.source);
     c.blend = spec.blend.value_or(c.t);
     return c;
+}
+
+double gltf_seconds(const GltfScene& gltf) {
+    return gltf.time ? *gltf.time : static_cast<double>(gltf.frame) / gltf.display_fps;
 }
 
 FrameChoice choose_md2_frame(const SceneSpec& spec, const Md2Keyframes& md2, std::size_t key_count) {

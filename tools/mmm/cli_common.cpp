@@ -183,8 +183,14 @@ bool apply_memory_limit(std::uint64_t bytes, std::string& error) {
 void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
     if (with_scene) app.add_option("--scene", scene_path, "scene file (JSON, see tools/mmm/SCENE.md); flags override its keys");
     if (with_t) app.add_option("--t", t_, "morph factor: 0 = A, 1 = B (default 0)");
-    if (with_t && with_scene) app.add_option("--frame", frame_, "display frame of the --scene's keyframes (or of A.md2)");
-    if (with_t && with_scene) app.add_option("--animation", animation_, "A.md2: the animation played (default: every frame)");
+    if (with_t && with_scene) {
+        app.add_option("--frame", frame_, "display frame of the --scene's keyframes (or of A.md2, A.gltf)");
+        app.add_option("--animation", animation_,
+                       "A.md2: the animation played (default: every frame); A.gltf: its name or index (default: the rest pose)");
+        app.add_option("--time", time_, "A.gltf: seconds into the --animation (instead of --frame)");
+        app.add_option("--display-fps", display_fps_, "A.gltf: the rate --frame counts at (default 60)");
+        add_switch(app, file_camera_, "--file-camera,!--no-file-camera", "A.gltf: look through the file's camera (default off)");
+    }
     app.add_option("--blend", blend_, "texture dissolve: 0 = texture0, 1 = texture1 (default: follows t)");
     app.add_option("--size", size_, "image size WxH (default 512x512)");
     app.add_option("--eye", eye_, "camera position x,y,z (default: frame A's bounding sphere)");
@@ -274,20 +280,43 @@ Enum enum_value(const char* flag, const std::string& text, std::initializer_list
 
 }  // namespace
 
+/// The glTF flags: --t has no meaning (the animation moves the model), --frame and --time pick
+/// the moment (one or the other).
+void RenderFlags::apply_gltf(GltfScene& gltf) const {
+    if (!t_.empty()) throw UsageError{"--t: a glTF model plays its animation; pick the moment with --frame or --time"};
+    if (!frame_.empty() && !time_.empty()) throw UsageError{"--time: give either --frame or --time, not both"};
+    if (!animation_.empty()) gltf.animation = animation_;
+    if (!frame_.empty()) {
+        gltf.frame = int_flag("--frame", frame_, 0, 1000000000);
+        gltf.time.reset();
+    }
+    if (!time_.empty()) gltf.time = float_flag("--time", time_, 0.0f, 1e6f);
+    if (!display_fps_.empty()) gltf.display_fps = float_flag("--display-fps", display_fps_, 0.001f, 10000.0f);
+    if (file_camera_.given()) gltf.use_camera = file_camera_.on;
+}
+
 void RenderFlags::apply(SceneSpec& spec) const {
     apply_limits(spec.limits);
     Keyframes* keyframes = std::get_if<Keyframes>(&spec.source);
     Md2Keyframes* md2 = std::get_if<Md2Keyframes>(&spec.source);
     if ((keyframes || md2) && !t_.empty()) throw UsageError{"--t: the scene has keyframes; pick the frame with --frame"};
-    if (!keyframes && !md2 && !frame_.empty()) throw UsageError{"--frame: needs a --scene with keyframes"};
-    if (!md2 && !animation_.empty()) throw UsageError{"--animation: needs an MD2 model (A.md2, or md2 in --scene)"};
+    if (!keyframes && !md2 && !std::holds_alternative<GltfScene>(spec.source) && !frame_.empty())
+        throw UsageError{"--frame: needs a --scene with keyframes"};
+    if (!md2 && !std::holds_alternative<GltfScene>(spec.source) && !animation_.empty())
+        throw UsageError{"--animation: needs an MD2 or glTF model (A.md2, A.gltf, A.glb, or md2 or gltf in --scene)"};
+    if (GltfScene* gltf = std::get_if<GltfScene>(&spec.source)) apply_gltf(*gltf);
+    if (!std::holds_alternative<GltfScene>(spec.source)) {
+        if (!time_.empty()) throw UsageError{"--time: needs a glTF model (A.gltf, A.glb, or gltf in --scene)"};
+        if (!display_fps_.empty()) throw UsageError{"--display-fps: needs a glTF model (A.gltf, A.glb, or gltf in --scene)"};
+        if (file_camera_.given()) throw UsageError{"--file-camera: needs a glTF model (A.gltf, A.glb, or gltf in --scene)"};
+    }
     if (!t_.empty()) set_t(spec.source, float_flag("--t", t_, -1e6f, 1e6f));
     if (!frame_.empty()) {
         const int frame = int_flag("--frame", frame_, -1000000000, 1000000000);
         if (keyframes) keyframes->frame = frame;
         if (md2) md2->frame = frame;
     }
-    if (!animation_.empty()) md2->animation = animation_;
+    if (!animation_.empty() && md2) md2->animation = animation_;
     if (!blend_.empty()) spec.blend = float_flag("--blend", blend_, 0.0f, 1.0f);
     if (!size_.empty()) {
         std::string error;

@@ -98,7 +98,9 @@ private:
     void check_camera(const CameraSpec& camera) const;
     /// --max-file-bytes and --max-texture-pixels over `limits`; throws UsageError when malformed.
     void apply_limits(loaders::Limits& limits) const;
-    std::string t_, frame_, animation_, size_, eye_, target_, up_, fovy_, near_, far_, frame_from_;
+    /// --animation, --frame, --time, --display-fps and --file-camera over a glTF source.
+    void apply_gltf(GltfScene& gltf) const;
+    std::string t_, frame_, animation_, time_, display_fps_, size_, eye_, target_, up_, fovy_, near_, far_, frame_from_;
     std::string max_file_bytes_, max_texture_pixels_;
     std::vector<std::string> lights_;
     std::string texture0_, texture1_, blend_, background_, threads_, filter_, wrap_, debug_view_, pixel_type_,
@@ -110,7 +112,8 @@ private:
         CLI::Option* option = nullptr;
         bool given() const { return option != nullptr && option->count() > 0; }
     };
-    Switch cull_, two_sided_, local_viewer_, separate_specular_, color_material_, lighting_, morph_texcoords_, depth_;
+    Switch cull_, two_sided_, local_viewer_, separate_specular_, color_material_, lighting_, morph_texcoords_, depth_,
+        file_camera_;
     static void add_switch(CLI::App& app, Switch& s, const std::string& names, const std::string& help);
 };
 

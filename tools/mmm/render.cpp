@@ -8,6 +8,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "info_gltf.hpp"
 #include "info_md2.hpp"
 #include "mmm/scene/scene.hpp"
 
@@ -21,7 +22,7 @@ int cmd_render(int argc, char** argv) {
     std::string output;
     bool quiet = false;
     RenderFlags flags;
-    app.add_option("A", path_a, "mesh to draw (t = 0), or an MD2 model (its frames); may come from --scene instead");
+    app.add_option("A", path_a, "mesh to draw (t = 0), an MD2 model (its frames) or a glTF model (.gltf, .glb); may come from --scene instead");
     app.add_option("B", path_b, "mesh to morph towards (t = 1), same face list as A");
     app.add_option("-o,--output", output, "output image (default: the scene's output)");
     app.add_flag("-q,--quiet", quiet, "print nothing on success");
@@ -37,9 +38,20 @@ int cmd_render(int argc, char** argv) {
         model.path = path_a;
         spec.source = model;
     }
+    // A glTF model likewise: its hierarchy and animation say what is drawn.
+    const bool gltf = is_gltf_path(path_a);
+    if (gltf) {
+        GltfScene model;
+        model.path = path_a;
+        spec.source = model;
+    }
     int exit_code = k_exit_ok;
     if (!build_spec(app, flags, spec, exit_code)) return exit_code;
     if (md2 && !path_b.empty()) return usage_error(app, "an MD2 model has its own frames: give no B.obj");
+    if (gltf && !path_b.empty()) return usage_error(app, "a glTF model has its own morph targets: give no B.obj");
+    if (std::holds_alternative<GltfScene>(spec.source) && !path_b.empty()) {
+        return usage_error(app, "the scene has gltf: its file says what is drawn, give no B.obj");
+    }
     if (std::holds_alternative<Keyframes>(spec.source) && (!path_a.empty() || !path_b.empty())) {
         return usage_error(app, "the scene has keyframes: its meshes are keyframes.meshes, give no A.obj or B.obj");
     }

@@ -19,6 +19,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "info_gltf.hpp"
 #include "info_md2.hpp"
 #include "gif_writer.hpp"
 #include "mmm/loaders/image.hpp"
@@ -167,9 +168,10 @@ SheetLayout sheet_layout(const SequenceOutputs& out, int frames, int width, int 
 /// Renders every frame and writes it; the GIF and the contact sheet are built as frames come.
 class SequenceRenderer {
 public:
-    SequenceRenderer(const SceneSpec& spec, const SceneAssets& assets, const SequencePlan& plan,
+    /// `prepare` gives frame k's scene.
+    SequenceRenderer(const SceneSpec& spec, std::function<PreparedScene(int)> prepare, const SequencePlan& plan,
                      const SequenceOutputs& outputs)
-        : spec_(spec), assets_(assets), plan_(plan), out_(outputs) {}
+        : spec_(spec), prepare_(std::move(prepare)), plan_(plan), out_(outputs) {}
 
     int run() {
         std::error_code ec;
@@ -180,8 +182,7 @@ public:
         }
         Progress progress(plan_.frames);
         for (int k = 0; k < plan_.frames; ++k) {
-            const FrameChoice c = plan_.frame(k, spec_);
-            const PreparedScene prepared = prepare_frame(assets_, spec_, c.from, c.to, c.t, c.blend);
+            const PreparedScene prepared = prepare_(k);
             if (!prepared.ok()) {
                 if (!out_.quiet) progress.finish();
                 print_errors(prepared.diagnostics);  // the warnings were printed with the assets
@@ -204,7 +205,7 @@ public:
 
 private:
     const SceneSpec& spec_;
-    const SceneAssets& assets_;
+    std::function<PreparedScene(int)> prepare_;
     const SequencePlan& plan_;
     const SequenceOutputs& out_;
     std::optional<GifEncoder> gif_;
@@ -286,13 +287,28 @@ struct SequenceArgs {
 };
 
 bool is_md2_sequence(const SequenceArgs& args) { return args.meshes.size() == 1 && is_md2_path(args.meshes[0]); }
+bool is_gltf_sequence(const SequenceArgs& args) { return args.meshes.size() == 1 && is_gltf_path(args.meshes[0]); }
+
+/// A glTF animation has its own key times: only the display rate is given; the frame count
+/// (one pass, last key included) is known once the file is read. Throws UsageError.
+SequencePlan make_gltf_plan(const SequenceArgs& args) {
+    if (!args.source_fps.empty()) throw UsageError{"--source-fps: a glTF animation has its own key times; give --display-fps"};
+    if (args.display_fps.empty()) throw UsageError{"a glTF sequence needs --display-fps (e.g. 60)"};
+    if (args.loop) throw UsageError{"--loop: a glTF sequence plays its animation once"};
+    if (args.animation.empty()) throw UsageError{"a glTF sequence needs --animation (a name or index)"};
+    SequencePlan plan;
+    plan.keyframes = true;
+    plan.display_fps = float_flag("--display-fps", args.display_fps, 0.001f, 10000.0f);
+    plan.frames = args.frames.empty() ? 0 : int_flag("--frames", args.frames, 1, 100000);
+    return plan;
+}
 
 /// `key_count`: the meshes given, or the frames of an MD2 model's animation. Throws UsageError.
 SequencePlan make_plan(const SequenceArgs& args, std::size_t key_count) {
     SequencePlan plan;
     plan.keyframes = !args.source_fps.empty() || !args.display_fps.empty();
     plan.key_count = key_count;
-    if (!args.animation.empty() && !is_md2_sequence(args)) throw UsageError{"--animation: needs an MD2 model (A.md2)"};
+    if (!args.animation.empty() && !is_md2_sequence(args)) throw UsageError{"--animation: needs an MD2 or glTF model (A.md2, A.gltf)"};
     if (!plan.keyframes) {
         if (args.meshes.size() != 2) {
             throw UsageError{"a morph sequence takes two meshes (A.obj B.obj); give --source-fps and "
@@ -344,12 +360,12 @@ SequenceOutputs make_outputs(const SequenceArgs& args, const SequencePlan& plan)
 }
 
 void add_arguments(CLI::App& app, SequenceArgs& args, RenderFlags& flags) {
-    app.add_option("meshes", args.meshes, "A.obj B.obj, the keyframe meshes K0.obj K1.obj ..., or an MD2 model")->required();
-    app.add_option("--animation", args.animation, "MD2 model: the animation played (default: every frame)");
+    app.add_option("meshes", args.meshes, "A.obj B.obj, the keyframe meshes K0.obj K1.obj ..., an MD2 or a glTF model")->required();
+    app.add_option("--animation", args.animation, "MD2 model: the animation played (default: every frame); glTF: its name or index");
     app.add_option("-o,--output", args.output_dir, "folder for frame_0000.png, frame_0001.png, ... (created)")->required();
     app.add_option("--frames", args.frames, "number of frames (morph: default 30; keyframes: one pass)");
     app.add_option("--source-fps", args.source_fps, "keyframes: the rate the keys were authored at (e.g. 10)");
-    app.add_option("--display-fps", args.display_fps, "keyframes: the rate frames are shown at (e.g. 60)");
+    app.add_option("--display-fps", args.display_fps, "keyframes, glTF: the rate frames are shown at (e.g. 60)");
     app.add_flag("--loop", args.loop, "keyframes: wrap from the last key back to the first (default: clamp)");
     app.add_option("--format", args.format, "frame file extension: png (default), exr, tif, ...");
     app.add_option("--gif", args.gif_path, "also write an animated GIF");
@@ -360,6 +376,16 @@ void add_arguments(CLI::App& app, SequenceArgs& args, RenderFlags& flags) {
     app.add_flag("-q,--quiet", args.quiet, "no progress output");
     app.add_flag("--clean", args.clean, "remove frame files of this --format left in the folder by an earlier, longer run");
     flags.add_to(app, /*with_t=*/false);
+}
+
+int run_renderer(SequenceRenderer& renderer, const SceneSpec& spec, const SequenceOutputs& outputs) {
+    try {
+        return renderer.run();
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "mmm %s: error: %s\n", outputs.command.c_str(),
+                     out_of_memory_message("rendering frames of", spec.width, spec.height).c_str());
+        return k_exit_failed;
+    }
 }
 
 }  // namespace
@@ -378,14 +404,28 @@ std::string contact_sheet_problem(const SequenceOutputs& outputs, int frames, in
 
 int render_sequence(const SceneSpec& spec, const SceneAssets& assets, const SequencePlan& plan,
                     const SequenceOutputs& outputs) {
-    SequenceRenderer renderer(spec, assets, plan, outputs);
-    try {
-        return renderer.run();
-    } catch (const std::bad_alloc&) {
-        std::fprintf(stderr, "mmm %s: error: %s\n", outputs.command.c_str(),
-                     out_of_memory_message("rendering frames of", spec.width, spec.height).c_str());
-        return k_exit_failed;
-    }
+    SequenceRenderer renderer(
+        spec,
+        [&](int k) {
+            const FrameChoice c = plan.frame(k, spec);
+            return prepare_frame(assets, spec, c.from, c.to, c.t, c.blend);
+        },
+        plan, outputs);
+    return run_renderer(renderer, spec, outputs);
+}
+
+int render_gltf_sequence(const SceneSpec& spec, const SequencePlan& plan, const SequenceOutputs& outputs) {
+    SequenceRenderer renderer(
+        spec,
+        [&](int k) {
+            SceneSpec frame = spec;
+            GltfScene& gltf = std::get<GltfScene>(frame.source);
+            gltf.frame = k;
+            gltf.time.reset();
+            return prepare_scene(frame);
+        },
+        plan, outputs);
+    return run_renderer(renderer, spec, outputs);
 }
 
 namespace {
@@ -414,6 +454,30 @@ int render_md2_sequence(const CLI::App& app, const SequenceArgs& args, SceneSpec
     return render_sequence(spec, assets, plan, outputs);
 }
 
+/// A glTF model's animation at the display rate: a --scene's gltf key keeps its other fields
+/// (weights, camera, scene), the command line names the file and the animation.
+int run_gltf_sequence(const CLI::App& app, const SequenceArgs& args, SceneSpec& spec, SequencePlan plan,
+                      const SequenceOutputs& outputs) {
+    GltfScene model;
+    if (const GltfScene* from_scene = std::get_if<GltfScene>(&spec.source)) model = *from_scene;
+    model.path = args.meshes[0];
+    model.animation = args.animation;
+    model.display_fps = plan.display_fps;
+    spec.source = model;
+    const GltfTimeline timeline = gltf_timeline(spec, model);
+    print_diagnostics(timeline.diagnostics);
+    if (!timeline.ok()) return k_exit_failed;
+    if (plan.frames == 0) {
+        const double frames = std::floor(timeline.end * plan.display_fps + 1e-9) + 1.0;
+        if (frames > 100000.0) return usage_error(app, "one pass through the animation would be " + std::to_string(frames) + " frames; give --frames");
+        plan.frames = static_cast<int>(frames);
+    }
+    if (const std::string problem = contact_sheet_problem(outputs, plan.frames, spec.width, spec.height); !problem.empty()) {
+        return usage_error(app, problem);
+    }
+    return render_gltf_sequence(spec, plan, outputs);
+}
+
 }  // namespace
 
 int cmd_sequence(int argc, char** argv) {
@@ -428,8 +492,9 @@ int cmd_sequence(int argc, char** argv) {
     SequencePlan plan;
     SequenceOutputs outputs;
     const bool md2 = is_md2_sequence(args);
-    try {  // every value is checked before anything is rendered (an MD2 model's length once read)
-        plan = make_plan(args, md2 ? 2 : args.meshes.size());
+    const bool gltf = is_gltf_sequence(args);
+    try {  // every value is checked before anything is rendered (a model's length once read)
+        plan = gltf ? make_gltf_plan(args) : make_plan(args, md2 ? 2 : args.meshes.size());
         outputs = make_outputs(args, plan);
     } catch (const UsageError& e) {
         return usage_error(app, e.message);
@@ -441,6 +506,10 @@ int cmd_sequence(int argc, char** argv) {
         return usage_error(app, "the scene has keyframes: mmm sequence takes its keys from the command line");
     }
     if (md2) return render_md2_sequence(app, args, spec, plan, outputs);
+    if (gltf) return run_gltf_sequence(app, args, spec, plan, outputs);
+    if (std::holds_alternative<GltfScene>(spec.source)) {
+        return usage_error(app, "the scene has gltf: give its file on the command line (mmm sequence A.gltf --animation NAME)");
+    }
     if (const std::string problem = contact_sheet_problem(outputs, plan.frames, spec.width, spec.height); !problem.empty()) {
         return usage_error(app, problem);
     }

@@ -23,7 +23,15 @@ const char* end_name(morph::EndMode end) { return end == morph::EndMode::loop ? 
 
 bool plays_its_own_frames(const scene::SceneSpec& spec) {
     return std::holds_alternative<scene::Keyframes>(spec.source) ||
-           std::holds_alternative<scene::Md2Keyframes>(spec.source);
+           std::holds_alternative<scene::Md2Keyframes>(spec.source) ||
+           std::holds_alternative<scene::GltfScene>(spec.source);
+}
+
+bool is_gltf(const std::filesystem::path& file) {
+    std::string extension = file.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return extension == ".gltf" || extension == ".glb";
 }
 
 }  // namespace
@@ -36,6 +44,12 @@ void set_command_line_meshes(scene::SceneSpec& spec, const std::vector<std::stri
         if (meshes.empty()) return;
         if (plays_its_own_frames(spec)) {
             throw cli::UsageError{"the scene has keyframes: its meshes are keyframes.meshes, give no A.obj or B.obj"};
+        }
+        if (meshes.size() == 1 && is_gltf(meshes[0])) {
+            scene::GltfScene gltf;
+            gltf.path = meshes[0];
+            spec.source = std::move(gltf);
+            return;
         }
         if (meshes.size() > 2) {
             throw cli::UsageError{"more than two meshes: give --source-fps and --display-fps to play keyframes"};
@@ -65,6 +79,12 @@ void drop_mesh(scene::SceneSpec& spec, const std::filesystem::path& file) {
         scene::Md2Keyframes md2;
         md2.path = file;
         spec.source = std::move(md2);
+        return;
+    }
+    if (is_gltf(file)) {
+        scene::GltfScene gltf;
+        gltf.path = file;
+        spec.source = std::move(gltf);
         return;
     }
     if (const auto* single = std::get_if<scene::SingleMesh>(&spec.source); single != nullptr && !single->path.empty()) {
@@ -155,6 +175,21 @@ void write_animation(nlohmann::json& root, const scene::SceneSpec& spec,
                        j["end"] = end_name(m.end);
                        j["normals"] = m.normals == loaders::Md2Normals::table ? "table" : "area_weighted";
                        root["md2"] = j;
+                   },
+                   [&](const scene::GltfScene& g) {
+                       nlohmann::json j;
+                       j["file"] = relative(g.path);
+                       if (g.scene >= 0) j["scene"] = g.scene;
+                       if (!g.animation.empty()) j["animation"] = g.animation;
+                       if (g.time) {
+                           j["time"] = *g.time;
+                       } else {
+                           j["frame"] = g.frame;
+                       }
+                       j["display_fps"] = g.display_fps;
+                       if (!g.weights.empty()) j["weights"] = g.weights;
+                       j["camera"] = g.use_camera;
+                       root["gltf"] = j;
                    },
                },
                spec.source);

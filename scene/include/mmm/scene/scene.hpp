@@ -45,6 +45,22 @@ struct SceneAssets {
 /// Precondition: keys is not empty.
 [[nodiscard]] SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem::path>& keys);
 
+/// A glTF source's assets: the file read (loaders::read_gltf), its moment drawn as the one key
+/// (see GltfScene), its materials converted (SCENE.md "gltf"), lights, and the camera: the
+/// file's with use_camera (when it has one), else framed on the scene at rest. Errors name the
+/// JSON path: an unknown animation lists those the file has, a frame or time past the
+/// animation's end gives its range. load_assets calls it for a GltfScene source.
+[[nodiscard]] SceneAssets load_gltf_assets(const SceneSpec& spec, const GltfScene& gltf);
+
+/// How long a glTF source's animation runs (its last key, in seconds), read from the file: for
+/// `mmm sequence`, which samples it at the display rate. No animation named is an error.
+struct GltfTimeline {
+    double end = 0.0;
+    std::vector<loaders::Diagnostic> diagnostics;
+    bool ok() const { return !loaders::has_errors(diagnostics); }
+};
+[[nodiscard]] GltfTimeline gltf_timeline(const SceneSpec& spec, const GltfScene& gltf);
+
 /// load_assets(spec, choose_frame(spec).keys): the keys of the spec's one frame.
 [[nodiscard]] SceneAssets load_assets(const SceneSpec& spec);
 

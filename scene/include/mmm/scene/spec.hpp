@@ -59,7 +59,7 @@ struct OutputSpec {
     std::optional<int> png_compression;  ///< zlib level 0..9 for PNG; default: loaders' fast level
 };
 
-/// What is drawn and how it moves: exactly one of the four sources below (AnimationSource), so a
+/// What is drawn and how it moves: exactly one of the sources below (AnimationSource), so a
 /// scene cannot say two contradictory things (a morph pair and keyframes, say). choose_frame()
 /// turns any of them into the keys to load and the morph of one frame.
 
@@ -110,7 +110,24 @@ struct Md2Keyframes {
     loaders::Md2Normals normals = loaders::Md2Normals::table;
 };
 
-using AnimationSource = std::variant<SingleMesh, MorphPair, Keyframes, BlendShapes, Md2Keyframes>;
+/// A glTF 2.0 file's node hierarchy at one moment (loaders/gltf.hpp): every node of `scene`
+/// with a mesh, each primitive morphed by the node's weights and placed by its world matrix,
+/// all drawn as one mesh. The moment is `time` seconds into `animation`, else display frame
+/// `frame` at `display_fps`; without an animation, the file's rest pose. Framed (unless the
+/// file's camera is used) on the scene at rest with every weight 0, so all frames share a camera.
+struct GltfScene {
+    std::filesystem::path path;
+    std::int32_t scene = -1;                    ///< index into the file's scenes; -1 = its default
+    std::string animation;                      ///< a name, or "#N" for index N; "" = the rest pose
+    std::optional<double> time;                 ///< seconds; not given: frame / display_fps
+    std::int64_t frame = 0;
+    double display_fps = 60.0;
+    /// Replace every drawn node's morph weights (after the animation); empty = keep them.
+    std::vector<float> weights;
+    bool use_camera = false;                    ///< the file's first camera node, when it has one
+};
+
+using AnimationSource = std::variant<SingleMesh, MorphPair, Keyframes, BlendShapes, Md2Keyframes, GltfScene>;
 
 /// The first mesh of the source: the one drawn at t = 0 (a keyframe scene: meshes[0]; "" when
 /// none is given).
@@ -175,8 +192,12 @@ struct FrameChoice {
 /// the next key}, 0 → 1 at the local t of keyframe_sample (blend, when not given, follows that t,
 /// so the texture dissolves from each key's map_Kd to the next one's). BlendShapes: {base,
 /// targets...} with the weights. Md2Keyframes: {the file}; load_assets makes its frames the keys
-/// and choose_md2_frame picks among them. The blend is spec.blend when given, else that t.
+/// and choose_md2_frame picks among them. GltfScene: {the file}, 0 → 0 (load_assets draws the
+/// file's moment as the one key). The blend is spec.blend when given, else that t.
 [[nodiscard]] FrameChoice choose_frame(const SceneSpec& spec);
+
+/// The moment a glTF source shows, in seconds: `time`, else frame / display_fps.
+[[nodiscard]] double gltf_seconds(const GltfScene& gltf);
 
 /// The frame of an MD2 source once its `key_count` frames are loaded: keys[key] → keys[next]
 /// at the local t of morph::sample_keys (keys itself is left empty).

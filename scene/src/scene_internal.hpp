@@ -1,0 +1,99 @@
+#pragma once
+// Internal to mmm::scene: the helpers scene.cpp and gltf_source.cpp share (diagnostics,
+// textures, materials, lights, camera checks). Not installed.
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mmm/loaders/image.hpp"
+#include "mmm/scene/scene.hpp"
+
+namespace mmm::scene::detail {
+
+loaders::Diagnostic make_error(loaders::DiagCode code, const std::string& file, std::string message);
+loaders::Diagnostic make_warning(loaders::DiagCode code, const std::string& file, std::string message);
+void append(std::vector<loaders::Diagnostic>& to, const std::vector<loaders::Diagnostic>& from);
+std::string lower_extension(const std::filesystem::path& path);
+/// A camera gluLookAt/gluPerspective cannot build: "" when it is fine.
+std::string camera_problem(const raster::Camera& camera);
+bool file_exists(const std::filesystem::path& path);
+raster::Texture texture_from_image(const loaders::Image& image);
+/// The overrides whose name is "" or `name`, in order, written into `m`.
+void apply_overrides(const std::vector<MaterialOverride>& overrides, const std::string& name, raster::Material& m);
+bool needs_sampler_mipmaps(const SceneSpec& spec);
+/// The spec's lights, or GL_LIGHT0's defaults when it has none.
+void fill_lights(const SceneSpec& spec, raster::Scene& scene);
+
+/// Loads each texture file once and hands out its index in Scene::textures. A missing file named
+/// by an MTL is a warning and becomes a 1×1 white texture (what GL_MODULATE with "no texture"
+/// looks like); a missing file the user named explicitly is an error.
+class TextureTable {
+public:
+    TextureTable(raster::Scene& scene, std::vector<loaders::Diagnostic>& diagnostics, bool mipmaps,
+                 const loaders::Limits& limits)
+        : scene_(scene), diagnostics_(diagnostics), mipmaps_(mipmaps), limits_(limits) {}
+
+    int index_of(const std::filesystem::path& path, bool named_by_user, const std::string& named_in) {
+        const std::string key = path.generic_string();
+        if (auto it = indices_.find(key); it != indices_.end()) return it->second;
+        const int index = load(path, named_by_user, named_in);
+        indices_.emplace(key, index);
+        return index;
+    }
+
+private:
+    raster::Scene& scene_;
+    std::vector<loaders::Diagnostic>& diagnostics_;
+    bool mipmaps_;
+    loaders::Limits limits_;
+    std::map<std::string, int> indices_;
+    int white_ = -1;
+
+    int add(raster::Texture texture) {
+        if (mipmaps_) raster::prepare_mipmaps(texture);
+        scene_.textures.push_back(std::make_shared<const raster::Texture>(std::move(texture)));
+        return static_cast<int>(scene_.textures.size()) - 1;
+    }
+
+    int white() {
+        if (white_ < 0) {
+            raster::Texture texture;
+            texture.width = texture.height = 1;
+            texture.texels.assign(1, glm::vec4(1.0f));
+            white_ = add(std::move(texture));
+        }
+        return white_;
+    }
+
+    int load(const std::filesystem::path& path, bool named_by_user, const std::string& named_in) {
+        if (!file_exists(path)) {
+            if (named_by_user) {
+                diagnostics_.push_back(make_error(loaders::DiagCode::file_unreadable, path.string(),
+                                                  "cannot open texture file"));
+                return -1;
+            }
+            if (!already_warned(path)) {
+                diagnostics_.push_back(make_warning(loaders::DiagCode::texture_missing, named_in,
+                                                    "texture '" + path.string() + "' not found: sampled as white"));
+            }
+            return white();
+        }
+        loaders::ImageResult image = loaders::read_image(path, limits_);
+        append(diagnostics_, image.diagnostics);
+        if (!image.ok()) return -1;
+        return add(texture_from_image(image.image));
+    }
+
+    /// The OBJ loader may already have reported the missing map_Kd; say it once.
+    bool already_warned(const std::filesystem::path& path) const {
+        const std::string name = path.filename().string();
+        return std::any_of(diagnostics_.begin(), diagnostics_.end(), [&](const loaders::Diagnostic& d) {
+            return d.code == loaders::DiagCode::texture_missing && d.message.find(name) != std::string::npos;
+        });
+    }
+};
+
+}  // namespace mmm::scene::detail
