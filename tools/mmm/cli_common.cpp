@@ -188,7 +188,6 @@ void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
         app.add_option("--animation", animation_,
                        "A.md2: the animation played (default: every frame); A.gltf: its name or index (default: the rest pose)");
         app.add_option("--time", time_, "A.gltf: seconds into the --animation (instead of --frame)");
-        app.add_option("--display-fps", display_fps_, "A.gltf: the rate --frame counts at (default 60)");
         add_switch(app, file_camera_, "--file-camera,!--no-file-camera", "A.gltf: look through the file's camera (default off)");
     }
     app.add_option("--blend", blend_, "texture dissolve: 0 = texture0, 1 = texture1 (default: follows t)");
@@ -230,6 +229,10 @@ void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
     add_switch(app, lighting_, "--lighting,!--no-lighting", "lighting (default on); --no-: vertex colors (or white) unlit");
     add_switch(app, morph_texcoords_, "--morph-texcoords,!--no-morph-texcoords",
                "morph texcoords (default on); --no-: keep A's (pure texture dissolve)");
+}
+
+void RenderFlags::add_display_fps_to(CLI::App& app) {
+    app.add_option("--display-fps", display_fps_, "A.gltf: the rate --frame counts at (default 60)");
 }
 
 void RenderFlags::add_switch(CLI::App& app, Switch& s, const std::string& names, const std::string& help) {

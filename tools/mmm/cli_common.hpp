@@ -87,6 +87,9 @@ std::string out_of_memory_message(const char* doing, int width, int height);
 class RenderFlags {
 public:
     void add_to(CLI::App& app, bool with_t = true, bool with_scene = true);
+    /// --display-fps for a glTF model's --frame: only `mmm render` (the viewer and `mmm sequence`
+    /// have their own --display-fps, for keyframes).
+    void add_display_fps_to(CLI::App& app);
     /// Throws UsageError for a malformed value.
     void apply(SceneSpec& spec) const;
     std::string scene_path;  ///< --scene

@@ -27,6 +27,7 @@ int cmd_render(int argc, char** argv) {
     app.add_option("-o,--output", output, "output image (default: the scene's output)");
     app.add_flag("-q,--quiet", quiet, "print nothing on success");
     flags.add_to(app);
+    flags.add_display_fps_to(app);
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
 
     SceneSpec spec;
