@@ -230,6 +230,22 @@ ImageResult read_image(const std::filesystem::path& path, const Limits& limits) 
     return read_with_module(path, ext, max_pixels);
 }
 
+ImageResult decode_image(std::string_view bytes, const std::string& name, const Limits& limits) {
+    const bool png = detail::is_png(bytes);
+    if (!png && !detail::is_exr(bytes))
+        return failure(DiagCode::format_unavailable, name, "an image in memory is read as PNG or OpenEXR only");
+    detail::DecodedImage decoded;
+    const detail::DecodeResult r = png ? detail::decode_png(bytes, limits.max_texture_pixels, decoded)
+                                       : detail::decode_exr(bytes, limits.max_texture_pixels, decoded);
+    if (r.status == detail::DecodeStatus::too_large) return failure(DiagCode::too_large, name, r.message);
+    if (r.status != detail::DecodeStatus::ok) return failure(DiagCode::image_unreadable, name, r.message);
+    ImageResult result;
+    result.image = std::move(decoded.image);
+    result.channels = decoded.channels;
+    result.format = png ? "png" : "openexr";
+    return result;
+}
+
 std::string write_image(const std::filesystem::path& path, const Image& image, const WriteImageOptions& options) {
     const auto pixels = static_cast<std::size_t>(std::max(image.width, 0)) * static_cast<std::size_t>(std::max(image.height, 0));
     if (image.width <= 0 || image.height <= 0 || image.rgba.size() != pixels * 4)

@@ -214,21 +214,21 @@ BoundingSphere rest_sphere(const loaders::GltfModel& model, int scene) {
 /// baseColorFactor is the diffuse and ambient colour (glTF has no ambient; a surface turned from
 /// the light shows its base colour times the ambient light, as in GL with ambient = diffuse);
 /// specular, emission and shininess stay GL's black and 0 (metallic-roughness has no GL 1.x
-/// counterpart). baseColorTexture modulates on unit 0 and, so a dissolve keeps it, unit 1.
+/// counterpart). baseColorTexture modulates on unit 0 and, so a dissolve keeps it, unit 1; an
+/// embedded image is decoded from its bytes (PNG, OpenEXR), a file through read_image.
 raster::Material material_from_gltf(const loaders::GltfModel& model, const loaders::GltfMaterial& g,
-                                    const SceneSpec& spec, const std::string& file, TextureTable& textures,
-                                    std::vector<loaders::Diagnostic>& diagnostics) {
+                                    const SceneSpec& spec, const std::string& file, TextureTable& textures) {
     raster::Material m;
     m.ambient = glm::vec4(glm::vec3(g.base_color_factor), 1.0f);
     m.diffuse = g.base_color_factor;
     m.specular = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     std::optional<std::filesystem::path> t0 = spec.texture0.path;
+    int embedded = -1;
     if (!t0 && g.base_color_image >= 0) {
         const loaders::GltfImage& image = model.images[static_cast<std::size_t>(g.base_color_image)];
         if (image.path.empty()) {
-            diagnostics.push_back(make_warning(loaders::DiagCode::unsupported_statement, file,
-                                               "images[" + std::to_string(g.base_color_image) +
-                                                   "]: embedded images are not decoded: sampled as white"));
+            const std::string_view bytes(reinterpret_cast<const char*>(image.bytes.data()), image.bytes.size());
+            embedded = textures.index_of_bytes("images[" + std::to_string(g.base_color_image) + "]", bytes, file);
         } else {
             t0 = image.path;
         }
@@ -236,6 +236,10 @@ raster::Material material_from_gltf(const loaders::GltfModel& model, const loade
     const std::optional<std::filesystem::path> t1 = spec.texture1.path ? spec.texture1.path : t0;
     if (t0) m.texture0 = textures.index_of(*t0, spec.texture0.path.has_value(), file);
     if (t1) m.texture1 = textures.index_of(*t1, spec.texture1.path.has_value(), file);
+    if (embedded >= 0) {
+        m.texture0 = embedded;
+        if (!spec.texture1.path) m.texture1 = embedded;
+    }
     apply_overrides(spec.material_overrides, g.name, m);
     return m;
 }
@@ -246,9 +250,9 @@ void convert_gltf_materials(const loaders::GltfModel& model, const SceneSpec& sp
                             SceneAssets& out) {
     TextureTable textures(out.scene, out.diagnostics, needs_sampler_mipmaps(spec), spec.limits);
     for (const loaders::GltfMaterial& g : model.materials) {
-        out.scene.materials.push_back(material_from_gltf(model, g, spec, file, textures, out.diagnostics));
+        out.scene.materials.push_back(material_from_gltf(model, g, spec, file, textures));
     }
-    out.scene.materials.push_back(material_from_gltf(model, loaders::GltfMaterial{}, spec, file, textures, out.diagnostics));
+    out.scene.materials.push_back(material_from_gltf(model, loaders::GltfMaterial{}, spec, file, textures));
 }
 
 /// The first node of the scene (depth first) with a camera.

@@ -44,6 +44,26 @@ public:
         return index;
     }
 
+    /// An image held in memory (a glTF file's embedded image), known by `key` (e.g. "images[2]").
+    /// A format that cannot be decoded from memory is a warning and samples as white; a corrupt
+    /// image is an error.
+    int index_of_bytes(const std::string& key, std::string_view bytes, const std::string& named_in) {
+        if (auto it = indices_.find(key); it != indices_.end()) return it->second;
+        loaders::ImageResult image = loaders::decode_image(bytes, named_in, limits_);
+        for (loaders::Diagnostic& d : image.diagnostics) d.message = key + ": " + d.message;
+        int index = -1;
+        if (!image.ok() && image.diagnostics.size() == 1 && image.diagnostics[0].code == loaders::DiagCode::format_unavailable) {
+            image.diagnostics[0].severity = loaders::Severity::warning;
+            image.diagnostics[0].message += ": sampled as white";
+            index = white();
+        } else if (image.ok()) {
+            index = add(texture_from_image(image.image));
+        }
+        append(diagnostics_, image.diagnostics);
+        indices_.emplace(key, index);
+        return index;
+    }
+
 private:
     raster::Scene& scene_;
     std::vector<loaders::Diagnostic>& diagnostics_;

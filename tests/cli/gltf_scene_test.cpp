@@ -109,6 +109,30 @@ TEST(GltfScene, OverridesNameTheGltfMaterial) {
     EXPECT_EQ(p.scene.materials[1].specular, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
 }
 
+TEST(GltfScene, EmbeddedImagesAreDecodedFromTheirBytes) {
+    // Material "png" has an embedded 2x1 PNG (red, blue); "jpeg" an embedded JPEG, which cannot
+    // be decoded from memory: a warning, and it samples as white.
+    const scene::SceneSpecResult r =
+        scene::parse_scene_json(R"({"gltf": {"file": "embedded_images.gltf"}})", "s.json", k_dir);
+    ASSERT_TRUE(r.ok()) << errors(r);
+    const scene::PreparedScene p = scene::prepare_scene(r.spec);
+    ASSERT_TRUE(p.ok()) << diagnostics(p.diagnostics);
+    const std::string file = (k_dir / "embedded_images.gltf").string();
+    EXPECT_EQ(diagnostics(p.diagnostics),
+              file + ": warning: images[1]: an image in memory is read as PNG or OpenEXR only: sampled as white [format-unavailable]\n");
+    ASSERT_EQ(p.scene.materials.size(), 3u);
+    const raster::Material& png = p.scene.materials[0];
+    ASSERT_GE(png.texture0, 0);
+    EXPECT_EQ(png.texture1, png.texture0);
+    const raster::Texture& t = *p.scene.textures[static_cast<std::size_t>(png.texture0)];
+    EXPECT_EQ(t.width, 2);
+    EXPECT_EQ(t.height, 1);
+    EXPECT_EQ(t.texels, (std::vector<glm::vec4>{{1, 0, 0, 1}, {0, 0, 1, 1}}));
+    const raster::Material& jpeg = p.scene.materials[1];
+    ASSERT_GE(jpeg.texture0, 0);
+    EXPECT_EQ(p.scene.textures[static_cast<std::size_t>(jpeg.texture0)]->texels, std::vector<glm::vec4>{glm::vec4(1.0f)});
+}
+
 TEST(GltfScene, BadMomentsAndWeightsAreErrorsNamingTheJsonPath) {
     const std::string file = k_two_nodes.string();
     const struct {

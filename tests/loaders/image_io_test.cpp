@@ -405,5 +405,30 @@ TEST_F(ImageIo, ExrOffsetDataWindowAndHalfRoundTrip) {
     EXPECT_EQ(a.format, "openexr");
 }
 
+TEST_F(ImageIo, DecodeImageFromMemoryGivesWhatReadImageGivesTheFile) {
+    for (const char* name : {"m.png", "m.exr"}) {
+        ASSERT_EQ(write_image(dir_ / name, gradient(5, 3)), "");
+        std::ifstream in(dir_ / name, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const ImageResult file = read_image(dir_ / name);
+        const ImageResult memory = decode_image(bytes, "embedded");
+        ASSERT_TRUE(file.ok() && memory.ok()) << name;
+        EXPECT_EQ(memory.image.rgba, file.image.rgba) << name;
+        EXPECT_EQ(memory.format, file.format) << name;
+        EXPECT_EQ(memory.channels, file.channels) << name;
+    }
+    const ImageResult jpeg = decode_image(std::string("\xff\xd8\xff\xe0", 4), "x.gltf");
+    ASSERT_EQ(jpeg.diagnostics.size(), 1u);
+    EXPECT_EQ(format_diagnostic(jpeg.diagnostics[0]),
+              "x.gltf: error: an image in memory is read as PNG or OpenEXR only [format-unavailable]");
+    Limits small;
+    small.max_texture_pixels = 14;
+    std::ifstream in(dir_ / "m.png", std::ios::binary);
+    const std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const ImageResult big = decode_image(png, "x.gltf", small);
+    ASSERT_EQ(big.diagnostics.size(), 1u);
+    EXPECT_EQ(big.diagnostics[0].code, DiagCode::too_large);
+}
+
 }  // namespace
 }  // namespace mmm::loaders

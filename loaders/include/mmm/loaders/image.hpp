@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mmm/loaders/diagnostics.hpp"
@@ -44,6 +45,11 @@ struct ImageResult {
 /// `limits.max_texture_pixels` bounds width x height (checked from the header, before any pixel
 /// is allocated; over it: `too_large`).
 [[nodiscard]] ImageResult read_image(const std::filesystem::path& path, const Limits& limits = {});
+
+/// Decodes an image held in memory (a glTF image's embedded bytes) with read_image's decoders,
+/// values and limits: PNG and OpenEXR, told apart by their signatures. Anything else is
+/// `format_unavailable` (the OpenImageIO module reads files only). `name` is used in diagnostics.
+[[nodiscard]] ImageResult decode_image(std::string_view bytes, const std::string& name, const Limits& limits = {});
 
 enum class PixelType { uint8, half, float32 };
 
