@@ -343,7 +343,13 @@ SceneAssets load_gltf_assets(const SceneSpec& spec, const GltfScene& gltf) {
     fill_scene_options(spec, out.scene);
     fill_lights(spec, out.scene);
     std::optional<raster::Camera> camera;
-    if (gltf.use_camera) camera = file_camera(model, pose, scene, file, out.diagnostics);
+    if (gltf.use_camera) {
+        camera = file_camera(model, pose, scene, file, out.diagnostics);
+        if (!camera && out.ok()) {
+            out.diagnostics.push_back(make_warning(loaders::DiagCode::invalid_scene, file,
+                                                   "the scene has no camera node: framed as without gltf.camera"));
+        }
+    }
     if (!out.ok()) return out;
     if (camera) {
         out.scene.camera = *camera;

@@ -133,6 +133,33 @@ TEST(GltfScene, EmbeddedImagesAreDecodedFromTheirBytes) {
     EXPECT_EQ(p.scene.textures[static_cast<std::size_t>(jpeg.texture0)]->texels, std::vector<glm::vec4>{glm::vec4(1.0f)});
 }
 
+TEST(GltfScene, AskingForTheCameraOfAFileWithoutOneWarnsAndFrames) {
+    const scene::PreparedScene with = prepared(R"(, "camera": true)");
+    const scene::PreparedScene without = prepared("");
+    ASSERT_TRUE(with.ok()) << diagnostics(with.diagnostics);
+    EXPECT_EQ(diagnostics(with.diagnostics),
+              k_two_nodes.string() + ": warning: the scene has no camera node: framed as without gltf.camera [invalid-scene]\n");
+    EXPECT_EQ(with.scene.camera.eye, without.scene.camera.eye);
+    EXPECT_EQ(with.scene.camera.target, without.scene.camera.target);
+}
+
+TEST(GltfScene, TheFileCameraLooksDownItsNodesMinusZ) {
+    // hierarchy.gltf's camera node: at (0, 1.6, 5), turned about x; yfov 0.7 rad, znear 0.5, zfar 20.
+    const scene::SceneSpecResult r = scene::parse_scene_json(
+        R"({"gltf": {"file": "hierarchy.gltf", "camera": true}})", "s.json", (fs::path(MMM_CLI_DATA) / ".." / ".." / ".." / "golden" / "assets" / "gltf-hierarchy").lexically_normal());
+    ASSERT_TRUE(r.ok()) << errors(r);
+    const scene::PreparedScene p = scene::prepare_scene(r.spec);
+    ASSERT_TRUE(p.ok()) << diagnostics(p.diagnostics);
+    EXPECT_EQ(p.scene.camera.eye, glm::vec3(0.0f, 1.6f, 5.0f));
+    const glm::vec3 view = p.scene.camera.target - p.scene.camera.eye;
+    EXPECT_EQ(view.x, 0.0f);
+    EXPECT_LT(view.y, 0.0f);  // looking down at the plate
+    EXPECT_LT(view.z, 0.0f);
+    EXPECT_NEAR(p.scene.camera.fovy_degrees, 40.107f, 1e-3f);
+    EXPECT_EQ(p.scene.camera.z_near, 0.5f);
+    EXPECT_EQ(p.scene.camera.z_far, 20.0f);
+}
+
 TEST(GltfScene, BadMomentsAndWeightsAreErrorsNamingTheJsonPath) {
     const std::string file = k_two_nodes.string();
     const struct {

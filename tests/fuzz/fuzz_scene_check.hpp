@@ -46,6 +46,13 @@ inline void check_accepted(const SceneSpec& s) {
         require(!m->path.empty(), "md2 without a file");
         require(m->source_fps > 0.0 && m->display_fps > 0.0, "md2 rate not positive");
     }
+    if (const GltfScene* g = std::get_if<GltfScene>(&s.source)) {
+        require(!g->path.empty(), "gltf without a file");
+        require(g->display_fps > 0.0 && g->frame >= 0, "gltf rate or frame out of range");
+        require(!g->time || (std::isfinite(*g->time) && *g->time >= 0.0), "gltf time out of range");
+        for (float w : g->weights) require(std::isfinite(w), "gltf weight not finite");
+        require(std::isfinite(gltf_seconds(*g)), "gltf moment not finite");
+    }
     if (const Keyframes* k = std::get_if<Keyframes>(&s.source)) {
         require(k->meshes.size() >= 2, "fewer than 2 keyframes");
         require(k->source_fps > 0.0 && k->display_fps > 0.0, "keyframe rate not positive");
