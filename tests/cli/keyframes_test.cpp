@@ -391,7 +391,7 @@ TEST_F(Md2Render, FlagsThatDoNotFitAModelAreUsageErrors) {
         {{"render", "sydney.md2", "--t", "0.5", "-o", "x.png"},
          "mmm render: error: --t: the scene has keyframes; pick the frame with --frame"},
         {{"render", "cube.obj", "--animation", "run", "-o", "x.png"},
-         "mmm render: error: --animation: needs an MD2 model (A.md2, or md2 in --scene)"},
+         "mmm render: error: --animation: needs an MD2 or glTF model (A.md2, A.gltf, A.glb, or md2 or gltf in --scene)"},
     };
     for (const auto& [args, first_line] : cases) {
         const RunResult r = mmm(args);

@@ -276,8 +276,8 @@ TEST_F(Refusals, AMeshThatIsNotObj) {
     for (int i = 1; i < 32; ++i) binary += static_cast<char>(i == 10 ? 11 : i);
     write_text(dir / "blob.obj", binary);
     const std::pair<std::vector<std::string>, std::string> cases[] = {
-        {{"render", "cube.gltf", "-o", "out.png"},
-         "cube.gltf: error: mmm reads Wavefront OBJ meshes (.obj); this file's extension is '.gltf' [wrong-format]\n"},
+        // A glTF A is read as glTF (gltf_scene_test.cpp); this one has nothing to draw.
+        {{"render", "cube.gltf", "-o", "out.png"}, "cube.gltf: error: scenes: the file has no scene to draw [invalid-scene]\n"},
         {{"render", "cube.obj", "cube.gltf", "-o", "out.png"},
          "cube.gltf: error: mmm reads Wavefront OBJ meshes (.obj); this file's extension is '.gltf' [wrong-format]\n"},
         // (`mmm info` reads glTF itself: gltf_info_test.cpp)
