@@ -238,7 +238,7 @@ TEST_F(KeyframeRender, FlagsThatWouldSayTheKeysTwiceAreUsageErrors) {
     const std::pair<std::vector<std::string>, std::string> cases[] = {
         {{"render", "--scene", "keys.json", "--t", "0.5", "-o", "x.png"},
          "mmm render: error: --t: the scene has keyframes; pick the frame with --frame"},
-        {{"render", "cube.obj", "--frame", "2", "-o", "x.png"}, "mmm render: error: --frame: needs a --scene with keyframes"},
+        {{"render", "cube.obj", "--frame", "2", "-o", "x.png"}, "mmm render: error: --frame: needs keyframes (a --scene with keyframes), an MD2 or a glTF model"},
         {{"render", "--scene", "keys.json", "--frame", "1.5", "-o", "x.png"},
          "mmm render: error: --frame: expected a whole number from -1000000000 to 1000000000, got '1.5'"},
         {{"render", "--scene", "keys.json", "cube.obj", "-o", "x.png"},
@@ -485,7 +485,7 @@ TEST_F(Md2Render, FlagsThatDoNotFitAModelAreUsageErrors) {
         {{"render", "sydney.md2", "--t", "0.5", "-o", "x.png"},
          "mmm render: error: --t: the scene has keyframes; pick the frame with --frame"},
         {{"render", "cube.obj", "--animation", "run", "-o", "x.png"},
-         "mmm render: error: --animation: needs an MD2 model (A.md2, or md2 in --scene)"},
+         "mmm render: error: --animation: needs an MD2 or glTF model (A.md2, A.gltf, A.glb, or md2 or gltf in --scene)"},
     };
     for (const auto& [args, first_line] : cases) {
         const RunResult r = mmm(args);
