@@ -292,34 +292,37 @@ void check_sizes(const loaders::Image& a, const loaders::Image& b, const char* a
     if (const std::string m = imagediff::size_mismatch(a, a_name, b, b_name); !m.empty()) throw py::value_error(m);
 }
 
+/// The two images of a comparison and its optional mask, each of the expected image's size.
+struct ComparedImages {
+    loaders::Image expected, actual;
+    std::optional<loaders::Image> mask;
+    const loaders::Image* mask_or_null() const { return mask ? &*mask : nullptr; }
+};
+
+ComparedImages compared_images(const py::object& expected, const py::object& actual, const py::object& mask_object) {
+    ComparedImages images{image_from_object(expected), image_from_object(actual), std::nullopt};
+    check_sizes(images.expected, images.actual, "expected", "actual");
+    if (!mask_object.is_none()) {
+        images.mask = image_from_object(mask_object);
+        check_sizes(*images.mask, images.expected, "mask", "expected");
+    }
+    return images;
+}
+
 imagediff::DiffStats diff(const py::object& expected, const py::object& actual, const imagediff::DiffOptions& options,
                           const py::object& mask_object) {
-    const loaders::Image a = image_from_object(expected);
-    const loaders::Image b = image_from_object(actual);
-    check_sizes(a, b, "expected", "actual");
-    std::optional<loaders::Image> mask;
-    if (!mask_object.is_none()) {
-        mask = image_from_object(mask_object);
-        check_sizes(*mask, a, "mask", "expected");
-    }
+    const ComparedImages images = compared_images(expected, actual, mask_object);
     py::gil_scoped_release release;
-    return imagediff::compare_images(a, b, options, mask ? &*mask : nullptr);
+    return imagediff::compare_images(images.expected, images.actual, options, images.mask_or_null());
 }
 
 py::array_t<float> difference_image(const py::object& expected, const py::object& actual, double scale, bool legend,
                                     const py::object& mask_object) {
-    const loaders::Image a = image_from_object(expected);
-    const loaders::Image b = image_from_object(actual);
-    check_sizes(a, b, "expected", "actual");
-    std::optional<loaders::Image> mask;
-    if (!mask_object.is_none()) {
-        mask = image_from_object(mask_object);
-        check_sizes(*mask, a, "mask", "expected");
-    }
+    const ComparedImages images = compared_images(expected, actual, mask_object);
     imagediff::DiffImageOptions options;
     options.full_scale = scale;
     options.legend = legend;
-    return float_array(imagediff::difference_image(a, b, options, mask ? &*mask : nullptr));
+    return float_array(imagediff::difference_image(images.expected, images.actual, options, images.mask_or_null()));
 }
 
 const char* severity_name(loaders::Severity s) { return s == loaders::Severity::error ? "error" : "warning"; }
