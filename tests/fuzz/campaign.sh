@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# A fuzzing campaign: each named libFuzzer target (built with -DMMM_FUZZ=ON, clang, ASan + UBSan)
+# runs for a fixed number of executions, starting from a scratch copy of its committed corpus,
+# and one row per target goes into the results file: executions, wall time, executions per
+# second, crashes, the commit fuzzed. A crash (or leak, timeout, out-of-memory) leaves its input
+# in the artifact folder and makes the script exit 1; add the input to tests/fuzz/corpus/<kind>/
+# so the corpus replay keeps it a test.
+#
+#   tests/fuzz/campaign.sh [--build DIR] [--work DIR] [--write FILE] TARGET=RUNS ...
+#
+#   --build DIR   the fuzz build tree, with bin/fuzz_* (default build/fuzz)
+#   --work DIR    scratch corpora and artifacts (default: a new temporary folder)
+#   --write FILE  append the rows there (tests/fuzz/campaign-results.md is the record)
+#   TARGET=RUNS   e.g. md2=5000000 gltf=5000000 pcx=1000000 (fuzz_md2 on corpus/md2, ...)
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=$repo/build/fuzz
+work=""
+write=""
+jobs=()
+while [ $# -gt 0 ]; do
+  case $1 in
+    --build) build=$(cd "$2" && pwd); shift ;;
+    --work) work=$2; shift ;;
+    --write) write=$(realpath -m "$2"); shift ;;
+    -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *=*) jobs+=("$1") ;;
+    *) echo "campaign: unknown argument $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+[ ${#jobs[@]} -gt 0 ] || { echo "campaign: name at least one TARGET=RUNS" >&2; exit 2; }
+[ -n "$work" ] || work=$(mktemp -d)
+mkdir -p "$work"
+commit=$(git -C "$repo" rev-parse --short HEAD)
+
+# The longest input each target is given: enough for several frames / a few accessors, short
+# enough that one execution stays cheap.
+max_len() {
+  case $1 in
+    gltf) echo 16384 ;;
+    *) echo 4096 ;;
+  esac
+}
+
+# One libFuzzer statistic ("stat::NAME: VALUE") from a log.
+stat() { sed -n "s/^stat::$2: *//p" "$1" | tail -1; }
+
+status=0
+rows=()
+for job in "${jobs[@]}"; do
+  kind=${job%%=*}
+  runs=${job#*=}
+  binary=$build/bin/fuzz_$kind
+  [ -x "$binary" ] || { echo "campaign: $binary not built" >&2; exit 2; }
+  corpus=$work/$kind
+  artifacts=$work/$kind-artifacts/
+  mkdir -p "$corpus" "$artifacts"
+  log=$work/$kind.log
+  start=$(date +%s)
+  rc=0
+  "$binary" -runs="$runs" -max_len="$(max_len "$kind")" -print_final_stats=1 -artifact_prefix="$artifacts" \
+    "$corpus" "$repo/tests/fuzz/corpus/$kind" >"$log" 2>&1 || rc=$?
+  seconds=$(( $(date +%s) - start ))
+  executions=$(stat "$log" number_of_executed_units)
+  per_second=$(stat "$log" average_exec_per_sec)
+  crashes=$(find "$artifacts" -type f | wc -l)
+  [ "$rc" -eq 0 ] && [ "$crashes" -eq 0 ] || status=1
+  row="| $(date -u +%F) | $commit | fuzz_$kind | ${executions:-?} | $seconds s | ${per_second:-?} | $crashes |"
+  echo "$row (log: $log)"
+  rows+=("$row")
+done
+if [ -n "$write" ]; then
+  printf '%s\n' "${rows[@]}" >>"$write"
+fi
+exit $status
