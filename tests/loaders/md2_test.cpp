@@ -1,12 +1,16 @@
 // The MD2 reader: sydney.md2 against its frames converted to OBJ by an outside script, the normal
-// table, the animation grouping, and hostile headers built byte by byte, each with its message.
+// table, the animation grouping, hostile headers built byte by byte, each with its message, and
+// which skin is used from the files next to a model.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <set>
 #include <tuple>
+
+#include <unistd.h>
 
 #include <glm/geometric.hpp>
 
@@ -41,7 +45,10 @@ TEST(Md2, SydneyCountsAndAnimations) {
     EXPECT_EQ(m.skin_width, 308);
     EXPECT_EQ(m.skin_height, 193);
     EXPECT_TRUE(m.skins.empty());
-    EXPECT_EQ(m.skin, "");
+    // It names no skin; the BMP beside it in tests/data/md2 is named after it.
+    EXPECT_EQ(m.skin, (k_data / "sydney.bmp").string());
+    ASSERT_EQ(r.diagnostics.size(), 1u);
+    EXPECT_EQ(r.diagnostics[0].code, DiagCode::skin_inferred);
     EXPECT_EQ(m.frames[0].name, "stand1");
     EXPECT_EQ(m.frames[40].name, "run001");
     EXPECT_EQ(m.frames[197].name, "death20");
@@ -103,6 +110,46 @@ TEST(Md2, Frame0MatchesTheObjConversion) {
     expect_matches_obj(r.model.frames[0].mesh, k_data / "sydney_f000_stand1.obj", true);
     expect_matches_obj(r.model.frames[40].mesh, k_data / "sydney_f040_run001.obj", true);
     EXPECT_TRUE(r.model.frames[0].mesh.normals_generated);
+}
+
+/// The largest differences between run001/run002 read from sydney.md2 with area-weighted
+/// normals and their OBJ conversions in golden/assets: what separates the golden
+/// sydney_10to60_frame3_md2 from its OBJ twin sydney_10to60_frame3 (golden/README.md).
+TEST(Md2, TheTwinGoldensKeysDifferFromTheirObjFramesByThePrintPrecision) {
+    const std::filesystem::path assets = k_data.parent_path().parent_path().parent_path() / "golden/assets/md2-irrlicht";
+    const Md2Result r = read_md2(assets / "sydney.md2", [] {
+        Md2Options o;
+        o.normals = Md2Normals::area_weighted;
+        o.skin = "unused.png";
+        return o;
+    }());
+    ASSERT_TRUE(r.ok());
+    double position = 0, normal = 0, texcoord = 0;
+    for (const auto& [frame, file] : {std::pair{40, "sydney_f040_run001.obj"}, std::pair{41, "sydney_f041_run002.obj"}}) {
+        ObjOptions options;
+        options.load_materials = false;
+        const ObjResult obj = read_obj(assets / file, options);
+        ASSERT_TRUE(obj.ok());
+        const Mesh& md2 = r.model.frames[std::size_t(frame)].mesh;
+        ASSERT_EQ(obj.mesh.indices, md2.indices);
+        for (std::size_t u = 0; u < md2.vertex_count(); ++u) {
+            for (int k = 0; k < 3; ++k) {
+                position = std::max(position, std::abs(double(obj.mesh.positions[u][k]) - double(md2.positions[u][k])));
+                normal = std::max(normal, std::abs(double(obj.mesh.normals[u][k]) - double(md2.normals[u][k])));
+            }
+            for (int k = 0; k < 2; ++k)
+                texcoord = std::max(texcoord, std::abs(double(obj.mesh.texcoords[u][k]) - double(md2.texcoords[u][k])));
+        }
+    }
+    // Positions: the OBJ's 6 significant digits on coordinates up to about 30 units (measured
+    // 4.96e-5). Normals: the script's generator against mmm's, same formula, another order of
+    // operations (1.52e-6). Texcoords: s / skinwidth printed to 6 digits (5.4e-7).
+    EXPECT_GT(position, 4.9e-5);
+    EXPECT_LE(position, 5e-5);
+    EXPECT_GT(normal, 1.5e-6);
+    EXPECT_LE(normal, 1.6e-6);
+    EXPECT_GT(texcoord, 5.3e-7);
+    EXPECT_LE(texcoord, 5.4e-7);
 }
 
 TEST(Md2, TableAndGeneratedNormalsShareTheLayoutAndRoughlyAgree) {
@@ -341,6 +388,157 @@ TEST(Md2, EveryTruncationIsAnErrorNotACrash) {
         const Md2Result r = parse_md2(whole.substr(0, n), "m.md2");
         EXPECT_FALSE(r.ok()) << n;
     }
+}
+
+/// A folder holding m.md2 (tiny_md2 with the skin name `skin`, or none when it is empty) and the
+/// files a test touches: how read_md2 picks the skin next to the model.
+class Md2Skin : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = std::filesystem::temp_directory_path() / ("mmm_md2skin_" + std::to_string(::getpid()) + "_" +
+                                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        std::filesystem::create_directories(dir_);
+    }
+    void TearDown() override {
+        std::error_code ec;
+        std::filesystem::remove_all(dir_, ec);
+    }
+    void touch(const std::string& name) const {
+        std::filesystem::create_directories((dir_ / name).parent_path());
+        std::ofstream(dir_ / name) << "x";
+    }
+    Md2Result read(const std::string& skin, const Md2Options& options = {}) const {
+        std::string b = tiny_md2();
+        std::memset(b.data() + 68, 0, 64);
+        std::memcpy(b.data() + 68, skin.data(), skin.size());
+        if (skin.empty()) put32(b, 20, 0);  // num_skins 0: the 64 bytes stay, unused
+        std::ofstream(dir_ / "m.md2", std::ios::binary) << b;
+        return read_md2(dir_ / "m.md2", options);
+    }
+    std::string in_dir(const std::string& name) const { return (dir_ / name).string(); }
+    /// Every diagnostic as format_diagnostic prints it, with the folder written as DIR.
+    std::vector<std::string> messages(const Md2Result& r) const {
+        std::vector<std::string> out;
+        for (const Diagnostic& d : r.diagnostics) {
+            std::string text = format_diagnostic(d);
+            const std::string folder = dir_.string() + "/";
+            for (std::size_t at; (at = text.find(folder)) != std::string::npos;) text.replace(at, folder.size(), "DIR/");
+            out.push_back(text);
+        }
+        return out;
+    }
+    /// The skin and every frame's material agree.
+    static void expect_skin(const Md2Result& r, const std::string& path) {
+        ASSERT_TRUE(r.ok());
+        EXPECT_EQ(r.model.skin, path);
+        for (const Md2Frame& f : r.model.frames) {
+            ASSERT_EQ(f.mesh.materials.size(), 1u);
+            EXPECT_EQ(f.mesh.materials[0].map_Kd.path, path);
+            EXPECT_EQ(f.mesh.triangle_material, std::vector<std::int32_t>{0});
+        }
+    }
+
+    std::filesystem::path dir_;
+};
+
+TEST_F(Md2Skin, TheStoredPathRelativeToTheModelComesFirst) {
+    touch("models/x/skin.pcx");
+    touch("skin.pcx");
+    const Md2Result r = read("models/x/skin.pcx");
+    expect_skin(r, in_dir("models/x/skin.pcx"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{});
+}
+
+TEST_F(Md2Skin, AQuakePathIsFoundByItsNameNextToTheModel) {
+    touch("skin.pcx");
+    touch("Skin.pcx");  // a case variant is not looked at when the name itself is there
+    const Md2Result r = read("models/x/skin.pcx");
+    expect_skin(r, in_dir("skin.pcx"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{});
+}
+
+TEST_F(Md2Skin, ANameInAnotherLetterCaseIsUsedWithAWarningNamingBoth) {
+    touch("Skin.PCX");
+    Md2Result r = read("models/x/skin.pcx");
+    expect_skin(r, in_dir("Skin.PCX"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{
+                               "DIR/m.md2: warning: skin 'models/x/skin.pcx' not found; using 'Skin.PCX' next to the "
+                               "model, whose name differs only in letter case [texture-case-mismatch]"});
+    touch("SKIN.pcx");
+    r = read("skin.pcx");
+    expect_skin(r, in_dir("SKIN.pcx"));  // 'K' (0x4B) sorts before 'k' (0x6B)
+    EXPECT_EQ(messages(r), std::vector<std::string>{
+                               "DIR/m.md2: warning: skin 'skin.pcx' not found; using 'SKIN.pcx' next to the model, "
+                               "whose name differs only in letter case (the first in byte order of 'SKIN.pcx' "
+                               "'Skin.PCX') [texture-case-mismatch]"});
+}
+
+TEST_F(Md2Skin, AMissingSkinIsTheStoredPathWithAWarning) {
+    touch("other.pcx");
+    Md2Result r = read("models/x/skin.pcx");
+    expect_skin(r, in_dir("models/x/skin.pcx"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{
+                               "DIR/m.md2: warning: skin 'models/x/skin.pcx' not found, nor 'skin.pcx' next to the "
+                               "model; it renders as white [texture-missing]"});
+    r = read("skin.pcx");
+    expect_skin(r, in_dir("skin.pcx"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{
+                               "DIR/m.md2: warning: skin 'skin.pcx' not found next to the model; it renders as white "
+                               "[texture-missing]"});
+}
+
+TEST_F(Md2Skin, NoSkinNameTakesTheFirstImageNamedAfterTheModel) {
+    touch("m.tga");
+    touch("m.png");
+    touch("m.jpg");
+    touch("n.pcx");
+    Md2Result r = read("");
+    expect_skin(r, in_dir("m.png"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{
+                               "DIR/m.md2: warning: names no skin; using 'm.png' next to it, the first image named "
+                               "after the model (m.pcx, .png, .bmp, .jpg, .tga, in that order) [skin-inferred]"});
+    EXPECT_EQ(r.diagnostics[0].code, DiagCode::skin_inferred);
+    // The extensions' order comes before the letter case: M.PCX is a .pcx.
+    touch("M.PCX");
+    r = read("");
+    expect_skin(r, in_dir("M.PCX"));
+    EXPECT_EQ(messages(r), std::vector<std::string>{
+                               "DIR/m.md2: warning: names no skin; using 'M.PCX' next to it, the first image named "
+                               "after the model (m.pcx, .png, .bmp, .jpg, .tga, in that order) [skin-inferred]"});
+}
+
+TEST_F(Md2Skin, NoSkinNameAndNoImageIsNoSkin) {
+    touch("n.png");
+    touch("m.gif");
+    const Md2Result r = read("");
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r.model.skin, "");
+    EXPECT_TRUE(r.model.frames[0].mesh.materials.empty());
+    EXPECT_EQ(r.model.frames[0].mesh.triangle_material, std::vector<std::int32_t>{-1});
+    EXPECT_EQ(messages(r), std::vector<std::string>{});
+}
+
+TEST_F(Md2Skin, AGivenSkinIsUsedAsGivenAndNothingIsLookedFor) {
+    touch("m.png");
+    Md2Options options;
+    options.skin = "elsewhere/given.bmp";
+    for (const std::string& stored : {std::string(), std::string("models/x/skin.pcx")}) {
+        const Md2Result r = read(stored, options);
+        expect_skin(r, "elsewhere/given.bmp");
+        EXPECT_EQ(messages(r), std::vector<std::string>{}) << stored;
+    }
+    // find_skin = false: the stored name as it is, or no skin; nothing looked for, nothing said.
+    touch("skin.pcx");
+    options = {};
+    options.find_skin = false;
+    Md2Result r = read("models/x/skin.pcx", options);
+    expect_skin(r, "models/x/skin.pcx");
+    EXPECT_EQ(messages(r), std::vector<std::string>{});
+    r = read("", options);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r.model.skin, "");
+    EXPECT_TRUE(r.model.frames[0].mesh.materials.empty());
+    EXPECT_EQ(messages(r), std::vector<std::string>{});
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 //   mmm sequence A.obj B.obj --frames N -o DIR                  the morph A→B, t = k / (N - 1)
 //   mmm sequence K0.obj K1.obj ... --source-fps 10 --display-fps 60 -o DIR
 //                                                               keyframes played through in-betweens
+//   mmm sequence A.md2 --source-fps 10 --display-fps 60 -o DIR  an MD2 model's frames as the keys
+//   mmm sequence --scene S.json -o DIR                          the scene's md2 model, at its rates
 #include "sequence.hpp"
 
 #include <algorithm>
@@ -19,6 +21,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "info_gltf.hpp"
 #include "info_md2.hpp"
 #include "gif_writer.hpp"
 #include "mmm/loaders/image.hpp"
@@ -167,9 +170,10 @@ SheetLayout sheet_layout(const SequenceOutputs& out, int frames, int width, int 
 /// Renders every frame and writes it; the GIF and the contact sheet are built as frames come.
 class SequenceRenderer {
 public:
-    SequenceRenderer(const SceneSpec& spec, const SceneAssets& assets, const SequencePlan& plan,
+    /// `prepare` gives frame k's scene.
+    SequenceRenderer(const SceneSpec& spec, std::function<PreparedScene(int)> prepare, const SequencePlan& plan,
                      const SequenceOutputs& outputs)
-        : spec_(spec), assets_(assets), plan_(plan), out_(outputs) {}
+        : spec_(spec), prepare_(std::move(prepare)), plan_(plan), out_(outputs) {}
 
     int run() {
         std::error_code ec;
@@ -180,8 +184,7 @@ public:
         }
         Progress progress(plan_.frames);
         for (int k = 0; k < plan_.frames; ++k) {
-            const FrameChoice c = plan_.frame(k, spec_);
-            const PreparedScene prepared = prepare_frame(assets_, spec_, c.from, c.to, c.t, c.blend);
+            const PreparedScene prepared = prepare_(k);
             if (!prepared.ok()) {
                 if (!out_.quiet) progress.finish();
                 print_errors(prepared.diagnostics);  // the warnings were printed with the assets
@@ -204,7 +207,7 @@ public:
 
 private:
     const SceneSpec& spec_;
-    const SceneAssets& assets_;
+    std::function<PreparedScene(int)> prepare_;
     const SequencePlan& plan_;
     const SequenceOutputs& out_;
     std::optional<GifEncoder> gif_;
@@ -286,13 +289,45 @@ struct SequenceArgs {
 };
 
 bool is_md2_sequence(const SequenceArgs& args) { return args.meshes.size() == 1 && is_md2_path(args.meshes[0]); }
+bool is_gltf_sequence(const SequenceArgs& args) { return args.meshes.size() == 1 && is_gltf_path(args.meshes[0]); }
+
+/// A glTF animation has its own key times: only the display rate is given; the frame count
+/// (one pass, last key included) is known once the file is read. Throws UsageError.
+SequencePlan make_gltf_plan(const SequenceArgs& args) {
+    if (!args.source_fps.empty()) throw UsageError{"--source-fps: a glTF animation has its own key times; give --display-fps"};
+    if (args.display_fps.empty()) throw UsageError{"a glTF sequence needs --display-fps (e.g. 60)"};
+    if (args.loop) throw UsageError{"--loop: a glTF sequence plays its animation once"};
+    if (args.animation.empty()) throw UsageError{"a glTF sequence needs --animation (a name or index)"};
+    SequencePlan plan;
+    plan.keyframes = true;
+    plan.display_fps = float_flag("--display-fps", args.display_fps, 0.001f, 10000.0f);
+    plan.frames = args.frames.empty() ? 0 : int_flag("--frames", args.frames, 1, 100000);
+    return plan;
+}
+
+/// Sets plan.frames: --frames, else one pass through plan.key_count keys, ending on the last key
+/// when clamped; when looping, ending just before the first key comes round again. Throws
+/// UsageError.
+void count_frames(const SequenceArgs& args, SequencePlan& plan) {
+    const bool loop = plan.end == morph::EndMode::loop;
+    const double keys = static_cast<double>(plan.key_count);
+    const double span = (loop ? keys : keys - 1.0) * plan.display_fps / plan.source_fps;
+    const double frames = std::floor(span + 1e-9) + (loop ? 0.0 : 1.0);
+    if (!args.frames.empty()) {
+        plan.frames = int_flag("--frames", args.frames, 1, 100000);
+    } else if (frames >= 1.0 && frames <= 100000.0) {
+        plan.frames = static_cast<int>(frames);
+    } else {
+        throw UsageError{"one pass through the keys would be " + std::to_string(frames) + " frames; give --frames"};
+    }
+}
 
 /// `key_count`: the meshes given, or the frames of an MD2 model's animation. Throws UsageError.
 SequencePlan make_plan(const SequenceArgs& args, std::size_t key_count) {
     SequencePlan plan;
     plan.keyframes = !args.source_fps.empty() || !args.display_fps.empty();
     plan.key_count = key_count;
-    if (!args.animation.empty() && !is_md2_sequence(args)) throw UsageError{"--animation: needs an MD2 model (A.md2)"};
+    if (!args.animation.empty() && !is_md2_sequence(args)) throw UsageError{"--animation: needs an MD2 or glTF model (A.md2, A.gltf)"};
     if (!plan.keyframes) {
         if (args.meshes.size() != 2) {
             throw UsageError{"a morph sequence takes two meshes (A.obj B.obj); give --source-fps and "
@@ -306,18 +341,7 @@ SequencePlan make_plan(const SequenceArgs& args, std::size_t key_count) {
     plan.source_fps = float_flag("--source-fps", args.source_fps, 0.001f, 10000.0f);
     plan.display_fps = float_flag("--display-fps", args.display_fps, 0.001f, 10000.0f);
     plan.end = args.loop ? morph::EndMode::loop : morph::EndMode::clamp;
-    // By default one pass through the keys: ending on the last key when clamped; when looping,
-    // ending just before the first key comes round again.
-    const double keys = static_cast<double>(plan.key_count);
-    const double span = (args.loop ? keys : keys - 1.0) * plan.display_fps / plan.source_fps;
-    const double frames = std::floor(span + 1e-9) + (args.loop ? 0.0 : 1.0);
-    if (!args.frames.empty()) {
-        plan.frames = int_flag("--frames", args.frames, 1, 100000);
-    } else if (frames >= 1.0 && frames <= 100000.0) {
-        plan.frames = static_cast<int>(frames);
-    } else {
-        throw UsageError{"one pass through the keys would be " + std::to_string(frames) + " frames; give --frames"};
-    }
+    count_frames(args, plan);
     return plan;
 }
 
@@ -344,12 +368,13 @@ SequenceOutputs make_outputs(const SequenceArgs& args, const SequencePlan& plan)
 }
 
 void add_arguments(CLI::App& app, SequenceArgs& args, RenderFlags& flags) {
-    app.add_option("meshes", args.meshes, "A.obj B.obj, the keyframe meshes K0.obj K1.obj ..., or an MD2 model")->required();
-    app.add_option("--animation", args.animation, "MD2 model: the animation played (default: every frame)");
+    app.add_option("meshes", args.meshes,
+                   "A.obj B.obj, the keyframe meshes K0.obj K1.obj ..., an MD2 or a glTF model (none: the --scene's md2)");
+    app.add_option("--animation", args.animation, "MD2 model: the animation played (default: every frame); glTF: its name or index");
     app.add_option("-o,--output", args.output_dir, "folder for frame_0000.png, frame_0001.png, ... (created)")->required();
     app.add_option("--frames", args.frames, "number of frames (morph: default 30; keyframes: one pass)");
     app.add_option("--source-fps", args.source_fps, "keyframes: the rate the keys were authored at (e.g. 10)");
-    app.add_option("--display-fps", args.display_fps, "keyframes: the rate frames are shown at (e.g. 60)");
+    app.add_option("--display-fps", args.display_fps, "keyframes, glTF: the rate frames are shown at (e.g. 60)");
     app.add_flag("--loop", args.loop, "keyframes: wrap from the last key back to the first (default: clamp)");
     app.add_option("--format", args.format, "frame file extension: png (default), exr, tif, ...");
     app.add_option("--gif", args.gif_path, "also write an animated GIF");
@@ -360,6 +385,16 @@ void add_arguments(CLI::App& app, SequenceArgs& args, RenderFlags& flags) {
     app.add_flag("-q,--quiet", args.quiet, "no progress output");
     app.add_flag("--clean", args.clean, "remove frame files of this --format left in the folder by an earlier, longer run");
     flags.add_to(app, /*with_t=*/false);
+}
+
+int run_renderer(SequenceRenderer& renderer, const SceneSpec& spec, const SequenceOutputs& outputs) {
+    try {
+        return renderer.run();
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "mmm %s: error: %s\n", outputs.command.c_str(),
+                     out_of_memory_message("rendering frames of", spec.width, spec.height).c_str());
+        return k_exit_failed;
+    }
 }
 
 }  // namespace
@@ -378,33 +413,46 @@ std::string contact_sheet_problem(const SequenceOutputs& outputs, int frames, in
 
 int render_sequence(const SceneSpec& spec, const SceneAssets& assets, const SequencePlan& plan,
                     const SequenceOutputs& outputs) {
-    SequenceRenderer renderer(spec, assets, plan, outputs);
-    try {
-        return renderer.run();
-    } catch (const std::bad_alloc&) {
-        std::fprintf(stderr, "mmm %s: error: %s\n", outputs.command.c_str(),
-                     out_of_memory_message("rendering frames of", spec.width, spec.height).c_str());
-        return k_exit_failed;
-    }
+    SequenceRenderer renderer(
+        spec,
+        [&](int k) {
+            const FrameChoice c = plan.frame(k, spec);
+            return prepare_frame(assets, spec, c.from, c.to, c.t, c.blend);
+        },
+        plan, outputs);
+    return run_renderer(renderer, spec, outputs);
+}
+
+int render_gltf_sequence(const SceneSpec& spec, const SequencePlan& plan, const SequenceOutputs& outputs) {
+    SequenceRenderer renderer(
+        spec,
+        [&](int k) {
+            SceneSpec frame = spec;
+            GltfScene& gltf = std::get<GltfScene>(frame.source);
+            gltf.frame = k;
+            gltf.time.reset();
+            return prepare_scene(frame);
+        },
+        plan, outputs);
+    return run_renderer(renderer, spec, outputs);
 }
 
 namespace {
 
-/// An MD2 model's animation as the keys: the plan's length is known once the model is read.
-int render_md2_sequence(const CLI::App& app, const SequenceArgs& args, SceneSpec& spec, SequencePlan plan,
-                        const SequenceOutputs& outputs) {
-    Md2Keyframes model;
-    model.path = args.meshes[0];
-    model.animation = args.animation;
+/// Plays spec's MD2 source at the plan's rates and end: its animation's frames are the keys, so
+/// the plan's length is known once the model is read.
+int play_md2(const CLI::App& app, const SequenceArgs& args, SceneSpec& spec, SequencePlan plan,
+             const SequenceOutputs& outputs) {
+    Md2Keyframes& model = std::get<Md2Keyframes>(spec.source);
     model.source_fps = plan.source_fps;
     model.display_fps = plan.display_fps;
     model.end = plan.end;
-    spec.source = model;
     const SceneAssets assets = load_assets(spec);
     print_diagnostics(assets.diagnostics);
     if (!assets.ok()) return k_exit_failed;
     try {
-        plan = make_plan(args, assets.keys.size());
+        plan.key_count = assets.keys.size();
+        count_frames(args, plan);
     } catch (const UsageError& e) {
         return usage_error(app, e.message);
     }
@@ -412,6 +460,67 @@ int render_md2_sequence(const CLI::App& app, const SequenceArgs& args, SceneSpec
         return usage_error(app, problem);
     }
     return render_sequence(spec, assets, plan, outputs);
+}
+
+/// An MD2 model given on the command line, with the rates of --source-fps and --display-fps.
+int render_md2_sequence(const CLI::App& app, const SequenceArgs& args, SceneSpec& spec, const SequencePlan& plan,
+                        const SequenceOutputs& outputs) {
+    Md2Keyframes model;
+    model.path = args.meshes[0];
+    model.animation = args.animation;
+    spec.source = model;
+    return play_md2(app, args, spec, plan, outputs);
+}
+
+/// No meshes on the command line: the --scene's md2 source is played, from display frame 0 (its
+/// `frame` picks the one frame `mmm render` draws), at its rates and end unless --source-fps,
+/// --display-fps, --loop or --animation say otherwise.
+int render_scene_md2_sequence(const CLI::App& app, const SequenceArgs& args, const RenderFlags& flags) {
+    SceneSpec spec;
+    int exit_code = k_exit_ok;
+    if (!build_spec(app, flags, spec, exit_code)) return exit_code;
+    Md2Keyframes* model = std::get_if<Md2Keyframes>(&spec.source);
+    if (!model) return usage_error(app, "no meshes given (A.obj B.obj, K0.obj K1.obj ..., A.md2, or md2 in --scene)");
+    if (!args.animation.empty()) model->animation = args.animation;
+    SequencePlan plan;
+    SequenceOutputs outputs;
+    try {
+        plan.keyframes = true;
+        plan.source_fps = args.source_fps.empty() ? model->source_fps
+                                                  : float_flag("--source-fps", args.source_fps, 0.001f, 10000.0f);
+        plan.display_fps = args.display_fps.empty() ? model->display_fps
+                                                    : float_flag("--display-fps", args.display_fps, 0.001f, 10000.0f);
+        plan.end = args.loop ? morph::EndMode::loop : model->end;
+        if (!args.frames.empty()) plan.frames = int_flag("--frames", args.frames, 1, 100000);
+        outputs = make_outputs(args, plan);
+    } catch (const UsageError& e) {
+        return usage_error(app, e.message);
+    }
+    return play_md2(app, args, spec, plan, outputs);
+}
+
+/// A glTF model's animation at the display rate: a --scene's gltf key keeps its other fields
+/// (weights, camera, scene), the command line names the file and the animation.
+int run_gltf_sequence(const CLI::App& app, const SequenceArgs& args, SceneSpec& spec, SequencePlan plan,
+                      const SequenceOutputs& outputs) {
+    GltfScene model;
+    if (const GltfScene* from_scene = std::get_if<GltfScene>(&spec.source)) model = *from_scene;
+    model.path = args.meshes[0];
+    model.animation = args.animation;
+    model.display_fps = plan.display_fps;
+    spec.source = model;
+    const GltfTimeline timeline = gltf_timeline(spec, model);
+    print_diagnostics(timeline.diagnostics);
+    if (!timeline.ok()) return k_exit_failed;
+    if (plan.frames == 0) {
+        const double frames = std::floor(timeline.end * plan.display_fps + 1e-9) + 1.0;
+        if (frames > 100000.0) return usage_error(app, "one pass through the animation would be " + std::to_string(frames) + " frames; give --frames");
+        plan.frames = static_cast<int>(frames);
+    }
+    if (const std::string problem = contact_sheet_problem(outputs, plan.frames, spec.width, spec.height); !problem.empty()) {
+        return usage_error(app, problem);
+    }
+    return render_gltf_sequence(spec, plan, outputs);
 }
 
 }  // namespace
@@ -425,11 +534,13 @@ int cmd_sequence(int argc, char** argv) {
     RenderFlags flags;
     add_arguments(app, args, flags);
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
+    if (args.meshes.empty()) return render_scene_md2_sequence(app, args, flags);
     SequencePlan plan;
     SequenceOutputs outputs;
     const bool md2 = is_md2_sequence(args);
-    try {  // every value is checked before anything is rendered (an MD2 model's length once read)
-        plan = make_plan(args, md2 ? 2 : args.meshes.size());
+    const bool gltf = is_gltf_sequence(args);
+    try {  // every value is checked before anything is rendered (a model's length once read)
+        plan = gltf ? make_gltf_plan(args) : make_plan(args, md2 ? 2 : args.meshes.size());
         outputs = make_outputs(args, plan);
     } catch (const UsageError& e) {
         return usage_error(app, e.message);
@@ -437,10 +548,17 @@ int cmd_sequence(int argc, char** argv) {
     SceneSpec spec;
     int exit_code = k_exit_ok;
     if (!build_spec(app, flags, spec, exit_code)) return exit_code;
-    if (std::holds_alternative<Keyframes>(spec.source) || std::holds_alternative<Md2Keyframes>(spec.source)) {
+    if (std::holds_alternative<Keyframes>(spec.source)) {
         return usage_error(app, "the scene has keyframes: mmm sequence takes its keys from the command line");
     }
+    if (std::holds_alternative<Md2Keyframes>(spec.source)) {
+        return usage_error(app, "the scene has an md2 model: give no meshes (mmm sequence plays the scene's model)");
+    }
     if (md2) return render_md2_sequence(app, args, spec, plan, outputs);
+    if (gltf) return run_gltf_sequence(app, args, spec, plan, outputs);
+    if (std::holds_alternative<GltfScene>(spec.source)) {
+        return usage_error(app, "the scene has gltf: give its file on the command line (mmm sequence A.gltf --animation NAME)");
+    }
     if (const std::string problem = contact_sheet_problem(outputs, plan.frames, spec.width, spec.height); !problem.empty()) {
         return usage_error(app, problem);
     }

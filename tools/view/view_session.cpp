@@ -1,10 +1,19 @@
 // Loading, drawing and saving for the viewer (view_session.hpp).
 #include "view_session.hpp"
 
+#include <bit>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <string_view>
 #include <system_error>
 #include <variant>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "mmm/loaders/output.hpp"
 #include "scene_writer.hpp"
@@ -32,17 +41,145 @@ bool trilinear(const scene::SceneSpec& spec) {
            spec.texture1.sampler.filter == raster::Filter::trilinear;
 }
 
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+/// The statements of an OBJ file that decide its materials, for comparing keys: the folder its
+/// mtllib names are found in, then each mtllib, usemtl, usemap and maplib line as written, after
+/// the count of face lines and face vertices before it (which place it among the triangles).
+/// nullopt when the file cannot be read or has a continuation line (a statement could hide in one).
+std::optional<std::string> material_statements(const std::filesystem::path& obj) {
+    std::ifstream in(obj, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::string out = std::filesystem::absolute(obj).lexically_normal().parent_path().string() + '\n';
+    std::uint64_t faces = 0, vertices = 0;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::size_t end = line.size();
+        while (end > 0 && is_blank(line[end - 1])) --end;
+        if (end > 0 && line[end - 1] == '\\') return std::nullopt;
+        std::size_t begin = 0;
+        while (begin < end && is_blank(line[begin])) ++begin;
+        std::size_t word_end = begin;
+        while (word_end < end && !is_blank(line[word_end])) ++word_end;
+        const std::string_view word(line.data() + begin, word_end - begin);
+        if (word == "f" || word == "fo") {
+            ++faces;
+            for (std::size_t i = word_end; i < end; ++i) vertices += !is_blank(line[i]) && is_blank(line[i - 1]) ? 1 : 0;
+        } else if (word == "usemtl" || word == "mtllib" || word == "usemap" || word == "maplib") {
+            out += std::to_string(faces) + ' ' + std::to_string(vertices) + ' ' + line.substr(begin, end - begin) + '\n';
+        }
+    }
+    if (in.bad()) return std::nullopt;
+    return out;
+}
+
+/// True when every key names the same materials at the same triangles as the first: then
+/// load_assets of all keys gives every pair the materials, textures (texture0 from the pair's
+/// first key, texture1 from its second) and triangle materials a load of that pair gives.
+bool same_materials(const std::vector<std::filesystem::path>& keys) {
+    const std::optional<std::string> first = material_statements(keys.front());
+    if (!first) return false;
+    for (std::size_t i = 1; i < keys.size(); ++i) {
+        if (keys[i] != keys.front() && material_statements(keys[i]) != first) return false;
+    }
+    return true;
+}
+
+std::uint32_t bits_of(float f) { return std::bit_cast<std::uint32_t>(f); }
+
+/// Framebuffer::to_rgba8's byte, round(clamp(c) * 255) with halves up, without std::round and
+/// without branches: every choice is an integer mask. The float bits order non-negative floats
+/// as their values; below 1 the product c * 255 is the same float as to_rgba8's, and the part
+/// above its integer part (exact, both below 256) decides the rounding.
+std::uint8_t to_byte(float c) {
+    const std::uint32_t u = bits_of(c);
+    const std::uint32_t below_one = 0u - static_cast<std::uint32_t>(u < bits_of(1.0f));  // +0 <= c < 1
+    const std::uint32_t one_or_more = 0u - static_cast<std::uint32_t>((u >= bits_of(1.0f)) & (u <= bits_of(std::numeric_limits<float>::infinity())));
+    const float scaled = std::bit_cast<float>(u & below_one) * 255.0f;  // NaN and negatives: 0
+    const int whole = static_cast<int>(scaled);
+    const std::uint32_t up = static_cast<std::uint32_t>(bits_of(scaled - static_cast<float>(whole)) >= bits_of(0.5f));
+    return static_cast<std::uint8_t>((static_cast<std::uint32_t>(whole) + up) | (one_or_more & 255u));
+}
+
+#if defined(__SSE2__)
+/// to_byte of four floats at once, the same steps: maxps with 0 then minps with 1 clamp (maxps
+/// gives its second operand, 0, for a NaN and for -0), then the same product, truncation and
+/// comparison of the fraction with one half (the mask is -1 where it rounds up).
+__m128i to_bytes4(__m128 c) {
+    const __m128 clamped = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    const __m128 scaled = _mm_mul_ps(clamped, _mm_set1_ps(255.0f));
+    const __m128i whole = _mm_cvttps_epi32(scaled);
+    const __m128 fraction = _mm_sub_ps(scaled, _mm_cvtepi32_ps(whole));
+    return _mm_sub_epi32(whole, _mm_castps_si128(_mm_cmpge_ps(fraction, _mm_set1_ps(0.5f))));
+}
+
+/// Four pixels, 16 floats, to 16 bytes; with Bgra the floats of each pixel are reordered first.
+template <bool Bgra>
+void write_4_pixels(const float* in, std::uint8_t* out) {
+    __m128i bytes[4];
+    for (int i = 0; i < 4; ++i) {
+        __m128 pixel = _mm_loadu_ps(in + 4 * i);
+        if constexpr (Bgra) pixel = _mm_shuffle_ps(pixel, pixel, _MM_SHUFFLE(3, 0, 1, 2));
+        bytes[i] = to_bytes4(pixel);
+    }
+    const __m128i words = _mm_packs_epi32(bytes[0], bytes[1]), more = _mm_packs_epi32(bytes[2], bytes[3]);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_packus_epi16(words, more));
+}
+#endif
+
+/// One row: four pixels at a time where SSE2 is there, the rest with to_byte.
+template <bool Bgra>
+void write_row(const glm::vec4* in, std::size_t width, std::uint8_t* out) {
+    const float* channels = &in[0].r;  // glm::vec4 is four packed floats, r g b a
+    std::size_t x = 0;
+#if defined(__SSE2__)
+    for (; x + 4 <= width; x += 4) write_4_pixels<Bgra>(channels + 4 * x, out + 4 * x);
+#endif
+    constexpr int red = Bgra ? 2 : 0, blue = 2 - red;
+    for (; x < width; ++x) {
+        out[4 * x + red] = to_byte(channels[4 * x]);
+        out[4 * x + 1] = to_byte(channels[4 * x + 1]);
+        out[4 * x + blue] = to_byte(channels[4 * x + 2]);
+        out[4 * x + 3] = to_byte(channels[4 * x + 3]);
+    }
+}
+
 }  // namespace
+
+void write_rgba8(const raster::Framebuffer& frame, std::uint8_t* rows, std::size_t pitch, ByteOrder order) {
+    static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
+    const std::size_t width = static_cast<std::size_t>(frame.width);
+    for (std::size_t y = 0; y < static_cast<std::size_t>(frame.height); ++y) {
+        const glm::vec4* in = frame.color.data() + y * width;
+        if (order == ByteOrder::bgra) {
+            write_row<true>(in, width, rows + y * pitch);
+        } else {
+            write_row<false>(in, width, rows + y * pitch);
+        }
+    }
+}
 
 ViewSession::AssetsKey ViewSession::key_of(const ViewState& state) const {
     AssetsKey key;
-    key.meshes = meshes_drawn(state.spec);
+    const std::vector<std::filesystem::path> keys = keyframe_meshes(state.spec);
+    key.meshes = !keys.empty() && keys != pairwise_keys_ ? keys : meshes_drawn(state.spec);
     key.mipmaps = trilinear(state.spec);
     if (!state.camera_moved) {
         key.width = state.spec.width;
         key.height = state.spec.height;
     }
     return key;
+}
+
+bool ViewSession::load_all_keys(const scene::SceneSpec& spec) {
+    const std::vector<std::filesystem::path> keys = keyframe_meshes(spec);
+    if (keys.empty() || keys == pairwise_keys_) return false;
+    assets_ = scene::load_assets(spec, keys);
+    if (assets_.ok() && same_materials(keys)) return true;
+    // A key that cannot be morphed with the first, or keys with materials of their own: the
+    // pair of each frame is loaded as mmm render loads it, and this list is not tried again.
+    pairwise_keys_ = keys;
+    return false;
 }
 
 void ViewSession::load(ViewState& state) {
@@ -52,9 +189,12 @@ void ViewSession::load(ViewState& state) {
     if (!state.camera_moved) spec.camera = state.spec.camera;
     prepared_key_.reset();
     prepared_ = {};
-    // Blend shapes are drawn by prepare_scene (below), so only the base is kept loaded here.
-    assets_ = has_blend_shapes(spec) ? scene::load_assets(spec, {scene::first_mesh(spec.source)})
-                                     : scene::load_assets(spec);
+    all_keys_ = load_all_keys(spec);
+    if (!all_keys_) {
+        // Blend shapes are drawn by prepare_scene (below), so only the base is kept loaded here.
+        assets_ = has_blend_shapes(spec) ? scene::load_assets(spec, {scene::first_mesh(spec.source)})
+                                         : scene::load_assets(spec);
+    }
     ++loads_;
     load_ms_ = ms_since(start);
     loaded_key_ = key_of(state);
@@ -67,17 +207,23 @@ void ViewSession::load(ViewState& state) {
     }
 }
 
+scene::FrameChoice ViewSession::choice(const scene::SceneSpec& spec) const {
+    if (all_keys_) return keyframe_choice(spec);
+    if (const auto* md2 = std::get_if<scene::Md2Keyframes>(&spec.source)) {
+        return scene::choose_md2_frame(spec, *md2, assets_.keys.size());
+    }
+    return scene::choose_frame(spec);
+}
+
 void ViewSession::draw(const ViewState& state) {
     const scene::SceneSpec spec = shown_spec(state);
     const auto start = std::chrono::steady_clock::now();
-    const MorphKey key{loads_, morph_t(spec), spec.morph_texcoords};
+    const scene::FrameChoice c = choice(spec);
+    const MorphKey key{loads_, c.from, c.to, c.t, spec.morph_texcoords};
     if (!prepared_key_ || !(*prepared_key_ == key)) {
         if (has_blend_shapes(spec)) {
             prepared_ = scene::prepare_scene(spec);  // blend shapes: the library's one path, read again
         } else {
-            const auto* md2 = std::get_if<scene::Md2Keyframes>(&spec.source);
-            const scene::FrameChoice c = md2 != nullptr ? scene::choose_md2_frame(spec, *md2, assets_.keys.size())
-                                                        : scene::choose_frame(spec);
             prepared_ = scene::prepare_frame(assets_, spec, c.from, c.to, c.t, c.blend);
         }
         prepared_key_ = key;
@@ -85,15 +231,16 @@ void ViewSession::draw(const ViewState& state) {
     frame_diagnostics_ = prepared_.diagnostics;
     if (!prepared_.ok()) {
         frame_ = {};
-        rgba8_.clear();
         return;
     }
     apply_options(spec, state.camera, prepared_.scene);
-    raster::DrawStats stats;
-    frame_ = scene::render_scene(prepared_, spec.threads, &stats);
+    // scene::render_scene's draw, into the frame kept from the last one: raster::render clears
+    // it, and reusing it saves allocating and faulting in its pages every frame.
+    raster::DrawOptions options;
+    options.threads = spec.threads;
+    const raster::DrawStats stats = raster::render(prepared_.mesh(), prepared_.scene, options, frame_);
     frame_ms_ = ms_since(start);
     triangles_ = stats.triangles_in;
-    rgba8_ = frame_.to_rgba8();
 }
 
 bool ViewSession::update(ViewState& state) {
@@ -104,7 +251,6 @@ bool ViewSession::update(ViewState& state) {
     if (!assets_.ok()) {
         frame_diagnostics_ = assets_.diagnostics;
         frame_ = {};
-        rgba8_.clear();
         return true;
     }
     draw(state);

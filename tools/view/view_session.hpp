@@ -1,6 +1,7 @@
 #pragma once
 // The viewer's drawing, without a window: loads the assets the state needs (once, and again
-// only when the meshes drawn, the texture mipmaps or an untouched camera's framing change),
+// only when the meshes drawn, the texture mipmaps or an untouched camera's framing change; the
+// keys of a keyframe scene all at once, so playing it loads nothing more),
 // draws the state with mmm::scene, keeps the messages of the loaders, and saves the frame as a
 // PNG with the scene file that reproduces it.
 #include <cstdint>
@@ -29,9 +30,8 @@ public:
     /// Returns true when a new frame was drawn.
     bool update(ViewState& state);
 
+    /// The frame, drawn into the same buffer every time (no allocation while the size stays).
     const raster::Framebuffer& frame() const { return frame_; }
-    /// The frame as 8-bit RGBA, top row first: the bytes a PNG of it holds.
-    const std::vector<std::uint8_t>& rgba8() const { return rgba8_; }
     bool has_frame() const { return frame_.width > 0; }
     /// Milliseconds the last frame took in mmm (morph + draw), and the last load.
     double frame_ms() const { return frame_ms_; }
@@ -58,12 +58,18 @@ private:
     };
     AssetsKey key_of(const ViewState& state) const;
     void load(ViewState& state);
+    /// Keyframes: loads every key at once into assets_; false (and assets_ to be loaded the
+    /// usual way) when the keys differ in their materials or cannot all be morphed together.
+    bool load_all_keys(const scene::SceneSpec& spec);
+    /// The keys and t of the frame: indices into assets_.keys.
+    scene::FrameChoice choice(const scene::SceneSpec& spec) const;
     void draw(const ViewState& state);
 
     /// What the morphed vertex arrays depend on: a change of camera or switch draws the
     /// prepared scene again without morphing (or copying the textures) again.
     struct MorphKey {
         std::uint64_t load = 0;
+        std::size_t from = 0, to = 0;
         float t = 0.0f;
         bool morph_texcoords = true;
         bool operator==(const MorphKey&) const = default;
@@ -72,16 +78,27 @@ private:
     std::optional<AssetsKey> loaded_key_;
     std::uint64_t loads_ = 0;
     scene::SceneAssets assets_;
+    /// assets_ holds every key of a keyframe scene, loaded once: a frame morphs its pair out of
+    /// them, and moving to another pair loads nothing.
+    bool all_keys_ = false;
+    std::vector<std::filesystem::path> pairwise_keys_;  ///< keyframes loaded a pair at a time
     std::optional<MorphKey> prepared_key_;
     scene::PreparedScene prepared_;
     raster::Framebuffer frame_;
-    std::vector<std::uint8_t> rgba8_;
     std::vector<loaders::Diagnostic> frame_diagnostics_;
     std::vector<Message> notes_;
     double frame_ms_ = 0.0, load_ms_ = 0.0;
     std::uint64_t triangles_ = 0;
     std::uint64_t generation_ = 0;
 };
+
+/// The byte order of the 8-bit pixels write_rgba8 writes.
+enum class ByteOrder { rgba, bgra };
+
+/// Writes `frame` as 8-bit pixels, top row first, each row starting `pitch` bytes after the
+/// previous one (the bytes between rows are left alone): the bytes of raster's to_rgba8 (GL's
+/// round(clamp(c) * 255)), in `order`. For the window's texture, written in place.
+void write_rgba8(const raster::Framebuffer& frame, std::uint8_t* rows, std::size_t pitch, ByteOrder order);
 
 /// The first of BASE-0001.png, BASE-0002.png ... for which neither the .png nor the .json exists.
 std::filesystem::path next_save_path(const std::string& base);
