@@ -111,7 +111,7 @@ if(MMM_FUZZ)
   # fuzz_gltf: the glTF reader and tinygltf (whose implementation gltf_reader.cpp compiles), instrumented.
   #   build/bin/fuzz_gltf -max_total_time=300 -max_len=16384 SCRATCH tests/fuzz/corpus/gltf
   find_package(TinyGLTF REQUIRED CONFIG)
-  set(gltf_sources diagnostics.cpp file_io.cpp text_scan.cpp gltf_reader.cpp gltf_accessor.cpp gltf_model.cpp gltf_mesh.cpp
+  set(gltf_sources diagnostics.cpp file_io.cpp input_file.cpp text_scan.cpp gltf_reader.cpp gltf_accessor.cpp gltf_model.cpp gltf_mesh.cpp
       gltf_animation_read.cpp gltf_eval.cpp)
   list(TRANSFORM gltf_sources PREPEND ${PROJECT_SOURCE_DIR}/loaders/src/)
   add_executable(fuzz_gltf fuzz_gltf.cpp ${gltf_sources})

@@ -39,8 +39,15 @@ commit=$(git -C "$repo" rev-parse --short HEAD)
 max_len() {
   case $1 in
     gltf) echo 16384 ;;
+    scene) echo 8192 ;;
     *) echo 4096 ;;
   esac
+}
+
+# A target's dictionary, when it has one (the scene format's keys and enum values).
+dictionary() {
+  [ -f "$repo/tests/fuzz/$1.dict" ] && echo "-dict=$repo/tests/fuzz/$1.dict"
+  return 0
 }
 
 # One libFuzzer statistic ("stat::NAME: VALUE") from a log.
@@ -59,8 +66,8 @@ for job in "${jobs[@]}"; do
   log=$work/$kind.log
   start=$(date +%s)
   rc=0
-  "$binary" -runs="$runs" -max_len="$(max_len "$kind")" -print_final_stats=1 -artifact_prefix="$artifacts" \
-    "$corpus" "$repo/tests/fuzz/corpus/$kind" >"$log" 2>&1 || rc=$?
+  "$binary" -runs="$runs" -max_len="$(max_len "$kind")" $(dictionary "$kind") -print_final_stats=1 \
+    -artifact_prefix="$artifacts" "$corpus" "$repo/tests/fuzz/corpus/$kind" >"$log" 2>&1 || rc=$?
   seconds=$(( $(date +%s) - start ))
   executions=$(stat "$log" number_of_executed_units)
   per_second=$(stat "$log" average_exec_per_sec)
