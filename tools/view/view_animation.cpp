@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <variant>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "mmm/loaders/gltf.hpp"
 #include "mmm/scene/scene.hpp"
 
 namespace mmm::view {
@@ -27,17 +29,43 @@ bool plays_its_own_frames(const scene::SceneSpec& spec) {
            std::holds_alternative<scene::GltfScene>(spec.source);
 }
 
-bool is_gltf(const std::filesystem::path& file) {
+std::string lower_extension(const std::filesystem::path& file) {
     std::string extension = file.extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return extension;
+}
+
+bool is_gltf(const std::filesystem::path& file) {
+    const std::string extension = lower_extension(file);
     return extension == ".gltf" || extension == ".glb";
+}
+
+bool is_md2(const std::filesystem::path& file) { return lower_extension(file) == ".md2"; }
+
+/// An MD2 or glTF source (given as the one model, or by the --scene) takes the rates and
+/// --loop as its own; false for any other source.
+bool set_model_rates(scene::SceneSpec& spec, const std::string& source_fps, const std::string& display_fps, bool loop) {
+    if (auto* md2 = std::get_if<scene::Md2Keyframes>(&spec.source)) {
+        if (!source_fps.empty()) md2->source_fps = cli::float_flag("--source-fps", source_fps, 0.001f, 10000.0f);
+        if (!display_fps.empty()) md2->display_fps = cli::float_flag("--display-fps", display_fps, 0.001f, 10000.0f);
+        if (loop) md2->end = morph::EndMode::loop;
+        return true;
+    }
+    if (auto* gltf = std::get_if<scene::GltfScene>(&spec.source)) {
+        if (!source_fps.empty()) throw cli::UsageError{"--source-fps: a glTF animation has its own key times"};
+        if (loop) throw cli::UsageError{"--loop: needs keyframes or an MD2 model"};
+        if (!display_fps.empty()) gltf->display_fps = cli::float_flag("--display-fps", display_fps, 0.001f, 10000.0f);
+        return true;
+    }
+    return false;
 }
 
 }  // namespace
 
 void set_command_line_meshes(scene::SceneSpec& spec, const std::vector<std::string>& meshes,
                              const std::string& source_fps, const std::string& display_fps, bool loop) {
+    if (meshes.empty() && set_model_rates(spec, source_fps, display_fps, loop)) return;
     const bool keyframes = !source_fps.empty() || !display_fps.empty();
     if (!keyframes) {
         if (loop) throw cli::UsageError{"--loop: needs keyframes (--source-fps and --display-fps)"};
@@ -72,10 +100,7 @@ void set_command_line_meshes(scene::SceneSpec& spec, const std::vector<std::stri
 }
 
 void drop_mesh(scene::SceneSpec& spec, const std::filesystem::path& file) {
-    std::string extension = file.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (extension == ".md2") {
+    if (is_md2(file)) {
         scene::Md2Keyframes md2;
         md2.path = file;
         spec.source = std::move(md2);
@@ -111,25 +136,102 @@ void set_morph_t(scene::SceneSpec& spec, float t) {
 
 float shown_blend(const scene::SceneSpec& spec) { return spec.blend.value_or(morph_t(spec)); }
 
-std::optional<KeyframeView> keyframe_view(const scene::SceneSpec& spec) {
-    const auto* keys = std::get_if<scene::Keyframes>(&spec.source);
-    if (keys == nullptr) return std::nullopt;
-    const morph::KeySample sample = scene::keyframe_sample(*keys);
-    KeyframeView v;
-    v.frame = keys->frame;
+namespace {
+
+/// The slider's end for keys shown `frames_per_key` display frames apart: the first frame of
+/// the last key (clamp), or the last frame before the first key comes round again (loop).
+std::int64_t last_key_frame(std::size_t count, double frames_per_key, morph::EndMode end) {
+    if (count == 0) return -1;
+    const bool loop = end == morph::EndMode::loop;
+    const double keys = static_cast<double>(loop ? count : count - 1);
+    const auto last = static_cast<std::int64_t>(std::ceil(keys * frames_per_key - 1e-9)) - (loop ? 1 : 0);
+    return std::clamp<std::int64_t>(last, 0, 1000000000);
+}
+
+AnimationView keyframes_view(const scene::Keyframes& keys) {
+    const morph::KeySample sample = scene::keyframe_sample(keys);
+    AnimationView v;
+    v.frame = keys.frame;
     v.key = sample.key;
     v.next = sample.next;
     v.t = sample.t;
-    v.count = keys->meshes.size();
-    v.frames_per_key = keys->display_fps / keys->source_fps;
-    v.display_fps = keys->display_fps;
+    v.count = keys.meshes.size();
+    v.frames_per_key = keys.display_fps / keys.source_fps;
+    v.display_fps = keys.display_fps;
+    v.last_frame = last_key_frame(v.count, v.frames_per_key, keys.end);
     return v;
 }
 
-void set_display_frame(scene::SceneSpec& spec, std::int64_t frame) {
-    if (auto* keys = std::get_if<scene::Keyframes>(&spec.source)) {
-        keys->frame = std::clamp<std::int64_t>(frame, -1000000000, 1000000000);
+/// The key pair comes from choose_md2_frame once the file's frames are counted.
+AnimationView md2_view(const scene::SceneSpec& spec, const scene::Md2Keyframes& md2, std::size_t keys) {
+    AnimationView v;
+    v.kind = AnimationView::Kind::md2;
+    v.frame = md2.frame;
+    v.frames_per_key = md2.display_fps / md2.source_fps;
+    v.display_fps = md2.display_fps;
+    v.animation = md2.animation;
+    v.count = keys;
+    if (keys > 0) {
+        const scene::FrameChoice c = scene::choose_md2_frame(spec, md2, keys);
+        v.key = c.from;
+        v.next = c.to;
+        v.t = c.t;
+        v.last_frame = last_key_frame(keys, v.frames_per_key, md2.end);
     }
+    return v;
+}
+
+/// Frames count from 0 to the animation's end as the scene library checks them (floor of
+/// end × fps, with the same allowance for rounding); the rest pose has frame 0 only.
+AnimationView gltf_view(const scene::GltfScene& gltf, const AnimationLength& length) {
+    AnimationView v;
+    v.kind = AnimationView::Kind::gltf;
+    v.display_fps = gltf.display_fps;
+    v.seconds = scene::gltf_seconds(gltf);
+    v.frame = gltf.time ? static_cast<std::int64_t>(std::floor(*gltf.time * gltf.display_fps + 1e-9)) : gltf.frame;
+    v.animation = gltf.animation;
+    if (gltf.animation.empty()) {
+        v.last_frame = 0;
+    } else if (length.gltf_known) {
+        v.last_frame = static_cast<std::int64_t>(std::floor(length.gltf_end * gltf.display_fps + 1e-9));
+    }
+    return v;
+}
+
+}  // namespace
+
+std::optional<AnimationView> animation_view(const scene::SceneSpec& spec, const AnimationLength& length) {
+    if (const auto* keys = std::get_if<scene::Keyframes>(&spec.source)) return keyframes_view(*keys);
+    if (const auto* md2 = std::get_if<scene::Md2Keyframes>(&spec.source)) return md2_view(spec, *md2, length.md2_keys);
+    if (const auto* gltf = std::get_if<scene::GltfScene>(&spec.source)) return gltf_view(*gltf, length);
+    return std::nullopt;
+}
+
+void set_display_frame(scene::SceneSpec& spec, std::int64_t frame, const AnimationLength& length) {
+    frame = std::clamp<std::int64_t>(frame, -1000000000, 1000000000);
+    if (auto* keys = std::get_if<scene::Keyframes>(&spec.source)) keys->frame = frame;
+    if (auto* md2 = std::get_if<scene::Md2Keyframes>(&spec.source)) md2->frame = frame;
+    if (auto* gltf = std::get_if<scene::GltfScene>(&spec.source)) {
+        // Before 0 or past the end is an error of the scene library: the viewer stays inside.
+        const std::int64_t last = gltf_view(*gltf, length).last_frame;
+        gltf->frame = std::clamp<std::int64_t>(frame, 0, last >= 0 ? last : 1000000000);
+        gltf->time.reset();
+    }
+}
+
+bool is_model_file(const std::filesystem::path& file) { return is_md2(file) || is_gltf(file); }
+
+std::string pick_first_animation(scene::SceneSpec& spec) {
+    auto* gltf = std::get_if<scene::GltfScene>(&spec.source);
+    if (gltf == nullptr || !gltf->animation.empty()) return {};
+    loaders::GltfOptions options;
+    options.limits = spec.limits;
+    const loaders::GltfResult read = loaders::read_gltf(gltf->path, options);
+    if (!read.ok() || read.model.animations.empty()) return {};  // the load says what is wrong
+    const std::string& name = read.model.animations.front().name;
+    gltf->animation = name.empty() ? "#0" : name;
+    return "playing the file's first animation, " + (name.empty() ? gltf->animation : "'" + name + "'") +
+           " (--animation picks another)";
 }
 
 std::vector<std::filesystem::path> meshes_drawn(const scene::SceneSpec& spec) { return scene::choose_frame(spec).keys; }

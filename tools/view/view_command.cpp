@@ -36,15 +36,22 @@ int run_viewer(int argc, char** argv) {
     view::WindowOptions options;
     RenderFlags flags;
     app.add_option("meshes", meshes, "A.obj [B.obj], or keyframe meshes K0.obj K1.obj ... (may come from --scene)");
-    app.add_option("--source-fps", source_fps, "keyframes: the rate the keys were authored at (e.g. 10)");
-    app.add_option("--display-fps", display_fps, "keyframes: the rate frames are shown at (e.g. 60)");
-    app.add_flag("--loop", loop, "keyframes: wrap from the last key back to the first (default: clamp)");
+    app.add_option("--source-fps", source_fps, "keyframes (or A.md2): the rate the keys were authored at (e.g. 10)");
+    app.add_option("--display-fps", display_fps, "keyframes (or A.md2, A.gltf): the rate frames are shown at (e.g. 60)");
+    app.add_flag("--loop", loop, "keyframes (or A.md2): wrap from the last key back to the first (default: clamp)");
     app.add_option("--save-as", options.save_as, "S writes SAVE_AS-0001.png and SAVE_AS-0001.json, then -0002, ... (default mmm-view)");
     app.add_option("--script", script_path, "commands to run as if typed (see README.md, `mmm view`)");
     flags.add_to(app);
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
 
     SceneSpec spec;
+    // One MD2 or glTF model plays its own frames: its source is set before the scene and the
+    // flags, as mmm render sets it, so --frame and --animation apply to it.
+    const bool model = meshes.size() == 1 && view::is_model_file(meshes[0]);
+    if (model) {
+        view::drop_mesh(spec, meshes[0]);
+        meshes.clear();
+    }
     int exit_code = k_exit_ok;
     if (!build_spec(app, flags, spec, exit_code)) return exit_code;
     try {
@@ -69,6 +76,7 @@ int run_viewer(int argc, char** argv) {
     }
     view::ViewState state;
     state.spec = spec;
+    if (model) state.animation_note = view::pick_first_animation(state.spec);
     return view::run_window(state, script, options);
 }
 

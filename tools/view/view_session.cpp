@@ -164,6 +164,10 @@ ViewSession::AssetsKey ViewSession::key_of(const ViewState& state) const {
     const std::vector<std::filesystem::path> keys = keyframe_meshes(state.spec);
     key.meshes = !keys.empty() && keys != pairwise_keys_ ? keys : meshes_drawn(state.spec);
     key.mipmaps = trilinear(state.spec);
+    if (const auto* gltf = std::get_if<scene::GltfScene>(&state.spec.source)) {
+        key.gltf_animation = gltf->animation;
+        key.gltf_seconds = scene::gltf_seconds(*gltf);
+    }
     if (!state.camera_moved) {
         key.width = state.spec.width;
         key.height = state.spec.height;
@@ -198,6 +202,7 @@ void ViewSession::load(ViewState& state) {
     ++loads_;
     load_ms_ = ms_since(start);
     loaded_key_ = key_of(state);
+    state.length = length_of(spec);
     if (!assets_.ok()) return;
     if (!state.camera_moved) state.camera = assets_.scene.camera;
     if (!state.lights_known) {
@@ -205,6 +210,22 @@ void ViewSession::load(ViewState& state) {
         state.light_on.assign(state.lights.size(), true);
         state.lights_known = true;
     }
+}
+
+AnimationLength ViewSession::length_of(const scene::SceneSpec& spec) {
+    AnimationLength length;
+    if (std::holds_alternative<scene::Md2Keyframes>(spec.source) && assets_.ok()) length.md2_keys = assets_.keys.size();
+    const auto* gltf = std::get_if<scene::GltfScene>(&spec.source);
+    if (gltf == nullptr || gltf->animation.empty()) return length;
+    auto of = std::make_pair(gltf->path, gltf->animation);
+    if (gltf_length_of_ != of) {
+        const scene::GltfTimeline timeline = scene::gltf_timeline(spec, *gltf);
+        gltf_length_ = {};
+        gltf_length_.gltf_end = timeline.end;
+        gltf_length_.gltf_known = timeline.ok();
+        gltf_length_of_ = std::move(of);
+    }
+    return gltf_length_;
 }
 
 scene::FrameChoice ViewSession::choice(const scene::SceneSpec& spec) const {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mmm/loaders/diagnostics.hpp"
@@ -54,10 +55,17 @@ private:
         std::vector<std::filesystem::path> meshes;
         bool mipmaps = false;
         int width = 0, height = 0;  ///< only while the camera is the scene's own framing
+        /// A glTF source's moment: load_gltf_assets draws it as the one key, so another moment
+        /// is another load.
+        std::string gltf_animation;
+        double gltf_seconds = 0.0;
         bool operator==(const AssetsKey&) const = default;
     };
     AssetsKey key_of(const ViewState& state) const;
     void load(ViewState& state);
+    /// The frame count of an MD2 just loaded, the length of a glTF animation (read once a file
+    /// and animation): what the panel's slider and the step controls stop at.
+    AnimationLength length_of(const scene::SceneSpec& spec);
     /// Keyframes: loads every key at once into assets_; false (and assets_ to be loaded the
     /// usual way) when the keys differ in their materials or cannot all be morphed together.
     bool load_all_keys(const scene::SceneSpec& spec);
@@ -82,6 +90,9 @@ private:
     /// them, and moving to another pair loads nothing.
     bool all_keys_ = false;
     std::vector<std::filesystem::path> pairwise_keys_;  ///< keyframes loaded a pair at a time
+    /// The glTF file and animation gltf_length_ was read for.
+    std::optional<std::pair<std::filesystem::path, std::string>> gltf_length_of_;
+    AnimationLength gltf_length_;
     std::optional<MorphKey> prepared_key_;
     scene::PreparedScene prepared_;
     raster::Framebuffer frame_;

@@ -36,14 +36,15 @@ void set_t(ViewState& s, float t) {
 void set_blend(ViewState& s, std::optional<float> blend) { change(s, s.spec.blend, blend); }
 
 void set_frame(ViewState& s, std::int64_t frame) {
-    const auto v = keyframe_view(s.spec);
-    if (!v || v->frame == frame) return;
-    set_display_frame(s.spec, frame);
-    s.dirty = true;
+    const auto v = animation_view(s.spec, s.length);
+    if (!v) return;
+    set_display_frame(s.spec, frame, s.length);
+    const auto shown = animation_view(s.spec, s.length);
+    if (shown->frame != v->frame || shown->seconds != v->seconds) s.dirty = true;
 }
 
 void step(ViewState& s, int delta) {
-    if (const auto v = keyframe_view(s.spec)) {
+    if (const auto v = animation_view(s.spec, s.length)) {
         set_frame(s, v->frame + delta);
     } else {
         set_t(s, std::clamp(std::round((morph_t(s.spec) + static_cast<float>(delta) / 100.0f) * 100.0f) / 100.0f,
@@ -129,6 +130,8 @@ void zoom(ViewState& s, float factor) {
 
 void drop_file(ViewState& s, const std::filesystem::path& file) {
     drop_mesh(s.spec, file);
+    s.length = {};
+    s.animation_note = pick_first_animation(s.spec);
     s.camera_moved = false;  // a new mesh is framed by its own bounding sphere
     s.dirty = true;
 }

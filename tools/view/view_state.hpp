@@ -9,6 +9,7 @@
 
 #include "mmm/raster/raster.hpp"
 #include "mmm/scene/spec.hpp"
+#include "view_animation.hpp"
 
 namespace mmm::view {
 
@@ -21,7 +22,10 @@ struct ViewState {
     std::vector<raster::Light> lights;
     std::vector<bool> light_on;       ///< one per light
     bool lights_known = false;        ///< lights filled from the first load
-    bool playing = false;             ///< keyframes advance at display_fps; a morph sweeps t
+    /// An MD2's frame count, a glTF animation's length: filled by each load (ViewSession).
+    AnimationLength length;
+    std::string animation_note;       ///< the panel's line on the animation chosen, when not given
+    bool playing = false;             ///< display frames advance at display_fps; a morph sweeps t
     bool quit = false;
     bool save_requested = false;      ///< the S key: write the frame and its scene
     bool dirty = true;                ///< something drawn changed since the last frame
@@ -32,9 +36,10 @@ struct ViewState {
 void set_t(ViewState& s, float t);
 /// nullopt: the blend follows t.
 void set_blend(ViewState& s, std::optional<float> blend);
-/// Keyframes: shows display frame `frame`. No effect without keyframes.
+/// Keyframes, an MD2 or a glTF animation: shows display frame `frame` (set_display_frame). No
+/// effect without display frames.
 void set_frame(ViewState& s, std::int64_t frame);
-/// Keyframes: `delta` display frames on; a morph: t by delta / 100.
+/// Display frames: `delta` frames on; a morph: t by delta / 100.
 void step(ViewState& s, int delta);
 void set_debug_view(ViewState& s, raster::DebugView view);
 void set_filter(ViewState& s, raster::Filter filter);

@@ -53,6 +53,7 @@ private:
     void upload();
     void draw_panel();
     void draw_morph_controls();
+    void draw_animation_controls(const AnimationView& v);
     void draw_scene_controls();
     void draw_messages();
     void present();
@@ -270,15 +271,18 @@ void Viewer::save() {
 void Viewer::play(Clock::time_point now) {
     if (state_.playing && !was_playing_) {
         play_start_ = now;
-        const auto v = keyframe_view(state_.spec);
+        const auto v = animation_view(state_.spec, state_.length);
         play_from_frame_ = v ? v->frame : 0;
         play_from_t_ = morph_t(state_.spec);
     }
     was_playing_ = state_.playing;
     if (!state_.playing) return;
     const double seconds = std::chrono::duration<double>(now - play_start_).count();
-    if (const auto v = keyframe_view(state_.spec)) {
-        set_frame(state_, play_from_frame_ + static_cast<std::int64_t>(std::floor(seconds * v->display_fps)));
+    if (const auto v = animation_view(state_.spec, state_.length)) {
+        std::int64_t frame = play_from_frame_ + static_cast<std::int64_t>(std::floor(seconds * v->display_fps));
+        // A glTF animation has no frames past its end: playing it starts it over.
+        if (v->kind == AnimationView::Kind::gltf && v->last_frame >= 0) frame %= v->last_frame + 1;
+        set_frame(state_, frame);
     } else {
         // A morph sweeps t from where it was to 1 and back to 0 every two seconds.
         const double phase = std::fmod(static_cast<double>(play_from_t_) + seconds * 0.5, 2.0);
@@ -367,17 +371,9 @@ void Viewer::draw_panel() {
 }
 
 void Viewer::draw_morph_controls() {
-    if (const auto v = keyframe_view(state_.spec)) {
+    if (const auto v = animation_view(state_.spec, state_.length)) {
         ImGui::Separator();
-        ImGui::Text("frame %lld: key %zu -> %zu of %zu", static_cast<long long>(v->frame), v->key, v->next, v->count);
-        ImGui::Text("in-between t = %.4f (%.2f frames a key)", static_cast<double>(v->t), v->frames_per_key);
-        if (ImGui::Button(state_.playing ? "Pause (Space)" : "Play (Space)")) state_.playing = !state_.playing;
-        ImGui::SameLine();
-        if (ImGui::Button("< step")) step(state_, -1);
-        ImGui::SameLine();
-        if (ImGui::Button("step >")) step(state_, 1);
-        int frame = static_cast<int>(v->frame);
-        if (ImGui::InputInt("frame", &frame)) set_frame(state_, frame);
+        draw_animation_controls(*v);
     } else if (has_morph_target(state_.spec) || has_blend_shapes(state_.spec)) {
         ImGui::Separator();
         float t = morph_t(state_.spec);
@@ -390,6 +386,33 @@ void Viewer::draw_morph_controls() {
         float blend = *state_.spec.blend;
         if (ImGui::SliderFloat("blend", &blend, 0.0f, 1.0f, "%.3f")) set_blend(state_, blend);
     }
+}
+
+void Viewer::draw_animation_controls(const AnimationView& v) {
+    if (!state_.animation_note.empty()) ImGui::TextWrapped("%s", state_.animation_note.c_str());
+    if (v.kind == AnimationView::Kind::gltf) {
+        ImGui::Text("animation %s", v.animation.empty() ? "none: the rest pose" : v.animation.c_str());
+        ImGui::Text("frame %lld: %.4f s at %.2f FPS", static_cast<long long>(v.frame), v.seconds, v.display_fps);
+    } else {
+        if (v.kind == AnimationView::Kind::md2) ImGui::Text("animation %s", v.animation.empty() ? "(every frame)" : v.animation.c_str());
+        if (v.count > 0) {
+            ImGui::Text("frame %lld: key %zu -> %zu of %zu", static_cast<long long>(v.frame), v.key, v.next, v.count);
+            ImGui::Text("in-between t = %.4f (%.2f frames a key)", static_cast<double>(v.t), v.frames_per_key);
+        } else {
+            ImGui::Text("frame %lld", static_cast<long long>(v.frame));
+        }
+    }
+    if (ImGui::Button(state_.playing ? "Pause (Space)" : "Play (Space)")) state_.playing = !state_.playing;
+    ImGui::SameLine();
+    if (ImGui::Button("< step")) step(state_, -1);
+    ImGui::SameLine();
+    if (ImGui::Button("step >")) step(state_, 1);
+    // The slider spans the frames known (ImGui's int slider: up to 2^31 - 1); the box takes any.
+    int frame = static_cast<int>(std::clamp<std::int64_t>(v.frame, -1000000000, 1000000000));
+    if (v.last_frame > 0) {
+        if (ImGui::SliderInt("frame##slider", &frame, 0, static_cast<int>(std::min<std::int64_t>(v.last_frame, 1000000000)))) set_frame(state_, frame);
+    }
+    if (ImGui::InputInt("frame", &frame)) set_frame(state_, frame);
 }
 
 void Viewer::draw_scene_controls() {
