@@ -1,6 +1,6 @@
 # Tests of `mmm view` (tools/view): the real binary in its own Xvfb (view_test.sh says what each
 # checks). Skipped (exit 77) without Xvfb, xwd or ImageMagick, or when mmm has no window.
-foreach(mode no-display bad-script saved-frame quad-warning settings keyframe-playback)
+foreach(mode no-display bad-script saved-frame quad-warning settings keyframe-playback model-playback)
   add_test(NAME view.${mode}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.sh ${mode} $<TARGET_FILE:mmm> ${PROJECT_SOURCE_DIR}/golden
             ${CMAKE_CURRENT_BINARY_DIR}/${mode})

@@ -17,6 +17,11 @@
 #                                              key files are moved away (read once), and keys with
 #                                              materials of their own: each saved PNG is its
 #                                              scene's render
+#   view_test.sh model-playback MMM GOLDEN WORK  an MD2 model and glTF animations set to a frame,
+#                                              stepped and saved: each saved PNG is its scene's render
+#                                              and the flags form's (--animation A --frame N), the
+#                                              in-betweens the goldens'; a glTF without --animation
+#                                              plays its first, given or dropped; past the end stops
 # Exit 77 (CTest's skip) when Xvfb or ImageMagick is missing, or mmm was built without its window.
 set -euo pipefail
 mode=$1 mmm=$2 golden=$3 work=$4
@@ -230,6 +235,66 @@ JSON
   done
   cmp -s own-0001.png shot-0001.png && fail "the stripes texture changed nothing"
   echo "ok: 4 frames over 4 key pairs from keys read once, 3 with keys of their own materials, each its scene's render"
+  exit 0
+fi
+if [ "$mode" = model-playback ]; then
+  syd="$golden/assets/md2-irrlicht/sydney.md2" tree="$golden/assets/gltf-hierarchy/hierarchy.gltf"
+  run_view() {  # run_view SAVE_AS SCRIPT_TEXT ARGS...: the viewer runs the script and quits
+    local save=$1 script=$2
+    shift 2
+    printf "$script" >"$save.txt"
+    "$mmm" view "$@" --script "$save.txt" --save-as "$save" >"$save.out" 2>err.txt ||
+      { grep -q "built without SDL2" err.txt && skip "mmm was built without its window"; fail "mmm view $*: $(cat err.txt)"; }
+  }
+  same() {  # same A.png B.png WHAT
+    cmp "$1" "$2" || fail "$3: $1 and $2 differ"
+  }
+  is_frame() {  # is_frame SHOT N
+    grep -Eq "\"frame\": $2(,|\$)" "$1.json" || fail "$1.json is not frame $2: $(grep '"frame"' "$1.json")"
+  }
+  # MD2: frames 3 and 7 of run (one frame a key), then 6, all as the flags form draws them.
+  run_view md2 'set size 160x120\nset frame 3\nkey S\nstep 4\nkey S\nkey Left\nkey S\nquit\n' "$syd" --animation run
+  for shot in 1:3 2:7 3:6; do
+    n=${shot%%:*} frame=${shot#*:}
+    is_frame md2-000$n $frame
+    "$mmm" render --scene md2-000$n.json -o md2-$n-scene.png -q 2>/dev/null
+    same md2-000$n.png md2-$n-scene.png "md2 frame $frame: mmm render --scene"
+    "$mmm" render "$syd" --animation run --frame $frame --size 160x120 -o md2-$n-flags.png -q 2>/dev/null
+    same md2-000$n.png md2-$n-flags.png "md2 frame $frame: mmm render A.md2 --frame"
+  done
+  cmp -s md2-0001.png md2-0002.png && fail "md2: frames 3 and 7 are the same picture"
+  # An in-between at 60 FPS: the golden's frame 3 (key 0 -> 1 at t = 1/2), stepped to from 0.
+  run_view md2i 'set frame 0\nstep 3\nkey S\nquit\n' --scene "$golden/sydney_10to60_frame3_md2/scene.json"
+  is_frame md2i-0001 3
+  "$mmm" render --scene "$golden/sydney_10to60_frame3_md2/scene.json" -o md2i-golden.png -q 2>/dev/null
+  same md2i-0001.png md2i-golden.png "md2 in-between: the golden scene's render"
+  # glTF given without --animation: its first, Sway (0 to 2 s: frames 0 to 120 at 60 FPS).
+  run_view gltf 'set size 160x120\nset frame 90\nkey S\nstep -30\nkey S\nset frame 100000\nkey S\nstep 1\nkey S\nquit\n' "$tree"
+  for shot in 1:90 2:60 3:120 4:120; do
+    n=${shot%%:*} frame=${shot#*:}
+    is_frame gltf-000$n $frame
+    grep -q '"animation": "Sway"' gltf-000$n.json || fail "gltf-000$n.json does not play Sway"
+    "$mmm" render --scene gltf-000$n.json -o gltf-$n-scene.png -q
+    same gltf-000$n.png gltf-$n-scene.png "gltf frame $frame: mmm render --scene"
+    "$mmm" render "$tree" --animation Sway --frame $frame --size 160x120 -o gltf-$n-flags.png -q
+    same gltf-000$n.png gltf-$n-flags.png "gltf frame $frame: mmm render A.gltf --frame"
+  done
+  cmp -s gltf-0001.png gltf-0002.png && fail "gltf: frames 90 and 60 are the same picture"
+  # The goldens' frames, stepped to from a --frame given to mmm view.
+  run_view sway 'step 45\nkey S\nquit\n' --scene "$golden/gltf_hierarchy_sway_f90/scene.json" --frame 45
+  "$mmm" render --scene "$golden/gltf_hierarchy_sway_f90/scene.json" -o sway-golden.png -q
+  same sway-0001.png sway-golden.png "gltf_hierarchy_sway_f90"
+  run_view pulse 'key Right\nkey Right\nkey S\nquit\n' --scene "$golden/gltf_stress_pulse_f97/scene.json" --frame 95
+  is_frame pulse-0001 97
+  "$mmm" render --scene "$golden/gltf_stress_pulse_f97/scene.json" -o pulse-golden.png -q
+  same pulse-0001.png pulse-golden.png "gltf_stress_pulse_f97"
+  # Dropped onto the window showing an OBJ: the glTF plays its first animation too.
+  run_view drop "drop $tree\nset frame 30\nkey S\nquit\n" "$golden/assets/generated/cube.obj"
+  is_frame drop-0001 30
+  grep -q '"animation": "Sway"' drop-0001.json || fail "the dropped glTF does not play Sway"
+  "$mmm" render --scene drop-0001.json -o drop-scene.png -q
+  same drop-0001.png drop-scene.png "dropped gltf: mmm render --scene"
+  echo "ok: MD2 and glTF frames set, stepped and saved are mmm render's, by scene and by flags"
   exit 0
 fi
 if [ "$mode" = xdnd-drop ]; then
