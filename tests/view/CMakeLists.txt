@@ -20,8 +20,9 @@ else()
   message(STATUS "view.xdnd-drop: Xlib (libx11-dev) or the viewer's window missing, the drag and drop test is not built")
 endif()
 
-# In-process: the display frames of animations, the scene writer against the reader, the script's state changes, and the
-# conversion of the frame into the window's texture against Framebuffer::to_rgba8.
+# In-process: the display frames of animations, the scene writer against the reader, the
+# script's state changes, and the conversion of the frame into the window's texture against
+# Framebuffer::to_rgba8.
 add_executable(view_tests animation_view_test.cpp scene_writer_test.cpp write_rgba8_test.cpp)
 target_link_libraries(view_tests PRIVATE mmm_view mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS view)
