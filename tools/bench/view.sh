@@ -1,12 +1,40 @@
 #!/usr/bin/env bash
-# Frame times of `mmm view`, as README.md quotes them: each scene at 1024x768 on 2 threads,
-# `bench 30` (30 frames, each orbited by 1 degree and shown) RUNS times in a private Xvfb with
-# SDL's software renderer, and the median of the runs of mmm's drawing and of the whole frame.
-#   view.sh MMM GOLDEN EDGES [RUNS]
-# EDGES is the folder tools/bench/make_edge_scenes.py wrote (its scene_100k.json); RUNS is 5
-# when not given. Needs Xvfb.
+# Frame times of `mmm view`: each scene at 1024x768 on 2 threads, `bench 30` (30 frames, each
+# orbited by 1 degree and shown) RUNS times in a private Xvfb with SDL's software renderer, and
+# the median of the runs of mmm's drawing and of the whole frame shown. The goals: Spot and
+# Sydney at least 60 frames a second of mmm's drawing, the 100k-triangle pair at least 20.
+#
+#   tools/bench/view.sh [--build DIR] [--edges DIR] [--runs N] [--write FILE]
+#
+#   --build DIR   the build tree with bin/mmm and bin/mmm-view (default build/release)
+#   --edges DIR   the folder tools/bench/make_edge_scenes.py wrote (its scene_100k.json;
+#                 default build/edges, which tools/bench/edges.sh fills)
+#   --runs N      runs per scene (default 5)
+#   --write FILE  also write the table there (tools/bench/view-results.md is the file the
+#                 README quotes)
+# Needs Xvfb.
 set -euo pipefail
-mmm=$1 golden=$2 edges=$3 runs=${4:-5}
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=$repo/build/release
+edges=""
+runs=5
+write=""
+while [ $# -gt 0 ]; do
+  case $1 in
+    --build) build=$(cd "$2" && pwd); shift ;;
+    --edges) edges=$(cd "$2" && pwd); shift ;;
+    --runs) runs=$2; shift ;;
+    --write) write=$(realpath -m "$2"); shift ;;
+    -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "view.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+[ -n "$edges" ] || edges=$build/../edges
+mmm=$build/bin/mmm
+golden=$repo/golden
+[ -f "$edges/scene_100k.json" ] || python3 "$repo/tools/bench/make_edge_scenes.py" "$mmm" "$edges" >/dev/null
+
 work=$(mktemp -d)
 Xvfb -displayfd 3 -screen 0 1600x1200x24 -nolisten tcp 3>"$work/display" </dev/null >"$work/xvfb.log" 2>&1 &
 xvfb=$!
@@ -17,7 +45,7 @@ printf 'bench 30\nquit\n' >"$work/script"
 
 median() { sort -n | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
-measure() {  # measure NAME SCENE
+row() {  # row NAME SCENE GOAL_FPS
   : >"$work/mmm"
   : >"$work/shown"
   for _ in $(seq "$runs"); do
@@ -29,10 +57,20 @@ measure() {  # measure NAME SCENE
   local m s
   m=$(median <"$work/mmm")
   s=$(median <"$work/shown")
-  awk -v name="$1" -v m="$m" -v s="$s" -v runs="$runs" -v all="$(tr '\n' ' ' <"$work/mmm")" 'BEGIN {
-    printf "%-9s mmm %6.2f ms (%5.1f fps)  shown %6.2f ms (%5.1f fps)  medians of %d runs (mmm: %s)\n", name, m, 1000 / m, s, 1000 / s, runs, all }'
+  awk -v name="$1" -v m="$m" -v s="$s" -v goal="$3" -v all="$(sort -n "$work/mmm" | tr '\n' ' ')" 'BEGIN {
+    printf "| %s | %.1f ms | **%.0f fps** | %.1f ms (%.0f fps) | ≥ %d fps | %s|\n", name, m, 1000 / m, s, 1000 / s, goal, all }'
 }
 
-measure spot "$golden/spot_dissolve_half/scene.json"
-measure sydney "$golden/sydney_10to60_frame3/scene.json"
-measure pair100k "$edges/scene_100k.json"
+{
+  echo "Measured by \`tools/bench/view.sh\` on $(date -u '+%F %H:%M') UTC, commit $(git -C "$repo" rev-parse --short HEAD),"
+  echo "$(sed -n 's/^model name[^:]*: *//p' /proc/cpuinfo | head -1 | awk '{print $1, $2}'), $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg);"
+  echo "\`mmm view --scene S --size 1024x768 --threads 2\` with \`bench 30\` in Xvfb (SDL's software renderer), medians of $runs runs."
+  echo
+  echo "| scene | mmm's drawing | that is | whole frame shown | goal (mmm's drawing) | the runs, ms |"
+  echo "|---|---:|---:|---:|---|---|"
+  row "Spot (\`golden/spot_dissolve_half\`, 5.8k triangles, two textures)" "$golden/spot_dissolve_half/scene.json" 60
+  row "Sydney (\`golden/sydney_10to60_frame3\`, keyframes at 60 FPS)" "$golden/sydney_10to60_frame3/scene.json" 60
+  row "100k-triangle pair (\`make_edge_scenes.py\`)" "$edges/scene_100k.json" 20
+} >"$work/view-results.md"
+cat "$work/view-results.md"
+[ -z "$write" ] || cp "$work/view-results.md" "$write"
