@@ -56,6 +56,83 @@ bool read_back(const std::string& path, std::string& bytes) {
     return std::fclose(file) == 0 && ok;
 }
 
+/// Where decode() gets the pixels: the results and messages of mmm_oiio_read.
+struct ReadResults {
+    unsigned long long max_pixels;
+    mmm_oiio_alloc_fn alloc;
+    void* alloc_context;
+    int* width;
+    int* height;
+    int* channels;
+    char* format_name;
+    std::size_t format_name_size;
+    char* error;
+    std::size_t error_size;
+};
+
+/// The reader of the named format only: create() by name, then open() with it, so the bytes of
+/// one format are never handed to another format's reader to guess.
+std::unique_ptr<OIIO::ImageInput> create_reader(const char* format, OIIO::ImageSpec& config) {
+    config.attribute("oiio:UnassociatedAlpha", 1);  // values as stored, never premultiplied
+    return OIIO::ImageInput::create(format, false, &config);
+}
+
+int decode(OIIO::ImageInput& in, const std::string& path, const OIIO::ImageSpec& config, const ReadResults& r) {
+    OIIO::ImageSpec spec;
+    if (!in.open(path, spec, config)) return fail(1, in.geterror(), r.error, r.error_size);
+    spec = in.spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
+        return fail(1, "not a 2D image", r.error, r.error_size);
+    const std::uint64_t pixels = std::uint64_t(spec.width) * std::uint64_t(spec.height);
+    if (pixels > r.max_pixels) return fail(2, "image too large: " + std::to_string(pixels) + " pixels", r.error, r.error_size);
+    const int channels = spec.nchannels;
+    std::vector<float> values(static_cast<std::size_t>(pixels) * static_cast<std::size_t>(channels));
+    bool ok = false;
+    if (spec.format == OIIO::TypeDesc::UINT8 && spec.channelformats.empty()) {
+        ok = read_scaled<std::uint8_t>(in, channels, 255.0f, values);
+    } else if (spec.format == OIIO::TypeDesc::UINT16 && spec.channelformats.empty()) {
+        ok = read_scaled<std::uint16_t>(in, channels, 65535.0f, values);
+    } else {  // float, half, and anything else OpenImageIO converts to float itself
+        ok = in.read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, values.data());
+    }
+    if (!ok) return fail(1, "cannot decode pixels: " + in.geterror(), r.error, r.error_size);
+    in.close();
+    float* rgba = r.alloc(r.alloc_context, static_cast<std::size_t>(pixels) * 4);
+    if (rgba == nullptr) return fail(2, "cannot allocate " + std::to_string(pixels) + " pixels", r.error, r.error_size);
+    mmm::loaders::detail::expand_to_rgba(values.data(), static_cast<std::size_t>(channels), static_cast<std::size_t>(pixels), rgba);
+    *r.width = spec.width;
+    *r.height = spec.height;
+    *r.channels = channels;
+    copy_string(in.format_name(), r.format_name, r.format_name_size);
+    return 0;
+}
+
+/// A private temporary file holding `bytes`, named with the format as its extension; empty
+/// with `message` set when it cannot be written.
+std::string write_temporary(const void* bytes, std::size_t size, const char* format, std::string& message) {
+    const char* dir = std::getenv("TMPDIR");
+    std::string tmp = std::string(dir != nullptr && *dir != '\0' ? dir : "/tmp") + "/mmm-oiio-XXXXXX." + format;
+    const int fd = ::mkstemps(tmp.data(), static_cast<int>(std::strlen(format) + 1));
+    if (fd < 0) {
+        message = "cannot create a temporary file: " + std::string(std::strerror(errno));
+        return {};
+    }
+    const char* p = static_cast<const char*>(bytes);
+    std::size_t left = size;
+    while (left > 0) {
+        const ssize_t n = ::write(fd, p, left);
+        if (n <= 0) break;
+        p += n;
+        left -= static_cast<std::size_t>(n);
+    }
+    if (::close(fd) != 0 || left > 0) {
+        message = "cannot write a temporary file: " + std::string(std::strerror(errno));
+        ::unlink(tmp.c_str());
+        return {};
+    }
+    return tmp;
+}
+
 }  // namespace
 
 extern "C" {
@@ -65,39 +142,33 @@ int mmm_oiio_abi_version(void) { return MMM_OIIO_ABI_VERSION; }
 int mmm_oiio_read(const char* path, const char* format, unsigned long long max_pixels, mmm_oiio_alloc_fn alloc,
                   void* alloc_context, int* width, int* height, int* channels_out, char* format_name,
                   std::size_t format_name_size, char* error, std::size_t error_size) {
-    // The reader of the named format only: create() by name, then open() the file with it, so
-    // the bytes of one format are never handed to another format's reader to guess.
     OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);  // values as stored, never premultiplied
-    auto in = OIIO::ImageInput::create(format, false, &config);
+    auto in = create_reader(format, config);
     if (!in) return fail(3, OIIO::geterror(), error, error_size);
-    OIIO::ImageSpec spec;
-    if (!in->open(path, spec, config)) return fail(1, in->geterror(), error, error_size);
-    spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
-        return fail(1, "not a 2D image", error, error_size);
-    const std::uint64_t pixels = std::uint64_t(spec.width) * std::uint64_t(spec.height);
-    if (pixels > max_pixels) return fail(2, "image too large: " + std::to_string(pixels) + " pixels", error, error_size);
-    const int channels = spec.nchannels;
-    std::vector<float> values(static_cast<std::size_t>(pixels) * static_cast<std::size_t>(channels));
-    bool ok = false;
-    if (spec.format == OIIO::TypeDesc::UINT8 && spec.channelformats.empty()) {
-        ok = read_scaled<std::uint8_t>(*in, channels, 255.0f, values);
-    } else if (spec.format == OIIO::TypeDesc::UINT16 && spec.channelformats.empty()) {
-        ok = read_scaled<std::uint16_t>(*in, channels, 65535.0f, values);
-    } else {  // float, half, and anything else OpenImageIO converts to float itself
-        ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, values.data());
+    const ReadResults results{max_pixels, alloc, alloc_context, width, height, channels_out,
+                              format_name, format_name_size, error, error_size};
+    return decode(*in, path, config, results);
+}
+
+int mmm_oiio_read_memory(const void* bytes, std::size_t size, const char* format, unsigned long long max_pixels,
+                         mmm_oiio_alloc_fn alloc, void* alloc_context, int* width, int* height, int* channels_out,
+                         char* format_name, std::size_t format_name_size, char* error, std::size_t error_size) {
+    OIIO::Filesystem::IOMemReader proxy(bytes, size);  // declared first: it outlives the reader
+    OIIO::ImageSpec config;
+    auto in = create_reader(format, config);
+    if (!in) return fail(3, OIIO::geterror(), error, error_size);
+    const ReadResults results{max_pixels, alloc, alloc_context, width, height, channels_out,
+                              format_name, format_name_size, error, error_size};
+    if (in->supports("ioproxy") != 0) {
+        if (!in->set_ioproxy(&proxy)) return fail(1, in->geterror(), error, error_size);
+        return decode(*in, std::string("memory.") + format, config, results);
     }
-    if (!ok) return fail(1, "cannot decode pixels: " + in->geterror(), error, error_size);
-    in->close();
-    float* rgba = alloc(alloc_context, static_cast<std::size_t>(pixels) * 4);
-    if (rgba == nullptr) return fail(2, "cannot allocate " + std::to_string(pixels) + " pixels", error, error_size);
-    mmm::loaders::detail::expand_to_rgba(values.data(), static_cast<std::size_t>(channels), static_cast<std::size_t>(pixels), rgba);
-    *width = spec.width;
-    *height = spec.height;
-    *channels_out = channels;
-    copy_string(in->format_name(), format_name, format_name_size);
-    return 0;
+    std::string message;
+    const std::string tmp = write_temporary(bytes, size, format, message);
+    if (tmp.empty()) return fail(1, message, error, error_size);
+    const int status = decode(*in, tmp, config, results);
+    ::unlink(tmp.c_str());
+    return status;
 }
 
 int mmm_oiio_write(const char* format, int width, int height, int channels, const void* pixels,

@@ -2,7 +2,7 @@
 // The C interface of mmm_oiio, the loadable module through which mmm reads and writes every image
 // format it does not decode itself (TGA, BMP, JPEG, TIFF, HDR, GIF, ...). It is the only part of
 // mmm that links OpenImageIO, so a process that never meets such a file never maps OpenImageIO's
-// few hundred shared libraries. mmm::loaders opens it with dlopen and looks up the two functions
+// few hundred shared libraries. mmm::loaders opens it with dlopen and looks up the functions
 // below; only C types cross, so the module and the loaders need not share a C++ ABI.
 #include <stddef.h>
 
@@ -11,7 +11,7 @@ extern "C" {
 #endif
 
 /// Bumped whenever a signature below changes; the loader refuses a module of another version.
-#define MMM_OIIO_ABI_VERSION 1
+#define MMM_OIIO_ABI_VERSION 2
 
 /// Returns MMM_OIIO_ABI_VERSION.
 int mmm_oiio_abi_version(void);
@@ -32,6 +32,13 @@ typedef float* (*mmm_oiio_alloc_fn)(void* context, size_t floats);
 int mmm_oiio_read(const char* path, const char* format, unsigned long long max_pixels, mmm_oiio_alloc_fn alloc,
                   void* alloc_context, int* width, int* height, int* channels, char* format_name,
                   size_t format_name_size, char* error, size_t error_size);
+
+/// mmm_oiio_read of an encoded file held in memory (`size` bytes at `bytes`, e.g. an image
+/// embedded in a glTF file): the same decoding, results and status codes. The bytes are read in
+/// place when the format's reader takes an IOProxy, else through a private temporary file.
+int mmm_oiio_read_memory(const void* bytes, size_t size, const char* format, unsigned long long max_pixels,
+                         mmm_oiio_alloc_fn alloc, void* alloc_context, int* width, int* height, int* channels,
+                         char* format_name, size_t format_name_size, char* error, size_t error_size);
 
 /// Called with the encoded file's bytes, possibly in several pieces, in order; returns 0 to stop.
 typedef int (*mmm_oiio_sink_fn)(void* context, const void* bytes, size_t size);

@@ -230,10 +230,32 @@ ImageResult read_image(const std::filesystem::path& path, const Limits& limits) 
     return read_with_module(path, ext, max_pixels);
 }
 
+/// JPEG's start-of-image marker and the first byte of the next marker.
+bool is_jpeg(std::string_view bytes) { return bytes.size() >= 3 && bytes.substr(0, 3) == "\xFF\xD8\xFF"; }
+
+/// An encoded JPEG in memory, through the module (as read_with_module reads a file).
+ImageResult decode_jpeg_with_module(std::string_view bytes, const std::string& name, std::uint64_t max_pixels) {
+    std::string why;
+    const detail::OiioModule* module = detail::oiio_module(why);
+    if (module == nullptr)
+        return failure(DiagCode::format_unavailable, name, "reading JPEG images needs the OpenImageIO module (" + why + ")");
+    ImageResult result;
+    char format[64] = "";
+    char error[1024] = "";
+    const int status = module->read_memory(bytes.data(), bytes.size(), "jpg", max_pixels, grow_floats, &result.image.rgba,
+                                           &result.image.width, &result.image.height, &result.channels, format,
+                                           sizeof format, error, sizeof error);
+    if (status == 2) return failure(DiagCode::too_large, name, error);
+    if (status != 0) return failure(DiagCode::image_unreadable, name, std::string("cannot decode: ") + error);
+    result.format = format;
+    return result;
+}
+
 ImageResult decode_image(std::string_view bytes, const std::string& name, const Limits& limits) {
+    if (is_jpeg(bytes)) return decode_jpeg_with_module(bytes, name, limits.max_texture_pixels);
     const bool png = detail::is_png(bytes);
     if (!png && !detail::is_exr(bytes))
-        return failure(DiagCode::format_unavailable, name, "an image in memory is read as PNG or OpenEXR only");
+        return failure(DiagCode::format_unavailable, name, "an image in memory is read as PNG, JPEG or OpenEXR only");
     detail::DecodedImage decoded;
     const detail::DecodeResult r = png ? detail::decode_png(bytes, limits.max_texture_pixels, decoded)
                                        : detail::decode_exr(bytes, limits.max_texture_pixels, decoded);

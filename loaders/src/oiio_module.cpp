@@ -53,9 +53,11 @@ Loaded load() {
         }
         const auto version = reinterpret_cast<decltype(&mmm_oiio_abi_version)>(::dlsym(handle, "mmm_oiio_abi_version"));
         loaded.module.read = reinterpret_cast<decltype(&mmm_oiio_read)>(::dlsym(handle, "mmm_oiio_read"));
+        loaded.module.read_memory =
+            reinterpret_cast<decltype(&mmm_oiio_read_memory)>(::dlsym(handle, "mmm_oiio_read_memory"));
         loaded.module.write = reinterpret_cast<decltype(&mmm_oiio_write)>(::dlsym(handle, "mmm_oiio_write"));
         if (version == nullptr || version() != MMM_OIIO_ABI_VERSION || loaded.module.read == nullptr ||
-            loaded.module.write == nullptr) {
+            loaded.module.read_memory == nullptr || loaded.module.write == nullptr) {
             loaded.why = file.string() + " is not a module of this version of mmm";
             return loaded;
         }

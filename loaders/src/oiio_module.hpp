@@ -15,6 +15,7 @@ namespace mmm::loaders::detail {
 
 struct OiioModule {
     decltype(&mmm_oiio_read) read = nullptr;
+    decltype(&mmm_oiio_read_memory) read_memory = nullptr;
     decltype(&mmm_oiio_write) write = nullptr;
 };
 

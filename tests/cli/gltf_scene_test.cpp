@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "run_mmm.hpp"
+#include "mmm/loaders/image.hpp"
 #include "mmm/scene/scene.hpp"
 #include "scene_errors.hpp"
 
@@ -110,16 +111,14 @@ TEST(GltfScene, OverridesNameTheGltfMaterial) {
 }
 
 TEST(GltfScene, EmbeddedImagesAreDecodedFromTheirBytes) {
-    // Material "png" has an embedded 2x1 PNG (red, blue); "jpeg" an embedded JPEG, which cannot
-    // be decoded from memory: a warning, and it samples as white.
+    // Material "png" has an embedded 2x1 PNG (red, blue); "jpeg" an embedded 8x8 JPEG, the bytes
+    // of embedded_green.jpg, decoded from memory by the OpenImageIO module.
     const scene::SceneSpecResult r =
         scene::parse_scene_json(R"({"gltf": {"file": "embedded_images.gltf"}})", "s.json", k_dir);
     ASSERT_TRUE(r.ok()) << errors(r);
     const scene::PreparedScene p = scene::prepare_scene(r.spec);
     ASSERT_TRUE(p.ok()) << diagnostics(p.diagnostics);
-    const std::string file = (k_dir / "embedded_images.gltf").string();
-    EXPECT_EQ(diagnostics(p.diagnostics),
-              file + ": warning: images[1]: an image in memory is read as PNG or OpenEXR only: sampled as white [format-unavailable]\n");
+    EXPECT_EQ(diagnostics(p.diagnostics), "");
     ASSERT_EQ(p.scene.materials.size(), 3u);
     const raster::Material& png = p.scene.materials[0];
     ASSERT_GE(png.texture0, 0);
@@ -130,7 +129,17 @@ TEST(GltfScene, EmbeddedImagesAreDecodedFromTheirBytes) {
     EXPECT_EQ(t.texels, (std::vector<glm::vec4>{{1, 0, 0, 1}, {0, 0, 1, 1}}));
     const raster::Material& jpeg = p.scene.materials[1];
     ASSERT_GE(jpeg.texture0, 0);
-    EXPECT_EQ(p.scene.textures[static_cast<std::size_t>(jpeg.texture0)]->texels, std::vector<glm::vec4>{glm::vec4(1.0f)});
+    const raster::Texture& j = *p.scene.textures[static_cast<std::size_t>(jpeg.texture0)];
+    const loaders::ImageResult file = loaders::read_image(k_dir / "embedded_green.jpg");
+    ASSERT_TRUE(file.ok());
+    ASSERT_EQ(j.width, 8);
+    ASSERT_EQ(j.height, 8);
+    ASSERT_EQ(j.texels.size() * 4, file.image.rgba.size());
+    for (std::size_t i = 0; i < j.texels.size(); ++i) {
+        const float* f = &file.image.rgba[4 * i];
+        EXPECT_EQ(j.texels[i], glm::vec4(f[0], f[1], f[2], f[3])) << i;
+    }
+    EXPECT_GT(j.texels[0].g, j.texels[0].r + 0.4f);  // the green of #20c040, not white
 }
 
 TEST(GltfScene, AskingForTheCameraOfAFileWithoutOneWarnsAndFrames) {

@@ -406,7 +406,7 @@ TEST_F(ImageIo, ExrOffsetDataWindowAndHalfRoundTrip) {
 }
 
 TEST_F(ImageIo, DecodeImageFromMemoryGivesWhatReadImageGivesTheFile) {
-    for (const char* name : {"m.png", "m.exr"}) {
+    for (const char* name : {"m.png", "m.exr", "m.jpg"}) {
         ASSERT_EQ(write_image(dir_ / name, gradient(5, 3)), "");
         std::ifstream in(dir_ / name, std::ios::binary);
         const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -417,10 +417,14 @@ TEST_F(ImageIo, DecodeImageFromMemoryGivesWhatReadImageGivesTheFile) {
         EXPECT_EQ(memory.format, file.format) << name;
         EXPECT_EQ(memory.channels, file.channels) << name;
     }
-    const ImageResult jpeg = decode_image(std::string("\xff\xd8\xff\xe0", 4), "x.gltf");
-    ASSERT_EQ(jpeg.diagnostics.size(), 1u);
-    EXPECT_EQ(format_diagnostic(jpeg.diagnostics[0]),
-              "x.gltf: error: an image in memory is read as PNG or OpenEXR only [format-unavailable]");
+    const ImageResult cut = decode_image(std::string("\xff\xd8\xff\xe0", 4), "x.gltf");  // a JPEG's first bytes only
+    ASSERT_EQ(cut.diagnostics.size(), 1u);
+    EXPECT_EQ(cut.diagnostics[0].code, DiagCode::image_unreadable);
+    EXPECT_EQ(cut.diagnostics[0].message.rfind("cannot decode: ", 0), 0u) << cut.diagnostics[0].message;
+    const ImageResult gif = decode_image(std::string("GIF89a\x01\x00\x01\x00", 10), "x.gltf");
+    ASSERT_EQ(gif.diagnostics.size(), 1u);
+    EXPECT_EQ(format_diagnostic(gif.diagnostics[0]),
+              "x.gltf: error: an image in memory is read as PNG, JPEG or OpenEXR only [format-unavailable]");
     Limits small;
     small.max_texture_pixels = 14;
     std::ifstream in(dir_ / "m.png", std::ios::binary);

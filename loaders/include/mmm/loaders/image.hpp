@@ -47,8 +47,9 @@ struct ImageResult {
 [[nodiscard]] ImageResult read_image(const std::filesystem::path& path, const Limits& limits = {});
 
 /// Decodes an image held in memory (a glTF image's embedded bytes) with read_image's decoders,
-/// values and limits: PNG and OpenEXR, told apart by their signatures. Anything else is
-/// `format_unavailable` (the OpenImageIO module reads files only). `name` is used in diagnostics.
+/// values and limits: PNG, OpenEXR and (through the OpenImageIO module) JPEG, told apart by their
+/// signatures, the formats a glTF file may embed. Anything else is `format_unavailable`. `name`
+/// is used in diagnostics.
 [[nodiscard]] ImageResult decode_image(std::string_view bytes, const std::string& name, const Limits& limits = {});
 
 enum class PixelType { uint8, half, float32 };
