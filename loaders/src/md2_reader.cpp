@@ -507,7 +507,7 @@ Md2Result read_md2(const std::filesystem::path& path, const Md2Options& options)
     // The skin needs the file's folder, so it is resolved here, after the names are validated
     // (an invalid file fails in parse whatever the skin).
     Md2Result result = parse(bytes, path.string(), options, options.skin);
-    if (!result.ok() || !options.skin.empty() || !options.find_skin) return result;
+    if (!result.ok() || !options.skin.empty()) return result;
     const SkinChoice skin =
         result.model.skins.empty() ? skin_named_after(path) : stored_skin(path, result.model.skins.front());
     if (skin.warning) result.diagnostics.push_back(*skin.warning);

@@ -527,18 +527,6 @@ TEST_F(Md2Skin, AGivenSkinIsUsedAsGivenAndNothingIsLookedFor) {
         expect_skin(r, "elsewhere/given.bmp");
         EXPECT_EQ(messages(r), std::vector<std::string>{}) << stored;
     }
-    // find_skin = false: the stored name as it is, or no skin; nothing looked for, nothing said.
-    touch("skin.pcx");
-    options = {};
-    options.find_skin = false;
-    Md2Result r = read("models/x/skin.pcx", options);
-    expect_skin(r, "models/x/skin.pcx");
-    EXPECT_EQ(messages(r), std::vector<std::string>{});
-    r = read("", options);
-    ASSERT_TRUE(r.ok());
-    EXPECT_EQ(r.model.skin, "");
-    EXPECT_TRUE(r.model.frames[0].mesh.materials.empty());
-    EXPECT_EQ(messages(r), std::vector<std::string>{});
 }
 
 }  // namespace

@@ -54,9 +54,6 @@ struct Md2Options {
     ///  - no skin name: the first of STEM.pcx, .png, .bmp, .jpg, .tga in the file's folder (each
     ///    also in another letter case), with a `skin_inferred` warning naming it; none: no skin.
     std::string skin;
-    /// false: read_md2 looks for no skin either, and keeps the header's first name as stored (a
-    /// caller that replaces the texture anyway: nothing to find, nothing to warn about).
-    bool find_skin = true;
     /// The file is refused (`too_large`) above limits.max_file_bytes, from its size, unread.
     Limits limits;
 };
