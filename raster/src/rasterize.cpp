@@ -18,7 +18,9 @@
 // edge is top-left when dy < 0 (it goes up: a left edge) or dy = 0 and dx > 0 (a top edge).
 // The rule becomes a bias: covered ⇔ E + bias ≥ 0, bias = 0 for top-left edges, -1 otherwise.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 
 #include "interpolate.hpp"
 #include "stages.hpp"
@@ -76,6 +78,9 @@ struct TriangleShading {
     const ShadedVertex* v[3];
     float inv_w[3];
     Edge edges[3];             ///< at_start = E at the centre of pixel (0, 0)
+    Interpolant4 primary;      ///< the vertices' values and differences, taken once (float4.hpp)
+    Interpolant4 secondary;
+    Interpolant4 uv;           ///< (u, v, 0, 0)
     const Texture* tex0;
     const Texture* tex1;
     bool separate_specular;
@@ -98,10 +103,17 @@ EdgeValues edges_at(const TriangleShading& s, int x, int y)
 
 float fract(float v) { return v - std::floor(v); }
 
+PerspectiveWeights weights_at(const TriangleShading& s, const EdgeValues& e)
+{
+    return perspective_weights(e.e0, e.e1, e.e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
+}
+
+glm::vec2 uv_of(Float4 uv) { return {uv[0], uv[1]}; }
+
 glm::vec2 uv_at(const TriangleShading& s, const EdgeValues& e)
 {
-    const PerspectiveWeights w = perspective_weights(e.e0, e.e1, e.e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
-    return interpolate(w, s.v[0]->uv, s.v[1]->uv, s.v[2]->uv);
+    const PerspectiveWeights w = weights_at(s, e);
+    return uv_of(interpolate4(s.uv, w.l1, w.l2));
 }
 
 // GL 1.5 §3.8.8: λ from the screen-space derivatives of (s, t). mmm takes them as the
@@ -114,36 +126,33 @@ float lod_at(const TriangleShading& s, const Texture& texture, glm::vec2 uv, con
     return level_of_detail(texture, uv_at(s, right) - uv, uv_at(s, below) - uv);
 }
 
-glm::vec4 clamp01(const glm::vec4& c) { return glm::clamp(c, glm::vec4(0.0f), glm::vec4(1.0f)); }
-
 // The fragment's colour: Gouraud colours, the two textures through GL_COMBINE/GL_INTERPOLATE,
 // modulated by the primary colour, plus the secondary colour (§3.8.13, §3.9).
-glm::vec4 shade_fragment(const FrameContext& frame, const TriangleShading& s, const EdgeValues& e)
+Float4 shade_fragment(const FrameContext& frame, const TriangleShading& s, const EdgeValues& e)
 {
-    const PerspectiveWeights w = perspective_weights(e.e0, e.e1, e.e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
-    const glm::vec4 primary = interpolate(w, s.v[0]->primary, s.v[1]->primary, s.v[2]->primary);
-    const glm::vec4 secondary =
-        s.separate_specular ? interpolate(w, s.v[0]->secondary, s.v[1]->secondary, s.v[2]->secondary) : glm::vec4(0.0f);
+    const PerspectiveWeights w = weights_at(s, e);
+    const Float4 primary = interpolate4(s.primary, w.l1, w.l2);
+    const Float4 secondary = s.separate_specular ? interpolate4(s.secondary, w.l1, w.l2) : Float4{};
     if (s.tex0 == nullptr && s.tex1 == nullptr) {
         // Texturing off: GL's colour sum (§3.9), primary + secondary, clamped.
         return clamp01(primary + secondary);
     }
-    const glm::vec2 uv = interpolate(w, s.v[0]->uv, s.v[1]->uv, s.v[2]->uv);
+    const glm::vec2 uv = uv_of(interpolate4(s.uv, w.l1, w.l2));
     const Scene& scene = *frame.scene;
-    glm::vec4 texel0{1.0f};
-    glm::vec4 texel1{1.0f};
+    Float4 texel0 = splat(1.0f);
+    Float4 texel1 = splat(1.0f);
     if (s.tex0 != nullptr) {
         const float lambda = s.trilinear0 ? lod_at(s, *s.tex0, uv, e) : 0.0f;
-        texel0 = sample(*s.tex0, scene.sampler0, uv, lambda);
+        texel0 = sample4(*s.tex0, scene.sampler0, uv, lambda);
     }
     if (s.tex1 != nullptr) {
         const float lambda = s.trilinear1 ? lod_at(s, *s.tex1, uv, e) : 0.0f;
-        texel1 = sample(*s.tex1, scene.sampler1, uv, lambda);
+        texel1 = sample4(*s.tex1, scene.sampler1, uv, lambda);
     }
     // A material with one texture: that texture alone (blend 0 selects texture 0 exactly).
-    if (s.tex1 == nullptr) return combine(texel0, texel0, 0.0f, primary, secondary);
-    if (s.tex0 == nullptr) return combine(texel1, texel1, 0.0f, primary, secondary);
-    return combine(texel0, texel1, scene.blend, primary, secondary);
+    if (s.tex1 == nullptr) return combine4(texel0, texel0, 0.0f, primary, secondary);
+    if (s.tex0 == nullptr) return combine4(texel1, texel1, 0.0f, primary, secondary);
+    return combine4(texel0, texel1, scene.blend, primary, secondary);
 }
 
 // The colour of a visible fragment, or what a debug view shows instead.
@@ -152,7 +161,7 @@ glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, co
     switch (frame.scene->debug_view) {
     case DebugView::normals: {
         // Eye-space normal mapped from -1..1 to 0..1 (x red, y green, z blue).
-        const PerspectiveWeights w = perspective_weights(e.e0, e.e1, e.e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
+        const PerspectiveWeights w = weights_at(s, e);
         glm::vec3 n = interpolate(w, s.v[0]->normal_eye, s.v[1]->normal_eye, s.v[2]->normal_eye);
         const float length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
         if (length > 0.0f) n = n / length;
@@ -168,15 +177,22 @@ glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, co
                              static_cast<double>(e.e1) < s.wire_threshold[1] ||
                              static_cast<double>(e.e2) < s.wire_threshold[2];
         if (on_edge) return glm::vec4(1.0f);
-        return shade_fragment(frame, s, e);
+        return to_vec4(shade_fragment(frame, s, e));
     }
-    default: return shade_fragment(frame, s, e);
+    default: return to_vec4(shade_fragment(frame, s, e));
     }
 }
 
 void prepare_shading(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& t, TriangleShading& s)
 {
     s.triangle = &t;
+    const ShadedVertex& a = shaded_of(frame, chunk, t.vertex[0]);
+    const ShadedVertex& b = shaded_of(frame, chunk, t.vertex[1]);
+    const ShadedVertex& c = shaded_of(frame, chunk, t.vertex[2]);
+    s.primary = make_interpolant(to_float4(a.primary), to_float4(b.primary), to_float4(c.primary));
+    s.secondary = make_interpolant(to_float4(a.secondary), to_float4(b.secondary), to_float4(c.secondary));
+    const auto uv4 = [](glm::vec2 uv) { return Float4{uv.x, uv.y, 0.0f, 0.0f}; };
+    s.uv = make_interpolant(uv4(a.uv), uv4(b.uv), uv4(c.uv));
     for (int i = 0; i < 3; ++i) {
         s.v[i] = &shaded_of(frame, chunk, t.vertex[i]);
         s.inv_w[i] = screen_of(frame, chunk, t.vertex[i]).inv_w;
@@ -265,43 +281,62 @@ void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const Set
     }
 }
 
+// The shading set-ups of the triangles met in a tile, so that a triangle is prepared about
+// once per tile rather than at every run of its pixels (a 64-pixel row crosses a dozen small
+// triangles, and the next row mostly the same ones). Direct-mapped by the triangle's place in
+// its chunk's array, where neighbouring triangles sit next to each other. A set-up is a pure
+// function of its triangle: which entry holds it never changes a bit.
+class ShadingCache {
+public:
+    const TriangleShading& get(const FrameContext& frame, const Visible& v)
+    {
+        const auto slot = static_cast<std::size_t>(v.triangle - v.chunk->triangles.data()) % k_entries;
+        TriangleShading& entry = entries_[slot];
+        if (entry.triangle != v.triangle) prepare_shading(frame, *v.chunk, *v.triangle, entry);
+        return entry;
+    }
+
+private:
+    static constexpr std::size_t k_entries = 32;
+    std::array<TriangleShading, k_entries> entries_{};
+};
+
 void shade_tile(const FrameContext& frame, TileTarget& tile)
 {
     // Deferred shading: the coverage pass left, per pixel, the triangle that won the depth test.
     // Shading is a pure function of (triangle, pixel), so shading only the winner gives the same
     // bits as shading every passing fragment in order and keeping the last, without the work.
     // Every pixel of the tile is written exactly once here (background where nothing won), and
-    // the visibility entries are reset on the way, ready for the next tile.
+    // the visibility entries are reset on the way, ready for the next tile (an entry with no
+    // triangle is already the reset value: the coverage pass writes both pointers together).
     const DebugView view = frame.scene->debug_view;
     const bool shade = view != DebugView::depth && view != DebugView::coverage && view != DebugView::overdraw;
     const glm::vec4 background = frame.scene->background;
-    TriangleShading shading;
+    ShadingCache cache;
     const std::size_t stride = static_cast<std::size_t>(frame.width);
+    const int x0 = tile.x0, x1 = tile.x1;
     for (int y = tile.y0; y < tile.y1; ++y) {
-        Visible* visible_row = tile.visible + static_cast<std::size_t>((y - tile.y0) * k_tile_size - tile.x0);
+        Visible* visible_row = tile.visible + static_cast<std::size_t>((y - tile.y0) * k_tile_size - x0);
         glm::vec4* color_row = tile.color + static_cast<std::size_t>(y) * stride;
+        const TriangleShading* shading = nullptr;
         EdgeValues e{};
-        bool e_is_previous_pixel = false;  // e holds the current triangle's values at x - 1
-        for (int x = tile.x0; x < tile.x1; ++x) {
+        for (int x = x0; x < x1; ++x) {
             Visible& v = visible_row[x];
             if (v.triangle == nullptr || !shade) {
                 color_row[x] = background;  // the depth, coverage and overdraw views: debug.cpp
-                e_is_previous_pixel = false;
-            } else {
-                if (v.triangle != shading.triangle) {
-                    prepare_shading(frame, *v.chunk, *v.triangle, shading);
-                    e_is_previous_pixel = false;
-                }
-                if (e_is_previous_pixel) {
-                    // One step right along a run of the same triangle: exact integer additions,
-                    // the very values edges_at would compute.
-                    e = {e.e0 + shading.edges[0].step_x, e.e1 + shading.edges[1].step_x, e.e2 + shading.edges[2].step_x};
-                } else {
-                    e = edges_at(shading, x, y);
-                }
-                e_is_previous_pixel = true;
-                color_row[x] = fragment_color(frame, shading, e);
+                v = Visible{};
+                shading = nullptr;
+                continue;
             }
+            if (shading != nullptr && shading->triangle == v.triangle) {
+                // One step right along a run of the same triangle: exact integer additions,
+                // the very values edges_at would compute.
+                e = {e.e0 + shading->edges[0].step_x, e.e1 + shading->edges[1].step_x, e.e2 + shading->edges[2].step_x};
+            } else {
+                shading = &cache.get(frame, v);
+                e = edges_at(*shading, x, y);
+            }
+            color_row[x] = fragment_color(frame, *shading, e);
             v = Visible{};
         }
     }

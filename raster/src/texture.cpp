@@ -15,7 +15,8 @@
 //                     floor(s), then clamped as CLAMP_TO_EDGE).
 //
 // All arithmetic is float, in the order written; per fragment there is no allocation and no
-// library call (only det_log2 for the level of detail).
+// library call (only det_log2 for the level of detail). The four channels of a texel are one
+// Float4 (float4.hpp): each lane is the scalar operation on that channel.
 #include "texture.hpp"
 
 #include <algorithm>
@@ -32,19 +33,33 @@ namespace {
 // A NaN fails both comparisons and becomes -2^24 (deterministically some texel).
 constexpr float k_max_texel_coordinate = 16777216.0f;
 
-float clamp_coordinate(float u)
+// floor(x) as an int, exactly, for |x| <= 2^24: truncation towards zero, one less for negative
+// non-integers. The index is what is needed, and both conversions are exact in this range.
+int floor_to_int(float x)
 {
-    if (!(u > -k_max_texel_coordinate))
-        return -k_max_texel_coordinate;
-    return u < k_max_texel_coordinate ? u : k_max_texel_coordinate;
+    const int truncated = static_cast<int>(x);
+    return static_cast<float>(truncated) > x ? truncated - 1 : truncated;
 }
 
-// floor(u) as an int, exactly, for |u| <= 2^24: truncation towards zero, one less for negative
-// non-integers. The index is what is needed, and both conversions are exact in this range.
-int floor_to_int(float u)
+// A sample position in texels of one level: (u, v) in lanes 0 and 1 (lanes 2 and 3 unused),
+// each clamped to ±2^24, and its floor and fraction, computed for both axes at once by the
+// very operations floor_to_int performs on one. The fraction is exact: a float minus its
+// floor is representable.
+struct TexelPosition {
+    Int4 floor;
+    Float4 fraction;
+};
+
+TexelPosition texel_position(const Texture& level, glm::vec2 st, float offset)
 {
-    const int truncated = static_cast<int>(u);
-    return static_cast<float>(truncated) > u ? truncated - 1 : truncated;
+    const Float4 size{static_cast<float>(level.width), static_cast<float>(level.height), 0.0f, 0.0f};
+    const Float4 limit = splat(k_max_texel_coordinate);
+    Float4 uv = Float4{st.x, st.y, 0.0f, 0.0f} * size - offset;
+    uv = uv > -limit ? uv : -limit;  // also NaN
+    uv = uv < limit ? uv : limit;
+    const Int4 truncated = __builtin_convertvector(uv, Int4);
+    const Int4 floor = truncated + (__builtin_convertvector(truncated, Float4) > uv);  // true is -1
+    return {floor, uv - __builtin_convertvector(floor, Float4)};
 }
 
 int wrap_index(int i, int size, Wrap mode)
@@ -76,42 +91,50 @@ const glm::vec4& texel(const Texture& level, int i, int j)
     return level.texels[row * static_cast<std::size_t>(level.width) + static_cast<std::size_t>(i)];
 }
 
-// GL_NEAREST (§3.8.8): the texel whose square contains (u, v): i = floor(u), j = floor(v).
-glm::vec4 sample_nearest(const Texture& level, const Sampler& sampler, glm::vec2 st)
+// The linear filter's two neighbours along one axis, i and i + 1, wrapped. Both inside the
+// texture is the common case and needs no wrapping at all.
+struct Neighbours {
+    int first;
+    int second;
+};
+
+Neighbours wrap_neighbours(int i, int size, Wrap mode)
 {
-    const float u = clamp_coordinate(st.x * static_cast<float>(level.width));
-    const float v = clamp_coordinate(st.y * static_cast<float>(level.height));
-    const int i = wrap_index(floor_to_int(u), level.width, sampler.wrap_s);
-    const int j = wrap_index(floor_to_int(v), level.height, sampler.wrap_t);
-    return texel(level, i, j);
+    if (static_cast<unsigned>(i) < static_cast<unsigned>(size - 1)) [[likely]]
+        return {i, i + 1};
+    return {wrap_index(i, size, mode), wrap_index(i + 1, size, mode)};
+}
+
+// GL_NEAREST (§3.8.8): the texel whose square contains (u, v): i = floor(u), j = floor(v).
+Float4 sample_nearest(const Texture& level, const Sampler& sampler, glm::vec2 st)
+{
+    const Int4 floor = texel_position(level, st, 0.0f).floor;
+    const int i = wrap_index(floor[0], level.width, sampler.wrap_s);
+    const int j = wrap_index(floor[1], level.height, sampler.wrap_t);
+    return to_float4(texel(level, i, j));
 }
 
 // GL_LINEAR (§3.8.8): the 2x2 texels around (u, v) with texel centres at +1/2,
 // i0 = floor(u - 1/2), α = frac(u - 1/2), likewise j0 and β from v, weighted
 //   (1-α)(1-β) τ_i0j0 + α(1-β) τ_i1j0 + (1-α)β τ_i0j1 + αβ τ_i1j1,
-// summed in that order. frac is exact: a float minus its floor is representable.
-glm::vec4 sample_bilinear(const Texture& level, const Sampler& sampler, glm::vec2 st)
+// summed in that order; the four weights are one product of (1-α, α, 1-α, α) and
+// (1-β, 1-β, β, β).
+// Inlined: it is the common filter, and the call would cost a fifth of its own work.
+[[gnu::always_inline]] inline Float4 sample_bilinear(const Texture& level, const Sampler& sampler, glm::vec2 st)
 {
-    const float u = clamp_coordinate(st.x * static_cast<float>(level.width) - 0.5f);
-    const float v = clamp_coordinate(st.y * static_cast<float>(level.height) - 0.5f);
-    const int i_floor = floor_to_int(u);
-    const int j_floor = floor_to_int(v);
-    const float alpha = u - static_cast<float>(i_floor);
-    const float beta = v - static_cast<float>(j_floor);
-    const int i0 = wrap_index(i_floor, level.width, sampler.wrap_s);
-    const int i1 = wrap_index(i_floor + 1, level.width, sampler.wrap_s);
-    const int j0 = wrap_index(j_floor, level.height, sampler.wrap_t);
-    const int j1 = wrap_index(j_floor + 1, level.height, sampler.wrap_t);
+    const TexelPosition at = texel_position(level, st, 0.5f);
+    const auto [i0, i1] = wrap_neighbours(at.floor[0], level.width, sampler.wrap_s);
+    const auto [j0, j1] = wrap_neighbours(at.floor[1], level.height, sampler.wrap_t);
 
-    const float w00 = (1.0f - alpha) * (1.0f - beta);
-    const float w10 = alpha * (1.0f - beta);
-    const float w01 = (1.0f - alpha) * beta;
-    const float w11 = alpha * beta;
-    const glm::vec4& t00 = texel(level, i0, j0);
-    const glm::vec4& t10 = texel(level, i1, j0);
-    const glm::vec4& t01 = texel(level, i0, j1);
-    const glm::vec4& t11 = texel(level, i1, j1);
-    return ((t00 * w00 + t10 * w10) + t01 * w01) + t11 * w11;
+    const Float4 complement = splat(1.0f) - at.fraction;  // (1-α, 1-β, ..)
+    const Float4 across = __builtin_shufflevector(complement, at.fraction, 0, 4, 0, 4);
+    const Float4 down = __builtin_shufflevector(complement, at.fraction, 1, 1, 5, 5);
+    const Float4 w = across * down;
+    const Float4 t00 = to_float4(texel(level, i0, j0));
+    const Float4 t10 = to_float4(texel(level, i1, j0));
+    const Float4 t01 = to_float4(texel(level, i0, j1));
+    const Float4 t11 = to_float4(texel(level, i1, j1));
+    return ((t00 * w[0] + t10 * w[1]) + t01 * w[2]) + t11 * w[3];
 }
 
 const Texture& mip_level(const Texture& texture, int level)
@@ -122,7 +145,7 @@ const Texture& mip_level(const Texture& texture, int level)
 // GL_LINEAR_MIPMAP_LINEAR (§3.8.8, "Mipmapping"): λ <= 0 is magnification (level 0, LINEAR);
 // λ >= q uses the last level q alone; otherwise the levels d1 = floor(λ) and d1 + 1 are
 // sampled with LINEAR and mixed by frac(λ): (1 - frac) τ1 + frac τ2.
-glm::vec4 sample_trilinear(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda)
+Float4 sample_trilinear(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda)
 {
     const int q = static_cast<int>(texture.mips.size());
     if (!(lambda > 0.0f))  // also NaN
@@ -131,8 +154,8 @@ glm::vec4 sample_trilinear(const Texture& texture, const Sampler& sampler, glm::
         return sample_bilinear(mip_level(texture, q), sampler, st);
     const int level = floor_to_int(lambda);  // 0 < λ < q here
     const float f = lambda - static_cast<float>(level);
-    const glm::vec4 tau1 = sample_bilinear(mip_level(texture, level), sampler, st);
-    const glm::vec4 tau2 = sample_bilinear(mip_level(texture, level + 1), sampler, st);
+    const Float4 tau1 = sample_bilinear(mip_level(texture, level), sampler, st);
+    const Float4 tau2 = sample_bilinear(mip_level(texture, level + 1), sampler, st);
     return tau1 * (1.0f - f) + tau2 * f;
 }
 
@@ -181,7 +204,7 @@ Texture half_size(const Texture& source)
 
 }  // namespace
 
-glm::vec4 sample(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda)
+Float4 sample4(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda)
 {
     switch (sampler.filter) {
     case Filter::nearest:
@@ -191,7 +214,12 @@ glm::vec4 sample(const Texture& texture, const Sampler& sampler, glm::vec2 st, f
     case Filter::trilinear:
         return sample_trilinear(texture, sampler, st, lambda);
     }
-    return glm::vec4(0.0f);
+    return Float4{};
+}
+
+glm::vec4 sample(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda)
+{
+    return to_vec4(sample4(texture, sampler, st, lambda));
 }
 
 float level_of_detail(const Texture& texture, glm::vec2 dst_dx, glm::vec2 dst_dy)

@@ -4,6 +4,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
+#include "float4.hpp"
 #include "mmm/raster/raster.hpp"
 
 namespace mmm::raster::detail {
@@ -16,6 +17,8 @@ namespace mmm::raster::detail {
 /// Precondition: width, height >= 1 and texels.size() == width * height (on every level).
 /// Any s, t is accepted, NaN and huge values included (they pick some texel, deterministically).
 glm::vec4 sample(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda);
+/// The same sample as a Float4 (RGBA in lanes 0..3), for the fragment path.
+Float4 sample4(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda);
 
 /// λ = log2(ρ), ρ = max(|∂(u,v)/∂x|, |∂(u,v)/∂y|) in texel units of level 0 (GL's ρ formula,
 /// eq. 3.17, with u = s * width, v = t * height), using mmm's deterministic log2.
@@ -34,11 +37,17 @@ inline float clamp01(float v)
 /// GL_MODULATE by the primary colour (clamped 0..1 as every texture unit's output, §3.8.13),
 /// then the colour sum (§3.9): + secondary rgb (separate specular; pass zero otherwise; alpha
 /// is not summed), clamped 0..1. The path for a single texture, and the tail of combine().
+/// The Float4 forms are what the fragment path runs; the glm forms are the same functions.
+inline Float4 modulate4(Float4 tex, Float4 primary, Float4 secondary)
+{
+    const Float4 modulated = clamp01(tex * primary);
+    Float4 summed = clamp01(modulated + secondary);
+    summed[3] = modulated[3];  // the colour sum leaves alpha alone
+    return summed;
+}
 inline glm::vec4 modulate(const glm::vec4& tex, const glm::vec4& primary, const glm::vec4& secondary)
 {
-    using texture_env::clamp01;
-    return {clamp01(clamp01(tex.x * primary.x) + secondary.x), clamp01(clamp01(tex.y * primary.y) + secondary.y),
-            clamp01(clamp01(tex.z * primary.z) + secondary.z), clamp01(tex.w * primary.w)};
+    return to_vec4(modulate4(to_float4(tex), to_float4(primary), to_float4(secondary)));
 }
 
 /// GL_COMBINE with GL_INTERPOLATE on unit 1: tex1 * blend + tex0 * (1 - blend), per channel,
@@ -48,14 +57,15 @@ inline glm::vec4 modulate(const glm::vec4& tex, const glm::vec4& primary, const 
 /// blend 0 gives tex0 and blend 1 gives tex1 exactly. (In a real GL this is unit 0 REPLACE,
 /// unit 1 COMBINE/INTERPOLATE with the blend in TEXTURE_ENV_COLOR (CONSTANT), a third stage
 /// MODULATE with PRIMARY_COLOR; the order matters: interpolating after modulating differs.)
-inline glm::vec4 combine(const glm::vec4& tex0, const glm::vec4& tex1, float blend,
-                         const glm::vec4& primary, const glm::vec4& secondary)
+inline Float4 combine4(Float4 tex0, Float4 tex1, float blend, Float4 primary, Float4 secondary)
 {
-    using texture_env::clamp01;
     const float keep = 1.0f - blend;
-    const glm::vec4 mixed{clamp01(tex1.x * blend + tex0.x * keep), clamp01(tex1.y * blend + tex0.y * keep),
-                          clamp01(tex1.z * blend + tex0.z * keep), clamp01(tex1.w * blend + tex0.w * keep)};
-    return modulate(mixed, primary, secondary);
+    return modulate4(clamp01(tex1 * blend + tex0 * keep), primary, secondary);
+}
+inline glm::vec4 combine(const glm::vec4& tex0, const glm::vec4& tex1, float blend, const glm::vec4& primary,
+                         const glm::vec4& secondary)
+{
+    return to_vec4(combine4(to_float4(tex0), to_float4(tex1), blend, to_float4(primary), to_float4(secondary)));
 }
 
 }  // namespace mmm::raster::detail
