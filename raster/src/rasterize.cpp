@@ -183,7 +183,9 @@ glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, co
     }
 }
 
-void prepare_shading(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& t, TriangleShading& s)
+// Not inlined: it runs about once per triangle and tile, and inlined its registers crowd the
+// per-pixel loops around it.
+[[gnu::noinline]] void prepare_shading(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& t, TriangleShading& s)
 {
     s.triangle = &t;
     const ShadedVertex& a = shaded_of(frame, chunk, t.vertex[0]);
@@ -245,6 +247,11 @@ void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const Set
     const double inv_area = 1.0 / static_cast<double>(doubled_area(t));
     const std::size_t stride = static_cast<std::size_t>(frame.width);
     const Visible visible{&chunk, &t};
+    // The tile's pointers and counter as locals: the stores through them cannot then make the
+    // compiler load them again for every pixel.
+    float* const depth = tile.depth;
+    std::uint32_t* const overdraw = tile.overdraw;
+    std::uint64_t fragments = 0;
 
     // The loop carries the *biased* values b_i = E_i + bias_i, so the test is one OR and a sign
     // check; the depth needs the true E_1, E_2 back (b - bias).
@@ -260,14 +267,14 @@ void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const Set
             // All three biased edge values ≥ 0 ⇔ the sign bit of their OR is clear.
             if ((b0 | b1 | b2) >= 0) {
                 const std::size_t p = row + static_cast<std::size_t>(x);
-                ++tile.fragments;
-                if (tile.overdraw != nullptr) ++tile.overdraw[p];
+                ++fragments;
+                if (overdraw != nullptr) ++overdraw[p];
                 // E_i = b_i - bias_i exactly (|E| < 2^51: the int64 → double conversions and the
                 // subtraction of 0 or -1 are exact).
                 const double e1 = static_cast<double>(b1) - bias1, e2 = static_cast<double>(b2) - bias2;
                 const float z = static_cast<float>(z0 + (e1 * dz1 + e2 * dz2) * inv_area);
-                if (z < tile.depth[p]) {  // GL_LESS (§4.1.5); the buffer is cleared to 1
-                    tile.depth[p] = z;
+                if (z < depth[p]) {  // GL_LESS (§4.1.5); the buffer is cleared to 1
+                    depth[p] = z;
                     visible_row[x] = visible;
                 }
             }
@@ -278,6 +285,21 @@ void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const Set
         row0 += edges[0].step_y;
         row1 += edges[1].step_y;
         row2 += edges[2].step_y;
+    }
+    tile.fragments += fragments;
+}
+
+// Shades pixels [x_begin, x_end) of row y, all won by the triangle of `s`, and resets their
+// visibility entries. Along the run the edge values step right by exact integer additions:
+// the very values edges_at would compute at each pixel.
+[[gnu::noinline]] void shade_run(const FrameContext& frame, const TriangleShading& s, int x_begin, int x_end, int y,
+                                 glm::vec4* color_row, Visible* visible_row)
+{
+    EdgeValues e = edges_at(s, x_begin, y);
+    for (int x = x_begin; x < x_end; ++x) {
+        color_row[x] = fragment_color(frame, s, e);
+        visible_row[x] = Visible{};
+        e = {e.e0 + s.edges[0].step_x, e.e1 + s.edges[1].step_x, e.e2 + s.edges[2].step_x};
     }
 }
 
@@ -312,32 +334,30 @@ void shade_tile(const FrameContext& frame, TileTarget& tile)
     const DebugView view = frame.scene->debug_view;
     const bool shade = view != DebugView::depth && view != DebugView::coverage && view != DebugView::overdraw;
     const glm::vec4 background = frame.scene->background;
-    ShadingCache cache;
     const std::size_t stride = static_cast<std::size_t>(frame.width);
     const int x0 = tile.x0, x1 = tile.x1;
+    if (!shade) {  // the depth, coverage and overdraw views: debug.cpp fills the pixels in
+        for (int y = tile.y0; y < tile.y1; ++y) {
+            std::fill(tile.color + static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(x0),
+                      tile.color + static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(x1), background);
+        }
+        std::fill(tile.visible, tile.visible + static_cast<std::size_t>(k_tile_size * k_tile_size), Visible{});
+        return;
+    }
+    ShadingCache cache;
     for (int y = tile.y0; y < tile.y1; ++y) {
         Visible* visible_row = tile.visible + static_cast<std::size_t>((y - tile.y0) * k_tile_size - x0);
         glm::vec4* color_row = tile.color + static_cast<std::size_t>(y) * stride;
-        const TriangleShading* shading = nullptr;
-        EdgeValues e{};
-        for (int x = x0; x < x1; ++x) {
-            Visible& v = visible_row[x];
-            if (v.triangle == nullptr || !shade) {
-                color_row[x] = background;  // the depth, coverage and overdraw views: debug.cpp
-                v = Visible{};
-                shading = nullptr;
+        for (int x = x0; x < x1;) {
+            const SetupTriangle* triangle = visible_row[x].triangle;
+            if (triangle == nullptr) {
+                color_row[x++] = background;
                 continue;
             }
-            if (shading != nullptr && shading->triangle == v.triangle) {
-                // One step right along a run of the same triangle: exact integer additions,
-                // the very values edges_at would compute.
-                e = {e.e0 + shading->edges[0].step_x, e.e1 + shading->edges[1].step_x, e.e2 + shading->edges[2].step_x};
-            } else {
-                shading = &cache.get(frame, v);
-                e = edges_at(*shading, x, y);
-            }
-            color_row[x] = fragment_color(frame, *shading, e);
-            v = Visible{};
+            int run_end = x + 1;
+            while (run_end < x1 && visible_row[run_end].triangle == triangle) ++run_end;
+            shade_run(frame, cache.get(frame, visible_row[x]), x, run_end, y, color_row, visible_row);
+            x = run_end;
         }
     }
 }
