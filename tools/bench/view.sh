@@ -4,9 +4,12 @@
 # the median of the runs of mmm's drawing and of the whole frame shown. The goals: Spot and
 # Sydney at least 60 frames a second of mmm's drawing, the 100k-triangle pair at least 20.
 #
-#   tools/bench/view.sh [--build DIR] [--edges DIR] [--runs N] [--write FILE]
+#   tools/bench/view.sh [--build DIR] [--baseline DIR] [--edges DIR] [--runs N] [--write FILE]
 #
 #   --build DIR   the build tree with bin/mmm and bin/mmm-view (default build/release)
+#   --baseline DIR  another build tree (say, of an earlier commit) measured in the same runs,
+#                 alternating with --build's, so that machine load hits both alike; the table
+#                 gets its median and the ratio of the two
 #   --edges DIR   the folder tools/bench/make_edge_scenes.py wrote (its scene_100k.json;
 #                 default build/edges, which tools/bench/edges.sh fills)
 #   --runs N      runs per scene (default 5)
@@ -17,15 +20,17 @@ set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=$repo/build/release
 edges=""
+baseline=""
 runs=5
 write=""
 while [ $# -gt 0 ]; do
   case $1 in
     --build) build=$(cd "$2" && pwd); shift ;;
+    --baseline) baseline=$(cd "$2" && pwd); shift ;;
     --edges) edges=$(cd "$2" && pwd); shift ;;
     --runs) runs=$2; shift ;;
     --write) write=$(realpath -m "$2"); shift ;;
-    -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "view.sh: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -45,20 +50,31 @@ printf 'bench 30\nquit\n' >"$work/script"
 
 median() { sort -n | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
+drawing_ms() {  # drawing_ms MMM SCENE: one run's mean time of mmm's drawing, then of the whole frame
+  local line
+  line=$("$1" view --scene "$2" --size 1024x768 --threads 2 --script "$work/script" 2>/dev/null)
+  # "mmm view: bench: 30 frames of 1024x768, M ms a frame (F fps), shown S ms a frame (G fps), threads 2"
+  echo "$line" | sed -n 's/.*1024x768, \([0-9.]*\) ms.*shown \([0-9.]*\) ms.*/\1 \2/p'
+}
+
 row() {  # row NAME SCENE GOAL_FPS
   : >"$work/mmm"
   : >"$work/shown"
+  : >"$work/base"
   for _ in $(seq "$runs"); do
-    line=$("$mmm" view --scene "$2" --size 1024x768 --threads 2 --script "$work/script" 2>/dev/null)
-    # "mmm view: bench: 30 frames of 1024x768, M ms a frame (F fps), shown S ms a frame (G fps), threads 2"
-    echo "$line" | sed -n 's/.*1024x768, \([0-9.]*\) ms.*/\1/p' >>"$work/mmm"
-    echo "$line" | sed -n 's/.*shown \([0-9.]*\) ms.*/\1/p' >>"$work/shown"
+    [ -z "$baseline" ] || drawing_ms "$baseline/bin/mmm" "$2" | cut -d' ' -f1 >>"$work/base"
+    read -r m s < <(drawing_ms "$mmm" "$2")
+    echo "$m" >>"$work/mmm"
+    echo "$s" >>"$work/shown"
   done
-  local m s
+  local m s b=""
   m=$(median <"$work/mmm")
   s=$(median <"$work/shown")
-  awk -v name="$1" -v m="$m" -v s="$s" -v goal="$3" -v all="$(sort -n "$work/mmm" | tr '\n' ' ')" 'BEGIN {
-    printf "| %s | %.1f ms | **%.0f fps** | %.1f ms (%.0f fps) | ≥ %d fps | %s|\n", name, m, 1000 / m, s, 1000 / s, goal, all }'
+  [ -z "$baseline" ] || b=$(median <"$work/base")
+  awk -v name="$1" -v m="$m" -v s="$s" -v b="$b" -v goal="$3" -v all="$(sort -n "$work/mmm" | tr '\n' ' ')" 'BEGIN {
+    printf "| %s | %.1f ms | **%.0f fps** | %.1f ms (%.0f fps) | ≥ %d fps | %s|", name, m, 1000 / m, s, 1000 / s, goal, all
+    if (b != "") printf " %.1f ms | %.2f |", b, m / b
+    printf "\n" }'
 }
 
 {
@@ -66,8 +82,15 @@ row() {  # row NAME SCENE GOAL_FPS
   echo "$(sed -n 's/^model name[^:]*: *//p' /proc/cpuinfo | head -1 | awk '{print $1, $2}'), $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg);"
   echo "\`mmm view --scene S --size 1024x768 --threads 2\` with \`bench 30\` in Xvfb (SDL's software renderer), medians of $runs runs."
   echo
-  echo "| scene | mmm's drawing | that is | whole frame shown | goal (mmm's drawing) | the runs, ms |"
-  echo "|---|---:|---:|---:|---|---|"
+  if [ -z "$baseline" ]; then
+    echo "| scene | mmm's drawing | that is | whole frame shown | goal (mmm's drawing) | the runs, ms |"
+    echo "|---|---:|---:|---:|---|---|"
+  else
+    echo "Each run of this build alternates with one of the baseline, $(git -C "$baseline/../.." rev-parse --short HEAD 2>/dev/null || echo "$baseline")."
+    echo
+    echo "| scene | mmm's drawing | that is | whole frame shown | goal (mmm's drawing) | the runs, ms | baseline's drawing | this / baseline |"
+    echo "|---|---:|---:|---:|---|---|---:|---:|"
+  fi
   row "Spot (\`golden/spot_dissolve_half\`, 5.8k triangles, two textures)" "$golden/spot_dissolve_half/scene.json" 60
   row "Sydney (\`golden/sydney_10to60_frame3\`, keyframes at 60 FPS)" "$golden/sydney_10to60_frame3/scene.json" 60
   row "100k-triangle pair (\`make_edge_scenes.py\`)" "$edges/scene_100k.json" 20
