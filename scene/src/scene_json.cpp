@@ -1,7 +1,7 @@
 // Scene files: JSON → SceneSpec, strictly. Every key is known, every value has its type and
 // range checked, and every complaint names the JSON path and the line and column it is on.
-// nlohmann::json does the parsing; it keeps no positions, so JsonLocator re-reads the (already
-// valid) text once and records where each path starts.
+// nlohmann::json does the parsing; it keeps no positions, so json_text::KeyLocator re-reads the
+// (already valid) text once and records where each path starts.
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
@@ -13,6 +13,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "mmm/scene/json_positions.hpp"
 #include "mmm/scene/spec.hpp"
 
 namespace mmm::scene {
@@ -24,117 +25,15 @@ using nlohmann::json;
 constexpr int k_max_depth = 64;                           // scenes nest 4 levels; more is garbage
 constexpr std::uintmax_t k_max_scene_bytes = 16u << 20;   // a scene is a few hundred bytes
 
-struct Position {
-    int line = 0;
-    int column = 0;
-};
+using json_text::Position;
 
-/// Walks valid JSON text and records the line/column where each member key or array element
-/// starts, under the same path spelling the errors use: `lights[1].colour`.
-class JsonLocator {
-public:
-    explicit JsonLocator(std::string_view text) : text_(text) {
-        skip_space();
-        value("", 0);
-    }
-    Position find(const std::string& path) const {
-        auto it = positions_.find(path);
-        return it == positions_.end() ? Position{} : it->second;
-    }
-    struct Duplicate {
-        std::string path;
-        Position at;     ///< the repeated key
-        Position first;  ///< where the key first appeared
-    };
-    /// Keys given twice in one object (nlohmann::json would silently keep the last), outermost
-    /// only: the members of a repeated object are not repeated again.
-    const std::vector<Duplicate>& duplicates() const { return duplicates_; }
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
-private:
-    std::string_view text_;
-    std::size_t pos_ = 0;
-    int line_ = 1;
-    int column_ = 1;
-    std::map<std::string, Position> positions_;
-    std::vector<Duplicate> duplicates_;
-
-    char peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
-    void advance() {
-        if (pos_ >= text_.size()) return;
-        if (text_[pos_] == '\n') {
-            ++line_;
-            column_ = 1;
-        } else {
-            ++column_;
-        }
-        ++pos_;
-    }
-    void skip_space() {
-        while (peek() == ' ' || peek() == '\t' || peek() == '\n' || peek() == '\r') advance();
-    }
-    std::string string_token() {
-        std::string s;
-        advance();  // opening quote
-        while (pos_ < text_.size() && peek() != '"') {
-            if (peek() == '\\') advance();
-            s += peek();
-            advance();
-        }
-        advance();  // closing quote
-        return s;
-    }
-    void value(const std::string& path, int depth) {
-        skip_space();
-        if (depth > k_max_depth) return;  // refused by check_depth before we get here
-        if (peek() == '{') return object(path, depth);
-        if (peek() == '[') return array(path, depth);
-        if (peek() == '"') {
-            string_token();
-            return;
-        }
-        while (pos_ < text_.size() && std::string_view(",]} \t\r\n").find(peek()) == std::string_view::npos) advance();
-    }
-    void object(const std::string& path, int depth) {
-        advance();
-        for (;;) {
-            skip_space();
-            if (peek() != '"') break;
-            const Position at{line_, column_};
-            const std::string key = path.empty() ? string_token() : path + "." + string_token();
-            if (auto [it, added] = positions_.emplace(key, at); !added) note_duplicate(key, at, it->second);
-            skip_space();
-            advance();  // ':'
-            value(key, depth + 1);
-            skip_space();
-            if (peek() != ',') break;
-            advance();
-        }
-        advance();  // '}'
-    }
-    void note_duplicate(const std::string& path, Position at, Position first) {
-        for (const Duplicate& d : duplicates_) {
-            if (path.size() > d.path.size() && path.compare(0, d.path.size(), d.path) == 0 &&
-                (path[d.path.size()] == '.' || path[d.path.size()] == '[')) {
-                return;
-            }
-        }
-        duplicates_.push_back(Duplicate{path, at, first});
-    }
-    void array(const std::string& path, int depth) {
-        advance();
-        for (std::size_t i = 0;; ++i) {
-            skip_space();
-            if (peek() == ']' || pos_ >= text_.size()) break;
-            const std::string element = path + "[" + std::to_string(i) + "]";
-            positions_.emplace(element, Position{line_, column_});
-            value(element, depth + 1);
-            skip_space();
-            if (peek() != ',') break;
-            advance();
-        }
-        advance();  // ']'
-    }
-};
+/// Positions under the path spelling the errors use: `lights[1].colour`.
+json_text::KeyLocator locate_keys(std::string_view text) {
+    return json_text::KeyLocator(text, json_text::PathSpelling{join, index_path}, k_max_depth);
+}
 
 /// Deepest bracket nesting outside strings; checked before parsing so that no recursive step
 /// (ours or a library's) ever sees absurd depth.
@@ -157,32 +56,16 @@ int max_depth(std::string_view text) {
     return deepest;
 }
 
-/// Byte offset → line and column, for nlohmann's parse errors.
-Position position_of_offset(std::string_view text, std::size_t offset) {
-    Position p{1, 1};
-    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++p.line;
-            p.column = 1;
-        } else {
-            ++p.column;
-        }
-    }
-    return p;
-}
-
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
-
 /// Reads one scene document into a SceneSpec, collecting errors rather than stopping at the first.
 class SceneReader {
 public:
     SceneReader(std::string_view text, std::string file, std::filesystem::path base_dir,
                 std::vector<loaders::Diagnostic>& diagnostics)
-        : locator_(text), file_(std::move(file)), base_dir_(std::move(base_dir)), diagnostics_(diagnostics) {}
+        : locator_(locate_keys(text)), file_(std::move(file)), base_dir_(std::move(base_dir)),
+          diagnostics_(diagnostics) {}
 
     void read(const json& root, SceneSpec& spec, const std::vector<std::string>& ignored_keys) {
-        for (const JsonLocator::Duplicate& d : locator_.duplicates()) {
+        for (const json_text::KeyLocator::Duplicate& d : locator_.duplicates()) {
             error_at(d.at, d.path + ": duplicate key (first at line " + std::to_string(d.first.line) + ", column " +
                                std::to_string(d.first.column) + ")");
         }
@@ -236,7 +119,7 @@ public:
     }
 
 private:
-    JsonLocator locator_;
+    json_text::KeyLocator locator_;
     std::string file_;
     std::filesystem::path base_dir_;
     std::vector<loaders::Diagnostic>& diagnostics_;
@@ -757,7 +640,8 @@ loaders::Diagnostic number_overflow(std::string_view text, const std::string& fi
     const std::size_t open = what.find(" '"), close = what.rfind('\'');
     if (open != std::string::npos && close > open + 2) {
         const std::string literal = what.substr(open + 2, close - open - 2);
-        if (const std::size_t offset = text.find(literal); offset != std::string_view::npos) at = position_of_offset(text, offset);
+        const std::size_t offset = text.find(literal);
+        if (offset != std::string_view::npos) at = json_text::position_of_offset(text, offset);
     }
     if (auto colon = what.find("] "); colon != std::string::npos) what = what.substr(colon + 2);
     return file_error(loaders::DiagCode::invalid_scene, file, at, "invalid JSON: " + what);
@@ -893,7 +777,7 @@ SceneSpecResult parse_scene_json(std::string_view text, const std::string& file_
         if (auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
         const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
         result.diagnostics.push_back(file_error(loaders::DiagCode::invalid_scene, file_name,
-                                                position_of_offset(text, offset), "invalid JSON: " + what));
+                                                json_text::position_of_offset(text, offset), "invalid JSON: " + what));
         return result;
     } catch (const json::out_of_range& e) {
         // A number beyond double ("1e999"): nlohmann throws out_of_range.406 with the literal in

@@ -65,13 +65,16 @@ if(MMM_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
-  # fuzz_scene: the reader alone, instrumented: scene_json.cpp needs only nlohmann-json, the
-  # diagnostics and morph's sample_keys (mmm/scene/spec.hpp is types with inline defaults).
+  # fuzz_scene: the reader alone, instrumented: scene_json.cpp needs only nlohmann-json, its
+  # position helper (json_positions.cpp), the diagnostics and morph's sample_keys
+  # (mmm/scene/spec.hpp is types with inline defaults).
   #   build/bin/fuzz_scene -max_total_time=300 -max_len=8192 -dict=tests/fuzz/scene.dict SCRATCH tests/fuzz/corpus/scene
   find_package(nlohmann_json REQUIRED)
   add_executable(fuzz_scene fuzz_scene.cpp ${PROJECT_SOURCE_DIR}/scene/src/scene_json.cpp
+                 ${PROJECT_SOURCE_DIR}/scene/src/json_positions.cpp
                  ${PROJECT_SOURCE_DIR}/loaders/src/diagnostics.cpp ${PROJECT_SOURCE_DIR}/morph/src/keyframes.cpp)
-  target_include_directories(fuzz_scene PRIVATE ${PROJECT_SOURCE_DIR}/scene/include ${PROJECT_SOURCE_DIR}/loaders/include
+  target_include_directories(fuzz_scene PRIVATE ${PROJECT_SOURCE_DIR}/scene/include ${PROJECT_SOURCE_DIR}/scene/internal
+                             ${PROJECT_SOURCE_DIR}/loaders/include
                              ${PROJECT_SOURCE_DIR}/morph/include ${PROJECT_SOURCE_DIR}/raster/include)
   target_link_libraries(fuzz_scene PRIVATE glm::glm nlohmann_json::nlohmann_json mmm::build_flags)
   target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mmm/scene/json_positions.hpp"
+
 namespace mmm::cli {
 namespace {
 
@@ -19,86 +21,32 @@ namespace fs = std::filesystem;
 constexpr std::uintmax_t k_max_tolerances_bytes = 16u << 20;
 constexpr int k_max_depth = 32;  // the format needs 3 levels; deeper is an error found above it
 
-struct Position {
-    int line = 0;
-    int column = 0;
-};
+using scene::json_text::Position;
 
-/// Records where each object key starts, by its path of keys (joined with '\x1f'), and the
-/// first duplicate key. Runs over text nlohmann has already accepted.
+/// Paths of keys joined with '\x1f' (a byte no key needs), each step after one: "\x1fimages\x1fa.png".
+std::string member_path(const std::string& parent, const std::string& key) { return parent + '\x1f' + key; }
+std::string element_path(const std::string& parent, std::size_t index) {
+    return member_path(parent, std::to_string(index));
+}
+
+/// Where each key starts; positions beyond k_max_depth are not needed, as the type error above
+/// them is what gets reported.
 class KeyPositions {
 public:
-    explicit KeyPositions(std::string_view text) : text_(text) {
-        try {
-            value("", 0);
-        } catch (const TooDeep&) {
-            // Positions above the limit are kept; the type error there is what gets reported.
-        }
-    }
+    explicit KeyPositions(std::string_view text) : locator_(text, {member_path, element_path}, k_max_depth) {}
     Position of(const std::string& path) const {
-        const auto it = positions_.find(path);
-        return it == positions_.end() ? Position{1, 1} : it->second;
+        const Position at = locator_.find(path);
+        return at.line > 0 ? at : Position{1, 1};
     }
-    std::optional<std::pair<std::string, Position>> duplicate;  ///< the key's path and place
+    /// The first key given twice, by its path, and where it is repeated.
+    std::optional<std::pair<std::string, Position>> duplicate() const {
+        if (locator_.duplicates().empty()) return std::nullopt;
+        const auto& first = locator_.duplicates().front();
+        return std::make_pair(first.path, first.at);
+    }
 
 private:
-    struct TooDeep {};
-    std::string_view text_;
-    std::size_t i_ = 0;
-    Position at_{1, 1};
-    std::map<std::string, Position> positions_;
-
-    char peek() const { return i_ < text_.size() ? text_[i_] : '\0'; }
-    void advance() {
-        if (peek() == '\n') {
-            ++at_.line;
-            at_.column = 1;
-        } else {
-            ++at_.column;
-        }
-        ++i_;
-    }
-    void skip_space() {
-        while (peek() == ' ' || peek() == '\t' || peek() == '\n' || peek() == '\r') advance();
-    }
-    std::string string_token() {
-        const std::size_t start = i_;
-        advance();
-        while (i_ < text_.size() && peek() != '"') {
-            if (peek() == '\\') advance();
-            advance();
-        }
-        advance();
-        return json::parse(text_.substr(start, i_ - start)).get<std::string>();
-    }
-    void value(const std::string& path, int depth) {
-        if (depth > k_max_depth) throw TooDeep{};
-        skip_space();
-        const char c = peek();
-        if (c == '{' || c == '[') {
-            advance();
-            for (int index = 0;; ++index) {
-                skip_space();
-                if (peek() == '}' || peek() == ']') break;
-                std::string child = path + '\x1f' + std::to_string(index);
-                if (c == '{') {
-                    const Position key_at = at_;
-                    child = path + '\x1f' + string_token();
-                    if (!positions_.emplace(child, key_at).second && !duplicate) duplicate.emplace(child, key_at);
-                    skip_space();
-                    advance();  // ':'
-                }
-                value(child, depth + 1);
-                skip_space();
-                if (peek() == ',') advance();
-            }
-            advance();
-        } else if (c == '"') {
-            string_token();
-        } else {
-            while (i_ < text_.size() && std::string_view(",]} \t\r\n").find(peek()) == std::string_view::npos) advance();
-        }
-    }
+    scene::json_text::KeyLocator locator_;
 };
 
 std::string display_path(const std::string& path) {
@@ -208,19 +156,6 @@ private:
     }
 };
 
-Position position_of_offset(std::string_view text, std::size_t offset) {
-    Position p{1, 1};
-    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++p.line;
-            p.column = 1;
-        } else {
-            ++p.column;
-        }
-    }
-    return p;
-}
-
 }  // namespace
 
 const ImageTolerance& Tolerances::of(const std::string& relative_path) const {
@@ -240,7 +175,7 @@ TolerancesResult parse_tolerances(std::string_view text, const std::string& file
         // given our way, the explanation kept.
         std::string what = e.what();
         if (const auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
-        const Position at = position_of_offset(text, e.byte > 0 ? e.byte - 1 : 0);
+        const Position at = scene::json_text::position_of_offset(text, e.byte > 0 ? e.byte - 1 : 0);
         result.errors.push_back(error_line(file_name, at, "invalid JSON: " + what));
         return result;
     } catch (const json::exception& e) {  // a number beyond double ("1e999")
@@ -250,8 +185,8 @@ TolerancesResult parse_tolerances(std::string_view text, const std::string& file
         return result;
     }
     const KeyPositions positions(text);
-    if (positions.duplicate) {
-        const auto& [path, at] = *positions.duplicate;
+    if (const auto duplicate = positions.duplicate()) {
+        const auto& [path, at] = *duplicate;
         result.errors.push_back(error_line(file_name, at, display_path(path) + ": duplicate key"));
         return result;
     }
