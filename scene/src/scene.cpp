@@ -5,6 +5,7 @@
 #include "scene_internal.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include <new>
 #include <system_error>
 #include <thread>
+#include <tuple>
 #include <variant>
 
 #include <glm/geometric.hpp>
@@ -334,6 +336,32 @@ morph::Frame frame_from_mesh(const loaders::Mesh& mesh) {
     return frame;
 }
 
+/// Every field of a texture map; std::tie compares them with ==.
+static auto map_fields(const loaders::TextureMap& m) {
+    return std::tie(m.path, m.offset, m.scale, m.turbulence, m.clamp, m.blend_u, m.blend_v, m.bump_multiplier,
+                    m.mm_base, m.mm_gain, m.imfchan, m.type, m.texres);
+}
+
+/// Every field of a material but defined_at, maps included.
+static bool same_material(const loaders::Material& a, const loaders::Material& b) {
+    const auto values = [](const loaders::Material& m) {
+        return std::tie(m.name, m.ambient, m.diffuse, m.specular, m.emission, m.shininess, m.optical_density,
+                        m.dissolve, m.illum);
+    };
+    const auto maps = [](const loaders::Material& m) {
+        return std::array{&m.map_Ka, &m.map_Kd, &m.map_Ks, &m.map_Ns, &m.map_d, &m.map_bump};
+    };
+    const auto ma = maps(a), mb = maps(b);
+    return values(a) == values(b) && std::equal(ma.begin(), ma.end(), mb.begin(), [](const auto* x, const auto* y) {
+               return map_fields(*x) == map_fields(*y);
+           });
+}
+
+bool same_materials(const KeyMaterials& a, const KeyMaterials& b) {
+    return a.triangle_material == b.triangle_material &&
+           std::equal(a.materials.begin(), a.materials.end(), b.materials.begin(), b.materials.end(), same_material);
+}
+
 raster::Material material_from_mtl(const loaders::Material& m) {
     raster::Material out;
     out.ambient = glm::vec4(m.ambient, 1.0f);
@@ -480,6 +508,9 @@ static void finish_assets(const SceneSpec& spec, std::vector<loaders::Mesh>& mes
 
     out.triangle_material = meshes[0].triangle_material;
     convert_materials(spec, meshes[0], meshes.size() > 1 ? &meshes[1] : nullptr, out);
+    for (loaders::Mesh& mesh : meshes) {
+        out.key_materials.push_back(KeyMaterials{std::move(mesh.materials), std::move(mesh.triangle_material)});
+    }
     fill_scene_options(spec, out.scene);
     fill_lights(spec, out.scene);
     const BoundingSphere sphere = framing_sphere(out.keys[0], framing, out.diagnostics);

@@ -1,13 +1,11 @@
 // Loading, drawing and saving for the viewer (view_session.hpp).
 #include "view_session.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <limits>
-#include <optional>
-#include <string_view>
 #include <system_error>
 #include <variant>
 
@@ -41,48 +39,13 @@ bool trilinear(const scene::SceneSpec& spec) {
            spec.texture1.sampler.filter == raster::Filter::trilinear;
 }
 
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
-
-/// The statements of an OBJ file that decide its materials, for comparing keys: the folder its
-/// mtllib names are found in, then each mtllib, usemtl, usemap and maplib line as written, after
-/// the count of face lines and face vertices before it (which place it among the triangles).
-/// nullopt when the file cannot be read or has a continuation line (a statement could hide in one).
-std::optional<std::string> material_statements(const std::filesystem::path& obj) {
-    std::ifstream in(obj, std::ios::binary);
-    if (!in) return std::nullopt;
-    std::string out = std::filesystem::absolute(obj).lexically_normal().parent_path().string() + '\n';
-    std::uint64_t faces = 0, vertices = 0;
-    std::string line;
-    while (std::getline(in, line)) {
-        std::size_t end = line.size();
-        while (end > 0 && is_blank(line[end - 1])) --end;
-        if (end > 0 && line[end - 1] == '\\') return std::nullopt;
-        std::size_t begin = 0;
-        while (begin < end && is_blank(line[begin])) ++begin;
-        std::size_t word_end = begin;
-        while (word_end < end && !is_blank(line[word_end])) ++word_end;
-        const std::string_view word(line.data() + begin, word_end - begin);
-        if (word == "f" || word == "fo") {
-            ++faces;
-            for (std::size_t i = word_end; i < end; ++i) vertices += !is_blank(line[i]) && is_blank(line[i - 1]) ? 1 : 0;
-        } else if (word == "usemtl" || word == "mtllib" || word == "usemap" || word == "maplib") {
-            out += std::to_string(faces) + ' ' + std::to_string(vertices) + ' ' + line.substr(begin, end - begin) + '\n';
-        }
-    }
-    if (in.bad()) return std::nullopt;
-    return out;
-}
-
-/// True when every key names the same materials at the same triangles as the first: then
-/// load_assets of all keys gives every pair the materials, textures (texture0 from the pair's
-/// first key, texture1 from its second) and triangle materials a load of that pair gives.
-bool same_materials(const std::vector<std::filesystem::path>& keys) {
-    const std::optional<std::string> first = material_statements(keys.front());
-    if (!first) return false;
-    for (std::size_t i = 1; i < keys.size(); ++i) {
-        if (keys[i] != keys.front() && material_statements(keys[i]) != first) return false;
-    }
-    return true;
+/// True when every key loaded has the first key's materials at the same triangles: then the load
+/// of all keys gives every pair the materials, textures (texture0 from the pair's first key,
+/// texture1 from its second) and triangle materials a load of that pair gives.
+bool same_materials(const scene::SceneAssets& assets) {
+    return std::all_of(assets.key_materials.begin(), assets.key_materials.end(), [&](const scene::KeyMaterials& key) {
+        return scene::same_materials(key, assets.key_materials.front());
+    });
 }
 
 std::uint32_t bits_of(float f) { return std::bit_cast<std::uint32_t>(f); }
@@ -179,7 +142,7 @@ bool ViewSession::load_all_keys(const scene::SceneSpec& spec) {
     const std::vector<std::filesystem::path> keys = keyframe_meshes(spec);
     if (keys.empty() || keys == pairwise_keys_) return false;
     assets_ = scene::load_assets(spec, keys);
-    if (assets_.ok() && same_materials(keys)) return true;
+    if (assets_.ok() && same_materials(assets_)) return true;
     // A key that cannot be morphed with the first, or keys with materials of their own: the
     // pair of each frame is loaded as mmm render loads it, and this list is not tried again.
     pairwise_keys_ = keys;

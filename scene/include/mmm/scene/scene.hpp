@@ -22,11 +22,24 @@
 
 namespace mmm::scene {
 
+/// One key's materials as its reader gave them (MTL values, texture paths resolved against the
+/// MTL's folder) and the material of each of its triangles: what a load takes from a key.
+struct KeyMaterials {
+    std::vector<loaders::Material> materials;
+    std::vector<std::int32_t> triangle_material;  ///< one per triangle; -1 = GL's default material
+};
+
+/// True when two keys would give a load the same materials: the same triangle materials and,
+/// material by material, the same name, values and texture maps (where a material was written
+/// down is not compared).
+[[nodiscard]] bool same_materials(const KeyMaterials& a, const KeyMaterials& b);
+
 /// The loaded meshes, materials and textures of a scene: everything that does not change with t.
 /// `keys` holds the meshes loaded, in the order asked for (FrameChoice::keys, or a sequence's list).
 struct SceneAssets {
     std::vector<morph::Frame> keys;
     std::vector<std::string> key_names;          ///< file names, for messages
+    std::vector<KeyMaterials> key_materials;     ///< one per key once all morph (none for glTF)
     std::vector<std::int32_t> triangle_material; ///< from A; -1 = GL's default material
     raster::Scene scene;                         ///< everything but the morph-dependent blend
     std::vector<loaders::Diagnostic> diagnostics;
