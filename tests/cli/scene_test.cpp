@@ -177,6 +177,9 @@ TEST(SceneJson, ErrorsNameTheJsonPathAndWhereItIs) {
         {R"({"output": {"pixel_type": "int16"}})",
          "s.json:1:13: error: output.pixel_type: unknown value 'int16' (expected uint8, half, float) [invalid-scene]\n"},
         {R"({"mesh_a": ""})", "s.json:1:2: error: mesh_a: empty path [invalid-scene]\n"},
+        // A key spelled with escapes is placed by its decoded text ("t", "camera.fovy").
+        {R"({"\u0074": "half"})", "s.json:1:2: error: t: expected a number [invalid-scene]\n"},
+        {R"({"camera": {"fov\u0079": 180}})", "s.json:1:13: error: camera.fovy: must be between 0.001 and 179 [invalid-scene]\n"},
         {R"([1, 2])", "s.json: error: expected an object [invalid-scene]\n"},
         {"{\n  \"t\": 0.5,\n  \"size\": [1, 2\n}", "s.json:4:1: error: invalid JSON: syntax error while parsing array - unexpected '}'; expected ']' [invalid-scene]\n"},
         // Regression (a hand-written input to fuzz_scene before its first run): nlohmann throws out_of_range, not
