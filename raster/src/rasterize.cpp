@@ -86,6 +86,7 @@ struct TriangleShading {
     bool separate_specular;
     bool trilinear0;
     bool trilinear1;
+    bool bilinear_pair;        ///< both textures, both bilinear: sampled together
     double wire_threshold[3];  ///< e_i below this: within half a pixel of edge i
 };
 
@@ -139,6 +140,10 @@ Float4 shade_fragment(const FrameContext& frame, const TriangleShading& s, const
     }
     const glm::vec2 uv = uv_of(interpolate4(s.uv, w.l1, w.l2));
     const Scene& scene = *frame.scene;
+    if (s.bilinear_pair) {
+        const TexelPair texels = sample_bilinear_pair(*s.tex0, scene.sampler0, *s.tex1, scene.sampler1, uv);
+        return combine4(texels.texel0, texels.texel1, scene.blend, primary, secondary);
+    }
     Float4 texel0 = splat(1.0f);
     Float4 texel1 = splat(1.0f);
     if (s.tex0 != nullptr) {
@@ -210,6 +215,8 @@ glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, co
     s.separate_specular = scene.color_control == ColorControl::separate_specular;
     s.trilinear0 = scene.sampler0.filter == Filter::trilinear;
     s.trilinear1 = scene.sampler1.filter == Filter::trilinear;
+    s.bilinear_pair = s.tex0 != nullptr && s.tex1 != nullptr && scene.sampler0.filter == Filter::bilinear &&
+                      scene.sampler1.filter == Filter::bilinear;
     if (scene.debug_view == DebugView::wireframe) {
         // Distance of p to edge i in pixels is E_i / (|edge i| · 256), |edge| in 1/256 px.
         for (int i = 0; i < 3; ++i) {

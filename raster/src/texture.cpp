@@ -41,25 +41,29 @@ int floor_to_int(float x)
     return static_cast<float>(truncated) > x ? truncated - 1 : truncated;
 }
 
-// A sample position in texels of one level: (u, v) in lanes 0 and 1 (lanes 2 and 3 unused),
-// each clamped to ±2^24, and its floor and fraction, computed for both axes at once by the
-// very operations floor_to_int performs on one. The fraction is exact: a float minus its
-// floor is representable.
+// Sample positions in texels: (u, v) = (s · width, t · height) − offset in lanes 0 and 1, and
+// for a second texture in lanes 2 and 3, each clamped to ±2^24, with their floors and
+// fractions, all computed at once by the very operations floor_to_int performs on one value.
+// The fraction is exact: a float minus its floor is representable.
 struct TexelPosition {
     Int4 floor;
     Float4 fraction;
 };
 
-TexelPosition texel_position(const Texture& level, glm::vec2 st, float offset)
+TexelPosition texel_positions(Float4 st, Float4 size, float offset)
 {
-    const Float4 size{static_cast<float>(level.width), static_cast<float>(level.height), 0.0f, 0.0f};
     const Float4 limit = splat(k_max_texel_coordinate);
-    Float4 uv = Float4{st.x, st.y, 0.0f, 0.0f} * size - offset;
+    Float4 uv = st * size - offset;
     uv = uv > -limit ? uv : -limit;  // also NaN
     uv = uv < limit ? uv : limit;
     const Int4 truncated = __builtin_convertvector(uv, Int4);
     const Int4 floor = truncated + (__builtin_convertvector(truncated, Float4) > uv);  // true is -1
     return {floor, uv - __builtin_convertvector(floor, Float4)};
+}
+
+Float4 size_of(const Texture& level)
+{
+    return Float4{static_cast<float>(level.width), static_cast<float>(level.height), 0.0f, 0.0f};
 }
 
 int wrap_index(int i, int size, Wrap mode)
@@ -108,7 +112,7 @@ Neighbours wrap_neighbours(int i, int size, Wrap mode)
 // GL_NEAREST (§3.8.8): the texel whose square contains (u, v): i = floor(u), j = floor(v).
 Float4 sample_nearest(const Texture& level, const Sampler& sampler, glm::vec2 st)
 {
-    const Int4 floor = texel_position(level, st, 0.0f).floor;
+    const Int4 floor = texel_positions(Float4{st.x, st.y, 0.0f, 0.0f}, size_of(level), 0.0f).floor;
     const int i = wrap_index(floor[0], level.width, sampler.wrap_s);
     const int j = wrap_index(floor[1], level.height, sampler.wrap_t);
     return to_float4(texel(level, i, j));
@@ -118,23 +122,28 @@ Float4 sample_nearest(const Texture& level, const Sampler& sampler, glm::vec2 st
 // i0 = floor(u - 1/2), α = frac(u - 1/2), likewise j0 and β from v, weighted
 //   (1-α)(1-β) τ_i0j0 + α(1-β) τ_i1j0 + (1-α)β τ_i0j1 + αβ τ_i1j1,
 // summed in that order; the four weights are one product of (1-α, α, 1-α, α) and
-// (1-β, 1-β, β, β).
-// Inlined: it is the common filter, and the call would cost a fifth of its own work.
-[[gnu::always_inline]] inline Float4 sample_bilinear(const Texture& level, const Sampler& sampler, glm::vec2 st)
+// (1-β, 1-β, β, β). The position is the one in lanes L and L + 1 of `at`.
+template <int L>
+[[gnu::always_inline]] inline Float4 filter_bilinear(const Texture& level, const Sampler& sampler, const TexelPosition& at)
 {
-    const TexelPosition at = texel_position(level, st, 0.5f);
-    const auto [i0, i1] = wrap_neighbours(at.floor[0], level.width, sampler.wrap_s);
-    const auto [j0, j1] = wrap_neighbours(at.floor[1], level.height, sampler.wrap_t);
+    const auto [i0, i1] = wrap_neighbours(at.floor[L], level.width, sampler.wrap_s);
+    const auto [j0, j1] = wrap_neighbours(at.floor[L + 1], level.height, sampler.wrap_t);
 
-    const Float4 complement = splat(1.0f) - at.fraction;  // (1-α, 1-β, ..)
-    const Float4 across = __builtin_shufflevector(complement, at.fraction, 0, 4, 0, 4);
-    const Float4 down = __builtin_shufflevector(complement, at.fraction, 1, 1, 5, 5);
+    const Float4 complement = splat(1.0f) - at.fraction;  // 1-α, 1-β in lanes L, L + 1
+    const Float4 across = __builtin_shufflevector(complement, at.fraction, L, L + 4, L, L + 4);
+    const Float4 down = __builtin_shufflevector(complement, at.fraction, L + 1, L + 1, L + 5, L + 5);
     const Float4 w = across * down;
     const Float4 t00 = to_float4(texel(level, i0, j0));
     const Float4 t10 = to_float4(texel(level, i1, j0));
     const Float4 t01 = to_float4(texel(level, i0, j1));
     const Float4 t11 = to_float4(texel(level, i1, j1));
     return ((t00 * w[0] + t10 * w[1]) + t01 * w[2]) + t11 * w[3];
+}
+
+// Inlined: it is the common filter, and the call would cost a fifth of its own work.
+[[gnu::always_inline]] inline Float4 sample_bilinear(const Texture& level, const Sampler& sampler, glm::vec2 st)
+{
+    return filter_bilinear<0>(level, sampler, texel_positions(Float4{st.x, st.y, 0.0f, 0.0f}, size_of(level), 0.5f));
 }
 
 const Texture& mip_level(const Texture& texture, int level)
@@ -215,6 +224,15 @@ Float4 sample4(const Texture& texture, const Sampler& sampler, glm::vec2 st, flo
         return sample_trilinear(texture, sampler, st, lambda);
     }
     return Float4{};
+}
+
+TexelPair sample_bilinear_pair(const Texture& texture0, const Sampler& sampler0, const Texture& texture1,
+                               const Sampler& sampler1, glm::vec2 st)
+{
+    const Float4 sizes{static_cast<float>(texture0.width), static_cast<float>(texture0.height),
+                       static_cast<float>(texture1.width), static_cast<float>(texture1.height)};
+    const TexelPosition at = texel_positions(Float4{st.x, st.y, st.x, st.y}, sizes, 0.5f);
+    return {filter_bilinear<0>(texture0, sampler0, at), filter_bilinear<2>(texture1, sampler1, at)};
 }
 
 glm::vec4 sample(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda)

@@ -19,6 +19,14 @@ namespace mmm::raster::detail {
 glm::vec4 sample(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda);
 /// The same sample as a Float4 (RGBA in lanes 0..3), for the fragment path.
 Float4 sample4(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda);
+/// Both texture units' samples at one (s, t) when both filters are bilinear: the same two values
+/// as sample4 on each, with the two texel positions computed side by side in one Float4.
+struct TexelPair {
+    Float4 texel0;
+    Float4 texel1;
+};
+TexelPair sample_bilinear_pair(const Texture& texture0, const Sampler& sampler0, const Texture& texture1,
+                               const Sampler& sampler1, glm::vec2 st);
 
 /// λ = log2(ρ), ρ = max(|∂(u,v)/∂x|, |∂(u,v)/∂y|) in texel units of level 0 (GL's ρ formula,
 /// eq. 3.17, with u = s * width, v = t * height), using mmm's deterministic log2.
