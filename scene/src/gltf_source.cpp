@@ -6,7 +6,9 @@
 // mapping of glTF's materials, texcoords and cameras onto GL 1.x is in tools/mmm/SCENE.md
 // ("gltf") and loaders/README.md ("glTF").
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -247,12 +249,12 @@ raster::Material material_from_gltf(const loaders::GltfModel& model, const loade
 /// One raster material per glTF material, then glTF's default material (white, named "" for
 /// the overrides) for primitives without one.
 void convert_gltf_materials(const loaders::GltfModel& model, const SceneSpec& spec, const std::string& file,
-                            SceneAssets& out) {
-    TextureTable textures(out.scene, out.diagnostics, needs_sampler_mipmaps(spec), spec.limits);
+                            raster::Scene& scene, std::vector<loaders::Diagnostic>& diagnostics) {
+    TextureTable textures(scene, diagnostics, needs_sampler_mipmaps(spec), spec.limits);
     for (const loaders::GltfMaterial& g : model.materials) {
-        out.scene.materials.push_back(material_from_gltf(model, g, spec, file, textures));
+        scene.materials.push_back(material_from_gltf(model, g, spec, file, textures));
     }
-    out.scene.materials.push_back(material_from_gltf(model, loaders::GltfMaterial{}, spec, file, textures));
+    scene.materials.push_back(material_from_gltf(model, loaders::GltfMaterial{}, spec, file, textures));
 }
 
 /// The first node of the scene (depth first) with a camera.
@@ -294,54 +296,24 @@ std::optional<raster::Camera> file_camera(const loaders::GltfModel& model, const
     return camera;
 }
 
-}  // namespace
-
-GltfTimeline gltf_timeline(const SceneSpec& spec, const GltfScene& gltf) {
-    GltfTimeline out;
-    loaders::GltfOptions options;
-    options.limits = spec.limits;
-    loaders::GltfResult result = loaders::read_gltf(gltf.path, options);
-    out.diagnostics = std::move(result.diagnostics);
-    if (!result.ok()) return out;
-    const int animation = find_animation(result.model, gltf, out.diagnostics);
-    if (animation == -1) {
-        out.diagnostics.push_back(make_error(loaders::DiagCode::invalid_scene, gltf.path.string(),
-                                             "a sequence needs an animation (" + animation_list(result.model) + ")"));
-    }
-    if (animation >= 0) out.end = result.model.animations[static_cast<std::size_t>(animation)].end;
-    return out;
-}
-
-SceneAssets load_gltf_assets(const SceneSpec& spec, const GltfScene& gltf) {
-    SceneAssets out;
-    const std::string file = gltf.path.string();
-    loaders::GltfOptions options;
-    options.limits = spec.limits;
-    loaders::GltfResult result = loaders::read_gltf(gltf.path, options);
-    out.diagnostics = std::move(result.diagnostics);
-    if (!out.ok()) return out;
-    const loaders::GltfModel& model = result.model;
-    const int scene = checked_scene(model, gltf, out.diagnostics);
-    const int animation = find_animation(model, gltf, out.diagnostics);
-    if (scene < 0 || animation < -1) return out;
-    const std::optional<float> seconds = checked_seconds(model, gltf, animation, out.diagnostics);
-    if (!seconds) return out;
-
+/// The pose of the moment `gltf` names in `animation` (find_animation's index, -1 for none): the
+/// rest pose, the animation sampled, the fixed weights. nullopt (the reason in `diagnostics`) for
+/// a moment past the animation's end or weights that do not fit.
+std::optional<loaders::GltfPose> checked_pose(const loaders::GltfModel& model, const GltfScene& gltf, int animation,
+                                              std::vector<loaders::Diagnostic>& diagnostics) {
+    const std::optional<float> seconds = checked_seconds(model, gltf, animation, diagnostics);
+    if (!seconds) return std::nullopt;
     loaders::GltfPose pose = loaders::rest_pose(model);
     if (animation >= 0) loaders::sample_animation(model, model.animations[static_cast<std::size_t>(animation)], *seconds, pose);
-    if (!apply_fixed_weights(model, gltf, pose, out.diagnostics)) return out;
-    const auto default_material = static_cast<std::int32_t>(model.materials.size());
-    loaders::Mesh mesh = drawn_mesh(model, pose, scene, default_material);
-    if (mesh.indices.empty()) {
-        out.diagnostics.push_back(make_error(loaders::DiagCode::invalid_scene, file, "no triangles to draw"));
-        return out;
-    }
-    out.key_names.push_back(file);
-    out.triangle_material = mesh.triangle_material;
-    out.keys.push_back(frame_from_mesh(mesh));
-    convert_gltf_materials(model, spec, file, out);
-    fill_scene_options(spec, out.scene);
-    fill_lights(spec, out.scene);
+    if (!apply_fixed_weights(model, gltf, pose, diagnostics)) return std::nullopt;
+    return pose;
+}
+
+/// The file's camera with use_camera (a warning when the scene has none), else the scene at rest
+/// framed; a camera gluLookAt cannot build is an error. Nothing is placed once `out` has an error.
+void place_camera(const loaders::GltfModel& model, const loaders::GltfPose& pose, int scene, const SceneSpec& spec,
+                  const GltfScene& gltf, SceneAssets& out) {
+    const std::string file = gltf.path.string();
     std::optional<raster::Camera> camera;
     if (gltf.use_camera) {
         camera = file_camera(model, pose, scene, file, out.diagnostics);
@@ -350,7 +322,7 @@ SceneAssets load_gltf_assets(const SceneSpec& spec, const GltfScene& gltf) {
                                                    "the scene has no camera node: framed as without gltf.camera"));
         }
     }
-    if (!out.ok()) return out;
+    if (!out.ok()) return;
     if (camera) {
         out.scene.camera = *camera;
     } else {
@@ -361,7 +333,115 @@ SceneAssets load_gltf_assets(const SceneSpec& spec, const GltfScene& gltf) {
     if (const std::string problem = camera_problem(out.scene.camera); !problem.empty()) {
         out.diagnostics.push_back(make_error(loaders::DiagCode::invalid_scene, file, problem));
     }
+}
+
+/// The animation a timeline is asked for: none named is an error, since a sequence plays one.
+GltfTimeline timeline_of(const loaders::GltfModel& model, const GltfScene& gltf, GltfTimeline out) {
+    const int animation = find_animation(model, gltf, out.diagnostics);
+    if (animation == -1) {
+        out.diagnostics.push_back(make_error(loaders::DiagCode::invalid_scene, gltf.path.string(),
+                                             "a sequence needs an animation (" + animation_list(model) + ")"));
+    }
+    if (animation >= 0) out.end = model.animations[static_cast<std::size_t>(animation)].end;
     return out;
+}
+
+loaders::GltfResult read_model(const SceneSpec& spec, const std::filesystem::path& path) {
+    loaders::GltfOptions options;
+    options.limits = spec.limits;
+    return loaders::read_gltf(path, options);
+}
+
+}  // namespace
+
+/// What a load keeps: the model as read, and its materials and textures as converted. Each step's
+/// diagnostics are kept apart, since a pose reports the conversion's only after its own checks.
+struct LoadedGltf::Data {
+    std::filesystem::path path;
+    loaders::GltfModel model;
+    std::vector<loaders::Diagnostic> read_diagnostics;
+    raster::Scene materials;  ///< only its materials and textures are filled
+    std::vector<loaders::Diagnostic> material_diagnostics;
+
+    GltfScene named(const GltfScene& moment) const;
+};
+
+LoadedGltf LoadedGltf::load(const SceneSpec& spec, const std::filesystem::path& path) {
+    auto data = std::make_shared<Data>();
+    data->path = path;
+    loaders::GltfResult result = read_model(spec, path);
+    data->model = std::move(result.model);
+    data->read_diagnostics = std::move(result.diagnostics);
+    if (!loaders::has_errors(data->read_diagnostics)) {
+        // Converted after the reader's diagnostics, as they were when every frame read the file
+        // (the texture table looks back at them); only the conversion's own are kept.
+        std::vector<loaders::Diagnostic> diagnostics = data->read_diagnostics;
+        convert_gltf_materials(data->model, spec, path.string(), data->materials, diagnostics);
+        data->material_diagnostics.assign(diagnostics.begin() + static_cast<std::ptrdiff_t>(data->read_diagnostics.size()),
+                                          diagnostics.end());
+    }
+    LoadedGltf loaded;
+    loaded.data_ = std::move(data);
+    return loaded;
+}
+
+const std::filesystem::path& LoadedGltf::path() const { return data_->path; }
+
+/// `moment` naming the loaded file, so that its messages do.
+GltfScene LoadedGltf::Data::named(const GltfScene& moment) const {
+    GltfScene gltf = moment;
+    gltf.path = path;
+    return gltf;
+}
+
+GltfTimeline LoadedGltf::timeline(const GltfScene& moment) const {
+    const GltfScene gltf = data_->named(moment);
+    GltfTimeline out;
+    out.diagnostics = data_->read_diagnostics;
+    if (!out.ok()) return out;
+    return timeline_of(data_->model, gltf, std::move(out));
+}
+
+SceneAssets LoadedGltf::pose(const SceneSpec& spec, const GltfScene& moment) const {
+    const GltfScene gltf = data_->named(moment);
+    const std::string file = gltf.path.string();
+    const loaders::GltfModel& model = data_->model;
+    SceneAssets out;
+    out.diagnostics = data_->read_diagnostics;
+    if (!out.ok()) return out;
+    const int scene = checked_scene(model, gltf, out.diagnostics);
+    const int animation = find_animation(model, gltf, out.diagnostics);
+    if (scene < 0 || animation < -1) return out;
+    const std::optional<loaders::GltfPose> pose = checked_pose(model, gltf, animation, out.diagnostics);
+    if (!pose) return out;
+    const auto default_material = static_cast<std::int32_t>(model.materials.size());
+    loaders::Mesh mesh = drawn_mesh(model, *pose, scene, default_material);
+    if (mesh.indices.empty()) {
+        out.diagnostics.push_back(make_error(loaders::DiagCode::invalid_scene, file, "no triangles to draw"));
+        return out;
+    }
+    out.key_names.push_back(file);
+    out.triangle_material = mesh.triangle_material;
+    out.keys.push_back(frame_from_mesh(mesh));
+    out.scene.materials = data_->materials.materials;
+    out.scene.textures = data_->materials.textures;  // shared, not copied
+    append(out.diagnostics, data_->material_diagnostics);
+    fill_scene_options(spec, out.scene);
+    fill_lights(spec, out.scene);
+    place_camera(model, *pose, scene, spec, gltf, out);
+    return out;
+}
+
+GltfTimeline gltf_timeline(const SceneSpec& spec, const GltfScene& gltf) {
+    loaders::GltfResult result = read_model(spec, gltf.path);
+    GltfTimeline out;
+    out.diagnostics = std::move(result.diagnostics);
+    if (!out.ok()) return out;
+    return timeline_of(result.model, gltf, std::move(out));
+}
+
+SceneAssets load_gltf_assets(const SceneSpec& spec, const GltfScene& gltf) {
+    return LoadedGltf::load(spec, gltf.path).pose(spec, gltf);
 }
 
 }  // namespace mmm::scene

@@ -423,7 +423,8 @@ int render_sequence(const SceneSpec& spec, const SceneAssets& assets, const Sequ
     return run_renderer(renderer, spec, outputs);
 }
 
-int render_gltf_sequence(const SceneSpec& spec, const SequencePlan& plan, const SequenceOutputs& outputs) {
+int render_gltf_sequence(const SceneSpec& spec, const LoadedGltf& model, const SequencePlan& plan,
+                         const SequenceOutputs& outputs) {
     SequenceRenderer renderer(
         spec,
         [&](int k) {
@@ -431,7 +432,15 @@ int render_gltf_sequence(const SceneSpec& spec, const SequencePlan& plan, const 
             GltfScene& gltf = std::get<GltfScene>(frame.source);
             gltf.frame = k;
             gltf.time.reset();
-            return prepare_scene(frame);
+            // prepare_scene(frame), posed from the model loaded once instead of the file.
+            const SceneAssets assets = model.pose(frame, gltf);
+            if (!assets.ok()) {
+                PreparedScene failed;
+                failed.diagnostics = assets.diagnostics;
+                return failed;
+            }
+            const FrameChoice c = choose_frame(frame);
+            return prepare_frame(assets, frame, c.from, c.to, c.t, c.blend);
         },
         plan, outputs);
     return run_renderer(renderer, spec, outputs);
@@ -509,7 +518,8 @@ int run_gltf_sequence(const CLI::App& app, const SequenceArgs& args, SceneSpec& 
     model.animation = args.animation;
     model.display_fps = plan.display_fps;
     spec.source = model;
-    const GltfTimeline timeline = gltf_timeline(spec, model);
+    const LoadedGltf loaded = LoadedGltf::load(spec, model.path);
+    const GltfTimeline timeline = loaded.timeline(model);
     print_diagnostics(timeline.diagnostics);
     if (!timeline.ok()) return k_exit_failed;
     if (plan.frames == 0) {
@@ -520,7 +530,7 @@ int run_gltf_sequence(const CLI::App& app, const SequenceArgs& args, SceneSpec& 
     if (const std::string problem = contact_sheet_problem(outputs, plan.frames, spec.width, spec.height); !problem.empty()) {
         return usage_error(app, problem);
     }
-    return render_gltf_sequence(spec, plan, outputs);
+    return render_gltf_sequence(spec, loaded, plan, outputs);
 }
 
 }  // namespace

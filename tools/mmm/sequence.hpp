@@ -50,10 +50,11 @@ int render_sequence(const SceneSpec& spec, const SceneAssets& assets, const Sequ
 
 /// Why the contact sheet of `frames` frames of width × height cannot be made (over
 /// k_max_pixels, or a side over 16384), naming the flags that size it; "" when it can.
-/// A glTF source's animation sampled at the plan's display_fps: frame k is the file's moment
-/// k / display_fps s, read and drawn afresh (load_gltf_assets), so nothing but the spec is shared.
+/// A glTF source's animation sampled at the plan's display_fps: frame k is the moment
+/// k / display_fps s posed from `model` (the file read once), the frame load_gltf_assets gives.
 /// Returns the exit code, as render_sequence.
-int render_gltf_sequence(const SceneSpec& spec, const SequencePlan& plan, const SequenceOutputs& outputs);
+int render_gltf_sequence(const SceneSpec& spec, const LoadedGltf& model, const SequencePlan& plan,
+                         const SequenceOutputs& outputs);
 
 std::string contact_sheet_problem(const SequenceOutputs& outputs, int frames, int width, int height);
 

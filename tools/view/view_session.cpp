@@ -194,7 +194,9 @@ void ViewSession::load(ViewState& state) {
     prepared_key_.reset();
     prepared_ = {};
     all_keys_ = load_all_keys(spec);
-    if (!all_keys_) {
+    if (const auto* gltf = std::get_if<scene::GltfScene>(&spec.source)) {
+        assets_ = loaded_gltf(spec, gltf->path).pose(spec, *gltf);
+    } else if (!all_keys_) {
         // Blend shapes are drawn by prepare_scene (below), so only the base is kept loaded here.
         assets_ = has_blend_shapes(spec) ? scene::load_assets(spec, {scene::first_mesh(spec.source)})
                                          : scene::load_assets(spec);
@@ -212,20 +214,26 @@ void ViewSession::load(ViewState& state) {
     }
 }
 
+const scene::LoadedGltf& ViewSession::loaded_gltf(const scene::SceneSpec& spec, const std::filesystem::path& file) {
+    // The viewer changes neither the textures nor the material overrides, so the file and the
+    // mipmaps say what a load converted.
+    const bool mipmaps = trilinear(spec);
+    if (!gltf_ || gltf_->path() != file || gltf_mipmaps_ != mipmaps) {
+        gltf_ = scene::LoadedGltf::load(spec, file);
+        gltf_mipmaps_ = mipmaps;
+    }
+    return *gltf_;
+}
+
 AnimationLength ViewSession::length_of(const scene::SceneSpec& spec) {
     AnimationLength length;
     if (std::holds_alternative<scene::Md2Keyframes>(spec.source) && assets_.ok()) length.md2_keys = assets_.keys.size();
     const auto* gltf = std::get_if<scene::GltfScene>(&spec.source);
     if (gltf == nullptr || gltf->animation.empty()) return length;
-    auto of = std::make_pair(gltf->path, gltf->animation);
-    if (gltf_length_of_ != of) {
-        const scene::GltfTimeline timeline = scene::gltf_timeline(spec, *gltf);
-        gltf_length_ = {};
-        gltf_length_.gltf_end = timeline.end;
-        gltf_length_.gltf_known = timeline.ok();
-        gltf_length_of_ = std::move(of);
-    }
-    return gltf_length_;
+    const scene::GltfTimeline timeline = loaded_gltf(spec, gltf->path).timeline(*gltf);
+    length.gltf_end = timeline.end;
+    length.gltf_known = timeline.ok();
+    return length;
 }
 
 scene::FrameChoice ViewSession::choice(const scene::SceneSpec& spec) const {

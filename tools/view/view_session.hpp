@@ -1,14 +1,13 @@
 #pragma once
 // The viewer's drawing, without a window: loads the assets the state needs (once, and again
 // only when the meshes drawn, the texture mipmaps or an untouched camera's framing change; the
-// keys of a keyframe scene all at once, so playing it loads nothing more),
+// keys of a keyframe scene all at once, and a glTF file once, so playing them reads nothing more),
 // draws the state with mmm::scene, keeps the messages of the loaders, and saves the frame as a
 // PNG with the scene file that reproduces it.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "mmm/loaders/diagnostics.hpp"
@@ -55,17 +54,20 @@ private:
         std::vector<std::filesystem::path> meshes;
         bool mipmaps = false;
         int width = 0, height = 0;  ///< only while the camera is the scene's own framing
-        /// A glTF source's moment: load_gltf_assets draws it as the one key, so another moment
-        /// is another load.
+        /// A glTF source's moment: drawn as the one key, so another moment is another pose of
+        /// the file loaded once (gltf_).
         std::string gltf_animation;
         double gltf_seconds = 0.0;
         bool operator==(const AssetsKey&) const = default;
     };
     AssetsKey key_of(const ViewState& state) const;
     void load(ViewState& state);
-    /// The frame count of an MD2 just loaded, the length of a glTF animation (read once a file
-    /// and animation): what the panel's slider and the step controls stop at.
+    /// The frame count of an MD2 just loaded, the length of a glTF animation (from the loaded
+    /// file): what the panel's slider and the step controls stop at.
     AnimationLength length_of(const scene::SceneSpec& spec);
+    /// The glTF file `file`, read and its textures decoded once (again only for another file or
+    /// when the mipmaps are switched): every moment of its animations is posed from it.
+    const scene::LoadedGltf& loaded_gltf(const scene::SceneSpec& spec, const std::filesystem::path& file);
     /// Keyframes: loads every key at once into assets_; false (and assets_ to be loaded the
     /// usual way) when the keys differ in their materials or cannot all be morphed together.
     bool load_all_keys(const scene::SceneSpec& spec);
@@ -90,9 +92,8 @@ private:
     /// them, and moving to another pair loads nothing.
     bool all_keys_ = false;
     std::vector<std::filesystem::path> pairwise_keys_;  ///< keyframes loaded a pair at a time
-    /// The glTF file and animation gltf_length_ was read for.
-    std::optional<std::pair<std::filesystem::path, std::string>> gltf_length_of_;
-    AnimationLength gltf_length_;
+    std::optional<scene::LoadedGltf> gltf_;
+    bool gltf_mipmaps_ = false;  ///< whether gltf_'s textures have mipmaps
     std::optional<MorphKey> prepared_key_;
     scene::PreparedScene prepared_;
     raster::Framebuffer frame_;

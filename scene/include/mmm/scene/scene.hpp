@@ -10,6 +10,7 @@
 // and only running out of memory throws (std::bad_alloc).
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,20 +46,50 @@ struct SceneAssets {
 /// Precondition: keys is not empty.
 [[nodiscard]] SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem::path>& keys);
 
-/// A glTF source's assets: the file read (loaders::read_gltf), its moment drawn as the one key
-/// (see GltfScene), its materials converted (SCENE.md "gltf"), lights, and the camera: the
-/// file's with use_camera (when it has one), else framed on the scene at rest. Errors name the
-/// JSON path: an unknown animation lists those the file has, a frame or time past the
-/// animation's end gives its range. load_assets calls it for a GltfScene source.
-[[nodiscard]] SceneAssets load_gltf_assets(const SceneSpec& spec, const GltfScene& gltf);
-
-/// How long a glTF source's animation runs (its last key, in seconds), read from the file: for
-/// `mmm sequence`, which samples it at the display rate. No animation named is an error.
+/// How long a glTF source's animation runs (its last key, in seconds): for `mmm sequence`, which
+/// samples it at the display rate. No animation named is an error.
 struct GltfTimeline {
     double end = 0.0;
     std::vector<loaders::Diagnostic> diagnostics;
     bool ok() const { return !loaders::has_errors(diagnostics); }
 };
+
+/// A glTF file read once, its materials converted and its textures decoded, so that any moment
+/// of any animation is posed from it without reading a file again (a sequence, the viewer's
+/// playback). Copies share the loaded data, which never changes.
+class LoadedGltf {
+public:
+    /// Reads `path` (loaders::read_gltf with spec.limits) and converts its materials with spec's
+    /// texture0/texture1 paths, material overrides and samplers (mipmaps are built when one
+    /// needs them). What goes wrong is kept, and reported by pose() as load_gltf_assets would.
+    [[nodiscard]] static LoadedGltf load(const SceneSpec& spec, const std::filesystem::path& path);
+
+    /// load_gltf_assets(spec, gltf) for the loaded file, diagnostics included and in the same
+    /// order: gltf's scene, animation, moment, weights and use_camera, spec's render settings,
+    /// lights and framing. gltf.path is not read (messages name the loaded file). Precondition:
+    /// spec's textures, material overrides and samplers are the ones the file was loaded with.
+    [[nodiscard]] SceneAssets pose(const SceneSpec& spec, const GltfScene& gltf) const;
+
+    /// gltf_timeline for the loaded file: the end of gltf.animation.
+    [[nodiscard]] GltfTimeline timeline(const GltfScene& gltf) const;
+
+    /// The file loaded.
+    [[nodiscard]] const std::filesystem::path& path() const;
+
+private:
+    struct Data;
+    std::shared_ptr<const Data> data_;
+};
+
+/// A glTF source's assets: LoadedGltf::load(spec, gltf.path).pose(spec, gltf). The file read
+/// (loaders::read_gltf), its moment drawn as the one key (see GltfScene), its materials
+/// converted (SCENE.md "gltf"), lights, and the camera: the file's with use_camera (when it has
+/// one), else framed on the scene at rest. Errors name the JSON path: an unknown animation
+/// lists those the file has, a frame or time past the animation's end gives its range.
+/// load_assets calls it for a GltfScene source.
+[[nodiscard]] SceneAssets load_gltf_assets(const SceneSpec& spec, const GltfScene& gltf);
+
+/// The timeline of gltf.animation, read from the file (its textures are not decoded).
 [[nodiscard]] GltfTimeline gltf_timeline(const SceneSpec& spec, const GltfScene& gltf);
 
 /// load_assets(spec, choose_frame(spec).keys): the keys of the spec's one frame.
