@@ -373,8 +373,8 @@ LoadedGltf LoadedGltf::load(const SceneSpec& spec, const std::filesystem::path& 
     data->model = std::move(result.model);
     data->read_diagnostics = std::move(result.diagnostics);
     if (!loaders::has_errors(data->read_diagnostics)) {
-        // Converted after the reader's diagnostics, as they were when every frame read the file
-        // (the texture table looks back at them); only the conversion's own are kept.
+        // Converted with the reader's diagnostics in view (the texture table does not repeat a
+        // missing-texture warning already given); only the conversion's own are kept, for pose().
         std::vector<loaders::Diagnostic> diagnostics = data->read_diagnostics;
         convert_gltf_materials(data->model, spec, path.string(), data->materials, diagnostics);
         data->material_diagnostics.assign(diagnostics.begin() + static_cast<std::ptrdiff_t>(data->read_diagnostics.size()),

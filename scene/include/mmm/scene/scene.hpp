@@ -77,6 +77,7 @@ public:
     [[nodiscard]] const std::filesystem::path& path() const;
 
 private:
+    LoadedGltf() = default;  // made by load() only, so there is always a file's data
     struct Data;
     std::shared_ptr<const Data> data_;
 };
