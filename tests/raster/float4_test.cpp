@@ -1,7 +1,7 @@
 // The fragment path's four-lane arithmetic (float4.hpp) against the scalar formulas it stands
 // for, written here out per component in the order the GL equations are evaluated: every lane
 // must give the scalar result to the bit, on ordinary values and on the awkward ones (NaN,
-// -0, infinities, values just outside 0..1).
+// -0, infinities, values just outside 0..1; a NaN stays a NaN, see expect_same_bits).
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -36,9 +36,19 @@ glm::vec4 combine_scalar(glm::vec4 t0, glm::vec4 t1, float blend, glm::vec4 prim
     return out;
 }
 
+// The same bits, except that any NaN equals any NaN: IEEE 754 leaves the sign and payload of a
+// NaN result to the hardware, which on x86 picks them by operand order (an input NaN, or the
+// "default NaN" of inf × 0), and the compiler may swap the operands of + and × in scalar and
+// vector code alike. So NaN-ness is deterministic and tested; a NaN's bits are not promised.
 void expect_same_bits(glm::vec4 expected, glm::vec4 actual)
 {
-    for (int c = 0; c < 4; ++c) EXPECT_EQ(bits(expected[c]), bits(actual[c])) << "lane " << c;
+    for (int c = 0; c < 4; ++c) {
+        if (std::isnan(expected[c])) {
+            EXPECT_TRUE(std::isnan(actual[c])) << "lane " << c;
+            continue;
+        }
+        EXPECT_EQ(bits(expected[c]), bits(actual[c])) << "lane " << c;
+    }
 }
 
 std::vector<float> awkward_values()
