@@ -7,7 +7,8 @@
 // very operation glm's component-wise code performs on that component, so a Float4 expression
 // gives the same bits as the glm::vec4 expression written in the same order, with a quarter of
 // the instructions. -ffp-contract=off forbids fusing a vector a*b+c into an FMA as it does for
-// scalars, and nothing is reassociated.
+// scalars, and nothing is reassociated. (__builtin_shufflevector, used by the sampler, needs
+// GCC 12 or later, or any Clang.)
 #include <cstdint>
 #include <cstring>
 

@@ -5,8 +5,9 @@
 //   SceneSpec ──load_assets──▶ SceneAssets ──prepare_frame(t)──▶ PreparedScene ──render_scene──▶
 //   Framebuffer ──write_framebuffer──▶ file
 //
-// prepare_scene() does the first two steps for choose_frame(spec). SceneSpec and the scene file reader are in
-// mmm/scene/spec.hpp. Nothing here prints or exits; problems come back as loaders::Diagnostic,
+// prepare_scene() does the first two steps for choose_frame(spec). A glTF source's assets change
+// with its animation's moment: LoadedGltf reads the file once and poses each moment's
+// SceneAssets from it. SceneSpec and the scene file reader are in mmm/scene/spec.hpp. Nothing here prints or exits; problems come back as loaders::Diagnostic,
 // and only running out of memory throws (std::bad_alloc).
 #include <cstdint>
 #include <filesystem>
