@@ -35,8 +35,8 @@ inline glm::vec4 to_vec4(Float4 v)
 
 inline Float4 splat(float s) { return Float4{s, s, s, s}; }
 
-/// Per lane v < 0 ? 0 : (v > 1 ? 1 : v), as texture_env::clamp01 and glm::clamp(v, 0, 1):
-/// a NaN fails both comparisons and stays NaN; -0 stays -0.
+/// Per lane v < 0 ? 0 : (v > 1 ? 1 : v), as glm::clamp(v, 0, 1) computes it: plain comparisons
+/// (not min/max, whose NaN rules differ), so a NaN fails both and stays NaN; -0 stays -0.
 inline Float4 clamp01(Float4 v)
 {
     const Float4 zero{};

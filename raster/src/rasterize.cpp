@@ -193,19 +193,17 @@ glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, co
 [[gnu::noinline]] void prepare_shading(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& t, TriangleShading& s)
 {
     s.triangle = &t;
-    const ShadedVertex& a = shaded_of(frame, chunk, t.vertex[0]);
-    const ShadedVertex& b = shaded_of(frame, chunk, t.vertex[1]);
-    const ShadedVertex& c = shaded_of(frame, chunk, t.vertex[2]);
-    s.primary = make_interpolant(to_float4(a.primary), to_float4(b.primary), to_float4(c.primary));
-    s.secondary = make_interpolant(to_float4(a.secondary), to_float4(b.secondary), to_float4(c.secondary));
-    const auto uv4 = [](glm::vec2 uv) { return Float4{uv.x, uv.y, 0.0f, 0.0f}; };
-    s.uv = make_interpolant(uv4(a.uv), uv4(b.uv), uv4(c.uv));
     for (int i = 0; i < 3; ++i) {
         s.v[i] = &shaded_of(frame, chunk, t.vertex[i]);
         s.inv_w[i] = screen_of(frame, chunk, t.vertex[i]).inv_w;
         s.edges[i] = make_edge(t.x[(i + 1) % 3], t.y[(i + 1) % 3], t.x[(i + 2) % 3], t.y[(i + 2) % 3], k_subpixel_half,
                                k_subpixel_half);
     }
+    const ShadedVertex &a = *s.v[0], &b = *s.v[1], &c = *s.v[2];
+    s.primary = make_interpolant(to_float4(a.primary), to_float4(b.primary), to_float4(c.primary));
+    s.secondary = make_interpolant(to_float4(a.secondary), to_float4(b.secondary), to_float4(c.secondary));
+    const auto uv4 = [](glm::vec2 uv) { return Float4{uv.x, uv.y, 0.0f, 0.0f}; };
+    s.uv = make_interpolant(uv4(a.uv), uv4(b.uv), uv4(c.uv));
     const Scene& scene = *frame.scene;
     const Material* material = (t.material >= 0 && static_cast<std::size_t>(t.material) < scene.materials.size())
                                    ? &scene.materials[static_cast<std::size_t>(t.material)]

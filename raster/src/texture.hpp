@@ -33,15 +33,6 @@ TexelPair sample_bilinear_pair(const Texture& texture0, const Sampler& sampler0,
 /// ρ = 0 gives -inf (magnification).
 float level_of_detail(const Texture& texture, glm::vec2 dst_dx, glm::vec2 dst_dy);
 
-namespace texture_env {
-/// Clamp to [0, 1] with plain comparisons (std::fmin/fmax are library calls on x86-64 because
-/// of their NaN rules); a NaN stays NaN.
-inline float clamp01(float v)
-{
-    return v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v);
-}
-}  // namespace texture_env
-
 /// GL_MODULATE by the primary colour (clamped 0..1 as every texture unit's output, §3.8.13),
 /// then the colour sum (§3.9): + secondary rgb (separate specular; pass zero otherwise; alpha
 /// is not summed), clamped 0..1. The path for a single texture, and the tail of combine().
