@@ -23,6 +23,14 @@ option(MMM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(MMM_BUILD_PYTHON "Build the Python module mmm (needs pybind11-dev, python3-dev)" ON)
 
 include(GNUInstallDirs)
+# ccache, when installed, makes a second build of the same sources (another clone or worktree,
+# another preset) a cache look-up: paths are hashed relative to the source folder, so clones in
+# different folders share entries. The compiler's output is the same, so no pixel can change.
+find_program(MMM_CCACHE ccache)
+if(MMM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+      CCACHE_NOHASHDIR=1 ${MMM_CCACHE})
+endif()
 include(cmake/MmmWarnings.cmake)
 
 find_package(glm REQUIRED)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs everything mmm builds and tests with, from Debian 12's packages. Idempotent; run as root.
-#   build:  cmake ninja g++ clang, GLM, libpng, OpenEXR, OpenImageIO (the optional-format module),
+#   build:  cmake ninja g++ clang (ccache, used by CMake when present, so rebuilds are quick), GLM, libpng, OpenEXR, OpenImageIO (the optional-format module),
 #           nlohmann-json, CLI11, tinygltf (the glTF reader) (zlib for the tests that build PNG
 #           files byte by byte), pybind11 and the Python headers (the Python module, python/;
 #           setuptools, wheel and pip for `pip install --no-build-isolation ./python`)
@@ -11,7 +11,7 @@
 #           Xlib for its drag-and-drop test
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build pkg-config clang lld
+  build-essential cmake ninja-build pkg-config clang lld ccache
   libglm-dev libpng-dev zlib1g-dev libopenexr-dev libopenimageio-dev openimageio-tools
   nlohmann-json3-dev libcli11-dev libtinygltf-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-wheel python3-pip
@@ -31,5 +31,7 @@ if [ ${#missing[@]} -eq 0 ]; then
 fi
 echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# Wait for another apt run (a second install-deps, unattended upgrades) instead of failing.
+apt_wait=(-o DPkg::Lock::Timeout=900)
+apt-get "${apt_wait[@]}" update -qq
+apt-get "${apt_wait[@]}" install -y -qq --no-install-recommends "${missing[@]}"
