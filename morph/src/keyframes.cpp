@@ -12,8 +12,6 @@
 namespace mmm::morph {
 namespace {
 
-__extension__ typedef __int128 Int128;  // frame · p needs up to 63 + 31 bits
-
 constexpr float k_largest_below_one = 1.0f - 0x1p-24f;
 
 /// The float nearest to num / den (ties to even), for 0 ≤ num < den < 2^32: long division to
@@ -30,22 +28,35 @@ float correctly_rounded_ratio(std::uint64_t num, std::uint64_t den) {
     return std::ldexp(static_cast<float>(quotient), -shift);  // exact power-of-two scaling
 }
 
+/// The floor of a key time, held as what the end modes need of it: `saturated` is its value
+/// clamped to the int64 range (enough to clamp to the first or last key: a value past either end
+/// stays past it), `modulo` its floor modulo the key count (enough to loop). The exact value can
+/// need 63 + 31 bits, more than any integer type every compiler has (32-bit targets have no
+/// __int128), so it is never formed.
+struct WholeKeys {
+    std::int64_t saturated = 0;
+    std::uint64_t modulo = 0;
+};
+
 /// Turns a key position (whole keys + fraction t) into a sample, applying the end mode.
-/// `whole` is the floor of the key time; it can be any integer, negative or far past the end.
-template <typename Integer>
-KeySample place(Integer whole, float t, std::size_t key_count, EndMode end) {
-    const auto count = static_cast<Integer>(key_count);
+KeySample place(WholeKeys whole, float t, std::size_t key_count, EndMode end) {
     const std::size_t last = key_count - 1;
     if (end == EndMode::loop) {
-        Integer key = whole % count;
-        if (key < 0) key += count;  // floor modulo, so frame -1 is the end of the loop
-        const auto k = static_cast<std::size_t>(key);
+        const auto k = static_cast<std::size_t>(whole.modulo);
         return {k, (k + 1) % key_count, t};
     }
-    if (whole < 0) return {0, std::min<std::size_t>(1, last), 0.0f};
-    if (whole >= static_cast<Integer>(last)) return {last, last, 0.0f};
-    const auto k = static_cast<std::size_t>(whole);
+    if (whole.saturated < 0) return {0, std::min<std::size_t>(1, last), 0.0f};
+    if (static_cast<std::uint64_t>(whole.saturated) >= last) return {last, last, 0.0f};
+    const auto k = static_cast<std::size_t>(whole.saturated);
     return {k, k + 1, t};
+}
+
+/// x modulo m, rounded towards minus infinity (so frame -1 is the end of a loop), for m ≥ 1.
+std::uint64_t floor_modulo(std::int64_t x, std::uint64_t m) {
+    if (x >= 0) return static_cast<std::uint64_t>(x) % m;
+    // -(x + 1) is representable for every negative x, INT64_MIN included.
+    const std::uint64_t below = static_cast<std::uint64_t>(-(x + 1)) % m;  // (-x - 1) mod m
+    return m - 1 - below;
 }
 
 bool is_small_integer(double rate) {
@@ -56,11 +67,22 @@ KeySample sample_integral(std::int64_t frame, std::size_t key_count, std::uint64
                           std::uint64_t display, EndMode end) {
     const std::uint64_t common = std::gcd(source, display);
     const std::uint64_t p = source / common, q = display / common;  // key time = frame · p / q
-    const Int128 numerator = static_cast<Int128>(frame) * static_cast<Int128>(p);
-    const auto denominator = static_cast<Int128>(q);
-    Int128 whole = numerator / denominator;    // C++ truncates toward zero ...
-    if (numerator % denominator < 0) --whole;  // ... we want the floor
-    const auto remainder = static_cast<std::uint64_t>(numerator - whole * denominator);  // 0 ≤ r < q
+    // frame = a·q + r with 0 ≤ r < q, so frame·p/q = a·p + (r·p)/q, and r·p < 2^62 fits.
+    const auto signed_q = static_cast<std::int64_t>(q);
+    std::int64_t a = frame / signed_q;
+    if (frame % signed_q < 0) --a;  // C++ truncates toward zero; we want the floor
+    const std::uint64_t r = static_cast<std::uint64_t>(frame - a * signed_q);
+    const std::uint64_t b = r * p / q, remainder = r * p % q;  // 0 ≤ b < p, 0 ≤ remainder < q
+    WholeKeys whole;
+    std::int64_t ap = 0;
+    if (__builtin_mul_overflow(a, static_cast<std::int64_t>(p), &ap) ||
+        __builtin_add_overflow(ap, static_cast<std::int64_t>(b), &whole.saturated)) {
+        whole.saturated = a < 0 ? INT64_MIN : INT64_MAX;  // far past one end: the clamp is the same
+    }
+    // (a·p + b) mod n from the parts: the product is below n · p < n · 2^31, which fits for any
+    // key count up to 2^33 (more meshes than an address space holds).
+    const std::uint64_t n = key_count;
+    whole.modulo = (floor_modulo(a, n) * (p % n) % n + b % n) % n;
     // A remainder within 2^-25 of q rounds to 1.0f; the sample is still before the next key.
     const float t = std::min(correctly_rounded_ratio(remainder, q), k_largest_below_one);
     return place(whole, t, key_count, end);
@@ -81,7 +103,8 @@ KeySample sample_fractional(std::int64_t frame, std::size_t key_count, double so
     }
     const float t = std::min(static_cast<float>(fraction), k_largest_below_one);
     if (std::fabs(whole) >= 0x1p62) return {};  // beyond any int64 frame count at sane rates
-    return place(static_cast<std::int64_t>(whole), t, key_count, end);
+    const auto whole_keys = static_cast<std::int64_t>(whole);
+    return place({whole_keys, floor_modulo(whole_keys, key_count)}, t, key_count, end);
 }
 
 }  // namespace

@@ -77,6 +77,24 @@ TEST(SampleKeys, HugeFramesDoNotOverflow) {
     EXPECT_EQ(s.t, 1.0f / 6.0f);
 }
 
+TEST(SampleKeys, KeyTimesBeyondInt64LoopAndClampExactly) {
+    // 60 → 10 FPS: key time = 6 · frame, past the int64 range for the largest frames. The loop
+    // needs only the key time modulo the count: 2^63 ≡ 3 (mod 5), so (2^63 - 1) · 6 ≡ 2 and
+    // -2^63 · 6 ≡ -18 ≡ 2 (mod 5).
+    EXPECT_EQ(sample_keys(INT64_MAX, 5, 60.0, 10.0, EndMode::loop).key, 2u);
+    EXPECT_EQ(sample_keys(INT64_MIN, 5, 60.0, 10.0, EndMode::loop).key, 2u);
+    EXPECT_EQ(sample_keys(INT64_MIN, 5, 60.0, 10.0, EndMode::loop).t, 0.0f);
+    EXPECT_EQ(sample_keys(INT64_MAX, 5, 60.0, 10.0, EndMode::clamp).key, 4u);
+    EXPECT_EQ(sample_keys(INT64_MIN, 5, 60.0, 10.0, EndMode::clamp).key, 0u);
+    // 7 → 3 FPS: the key time 7f/3 needs 65 bits. Its expected key comes from frame = 3a + 1,
+    // key time = 7a + 7/3, whole part 7a + 2.
+    const std::int64_t a = INT64_MAX / 3;  // frame = 3a + 1
+    const std::uint64_t expected = ((static_cast<std::uint64_t>(a) % 5) * 7 + (1 * 7) / 3) % 5;
+    const KeySample s = sample_keys(INT64_MAX, 5, 7.0, 3.0, EndMode::loop);
+    EXPECT_EQ(s.key, expected);
+    EXPECT_EQ(s.t, 1.0f / 3.0f);  // (1 · 7) mod 3 = 1 third of the way to the next key
+}
+
 TEST(SampleKeys, FractionalRatesUseDoublesAndSnapToKeys) {
     // 29.97 → 59.94: exactly two display frames per key.
     for (std::int64_t frame = 0; frame < 1000; ++frame) {
