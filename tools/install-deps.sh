@@ -7,6 +7,9 @@
 #   tests:  GoogleTest, Google Benchmark, tinyobjloader (loader cross-check),
 #           OSMesa (Mesa cross-check), openimageio-tools (idiff cross-check), chromium (report test),
 #           NumPy and pytest (the Python module's tests)
+#   oracle: Node.js and Khronos glTF-Validator (npm `gltf-validator`, pinned, into
+#           $MMM_TEST_TOOLS, default /opt/mmm-test-tools; ctest's glTF agreement test runs it;
+#           MMM_WITH_VALIDATOR=0 skips it)
 #   view:   SDL2 and Dear ImGui (`mmm view`'s window); Xvfb, xwd and ImageMagick for its tests,
 #           Xlib for its drag-and-drop test
 set -euo pipefail
@@ -21,12 +24,31 @@ packages=(
   g++-aarch64-linux-gnu qemu-user
 )
 if [ "${MMM_WITH_BROWSER:-1}" = 1 ]; then packages+=(chromium); fi
+if [ "${MMM_WITH_VALIDATOR:-1}" = 1 ]; then packages+=(nodejs); fi
+gltf_validator_version=2.0.0-dev.3.10
+test_tools=${MMM_TEST_TOOLS:-/opt/mmm-test-tools}
+# The glTF-Validator comes from npm, the one package not in Debian; a Node.js that brings its own
+# npm (as NodeSource's does) is used as it is, else Debian's npm is added.
+install_validator() {
+  [ "${MMM_WITH_VALIDATOR:-1}" = 1 ] || return 0
+  if [ -f "$test_tools/node_modules/gltf-validator/package.json" ] &&
+     grep -q "\"version\": \"$gltf_validator_version\"" "$test_tools/node_modules/gltf-validator/package.json"; then
+    echo "install-deps: gltf-validator $gltf_validator_version already in $test_tools"
+    return 0
+  fi
+  if ! command -v npm >/dev/null; then
+    apt-get -o DPkg::Lock::Timeout=900 install -y -qq --no-install-recommends npm
+  fi
+  mkdir -p "$test_tools"
+  npm install --prefix "$test_tools" --no-audit --no-fund --save-exact "gltf-validator@$gltf_validator_version"
+}
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages already installed"
+  install_validator
   exit 0
 fi
 echo "install-deps: installing ${missing[*]}"
@@ -35,3 +57,4 @@ export DEBIAN_FRONTEND=noninteractive
 apt_wait=(-o DPkg::Lock::Timeout=900)
 apt-get "${apt_wait[@]}" update -qq
 apt-get "${apt_wait[@]}" install -y -qq --no-install-recommends "${missing[@]}"
+install_validator

@@ -35,6 +35,8 @@ std::string_view code_name(DiagCode code) {
         case DiagCode::format_unavailable: return "format-unavailable";
         case DiagCode::texture_case_mismatch: return "texture-case-mismatch";
         case DiagCode::skin_inferred: return "skin-inferred";
+        case DiagCode::asset_refused: return "asset-refused";
+        case DiagCode::schema_violation: return "schema-violation";
     }
     return "unknown";
 }

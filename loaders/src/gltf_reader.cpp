@@ -18,6 +18,8 @@
 #include <nlohmann/json.hpp>
 
 #include "file_io.hpp"
+#include "gltf_check.hpp"
+#include "json_locate.hpp"
 
 namespace mmm::loaders {
 
@@ -26,28 +28,30 @@ namespace {
 
 constexpr std::uint64_t k_no_index = ~std::uint64_t{0};
 
-/// What the file callbacks need: where external files may come from and how big they may be.
+/// What the file callbacks need: the external files the path policy let through (each checked
+/// by check_gltf_references), under the names tinygltf asks for, and how big they may be. Any
+/// other name does not exist for tinygltf: it cannot fall back to the working folder either.
 struct FileContext {
-    std::filesystem::path base_dir;
+    const ExternalFiles& files;
     std::uint64_t max_bytes = 0;
 };
 
 bool file_exists(const std::string& path, void* user) {
     const auto* context = static_cast<const FileContext*>(user);
-    std::error_code ec;
-    return !context->base_dir.empty() && std::filesystem::is_regular_file(path, ec);
+    return context->files.count(path) != 0;
 }
 
 std::string expand_path(const std::string& path, void*) { return path; }  // no ~, no $VAR
 
 bool read_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
     const auto* context = static_cast<const FileContext*>(user);
-    if (context->base_dir.empty()) {
-        *err += "external file " + path + " refused (no base folder)\n";
+    const auto it = context->files.find(path);
+    if (it == context->files.end()) {
+        *err += "refused\n";
         return false;
     }
     std::string bytes, message;
-    if (detail::read_whole_file(path, context->max_bytes, bytes, message) != detail::ReadStatus::ok) {
+    if (detail::read_whole_file(it->second, context->max_bytes, bytes, message) != detail::ReadStatus::ok) {
         *err += message + "\n";
         return false;
     }
@@ -71,8 +75,9 @@ std::uint32_t read_u32(std::string_view bytes, std::size_t at) {
 }
 
 /// The GLB container (glTF 2.0 §4.4): header, a JSON chunk, an optional BIN chunk. Returns the
-/// JSON chunk, or an error message.
-bool split_glb(std::string_view bytes, std::string_view& json, std::string& message) {
+/// JSON chunk and the BIN chunk's length, or an error message. Every check tinygltf makes is
+/// made here first, so its own wording never reaches a message.
+bool split_glb(std::string_view bytes, std::string_view& json, std::uint64_t& bin_bytes, std::string& message) {
     if (bytes.size() < 20) {
         message = "GLB: " + std::to_string(bytes.size()) + " bytes is shorter than a header and a chunk header";
         return false;
@@ -83,11 +88,18 @@ bool split_glb(std::string_view bytes, std::string_view& json, std::string& mess
     else if (length != bytes.size())
         message = "GLB: header length " + std::to_string(length) + " is not the file size " + std::to_string(bytes.size());
     else if (json_type != 0x4E4F534Au) message = "GLB: the first chunk is not JSON";
+    else if (json_length == 0) message = "GLB: the JSON chunk is empty";
     else if (std::uint64_t{json_length} + 20 > bytes.size())
         message = "GLB: JSON chunk length " + std::to_string(json_length) + " exceeds the file";
     else if (const std::uint64_t rest = bytes.size() - 20 - json_length; rest != 0) {
         const std::uint64_t bin_length = rest >= 8 ? read_u32(bytes, 20 + json_length) : 0;
-        if (rest < 8 || bin_length + 8 > rest) message = "GLB: the BIN chunk's length exceeds the file";
+        const std::uint32_t bin_type = rest >= 8 ? read_u32(bytes, 24 + json_length) : 0;
+        if (rest < 12) message = "GLB: " + std::to_string(rest) + " bytes after the JSON chunk are too few for a BIN chunk";
+        else if (bin_length + 8 > rest) message = "GLB: the BIN chunk's length exceeds the file";
+        else if (bin_length < 4 || bin_length % 4 != 0)
+            message = "GLB: the BIN chunk's length " + std::to_string(bin_length) + " is not a positive multiple of 4";
+        else if (bin_type != 0x004E4942u) message = "GLB: the second chunk is not BIN";
+        bin_bytes = bin_length;
     }
     if (!message.empty()) return false;
     json = bytes.substr(20, json_length);
@@ -129,17 +141,11 @@ bool check_image_views(const nlohmann::json& doc, std::string& message) {
     return true;
 }
 
-/// tinygltf's error text: its lines joined by "; ".
-std::string one_line(std::string text) {
-    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-    for (std::size_t p; (p = text.find('\n')) != std::string::npos;) text.replace(p, 1, "; ");
-    return text;
-}
-
 bool load_with_tinygltf(std::string_view bytes, bool glb, const std::filesystem::path& base_dir,
-                        const GltfOptions& options, tinygltf::Model& model, std::string& err, std::string& warn) {
+                        const ExternalFiles& files, const GltfOptions& options, tinygltf::Model& model, std::string& err,
+                        std::string& warn) {
     tinygltf::TinyGLTF loader;
-    FileContext context{base_dir, options.limits.max_file_bytes};
+    FileContext context{files, options.limits.max_file_bytes};
     loader.SetFsCallbacks({&file_exists, &expand_path, &read_file, &write_file, &context});
     loader.SetImageLoader(&keep_image_bytes, nullptr);
     const std::string base = base_dir.empty() ? std::string(".") : base_dir.string();
@@ -147,6 +153,68 @@ bool load_with_tinygltf(std::string_view bytes, bool glb, const std::filesystem:
         return loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                            static_cast<unsigned int>(bytes.size()), base);
     return loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), base);
+}
+
+/// Each issue as a diagnostic at its JSON path's line and column (none for a GLB: its JSON is
+/// inside a binary file, where lines mean nothing).
+void report(const std::vector<JsonIssue>& issues, std::string_view json_text, bool glb, const std::string& file_name,
+            std::vector<Diagnostic>& out) {
+    for (const JsonIssue& issue : issues) {
+        const detail::TextPosition at = glb ? detail::TextPosition{} : detail::locate_json_path(json_text, issue.path);
+        const std::string path = detail::spell_json_path(issue.path);
+        out.push_back(Diagnostic{Severity::error, issue.code, SourceLoc{file_name, at.line, at.column},
+                                 (path.empty() ? std::string() : path + ": ") + issue.message});
+    }
+}
+
+/// The conversion's messages start with the JSON path they are about (`accessors[3]: ...`):
+/// give each its place in the text.
+void place_messages(std::vector<Diagnostic>& diagnostics, std::string_view json_text) {
+    detail::JsonPath path;
+    for (Diagnostic& d : diagnostics) {
+        const std::size_t colon = d.message.find(": ");
+        if (d.where.line != 0 || colon == std::string::npos ||
+            !detail::parse_json_path(std::string_view(d.message).substr(0, colon), path))
+            continue;
+        const detail::TextPosition at = detail::locate_json_path(json_text, path);
+        d.where.line = at.line;
+        d.where.column = at.column;
+    }
+}
+
+/// The checks on the JSON before tinygltf reads it (gltf_check.hpp), the graph's memory bound,
+/// and the image views; fills `files` with the external files tinygltf may open. False after an
+/// error. The parsed tree is freed on return, before tinygltf builds its own.
+bool check_document(std::string_view json_text, bool glb, std::uint64_t bin_bytes, const std::string& file_name,
+                    const std::filesystem::path& base_dir, const GltfOptions& options, ExternalFiles& files,
+                    std::vector<Diagnostic>& out) {
+    const nlohmann::json doc = nlohmann::json::parse(json_text.begin(), json_text.end(), nullptr, false);
+    if (doc.is_discarded()) {
+        out.push_back(Diagnostic{Severity::error, DiagCode::malformed_statement, SourceLoc{file_name, 0, 0}, "not valid JSON"});
+        return false;
+    }
+    report(check_gltf_schema(doc), json_text, glb, file_name, out);
+    if (has_errors(out)) return false;
+    const std::uint64_t graph = estimate_graph_bytes(doc);
+    const std::uint64_t allowed = std::max(options.limits.min_gltf_graph_bytes,
+                                           json_text.size() * options.limits.max_gltf_graph_bytes_per_json_byte);
+    if (graph > allowed) {
+        out.push_back(Diagnostic{Severity::error, DiagCode::too_large, SourceLoc{file_name, 0, 0},
+                                 "its objects would take about " + std::to_string(graph >> 20) + " MiB to hold, over " +
+                                     std::to_string(options.limits.max_gltf_graph_bytes_per_json_byte) +
+                                     " bytes per byte of JSON (Limits::max_gltf_graph_bytes_per_json_byte)"});
+        return false;
+    }
+    report(check_gltf_references(doc, glb, bin_bytes, base_dir, options.asset_root, options.limits.max_file_bytes, files),
+           json_text, glb, file_name, out);
+    if (has_errors(out)) return false;
+    std::string message;
+    if (!check_image_views(doc, message)) {
+        out.push_back(Diagnostic{Severity::error, DiagCode::index_out_of_range, SourceLoc{file_name, 0, 0}, message});
+        if (!glb) place_messages(out, json_text);
+        return false;
+    }
+    return true;
 }
 
 }  // namespace
@@ -170,21 +238,21 @@ GltfResult parse_gltf(std::string_view bytes, const std::string& file_name, cons
     const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
     std::string_view json_text = bytes;
     std::string message;
-    if (glb && !split_glb(bytes, json_text, message)) return fail(message, DiagCode::malformed_statement);
-    const nlohmann::json doc = nlohmann::json::parse(json_text.begin(), json_text.end(), nullptr, false);
-    if (doc.is_discarded()) return fail("not valid JSON", DiagCode::malformed_statement);
-    if (!check_image_views(doc, message)) return fail(message, DiagCode::index_out_of_range);
+    std::uint64_t bin_bytes = 0;
+    if (glb && !split_glb(bytes, json_text, bin_bytes, message)) return fail(message, DiagCode::malformed_statement);
+    ExternalFiles files;
+    if (!check_document(json_text, glb, bin_bytes, file_name, base_dir, options, files, result.diagnostics)) return result;
     tinygltf::Model model;
     std::string err, warn;
-    if (!load_with_tinygltf(bytes, glb, base_dir, options, model, err, warn)) {
-        // An external buffer that is missing, refused or over the size limit is a file problem.
-        const bool file = err.find("File not found") != std::string::npos || err.find("refused") != std::string::npos ||
-                          err.find("limit") != std::string::npos;
-        return fail(one_line(err.empty() ? "tinygltf refused the file" : err),
-                    file ? DiagCode::file_unreadable : DiagCode::malformed_statement);
+    if (!load_with_tinygltf(bytes, glb, base_dir, files, options, model, err, warn)) {
+        // Everything tinygltf checks was checked above, so this is a case those checks missed;
+        // its own text (which may quote whole data URIs) is not passed on.
+        return fail("the glTF reader refused the file (a case mmm's checks do not name yet)",
+                    DiagCode::malformed_statement);
     }
     Reader reader(model, file_name, options, result.diagnostics);
     convert_model(reader, base_dir, result.model);
+    if (!glb) place_messages(result.diagnostics, json_text);
     if (!result.ok()) result.model = {};
     return result;
 }

@@ -16,6 +16,7 @@
 #include <unordered_map>
 
 #include "file_io.hpp"
+#include "mmm/loaders/asset_path.hpp"
 #include "mesh_build.hpp"
 #include "mmm/loaders/md2.hpp"
 #include "text_scan.hpp"
@@ -418,12 +419,17 @@ Diagnostic warning(DiagCode code, const std::filesystem::path& model, std::strin
     return Diagnostic{Severity::warning, code, SourceLoc{model.string(), 0, 0}, std::move(message)};
 }
 
-/// The header's first skin name, under its stored path relative to the model's folder, else by
-/// its file name alone next to the model (a Quake path such as models/players/male/grunt.pcx is
+/// The header's first skin name, under its stored path relative to the model's folder (which must
+/// stay inside `root`: a refusal is an error), else by its file name alone next to the model (a Quake path such as models/players/male/grunt.pcx is
 /// relative to a game folder and rarely exists relative to the model), else in another letter
 /// case there (with a warning naming both). Not found: the stored path, with a warning.
-SkinChoice stored_skin(const std::filesystem::path& model, const std::string& stored) {
+SkinChoice stored_skin(const std::filesystem::path& model, const std::string& stored, const std::filesystem::path& root) {
     const std::filesystem::path folder = model.parent_path();
+    const AssetPath checked =
+        resolve_asset_path(stored, ReferenceSyntax::path, folder.empty() ? std::filesystem::path(".") : folder, root);
+    if (!checked.ok())
+        return {{}, Diagnostic{Severity::error, DiagCode::asset_refused, SourceLoc{model.string(), 0, 0},
+                               "skin " + checked.refusal}};
     std::error_code ec;
     if (std::filesystem::is_regular_file(folder / stored, ec)) return {(folder / stored).string(), std::nullopt};
     const std::string name = std::filesystem::path(stored).filename().string();
@@ -508,9 +514,14 @@ Md2Result read_md2(const std::filesystem::path& path, const Md2Options& options)
     // (an invalid file fails in parse whatever the skin).
     Md2Result result = parse(bytes, path.string(), options, options.skin);
     if (!result.ok() || !options.skin.empty()) return result;
-    const SkinChoice skin =
-        result.model.skins.empty() ? skin_named_after(path) : stored_skin(path, result.model.skins.front());
+    const SkinChoice skin = result.model.skins.empty()
+                                ? skin_named_after(path)
+                                : stored_skin(path, result.model.skins.front(), effective_asset_root(options.asset_root, path));
     if (skin.warning) result.diagnostics.push_back(*skin.warning);
+    if (!result.ok()) {
+        result.model = {};
+        return result;
+    }
     if (skin.path.empty()) return result;
     result.model.skin = skin.path;
     const std::vector<Material> materials = skin_material(skin.path);

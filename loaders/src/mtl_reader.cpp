@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "mmm/loaders/asset_path.hpp"
 #include "file_io.hpp"
 #include "mmm/loaders/obj.hpp"
 #include "text_scan.hpp"
@@ -27,8 +28,8 @@ using detail::OnceWarning;
 class MtlParser {
 public:
     MtlParser(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
-              const Limits& limits, MtlResult& result)
-        : text_(text), base_dir_(base_dir), limits_(limits), result_(result), sink_(result.diagnostics, file_name),
+              const Limits& limits, const std::filesystem::path& asset_root, MtlResult& result)
+        : text_(text), base_dir_(base_dir), asset_root_(asset_root.empty() ? base_dir : asset_root), limits_(limits), result_(result), sink_(result.diagnostics, file_name),
           cursor_(text) {}
 
     void run() {
@@ -206,6 +207,7 @@ private:
 
     std::string_view text_;
     std::filesystem::path base_dir_;
+    std::filesystem::path asset_root_;  ///< where texture maps must lie
     const Limits& limits_;
     bool over_limit_ = false;  // the material limit was reached: the rest is not read
     MtlResult& result_;
@@ -283,7 +285,12 @@ std::string MtlParser::resolve_texture_path(std::string_view name, const char* k
     std::string file(name);
     for (char& c : file) if (c == '\\') c = '/';  // Windows exporters
     if (base_dir_.empty()) return file;
-    const std::filesystem::path resolved = (base_dir_ / file).lexically_normal();
+    const AssetPath checked = resolve_asset_path(name, ReferenceSyntax::path, base_dir_, asset_root_);
+    if (!checked.ok()) {
+        sink_.error(DiagCode::asset_refused, where(name.data()), "texture " + checked.refusal);
+        return {};
+    }
+    const std::filesystem::path resolved = checked.path;
     std::error_code ec;
     if (std::filesystem::is_regular_file(resolved, ec)) return resolved.generic_string();
     const std::filesystem::path folder = resolved.has_parent_path() ? resolved.parent_path() : std::filesystem::path(".");
@@ -386,9 +393,9 @@ bool MtlParser::read_floats_upto(FieldCursor& fields, std::string_view option, i
 }  // namespace
 
 MtlResult parse_mtl(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
-                    const Limits& limits) {
+                    const Limits& limits, const std::filesystem::path& asset_root) {
     MtlResult result;
-    MtlParser(text, file_name, base_dir, limits, result).run();
+    MtlParser(text, file_name, base_dir, limits, asset_root, result).run();
     return result;
 }
 

@@ -21,6 +21,7 @@
 #include <system_error>
 #include <unordered_map>
 
+#include "mmm/loaders/asset_path.hpp"
 #include "input_file.hpp"
 #include "mesh_build.hpp"
 #include "mmm/loaders/obj.hpp"
@@ -70,8 +71,8 @@ public:
     /// `pages`, when given, holds `text` and is told which of it has been read (may be null).
     ObjParser(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
               const ObjOptions& options, detail::InputFile* pages, ObjResult& result)
-        : text_(text), base_dir_(base_dir), options_(options), pages_(pages), result_(result),
-          sink_(result.diagnostics, file_name), cursor_(text) {}
+        : text_(text), base_dir_(base_dir), asset_root_(options.asset_root.empty() ? base_dir : options.asset_root),
+          options_(options), pages_(pages), result_(result), sink_(result.diagnostics, file_name), cursor_(text) {}
 
     void run() {
         detail::StatementCounts counts;
@@ -613,6 +614,7 @@ private:
 
     std::string_view text_;
     std::filesystem::path base_dir_;
+    std::filesystem::path asset_root_;  ///< where mtllib files and their maps must lie
     const ObjOptions& options_;
     detail::InputFile* pages_;
     ObjResult& result_;
@@ -647,9 +649,9 @@ void ObjParser::parse_mtllib(FieldCursor& fields) {
     // "mtllib a b c" names several files, but names with spaces exist too: the whole rest of the
     // line wins when it names an existing file.
     std::error_code ec;
-    if (rest.find_first_of(" \t") != std::string_view::npos &&
-        std::filesystem::is_regular_file(base_dir_ / std::string(rest), ec)) {
-        return load_mtl(base_dir_ / std::string(rest));
+    if (rest.find_first_of(" \t") != std::string_view::npos) {
+        const AssetPath whole = resolve_asset_path(rest, ReferenceSyntax::path, base_dir_, asset_root_);
+        if (whole.ok() && std::filesystem::is_regular_file(whole.path, ec)) return load_mtl(whole.path);
     }
     // Otherwise blank-separated names, where "\ " is an escaped blank (tinyobjloader's issue 46).
     std::size_t i = 0;
@@ -665,9 +667,11 @@ void ObjParser::parse_mtllib(FieldCursor& fields) {
                 file += rest[i] == '\\' ? '/' : rest[i];
             }
         }
-        const std::filesystem::path path = base_dir_ / file;
-        if (std::filesystem::is_regular_file(path, ec)) {
-            load_mtl(path);
+        const AssetPath resolved = resolve_asset_path(file, ReferenceSyntax::path, base_dir_, asset_root_);
+        if (!resolved.ok()) {
+            sink_.error(DiagCode::asset_refused, where(rest.data() + begin), "material library " + resolved.refusal);
+        } else if (std::filesystem::is_regular_file(resolved.path, ec)) {
+            load_mtl(resolved.path);
         } else {
             sink_.warning(DiagCode::mtl_missing, where(rest.data() + begin),
                           "material library " + detail::quote(file) + " not found; default material used");
@@ -697,7 +701,7 @@ void ObjParser::load_mtl(const std::filesystem::path& given) {
     // A library in the working folder has no parent path, but its textures must still be
     // resolved and checked (parse_mtl skips both for an empty folder).
     const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-    MtlResult mtl = parse_mtl(file.text(), path.generic_string(), folder, options_.limits);
+    MtlResult mtl = parse_mtl(file.text(), path.generic_string(), folder, options_.limits, asset_root_);
     for (Diagnostic& d : mtl.diagnostics) result_.diagnostics.push_back(std::move(d));
     for (Material& m : mtl.materials) result_.mesh.materials.push_back(std::move(m));
 }

@@ -349,6 +349,7 @@ GltfTimeline timeline_of(const loaders::GltfModel& model, const GltfScene& gltf,
 loaders::GltfResult read_model(const SceneSpec& spec, const std::filesystem::path& path) {
     loaders::GltfOptions options;
     options.limits = spec.limits;
+    options.asset_root = spec.asset_root;
     return loaders::read_gltf(path, options);
 }
 

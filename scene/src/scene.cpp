@@ -225,7 +225,8 @@ struct LoadedMesh {
 
 /// A key of the morph: the file checks (mesh_file_problem), the OBJ reader, and "no triangles".
 /// `as_key` false is the framing-only read, the reader alone.
-LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key, const loaders::Limits& limits) {
+LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key, const loaders::Limits& limits,
+                     const std::filesystem::path& asset_root) {
     LoadedMesh out;
     if (as_key) {
         if (std::optional<loaders::Diagnostic> problem = mesh_file_problem(path)) {
@@ -235,6 +236,7 @@ LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key, const loade
     }
     loaders::ObjOptions options;
     options.limits = limits;
+    options.asset_root = asset_root;
     loaders::ObjResult result = loaders::read_obj(path, options);
     out.diagnostics = std::move(result.diagnostics);
     if (as_key && !loaders::has_errors(out.diagnostics) && result.mesh.indices.empty()) {
@@ -250,14 +252,14 @@ LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key, const loade
 /// first file's first, once every thread has stopped; when no thread can be started the calling
 /// thread reads everything.
 std::vector<LoadedMesh> load_meshes(const std::vector<std::filesystem::path>& paths, bool last_framing, int threads,
-                                    const loaders::Limits& limits) {
+                                    const loaders::Limits& limits, const std::filesystem::path& asset_root) {
     std::vector<LoadedMesh> out(paths.size());
     std::vector<std::exception_ptr> failures(paths.size());
     std::atomic<std::size_t> next{0};
     auto work = [&] {
         for (std::size_t i = next++; i < paths.size(); i = next++) {
             try {
-                out[i] = load_mesh(paths[i], !(last_framing && i + 1 == paths.size()), limits);
+                out[i] = load_mesh(paths[i], !(last_framing && i + 1 == paths.size()), limits, asset_root);
             } catch (...) {
                 failures[i] = std::current_exception();
             }
@@ -426,6 +428,7 @@ static std::vector<loaders::Mesh> read_md2_keys(const SceneSpec& spec, const Md2
     loaders::Md2Options options;
     options.normals = md2.normals;
     options.limits = spec.limits;
+    options.asset_root = spec.asset_root;
     // A given texture0 is the model's skin: nothing is looked for or reported, and the frames
     // get the same skin material a skin found next to the file brings, so the pixels do not
     // depend on how the skin was named.
@@ -476,7 +479,7 @@ SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem
     const bool framing_file = keyframes && !keyframes->meshes.empty() && keyframes->meshes.front() != paths.front();
     std::vector<std::filesystem::path> files = paths;
     if (framing_file) files.push_back(keyframes->meshes.front());
-    std::vector<LoadedMesh> loaded = load_meshes(files, framing_file, spec.threads, spec.limits);
+    std::vector<LoadedMesh> loaded = load_meshes(files, framing_file, spec.threads, spec.limits, spec.asset_root);
     std::optional<LoadedMesh> framing;
     if (framing_file) {
         framing = std::move(loaded.back());

@@ -74,7 +74,7 @@ public:
                    {"mesh_a", "mesh_b", "t", "size", "camera", "lights", "global_ambient", "lighting",
                     "local_viewer", "two_sided", "color_control", "color_material", "texture0", "texture1",
                     "blend", "background", "threads", "morph_texcoords", "cull_back_faces", "debug_view",
-                    "materials", "output", "description", "blend_shapes", "keyframes", "md2", "gltf"},
+                    "materials", "output", "description", "blend_shapes", "keyframes", "md2", "gltf", "asset_root"},
                    ignored_keys);
         read_morph_pair(root, spec.source);
         if (root.contains("blend_shapes") && root.contains("mesh_b"))
@@ -116,6 +116,7 @@ public:
         if (root.contains("gltf")) read_gltf(root, spec.source);
         if (root.contains("output")) read_output(root["output"], spec.output);
         if (root.contains("description") && !root["description"].is_string()) error("description", "expected a string");
+        read_path(root, "asset_root", spec.asset_root);
     }
 
 private:

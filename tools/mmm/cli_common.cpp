@@ -215,6 +215,7 @@ void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
                    "cap the address space of the run (RLIMIT_AS), e.g. 4G; beyond it: an error, exit 1 (default: no cap)");
     app.add_option("--max-file-bytes", max_file_bytes_,
                    "largest OBJ file read, e.g. 8G (default 2G); a larger one: an error, exit 1");
+    app.add_option("--asset-root", asset_root_, k_asset_root_help);
     app.add_option("--max-texture-pixels", max_texture_pixels_,
                    "largest texture, width x height (default 67108864 = 8192 x 8192); a larger one: an error, exit 1");
     add_switch(app, depth_, "--depth,!--no-depth", "also write depth as a Z channel (default: EXR only)");
@@ -300,6 +301,7 @@ void RenderFlags::apply_gltf(GltfScene& gltf) const {
 
 void RenderFlags::apply(SceneSpec& spec) const {
     apply_limits(spec.limits);
+    if (!asset_root_.empty()) spec.asset_root = asset_root_;
     Keyframes* keyframes = std::get_if<Keyframes>(&spec.source);
     Md2Keyframes* md2 = std::get_if<Md2Keyframes>(&spec.source);
     if ((keyframes || md2) && !t_.empty()) throw UsageError{"--t: the scene has keyframes; pick the frame with --frame"};

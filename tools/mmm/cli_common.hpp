@@ -58,6 +58,11 @@ bool parse_floats(std::string_view text, std::size_t n, float* out, std::string&
 /// "WxH" → width, height in 1..16384.
 bool parse_size(std::string_view text, int& width, int& height, std::string& error);
 
+/// The help of every --asset-root flag.
+inline constexpr const char* k_asset_root_help =
+    "folder the models' references (mtllib, texture maps, glTF buffers and images, MD2 skins) may lie in "
+    "(default: each model's own folder; loaders/README.md, \"Paths\")";
+
 /// The help of every --png-compression flag.
 inline constexpr const char* k_png_compression_help =
     "PNG zlib level 0 (fastest) .. 9 (smallest); same pixels at every level (default: a fast level)";
@@ -104,7 +109,7 @@ private:
     /// --animation, --frame, --time, --display-fps and --file-camera over a glTF source.
     void apply_gltf(GltfScene& gltf) const;
     std::string t_, frame_, animation_, time_, display_fps_, size_, eye_, target_, up_, fovy_, near_, far_, frame_from_;
-    std::string max_file_bytes_, max_texture_pixels_;
+    std::string max_file_bytes_, max_texture_pixels_, asset_root_;
     std::vector<std::string> lights_;
     std::string texture0_, texture1_, blend_, background_, threads_, filter_, wrap_, debug_view_, pixel_type_,
         png_compression_;

@@ -80,15 +80,19 @@ int cmd_info(int argc, char** argv) {
     app.add_option("FILE", path, "OBJ file, .md2 model, or glTF (.gltf, .glb)")->required();
     app.add_flag("--json", as_json, "print one JSON object (positions, texcoords, normals, vertices, triangles, "
                                     "materials, material_list, groups, has_colors, warnings)");
+    std::string asset_root;
+    app.add_option("--asset-root", asset_root, k_asset_root_help);
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
-    if (is_md2_path(path)) return info_md2(path, as_json);
-    if (is_gltf_path(path)) return info_gltf(path, as_json);
+    if (is_md2_path(path)) return info_md2(path, as_json, asset_root);
+    if (is_gltf_path(path)) return info_gltf(path, as_json, asset_root);
 
     if (const std::optional<loaders::Diagnostic> problem = mesh_file_problem(path)) {
         print_diagnostics({*problem});
         return k_exit_failed;
     }
-    const loaders::ObjResult result = loaders::read_obj(path);
+    loaders::ObjOptions options;
+    options.asset_root = asset_root;
+    const loaders::ObjResult result = loaders::read_obj(path, options);
     print_diagnostics(result.diagnostics);
     if (!result.ok()) return k_exit_failed;
     if (as_json) {

@@ -87,8 +87,10 @@ bool is_gltf_path(const std::filesystem::path& path) {
     return ext == ".gltf" || ext == ".glb";
 }
 
-int info_gltf(const std::string& path, bool as_json) {
-    const loaders::GltfResult result = loaders::read_gltf(path);
+int info_gltf(const std::string& path, bool as_json, const std::string& asset_root) {
+    loaders::GltfOptions options;
+    options.asset_root = asset_root;
+    const loaders::GltfResult result = loaders::read_gltf(path, options);
     print_diagnostics(result.diagnostics);
     if (!result.ok()) return k_exit_failed;
     std::size_t warnings = 0;

@@ -61,8 +61,10 @@ bool is_md2_path(const std::string& path) {
     return ext == ".md2";
 }
 
-int info_md2(const std::string& path, bool as_json) {
-    const loaders::Md2Result result = loaders::read_md2(path);
+int info_md2(const std::string& path, bool as_json, const std::string& asset_root) {
+    loaders::Md2Options options;
+    options.asset_root = asset_root;
+    const loaders::Md2Result result = loaders::read_md2(path, options);
     print_diagnostics(result.diagnostics);
     if (!result.ok()) return k_exit_failed;
     if (as_json) std::printf("%s\n", md2_json(result.model).dump(2).c_str());

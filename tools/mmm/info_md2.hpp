@@ -9,6 +9,6 @@ namespace mmm::cli {
 bool is_md2_path(const std::string& path);
 
 /// Prints the model's counts, animations and skins (text, or one JSON object) and returns the exit code.
-int info_md2(const std::string& path, bool as_json);
+int info_md2(const std::string& path, bool as_json, const std::string& asset_root = {});
 
 }  // namespace mmm::cli

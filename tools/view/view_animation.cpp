@@ -226,6 +226,7 @@ std::string pick_first_animation(scene::SceneSpec& spec) {
     if (gltf == nullptr || !gltf->animation.empty()) return {};
     loaders::GltfOptions options;
     options.limits = spec.limits;
+    options.asset_root = spec.asset_root;
     const loaders::GltfResult read = loaders::read_gltf(gltf->path, options);
     if (!read.ok() || read.model.animations.empty()) return {};  // the load says what is wrong
     const std::string& name = read.model.animations.front().name;

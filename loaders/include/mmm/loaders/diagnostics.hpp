@@ -42,6 +42,8 @@ enum class DiagCode {
     format_unavailable,     ///< the format needs an optional module that is not installed
     texture_case_mismatch,  ///< a map_* file found only under another letter case: that file is used
     skin_inferred,          ///< an MD2 model naming no skin: the image named after it, next to it, is used
+    asset_refused,          ///< a reference outside the asset root, absolute, or of a URI scheme (asset_path.hpp)
+    schema_violation,       ///< a glTF property of the wrong type, out of its range, or missing (glTF 2.0 schema)
 };
 
 /// The stable name of a code, e.g. "index-out-of-range".

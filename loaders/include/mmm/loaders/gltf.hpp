@@ -158,6 +158,10 @@ struct GltfOptions {
     /// An accessor without a bufferView (all zeros, or sparse only) is not bounded by any data
     /// in the file, so its element count × components is bounded here: 2^24 floats (64 MiB).
     std::uint64_t max_unbacked_floats = std::uint64_t{1} << 24;
+    /// The folder external buffers and images must lie in (asset_path.hpp); empty: the glTF
+    /// file's folder (parse_gltf: base_dir). A URI outside it, absolute outside it, or with a
+    /// scheme other than data: is an `asset_refused` error naming the JSON path.
+    std::filesystem::path asset_root;
 };
 
 struct GltfResult {

@@ -24,10 +24,20 @@ struct Limits {
     /// A texture: 2^26 = 64 Mpixel, 1 GiB of float RGBA (width x height from the header).
     static constexpr std::uint64_t k_default_texture_pixels = std::uint64_t{1} << 26;
 
+    /// A glTF document's objects (nodes, accessors, meshes, ...) once parsed: at most 16 bytes per
+    /// byte of its JSON, estimated from the object counts before they are built, with 64 MiB
+    /// allowed whatever the size. tinygltf's structures are large (a node is about 1 KB with its
+    /// JSON tree) while `{}` is 3 bytes of text, so without this a file of empty nodes would
+    /// take hundreds of times its size; real files spend 50 to 500 bytes of JSON per object.
+    static constexpr std::uint64_t k_default_gltf_graph_bytes_per_json_byte = 16;
+    static constexpr std::uint64_t k_default_min_gltf_graph_bytes = std::uint64_t{64} << 20;
+
     std::uint64_t max_file_bytes = k_default_file_bytes;
     std::uint64_t max_mtl_bytes = k_default_mtl_bytes;
     std::uint64_t max_materials = k_default_materials;
     std::uint64_t max_texture_pixels = k_default_texture_pixels;
+    std::uint64_t max_gltf_graph_bytes_per_json_byte = k_default_gltf_graph_bytes_per_json_byte;
+    std::uint64_t min_gltf_graph_bytes = k_default_min_gltf_graph_bytes;
 };
 
 }  // namespace mmm::loaders

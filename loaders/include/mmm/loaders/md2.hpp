@@ -56,6 +56,9 @@ struct Md2Options {
     std::string skin;
     /// The file is refused (`too_large`) above limits.max_file_bytes, from its size, unread.
     Limits limits;
+    /// The folder a stored skin name must lead into (asset_path.hpp); empty: the MD2 file's
+    /// folder. A stored skin that is absolute or climbs out of it is an `asset_refused` error.
+    std::filesystem::path asset_root;
 };
 
 struct Md2Frame {

@@ -110,6 +110,9 @@ struct ObjOptions {
     /// with more than limits.max_materials materials, are `too_large` errors, found before the
     /// work (limits.hpp). Nothing is allocated in proportion to a number read from the file.
     Limits limits;
+    /// The folder `mtllib` files and their texture maps must lie in (asset_path.hpp); empty: the
+    /// OBJ file's folder. A reference outside it is an `asset_refused` error.
+    std::filesystem::path asset_root;
 };
 
 struct ObjResult {
@@ -134,10 +137,12 @@ struct MtlResult {
     std::vector<Diagnostic> diagnostics;
 };
 
-/// Parses MTL text; texture paths are resolved against `base_dir`. More than
-/// `limits.max_materials` materials is a `too_large` error (the rest is not read).
+/// Parses MTL text; texture paths are resolved against `base_dir` and must lie inside
+/// `asset_root` (empty: base_dir), else they are `asset_refused` errors (asset_path.hpp). More
+/// than `limits.max_materials` materials is a `too_large` error (the rest is not read).
 [[nodiscard]] MtlResult parse_mtl(std::string_view text, const std::string& file_name,
-                                  const std::filesystem::path& base_dir, const Limits& limits = {});
+                                  const std::filesystem::path& base_dir, const Limits& limits = {},
+                                  const std::filesystem::path& asset_root = {});
 
 /// Writes `mesh` as OBJ text: v, vt, vn, (v r g b when colors), and `f v/t/n` triangles with
 /// one index per unified vertex, in the mesh's own vertex order. Floats are printed

@@ -173,6 +173,10 @@ struct SceneSpec {
     OutputSpec output;
     /// How large an input may be (--max-file-bytes, --max-texture-pixels; never from a scene file).
     loaders::Limits limits;
+    /// Where the models' references (mtllib, texture maps, glTF buffers and images, MD2 skins)
+    /// may lie (--asset-root, the scene key asset_root; loaders/asset_path.hpp). Empty: each
+    /// model's own folder.
+    std::filesystem::path asset_root;
 };
 
 /// Which keys and local t the keyframe scene's display frame shows (morph::sample_keys).
