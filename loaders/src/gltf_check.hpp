@@ -42,9 +42,9 @@ using ExternalFiles = std::map<std::string, std::filesystem::path>;
                                                            const std::filesystem::path& asset_root,
                                                            std::uint64_t max_file_bytes, ExternalFiles& files);
 
-/// A rough bound on what tinygltf and the converted model take for the document's objects, in
-/// bytes (the per-object sizes are tinygltf's structures plus its JSON tree); see
-/// Limits::k_gltf_graph_bytes_per_file_byte.
-[[nodiscard]] std::uint64_t estimate_graph_bytes(const nlohmann::json& doc);
+/// A bound on what the document's objects take once parsed (tinygltf's structures, its JSON
+/// tree, mmm's copy), from a count of the top-level arrays' objects made without building a
+/// tree; see Limits::max_gltf_graph_bytes_per_json_byte.
+[[nodiscard]] std::uint64_t estimate_graph_bytes(std::string_view json_text);
 
 }  // namespace mmm::loaders::gltf_detail

@@ -188,14 +188,8 @@ void place_messages(std::vector<Diagnostic>& diagnostics, std::string_view json_
 bool check_document(std::string_view json_text, bool glb, std::uint64_t bin_bytes, const std::string& file_name,
                     const std::filesystem::path& base_dir, const GltfOptions& options, ExternalFiles& files,
                     std::vector<Diagnostic>& out) {
-    const nlohmann::json doc = nlohmann::json::parse(json_text.begin(), json_text.end(), nullptr, false);
-    if (doc.is_discarded()) {
-        out.push_back(Diagnostic{Severity::error, DiagCode::malformed_statement, SourceLoc{file_name, 0, 0}, "not valid JSON"});
-        return false;
-    }
-    report(check_gltf_schema(doc), json_text, glb, file_name, out);
-    if (has_errors(out)) return false;
-    const std::uint64_t graph = estimate_graph_bytes(doc);
+    // The memory bound first: counting needs no tree, the tree itself is part of what it bounds.
+    const std::uint64_t graph = estimate_graph_bytes(json_text);
     const std::uint64_t allowed = std::max(options.limits.min_gltf_graph_bytes,
                                            json_text.size() * options.limits.max_gltf_graph_bytes_per_json_byte);
     if (graph > allowed) {
@@ -205,6 +199,13 @@ bool check_document(std::string_view json_text, bool glb, std::uint64_t bin_byte
                                      " bytes per byte of JSON (Limits::max_gltf_graph_bytes_per_json_byte)"});
         return false;
     }
+    const nlohmann::json doc = nlohmann::json::parse(json_text.begin(), json_text.end(), nullptr, false);
+    if (doc.is_discarded()) {
+        out.push_back(Diagnostic{Severity::error, DiagCode::malformed_statement, SourceLoc{file_name, 0, 0}, "not valid JSON"});
+        return false;
+    }
+    report(check_gltf_schema(doc), json_text, glb, file_name, out);
+    if (has_errors(out)) return false;
     report(check_gltf_references(doc, glb, bin_bytes, base_dir, options.asset_root, options.limits.max_file_bytes, files),
            json_text, glb, file_name, out);
     if (has_errors(out)) return false;

@@ -179,25 +179,73 @@ std::vector<JsonIssue> check_gltf_references(const json& doc, bool glb, std::uin
     return issues;
 }
 
-std::uint64_t estimate_graph_bytes(const json& doc) {
-    // What one object of each kind costs once parsed: tinygltf's struct (sizeof, measured with
-    // Debian's tinygltf 2.7 on x86-64) plus mmm's converted one plus the JSON tree tinygltf
-    // builds for it (an object of a few members: ~200 bytes). Rounded up.
-    struct Cost {
-        const char* key;
-        std::uint64_t bytes;
-    };
-    constexpr Cost k_costs[] = {{"nodes", 1200},   {"accessors", 900}, {"bufferViews", 500}, {"meshes", 800},
-                                {"materials", 2400}, {"textures", 500}, {"images", 700},      {"animations", 600},
-                                {"samplers", 400},   {"cameras", 600},  {"scenes", 400},      {"skins", 500},
-                                {"buffers", 500}};
-    std::uint64_t total = 0;
-    if (!doc.is_object()) return total;
-    for (const Cost& cost : k_costs) {
-        const auto it = doc.find(cost.key);
-        if (it != doc.end() && it->is_array()) total += it->size() * cost.bytes;
+namespace {
+
+/// What one object of each kind costs once parsed: tinygltf's structure plus the JSON tree it
+/// builds for it and mmm's converted copy, measured as peak RSS per object on generated files
+/// (tools/bench/gltf_graph_memory.sh: about 950 bytes per node), rounded up.
+struct ObjectCost {
+    std::string_view key;
+    std::uint64_t bytes;
+};
+constexpr ObjectCost k_object_costs[] = {{"nodes", 1200},    {"accessors", 900}, {"bufferViews", 500}, {"meshes", 800},
+                                         {"materials", 2400}, {"textures", 500},  {"images", 700},      {"animations", 600},
+                                         {"samplers", 400},   {"cameras", 600},   {"scenes", 400},      {"skins", 500},
+                                         {"buffers", 500}};
+
+/// Counts the objects of the top-level arrays as nlohmann's SAX parser meets them: no tree is
+/// built, so the count costs no memory however many objects there are.
+class ObjectCounter : public nlohmann::json_sax<json> {
+public:
+    std::uint64_t bytes = 0;
+
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override {
+        if (depth_ == 2 && in_counted_array_) bytes += cost_;
+        ++depth_;
+        return true;
     }
-    return total;
+    bool end_object() override {
+        --depth_;
+        return true;
+    }
+    bool start_array(std::size_t) override {
+        in_counted_array_ = depth_ == 1 && cost_ != 0;
+        ++depth_;
+        return true;
+    }
+    bool end_array() override {
+        if (--depth_ == 1) in_counted_array_ = false;
+        return true;
+    }
+    bool key(string_t& name) override {
+        if (depth_ == 1) {
+            cost_ = 0;
+            for (const ObjectCost& c : k_object_costs)
+                if (name == c.key) cost_ = c.bytes;
+        }
+        return true;
+    }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+
+private:
+    int depth_ = 0;
+    std::uint64_t cost_ = 0;
+    bool in_counted_array_ = false;
+};
+
+}  // namespace
+
+std::uint64_t estimate_graph_bytes(std::string_view json_text) {
+    ObjectCounter counter;
+    json::sax_parse(json_text.begin(), json_text.end(), &counter, nlohmann::detail::input_format_t::json, false);
+    return counter.bytes;
 }
 
 }  // namespace mmm::loaders::gltf_detail

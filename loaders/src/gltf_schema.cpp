@@ -197,6 +197,14 @@ public:
     void property(const json& obj, const JsonPath& at, bool named) {
         const json* e = get(obj, at, "extensions", false);
         if (e != nullptr && !e->is_object()) fail(member(at, "extensions"), "expected an object, got " + kind_of(*e));
+        // Each extension's value is an object (glTFProperty.schema.json: extension.schema.json).
+        if (e != nullptr && e->is_object())
+            for (auto it = e->begin(); it != e->end() && !full(); ++it)
+                if (!it.value().is_object()) {
+                    JsonPath p = member(at, "extensions");
+                    p.push_back(JsonStep{it.key(), 0, false});
+                    fail(p, "expected an object, got " + kind_of(it.value()));
+                }
         if (named) string(obj, at, "name");
     }
     /// A top-level array of objects, each checked by `each`.

@@ -117,8 +117,17 @@ TextPosition position_of(std::string_view text, std::size_t offset) {
 std::string spell_json_path(const JsonPath& path) {
     std::string out;
     for (const JsonStep& s : path) {
-        if (s.is_index) out += "[" + std::to_string(s.index) + "]";
-        else out += (out.empty() ? "" : ".") + s.key;
+        if (s.is_index) {
+            out += "[" + std::to_string(s.index) + "]";
+            continue;
+        }
+        // Keys come from the file (attribute and extension names): printable ASCII, 40 bytes.
+        if (!out.empty()) out += '.';
+        for (std::size_t i = 0; i < s.key.size() && i < 40; ++i) {
+            const auto c = static_cast<unsigned char>(s.key[i]);
+            out += (c >= 0x20 && c < 0x7F) ? static_cast<char>(c) : '?';
+        }
+        if (s.key.size() > 40) out += "...";
     }
     return out;
 }
@@ -155,6 +164,7 @@ TextPosition locate_json_path(std::string_view text, const JsonPath& path) {
     Walker w(text);
     w.skip_space();
     std::size_t found = w.pos;
+    std::size_t matched = 0;
     for (const JsonStep& step : path) {
         w.skip_space();
         std::size_t key_at = w.pos;
@@ -165,7 +175,11 @@ TextPosition locate_json_path(std::string_view text, const JsonPath& path) {
             if (w.peek() != '{' || !w.find_member(step.key, key_at)) break;
             found = key_at;
         }
+        ++matched;
     }
+    // A path whose first step is not there is not about this text (a message that merely starts
+    // like one): no position rather than the top of the file.
+    if (matched == 0 && !path.empty()) return TextPosition{};
     return position_of(text, found);
 }
 

@@ -31,7 +31,8 @@ struct TextPosition {
 };
 
 /// The position of the member key (or the array element) the path ends at; for an empty path the
-/// top-level value. A step that does not exist stops the walk at the deepest value found.
+/// top-level value. A step that does not exist stops the walk at the deepest value found; when
+/// not even the first step exists, the result is {0, 0} (no position).
 [[nodiscard]] TextPosition locate_json_path(std::string_view text, const JsonPath& path);
 
 }  // namespace mmm::loaders::detail

@@ -39,9 +39,12 @@ protected:
         std::ofstream(dir_ / name, std::ios::binary) << bytes;
     }
     /// Every diagnostic formatted, the temporary folder written as DIR; none may hold the secret.
+    /// (The OBJ tests' generated normals and the material a refused library leaves undefined are
+    /// not about paths and are left out.)
     std::vector<std::string> messages(const std::vector<Diagnostic>& diagnostics) const {
         std::vector<std::string> out;
         for (const Diagnostic& d : diagnostics) {
+            if (d.code == DiagCode::normals_generated || d.code == DiagCode::material_unknown) continue;
             std::string text = format_diagnostic(d);
             EXPECT_EQ(text.find("root:x"), std::string::npos) << text;
             for (std::size_t at; (at = text.find(dir_.string())) != std::string::npos;) text.replace(at, dir_.string().size(), "DIR");
@@ -61,7 +64,7 @@ protected:
         return read_gltf(dir_ / "model/m.gltf", options);
     }
 
-    static constexpr const char* k_secret = "root:x:0:0:root:/root:/bin/bash\nab\n";  // 36 bytes
+    static constexpr const char* k_secret = "root:x:0:0:root:/root:/bin/bash\nabc\n";  // 36 bytes
     fs::path dir_;
 };
 
@@ -120,17 +123,18 @@ TEST_F(AssetPolicy, ASymbolicLinkOutOfTheRootIsRefused) {
 }
 
 TEST_F(AssetPolicy, GltfBuffersOutsideTheModelFolderAreNeverRead) {
-    const std::string at = "DIR/model/m.gltf:2:25: error: buffers[0].uri: ";
+    const std::string at = "DIR/model/m.gltf:2:29: error: buffers[0].uri: ";
     const std::string widen = " (widen it with --asset-root DIR or the scene key asset_root) [asset-refused]";
     EXPECT_EQ(messages(gltf_with_buffer("../secret.bin").diagnostics),
               std::vector<std::string>{at + "'../secret.bin' leads outside the asset root DIR/model" + widen});
     EXPECT_EQ(messages(gltf_with_buffer("%2e%2e/secret.bin").diagnostics),
               std::vector<std::string>{at + "'%2e%2e/secret.bin' leads outside the asset root DIR/model" + widen});
     const std::string absolute = (dir_ / "secret.bin").string();
-    EXPECT_EQ(messages(gltf_with_buffer(absolute).diagnostics),
-              std::vector<std::string>{at + "'" + std::string("DIR/secret.bin").substr(0, 40) +
-                                       "' is an absolute path outside the asset root DIR/model" + widen})
-        << "not `File not found` under the model's folder";
+    const std::vector<std::string> absolute_refused = messages(gltf_with_buffer(absolute).diagnostics);
+    ASSERT_EQ(absolute_refused.size(), 1u);
+    EXPECT_EQ(absolute_refused[0].substr(0, at.size() + 6), at + "'/tmp/") << "quoted as written, up to 40 bytes";
+    EXPECT_NE(absolute_refused[0].find("...' is an absolute path outside the asset root DIR/model" + widen), std::string::npos)
+        << "not `File not found` under the model's folder: " << absolute_refused[0];
     EXPECT_EQ(messages(gltf_with_buffer("file://" + absolute).diagnostics).at(0).substr(at.size(), 10), "'file:///t");
     EXPECT_EQ(messages(gltf_with_buffer("http://example.com/secret.bin").diagnostics),
               std::vector<std::string>{at + "'http://example.com/secret.bin' is a 'http' URI; only relative paths and "
@@ -144,7 +148,7 @@ TEST_F(AssetPolicy, GltfBuffersInsideAWiderRootAreRead) {
     EXPECT_TRUE(r.ok()) << messages(r.diagnostics).at(0);
     // A missing buffer inside the root is the reader's own message, not tinygltf's.
     EXPECT_EQ(messages(gltf_with_buffer("nothere.bin").diagnostics),
-              std::vector<std::string>{"DIR/model/m.gltf:2:25: error: buffers[0].uri: the buffer file DIR/model/nothere.bin "
+              std::vector<std::string>{"DIR/model/m.gltf:2:29: error: buffers[0].uri: the buffer file DIR/model/nothere.bin "
                                        "does not exist or is not a regular file [file-unreadable]"});
     EXPECT_EQ(messages(gltf_with_buffer("../secret.bin", [&] {
                   GltfOptions o;
@@ -156,7 +160,7 @@ TEST_F(AssetPolicy, GltfBuffersInsideAWiderRootAreRead) {
 }
 
 TEST_F(AssetPolicy, GltfImageUrisFollowTheSamePolicy) {
-    const std::string at = "DIR/model/m.gltf:2:21: error: images[0].uri: ";
+    const std::string at = "DIR/model/m.gltf:2:12: error: images[0].uri: ";
     const std::string widen = " (widen it with --asset-root DIR or the scene key asset_root) [asset-refused]";
     EXPECT_EQ(messages(gltf_with_image("../textures/t.png").diagnostics),
               std::vector<std::string>{at + "'../textures/t.png' leads outside the asset root DIR/model" + widen});

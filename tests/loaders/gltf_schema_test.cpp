@@ -36,7 +36,7 @@ TEST(GltfSchema, SceneAsAString) {
 
 TEST(GltfSchema, WrongTypedPbrMetallicRoughness) {
     EXPECT_EQ(errors_of(k_asset + R"("materials":[{"pbrMetallicRoughness":[1,0,0,1]}]})"),
-              std::vector<std::string>{"t.gltf:1:43: error: materials[0].pbrMetallicRoughness: expected an object, got "
+              std::vector<std::string>{"t.gltf:1:42: error: materials[0].pbrMetallicRoughness: expected an object, got "
                                        "an array [schema-violation]"});
     EXPECT_EQ(errors_of(k_asset + R"("materials":[{"pbrMetallicRoughness":{"baseColorFactor":"red","metallicFactor":2}}]})"),
               (std::vector<std::string>{
@@ -82,36 +82,41 @@ TEST(GltfSchema, RequiredExtensionsAreNamedFirstAndAlone) {
 TEST(GltfSchema, EnumsRangesAndRequiredProperties) {
     EXPECT_EQ(errors_of(k_asset + R"("accessors":[{"componentType":5127,"count":0,"type":"VEC5"}]})"),
               (std::vector<std::string>{
-                  "t.gltf:1:43: error: accessors[0].componentType: 5127 is not one of 5120, 5121, 5122, 5123, 5125, 5126 "
+                  "t.gltf:1:42: error: accessors[0].componentType: 5127 is not one of 5120, 5121, 5122, 5123, 5125, 5126 "
                   "[schema-violation]",
-                  "t.gltf:1:64: error: accessors[0].count: 0 is out of range (1 to 9007199254740991) [schema-violation]",
-                  "t.gltf:1:74: error: accessors[0].type: 'VEC5' is not one of SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3, MAT4 "
+                  "t.gltf:1:63: error: accessors[0].count: 0 is out of range (1 to 9007199254740991) [schema-violation]",
+                  "t.gltf:1:73: error: accessors[0].type: 'VEC5' is not one of SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3, MAT4 "
                   "[schema-violation]"}));
     EXPECT_EQ(errors_of(k_asset + R"("nodes":[{"rotation":[0,0,0],"children":[-2]}]})"),
               (std::vector<std::string>{
-                  "t.gltf:1:39: error: nodes[0].rotation: 3 elements, expected 4 [schema-violation]",
-                  "t.gltf:1:63: error: nodes[0].children[0]: index -2 is out of range (0 to 2147483647) [schema-violation]"}));
+                  "t.gltf:1:69: error: nodes[0].children[0]: index -2 is out of range (0 to 2147483647) [schema-violation]",
+                  "t.gltf:1:38: error: nodes[0].rotation: 3 elements, expected 4 [schema-violation]"}));
     EXPECT_EQ(errors_of(k_asset + R"("animations":[{"channels":[{"sampler":0,"target":{"path":"colour"}}],"samplers":[]}]})"),
               (std::vector<std::string>{
-                  "t.gltf:1:83: error: animations[0].channels[0].target.path: 'colour' is not one of translation, "
+                  "t.gltf:1:78: error: animations[0].channels[0].target.path: 'colour' is not one of translation, "
                   "rotation, scale, weights [schema-violation]",
-                  "t.gltf:1:98: error: animations[0].samplers: 0 elements, expected at least 1 [schema-violation]"}));
+                  "t.gltf:1:97: error: animations[0].samplers: 0 elements, expected at least 1 [schema-violation]"}));
     EXPECT_EQ(errors_of(k_asset + R"("images":[{"bufferView":0}]})"),
-              std::vector<std::string>{"t.gltf:1:39: error: images[0]: 'bufferView' needs 'mimeType' [schema-violation]"});
+              std::vector<std::string>{"t.gltf:1:38: error: images[0]: 'bufferView' needs 'mimeType' [schema-violation]"});
     EXPECT_EQ(errors_of(k_asset + R"("cameras":[{"type":"perspective"}]})"),
-              std::vector<std::string>{"t.gltf:1:40: error: cameras[0]: the required property 'perspective' is missing "
+              std::vector<std::string>{"t.gltf:1:39: error: cameras[0]: the required property 'perspective' is missing "
                                        "(type is 'perspective') [schema-violation]"});
 }
 
 TEST(GltfSchema, AssimpWrongTypesAreEachRefusedAtTheirPlace) {
     const std::pair<const char*, const char*> cases[] = {
         {"badArray", "badArray.gltf:44:13: error: meshes[0].primitives: expected an array, got an object [schema-violation]"},
-        {"badExtension", ""},
-        {"badNumber", ""},
-        {"badObject", ""},
-        {"badString", ""},
-        {"badUint", ""},
-        {"sceneWrongType", ""},
+        {"badExtension", "badExtension.gltf:130:7: error: materials[0].pbrMetallicRoughness.baseColorTexture.extensions."
+                         "KHR_texture_transform: expected an object, got a string [schema-violation]"},
+        {"badNumber", "badNumber.gltf:131:4: error: materials[0].normalTexture: the required property 'index' is missing "
+                      "[schema-violation]"},
+        {"badObject", "badObject.gltf:125:13: error: materials[0].pbrMetallicRoughness: expected an object, got an array "
+                      "[schema-violation]"},
+        {"badString", "badString.gltf:12:4: error: scenes[0].name: expected a string, got an integer [schema-violation]"},
+        {"badUint", "badUint.gltf:128:21: error: materials[0].pbrMetallicRoughness.baseColorTexture.index: index -1 is out "
+                    "of range (0 to 2147483647) [schema-violation]"},
+        {"sceneWrongType", "sceneWrongType.gltf:6:5: error: scene: expected an index (an integer >= 0), got a string "
+                           "[schema-violation]"},
     };
     for (const auto& [name, expected] : cases) {
         const GltfResult r = read_gltf(k_assimp / (std::string(name) + ".gltf"));

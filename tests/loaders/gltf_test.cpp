@@ -93,7 +93,7 @@ TEST(GltfSamples, TangentDeltasAreIgnoredWithAWarningPerTarget) {
     ASSERT_EQ(r.diagnostics.size(), 2u);
     EXPECT_EQ(format_diagnostic(r.diagnostics[1]),
               sample("AnimatedMorphCube").string() +
-                  ": warning: meshes[0].primitives[0].targets[1].TANGENT: ignored (only POSITION and NORMAL deltas "
+                  ":230:15: warning: meshes[0].primitives[0].targets[1].TANGENT: ignored (only POSITION and NORMAL deltas "
                   "are read) [unsupported-statement]");
 }
 
@@ -405,18 +405,18 @@ TEST(GltfHostile, AnAccessorPastItsBufferView) {
     EXPECT_EQ(only_error(triangle_file(k_tri, k_view,
                                        R"([{"bufferView":0,"byteOffset":4,"componentType":5126,"count":3,"type":"VEC3"}])",
                                        R"({"POSITION":0})")),
-              "t.gltf: error: accessors[0]: byteOffset 4 + count 3 × stride 12 exceeds bufferViews[0] (byteLength 36) "
+              "t.gltf:1:210: error: accessors[0]: byteOffset 4 + count 3 × stride 12 exceeds bufferViews[0] (byteLength 36) "
               "[index-out-of-range]");
 }
 
 TEST(GltfHostile, ABufferViewPastItsBuffer) {
     EXPECT_EQ(only_error(triangle_file(k_tri, R"([{"buffer":0,"byteOffset":8,"byteLength":36}])", k_acc, R"({"POSITION":0})")),
-              "t.gltf: error: bufferViews[0]: byteOffset 8 + byteLength 36 exceeds buffers[0] (36 bytes) [index-out-of-range]");
+              "t.gltf:1:167: error: bufferViews[0]: byteOffset 8 + byteLength 36 exceeds buffers[0] (36 bytes) [index-out-of-range]");
 }
 
 TEST(GltfHostile, AMissingAccessor) {
     EXPECT_EQ(only_error(triangle_file(k_tri, k_view, k_acc, R"({"POSITION":0,"NORMAL":7})")),
-              "t.gltf: error: meshes[0].primitives[0].attributes.NORMAL: accessors[7] does not exist (1 accessors) "
+              "t.gltf:1:326: error: meshes[0].primitives[0].attributes.NORMAL: accessors[7] does not exist (1 accessors) "
               "[index-out-of-range]");
 }
 
@@ -425,7 +425,7 @@ TEST(GltfHostile, AnAttributeShorterThanPosition) {
                                            R"([{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},
                                                {"bufferView":0,"componentType":5126,"count":2,"type":"VEC3"}])",
                                            R"({"POSITION":0,"NORMAL":1})");
-    EXPECT_EQ(only_error(json), "t.gltf: error: meshes[0].primitives[0].attributes.NORMAL: accessors[1] has 2 elements, "
+    EXPECT_EQ(only_error(json), "t.gltf:2:164: error: meshes[0].primitives[0].attributes.NORMAL: accessors[1] has 2 elements, "
                                 "POSITION has 3 [mesh-mismatch]");
 }
 
@@ -437,7 +437,7 @@ TEST(GltfHostile, AVertexIndexPastTheVertices) {
                                                {"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}])",
                                            R"({"POSITION":0},"indices":1)");
     EXPECT_EQ(only_error(json),
-              "t.gltf: error: accessors[1]: index 3 at element 2 is not below the vertex count 3 [index-out-of-range]");
+              "t.gltf:2:48: error: accessors[1]: index 3 at element 2 is not below the vertex count 3 [index-out-of-range]");
 }
 
 TEST(GltfHostile, SparseIndicesThatDoNotIncrease) {
@@ -449,13 +449,13 @@ TEST(GltfHostile, SparseIndicesThatDoNotIncrease) {
         R"([{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","sparse":{"count":2,
              "indices":{"bufferView":1,"componentType":5121},"values":{"bufferView":2}}}])",
         R"({"POSITION":0})");
-    EXPECT_EQ(only_error(json), "t.gltf: error: accessors[0].sparse.indices[1]: 1 does not increase strictly [index-out-of-range]");
+    EXPECT_EQ(only_error(json), "t.gltf:2:14: error: accessors[0].sparse.indices[1]: 1 does not increase strictly [index-out-of-range]");
 }
 
 TEST(GltfHostile, AnUnbackedAccessorOverTheLimit) {
     EXPECT_EQ(only_error(triangle_file(k_tri, k_view, R"([{"componentType":5126,"count":100000000,"type":"VEC3"}])",
                                        R"({"POSITION":0})")),
-              "t.gltf: error: accessors[0]: count 100000000 without a bufferView exceeds the limit of 16777216 floats [too-large]");
+              "t.gltf:1:210: error: accessors[0]: count 100000000 without a bufferView exceeds the limit of 16777216 floats [too-large]");
 }
 
 TEST(GltfHostile, NodeCycleSelfChildAndTwoParents) {
@@ -466,43 +466,44 @@ TEST(GltfHostile, NodeCycleSelfChildAndTwoParents) {
         return json;
     };
     EXPECT_EQ(only_error(with_nodes(R"("nodes":[{"children":[1]},{"children":[0]}])")),
-              "t.gltf: error: nodes[0]: the node hierarchy has a cycle through this node [malformed-statement]");
+              "t.gltf:1:340: error: nodes[0]: the node hierarchy has a cycle through this node [malformed-statement]");
     EXPECT_EQ(only_error(with_nodes(R"("nodes":[{"children":[0]}])")),
-              "t.gltf: error: nodes[0].children[0]: nodes[0] already has a parent (itself); the node hierarchy must be a "
+              "t.gltf:1:353: error: nodes[0].children[0]: nodes[0] already has a parent (itself); the node hierarchy must be a "
               "forest [malformed-statement]");
     EXPECT_EQ(only_error(with_nodes(R"("nodes":[{"children":[2]},{"children":[2]},{}])")),
-              "t.gltf: error: nodes[1].children[0]: nodes[2] already has a parent (nodes[0]); the node hierarchy must be a "
+              "t.gltf:1:370: error: nodes[1].children[0]: nodes[2] already has a parent (nodes[0]); the node hierarchy must be a "
               "forest [malformed-statement]");
     EXPECT_EQ(only_error(with_nodes(R"("nodes":[{"children":[5]}])")),
-              "t.gltf: error: nodes[0].children[0]: nodes[5] does not exist (1 nodes) [index-out-of-range]");
+              "t.gltf:1:353: error: nodes[0].children[0]: nodes[5] does not exist (1 nodes) [index-out-of-range]");
     EXPECT_EQ(only_error(with_nodes(R"("nodes":[{"children":[1]},{}],"scenes":[{"nodes":[1]}])")),
-              "t.gltf: error: scenes[0].nodes[0]: nodes[1] is not a root (its parent is nodes[0]) [malformed-statement]");
+              "t.gltf:1:381: error: scenes[0].nodes[0]: nodes[1] is not a root (its parent is nodes[0]) [malformed-statement]");
 }
 
 TEST(GltfHostile, SamplerOutputOfTheWrongLength) {
     EXPECT_EQ(only_error(animated_file({0, 1}, {1, 1, 1}, "VEC3", "LINEAR", "translation")),
-              "t.gltf: error: animations[0].samplers[0].output: 3 floats, 2 keys × 3 expected [mesh-mismatch]");
+              "t.gltf:3:214: error: animations[0].samplers[0].output: 3 floats, 2 keys × 3 expected [mesh-mismatch]");
     EXPECT_EQ(only_error(animated_file({1, 0}, {1, 1, 1, 2, 2, 2}, "VEC3", "LINEAR", "translation")),
-              "t.gltf: error: animations[0].samplers[0].input: time 1 is negative or not after the one before "
+              "t.gltf:3:204: error: animations[0].samplers[0].input: time 1 is negative or not after the one before "
               "[malformed-statement]");
     EXPECT_EQ(only_error(animated_file({0, 1}, {1, 1, 1, 2, 2, 2}, "VEC3", "LINEAR", "weights")),
-              "t.gltf: error: animations[0].channels[0]: weights of nodes[0], which has no morph targets [mesh-mismatch]");
+              "t.gltf:3:264: error: animations[0].channels[0]: weights of nodes[0], which has no morph targets [mesh-mismatch]");
 }
 
 TEST(GltfHostile, AnImageBufferViewOutsideItsBuffer) {
     const std::string json = triangle_file(k_tri, R"([{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":30,"byteLength":1000}])",
                                            k_acc, R"({"POSITION":0})", R"(,"images":[{"bufferView":1,"mimeType":"image/png"}])");
-    EXPECT_EQ(only_error(json), "t.gltf: error: images[0]: bufferViews[1] (byteOffset 30, byteLength 1000) is not inside "
+    EXPECT_EQ(only_error(json), "t.gltf:1:434: error: images[0]: bufferViews[1] (byteOffset 30, byteLength 1000) is not inside "
                                 "its buffer (36 bytes) [index-out-of-range]");
 }
 
 TEST(GltfHostile, NotJsonAnExternalBufferWithoutAFolderAndARequiredExtension) {
     EXPECT_EQ(only_error("{\"asset\":"), "t.gltf: error: not valid JSON [malformed-statement]");
     const std::string external = R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"x.bin"}]})";
-    EXPECT_EQ(only_error(external), "t.gltf: error: File not found : x.bin [file-unreadable]");
+    EXPECT_EQ(only_error(external), "t.gltf:1:56: error: buffers[0].uri: external files are not read here (only data "
+                                    "URIs and a GLB's BIN chunk) [asset-refused]");
     EXPECT_EQ(only_error(R"({"asset":{"version":"2.0"},"extensionsRequired":["KHR_draco_mesh_compression"],
                             "extensionsUsed":["KHR_draco_mesh_compression"]})"),
-              "t.gltf: error: extensionsRequired: KHR_draco_mesh_compression is not supported [format-unavailable]");
+              "t.gltf:1:28: error: extensionsRequired: KHR_draco_mesh_compression is not supported [format-unavailable]");
 }
 
 TEST(GltfHostile, AFileOverTheSizeLimitIsNotRead) {

@@ -85,7 +85,7 @@ TEST(MtlParse, TextureOptionsAreParsedAndKept) {
 
 TEST(MtlParse, BumpAliasesBackslashesAndRelativePaths) {
     const MtlResult r = parse_mtl("newmtl a\nbump -bm 2 bump 01.png\nnewmtl b\nmap_Bump tex\\\\sub\\\\b.png\nnewmtl c\nmap_kd ../c.png\n",
-                                  "t.mtl", "some/dir");
+                                  "t.mtl", "some/dir", {}, "some");  // the asset root lets ../ reach some/
     ASSERT_EQ(r.materials.size(), 3u);
     EXPECT_EQ(r.materials[0].map_bump.path, "some/dir/bump 01.png");
     EXPECT_EQ(r.materials[0].map_bump.bump_multiplier, 2.0f);

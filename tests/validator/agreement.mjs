@@ -76,7 +76,8 @@ for (const folder of folders) {
     else if (!mustRefuse && run.status === 0) ++renderedAgreed;
     else
       failures.push(`${file}: validator ${mustRefuse ? 'errors: ' + what : 'passes (errors ' + (errors.map((e) => e.code).join(' ') || 'none') + ')'}; ` +
-                    `mmm ${mustRefuse ? 'info' : 'render'} exit ${run.status}: ${(run.stderr || '').split('\n')[0]}`);
+                    `mmm ${mustRefuse ? 'info' : 'render'} exit ${run.status}: ` +
+                    ((run.stderr || '').split('\n').find((l) => l.includes(': error: ')) || '(no error printed)'));
   }
 }
 for (const name of files.keys())

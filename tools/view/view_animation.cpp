@@ -254,6 +254,8 @@ scene::FrameChoice keyframe_choice(const scene::SceneSpec& spec) {
 
 void write_animation(nlohmann::json& root, const scene::SceneSpec& spec,
                      const std::function<std::string(const std::filesystem::path&)>& relative) {
+    // The saved scene must read the models' references as the viewer did.
+    if (!spec.asset_root.empty()) root["asset_root"] = relative(spec.asset_root);
     std::visit(Overloaded{
                    [&](const scene::SingleMesh& s) {
                        root["mesh_a"] = relative(s.path);
