@@ -61,7 +61,7 @@ TEST_F(AssetRoot, TheSceneKeyIsRelativeToTheSceneFile) {
 }
 
 TEST_F(AssetRoot, AGltfBufferOutsideTheModelIsNeverReadNorQuoted) {
-    write_text(dir / "secret.txt", "root:x:0:0:root:/root:/bin/bash\nab\n");
+    write_text(dir / "secret.txt", "root:x:0:0:root:/root:/bin/bash\nabc\n");  // 36 bytes
     write_text(dir / "model/m.gltf", R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"../secret.txt"}],
 "bufferViews":[{"buffer":0,"byteLength":36}],
 "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],
@@ -72,7 +72,7 @@ TEST_F(AssetRoot, AGltfBufferOutsideTheModelIsNeverReadNorQuoted) {
         const RunResult r = mmm(args);
         EXPECT_EQ(r.exit_code, 1) << args[0];
         EXPECT_EQ(r.err.find("root:x"), std::string::npos) << r.err;
-        EXPECT_NE(r.err.find("model/m.gltf:1:83: error: buffers[0].uri: '../secret.txt' leads outside the asset root "),
+        EXPECT_NE(r.err.find("model/m.gltf:1:56: error: buffers[0].uri: '../secret.txt' leads outside the asset root "),
                   std::string::npos) << r.err;
     }
     // Widened, the same file is read: its bytes are a triangle's 9 floats (garbage, but finite).

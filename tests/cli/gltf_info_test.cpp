@@ -34,9 +34,9 @@ TEST(GltfInfo, AnimatedMorphCubeAsJsonWithItsWarningsOnStderr) {
     const RunResult r = run_mmm({"info", "--json", "AnimatedMorphCube.gltf"}, k_gltf / "AnimatedMorphCube" / "glTF");
     EXPECT_EQ(r.exit_code, 0);
     EXPECT_EQ(r.err,
-              "AnimatedMorphCube.gltf: warning: meshes[0].primitives[0].targets[0].TANGENT: ignored (only POSITION and "
+              "AnimatedMorphCube.gltf:225:15: warning: meshes[0].primitives[0].targets[0].TANGENT: ignored (only POSITION and "
               "NORMAL deltas are read) [unsupported-statement]\n"
-              "AnimatedMorphCube.gltf: warning: meshes[0].primitives[0].targets[1].TANGENT: ignored (only POSITION and "
+              "AnimatedMorphCube.gltf:230:15: warning: meshes[0].primitives[0].targets[1].TANGENT: ignored (only POSITION and "
               "NORMAL deltas are read) [unsupported-statement]\n");
     EXPECT_EQ(r.out, R"({
   "meshes": [
@@ -70,11 +70,11 @@ TEST(GltfInfo, AnimatedMorphCubeAsJsonWithItsWarningsOnStderr) {
 TEST(GltfInfo, ABrokenFileIsAnErrorWithExitCode1) {
     TempDir dir;
     std::ofstream(dir.path() / "cycle.gltf")
-        << R"({"asset":{"version":"2.0"},"nodes":[{"children":[1]},{"children":[0]}],"scenes":[{"nodes":[]}]})";
+        << R"({"asset":{"version":"2.0"},"nodes":[{"children":[1]},{"children":[0]}],"scenes":[{}]})";
     const RunResult r = run_mmm({"info", "cycle.gltf"}, dir.path());
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.out, "");
-    EXPECT_EQ(r.err, "cycle.gltf: error: nodes[0]: the node hierarchy has a cycle through this node [malformed-statement]\n");
+    EXPECT_EQ(r.err, "cycle.gltf:1:37: error: nodes[0]: the node hierarchy has a cycle through this node [malformed-statement]\n");
 }
 
 }  // namespace

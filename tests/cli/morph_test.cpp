@@ -36,7 +36,10 @@ TEST_F(Morph, WrittenMeshReadsBackToTheSameFloatBits) {
     const loaders::ObjResult a = loaders::read_obj(dir / "cube.obj");
     const loaders::ObjResult b = loaders::read_obj(dir / "twisted.obj");
     const morph::Frame expected = morph::morph(scene::frame_from_mesh(a.mesh), scene::frame_from_mesh(b.mesh), 0.3f);
-    const loaders::ObjResult written = loaders::read_obj(dir / "out/m.obj");
+    // Its mtllib names ../cube.mtl, outside out/: reading it back needs the wider asset root.
+    loaders::ObjOptions wide;
+    wide.asset_root = dir.path();
+    const loaders::ObjResult written = loaders::read_obj(dir / "out/m.obj", wide);
     ASSERT_TRUE(written.ok());
     EXPECT_TRUE(same_bits(written.mesh.positions, expected.positions));
     EXPECT_TRUE(same_bits(written.mesh.normals, expected.normals));

@@ -271,7 +271,7 @@ TEST_F(Refusals, NothingToDraw) {
 }
 
 TEST_F(Refusals, AMeshThatIsNotObj) {
-    write_text(dir / "cube.gltf", R"({"asset": {"version": "2.0"}, "meshes": []})");
+    write_text(dir / "cube.gltf", R"({"asset": {"version": "2.0"}})");
     std::string binary = "v 0 0 0\n";
     for (int i = 1; i < 32; ++i) binary += static_cast<char>(i == 10 ? 11 : i);
     write_text(dir / "blob.obj", binary);
