@@ -216,7 +216,7 @@ public:
         return true;
     }
     bool start_array(std::size_t) override {
-        in_counted_array_ = depth_ == 1 && cost_ != 0;
+        if (depth_ == 1) in_counted_array_ = cost_ != 0;  // a top-level array; nested ones change nothing
         ++depth_;
         return true;
     }

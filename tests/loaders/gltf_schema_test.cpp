@@ -140,5 +140,21 @@ TEST(GltfSchema, ABufferOfTheWrongDataUriSizeIsNotQuotedWhole) {
                     "[malformed-statement]");
 }
 
+TEST(GltfSchema, ANodeGraphOutOfProportionToItsJsonIsRefusedBeforeItIsBuilt) {
+    // 100000 nodes of 51 bytes (with a nested array each, which must not stop the count) need
+    // about 1.1 KB each once parsed: 20 times their text, over the bound of 16.
+    std::string json = k_asset + R"("nodes":[)";
+    for (int i = 0; i < 100000; ++i) json += std::string(i == 0 ? "" : ",") + R"({"name":"n","translation":[1.5,2.5,3.5]})";
+    json += "]}";
+    EXPECT_EQ(errors_of(json), std::vector<std::string>{"t.gltf: error: its objects would take about 114 MiB to hold, over "
+                                                        "16 bytes per byte of JSON (Limits::max_gltf_graph_bytes_per_json_byte) "
+                                                        "[too-large]"});
+    GltfOptions wide;
+    wide.limits.max_gltf_graph_bytes_per_json_byte = 64;
+    const GltfResult r = parse_gltf(json, "t.gltf", {}, wide);
+    EXPECT_TRUE(r.ok());
+    EXPECT_EQ(r.model.nodes.size(), 100000u);
+}
+
 }  // namespace
 }  // namespace mmm::loaders
