@@ -3,7 +3,9 @@
 # /usr/bin/time (maximum resident set size), against the size of the file: the bound of
 # Limits::max_gltf_graph_bytes_per_json_byte (loaders/README.md, "Limits and memory").
 #
-#   tools/bench/gltf_graph_memory.sh [--build DIR] [--work DIR] [--write FILE]
+#   tools/bench/gltf_graph_memory.sh [--build DIR] [--work DIR] [--write FILE] [--label TEXT]
+#
+#   --write FILE  append the table to FILE under a heading with the date, the commit and TEXT
 #
 # Rows: N nodes of the form {"name":"node0000001","translation":[1.5,2.5,3.5]} (a flat scene,
 # one triangle mesh), N = 10^4, 10^5, 10^6; and N = 10^6 empty nodes {}. Each row gives the file
@@ -13,12 +15,14 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=$repo/build/release
 work=""
 write=""
+label=""
 while [ $# -gt 0 ]; do
   case $1 in
     --build) build=$(cd "$2" && pwd); shift ;;
     --work) work=$2; shift ;;
     --write) write=$(realpath -m "$2"); shift ;;
-    -h|--help) sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --label) label=$2; shift ;;
+    -h|--help) sed -n '2,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "gltf_graph_memory: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -58,5 +62,5 @@ for row in "10000 named" "100000 named" "1000000 named" "1000000 empty"; do
 done
 echo "$table"
 if [ -n "$write" ]; then
-  { echo "# glTF node graph memory: peak RSS of mmm info ($(date -u +%Y-%m-%d), $(git -C "$repo" rev-parse --short HEAD))"; echo; echo "$table"; } > "$write"
+  { echo "## peak RSS of mmm info, $(date -u +%Y-%m-%d), $(git -C "$repo" rev-parse --short HEAD)${label:+: $label}"; echo; echo "$table"; echo; } >> "$write"
 fi
