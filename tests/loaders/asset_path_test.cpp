@@ -194,6 +194,16 @@ TEST_F(AssetPolicy, MtlMapsAndMtllibStayInsideTheObjFolder) {
                                         "DIR/model/m.mtl:3:8: error: texture '/etc/passwd' is an absolute path outside the "
                                         "asset root DIR/model" + widen}))
         << "MTL names are plain paths: %2e is no escape there, so that name stays inside and is merely missing";
+    // Nor are URIs: `file:///etc/passwd` is the relative path file:/etc/passwd inside the folder.
+    write("model/m.mtl", "newmtl a\nmap_Kd file:///etc/passwd\nmap_Ka http://example.com/t.png\n");
+    const ObjResult uris = read_obj(dir_ / "model/m.obj");
+    EXPECT_EQ(messages(uris.diagnostics),
+              (std::vector<std::string>{"DIR/model/m.mtl:2:8: warning: texture 'file:///etc/passwd' not found; it renders "
+                                        "as white [texture-missing]",
+                                        "DIR/model/m.mtl:3:8: warning: texture 'http://example.com/t.png' not found; it "
+                                        "renders as white [texture-missing]"}));
+    ASSERT_EQ(uris.mesh.materials.size(), 1u);
+    EXPECT_EQ(uris.mesh.materials[0].map_Kd.path, (dir_ / "model/file:/etc/passwd").generic_string());
     ObjOptions wide;
     wide.asset_root = dir_;
     write("model/m.mtl", "newmtl a\nmap_Kd ../textures/t.png\n");
