@@ -226,6 +226,7 @@ std::string pick_first_animation(scene::SceneSpec& spec) {
     if (gltf == nullptr || !gltf->animation.empty()) return {};
     loaders::GltfOptions options;
     options.limits = spec.limits;
+    options.asset_root = spec.asset_root;
     const loaders::GltfResult read = loaders::read_gltf(gltf->path, options);
     if (!read.ok() || read.model.animations.empty()) return {};  // the load says what is wrong
     const std::string& name = read.model.animations.front().name;
@@ -253,6 +254,8 @@ scene::FrameChoice keyframe_choice(const scene::SceneSpec& spec) {
 
 void write_animation(nlohmann::json& root, const scene::SceneSpec& spec,
                      const std::function<std::string(const std::filesystem::path&)>& relative) {
+    // The saved scene must read the models' references as the viewer did.
+    if (!spec.asset_root.empty()) root["asset_root"] = relative(spec.asset_root);
     std::visit(Overloaded{
                    [&](const scene::SingleMesh& s) {
                        root["mesh_a"] = relative(s.path);
