@@ -27,7 +27,7 @@ from ._mmm import Diagnostic, DiffResult, Mesh
 
 __all__ = [
     "Error", "Diagnostic", "DiffResult", "Mesh", "load_obj", "morph", "render", "diff",
-    "difference_image", "read_image", "write_image", "pixel_hash", "__version__",
+    "difference_image", "read_image", "write_image", "pixel_hash", "selftest", "__version__",
     "PIXEL_CONTRACT_VERSION",
 ]
 
@@ -179,3 +179,19 @@ def pixel_hash(image):
     h = hashlib.sha256(struct.pack("<III", width, height, 4))
     h.update(numpy.ascontiguousarray(pixels).tobytes())
     return h.hexdigest()
+
+
+def selftest(threads=0):
+    """Draws the built-in scenes and checks each picture's hash against the table this build
+    carries, as ``mmm selftest`` does: whether this build draws mmm's reference bits.
+
+    Returns the dict ``mmm selftest --json`` prints: ``passed`` (every scene matched and the
+    table was made for this build's pixel contract), ``failures``, ``pixel_contract``,
+    ``table_contract``, ``threads``, ``scenes`` (per scene ``name``, ``covers``, ``passed``,
+    ``expected`` and ``actual``, the hashes as "0x" and 16 hex digits; ``expected`` is None for
+    a scene the table lacks) and ``stale`` (table rows naming no scene). ``threads`` = 0 uses
+    every core; the bits never depend on it.
+    """
+    if isinstance(threads, bool) or not isinstance(_plain(threads), int):
+        raise TypeError("selftest(): threads must be an integer, got %r" % (threads,))
+    return _mmm.selftest(_plain(threads))

@@ -1,6 +1,6 @@
 // _mmm: the compiled half of the Python package `mmm` (python/mmm/__init__.py is the public
-// face). A thin layer: every answer comes from mmm::scene, mmm::loaders, mmm::morph or
-// mmm::imagediff; this file only converts between their types and NumPy arrays.
+// face). A thin layer: every answer comes from mmm::scene, mmm::loaders, mmm::morph,
+// mmm::imagediff or mmm::selftest; this file only converts between their types and NumPy arrays.
 //
 // Conventions:
 //   - An image array is H x W x 4 (row 0 = the top row, as in the files), uint8 or float32.
@@ -33,6 +33,7 @@
 #include "mmm/morph/morph.hpp"
 #include "mmm/scene/scene.hpp"
 #include "mmm/scene/spec.hpp"
+#include "mmm/selftest/selftest.hpp"
 #include "version.hpp"
 
 namespace py = pybind11;
@@ -432,6 +433,39 @@ void bind_diff(py::module_& m) {
     });
 }
 
+/// `mmm selftest --json` as a dict: the same keys and values.
+py::dict run_selftest(int threads) {
+    if (threads < 0) throw py::value_error("selftest(): threads must be >= 0, got " + std::to_string(threads));
+    const selftest::Report report = [&] {
+        py::gil_scoped_release unlocked;
+        return selftest::check(threads);
+    }();
+    const bool contract_matches = selftest::table_contract_version() == cli::k_pixel_contract_version;
+    py::list scenes;
+    const auto infos = selftest::scenes();
+    for (std::size_t i = 0; i < report.scenes.size(); ++i) {
+        const selftest::SceneResult& s = report.scenes[i];
+        py::dict scene;
+        scene["name"] = std::string(s.name);
+        scene["covers"] = std::string(infos[i].covers);
+        scene["passed"] = s.passed();
+        scene["expected"] = s.has_expected ? py::object(py::str(selftest::hex(s.expected))) : py::object(py::none());
+        scene["actual"] = selftest::hex(s.actual);
+        scenes.append(scene);
+    }
+    py::list stale;
+    for (std::string_view name : report.stale) stale.append(std::string(name));
+    py::dict result;
+    result["passed"] = report.passed() && contract_matches;
+    result["pixel_contract"] = cli::k_pixel_contract_version;
+    result["table_contract"] = selftest::table_contract_version();
+    result["threads"] = threads;
+    result["failures"] = report.failures() + (contract_matches ? 0 : 1);
+    result["scenes"] = scenes;
+    result["stale"] = stale;
+    return result;
+}
+
 }  // namespace
 }  // namespace mmm::python
 
@@ -456,4 +490,5 @@ PYBIND11_MODULE(_mmm, m) {
     m.def("read_image", &read_image);
     m.def("write_image", &write_image);
     m.def("rgba8", &rgba8);
+    m.def("selftest", &run_selftest);
 }

@@ -7,6 +7,7 @@ add_dependencies(cli_tests mmm)
 target_compile_definitions(cli_tests PRIVATE
   MMM_EXE="$<TARGET_FILE:mmm>"
   MMM_CLI_DATA="${PROJECT_SOURCE_DIR}/tests/data/cli"
-  MMM_PROJECT_VERSION="${PROJECT_VERSION}")
+  MMM_PROJECT_VERSION="${PROJECT_VERSION}"
+  MMM_SELFTEST_TABLE_FILE="${PROJECT_SOURCE_DIR}/selftest/src/expected_hashes.cpp")
 target_link_libraries(cli_tests PRIVATE mmm_cli mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

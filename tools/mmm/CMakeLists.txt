@@ -8,7 +8,7 @@ list(REMOVE_ITEM MMM_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(mmm_cli STATIC ${MMM_CLI_SOURCES})
 target_include_directories(mmm_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # No OpenImageIO here: image files go through mmm::loaders, the one place that uses it.
-target_link_libraries(mmm_cli PUBLIC mmm::scene mmm::loaders mmm::morph mmm::raster mmm::imagediff nlohmann_json::nlohmann_json
+target_link_libraries(mmm_cli PUBLIC mmm::scene mmm::loaders mmm::morph mmm::raster mmm::imagediff mmm::selftest nlohmann_json::nlohmann_json
   CLI11::CLI11 PRIVATE mmm::build_flags)
 add_executable(mmm main.cpp)
 target_compile_definitions(mmm PRIVATE MMM_VERSION="${PROJECT_VERSION}")

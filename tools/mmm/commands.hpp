@@ -10,6 +10,7 @@ int cmd_sequence(int argc, char** argv);
 int cmd_demo(int argc, char** argv);
 int cmd_diff(int argc, char** argv);
 int cmd_golden(int argc, char** argv);
+int cmd_selftest(int argc, char** argv);
 /// Runs the viewer program mmm-view next to mmm with these arguments (view_launch.cpp).
 int cmd_view(int argc, char** argv);
 /// The viewer itself: mmm-view's main (tools/view/view_command.cpp).

@@ -26,6 +26,7 @@ constexpr Command k_commands[] = {
     {"demo", mmm::cli::cmd_demo, "render the built-in demo morph (cube to a twisted cube)"},
     {"diff", mmm::cli::cmd_diff, "compare two images (idiff-like thresholds, PSNR, SSIM)"},
     {"golden", mmm::cli::cmd_golden, "check or update the golden scenes"},
+    {"selftest", mmm::cli::cmd_selftest, "check that this build draws the reference bits (built-in scenes)"},
     {"view", mmm::cli::cmd_view, "show the morph in a window (SDL2 + Dear ImGui), save what you see"},
 };
 
