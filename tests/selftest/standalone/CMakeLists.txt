@@ -1,5 +1,7 @@
 # mmm::morph, mmm::raster, mmm::selftest and mmm-selftest-runner alone, configured with any
-# compiler and flags (build_and_run.cmake does, for the tests that a deviating build fails):
+# compiler and flags (build_and_run.cmake does, for the tests that a deviating build fails), or
+# a cross toolchain (-DCMAKE_TOOLCHAIN_FILE=tests/determinism/aarch64-toolchain.cmake, then run
+# bin/mmm-selftest-runner under qemu-aarch64):
 #   cmake -S tests/selftest/standalone -B <dir> -G Ninja -DCMAKE_CXX_COMPILER=... \
 #         -DCMAKE_CXX_FLAGS="-O3 -march=native" [-DMMM_SELFTEST_EXTRA_FLAGS="-ffp-contract=fast"]
 cmake_minimum_required(VERSION 3.25)
@@ -27,7 +29,18 @@ if(MMM_SELFTEST_EXTRA_FLAGS)
   separate_arguments(extra_flags UNIX_COMMAND "${MMM_SELFTEST_EXTRA_FLAGS}")
   target_compile_options(mmm_build_flags INTERFACE ${extra_flags})
 endif()
-find_package(glm REQUIRED)
+if(CMAKE_CROSSCOMPILING)
+  # GLM is header-only and the same for every CPU, but its package config points at the host's
+  # /usr/include, which must not come before the cross compiler's own C library headers: expose
+  # only the glm folder, through a link (as tests/determinism/matrix does).
+  find_path(MMM_GLM_INCLUDE glm/glm.hpp PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/glm-include)
+  file(CREATE_LINK ${MMM_GLM_INCLUDE}/glm ${CMAKE_BINARY_DIR}/glm-include/glm SYMBOLIC)
+  add_library(glm::glm INTERFACE IMPORTED)
+  target_include_directories(glm::glm INTERFACE ${CMAKE_BINARY_DIR}/glm-include)
+else()
+  find_package(glm REQUIRED)
+endif()
 find_package(Threads REQUIRED)
 
 add_subdirectory(${MMM_ROOT}/morph morph)
