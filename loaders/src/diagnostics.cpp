@@ -35,6 +35,21 @@ std::string_view code_name(DiagCode code) {
         case DiagCode::format_unavailable: return "format-unavailable";
         case DiagCode::texture_case_mismatch: return "texture-case-mismatch";
         case DiagCode::skin_inferred: return "skin-inferred";
+        case DiagCode::usage: return "usage";
+        case DiagCode::output_unwritable: return "output-unwritable";
+        case DiagCode::out_of_memory: return "out-of-memory";
+        case DiagCode::image_missing: return "image-missing";
+        case DiagCode::image_mismatch: return "image-mismatch";
+        case DiagCode::invalid_script: return "invalid-script";
+        case DiagCode::viewer_unavailable: return "viewer-unavailable";
+        case DiagCode::stale_temporary: return "stale-temporary";
+        case DiagCode::stale_output: return "stale-output";
+        case DiagCode::diagnostics_truncated: return "diagnostics-truncated";
+        case DiagCode::channels_expanded: return "channels-expanded";
+        case DiagCode::render_failed: return "render-failed";
+        case DiagCode::golden_refused: return "golden-refused";
+        case DiagCode::scene_unknown: return "scene-unknown";
+        case DiagCode::invalid_tolerances: return "invalid-tolerances";
     }
     return "unknown";
 }
@@ -51,6 +66,42 @@ std::string format_diagnostic(const Diagnostic& d) {
     out += code_name(d.code);
     out += ']';
     return out;
+}
+
+std::vector<DiagCode> all_codes() {
+    // The enum's values are consecutive from 0 and code_name names each of them, so the first
+    // value it has no name for is the end (codes appended later are found without a list here).
+    std::vector<DiagCode> codes;
+    for (int value = 0; code_name(static_cast<DiagCode>(value)) != "unknown"; ++value) {
+        codes.push_back(static_cast<DiagCode>(value));
+    }
+    return codes;
+}
+
+bool is_code_name(std::string_view name) {
+    const std::vector<DiagCode> codes = all_codes();
+    return std::any_of(codes.begin(), codes.end(), [&](DiagCode c) { return code_name(c) == name; });
+}
+
+namespace {
+
+std::string format_unplaced(std::string_view where, Severity severity, DiagCode code, std::string_view message) {
+    Diagnostic d;
+    d.severity = severity;
+    d.code = code;
+    d.where.file = std::string(where);
+    d.message = std::string(message);
+    return format_diagnostic(d);
+}
+
+}  // namespace
+
+std::string format_error(std::string_view where, DiagCode code, std::string_view message) {
+    return format_unplaced(where, Severity::error, code, message);
+}
+
+std::string format_warning(std::string_view where, DiagCode code, std::string_view message) {
+    return format_unplaced(where, Severity::warning, code, message);
 }
 
 bool has_errors(const std::vector<Diagnostic>& diagnostics) {

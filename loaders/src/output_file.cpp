@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
@@ -358,6 +359,51 @@ void install_cleanup_on_signal() {
     ::signal(SIGXFSZ, SIG_IGN);
     static std::once_flag at_exit;
     std::call_once(at_exit, [] { std::atexit(remove_temporaries_at_exit); });
+}
+
+namespace {
+
+/// The PID of a temporary's name `.NAME.tmpPID-N.EXT`, or 0 when the name is not one.
+long temporary_pid(const std::string& name) {
+    if (name.size() < 2 || name[0] != '.') return 0;
+    const std::size_t tmp = name.rfind(".tmp");
+    if (tmp == std::string::npos || tmp < 2) return 0;
+    const std::string target = name.substr(1, tmp - 1);
+    const std::string ext = std::filesystem::path(target).extension().string();
+    const std::string rest = name.substr(tmp + 4);  // PID-N.EXT
+    if (rest.size() < ext.size() || rest.compare(rest.size() - ext.size(), ext.size(), ext) != 0) return 0;
+    const std::string numbers = rest.substr(0, rest.size() - ext.size());  // PID-N
+    const std::size_t dash = numbers.find('-');
+    if (dash == std::string::npos || dash == 0 || dash + 1 == numbers.size()) return 0;
+    long pid = 0;
+    unsigned long serial = 0;
+    const char* first = numbers.data();
+    const char* end = first + numbers.size();
+    const auto [pid_end, pid_ec] = std::from_chars(first, first + dash, pid);
+    const auto [serial_end, serial_ec] = std::from_chars(first + dash + 1, end, serial);
+    if (pid_ec != std::errc() || pid_end != first + dash || serial_ec != std::errc() || serial_end != end) return 0;
+    return pid > 0 ? pid : 0;
+}
+
+/// No process has this PID (a process of another user is alive too: EPERM).
+bool process_gone(long pid) { return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH; }
+
+}  // namespace
+
+std::vector<StaleTemporary> stale_temporaries(const std::filesystem::path& folder) {
+    std::vector<StaleTemporary> stale;
+    std::error_code ec;
+    const std::filesystem::path dir = folder.empty() ? std::filesystem::path(".") : folder;
+    for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        const long pid = temporary_pid(name);
+        if (pid == 0 || pid == static_cast<long>(::getpid()) || !process_gone(pid)) continue;
+        std::error_code type_ec;
+        if (!it->is_regular_file(type_ec)) continue;
+        stale.push_back({folder.empty() ? std::filesystem::path(name) : folder / name, pid});
+    }
+    std::sort(stale.begin(), stale.end(), [](const StaleTemporary& a, const StaleTemporary& b) { return a.file < b.file; });
+    return stale;
 }
 
 namespace detail {

@@ -9,13 +9,19 @@
 //     expands files.
 //   - Problems with an input (a file, a scene) are thrown as DiagnosticError and arrive in
 //     Python as mmm.Error; bad arguments are ValueError or TypeError, a failed write OSError.
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <variant>
 #include <utility>
 #include <vector>
@@ -225,6 +231,50 @@ void apply_overrides(scene::SceneSpec& spec, const std::string& overrides, std::
     spec = std::move(result.spec);
 }
 
+/// Runs `work(cancel)` on a thread of its own, without the GIL, while this thread (Python's
+/// main thread, the only one its signal handlers run in) checks for signals every 50 ms. A
+/// handler that raises (SIGINT's KeyboardInterrupt) sets `cancel`, which the draw polls between
+/// tiles; once `work` has returned, the exception goes on to the caller. An exception of
+/// `work`'s own is rethrown here.
+template <typename Work>
+void run_interruptibly(Work work) {
+    std::atomic<bool> cancel{false};
+    std::exception_ptr failure;
+    std::mutex mutex;
+    std::condition_variable finished;
+    bool done = false;
+    bool interrupted = false;
+    {
+        py::gil_scoped_release release;
+        std::thread worker([&] {
+            try {
+                work(cancel);
+            } catch (...) {
+                failure = std::current_exception();
+            }
+            const std::lock_guard<std::mutex> lock(mutex);
+            done = true;
+            finished.notify_one();
+        });
+        std::unique_lock<std::mutex> lock(mutex);
+        while (!finished.wait_for(lock, std::chrono::milliseconds(50), [&] { return done; })) {
+            if (interrupted) continue;
+            lock.unlock();
+            {
+                py::gil_scoped_acquire gil;
+                // -1 with the handler's exception set: it stays set while the draw winds down.
+                interrupted = PyErr_CheckSignals() != 0;
+            }
+            if (interrupted) cancel.store(true, std::memory_order_relaxed);
+            lock.lock();
+        }
+        lock.unlock();
+        worker.join();
+    }
+    if (interrupted) throw py::error_already_set();
+    if (failure) std::rethrow_exception(failure);
+}
+
 /// mmm.render(): the colour as `mmm render` writes it to PNG (to_rgba8), or with `want_float`
 /// the float colours an EXR gets; with `want_depth` also the depth buffer (H x W float32).
 py::object render(const std::string& source, bool is_text, const std::string& overrides, std::optional<int> width,
@@ -237,11 +287,14 @@ py::object render(const std::string& source, bool is_text, const std::string& ov
     if (scene::first_mesh(spec.source).empty()) throw_diagnostic(loaders::DiagCode::invalid_scene, is_text ? "scene" : source, "no mesh_a");
     scene::PreparedScene prepared;
     raster::Framebuffer fb;
-    {
-        py::gil_scoped_release release;
+    run_interruptibly([&](const std::atomic<bool>& cancel) {
         prepared = scene::prepare_scene(spec);
-        if (prepared.ok()) fb = scene::render_scene(prepared, spec.threads);
-    }
+        if (!prepared.ok()) return;
+        raster::DrawOptions options;
+        options.threads = spec.threads;
+        options.cancel = &cancel;
+        fb = scene::render_scene(prepared, options);
+    });
     throw_if_errors(prepared.diagnostics);
     py::array color;
     if (want_float) {

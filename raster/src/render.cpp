@@ -162,10 +162,13 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
     frame.height = height;
     prepare_frame(mesh, scene, frame);
     const int threads = thread_count(options);
+    // A cancelled draw skips the rest of its work items; the ones already drawn stay as drawn.
+    const auto cancelled = [&options] { return options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed); };
 
     // 1. Vertices.
     const std::size_t vertex_blocks = (mesh.positions.size() + k_vertex_block - 1) / k_vertex_block;
     parallel_for(vertex_blocks, threads, [&](std::size_t block) {
+        if (cancelled()) return;
         const std::size_t begin = block * k_vertex_block;
         detail::transform_vertices(frame, begin, std::min(begin + k_vertex_block, mesh.positions.size()));
     });
@@ -174,6 +177,7 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
     const std::size_t triangles = stats.triangles_in;
     chunks.resize((triangles + k_chunk_triangles - 1) / k_chunk_triangles);
     parallel_for(chunks.size(), threads, [&](std::size_t c) {
+        if (cancelled()) return;
         const std::size_t first = c * k_chunk_triangles;
         detail::setup_chunk(frame, first, std::min(first + k_chunk_triangles, triangles), chunks[c]);
     });
@@ -183,7 +187,12 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
     std::vector<std::uint32_t> overdraw(counts ? target.color.size() : 0, 0u);
     const std::size_t tiles = static_cast<std::size_t>(frame.tiles_x) * static_cast<std::size_t>(frame.tiles_y);
     std::vector<std::uint64_t> tile_fragments(tiles, 0);
+    if (cancelled()) {  // the chunks may be half set up: no tile may read them
+        stats.cancelled = true;
+        return stats;
+    }
     parallel_for(tiles, threads, [&](std::size_t tile) {
+        if (cancelled()) return;
         draw_tile(frame, chunks, tile, overdraw, target, tile_fragments[tile]);
     });
 
@@ -193,6 +202,7 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
         stats.triangles_drawn += chunk.triangles.size();
     }
     for (std::uint64_t f : tile_fragments) stats.fragments += f;
+    stats.cancelled = cancelled();
     detail::finish_debug_view(scene, overdraw, target);
     return stats;
 }

@@ -611,9 +611,13 @@ PreparedScene prepare_scene(const SceneSpec& spec) {
 }
 
 raster::Framebuffer render_scene(const PreparedScene& prepared, int threads, raster::DrawStats* stats) {
-    raster::Framebuffer fb;
     raster::DrawOptions options;
     options.threads = threads;
+    return render_scene(prepared, options, stats);
+}
+
+raster::Framebuffer render_scene(const PreparedScene& prepared, const raster::DrawOptions& options, raster::DrawStats* stats) {
+    raster::Framebuffer fb;
     const raster::DrawStats s = raster::render(prepared.mesh(), prepared.scene, options, fb);
     if (stats) *stats = s;
     return fb;

@@ -10,3 +10,13 @@ target_compile_definitions(cli_tests PRIVATE
   MMM_PROJECT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cli_tests PRIVATE mmm_cli mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# One message form (README "Messages"): the CLI tests are run once more with their stderr
+# logged, and every error/warning line is checked against the form and the list of codes. The
+# CLI tests' own verdicts are theirs to report; this test judges only the lines.
+add_executable(message_form_check message_form_check.cpp)
+target_link_libraries(message_form_check PRIVATE mmm::loaders mmm::build_flags)
+add_test(NAME cli.message_form
+  COMMAND sh -c "rm -f \"$3\" && MMM_TEST_STDERR_LOG=\"$3\" \"$1\" --gtest_brief=1 >\"$3.out\" 2>&1; \"$2\" \"$3\" 500"
+          sh $<TARGET_FILE:cli_tests> $<TARGET_FILE:message_form_check> ${CMAKE_CURRENT_BINARY_DIR}/message_form.log)
+set_tests_properties(cli.message_form PROPERTIES LABELS cli TIMEOUT 1500)

@@ -62,7 +62,7 @@ TEST(Demo, BadFrameCountIsAUsageError) {
     const RunResult r = run_mmm({"demo", "--frames", "0"}, dir.path());
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(r.out, "");
-    EXPECT_EQ(r.err, "mmm demo: error: --frames: expected a whole number from 1 to 10000, got '0'\n"
+    EXPECT_EQ(r.err, "mmm demo: error: --frames: expected a whole number from 1 to 10000, got '0' [usage]\n"
                      "run 'mmm demo --help' for usage\n");
     EXPECT_TRUE(list_dir(dir.path()).empty());
 }
@@ -71,7 +71,7 @@ TEST(Demo, GifWithoutFramesIsAUsageError) {
     TempDir dir;
     const RunResult r = run_mmm({"demo", "--gif", "x.gif"}, dir.path());
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_EQ(r.err, "mmm demo: error: --gif needs --frames\nrun 'mmm demo --help' for usage\n");
+    EXPECT_EQ(r.err, "mmm demo: error: --gif needs --frames [usage]\nrun 'mmm demo --help' for usage\n");
 }
 
 TEST(Demo, HelpGoesToStdoutAndExitsZero) {

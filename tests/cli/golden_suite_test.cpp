@@ -247,11 +247,11 @@ TEST_F(GoldenSuite, CompareUsageAndInputErrorsExit2) {
         std::vector<std::string> args;
         std::string err;
     } cases[] = {
-        {{"golden", "compare", "nothing", "expected"}, "mmm golden: error: nothing: not found\n"},
-        {{"golden", "compare", "expected", "nothing"}, "mmm golden: error: nothing: not found\n"},
-        {{"golden", "compare", "expected/a.png", "expected"}, "mmm golden: error: expected/a.png: EXPECTED_DIR is not a folder\n"},
-        {{"golden", "compare", "empty", "expected"}, "mmm golden: error: empty: no images (PNG, EXR, ...) in it\n"},
-        {{"golden", "compare", "expected", "expected", "--junit", "empty"}, "mmm golden: error: empty: is a directory\n"},
+        {{"golden", "compare", "nothing", "expected"}, "nothing: error: not found [file-unreadable]\n"},
+        {{"golden", "compare", "expected", "nothing"}, "nothing: error: not found [file-unreadable]\n"},
+        {{"golden", "compare", "expected/a.png", "expected"}, "expected/a.png: error: EXPECTED_DIR is not a folder [wrong-format]\n"},
+        {{"golden", "compare", "empty", "expected"}, "empty: error: no images (PNG, EXR, ...) in it [image-missing]\n"},
+        {{"golden", "compare", "expected", "expected", "--junit", "empty"}, "empty: error: is a directory [output-unwritable]\n"},
     };
     for (const auto& c : cases) {
         const RunResult r = mmm(c.args);
@@ -329,7 +329,7 @@ TEST_F(GoldenSuite, JunitWriteThatFailsKeepsTheOldFileAndLeavesNoTemporary) {
     write_text(dir / "out" / "j.xml", "OLD\n");
     const RunResult r = mmm({"golden", "compare", "expected", "actual", "--junit", "out/j.xml"}, RunOptions{2048, {}});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "mmm golden: error: out/j.xml: cannot write out/j.xml: File too large\n");
+    EXPECT_EQ(r.err, "out/j.xml: error: cannot write out/j.xml: File too large [output-unwritable]\n");
     EXPECT_EQ(read_text(dir / "out" / "j.xml"), "OLD\n");
     EXPECT_EQ(list_dir(dir / "out"), std::vector<std::string>{"j.xml"});
     const RunResult ok = mmm({"golden", "compare", "expected", "actual", "--junit", "out/j.xml"});
@@ -409,7 +409,7 @@ TEST_F(GoldenSuite, BadShardValuesAreUsageErrors) {
         for (const std::vector<std::string>& args : commands) {
             const RunResult r = mmm(args);
             EXPECT_EQ(r.exit_code, 2) << args[1] << " " << c.value;
-            EXPECT_EQ(r.err, std::string("mmm golden: error: ") + c.message + "\n") << args[1];
+            EXPECT_EQ(r.err, std::string("mmm golden: error: ") + c.message + " [usage]\n") << args[1];
             EXPECT_EQ(r.out, "") << args[1];
         }
     }

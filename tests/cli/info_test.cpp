@@ -139,7 +139,7 @@ TEST_F(Info, MissingFile) {
 TEST_F(Info, NoFileIsAUsageError) {
     const RunResult r = mmm({"info"});
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_EQ(r.err, "mmm info: error: FILE is required\nrun 'mmm info --help' for usage\n");
+    EXPECT_EQ(r.err, "mmm info: error: FILE is required [usage]\nrun 'mmm info --help' for usage\n");
 }
 
 }  // namespace

@@ -250,7 +250,7 @@ TEST_F(KeyframeRender, FlagsThatWouldSayTheKeysTwiceAreUsageErrors) {
         const RunResult r = mmm(args);
         EXPECT_EQ(r.exit_code, 2) << first_line;
         EXPECT_EQ(r.out, "");
-        EXPECT_EQ(r.err, first_line + "\nrun '" + first_line.substr(0, first_line.find(':')) + " --help' for usage\n");
+        EXPECT_EQ(r.err, first_line + " [usage]\nrun '" + first_line.substr(0, first_line.find(':')) + " --help' for usage\n");
     }
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
     EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
@@ -262,10 +262,10 @@ TEST_F(KeyframeRender, ABlendShapeSceneTakesItsBaseFromAButRefusesB) {
     const RunResult b = mmm({"render", "--scene", "shapes.json", "cube.obj", "twisted.obj", "-o", "x.png"});
     const std::string refusal = "mmm render: error: the scene has blend_shapes: its targets are blend_shapes.targets, give no B.obj";
     EXPECT_EQ(b.exit_code, 2);
-    EXPECT_EQ(b.err, refusal + "\nrun 'mmm render --help' for usage\n");
+    EXPECT_EQ(b.err, refusal + " [usage]\nrun 'mmm render --help' for usage\n");
     const RunResult none = mmm({"render", "--scene", "shapes.json", "-o", "x.png"});
     EXPECT_EQ(none.exit_code, 2);
-    EXPECT_EQ(none.err, "mmm render: error: no mesh given (A.obj, or mesh_a in --scene)\nrun 'mmm render --help' for usage\n");
+    EXPECT_EQ(none.err, "mmm render: error: no mesh given (A.obj, or mesh_a in --scene) [usage]\nrun 'mmm render --help' for usage\n");
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
     // Half way to the twisted cube: neither the cube nor the twisted cube alone.
     const std::string half = render_hash({"render", "--scene", "shapes.json", "cube.obj"});
@@ -438,7 +438,7 @@ TEST_F(Md2Render, ASequenceNeedsMeshesOrAnMd2Scene) {
     for (const auto& [args, first_line] : cases) {
         const RunResult r = mmm(args);
         EXPECT_EQ(r.exit_code, 2) << first_line;
-        EXPECT_EQ(r.err, first_line + "\nrun 'mmm sequence --help' for usage\n");
+        EXPECT_EQ(r.err, first_line + " [usage]\nrun 'mmm sequence --help' for usage\n");
     }
     EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
 }
@@ -490,7 +490,7 @@ TEST_F(Md2Render, FlagsThatDoNotFitAModelAreUsageErrors) {
     for (const auto& [args, first_line] : cases) {
         const RunResult r = mmm(args);
         EXPECT_EQ(r.exit_code, 2) << first_line;
-        EXPECT_EQ(r.err, first_line + "\nrun 'mmm render --help' for usage\n");
+        EXPECT_EQ(r.err, first_line + " [usage]\nrun 'mmm render --help' for usage\n");
     }
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }

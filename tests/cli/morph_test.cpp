@@ -66,13 +66,13 @@ TEST_F(Morph, MismatchedPairIsRefused) {
 TEST_F(Morph, UsageErrors) {
     RunResult r = mmm({"morph", "cube.obj", "twisted.obj", "-o", "m.obj"});
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_EQ(r.err, "mmm morph: error: --t is required\nrun 'mmm morph --help' for usage\n");
+    EXPECT_EQ(r.err, "mmm morph: error: --t is required [usage]\nrun 'mmm morph --help' for usage\n");
     r = mmm({"morph", "cube.obj", "twisted.obj", "--t", "half", "-o", "m.obj"});
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_EQ(r.err, "mmm morph: error: --t: expected a number, got 'half'\nrun 'mmm morph --help' for usage\n");
+    EXPECT_EQ(r.err, "mmm morph: error: --t: expected a number, got 'half' [usage]\nrun 'mmm morph --help' for usage\n");
     r = mmm({"morph", "cube.obj", "--t", "0.5", "-o", "m.obj"});
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_EQ(r.err, "mmm morph: error: B is required\nrun 'mmm morph --help' for usage\n");
+    EXPECT_EQ(r.err, "mmm morph: error: B is required [usage]\nrun 'mmm morph --help' for usage\n");
     EXPECT_FALSE(std::filesystem::exists(dir / "m.obj"));
 }
 

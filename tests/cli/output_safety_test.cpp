@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <sys/ioctl.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -57,7 +58,7 @@ TEST_F(OutputSafety, RenderOverTheFileSizeLimitFailsAndKeepsTheOldFile) {
     write_text(dir / "x.png", "OLD\n");
     const RunResult r = mmm(render_args("x.png"), RunOptions{k_small_limit, {}});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "x.png: error: cannot write x.png: File too large\n");
+    EXPECT_EQ(r.err, "x.png: error: cannot write x.png: File too large [output-unwritable]\n");
     EXPECT_EQ(read_text(dir / "x.png"), "OLD\n");
     EXPECT_EQ(list_dir(dir.path()), assets_and({"x.png"}));
 }
@@ -77,7 +78,7 @@ TEST_F(OutputSafety, MorphOverTheFileSizeLimitFailsAndKeepsTheOldFile) {
     write_text(dir / "m.obj", "OLD\n");
     const RunResult r = mmm(morph_args("m.obj"), RunOptions{k_small_limit, {}});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "m.obj: error: cannot write m.obj: File too large\n");
+    EXPECT_EQ(r.err, "m.obj: error: cannot write m.obj: File too large [output-unwritable]\n");
     EXPECT_EQ(read_text(dir / "m.obj"), "OLD\n");
     EXPECT_EQ(list_dir(dir.path()), assets_and({"m.obj"}));
 }
@@ -87,7 +88,7 @@ TEST_F(OutputSafety, SequenceOverTheFileSizeLimitFailsAndKeepsTheOldFrame) {
     const RunResult r = mmm({"sequence", "cube.obj", "twisted.obj", "--frames", "3", "--size", "512x512", "-o", "seq"},
                             RunOptions{k_small_limit, {}});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "seq/frame_0000.png: error: cannot write seq/frame_0000.png: File too large\n");
+    EXPECT_EQ(r.err, "seq/frame_0000.png: error: cannot write seq/frame_0000.png: File too large [output-unwritable]\n");
     EXPECT_EQ(r.out, "");
     EXPECT_EQ(read_text(dir / "seq/frame_0000.png"), "OLD\n");
     EXPECT_EQ(list_dir(dir / "seq"), std::vector<std::string>{"frame_0000.png"});
@@ -96,7 +97,7 @@ TEST_F(OutputSafety, SequenceOverTheFileSizeLimitFailsAndKeepsTheOldFrame) {
 TEST_F(OutputSafety, AFullDeviceIsAnError) {
     const RunResult r = mmm(morph_args("/dev/full"));
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "/dev/full: error: cannot write /dev/full: No space left on device\n");
+    EXPECT_EQ(r.err, "/dev/full: error: cannot write /dev/full: No space left on device [output-unwritable]\n");
     struct stat st;
     ASSERT_EQ(stat("/dev/full", &st), 0);
     EXPECT_TRUE(S_ISCHR(st.st_mode));
@@ -107,7 +108,7 @@ TEST_F(OutputSafety, AnImageThroughASymlinkToAFullDeviceIsAnError) {
     fs::create_symlink("/dev/full", dir / "full.png");
     const RunResult r = mmm(render_args("full.png", "64x64"));
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "full.png: error: cannot write full.png: No space left on device\n");
+    EXPECT_EQ(r.err, "full.png: error: cannot write full.png: No space left on device [output-unwritable]\n");
     EXPECT_TRUE(fs::is_symlink(dir / "full.png"));
     EXPECT_EQ(list_dir(dir.path()), assets_and({"full.png"}));
 }
@@ -169,7 +170,7 @@ TEST_F(OutputSafety, MorphToDashWritesTheObjToStandardOutput) {
 TEST_F(OutputSafety, AnImageToDashIsRefusedBeforeRendering) {
     const RunResult r = mmm(render_args("-"));
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "-: error: cannot tell the format of -: write images to a file whose extension names the format\n");
+    EXPECT_EQ(r.err, "-: error: cannot tell the format of -: write images to a file whose extension names the format [output-unwritable]\n");
     EXPECT_EQ(r.out, "");
     EXPECT_EQ(list_dir(dir.path()), assets_and({}));
 }
@@ -191,7 +192,7 @@ TEST_F(OutputSafety, ADirectoryIsRefused) {
     fs::create_directory(dir / "d.png");
     const RunResult r = mmm(render_args("d.png"));
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "d.png: error: is a directory\n");
+    EXPECT_EQ(r.err, "d.png: error: is a directory [output-unwritable]\n");
     EXPECT_TRUE(fs::is_directory(dir / "d.png"));
     EXPECT_EQ(list_dir(dir / "d.png"), std::vector<std::string>{});
 }
@@ -204,7 +205,7 @@ TEST_F(OutputSafety, AReadOnlyFileIsReplacedOnlyWithForce) {
         std::vector<std::string> args = image ? render_args(name, "64x64") : morph_args(name);
         const RunResult refused = mmm(args);
         EXPECT_EQ(refused.exit_code, 1) << name;
-        EXPECT_EQ(refused.err, name + ": error: read-only file (use --force to replace it)\n");
+        EXPECT_EQ(refused.err, name + ": error: read-only file (use --force to replace it) [output-unwritable]\n");
         EXPECT_EQ(read_text(dir / name), "OLD\n");
 
         args.push_back("--force");
@@ -225,8 +226,8 @@ TEST_F(OutputSafety, DiffOutputToAReadOnlyFileIsRefusedBeforeComparing) {
     fs::permissions(dir / "ro.png", fs::perms::owner_read);
     const std::vector<std::string> args{"diff", "checker.png", "checker.png", "-q", "-o", "ro.png"};
     const RunResult refused = mmm(args);
-    EXPECT_EQ(refused.exit_code, 2);
-    EXPECT_EQ(refused.err, "mmm diff: error: ro.png: read-only file (use --force to replace it)\n");
+    EXPECT_EQ(refused.exit_code, 1);  // an output that cannot be written, as for every command
+    EXPECT_EQ(refused.err, "ro.png: error: read-only file (use --force to replace it) [output-unwritable]\n");
     EXPECT_EQ(read_text(dir / "ro.png"), "OLD\n");
     std::vector<std::string> forced_args = args;
     forced_args.push_back("--force");
@@ -310,7 +311,7 @@ TEST_F(OutputSafety, ShorterSequenceWarnsOfStaleFramesAndCleanRemovesOnlyThem) {
     const RunResult warned = mmm(with({"3"}));
     EXPECT_EQ(warned.exit_code, 0);
     EXPECT_EQ(warned.err, "seq: warning: 2 stale frames from an earlier run remain (frame_0003.png to frame_0004.png); "
-                          "--clean removes them\n");
+                          "--clean removes them [stale-output]\n");
     EXPECT_EQ(list_dir(dir / "seq"), (std::vector<std::string>{"frame_0000.png", "frame_0001.png", "frame_0002.png",
                                                                "frame_0003.png", "frame_0004.png", "frame_0007.exr",
                                                                "frame_0008.png.bak", "frame_9.png", "notes.txt"}));
@@ -326,13 +327,47 @@ TEST_F(OutputSafety, ShorterSequenceWarnsOfStaleFramesAndCleanRemovesOnlyThem) {
     EXPECT_EQ(read_text(dir / "seq/frame_9.png"), "keep");
 }
 
+/// The PID of a process that has ended (forked, exited, reaped): what a SIGKILLed writer leaves.
+long pid_of_a_gone_process() {
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    return child;
+}
+
+TEST_F(OutputSafety, StaleTemporariesAreNamedAndCleanRemovesThem) {
+    const std::string gone = std::to_string(pid_of_a_gone_process());
+    const std::string stale = ".x.png.tmp" + gone + "-0.png", stale_obj = ".m.obj.tmp" + gone + "-3.obj";
+    const std::string live = ".x.png.tmp" + std::to_string(::getpid()) + "-0.png";  // this test is alive
+    for (const std::string& name : {stale, stale_obj, live}) write_text(dir / name, "half");
+    const std::string warning = ": warning: a temporary left by an interrupted write (process " + gone +
+                                " is gone); --clean removes it [stale-temporary]\n";
+
+    const RunResult warned = mmm(render_args("x.png", "16x16"));
+    EXPECT_EQ(warned.exit_code, 0);
+    EXPECT_EQ(warned.err, stale_obj + warning + stale + warning);  // sorted by name
+    EXPECT_EQ(mmm(morph_args("m.obj")).err, stale_obj + warning + stale + warning);  // any command that writes here
+
+    std::vector<std::string> args = render_args("x.png", "16x16");
+    args.erase(std::find(args.begin(), args.end(), "-q"));
+    args.push_back("--clean");
+    const RunResult cleaned = mmm(args);
+    EXPECT_EQ(cleaned.exit_code, 0);
+    EXPECT_EQ(cleaned.err, "");
+    EXPECT_EQ(cleaned.out, "removed the stale temporary " + stale_obj + "\nremoved the stale temporary " + stale +
+                               "\nwrote x.png (16x16)\n");
+    EXPECT_EQ(list_dir(dir.path()), assets_and({live, "m.obj", "x.png"}));
+    EXPECT_EQ(mmm(render_args("x.png", "16x16")).err, "");  // nothing left to say
+}
+
 TEST_F(OutputSafety, AFailedSequenceRemovesNoStaleFrame) {
     ASSERT_EQ(mmm({"sequence", "cube.obj", "twisted.obj", "--size", "16x16", "-q", "-o", "seq", "--frames", "4"}).exit_code, 0);
     fs::remove(dir / "seq/frame_0001.png");
     fs::create_directory(dir / "seq/frame_0001.png");  // frame 1 cannot be written
     const RunResult r = mmm({"sequence", "cube.obj", "twisted.obj", "--size", "16x16", "-q", "-o", "seq", "--frames", "2", "--clean"});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "seq/frame_0001.png: error: is a directory\n");
+    EXPECT_EQ(r.err, "seq/frame_0001.png: error: is a directory [output-unwritable]\n");
     EXPECT_EQ(list_dir(dir / "seq"),
               (std::vector<std::string>{"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png"}));
 }

@@ -17,7 +17,7 @@ namespace {
 
 /// "mmm COMMAND: error: MESSAGE" and the hint line, as every usage error prints it.
 std::string usage(const std::string& command, const std::string& message) {
-    return "mmm " + command + ": error: " + message + "\nrun 'mmm " + command + " --help' for usage\n";
+    return "mmm " + command + ": error: " + message + " [usage]\nrun 'mmm " + command + " --help' for usage\n";
 }
 
 /// A folder with the demo's meshes and an old out.png that a failed run must leave alone.
@@ -60,7 +60,7 @@ TEST_F(Refusals, OutOfMemoryIsAnErrorNotAnAbort) {
     const RunResult r = mmm({"render", "cube.obj", "--size", "8192x8192", "--threads", "1", "-o", "out.png"},
                             address_space_limit(k_one_gib));
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "mmm render: error: " + k_oom_8192 + "\n");
+    EXPECT_EQ(r.err, "mmm render: error: " + k_oom_8192 + " [out-of-memory]\n");
     EXPECT_EQ(r.out, "");
     expect_untouched();
 }
@@ -68,11 +68,11 @@ TEST_F(Refusals, OutOfMemoryIsAnErrorNotAnAbort) {
 TEST_F(Refusals, MaxMemoryCapsTheRun) {
     const RunResult r = mmm({"render", "cube.obj", "--size", "8192x8192", "--threads", "1", "--max-memory", "1G", "-o", "out.png"});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "mmm render: error: " + k_oom_8192 + "\n");
+    EXPECT_EQ(r.err, "mmm render: error: " + k_oom_8192 + " [out-of-memory]\n");
     expect_untouched();
     const RunResult demo = mmm({"demo", "--size", "8192x8192", "--threads", "1", "--max-memory", "1024M", "-o", "out.png"});
     EXPECT_EQ(demo.exit_code, 1);
-    EXPECT_EQ(demo.err, "mmm demo: error: " + k_oom_8192 + "\n");
+    EXPECT_EQ(demo.err, "mmm demo: error: " + k_oom_8192 + " [out-of-memory]\n");
     expect_untouched();
     // A cap the render fits in changes nothing.
     const RunResult fits = mmm({"render", "cube.obj", "--size", "64x64", "--max-memory", "2G", "-q", "-o", "small.png"});
@@ -97,13 +97,13 @@ TEST_F(Refusals, SequenceOutOfMemoryWritesNoFrame) {
                             address_space_limit(k_one_gib));
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.err, "mmm sequence: error: out of memory while rendering frames of 8192x8192 (the image buffers alone "
-                     "need about 2304 MiB)\n");
+                     "need about 2304 MiB) [out-of-memory]\n");
     EXPECT_EQ(list_dir(dir / "seq"), std::vector<std::string>{});
     const RunResult demo = mmm({"demo", "--frames", "2", "--size", "8192x8192", "--threads", "1", "-q", "-o", "demo"},
                                address_space_limit(k_one_gib));
     EXPECT_EQ(demo.exit_code, 1);
     EXPECT_EQ(demo.err, "mmm demo: error: out of memory while rendering frames of 8192x8192 (the image buffers alone "
-                        "need about 2304 MiB)\n");
+                        "need about 2304 MiB) [out-of-memory]\n");
     EXPECT_EQ(list_dir(dir / "demo"), std::vector<std::string>{});
 }
 
@@ -318,7 +318,7 @@ TEST_F(Refusals, ADirectoryOrADeviceIsNotAnInputFile) {
     }
     const RunResult diff = mmm({"diff", "folder.obj", "out.png"});
     EXPECT_EQ(diff.exit_code, 2);
-    EXPECT_EQ(diff.err, "folder.obj: error: is a directory\n");
+    EXPECT_EQ(diff.err, "folder.obj: error: is a directory [file-unreadable]\n");
     std::filesystem::remove(dir / "folder.obj");
     expect_untouched();
 }
@@ -330,7 +330,7 @@ TEST_F(Refusals, AMorphThatOverflowsWritesNothing) {
     write_triangle("b.obj", "3e38 0 0");
     const RunResult morph = mmm({"morph", "a.obj", "b.obj", "--t", "1e6", "-o", "out.png"});
     EXPECT_EQ(morph.exit_code, 1);
-    EXPECT_EQ(morph.err, "mmm morph: error: the morph at t = 1e+06 overflows: vertex 0 position is inf\n");
+    EXPECT_EQ(morph.err, "mmm morph: error: the morph at t = 1e+06 overflows: vertex 0 position is inf [non-finite-number]\n");
     EXPECT_EQ(morph.out, "");
     const RunResult render = mmm({"render", "a.obj", "b.obj", "--t", "1e6", "-o", "out.png"});
     EXPECT_EQ(render.exit_code, 1);
@@ -383,10 +383,10 @@ TEST_F(Refusals, DiffWarnsWhenChannelCountsDiffer) {
     ASSERT_EQ(loaders::write_image(dir / "rgba.png", rgb.image), "");
     const RunResult r = mmm({"diff", "rgba.png", "rgb.ppm", "--json"});
     EXPECT_EQ(r.exit_code, 0);
-    EXPECT_EQ(r.err, "rgb.ppm: warning: 3 channels compared as RGBA (alpha 1)\n");
+    EXPECT_EQ(r.err, "rgb.ppm: warning: 3 channels compared as RGBA (alpha 1) [channels-expanded]\n");
     const RunResult grey = mmm({"diff", "grey.pgm", "rgb.ppm", "--json"});
     EXPECT_EQ(grey.exit_code, 1);  // grey 0x10 vs 0x10 0x20 0x30 differs
-    EXPECT_EQ(grey.err, "grey.pgm: warning: 1 channel (grey) compared as RGBA (R = G = B, alpha 1)\n");
+    EXPECT_EQ(grey.err, "grey.pgm: warning: 1 channel (grey) compared as RGBA (R = G = B, alpha 1) [channels-expanded]\n");
     const RunResult same = mmm({"diff", "rgb.ppm", "rgb.ppm", "-q"});
     EXPECT_EQ(same.exit_code, 0);
     EXPECT_EQ(same.err, "");
@@ -417,7 +417,7 @@ TEST_F(Refusals, WarningsAreCappedPerFile) {
     ASSERT_EQ(all.size(), 60u);
     std::string expected;
     for (std::size_t i = 0; i < 50; ++i) expected += loaders::format_diagnostic(all[i]) + "\n";
-    expected += "many.obj: warning: 10 more warnings not shown\n";
+    expected += "many.obj: warning: 10 more warnings not shown [diagnostics-truncated]\n";
     const RunResult r = mmm({"info", "many.obj"});
     EXPECT_EQ(r.exit_code, 0);
     EXPECT_EQ(r.err, expected);
@@ -431,7 +431,7 @@ TEST_F(Refusals, TheReadersErrorCapIsSaid) {
     ASSERT_EQ(all.size(), 50u);
     std::string expected;
     for (const loaders::Diagnostic& d : all) expected += loaders::format_diagnostic(d) + "\n";
-    expected += "bad.obj: error: stopped after 50 errors; the rest of the file was not checked\n";
+    expected += "bad.obj: error: stopped after 50 errors; the rest of the file was not checked [diagnostics-truncated]\n";
     const RunResult r = mmm({"info", "bad.obj"});
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.err, expected);
@@ -442,7 +442,7 @@ TEST(DemoAssets, ExistingFilesAreKeptUnlessForce) {
     write_text(dir / "assets/cube.obj", "mine");
     const RunResult r = run_mmm({"demo", "--assets", "assets", "-o", "out.png"}, dir.path());
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "assets/cube.obj: error: already exists; give --force to overwrite the demo files\n");
+    EXPECT_EQ(r.err, "assets/cube.obj: error: already exists; give --force to overwrite the demo files [output-unwritable]\n");
     EXPECT_EQ(read_text(dir / "assets/cube.obj"), "mine");
     EXPECT_EQ(list_dir(dir / "assets"), std::vector<std::string>{"cube.obj"});
     EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));

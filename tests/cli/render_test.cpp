@@ -140,7 +140,7 @@ TEST_F(Render, AnUnwritableOutputIsAnErrorNamingIt) {
     const RunResult r = mmm({"render", "cube.obj", "--size", "8x8", "-o", "no/such/folder/x.png"});
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.out, "");
-    EXPECT_EQ(r.err, "no/such/folder/x.png: error: the folder no/such/folder does not exist\n");
+    EXPECT_EQ(r.err, "no/such/folder/x.png: error: the folder no/such/folder does not exist [output-unwritable]\n");
     EXPECT_FALSE(std::filesystem::exists(dir / "no"));
 }
 
@@ -187,7 +187,7 @@ TEST_F(Render, BadFlagsAreUsageErrorsWithAHint) {
         const RunResult r = mmm(c.args);
         EXPECT_EQ(r.exit_code, 2) << c.first_line;
         EXPECT_EQ(r.out, "");
-        EXPECT_EQ(r.err, c.first_line + "\nrun 'mmm render --help' for usage\n");
+        EXPECT_EQ(r.err, c.first_line + " [usage]\nrun 'mmm render --help' for usage\n");
     }
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }

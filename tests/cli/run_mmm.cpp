@@ -29,6 +29,20 @@ std::string slurp(const std::filesystem::path& path) {
     return s.str();
 }
 
+/// See MmmProcess: one write(2) in append mode per run, so that runs in parallel processes
+/// do not interleave within a record.
+void append_to_stderr_log(const std::string& command, const std::string& err) {
+    const char* log = std::getenv("MMM_TEST_STDERR_LOG");
+    if (log == nullptr || *log == '\0') return;
+    std::string record = "@@ " + command + "\n" + err;
+    if (!record.empty() && record.back() != '\n') record += '\n';
+    const int fd = open(log, O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (fd < 0) return;
+    const ssize_t written = write(fd, record.data(), record.size());
+    (void)written;  // a log the check cannot read fails the check, not this test
+    close(fd);
+}
+
 }  // namespace
 
 RunResult run_mmm(const std::vector<std::string>& args, const std::filesystem::path& cwd) {
@@ -45,6 +59,8 @@ MmmProcess::MmmProcess(const std::vector<std::string>& args, const std::filesyst
     argv_strings.insert(argv_strings.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& s : argv_strings) argv.push_back(s.data());
+    command_ = "mmm";
+    for (const std::string& a : args) command_.append(" ").append(a);
     argv.push_back(nullptr);
     // The environment is built before fork: the child may only make async-signal-safe calls.
     std::vector<std::string> env_strings;
@@ -96,6 +112,7 @@ RunResult MmmProcess::wait() {
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     result.out = slurp(capture_ / "stdout");
     result.err = slurp(capture_ / "stderr");
+    append_to_stderr_log(command_, result.err);
     return result;
 }
 

@@ -45,6 +45,9 @@ private:
 };
 
 /// `mmm args...` started in the background, captured as run_mmm does, for sending it a signal.
+/// When the environment variable MMM_TEST_STDERR_LOG names a file, every run appends
+/// "@@ mmm ARGS..." and what it printed to stderr to it (for the message form check,
+/// message_form_check.cpp).
 class MmmProcess {
 public:
     MmmProcess(const std::vector<std::string>& args, const std::filesystem::path& cwd, const RunOptions& options = {});
@@ -58,6 +61,7 @@ public:
 
 private:
     TempDir capture_;
+    std::string command_;  ///< "mmm ARGS...", for the stderr log
     pid_t pid_ = -1;
 };
 

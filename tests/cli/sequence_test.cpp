@@ -157,7 +157,7 @@ TEST_F(Sequence, UsageErrors) {
     for (const auto& [args, message] : cases) {
         const RunResult r = mmm(args);
         EXPECT_EQ(r.exit_code, 2) << message;
-        EXPECT_EQ(r.err, "mmm sequence: error: " + message + "\nrun 'mmm sequence --help' for usage\n");
+        EXPECT_EQ(r.err, "mmm sequence: error: " + message + " [usage]\nrun 'mmm sequence --help' for usage\n");
     }
     EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
 }

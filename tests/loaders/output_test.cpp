@@ -308,3 +308,40 @@ TEST_F(Output, AnIgnoredSignalStaysIgnored) {
 
 }  // namespace
 }  // namespace mmm::loaders
+
+namespace mmm::loaders {
+namespace {
+
+/// A writer killed by SIGKILL while its temporary exists (nothing can remove it then): the
+/// temporary it leaves is named as a real write names it, by a process that is gone.
+TEST_F(Output, ATemporaryOfAKilledWriterIsStaleAndALiveOneIsNot) {
+    const fs::path target = dir_ / "out.png";
+    const pid_t child = ::fork();
+    if (child == 0) {
+        const fs::path tmp = detail::temporary_sibling(target);
+        std::ofstream(tmp, std::ios::binary) << "half a PNG";
+        ::raise(SIGKILL);
+        ::_exit(1);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+    const std::string killed = ".out.png.tmp" + std::to_string(child) + "-0.png";
+    // This process is alive: its temporary (a write in progress) is never stale. Names that
+    // only look alike are not mmm's.
+    const std::string live = ".out.png.tmp" + std::to_string(::getpid()) + "-7.png";
+    for (const std::string& name : {live, std::string(".out.png.tmp12x-0.png"), std::string(".out.png.tmp99-0.exr"),
+                                    std::string("out.png.tmp99-0.png"), std::string(".out.png.tmp-0.png")}) {
+        put(dir_ / name, "x");
+    }
+    const std::vector<std::string> present = names();
+    ASSERT_EQ(std::count(present.begin(), present.end(), killed), 1) << "the child's temporary is not where expected";
+    const std::vector<StaleTemporary> stale = stale_temporaries(dir_);
+    ASSERT_EQ(stale.size(), 1u);
+    EXPECT_EQ(stale[0].file, dir_ / killed);
+    EXPECT_EQ(stale[0].pid, static_cast<long>(child));
+    EXPECT_TRUE(stale_temporaries(dir_ / "no such folder").empty());
+}
+
+}  // namespace
+}  // namespace mmm::loaders

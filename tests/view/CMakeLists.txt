@@ -23,7 +23,8 @@ endif()
 # In-process: the display frames of animations, the scene writer against the reader, the
 # script's state changes, the conversion of the frame into the window's texture against
 # Framebuffer::to_rgba8, and the session's glTF playback from the file read once.
-add_executable(view_tests animation_view_test.cpp scene_writer_test.cpp view_session_test.cpp write_rgba8_test.cpp)
+add_executable(view_tests animation_view_test.cpp scene_writer_test.cpp script_test.cpp view_session_test.cpp
+                          write_rgba8_test.cpp)
 target_compile_definitions(view_tests PRIVATE MMM_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/golden")
 target_link_libraries(view_tests PRIVATE mmm_view mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS view)

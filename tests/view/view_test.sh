@@ -9,7 +9,11 @@
 #                                              the messages panel
 #   view_test.sh settings MMM GOLDEN WORK      every switch of the panel, a resize, pan, zoom and a
 #                                              keyframe step: each saved PNG is its scene's render
-#   view_test.sh bad-script MMM GOLDEN WORK    a script with a typo: FILE:LINE:COL errors, exit 2
+#   view_test.sh bad-script MMM GOLDEN WORK    scripts with typos, keys and lights that do not exist,
+#                                              files that cannot be written, a quote not closed:
+#                                              FILE:LINE:COL errors with their codes, exit 1, checked
+#                                              before the display is (it runs without one); a
+#                                              quoted path with a space is accepted
 #   view_test.sh xdnd-drop MMM GOLDEN WORK XDND_DROP  an OBJ dropped onto the window by the XDND
 #                                              protocol becomes the morph's B; the saved PNG is the
 #                                              saved scene's render
@@ -36,7 +40,7 @@ if [ "$mode" = no-display ]; then
   rc=$?
   set -e
   [ "$rc" = 1 ] || fail "exit code $rc, expected 1"
-  [ "$(cat err.txt)" = "mmm view: no display (set DISPLAY, or use mmm render)" ] || fail "stderr: $(cat err.txt)"
+  [ "$(cat err.txt)" = "mmm view: error: no display (set DISPLAY, or use mmm render) [viewer-unavailable]" ] || fail "stderr: $(cat err.txt)"
   [ ! -s out.txt ] || fail "stdout not empty: $(cat out.txt)"
   [ -z "$(ls shot* 2>/dev/null)" ] || fail "files written: $(ls shot*)"
   # A display that is set but cannot be opened: SDL_Init fails, and that is said.
@@ -47,7 +51,7 @@ if [ "$mode" = no-display ]; then
   if ! grep -q "built without SDL2" err.txt; then
     [ "$rc" = 1 ] || fail "unopenable display: exit code $rc, expected 1"
     case "$(cat err.txt)" in
-      "mmm view: error: cannot open a window: "*) ;;
+      "mmm view: error: cannot open a window: "*" [viewer-unavailable]") ;;
       *) fail "unopenable display: stderr $(cat err.txt)" ;;
     esac
   fi
@@ -57,16 +61,48 @@ if [ "$mode" = no-display ]; then
 fi
 
 if [ "$mode" = bad-script ]; then
+  # Without a display: the script is checked before the display is.
+  view() { env -u DISPLAY -u WAYLAND_DISPLAY "$mmm" view --scene "$golden/cube_t050/scene.json" --script "$@"; }
   printf 'set t 0.5\n  orbit 10\nset blend 2\nfly away\n' >script.txt
   set +e
-  "$mmm" view --scene "$golden/cube_t050/scene.json" --script script.txt >out.txt 2>err.txt
+  view script.txt >out.txt 2>err.txt
   rc=$?
   set -e
-  [ "$rc" = 2 ] || fail "exit code $rc, expected 2"
-  expected="script.txt:2:3: error: expected 'orbit X Y' (numbers)
-script.txt:3:1: error: set blend: expected 0..1 or follow
-script.txt:4:1: error: unknown command 'fly'"
+  [ "$rc" = 1 ] || fail "exit code $rc, expected 1"
+  expected="script.txt:2:3: error: expected 'orbit X Y' (numbers) [invalid-script]
+script.txt:3:11: error: set blend: expected 0..1 or follow [invalid-script]
+script.txt:4:1: error: unknown command 'fly' [invalid-script]"
   [ "$(cat err.txt)" = "$expected" ] || fail "stderr: $(cat err.txt)"
+  [ ! -s out.txt ] || fail "stdout not empty: $(cat out.txt)"
+
+  # What used to pass silently and then hang a harness waiting for the ready file.
+  mkdir -p sub && touch ro.txt && chmod a-w ro.txt
+  printf 'ready nodir/r.txt\ndump-messages .\nset light 99 on\nset light 0 off\nkey F13\nkey Escape\nwait-file nodir/x\n' >nonsense.txt
+  printf 'dump-messages ro.txt\ndrop "a model.obj\nset "size" 64x64 # comment\n' >>nonsense.txt
+  set +e
+  view nonsense.txt >out.txt 2>err.txt
+  rc=$?
+  set -e
+  [ "$rc" = 1 ] || fail "nonsense: exit code $rc, expected 1"
+  expected="nonsense.txt:1:7: error: cannot write nodir/r.txt: No such file or directory [output-unwritable]
+nonsense.txt:2:15: error: dump-messages .: is a directory [output-unwritable]
+nonsense.txt:3:11: error: set light 99: the scene has 1 light (0 to 0) [invalid-script]
+nonsense.txt:5:5: error: key F13: no such key (S, Space, Left, Right, Q, Escape) [invalid-script]
+nonsense.txt:7:11: error: wait-file nodir/x: the folder nodir does not exist [invalid-script]
+nonsense.txt:8:15: error: dump-messages ro.txt: read-only file (use --force to replace it) [output-unwritable]
+nonsense.txt:9:6: error: a quote that is not closed [invalid-script]"
+  [ "$(cat err.txt)" = "$expected" ] || fail "nonsense: stderr: $(cat err.txt)"
+
+  # Quoted paths: a path with a space, a quote and a backslash in it, and '#' inside quotes.
+  printf 'drop "my model.obj"\ndrop "say \\"hi\\" \\\\ #1.obj" # a comment\nready "sub/ready file.txt"\nquit\n' >quoted.txt
+  set +e
+  view quoted.txt >out.txt 2>err.txt
+  rc=$?
+  set -e
+  # Every line is accepted, so the next check is the display's.
+  [ "$rc" = 1 ] || fail "quoted: exit code $rc, expected 1 (no display)"
+  [ "$(cat err.txt)" = "mmm view: error: no display (set DISPLAY, or use mmm render) [viewer-unavailable]" ] ||
+    fail "quoted: stderr: $(cat err.txt)"
   echo "ok: bad script"
   exit 0
 fi

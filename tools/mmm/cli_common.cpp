@@ -26,8 +26,8 @@ namespace mmm::cli {
 int usage_error(const CLI::App& app, const std::string& message) {
     std::string name = app.get_name();  // "mmm render"
     if (name.rfind("mmm ", 0) == 0) name.erase(0, 4);
-    std::fprintf(stderr, "mmm %s: error: %s\nrun 'mmm %s --help' for usage\n", name.c_str(), message.c_str(),
-                 name.c_str());
+    print_error("mmm " + name, loaders::DiagCode::usage, message);
+    std::fprintf(stderr, "run 'mmm %s --help' for usage\n", name.c_str());
     return k_exit_usage;
 }
 
@@ -58,17 +58,44 @@ void print_diagnostics(const std::vector<loaders::Diagnostic>& diagnostics) {
     for (const std::string& file : files) {
         const auto [errors, warnings] = counts[file];
         if (warnings > k_max_warnings_shown) {
-            std::fprintf(stderr, "%s: warning: %d more warnings not shown\n", file.c_str(), warnings - k_max_warnings_shown);
+            print_warning(file, loaders::DiagCode::diagnostics_truncated,
+                          std::to_string(warnings - k_max_warnings_shown) + " more warnings not shown");
         }
         if (errors >= k_reader_error_cap) {
-            std::fprintf(stderr, "%s: error: stopped after %d errors; the rest of the file was not checked\n",
-                         file.c_str(), k_reader_error_cap);
+            print_error(file, loaders::DiagCode::diagnostics_truncated,
+                        "stopped after " + std::to_string(k_reader_error_cap) + " errors; the rest of the file was not checked");
         }
     }
 }
 
-void print_file_error(const std::string& file, const std::string& message) {
-    std::fprintf(stderr, "%s: error: %s\n", file.c_str(), message.c_str());
+void print_file_error(const std::string& file, const std::string& message, loaders::DiagCode code) {
+    print_error(file, code, message);
+}
+
+void print_error(std::string_view where, loaders::DiagCode code, std::string_view message) {
+    std::fprintf(stderr, "%s\n", loaders::format_error(where, code, message).c_str());
+}
+
+void print_warning(std::string_view where, loaders::DiagCode code, std::string_view message) {
+    std::fprintf(stderr, "%s\n", loaders::format_warning(where, code, message).c_str());
+}
+
+bool handle_stale_temporaries(const std::filesystem::path& folder, bool clean, bool quiet) {
+    for (const loaders::StaleTemporary& stale : loaders::stale_temporaries(folder)) {
+        const std::string file = stale.file.string();
+        if (!clean) {
+            print_warning(file, loaders::DiagCode::stale_temporary,
+                          "a temporary left by an interrupted write (process " + std::to_string(stale.pid) +
+                              " is gone); --clean removes it");
+            continue;
+        }
+        if (std::error_code ec; !std::filesystem::remove(stale.file, ec) && ec) {
+            print_file_error(file, "cannot remove the stale temporary: " + ec.message());
+            return false;
+        }
+        if (!quiet) std::printf("removed the stale temporary %s\n", file.c_str());
+    }
+    return true;
 }
 
 void add_force_flag(CLI::App& app, bool& force) {
@@ -508,16 +535,18 @@ int draw_and_write(const PreparedScene& prepared, const SceneSpec& spec, bool qu
 
 }  // namespace
 
-int render_to_file(const SceneSpec& spec, bool quiet, const char* command) {
+int render_to_file(const SceneSpec& spec, bool quiet, const char* command, bool clean) {
     if (const std::string problem = image_target_problem(spec.output.path, spec.output.force); !problem.empty()) {
         print_file_error(spec.output.path.string(), problem);
         return k_exit_failed;
     }
+    if (!handle_stale_temporaries(spec.output.path.parent_path(), clean, quiet)) return k_exit_failed;
     PreparedScene prepared;
     try {
         prepared = prepare_scene(spec);
     } catch (const std::bad_alloc&) {
-        std::fprintf(stderr, "mmm %s: error: out of memory while loading the meshes and textures\n", command);
+        print_error(std::string("mmm ") + command, loaders::DiagCode::out_of_memory,
+                    "out of memory while loading the meshes and textures");
         return k_exit_failed;
     }
     print_diagnostics(prepared.diagnostics);
@@ -526,7 +555,8 @@ int render_to_file(const SceneSpec& spec, bool quiet, const char* command) {
         return draw_and_write(prepared, spec, quiet);
     } catch (const std::bad_alloc&) {
         // A temporary file the write had made is removed at exit (loaders::install_cleanup_on_signal).
-        std::fprintf(stderr, "mmm %s: error: %s\n", command, out_of_memory_message("rendering", spec.width, spec.height).c_str());
+        print_error(std::string("mmm ") + command, loaders::DiagCode::out_of_memory,
+                    out_of_memory_message("rendering", spec.width, spec.height));
         return k_exit_failed;
     }
 }

@@ -27,21 +27,35 @@ struct UsageError {
 
 /// Parses argv with `app`. Returns -1 when the command should go on, else the exit code:
 /// 0 after --help (printed to stdout), 2 after a usage error (printed to stderr as
-/// "mmm NAME: error: WHAT" and one hint line).
+/// "mmm NAME: error: WHAT [usage]" and one hint line).
 int parse_arguments(CLI::App& app, int argc, char** argv);
 
-/// Prints "mmm NAME: error: MESSAGE" and the hint line to stderr; returns 2.
+/// Prints "mmm NAME: error: MESSAGE [usage]" and the hint line to stderr; returns 2.
 int usage_error(const CLI::App& app, const std::string& message);
 
 /// Prints each diagnostic on its own line to stderr (loaders::format_diagnostic), at most
-/// k_max_warnings_shown warnings per file and then "FILE: warning: N more warnings not shown";
+/// k_max_warnings_shown warnings per file and then "FILE: warning: N more warnings not shown
+/// [diagnostics-truncated]";
 /// a file with k_reader_error_cap errors (where the OBJ/MTL reader stops) gets a line saying so.
 void print_diagnostics(const std::vector<loaders::Diagnostic>& diagnostics);
 constexpr int k_max_warnings_shown = 50;
 constexpr int k_reader_error_cap = 50;
 
-/// Prints "FILE: error: MESSAGE" to stderr (an output that could not be written, ...).
-void print_file_error(const std::string& file, const std::string& message);
+/// Prints "FILE: error: MESSAGE [code]" to stderr (by default an output that could not be written).
+void print_file_error(const std::string& file, const std::string& message,
+                      loaders::DiagCode code = loaders::DiagCode::output_unwritable);
+
+/// Prints "WHERE: error: MESSAGE [code]" (or warning) to stderr: loaders::format_error's one
+/// form. WHERE is the file at fault, or "mmm COMMAND" when the fault is no file's.
+void print_error(std::string_view where, loaders::DiagCode code, std::string_view message);
+void print_warning(std::string_view where, loaders::DiagCode code, std::string_view message);
+
+/// The hidden temporaries that interrupted writes (a SIGKILL) left in `folder`
+/// (loaders::stale_temporaries): each is a warning "FILE: warning: ... [stale-temporary]", or
+/// with `clean` removed (said on stdout unless `quiet`). False when one could not be removed
+/// (printed: exit 1).
+bool handle_stale_temporaries(const std::filesystem::path& folder, bool clean, bool quiet);
+constexpr const char* k_clean_temporaries_help = "remove the hidden temporaries that interrupted (killed) writes left beside the output";
 
 /// Adds --force (replace a read-only output file) to a command that writes files.
 void add_force_flag(CLI::App& app, bool& force);
@@ -133,7 +147,7 @@ bool build_spec(const CLI::App& app, const RenderFlags& flags, SceneSpec& spec, 
 /// diagnostics and, unless `quiet`, "wrote PATH (WxH)". Returns the exit code (0, or 1 after
 /// printing why; also when memory runs out, as "mmm COMMAND: error: out of memory while ...").
 /// Shared by `mmm render` and `mmm demo`.
-int render_to_file(const SceneSpec& spec, bool quiet, const char* command = "render");
+int render_to_file(const SceneSpec& spec, bool quiet, const char* command = "render", bool clean = false);
 
 /// A one-line progress display: a bar redrawn in place on a terminal, plain lines otherwise.
 class Progress {

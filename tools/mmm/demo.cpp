@@ -100,7 +100,7 @@ int cmd_demo(int argc, char** argv) {
     app.add_option("--gif", args.gif, "with --frames: also write an animated GIF");
     app.add_option("--assets", args.assets_dir, "write the demo's OBJ, MTL, PNG and scene.json files here and keep them");
     app.add_flag("-q,--quiet", args.quiet, "print nothing on success");
-    app.add_flag("--clean", args.clean, "with --frames: remove frame files left in the folder by an earlier, longer run");
+    app.add_flag("--clean", args.clean, "remove the hidden temporaries that interrupted (killed) writes left beside the output; with --frames also the frame files of an earlier, longer run");
     flags.add_to(app, /*with_t=*/true, /*with_scene=*/false);
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
 
@@ -135,7 +135,7 @@ int cmd_demo(int argc, char** argv) {
     } catch (const UsageError& e) {
         return usage_error(app, e.message);
     }
-    return frames > 0 ? render_demo_sequence(spec, frames, args) : render_to_file(spec, args.quiet, "demo");
+    return frames > 0 ? render_demo_sequence(spec, frames, args) : render_to_file(spec, args.quiet, "demo", args.clean);
 }
 
 }  // namespace mmm::cli

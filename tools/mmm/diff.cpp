@@ -36,7 +36,9 @@ struct DiffArgs {
 /// `channels` gets what the file stores (1 to 4) before the expansion to RGBA.
 bool read_or_report(const std::string& path, loaders::Image& image, int& channels) {
     if (const std::string problem = input_file_problem(path); !problem.empty()) {
-        std::fprintf(stderr, "%s: error: %s\n", path.c_str(), problem.c_str());
+        std::error_code ec;
+        print_error(path, std::filesystem::exists(path, ec) ? loaders::DiagCode::file_unreadable : loaders::DiagCode::image_missing,
+                    problem);
         return false;
     }
     loaders::ImageResult result = loaders::read_image(path);
@@ -54,7 +56,7 @@ void warn_expanded(const std::string& path, int channels, int other_channels) {
     static const char* const how[] = {"1 channel (grey) compared as RGBA (R = G = B, alpha 1)",
                                       "2 channels (grey, alpha) compared as RGBA (R = G = B)",
                                       "3 channels compared as RGBA (alpha 1)"};
-    std::fprintf(stderr, "%s: warning: %s\n", path.c_str(), how[channels - 1]);
+    print_warning(path, loaders::DiagCode::channels_expanded, how[channels - 1]);
 }
 
 /// Throws UsageError unless every threshold is a number >= 0 (finite, except the hard limits,
@@ -133,8 +135,8 @@ void add_options(CLI::App& app, DiffArgs& args) {
 int run_diff(const DiffArgs& args) {
     if (!args.diff_path.empty()) {  // before reading: a refused -o must not cost the comparison
         if (const std::string problem = image_target_problem(args.diff_path, args.force); !problem.empty()) {
-            std::fprintf(stderr, "mmm diff: error: %s: %s\n", args.diff_path.c_str(), problem.c_str());
-            return k_exit_usage;
+            print_file_error(args.diff_path, problem);
+            return k_exit_failed;
         }
     }
     loaders::Image a, b, mask;
@@ -145,14 +147,14 @@ int run_diff(const DiffArgs& args) {
         warn_expanded(args.b_path, b_channels, a_channels);
     }
     if (const std::string m = size_mismatch(a, args.a_path, b, args.b_path); !m.empty()) {
-        std::fprintf(stderr, "mmm diff: error: %s\n", m.c_str());
+        print_error("mmm diff", loaders::DiagCode::image_mismatch, m);
         return k_exit_usage;
     }
     const bool has_mask = !args.mask_path.empty();
     if (has_mask) {
         if (!read_or_report(args.mask_path, mask, mask_channels)) return k_exit_usage;
         if (const std::string m = size_mismatch(mask, args.mask_path, a, args.a_path); !m.empty()) {
-            std::fprintf(stderr, "mmm diff: error: %s\n", m.c_str());
+            print_error("mmm diff", loaders::DiagCode::image_mismatch, m);
             return k_exit_usage;
         }
     }
@@ -166,8 +168,8 @@ int run_diff(const DiffArgs& args) {
         options.png_compression = args.png_compression;
         const std::string error = loaders::write_image(args.diff_path, difference_image(a, b, picture, mask_ptr), options);
         if (!error.empty()) {
-            std::fprintf(stderr, "mmm diff: error: %s: %s\n", args.diff_path.c_str(), error.c_str());
-            return k_exit_usage;
+            print_file_error(args.diff_path, error);
+            return k_exit_failed;  // an output that cannot be written, as for every command
         }
     }
     if (args.json) {
@@ -182,7 +184,7 @@ int run_diff(const DiffArgs& args) {
 
 int cmd_diff(int argc, char** argv) {
     CLI::App app{"Compare two images like OpenImageIO's idiff (values as floats 0..1 per channel).\n"
-                 "Exit 0: same or within tolerance (pass/warn); 1: over it; 2: unreadable or different sizes.",
+                 "Exit 0: same or within tolerance (pass/warn); 1: over it, or -o cannot be written; 2: unreadable or different sizes.",
                  "mmm diff"};
     DiffArgs args;
     add_options(app, args);
@@ -192,7 +194,7 @@ int cmd_diff(int argc, char** argv) {
         std::printf("%s", app.help().c_str());
         return k_exit_ok;
     } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "mmm diff: error: %s\n", e.what());
+        print_error("mmm diff", loaders::DiagCode::usage, e.what());
         return k_exit_usage;
     }
     try {

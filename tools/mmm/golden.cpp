@@ -83,7 +83,7 @@ std::string write_report_page(const fs::path& report_dir, const std::vector<Repo
     fs::create_directories(report_dir, ec);
     const std::string error = loaders::write_file_atomically(page, report_html(failures, total, passed));
     if (error.empty()) std::printf("golden: report: %s\n", fs::absolute(page).c_str());
-    else std::fprintf(stderr, "mmm golden: error: cannot write the report %s: %s\n", page.c_str(), error.c_str());
+    else cli::print_error(page.string(), loaders::DiagCode::output_unwritable, "cannot write the report: " + error);
     return error;
 }
 
@@ -100,7 +100,7 @@ bool junit_target_ok(const fs::path& junit) {
     if (junit.empty()) return true;
     const std::string problem = loaders::check_output_target(junit);
     if (problem.empty()) return true;
-    std::fprintf(stderr, "mmm golden: error: %s: %s\n", junit.c_str(), problem.c_str());
+    cli::print_error(junit.string(), loaders::DiagCode::output_unwritable, problem);
     return false;
 }
 
@@ -108,7 +108,7 @@ bool write_junit_file(const fs::path& junit, const std::string& suite, const std
     if (junit.empty()) return true;
     const std::string error = write_junit(junit, suite, cases);
     if (error.empty()) return true;
-    std::fprintf(stderr, "mmm golden: error: %s: %s\n", junit.c_str(), error.c_str());
+    cli::print_error(junit.string(), loaders::DiagCode::output_unwritable, error);
     return false;
 }
 
@@ -245,7 +245,7 @@ void write_report_images(const GoldenArgs& args, const RenderedScene& scene, con
         loaders::WriteImageOptions options;
         options.png_compression = args.png_compression.value_or(-1);
         const std::string error = loaders::write_image(folder / file, image, options);
-        if (!error.empty()) std::fprintf(stderr, "mmm golden: error: %s: %s\n", (folder / file).c_str(), error.c_str());
+        if (!error.empty()) print_error((folder / file).string(), loaders::DiagCode::output_unwritable, error);
         return error.empty() ? scene.name + "/" + file : "";
     };
     entry.actual_image = write(stem + "_actual.png", ref.actual);
@@ -406,8 +406,9 @@ bool running_in_ci() {
 
 int run_update(const GoldenArgs& args, const std::vector<std::string>& names) {
     if (running_in_ci()) {
-        std::fprintf(stderr, "mmm golden: error: refusing to update references with CI set: goldens change only by "
-                             "an explicit local command, reviewed in the commit\n");
+        print_error("mmm golden", loaders::DiagCode::golden_refused,
+                    "refusing to update references with CI set: goldens change only by an explicit local command, "
+                    "reviewed in the commit");
         return k_exit_usage;
     }
     // Render everything first: if any scene fails to render, no reference is touched.
@@ -415,8 +416,8 @@ int run_update(const GoldenArgs& args, const std::vector<std::string>& names) {
     for (const std::string& name : names) {
         rendered.push_back(render_golden_scene(args, name));
         if (!rendered.back().problem.empty()) {
-            std::fprintf(stderr, "mmm golden: error: %s: cannot render, nothing updated:\n%s", name.c_str(),
-                         rendered.back().problem.c_str());
+            print_error("mmm golden", loaders::DiagCode::render_failed, name + ": cannot render, nothing updated:");
+            std::fputs(rendered.back().problem.c_str(), stderr);
             return k_exit_failed;
         }
     }
@@ -433,7 +434,7 @@ int run_update(const GoldenArgs& args, const std::vector<std::string>& names) {
             output.png_compression = args.png_compression.value_or(9);
             const std::string error = write_framebuffer(path, scene.framebuffer, output);
             if (!error.empty()) {
-                std::fprintf(stderr, "mmm golden: error: %s: %s\n", path.c_str(), error.c_str());
+                print_error(path.string(), loaders::DiagCode::output_unwritable, error);
                 return k_exit_failed;
             }
         }
@@ -446,14 +447,14 @@ bool select_scenes(const GoldenArgs& args, std::vector<std::string>& names) {
     const std::vector<std::string> available = discover_scenes(args.golden_dir);
     if (args.scenes.empty()) {
         names = available;
-        if (names.empty()) std::fprintf(stderr, "mmm golden: error: no scene folders in %s\n", args.golden_dir.c_str());
+        if (names.empty()) print_error(args.golden_dir.string(), loaders::DiagCode::scene_unknown, "no scene folders in it");
         return !names.empty();
     }
     for (std::string name : args.scenes) {
         while (!name.empty() && name.back() == '/') name.pop_back();  // shell completion adds it
         name = fs::path(name).filename().string();
         if (std::find(available.begin(), available.end(), name) == available.end()) {
-            std::fprintf(stderr, "mmm golden: error: no scene '%s' in %s\n", name.c_str(), args.golden_dir.c_str());
+            print_error(args.golden_dir.string(), loaders::DiagCode::scene_unknown, "no scene '" + name + "' in it");
             return false;
         }
         names.push_back(name);
@@ -487,7 +488,7 @@ bool parse_shard_flag(const std::string& text, std::optional<Shard>& shard) {
     if (text.empty()) return true;
     std::string error;
     shard = parse_shard(text, error);
-    if (!shard) std::fprintf(stderr, "mmm golden: error: %s\n", error.c_str());
+    if (!shard) print_error("mmm golden", loaders::DiagCode::usage, error);
     return shard.has_value();
 }
 
@@ -559,7 +560,7 @@ int cmd_golden(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);  // prints the help of the subcommand that was asked, returns 0
     } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "mmm golden: error: %s\n", e.what());
+        print_error("mmm golden", loaders::DiagCode::usage, e.what());
         return k_exit_usage;
     }
     if (compare->parsed()) {
@@ -569,7 +570,7 @@ int cmd_golden(int argc, char** argv) {
     if (!parse_shard_flag(args.shard_text, args.shard)) return k_exit_usage;
     std::vector<std::string> names;
     if (update->parsed() && args.scenes.empty() && !args.all) {
-        std::fprintf(stderr, "mmm golden: error: update rewrites only the scenes you name (or --all)\n");
+        print_error("mmm golden", loaders::DiagCode::usage, "update rewrites only the scenes you name (or --all)");
         return k_exit_usage;
     }
     if (!select_scenes(args, names)) return k_exit_usage;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "golden_common.hpp"
 #include "golden_tolerances.hpp"
@@ -55,8 +56,8 @@ std::vector<std::string> find_images(const fs::path& dir, const fs::path& skip) 
 bool is_folder(const fs::path& dir, const char* what) {
     std::error_code ec;
     if (fs::is_directory(dir, ec)) return true;
-    std::fprintf(stderr, "mmm golden: error: %s: %s\n", dir.c_str(),
-                 fs::exists(dir, ec) ? (std::string(what) + " is not a folder").c_str() : "not found");
+    cli::print_error(dir.string(), fs::exists(dir, ec) ? loaders::DiagCode::wrong_format : loaders::DiagCode::file_unreadable,
+                     fs::exists(dir, ec) ? std::string(what) + " is not a folder" : "not found");
     return false;
 }
 
@@ -84,7 +85,7 @@ void write_report_images(const CompareArgs& args, const std::string& name, const
         options.png_compression = args.png_compression.value_or(-1);
         const fs::path path = args.report_dir / folder / file;
         const std::string error = loaders::write_image(path, image, options);
-        if (!error.empty()) std::fprintf(stderr, "mmm golden: error: %s: %s\n", path.c_str(), error.c_str());
+        if (!error.empty()) cli::print_error(path.string(), loaders::DiagCode::output_unwritable, error);
         return error.empty() ? folder + "/" + file : "";
     };
     if (expected != nullptr) entry.expected_image = write("expected.png", *expected);
@@ -167,7 +168,7 @@ int run_compare(const CompareArgs& args) {
     if (!is_folder(args.expected_dir, "EXPECTED_DIR") || !is_folder(args.actual_dir, "ACTUAL_DIR")) return k_exit_usage;
     const std::vector<std::string> all = find_images(args.expected_dir, args.report_dir);
     if (all.empty()) {
-        std::fprintf(stderr, "mmm golden: error: %s: no images (PNG, EXR, ...) in it\n", args.expected_dir.c_str());
+        cli::print_error(args.expected_dir.string(), loaders::DiagCode::image_missing, "no images (PNG, EXR, ...) in it");
         return k_exit_usage;
     }
     const TolerancesResult tolerances = read_tolerances(args.expected_dir, imagediff::DiffOptions{}, all);

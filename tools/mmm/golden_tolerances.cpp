@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mmm/loaders/diagnostics.hpp"
 #include "mmm/scene/json_positions.hpp"
 
 namespace mmm::cli {
@@ -65,13 +66,11 @@ std::string display_path(const std::string& path) {
 }
 
 std::string error_line(const std::string& file, Position at, const std::string& message) {
-    std::string line = file;
-    if (at.line > 0) {
-        line.append(":").append(std::to_string(at.line));
-        line.append(":").append(std::to_string(at.column));
-    }
-    line.append(": error: ").append(message).append(" [invalid-tolerances]");
-    return line;
+    loaders::Diagnostic d;
+    d.code = loaders::DiagCode::invalid_tolerances;
+    d.where = {file, at.line, at.line > 0 ? at.column : 0};
+    d.message = message;
+    return loaders::format_diagnostic(d);
 }
 
 class Reader {

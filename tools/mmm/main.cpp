@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "mmm/morph/morph.hpp"
 #include "mmm/loaders/output.hpp"
@@ -41,7 +42,7 @@ int run_command(const Command& c, int argc, char** argv) {
     try {
         return c.run(argc, argv);
     } catch (const std::bad_alloc&) {
-        std::fprintf(stderr, "mmm %s: error: out of memory\n", c.name);
+        mmm::cli::print_error(std::string("mmm ") + c.name, mmm::loaders::DiagCode::out_of_memory, "out of memory");
         return mmm::cli::k_exit_failed;
     }
 }
@@ -70,7 +71,7 @@ int main(int argc, char** argv) {
     for (const Command& c : k_commands) {
         if (name == c.name) return run_command(c, argc - 1, argv + 1);
     }
-    std::fprintf(stderr, "mmm: error: unknown command '%s'\n", argv[1]);
+    mmm::cli::print_error("mmm", mmm::loaders::DiagCode::usage, "unknown command '" + std::string(name) + "'");
     print_usage(stderr);
     return mmm::cli::k_exit_usage;
 }

@@ -37,7 +37,7 @@ int cmd_morph(int argc, char** argv) {
                  "are printed shortest-round-trip: reading OUT.obj back gives the same float bits.",
                  "mmm morph"};
     std::string path_a, path_b, output, t_text;
-    bool no_morph_texcoords = false, quiet = false;
+    bool no_morph_texcoords = false, quiet = false, clean = false;
     loaders::OutputOptions output_options;
     app.add_option("A", path_a, "first mesh (t = 0)")->required();
     app.add_option("B", path_b, "second mesh (t = 1), same face list as A")->required();
@@ -45,6 +45,7 @@ int cmd_morph(int argc, char** argv) {
     app.add_option("-o,--output", output, "output OBJ file, - for standard output")->required();
     app.add_flag("--no-morph-texcoords", no_morph_texcoords, "keep A's texcoords");
     app.add_flag("-q,--quiet", quiet, "print nothing on success");
+    app.add_flag("--clean", clean, k_clean_temporaries_help);
     add_force_flag(app, output_options.force);
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
     float t = 0.0f;
@@ -60,6 +61,9 @@ int cmd_morph(int argc, char** argv) {
     }
     if (!refused.empty()) {
         print_diagnostics(refused);
+        return k_exit_failed;
+    }
+    if (output != "-" && !handle_stale_temporaries(std::filesystem::path(output).parent_path(), clean, quiet)) {
         return k_exit_failed;
     }
     loaders::ObjResult a = loaders::read_obj(path_a);
@@ -82,7 +86,7 @@ int cmd_morph(int argc, char** argv) {
     options.morph_texcoords = !no_morph_texcoords;
     morph::Frame morphed = morph::morph(frame_a, frame_b, t, options);
     if (const std::string problem = morph_overflow(morphed, t); !problem.empty()) {
-        std::fprintf(stderr, "mmm morph: error: %s\n", problem.c_str());
+        print_error("mmm morph", loaders::DiagCode::non_finite_number, problem);
         return k_exit_failed;
     }
 

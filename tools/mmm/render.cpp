@@ -21,11 +21,13 @@ int cmd_render(int argc, char** argv) {
     std::string path_a, path_b;
     std::string output;
     bool quiet = false;
+    bool clean = false;
     RenderFlags flags;
     app.add_option("A", path_a, "mesh to draw (t = 0), an MD2 model (its frames) or a glTF model (.gltf, .glb); may come from --scene instead");
     app.add_option("B", path_b, "mesh to morph towards (t = 1), same face list as A");
     app.add_option("-o,--output", output, "output image (default: the scene's output)");
     app.add_flag("-q,--quiet", quiet, "print nothing on success");
+    app.add_flag("--clean", clean, k_clean_temporaries_help);
     flags.add_to(app);
     flags.add_display_fps_to(app);
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
@@ -71,7 +73,7 @@ int cmd_render(int argc, char** argv) {
         print_file_error(spec.output.path.string(), "the folder " + folder.string() + " does not exist");
         return k_exit_failed;
     }
-    return render_to_file(spec, quiet);
+    return render_to_file(spec, quiet, "render", clean);
 }
 
 }  // namespace mmm::cli

@@ -182,6 +182,7 @@ public:
             print_file_error(out_.dir.string(), "cannot create the folder: " + ec.message());
             return k_exit_failed;
         }
+        if (!handle_stale_temporaries(out_.dir, out_.clean, out_.quiet)) return k_exit_failed;
         Progress progress(plan_.frames);
         for (int k = 0; k < plan_.frames; ++k) {
             const PreparedScene prepared = prepare_(k);
@@ -260,9 +261,10 @@ private:
         const std::vector<std::filesystem::path> stale = stale_frames(out_.dir, plan_.frames, out_.extension);
         if (stale.empty()) return k_exit_ok;
         if (!out_.clean) {
-            std::fprintf(stderr, "%s: warning: %zu stale frames from an earlier run remain (%s to %s); --clean removes them\n",
-                         out_.dir.string().c_str(), stale.size(), stale.front().filename().string().c_str(),
-                         stale.back().filename().string().c_str());
+            print_warning(out_.dir.string(), loaders::DiagCode::stale_output,
+                          std::to_string(stale.size()) + " stale frames from an earlier run remain (" +
+                              stale.front().filename().string() + " to " + stale.back().filename().string() +
+                              "); --clean removes them");
             return k_exit_ok;
         }
         for (const std::filesystem::path& path : stale) {
@@ -383,7 +385,7 @@ void add_arguments(CLI::App& app, SequenceArgs& args, RenderFlags& flags) {
     app.add_option("--columns", args.columns, "contact sheet columns (default: about the square root of the frames)");
     app.add_option("--thumb-width", args.thumb_width, "largest thumbnail width on the contact sheet (default 128)");
     app.add_flag("-q,--quiet", args.quiet, "no progress output");
-    app.add_flag("--clean", args.clean, "remove frame files of this --format left in the folder by an earlier, longer run");
+    app.add_flag("--clean", args.clean, "remove frame files of this --format left in the folder by an earlier, longer run, and the hidden temporaries of interrupted (killed) writes");
     flags.add_to(app, /*with_t=*/false);
 }
 
@@ -391,8 +393,8 @@ int run_renderer(SequenceRenderer& renderer, const SceneSpec& spec, const Sequen
     try {
         return renderer.run();
     } catch (const std::bad_alloc&) {
-        std::fprintf(stderr, "mmm %s: error: %s\n", outputs.command.c_str(),
-                     out_of_memory_message("rendering frames of", spec.width, spec.height).c_str());
+        print_error("mmm " + outputs.command, loaders::DiagCode::out_of_memory,
+                    out_of_memory_message("rendering frames of", spec.width, spec.height));
         return k_exit_failed;
     }
 }

@@ -12,6 +12,7 @@
 #include <system_error>
 #include <vector>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 
 namespace mmm::cli {
@@ -37,9 +38,9 @@ int cmd_view(int argc, char** argv) {
     args.push_back(nullptr);
     if (!viewer.empty()) ::execv(viewer.c_str(), args.data());  // returns only on failure
     const int error = errno;
-    std::fprintf(stderr,
-                 "mmm view: error: cannot run the viewer %s: %s (it is built and installed with mmm, next to it)\n",
-                 viewer.empty() ? "mmm-view" : viewer.c_str(), std::strerror(error));
+    print_error("mmm view", loaders::DiagCode::viewer_unavailable,
+                std::string("cannot run the viewer ") + (viewer.empty() ? "mmm-view" : viewer.string()) + ": " +
+                    std::strerror(error) + " (it is built and installed with mmm, next to it)");
     return k_exit_failed;
 }
 

@@ -1,4 +1,5 @@
 // `mmm view`: the morph in a window, with the arguments of `mmm render` (view_window.hpp).
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -65,13 +66,16 @@ int run_viewer(int argc, char** argv) {
     if (const std::string missing = view::missing_mesh(spec); !missing.empty()) return usage_error(app, missing);
     view::Script script;
     if (!script_path.empty()) {
-        script = view::read_script(script_path);
+        // The lights drawn are the spec's, or GL_LIGHT0 alone when it has none (scene::fill_lights).
+        const view::ScriptContext context{std::max<std::size_t>(spec.lights.size(), 1)};
+        script = view::read_script(script_path, context);
         for (const std::string& e : script.errors) std::fprintf(stderr, "%s\n", e.c_str());
-        if (!script.errors.empty()) return k_exit_usage;
+        // A bad script is bad input, as a bad scene file is: exit 1 (2 is for the command line).
+        if (!script.errors.empty()) return k_exit_failed;
     }
     // Checked before SDL is started: SDL's own message for this is about its video drivers.
     if (!display_available()) {
-        std::fputs("mmm view: no display (set DISPLAY, or use mmm render)\n", stderr);
+        print_error("mmm view", loaders::DiagCode::viewer_unavailable, "no display (set DISPLAY, or use mmm render)");
         return k_exit_failed;
     }
     view::ViewState state;

@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "cli_common.hpp"
+#include "mmm/loaders/output.hpp"
 #include "view_animation.hpp"
 
 namespace mmm::view {
@@ -218,83 +219,174 @@ bool on_off(const std::string& text, bool& out) {
     return false;
 }
 
-/// What is wrong with a command's arguments, "" when nothing.
-std::string check_command(const std::vector<std::string>& w) {
+/// A problem found in a command: which word is at fault, why, and its code.
+struct Problem {
+    std::size_t word = 0;
+    std::string message;
+    loaders::DiagCode code = loaders::DiagCode::invalid_script;
+};
+
+/// Why the script cannot write `file` (`ready`, `dump-messages`), "" when it can: checked now,
+/// so that a harness waiting for the ready file learns at once that it never comes.
+std::string unwritable(const std::string& file) { return loaders::check_output_target(file); }
+
+/// Why `wait-file FILE` could never end, "" when it can: the folder it appears in must exist.
+std::string never_appears(const std::string& file) {
+    const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+    std::error_code ec;
+    if (folder.empty() || std::filesystem::is_directory(folder, ec)) return {};
+    return "wait-file " + file + ": the folder " + folder.string() + " does not exist";
+}
+
+/// What is wrong with a command's arguments; no message when nothing.
+Problem check_command(const std::vector<std::string>& w, const ScriptContext& context) {
     const std::string& c = w[0];
     const std::size_t n = w.size() - 1;
     float f = 0.0f;
     long long i = 0;
     bool b = false;
-    auto need = [&](std::size_t count, const char* usage) -> std::string {
-        return n == count ? "" : std::string("expected '") + usage + "'";
+    auto fault = [](std::size_t word, std::string message) { return Problem{word, std::move(message)}; };
+    auto need = [&](std::size_t count, const std::string& usage) -> Problem {
+        return n == count ? Problem{} : fault(0, "expected '" + usage + "'");
     };
-    if (c == "quit" || c == "play" || c == "pause") return need(0, c.c_str());
+    if (c == "quit" || c == "play" || c == "pause") return need(0, c);
     if (c == "debug") {
-        if (n != 1 || !debug_views().count(w[1])) return "expected 'debug VIEW' with VIEW one of none, depth, normals, uv, coverage, overdraw, wireframe, triangle_id";
+        if (n != 1 || !debug_views().count(w[1])) return fault(0, "expected 'debug VIEW' with VIEW one of none, depth, normals, uv, coverage, overdraw, wireframe, triangle_id");
         return {};
     }
     if (c == "orbit" || c == "pan") {
-        if (n != 2 || !parse_float(w[1], f) || !parse_float(w[2], f)) return "expected '" + c + " X Y' (numbers)";
+        if (n != 2 || !parse_float(w[1], f) || !parse_float(w[2], f)) return fault(0, "expected '" + c + " X Y' (numbers)");
         return {};
     }
-    if (c == "zoom") return n == 1 && parse_float(w[1], f) && f > 0.0f ? "" : "expected 'zoom F' (a number > 0)";
-    if (c == "step") return n == 1 && parse_int(w[1], i) && i >= -100000 && i <= 100000 ? "" : "expected 'step N' (a whole number)";
+    if (c == "zoom") return n == 1 && parse_float(w[1], f) && f > 0.0f ? Problem{} : fault(0, "expected 'zoom F' (a number > 0)");
+    if (c == "step") return n == 1 && parse_int(w[1], i) && i >= -100000 && i <= 100000 ? Problem{} : fault(0, "expected 'step N' (a whole number)");
     if (c == "wait-frames" || c == "bench") {
-        return n == 1 && parse_int(w[1], i) && i >= 1 && i <= 100000 ? "" : "expected '" + c + " N' (1..100000)";
+        return n == 1 && parse_int(w[1], i) && i >= 1 && i <= 100000 ? Problem{} : fault(0, "expected '" + c + " N' (1..100000)");
     }
-    if (c == "key") return need(1, "key NAME");
+    if (c == "key") {
+        if (n != 1) return need(1, "key NAME");
+        return has_key_action(w[1]) ? Problem{} : fault(1, "key " + w[1] + ": no such key (S, Space, Left, Right, Q, Escape)");
+    }
     if (c == "drop") return need(1, "drop FILE");
-    if (c == "ready" || c == "wait-file" || c == "dump-messages") return need(1, (c + " FILE").c_str());
-    if (c != "set") return "unknown command '" + c + "'";
-    if (n < 2) return "expected 'set WHAT VALUE'";
+    if (c == "ready" || c == "wait-file" || c == "dump-messages") {
+        if (n != 1) return need(1, c + " FILE");
+        const std::string why = c == "wait-file" ? never_appears(w[1]) : unwritable(w[1]);
+        if (why.empty()) return {};
+        // check_output_target names the file only in "cannot write FILE: ..."; say which always.
+        const bool named = why.find(w[1]) != std::string::npos;
+        return Problem{1, named ? why : c + " " + w[1] + ": " + why,
+                       c == "wait-file" ? loaders::DiagCode::invalid_script : loaders::DiagCode::output_unwritable};
+    }
+    if (c != "set") return fault(0, "unknown command '" + c + "'");
+    if (n < 2) return fault(0, "expected 'set WHAT VALUE'");
     const std::string& what = w[1];
     const std::string& v = w[2];
     if (what == "light") {
-        if (n != 3 || !parse_int(w[2], i) || i < 0 || !on_off(w[3], b)) return "expected 'set light I on|off'";
+        if (n != 3 || !parse_int(w[2], i) || i < 0 || !on_off(w[3], b)) return fault(0, "expected 'set light I on|off'");
+        if (static_cast<unsigned long long>(i) >= context.lights) {
+            return fault(2, "set light " + w[2] + ": the scene has " + std::to_string(context.lights) + " light" +
+                                (context.lights == 1 ? "" : "s") + " (0 to " + std::to_string(context.lights - 1) + ")");
+        }
         return {};
     }
-    if (n != 2) return "expected 'set " + what + " VALUE'";
-    if (what == "t") return parse_float(v, f) && std::fabs(f) <= 1e6f ? "" : "set t: expected a number";
-    if (what == "blend") return v == "follow" || (parse_float(v, f) && f >= 0.0f && f <= 1.0f) ? "" : "set blend: expected 0..1 or follow";
-    if (what == "frame") return parse_int(v, i) && std::llabs(i) <= 1000000000 ? "" : "set frame: expected a whole number";
-    if (what == "filter") return filters().count(v) ? "" : "set filter: expected nearest, bilinear or trilinear";
-    if (what == "wrap") return wraps().count(v) ? "" : "set wrap: expected repeat, clamp_to_edge or mirrored_repeat";
+    if (n != 2) return fault(0, "expected 'set " + what + " VALUE'");
+    auto value = [&](bool ok, const std::string& message) { return ok ? Problem{} : fault(2, message); };
+    if (what == "t") return value(parse_float(v, f) && std::fabs(f) <= 1e6f, "set t: expected a number");
+    if (what == "blend") return value(v == "follow" || (parse_float(v, f) && f >= 0.0f && f <= 1.0f), "set blend: expected 0..1 or follow");
+    if (what == "frame") return value(parse_int(v, i) && std::llabs(i) <= 1000000000, "set frame: expected a whole number");
+    if (what == "filter") return value(filters().count(v) > 0, "set filter: expected nearest, bilinear or trilinear");
+    if (what == "wrap") return value(wraps().count(v) > 0, "set wrap: expected repeat, clamp_to_edge or mirrored_repeat");
     if (what == "cull" || what == "two-sided" || what == "separate-specular" || what == "lighting") {
-        return on_off(v, b) ? "" : "set " + what + ": expected on or off";
+        return value(on_off(v, b), "set " + what + ": expected on or off");
     }
     if (what == "size") {
         int width = 0, height = 0;
         std::string error;
-        return cli::parse_size(v, width, height, error) ? "" : "set size: " + error;
+        return value(cli::parse_size(v, width, height, error), "set size: " + error);
     }
-    return "set: unknown setting '" + what + "'";
+    return fault(1, "set: unknown setting '" + what + "'");
+}
+
+/// Splits a line into words (see read_script for quotes and comments); false and `error` (with
+/// its column) when a quote is not closed.
+bool split_words(const std::string& text, ScriptCommand& command, std::string& error, int& error_column) {
+    std::size_t at = 0;
+    while (true) {
+        at = text.find_first_not_of(" \t\r", at);
+        if (at == std::string::npos || text[at] == '#') return true;
+        command.columns.push_back(static_cast<int>(at) + 1);
+        std::string word;
+        if (text[at] == '"') {
+            const std::size_t open = at++;
+            for (; at < text.size() && text[at] != '"'; ++at) {
+                if (text[at] == '\\' && at + 1 < text.size() && (text[at + 1] == '"' || text[at + 1] == '\\')) ++at;
+                word += text[at];
+            }
+            if (at >= text.size()) {
+                error = "a quote that is not closed";
+                error_column = static_cast<int>(open) + 1;
+                return false;
+            }
+            ++at;  // the closing quote
+        } else {
+            const std::size_t stop = text.find_first_of(" \t\r#", at);
+            word = text.substr(at, stop == std::string::npos ? std::string::npos : stop - at);
+            at = stop == std::string::npos ? text.size() : stop;
+        }
+        command.words.push_back(std::move(word));
+    }
+}
+
+std::string located_error(const std::filesystem::path& file, int line, int column, loaders::DiagCode code,
+                          const std::string& message) {
+    loaders::Diagnostic d;
+    d.code = code;
+    d.where = {file.string(), line, column};
+    d.message = message;
+    return loaders::format_diagnostic(d);
 }
 
 }  // namespace
 
-Script read_script(const std::filesystem::path& path) {
+bool has_key_action(const std::string& key) {
+    for (const char* name : {"S", "s", "Space", "Left", "Right", "Q", "q", "Escape"}) {
+        if (key == name) return true;
+    }
+    return false;
+}
+
+std::string script_error(const Script& script, const ScriptCommand& command, std::size_t word,
+                         loaders::DiagCode code, const std::string& message) {
+    const int column = word < command.columns.size() ? command.columns[word] : 0;
+    return located_error(script.file, command.line, column, code, message);
+}
+
+Script read_script(const std::filesystem::path& path, const ScriptContext& context) {
     Script script;
+    script.file = path;
     std::ifstream in(path);
     if (!in) {
-        script.errors.push_back(path.string() + ": error: cannot read the script");
+        script.errors.push_back(loaders::format_error(path.string(), loaders::DiagCode::file_unreadable, "cannot read the script"));
         return script;
     }
     std::string text;
     for (int line = 1; std::getline(in, text); ++line) {
-        if (const auto hash = text.find('#'); hash != std::string::npos) text.resize(hash);
-        std::istringstream words(text);
         ScriptCommand command;
         command.line = line;
-        for (std::string w; words >> w;) command.words.push_back(w);
+        std::string error;
+        int column = 0;
+        if (!split_words(text, command, error, column)) {
+            script.errors.push_back(located_error(path, line, column, loaders::DiagCode::invalid_script, error));
+            continue;
+        }
         if (command.words.empty()) continue;
-        if (const std::string problem = check_command(command.words); !problem.empty()) {
-            const std::size_t column = text.find_first_not_of(" \t") + 1;
-            script.errors.push_back(path.string() + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                                    ": error: " + problem);
+        if (const Problem problem = check_command(command.words, context); !problem.message.empty()) {
+            script.errors.push_back(script_error(script, command, problem.word, problem.code, problem.message));
             continue;
         }
         script.commands.push_back(std::move(command));
     }
+    if (in.bad()) script.errors.push_back(loaders::format_error(path.string(), loaders::DiagCode::file_unreadable, "cannot read the script"));
     return script;
 }
 

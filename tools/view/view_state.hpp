@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mmm/loaders/diagnostics.hpp"
 #include "mmm/raster/raster.hpp"
 #include "mmm/scene/spec.hpp"
 #include "view_animation.hpp"
@@ -64,6 +65,8 @@ void zoom(ViewState& s, float factor);
 /// What a key does, by SDL's key name: "S" save, "Space" play/pause, "Left"/"Right" step,
 /// "Q"/"Escape" quit. False for a key with no action.
 bool press_key(ViewState& s, const std::string& key);
+/// True for the keys press_key has an action for.
+bool has_key_action(const std::string& key);
 /// A file dropped onto the window: view_animation.hpp's drop_mesh, framed anew.
 void drop_file(ViewState& s, const std::filesystem::path& file);
 
@@ -80,21 +83,36 @@ scene::SceneSpec shown_spec(const ViewState& s);
 /// One line of a script, checked when read.
 struct ScriptCommand {
     int line = 0;
-    std::vector<std::string> words;  ///< words[0] is the command
+    std::vector<std::string> words;  ///< words[0] is the command; quotes removed
+    std::vector<int> columns;        ///< the 1-based byte column where each word starts
 };
 
 struct Script {
+    std::filesystem::path file;  ///< the script, as given: its messages name it
     std::vector<ScriptCommand> commands;
-    std::vector<std::string> errors;  ///< "FILE:LINE:COL: error: ..." lines
+    std::vector<std::string> errors;  ///< "FILE:LINE:COL: error: ... [code]" lines
 };
 
-/// Reads a script: one command a line, `#` starts a comment. Unknown commands and wrong
-/// arguments are errors naming the place (nothing runs when there is one). The commands:
+/// What a script is checked against when read, before the window opens.
+struct ScriptContext {
+    std::size_t lights = 1;  ///< the scene's lights: `set light I` takes I in 0 .. lights-1
+};
+
+/// Reads a script: one command a line, `#` starts a comment outside quotes, a word in double
+/// quotes may hold spaces and `#` (`\"` and `\\` inside stand for `"` and `\`). Unknown
+/// commands, wrong arguments (a key with no action, a light the scene does not have) and files
+/// that cannot be written (`ready`, `dump-messages`: a missing folder, a directory, a read-only
+/// file) or waited for (`wait-file` in a missing folder) are errors naming the place, with the
+/// code invalid-script or output-unwritable (nothing runs when there is one). The commands:
 ///   set t X | set blend X|follow | set frame N | set filter F | set wrap W
 ///   set cull|two-sided|separate-specular|lighting on|off | set light I on|off | set size WxH
 ///   debug VIEW | orbit YAW PITCH | pan DX DY | zoom F | play | pause | step N | key NAME
-///   wait-frames N | ready FILE | wait-file FILE | dump-messages FILE | bench N | quit
-Script read_script(const std::filesystem::path& path);
+///   drop FILE | wait-frames N | ready FILE | wait-file FILE | dump-messages FILE | bench N | quit
+Script read_script(const std::filesystem::path& path, const ScriptContext& context = {});
+
+/// "SCRIPT:LINE:COL: error: MESSAGE [code]" for the word `word` of `command`.
+std::string script_error(const Script& script, const ScriptCommand& command, std::size_t word,
+                         loaders::DiagCode code, const std::string& message);
 
 /// Applies a state command (everything but the wait/ready/dump/bench commands, which the
 /// window runs). Returns false for one it does not handle.

@@ -18,6 +18,7 @@
 
 #include "imgui_sdl_renderer.hpp"
 #include "view_animation.hpp"
+#include "mmm/loaders/output.hpp"
 #include "view_session.hpp"
 
 namespace mmm::view {
@@ -39,6 +40,8 @@ public:
     /// Returns "" or why the window could not be opened.
     std::string open();
     void run();
+    /// True when a script command failed (its error printed): the run's exit code is 1.
+    bool failed() const { return failed_; }
 
 private:
     void handle(const SDL_Event& e);
@@ -57,8 +60,10 @@ private:
     void draw_scene_controls();
     void draw_messages();
     void present();
-    void write_ready(const std::string& path);
-    void dump_messages(const std::string& path);
+    void write_ready(const ScriptCommand& c);
+    void dump_messages(const ScriptCommand& c);
+    /// Writes a file a script command names; a failure is the script's error: printed, exit 1.
+    void write_script_file(const ScriptCommand& c, const std::string& text);
     void bench(int frames);
 
     ViewState& state_;
@@ -74,6 +79,7 @@ private:
     ImGuiSdlRenderer* ui_ = nullptr;
     ImVec4 panel_colour_{0.0f, 0.0f, 0.0f, 1.0f};  ///< the style's window background, opaque
     bool imgui_ = false;
+    bool failed_ = false;
     int window_w_ = 0, window_h_ = 0;
     int ui_frames_ = 2;               ///< ImGui frames still to draw after an input
     std::uint64_t presented_ = 0;
@@ -231,7 +237,7 @@ bool Viewer::run_window_command(const ScriptCommand& c) {
             return false;
         }
         waiting_frames_ = false;
-        if (name == "ready") write_ready(c.words[1]);
+        if (name == "ready") write_ready(c);
         return true;
     }
     if (name == "wait-file") {
@@ -240,7 +246,7 @@ bool Viewer::run_window_command(const ScriptCommand& c) {
     }
     if (name == "dump-messages") {
         session_.update(state_);
-        dump_messages(c.words[1]);
+        dump_messages(c);
         return true;
     }
     if (name == "bench") {
@@ -256,8 +262,9 @@ void Viewer::save() {
     session_.update(state_);  // the saved frame is the state's, drawn now if it changed
     const std::filesystem::path png = next_save_path(options_.save_as);
     if (const std::string error = session_.save(state_, png); !error.empty()) {
-        session_.note(Message::Level::error, "mmm view: error: " + error);
-        std::fprintf(stderr, "mmm view: error: %s\n", error.c_str());
+        const std::string message = loaders::format_error(png.string(), loaders::DiagCode::output_unwritable, error);
+        session_.note(Message::Level::error, message);
+        std::fprintf(stderr, "%s\n", message.c_str());
         return;
     }
     std::filesystem::path json = png;
@@ -461,16 +468,26 @@ void Viewer::draw_messages() {
     ImGui::EndChild();
 }
 
-void Viewer::write_ready(const std::string& path) {
+void Viewer::write_ready(const ScriptCommand& c) {
     int x = 0, y = 0;
     SDL_GetWindowPosition(window_, &x, &y);
-    std::ofstream out(path);
-    out << "image " << x + k_panel_width << ' ' << y << ' ' << image_width_ << ' ' << image_height_ << '\n';
+    write_script_file(c, "image " + std::to_string(x + k_panel_width) + ' ' + std::to_string(y) + ' ' +
+                             std::to_string(image_width_) + ' ' + std::to_string(image_height_) + '\n');
 }
 
-void Viewer::dump_messages(const std::string& path) {
-    std::ofstream out(path);
-    for (const Message& m : session_.messages()) out << m.text << '\n';
+void Viewer::dump_messages(const ScriptCommand& c) {
+    std::string text;
+    for (const Message& m : session_.messages()) text.append(m.text).append("\n");
+    write_script_file(c, text);
+}
+
+void Viewer::write_script_file(const ScriptCommand& c, const std::string& text) {
+    // Written whole and renamed into place, so a harness polling for the file never reads half.
+    const std::string error = loaders::write_file_atomically(c.words[1], text);
+    if (error.empty()) return;
+    std::fprintf(stderr, "%s\n", script_error(script_, c, 1, loaders::DiagCode::output_unwritable, error).c_str());
+    failed_ = true;
+    state_.quit = true;
 }
 
 /// Draws `frames` frames, each orbited by 1 degree and shown, and prints the mean time of
@@ -498,11 +515,13 @@ void Viewer::bench(int frames) {
 int run_window(ViewState& state, const Script& script, const WindowOptions& options) {
     Viewer viewer(state, script, options);
     if (const std::string error = viewer.open(); !error.empty()) {
-        std::fprintf(stderr, "mmm view: error: cannot open a window: %s\n", error.c_str());
+        const std::string message =
+            loaders::format_error("mmm view", loaders::DiagCode::viewer_unavailable, "cannot open a window: " + error);
+        std::fprintf(stderr, "%s\n", message.c_str());
         return 1;
     }
     viewer.run();
-    return 0;
+    return viewer.failed() ? 1 : 0;
 }
 
 }  // namespace mmm::view

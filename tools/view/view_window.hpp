@@ -16,7 +16,8 @@ struct WindowOptions {
 };
 
 /// Opens the window and runs until it is closed (or the script quits). Returns the exit code:
-/// 0, or 1 when the window cannot be opened (the error printed). Without SDL2 and ImGui at
+/// 0, or 1 when the window cannot be opened or a script command fails to write its file (the
+/// error printed). Without SDL2 and ImGui at
 /// build time: prints that and returns 1.
 int run_window(ViewState& state, const Script& script, const WindowOptions& options);
 

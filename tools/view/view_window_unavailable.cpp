@@ -1,12 +1,17 @@
 // `mmm view` in a build without SDL2 and Dear ImGui: everything but the window.
 #include <cstdio>
 
+#include <string>
+
+#include "mmm/loaders/diagnostics.hpp"
 #include "view_window.hpp"
 
 namespace mmm::view {
 
 int run_window(ViewState&, const Script&, const WindowOptions&) {
-    std::fputs("mmm view: error: this mmm was built without SDL2 and Dear ImGui (libsdl2-dev, libimgui-dev)\n", stderr);
+    const std::string message = loaders::format_error("mmm view", loaders::DiagCode::viewer_unavailable,
+                                                      "this mmm was built without SDL2 and Dear ImGui (libsdl2-dev, libimgui-dev)");
+    std::fprintf(stderr, "%s\n", message.c_str());
     return 1;
 }
 

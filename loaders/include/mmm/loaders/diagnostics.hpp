@@ -42,10 +42,32 @@ enum class DiagCode {
     format_unavailable,     ///< the format needs an optional module that is not installed
     texture_case_mismatch,  ///< a map_* file found only under another letter case: that file is used
     skin_inferred,          ///< an MD2 model naming no skin: the image named after it, next to it, is used
+    // the commands' own errors and warnings (appended here so no earlier value changes)
+    usage,                  ///< a command line that cannot be run: unknown flag, bad value (exit 2)
+    output_unwritable,      ///< an output that cannot be written: missing folder, read-only file, full disk
+    out_of_memory,          ///< memory ran out (or the --max-memory cap was reached)
+    image_missing,          ///< an image a comparison needs does not exist
+    image_mismatch,         ///< two images that cannot be compared (their sizes differ)
+    invalid_script,         ///< a viewer --script line that is no command, or has wrong arguments
+    viewer_unavailable,     ///< no display, or an mmm built without its window
+    stale_temporary,        ///< a hidden temporary of an mmm write whose process is gone (removed by --clean)
+    stale_output,           ///< frames of an earlier, longer sequence remain (removed by --clean)
+    diagnostics_truncated,  ///< more warnings than are shown, or a reader that stopped at its error cap
+    channels_expanded,      ///< an image with fewer channels than the other, compared as RGBA
+    render_failed,          ///< a golden scene that could not be rendered
+    golden_refused,         ///< a golden update refused (under CI, or without the scenes named)
+    scene_unknown,          ///< a golden scene name or suite folder that does not exist
+    invalid_tolerances,     ///< a golden tolerances.json that is not valid JSON or breaks its format
 };
 
-/// The stable name of a code, e.g. "index-out-of-range".
+/// The stable name of a code, e.g. "index-out-of-range"; "unknown" for a value no code has.
 std::string_view code_name(DiagCode code);
+
+/// Every code, in the enum's order (for tables of codes and checks of printed messages).
+std::vector<DiagCode> all_codes();
+
+/// True when `name` is the name of a code (code_name of one of all_codes()).
+bool is_code_name(std::string_view name);
 
 struct SourceLoc {
     std::string file;  ///< the path as given to the loader
@@ -60,8 +82,14 @@ struct Diagnostic {
     std::string message;
 };
 
-/// `file:line:col: error: message [code]` (line and column omitted when 0).
+/// `file:line:col: error: message [code]` (line and column omitted when 0). The one form of
+/// every message mmm prints; `file` is the file at fault, or `mmm COMMAND` when no file is.
+/// Binary files (MD2, images) have no lines: their messages say `file: error: byte N: ...`.
 std::string format_diagnostic(const Diagnostic& d);
+
+/// format_diagnostic of an error (or warning) about a whole file or a command, without a place.
+std::string format_error(std::string_view where, DiagCode code, std::string_view message);
+std::string format_warning(std::string_view where, DiagCode code, std::string_view message);
 
 /// True if any diagnostic is an error.
 bool has_errors(const std::vector<Diagnostic>& diagnostics);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mmm::loaders {
 
@@ -32,6 +33,19 @@ struct OutputOptions {
 /// without force, a missing folder), so a caller can say so before spending time on the
 /// content. Empty when `path` may be written.
 [[nodiscard]] std::string check_output_target(const std::filesystem::path& path, const OutputOptions& options = {});
+
+/// A temporary of write_file_atomically that outlived its process (killed by SIGKILL, a crash,
+/// a power cut: nothing could remove it).
+struct StaleTemporary {
+    std::filesystem::path file;  ///< FOLDER/.NAME.tmpPID-N.EXT
+    long pid = 0;                ///< the process that made it, no longer running
+};
+
+/// The stale temporaries in `folder`: hidden files named as write_file_atomically names its
+/// temporaries (`.NAME.tmpPID-N.EXT`, EXT being NAME's extension) whose PID is no running
+/// process on this machine (kill(PID, 0) says ESRCH). Sorted by name; empty when the folder
+/// cannot be read. A live writer's temporary is never listed.
+[[nodiscard]] std::vector<StaleTemporary> stale_temporaries(const std::filesystem::path& folder);
 
 /// For programs (the library never installs handlers by itself): on SIGHUP, SIGINT, SIGQUIT and
 /// SIGTERM, removes the temporary files of writes in progress and then dies of the signal as

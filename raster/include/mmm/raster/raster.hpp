@@ -15,6 +15,7 @@
 //  - Threads work on fixed screen tiles, triangles in submission order inside a tile: the
 //    pixels never depend on the thread count. No FMA contraction, no libm transcendental.
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -150,6 +151,11 @@ struct Framebuffer {
 
 struct DrawOptions {
     int threads = 0;  ///< 0 = all cores; the pixels never depend on it
+    /// Polled between blocks of vertices, chunks of triangles and tiles (a 64x64 tile is the
+    /// longest wait): once it reads true the draw stops early, leaving an unfinished picture,
+    /// and DrawStats::cancelled says so. For a caller that must stay interruptible (Python's
+    /// Ctrl-C); null: never cancelled. Never changes the pixels of a draw that finishes.
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 struct DrawStats {
@@ -159,6 +165,7 @@ struct DrawStats {
     std::uint64_t triangles_drawn = 0;    ///< sent to the rasterizer after clipping (one input may
                                           ///< give several; zero-area and off-screen ones are not)
     std::uint64_t fragments = 0;          ///< pixel centres covered, before the depth test
+    bool cancelled = false;               ///< DrawOptions::cancel stopped the draw: the picture is unfinished
 };
 
 /// Clears `target` to the scene's size (each side clamped to 0..16384) and background, then

@@ -153,6 +153,9 @@ struct BoundingSphere {
 /// Draws the prepared scene with `threads` (0 = all cores). Same inputs, same bits.
 [[nodiscard]] raster::Framebuffer render_scene(const PreparedScene& prepared, int threads,
                                                raster::DrawStats* stats = nullptr);
+/// The same with every draw option (a cancellation flag: raster::DrawOptions::cancel).
+[[nodiscard]] raster::Framebuffer render_scene(const PreparedScene& prepared, const raster::DrawOptions& options,
+                                               raster::DrawStats* stats = nullptr);
 
 /// Writes the framebuffer through loaders::write_image (temporary file + rename). The format
 /// follows the extension; see OutputSpec for the pixel type and depth defaults.
