@@ -76,6 +76,9 @@ def render(scene, **overrides):
     An error (a missing mesh, a bad scene key) raises :class:`Error`. Warnings, which
     ``mmm render`` prints and goes on, are not reported here; ``load_obj(path).diagnostics``
     lists a mesh's.
+
+    Ctrl-C (any signal whose handler raises) interrupts the drawing at its next 64 x 64 tile
+    and raises here, as it would in Python code.
     """
     unknown = sorted(set(overrides) - set(_RENDER_KEYS))
     if unknown:

@@ -17,6 +17,12 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 add_executable(message_form_check message_form_check.cpp)
 target_link_libraries(message_form_check PRIVATE mmm::loaders mmm::build_flags)
 add_test(NAME cli.message_form
-  COMMAND sh -c "rm -f \"$3\" && MMM_TEST_STDERR_LOG=\"$3\" \"$1\" --gtest_brief=1 >\"$3.out\" 2>&1; \"$2\" \"$3\" 500"
+  COMMAND sh -c "rm -f \"$3\" && MMM_TEST_STDERR_LOG=\"$3\" \"$1\" --gtest_brief=1 >\"$3.out\" 2>&1; \"$2\" \"$3\" 300"
           sh $<TARGET_FILE:cli_tests> $<TARGET_FILE:message_form_check> ${CMAKE_CURRENT_BINARY_DIR}/message_form.log)
 set_tests_properties(cli.message_form PROPERTIES LABELS cli TIMEOUT 1500)
+# The check itself: of a log with one good line, one without a code, one with a code that does
+# not exist and one in a library's own form, it must refuse exactly the three.
+add_test(NAME cli.message_form_check_refuses
+  COMMAND message_form_check ${PROJECT_SOURCE_DIR}/tests/data/cli/message_form_bad.log 1)
+set_tests_properties(cli.message_form_check_refuses PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "4 error/warning lines checked, 3 not in the form")

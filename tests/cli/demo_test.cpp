@@ -87,7 +87,7 @@ TEST(Dispatcher, UnknownCommandIsAUsageError) {
     TempDir dir;
     const RunResult r = run_mmm({"rendr"}, dir.path());
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_EQ(r.err.rfind("mmm: error: unknown command 'rendr'\n", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.rfind("mmm: error: unknown command 'rendr' [usage]\n", 0), 0u) << r.err;
 }
 
 }  // namespace

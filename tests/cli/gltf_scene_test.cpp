@@ -277,7 +277,7 @@ TEST(GltfCli, FlagsThatDoNotApplyAreUsageErrors) {
     for (const auto& c : cases) {
         const RunResult r = run_mmm(c.args, dir.path());
         EXPECT_EQ(r.exit_code, 2) << c.first_line;
-        EXPECT_EQ(r.err.substr(0, r.err.find('\n')), c.first_line);
+        EXPECT_EQ(r.err.substr(0, r.err.find('\n')), c.first_line + " [usage]");
     }
     EXPECT_EQ(list_dir(dir.path()), std::vector<std::string>{});
 }

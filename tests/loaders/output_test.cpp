@@ -326,7 +326,13 @@ TEST_F(Output, ATemporaryOfAKilledWriterIsStaleAndALiveOneIsNot) {
     int status = 0;
     ASSERT_EQ(::waitpid(child, &status, 0), child);
     ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
-    const std::string killed = ".out.png.tmp" + std::to_string(child) + "-0.png";
+    // Named .out.png.tmpPID-N.png, N counting this process's temporaries before the fork.
+    const std::string prefix = ".out.png.tmp" + std::to_string(child) + "-";
+    std::string killed;
+    for (const std::string& name : names()) {
+        if (name.rfind(prefix, 0) == 0) killed = name;
+    }
+    ASSERT_FALSE(killed.empty()) << "the child's temporary is not where expected";
     // This process is alive: its temporary (a write in progress) is never stale. Names that
     // only look alike are not mmm's.
     const std::string live = ".out.png.tmp" + std::to_string(::getpid()) + "-7.png";
@@ -334,8 +340,6 @@ TEST_F(Output, ATemporaryOfAKilledWriterIsStaleAndALiveOneIsNot) {
                                     std::string("out.png.tmp99-0.png"), std::string(".out.png.tmp-0.png")}) {
         put(dir_ / name, "x");
     }
-    const std::vector<std::string> present = names();
-    ASSERT_EQ(std::count(present.begin(), present.end(), killed), 1) << "the child's temporary is not where expected";
     const std::vector<StaleTemporary> stale = stale_temporaries(dir_);
     ASSERT_EQ(stale.size(), 1u);
     EXPECT_EQ(stale[0].file, dir_ / killed);

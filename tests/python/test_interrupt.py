@@ -6,19 +6,20 @@ import subprocess
 import sys
 import textwrap
 
-# The child renders a scene that would take many minutes: 4096 x 4096 pixels under thousands
-# of stacked screen-sized quads, drawn back to front so that every layer passes the depth test.
+# The child renders a scene that takes minutes: 4096 x 4096 pixels on one thread under 12000
+# stacked quads, drawn back to front so that every layer passes the depth test (about 150 s of
+# CPU on the 2-core machine, where 512 x 512 took 2.2 s; the bins take about 200 MB).
 CHILD = textwrap.dedent("""
     import sys, traceback
     import mmm
-    layers = 3000
+    layers = 12000
     with open("layers.obj", "w") as obj:
         for k in range(layers):
             z = -k / layers
             obj.write("v -1 -1 %g\\nv 1 -1 %g\\nv 1 1 %g\\nv -1 1 %g\\n" % (z, z, z, z))
         for k in range(layers - 1, -1, -1):
             obj.write("f %d %d %d %d\\n" % (4 * k + 1, 4 * k + 2, 4 * k + 3, 4 * k + 4))
-    scene = {"mesh_a": "layers.obj", "size": [4096, 4096], "threads": 2,
+    scene = {"mesh_a": "layers.obj", "size": [4096, 4096], "threads": 1,
              "camera": {"eye": [0, 0, 2.5], "target": [0, 0, 0], "fovy": 60}}
     print("rendering", flush=True)
     try:
@@ -43,12 +44,13 @@ def test_ctrl_c_interrupts_a_render(tmp_path):
         except subprocess.TimeoutExpired:
             pass
         child.send_signal(signal.SIGINT)
-        # Generous: an uninterrupted render takes many minutes; an interrupted one ends at the
+        # Generous, and still well short of the whole render: an interrupted one ends at the
         # next tile once the 50 ms check has seen the signal.
-        out, err = child.communicate(timeout=120)
+        out, err = child.communicate(timeout=60)
     finally:
         if child.poll() is None:
             child.kill()
             child.wait()
     assert child.returncode == 3, (out, err)
-    assert out == "KeyboardInterrupt at: mmm.render(scene)\n", (out, err)
+    # Raised inside the compiled render (the innermost Python line is the call into it).
+    assert out.startswith("KeyboardInterrupt at: return _mmm.render("), (out, err)

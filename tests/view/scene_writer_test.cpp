@@ -171,18 +171,18 @@ TEST(SceneWriter, KeyframesAndBlendShapes) {
 TEST(ViewScript, CommandsChangeTheStateAsTheWidgetsDo) {
     mmm::view::ViewState s;
     s.dirty = false;
-    mmm::view::ScriptCommand set_t{1, {"set", "t", "0.25"}};
+    mmm::view::ScriptCommand set_t{1, {"set", "t", "0.25"}, {}};
     ASSERT_TRUE(mmm::view::apply_command(s, set_t));
     EXPECT_EQ(mmm::scene::source_t(s.spec.source), 0.25f);
     EXPECT_TRUE(s.dirty);
     s.dirty = false;
     ASSERT_TRUE(mmm::view::apply_command(s, set_t));
     EXPECT_FALSE(s.dirty) << "the same value again is no change";
-    ASSERT_TRUE(mmm::view::apply_command(s, {2, {"debug", "uv"}}));
+    ASSERT_TRUE(mmm::view::apply_command(s, {2, {"debug", "uv"}, {}}));
     EXPECT_EQ(s.spec.debug_view, mmm::raster::DebugView::uv);
-    ASSERT_TRUE(mmm::view::apply_command(s, {3, {"key", "S"}}));
+    ASSERT_TRUE(mmm::view::apply_command(s, {3, {"key", "S"}, {}}));
     EXPECT_TRUE(s.save_requested);
-    ASSERT_TRUE(mmm::view::apply_command(s, {4, {"set", "light", "0", "off"}}));
+    ASSERT_TRUE(mmm::view::apply_command(s, {4, {"set", "light", "0", "off"}, {}}));
     EXPECT_TRUE(s.light_on.empty()) << "no such light: nothing changes";
     // Every light off draws one black light (an empty list would become GL_LIGHT0's white).
     const std::vector<mmm::raster::Light> lights = mmm::view::drawn_lights(s);
@@ -209,20 +209,20 @@ TEST(ViewScript, DroppedFilesOpenAMeshThenItsMorphTargetAndModelsPlayTheirFrames
     mmm::view::ViewState s;
     s.camera_moved = true;
     s.dirty = false;
-    ASSERT_TRUE(mmm::view::apply_command(s, {1, {"drop", "/m/a.obj"}}));
+    ASSERT_TRUE(mmm::view::apply_command(s, {1, {"drop", "/m/a.obj"}, {}}));
     const auto* single = std::get_if<mmm::scene::SingleMesh>(&s.spec.source);
     ASSERT_NE(single, nullptr);
     EXPECT_EQ(single->path, "/m/a.obj");
     EXPECT_TRUE(s.dirty);
     EXPECT_FALSE(s.camera_moved) << "a new mesh is framed anew";
-    ASSERT_TRUE(mmm::view::apply_command(s, {2, {"drop", "/m/b.obj"}}));
+    ASSERT_TRUE(mmm::view::apply_command(s, {2, {"drop", "/m/b.obj"}, {}}));
     const auto* pair = std::get_if<mmm::scene::MorphPair>(&s.spec.source);
     ASSERT_NE(pair, nullptr);
     EXPECT_EQ(pair->a, "/m/a.obj");
     EXPECT_EQ(pair->b, "/m/b.obj");
-    ASSERT_TRUE(mmm::view::apply_command(s, {3, {"drop", "/m/c.obj"}}));
+    ASSERT_TRUE(mmm::view::apply_command(s, {3, {"drop", "/m/c.obj"}, {}}));
     ASSERT_NE(std::get_if<mmm::scene::SingleMesh>(&s.spec.source), nullptr) << "a third file starts again";
-    ASSERT_TRUE(mmm::view::apply_command(s, {4, {"drop", "/m/sydney.MD2"}}));
+    ASSERT_TRUE(mmm::view::apply_command(s, {4, {"drop", "/m/sydney.MD2"}, {}}));
     const auto* md2 = std::get_if<mmm::scene::Md2Keyframes>(&s.spec.source);
     ASSERT_NE(md2, nullptr);
     EXPECT_EQ(md2->path, "/m/sydney.MD2");

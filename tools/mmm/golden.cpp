@@ -416,7 +416,7 @@ int run_update(const GoldenArgs& args, const std::vector<std::string>& names) {
     for (const std::string& name : names) {
         rendered.push_back(render_golden_scene(args, name));
         if (!rendered.back().problem.empty()) {
-            print_error("mmm golden", loaders::DiagCode::render_failed, name + ": cannot render, nothing updated:");
+            print_error("mmm golden", loaders::DiagCode::render_failed, name + ": cannot render, nothing updated (why follows)");
             std::fputs(rendered.back().problem.c_str(), stderr);
             return k_exit_failed;
         }
