@@ -47,7 +47,7 @@ endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
                         ${MMM_SCRATCH}/prefix/bin/mmm view ${MMM_SCRATCH}/tri.obj
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 1 OR NOT err STREQUAL "mmm view: no display (set DISPLAY, or use mmm render)\n")
+if(NOT rc EQUAL 1 OR NOT err STREQUAL "mmm view: error: no display (set DISPLAY, or use mmm render) [viewer-unavailable]\n")
   message(FATAL_ERROR "the installed mmm view did not run the installed mmm-view (${rc}):\n${err}")
 endif()
 message("${consumer_output}")
