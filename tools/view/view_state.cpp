@@ -302,7 +302,8 @@ Problem check_command(const std::vector<std::string>& w, const ScriptContext& co
     if (what == "size") {
         int width = 0, height = 0;
         std::string error;
-        return value(cli::parse_size(v, width, height, error), "set size: " + error);
+        const bool ok = cli::parse_size(v, width, height, error);  // before the message is built
+        return value(ok, "set size: " + error);
     }
     return fault(1, "set: unknown setting '" + what + "'");
 }
