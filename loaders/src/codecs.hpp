@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "mmm/loaders/image.hpp"
+#include "mmm/loaders/limits.hpp"
 
 namespace mmm::loaders::detail {
 
@@ -26,9 +27,16 @@ struct DecodedImage {
 /// The zlib limit on how far deflate can expand: no stream of N bytes inflates to more than about
 /// 1032 * N bytes. A header that claims more pixel data than its file could hold is a lie (or a
 /// truncated file), and is refused before anything is allocated for it.
-constexpr std::uint64_t k_max_deflate_ratio = 1032;
+constexpr std::uint64_t k_max_deflate_ratio = Limits::k_deflate_bytes_per_byte;
 
 bool is_png(std::string_view bytes);
+
+/// The PNG checks that need only the file's first 33 bytes (`head`: the signature, the first
+/// chunk's header and IHDR) and its size: the first chunk is IHDR (a type of four letters, or
+/// `invalid chunk type`), its pixels within `max_pixels` (`too_large`), and a file of `file_bytes`
+/// no bigger than those pixels can fill (Limits::k_png_extra_bytes). Made before the file is read
+/// whole, so that a signature followed by 400 MB of zeros fails after 33 bytes.
+[[nodiscard]] DecodeResult check_png_head(std::string_view head, std::uint64_t file_bytes, std::uint64_t max_pixels);
 
 /// Decodes a whole PNG held in memory: palette and tRNS expanded, 1/2/4-bit grey scaled to 8 bits,
 /// 16 bits kept, no gamma or colour-space conversion; alpha as stored. Refuses (`too_large`) more

@@ -3,6 +3,7 @@
 #include "mmm/loaders/diagnostics.hpp"
 
 #include <algorithm>
+#include <string>
 
 namespace mmm::loaders {
 
@@ -39,14 +40,81 @@ std::string_view code_name(DiagCode code) {
     return "unknown";
 }
 
+namespace {
+
+/// The length of the well-formed UTF-8 sequence at `text[i]` (RFC 3629: no overlong forms, no
+/// surrogates, nothing past U+10FFFF), or 0 when the byte there does not start one.
+std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char b = byte(i);
+    if (b < 0x80) return 1;
+    std::size_t length = 0;
+    unsigned char low = 0x80, high = 0xbf;  // the range of the second byte
+    if (b >= 0xc2 && b <= 0xdf) length = 2;
+    else if (b >= 0xe0 && b <= 0xef) {
+        length = 3;
+        if (b == 0xe0) low = 0xa0;       // overlong
+        else if (b == 0xed) high = 0x9f;  // surrogates
+    } else if (b >= 0xf0 && b <= 0xf4) {
+        length = 4;
+        if (b == 0xf0) low = 0x90;       // overlong
+        else if (b == 0xf4) high = 0x8f;  // past U+10FFFF
+    } else {
+        return 0;
+    }
+    if (i + length > text.size() || byte(i + 1) < low || byte(i + 1) > high) return 0;
+    for (std::size_t k = 2; k < length; ++k)
+        if (byte(i + k) < 0x80 || byte(i + k) > 0xbf) return 0;
+    return length;
+}
+
+bool is_control(std::string_view text, std::size_t i, std::size_t length) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    if (length == 1) return b < 0x20 || b == 0x7f;
+    return length == 2 && b == 0xc2 && static_cast<unsigned char>(text[i + 1]) < 0xa0;  // C1
+}
+
+void append_hex(std::string& out, unsigned char b) {
+    constexpr char k_digits[] = "0123456789abcdef";
+    out += "\\x";
+    out += k_digits[b >> 4];
+    out += k_digits[b & 0xf];
+}
+
+}  // namespace
+
+std::string printable(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t i = 0; i < text.size();) {
+        const std::size_t length = utf8_sequence_length(text, i);
+        if (length == 0 || is_control(text, i, length)) {
+            for (std::size_t k = 0; k < std::max<std::size_t>(length, 1); ++k)
+                append_hex(out, static_cast<unsigned char>(text[i + k]));
+            i += std::max<std::size_t>(length, 1);
+        } else {
+            out.append(text.substr(i, length));
+            i += length;
+        }
+    }
+    return out;
+}
+
+std::string bounded(std::string_view field, std::size_t max_bytes) {
+    if (field.size() <= max_bytes) return std::string(field);
+    std::size_t cut = max_bytes;
+    while (cut > 0 && (static_cast<unsigned char>(field[cut]) & 0xc0) == 0x80) --cut;  // not inside a character
+    return std::string(field.substr(0, cut)) + "\xe2\x80\xa6(" + std::to_string(field.size()) + " bytes)";
+}
+
 std::string format_diagnostic(const Diagnostic& d) {
-    std::string out = d.where.file;
+    std::string out = printable(d.where.file);
     if (d.where.line > 0) {
         out += ':' + std::to_string(d.where.line);
         if (d.where.column > 0) out += ':' + std::to_string(d.where.column);
     }
     out += d.severity == Severity::error ? ": error: " : ": warning: ";
-    out += d.message;
+    out += printable(d.message);
     out += " [";
     out += code_name(d.code);
     out += ']';

@@ -1,4 +1,5 @@
 // glTF animations: samplers and channels, checked against the nodes and meshes they drive.
+#include <charconv>
 #include <cmath>
 
 #include "gltf_internal.hpp"
@@ -24,16 +25,30 @@ bool parse_path(const std::string& text, GltfTargetPath& out) {
     return true;
 }
 
+/// `v` in the fewest digits that read back to the same float, so two different times never
+/// print alike.
+std::string shortest(float v) {
+    char text[32];
+    const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+    return std::string(text, end);
+}
+
 /// Input times: SCALAR, finite (the decoder checks), ≥ 0 and strictly increasing (glTF 2.0 §3.11).
 bool read_times(Reader& r, const tinygltf::AnimationSampler& s, const std::string& name, GltfSampler& out) {
     int components = 0;
     if (!r.read_floats(s.input, name + ".input", {TINYGLTF_TYPE_SCALAR}, out.times, components)) return false;
-    for (std::size_t k = 0; k < out.times.size(); ++k)
-        if (out.times[k] < 0.0f || (k > 0 && !(out.times[k] > out.times[k - 1]))) {
-            r.error(name + ".input: time " + std::to_string(k) + " is negative or not after the one before",
+    for (std::size_t k = 0; k < out.times.size(); ++k) {
+        const std::string key = name + ".input[" + std::to_string(k) + "]: time " + shortest(out.times[k]) + " s";
+        if (out.times[k] < 0.0f) {
+            r.error(key + " is negative", DiagCode::malformed_statement);
+            return false;
+        }
+        if (k > 0 && !(out.times[k] > out.times[k - 1])) {
+            r.error(key + " is not after the one before (" + shortest(out.times[k - 1]) + " s)",
                     DiagCode::malformed_statement);
             return false;
         }
+    }
     if (out.interpolation == GltfInterpolation::cubic_spline && out.times.size() < 2) {
         r.error(name + ": CUBICSPLINE needs at least 2 keyframes", DiagCode::malformed_statement);
         return false;

@@ -13,11 +13,15 @@
 #define TINYGLTF_USE_CPP14
 #include "gltf_internal.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
 #include "file_io.hpp"
+#include "mmm/loaders/json_bounds.hpp"
 
 namespace mmm::loaders {
 
@@ -129,11 +133,65 @@ bool check_image_views(const nlohmann::json& doc, std::string& message) {
     return true;
 }
 
-/// tinygltf's error text: its lines joined by "; ".
+/// The glTF properties tinygltf stores as `int` (indices, enums): a value beyond int32 would wrap
+/// (2147483648 becoming -2147483648, 4294967295 becoming -1, "none"), so it is refused here.
+bool is_int_property(const std::string& key) {
+    static const char* const k_keys[] = {"bufferView", "buffer", "mesh", "node", "skin", "camera", "material",
+                                         "source", "sampler", "index", "scene", "input", "output", "indices",
+                                         "texCoord", "componentType", "mode", "magFilter", "minFilter", "wrapS",
+                                         "wrapT", "children", "nodes", "joints", "skeleton", "inverseBindMatrices"};
+    return std::find(std::begin(k_keys), std::end(k_keys), key) != std::end(k_keys);
+}
+
+bool fits_int(const nlohmann::json& v) {
+    if (v.is_number_unsigned()) return v.get<std::uint64_t>() <= 0x7fffffffu;
+    if (v.is_number_integer()) return v.get<std::int64_t>() >= INT32_MIN && v.get<std::int64_t>() <= INT32_MAX;
+    return true;  // not an integer: the reader's type checks say what is wrong
+}
+
+/// Walks the document (its depth already bounded) for an int property, an element of an int
+/// array (children, scenes' nodes, joints) or an accessor index in `attributes`/`targets`, that
+/// does not fit an int. `members_are_ints`: every member or element of `j` is such an index.
+/// `extras` and `extensions` are free-form and skipped.
+bool check_int_ranges(const nlohmann::json& j, const std::string& path, bool members_are_ints, std::string& message) {
+    const auto bad = [&](const nlohmann::json& v, const std::string& at) {
+        if (fits_int(v)) return false;
+        message = at + ": " + bounded(v.dump()) + " is out of range (at most 2147483647)";
+        return true;
+    };
+    if (j.is_array()) {
+        for (std::size_t i = 0; i < j.size(); ++i) {
+            const std::string at = path + "[" + std::to_string(i) + "]";
+            if (members_are_ints && bad(j[i], at)) return false;
+            if (!check_int_ranges(j[i], at, members_are_ints && j[i].is_object(), message)) return false;
+        }
+    } else if (j.is_object()) {
+        for (const auto& [key, value] : j.items()) {
+            if (key == "extras" || key == "extensions") continue;
+            const std::string at = path.empty() ? key : path + "." + key;
+            // The top-level "nodes" is the array of node objects; a scene's "nodes" holds indices.
+            const bool ints = members_are_ints || (is_int_property(key) && !(path.empty() && key == "nodes"));
+            if (ints && bad(value, at)) return false;
+            const bool inner = key == "attributes" || key == "targets" || (ints && value.is_array());
+            if (!check_int_ranges(value, at, inner, message)) return false;
+        }
+    }
+    return true;
+}
+
+/// tinygltf's error text: its lines joined by "; ", each word of it bounded (tinygltf echoes a
+/// data URI whole, megabytes on one line).
 std::string one_line(std::string text) {
     while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
     for (std::size_t p; (p = text.find('\n')) != std::string::npos;) text.replace(p, 1, "; ");
-    return text;
+    std::string out;
+    for (std::size_t start = 0; start <= text.size();) {
+        const std::size_t end = std::min(text.find(' ', start), text.size());
+        out += bounded(std::string_view(text).substr(start, end - start));
+        if (end < text.size()) out += ' ';
+        start = end + 1;
+    }
+    return out;
 }
 
 bool load_with_tinygltf(std::string_view bytes, bool glb, const std::filesystem::path& base_dir,
@@ -171,8 +229,15 @@ GltfResult parse_gltf(std::string_view bytes, const std::string& file_name, cons
     std::string_view json_text = bytes;
     std::string message;
     if (glb && !split_glb(bytes, json_text, message)) return fail(message, DiagCode::malformed_statement);
+    // Before any tree is built: tinygltf walks `extras` recursively, and both trees cost tens of
+    // bytes per value. A GLB's positions are in its JSON chunk.
+    if (auto bound = check_json_bounds(json_text, file_name, options.limits)) {
+        result.diagnostics.push_back(std::move(*bound));
+        return result;
+    }
     const nlohmann::json doc = nlohmann::json::parse(json_text.begin(), json_text.end(), nullptr, false);
     if (doc.is_discarded()) return fail("not valid JSON", DiagCode::malformed_statement);
+    if (!check_int_ranges(doc, "", false, message)) return fail(message, DiagCode::index_too_large);
     if (!check_image_views(doc, message)) return fail(message, DiagCode::index_out_of_range);
     tinygltf::Model model;
     std::string err, warn;

@@ -32,12 +32,13 @@ ImageResult failure(DiagCode code, const std::filesystem::path& path, std::strin
     return result;
 }
 
-/// The first eight bytes of the file (fewer if it is shorter), to check the magic number before
-/// reading the rest: a file that is not what its name says is refused without reading it.
-std::string file_head(const std::filesystem::path& path) {
+/// The first `bytes` bytes of the file (fewer if it is shorter), to check the magic number (and
+/// a PNG's first chunk) before reading the rest: a file that is not what its name says is refused
+/// without reading it.
+std::string file_head(const std::filesystem::path& path, std::size_t bytes = 8) {
     std::ifstream in(path, std::ios::binary);
-    std::string head(8, '\0');
-    in.read(head.data(), 8);
+    std::string head(bytes, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(bytes));
     head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
     return head;
 }
@@ -147,12 +148,22 @@ ImageResult read_with_module(const std::filesystem::path& path, const std::strin
     if (module == nullptr)
         return failure(DiagCode::format_unavailable, path,
                        "reading " + format_label(ext) + " files needs the OpenImageIO module (" + why + ")");
+    // A bound per file byte as well as the pixel limit, so a header of a few bytes claiming
+    // millions of pixels allocates nothing (Limits::k_module_pixels_per_byte).
+    std::error_code ec;
+    const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
+    const std::uint64_t by_size = ec ? max_pixels : file_bytes * Limits::k_module_pixels_per_byte;
+    const std::uint64_t bound = std::min(max_pixels, by_size);
     ImageResult result;
     char name[64] = "";
     char error[1024] = "";
-    const int status = module->read(path.c_str(), ext.c_str() + 1, max_pixels, grow_floats,
+    const int status = module->read(path.c_str(), ext.c_str() + 1, bound, grow_floats,
                                     &result.image.rgba, &result.image.width, &result.image.height, &result.channels,
                                     name, sizeof name, error, sizeof error);
+    if (status == 2 && bound < max_pixels)
+        return failure(DiagCode::too_large, path,
+                       std::string(error) + ", more than a file of " + std::to_string(file_bytes) + " bytes can hold (" +
+                           std::to_string(Limits::k_module_pixels_per_byte) + " pixels per byte)");
     if (status == 2) return failure(DiagCode::too_large, path, error);
     if (status == 3) return failure(DiagCode::image_unreadable, path, "no reader for " + format_label(ext) + " files: " + error);
     if (status != 0) return failure(DiagCode::image_unreadable, path, std::string("cannot decode: ") + error);
@@ -215,6 +226,9 @@ ImageResult read_image(const std::filesystem::path& path, const Limits& limits) 
     const std::string ext = lowercase_extension(path);
     if (ext == ".png") {
         if (!detail::is_png(head)) return failure(DiagCode::wrong_format, path, "not a PNG file");
+        const detail::DecodeResult checked = detail::check_png_head(file_head(path, 33), std::filesystem::file_size(path, ec), max_pixels);
+        if (checked.status == detail::DecodeStatus::too_large) return failure(DiagCode::too_large, path, checked.message);
+        if (checked.status != detail::DecodeStatus::ok) return failure(DiagCode::image_unreadable, path, checked.message);
         return read_with(detail::decode_png, "png", path, max_pixels);
     }
     if (ext == ".exr") {

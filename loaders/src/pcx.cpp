@@ -14,6 +14,8 @@
 // dropped. DPI, palette info and screen size are not used.
 #include "pcx.hpp"
 
+#include "mmm/loaders/limits.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <utility>
@@ -109,6 +111,11 @@ PcxResult read_header(std::string_view bytes, std::uint64_t max_pixels, Header& 
     if (h.bytes_per_line < h.width || h.bytes_per_line > h.width + 16)
         return corrupt("byte 66: " + std::to_string(h.bytes_per_line) + " bytes per line do not fit a width of " +
                        std::to_string(h.width));
+    // Before any scanline is decoded: runs give at most Limits::k_pcx_bytes_per_byte per byte.
+    const std::uint64_t scanline_bytes = std::uint64_t{h.planes} * h.bytes_per_line * h.height;
+    if (scanline_bytes > Limits::k_pcx_bytes_per_byte * bytes.size())
+        return corrupt("byte 4: " + std::to_string(h.width) + " x " + std::to_string(h.height) +
+                       " pixels cannot come from a file of " + std::to_string(bytes.size()) + " bytes");
     return PcxResult{};
 }
 

@@ -5,6 +5,7 @@
 // png_error, so the jump never skips a destructor. Buffers are made between the phases.
 #include <png.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <new>
@@ -132,9 +133,59 @@ DecodeResult corrupt(const char* what) { return {DecodeStatus::corrupt, what}; }
 
 bool is_png(std::string_view bytes) { return bytes.size() >= 8 && png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) == 0; }
 
+namespace {
+
+std::uint32_t big_endian_u32(std::string_view bytes, std::size_t at) {
+    const auto b = [&](std::size_t k) { return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + k])); };
+    return b(0) << 24 | b(1) << 16 | b(2) << 8 | b(3);
+}
+
+/// Samples per pixel of a PNG colour type (0 for a type PNG does not define).
+std::uint64_t png_channels(unsigned color_type) {
+    switch (color_type) {
+        case 0: case 3: return 1;
+        case 2: return 3;
+        case 4: return 2;
+        case 6: return 4;
+        default: return 0;
+    }
+}
+
+}  // namespace
+
+DecodeResult check_png_head(std::string_view head, std::uint64_t file_bytes, std::uint64_t max_pixels) {
+    if (head.size() < 16) return {};  // libpng names what is missing
+    for (std::size_t k = 12; k < 16; ++k) {
+        const char c = head[k];
+        if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'))) return corrupt("cannot decode PNG: invalid chunk type");
+    }
+    if (head.substr(12, 4) != "IHDR")
+        return {DecodeStatus::corrupt, "cannot decode PNG: the first chunk is " + std::string(head.substr(12, 4)) +
+                                           ", not IHDR"};
+    if (head.size() < 26) return {};
+    const std::uint64_t width = big_endian_u32(head, 16), height = big_endian_u32(head, 20);
+    // libpng would allocate its row buffers from these before mmm sees them: checked first.
+    if (width * height > max_pixels)
+        return {DecodeStatus::too_large, "image too large: " + std::to_string(width) + " x " + std::to_string(height) + " pixels"};
+    const std::uint64_t bits = static_cast<unsigned char>(head[24]);
+    const std::uint64_t channels = png_channels(static_cast<unsigned char>(head[25]));
+    if (channels == 0 || bits == 0 || bits > 16) return {};  // libpng's IHDR check names it
+    const std::uint64_t rows = ((width * channels * bits + 7) / 8 + 1) * height;
+    const std::uint64_t most = 2 * rows + Limits::k_png_extra_bytes;
+    if (file_bytes > most)
+        return {DecodeStatus::corrupt, "cannot decode PNG: a file of " + std::to_string(file_bytes) +
+                                           " bytes is more than its " + std::to_string(width) + " x " +
+                                           std::to_string(height) + " pixels can fill (at most " +
+                                           std::to_string(most) + " bytes)"};
+    return {};
+}
+
 DecodeResult decode_png(std::string_view bytes, std::uint64_t max_pixels, DecodedImage& out) {
     out = {};
     if (!is_png(bytes)) return corrupt("not a PNG file");
+    if (DecodeResult head = check_png_head(bytes.substr(0, 33), bytes.size(), max_pixels);
+        head.status != DecodeStatus::ok)
+        return head;
     PngContext context;
     context.input = bytes;
     PngReader r;

@@ -15,6 +15,8 @@
 // Version, ratio and fields are not used: every file is drawn as a full frame, square pixels.
 #include "softimage_pic.hpp"
 
+#include "mmm/loaders/limits.hpp"
+
 #include <array>
 #include <cstddef>
 #include <utility>
@@ -219,6 +221,9 @@ PicResult decode_softimage_pic(std::string_view bytes, std::uint64_t max_pixels,
                                                    " = " + std::to_string(std::uint64_t(width) * std::uint64_t(height)) +
                                                    " pixels, more than the limit of " + std::to_string(max_pixels) +
                                                    " (Limits::max_texture_pixels)"};
+    if (std::uint64_t(width) * std::uint64_t(height) > Limits::k_pic_pixels_per_byte * bytes.size())
+        return corrupt(std::to_string(width) + " x " + std::to_string(height) + " pixels cannot come from a file of " +
+                       std::to_string(bytes.size()) + " bytes");
 
     std::vector<Packet> packets;
     int bits = 8;

@@ -5,6 +5,7 @@
 // (transform_mesh); the primitives are concatenated, each triangle keeping its material. The
 // mapping of glTF's materials, texcoords and cameras onto GL 1.x is in tools/mmm/SCENE.md
 // ("gltf") and loaders/README.md ("glTF").
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
@@ -60,10 +61,12 @@ int find_animation(const loaders::GltfModel& model, const GltfScene& gltf, std::
     return -2;
 }
 
+/// Seconds as the float the model is posed at, in the fewest digits that read back to it, so
+/// two different moments never print alike.
 std::string seconds_text(double s) {
     char text[32];
-    std::snprintf(text, sizeof text, "%g", s);
-    return text;
+    const auto end = std::to_chars(text, text + sizeof text, static_cast<float>(s)).ptr;
+    return std::string(text, end);
 }
 
 /// The moment drawn, checked against the animation: a frame or time past its end (or given
@@ -90,7 +93,9 @@ std::optional<float> checked_seconds(const loaders::GltfModel& model, const Gltf
                     " s: frames 0 to " + std::to_string(last) + " at " + seconds_text(gltf.display_fps) + " FPS)"));
             return std::nullopt;
         }
-    } else if (*gltf.time > end) {
+    } else if (static_cast<float>(*gltf.time) > static_cast<float>(end)) {
+        // Compared as the float the model is posed at: 4.2 in a scene file (a double) is past
+        // the float end 4.2f by a hair that no print shows and that no frame differs by.
         diagnostics.push_back(make_error(loaders::DiagCode::invalid_scene, file,
                                          where + ": time " + seconds_text(*gltf.time) + " s is past its end (" +
                                              seconds_text(end) + " s)"));

@@ -13,6 +13,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "mmm/loaders/json_bounds.hpp"
 #include "mmm/scene/json_positions.hpp"
 #include "mmm/scene/spec.hpp"
 
@@ -22,7 +23,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int k_max_depth = 64;                           // scenes nest 4 levels; more is garbage
+constexpr int k_max_depth = loaders::Limits::k_default_json_depth;  // scenes nest 4 levels
 constexpr std::uintmax_t k_max_scene_bytes = 16u << 20;   // a scene is a few hundred bytes
 
 using json_text::Position;
@@ -33,27 +34,6 @@ std::string index_path(const std::string& path, std::size_t i) { return path + "
 /// Positions under the path spelling the errors use: `lights[1].colour`.
 json_text::KeyLocator locate_keys(std::string_view text) {
     return json_text::KeyLocator(text, json_text::PathSpelling{join, index_path}, k_max_depth);
-}
-
-/// Deepest bracket nesting outside strings; checked before parsing so that no recursive step
-/// (ours or a library's) ever sees absurd depth.
-int max_depth(std::string_view text) {
-    int depth = 0, deepest = 0;
-    bool in_string = false;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (in_string) {
-            if (c == '\\') ++i;
-            else if (c == '"') in_string = false;
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '{' || c == '[') {
-            deepest = std::max(deepest, ++depth);
-        } else if (c == '}' || c == ']') {
-            --depth;
-        }
-    }
-    return deepest;
 }
 
 /// Reads one scene document into a SceneSpec, collecting errors rather than stopping at the first.
@@ -199,7 +179,13 @@ private:
         return true;
     }
 
-    std::filesystem::path resolve(const std::string& s) const {
+    /// `s` relative to the scene's folder. A NUL byte (JSON's \u0000) would cut the name the
+    /// system opens short of what the file says, so such a path is an error at `at`.
+    std::filesystem::path resolve(const std::string& s, const std::string& at) {
+        if (s.find('\0') != std::string::npos) {
+            error(at, "the path holds a NUL byte (\\u0000), which no file name can");
+            return {};
+        }
         const std::filesystem::path p(s);
         return p.is_relative() ? base_dir_ / p : p;
     }
@@ -208,7 +194,7 @@ private:
         std::string s;
         if (!read_string(object, path, key, s)) return;
         if (s.empty()) return error(join(path, key), "empty path");
-        out = resolve(s);
+        out = resolve(s, join(path, key));
     }
 
     template <typename Enum>
@@ -363,7 +349,7 @@ private:
 
     void read_texture_unit(const json& j, const std::string& path, TextureUnitSpec& unit) {
         if (j.is_string()) {
-            unit.path = resolve(j.get<std::string>());
+            unit.path = resolve(j.get<std::string>(), path);
             return;
         }
         if (!j.is_object()) return error(path, "expected a file name or an object");
@@ -418,7 +404,7 @@ private:
                 error(at, "expected a mesh path");
                 continue;
             }
-            shapes.targets.push_back(resolve(targets[i].get<std::string>()));
+            shapes.targets.push_back(resolve(targets[i].get<std::string>(), at));
         }
         for (std::size_t i = 0; i < weights.size(); ++i) {
             const json& w = weights[i];
@@ -555,7 +541,7 @@ private:
                 error(index_path(at, i), "expected a mesh path");
                 continue;
             }
-            meshes.push_back(resolve(list[i].get<std::string>()));
+            meshes.push_back(resolve(list[i].get<std::string>(), index_path(at, i)));
         }
     }
 
@@ -596,7 +582,7 @@ private:
 
     void read_output(const json& j, OutputSpec& output) {
         if (j.is_string()) {
-            output.path = resolve(j.get<std::string>());
+            output.path = resolve(j.get<std::string>(), "output");
             return;
         }
         if (!j.is_object()) return error("output", "expected a file name or an object");
@@ -762,9 +748,10 @@ SceneSpecResult parse_scene_json(std::string_view text, const std::string& file_
                                  const std::vector<std::string>& ignored_keys) {
     SceneSpecResult result;
     result.spec = base;
-    if (max_depth(text) > k_max_depth) {
-        result.diagnostics.push_back(file_error(loaders::DiagCode::invalid_scene, file_name, {},
-                                                "nested deeper than " + std::to_string(k_max_depth) + " levels"));
+    // Checked before parsing, so that no recursive step (ours or a library's) sees absurd depth
+    // and the tree stays in proportion to the text.
+    if (auto bound = loaders::check_json_bounds(text, file_name)) {
+        result.diagnostics.push_back(std::move(*bound));
         return result;
     }
     json root;

@@ -240,7 +240,25 @@ TEST(SceneJson, IgnoredKeysAreAllowedAtTheTopOnly) {
 TEST(SceneJson, DeepNestingIsRefusedBeforeParsing) {
     const std::string deep = "{\"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
     const SceneSpecResult r = parse(deep);
-    EXPECT_EQ(errors(r), "s.json: error: nested deeper than 64 levels [invalid-scene]\n");
+    EXPECT_EQ(errors(r), "s.json:1:70: error: JSON nesting deeper than 64 [too-large]\n");
+}
+
+TEST(SceneJson, APathWithANulByteIsRefusedNotCutShort) {
+    // The system would open "cube" (the name up to the NUL); the message shows the whole path's key.
+    const SceneSpecResult r = parse(R"({"mesh_a": "cube\u0000.obj", "texture0": "t\u0000.png"})");
+    EXPECT_EQ(errors(r),
+              "s.json:1:2: error: mesh_a: the path holds a NUL byte (\\u0000), which no file name can [invalid-scene]\n"
+              "s.json:1:30: error: texture0: the path holds a NUL byte (\\u0000), which no file name can [invalid-scene]\n");
+}
+
+TEST(SceneJson, ManyValuesInLittleTextAreRefusedBeforeParsing) {
+    std::string flat = "{\"x\": [";
+    for (int i = 0; i < 100000; ++i) flat += i == 0 ? "0" : ",0";
+    flat += "]}";
+    const SceneSpecResult r = parse(flat);
+    ASSERT_EQ(r.diagnostics.size(), 1u);
+    EXPECT_EQ(r.diagnostics[0].code, mmm::loaders::DiagCode::too_large);
+    EXPECT_EQ(r.diagnostics[0].message, "more JSON values than the 54098 allowed for 200008 bytes (4096 + one per 4 bytes)");
 }
 
 TEST(SceneJson, MissingFileIsUnreadable) {

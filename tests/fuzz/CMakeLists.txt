@@ -72,7 +72,8 @@ if(MMM_FUZZ)
   find_package(nlohmann_json REQUIRED)
   add_executable(fuzz_scene fuzz_scene.cpp ${PROJECT_SOURCE_DIR}/scene/src/scene_json.cpp
                  ${PROJECT_SOURCE_DIR}/scene/src/json_positions.cpp
-                 ${PROJECT_SOURCE_DIR}/loaders/src/diagnostics.cpp ${PROJECT_SOURCE_DIR}/morph/src/keyframes.cpp)
+                 ${PROJECT_SOURCE_DIR}/loaders/src/diagnostics.cpp ${PROJECT_SOURCE_DIR}/loaders/src/json_bounds.cpp
+                 ${PROJECT_SOURCE_DIR}/morph/src/keyframes.cpp)
   target_include_directories(fuzz_scene PRIVATE ${PROJECT_SOURCE_DIR}/scene/include ${PROJECT_SOURCE_DIR}/scene/internal
                              ${PROJECT_SOURCE_DIR}/loaders/include
                              ${PROJECT_SOURCE_DIR}/morph/include ${PROJECT_SOURCE_DIR}/raster/include)
@@ -82,7 +83,7 @@ if(MMM_FUZZ)
   # fuzz_pic: the decoder alone, instrumented.
   #   build/bin/fuzz_pic -max_total_time=300 -max_len=4096 SCRATCH tests/fuzz/corpus/pic
   add_executable(fuzz_pic fuzz_pic.cpp ${PROJECT_SOURCE_DIR}/loaders/src/softimage_pic.cpp)
-  target_include_directories(fuzz_pic PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src)
+  target_include_directories(fuzz_pic PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src ${PROJECT_SOURCE_DIR}/loaders/include)
   target_link_libraries(fuzz_pic PRIVATE mmm::build_flags)
   target_compile_options(fuzz_pic PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
   target_link_options(fuzz_pic PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -114,7 +115,7 @@ if(MMM_FUZZ)
   # fuzz_gltf: the glTF reader and tinygltf (whose implementation gltf_reader.cpp compiles), instrumented.
   #   build/bin/fuzz_gltf -max_total_time=300 -max_len=16384 SCRATCH tests/fuzz/corpus/gltf
   find_package(TinyGLTF REQUIRED CONFIG)
-  set(gltf_sources diagnostics.cpp file_io.cpp input_file.cpp text_scan.cpp gltf_reader.cpp gltf_accessor.cpp gltf_model.cpp gltf_mesh.cpp
+  set(gltf_sources diagnostics.cpp file_io.cpp input_file.cpp json_bounds.cpp text_scan.cpp gltf_reader.cpp gltf_accessor.cpp gltf_model.cpp gltf_mesh.cpp
       gltf_animation_read.cpp gltf_eval.cpp)
   list(TRANSFORM gltf_sources PREPEND ${PROJECT_SOURCE_DIR}/loaders/src/)
   add_executable(fuzz_gltf fuzz_gltf.cpp ${gltf_sources})

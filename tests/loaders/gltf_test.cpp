@@ -483,8 +483,10 @@ TEST(GltfHostile, SamplerOutputOfTheWrongLength) {
     EXPECT_EQ(only_error(animated_file({0, 1}, {1, 1, 1}, "VEC3", "LINEAR", "translation")),
               "t.gltf: error: animations[0].samplers[0].output: 3 floats, 2 keys × 3 expected [mesh-mismatch]");
     EXPECT_EQ(only_error(animated_file({1, 0}, {1, 1, 1, 2, 2, 2}, "VEC3", "LINEAR", "translation")),
-              "t.gltf: error: animations[0].samplers[0].input: time 1 is negative or not after the one before "
+              "t.gltf: error: animations[0].samplers[0].input[1]: time 0 s is not after the one before (1 s) "
               "[malformed-statement]");
+    EXPECT_EQ(only_error(animated_file({-0.5f, 1}, {1, 1, 1, 2, 2, 2}, "VEC3", "LINEAR", "translation")),
+              "t.gltf: error: animations[0].samplers[0].input[0]: time -0.5 s is negative [malformed-statement]");
     EXPECT_EQ(only_error(animated_file({0, 1}, {1, 1, 1, 2, 2, 2}, "VEC3", "LINEAR", "weights")),
               "t.gltf: error: animations[0].channels[0]: weights of nodes[0], which has no morph targets [mesh-mismatch]");
 }

@@ -320,6 +320,56 @@ TEST_F(ImageIo, PngHeaderClaimingMoreThanTheFileHoldsIsRefusedBeforeAllocating) 
     EXPECT_EQ(read_one_error(dir_ / "huge.png", make_png(65536, 65536, 1, 0, 0, std::string(9, '\0'))).code, DiagCode::too_large);
 }
 
+TEST_F(ImageIo, APngSignatureFollowedByZerosFailsAtTheFirstChunkHeader) {
+    // 400 MB, sparse: the signature, then a chunk header of zeros. Refused from the first 33
+    // bytes, before the file is read whole (the message is mmm's, not libpng's after a read).
+    const fs::path path = dir_ / "zeros.png";
+    std::ofstream(path, std::ios::binary) << std::string("\x89PNG\r\n\x1a\n", 8);
+    fs::resize_file(path, 400u << 20);
+    const ImageResult r = read_image(path);
+    ASSERT_EQ(r.diagnostics.size(), 1u);
+    EXPECT_EQ(format_diagnostic(r.diagnostics[0]), path.string() + ": error: cannot decode PNG: invalid chunk type [image-unreadable]");
+    // A first chunk that is not IHDR.
+    EXPECT_EQ(read_one_error(dir_ / "text.png", std::string("\x89PNG\r\n\x1a\n", 8) + chunk("tEXt", "a")).message,
+              "cannot decode PNG: the first chunk is tEXt, not IHDR");
+}
+
+TEST_F(ImageIo, AValidPngHeaderFollowedByMoreThanItsPixelsCanFillIsRefusedBeforeReading) {
+    // 1 x 1 8-bit grey: 2 bytes of rows, so at most 4 + 16 MiB of file; this one is 100 MiB.
+    const fs::path path = dir_ / "tail.png";
+    std::ofstream(path, std::ios::binary) << make_png(1, 1, 8, 0, 0, std::string(2, '\0'));
+    fs::resize_file(path, 100u << 20);
+    const ImageResult r = read_image(path);
+    ASSERT_EQ(r.diagnostics.size(), 1u);
+    EXPECT_EQ(r.diagnostics[0].message, "cannot decode PNG: a file of 104857600 bytes is more than its 1 x 1 pixels can "
+                                        "fill (at most 16777220 bytes)");
+}
+
+TEST_F(ImageIo, APngOfTwoToThe31PixelsIsTooLargeLikeAny) {
+    // 46341 x 46341 > 2^31 and 2^31 - 1 wide: too-large from IHDR, before libpng sizes its row
+    // buffers (it said "Out of memory" for these, where 30000 x 30000 was too-large).
+    for (const std::uint32_t side : {46341u, 30000u}) {
+        const Diagnostic d = read_one_error(dir_ / "big.png", make_png(side, side, 8, 6, 0, std::string(9, '\0')));
+        EXPECT_EQ(d.code, DiagCode::too_large);
+        EXPECT_EQ(d.message, "image too large: " + std::to_string(side) + " x " + std::to_string(side) + " pixels");
+    }
+    const Diagnostic wide = read_one_error(dir_ / "wide.png", make_png(0x7fffffffu, 1, 16, 6, 0, std::string(9, '\0')));
+    EXPECT_EQ(wide.code, DiagCode::too_large);
+    EXPECT_EQ(wide.message, "image too large: 2147483647 x 1 pixels");
+}
+
+TEST_F(ImageIo, APcxHeaderClaimingMoreThanItsFileCanHoldIsRefusedBeforeDecoding) {
+    // 3 planes of 4000 x 4000 in a 200-byte file: runs give at most 32 bytes per file byte.
+    std::string pcx(200, '\0');
+    pcx[0] = 0x0A, pcx[1] = 5, pcx[2] = 1, pcx[3] = 8;
+    const auto put16 = [&](std::size_t at, unsigned v) { pcx[at] = char(v & 0xff), pcx[at + 1] = char(v >> 8); };
+    put16(8, 3999), put16(10, 3999), put16(66, 4000);
+    pcx[65] = 3;
+    const Diagnostic d = read_one_error(dir_ / "claim.pcx", pcx);
+    EXPECT_EQ(d.code, DiagCode::image_unreadable);
+    EXPECT_EQ(d.message, "cannot decode PCX: byte 4: 4000 x 4000 pixels cannot come from a file of 200 bytes");
+}
+
 TEST_F(ImageIo, AZeroFilledPngIsWrongFormatWithoutBeingRead) {
     // 400 MB, sparse: only the first bytes are looked at.
     const fs::path path = dir_ / "zeros.png";

@@ -7,6 +7,7 @@
 #include <glm/trigonometric.hpp>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "mmm/scene/spec.hpp"
 #include "scene_writer.hpp"
@@ -227,3 +228,23 @@ TEST(ViewScript, DroppedFilesOpenAMeshThenItsMorphTargetAndModelsPlayTheirFrames
     ASSERT_NE(md2, nullptr);
     EXPECT_EQ(md2->path, "/m/sydney.MD2");
 }
+
+namespace {
+
+// Regression: an MD2 animation named with a Latin-1 byte (from the frame names of the file) made
+// the save throw nlohmann's type_error.316 and abort after the PNG was written. JSON carries only
+// UTF-8: the byte becomes U+FFFD, and the scene is written.
+TEST(SceneWriter, ANameThatIsNotUtf8IsWrittenWithTheReplacementCharacter) {
+    SceneSpec s;
+    mmm::scene::Md2Keyframes md2;
+    md2.path = "/m/s\xff.md2";
+    md2.animation = "st\xe9nd";
+    s.source = md2;
+    std::string text;
+    ASSERT_NO_THROW(text = mmm::view::scene_json_text(s, "/m"));
+    EXPECT_NE(text.find("\"st\xef\xbf\xbdnd\""), std::string::npos) << text;
+    EXPECT_NE(text.find("s\xef\xbf\xbd.md2"), std::string::npos) << text;
+    EXPECT_TRUE(nlohmann::json::accept(text));
+}
+
+}  // namespace

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <new>
 #include <system_error>
@@ -18,6 +19,7 @@
 #include <variant>
 
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 
@@ -58,17 +60,33 @@ void print_diagnostics(const std::vector<loaders::Diagnostic>& diagnostics) {
     for (const std::string& file : files) {
         const auto [errors, warnings] = counts[file];
         if (warnings > k_max_warnings_shown) {
-            std::fprintf(stderr, "%s: warning: %d more warnings not shown\n", file.c_str(), warnings - k_max_warnings_shown);
+            std::fprintf(stderr, "%s: warning: %d more warnings not shown\n", loaders::printable(file).c_str(),
+                         warnings - k_max_warnings_shown);
         }
         if (errors >= k_reader_error_cap) {
             std::fprintf(stderr, "%s: error: stopped after %d errors; the rest of the file was not checked\n",
-                         file.c_str(), k_reader_error_cap);
+                         loaders::printable(file).c_str(), k_reader_error_cap);
         }
     }
 }
 
 void print_file_error(const std::string& file, const std::string& message) {
-    std::fprintf(stderr, "%s: error: %s\n", file.c_str(), message.c_str());
+    std::fprintf(stderr, "%s: error: %s\n", loaders::printable(file).c_str(), loaders::printable(message).c_str());
+}
+
+std::string dump_json(const nlohmann::ordered_json& j) {
+    return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
+int finish_standard_output(int exit_code) {
+    errno = 0;
+    const bool flush_failed = std::fflush(stdout) != 0;
+    const int error = errno;
+    if (!flush_failed && !std::ferror(stdout)) return exit_code;
+    // A write that failed earlier left stdio's error flag; its errno is gone, the flush's is not.
+    const std::string reason = error != 0 ? std::strerror(error) : "write error";
+    std::fprintf(stderr, "standard output: error: cannot write standard output: %s\n", reason.c_str());
+    return exit_code == k_exit_ok ? k_exit_failed : exit_code;
 }
 
 void add_force_flag(CLI::App& app, bool& force) {
@@ -82,13 +100,46 @@ std::string image_target_problem(const std::filesystem::path& path, bool force) 
     return loaders::check_output_target(path, options);
 }
 
+namespace {
+
+/// One float at `p`, as from_chars reads it, except that a number too small for a float (a
+/// denormal such as 1e-40 or 1e-320, which from_chars reports as out of range) is still a
+/// number: it becomes the float nearest to it (a denormal or 0). `too_big` is set for a number
+/// beyond the float range.
+std::from_chars_result read_float(const char* p, const char* end, float& value, bool& too_big) {
+    std::from_chars_result r = std::from_chars(p, end, value);
+    if (r.ec != std::errc::result_out_of_range) return r;
+    double wide = 0.0;
+    std::from_chars_result w = std::from_chars(p, end, wide);
+    if (w.ec == std::errc::result_out_of_range) {  // beyond double too: an exponent far out one way
+        const std::string_view digits(p, static_cast<std::size_t>(w.ptr - p));
+        const std::size_t e = digits.find_first_of("eE");
+        const bool tiny = e != std::string_view::npos && e + 1 < digits.size() && digits[e + 1] == '-';
+        if (!tiny) {
+            too_big = true;
+            return r;
+        }
+        value = digits.front() == '-' ? -0.0f : 0.0f;
+        return {w.ptr, std::errc()};
+    }
+    if (w.ec != std::errc() || std::fabs(wide) > static_cast<double>(std::numeric_limits<float>::max())) {
+        too_big = w.ec == std::errc();
+        return r;
+    }
+    value = static_cast<float>(wide);
+    return {w.ptr, std::errc()};
+}
+
+}  // namespace
+
 bool parse_floats(std::string_view text, std::size_t n, float* out, std::string& error) {
     std::size_t count = 0;
     const char* p = text.data();
     const char* end = text.data() + text.size();
+    bool too_big = false;
     for (;;) {
         float value = 0.0f;
-        const auto [next, ec] = std::from_chars(p, end, value);
+        const auto [next, ec] = read_float(p, end, value, too_big);
         if (ec != std::errc() || !std::isfinite(value) || count == n) break;
         out[count++] = value;
         p = next;
@@ -98,6 +149,10 @@ bool parse_floats(std::string_view text, std::size_t n, float* out, std::string&
         }
         if (*p != ',') break;
         ++p;
+    }
+    if (too_big) {
+        error = "a number beyond the float range (about 3.4e38), got '" + std::string(text) + "'";
+        return false;
     }
     error = n == 1 ? "expected a number, got '" + std::string(text) + "'"
                    : "expected " + std::to_string(n) + " comma-separated numbers, got '" + std::string(text) + "'";

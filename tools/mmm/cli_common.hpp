@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "mmm/loaders/diagnostics.hpp"
 #include "mmm/loaders/output.hpp"
@@ -42,6 +43,16 @@ constexpr int k_reader_error_cap = 50;
 
 /// Prints "FILE: error: MESSAGE" to stderr (an output that could not be written, ...).
 void print_file_error(const std::string& file, const std::string& message);
+
+/// `j` as the text every `--json` prints: indented by 2, and always valid UTF-8: a byte from a
+/// file that is not part of valid UTF-8 becomes U+FFFD (nlohmann's error_handler_t::replace),
+/// where a plain dump() would throw; control characters are escaped (`\u001b`) as JSON wants.
+std::string dump_json(const nlohmann::ordered_json& j);
+
+/// Standard output flushed and checked, as every file mmm writes is: a failed write (a full
+/// disk, the file size limit) prints "standard output: error: cannot write standard output:
+/// REASON" and turns `exit_code` 0 into 1. Called once, when a command has printed everything.
+int finish_standard_output(int exit_code);
 
 /// Adds --force (replace a read-only output file) to a command that writes files.
 void add_force_flag(CLI::App& app, bool& force);

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mmm/loaders/json_bounds.hpp"
 #include "mmm/scene/json_positions.hpp"
 
 namespace mmm::cli {
@@ -167,6 +168,11 @@ TolerancesResult parse_tolerances(std::string_view text, const std::string& file
                                   const imagediff::DiffOptions& base, const std::vector<std::string>& known_images) {
     TolerancesResult result;
     result.tolerances.defaults.options = base;
+    // Before parsing: no tree for text nested absurdly deep or out of proportion to its size.
+    if (const auto bound = loaders::check_json_bounds(text, file_name)) {
+        result.errors.push_back(loaders::format_diagnostic(*bound));
+        return result;
+    }
     json root;
     try {
         root = json::parse(text.begin(), text.end());

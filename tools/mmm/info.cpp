@@ -46,16 +46,16 @@ nlohmann::ordered_json info_json(const loaders::Mesh& mesh, const std::vector<lo
 /// "    NAME  Kd r g b  map_Kd PATH": the texture is the one `mmm render` samples on unit 0; a
 /// file that is not there is marked, because the render then warns and draws white.
 void print_material(const loaders::Material& m) {
-    std::printf("    %s  Kd %g %g %g", m.name.empty() ? "\"\"" : m.name.c_str(), static_cast<double>(m.diffuse.r),
+    std::printf("    %s  Kd %g %g %g", m.name.empty() ? "\"\"" : loaders::printable(m.name).c_str(), static_cast<double>(m.diffuse.r),
                 static_cast<double>(m.diffuse.g), static_cast<double>(m.diffuse.b));
     if (!m.map_Kd.empty())
-        std::printf("  map_Kd %s%s", m.map_Kd.path.c_str(),
+        std::printf("  map_Kd %s%s", loaders::printable(m.map_Kd.path).c_str(),
                     std::filesystem::is_regular_file(m.map_Kd.path) ? "" : " (missing)");
     std::printf("\n");
 }
 
 void print_text(const std::string& path, const loaders::Mesh& mesh, std::size_t warnings) {
-    std::printf("%s\n", path.c_str());
+    std::printf("%s\n", loaders::printable(path).c_str());
     std::printf("  positions  %zu\n", mesh.position_count);
     std::printf("  texcoords  %zu\n", mesh.texcoord_count);
     std::printf("  normals    %zu%s\n", mesh.normal_count, mesh.normals_generated ? " (normals generated)" : "");
@@ -92,7 +92,7 @@ int cmd_info(int argc, char** argv) {
     print_diagnostics(result.diagnostics);
     if (!result.ok()) return k_exit_failed;
     if (as_json) {
-        std::printf("%s\n", info_json(result.mesh, result.diagnostics).dump(2).c_str());
+        std::printf("%s\n", dump_json(info_json(result.mesh, result.diagnostics)).c_str());
     } else {
         std::size_t warnings = 0;
         for (const loaders::Diagnostic& d : result.diagnostics) warnings += d.severity == loaders::Severity::warning;

@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "mmm/morph/morph.hpp"
 #include "mmm/loaders/output.hpp"
@@ -46,10 +47,7 @@ int run_command(const Command& c, int argc, char** argv) {
     }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    mmm::loaders::install_cleanup_on_signal();  // no temporary file outlives an interrupted write
+int run_main(int argc, char** argv) {
     if (argc < 2) {
         print_usage(stderr);
         return mmm::cli::k_exit_usage;
@@ -73,4 +71,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mmm: error: unknown command '%s'\n", argv[1]);
     print_usage(stderr);
     return mmm::cli::k_exit_usage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    mmm::loaders::install_cleanup_on_signal();  // no temporary file outlives an interrupted write
+    // Whatever a command printed, a write to standard output that failed is an error too.
+    return mmm::cli::finish_standard_output(run_main(argc, argv));
 }

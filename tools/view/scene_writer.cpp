@@ -146,7 +146,10 @@ std::string scene_json_text(const scene::SceneSpec& spec, const std::filesystem:
         for (const auto& m : spec.material_overrides) root["materials"].push_back(material_json(m));
     }
     if (!spec.output.path.empty()) root["output"] = output_json(spec.output, relative);
-    return root.dump(2) + "\n";
+    // Names and paths come from files and may hold bytes that are not UTF-8, which JSON cannot
+    // carry: they become U+FFFD (the scene reader then names what no longer matches) instead of
+    // nlohmann throwing type_error.316 and the save aborting.
+    return root.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace mmm::view

@@ -60,8 +60,21 @@ struct Diagnostic {
     std::string message;
 };
 
-/// `file:line:col: error: message [code]` (line and column omitted when 0).
+/// `file:line:col: error: message [code]` (line and column omitted when 0), the file and the
+/// message passed through printable().
 std::string format_diagnostic(const Diagnostic& d);
+
+/// `text` made safe to show on a terminal: bytes from a file are data, never terminal control.
+/// Valid UTF-8 is kept as it is, except control characters (C0 including NUL, TAB, CR and LF,
+/// DEL, and C1 U+0080..U+009F), whose bytes become `\xHH`; every byte that is not part of valid
+/// UTF-8 (a Latin-1 `é` is `\xe9`) becomes `\xHH` too. A backslash is kept, so the form is for
+/// reading, not for decoding back. Lowercase hex, two digits per byte.
+std::string printable(std::string_view text);
+
+/// A field echoed in a message, at most `max_bytes` of it: a longer one is cut (at a UTF-8
+/// character boundary) and ends in "…(N bytes)", N its whole length, so that a 10 MB data URI
+/// or name never fills a terminal.
+std::string bounded(std::string_view field, std::size_t max_bytes = 80);
 
 /// True if any diagnostic is an error.
 bool has_errors(const std::vector<Diagnostic>& diagnostics);
