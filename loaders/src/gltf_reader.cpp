@@ -179,6 +179,20 @@ bool check_int_ranges(const nlohmann::json& j, const std::string& path, bool mem
     return true;
 }
 
+/// The checks made on the JSON before tinygltf sees it. Their tree is freed on return, before
+/// tinygltf builds its own: both at once doubled the peak.
+bool check_document(std::string_view json_text, std::string& message, DiagCode& code) {
+    const nlohmann::json doc = nlohmann::json::parse(json_text.begin(), json_text.end(), nullptr, false);
+    if (doc.is_discarded()) {
+        message = "not valid JSON";
+        return false;
+    }
+    code = DiagCode::index_too_large;
+    if (!check_int_ranges(doc, "", false, message)) return false;
+    code = DiagCode::index_out_of_range;
+    return check_image_views(doc, message);
+}
+
 /// tinygltf's error text: its lines joined by "; ", each word of it bounded (tinygltf echoes a
 /// data URI whole, megabytes on one line).
 std::string one_line(std::string text) {
@@ -235,10 +249,8 @@ GltfResult parse_gltf(std::string_view bytes, const std::string& file_name, cons
         result.diagnostics.push_back(std::move(*bound));
         return result;
     }
-    const nlohmann::json doc = nlohmann::json::parse(json_text.begin(), json_text.end(), nullptr, false);
-    if (doc.is_discarded()) return fail("not valid JSON", DiagCode::malformed_statement);
-    if (!check_int_ranges(doc, "", false, message)) return fail(message, DiagCode::index_too_large);
-    if (!check_image_views(doc, message)) return fail(message, DiagCode::index_out_of_range);
+    DiagCode code = DiagCode::malformed_statement;
+    if (!check_document(json_text, message, code)) return fail(message, code);
     tinygltf::Model model;
     std::string err, warn;
     if (!load_with_tinygltf(bytes, glb, base_dir, options, model, err, warn)) {

@@ -128,7 +128,7 @@ TEST(LoadedGltf, ABadMomentIsLoadGltfAssetsErrorAndTheModelStillPoses) {
     const std::string f = file.string() + ": error: ";
     const std::vector<std::pair<scene::GltfScene, std::string>> cases = {
         {unknown, f + "animations: no animation 'Fall' (the file has: 'Individuals', 'TheWave', 'Pulse') [invalid-scene]\n"},
-        {late, f + "animations[2] ('Pulse'): frame 383 is past its end (6.36667 s: frames 0 to 382 at 60 FPS) [invalid-scene]\n"},
+        {late, f + "animations[2] ('Pulse'): frame 383 is past its end (6.366667 s: frames 0 to 382 at 60 FPS) [invalid-scene]\n"},
         {no_animation, f + "a frame or time needs an animation (the file has: 'Individuals', 'TheWave', 'Pulse') [invalid-scene]\n"},
         {weights, f + "meshes[0]: has 8 morph targets, gltf.weights gives 2 [invalid-scene]\n"},
         {no_scene, f + "scenes: no scene 3 (the file has 1) [invalid-scene]\n"},

@@ -178,6 +178,16 @@ TEST_F(GoldenSuite, BadTolerancesFileIsAnInputErrorWithItsPlace) {
     }
 }
 
+TEST_F(GoldenSuite, TolerancesNestedTwentyThousandDeepAreRefusedBeforeParsing) {
+    make_compare_folders();
+    write_text(dir / "expected" / "tolerances.json",
+               "{\"default\": {\"why\": " + std::string(20000, '[') + std::string(20000, ']') + "}}");
+    const RunResult r = mmm({"golden", "compare", "expected", "actual"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "expected/tolerances.json:1:83: error: JSON nesting deeper than 64 [too-large]\n");
+    EXPECT_EQ(r.out, "");
+}
+
 // ---- compare ---------------------------------------------------------------------------------
 
 TEST_F(GoldenSuite, CompareReportsEachImageMissingAndExtra) {

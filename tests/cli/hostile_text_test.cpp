@@ -169,23 +169,32 @@ TEST_F(HostileText, GltfNamesWithControlCharactersAreEscapedInTextAndExactInJson
     EXPECT_NE(wrong.err.find("ri\\x0dother.gltf: error: forged\\x1b[2K"), std::string::npos) << wrong.err;
 }
 
-TEST_F(HostileText, ObjAndMtlNamesAreEscapedInMessagesAndInfoAndValidUtf8InJson) {
-    write_text(dir / "m.mtl", "newmtl caf\xe9\x1b[0m\nKd 1 0 0\n");
-    write_text(dir / "n.obj",
-               "mtllib m.mtl\no \x1b]0;obj\x07\ng \x1b[31mgroup\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
-               "usemtl caf\xe9\x1b[0m\nf 1 2 3\nusemtl \x1b]2;title\x07\nf 1 2 3\n");
+TEST_F(HostileText, ObjAndMtlNamesAreEscapedInMessagesAndInfoAndExactInJson) {
+    // Past the first block (a file that starts with control bytes is refused as binary): ESC and
+    // BEL in `o`, `g`, `usemtl` and `newmtl` names.
+    write_text(dir / "m.mtl", "newmtl red\x1b]0;t\x07\nKd 1 0 0\n");
+    std::string obj;
+    while (obj.size() < 16384) obj += "# a comment line to pass the first block\n";
+    obj += "mtllib m.mtl\no \x1b]0;obj\x07\ng \x1b[31mgroup\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n"
+           "usemtl red\x1b]0;t\x07\nf 1//1 2//1 3//1\nusemtl \x1b]2;title\x07\nf 1//1 2//1 3//1\n";
+    write_text(dir / "n.obj", obj);
     const RunResult info = mmm({"info", "n.obj"});
+    EXPECT_EQ(info.exit_code, 0) << info.err;
     EXPECT_FALSE(has_control_bytes(info.out)) << info.out;
     EXPECT_FALSE(has_control_bytes(info.err)) << info.err;
-    EXPECT_NE(info.err.find("usemtl"), std::string::npos) << info.err;
-    EXPECT_NE(info.err.find("\\x1b]2;title\\x07"), std::string::npos) << info.err;
-    EXPECT_NE(info.out.find("    caf\\xe9\\x1b[0m  Kd 1 0 0"), std::string::npos) << info.out;
+    EXPECT_NE(info.err.find("n.obj:410:8: warning: material '?]2;title?' is not defined"), std::string::npos) << info.err;
+    EXPECT_NE(info.out.find("    red\\x1b]0;t\\x07  Kd 1 0 0"), std::string::npos) << info.out;
     const RunResult json = mmm({"info", "--json", "n.obj"});
-    EXPECT_EQ(json.exit_code, info.exit_code);
+    EXPECT_EQ(json.exit_code, 0);
     EXPECT_FALSE(has_control_bytes(json.out));
     nlohmann::json j;
     ASSERT_NO_THROW(j = nlohmann::json::parse(json.out)) << json.out;
-    EXPECT_EQ(j["material_list"][0]["name"], "caf\xef\xbf\xbd\x1b[0m");  // é as Latin-1: U+FFFD
+    EXPECT_EQ(j["material_list"][0]["name"], "red\x1b]0;t\x07");
+    // Bytes that are not UTF-8 are refused by the OBJ and MTL readers at their place.
+    write_text(dir / "l.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\no caf\xe9\nf 1 2 3\n");
+    const RunResult latin = mmm({"info", "l.obj"});
+    EXPECT_EQ(latin.exit_code, 1);
+    EXPECT_EQ(latin.err, "l.obj:4:6: error: invalid UTF-8 byte sequence [not-text]\n");
 }
 
 /// sydney.md2 with the name of frame 0 (and so of its animation) and one skin name replaced by
@@ -235,7 +244,7 @@ TEST_F(HostileText, Md2FrameAndSkinNamesThatAreNotUtf8AreEscapedAndReplacedNever
 TEST_F(HostileText, AFullStandardOutputIsAnErrorForEveryCommandThatPrints) {
     fs::copy_file(k_md2, dir / "sydney.md2");
     fs::copy_file(k_two_nodes, dir / "two_nodes.gltf");
-    write_text(dir / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    write_text(dir / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n");
     ASSERT_EQ(mmm({"render", "tri.obj", "--size", "8x8", "-o", "a.png"}).exit_code, 0);
     const std::string expected = "standard output: error: cannot write standard output: No space left on device\n";
     for (const std::vector<std::string>& args :
@@ -311,7 +320,7 @@ TEST_F(HostileText, ADenormalTimeIsANumber) {
 }
 
 TEST_F(HostileText, ATimePastTheEndPrintsTwoDifferentNumbersAndTheEndItselfIsNotPast) {
-    // The animation ends at a float (6.3666668 s for Pulse, printed "6.36667" before); a scene's
+    // The animation ends at a float (6.366667 s for Pulse, printed "6.36667" before); a scene's
     // time is a double. The end as written in decimal is the end, not past it by a hair; the next
     // float is past it, and the message shows both so they differ.
     const fs::path model = fs::path(MMM_CLI_DATA) / ".." / "gltf" / "MorphStressTest" / "glTF" / "MorphStressTest.gltf";
@@ -330,7 +339,7 @@ TEST_F(HostileText, ATimePastTheEndPrintsTwoDifferentNumbersAndTheEndItselfIsNot
     EXPECT_EQ(at_end.exit_code, 0) << at_end.err;
     const RunResult past = scene_at(static_cast<double>(std::nextafter(end, 100.0f)));
     EXPECT_EQ(past.exit_code, 1);
-    EXPECT_NE(past.err.find("animations[2] ('Pulse'): time 6.366667 s is past its end (6.3666663 s)"), std::string::npos)
+    EXPECT_NE(past.err.find("animations[2] ('Pulse'): time 6.3666673 s is past its end (6.366667 s)"), std::string::npos)
         << past.err;
 }
 
