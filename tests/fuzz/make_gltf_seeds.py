@@ -2,9 +2,10 @@
 """Writes the starting inputs of tests/fuzz/corpus/gltf (run from the repository root): the
 Khronos samples of tests/data/gltf made self-contained (buffers as data URIs) as .gltf text and
 as .glb, since the fuzz target gives the reader no folder to read external files from. Images are
-left out (their URIs name files the fuzz target cannot read either). Also the deep-nesting seeds
-of corpus/gltf and corpus/scene: JSON nested at the depth limit (64), just past it and thousands
-deep, in `extras`, in a GLB's JSON chunk and in a scene file, and names with control bytes."""
+left out (their URIs name files the fuzz target cannot read either). Also the hostile-* inputs
+of corpus/gltf and corpus/scene (not all accepted, so not seed-*): JSON nested at the depth limit
+(64), just past it and thousands deep, in `extras`, in a GLB's JSON chunk and in a scene file,
+many values in little text, and names with control bytes."""
 import base64, json, os, struct
 
 DATA, OUT = "tests/data/gltf", "tests/fuzz/corpus/gltf"
@@ -59,22 +60,22 @@ def deep_seeds():
         b["uri"] = "data:application/octet-stream;base64," + base64.b64encode(blob).decode()
     text = json.dumps(doc, separators=(",", ":"), ensure_ascii=False)
     for depth in (63, 64, 5000):
-        with open(os.path.join(OUT, "seed-deep-extras-%d.gltf" % depth), "w", encoding="utf-8") as f:
+        with open(os.path.join(OUT, "hostile-deep-extras-%d.gltf" % depth), "w", encoding="utf-8") as f:
             f.write(text[:-1] + ',"extras":' + nested(depth) + "}")
     named = json.loads(text)
     named["meshes"][0]["name"] = "\x1b]0;title\x07\r\x00"
     named["nodes"][0]["name"] = "other.gltf: error: \x1b[2K"
-    with open(os.path.join(OUT, "seed-control-names.gltf"), "w", encoding="utf-8") as f:
+    with open(os.path.join(OUT, "hostile-control-names.gltf"), "w", encoding="utf-8") as f:
         json.dump(named, f, separators=(",", ":"))
     doc, blobs = embedded("SimpleMorph")
     doc["extras"] = json.loads(nested(60))
-    with open(os.path.join(OUT, "seed-deep-extras-60.glb"), "wb") as f:
+    with open(os.path.join(OUT, "hostile-deep-extras-60.glb"), "wb") as f:
         f.write(glb(doc, blobs[0]))
     scenes = "tests/fuzz/corpus/scene"
     for depth in (63, 3000):
-        with open(os.path.join(scenes, "seed-deep-%d.json" % depth), "w", encoding="utf-8") as f:
+        with open(os.path.join(scenes, "hostile-deep-%d.json" % depth), "w", encoding="utf-8") as f:
             f.write('{"mesh_a": "cube.obj", "lights": [' + nested(depth) + "]}")
-    with open(os.path.join(scenes, "seed-many-values.json"), "w", encoding="utf-8") as f:
+    with open(os.path.join(scenes, "hostile-many-values.json"), "w", encoding="utf-8") as f:
         f.write('{"mesh_a": "cube.obj", "size": [' + ",".join(["0"] * 3000) + "]}")
 
 

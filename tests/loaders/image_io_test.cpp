@@ -370,6 +370,18 @@ TEST_F(ImageIo, APcxHeaderClaimingMoreThanItsFileCanHoldIsRefusedBeforeDecoding)
     EXPECT_EQ(d.message, "cannot decode PCX: byte 4: 4000 x 4000 pixels cannot come from a file of 200 bytes");
 }
 
+TEST_F(ImageIo, ATgaHeaderClaimingMorePixelsThanItsFileCanHoldIsTooLargeBeforeDecoding) {
+    // 8192 x 8192 (the pixel limit itself) in an 18-byte TGA header: formats read through
+    // OpenImageIO hold at most 4096 pixels per file byte.
+    std::string tga(18, '\0');
+    tga[2] = 2;                        // uncompressed true colour
+    tga[13] = 0x20, tga[15] = 0x20;    // width and height 8192, little-endian
+    tga[16] = 32, tga[17] = 8;         // 32 bits per pixel, 8 of them alpha
+    const Diagnostic d = read_one_error(dir_ / "claim.tga", tga);
+    EXPECT_EQ(d.code, DiagCode::too_large);
+    EXPECT_NE(d.message.find(", more than a file of 18 bytes can hold (4096 pixels per byte)"), std::string::npos) << d.message;
+}
+
 TEST_F(ImageIo, AZeroFilledPngIsWrongFormatWithoutBeingRead) {
     // 400 MB, sparse: only the first bytes are looked at.
     const fs::path path = dir_ / "zeros.png";
