@@ -13,13 +13,17 @@
 #define TINYGLTF_USE_CPP14
 #include "gltf_internal.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
 #include "file_io.hpp"
 #include "gltf_check.hpp"
 #include "json_locate.hpp"
+#include "mmm/loaders/json_bounds.hpp"
 
 namespace mmm::loaders {
 
@@ -141,6 +145,52 @@ bool check_image_views(const nlohmann::json& doc, std::string& message) {
     return true;
 }
 
+/// The glTF properties tinygltf stores as `int` (indices, enums): a value beyond int32 would wrap
+/// (2147483648 becoming -2147483648, 4294967295 becoming -1, "none"), so it is refused here.
+bool is_int_property(const std::string& key) {
+    static const char* const k_keys[] = {"bufferView", "buffer", "mesh", "node", "skin", "camera", "material",
+                                         "source", "sampler", "index", "scene", "input", "output", "indices",
+                                         "texCoord", "componentType", "mode", "magFilter", "minFilter", "wrapS",
+                                         "wrapT", "children", "nodes", "joints", "skeleton", "inverseBindMatrices"};
+    return std::find(std::begin(k_keys), std::end(k_keys), key) != std::end(k_keys);
+}
+
+bool fits_int(const nlohmann::json& v) {
+    if (v.is_number_unsigned()) return v.get<std::uint64_t>() <= 0x7fffffffu;
+    if (v.is_number_integer()) return v.get<std::int64_t>() >= INT32_MIN && v.get<std::int64_t>() <= INT32_MAX;
+    return true;  // not an integer: the reader's type checks say what is wrong
+}
+
+/// Walks the document (its depth already bounded) for an int property, an element of an int
+/// array (children, scenes' nodes, joints) or an accessor index in `attributes`/`targets`, that
+/// does not fit an int. `members_are_ints`: every member or element of `j` is such an index.
+/// `extras` and `extensions` are free-form and skipped.
+bool check_int_ranges(const nlohmann::json& j, const std::string& path, bool members_are_ints, std::string& message) {
+    const auto bad = [&](const nlohmann::json& v, const std::string& at) {
+        if (fits_int(v)) return false;
+        message = at + ": " + bounded(v.dump()) + " is out of range (at most 2147483647)";
+        return true;
+    };
+    if (j.is_array()) {
+        for (std::size_t i = 0; i < j.size(); ++i) {
+            const std::string at = path + "[" + std::to_string(i) + "]";
+            if (members_are_ints && bad(j[i], at)) return false;
+            if (!check_int_ranges(j[i], at, members_are_ints && j[i].is_object(), message)) return false;
+        }
+    } else if (j.is_object()) {
+        for (const auto& [key, value] : j.items()) {
+            if (key == "extras" || key == "extensions") continue;
+            const std::string at = path.empty() ? key : path + "." + key;
+            // The top-level "nodes" is the array of node objects; a scene's "nodes" holds indices.
+            const bool ints = members_are_ints || (is_int_property(key) && !(path.empty() && key == "nodes"));
+            if (ints && bad(value, at)) return false;
+            const bool inner = key == "attributes" || key == "targets" || (ints && value.is_array());
+            if (!check_int_ranges(value, at, inner, message)) return false;
+        }
+    }
+    return true;
+}
+
 bool load_with_tinygltf(std::string_view bytes, bool glb, const std::filesystem::path& base_dir,
                         const ExternalFiles& files, const GltfOptions& options, tinygltf::Model& model, std::string& err,
                         std::string& warn) {
@@ -210,6 +260,11 @@ bool check_document(std::string_view json_text, bool glb, std::uint64_t bin_byte
            json_text, glb, file_name, out);
     if (has_errors(out)) return false;
     std::string message;
+    if (!check_int_ranges(doc, "", false, message)) {
+        out.push_back(Diagnostic{Severity::error, DiagCode::index_too_large, SourceLoc{file_name, 0, 0}, message});
+        if (!glb) place_messages(out, json_text);
+        return false;
+    }
     if (!check_image_views(doc, message)) {
         out.push_back(Diagnostic{Severity::error, DiagCode::index_out_of_range, SourceLoc{file_name, 0, 0}, message});
         if (!glb) place_messages(out, json_text);
@@ -241,6 +296,12 @@ GltfResult parse_gltf(std::string_view bytes, const std::string& file_name, cons
     std::string message;
     std::uint64_t bin_bytes = 0;
     if (glb && !split_glb(bytes, json_text, bin_bytes, message)) return fail(message, DiagCode::malformed_statement);
+    // Before any tree is built: tinygltf walks `extras` recursively, and both trees cost tens of
+    // bytes per value. A GLB's positions are in its JSON chunk.
+    if (auto bound = check_json_bounds(json_text, file_name, options.limits)) {
+        result.diagnostics.push_back(std::move(*bound));
+        return result;
+    }
     ExternalFiles files;
     if (!check_document(json_text, glb, bin_bytes, file_name, base_dir, options, files, result.diagnostics)) return result;
     tinygltf::Model model;

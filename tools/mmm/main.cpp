@@ -48,10 +48,7 @@ int run_command(const Command& c, int argc, char** argv) {
     }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    mmm::loaders::install_cleanup_on_signal();  // no temporary file outlives an interrupted write
+int run_main(int argc, char** argv) {
     if (argc < 2) {
         print_usage(stderr);
         return mmm::cli::k_exit_usage;
@@ -75,4 +72,12 @@ int main(int argc, char** argv) {
     mmm::cli::print_error("mmm", mmm::loaders::DiagCode::usage, "unknown command '" + std::string(name) + "'");
     print_usage(stderr);
     return mmm::cli::k_exit_usage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    mmm::loaders::install_cleanup_on_signal();  // no temporary file outlives an interrupted write
+    // Whatever a command printed, a write to standard output that failed is an error too.
+    return mmm::cli::finish_standard_output(run_main(argc, argv));
 }

@@ -87,11 +87,24 @@ struct Diagnostic {
 /// `file:line:col: error: message [code]` (line and column omitted when 0). The one form of
 /// every message mmm prints; `file` is the file at fault, or `mmm COMMAND` when no file is.
 /// Binary files (MD2, images) have no lines: their messages say `file: error: byte N: ...`.
+/// The file and the message are passed through printable().
 std::string format_diagnostic(const Diagnostic& d);
 
 /// format_diagnostic of an error (or warning) about a whole file or a command, without a place.
 std::string format_error(std::string_view where, DiagCode code, std::string_view message);
 std::string format_warning(std::string_view where, DiagCode code, std::string_view message);
+
+/// `text` made safe to show on a terminal: bytes from a file are data, never terminal control.
+/// Valid UTF-8 is kept as it is, except control characters (C0 including NUL, TAB, CR and LF,
+/// DEL, and C1 U+0080..U+009F), whose bytes become `\xHH`; every byte that is not part of valid
+/// UTF-8 (a Latin-1 `é` is `\xe9`) becomes `\xHH` too. A backslash is kept, so the form is for
+/// reading, not for decoding back. Lowercase hex, two digits per byte.
+std::string printable(std::string_view text);
+
+/// A field echoed in a message, at most `max_bytes` of it: a longer one is cut (at a UTF-8
+/// character boundary) and ends in "…(N bytes)", N its whole length, so that a 10 MB data URI
+/// or name never fills a terminal.
+std::string bounded(std::string_view field, std::size_t max_bytes = 80);
 
 /// True if any diagnostic is an error.
 bool has_errors(const std::vector<Diagnostic>& diagnostics);
