@@ -1,6 +1,8 @@
 # mmm::scene — the scene format (SCENE.md), loading a scene's meshes and textures, keyframes,
 # blend shapes, and drawing and writing a scene's frame. Prints nothing, never exits.
-find_package(nlohmann_json REQUIRED)
+if(NOT TARGET nlohmann_json::nlohmann_json)  # a cross build defines it (tests/determinism/matrix)
+  find_package(nlohmann_json REQUIRED)
+endif()
 file(GLOB MMM_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(mmm_scene ${MMM_SCENE_SOURCES})
 add_library(mmm::scene ALIAS mmm_scene)

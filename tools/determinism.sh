@@ -1,28 +1,40 @@
 #!/usr/bin/env bash
 # The determinism matrix: the same scene dumps must give the same pixel, depth and morph bits
 # with every compiler, optimisation level, thread count, instruction set and CPU, and the same
-# bits as the normal release build that recorded them.
+# bits as the normal release build that recorded them. The foreign CPUs also read the scene
+# files themselves: their own dumps must be the host's, byte for byte (docs/determinism.md).
 #
 #   tools/determinism.sh [options]
 #
 #   --work DIR              builds, dumps and logs (default: build-det-matrix in the repo)
 #   --dump-tool PATH        a built mmm-det-dump; with --reference-driver, skips building the
 #   --reference-driver PATH host (release) tools in DIR/host
-#   --no-aarch64            skip the AArch64 leg (CI does: see README.md)
-#   --aarch64-max-side N    render the AArch64 leg's scenes at most N pixels wide (default 0 =
+#   --results FILE          where each leg's last run and last pass are kept (default:
+#                           tools/determinism-results.md); "-" keeps none
+#   --no-aarch64            skip the AArch64 leg
+#   --no-foreign            skip every leg of another CPU or system (AArch64 included)
+#   --foreign-max-side N    render the foreign legs' scenes at most N pixels wide (default 0 =
 #                           full size); the references are then recorded at that size too
+#   --aarch64-max-side N    the same (its older name)
 #   --threads "1 2 7"       thread counts of every leg
 #   --jobs N                parallel compile jobs (default 2)
 #   --only "LEG..."         run only these legs (names as in the table)
-#   --break-with-fma        build a driver with -O3 -march=native -ffp-contract=fast (FMA
-#                           contraction on) next to its twin without it, and report the scenes
-#                           whose bits changed; exit 0 if the matrix caught it, 1 if not
+#   --must-fail LEG         build LEG, a build that must break the promise, next to its twin
+#                           that must keep it, and report the scenes whose bits changed; exit 0
+#                           if the matrix caught it, 1 if not. LEG: gcc-O3-native-fma (FMA
+#                           contraction), i686-x87-gcc-O2 (x87 arithmetic), s390x-byteswap (a
+#                           glTF reader that reads the CPU's byte order, on a big-endian CPU)
+#   --break-with-fma        the same as --must-fail gcc-O3-native-fma
 #
-# Legs: gcc-O0, gcc-O3-native, clang-O2, aarch64-gcc-O2 (cross g++-aarch64-linux-gnu, static,
-# run under qemu-aarch64). Every leg runs once per morph-kernel instruction set that its driver
+# Legs: gcc-O0, gcc-O3-native, clang-O2 natively; aarch64-gcc-O2, s390x-gcc-O2, ppc64le-gcc-O2,
+# i686-sse2-gcc-O2, riscv64-gcc-O2 (Debian's cross g++, static, under qemu-user),
+# mingw-gcc-O2 (x86_64-w64-mingw32-g++ under wine64) and wasm-emcc-O2 (emscripten under node).
+# A foreign leg whose compiler or runner is not installed is shown as "not installed" and does
+# not fail the run (MMM_WITH_CROSS="LEG..." bash tools/install-deps.sh installs it), unless it
+# is named with --only. Every leg runs once per morph-kernel instruction set that its driver
 # and this CPU can run (mmm-det-driver --isas; each forced with MMM_MAX_ISA), so every build of
-# the hot loops is compared, not only the one the machine picks. Each leg is tests/determinism/matrix (mmm::morph + mmm::raster +
-# mmm-det-driver only) configured in its own folder, so reruns are incremental.
+# the hot loops is compared, not only the one the machine picks. Each leg is
+# tests/determinism/matrix configured in its own folder, so reruns are incremental.
 # Exit code: 0 every run gave the reference bits, 1 something differed or failed, 2 usage.
 set -uo pipefail
 
@@ -30,30 +42,39 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 work=$repo/build-det-matrix
 dump_tool=""
 reference_driver=""
+results=$repo/tools/determinism-results.md
 with_aarch64=1
-aarch64_max_side=0
+with_foreign=1
+foreign_max_side=0
 threads=(1 2 7)
 jobs=2
-break_with_fma=0
+must_fail=""
 only=""
 
-usage() { sed -n '2,26p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,39p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case $1 in
     --work) work=$2; shift ;;
     --dump-tool) dump_tool=$2; shift ;;
     --reference-driver) reference_driver=$2; shift ;;
+    --results) results=$2; shift ;;
     --no-aarch64) with_aarch64=0 ;;
-    --aarch64-max-side) aarch64_max_side=$2; shift ;;
+    --no-foreign) with_foreign=0 ;;
+    --foreign-max-side|--aarch64-max-side) foreign_max_side=$2; shift ;;
     --threads) read -r -a threads <<<"$2"; shift ;;
     --jobs) jobs=$2; shift ;;
     --only) only=" $2 "; shift ;;
-    --break-with-fma) break_with_fma=1 ;;
+    --must-fail) must_fail=$2; shift ;;
+    --break-with-fma) must_fail=gcc-O3-native-fma ;;
     -h|--help) usage ;;
     *) echo "determinism: unknown option $1" >&2; usage ;;
   esac
   shift
 done
+case $must_fail in
+  ""|gcc-O3-native-fma|i686-x87-gcc-O2|s390x-byteswap) ;;
+  *) echo "determinism: --must-fail knows gcc-O3-native-fma, i686-x87-gcc-O2, s390x-byteswap" >&2; exit 2 ;;
+esac
 mkdir -p "$work" || exit 2
 work=$(cd "$work" && pwd)
 log=$work/log
@@ -74,13 +95,74 @@ if [ -z "$dump_tool" ] || [ -z "$reference_driver" ]; then
   reference_driver=$work/host/bin/mmm-det-driver
 fi
 
-# ---- 2. the dumps: every golden scene and the built-in scenes ------------------------------
+# ---- 2. the legs ---------------------------------------------------------------------------
+# A leg is: name | C++ compiler (or "toolchain:FILE") | optimisation flags | flags appended after
+# the project's own | the program that runs its programs ("" = natively) | foreign (1: scenes
+# at --foreign-max-side) | from the files (1: also reads the scene files itself, "only": does
+# nothing else) | more CMake arguments | the programs it needs.
+toolchains=$repo/tests/determinism/toolchains
+wine_runner="env WINEDEBUG=-all WINEPREFIX=$work/wine-prefix /usr/lib/wine/wine64"
+# Emscripten: node's own file system (NODERAWFS) so the driver reads the dumps where they are.
+wasm_link="-sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=node -sSTACK_SIZE=1048576"
+declare -A leg_spec
+leg_names=()
+add_leg() { leg_names+=("${1%%|*}"); leg_spec[${1%%|*}]=$1; }
+add_leg "gcc-O0|g++|-O0|||0|0||g++"
+add_leg "gcc-O3-native|g++|-O3 -march=native|||0|0||g++"
+add_leg "clang-O2|clang++|-O2|||0|0||clang++"
+add_leg "aarch64-gcc-O2|toolchain:$repo/tests/determinism/aarch64-toolchain.cmake|-O2||qemu-aarch64|1|0||aarch64-linux-gnu-g++ qemu-aarch64"
+add_leg "s390x-gcc-O2|toolchain:$toolchains/s390x.cmake|-O2||qemu-s390x|1|1||s390x-linux-gnu-g++ qemu-s390x"
+add_leg "ppc64le-gcc-O2|toolchain:$toolchains/ppc64le.cmake|-O2||qemu-ppc64le|1|1||powerpc64le-linux-gnu-g++ qemu-ppc64le"
+add_leg "i686-sse2-gcc-O2|toolchain:$toolchains/i686.cmake|-O2 -msse2 -mfpmath=sse||qemu-i386|1|1||i686-linux-gnu-g++ qemu-i386"
+add_leg "riscv64-gcc-O2|toolchain:$toolchains/riscv64.cmake|-O2||qemu-riscv64|1|0||riscv64-linux-gnu-g++ qemu-riscv64"
+add_leg "mingw-gcc-O2|toolchain:$toolchains/mingw.cmake|-O2||$wine_runner|1|0||x86_64-w64-mingw32-g++-posix /usr/lib/wine/wine64"
+add_leg "wasm-emcc-O2|toolchain:/usr/share/emscripten/cmake/Modules/Platform/Emscripten.cmake|-O2||node --no-experimental-fetch|1|0|-DCMAKE_EXE_LINKER_FLAGS=$wasm_link|em++ node"
+# The builds that must break the promise, each with the leg that is its twin without the flaw.
+add_leg "gcc-O3-native-fma|g++|-O3 -march=native|-ffp-contract=fast||0|0||g++"
+add_leg "i686-x87-gcc-O2|toolchain:$toolchains/i686.cmake|-O2||qemu-i386|1|0||i686-linux-gnu-g++ qemu-i386"
+add_leg "s390x-byteswap|toolchain:$toolchains/s390x.cmake|-O2||qemu-s390x|1|only|-DMMM_LOADERS_BREAK_BYTE_ORDER=ON|s390x-linux-gnu-g++ qemu-s390x"
+declare -A twin_of=([gcc-O3-native-fma]=gcc-O3-native [i686-x87-gcc-O2]=i686-sse2-gcc-O2 [s390x-byteswap]=s390x-gcc-O2)
+
+field() { local IFS='|'; local -a f; read -r -a f <<<"${leg_spec[$1]}"; echo "${f[$2]:-}"; }
+installed() { local p; for p in $(field "$1" 8); do command -v "$p" >/dev/null 2>&1 || { echo "$p"; return 1; }; done; }
+
+legs=()
+if [ -n "$must_fail" ]; then
+  if [ "$must_fail" = gcc-O3-native-fma ] && [ "$(uname -m)" = x86_64 ] && ! grep -qw fma /proc/cpuinfo; then
+    echo "FMA build: skipped (this CPU has no FMA instructions, -march=native cannot fuse)"
+    exit 0
+  fi
+  legs=("${twin_of[$must_fail]}" "$must_fail")
+  if ! missing=$(installed "$must_fail"); then
+    echo "$must_fail: skipped ($missing is not installed)"
+    exit 0
+  fi
+  # The byte-swap test is about the readers: its twin need only read the files too.
+  [ "$must_fail" = s390x-byteswap ] && leg_spec[s390x-gcc-O2]=${leg_spec[s390x-gcc-O2]/|1|1||/|1|only||}
+elif [ -n "$only" ]; then
+  for name in $only; do
+    [ -n "${leg_spec[$name]:-}" ] || die "--only: no leg named $name"
+    legs+=("$name")
+  done
+else
+  for name in "${leg_names[@]}"; do
+    [ -n "${twin_of[$name]:-}" ] && continue
+    [ "$(field "$name" 5)" = 1 ] && [ "$with_foreign" = 0 ] && continue
+    [ "$name" = aarch64-gcc-O2 ] && [ "$with_aarch64" = 0 ] && continue
+    legs+=("$name")
+  done
+fi
+any_foreign=0
+for name in "${legs[@]}"; do [ "$(field "$name" 5)" = 1 ] && any_foreign=1; done
+
+# ---- 3. the dumps: every golden scene and the built-in scenes ------------------------------
 goldens=()
 for f in "$repo"/golden/*/scene.json; do [ -f "$f" ] && goldens+=("$f"); done
 make_dumps() {  # folder, max side
   rm -rf "$1" && mkdir -p "$1"
   "$dump_tool" --out "$1" --data "$repo/tests/data/determinism" --max-side "$2" "${goldens[@]}" \
     >"$1.list" 2>"$1.errors.txt" || die "mmm-det-dump failed: $(head -5 "$1.errors.txt")"
+  rm -rf "$1/scratch"
 }
 echo "== dumps: ${#goldens[@]} golden scenes + built-in scenes"
 start=$(now)
@@ -89,41 +171,36 @@ make_dumps "$full_dumps" 0
 dump_count=$(wc -l <"$full_dumps.list")
 echo "   $dump_count dumps in $(seconds_since "$start") s ($(du -sh "$full_dumps" | cut -f1))"
 small_dumps=$full_dumps
-if [ "$with_aarch64" = 1 ] && [ "$break_with_fma" = 0 ] && [ "$aarch64_max_side" != 0 ]; then
-  small_dumps=$work/dumps/max$aarch64_max_side
-  make_dumps "$small_dumps" "$aarch64_max_side"
+if [ "$any_foreign" = 1 ] && [ "$foreign_max_side" != 0 ]; then
+  small_dumps=$work/dumps/max$foreign_max_side
+  make_dumps "$small_dumps" "$foreign_max_side"
 fi
 
-# ---- 3. the legs ---------------------------------------------------------------------------
-# A leg is: name, C++ compiler (or "toolchain:FILE"), optimisation flags, flags appended after
-# the project's own, the program that runs the driver ("" = natively), the dump folder.
-legs=()
-if [ "$break_with_fma" = 1 ]; then
-  if [ "$(uname -m)" = x86_64 ] && ! grep -qw fma /proc/cpuinfo; then
-    echo "FMA build: skipped (this CPU has no FMA instructions, -march=native cannot fuse)"
-    exit 0
-  fi
-  # The FMA build and its twin without FMA (the matrix's own gcc-O3-native leg, already built
-  # when CTest ran determinism.matrix first): only what the twin gets right counts as caught.
-  legs+=("gcc-O3-native|g++|-O3 -march=native|||$full_dumps")
-  legs+=("gcc-O3-native-fma|g++|-O3 -march=native|-ffp-contract=fast||$full_dumps")
-else
-  legs+=("gcc-O0|g++|-O0|||$full_dumps")
-  legs+=("gcc-O3-native|g++|-O3 -march=native|||$full_dumps")
-  legs+=("clang-O2|clang++|-O2|||$full_dumps")
-  if [ "$with_aarch64" = 1 ]; then
-    legs+=("aarch64-gcc-O2|toolchain:$repo/tests/determinism/aarch64-toolchain.cmake|-O2||qemu-aarch64|$small_dumps")
-  fi
-fi
-
-build_leg() {  # name compiler flags extra: builds WORK/NAME/bin/mmm-det-driver
-  local name=$1 compiler=$2 flags=$3 extra=$4 dir=$work/$1
+build_leg() {  # name: builds WORK/NAME/bin/mmm-det-driver (and mmm-det-dump for a files leg)
+  local name=$1 dir=$work/$1 compiler flags extra files cmake_extra targets=(mmm-det-driver)
+  compiler=$(field "$name" 1) flags=$(field "$name" 2) extra=$(field "$name" 3)
+  files=$(field "$name" 6) cmake_extra=$(field "$name" 7)
   local compiler_args=(-DCMAKE_CXX_COMPILER="$compiler")
   [[ $compiler == toolchain:* ]] && compiler_args=(-DCMAKE_TOOLCHAIN_FILE="${compiler#toolchain:}")
+  local more=()
+  [ -n "$cmake_extra" ] && more+=("$cmake_extra")
+  if [ "$files" != 0 ]; then
+    more+=(-DMMM_DET_FROM_FILES=ON)
+    targets=(mmm-det-dump)
+    [ "$files" = 1 ] && targets+=(mmm-det-driver)
+  fi
+  local launcher=()
+  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   cmake -S "$repo/tests/determinism/matrix" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE= \
-    "${compiler_args[@]}" -DCMAKE_CXX_FLAGS="$flags" -DMMM_DET_EXTRA_FLAGS="$extra" \
+    "${compiler_args[@]}" "${launcher[@]}" -DCMAKE_CXX_FLAGS="$flags" -DMMM_DET_EXTRA_FLAGS="$extra" "${more[@]}" \
     >"$log/$name-configure.txt" 2>&1 || return 1
-  cmake --build "$dir" -j "$jobs" --target mmm-det-driver >"$log/$name-build.txt" 2>&1 || return 1
+  cmake --build "$dir" -j "$jobs" --target "${targets[@]}" >"$log/$name-build.txt" 2>&1 || return 1
+}
+
+program() {  # leg folder, program name: its file (.exe for Windows, .js for node)
+  local p
+  for p in "$1/bin/$2" "$1/bin/$2.exe" "$1/bin/$2.js"; do [ -f "$p" ] && { echo "$p"; return; }; done
+  echo "$1/bin/$2"
 }
 
 # Runs the driver on every dump; the cell is "pass TIME", "FAIL TIME" (some scene differs from
@@ -150,6 +227,42 @@ run_leg() {  # name runner driver dumps threads [isa]
   fi
 }
 
+# A leg from the files: its own mmm-det-dump loads every scene on the target, and each dump it
+# writes (the parsed meshes, the decoded texels, the state and the hashes of its own render)
+# must be the host's byte for byte. The cell is "N/M same TIME", "FAIL k/M TIME" or "ERROR".
+declare -A files_same
+files_leg() {  # name runner dumps max-side
+  local name=$1 runner=$2 dumps=$3 side=$4 dir=$work/$1 own=$work/$1/own-dumps start rc same=0 f base missing_dumps=0
+  rm -rf "$own" && mkdir -p "$own"
+  start=$(now)
+  # shellcheck disable=SC2086
+  $runner "$(program "$dir" mmm-det-dump)" --out "$own" --data "$repo/tests/data/determinism" --max-side "$side" \
+    "${goldens[@]}" >"$log/$name-files.txt" 2>"$log/$name-files.stderr"
+  rc=$?
+  local elapsed; elapsed=$(seconds_since "$start")
+  for f in "$dumps"/*.mmmdump; do
+    base=$(basename "$f")
+    if [ ! -f "$own/$base" ]; then
+      failed_scenes+=("$name files: ${base%.mmmdump} DIFFERS(not-written)")
+      missing_dumps=1
+    elif cmp -s "$f" "$own/$base"; then
+      same=$((same + 1))
+    else
+      failed_scenes+=("$name files: $(cmp "$f" "$own/$base" | sed 's/.*differ: //; s/,.*//'): ${base%.mmmdump} DIFFERS(dump)")
+    fi
+  done
+  files_same[$name]=$same
+  if [ $rc != 0 ] && [ $same = 0 ]; then
+    cell[$name,files]="ERROR(rc=$rc)"
+    failed_scenes+=("$name files: mmm-det-dump exit $rc: $(head -c 300 "$log/$name-files.stderr")")
+  elif [ $same = "$dump_count" ] && [ $rc = 0 ]; then
+    cell[$name,files]="$same/$dump_count ${elapsed}s"
+  else
+    cell[$name,files]="FAIL $same/$dump_count ${elapsed}s"
+    [ $rc != 0 ] && [ $missing_dumps = 0 ] && failed_scenes+=("$name files: mmm-det-dump exit $rc: $(head -c 300 "$log/$name-files.stderr")")
+  fi
+}
+
 echo "== reference: release build, threads 1"
 run_leg reference "" "$reference_driver" "$full_dumps" 1
 [[ ${cell[reference,1]} == pass* ]] || {
@@ -158,90 +271,168 @@ run_leg reference "" "$reference_driver" "$full_dumps" 1
 }
 cp "$log/reference-threads1.txt" "$work/reference-hashes.txt"
 
-if [ -n "$only" ]; then
-  selected=()
-  for leg in "${legs[@]}"; do [[ $only == *" ${leg%%|*} "* ]] && selected+=("$leg"); done
-  legs=("${selected[@]}")
-  [ ${#legs[@]} -gt 0 ] || die "--only names no leg"
-fi
-
-declare -A build_time
+declare -A build_time leg_failures leg_state
 rows=()  # "leg|row name" per line of the table: a leg once per instruction set it ran with
-for leg in "${legs[@]}"; do
-  IFS='|' read -r name compiler flags extra runner dumps <<<"$leg"
+for name in "${legs[@]}"; do
+  runner=$(field "$name" 4) files=$(field "$name" 6)
+  dumps=$full_dumps side=0
+  [ "$(field "$name" 5)" = 1 ] && dumps=$small_dumps side=$foreign_max_side
+  before=${#failed_scenes[@]}
+  if ! missing=$(installed "$name"); then
+    build_time[$name]="-"
+    cell[$name,files]="-"
+    for t in "${threads[@]}"; do cell[$name,$t]="-"; done
+    rows+=("$name|$name")
+    leg_state[$name]="not installed"
+    if [ -n "$only" ] || [ -n "$must_fail" ]; then
+      failed_scenes+=("$name: $missing is not installed (see tools/install-deps.sh, MMM_WITH_CROSS)")
+    else
+      echo "== $name: not installed ($missing), skipped"
+    fi
+    continue
+  fi
   echo "== $name: building"
   start=$(now)
-  if ! build_leg "$name" "$compiler" "$flags" "$extra"; then
+  cell[$name,files]="-"
+  if ! build_leg "$name"; then
     build_time[$name]="FAILED"
     failed_scenes+=("$name: build failed, see $log/$name-build.txt")
     for t in "${threads[@]}"; do cell[$name,$t]="-"; done
     rows+=("$name|$name")
+    leg_failures[$name]=1
     continue
   fi
   build_time[$name]="$(seconds_since "$start")s"
-  driver=$work/$name/bin/mmm-det-driver
-  # shellcheck disable=SC2086
-  read -r -a isas < <($runner "$driver" --isas)
-  if [ ${#isas[@]} -eq 0 ]; then
-    failed_scenes+=("$name: mmm-det-driver --isas printed nothing")
+  if [ "$files" != 0 ]; then
+    echo "   $name: reading the scene files"
+    files_leg "$name" "$runner" "$dumps" "$side"
+  fi
+  if [ "$files" = only ]; then
     for t in "${threads[@]}"; do cell[$name,$t]="-"; done
     rows+=("$name|$name")
-    continue
-  fi
-  for isa in "${isas[@]}"; do
-    row="$name/$isa"
-    rows+=("$name|$row")
-    for t in "${threads[@]}"; do
-      echo "   $name: running with $t thread(s), $isa kernels"
-      run_leg "$row" "$runner" "$driver" "$dumps" "$t" "$isa"
+  else
+    driver=$(program "$work/$name" mmm-det-driver)
+    # shellcheck disable=SC2086
+    read -r -a isas < <($runner "$driver" --isas)
+    if [ ${#isas[@]} -eq 0 ]; then
+      failed_scenes+=("$name: mmm-det-driver --isas printed nothing")
+      for t in "${threads[@]}"; do cell[$name,$t]="-"; done
+      rows+=("$name|$name")
+    fi
+    for isa in "${isas[@]}"; do
+      row="$name/$isa"
+      rows+=("$name|$row")
+      for t in "${threads[@]}"; do
+        echo "   $name: running with $t thread(s), $isa kernels"
+        run_leg "$row" "$runner" "$driver" "$dumps" "$t" "$isa"
+      done
     done
-  done
+  fi
+  [ ${#failed_scenes[@]} -gt "$before" ] && leg_failures[$name]=1
 done
 
 # ---- 4. the table --------------------------------------------------------------------------
 echo
 echo "determinism matrix: $dump_count scenes (reference: $(wc -l <"$work/reference-hashes.txt") from the release build, ${cell[reference,1]})"
-printf '%-28s %-9s' "configuration/kernels" "build"
+printf '%-28s %-9s %-18s' "configuration/kernels" "build" "from the files"
 for t in "${threads[@]}"; do printf ' %-16s' "$t thread(s)"; done
 echo
 for r in "${rows[@]}"; do
   IFS='|' read -r name row <<<"$r"
-  printf '%-28s %-9s' "$row" "${build_time[$name]}"
-  for t in "${threads[@]}"; do printf ' %-16s' "${cell[$row,$t]}"; done
+  printf '%-28s %-9s %-18s' "$row" "${build_time[$name]}" "${cell[$name,files]}"
+  for t in "${threads[@]}"; do printf ' %-16s' "${cell[$row,$t]:--}"; done
   echo
 done
-if [ "$break_with_fma" = 1 ]; then
-  # The twin must pass; then every scene the FMA build changed, once, with the union of the
-  # buffers that changed over the thread counts. The last line is what CTest looks for.
-  if printf '%s\n' "${failed_scenes[@]}" | grep -q '^gcc-O3-native/'; then
-    echo; printf '  %s\n' "${failed_scenes[@]}" | grep '^  gcc-O3-native/'
-    echo "FMA build: no verdict, its twin without FMA already differs"
+
+# ---- 5. the results file: each leg's last run and the date it last passed -------------------
+today=$(date -u +%Y-%m-%d)
+write_results() {  # verdict per leg in leg_state
+  [ "$results" = - ] && return
+  declare -A row_of
+  local line leg
+  if [ -f "$results" ]; then
+    while IFS= read -r line; do
+      [[ $line == "| "* ]] || continue
+      leg=$(awk -F'|' '{ gsub(/^ +| +$/, "", $2); print $2 }' <<<"$line")
+      [ -n "${leg_spec[$leg]:-}" ] && row_of[$leg]=$line
+    done <"$results"
+  fi
+  for leg in "${!leg_state[@]}"; do
+    [ "${leg_state[$leg]}" = "not installed" ] && continue
+    local passed="" old=${row_of[$leg]:-}
+    [ -n "$old" ] && passed=$(awk -F'|' '{ gsub(/^ +| +$/, "", $3); print $3 }' <<<"$old")
+    case ${leg_state[$leg]} in pass*|caught*) passed=$today ;; esac
+    local how files_cell="-" replay="-"
+    how="$(field "$leg" 2) $(field "$leg" 3)"
+    [ -n "$(field "$leg" 7)" ] && how="$how $(field "$leg" 7)"
+    [ "$(field "$leg" 6)" != 0 ] && files_cell="${files_same[$leg]:-0} of $dump_count identical"
+    [ "$(field "$leg" 6)" != only ] && replay="threads ${threads[*]}"
+    local size=full
+    [ "$(field "$leg" 5)" = 1 ] && [ "$foreign_max_side" != 0 ] && size="at most $foreign_max_side px"
+    row_of[$leg]="| $leg | ${passed:-never} | $today: ${leg_state[$leg]} | \`${how% }\` | $(field "$leg" 4 | sed "s|$work|WORK|; s|^$|natively|") | $replay | $files_cell | $size | ${build_time[$leg]:--} |"
+  done
+  {
+    echo "# The determinism matrix: each leg's last run"
+    echo
+    echo "Written by \`tools/determinism.sh\`: each run replaces the rows of the legs it ran."
+    echo "[docs/determinism.md](../docs/determinism.md) says what each leg is and what it proves."
+    echo "\"Replayed\" is the scene dumps' renders at those thread counts (every morph kernel set the"
+    echo "CPU runs); \"from the files\" is the leg's own reading of every scene, compared byte for byte."
+    echo
+    echo "| leg | last passed | last run | flags | runs under | replayed | from the files | size | build |"
+    echo "|---|---|---|---|---|---|---|---|---|"
+    for leg in "${leg_names[@]}"; do [ -n "${row_of[$leg]:-}" ] && echo "${row_of[$leg]}"; done
+  } >"$results.tmp" && mv "$results.tmp" "$results"
+}
+
+if [ -n "$must_fail" ]; then
+  # The twin must pass; then every scene the broken build changed, once.
+  twin=${twin_of[$must_fail]}
+  if printf '%s\n' "${failed_scenes[@]}" | grep -q "^$twin[/ :]"; then
+    echo; printf '  %s\n' "${failed_scenes[@]}" | grep "^  $twin[/ :]"
+    echo "$must_fail: no verdict, its twin $twin already differs"
+    leg_state[$twin]="FAIL"
+    write_results
     exit 1
   fi
+  leg_state[$twin]="pass"
   echo
-  echo "scenes the FMA build changed (buffers over all thread counts):"
-  printf '%s\n' "${failed_scenes[@]}" | awk '
-    $1 ~ /^gcc-O3-native-fma\// && $4 ~ /^DIFFERS/ {
-      scene = $3; list = $4; gsub(/DIFFERS\(|\)/, "", list)
+  echo "scenes the $must_fail build changed (buffers over all thread counts):"
+  printf '%s\n' "${failed_scenes[@]}" | awk -v leg="$must_fail" '
+    index($0, leg) == 1 && $0 ~ /DIFFERS/ {
+      scene = $(NF - 1); list = $NF; gsub(/DIFFERS\(|\)/, "", list)
       n = split(list, parts, ","); for (i = 1; i <= n; ++i) seen[scene, parts[i]] = 1
       scenes[scene] = 1
     }
     END {
       for (scene in scenes) {
         line = ""
-        split("rgba8 color depth morph sweep", order, " ")
-        for (i = 1; i <= 5; ++i) if (seen[scene, order[i]]) line = line (line == "" ? "" : ",") order[i]
+        split("dump not-written rgba8 color depth morph sweep", order, " ")
+        for (i = 1; i <= 7; ++i) if (seen[scene, order[i]]) line = line (line == "" ? "" : ",") order[i]
         print "  " scene " " line
       }
     }' | sort
-  changed=$(printf '%s\n' "${failed_scenes[@]}" | awk '$1 ~ /^gcc-O3-native-fma\// && $4 ~ /^DIFFERS/ { print $3 }' | sort -u | wc -l)
-  others=$(printf '%s\n' "${failed_scenes[@]}" | grep -vc 'DIFFERS')
+  changed=$(printf '%s\n' "${failed_scenes[@]}" | awk -v leg="$must_fail" 'index($0, leg) == 1 && /DIFFERS/ { print $(NF - 1) }' | sort -u | wc -l)
+  others=$(printf '%s\n' "${failed_scenes[@]}" | grep -v 'DIFFERS' | grep -c "^$must_fail")
   [ "$others" -gt 0 ] && { echo; printf '  %s\n' "${failed_scenes[@]}" | grep -v DIFFERS; }
   echo
-  echo "FMA build: $changed of $dump_count scenes changed"
-  [ "$changed" -gt 0 ] && [ "$others" -eq 0 ] && exit 0
+  label=$must_fail
+  [ "$must_fail" = gcc-O3-native-fma ] && label="FMA build"
+  echo "$label: $changed of $dump_count scenes changed"
+  if [ "$changed" -gt 0 ] && [ "$others" -eq 0 ]; then
+    leg_state[$must_fail]="caught: $changed of $dump_count scenes changed"
+    write_results
+    exit 0
+  fi
+  leg_state[$must_fail]="NOT caught"
+  write_results
   exit 1
 fi
+for name in "${legs[@]}"; do
+  [ -n "${leg_state[$name]:-}" ] && continue
+  if [ -n "${leg_failures[$name]:-}" ]; then leg_state[$name]="FAIL"; else leg_state[$name]="pass"; fi
+done
+write_results
 if [ ${#failed_scenes[@]} -gt 0 ]; then
   echo
   echo "differences and failures:"

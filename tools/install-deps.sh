@@ -9,6 +9,15 @@
 #           NumPy and pytest (the Python module's tests)
 #   view:   SDL2 and Dear ImGui (`mmm view`'s window); Xvfb, xwd and ImageMagick for its tests,
 #           Xlib for its drag-and-drop test
+#   cross:  only with MMM_WITH_CROSS="LEG..." (or "all"): the determinism matrix's foreign legs
+#           (tools/determinism.sh, docs/determinism.md), each a cross compiler and its runner:
+#           s390x ppc64le i686 (qemu-user), riscv64, mingw (wine64), wasm (emscripten, node).
+#           AArch64's compiler is always in. For s390x, ppc64le, i686 and aarch64 the static libpng and zlib
+#           of that architecture's Debian packages are unpacked under $MMM_CROSS_ROOT/<arch>
+#           (default /opt/mmm-cross), not installed: dpkg would demand that they have the very
+#           version of the host's own libpng, which the archive's architectures do not always
+#           reach on the same day. mingw gets Debian's zlib for Windows; riscv64 and wasm have
+#           neither in Debian 12 (see docs/determinism.md for what those legs read).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config clang lld ccache
@@ -21,17 +30,55 @@ packages=(
   g++-aarch64-linux-gnu qemu-user
 )
 if [ "${MMM_WITH_BROWSER:-1}" = 1 ]; then packages+=(chromium); fi
+cross=" ${MMM_WITH_CROSS:-} "
+[ "$cross" = " all " ] && cross=" aarch64 s390x ppc64le i686 riscv64 mingw wasm "
+foreign_architectures=()
+cross_root=${MMM_CROSS_ROOT:-/opt/mmm-cross}
+unpack_archs=()
+add_cross() {  # leg, Debian architecture for libpng/zlib ("" = none), packages...
+  local leg=$1 arch=$2
+  shift 2
+  [[ $cross == *" $leg "* ]] || return 0
+  packages+=("$@")
+  if [ -n "$arch" ]; then
+    unpack_archs+=("$arch")
+    dpkg --print-foreign-architectures | grep -qx "$arch" || foreign_architectures+=("$arch")
+  fi
+}
+add_cross aarch64 arm64
+add_cross s390x s390x g++-s390x-linux-gnu
+add_cross ppc64le ppc64el g++-powerpc64le-linux-gnu
+add_cross i686 i386 g++-i686-linux-gnu
+add_cross riscv64 "" g++-riscv64-linux-gnu
+add_cross mingw "" g++-mingw-w64-x86-64 libz-mingw-w64-dev wine64
+add_cross wasm "" emscripten node-acorn nodejs
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
 done
-if [ ${#missing[@]} -eq 0 ]; then
+unpack_missing=()
+for arch in "${unpack_archs[@]}"; do
+  [ -f "$cross_root/$arch/done" ] || unpack_missing+=("$arch")
+done
+if [ ${#missing[@]} -eq 0 ] && [ ${#unpack_missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages already installed"
   exit 0
 fi
-echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 # Wait for another apt run (a second install-deps, unattended upgrades) instead of failing.
 apt_wait=(-o DPkg::Lock::Timeout=900)
+for arch in "${foreign_architectures[@]}"; do dpkg --add-architecture "$arch"; done
 apt-get "${apt_wait[@]}" update -qq
-apt-get "${apt_wait[@]}" install -y -qq --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}"
+  apt-get "${apt_wait[@]}" install -y -qq --no-install-recommends "${missing[@]}"
+fi
+for arch in "${unpack_missing[@]}"; do
+  echo "install-deps: unpacking libpng-dev and zlib1g-dev for $arch under $cross_root/$arch"
+  scratch=$(mktemp -d) && chmod a+rwx "$scratch"  # apt downloads as the _apt user
+  (cd "$scratch" && apt-get download -qq "libpng-dev:$arch" "zlib1g-dev:$arch")
+  rm -rf "${cross_root:?}/$arch" && mkdir -p "$cross_root/$arch"
+  for deb in "$scratch"/*.deb; do dpkg-deb -x "$deb" "$cross_root/$arch"; done
+  rm -rf "$scratch"
+  touch "$cross_root/$arch/done"
+done

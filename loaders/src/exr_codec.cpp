@@ -18,6 +18,7 @@
 #include <mutex>
 #include <vector>
 
+#include "byte_order.hpp"
 #include "codecs.hpp"
 
 namespace mmm::loaders::detail {
@@ -103,9 +104,8 @@ bool value_fits(const std::string& type, std::string_view value) {
         return at + 1 == value.size();
     }
     if (type == "preview") {  // width, height, then width * height RGBA bytes
-        std::uint32_t wh[2] = {0, 0};
         if (value.size() < 8) return false;
-        std::memcpy(wh, value.data(), 8);
+        const std::uint32_t wh[2] = {load_le<std::uint32_t>(value.data()), load_le<std::uint32_t>(value.data() + 4)};
         return std::uint64_t(wh[0]) * wh[1] * 4 + 8 == value.size();
     }
     return true;  // string, stringvector, floatvector, unknown types: read within their size
@@ -132,8 +132,7 @@ DecodeResult scan_attributes(std::string_view bytes, int version) {
         if (name.empty()) return {};
         for (;;) {
             if (!read_name(type) || bytes.size() - at < 4) return corrupt_exr("the file is truncated in its header");
-            std::int32_t size = 0;
-            std::memcpy(&size, bytes.data() + at, 4);  // little-endian, as x86 and ARM Linux are
+            const auto size = static_cast<std::int32_t>(load_le<std::uint32_t>(bytes.data() + at));  // EXR is little-endian
             at += 4;
             if (size < 0 || static_cast<std::size_t>(size) > bytes.size() - at)
                 return corrupt_exr("attribute " + name + " claims " + std::to_string(size) + " bytes, more than the file holds");
@@ -152,8 +151,7 @@ DecodeResult check_header(std::string_view bytes, std::uint64_t max_pixels) {
     MemoryInput stream(bytes);
     char magic_and_version[8];
     stream.read(magic_and_version, 8);
-    int version = 0;
-    std::memcpy(&version, magic_and_version + 4, 4);  // little-endian, as x86 and ARM Linux are
+    auto version = static_cast<int>(load_le<std::uint32_t>(magic_and_version + 4));  // EXR is little-endian
     if (DecodeResult scanned = scan_attributes(bytes, version); scanned.status != DecodeStatus::ok) return scanned;
     Imf::Header header;
     header.readFrom(stream, version);

@@ -2,15 +2,19 @@
 // against what exists before a byte of it is read, and the decoded floats are charged to a
 // budget so that accessors shared by many references cannot multiply the memory a file costs.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
 
+#include "byte_order.hpp"
 #include "gltf_internal.hpp"
 
 namespace mmm::loaders::gltf_detail {
 
 namespace {
+
+using detail::load_le;
 
 constexpr std::uint64_t k_max = std::numeric_limits<std::uint64_t>::max();
 
@@ -57,6 +61,21 @@ const char* type_name(int type) {
 }
 
 /// One component as float, as glTF 2.0 §3.11 (normalized) and KHR_mesh_quantization say.
+/// A component's word from the buffer, which glTF stores little-endian. A loaders build with
+/// MMM_LOADERS_BREAK_BYTE_ORDER reads it in the CPU's own order instead (the reader as it was
+/// before it ran on a big-endian CPU): only the determinism matrix's byte-swap test builds that,
+/// to show that its s390x leg catches a reader that assumes the host's byte order.
+template <class Word>
+Word component_word(const unsigned char* p) {
+#ifdef MMM_LOADERS_BREAK_BYTE_ORDER
+    Word v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+#else
+    return load_le<Word>(p);
+#endif
+}
+
 float decode_component(const unsigned char* p, int type, bool normalized) {
     switch (type) {
         case TINYGLTF_COMPONENT_TYPE_BYTE: {
@@ -68,40 +87,24 @@ float decode_component(const unsigned char* p, int type, bool normalized) {
             return normalized ? c / 255.0f : c;
         }
         case TINYGLTF_COMPONENT_TYPE_SHORT: {
-            std::int16_t v;
-            std::memcpy(&v, p, 2);
-            const auto c = static_cast<float>(v);
+            const auto c = static_cast<float>(static_cast<std::int16_t>(component_word<std::uint16_t>(p)));
             return normalized ? std::max(c / 32767.0f, -1.0f) : c;
         }
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-            std::uint16_t v;
-            std::memcpy(&v, p, 2);
-            const auto c = static_cast<float>(v);
+            const auto c = static_cast<float>(component_word<std::uint16_t>(p));
             return normalized ? c / 65535.0f : c;
         }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-            std::uint32_t v;
-            std::memcpy(&v, p, 4);
-            return static_cast<float>(v);
-        }
-        default: {
-            float v;
-            std::memcpy(&v, p, 4);
-            return v;
-        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+            return static_cast<float>(component_word<std::uint32_t>(p));
+        default:
+            return std::bit_cast<float>(component_word<std::uint32_t>(p));
     }
 }
 
 std::uint32_t decode_index(const unsigned char* p, int type) {
     if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) return p[0];
-    if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
-        std::uint16_t v;
-        std::memcpy(&v, p, 2);
-        return v;
-    }
-    std::uint32_t v;
-    std::memcpy(&v, p, 4);
-    return v;
+    if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) return component_word<std::uint16_t>(p);
+    return component_word<std::uint32_t>(p);
 }
 
 std::uint64_t buffer_bytes(const tinygltf::Model& model) {

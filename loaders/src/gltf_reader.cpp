@@ -11,6 +11,7 @@
 #define TINYGLTF_NO_STB_IMAGE_WRITE
 #define TINYGLTF_NO_EXTERNAL_IMAGE
 #define TINYGLTF_USE_CPP14
+#include "byte_order.hpp"
 #include "gltf_internal.hpp"
 
 #include <cstring>
@@ -64,11 +65,7 @@ bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::stri
     return true;
 }
 
-std::uint32_t read_u32(std::string_view bytes, std::size_t at) {
-    std::uint32_t v;
-    std::memcpy(&v, bytes.data() + at, 4);
-    return v;
-}
+std::uint32_t read_u32(std::string_view bytes, std::size_t at) { return detail::load_le<std::uint32_t>(bytes.data() + at); }
 
 /// The GLB container (glTF 2.0 §4.4): header, a JSON chunk, an optional BIN chunk. Returns the
 /// JSON chunk, or an error message.

@@ -21,6 +21,7 @@
 #include <system_error>
 #include <unordered_map>
 
+#include "byte_order.hpp"
 #include "input_file.hpp"
 #include "mesh_build.hpp"
 #include "mmm/loaders/obj.hpp"
@@ -374,9 +375,8 @@ private:
     /// caller guarantees 8 readable bytes): SWAR, eight bytes as the lanes of one 64-bit word.
     /// False (p unchanged) when there is no digit or 8 digits or more.
     [[gnu::always_inline]] static bool short_digits(const char*& p, std::int64_t& value) {
-        std::uint64_t word;
-        std::memcpy(&word, p, 8);  // little-endian assumed below: the first byte is the lowest
-        static_assert(std::endian::native == std::endian::little);
+        // The lanes below count from the first byte as the lowest: little-endian on any CPU.
+        const std::uint64_t word = detail::load_le<std::uint64_t>(p);
         // Byte b - '0' is 0..9 for a digit; a byte is not a digit when b - '0' wraps (b < '0')
         // or b + 0x46 reaches 0x80 (b > '9'). Borrows and carries only run towards the bytes
         // after the first non-digit, which are discarded.

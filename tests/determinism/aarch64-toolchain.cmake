@@ -1,13 +1,6 @@
-# Cross-compiling the determinism driver for AArch64 with Debian's g++-aarch64-linux-gnu.
-# Linked statically so qemu-aarch64 (Debian's qemu-user) runs it without a target sysroot.
-set(CMAKE_SYSTEM_NAME Linux)
+# 64-bit ARM with Debian's g++-aarch64-linux-gnu, run under qemu-aarch64.
+set(MMM_CROSS_TRIPLE aarch64-linux-gnu)
+set(MMM_CROSS_DEB_ARCH arm64)
 set(CMAKE_SYSTEM_PROCESSOR aarch64)
-set(CMAKE_C_COMPILER aarch64-linux-gnu-gcc)
-set(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
-set(CMAKE_FIND_ROOT_PATH /usr/aarch64-linux-gnu)
-set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
-set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
-set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
-set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
-set(CMAKE_EXE_LINKER_FLAGS_INIT -static)
 set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64)
+include(${CMAKE_CURRENT_LIST_DIR}/toolchains/linux-cross.cmake)
