@@ -102,8 +102,10 @@ fi
 # nothing else) | more CMake arguments | the programs it needs.
 toolchains=$repo/tests/determinism/toolchains
 wine_runner="env WINEDEBUG=-all WINEPREFIX=$work/wine-prefix /usr/lib/wine/wine64"
-# Emscripten: node's own file system (NODERAWFS) so the driver reads the dumps where they are.
-wasm_link="-sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=node -sSTACK_SIZE=1048576"
+# Emscripten: node's own file system (NODERAWFS) so the driver reads the dumps where they are;
+# threads are Web Workers from a pool made at start (7 is the most the matrix asks for).
+export NODE_PATH=${NODE_PATH:-/usr/share/nodejs}  # emscripten's optimizer finds Debian's acorn there
+wasm_link="-pthread -sPTHREAD_POOL_SIZE=8 -sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=node"
 declare -A leg_spec
 leg_names=()
 add_leg() { leg_names+=("${1%%|*}"); leg_spec[${1%%|*}]=$1; }
@@ -116,7 +118,7 @@ add_leg "ppc64le-gcc-O2|toolchain:$toolchains/ppc64le.cmake|-O2||qemu-ppc64le|1|
 add_leg "i686-sse2-gcc-O2|toolchain:$toolchains/i686.cmake|-O2 -msse2 -mfpmath=sse||qemu-i386|1|1||i686-linux-gnu-g++ qemu-i386"
 add_leg "riscv64-gcc-O2|toolchain:$toolchains/riscv64.cmake|-O2||qemu-riscv64|1|0||riscv64-linux-gnu-g++ qemu-riscv64"
 add_leg "mingw-gcc-O2|toolchain:$toolchains/mingw.cmake|-O2||$wine_runner|1|0||x86_64-w64-mingw32-g++-posix /usr/lib/wine/wine64"
-add_leg "wasm-emcc-O2|toolchain:/usr/share/emscripten/cmake/Modules/Platform/Emscripten.cmake|-O2||node --no-experimental-fetch|1|0|-DCMAKE_EXE_LINKER_FLAGS=$wasm_link|em++ node"
+add_leg "wasm-emcc-O2|toolchain:/usr/share/emscripten/cmake/Modules/Platform/Emscripten.cmake|-O2 -pthread||node --no-experimental-fetch|1|0|-DCMAKE_EXE_LINKER_FLAGS=$wasm_link|em++ node"
 # The builds that must break the promise, each with the leg that is its twin without the flaw.
 add_leg "gcc-O3-native-fma|g++|-O3 -march=native|-ffp-contract=fast||0|0||g++"
 add_leg "i686-x87-gcc-O2|toolchain:$toolchains/i686.cmake|-O2||qemu-i386|1|0||i686-linux-gnu-g++ qemu-i386"
@@ -190,7 +192,8 @@ build_leg() {  # name: builds WORK/NAME/bin/mmm-det-driver (and mmm-det-dump for
     [ "$files" = 1 ] && targets+=(mmm-det-driver)
   fi
   local launcher=()
-  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # (Not for emscripten, whose em++ is a script that ccache does not know.)
+  command -v ccache >/dev/null && [[ $compiler != *Emscripten* ]] && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   cmake -S "$repo/tests/determinism/matrix" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE= \
     "${compiler_args[@]}" "${launcher[@]}" -DCMAKE_CXX_FLAGS="$flags" -DMMM_DET_EXTRA_FLAGS="$extra" "${more[@]}" \
     >"$log/$name-configure.txt" 2>&1 || return 1
@@ -240,9 +243,20 @@ files_leg() {  # name runner dumps max-side
     "${goldens[@]}" >"$log/$name-files.txt" 2>"$log/$name-files.stderr"
   rc=$?
   local elapsed; elapsed=$(seconds_since "$start")
+  # Scenes the leg cannot read for want of a format its loaders were built without (a JPEG
+  # texture needs the OpenImageIO module): named, not counted, and replayed from the dump.
+  local unavailable
+  unavailable=" $(awk '/\[format-unavailable\]$/ { flag = 1 }
+    /^mmm-det-dump: error: .*: cannot load the scene$/ {
+      if (flag) { n = split($3, p, "/"); print (p[n] == "scene.json:" ? p[n - 1] : p[n]) } flag = 0 }' \
+    "$log/$name-files.stderr" | tr '\n' ' ')"
+  local expected=$dump_count skipped=()
   for f in "$dumps"/*.mmmdump; do
     base=$(basename "$f")
-    if [ ! -f "$own/$base" ]; then
+    if [ ! -f "$own/$base" ] && [[ $unavailable == *" ${base%.mmmdump} "* ]]; then
+      skipped+=("${base%.mmmdump}")
+      expected=$((expected - 1))
+    elif [ ! -f "$own/$base" ]; then
       failed_scenes+=("$name files: ${base%.mmmdump} DIFFERS(not-written)")
       missing_dumps=1
     elif cmp -s "$f" "$own/$base"; then
@@ -251,14 +265,16 @@ files_leg() {  # name runner dumps max-side
       failed_scenes+=("$name files: $(cmp "$f" "$own/$base" | sed 's/.*differ: //; s/,.*//'): ${base%.mmmdump} DIFFERS(dump)")
     fi
   done
-  files_same[$name]=$same
+  files_same[$name]="$same of $expected identical"
+  [ ${#skipped[@]} -gt 0 ] && files_same[$name]+=" (not read: ${skipped[*]}, a format without its library here)"
+  [ ${#skipped[@]} -gt 0 ] && echo "   $name: not read from the files (a format this build has no library for): ${skipped[*]}"
   if [ $rc != 0 ] && [ $same = 0 ]; then
     cell[$name,files]="ERROR(rc=$rc)"
     failed_scenes+=("$name files: mmm-det-dump exit $rc: $(head -c 300 "$log/$name-files.stderr")")
-  elif [ $same = "$dump_count" ] && [ $rc = 0 ]; then
-    cell[$name,files]="$same/$dump_count ${elapsed}s"
+  elif [ $same = "$expected" ] && { [ $rc = 0 ] || [ ${#skipped[@]} -gt 0 ]; }; then
+    cell[$name,files]="$same/$expected ${elapsed}s"
   else
-    cell[$name,files]="FAIL $same/$dump_count ${elapsed}s"
+    cell[$name,files]="FAIL $same/$expected ${elapsed}s"
     [ $rc != 0 ] && [ $missing_dumps = 0 ] && failed_scenes+=("$name files: mmm-det-dump exit $rc: $(head -c 300 "$log/$name-files.stderr")")
   fi
 }
@@ -365,7 +381,7 @@ write_results() {  # verdict per leg in leg_state
     local how files_cell="-" replay="-"
     how="$(field "$leg" 2) $(field "$leg" 3)"
     [ -n "$(field "$leg" 7)" ] && how="$how $(field "$leg" 7)"
-    [ "$(field "$leg" 6)" != 0 ] && files_cell="${files_same[$leg]:-0} of $dump_count identical"
+    [ "$(field "$leg" 6)" != 0 ] && files_cell="${files_same[$leg]:-none}"
     [ "$(field "$leg" 6)" != only ] && replay="threads ${threads[*]}"
     local size=full
     [ "$(field "$leg" 5)" = 1 ] && [ "$foreign_max_side" != 0 ] && size="at most $foreign_max_side px"

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "byte_order.hpp"
 #include "mmm/loaders/diagnostics.hpp"
 
 namespace mmm::loaders::detail {
@@ -132,7 +133,6 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
 /// `lanes` holds byte i - '0' in byte i, and the result is the number of leading digit bytes
 /// (0..8).
 [[gnu::always_inline]] inline int leading_digits(std::uint64_t word, std::uint64_t& lanes) {
-    static_assert(std::endian::native == std::endian::little);
     // Byte b - '0' is 0..9 for a digit. A byte is no digit when b - '0' wraps (b < '0', or
     // b >= 0xB0) or when b + 0x46 reaches 0x80 (b > '9'). Borrows and carries only run from a
     // non-digit towards the bytes after it, so the first non-digit is always flagged correctly.
@@ -187,12 +187,8 @@ inline constexpr double k_pow10_double[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
     return true;
 }
 
-/// The eight bytes at `p`.
-[[gnu::always_inline]] inline std::uint64_t load8(const char* p) {
-    std::uint64_t word;
-    std::memcpy(&word, p, 8);
-    return word;
-}
+/// The eight bytes at `p`, little-endian (the first byte lowest) on any CPU.
+[[gnu::always_inline]] inline std::uint64_t load8(const char* p) { return load_le<std::uint64_t>(p); }
 
 /// The 8 bytes at `p` when 8 are left before `end`; otherwise the `left` (0..7) bytes before
 /// `end` in the low lanes and zero bytes above them (a zero byte is no digit, so a digit run
