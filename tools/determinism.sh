@@ -37,6 +37,9 @@
 # tests/determinism/matrix configured in its own folder, so reruns are incremental.
 # Exit code: 0 every run gave the reference bits, 1 something differed or failed, 2 usage.
 set -uo pipefail
+# The whole script is one block, read before it runs: editing the file while a run goes on
+# (a long one) cannot change what that run does.
+{
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 work=$repo/build-det-matrix
@@ -214,8 +217,9 @@ run_leg() {  # name runner driver dumps threads [isa]
   local name=$1 runner=$2 driver=$3 dumps=$4 t=$5 isa=${6:-} out=$log/${1//\//-}-threads$5.txt start rc lines
   start=$(now)
   # shellcheck disable=SC2086
-  MMM_MAX_ISA=$isa $runner "$driver" --threads "$t" "$dumps"/*.mmmdump >"$out" 2>"$out.stderr"
-  rc=$?
+  # (tr: a Windows program writes its lines with CR LF.)
+  MMM_MAX_ISA=$isa $runner "$driver" --threads "$t" "$dumps"/*.mmmdump 2>"$out.stderr" | tr -d '\r' >"$out"
+  rc=${PIPESTATUS[0]}
   local elapsed; elapsed=$(seconds_since "$start")
   lines=$(grep -c -E ' (same|DIFFERS\(.*\)|no-reference)$' "$out")
   if [ "$lines" != "$dump_count" ] || [ $rc -gt 1 ]; then
@@ -287,7 +291,7 @@ run_leg reference "" "$reference_driver" "$full_dumps" 1
 }
 cp "$log/reference-threads1.txt" "$work/reference-hashes.txt"
 
-declare -A build_time leg_failures leg_state
+declare -A build_time leg_failures leg_state leg_replay
 rows=()  # "leg|row name" per line of the table: a leg once per instruction set it ran with
 for name in "${legs[@]}"; do
   runner=$(field "$name" 4) files=$(field "$name" 6)
@@ -329,20 +333,24 @@ for name in "${legs[@]}"; do
   else
     driver=$(program "$work/$name" mmm-det-driver)
     # shellcheck disable=SC2086
-    read -r -a isas < <($runner "$driver" --isas)
+    read -r -a isas < <($runner "$driver" --isas | tr -d '\r')
     if [ ${#isas[@]} -eq 0 ]; then
       failed_scenes+=("$name: mmm-det-driver --isas printed nothing")
       for t in "${threads[@]}"; do cell[$name,$t]="-"; done
       rows+=("$name|$name")
     fi
+    local_runs=0 local_passes=0
     for isa in "${isas[@]}"; do
       row="$name/$isa"
       rows+=("$name|$row")
       for t in "${threads[@]}"; do
         echo "   $name: running with $t thread(s), $isa kernels"
         run_leg "$row" "$runner" "$driver" "$dumps" "$t" "$isa"
+        local_runs=$((local_runs + 1))
+        [[ ${cell[$row,$t]} == pass* ]] && local_passes=$((local_passes + 1))
       done
     done
+    leg_replay[$name]="$local_passes of $local_runs runs of all $dump_count scenes pass (threads ${threads[*]}; kernels ${isas[*]:-none})"
   fi
   [ ${#failed_scenes[@]} -gt "$before" ] && leg_failures[$name]=1
 done
@@ -382,7 +390,7 @@ write_results() {  # verdict per leg in leg_state
     how="$(field "$leg" 2) $(field "$leg" 3)"
     [ -n "$(field "$leg" 7)" ] && how="$how $(field "$leg" 7)"
     [ "$(field "$leg" 6)" != 0 ] && files_cell="${files_same[$leg]:-none}"
-    [ "$(field "$leg" 6)" != only ] && replay="threads ${threads[*]}"
+    [ "$(field "$leg" 6)" != only ] && replay=${leg_replay[$leg]:--}
     local size=full
     [ "$(field "$leg" 5)" = 1 ] && [ "$foreign_max_side" != 0 ] && size="at most $foreign_max_side px"
     row_of[$leg]="| $leg | ${passed:-never} | $today: ${leg_state[$leg]} | \`${how% }\` | $(field "$leg" 4 | sed "s|$work|WORK|; s|^$|natively|") | $replay | $files_cell | $size | ${build_time[$leg]:--} |"
@@ -398,7 +406,8 @@ write_results() {  # verdict per leg in leg_state
     echo "| leg | last passed | last run | flags | runs under | replayed | from the files | size | build |"
     echo "|---|---|---|---|---|---|---|---|---|"
     for leg in "${leg_names[@]}"; do [ -n "${row_of[$leg]:-}" ] && echo "${row_of[$leg]}"; done
-  } >"$results.tmp" && mv "$results.tmp" "$results"
+  } >"$results.tmp"
+  mv "$results.tmp" "$results"
 }
 
 if [ -n "$must_fail" ]; then
@@ -456,3 +465,4 @@ if [ ${#failed_scenes[@]} -gt 0 ]; then
 fi
 [ ${#failed_scenes[@]} -eq 0 ] && exit 0
 exit 1
+}
