@@ -416,11 +416,12 @@ if [ -n "$must_fail" ]; then
   if printf '%s\n' "${failed_scenes[@]}" | grep -q "^$twin[/ :]"; then
     echo; printf '  %s\n' "${failed_scenes[@]}" | grep "^  $twin[/ :]"
     echo "$must_fail: no verdict, its twin $twin already differs"
-    leg_state[$twin]="FAIL"
+    # Only the broken build's row is written: the twin's own row is its full run's.
+    leg_state=([$must_fail]="no verdict: its twin $twin failed")
     write_results
     exit 1
   fi
-  leg_state[$twin]="pass"
+  unset "leg_state[$twin]"
   echo
   echo "scenes the $must_fail build changed (buffers over all thread counts):"
   printf '%s\n' "${failed_scenes[@]}" | awk -v leg="$must_fail" '
