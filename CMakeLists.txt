@@ -21,6 +21,12 @@ option(MMM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 # The Python module (python/): built when pybind11 and the Python headers are found; a message
 # says so when they are not.
 option(MMM_BUILD_PYTHON "Build the Python module mmm (needs pybind11-dev, python3-dev)" ON)
+# Both off for a C++ standard library that Debian's OpenEXR and OpenImageIO were not built
+# against (the clang-libcxx preset): their C++ interfaces pass standard-library types, so code
+# built against libc++ cannot call a library built against libstdc++. Off, EXR files and the
+# formats of the module are refused with a message saying so.
+option(MMM_WITH_OPENEXR "Read and write EXR through OpenEXR" ON)
+option(MMM_BUILD_OIIO_MODULE "Build mmm_oiio, the OpenImageIO module for the other image formats" ON)
 
 include(GNUInstallDirs)
 # ccache, when installed, makes a second build of the same sources (another clone or worktree,

@@ -3,8 +3,14 @@
 # (oiio_module/), which the loaders open with dlopen only when such a file is met, so no program
 # that links the loaders maps OpenImageIO's few hundred libraries before it needs them.
 find_package(PNG REQUIRED)
-find_package(OpenEXR 3 REQUIRED CONFIG)
 file(GLOB MMM_LOADERS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# One of the two EXR codecs: OpenEXR's, or the one that refuses EXR files with a message.
+if(MMM_WITH_OPENEXR)
+  find_package(OpenEXR 3 REQUIRED CONFIG)
+  list(REMOVE_ITEM MMM_LOADERS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/exr_unavailable.cpp)
+else()
+  list(REMOVE_ITEM MMM_LOADERS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/exr_codec.cpp)
+endif()
 add_library(mmm_loaders ${MMM_LOADERS_SOURCES})
 add_library(mmm::loaders ALIAS mmm_loaders)
 set_target_properties(mmm_loaders PROPERTIES EXPORT_NAME loaders)
@@ -20,7 +26,7 @@ get_target_property(mmm_tinygltf_include TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DI
 get_target_property(mmm_json_include nlohmann_json::nlohmann_json INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(mmm_loaders SYSTEM PRIVATE ${mmm_tinygltf_include} ${mmm_json_include})
 target_link_libraries(mmm_loaders PUBLIC glm::glm Threads::Threads
-  PRIVATE PNG::PNG OpenEXR::OpenEXR ${CMAKE_DL_LIBS} mmm::build_flags)
+  PRIVATE PNG::PNG $<$<BOOL:${MMM_WITH_OPENEXR}>:OpenEXR::OpenEXR> ${CMAKE_DL_LIBS} mmm::build_flags)
 # Where the module is looked for besides MMM_MODULE_DIR and the executable's own folder: the
 # install's module folder, relative to the executable's (bin/../lib/mmm) and absolute.
 set(MMM_MODULE_INSTALL_SUBDIR ${CMAKE_INSTALL_LIBDIR}/mmm)
@@ -29,6 +35,23 @@ file(RELATIVE_PATH mmm_module_from_bindir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTAL
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/oiio_module.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   MMM_MODULE_DIR_FROM_BINDIR="${mmm_module_from_bindir}"
   MMM_MODULE_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${MMM_MODULE_INSTALL_SUBDIR}")
+# Float parsing (mmm/loaders/float_chars.hpp): the standard library's std::from_chars where it has
+# the floating-point overloads, else fast_float (header-only, used privately).
+include(CheckCXXSourceCompiles)
+check_cxx_source_compiles("#include <version>
+#ifndef __cpp_lib_to_chars
+#error no floating-point from_chars
+#endif
+int main() {}" MMM_HAVE_FLOAT_FROM_CHARS)
+if(NOT MMM_HAVE_FLOAT_FROM_CHARS)
+  find_package(FastFloat CONFIG)
+  if(NOT FastFloat_FOUND)
+    message(FATAL_ERROR "This standard library has no floating-point std::from_chars; mmm then "
+                        "parses floats with fast_float (Debian: libfast-float-dev), which was not found")
+  endif()
+  get_target_property(mmm_fast_float_include FastFloat::fast_float INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(mmm_loaders SYSTEM PRIVATE ${mmm_fast_float_include})
+endif()
 install(TARGETS mmm_loaders EXPORT mmmTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # GCC 12 at -O3 reports a false -Wrestrict inside libstdc++ for `std::string + ...` chains
@@ -36,4 +59,6 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(mmm_loaders PRIVATE -Wno-restrict)
 endif()
-add_subdirectory(oiio_module)
+if(MMM_BUILD_OIIO_MODULE)
+  add_subdirectory(oiio_module)
+endif()

@@ -10,7 +10,8 @@
 
 namespace mmm::loaders::detail {
 
-enum class DecodeStatus { ok, corrupt, too_large };
+/// unavailable: this build has no decoder for the format (mmm built without OpenEXR).
+enum class DecodeStatus { ok, corrupt, too_large, unavailable };
 
 struct DecodeResult {
     DecodeStatus status = DecodeStatus::ok;

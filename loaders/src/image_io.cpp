@@ -122,6 +122,7 @@ ImageResult read_with(Decoder decode, const char* format, const std::filesystem:
     detail::DecodedImage decoded;
     const detail::DecodeResult r = decode(bytes, max_pixels, decoded);
     if (r.status == detail::DecodeStatus::too_large) return failure(DiagCode::too_large, path, r.message);
+    if (r.status == detail::DecodeStatus::unavailable) return failure(DiagCode::format_unavailable, path, r.message);
     if (r.status != detail::DecodeStatus::ok) return failure(DiagCode::image_unreadable, path, r.message);
     ImageResult result;
     result.image = std::move(decoded.image);
@@ -260,6 +261,7 @@ ImageResult decode_image(std::string_view bytes, const std::string& name, const 
     const detail::DecodeResult r = png ? detail::decode_png(bytes, limits.max_texture_pixels, decoded)
                                        : detail::decode_exr(bytes, limits.max_texture_pixels, decoded);
     if (r.status == detail::DecodeStatus::too_large) return failure(DiagCode::too_large, name, r.message);
+    if (r.status == detail::DecodeStatus::unavailable) return failure(DiagCode::format_unavailable, name, r.message);
     if (r.status != detail::DecodeStatus::ok) return failure(DiagCode::image_unreadable, name, r.message);
     ImageResult result;
     result.image = std::move(decoded.image);

@@ -9,6 +9,7 @@
 #include <string.h>  // memrchr (GNU)
 
 #include "input_file.hpp"
+#include "mmm/loaders/float_chars.hpp"
 
 namespace mmm::loaders::detail {
 
@@ -123,7 +124,7 @@ Location LineCursor::locate(const char* p) const {
 bool FieldCursor::next_float_general(std::string_view& field, float& value, NumberStatus& status) {
     // Fast path: a plain number ending at a blank or the line end, parsed in place.
     if (*p_ != '+') {
-        const auto [stop, error] = std::from_chars(p_, end_, value, std::chars_format::general);
+        const auto [stop, error] = float_from_chars(p_, end_, value);
         if (error == std::errc{} && stop != p_ && (stop == end_ || is_blank(*stop)) && std::isfinite(value)) {
             field = std::string_view(p_, static_cast<std::size_t>(stop - p_));
             p_ = stop;
@@ -157,7 +158,7 @@ NumberStatus parse_float(std::string_view field, float& out) {
         if (p == end || *p == '-' || *p == '+') return NumberStatus::malformed;
     }
     if (const char* stop = nullptr; parse_float_fast(p, end, stop, out) && stop == end) return NumberStatus::ok;
-    const auto [stop, error] = std::from_chars(p, end, out, std::chars_format::general);
+    const auto [stop, error] = float_from_chars(p, end, out);
     if (error == std::errc::invalid_argument || stop != end) return NumberStatus::malformed;
     if (error == std::errc::result_out_of_range) {
         if (!is_tiny_decimal(p, end)) return NumberStatus::non_finite;

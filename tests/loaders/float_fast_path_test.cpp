@@ -1,7 +1,8 @@
 // The float fast path of text_scan (Clinger's, done in double, rounded to float behind a guard
-// against double rounding) against std::from_chars, which is correctly rounded: every number the
-// fast path accepts must give the same bits, it must refuse exactly what its contract refuses,
-// and the double-rounding guard must fire where double rounding would really go wrong.
+// against double rounding) against std::from_chars (through float_from_chars), which is correctly
+// rounded: every number the fast path accepts must give the same bits, it must refuse exactly what
+// its contract refuses, and the double-rounding guard must fire where double rounding would
+// really go wrong.
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -14,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mmm/loaders/float_chars.hpp"
 #include "text_scan.hpp"
 
 namespace mmm::loaders::detail {
@@ -46,7 +48,7 @@ bool fast(std::string_view text, float& value) {
 
 float reference(std::string_view text) {
     float value = 0;
-    const auto [stop, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    const auto [stop, error] = float_from_chars(text.data(), text.data() + text.size(), value);
     EXPECT_EQ(error, std::errc{}) << text;
     EXPECT_EQ(stop, text.data() + text.size()) << text;
     return value;
@@ -54,7 +56,7 @@ float reference(std::string_view text) {
 
 double reference_double(std::string_view text) {
     double value = 0;
-    const auto [stop, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    const auto [stop, error] = float_from_chars(text.data(), text.data() + text.size(), value);
     EXPECT_EQ(error, std::errc{}) << text;
     return value;
 }
@@ -389,7 +391,7 @@ TEST(FloatFastPath, EveryPrefixIsTakenExactlyWhenItIsAWholeNumber) {
         for (std::size_t length = 0; length <= text.size(); ++length) {
             const std::string prefix = text.substr(0, length);
             float expected = 0;
-            const auto [ref_stop, error] = std::from_chars(prefix.data(), prefix.data() + prefix.size(), expected);
+            const auto [ref_stop, error] = float_from_chars(prefix.data(), prefix.data() + prefix.size(), expected);
             bool guarded = false;
             const bool whole = error == std::errc{} && ref_stop == prefix.data() + prefix.size();
             const bool in_contract = contract_accepts(prefix, guarded);

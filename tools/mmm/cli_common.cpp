@@ -20,6 +20,7 @@
 #include <glm/geometric.hpp>
 
 #include "commands.hpp"
+#include "mmm/loaders/float_chars.hpp"
 
 namespace mmm::cli {
 
@@ -88,7 +89,7 @@ bool parse_floats(std::string_view text, std::size_t n, float* out, std::string&
     const char* end = text.data() + text.size();
     for (;;) {
         float value = 0.0f;
-        const auto [next, ec] = std::from_chars(p, end, value);
+        const auto [next, ec] = loaders::float_from_chars(p, end, value);
         if (ec != std::errc() || !std::isfinite(value) || count == n) break;
         out[count++] = value;
         p = next;

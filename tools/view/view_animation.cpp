@@ -20,6 +20,10 @@ template <class... Ts>
 struct Overloaded : Ts... {
     using Ts::operator()...;
 };
+// Spelled out: Clang deduces an aggregate's template arguments from its initialisers only from
+// version 17.
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
 
 const char* end_name(morph::EndMode end) { return end == morph::EndMode::loop ? "loop" : "clamp"; }
 

@@ -1,0 +1,29 @@
+#pragma once
+// Decimal text to float and double, correctly rounded, as std::from_chars with
+// std::chars_format::general: no leading '+' or blanks, "C" locale whatever the process's, nan and
+// inf accepted, a value out of range reported as std::errc::result_out_of_range.
+//
+// Not every standard library has the floating-point std::from_chars: libstdc++ has it from
+// GCC 11, LLVM's libc++ (macOS, `clang++ -stdlib=libc++`) has the integer overloads only up to
+// version 19. Where it is missing, the same interface comes from fast_float (Debian's
+// libfast-float-dev), also correctly rounded, so the parsed bits are the same either way.
+#include <charconv>
+#include <version>
+
+namespace mmm::loaders {
+
+#if defined(__cpp_lib_to_chars)
+inline std::from_chars_result float_from_chars(const char* first, const char* last, float& value) {
+    return std::from_chars(first, last, value, std::chars_format::general);
+}
+inline std::from_chars_result float_from_chars(const char* first, const char* last, double& value) {
+    return std::from_chars(first, last, value, std::chars_format::general);
+}
+#else
+/// fast_float's parse, with overflow and underflow to zero reported as result_out_of_range (as
+/// std::from_chars reports them; fast_float 3 returns the infinity or the zero as a success).
+std::from_chars_result float_from_chars(const char* first, const char* last, float& value);
+std::from_chars_result float_from_chars(const char* first, const char* last, double& value);
+#endif
+
+}  // namespace mmm::loaders
