@@ -367,7 +367,7 @@ void bind_mesh(py::module_& m) {
             const Mesh& s = self.cast<const Mesh&>();
             const std::vector<std::int32_t>& ids = s.mesh.triangle_material;
             if (ids.empty()) return read_only(py::array_t<std::int32_t>(0));
-            return read_only(py::array_t<std::int32_t>({static_cast<py::ssize_t>(ids.size())}, ids.data(), self));
+            return read_only(py::array_t<std::int32_t>(static_cast<py::ssize_t>(ids.size()), ids.data(), self));
         }, "M int32 indices into material_names; -1 = the default material")
         .def_property_readonly("material_names", [](const Mesh& s) {
             std::vector<std::string> names;

@@ -266,7 +266,9 @@ std::vector<LoadedMesh> load_meshes(const std::vector<std::filesystem::path>& pa
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t wanted = std::min<std::size_t>(threads > 0 ? static_cast<std::size_t>(threads) : cores, paths.size());
     {
-        std::vector<std::jthread> helpers;
+        // std::thread, joined below: libc++ has std::jthread only from version 18. Nothing
+        // can throw between the first start and the joins (work() keeps its exceptions).
+        std::vector<std::thread> helpers;
         for (std::size_t t = 1; t < wanted; ++t) {
             try {
                 helpers.emplace_back(work);
@@ -277,7 +279,8 @@ std::vector<LoadedMesh> load_meshes(const std::vector<std::filesystem::path>& pa
             }
         }
         work();
-    }  // joins the helpers
+        for (std::thread& helper : helpers) helper.join();
+    }
     for (const std::exception_ptr& failure : failures) {
         if (failure) std::rethrow_exception(failure);
     }

@@ -57,7 +57,8 @@ std::uint32_t bits_of(float f) { return std::bit_cast<std::uint32_t>(f); }
 std::uint8_t to_byte(float c) {
     const std::uint32_t u = bits_of(c);
     const std::uint32_t below_one = 0u - static_cast<std::uint32_t>(u < bits_of(1.0f));  // +0 <= c < 1
-    const std::uint32_t one_or_more = 0u - static_cast<std::uint32_t>((u >= bits_of(1.0f)) & (u <= bits_of(std::numeric_limits<float>::infinity())));
+    const std::uint32_t one_or_more = 0u - (static_cast<std::uint32_t>(u >= bits_of(1.0f)) &
+                                            static_cast<std::uint32_t>(u <= bits_of(std::numeric_limits<float>::infinity())));
     const float scaled = std::bit_cast<float>(u & below_one) * 255.0f;  // NaN and negatives: 0
     const int whole = static_cast<int>(scaled);
     const std::uint32_t up = static_cast<std::uint32_t>(bits_of(scaled - static_cast<float>(whole)) >= bits_of(0.5f));
