@@ -10,8 +10,9 @@
 #                 clang-libcxx  Clang 14 + libc++: the libraries, mmm, mmm-view and the Python
 #                               module (no EXR, OpenImageIO module, tests, benchmarks: README,
 #                               "Compilers"); checked by running them: no libstdc++ mapped,
-#                               `mmm golden check` on every scene without an EXR reference,
-#                               and a render through the Python module
+#                               `mmm golden check` on every scene without an EXR reference
+#                               (exact; only scenes with JPEG textures, which need the
+#                               module, may be refused), a render through the Python module
 #                 (default: all three)
 #   --jobs N      parallel compile jobs (default: CMake's)
 #   --no-tests    build only (every configuration), run nothing
@@ -54,17 +55,38 @@ check_libcxx() {
   work=$(mktemp -d) || return 1
   trap 'rm -rf "$work"' RETURN
   "$bin/mmm" --version || return 1
+  local program libraries
   for program in "$bin/mmm" "$bin/mmm-view" "$1"/python/mmm/_mmm*.so; do
-    if ! ldd "$program" | grep -q 'libc++\.so'; then echo "compilers: $program is not linked to libc++"; return 1; fi
-    if ldd "$program" | grep -q 'libstdc++'; then echo "compilers: $program maps libstdc++"; return 1; fi
+    libraries=$(ldd "$program") || return 1
+    if ! grep -q 'libc++\.so' <<<"$libraries"; then echo "compilers: $program is not linked to libc++"; return 1; fi
+    if grep -q 'libstdc++' <<<"$libraries"; then echo "compilers: $program maps libstdc++"; return 1; fi
+    echo "libc++: $program maps libc++, not libstdc++"
   done
   local scenes=()
   for scene in golden/*/scene.json; do
     scene=${scene%/scene.json}
     [ -e "$scene/expected.exr" ] || scenes+=("${scene#golden/}")
   done
-  (cd "$work" && "$bin/mmm" golden check --golden-dir "$repo/golden" "${scenes[@]}") || return 1
-  PYTHONPATH=$1/python python3 -c "
+  # Exit 1 is "some scene failed": allowed only for scenes whose textures need the module
+  # (JPEG), which this build refuses with format-unavailable; any other failure is a failure.
+  local golden status=0
+  golden=$(cd "$work" && "$bin/mmm" golden check --golden-dir "$repo/golden" "${scenes[@]}" 2>&1) || status=$?
+  printf '%s\n' "$golden"
+  local other_failures
+  other_failures=$(grep ' FAIL ' <<<"$golden" | grep -v '\[format-unavailable\]')
+  if [ $status -gt 1 ] || [ -n "$other_failures" ]; then return 1; fi
+  echo "golden: $(grep -c ' ok$' <<<"$golden") scenes drawn bit for bit," \
+       "$(grep -c ' FAIL ' <<<"$golden") refused for want of the OpenImageIO module"
+  # Without OpenEXR an EXR output is refused, saying why, and nothing is written.
+  local exr_error
+  if exr_error=$("$bin/mmm" render --scene "$repo/golden/cube_t050/scene.json" -o "$work/out.exr" 2>&1) ||
+     ! grep -q 'built without OpenEXR' <<<"$exr_error" || [ -e "$work/out.exr" ]; then
+    echo "compilers: an EXR output was not refused as it should be: $exr_error"; return 1
+  fi
+  echo "exr: $exr_error"
+  local python
+  python=$(sed -n 's/^_Python_EXECUTABLE:INTERNAL=//p' "$1/CMakeCache.txt")  # the one the module is built for
+  PYTHONPATH=$1/python "${python:-python3}" -c "
 import mmm, numpy, sys
 scene = sys.argv[1] + '/golden/cube_t050/'
 same = numpy.array_equal(mmm.render(scene + 'scene.json'), mmm.read_image(scene + 'expected.png'))
