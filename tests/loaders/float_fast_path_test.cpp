@@ -102,26 +102,38 @@ bool contract_accepts(std::string_view text, bool& guarded) {
 }
 
 /// One decimal of a shape exporters write: %.Nf, %g, %e, %.9g, %.17g, integers, with leading
-/// zeros and signs, exponents written like 1e-010, both sides of the limits.
+/// zeros and signs, exponents written like 1e-010, both sides of the limits. Each draw is its
+/// own statement: the order in which a call's arguments are evaluated is the compiler's choice
+/// (GCC goes right to left, Clang left to right), and the counts below hold for one order.
 std::string random_decimal(std::mt19937_64& random) {
     char text[64];
     const double sign = random() % 2 ? -1.0 : 1.0;
-    const double value = sign * std::ldexp(double(random() % 10000000) / 10000000.0, int(random() % 60) - 30);
+    const int binary_exponent = int(random() % 60) - 30;
+    const double value = sign * std::ldexp(double(random() % 10000000) / 10000000.0, binary_exponent);
     switch (random() % 12) {
         case 0: std::snprintf(text, sizeof text, "%.6f", value); break;
         case 1: std::snprintf(text, sizeof text, "%g", value); break;
         case 2: std::snprintf(text, sizeof text, "%e", value); break;
         case 3: std::snprintf(text, sizeof text, "%.*f", int(random() % 13), value); break;
         case 4: std::snprintf(text, sizeof text, "%.*e", int(random() % 18), value); break;
-        case 5:  // the 2^53 boundary of the significand, with a point somewhere
-            std::snprintf(text, sizeof text, "%llue%d", 9007199254740992ull - 64 + random() % 128, int(random() % 45) - 23);  // -23..21: 9e15 * 1e22 would still fit, 1e23 not
+        case 5: {  // the 2^53 boundary of the significand, with a point somewhere
+            const int exponent = int(random() % 45) - 23;  // -23..21: 9e15 * 1e22 would still fit, 1e23 not
+            std::snprintf(text, sizeof text, "%llue%d", 9007199254740992ull - 64 + random() % 128, exponent);
             break;
-        case 6:  // short significands with exponents written like 1e-010, around the +-22 limit
+        }
+        case 6: {  // short significands with exponents written like 1e-010, around the +-22 limit
+            const int exponent = int(random() % 26);
+            const char* exponent_sign = random() % 2 ? "-" : "+";
             std::snprintf(text, sizeof text, "%llue%s%03d", static_cast<unsigned long long>(random() % 100000),
-                          random() % 2 ? "-" : "+", int(random() % 26));
+                          exponent_sign, exponent);
             break;
+        }
         case 7: std::snprintf(text, sizeof text, "%.17g", value); break;
-        case 8: std::snprintf(text, sizeof text, "%0*.*f", int(random() % 14), int(random() % 8), value); break;
+        case 8: {
+            const int precision = int(random() % 8);
+            std::snprintf(text, sizeof text, "%0*.*f", int(random() % 14), precision, value);
+            break;
+        }
         case 9: std::snprintf(text, sizeof text, "%.*g", int(1 + random() % 19), value * 1e6); break;
         case 10: std::snprintf(text, sizeof text, "%lld", static_cast<long long>(value * 1e9)); break;
         default: std::snprintf(text, sizeof text, "%.9g", value); break;
