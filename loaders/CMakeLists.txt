@@ -3,7 +3,9 @@
 # (oiio_module/), which the loaders open with dlopen only when such a file is met, so no program
 # that links the loaders maps OpenImageIO's few hundred libraries before it needs them.
 # The cross builds of the determinism matrix (tests/determinism/matrix) turn both off: their
-# targets have libpng and zlib but no OpenEXR or OpenImageIO, and link statically. Reading an EXR
+# targets have libpng and zlib but no OpenEXR or OpenImageIO, and link statically. So does the
+# clang-libcxx preset: Debian's OpenEXR and OpenImageIO are built against libstdc++ and their C++
+# interfaces pass standard-library types, which code built against libc++ cannot call. Reading an EXR
 # file or a format of the module is then a clear error (src/*_absent.cpp).
 option(MMM_LOADERS_OPENEXR "Read and write OpenEXR files (needs OpenEXR 3)" ON)
 option(MMM_LOADERS_OIIO_MODULE "Build and load the mmm_oiio module for other image formats" ON)
@@ -53,6 +55,23 @@ set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/oiio_module.cpp APPEND PROPE
   MMM_MODULE_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${MMM_MODULE_INSTALL_SUBDIR}")
 if(MMM_LOADERS_BREAK_BYTE_ORDER)
   target_compile_definitions(mmm_loaders PRIVATE MMM_LOADERS_BREAK_BYTE_ORDER)
+endif()
+# Float parsing (mmm/loaders/float_chars.hpp): the standard library's std::from_chars where it has
+# the floating-point overloads, else fast_float (header-only, used privately).
+include(CheckCXXSourceCompiles)
+check_cxx_source_compiles("#include <version>
+#ifndef __cpp_lib_to_chars
+#error no floating-point from_chars
+#endif
+int main() {}" MMM_HAVE_FLOAT_FROM_CHARS)
+if(NOT MMM_HAVE_FLOAT_FROM_CHARS)
+  find_package(FastFloat CONFIG)
+  if(NOT FastFloat_FOUND)
+    message(FATAL_ERROR "This standard library has no floating-point std::from_chars; mmm then "
+                        "parses floats with fast_float (Debian: libfast-float-dev), which was not found")
+  endif()
+  get_target_property(mmm_fast_float_include FastFloat::fast_float INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(mmm_loaders SYSTEM PRIVATE ${mmm_fast_float_include})
 endif()
 install(TARGETS mmm_loaders EXPORT mmmTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

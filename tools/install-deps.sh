@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs everything mmm builds and tests with, from Debian 12's packages. Idempotent; run as root.
 #   build:  cmake ninja g++ clang (ccache, used by CMake when present, so rebuilds are quick), GLM, libpng, OpenEXR, OpenImageIO (the optional-format module),
-#           nlohmann-json, CLI11, tinygltf (the glTF reader) (zlib for the tests that build PNG
+#           nlohmann-json, CLI11, tinygltf (the glTF reader), fast_float (float parsing where the
+#           standard library has no floating-point std::from_chars, e.g. libc++) (zlib for the tests that build PNG
 #           files byte by byte), pybind11 and the Python headers (the Python module, python/;
 #           setuptools, wheel and pip for `pip install --no-build-isolation ./python`)
 #   tests:  GoogleTest, Google Benchmark, tinyobjloader (loader cross-check),
@@ -21,11 +22,13 @@
 #           version of the host's own libpng, which the archive's architectures do not always
 #           reach on the same day. mingw gets Debian's zlib for Windows; riscv64 and wasm have
 #           neither in Debian 12 (see docs/determinism.md for what those legs read).
+#   compilers (MMM_WITH_COMPILERS=0 leaves them out): clang-16, and LLVM's libc++ with libc++abi
+#           (the standard library of macOS), for tools/compilers.sh
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config clang lld ccache
   libglm-dev libpng-dev zlib1g-dev libopenexr-dev libopenimageio-dev openimageio-tools
-  nlohmann-json3-dev libcli11-dev libtinygltf-dev
+  nlohmann-json3-dev libcli11-dev libtinygltf-dev libfast-float-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-wheel python3-pip
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libtinyobjloader-dev libosmesa6-dev
@@ -73,6 +76,7 @@ add_cross i686 i386 g++-i686-linux-gnu
 add_cross riscv64 "" g++-riscv64-linux-gnu
 add_cross mingw "" g++-mingw-w64-x86-64 libz-mingw-w64-dev wine64
 add_cross wasm "" emscripten node-acorn nodejs
+if [ "${MMM_WITH_COMPILERS:-1}" = 1 ]; then packages+=(clang-16 libc++-dev libc++abi-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

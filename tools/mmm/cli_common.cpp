@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "mmm/loaders/float_chars.hpp"
 
 namespace mmm::cli {
 
@@ -133,10 +134,10 @@ namespace {
 /// number: it becomes the float nearest to it (a denormal or 0). `too_big` is set for a number
 /// beyond the float range.
 std::from_chars_result read_float(const char* p, const char* end, float& value, bool& too_big) {
-    std::from_chars_result r = std::from_chars(p, end, value);
+    std::from_chars_result r = loaders::float_from_chars(p, end, value);
     if (r.ec != std::errc::result_out_of_range) return r;
     double wide = 0.0;
-    std::from_chars_result w = std::from_chars(p, end, wide);
+    std::from_chars_result w = loaders::float_from_chars(p, end, wide);
     if (w.ec == std::errc::result_out_of_range) {  // beyond double too: an exponent far out one way
         const std::string_view digits(p, static_cast<std::size_t>(w.ptr - p));
         const std::size_t e = digits.find_first_of("eE");
