@@ -246,7 +246,7 @@ TEST_F(HostileText, AFullStandardOutputIsAnErrorForEveryCommandThatPrints) {
     fs::copy_file(k_two_nodes, dir / "two_nodes.gltf");
     write_text(dir / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n");
     ASSERT_EQ(mmm({"render", "tri.obj", "--size", "8x8", "-o", "a.png"}).exit_code, 0);
-    const std::string expected = "standard output: error: cannot write standard output: No space left on device\n";
+    const std::string expected = "standard output: error: cannot write standard output: No space left on device [output-unwritable]\n";
     for (const std::vector<std::string>& args :
          {std::vector<std::string>{"golden", "list", "--golden-dir", k_golden.string()}, std::vector<std::string>{"info", "sydney.md2"},
           std::vector<std::string>{"info", "--json", "sydney.md2"}, std::vector<std::string>{"info", "--json", "two_nodes.gltf"},
@@ -265,7 +265,7 @@ TEST_F(HostileText, TheFileSizeLimitOnStandardOutputIsAnError) {
     limited.file_size_limit = 100;
     const RunResult r = mmm({"info", "--json", "sydney.md2"}, limited);
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "standard output: error: cannot write standard output: File too large\n");
+    EXPECT_EQ(r.err, "standard output: error: cannot write standard output: File too large [output-unwritable]\n");
     EXPECT_EQ(r.out.size(), 100u);
 }
 
@@ -278,7 +278,9 @@ TEST_F(HostileText, ADataUriOfTheWrongSizeIsNotEchoedWhole) {
     const RunResult r = mmm({"info", "uri.gltf"});
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_LT(r.err.size(), 400u) << r.err.substr(0, 400);
-    EXPECT_NE(r.err.find("\xe2\x80\xa6("), std::string::npos) << r.err;
+    // The glTF reader checks a data URI's size itself and names it by its place, not its text.
+    EXPECT_EQ(r.err, "uri.gltf:33:35: error: buffers[0].uri: the data URI holds 75148 bytes; byteLength says 148 "
+                     "[malformed-statement]\n");
 }
 
 TEST_F(HostileText, AnIndexBeyondIntIsRefusedNotPrintedAsNegative) {
@@ -286,16 +288,16 @@ TEST_F(HostileText, AnIndexBeyondIntIsRefusedNotPrintedAsNegative) {
     write_text(dir / "a.gltf", replaced(read_text(k_two_nodes), "\"scene\": 0,", "\"scene\": 2147483648,"));
     const RunResult a = mmm({"info", "a.gltf"});
     EXPECT_EQ(a.exit_code, 1);
-    EXPECT_EQ(a.err, "a.gltf: error: scene: 2147483648 is out of range (at most 2147483647) [index-too-large]\n");
+    EXPECT_EQ(a.err, "a.gltf:3:3: error: scene: index 2147483648 is out of range (0 to 2147483647) [schema-violation]\n");
     write_text(dir / "b.gltf", replaced(read_text(k_two_nodes), "\"children\": [1]", "\"children\": [4294967295]"));
     const RunResult b = mmm({"info", "b.gltf"});
     EXPECT_EQ(b.exit_code, 1);
-    EXPECT_EQ(b.err, "b.gltf: error: nodes[0].children[0]: 4294967295 is out of range (at most 2147483647) [index-too-large]\n");
+    EXPECT_EQ(b.err, "b.gltf:6:84: error: nodes[0].children[0]: index 4294967295 is out of range (0 to 2147483647) [schema-violation]\n");
     write_text(dir / "c.gltf", replaced(read_text(k_two_nodes), "\"POSITION\": 0,", "\"POSITION\": -2147483649,"));
     const RunResult c = mmm({"info", "c.gltf"});
     EXPECT_EQ(c.exit_code, 1);
-    EXPECT_EQ(c.err, "c.gltf: error: meshes[0].primitives[0].attributes.POSITION: -2147483649 is out of range (at most "
-                     "2147483647) [index-too-large]\n");
+    EXPECT_EQ(c.err, "c.gltf:10:20: error: meshes[0].primitives[0].attributes.POSITION: index -2147483649 is out of "
+                     "range (0 to 2147483647) [schema-violation]\n");
 }
 
 TEST_F(HostileText, ADenormalTimeIsANumber) {

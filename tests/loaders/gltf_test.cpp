@@ -486,7 +486,7 @@ TEST(GltfHostile, SamplerOutputOfTheWrongLength) {
               "t.gltf:3:204: error: animations[0].samplers[0].input[1]: time 0 s is not after the one before (1 s) "
               "[malformed-statement]");
     EXPECT_EQ(only_error(animated_file({-0.5f, 1}, {1, 1, 1, 2, 2, 2}, "VEC3", "LINEAR", "translation")),
-              "t.gltf: error: animations[0].samplers[0].input[0]: time -0.5 s is negative [malformed-statement]");
+              "t.gltf:3:204: error: animations[0].samplers[0].input[0]: time -0.5 s is negative [malformed-statement]");
     EXPECT_EQ(only_error(animated_file({0, 1}, {1, 1, 1, 2, 2, 2}, "VEC3", "LINEAR", "weights")),
               "t.gltf:3:264: error: animations[0].channels[0]: weights of nodes[0], which has no morph targets [mesh-mismatch]");
 }
