@@ -5,7 +5,8 @@
 // every element is computed by the same correctly rounded IEEE operations in the same order
 // (-ffp-contract=off forbids fusing them into the FMAs that AVX2 and AVX-512 make available,
 // and there are no reductions), so every build gives the same bits.
-#include <bit>
+// Bits are reinterpreted with __builtin_bit_cast (GCC 11+, Clang 9+), the builtin behind
+// std::bit_cast, so standard libraries without std::bit_cast (emscripten 3.1.6) build this too.
 #include <cfloat>
 #include <cmath>
 #include <cstddef>
@@ -29,8 +30,8 @@ namespace mmm::morph::detail::loops {
 /// (trapping) division under a condition. Integer masks give it nothing to sink.
 [[gnu::always_inline]] inline float select_bits(bool keep, float value, float otherwise) {
     const std::uint32_t mask = 0u - static_cast<std::uint32_t>(keep);
-    return std::bit_cast<float>((std::bit_cast<std::uint32_t>(value) & mask) |
-                                (std::bit_cast<std::uint32_t>(otherwise) & ~mask));
+    return __builtin_bit_cast(float, (__builtin_bit_cast(std::uint32_t, value) & mask) |
+                                (__builtin_bit_cast(std::uint32_t, otherwise) & ~mask));
 }
 
 /// n / sqrt(n·n) for the `count` normals at `f` (3 floats each), in place.

@@ -13,7 +13,8 @@
 // tests/raster/shading_detmath_test.cpp: within 2 ulp for log2 and exp2, 3 ulp for tan and cos.
 #include "detmath.hpp"
 
-#include <bit>
+// Bits are reinterpreted with __builtin_bit_cast (GCC 11+, Clang 9+), the builtin behind
+// std::bit_cast, so standard libraries without std::bit_cast (emscripten 3.1.6) build this too.
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -39,9 +40,9 @@ double split_exponent(double x, int& e)
         x *= 0x1p54;
         bias += 54;
     }
-    const auto bits = std::bit_cast<std::uint64_t>(x);
+    const auto bits = __builtin_bit_cast(std::uint64_t, x);
     e = static_cast<int>(bits >> 52) - bias;
-    return std::bit_cast<double>((bits & k_mantissa_bits) | (std::uint64_t{1022} << 52));
+    return __builtin_bit_cast(double, (bits & k_mantissa_bits) | (std::uint64_t{1022} << 52));
 }
 
 // y * 2^n, rounded once (exactly when the result is a normal number).
@@ -49,7 +50,7 @@ double scale_by_power_of_two(double y, int n)
 {
     if (n < -1022 || n > 1023)
         return std::ldexp(y, n);  // rare: subnormal or overflowing results
-    return y * std::bit_cast<double>(static_cast<std::uint64_t>(n + 1023) << 52);
+    return y * __builtin_bit_cast(double, static_cast<std::uint64_t>(n + 1023) << 52);
 }
 
 // ln(1 + f) for f in [sqrt(1/2) - 1, sqrt(2) - 1].

@@ -3,7 +3,8 @@
 // bytes, so two buffers hash alike only if (barring a collision) every bit is the same. Floats
 // are fed as their IEEE 754 bit patterns, least significant byte first, so the hash of a buffer
 // does not depend on the byte order of the machine that computed it.
-#include <bit>
+// Bits are reinterpreted with __builtin_bit_cast (GCC 11+, Clang 9+), the builtin behind
+// std::bit_cast, so standard libraries without std::bit_cast (emscripten 3.1.6) build this too.
 #include <cstdint>
 #include <span>
 
@@ -28,7 +29,7 @@ public:
     void u64(std::uint64_t v) {
         for (int shift = 0; shift < 64; shift += 8) byte(static_cast<std::uint8_t>(v >> shift));
     }
-    void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
+    void f32(float v) { u32(__builtin_bit_cast(std::uint32_t, v)); }
     void bytes(std::span<const std::uint8_t> data) {
         for (std::uint8_t b : data) byte(b);
     }

@@ -2,7 +2,8 @@
 // template over the archive, and used by both the writer and the reader: the two cannot drift.
 #include "scene_dump.hpp"
 
-#include <bit>
+// Bits are reinterpreted with __builtin_bit_cast (GCC 11+, Clang 9+), the builtin behind
+// std::bit_cast, so standard libraries without std::bit_cast (emscripten 3.1.6) build this too.
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -28,7 +29,7 @@ bool is_unorm8(float v, std::uint8_t& k) {
     const float scaled = v * 255.0f + 0.5f;
     const auto candidate = static_cast<std::uint8_t>(scaled);
     k = candidate;
-    return std::bit_cast<std::uint32_t>(static_cast<float>(candidate) / 255.0f) == std::bit_cast<std::uint32_t>(v);
+    return __builtin_bit_cast(std::uint32_t, static_cast<float>(candidate) / 255.0f) == __builtin_bit_cast(std::uint32_t, v);
 }
 
 class Writer {
@@ -43,7 +44,7 @@ public:
     void operator()(const std::int32_t& v) { raw(static_cast<std::uint32_t>(v), 4); }
     void operator()(const std::uint32_t& v) { raw(v, 4); }
     void operator()(const std::uint64_t& v) { raw(v, 8); }
-    void operator()(const float& v) { raw(std::bit_cast<std::uint32_t>(v), 4); }
+    void operator()(const float& v) { raw(__builtin_bit_cast(std::uint32_t, v), 4); }
     template <int N>
     void operator()(const glm::vec<N, float, glm::defaultp>& v) {
         for (int i = 0; i < N; ++i) (*this)(v[i]);
@@ -106,7 +107,7 @@ public:
     void operator()(std::int32_t& v) { v = static_cast<std::int32_t>(static_cast<std::uint32_t>(raw(4))); }
     void operator()(std::uint32_t& v) { v = static_cast<std::uint32_t>(raw(4)); }
     void operator()(std::uint64_t& v) { v = raw(8); }
-    void operator()(float& v) { v = std::bit_cast<float>(static_cast<std::uint32_t>(raw(4))); }
+    void operator()(float& v) { v = __builtin_bit_cast(float, static_cast<std::uint32_t>(raw(4))); }
     template <int N>
     void operator()(glm::vec<N, float, glm::defaultp>& v) {
         for (int i = 0; i < N; ++i) (*this)(v[i]);
