@@ -13,19 +13,6 @@ namespace {
 
 using determinism::Fnv1a64;
 
-void hash_frame(const morph::Frame& frame, Fnv1a64& h) {
-    h.u64(frame.positions.size());
-    h.vec3s(frame.positions);
-    h.u64(frame.normals.size());
-    h.vec3s(frame.normals);
-    h.u64(frame.texcoords.size());
-    h.vec2s(frame.texcoords);
-    h.u64(frame.colors.size());
-    h.vec4s(frame.colors);
-    h.u64(frame.indices.size());
-    for (std::uint32_t i : frame.indices) h.u32(i);
-}
-
 std::uint64_t hash_result(const raster::Framebuffer& target, const morph::Frame& frame) {
     Fnv1a64 h;
     h.u32(static_cast<std::uint32_t>(target.width));
@@ -33,7 +20,7 @@ std::uint64_t hash_result(const raster::Framebuffer& target, const morph::Frame&
     h.bytes(target.to_rgba8());
     h.vec4s(target.color);
     h.floats(target.depth);
-    hash_frame(frame, h);
+    determinism::add_frame(h, frame);
     return h.value();
 }
 

@@ -12,6 +12,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "mmm/morph/morph.hpp"
+
 namespace mmm::determinism {
 
 class Fnv1a64 {
@@ -62,5 +64,20 @@ public:
 private:
     std::uint64_t state_ = k_offset_basis;
 };
+
+/// A morphed frame's arrays into `h`, each preceded by its length: the layout the determinism
+/// matrix and the self-test both hash, so their hashes of a frame mean the same thing.
+inline void add_frame(Fnv1a64& h, const morph::Frame& frame) {
+    h.u64(frame.positions.size());
+    h.vec3s(frame.positions);
+    h.u64(frame.normals.size());
+    h.vec3s(frame.normals);
+    h.u64(frame.texcoords.size());
+    h.vec2s(frame.texcoords);
+    h.u64(frame.colors.size());
+    h.vec4s(frame.colors);
+    h.u64(frame.indices.size());
+    for (std::uint32_t i : frame.indices) h.u32(i);
+}
 
 }  // namespace mmm::determinism

@@ -28,16 +28,7 @@ morph::Frame morphed_frame(const SceneDump& dump, float t, float weight_scale, i
 
 std::uint64_t hash_frame(const morph::Frame& frame) {
     Fnv1a64 h;
-    h.u64(frame.positions.size());
-    h.vec3s(frame.positions);
-    h.u64(frame.normals.size());
-    h.vec3s(frame.normals);
-    h.u64(frame.texcoords.size());
-    h.vec2s(frame.texcoords);
-    h.u64(frame.colors.size());
-    h.vec4s(frame.colors);
-    h.u64(frame.indices.size());
-    for (std::uint32_t i : frame.indices) h.u32(i);
+    determinism::add_frame(h, frame);
     return h.value();
 }
 
