@@ -12,7 +12,7 @@ target_compile_definitions(cli_tests PRIVATE
 target_link_libraries(cli_tests PRIVATE mmm_cli mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
-# One message form (README "Messages"): the CLI tests are run once more with their stderr
+# One message form (docs/commands.md, "Messages"): the CLI tests are run once more with their stderr
 # logged, and every error/warning line is checked against the form and the list of codes. The
 # CLI tests' own verdicts are theirs to report; this test judges only the lines.
 add_executable(message_form_check message_form_check.cpp)

@@ -1,6 +1,6 @@
 // Nothing is lost when mmm writes a file: a failed write (file size limit, a full device) exits 1
 // with the target's name and leaves the old file byte for byte; symlinks, FIFOs, devices, "-",
-// directories and read-only files are each treated as README.md's Commands section says; an
+// directories and read-only files are each treated as docs/commands.md's "Outputs" says; an
 // interrupted run leaves no temporary file; --clean removes the stale frames of a longer run.
 #include <fcntl.h>
 #include <signal.h>

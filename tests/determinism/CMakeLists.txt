@@ -1,5 +1,4 @@
-# The determinism matrix: the same images on every compiler and ISA leg. See tools/determinism.sh and README.md ("the determinism
-# promise and its limits").
+# The determinism matrix: the same images on every compiler and ISA leg. See tools/determinism.sh and docs/determinism.md.
 #   mmm-det-dump    host tool: loads scenes with the normal code, writes scene dumps with the
 #                   reference hashes of this (release) build
 #   mmm-det-driver  links only mmm::raster and mmm::morph; rebuilt by the matrix with each

@@ -3,6 +3,8 @@
 #                         (docs/gl15-sections.txt, read from the GL 1.5 specification)
 #   docs.no_machine_words no tracker numbers, work-session words or one machine's paths
 #   docs.md_links         every relative Markdown link and backticked repository path exists
+#   docs.no_hand_figures  no timing, throughput, speed-up or memory peak copied by hand: they live
+#                         in the results files the benchmark scripts write
 # Each has a fixture with the mistakes it must find: the *_catch* tests run the check on it,
 # once inverted (WILL_FAIL: it must exit 1) and once matching the FILE:LINE it must name.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -54,3 +56,21 @@ add_test(NAME docs.md_links_name_the_line
           ${fixtures}/broken_links.md)
 set_tests_properties(docs.md_links_name_the_line PROPERTIES PASS_REGULAR_EXPRESSION
   "broken_links.md:3: error: '../../../loaders/SCENE.md' names no file.*broken_links.md:4: error: 'loaders/src/scene_json.cpp' names no file.*2 broken link\\(s\\) of 3 ")
+
+# docs.no_hand_figures: no timing, throughput, speed-up or memory peak copied by hand into the
+# docs, public headers or benchmark sources: measured figures live in the results files the
+# benchmark scripts write (tools/bench/micro.sh, edges.sh, ...), which the docs link.
+add_test(NAME docs.no_hand_figures
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_no_hand_figures.py ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.no_hand_figures_catch_them
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_no_hand_figures.py ${PROJECT_SOURCE_DIR}
+          ${fixtures}/hand_figures.md)
+set_tests_properties(docs.no_hand_figures_catch_them PROPERTIES WILL_FAIL TRUE)
+# Line 3's five figures and line 4's three, in order, and nothing on line 5 (goals, limits,
+# products of sizes).
+add_test(NAME docs.no_hand_figures_name_the_line
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_no_hand_figures.py ${PROJECT_SOURCE_DIR}
+          ${fixtures}/hand_figures.md)
+set_tests_properties(docs.no_hand_figures_name_the_line PROPERTIES PASS_REGULAR_EXPRESSION
+  "hand_figures.md:3: error: a timing, '42 ms'.*:3: error: a timing, '0.693 s'.*:3: error: a throughput, '544 MiB/s'.*:3: error: a speed-up, '5.31×'.*:3: error: a memory peak, '223 MiB'.*:4: error: a timing, '0.65 ns'.*:4: error: a speed-up, '2x faster'.*:4: error: a speed-up, '5 % less'.*\n8 hand-copied figure")
+

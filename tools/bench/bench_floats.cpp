@@ -23,25 +23,12 @@
 // BM_FastPathChained walks each line as the reader does: a number starts where the previous one
 // stopped, so it also pays for the dependency of one number's start on the last one's end.
 //
-// Measured 2026-12-13 11:47 UTC on the 2.1 GHz EPYC VM (2 cores shared with other engineers'
-// builds, load average 2.3-2.6; runs at higher load were up to 30% slower): Release (-O3),
-// --benchmark_repetitions=9, the minimum of the 9, in ns per number (accepted = 1.00 in all):
-//
-//                                 pizza.obj (171,972)   %.6f generated (999,999)
-//   FastPath to_text_end                   8.2                    8.3
-//   FastPath to_line_end                   9.5                    9.3
-//   FastPathChained to_text_end            8.5                    8.7
-//   FastPathChained to_line_end            9.7                    9.4
-//   FromChars (peer)                      11.6                   17.2
-//
-// For comparison, the previous fast path (Clinger in float, digit by digit: significand below
-// 2^24, |e| <= 10, ending at a blank or `end` only), timed right after in a scratch copy of
-// this file: to_line_end on pizza.obj 8.2 independent and 10.8 chained; on the generated
-// numbers it took only 58% ("-73.123456" has 8 digits, over 2^24), at 12.5 (18.8 chained);
-// with `end` at the end of the text it refused every number before a '\n' (57% taken on
-// pizza.obj). So on pizza.obj the new path is as fast for independent numbers and 10% (line
-// end) to 21% (text end) faster in the reader's chained walk; it takes every "%.6f" number,
-// 1.4x (pizza.obj) to 2x (generated) faster than from_chars.
+// The figures, with the date, the commit, the machine and its load, are in
+// tools/bench/floats-results.md, which tools/bench/micro.sh floats writes; this file keeps none.
+// The fast path replaced an earlier one (Clinger in float, digit by digit: significand below
+// 2^24, |e| <= 10, ending at a blank or `end` only), which declined every "%.6f" number with 8
+// digits ("-73.123456" is over 2^24) and, with `end` at the end of the text, every number before
+// a '\n'; the new one takes them all, as fast on short numbers and faster in the chained walk.
 #include <benchmark/benchmark.h>
 
 #include <charconv>

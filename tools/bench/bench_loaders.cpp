@@ -1,6 +1,6 @@
 // Loader throughput: mmm::loaders::parse_obj against tinyobjloader in the same binary, on the
-// same bytes in memory (no disk time in either). Whole-process figures (read_obj on the grid
-// written to a file, against tinyobjloader's own process) are in loaders/README.md, "Speed".
+// same bytes in memory (no disk time in either). Whole-process figures (`mmm info` on a 1M-triangle
+// OBJ against tinyobjloader's own process) are in tools/bench/edges-results.md.
 //
 //   bench_loaders                          generated grid (~1M triangles, v/vt/vn) + pizza.obj
 //   MMM_BENCH_OBJ=/path/to/file.obj bench_loaders   another real file instead of pizza.obj
@@ -14,15 +14,16 @@
 // reads a std::istream; it gets one over a zero-copy streambuf on the same string, so neither
 // side pays for copying the text.
 //
-// Two modes, because on this VM a fresh 4 KiB page fault costs about 11 us:
+// Two modes, because on a virtual machine a fresh 4 KiB page fault can cost more than the parse
+// of the text that touches it:
 //   default      cold heap: between two parses (off the clock) malloc_trim(0) hands every free
 //                page back to the kernel, so each parse faults in all the memory it touches:
 //                what loading one file once costs, as the first parse in a fresh process.
 //                The trim is needed because glibc's defaults are not cold in a long run: it
 //                raises its mmap and trim thresholds when a big mapped block is freed, and a
 //                free hole left in the heap by an earlier benchmark is reused without faults
-//                (measured: tinyobjloader on pizza.obj 2570 faults per parse when run alone,
-//                0 after the mmm benchmarks).
+//                (tinyobjloader on pizza.obj faulted thousands of times per parse when run
+//                alone and not at all after the mmm benchmarks).
 //   --keep-heap  warm heap: mallopt(M_MMAP_THRESHOLD, 32 MiB), glibc's maximum on 64-bit,
 //                mallopt(M_MMAP_MAX, 0) because blocks over 32 MiB would still be mapped afresh
 //                each time, and mallopt(M_TRIM_THRESHOLD, INT_MAX); no trimming. Freed memory
@@ -39,7 +40,8 @@
 // heap is what a first load meets (page faults count as much as the parse), and "no normals" is
 // the like-for-like case (tinyobjloader does not generate normals; mmm still unifies vertices and
 // checks every index and byte). The measured results, with date, commit and machine load, are
-// recorded in loaders/README.md ("Speed"); this file keeps none, so they cannot go stale.
+// in tools/bench/loaders-results.md, which tools/bench/micro.sh loaders writes; this file keeps
+// none, so they cannot go stale.
 #include <benchmark/benchmark.h>
 
 #include <malloc.h>

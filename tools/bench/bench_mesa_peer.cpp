@@ -1,6 +1,6 @@
 // mmm against Mesa, timed: every hand-built conformance scene and every golden scene drawn by
-// mmm (all threads and one thread) and by softpipe and llvmpipe, in one run. The numbers of the
-// README table in tests/conformance come from here. Never a test: it gates nothing.
+// mmm (all threads and one thread) and by softpipe and llvmpipe, in one run; tools/bench/micro.sh
+// mesa runs it and writes tools/bench/mesa-results.md. Never a test: it gates nothing.
 //
 //   bench_mesa_peer [--benchmark_filter=...]     (run from anywhere; scene paths are absolute)
 #include <algorithm>

@@ -6,7 +6,8 @@
 // 2 · 48 = 96. The summary at the end prints morph GB/s ÷ memcpy GB/s for each size.
 //
 // Run: build/release/bin/bench_morph --benchmark_repetitions=8 --benchmark_report_aggregates_only=true
-// (the summary then compares medians; one run of a 48 MB copy varies by ±30% on a shared VM).
+// (the summary then compares medians; single runs of a large copy vary a lot on a shared VM).
+// tools/bench/micro.sh morph runs it so and writes tools/bench/morph-results.md.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -161,7 +162,7 @@ public:
     void ReportRuns(const std::vector<Run>& runs) override {
         for (const Run& run : runs) {
             // With --benchmark_repetitions the median is the figure to compare (single runs of a
-            // 48 MB copy vary by ±30% on a shared VM); it replaces the repetitions' own values.
+            // large copy vary a lot on a shared VM); it replaces the repetitions' own values.
             const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
             if (run.run_type == Run::RT_Aggregate && !median) continue;
             const auto gbps = run.counters.find("GB/s");

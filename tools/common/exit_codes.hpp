@@ -1,5 +1,5 @@
 #pragma once
-// The exit codes of mmm and mmm-view (README.md, "Commands"): every command returns one of
+// The exit codes of mmm and mmm-view (docs/commands.md, "Exit codes"): every command returns one of
 // these, so a script can tell a bad input from a bad command line.
 namespace mmm::cli {
 

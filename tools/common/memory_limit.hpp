@@ -17,7 +17,7 @@ bool apply_memory_limit(std::uint64_t bytes, std::string& error);
 /// out-of-memory message: an estimate with a margin. The measured peak is 32 B: the colour
 /// buffer (16 B) and the float image the writer takes (16 B) while the image is copied; depth
 /// (4 B) is freed first and the PNG/EXR encoders add only rows and the compressed bytes
-/// (README.md, "Memory").
+/// (docs/commands.md, "Memory").
 constexpr std::int64_t k_peak_bytes_per_pixel = 36;
 /// "out of memory while rendering 8192x8192 (the image buffers alone need about 2304 MiB)".
 std::string out_of_memory_message(const char* doing, int width, int height);

@@ -1,5 +1,5 @@
 #pragma once
-// Printing to stderr in the one message form of README.md, "Messages": "WHERE: error: MESSAGE
+// Printing to stderr in the one message form of docs/commands.md, "Messages": "WHERE: error: MESSAGE
 // [code]" (or warning), WHERE being the file at fault or "mmm COMMAND".
 #include <string>
 #include <string_view>

@@ -1,5 +1,5 @@
 #pragma once
-// Standard output checked as every file mmm writes is (README.md, "Outputs").
+// Standard output checked as every file mmm writes is (docs/commands.md, "Outputs").
 namespace mmm::cli {
 
 /// Standard output flushed and checked: a failed write (a full disk, the file size limit)

@@ -45,7 +45,7 @@ void print_text(const selftest::Report& report, const SelftestArgs& args) {
     }
     std::printf("selftest: %d of %d scenes FAIL (pixel contract %d): this build does not draw mmm's reference bits, so its "
                 "images are not valid references (a compiler contracting a*b+c into FMA, -ffast-math, or a platform that "
-                "rounds differently; see README.md, \"The determinism promise\")\n",
+                "rounds differently; see docs/determinism.md, \"The promise\")\n",
                 failed, total, core::k_pixel_contract_version);
     if (!contract_matches() || !report.stale.empty()) std::printf("selftest: regenerate the table with %s\n", k_regenerate);
 }

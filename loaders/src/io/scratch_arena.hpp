@@ -12,8 +12,8 @@
 // is fresh, it faults in as huge pages. Where huge pages are not available the block still
 // works, with small pages, as plain vectors would. The arena is a malloc block, not an mmap of
 // its own: a fresh mapping per parse would be zeroed by the kernel every time, which costs a warm
-// heap what it saves a cold one. The faults per parse it saves are measured in
-// loaders/README.md ("Speed").
+// heap what it saves a cold one. The faults per parse are measured by bench_loaders
+// (tools/bench/loaders-results.md).
 
 #include <cstddef>
 #include <memory>

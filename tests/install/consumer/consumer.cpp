@@ -14,7 +14,7 @@
 
 namespace {
 
-// The example of README.md ("Using mmm's images as goldens in your own CI"), word for word.
+// The example of docs/goldens.md ("Using mmm's images as goldens in your own CI"), word for word.
 // `ours` is your engine's framebuffer as RGBA floats, top row first (8-bit values as v / 255).
 bool matches_golden(const std::filesystem::path& expected_png, const mmm::core::Image& ours) {
     const mmm::imageio::ImageResult expected = mmm::imageio::read_image(expected_png);
