@@ -5,6 +5,8 @@
 #   docs.md_links         every relative Markdown link and backticked repository path exists
 #   docs.no_hand_figures  no timing, throughput, speed-up or memory peak copied by hand: they live
 #                         in the results files the benchmark scripts write
+#   docs.figures          docs/figures/ and the listings of docs/walkthrough.md are what mmm
+#                         draws and prints now (tools/docs_figures.py)
 # Each has a fixture with the mistakes it must find: the *_catch* tests run the check on it,
 # once inverted (WILL_FAIL: it must exit 1) and once matching the FILE:LINE it must name.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -74,3 +76,23 @@ add_test(NAME docs.no_hand_figures_name_the_line
 set_tests_properties(docs.no_hand_figures_name_the_line PROPERTIES PASS_REGULAR_EXPRESSION
   "hand_figures.md:3: error: a timing, '42 ms'.*:3: error: a timing, '0.693 s'.*:3: error: a throughput, '544 MiB/s'.*:3: error: a speed-up, '5.31×'.*:3: error: a memory peak, '223 MiB'.*:4: error: a timing, '0.65 ns'.*:4: error: a speed-up, '2x faster'.*:4: error: a speed-up, '5 % less'.*\n8 hand-copied figure")
 
+# docs.figures: every picture in docs/figures/ and every trace listing in docs/walkthrough.md
+# is what mmm draws and prints now, byte for byte (rendered again into the build folder; the
+# message says how to regenerate: `cmake --build build/release --target docs-figures`).
+add_test(NAME docs.figures
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/docs_figures.py --mmm $<TARGET_FILE:mmm>
+          --check ${CMAKE_CURRENT_BINARY_DIR}/figures)
+# ... and it fails when a figure is stale: a copy of docs/figures with one picture swapped for
+# another must be named, with the command that regenerates it.
+set(stale_figures ${CMAKE_CURRENT_BINARY_DIR}/stale_figures)
+add_test(NAME docs.figures_stale_copy
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/docs/figures ${stale_figures})
+add_test(NAME docs.figures_stale_swap
+  COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/docs/figures/fill_rule.png ${stale_figures}/morph_strip.png)
+set_tests_properties(docs.figures_stale_copy PROPERTIES FIXTURES_SETUP stale_figures_copied)
+set_tests_properties(docs.figures_stale_swap PROPERTIES FIXTURES_REQUIRED stale_figures_copied FIXTURES_SETUP stale_figures)
+add_test(NAME docs.figures_catch_a_stale_one
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/docs_figures.py --mmm $<TARGET_FILE:mmm>
+          --check ${CMAKE_CURRENT_BINARY_DIR}/figures_against_stale --figures ${stale_figures})
+set_tests_properties(docs.figures_catch_a_stale_one PROPERTIES FIXTURES_REQUIRED stale_figures
+  PASS_REGULAR_EXPRESSION "docs/figures/morph_strip.png: error: differs from what mmm draws now .*regenerate with `cmake --build build/release --target docs-figures`.*: 1 differ")
