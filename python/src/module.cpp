@@ -364,12 +364,16 @@ py::object trace(const std::string& source, bool is_text, const std::string& ove
     }
     scene::PreparedScene prepared;
     raster::PixelTrace traced;
+    scene::Sources sources;
     run_interruptibly([&](const std::atomic<bool>&) {
         prepared = scene::prepare_scene(spec);
-        if (prepared.ok()) traced = raster::trace_pixel(prepared.mesh(), prepared.scene, x, y);
+        if (!prepared.ok()) return;
+        traced = raster::trace_pixel(prepared.mesh(), prepared.scene, x, y);
+        sources = scene::find_sources(spec, cli::trace_format::winner_query(traced));
     });
     throw_if_errors(prepared.diagnostics);
-    return py::module_::import("json").attr("loads")(cli::trace_format::trace_json(traced).dump());
+    throw_if_errors(sources.diagnostics);
+    return py::module_::import("json").attr("loads")(cli::trace_format::trace_json(traced, &sources).dump());
 }
 
 // ---- images ---------------------------------------------------------------------------------

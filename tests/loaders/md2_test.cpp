@@ -267,6 +267,9 @@ TEST(Md2, TinyFileDecodes) {
     EXPECT_EQ(m.positions, (std::vector<glm::vec3>{{1, 1, -1}, {1, 1, -3}, {3, 1, -1}}));
     EXPECT_EQ(m.texcoords, (std::vector<glm::vec2>{{0, 1}, {0, 0}, {1, 1}}));
     EXPECT_EQ(m.normals[0], glm::vec3(0, 1, 0));  // table entry 5, MD2's +Z
+    // Where each mesh vertex came from (for a trace back to the file): MD2 vertex and st pairs.
+    EXPECT_EQ(r.model.vertex_xyz, (std::vector<std::uint16_t>{0, 2, 1}));
+    EXPECT_EQ(r.model.vertex_st, (std::vector<std::uint16_t>{0, 2, 1}));
     ASSERT_EQ(m.materials.size(), 1u);
     EXPECT_EQ(m.materials[0].map_Kd.path, "s.pcx");
     Md2Options options;

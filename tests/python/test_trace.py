@@ -23,7 +23,11 @@ def test_trace_is_the_json_of_the_command(repo, mmm_exe):
     run = subprocess.run([mmm_exe, "trace", "--scene", str(scene), "--pixel", "128,128", "--json"],
                          capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
-    assert mmm.trace(scene, 128, 128) == json.loads(run.stdout)
+    traced = mmm.trace(scene, 128, 128)
+    assert traced == json.loads(run.stdout)
+    # Where the visible triangle was written: its f line in both files of the morph.
+    assert [(p["line"], p["what"]) for p in traced["triangle_sources"]] == [(80, "f"), (80, "f")]
+    assert [p["what"] for p in traced["input_corners"][0]["sources"][:3]] == ["v 17", "vt 17", "vn 17"]
 
 
 def test_trace_outside_the_image_is_a_value_error(repo):

@@ -169,8 +169,8 @@ void check_against_expected(const std::string& file, const std::string& actual)
 // nearer one visible, two bilinear texture units.
 TEST(TraceText, CubeCentreIsAsExpected)
 {
-    const fs::path scene_file = fs::path(MMM_GOLDEN_DIR) / "cube_t050" / "scene.json";
-    const mmm::test::RunResult r = run_mmm({"trace", "--scene", scene_file.string(), "--pixel", "128,128"}, MMM_GOLDEN_DIR);
+    // A relative scene path (from the golden folder) keeps the files' places the same everywhere.
+    const mmm::test::RunResult r = run_mmm({"trace", "--scene", "cube_t050/scene.json", "--pixel", "128,128"}, MMM_GOLDEN_DIR);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     check_against_expected("cube_t050_128_128.txt", r.out);
 }
@@ -188,15 +188,91 @@ TEST(TraceText, BackgroundPixelSaysSo)
 
 TEST(TraceJson, CubeCentreIsAsExpected)
 {
-    const fs::path scene_file = fs::path(MMM_GOLDEN_DIR) / "cube_t050" / "scene.json";
     const mmm::test::RunResult r =
-        run_mmm({"trace", "--scene", scene_file.string(), "--pixel", "128,128", "--json"}, MMM_GOLDEN_DIR);
+        run_mmm({"trace", "--scene", "cube_t050/scene.json", "--pixel", "128,128", "--json"}, MMM_GOLDEN_DIR);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     check_against_expected("cube_t050_128_128.json", r.out);
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["winner"], 4);
     EXPECT_EQ(j["triangle"], 8);
     EXPECT_EQ(j["candidates"].size(), 8u);
+}
+
+/// Line `n` (1-based) of a text file.
+std::string line_of(const fs::path& file, std::uint32_t n)
+{
+    std::ifstream in(file);
+    std::string line;
+    for (std::uint32_t i = 0; i < n && std::getline(in, line); ++i) {
+    }
+    return line;
+}
+
+// Each place an OBJ trace names is the statement the renderer read: the visible triangle's `f`
+// line lists, at its corners, the `v`/`vt`/`vn` numbers whose lines the corners name; in both
+// files of the morph.
+TEST(TraceSources, ObjPlacesAreTheStatementsOfBothMorphFiles)
+{
+    const mmm::test::RunResult r =
+        run_mmm({"trace", "--scene", "cube_t050/scene.json", "--pixel", "128,128", "--json"}, MMM_GOLDEN_DIR);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    const nlohmann::json& faces = j["triangle_sources"];
+    ASSERT_EQ(faces.size(), 2u);
+    EXPECT_EQ(faces[0]["file"], "assets/generated/cube.obj");
+    EXPECT_EQ(faces[1]["file"], "assets/generated/cube_twisted.obj");
+    for (const nlohmann::json& face : faces) {
+        EXPECT_EQ(face["what"], "f");
+        const fs::path file = fs::path(MMM_GOLDEN_DIR) / face["file"].get<std::string>();
+        const std::string f_line = line_of(file, face["line"].get<std::uint32_t>());
+        ASSERT_EQ(f_line.rfind("f ", 0), 0u) << f_line;
+        for (const nlohmann::json& corner : j["input_corners"]) {
+            int found = 0;
+            for (const nlohmann::json& place : corner["sources"]) {
+                if (place["file"] != face["file"]) continue;
+                const std::string what = place["what"];  // "v 17"
+                const std::string keyword = what.substr(0, what.find(' '));
+                const std::string statement = line_of(file, place["line"].get<std::uint32_t>());
+                EXPECT_EQ(statement.rfind(keyword + " ", 0), 0u) << what << ": " << statement;
+                ++found;
+            }
+            EXPECT_EQ(found, 3) << "v, vt and vn of vertex " << corner["vertex"];
+            // The corner's v/vt/vn triple is one of the f line's corners.
+            const std::string v = corner["sources"][0]["what"].get<std::string>().substr(2);
+            const std::string vt = corner["sources"][1]["what"].get<std::string>().substr(3);
+            const std::string vn = corner["sources"][2]["what"].get<std::string>().substr(3);
+            EXPECT_NE((f_line + " ").find(" " + v + "/" + vt + "/" + vn + " "), std::string::npos) << f_line;
+        }
+    }
+}
+
+// An MD2 triangle names the file's triangle and the two frames it is morphed between; a glTF
+// one the node, mesh and primitive by their JSON paths and the indices accessor's elements.
+TEST(TraceSources, Md2AndGltfPlaces)
+{
+    const mmm::test::RunResult md2 =
+        run_mmm({"trace", "--scene", "sydney_10to60_frame3_md2/scene.json", "--pixel", "128,128", "--json"}, MMM_GOLDEN_DIR);
+    ASSERT_EQ(md2.exit_code, 0) << md2.err;
+    const nlohmann::json m = nlohmann::json::parse(md2.out);
+    ASSERT_FALSE(m["winner"].is_null());
+    ASSERT_EQ(m["triangle_sources"].size(), 3u);
+    EXPECT_EQ(m["triangle_sources"][0]["what"], "triangle " + std::to_string(m["triangle"].get<int>()));
+    EXPECT_EQ(m["triangle_sources"][1]["what"], "frame 40 (run001)");
+    EXPECT_EQ(m["triangle_sources"][2]["what"], "frame 41 (run002)");
+    EXPECT_TRUE(m["triangle_sources"][0]["line"].is_null());
+    EXPECT_EQ(m["input_corners"][0]["sources"][0]["what"].get<std::string>().rfind("vertex ", 0), 0u);
+
+    const mmm::test::RunResult gltf =
+        run_mmm({"trace", "--scene", "gltf_hierarchy_sway_f90/scene.json", "--pixel", "128,128"}, MMM_GOLDEN_DIR);
+    ASSERT_EQ(gltf.exit_code, 0) << gltf.err;
+    EXPECT_NE(gltf.out.find("  written at  assets/gltf-hierarchy/hierarchy.gltf: nodes[0] (Plate), meshes[0] "
+                            "(Plate).primitives[0], triangle 5: indices accessor 2, elements 15 to 17\n"),
+              std::string::npos)
+        << gltf.out;
+    EXPECT_NE(gltf.out.find("    written at  assets/gltf-hierarchy/hierarchy.gltf: nodes[0] (Plate), meshes[0] "
+                            "(Plate).primitives[0], vertex 8 (POSITION accessor 0)\n"),
+              std::string::npos)
+        << gltf.out;
 }
 
 // --vertex N: the vertex's own trace is the corner the pixel trace showed for it.
@@ -214,10 +290,17 @@ TEST(TraceVertex, IsTheCornerThePixelTraceShows)
         ASSERT_EQ(r.exit_code, 0) << r.err;
         EXPECT_EQ(nlohmann::json::parse(r.out), corner) << "vertex " << v;
     }
-    const mmm::test::RunResult text = run_mmm({"trace", "--scene", scene_file.string(), "--vertex", "16"}, MMM_GOLDEN_DIR);
+    const mmm::test::RunResult text = run_mmm({"trace", "--scene", "cube_t050/scene.json", "--vertex", "16"}, MMM_GOLDEN_DIR);
     ASSERT_EQ(text.exit_code, 0) << text.err;
     EXPECT_EQ(text.out.rfind("vertex 16 of 24 (transform and lighting, viewport, snapping in a 256x256 image):\n"
-                             "  mesh vertex 16\n    position    (-0.60355353, -0.5, 0.25)\n", 0), 0u) << text.out;
+                             "  mesh vertex 16\n"
+                             "    written at  assets/generated/cube.obj:20 (v 17)\n"
+                             "                assets/generated/cube.obj:44 (vt 17)\n"
+                             "                assets/generated/cube.obj:68 (vn 17)\n"
+                             "                assets/generated/cube_twisted.obj:20 (v 17)\n"
+                             "                assets/generated/cube_twisted.obj:44 (vt 17)\n"
+                             "                assets/generated/cube_twisted.obj:68 (vn 17)\n"
+                             "    position    (-0.60355353, -0.5, 0.25)\n", 0), 0u) << text.out;
 }
 
 TEST(TraceVertex, OutsideTheMeshIsAUsageError)

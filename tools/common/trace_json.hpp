@@ -6,6 +6,7 @@
 
 #include "mmm/raster/trace.hpp"
 #include "mmm/scene/names.hpp"
+#include "mmm/scene/sources.hpp"
 
 namespace mmm::cli::trace_format {
 
@@ -18,9 +19,19 @@ Json vec_json(const Vec& v) {
     return j;
 }
 
-inline Json corner_json(const raster::TraceCorner& c) {
+/// Places in the model files (scene::find_sources): [{"file", "line" (null: not a text line), "what"}].
+inline Json places_json(const std::vector<scene::SourcePlace>& places) {
+    Json j = Json::array();
+    for (const scene::SourcePlace& p : places)
+        j.push_back(Json{{"file", p.file}, {"line", p.line > 0 ? Json(p.line) : Json(nullptr)}, {"what", p.what}});
+    return j;
+}
+
+/// `sources`: the corner's places in the files, or null when they were not looked up.
+inline Json corner_json(const raster::TraceCorner& c, const std::vector<scene::SourcePlace>* sources = nullptr) {
     Json j;
     j["vertex"] = c.vertex;
+    if (sources != nullptr) j["sources"] = places_json(*sources);
     j["position"] = vec_json(c.position);
     j["normal"] = c.has_normal ? vec_json(c.normal) : Json(nullptr);
     j["texcoord"] = c.has_texcoord ? vec_json(c.texcoord) : Json(nullptr);
@@ -115,8 +126,18 @@ inline Json fragment_json(const raster::TraceFragment& f) {
     return j;
 }
 
+/// What to look up in the files for a trace: the visible triangle and its three corners.
+inline scene::SourceQuery winner_query(const raster::PixelTrace& t) {
+    scene::SourceQuery q;
+    if (t.winner < 0) return q;
+    q.triangle = t.candidates[static_cast<std::size_t>(t.winner)].triangle;
+    for (const raster::TraceCorner& c : t.winner_corners) q.vertices.push_back(c.vertex);
+    return q;
+}
+
 /// The object `mmm trace --json` prints and mmm.trace() returns (docs/trace.md, "JSON schema").
-inline Json trace_json(const raster::PixelTrace& t) {
+/// `sources`: scene::find_sources of winner_query(t), or null to leave the places out.
+inline Json trace_json(const raster::PixelTrace& t, const scene::Sources* sources = nullptr) {
     Json j;
     j["pixel"] = {t.x, t.y};
     j["size"] = {t.width, t.height};
@@ -127,8 +148,12 @@ inline Json trace_json(const raster::PixelTrace& t) {
     j["winner"] = t.winner >= 0 ? Json(t.winner) : Json(nullptr);
     if (t.winner >= 0) {
         j["triangle"] = t.candidates[static_cast<std::size_t>(t.winner)].triangle;
+        if (sources != nullptr) j["triangle_sources"] = places_json(sources->triangle);
         j["input_corners"] = Json::array();
-        for (const raster::TraceCorner& c : t.winner_corners) j["input_corners"].push_back(corner_json(c));
+        for (std::size_t i = 0; i < 3; ++i) {
+            const bool known = sources != nullptr && i < sources->vertices.size();
+            j["input_corners"].push_back(corner_json(t.winner_corners[i], known ? &sources->vertices[i] : nullptr));
+        }
         j["fragment"] = fragment_json(t.fragment);
     }
     j["coverage_count"] = t.coverage_count;

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <variant>
@@ -18,6 +19,7 @@
 #include "mmm/raster/trace.hpp"
 #include "mmm/scene/names.hpp"
 #include "mmm/scene/scene.hpp"
+#include "mmm/scene/sources.hpp"
 #include "render_flags.hpp"
 #include "trace_json.hpp"
 
@@ -85,8 +87,21 @@ void print_lighting(const raster::TraceCorner& c) {
                 vec(c.secondary).c_str());
 }
 
-void print_input_corner(const std::string& label, const raster::TraceCorner& c) {
+// "cube.obj:34 (f)" for a line of a text file, "model.gltf: nodes[2], ..." otherwise.
+std::string place_text(const scene::SourcePlace& p) {
+    if (p.line > 0) return p.file + ":" + std::to_string(p.line) + " (" + p.what + ")";
+    return p.file + ": " + p.what;
+}
+
+void print_places(const char* indent, const std::vector<scene::SourcePlace>& places) {
+    for (std::size_t i = 0; i < places.size(); ++i)
+        std::printf("%s%s%s\n", indent, i == 0 ? "written at  " : "            ", place_text(places[i]).c_str());
+}
+
+void print_input_corner(const std::string& label, const raster::TraceCorner& c,
+                        const std::vector<scene::SourcePlace>& places) {
     std::printf("  %smesh vertex %u\n", label.c_str(), c.vertex);
+    print_places("    ", places);
     std::printf("    position    %s\n", vec(c.position).c_str());
     std::printf("    normal      %s\n", c.has_normal ? vec(c.normal).c_str() : "none (GL's current normal, +z)");
     std::printf("    texcoord    %s\n", c.has_texcoord ? vec(c.texcoord).c_str() : "none");
@@ -160,16 +175,21 @@ void print_shading(const raster::PixelTrace& t) {
         std::printf("  (the %s view writes its own value instead)\n", scene::name_of(view));
 }
 
-void print_text(const raster::PixelTrace& t) {
+void print_text(const raster::PixelTrace& t, const scene::Sources& sources) {
     std::printf("pixel (%d, %d) of %dx%d, debug view %s\n", t.x, t.y, t.width, t.height, scene::name_of(t.debug_view));
     print_candidates(t);
     if (t.winner < 0) {
         std::printf("no triangle is visible here: the background\n");
     } else {
         const raster::TraceCandidate& c = t.candidates[static_cast<std::size_t>(t.winner)];
-        std::printf("visible: [%d], triangle %u\n\ninput triangle %u (transform and lighting, viewport, snapping):\n",
-                    t.winner, c.triangle, c.triangle);
-        for (std::size_t i = 0; i < 3; ++i) print_input_corner("corner " + std::to_string(i) + ": ", t.winner_corners[i]);
+        std::printf("visible: [%d], triangle %u\n", t.winner, c.triangle);
+        print_places("  ", sources.triangle);
+        std::printf("\ninput triangle %u (transform and lighting, viewport, snapping):\n", c.triangle);
+        for (std::size_t i = 0; i < 3; ++i) {
+            const std::vector<scene::SourcePlace> none;
+            print_input_corner("corner " + std::to_string(i) + ": ", t.winner_corners[i],
+                               i < sources.vertices.size() ? sources.vertices[i] : none);
+        }
         print_raster_corners(c);
         print_coverage(t, c);
         print_shading(t);
@@ -192,19 +212,22 @@ bool parse_pixel(const std::string& text, int& x, int& y) {
     return parse(begin, begin + comma, x) && parse(begin + comma + 1, begin + text.size(), y);
 }
 
-int trace_one_vertex(const CLI::App& app, const scene::PreparedScene& prepared, std::uint32_t vertex, bool json) {
+int trace_one_vertex(const CLI::App& app, const scene::SceneSpec& spec, const scene::PreparedScene& prepared,
+                     std::uint32_t vertex, bool json) {
     const raster::DrawMesh mesh = prepared.mesh();
     if (vertex >= mesh.positions.size()) {
         return usage_error(app, "vertex " + std::to_string(vertex) + " is outside the mesh's " +
                                     std::to_string(mesh.positions.size()) + " vertices");
     }
     const raster::TraceCorner corner = raster::trace_vertex(mesh, prepared.scene, vertex);
+    const scene::Sources sources = scene::find_sources(spec, scene::SourceQuery{std::nullopt, {vertex}});
+    print_diagnostics(sources.diagnostics);
     if (json) {
-        std::printf("%s\n", dump_json(trace_format::corner_json(corner)).c_str());
+        std::printf("%s\n", dump_json(trace_format::corner_json(corner, &sources.vertices[0])).c_str());
     } else {
         std::printf("vertex %u of %zu (transform and lighting, viewport, snapping in a %dx%d image):\n", vertex,
                     mesh.positions.size(), prepared.scene.width, prepared.scene.height);
-        print_input_corner("", corner);
+        print_input_corner("", corner, sources.vertices[0]);
     }
     return k_exit_ok;
 }
@@ -245,12 +268,14 @@ int cmd_trace(int argc, char** argv) {
     const scene::PreparedScene prepared = scene::prepare_scene(spec);
     print_diagnostics(prepared.diagnostics);
     if (!prepared.ok()) return k_exit_failed;
-    if (by_vertex) return trace_one_vertex(app, prepared, vertex, json);
+    if (by_vertex) return trace_one_vertex(app, spec, prepared, vertex, json);
     const raster::PixelTrace trace = raster::trace_pixel(prepared.mesh(), prepared.scene, x, y);
+    const scene::Sources sources = scene::find_sources(spec, trace_format::winner_query(trace));
+    print_diagnostics(sources.diagnostics);
     if (json) {
-        std::printf("%s\n", dump_json(trace_json(trace)).c_str());
+        std::printf("%s\n", dump_json(trace_json(trace, &sources)).c_str());
     } else {
-        print_text(trace);
+        print_text(trace, sources);
     }
     return k_exit_ok;
 }

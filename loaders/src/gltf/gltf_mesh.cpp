@@ -114,6 +114,8 @@ bool read_primitive(Reader& r, const tinygltf::Primitive& p, const std::string& 
         !read_primitive_indices(r, p, owner, count, mesh) || !read_targets(r, p, owner, count, out))
         return false;
     out.material = p.material;
+    out.position_accessor = position;
+    out.indices_accessor = p.indices;
     mesh.triangle_material.assign(mesh.triangle_count(), out.material);
     mesh.position_count = count;
     mesh.normal_count = mesh.normals.size();
@@ -151,6 +153,7 @@ bool read_mesh(Reader& r, const tinygltf::Mesh& m, const std::string& owner, Glt
         GltfPrimitive primitive;
         bool keep = false;
         if (!read_primitive(r, m.primitives[i], name, primitive, keep)) return false;
+        primitive.file_index = static_cast<std::uint32_t>(i);
         if (keep) out.primitives.push_back(std::move(primitive));
     }
     if (!m.weights.empty() && m.weights.size() != targets) {

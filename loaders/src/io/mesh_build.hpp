@@ -87,6 +87,9 @@ public:
 
     std::size_t arena_bytes() const { return arena_.size(); }
 
+    /// The key of each unified vertex, in vertex order.
+    const ScratchVector<UnifiedKey>& keys() const { return keys_; }
+
     /// Fills the unified arrays of `out` (whose indices are complete). Corners without vn get
     /// generated normals when `generate`, else (0,0,0) if other corners have normals.
     void build(Mesh& out, bool generate) const;

@@ -340,6 +340,8 @@ Md2Model decode(std::string_view bytes, const Header& h, const Layout& layout, c
     model.skin = !skin_override.empty() ? skin_override : model.skins.empty() ? std::string() : model.skins.front();
     model.md2_vertex_count = h.xyz;
     model.texcoord_count = h.st;
+    model.vertex_xyz.assign(layout.vertex.begin(), layout.vertex.end());
+    model.vertex_st.assign(layout.st.begin(), layout.st.end());
     const std::vector<glm::vec2> uv = decode_texcoords(bytes, h);
     const std::vector<Material> materials = skin_material(model.skin);
     model.frames.resize(h.frames);

@@ -74,7 +74,8 @@ public:
     ObjParser(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
               const ObjOptions& options, core::InputFile* pages, ObjResult& result)
         : text_(text), base_dir_(base_dir), asset_root_(options.asset_root.empty() ? base_dir : options.asset_root),
-          options_(options), pages_(pages), result_(result), sink_(result.diagnostics, file_name), cursor_(text) {}
+          options_(options), pages_(pages), result_(result), sink_(result.diagnostics, file_name), cursor_(text),
+          sources_(options.record_sources ? &result.sources : nullptr) {}
 
     void run() {
         detail::StatementCounts counts;
@@ -149,8 +150,8 @@ private:
         const char* stop = nullptr;
         if (p[0] == 'v' && detail::is_blank(p[1])) stop = plain_position(p + 2, end, at);
         else if (p[0] == 'f' && detail::is_blank(p[1])) stop = plain_face(p + 2, end, at);
-        else if (p[0] == 'v' && p[1] == 't' && detail::is_blank(p[2])) stop = plain_texcoord(p + 3, end);
-        else if (p[0] == 'v' && p[1] == 'n' && detail::is_blank(p[2])) stop = plain_normal(p + 3, end);
+        else if (p[0] == 'v' && p[1] == 't' && detail::is_blank(p[2])) stop = plain_texcoord(p + 3, end, line);
+        else if (p[0] == 'v' && p[1] == 'n' && detail::is_blank(p[2])) stop = plain_normal(p + 3, end, line);
         if (stop == nullptr) return nullptr;
         return stop == end ? end : stop + 1;  // stop is at the '\n' or the end
     }
@@ -161,22 +162,25 @@ private:
         mesh().positions_raw.emplace_back(x[0], x[1], x[2]);
         ++result_.mesh.position_count;
         note_color(nullptr, at);
+        if (sources_ != nullptr) sources_->position_lines.push_back(static_cast<std::uint32_t>(at.line));
         return p;
     }
 
-    const char* plain_texcoord(const char* p, const char* end) {
+    const char* plain_texcoord(const char* p, const char* end, int line) {
         float x[3] = {0.0f, 0.0f, 0.0f};
         if (plain_floats(p, end, x, 3) < 1) return nullptr;
         mesh().texcoords_raw.emplace_back(x[0], x[1]);
         ++result_.mesh.texcoord_count;
+        if (sources_ != nullptr) sources_->texcoord_lines.push_back(static_cast<std::uint32_t>(line));
         return p;
     }
 
-    const char* plain_normal(const char* p, const char* end) {
+    const char* plain_normal(const char* p, const char* end, int line) {
         float x[3];
         if (plain_floats(p, end, x, 3) != 3) return nullptr;
         mesh().normals_raw.emplace_back(x[0], x[1], x[2]);
         ++result_.mesh.normal_count;
+        if (sources_ != nullptr) sources_->normal_lines.push_back(static_cast<std::uint32_t>(line));
         return p;
     }
 
@@ -210,6 +214,7 @@ private:
     }
 
     void parse_position(FieldCursor& fields, std::string_view keyword) {
+        note_line(sources_ != nullptr ? &sources_->position_lines : nullptr, keyword);
         float x[7];
         const int n = read_floats(fields, keyword, x, 7);
         // A bad statement still takes its place in the list, so the indices after it do not
@@ -228,6 +233,7 @@ private:
     }
 
     void parse_texcoord(FieldCursor& fields, std::string_view keyword) {
+        note_line(sources_ != nullptr ? &sources_->texcoord_lines : nullptr, keyword);
         float x[3] = {0, 0, 0};
         const int n = read_floats(fields, keyword, x, 3);
         // vt u [v [w]]: w (3D textures) is dropped silently, as many exporters write w = 0.
@@ -238,6 +244,7 @@ private:
     }
 
     void parse_normal(FieldCursor& fields, std::string_view keyword) {
+        note_line(sources_ != nullptr ? &sources_->normal_lines : nullptr, keyword);
         float x[3] = {0, 0, 0};
         const int n = read_floats(fields, keyword, x, 3);
         if (n >= 0 && n != 3) bad_count(keyword, n, "3 (x y z)");
@@ -269,6 +276,7 @@ private:
     /// The face of polygon_corners_ (resolved, at least 3), whose keyword is at `at`.
     void add_face(Location at) {
         ++face_count_;
+        face_line_ = static_cast<std::uint32_t>(at.line);
         const std::uint32_t smooth =
             faceted_ ? (k_faceted_bit | static_cast<std::uint32_t>(face_count_ & 0x7fffffffu)) : smoothing_group_;
         const auto unify = [&](const CornerRef& corner) {
@@ -556,6 +564,12 @@ private:
         out.indices.insert(out.indices.end(), triangle, triangle + 3);
         out.triangle_material.push_back(current_material_);  // a used_materials_ index until the end
         ++out.groups.back().triangle_count;
+        if (sources_ != nullptr) sources_->face_lines.push_back(face_line_);
+    }
+
+    /// Records the line of the statement whose keyword is `keyword` (when sources are kept).
+    void note_line(std::vector<std::uint32_t>* lines, std::string_view keyword) const {
+        if (lines != nullptr) lines->push_back(static_cast<std::uint32_t>(where(keyword.data()).line));
     }
 
     void start_group(std::string name) {
@@ -600,6 +614,7 @@ private:
         empty.texcoord_count = result_.mesh.texcoord_count;
         empty.normal_count = result_.mesh.normal_count;
         result_.mesh = std::move(empty);
+        result_.sources = ObjSources{};
     }
     void report_once_warnings();
     void resolve_materials();
@@ -621,6 +636,7 @@ private:
     ObjResult& result_;
     DiagSink sink_;
     detail::LineCursor cursor_;
+    ObjSources* sources_;  ///< where statements were written, or null when they are not kept
     detail::MeshBuilder builder_;
 
     std::vector<CornerRef> polygon_corners_;
@@ -630,6 +646,7 @@ private:
     detail::EarClipScratch scratch_;
 
     std::uint64_t face_count_ = 0;
+    std::uint32_t face_line_ = 0;  ///< the line of the face being added
     std::uint32_t smoothing_group_ = 0;
     bool faceted_ = false;
     bool first_v_has_color_ = false;
@@ -711,6 +728,10 @@ void ObjParser::finish() {
     Mesh& out = result_.mesh;
     const bool generate = options_.generate_normals;
     builder_.build(out, generate);
+    if (sources_ != nullptr) {
+        sources_->vertices.reserve(builder_.keys().size());
+        for (const UnifiedKey& key : builder_.keys()) sources_->vertices.push_back(ObjSources::Corner{key.v, key.vt, key.vn});
+    }
     if (out.normals_generated)
         sink_.warning(core::DiagCode::normals_generated, 0, 0,
                       std::string(out.normal_count == 0 ? "the file has no normals" : "some faces have no normals") +

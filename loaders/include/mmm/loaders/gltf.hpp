@@ -51,6 +51,11 @@ struct GltfPrimitive {
     Mesh mesh;
     std::int32_t material = -1;  ///< index into GltfModel::materials; -1 = glTF's default material
     std::vector<GltfMorphTarget> targets;
+    /// Where it is in the file, for following a pixel back to it: its index in the file's
+    /// mesh.primitives (skipped primitives are not kept, so it can differ from its place in
+    /// GltfMesh::primitives), and its POSITION and indices accessors (-1: none, drawn 0, 1, 2...).
+    std::uint32_t file_index = 0;
+    std::int32_t position_accessor = -1, indices_accessor = -1;
 };
 
 struct GltfMesh {

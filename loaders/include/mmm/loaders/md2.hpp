@@ -82,6 +82,9 @@ struct Md2Model {
     std::size_t texcoord_count = 0;     ///< num_st
     std::vector<Md2Frame> frames;       ///< every mesh has the same vertex count and triangles
     std::vector<Md2Animation> animations;
+    /// Per mesh vertex: the MD2 vertex (0 .. num_xyz - 1) and texture coordinate (0 .. num_st - 1)
+    /// it was made from, the pair that makes it distinct. Mesh triangle k is the file's triangle k.
+    std::vector<std::uint16_t> vertex_xyz, vertex_st;
 
     /// The first animation called `name` (a name can recur when its frames are not consecutive), or nullptr.
     const Md2Animation* find_animation(std::string_view name) const;

@@ -113,10 +113,32 @@ struct ObjOptions {
     /// The folder `mtllib` files and their texture maps must lie in (asset_path.hpp); empty: the
     /// OBJ file's folder. A reference outside it is an `asset_refused` error.
     std::filesystem::path asset_root;
+    /// Keep where each triangle and vertex was written (ObjResult::sources), for following a
+    /// pixel back to the file (`mmm trace`). Off by default: it costs 4 bytes per statement and
+    /// triangle and 12 per vertex, which loading alone has no use for.
+    bool record_sources = false;
+};
+
+/// Where the mesh's parts were written in the OBJ file (ObjOptions::record_sources). Line
+/// numbers are 1-based physical lines where the statement starts; statement indices are 0-based
+/// (the k-th `v` line is index k - 1, as `f 1 2 3` counts from 1).
+struct ObjSources {
+    std::vector<std::uint32_t> position_lines;  ///< the line of each `v`
+    std::vector<std::uint32_t> texcoord_lines;  ///< the line of each `vt`
+    std::vector<std::uint32_t> normal_lines;    ///< the line of each `vn`
+    std::vector<std::uint32_t> face_lines;      ///< per triangle: the line of the `f` it came from
+    /// Per unified vertex (Mesh's arrays): the `v`, `vt` and `vn` statements of its face corners,
+    /// -1 where the corners have none.
+    struct Corner {
+        std::int32_t v = -1, vt = -1, vn = -1;
+    };
+    std::vector<Corner> vertices;
+    bool empty() const { return face_lines.empty(); }
 };
 
 struct ObjResult {
     Mesh mesh;
+    ObjSources sources;  ///< empty unless ObjOptions::record_sources (and the parse succeeded)
     std::vector<core::Diagnostic> diagnostics;
     bool ok() const { return !core::has_errors(diagnostics); }
 };
