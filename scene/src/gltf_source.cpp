@@ -188,6 +188,22 @@ void append_primitive(const loaders::Mesh& part, std::int32_t material, bool tex
     out.triangle_material.insert(out.triangle_material.end(), part.indices.size() / 3, material);
 }
 
+/// True when `world` mirrors (the determinant of its linear part is negative, computed in
+/// double): the glTF specification then makes the node's front faces clockwise.
+bool mirrors(const glm::mat4& world) {
+    const auto at = [&](int c, int r) { return static_cast<double>(world[c][r]); };
+    const double det = at(0, 0) * (at(1, 1) * at(2, 2) - at(2, 1) * at(1, 2)) -
+                       at(1, 0) * (at(0, 1) * at(2, 2) - at(2, 1) * at(0, 2)) +
+                       at(2, 0) * (at(0, 1) * at(1, 2) - at(1, 1) * at(0, 2));
+    return det < 0.0;
+}
+
+/// Swaps each triangle's last two corners: clockwise front faces become the counter-clockwise
+/// ones the rasterizer (and normal generation) takes as front, as glFrontFace(GL_CW) would.
+void reverse_winding(std::vector<std::uint32_t>& indices) {
+    for (std::size_t i = 0; i + 2 < indices.size(); i += 3) std::swap(indices[i + 1], indices[i + 2]);
+}
+
 /// Every drawn node's primitives, morphed and placed, as one mesh. triangle_material holds the
 /// glTF material index, or `default_material` for primitives without one.
 loaders::Mesh drawn_mesh(const loaders::GltfModel& model, const loaders::GltfPose& pose, int scene,
@@ -207,6 +223,7 @@ loaders::Mesh drawn_mesh(const loaders::GltfModel& model, const loaders::GltfPos
             // An identity world matrix would still renormalise the normals: skipped, so a file
             // without node transforms draws its own bits.
             if (!is_identity(item.world)) part = loaders::transform_mesh(part, item.world);
+            if (mirrors(item.world)) reverse_winding(part.indices);
             append_primitive(part, p.material >= 0 ? p.material : default_material, texcoords, colors, out);
         }
     }

@@ -96,12 +96,16 @@ std::string primitive_path(const loaders::GltfModel& model, const loaders::GltfD
     return s + ".primitives[" + std::to_string(p.file_index) + "]";
 }
 
+/// Which elements of the vertex sequence (the indices accessor, or the vertices themselves)
+/// made triangle `local`: three in a row for TRIANGLES and strips, 0 and two in a row for fans.
 std::string triangle_place(const loaders::GltfPrimitive& p, std::uint32_t local) {
-    std::string s = "triangle " + std::to_string(local);
-    if (p.indices_accessor < 0) return s + " (no indices: vertices " + std::to_string(3 * local) + " to " +
-                                       std::to_string(3 * local + 2) + ")";
-    return s + ": indices accessor " + std::to_string(p.indices_accessor) + ", elements " + std::to_string(3 * local) +
-           " to " + std::to_string(3 * local + 2);
+    const std::string sequence = p.indices_accessor < 0 ? "vertices"
+                                                        : "indices accessor " + std::to_string(p.indices_accessor) + ", elements";
+    const std::uint64_t first = p.mode == 4 ? 3 * std::uint64_t{local} : local;
+    const std::string elements = p.mode == 6 ? "0, " + std::to_string(first + 1) + " and " + std::to_string(first + 2)
+                                             : std::to_string(first) + " to " + std::to_string(first + 2);
+    const char* mode = p.mode == 5 ? " of the strip" : p.mode == 6 ? " of the fan" : "";
+    return "triangle " + std::to_string(local) + mode + ": " + sequence + " " + elements;
 }
 
 /// The glTF file: the drawn mesh is every drawn node's primitives one after the other

@@ -273,6 +273,72 @@ TEST(GltfAccessors, QuantizedNormalizedAndSparseDecodeAsTheSpecSays) {
     EXPECT_EQ(p.mesh.indices, (std::vector<std::uint32_t>{0, 1, 2}));
 }
 
+/// A unit square, its corners 0 (0,0), 1 (1,0), 2 (0,1), 3 (1,1), drawn with `mode` from the
+/// indices `order` (none: the vertices in order, 0 1 2 3).
+std::string square_file(int mode, std::initializer_list<std::uint16_t> order) {
+    std::string bin;
+    put<float>(bin, {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0});
+    put<std::uint16_t>(bin, order);
+    const bool indexed = order.size() > 0;
+    const std::string views = R"([{"buffer":0,"byteLength":48})" +
+                              (indexed ? R"(,{"buffer":0,"byteOffset":48,"byteLength":)" + std::to_string(2 * order.size()) + "}"
+                                       : std::string()) + "]";
+    const std::string accessors = R"([{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3"})" +
+                                  (indexed ? R"(,{"bufferView":1,"componentType":5123,"count":)" +
+                                                 std::to_string(order.size()) + R"(,"type":"SCALAR"})"
+                                           : std::string()) + "]";
+    const std::string indices = indexed ? R"(,"indices":1)" : "";
+    return triangle_file(bin, views, accessors, R"({"POSITION":0},"mode":)" + std::to_string(mode) + indices);
+}
+
+/// The z of the cross product of each triangle's edges: > 0 for counter-clockwise.
+std::vector<float> windings(const Mesh& mesh) {
+    std::vector<float> out;
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+        const glm::vec3 a = mesh.positions[mesh.indices[i]], b = mesh.positions[mesh.indices[i + 1]],
+                        c = mesh.positions[mesh.indices[i + 2]];
+        out.push_back(glm::cross(b - a, c - a).z);
+    }
+    return out;
+}
+
+// Strips and fans are triangle lists in the specification's corner order, every triangle
+// wound as the first.
+TEST(GltfTopology, StripsAndFansBecomeTrianglesWoundAsTheFirst) {
+    const GltfResult strip = parse(square_file(5, {0, 1, 2, 3}));
+    ASSERT_TRUE(strip.ok()) << core::format_diagnostic(strip.diagnostics.at(0));
+    const GltfPrimitive& s = strip.model.meshes[0].primitives[0];
+    EXPECT_EQ(s.mode, 5);
+    EXPECT_EQ(s.mesh.indices, (std::vector<std::uint32_t>{0, 1, 2, 1, 3, 2}));
+    EXPECT_EQ(windings(s.mesh), (std::vector<float>{1, 1}));
+    EXPECT_EQ(s.mesh.triangle_material.size(), 2u);
+
+    const GltfResult unindexed = parse(square_file(5, {}));
+    ASSERT_TRUE(unindexed.ok());
+    EXPECT_EQ(unindexed.model.meshes[0].primitives[0].mesh.indices, s.mesh.indices);
+
+    const GltfResult fan = parse(square_file(6, {0, 1, 3, 2}));
+    ASSERT_TRUE(fan.ok());
+    const GltfPrimitive& f = fan.model.meshes[0].primitives[0];
+    EXPECT_EQ(f.mesh.indices, (std::vector<std::uint32_t>{1, 3, 0, 3, 2, 0}));
+    EXPECT_EQ(windings(f.mesh), (std::vector<float>{1, 1}));
+}
+
+TEST(GltfTopology, ShortStripsFailAndLinesAreSkipped) {
+    EXPECT_NE(only_error(square_file(6, {0, 1}))
+                  .find(": error: meshes[0].primitives[0].indices: 2 indices make no triangle (a strip or fan needs at "
+                        "least 3) [face-too-few-vertices]"),
+              std::string::npos);
+    const GltfResult lines = parse(square_file(1, {0, 1, 2, 3}));
+    ASSERT_TRUE(lines.ok());
+    EXPECT_TRUE(lines.model.meshes[0].primitives.empty());
+    ASSERT_EQ(lines.diagnostics.size(), 1u);
+    EXPECT_NE(core::format_diagnostic(lines.diagnostics[0])
+                  .find(": warning: meshes[0].primitives[0]: mode 1 skipped (points and lines are not drawn; "
+                        "triangles, strips and fans, modes 4 to 6, are) [unsupported-statement]"),
+              std::string::npos);
+}
+
 std::string float_bin(std::initializer_list<float> values) {
     std::string bin;
     put<float>(bin, values);

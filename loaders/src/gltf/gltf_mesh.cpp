@@ -59,24 +59,47 @@ bool read_targets(Reader& r, const tinygltf::Primitive& p, const std::string& ow
     return true;
 }
 
-bool read_primitive_indices(Reader& r, const tinygltf::Primitive& p, const std::string& owner, std::size_t vertices,
-                            Mesh& mesh) {
-    if (p.indices == -1) {
-        if (vertices % 3 != 0) {
-            r.error(owner + ": " + std::to_string(vertices) + " vertices without indices is not a whole number of triangles",
-                    core::DiagCode::face_too_few_vertices);
+/// The primitive's vertex sequence: its indices, or 0, 1, 2, ... without them.
+bool read_vertex_sequence(Reader& r, const tinygltf::Primitive& p, const std::string& owner, std::size_t vertices,
+                          std::vector<std::uint32_t>& out) {
+    if (p.indices != -1) return r.read_indices(p.indices, owner + ".indices", vertices, out);
+    out.resize(vertices);
+    for (std::size_t i = 0; i < vertices; ++i) out[i] = static_cast<std::uint32_t>(i);
+    return true;
+}
+
+/// Strips and fans as triangle lists with the glTF specification's corner order (3.7.2.1,
+/// "Topology"), which keeps every triangle's winding that of the first:
+///   strip: triangle i = (v_i, v_{i+1+i%2}, v_{i+2-i%2});   fan: triangle i = (v_{i+1}, v_{i+2}, v_0).
+std::vector<std::uint32_t> triangle_list(const std::vector<std::uint32_t>& v, int mode) {
+    std::vector<std::uint32_t> out;
+    out.reserve(3 * (v.size() - 2));
+    for (std::size_t i = 0; i + 2 < v.size(); ++i) {
+        if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) out.insert(out.end(), {v[i], v[i + 1 + i % 2], v[i + 2 - i % 2]});
+        else out.insert(out.end(), {v[i + 1], v[i + 2], v[0]});
+    }
+    return out;
+}
+
+bool read_primitive_indices(Reader& r, const tinygltf::Primitive& p, int mode, const std::string& owner,
+                            std::size_t vertices, Mesh& mesh) {
+    std::vector<std::uint32_t> sequence;
+    if (!read_vertex_sequence(r, p, owner, vertices, sequence)) return false;
+    const std::string what = p.indices == -1 ? owner + ": " + std::to_string(sequence.size()) + " vertices without indices"
+                                             : owner + ".indices: " + std::to_string(sequence.size()) + " indices";
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+        if (sequence.size() % 3 != 0) {
+            r.error(what + " is not a whole number of triangles", core::DiagCode::face_too_few_vertices);
             return false;
         }
-        mesh.indices.resize(vertices);
-        for (std::size_t i = 0; i < vertices; ++i) mesh.indices[i] = static_cast<std::uint32_t>(i);
+        mesh.indices = std::move(sequence);
         return true;
     }
-    if (!r.read_indices(p.indices, owner + ".indices", vertices, mesh.indices)) return false;
-    if (mesh.indices.size() % 3 != 0) {
-        r.error(owner + ".indices: " + std::to_string(mesh.indices.size()) + " indices is not a whole number of triangles",
-                core::DiagCode::face_too_few_vertices);
+    if (sequence.size() < 3) {
+        r.error(what + " make no triangle (a strip or fan needs at least 3)", core::DiagCode::face_too_few_vertices);
         return false;
     }
+    mesh.indices = triangle_list(sequence, mode);
     return true;
 }
 
@@ -86,8 +109,9 @@ constexpr auto k_vec3 = {TINYGLTF_TYPE_VEC3};
 bool read_primitive(Reader& r, const tinygltf::Primitive& p, const std::string& owner, GltfPrimitive& out, bool& keep) {
     keep = false;
     const int mode = p.mode == -1 ? TINYGLTF_MODE_TRIANGLES : p.mode;
-    if (mode != TINYGLTF_MODE_TRIANGLES) {
-        r.warning(owner + ": mode " + std::to_string(mode) + " skipped (only TRIANGLES, mode 4, is read)");
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+        r.warning(owner + ": mode " + std::to_string(mode) +
+                  " skipped (points and lines are not drawn; triangles, strips and fans, modes 4 to 6, are)");
         return true;
     }
     const int position = find_attribute(p.attributes, "POSITION");
@@ -111,11 +135,12 @@ bool read_primitive(Reader& r, const tinygltf::Primitive& p, const std::string& 
     if (!read_attribute(r, p.attributes, "NORMAL", attrs, k_vec3, count, mesh.normals) ||
         !read_attribute(r, p.attributes, "TEXCOORD_0", attrs, {TINYGLTF_TYPE_VEC2}, count, mesh.texcoords) ||
         !read_attribute(r, p.attributes, "COLOR_0", attrs, {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, count, mesh.colors) ||
-        !read_primitive_indices(r, p, owner, count, mesh) || !read_targets(r, p, owner, count, out))
+        !read_primitive_indices(r, p, mode, owner, count, mesh) || !read_targets(r, p, owner, count, out))
         return false;
     out.material = p.material;
     out.position_accessor = position;
     out.indices_accessor = p.indices;
+    out.mode = mode;
     mesh.triangle_material.assign(mesh.triangle_count(), out.material);
     mesh.position_count = count;
     mesh.normal_count = mesh.normals.size();

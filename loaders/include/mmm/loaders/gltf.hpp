@@ -56,11 +56,14 @@ struct GltfPrimitive {
     /// GltfMesh::primitives), and its POSITION and indices accessors (-1: none, drawn 0, 1, 2...).
     std::uint32_t file_index = 0;
     std::int32_t position_accessor = -1, indices_accessor = -1;
+    /// 4 TRIANGLES, 5 TRIANGLE_STRIP, 6 TRIANGLE_FAN: mesh.indices holds strips and fans as
+    /// triangles, in the specification's corner order (which keeps each one's winding).
+    std::int32_t mode = 4;
 };
 
 struct GltfMesh {
     std::string name;
-    std::vector<GltfPrimitive> primitives;  ///< the TRIANGLES primitives, in file order
+    std::vector<GltfPrimitive> primitives;  ///< the triangle-based primitives (modes 4-6), in file order
     std::vector<float> weights;             ///< default morph weights, one per target (0 if absent)
     std::vector<std::string> target_names;  ///< from extras.targetNames, else empty
     std::size_t target_count() const { return weights.size(); }
