@@ -5,6 +5,7 @@
 // (transform_mesh); the primitives are concatenated, each triangle keeping its material. The
 // mapping of glTF's materials, texcoords and cameras onto GL 1.x is in scene/SCENE.md
 // ("gltf") and loaders/README.md ("glTF").
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -204,6 +205,19 @@ void reverse_winding(std::vector<std::uint32_t>& indices) {
     for (std::size_t i = 0; i + 2 < indices.size(); i += 3) std::swap(indices[i + 1], indices[i + 2]);
 }
 
+/// The joint matrices of every skin a drawn node uses (empty for the others), at the pose.
+std::vector<std::vector<glm::mat4>> skin_joint_matrices(const loaders::GltfModel& model, const loaders::GltfPose& pose,
+                                                        const std::vector<loaders::GltfDrawItem>& items) {
+    std::vector<std::vector<glm::mat4>> out(model.skins.size());
+    const bool any = std::any_of(items.begin(), items.end(), [](const loaders::GltfDrawItem& i) { return i.skin >= 0; });
+    if (!any) return out;
+    const std::vector<glm::mat4> world = loaders::world_matrices(model, pose);
+    for (const loaders::GltfDrawItem& item : items)
+        if (item.skin >= 0 && out[static_cast<std::size_t>(item.skin)].empty())
+            out[static_cast<std::size_t>(item.skin)] = loaders::joint_matrices(model.skins[static_cast<std::size_t>(item.skin)], world);
+    return out;
+}
+
 /// Every drawn node's primitives, morphed and placed, as one mesh. triangle_material holds the
 /// glTF material index, or `default_material` for primitives without one.
 loaders::Mesh drawn_mesh(const loaders::GltfModel& model, const loaders::GltfPose& pose, int scene,
@@ -216,14 +230,20 @@ loaders::Mesh drawn_mesh(const loaders::GltfModel& model, const loaders::GltfPos
             colors = colors || !p.mesh.colors.empty();
         }
     }
+    const std::vector<std::vector<glm::mat4>> joints = skin_joint_matrices(model, pose, items);
     loaders::Mesh out;
     for (const loaders::GltfDrawItem& item : items) {
         for (const loaders::GltfPrimitive& p : model.meshes[static_cast<std::size_t>(item.mesh)].primitives) {
             loaders::Mesh part = loaders::morph_primitive(p, item.weights);
-            // An identity world matrix would still renormalise the normals: skipped, so a file
-            // without node transforms draws its own bits.
-            if (!is_identity(item.world)) part = loaders::transform_mesh(part, item.world);
-            if (mirrors(item.world)) reverse_winding(part.indices);
+            if (item.skin >= 0 && p.influences > 0) {
+                // Skinned: the joints place it, the node's own matrix is not applied (glTF 2.0, "Skins").
+                part = loaders::skin_mesh(part, p, joints[static_cast<std::size_t>(item.skin)]);
+            } else {
+                // An identity world matrix would still renormalise the normals: skipped, so a file
+                // without node transforms draws its own bits.
+                if (!is_identity(item.world)) part = loaders::transform_mesh(part, item.world);
+                if (mirrors(item.world)) reverse_winding(part.indices);
+            }
             append_primitive(part, p.material >= 0 ? p.material : default_material, texcoords, colors, out);
         }
     }

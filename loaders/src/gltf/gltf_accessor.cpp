@@ -43,7 +43,10 @@ int type_components(int type) {
         case TINYGLTF_TYPE_VEC2: return 2;
         case TINYGLTF_TYPE_VEC3: return 3;
         case TINYGLTF_TYPE_VEC4: return 4;
-        default: return 0;  // matrices: no attribute mmm reads has them
+        // A skin's inverse bind matrices (float, so no column padding). MAT2 and MAT3, whose
+        // 1- and 2-byte columns are padded to 4 bytes, no accessor mmm reads has.
+        case TINYGLTF_TYPE_MAT4: return 16;
+        default: return 0;
     }
 }
 

@@ -18,6 +18,7 @@
 // for slerp, and no exact formulation without them exists); they are glibc's double versions,
 // the same on every machine running the same glibc. A time equal to a key's gives u = 0 and
 // returns the key's value exactly in every mode (sin(θ)/sin θ = 1, sin 0 = 0).
+#include <array>
 #include <algorithm>
 #include <cmath>
 
@@ -192,7 +193,7 @@ std::vector<GltfDrawItem> draw_list(const GltfModel& model, const GltfPose& pose
         const auto n = static_cast<std::size_t>(stack.back());
         stack.pop_back();
         const GltfNode& node = model.nodes[n];
-        if (node.mesh >= 0) out.push_back({static_cast<std::int32_t>(n), node.mesh, world[n], pose.weights[n]});
+        if (node.mesh >= 0) out.push_back({static_cast<std::int32_t>(n), node.mesh, world[n], pose.weights[n], node.skin});
         stack.insert(stack.end(), node.children.rbegin(), node.children.rend());
     }
     return out;
@@ -221,6 +222,72 @@ Mesh transform_mesh(const Mesh& mesh, const glm::mat4& world) {
     for (glm::vec3& p : out.positions) p = glm::vec3(world * glm::vec4(p, 1.0f));
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world)));
     for (glm::vec3& n : out.normals) n = normalised(normal_matrix * n);
+    return out;
+}
+
+std::vector<glm::mat4> joint_matrices(const GltfSkin& skin, const std::vector<glm::mat4>& world) {
+    std::vector<glm::mat4> out;
+    out.reserve(skin.joints.size());
+    for (std::size_t k = 0; k < skin.joints.size(); ++k)
+        out.push_back(world[static_cast<std::size_t>(skin.joints[k])] * skin.inverse_bind[k]);
+    return out;
+}
+
+namespace {
+
+using DMat4 = std::array<std::array<double, 4>, 4>;  // [column][row], as glm
+
+/// Σₖ wₖ·Jₖ over one vertex's influences, in double, in order.
+DMat4 blended_matrix(const GltfPrimitive& p, std::size_t v, std::span<const glm::mat4> joints) {
+    DMat4 m{};
+    for (std::size_t k = 0; k < p.influences; ++k) {
+        const double w = p.weights[v * p.influences + k];
+        if (w == 0.0) continue;  // an unused slot's joint index means nothing
+        const glm::mat4& j = joints[p.joints[v * p.influences + k]];
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) m[std::size_t(c)][std::size_t(r)] += w * static_cast<double>(j[c][r]);
+    }
+    return m;
+}
+
+glm::vec3 place(const DMat4& m, glm::vec3 p) {
+    glm::vec3 out;
+    for (int r = 0; r < 3; ++r)
+        out[r] = static_cast<float>(m[0][std::size_t(r)] * p.x + m[1][std::size_t(r)] * p.y + m[2][std::size_t(r)] * p.z +
+                                    m[3][std::size_t(r)]);
+    return out;
+}
+
+/// The normal by the inverse transpose of m's linear part: its cofactor matrix (the inverse
+/// transpose times the determinant) times the determinant's sign, renormalised in double.
+glm::vec3 place_normal(const DMat4& m, glm::vec3 n) {
+    const auto a = [&](int row, int col) { return m[std::size_t(col)][std::size_t(row)]; };
+    double cof[3][3];
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            cof[i][j] = a(i1, j1) * a(i2, j2) - a(i1, j2) * a(i2, j1);
+        }
+    const double det = a(0, 0) * cof[0][0] + a(0, 1) * cof[0][1] + a(0, 2) * cof[0][2];
+    const double sign = det < 0.0 ? -1.0 : 1.0;
+    double out[3];
+    for (int i = 0; i < 3; ++i) out[i] = sign * (cof[i][0] * n.x + cof[i][1] * n.y + cof[i][2] * n.z);
+    const double length = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
+    if (length == 0.0) return n;  // a collapsed vertex keeps its normal
+    return glm::vec3(static_cast<float>(out[0] / length), static_cast<float>(out[1] / length),
+                     static_cast<float>(out[2] / length));
+}
+
+}  // namespace
+
+Mesh skin_mesh(const Mesh& mesh, const GltfPrimitive& primitive, std::span<const glm::mat4> joints) {
+    Mesh out = mesh;
+    if (primitive.influences == 0) return out;
+    for (std::size_t v = 0; v < out.positions.size(); ++v) {
+        const DMat4 m = blended_matrix(primitive, v, joints);
+        out.positions[v] = place(m, out.positions[v]);
+        if (v < out.normals.size()) out.normals[v] = place_normal(m, out.normals[v]);
+    }
     return out;
 }
 

@@ -103,6 +103,57 @@ bool read_primitive_indices(Reader& r, const tinygltf::Primitive& p, int mode, c
     return true;
 }
 
+/// One set of 4 influences per vertex added after those already read: out.joints and
+/// out.weights hold `influences` per vertex, so each vertex's entries are widened by 4.
+bool append_influences(Reader& r, const std::string& where, const std::vector<glm::vec4>& joints,
+                       const std::vector<glm::vec4>& weights, GltfPrimitive& out) {
+    const std::size_t before = out.influences, after = before + 4;
+    std::vector<std::uint16_t> j(joints.size() * after);
+    std::vector<float> w(joints.size() * after);
+    for (std::size_t v = 0; v < joints.size(); ++v) {
+        for (std::size_t k = 0; k < before; ++k) {
+            j[v * after + k] = out.joints[v * before + k];
+            w[v * after + k] = out.weights[v * before + k];
+        }
+        for (int k = 0; k < 4; ++k) {
+            const float index = joints[v][k];
+            if (!(index >= 0.0f && index <= 65535.0f && index == static_cast<float>(static_cast<int>(index)))) {
+                r.error(where + "[" + std::to_string(v) + "]: joint " + std::to_string(index) + " is not an index");
+                return false;
+            }
+            j[v * after + before + std::size_t(k)] = static_cast<std::uint16_t>(index);
+            w[v * after + before + std::size_t(k)] = weights[v][k];
+        }
+    }
+    out.joints = std::move(j);
+    out.weights = std::move(w);
+    out.influences = static_cast<std::uint32_t>(after);
+    return true;
+}
+
+/// JOINTS_n and WEIGHTS_n, n = 0, 1, ... while JOINTS_n is there: VEC4 each, as many as the
+/// vertices, joints unsigned byte or short (so below 65536), weights float or normalized.
+bool read_skinning(Reader& r, const tinygltf::Primitive& p, const std::string& owner, std::uint64_t count,
+                   GltfPrimitive& out) {
+    for (int set = 0;; ++set) {
+        const std::string joints_key = "JOINTS_" + std::to_string(set), weights_key = "WEIGHTS_" + std::to_string(set);
+        const int joints = find_attribute(p.attributes, joints_key.c_str());
+        const int weights = find_attribute(p.attributes, weights_key.c_str());
+        if (joints == -1 && weights == -1) return true;
+        if (joints == -1 || weights == -1) {
+            r.error(owner + ".attributes: " + (joints == -1 ? weights_key + " without " + joints_key : joints_key + " without " + weights_key),
+                    core::DiagCode::mesh_mismatch);
+            return false;
+        }
+        std::vector<glm::vec4> j, w;
+        if (!read_attribute(r, p.attributes, joints_key.c_str(), owner + ".attributes", {TINYGLTF_TYPE_VEC4}, count, j) ||
+            !read_attribute(r, p.attributes, weights_key.c_str(), owner + ".attributes", {TINYGLTF_TYPE_VEC4}, count, w))
+            return false;
+        const std::string where = owner + ".attributes." + joints_key;
+        if (!append_influences(r, where, j, w, out)) return false;
+    }
+}
+
 constexpr auto k_vec3 = {TINYGLTF_TYPE_VEC3};
 
 /// False after an error; `keep` is false when the primitive is skipped (with a warning).
@@ -135,7 +186,8 @@ bool read_primitive(Reader& r, const tinygltf::Primitive& p, const std::string& 
     if (!read_attribute(r, p.attributes, "NORMAL", attrs, k_vec3, count, mesh.normals) ||
         !read_attribute(r, p.attributes, "TEXCOORD_0", attrs, {TINYGLTF_TYPE_VEC2}, count, mesh.texcoords) ||
         !read_attribute(r, p.attributes, "COLOR_0", attrs, {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, count, mesh.colors) ||
-        !read_primitive_indices(r, p, mode, owner, count, mesh) || !read_targets(r, p, owner, count, out))
+        !read_primitive_indices(r, p, mode, owner, count, mesh) || !read_targets(r, p, owner, count, out) ||
+        !read_skinning(r, p, owner, count, out))
         return false;
     out.material = p.material;
     out.position_accessor = position;

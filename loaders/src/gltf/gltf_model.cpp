@@ -1,4 +1,5 @@
 // glTF nodes, scenes, cameras, materials and images: tinygltf's parse, checked and converted.
+#include <algorithm>
 #include <cmath>
 
 #include "gltf/gltf_internal.hpp"
@@ -27,10 +28,10 @@ bool check_node_refs(Reader& r, std::size_t i, const tinygltf::Node& n, const Gl
         r.error(name + ": translation, rotation, scale or matrix has the wrong number of elements", core::DiagCode::malformed_statement);
     else if (!n.matrix.empty() && (!n.translation.empty() || !n.rotation.empty() || !n.scale.empty()))
         r.error(name + ": matrix together with translation, rotation or scale", core::DiagCode::malformed_statement);
-    else {
-        if (n.skin != -1) r.warning(name + ": skin ignored (skinning is not read)");
+    else if (n.skin != -1 && !in_range(n.skin, r.model.skins.size()))
+        r.error(name + ": skins[" + std::to_string(n.skin) + "] does not exist (" + std::to_string(r.model.skins.size()) + " skins)");
+    else
         return true;
-    }
     return false;
 }
 
@@ -112,9 +113,61 @@ void convert_nodes(Reader& r, GltfModel& out) {
         g.children.assign(n.children.begin(), n.children.end());
         g.transform = node_transform(n);
         g.weights.assign(n.weights.begin(), n.weights.end());
+        g.skin = n.skin;
     }
     if (!r.failed()) link_children(r, out);
     if (!r.failed()) check_cycles(r, out);
+}
+
+/// One skin: its joints (existing nodes) and inverse bind matrices (a MAT4 accessor with at
+/// least one matrix per joint; none: identities).
+void convert_skin(Reader& r, std::size_t i, GltfModel& out) {
+    const tinygltf::Skin& skin = r.model.skins[i];
+    const std::string name = at("skins", i);
+    GltfSkin g;
+    g.name = skin.name;
+    for (std::size_t k = 0; k < skin.joints.size(); ++k) {
+        if (!in_range(skin.joints[k], out.nodes.size()))
+            return r.error(name + ".joints[" + std::to_string(k) + "]: nodes[" + std::to_string(skin.joints[k]) +
+                           "] does not exist (" + std::to_string(out.nodes.size()) + " nodes)");
+        g.joints.push_back(skin.joints[k]);
+    }
+    if (g.joints.size() > 65536) return r.error(name + ".joints: more than 65536 joints", core::DiagCode::too_large);
+    g.inverse_bind.assign(g.joints.size(), glm::mat4(1.0f));
+    if (skin.inverseBindMatrices != -1) {
+        std::vector<float> m;
+        int components = 0;
+        if (!r.read_floats(skin.inverseBindMatrices, name + ".inverseBindMatrices", {TINYGLTF_TYPE_MAT4}, m, components)) return;
+        if (m.size() / 16 < g.joints.size())
+            return r.error(name + ".inverseBindMatrices: " + std::to_string(m.size() / 16) + " matrices for " +
+                           std::to_string(g.joints.size()) + " joints", core::DiagCode::mesh_mismatch);
+        for (std::size_t k = 0; k < g.joints.size(); ++k)
+            for (int c = 0; c < 4; ++c)
+                for (int e = 0; e < 4; ++e) g.inverse_bind[k][c][e] = m[16 * k + std::size_t(4 * c + e)];  // column-major
+    }
+    out.skins.push_back(std::move(g));
+}
+
+/// Every joint index of a skinned node's primitives names one of its skin's joints.
+void check_skinned_meshes(Reader& r, const GltfModel& out) {
+    for (std::size_t n = 0; n < out.nodes.size() && !r.failed(); ++n) {
+        const GltfNode& node = out.nodes[n];
+        if (node.skin < 0 || node.mesh < 0) continue;
+        const std::size_t joints = out.skins[static_cast<std::size_t>(node.skin)].joints.size();
+        const GltfMesh& mesh = out.meshes[static_cast<std::size_t>(node.mesh)];
+        for (const GltfPrimitive& p : mesh.primitives) {
+            const auto bad = std::find_if(p.joints.begin(), p.joints.end(), [&](std::uint16_t j) { return j >= joints; });
+            if (bad == p.joints.end()) continue;
+            return r.error(at("nodes", n) + ": meshes[" + std::to_string(node.mesh) + "].primitives[" +
+                           std::to_string(p.file_index) + "] uses joint " + std::to_string(*bad) + " of skins[" +
+                           std::to_string(node.skin) + "], which has " + std::to_string(joints));
+        }
+    }
+}
+
+void convert_skins(Reader& r, GltfModel& out) {
+    for (std::size_t i = 0; i < r.model.skins.size() && !r.failed(); ++i) convert_skin(r, i, out);
+    if (!r.failed()) check_skinned_meshes(r, out);
 }
 
 void convert_scenes(Reader& r, GltfModel& out) {
@@ -253,6 +306,7 @@ void convert_model(Reader& r, const std::filesystem::path& base_dir, GltfModel& 
     if (!r.failed()) convert_materials(r, out);
     if (!r.failed()) convert_meshes(r, out);
     if (!r.failed()) convert_nodes(r, out);
+    if (!r.failed()) convert_skins(r, out);
     if (!r.failed()) convert_scenes(r, out);
     if (!r.failed()) convert_cameras(r, out);
     if (!r.failed()) convert_animations(r, out);

@@ -59,6 +59,12 @@ struct GltfPrimitive {
     /// 4 TRIANGLES, 5 TRIANGLE_STRIP, 6 TRIANGLE_FAN: mesh.indices holds strips and fans as
     /// triangles, in the specification's corner order (which keeps each one's winding).
     std::int32_t mode = 4;
+    /// Skinning (JOINTS_n and WEIGHTS_n, n = 0, 1, ...): `influences` (4 per set) joint indices
+    /// and weights per vertex, vertex after vertex, the sets in order. Joint indices index the
+    /// joints of the skin of the node that draws the primitive. Empty without JOINTS_0.
+    std::uint32_t influences = 0;
+    std::vector<std::uint16_t> joints;
+    std::vector<float> weights;
 };
 
 struct GltfMesh {
@@ -86,6 +92,15 @@ struct GltfNode {
     std::vector<std::int32_t> children;
     GltfTransform transform;
     std::vector<float> weights;      ///< overrides the mesh's weights when not empty
+    std::int32_t skin = -1;          ///< index into GltfModel::skins: its mesh is skinned
+};
+
+/// A skin (glTF 2.0 "Skins"): the joints, nodes whose world matrices move the vertices, and
+/// the inverse bind matrix of each (identity when the file gives none).
+struct GltfSkin {
+    std::string name;
+    std::vector<std::int32_t> joints;
+    std::vector<glm::mat4> inverse_bind;
 };
 
 struct GltfCamera {
@@ -157,6 +172,7 @@ struct GltfModel {
     std::vector<GltfImage> images;
     std::vector<GltfAnimation> animations;
     std::vector<GltfScene> scenes;
+    std::vector<GltfSkin> skins;
     std::int32_t default_scene = -1;  ///< `scene`, or 0 when absent and there are scenes
 };
 
@@ -203,6 +219,18 @@ struct GltfPose {
 /// Before the first key a sampler gives its first value, after the last its last value.
 void sample_animation(const GltfModel& model, const GltfAnimation& animation, float t, GltfPose& pose);
 
+/// The joint matrices of `skin`: world[joint] × inverse bind matrix, joint by joint (`world`
+/// from world_matrices). A skinned vertex is Σ weight × joint matrix × vertex; the skinned
+/// node's own world matrix is not applied (glTF 2.0, "Skins").
+[[nodiscard]] std::vector<glm::mat4> joint_matrices(const GltfSkin& skin, const std::vector<glm::mat4>& world);
+
+/// Linear blend skinning of `mesh` (the primitive, morphed) with `primitive`'s joints and
+/// weights: each vertex's matrix is Σₖ wₖ·Jₖ summed in double in the file's order (set by set),
+/// positions placed by it and rounded once to float, normals by its inverse transpose (the
+/// cofactor matrix, signed by the determinant), renormalised. A primitive without joints is
+/// returned as it is.
+[[nodiscard]] Mesh skin_mesh(const Mesh& mesh, const GltfPrimitive& primitive, std::span<const glm::mat4> joints);
+
 /// The local matrix of one transform: T * R * S (or the matrix).
 [[nodiscard]] glm::mat4 local_matrix(const GltfTransform& transform);
 
@@ -215,6 +243,7 @@ struct GltfDrawItem {
     std::int32_t mesh = 0;
     glm::mat4 world{1.0f};
     std::span<const float> weights;  ///< into the pose given to draw_list
+    std::int32_t skin = -1;          ///< the node's skin: its primitives with joints are skinned, `world` is not used for them
 };
 
 /// The nodes of `scene` (and their descendants) that have a mesh, in depth-first order.
