@@ -18,6 +18,7 @@ import argparse
 import pathlib
 import re
 import struct
+import os
 import subprocess
 import sys
 import tempfile
@@ -122,8 +123,8 @@ class Mmm:
     def __init__(self, program, repo, work):
         self.program, self.repo, self.work, self.count = program, repo, work, 0
 
-    def run(self, *args):
-        done = subprocess.run([self.program, *map(str, args)], cwd=self.repo, capture_output=True, text=True)
+    def run(self, *args, cwd=None):
+        done = subprocess.run([self.program, *map(str, args)], cwd=cwd or self.repo, capture_output=True, text=True)
         if done.returncode != 0:
             sys.exit(f"docs_figures.py: mmm {' '.join(map(str, args))} failed:\n{done.stderr}")
         return done.stdout
@@ -135,7 +136,11 @@ class Mmm:
         return read_png(out)
 
     def trace(self, *args):
-        return self.run("trace", *args)
+        """`mmm trace`, its paths given relative to the folder it runs in (the scratch folder for
+        the demo's files, else the repository), so the files it names read the same everywhere."""
+        folder = self.work if any(str(a).startswith(str(self.work)) for a in args) else self.repo
+        relative = [os.path.relpath(a, folder) if isinstance(a, pathlib.Path) else a for a in args]
+        return self.run("trace", *relative, cwd=folder)
 
 
 def trace_part(text, first, last=None, keep=None):
