@@ -5,7 +5,7 @@
 # `mmm view` runs (tools/mmm/view_launch.cpp): only it links SDL2, so no other command pays for
 # SDL2's libraries. The flags are tools/common's (mmm_tool_flags), as mmm's are; nothing here
 # includes tools/mmm.
-add_library(mmm_view STATIC view_command.cpp view_state.cpp view_animation.cpp view_session.cpp)
+add_library(mmm_view STATIC view_command.cpp view_state.cpp view_animation.cpp view_session.cpp view_inspect.cpp)
 target_include_directories(mmm_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mmm_view PUBLIC mmm_tool_flags mmm::scene PRIVATE mmm::build_flags)
 find_package(SDL2 QUIET)
@@ -14,7 +14,7 @@ if(PkgConfig_FOUND)
   pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
 endif()
 if(SDL2_FOUND AND IMGUI_FOUND)
-  target_sources(mmm_view PRIVATE view_window.cpp imgui_sdl_renderer.cpp)
+  target_sources(mmm_view PRIVATE view_window.cpp view_inspect_panel.cpp imgui_sdl_renderer.cpp)
   # imgui.pc names no include folder for the backends; they sit in its backends/ folder.
   target_include_directories(mmm_view SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS} ${IMGUI_INCLUDEDIR}/backends)
   target_link_libraries(mmm_view PRIVATE PkgConfig::IMGUI SDL2::SDL2)

@@ -71,7 +71,7 @@ int run_viewer(int argc, char** argv) {
     Script script;
     if (!script_path.empty()) {
         // The lights drawn are the spec's, or GL_LIGHT0 alone when it has none (scene::fill_lights).
-        const ScriptContext context{std::max<std::size_t>(spec.lights.size(), 1)};
+        const ScriptContext context{std::max<std::size_t>(spec.lights.size(), 1), spec.width, spec.height};
         script = read_script(script_path, context);
         for (const std::string& e : script.errors) std::fprintf(stderr, "%s\n", e.c_str());
         // A bad script is bad input, as a bad scene file is: exit 1 (2 is for the command line).

@@ -229,6 +229,11 @@ bool ViewSession::update(ViewState& state) {
     return true;
 }
 
+std::optional<raster::PixelTrace> ViewSession::trace(PixelPin pixel) const {
+    if (!has_frame() || !pixel_outside(pixel, frame_.width, frame_.height).empty()) return std::nullopt;
+    return raster::trace_pixel(prepared_.mesh(), prepared_.scene, pixel.x, pixel.y);
+}
+
 std::vector<Message> ViewSession::messages() const {
     std::vector<Message> all;
     for (const core::Diagnostic& d : frame_diagnostics_) all.push_back({d.severity == core::Severity::error ? Message::Level::error : Message::Level::warning,

@@ -12,6 +12,7 @@
 
 #include "mmm/core/diagnostics.hpp"
 #include "mmm/raster/raster.hpp"
+#include "mmm/raster/trace.hpp"
 #include "mmm/scene/player.hpp"
 #include "mmm/scene/scene.hpp"
 #include "view_state.hpp"
@@ -40,6 +41,11 @@ public:
     std::uint64_t triangles() const { return triangles_; }
     /// Counts the frames drawn (and failed loads): changes whenever frame() may have.
     std::uint64_t generation() const { return generation_; }
+
+    /// raster::trace_pixel of `pixel` on the very mesh and scene the frame was drawn from (the
+    /// same t or frame, camera, lights, switches and debug view): its colour is the frame's pixel
+    /// to the bit. nullopt without a frame or for a pixel outside it.
+    std::optional<raster::PixelTrace> trace(PixelPin pixel) const;
 
     /// The loaders' warnings and errors of the assets shown, then the viewer's own notes.
     std::vector<Message> messages() const;

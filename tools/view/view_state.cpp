@@ -88,6 +88,22 @@ void set_size(ViewState& s, int width, int height) {
     change(s, s.spec.height, std::clamp(height, 16, 8192));
 }
 
+void set_inspecting(ViewState& s, bool on) {
+    s.inspecting = on;
+    if (!on) s.pinned.reset();
+}
+
+void pin_pixel(ViewState& s, PixelPin pixel) {
+    s.inspecting = true;
+    s.pinned = pixel;
+}
+
+std::string pixel_outside(PixelPin pixel, int width, int height) {
+    if (pixel.x >= 0 && pixel.y >= 0 && pixel.x < width && pixel.y < height) return {};
+    return "inspect " + std::to_string(pixel.x) + " " + std::to_string(pixel.y) + ": outside the " + std::to_string(width) +
+           "x" + std::to_string(height) + " picture";
+}
+
 void orbit(ViewState& s, float yaw, float pitch) {
     raster::Camera& c = s.camera;
     const glm::vec3 up = glm::normalize(c.up);
@@ -146,6 +162,8 @@ bool press_key(ViewState& s, const std::string& key) {
         step(s, -1);
     } else if (key == "Right") {
         step(s, 1);
+    } else if (key == "I" || key == "i") {
+        set_inspecting(s, !s.inspecting);
     } else if (key == "Q" || key == "q" || key == "Escape") {
         s.quit = true;
     } else {
@@ -230,6 +248,34 @@ std::string never_appears(const std::string& file) {
     return "wait-file " + file + ": the folder " + folder.string() + " does not exist";
 }
 
+/// What keeps the file of `command` (word `word`) from being written, or (wait-file) from ever
+/// appearing; no message when nothing.
+Problem file_problem(const std::string& command, const std::string& file, std::size_t word) {
+    const bool waits = command == "wait-file";
+    const std::string why = waits ? never_appears(file) : unwritable(file);
+    if (why.empty()) return {};
+    // check_output_target names the file only in "cannot write FILE: ..."; say which always.
+    const bool named = why.find(file) != std::string::npos;
+    return Problem{word, named ? why : command + " " + file + ": " + why,
+                   waits ? core::DiagCode::invalid_script : core::DiagCode::output_unwritable};
+}
+
+/// `inspect off`, or `inspect X Y [FILE]` with a pixel of the picture the window will show then
+/// (when its size is known) and a file that can be written.
+Problem check_inspect(const std::vector<std::string>& w, const ScriptContext& context) {
+    const std::size_t n = w.size() - 1;
+    if (n == 1 && w[1] == "off") return {};
+    long long x = 0, y = 0;
+    if ((n != 2 && n != 3) || !parse_int(w[1], x) || !parse_int(w[2], y) || x < 0 || y < 0 || x > 1000000 || y > 1000000) {
+        return Problem{0, "expected 'inspect X Y [FILE]' (a pixel: column, row from the top) or 'inspect off'"};
+    }
+    const PixelPin pixel{static_cast<int>(x), static_cast<int>(y)};
+    if (context.width > 0) {
+        if (std::string outside = pixel_outside(pixel, context.width, context.height); !outside.empty()) return Problem{1, outside};
+    }
+    return n == 3 ? file_problem("inspect", w[3], 3) : Problem{};
+}
+
 /// What is wrong with a command's arguments; no message when nothing.
 Problem check_command(const std::vector<std::string>& w, const ScriptContext& context) {
     const std::string& c = w[0];
@@ -259,18 +305,14 @@ Problem check_command(const std::vector<std::string>& w, const ScriptContext& co
     }
     if (c == "key") {
         if (n != 1) return need(1, "key NAME");
-        return has_key_action(w[1]) ? Problem{} : fault(1, "key " + w[1] + ": no such key (S, Space, Left, Right, Q, Escape)");
+        return has_key_action(w[1]) ? Problem{} : fault(1, "key " + w[1] + ": no such key (S, Space, Left, Right, I, Q, Escape)");
     }
     if (c == "drop") return need(1, "drop FILE");
-    if (c == "ready" || c == "wait-file" || c == "dump-messages") {
+    if (c == "ready" || c == "wait-file" || c == "dump-messages" || c == "dump-trace") {
         if (n != 1) return need(1, c + " FILE");
-        const std::string why = c == "wait-file" ? never_appears(w[1]) : unwritable(w[1]);
-        if (why.empty()) return {};
-        // check_output_target names the file only in "cannot write FILE: ..."; say which always.
-        const bool named = why.find(w[1]) != std::string::npos;
-        return Problem{1, named ? why : c + " " + w[1] + ": " + why,
-                       c == "wait-file" ? core::DiagCode::invalid_script : core::DiagCode::output_unwritable};
+        return file_problem(c, w[1], 1);
     }
+    if (c == "inspect") return check_inspect(w, context);
     if (c != "set") return fault(0, "unknown command '" + c + "'");
     if (n < 2) return fault(0, "expected 'set WHAT VALUE'");
     const std::string& what = w[1];
@@ -343,8 +385,24 @@ std::string located_error(const std::filesystem::path& file, int line, int colum
 
 }  // namespace
 
+namespace {
+
+/// The picture's size after a checked command: `set size` changes it as set_size does.
+void follow_size(const std::vector<std::string>& w, ScriptContext& context) {
+    if (w.size() != 3 || w[0] != "set" || w[1] != "size" || context.width <= 0) return;
+    ViewState sized;
+    std::string error;
+    int width = 0, height = 0;
+    cli::parse_size(w[2], width, height, error);
+    set_size(sized, width, height);
+    context.width = sized.spec.width;
+    context.height = sized.spec.height;
+}
+
+}  // namespace
+
 bool has_key_action(const std::string& key) {
-    for (const char* name : {"S", "s", "Space", "Left", "Right", "Q", "q", "Escape"}) {
+    for (const char* name : {"S", "s", "Space", "Left", "Right", "I", "i", "Q", "q", "Escape"}) {
         if (key == name) return true;
     }
     return false;
@@ -356,7 +414,7 @@ std::string script_error(const Script& script, const ScriptCommand& command, std
     return located_error(script.file, command.line, column, code, message);
 }
 
-Script read_script(const std::filesystem::path& path, const ScriptContext& context) {
+Script read_script(const std::filesystem::path& path, ScriptContext context) {
     Script script;
     script.file = path;
     std::ifstream in(path);
@@ -379,6 +437,7 @@ Script read_script(const std::filesystem::path& path, const ScriptContext& conte
             script.errors.push_back(script_error(script, command, problem.word, problem.code, problem.message));
             continue;
         }
+        follow_size(command.words, context);
         script.commands.push_back(std::move(command));
     }
     if (in.bad()) script.errors.push_back(core::format_error(path.string(), core::DiagCode::file_unreadable, "cannot read the script"));
@@ -404,6 +463,13 @@ bool apply_command(ViewState& s, const ScriptCommand& c) {
     }
     if (w[0] == "zoom") return parse_float(w[1], x), zoom(s, x), true;
     if (w[0] == "step") return parse_int(w[1], i), step(s, static_cast<int>(i)), true;
+    if (w[0] == "inspect") {
+        if (w[1] == "off") return set_inspecting(s, false), true;
+        long long row = 0;
+        parse_int(w[1], i);
+        parse_int(w[2], row);
+        return pin_pixel(s, {static_cast<int>(i), static_cast<int>(row)}), true;
+    }
     if (w[0] != "set") return false;
     const std::string& what = w[1];
     const std::string& v = w[2];

@@ -14,6 +14,12 @@
 
 namespace mmm::view {
 
+/// A pixel of the picture: column, and row with 0 at the top (as `mmm trace --pixel X,Y`).
+struct PixelPin {
+    int x = 0, y = 0;
+    bool operator==(const PixelPin&) const = default;
+};
+
 /// The viewer's whole state. `spec` is what mmm draws, except for the camera and the lights,
 /// which live in `camera` and `lights` (load_assets gives their first values).
 struct ViewState {
@@ -27,6 +33,10 @@ struct ViewState {
     AnimationLength length;
     std::string animation_note;       ///< the panel's line on the animation chosen, when not given
     bool playing = false;             ///< display frames advance at display_fps; a morph sweeps t
+    /// Inspect mode (the I key): a click on the picture pins the pixel under it, whose trace the
+    /// panel shows, kept in step with the frame shown (view_inspect.hpp).
+    bool inspecting = false;
+    std::optional<PixelPin> pinned;   ///< only while inspecting
     bool quit = false;
     bool save_requested = false;      ///< the S key: write the frame and its scene
     bool dirty = true;                ///< something drawn changed since the last frame
@@ -53,6 +63,11 @@ void set_lighting(ViewState& s, bool on);
 bool set_light(ViewState& s, std::size_t index, bool on);
 /// Framebuffer size (the window's image area), each side clamped to 16..8192.
 void set_size(ViewState& s, int width, int height);
+/// Inspect mode on or off; off forgets the pinned pixel.
+void set_inspecting(ViewState& s, bool on);
+/// Pins `pixel` (inspect mode on), as a click on it does. Draws nothing anew: the trace is of
+/// the frame shown.
+void pin_pixel(ViewState& s, PixelPin pixel);
 
 /// Turns the eye about the target: `yaw` degrees about the up vector, `pitch` degrees about
 /// the camera's right axis (kept 1 degree short of the poles, so up never meets the view).
@@ -63,7 +78,7 @@ void pan(ViewState& s, float dx, float dy);
 void zoom(ViewState& s, float factor);
 
 /// What a key does, by SDL's key name: "S" save, "Space" play/pause, "Left"/"Right" step,
-/// "Q"/"Escape" quit. False for a key with no action.
+/// "I" inspect mode on/off, "Q"/"Escape" quit. False for a key with no action.
 bool press_key(ViewState& s, const std::string& key);
 /// True for the keys press_key has an action for.
 bool has_key_action(const std::string& key);
@@ -96,26 +111,35 @@ struct Script {
 /// What a script is checked against when read, before the window opens.
 struct ScriptContext {
     std::size_t lights = 1;  ///< the scene's lights: `set light I` takes I in 0 .. lights-1
+    /// The picture's size when the window opens: `inspect X Y` takes a pixel inside it, or inside
+    /// the size of the `set size` before it.
+    int width = 0, height = 0;
 };
 
 /// Reads a script: one command a line, `#` starts a comment outside quotes, a word in double
 /// quotes may hold spaces and `#` (`\"` and `\\` inside stand for `"` and `\`). Unknown
 /// commands, wrong arguments (a key with no action, a light the scene does not have) and files
 /// that cannot be written (`ready`, `dump-messages`: a missing folder, a directory, a read-only
-/// file) or waited for (`wait-file` in a missing folder) are errors naming the place, with the
-/// code invalid-script or output-unwritable (nothing runs when there is one). The commands:
+/// file) or waited for (`wait-file` in a missing folder), and pixels outside the picture
+/// (`inspect X Y`) are errors naming the place, with the code invalid-script or
+/// output-unwritable (nothing runs when there is one). The commands:
 ///   set t X | set blend X|follow | set frame N | set filter F | set wrap W
 ///   set cull|two-sided|separate-specular|lighting on|off | set light I on|off | set size WxH
 ///   debug VIEW | orbit YAW PITCH | pan DX DY | zoom F | play | pause | step N | key NAME
 ///   drop FILE | wait-frames N | ready FILE | wait-file FILE | dump-messages FILE | bench N | quit
-Script read_script(const std::filesystem::path& path, const ScriptContext& context = {});
+///   inspect X Y [FILE] | inspect off | dump-trace FILE
+Script read_script(const std::filesystem::path& path, ScriptContext context = {});
+
+/// "inspect X Y: outside the WxH picture" when `pixel` is not one of a width x height picture's,
+/// else "".
+std::string pixel_outside(PixelPin pixel, int width, int height);
 
 /// "SCRIPT:LINE:COL: error: MESSAGE [code]" for the word `word` of `command`.
 std::string script_error(const Script& script, const ScriptCommand& command, std::size_t word,
                          core::DiagCode code, const std::string& message);
 
 /// Applies a state command (everything but the wait/ready/dump/bench commands, which the
-/// window runs). Returns false for one it does not handle.
+/// window runs; of `inspect X Y FILE`, the pin). Returns false for one it does not handle.
 bool apply_command(ViewState& s, const ScriptCommand& c);
 
 }  // namespace mmm::view

@@ -21,6 +21,8 @@
 #include "mmm/core/output.hpp"
 #include "mmm/scene/names.hpp"
 #include "view_animation.hpp"
+#include "view_inspect.hpp"
+#include "view_inspect_panel.hpp"
 #include "view_session.hpp"
 
 namespace mmm::view {
@@ -30,6 +32,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 int window_height(int image_height) { return std::max(image_height, k_min_window_height); }
+
+/// The column right of the picture that shows the pinned pixel's trace, in inspect mode.
+int trace_column_width(const ViewState& state) { return state.inspecting ? k_trace_column_width : 0; }
+
+/// The window's width for the picture's: the panel, the picture, the trace column.
+int window_width(const ViewState& state) { return k_panel_width + state.spec.width + trace_column_width(state); }
 
 Uint8 channel(float c) { return static_cast<Uint8>(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f); }
 
@@ -61,6 +69,10 @@ public:
 private:
     void handle(const SDL_Event& e);
     void mouse_drag(const SDL_MouseMotionEvent& m);
+    /// Where the picture is in the renderer's pixels, and their number per window unit.
+    ImagePlace image_place() const;
+    /// Inspect mode: pins the pixel under the window point, when it is on the picture.
+    void pin_at(int window_x, int window_y);
     /// Runs script commands until one has to wait for frames or a file.
     void run_script();
     bool run_window_command(const ScriptCommand& c);
@@ -73,18 +85,29 @@ private:
     void draw_morph_controls();
     void draw_animation_controls(const AnimationView& v);
     void draw_scene_controls();
+    void draw_inspector();
+    /// Inspect mode: the pinned pixel's trace in the column right of the picture.
+    void draw_trace_column();
     void draw_messages();
+    /// Inspect mode: the pinned pixel marked and the visible triangle outlined over the picture.
+    void draw_inspect_overlay();
     void present();
     void write_ready(const ScriptCommand& c);
     void dump_messages(const ScriptCommand& c);
-    /// Writes a file a script command names; a failure is the script's error: printed, exit 1.
-    void write_script_file(const ScriptCommand& c, const std::string& text);
+    /// `inspect X Y [FILE]` and `dump-trace FILE`: pins, and writes the trace of the frame shown.
+    void run_inspect(const ScriptCommand& c);
+    /// Writes a file a script command names (its word `word`); a failure is the script's error:
+    /// printed, exit 1.
+    void write_script_file(const ScriptCommand& c, const std::string& text, std::size_t word = 1);
+    /// A script command that cannot be run: its error printed, the viewer ends with exit 1.
+    void fail_script(const ScriptCommand& c, std::size_t word, core::DiagCode code, const std::string& message);
     void bench(int frames);
 
     ViewState& state_;
     const Script& script_;
     WindowOptions options_;
     ViewSession session_;
+    Inspector inspector_;
     SDL_Window* window_ = nullptr;
     SDL_Renderer* renderer_ = nullptr;
     SDL_Texture* image_ = nullptr;
@@ -134,7 +157,7 @@ std::string Viewer::open() {
     // SDL_FRAMEBUFFER_ACCELERATION still wins.
     SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
     if (SDL_Init(SDL_INIT_VIDEO) != 0) return SDL_GetError();
-    window_w_ = k_panel_width + state_.spec.width;
+    window_w_ = window_width(state_);
     window_h_ = window_height(state_.spec.height);
     window_ = SDL_CreateWindow("mmm view", SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, window_w_, window_h_,
                                SDL_WINDOW_RESIZABLE);
@@ -194,7 +217,7 @@ void Viewer::handle(const SDL_Event& e) {
         if (e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED && (e.window.data1 != window_w_ || e.window.data2 != window_h_)) {
             window_w_ = e.window.data1;
             window_h_ = e.window.data2;
-            set_size(state_, window_w_ - k_panel_width, window_h_);
+            set_size(state_, window_w_ - k_panel_width - trace_column_width(state_), window_h_);
         }
         break;
     case SDL_KEYDOWN:
@@ -202,6 +225,9 @@ void Viewer::handle(const SDL_Event& e) {
         break;
     case SDL_MOUSEMOTION:
         if (!io.WantCaptureMouse) mouse_drag(e.motion);
+        break;
+    case SDL_MOUSEBUTTONDOWN:
+        if (!io.WantCaptureMouse && e.button.button == SDL_BUTTON_LEFT && state_.inspecting) pin_at(e.button.x, e.button.y);
         break;
     case SDL_DROPFILE:
         if (e.drop.file != nullptr) {
@@ -221,8 +247,28 @@ void Viewer::mouse_drag(const SDL_MouseMotionEvent& m) {
     const float height = static_cast<float>(std::max(state_.spec.height, 1));
     if ((m.state & SDL_BUTTON_RMASK) || (m.state & SDL_BUTTON_MMASK) || ((m.state & SDL_BUTTON_LMASK) && shift)) {
         pan(state_, -static_cast<float>(m.xrel) / height, static_cast<float>(m.yrel) / height);
+    } else if ((m.state & SDL_BUTTON_LMASK) && state_.inspecting) {
+        pin_at(m.x, m.y);  // inspect mode: dragging moves the pin, as a colour picker does
     } else if (m.state & SDL_BUTTON_LMASK) {
         orbit(state_, -0.4f * static_cast<float>(m.xrel), 0.4f * static_cast<float>(m.yrel));
+    }
+}
+
+ImagePlace Viewer::image_place() const {
+    ImagePlace place{k_panel_width, 0, image_width_, image_height_};
+    int window_w = 0, window_h = 0, output_w = 0, output_h = 0;
+    SDL_GetWindowSize(window_, &window_w, &window_h);
+    if (SDL_GetRendererOutputSize(renderer_, &output_w, &output_h) == 0 && window_w > 0 && window_h > 0) {
+        place.scale_x = static_cast<float>(output_w) / static_cast<float>(window_w);
+        place.scale_y = static_cast<float>(output_h) / static_cast<float>(window_h);
+    }
+    return place;
+}
+
+void Viewer::pin_at(int window_x, int window_y) {
+    if (!session_.has_frame()) return;
+    if (const auto pixel = pixel_at(image_place(), static_cast<float>(window_x), static_cast<float>(window_y))) {
+        pin_pixel(state_, *pixel);
     }
 }
 
@@ -266,6 +312,10 @@ bool Viewer::run_window_command(const ScriptCommand& c) {
     }
     if (name == "bench") {
         bench(std::stoi(c.words[1]));
+        return true;
+    }
+    if (name == "dump-trace" || (name == "inspect" && c.words[1] != "off")) {
+        run_inspect(c);
         return true;
     }
     apply_command(state_, c);
@@ -313,7 +363,7 @@ void Viewer::play(Clock::time_point now) {
 }
 
 void Viewer::sync_window_size() {
-    const int w = k_panel_width + state_.spec.width;
+    const int w = window_width(state_);
     const int h = window_height(state_.spec.height);
     if (w == window_w_ && (h == window_h_ || state_.spec.height == window_h_)) return;
     window_w_ = w;
@@ -367,9 +417,12 @@ void Viewer::present() {
     SDL_SetRenderDrawColor(renderer_, channel(panel_colour_.x), channel(panel_colour_.y), channel(panel_colour_.z), 255);
     const SDL_Rect panel{0, 0, k_panel_width, window_h_};
     SDL_RenderFillRect(renderer_, &panel);
+    const SDL_Rect column{window_w_ - trace_column_width(state_), 0, trace_column_width(state_), window_h_};
+    if (column.w > 0) SDL_RenderFillRect(renderer_, &column);
     if (image_ != nullptr && session_.has_frame()) {
         const SDL_Rect where{k_panel_width, 0, image_width_, image_height_};
         SDL_RenderCopy(renderer_, image_, nullptr, &where);
+        draw_inspect_overlay();
     }
     ui_->render(ImGui::GetDrawData());
     SDL_RenderPresent(renderer_);
@@ -388,8 +441,10 @@ void Viewer::draw_panel() {
     draw_morph_controls();
     draw_scene_controls();
     if (ImGui::Button("Save frame + scene (S)")) state_.save_requested = true;
+    draw_inspector();
     draw_messages();
     ImGui::End();
+    draw_trace_column();
 }
 
 void Viewer::draw_morph_controls() {
@@ -461,6 +516,49 @@ void Viewer::draw_scene_controls() {
     if (auto view = state_.spec.debug_view; name_combo("debug view", view)) set_debug_view(state_, view);
 }
 
+void Viewer::draw_inspector() {
+    ImGui::Separator();
+    bool on = state_.inspecting;
+    if (ImGui::Checkbox("inspect (I): click a pixel to trace it", &on)) set_inspecting(state_, on);
+}
+
+void Viewer::draw_trace_column() {
+    const int width = trace_column_width(state_);
+    if (width == 0) return;
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(window_w_ - width), 0.0f));
+    ImGui::SetNextWindowSize(ImVec2(static_cast<float>(width), static_cast<float>(window_h_)));
+    ImGui::Begin("pixel trace", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_HorizontalScrollbar);
+    if (const raster::PixelTrace* trace = inspector_.trace(state_, session_)) {
+        draw_trace(*trace);
+    } else {
+        ImGui::TextWrapped("%s", state_.pinned ? "The pinned pixel is not in the picture shown."
+                                               : "Click a pixel of the picture to trace it (drag to move the pin).");
+    }
+    ImGui::End();
+}
+
+void Viewer::draw_inspect_overlay() {
+    const raster::PixelTrace* trace = inspector_.trace(state_, session_);
+    if (trace == nullptr) return;
+    const ImagePlace place = image_place();
+    const SDL_Rect picture{place.x, place.y, place.width, place.height};
+    SDL_RenderSetClipRect(renderer_, &picture);  // a clipped corner may lie far off the picture
+    if (const auto corners = winner_outline(*trace, place)) {
+        const OverlayColour& o = k_outline_colour;
+        SDL_SetRenderDrawColor(renderer_, o.r, o.g, o.b, 255);
+        const std::array<SDL_Point, 4> loop{{{(*corners)[0].x, (*corners)[0].y}, {(*corners)[1].x, (*corners)[1].y},
+                                             {(*corners)[2].x, (*corners)[2].y}, {(*corners)[0].x, (*corners)[0].y}}};
+        SDL_RenderDrawLines(renderer_, loop.data(), static_cast<int>(loop.size()));
+    }
+    // A square two pixels around the pinned one, so the pixel and its neighbours stay visible.
+    const OverlayColour& m = k_marker_colour;
+    SDL_SetRenderDrawColor(renderer_, m.r, m.g, m.b, 255);
+    const SDL_Rect marker{place.x + trace->x - 2, place.y + trace->y - 2, 5, 5};
+    SDL_RenderDrawRect(renderer_, &marker);
+    SDL_RenderSetClipRect(renderer_, nullptr);
+}
+
 void Viewer::draw_messages() {
     ImGui::Separator();
     const std::vector<Message> messages = session_.messages();
@@ -490,11 +588,34 @@ void Viewer::dump_messages(const ScriptCommand& c) {
     write_script_file(c, text);
 }
 
-void Viewer::write_script_file(const ScriptCommand& c, const std::string& text) {
+void Viewer::run_inspect(const ScriptCommand& c) {
+    session_.update(state_);  // the trace is of the state the commands before made, drawn now
+    if (c.words[0] == "inspect") {
+        PixelPin pixel{std::stoi(c.words[1]), std::stoi(c.words[2])};
+        // Checked when read against the size the script sets; the window may have been resized.
+        const raster::Framebuffer& frame = session_.frame();
+        if (std::string outside = pixel_outside(pixel, frame.width, frame.height); !outside.empty()) {
+            return fail_script(c, 1, core::DiagCode::invalid_script, outside);
+        }
+        pin_pixel(state_, pixel);
+        if (c.words.size() < 4) return;
+    }
+    const raster::PixelTrace* trace = inspector_.trace(state_, session_);
+    if (trace == nullptr) {
+        return fail_script(c, 0, core::DiagCode::invalid_script,
+                           c.words[0] + ": no pixel is pinned (inspect X Y, or a click in inspect mode)");
+    }
+    write_script_file(c, trace_json_text(*trace), c.words[0] == "inspect" ? 3 : 1);
+}
+
+void Viewer::write_script_file(const ScriptCommand& c, const std::string& text, std::size_t word) {
     // Written whole and renamed into place, so a harness polling for the file never reads half.
-    const std::string error = core::write_file_atomically(c.words[1], text);
-    if (error.empty()) return;
-    std::fprintf(stderr, "%s\n", script_error(script_, c, 1, core::DiagCode::output_unwritable, error).c_str());
+    const std::string error = core::write_file_atomically(c.words[word], text);
+    if (!error.empty()) fail_script(c, word, core::DiagCode::output_unwritable, error);
+}
+
+void Viewer::fail_script(const ScriptCommand& c, std::size_t word, core::DiagCode code, const std::string& message) {
+    std::fprintf(stderr, "%s\n", script_error(script_, c, word, code, message).c_str());
     failed_ = true;
     state_.quit = true;
 }

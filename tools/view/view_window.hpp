@@ -1,7 +1,7 @@
 #pragma once
 // The window of `mmm view`: SDL2 + Dear ImGui on SDL_Renderer. The picture is mmm's own
 // framebuffer, drawn 1:1 with its top-left corner at (k_panel_width, 0) of the window; the
-// panel of widgets and messages is to its left.
+// panel of widgets and messages is to its left, and in inspect mode the pixel trace to its right.
 #include <string>
 
 #include "view_state.hpp"
@@ -10,6 +10,8 @@ namespace mmm::view {
 
 constexpr int k_panel_width = 340;
 constexpr int k_min_window_height = 560;
+/// Inspect mode widens the window by a column right of the picture for the pixel trace.
+constexpr int k_trace_column_width = 420;
 
 struct WindowOptions {
     std::string save_as = "mmm-view";  ///< S writes SAVE_AS-NNNN.png and .json

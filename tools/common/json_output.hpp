@@ -1,5 +1,6 @@
 #pragma once
-// The JSON that `--json` prints (mmm info, mmm golden list, mmm diff).
+// The text of the JSON that `--json` prints (mmm info, mmm trace, ...) and mmm view writes
+// (its trace of a pinned pixel): one function, so the same object is the same bytes in both.
 #include <string>
 
 #include <nlohmann/json_fwd.hpp>

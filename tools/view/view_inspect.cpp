@@ -1,0 +1,48 @@
+// The pixel inspector's logic (view_inspect.hpp).
+#include "view_inspect.hpp"
+
+#include <cmath>
+
+#include "json_output.hpp"
+#include "trace_json.hpp"
+
+namespace mmm::view {
+
+std::optional<PixelPin> pixel_at(const ImagePlace& place, float window_x, float window_y) {
+    // The window point in renderer pixels, then in the picture: pixel (i, j) covers [i, i + 1).
+    const double x = std::floor(static_cast<double>(window_x) * place.scale_x) - place.x;
+    const double y = std::floor(static_cast<double>(window_y) * place.scale_y) - place.y;
+    if (!(x >= 0.0 && y >= 0.0 && x < place.width && y < place.height)) return std::nullopt;
+    return PixelPin{static_cast<int>(x), static_cast<int>(y)};
+}
+
+ScreenPoint screen_point(const ImagePlace& place, std::int64_t fixed_x, std::int64_t fixed_y) {
+    // >> 8 rounds towards minus infinity (C++20 defines it for negative values): the pixel a
+    // point left or above the picture (a clipped corner) lies in, too.
+    return {place.x + static_cast<int>(fixed_x >> 8), place.y + static_cast<int>(fixed_y >> 8)};
+}
+
+std::optional<std::array<ScreenPoint, 3>> winner_outline(const raster::PixelTrace& trace, const ImagePlace& place) {
+    if (trace.winner < 0) return std::nullopt;
+    const raster::TraceCandidate& c = trace.candidates[static_cast<std::size_t>(trace.winner)];
+    std::array<ScreenPoint, 3> corners;
+    for (std::size_t i = 0; i < 3; ++i) corners[i] = screen_point(place, c.corners[i].fixed_x, c.corners[i].fixed_y);
+    return corners;
+}
+
+std::string trace_json_text(const raster::PixelTrace& trace) {
+    return cli::dump_json(cli::trace_format::trace_json(trace)) + "\n";
+}
+
+const raster::PixelTrace* Inspector::trace(const ViewState& state, const ViewSession& session) {
+    if (!state.inspecting || !state.pinned) return nullptr;
+    if (traced_pin_ != state.pinned || traced_generation_ != session.generation()) {
+        traced_pin_ = state.pinned;
+        traced_generation_ = session.generation();
+        trace_ = session.trace(*state.pinned);
+        if (trace_) ++traces_;
+    }
+    return trace_ ? &*trace_ : nullptr;
+}
+
+}  // namespace mmm::view
