@@ -1,6 +1,6 @@
 # Tests of `mmm view` (tools/view): the real binary in its own Xvfb (view_test.sh says what each
 # checks). Skipped (exit 77) without Xvfb, xwd or ImageMagick, or when mmm has no window.
-foreach(mode no-display bad-script saved-frame quad-warning settings keyframe-playback model-playback)
+foreach(mode no-display bad-script saved-frame quad-warning settings keyframe-playback model-playback inspect)
   add_test(NAME view.${mode}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.sh ${mode} $<TARGET_FILE:mmm> ${PROJECT_SOURCE_DIR}/golden
             ${CMAKE_CURRENT_BINARY_DIR}/${mode})
@@ -22,9 +22,10 @@ endif()
 
 # In-process: the display frames of animations, the scene writer against the reader, the
 # script's state changes, the conversion of the frame into the window's texture against
-# Framebuffer::to_rgba8, and the session's glTF playback from the file read once.
-add_executable(view_tests animation_view_test.cpp scene_writer_test.cpp script_test.cpp view_session_test.cpp
-                          write_rgba8_test.cpp)
+# Framebuffer::to_rgba8, the session's glTF playback from the file read once, and the pixel
+# inspector's trace against mmm trace's of the same scene.
+add_executable(view_tests animation_view_test.cpp inspect_test.cpp scene_writer_test.cpp script_test.cpp
+                          view_session_test.cpp write_rgba8_test.cpp)
 target_compile_definitions(view_tests PRIVATE MMM_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/golden")
 target_link_libraries(view_tests PRIVATE mmm_view mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS view)

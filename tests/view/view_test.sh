@@ -10,10 +10,15 @@
 #   view_test.sh settings MMM GOLDEN WORK      every switch of the panel, a resize, pan, zoom and a
 #                                              keyframe step: each saved PNG is its scene's render
 #   view_test.sh bad-script MMM GOLDEN WORK    scripts with typos, keys and lights that do not exist,
-#                                              files that cannot be written, a quote not closed:
+#                                              files that cannot be written, a quote not closed,
+#                                              pixels outside the picture:
 #                                              FILE:LINE:COL errors with their codes, exit 1, checked
 #                                              before the display is (it runs without one); a
 #                                              quoted path with a space is accepted
+#   view_test.sh inspect MMM GOLDEN WORK       inspect mode: the traces the viewer writes are
+#                                              `mmm trace --json`'s byte for byte (covered,
+#                                              background, after t moved, a debug view); the
+#                                              outline and marker on the screen, gone with it off
 #   view_test.sh xdnd-drop MMM GOLDEN WORK XDND_DROP  an OBJ dropped onto the window by the XDND
 #                                              protocol becomes the morph's B; the saved PNG is the
 #                                              saved scene's render
@@ -78,7 +83,7 @@ script.txt:4:1: error: unknown command 'fly' [invalid-script]"
   # What used to pass silently and then hang a harness waiting for the ready file.
   mkdir -p sub && touch ro.txt && chmod a-w ro.txt
   printf 'ready nodir/r.txt\ndump-messages .\nset light 99 on\nset light 0 off\nkey F13\nkey Escape\nwait-file nodir/x\n' >nonsense.txt
-  printf 'dump-messages ro.txt\ndrop "a model.obj\nset "size" 64x64 # comment\n' >>nonsense.txt
+  printf 'dump-messages ro.txt\ndrop "a model.obj\nset "size" 64x64 # comment\ninspect 64 0\ninspect x 1\ninspect 1 2 nodir/t.json\n' >>nonsense.txt
   set +e
   view nonsense.txt >out.txt 2>err.txt
   rc=$?
@@ -87,10 +92,13 @@ script.txt:4:1: error: unknown command 'fly' [invalid-script]"
   expected="nonsense.txt:1:7: error: cannot write nodir/r.txt: No such file or directory [output-unwritable]
 nonsense.txt:2:15: error: dump-messages .: is a directory [output-unwritable]
 nonsense.txt:3:11: error: set light 99: the scene has 1 light (0 to 0) [invalid-script]
-nonsense.txt:5:5: error: key F13: no such key (S, Space, Left, Right, Q, Escape) [invalid-script]
+nonsense.txt:5:5: error: key F13: no such key (S, Space, Left, Right, I, Q, Escape) [invalid-script]
 nonsense.txt:7:11: error: wait-file nodir/x: the folder nodir does not exist [invalid-script]
 nonsense.txt:8:15: error: dump-messages ro.txt: read-only file (use --force to replace it) [output-unwritable]
-nonsense.txt:9:6: error: a quote that is not closed [invalid-script]"
+nonsense.txt:9:6: error: a quote that is not closed [invalid-script]
+nonsense.txt:11:9: error: inspect 64 0: outside the 64x64 picture [invalid-script]
+nonsense.txt:12:1: error: expected 'inspect X Y [FILE]' (a pixel: column, row from the top) or 'inspect off' [invalid-script]
+nonsense.txt:13:13: error: cannot write nodir/t.json: No such file or directory [output-unwritable]"
   [ "$(cat err.txt)" = "$expected" ] || fail "nonsense: stderr: $(cat err.txt)"
 
   # Quoted paths: a path with a space, a quote and a backslash in it, and '#' inside quotes.
@@ -331,6 +339,94 @@ if [ "$mode" = model-playback ]; then
   "$mmm" render --scene drop-0001.json -o drop-scene.png -q
   same drop-0001.png drop-scene.png "dropped gltf: mmm render --scene"
   echo "ok: MD2 and glTF frames set, stepped and saved are mmm render's, by scene and by flags"
+  exit 0
+fi
+if [ "$mode" = inspect ]; then
+  # Inspect mode on a textured, lit golden scene: the traces the viewer writes are `mmm trace
+  # --json` of the same scene, pixel and frame byte for byte (a covered pixel, the background,
+  # the pinned pixel after t moved, a debug view), and the screen shows the visible triangle's
+  # outline at its corners and the square around the pixel, which are gone with inspect off.
+  scene="$golden/cube_t050/scene.json"
+  cat >script.txt <<'SCRIPT'
+inspect 3 3 background.json
+inspect 128 128 covered.json
+set t 0.25
+dump-trace moved.json
+ready inspecting.txt
+wait-file go1
+inspect off
+ready plain.txt
+wait-file go2
+debug normals
+inspect 128 128 normals.json
+quit
+SCRIPT
+  "$mmm" view --scene "$scene" --script script.txt >out.txt 2>err.txt &
+  viewer=$!
+  shot() {  # shot READY GO: waits for READY, takes the X screen as READY.rgb (its width in READY.width), lets the viewer go on
+    for _ in $(seq 600); do [ -s "$1" ] || ! kill -0 "$viewer" 2>/dev/null && break; sleep 0.1; done
+    if grep -q "built without SDL2" err.txt; then skip "mmm was built without its window"; fi
+    [ -s "$1" ] || fail "the viewer never wrote $1: $(cat err.txt)"
+    xwd -root -silent >screen.xwd
+    convert xwd:screen.xwd -format '%w' info: >"$1.width"
+    convert xwd:screen.xwd -depth 8 "rgb:$1.rgb"
+    touch "$2"
+  }
+  shot inspecting.txt go1
+  shot plain.txt go2
+  wait "$viewer" || fail "mmm view exited with $?: $(cat err.txt)"
+  trace() { "$mmm" trace --scene "$scene" --json "$@" 2>/dev/null; }
+  trace --pixel 3,3 >background.ref
+  trace --pixel 128,128 >covered.ref
+  trace --pixel 128,128 --t 0.25 >moved.ref
+  trace --pixel 128,128 --t 0.25 --debug-view normals >normals.ref
+  for name in background covered moved normals; do
+    cmp "$name.json" "$name.ref" || fail "$name.json is not mmm trace --json of the same pixel and frame"
+  done
+  grep -q '"winner": null' background.json || fail "pixel 3,3 is not the background"
+  grep -q '"filter": "bilinear"' covered.json || fail "pixel 128,128 is not a textured pixel"
+  cmp -s covered.json moved.json && fail "moving t did not trace the pinned pixel again"
+  # The screen: magenta at the outline's corners and a yellow square two pixels around the
+  # pinned one, on the picture only in inspect mode; the pinned pixel itself is the frame's.
+  python3 - moved.json inspecting.txt plain.txt <<'PY' || fail "the outline on the screen"
+import json, sys
+def screen(ready):
+    _, x, y, w, h = open(ready).read().split()
+    width = int(open(ready + '.width').read())
+    pixels = open(ready + '.rgb', 'rb').read()
+    return (lambda px, py: tuple(pixels[3 * (py * width + px):3 * (py * width + px) + 3])), int(x), int(y), int(w), int(h)
+trace = json.load(open(sys.argv[1]))
+corners = trace['candidates'][trace['winner']]['corners']
+shown, x, y, w, h = screen(sys.argv[2])
+plain, px, py, _, _ = screen(sys.argv[3])
+assert (px, py) == (x, y), 'the picture moved'
+magenta, yellow = (255, 0, 255), (255, 255, 0)
+checked = 0
+for c in corners:
+    cx, cy = c['x'] >> 8, c['y'] >> 8
+    if 0 <= cx < w and 0 <= cy < h and max(abs(cx - 128), abs(cy - 128)) > 3:
+        assert shown(x + cx, y + cy) == magenta, f'corner {cx},{cy}: {shown(x + cx, y + cy)}'
+        checked += 1
+assert checked >= 2, f'only {checked} corners on the picture'
+for dx, dy in [(-2, -2), (2, -2), (-2, 2), (2, 2), (0, -2), (2, 0)]:
+    assert shown(x + 128 + dx, y + 128 + dy) == yellow, f'marker at {dx},{dy}'
+assert shown(x + 128, y + 128) == tuple(trace['rgba8'][:3]), 'the pinned pixel is not the traced colour'
+on_picture = [plain(x + i, y + j) for j in range(h) for i in range(w)]
+assert magenta not in on_picture and yellow not in on_picture, 'an overlay colour with inspect off'
+assert sum(shown(x + i, y + j) == magenta for j in range(h) for i in range(w)) > 100, 'no outline'
+print(f'ok: {checked} corners outlined')
+PY
+  # A trace asked for with no pixel pinned is the script's error, found when it runs.
+  printf 'dump-trace t.json\nquit\n' >nopin.txt
+  set +e
+  "$mmm" view --scene "$scene" --script nopin.txt >out.txt 2>err.txt
+  rc=$?
+  set -e
+  [ "$rc" = 1 ] || fail "dump-trace with no pin: exit code $rc, expected 1"
+  [ "$(grep -v warning err.txt)" = "nopin.txt:1:1: error: dump-trace: no pixel is pinned (inspect X Y, or a click in inspect mode) [invalid-script]" ] ||
+    fail "dump-trace with no pin: stderr $(cat err.txt)"
+  [ ! -e t.json ] || fail "dump-trace with no pin wrote t.json"
+  echo "ok: the viewer's traces are mmm trace's, and the outline is on the screen in inspect mode only"
   exit 0
 fi
 if [ "$mode" = xdnd-drop ]; then
