@@ -33,7 +33,9 @@ bool display_available() {
 int run_viewer(int argc, char** argv) {
     CLI::App app{"Show A.obj morphing towards B.obj (or keyframes, or a --scene) in a window: a slider for t,\n"
                  "the camera on the mouse, the render switches as widgets, the loaders' messages in a panel.\n"
-                 "S saves the frame as PNG and a scene file that `mmm render --scene` draws the same.",
+                 "S saves the frame as PNG and a scene file that `mmm render --scene` draws the same.\n"
+                 "I turns on inspect mode: a click on the picture traces that pixel (as mmm trace does) and\n"
+                 "shows the trace beside the picture, its triangle outlined on it.",
                  "mmm view"};
     std::vector<std::string> meshes;
     std::string source_fps, display_fps, script_path;

@@ -592,6 +592,7 @@ void Viewer::run_inspect(const ScriptCommand& c) {
     session_.update(state_);  // the trace is of the state the commands before made, drawn now
     if (c.words[0] == "inspect") {
         PixelPin pixel{std::stoi(c.words[1]), std::stoi(c.words[2])};
+        if (!session_.has_frame()) return fail_script(c, 0, core::DiagCode::invalid_script, "inspect: there is no picture (see the messages)");
         // Checked when read against the size the script sets; the window may have been resized.
         const raster::Framebuffer& frame = session_.frame();
         if (std::string outside = pixel_outside(pixel, frame.width, frame.height); !outside.empty()) {
