@@ -1,6 +1,7 @@
 // The pixel inspector's logic (view_inspect.hpp).
 #include "view_inspect.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include "json_output.hpp"
@@ -39,7 +40,9 @@ const raster::PixelTrace* Inspector::trace(const ViewState& state, const ViewSes
     if (traced_pin_ != state.pinned || traced_generation_ != session.generation()) {
         traced_pin_ = state.pinned;
         traced_generation_ = session.generation();
+        const auto start = std::chrono::steady_clock::now();
         trace_ = session.trace(*state.pinned);
+        trace_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         if (trace_) ++traces_;
     }
     return trace_ ? &*trace_ : nullptr;

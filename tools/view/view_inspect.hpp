@@ -62,12 +62,15 @@ public:
     const raster::PixelTrace* trace(const ViewState& state, const ViewSession& session);
     /// How many traces it has made.
     std::uint64_t traces() const { return traces_; }
+    /// Milliseconds the last trace took (shown in the panel: a trace costs about a draw).
+    double trace_ms() const { return trace_ms_; }
 
 private:
     std::optional<raster::PixelTrace> trace_;
     std::optional<PixelPin> traced_pin_;
     std::uint64_t traced_generation_ = 0;
     std::uint64_t traces_ = 0;
+    double trace_ms_ = 0.0;
 };
 
 }  // namespace mmm::view

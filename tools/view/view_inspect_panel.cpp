@@ -73,7 +73,7 @@ void draw_lighting(const raster::TraceCorner& c) {
         label_line("unlit", vec_text(c.primary));
         return;
     }
-    label_line("base", vec_text(c.lighting_base));
+    label_line("emit+amb", vec_text(c.lighting_base));  // emission + ambient x global ambient
     for (const raster::TraceLight& l : c.lights) {
         ImGui::Text("light %d: att %.5g spot %.5g dist %.5g", l.light, static_cast<double>(l.attenuation),
                     static_cast<double>(l.spot), static_cast<double>(l.distance));

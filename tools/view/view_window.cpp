@@ -530,6 +530,7 @@ void Viewer::draw_trace_column() {
     ImGui::Begin("pixel trace", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_HorizontalScrollbar);
     if (const raster::PixelTrace* trace = inspector_.trace(state_, session_)) {
+        ImGui::TextDisabled("traced in %.1f ms; inspect X Y FILE writes it exactly", inspector_.trace_ms());
         draw_trace(*trace);
     } else {
         ImGui::TextWrapped("%s", state_.pinned ? "The pinned pixel is not in the picture shown."
