@@ -383,10 +383,6 @@ std::string located_error(const std::filesystem::path& file, int line, int colum
     return core::format_diagnostic(d);
 }
 
-}  // namespace
-
-namespace {
-
 /// The picture's size after a checked command: `set size` changes it as set_size does.
 void follow_size(const std::vector<std::string>& w, ScriptContext& context) {
     if (w.size() != 3 || w[0] != "set" || w[1] != "size" || context.width <= 0) return;

@@ -319,6 +319,7 @@ bool Viewer::run_window_command(const ScriptCommand& c) {
         return true;
     }
     apply_command(state_, c);
+    ui_frames_ = std::max(ui_frames_, 1);  // the panel shows what the command changed
     return true;
 }
 
@@ -593,19 +594,23 @@ void Viewer::run_inspect(const ScriptCommand& c) {
     session_.update(state_);  // the trace is of the state the commands before made, drawn now
     if (c.words[0] == "inspect") {
         PixelPin pixel{std::stoi(c.words[1]), std::stoi(c.words[2])};
-        if (!session_.has_frame()) return fail_script(c, 0, core::DiagCode::invalid_script, "inspect: there is no picture (see the messages)");
+        if (!session_.has_frame()) {
+            return fail_script(c, 0, core::DiagCode::invalid_script, "inspect: there is no picture (see the messages)");
+        }
         // Checked when read against the size the script sets; the window may have been resized.
         const raster::Framebuffer& frame = session_.frame();
         if (std::string outside = pixel_outside(pixel, frame.width, frame.height); !outside.empty()) {
             return fail_script(c, 1, core::DiagCode::invalid_script, outside);
         }
         pin_pixel(state_, pixel);
+        ui_frames_ = std::max(ui_frames_, 1);  // the outline and the trace shown
         if (c.words.size() < 4) return;
     }
     const raster::PixelTrace* trace = inspector_.trace(state_, session_);
     if (trace == nullptr) {
-        return fail_script(c, 0, core::DiagCode::invalid_script,
-                           c.words[0] + ": no pixel is pinned (inspect X Y, or a click in inspect mode)");
+        const char* why = state_.pinned ? ": the pinned pixel is not in the picture shown"
+                                        : ": no pixel is pinned (inspect X Y, or a click in inspect mode)";
+        return fail_script(c, 0, core::DiagCode::invalid_script, c.words[0] + why);
     }
     write_script_file(c, trace_json_text(*trace), c.words[0] == "inspect" ? 3 : 1);
 }
