@@ -2,8 +2,11 @@
 // image pixel, the outline's corners, and the trace of the pinned pixel, which is always of the
 // frame shown: `mmm trace --json` of the scene the viewer would save, to the byte, traced again
 // when the frame changes and not otherwise.
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 

@@ -2,6 +2,7 @@
 // significant digits to fit the panel; `inspect X Y FILE` writes them exactly (docs/trace.md).
 #include "view_inspect_panel.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
