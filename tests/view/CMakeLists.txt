@@ -7,7 +7,8 @@ foreach(mode no-display bad-script saved-frame quad-warning settings keyframe-pl
   set_tests_properties(view.${mode} PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS view)
 endforeach()
 
-# A drag and drop as a file manager does it (XDND, tests/view/xdnd_drop.cpp, an Xlib client).
+# A drag and drop as a file manager does it (XDND, tests/view/xdnd_drop.cpp, an Xlib client), and
+# clicks as a mouse makes them.
 find_package(X11 QUIET)
 if(X11_FOUND AND MMM_VIEW_WINDOW)
   add_executable(xdnd_drop xdnd_drop.cpp)
@@ -16,8 +17,15 @@ if(X11_FOUND AND MMM_VIEW_WINDOW)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.sh xdnd-drop $<TARGET_FILE:mmm> ${PROJECT_SOURCE_DIR}/golden
             ${CMAKE_CURRENT_BINARY_DIR}/xdnd-drop $<TARGET_FILE:xdnd_drop>)
   set_tests_properties(view.xdnd-drop PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS view)
+  # Clicks on the picture in inspect mode (tests/view/x_click.cpp, an Xlib client).
+  add_executable(x_click x_click.cpp)
+  target_link_libraries(x_click PRIVATE X11::X11 mmm::build_flags)
+  add_test(NAME view.inspect-click
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.sh inspect-click $<TARGET_FILE:mmm> ${PROJECT_SOURCE_DIR}/golden
+            ${CMAKE_CURRENT_BINARY_DIR}/inspect-click $<TARGET_FILE:x_click>)
+  set_tests_properties(view.inspect-click PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS view)
 else()
-  message(STATUS "view.xdnd-drop: Xlib (libx11-dev) or the viewer's window missing, the drag and drop test is not built")
+  message(STATUS "view.xdnd-drop, view.inspect-click: Xlib (libx11-dev) or the viewer's window missing, not built")
 endif()
 
 # In-process: the display frames of animations, the scene writer against the reader, the

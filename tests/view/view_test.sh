@@ -19,6 +19,8 @@
 #                                              `mmm trace --json`'s byte for byte (covered,
 #                                              background, after t moved, a debug view); the
 #                                              outline and marker on the screen, gone with it off
+#   view_test.sh inspect-click MMM GOLDEN WORK X_CLICK  clicks in inspect mode trace the image
+#                                              pixel below the pointer (x_click, an Xlib client)
 #   view_test.sh xdnd-drop MMM GOLDEN WORK XDND_DROP  an OBJ dropped onto the window by the XDND
 #                                              protocol becomes the morph's B; the saved PNG is the
 #                                              saved scene's render
@@ -342,6 +344,7 @@ if [ "$mode" = model-playback ]; then
   exit 0
 fi
 if [ "$mode" = inspect ]; then
+  command -v python3 >/dev/null || skip "python3 is not installed"
   # Inspect mode on a textured, lit golden scene: the traces the viewer writes are `mmm trace
   # --json` of the same scene, pixel and frame byte for byte (a covered pixel, the background,
   # the pinned pixel after t moved, a debug view), and the screen shows the visible triangle's
@@ -427,6 +430,49 @@ PY
     fail "dump-trace with no pin: stderr $(cat err.txt)"
   [ ! -e t.json ] || fail "dump-trace with no pin wrote t.json"
   echo "ok: the viewer's traces are mmm trace's, and the outline is on the screen in inspect mode only"
+  exit 0
+fi
+if [ "$mode" = inspect-click ]; then
+  # Clicks on the window in inspect mode (x_click: the pointer moved there, button 1 pressed and
+  # released): the window point becomes the image pixel below it, up to the last one; a click
+  # beside the picture (on the trace column) pins nothing new.
+  x_click=$5 scene="$golden/cube_t050/scene.json"
+  cat >script.txt <<'SCRIPT'
+key I
+ready ready.txt
+wait-file clicked1
+wait-frames 2
+dump-trace first.json
+wait-file clicked2
+wait-frames 2
+dump-trace last.json
+wait-file clicked3
+wait-frames 2
+dump-trace beside.json
+quit
+SCRIPT
+  "$mmm" view --scene "$scene" --script script.txt >out.txt 2>err.txt &
+  viewer=$!
+  for _ in $(seq 600); do [ -s ready.txt ] || ! kill -0 "$viewer" 2>/dev/null && break; sleep 0.1; done
+  if grep -q "built without SDL2" err.txt; then skip "mmm was built without its window"; fi
+  [ -s ready.txt ] || fail "the viewer never got ready: $(cat err.txt)"
+  read -r word x y w h <ready.txt
+  n=0
+  # One click at a time: the next when the viewer has written the trace of the last.
+  for point in "100 90 first" "255 255 last" "256 10 beside"; do  # 256 is right of the 256-wide picture
+    read -r px py name <<<"$point"
+    n=$((n + 1))
+    "$x_click" $((x + px)) $((y + py)) || fail "the click at $px,$py did not go through"
+    touch "clicked$n"
+    for _ in $(seq 600); do [ -s "$name.json" ] || ! kill -0 "$viewer" 2>/dev/null && break; sleep 0.1; done
+  done
+  wait "$viewer" || fail "mmm view exited with $?: $(cat err.txt)"
+  "$mmm" trace --scene "$scene" --pixel 100,90 --json 2>/dev/null >first.ref
+  "$mmm" trace --scene "$scene" --pixel 255,255 --json 2>/dev/null >last.ref
+  cmp first.json first.ref || fail "the click at window $((x + 100)),$((y + 90)) did not trace pixel 100,90"
+  cmp last.json last.ref || fail "the click on the last pixel did not trace pixel 255,255"
+  cmp beside.json last.ref || fail "a click beside the picture moved the pin"
+  echo "ok: clicks trace the pixel below them"
   exit 0
 fi
 if [ "$mode" = xdnd-drop ]; then

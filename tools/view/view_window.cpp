@@ -227,7 +227,12 @@ void Viewer::handle(const SDL_Event& e) {
         if (!io.WantCaptureMouse) mouse_drag(e.motion);
         break;
     case SDL_MOUSEBUTTONDOWN:
-        if (!io.WantCaptureMouse && e.button.button == SDL_BUTTON_LEFT && state_.inspecting) pin_at(e.button.x, e.button.y);
+        // No ImGui window lies over the picture, so a click on it is the inspector's unless a
+        // menu is open. io.WantCaptureMouse is not asked: it is of the last frame, and says yes
+        // while the panel was under the pointer before it moved onto the picture.
+        if (e.button.button == SDL_BUTTON_LEFT && state_.inspecting && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
+            pin_at(e.button.x, e.button.y);
+        }
         break;
     case SDL_DROPFILE:
         if (e.drop.file != nullptr) {
