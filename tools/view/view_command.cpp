@@ -33,7 +33,9 @@ bool display_available() {
 int run_viewer(int argc, char** argv) {
     CLI::App app{"Show A.obj morphing towards B.obj (or keyframes, or a --scene) in a window: a slider for t,\n"
                  "the camera on the mouse, the render switches as widgets, the loaders' messages in a panel.\n"
-                 "S saves the frame as PNG and a scene file that `mmm render --scene` draws the same.",
+                 "S saves the frame as PNG and a scene file that `mmm render --scene` draws the same.\n"
+                 "I turns on inspect mode: a click on the picture traces that pixel (as mmm trace does) and\n"
+                 "shows the trace beside the picture, its triangle outlined on it.",
                  "mmm view"};
     std::vector<std::string> meshes;
     std::string source_fps, display_fps, script_path;
@@ -71,7 +73,7 @@ int run_viewer(int argc, char** argv) {
     Script script;
     if (!script_path.empty()) {
         // The lights drawn are the spec's, or GL_LIGHT0 alone when it has none (scene::fill_lights).
-        const ScriptContext context{std::max<std::size_t>(spec.lights.size(), 1)};
+        const ScriptContext context{std::max<std::size_t>(spec.lights.size(), 1), spec.width, spec.height};
         script = read_script(script_path, context);
         for (const std::string& e : script.errors) std::fprintf(stderr, "%s\n", e.c_str());
         // A bad script is bad input, as a bad scene file is: exit 1 (2 is for the command line).
