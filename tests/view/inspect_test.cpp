@@ -12,6 +12,8 @@
 
 #include "mmm/raster/trace.hpp"
 #include "mmm/scene/scene.hpp"
+#include "mmm/scene/sources.hpp"
+#include "trace_json.hpp"
 #include "view_inspect.hpp"
 #include "view_session.hpp"
 #include "view_state.hpp"
@@ -62,7 +64,14 @@ struct Shown {
     std::string expected_json(PixelPin pixel) const {
         const mmm::scene::PreparedScene p = mmm::scene::prepare_scene(mmm::view::shown_spec(state));
         EXPECT_TRUE(p.ok());
-        return mmm::view::trace_json_text(mmm::raster::trace_pixel(p.mesh(), p.scene, pixel.x, pixel.y));
+        const mmm::raster::PixelTrace trace = mmm::raster::trace_pixel(p.mesh(), p.scene, pixel.x, pixel.y);
+        const mmm::scene::Sources sources =
+            mmm::scene::find_sources(mmm::view::shown_spec(state), mmm::cli::trace_format::winner_query(trace));
+        return mmm::view::trace_json_text(trace, sources);
+    }
+    /// What the viewer writes for the inspector's trace (`inspect X Y FILE`): with its places.
+    std::string viewer_json(mmm::view::Inspector& inspector, const mmm::raster::PixelTrace& trace) const {
+        return mmm::view::trace_json_text(trace, inspector.sources(mmm::view::shown_spec(state)));
     }
 };
 
@@ -88,20 +97,25 @@ TEST(ViewInspect, ThePinnedPixelIsTracedOnTheFrameShownAndAgainWhenItChanges) {
     ASSERT_NE(trace, nullptr);
     ASSERT_GE(trace->winner, 0);
     EXPECT_FALSE(trace->fragment.textures.empty());  // a textured, lit pixel
-    EXPECT_EQ(mmm::view::trace_json_text(*trace), shown.expected_json(pixel));
+    EXPECT_EQ(shown.viewer_json(inspector, *trace), shown.expected_json(pixel));
+    // The places the panel shows: the visible triangle's f line in both files of the morph.
+    const mmm::scene::Sources& places = inspector.sources(mmm::view::shown_spec(shown.state));
+    ASSERT_EQ(places.triangle.size(), 2u);
+    EXPECT_EQ(places.triangle[0].what, "f");
+    EXPECT_GT(places.triangle[0].line, 0u);
     const std::vector<std::uint8_t> bytes = shown.session.frame().to_rgba8();
     for (std::size_t c = 0; c < 4; ++c) EXPECT_EQ(trace->rgba8[c], bytes[(128u * 256u + 128u) * 4u + c]);
     inspector.trace(shown.state, shown.session);
     EXPECT_EQ(inspector.traces(), 1u);  // the same frame: not traced again
 
-    const std::string at_half = mmm::view::trace_json_text(*trace);
+    const std::string at_half = shown.viewer_json(inspector, *trace);
     mmm::view::set_t(shown.state, 0.25f);
     ASSERT_TRUE(shown.session.update(shown.state));
     trace = inspector.trace(shown.state, shown.session);
     ASSERT_NE(trace, nullptr);
     EXPECT_EQ(inspector.traces(), 2u);
-    EXPECT_NE(mmm::view::trace_json_text(*trace), at_half);
-    EXPECT_EQ(mmm::view::trace_json_text(*trace), shown.expected_json(pixel));
+    EXPECT_NE(shown.viewer_json(inspector, *trace), at_half);
+    EXPECT_EQ(shown.viewer_json(inspector, *trace), shown.expected_json(pixel));
 
     // A moved camera and a debug view: the state's own camera, not the scene file's.
     mmm::view::orbit(shown.state, 20.0f, 5.0f);
@@ -110,7 +124,7 @@ TEST(ViewInspect, ThePinnedPixelIsTracedOnTheFrameShownAndAgainWhenItChanges) {
     trace = inspector.trace(shown.state, shown.session);
     ASSERT_NE(trace, nullptr);
     EXPECT_EQ(trace->debug_view, mmm::raster::DebugView::normals);
-    EXPECT_EQ(mmm::view::trace_json_text(*trace), shown.expected_json(pixel));
+    EXPECT_EQ(shown.viewer_json(inspector, *trace), shown.expected_json(pixel));
 }
 
 TEST(ViewInspect, TheOutlineIsTheVisibleTrianglesRasterizedCorners) {
@@ -132,7 +146,7 @@ TEST(ViewInspect, TheOutlineIsTheVisibleTrianglesRasterizedCorners) {
     ASSERT_NE(trace, nullptr);
     EXPECT_EQ(trace->winner, -1);
     EXPECT_FALSE(mmm::view::winner_outline(*trace, place));
-    EXPECT_EQ(mmm::view::trace_json_text(*trace), shown.expected_json({2, 2}));
+    EXPECT_EQ(shown.viewer_json(inspector, *trace), shown.expected_json({2, 2}));
 }
 
 TEST(ViewInspect, APixelOutsideTheFrameHasNoTrace) {

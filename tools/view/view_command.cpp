@@ -47,7 +47,7 @@ int run_viewer(int argc, char** argv) {
     app.add_option("--display-fps", display_fps, "keyframes (or A.md2, A.gltf): the rate frames are shown at (e.g. 60)");
     app.add_flag("--loop", loop, "keyframes (or A.md2): wrap from the last key back to the first (default: clamp)");
     app.add_option("--save-as", options.save_as, "S writes SAVE_AS-0001.png and SAVE_AS-0001.json, then -0002, ... (default mmm-view)");
-    app.add_option("--script", script_path, "commands to run as if typed (see README.md, `mmm view`)");
+    app.add_option("--script", script_path, "commands to run as if typed (see docs/viewer.md, Scripts)");
     flags.add_to(app);
     if (const int code = cli::parse_arguments(app, argc, argv); code >= 0) return code;
 

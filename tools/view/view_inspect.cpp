@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "json_output.hpp"
+#include "mmm/scene/spec.hpp"
 #include "trace_json.hpp"
 
 namespace mmm::view {
@@ -31,8 +32,34 @@ std::optional<std::array<ScreenPoint, 3>> winner_outline(const raster::PixelTrac
     return corners;
 }
 
-std::string trace_json_text(const raster::PixelTrace& trace) {
-    return cli::dump_json(cli::trace_format::trace_json(trace)) + "\n";
+std::string trace_json_text(const raster::PixelTrace& trace, const scene::Sources& sources) {
+    return cli::dump_json(cli::trace_format::trace_json(trace, &sources)) + "\n";
+}
+
+namespace {
+
+/// What find_sources' answer depends on: the triangle and corners asked for, and the files of
+/// the frame (its keys, an MD2 frame pair, a glTF file).
+std::string sources_key(const scene::SourceQuery& query, const scene::SceneSpec& spec) {
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) about "x" + std::string here.
+    std::string key = query.triangle ? std::to_string(*query.triangle) : std::string("-");
+    for (const std::uint32_t v : query.vertices) key.append(1, ',').append(std::to_string(v));
+    for (const std::filesystem::path& file : scene::choose_frame(spec).keys) key.append(1, '|').append(file.string());
+    if (const auto* md2 = std::get_if<scene::Md2Keyframes>(&spec.source))
+        key.append(1, '|').append(md2->animation).append(1, '#').append(std::to_string(md2->frame));
+    return key;
+}
+
+}  // namespace
+
+const scene::Sources& Inspector::sources(const scene::SceneSpec& spec) {
+    const scene::SourceQuery query = trace_ ? cli::trace_format::winner_query(*trace_) : scene::SourceQuery{};
+    const std::string key = sources_key(query, spec);
+    if (key != sources_key_) {
+        sources_key_ = key;
+        sources_ = query.triangle ? scene::find_sources(spec, query) : scene::Sources{};
+    }
+    return sources_;
 }
 
 const raster::PixelTrace* Inspector::trace(const ViewState& state, const ViewSession& session) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "mmm/raster/trace.hpp"
+#include "mmm/scene/sources.hpp"
 #include "view_session.hpp"
 #include "view_state.hpp"
 
@@ -49,8 +50,8 @@ ScreenPoint screen_point(const ImagePlace& place, std::int64_t fixed_x, std::int
 std::optional<std::array<ScreenPoint, 3>> winner_outline(const raster::PixelTrace& trace, const ImagePlace& place);
 
 /// The trace's JSON as `mmm trace --json` prints it, to the byte (tools/common's trace_json and
-/// dump_json, then a newline).
-std::string trace_json_text(const raster::PixelTrace& trace);
+/// dump_json, then a newline), with the places `sources` found in the files.
+std::string trace_json_text(const raster::PixelTrace& trace, const scene::Sources& sources);
 
 /// The pinned pixel's trace, always of the frame shown: traced again when the session has drawn
 /// another frame (t, the frame, the camera or a switch changed) or another pixel is pinned, since
@@ -64,6 +65,10 @@ public:
     std::uint64_t traces() const { return traces_; }
     /// Milliseconds the last trace took (shown in the panel: a trace costs about a draw).
     double trace_ms() const { return trace_ms_; }
+    /// Where the traced pixel's visible triangle and its corners were written (scene::find_sources
+    /// for `spec`, the frame shown). It reads the files again, so it is looked up only when the
+    /// triangle, its corners or the files of the frame change. Call after trace().
+    const scene::Sources& sources(const scene::SceneSpec& spec);
 
 private:
     std::optional<raster::PixelTrace> trace_;
@@ -71,6 +76,8 @@ private:
     std::uint64_t traced_generation_ = 0;
     std::uint64_t traces_ = 0;
     double trace_ms_ = 0.0;
+    std::string sources_key_;
+    scene::Sources sources_;
 };
 
 }  // namespace mmm::view

@@ -160,8 +160,17 @@ void draw_fragment(const raster::TraceFragment& f) {
 
 }  // namespace
 
-void draw_trace(const raster::PixelTrace& trace) {
+/// Where the visible triangle was written, one line per file ("cube.obj:34 (f)").
+void draw_places(const std::vector<scene::SourcePlace>& places) {
+    for (const scene::SourcePlace& p : places) {
+        if (p.line > 0) ImGui::Text("  written at %s:%u (%s)", p.file.c_str(), p.line, p.what.c_str());
+        else ImGui::Text("  written at %s: %s", p.file.c_str(), p.what.c_str());
+    }
+}
+
+void draw_trace(const raster::PixelTrace& trace, const scene::Sources& sources) {
     draw_summary(trace);
+    if (trace.winner >= 0) draw_places(sources.triangle);
     draw_candidates(trace);
     if (trace.winner < 0) return;
     const raster::TraceCandidate& visible = trace.candidates[static_cast<std::size_t>(trace.winner)];

@@ -537,7 +537,7 @@ void Viewer::draw_trace_column() {
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_HorizontalScrollbar);
     if (const raster::PixelTrace* trace = inspector_.trace(state_, session_)) {
         ImGui::TextDisabled("traced in %.1f ms; inspect X Y FILE writes it exactly", inspector_.trace_ms());
-        draw_trace(*trace);
+        draw_trace(*trace, inspector_.sources(shown_spec(state_)));
     } else {
         ImGui::TextWrapped("%s", state_.pinned ? "The pinned pixel is not in the picture shown."
                                                : "Click a pixel of the picture to trace it (drag to move the pin).");
@@ -617,7 +617,7 @@ void Viewer::run_inspect(const ScriptCommand& c) {
                                         : ": no pixel is pinned (inspect X Y, or a click in inspect mode)";
         return fail_script(c, 0, core::DiagCode::invalid_script, c.words[0] + why);
     }
-    write_script_file(c, trace_json_text(*trace), c.words[0] == "inspect" ? 3 : 1);
+    write_script_file(c, trace_json_text(*trace, inspector_.sources(shown_spec(state_))), c.words[0] == "inspect" ? 3 : 1);
 }
 
 void Viewer::write_script_file(const ScriptCommand& c, const std::string& text, std::size_t word) {
