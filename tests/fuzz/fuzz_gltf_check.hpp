@@ -34,6 +34,15 @@ inline void check_model(const GltfModel& model) {
     for (const GltfNode& node : model.nodes) {
         require(node.mesh < static_cast<std::int32_t>(model.meshes.size()), "node mesh");
         require(node.parent < static_cast<std::int32_t>(model.nodes.size()), "node parent");
+        require(node.skin < static_cast<std::int32_t>(model.skins.size()), "node skin");
+        if (node.skin < 0 || node.mesh < 0) continue;
+        const std::size_t joints = model.skins[static_cast<std::size_t>(node.skin)].joints.size();
+        for (const GltfPrimitive& p : model.meshes[static_cast<std::size_t>(node.mesh)].primitives)
+            for (const std::uint16_t j : p.joints) require(j < joints, "joint index within its skin");
+    }
+    for (const GltfSkin& skin : model.skins) {
+        require(skin.inverse_bind.size() == skin.joints.size(), "one inverse bind matrix per joint");
+        for (const std::int32_t j : skin.joints) require(j >= 0 && static_cast<std::size_t>(j) < model.nodes.size(), "joint node");
     }
     for (const GltfAnimation& a : model.animations)
         for (const GltfChannel& c : a.channels) {
@@ -43,12 +52,16 @@ inline void check_model(const GltfModel& model) {
 }
 
 inline void evaluate(const GltfModel& model, const GltfPose& pose) {
+    const std::vector<glm::mat4> world = world_matrices(model, pose);
     for (std::size_t s = 0; s < model.scenes.size(); ++s)
         for (const GltfDrawItem& item : draw_list(model, pose, static_cast<std::int32_t>(s))) {
             const GltfMesh& mesh = model.meshes[static_cast<std::size_t>(item.mesh)];
             require(item.weights.size() == mesh.target_count(), "pose weights length");
             for (const GltfPrimitive& p : mesh.primitives) {
-                const Mesh placed = transform_mesh(morph_primitive(p, item.weights), item.world);
+                const Mesh morphed = morph_primitive(p, item.weights);
+                const Mesh placed = item.skin >= 0
+                                        ? skin_mesh(morphed, p, joint_matrices(model.skins[static_cast<std::size_t>(item.skin)], world))
+                                        : transform_mesh(morphed, item.world);
                 require(placed.positions.size() == p.mesh.positions.size(), "morphed length");
             }
         }

@@ -11,8 +11,8 @@ import base64, json, os, struct
 DATA, OUT = "tests/data/gltf", "tests/fuzz/corpus/gltf"
 
 
-def embedded(model):
-    folder = os.path.join(DATA, model, "glTF")
+def embedded(model, folder=None):
+    folder = folder or os.path.join(DATA, model, "glTF")
     doc = json.load(open(os.path.join(folder, model + ".gltf"), encoding="utf-8"))
     blobs = [open(os.path.join(folder, b["uri"]), "rb").read() for b in doc["buffers"]]
     for key in ("images", "textures"):
@@ -36,10 +36,14 @@ def glb(doc, blob):
     return b"glTF" + struct.pack("<II", 2, 12 + len(body)) + body
 
 
+SKINS = "golden/assets/khronos-skins"
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
-    for model in ("SimpleMorph", "AnimatedMorphCube", "MorphPrimitivesTest"):
-        doc, blobs = embedded(model)
+    for model, folder in (("SimpleMorph", None), ("AnimatedMorphCube", None), ("MorphPrimitivesTest", None),
+                          ("RiggedSimple", os.path.join(SKINS, "RiggedSimple"))):
+        doc, blobs = embedded(model, folder)
         text = json.loads(json.dumps(doc))
         for b, blob in zip(text["buffers"], blobs):
             b["uri"] = "data:application/octet-stream;base64," + base64.b64encode(blob).decode()
@@ -79,5 +83,21 @@ def deep_seeds():
         f.write('{"mesh_a": "cube.obj", "size": [' + ",".join(["0"] * 3000) + "]}")
 
 
+def skin_seeds():
+    """A skinned file whose joint indices or inverse bind matrices do not fit its skin: refused."""
+    doc, blobs = embedded("RiggedSimple", os.path.join(SKINS, "RiggedSimple"))
+    for b, blob in zip(doc["buffers"], blobs):
+        b["uri"] = "data:application/octet-stream;base64," + base64.b64encode(blob).decode()
+    one_joint = json.loads(json.dumps(doc))
+    one_joint["skins"][0]["joints"] = one_joint["skins"][0]["joints"][:1]
+    with open(os.path.join(OUT, "hostile-skin-one-joint.gltf"), "w", encoding="utf-8") as f:
+        json.dump(one_joint, f, separators=(",", ":"))
+    many = json.loads(json.dumps(doc))
+    many["skins"][0]["joints"] = many["skins"][0]["joints"] * 3
+    with open(os.path.join(OUT, "hostile-skin-short-matrices.gltf"), "w", encoding="utf-8") as f:
+        json.dump(many, f, separators=(",", ":"))
+
+
 main()
 deep_seeds()
+skin_seeds()
