@@ -130,7 +130,9 @@ if(MMM_FUZZ)
       loaders/src/io/text_check.cpp
       loaders/src/gltf/gltf_reader.cpp loaders/src/gltf/gltf_accessor.cpp
       loaders/src/gltf/gltf_model.cpp loaders/src/gltf/gltf_mesh.cpp
-      loaders/src/gltf/gltf_animation_read.cpp loaders/src/gltf/gltf_eval.cpp)
+      loaders/src/gltf/gltf_animation_read.cpp loaders/src/gltf/gltf_eval.cpp
+      loaders/src/gltf/gltf_references.cpp loaders/src/gltf/gltf_schema.cpp loaders/src/gltf/json_locate.cpp
+      loaders/src/io/asset_path.cpp loaders/src/io/float_chars.cpp)
   list(TRANSFORM gltf_sources PREPEND ${PROJECT_SOURCE_DIR}/)
   add_executable(fuzz_gltf fuzz_gltf.cpp ${gltf_sources})
   target_include_directories(fuzz_gltf PRIVATE ${MMM_FUZZ_INCLUDES})

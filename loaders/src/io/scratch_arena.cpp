@@ -24,9 +24,11 @@
 
 namespace mmm::loaders::detail {
 
+#if MMM_SCRATCH_ARENA
 namespace {
 constexpr std::size_t k_huge_page = std::size_t{2} << 20;  // x86-64 and AArch64 (4 KiB granule) PMD size
 }
+#endif
 
 void ScratchArena::map(std::size_t bytes) {
     release();
