@@ -1,7 +1,7 @@
 // Debug views for teaching: what the pipeline computed, made visible.
 //
 // Views that replace the colour of each visible fragment (normals, uv, triangle id, the
-// wireframe overlay) are decided in rasterize.cpp; the views computed from whole buffers once
+// wireframe overlay) are decided in fragment.cpp; the views computed from whole buffers once
 // everything is drawn (depth, coverage, overdraw) are finished here.
 #include <algorithm>
 #include <limits>
@@ -44,8 +44,6 @@ std::uint32_t triangle_id_from_rgb8(std::uint8_t r, std::uint8_t g, std::uint8_t
 }
 
 namespace detail {
-
-glm::vec4 triangle_id_color(std::uint32_t triangle_id) { return raster::triangle_id_color(triangle_id); }
 
 void finish_debug_view(const Scene& scene, const std::vector<std::uint32_t>& overdraw, Framebuffer& target)
 {

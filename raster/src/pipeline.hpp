@@ -1,12 +1,17 @@
 #pragma once
 // The data that flows between the pipeline stages, and the numeric constants they agree on.
 //
-//   transform.cpp   object → eye → clip space, per-vertex lighting      (GL 1.5 §2.11, §2.14)
-//   clip.cpp        homogeneous clipping: near, far and the guard band  (GL 1.5 §2.12)
-//   setup.cpp       viewport, snapping to 24.8 fixed point, culling     (GL 1.5 §2.11, §3.5.1)
-//   rasterize.cpp   edge functions, top-left rule, depth test, fragment (GL 1.5 §3.5, §4.1.6)
-//   interpolate.hpp perspective-correct attributes                      (GL 1.5 §3.5.1 eq. 3.6)
-//   render.cpp      the draw loop: chunks of triangles, screen tiles, threads
+//   transform.cpp        object → eye → clip → window space, snapping      (GL 1.5 §2.11)
+//   vertex_lighting.cpp  lit colours per (vertex, material, side)           (GL 1.5 §2.14)
+//   assemble.cpp         triangles from indices, facing, culling            (GL 1.5 §2.14.1, §3.5.1)
+//   clip.cpp             homogeneous clipping: near, far and the guard band (GL 1.5 §2.12)
+//   setup.cpp            orientation, bounding box, binning to tiles        (GL 1.5 §3.5.1)
+//   rasterize.cpp        edge functions, top-left rule, depth test          (GL 1.5 §3.5.1, §4.1.6)
+//   fragment.cpp         the shading pass: interpolation, textures, debug views (§3.5.1, §3.8, §3.9)
+//   interpolate.hpp      perspective-correct attributes                     (GL 1.5 §3.5.1 eq. 3.6)
+//   texture.cpp          sampling and the two-unit combine                  (GL 1.5 §3.8)
+//   debug.cpp            the debug views made from whole buffers
+//   render.cpp           the draw loop: vertex blocks, chunks of triangles, screen tiles, threads
 //
 // Precision budget (why the numbers below are what they are):
 //  - Positions are snapped to 1/256 pixel (k_subpixel_bits = 8, the D3D11 rule).
@@ -43,7 +48,8 @@ constexpr double k_guard_pixels = 32768.0;
 constexpr int k_tile_size = 64;  ///< screen tiles are 64×64 pixels (the thread work unit)
 
 /// One vertex after the transform and lighting stage; every attribute the rasterizer may
-/// interpolate. Clipping creates more of these by linear interpolation in clip space.
+/// interpolate. Clipping creates more of these by linear interpolation in clip space. For a
+/// mesh vertex, primary and secondary are its own lit colours (see RelitColor).
 struct ShadedVertex {
     glm::vec4 clip{0.0f};       ///< projection · view · position
     glm::vec4 primary{1.0f};    ///< GL primary colour (lit or vertex colour), 0..1
@@ -79,9 +85,24 @@ struct ClipPlanes {
 };
 std::uint8_t outcode(const glm::vec4& clip, const ClipPlanes& planes);
 
+/// A colour the lighting stage computed for a mesh vertex with a (material, side) other than the
+/// vertex's own: its own is the material of the first triangle that uses it, front side, and
+/// lives in FrameContext::shaded. A vertex shared by triangles of two materials, or a vertex of
+/// a back face under two-sided lighting, needs more; each such combination is lit exactly once.
+struct RelitColor {
+    std::uint32_t vertex;
+    std::int32_t material;
+    bool back;           ///< lit with the negated normal (two-sided lighting, a back face)
+    std::uint32_t next;  ///< the vertex's next combination in FrameContext::relit, or k_no_relit
+    glm::vec4 primary;
+    glm::vec4 secondary;
+};
+constexpr std::uint32_t k_no_relit = 0xFFFFFFFFu;
+
 /// A triangle ready to rasterize. Vertices are ordered so the edge functions are positive
 /// inside (see setup.cpp). A vertex reference with k_extra_vertex set points into the chunk's
-/// own vertex list (vertices made by clipping or re-lighting), otherwise into the mesh.
+/// own vertex list (vertices made by clipping, and mesh vertices with relit colours), otherwise
+/// into the mesh.
 struct SetupTriangle {
     std::int32_t x[3];
     std::int32_t y[3];
@@ -117,17 +138,30 @@ struct FrameContext {
     glm::mat4 projection{1.0f};
     glm::mat3 normal_matrix{1.0f};            ///< inverse transpose of the view's upper 3×3
     std::vector<EyeLight> lights;
-    std::vector<ShadedVertex> shaded;         ///< one per mesh vertex
-    std::vector<ShadedVertex> shaded_back;    ///< two-sided lighting: lit with -normal
+    std::vector<ShadedVertex> shaded;         ///< one per mesh vertex, lit with its own material, front
     std::vector<ScreenVertex> screen;         ///< one per mesh vertex (valid where outcode 0)
     std::vector<std::uint8_t> outcodes;       ///< one per mesh vertex
-    std::vector<std::int32_t> vertex_material;///< material each vertex was lit with (if not uniform)
+    std::vector<glm::vec3> eye_positions;     ///< one per mesh vertex, for the lighting stage
+    std::vector<std::int32_t> vertex_material;///< each vertex's own material (if not uniform)
     bool uniform_material = true;             ///< every triangle has the same material ...
     std::int32_t the_material = -1;           ///< ... this one
     std::int32_t material_of_vertex(std::uint32_t v) const { return uniform_material ? the_material : vertex_material[v]; }
-    std::vector<glm::vec3> eye_positions;     ///< for re-lighting with another material
+    /// The other (vertex, material, side) combinations the triangles use, in the order the
+    /// triangles first use them; first_relit[v] heads vertex v's list (empty when none needs one).
+    std::vector<RelitColor> relit;
+    std::vector<std::uint32_t> first_relit;
     std::vector<const Texture*> textures;     ///< scene textures, with mip levels when needed
     std::vector<Texture> prepared_textures;   ///< copies that got mip levels here
 };
+
+/// The rasterizer's vertex behind a reference of SetupTriangle::vertex.
+inline const ShadedVertex& shaded_of(const FrameContext& frame, const Chunk& chunk, std::uint32_t ref)
+{
+    return (ref & k_extra_vertex) ? chunk.extra_shaded[ref & ~k_extra_vertex] : frame.shaded[ref];
+}
+inline const ScreenVertex& screen_of(const FrameContext& frame, const Chunk& chunk, std::uint32_t ref)
+{
+    return (ref & k_extra_vertex) ? chunk.extra_screen[ref & ~k_extra_vertex] : frame.screen[ref];
+}
 
 }  // namespace mmm::raster::detail

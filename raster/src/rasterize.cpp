@@ -1,5 +1,6 @@
-// Stage 4: coverage with edge functions and the top-left rule, the depth test, and the
-// fragment colour (GL 1.5 §3.5.1 polygon rasterization, §4.1.6 depth buffer test, §3.8 texturing).
+// Stage 4: coverage with edge functions and the top-left rule, and the depth test (GL 1.5
+// §3.5.1 polygon rasterization, §4.1.6 depth buffer test). Colours are not computed here: the
+// pass records per pixel which triangle wins, and fragment.cpp shades the winners.
 //
 // Edge functions (Pineda 1988, "A Parallel Algorithm for Polygon Rasterization"): for the
 // directed edge a → b and a point p,
@@ -18,214 +19,11 @@
 // edge is top-left when dy < 0 (it goes up: a left edge) or dy = 0 and dx > 0 (a top edge).
 // The rule becomes a bias: covered ⇔ E + bias ≥ 0, bias = 0 for top-left edges, -1 otherwise.
 #include <algorithm>
-#include <array>
-#include <cmath>
-#include <cstddef>
 
-#include "interpolate.hpp"
+#include "edge.hpp"
 #include "stages.hpp"
-#include "texture.hpp"
 
 namespace mmm::raster::detail {
-
-namespace {
-
-struct Edge {
-    std::int64_t step_x;  ///< E(p + (1 px, 0)) - E(p)
-    std::int64_t step_y;  ///< E(p + (0, 1 px)) - E(p)
-    std::int64_t bias;    ///< 0 for a top or left edge, else -1
-    std::int64_t at_start;
-};
-
-Edge make_edge(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by, std::int64_t px, std::int64_t py)
-{
-    const std::int64_t dx = bx - ax;
-    const std::int64_t dy = by - ay;
-    Edge e;
-    e.step_x = -dy * k_subpixel_one;
-    e.step_y = dx * k_subpixel_one;
-    const bool top_left = dy < 0 || (dy == 0 && dx > 0);
-    e.bias = top_left ? 0 : -1;
-    e.at_start = dx * (py - ay) - dy * (px - ax);
-    return e;
-}
-
-std::int64_t doubled_area(const SetupTriangle& t)
-{
-    return (std::int64_t{t.x[1]} - t.x[0]) * (std::int64_t{t.y[2]} - t.y[0]) -
-           (std::int64_t{t.y[1]} - t.y[0]) * (std::int64_t{t.x[2]} - t.x[0]);
-}
-
-const ShadedVertex& shaded_of(const FrameContext& frame, const Chunk& chunk, std::uint32_t ref)
-{
-    return (ref & k_extra_vertex) ? chunk.extra_shaded[ref & ~k_extra_vertex] : frame.shaded[ref];
-}
-const ScreenVertex& screen_of(const FrameContext& frame, const Chunk& chunk, std::uint32_t ref)
-{
-    return (ref & k_extra_vertex) ? chunk.extra_screen[ref & ~k_extra_vertex] : frame.screen[ref];
-}
-
-const Texture* texture_of(const FrameContext& frame, int index)
-{
-    if (index < 0 || static_cast<std::size_t>(index) >= frame.textures.size()) return nullptr;
-    const Texture* t = frame.textures[static_cast<std::size_t>(index)];
-    return (t != nullptr && t->width > 0 && t->height > 0) ? t : nullptr;
-}
-
-/// What is constant over one triangle, for shading its pixels.
-struct TriangleShading {
-    const SetupTriangle* triangle = nullptr;
-    const ShadedVertex* v[3];
-    float inv_w[3];
-    Edge edges[3];             ///< at_start = E at the centre of pixel (0, 0)
-    Interpolant4 primary;      ///< the vertices' values and differences, taken once (float4.hpp)
-    Interpolant4 secondary;
-    Interpolant4 uv;           ///< (u, v, 0, 0)
-    const Texture* tex0;
-    const Texture* tex1;
-    bool separate_specular;
-    bool trilinear0;
-    bool trilinear1;
-    bool bilinear_pair;        ///< both textures, both bilinear: sampled together
-    double wire_threshold[3];  ///< e_i below this: within half a pixel of edge i
-};
-
-struct EdgeValues {
-    std::int64_t e0, e1, e2;
-};
-
-// E_i at the centre of pixel (x, y), from the values at pixel (0, 0): exact, so the shading
-// pass sees the very integers the coverage pass tested.
-EdgeValues edges_at(const TriangleShading& s, int x, int y)
-{
-    const auto at = [&](const Edge& e) { return e.at_start + e.step_x * x + e.step_y * y; };
-    return {at(s.edges[0]), at(s.edges[1]), at(s.edges[2])};
-}
-
-float fract(float v) { return v - std::floor(v); }
-
-PerspectiveWeights weights_at(const TriangleShading& s, const EdgeValues& e)
-{
-    return perspective_weights(e.e0, e.e1, e.e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
-}
-
-glm::vec2 uv_of(Float4 uv) { return {uv[0], uv[1]}; }
-
-glm::vec2 uv_at(const TriangleShading& s, const EdgeValues& e)
-{
-    const PerspectiveWeights w = weights_at(s, e);
-    return uv_of(interpolate4(s.uv, w.l1, w.l2));
-}
-
-// GL 1.5 §3.8.8: λ from the screen-space derivatives of (s, t). mmm takes them as the
-// differences to the neighbouring pixel centres (x + 1 and y + 1, evaluated with the same
-// interpolation, like a GPU's 2×2 quad), which needs nothing but two more weight evaluations.
-float lod_at(const TriangleShading& s, const Texture& texture, glm::vec2 uv, const EdgeValues& e)
-{
-    const EdgeValues right{e.e0 + s.edges[0].step_x, e.e1 + s.edges[1].step_x, e.e2 + s.edges[2].step_x};
-    const EdgeValues below{e.e0 + s.edges[0].step_y, e.e1 + s.edges[1].step_y, e.e2 + s.edges[2].step_y};
-    return level_of_detail(texture, uv_at(s, right) - uv, uv_at(s, below) - uv);
-}
-
-// The fragment's colour: Gouraud colours, the two textures through GL_COMBINE/GL_INTERPOLATE,
-// modulated by the primary colour, plus the secondary colour (§3.8.13, §3.9).
-Float4 shade_fragment(const FrameContext& frame, const TriangleShading& s, const EdgeValues& e)
-{
-    const PerspectiveWeights w = weights_at(s, e);
-    const Float4 primary = interpolate4(s.primary, w.l1, w.l2);
-    const Float4 secondary = s.separate_specular ? interpolate4(s.secondary, w.l1, w.l2) : Float4{};
-    if (s.tex0 == nullptr && s.tex1 == nullptr) {
-        // Texturing off: GL's colour sum (§3.9), primary + secondary, clamped.
-        return clamp01(primary + secondary);
-    }
-    const glm::vec2 uv = uv_of(interpolate4(s.uv, w.l1, w.l2));
-    const Scene& scene = *frame.scene;
-    if (s.bilinear_pair) {
-        const TexelPair texels = sample_bilinear_pair(*s.tex0, scene.sampler0, *s.tex1, scene.sampler1, uv);
-        return combine4(texels.texel0, texels.texel1, scene.blend, primary, secondary);
-    }
-    Float4 texel0 = splat(1.0f);
-    Float4 texel1 = splat(1.0f);
-    if (s.tex0 != nullptr) {
-        const float lambda = s.trilinear0 ? lod_at(s, *s.tex0, uv, e) : 0.0f;
-        texel0 = sample4(*s.tex0, scene.sampler0, uv, lambda);
-    }
-    if (s.tex1 != nullptr) {
-        const float lambda = s.trilinear1 ? lod_at(s, *s.tex1, uv, e) : 0.0f;
-        texel1 = sample4(*s.tex1, scene.sampler1, uv, lambda);
-    }
-    // A material with one texture: that texture alone (blend 0 selects texture 0 exactly).
-    if (s.tex1 == nullptr) return combine4(texel0, texel0, 0.0f, primary, secondary);
-    if (s.tex0 == nullptr) return combine4(texel1, texel1, 0.0f, primary, secondary);
-    return combine4(texel0, texel1, scene.blend, primary, secondary);
-}
-
-// The colour of a visible fragment, or what a debug view shows instead.
-glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, const EdgeValues& e)
-{
-    switch (frame.scene->debug_view) {
-    case DebugView::normals: {
-        // Eye-space normal mapped from -1..1 to 0..1 (x red, y green, z blue).
-        const PerspectiveWeights w = weights_at(s, e);
-        glm::vec3 n = interpolate(w, s.v[0]->normal_eye, s.v[1]->normal_eye, s.v[2]->normal_eye);
-        const float length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
-        if (length > 0.0f) n = n / length;
-        return glm::vec4(n * 0.5f + glm::vec3(0.5f), 1.0f);
-    }
-    case DebugView::uv: {
-        const glm::vec2 uv = uv_at(s, e);
-        return glm::vec4(fract(uv.x), fract(uv.y), 0.0f, 1.0f);
-    }
-    case DebugView::triangle_id: return triangle_id_color(s.triangle->triangle_id);
-    case DebugView::wireframe: {
-        const bool on_edge = static_cast<double>(e.e0) < s.wire_threshold[0] ||
-                             static_cast<double>(e.e1) < s.wire_threshold[1] ||
-                             static_cast<double>(e.e2) < s.wire_threshold[2];
-        if (on_edge) return glm::vec4(1.0f);
-        return to_vec4(shade_fragment(frame, s, e));
-    }
-    default: return to_vec4(shade_fragment(frame, s, e));
-    }
-}
-
-// Not inlined: it runs about once per triangle and tile, and inlined its registers crowd the
-// per-pixel loops around it.
-[[gnu::noinline]] void prepare_shading(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& t, TriangleShading& s)
-{
-    s.triangle = &t;
-    for (int i = 0; i < 3; ++i) {
-        s.v[i] = &shaded_of(frame, chunk, t.vertex[i]);
-        s.inv_w[i] = screen_of(frame, chunk, t.vertex[i]).inv_w;
-        s.edges[i] = make_edge(t.x[(i + 1) % 3], t.y[(i + 1) % 3], t.x[(i + 2) % 3], t.y[(i + 2) % 3], k_subpixel_half,
-                               k_subpixel_half);
-    }
-    const ShadedVertex &a = *s.v[0], &b = *s.v[1], &c = *s.v[2];
-    s.primary = make_interpolant(to_float4(a.primary), to_float4(b.primary), to_float4(c.primary));
-    s.secondary = make_interpolant(to_float4(a.secondary), to_float4(b.secondary), to_float4(c.secondary));
-    const auto uv4 = [](glm::vec2 uv) { return Float4{uv.x, uv.y, 0.0f, 0.0f}; };
-    s.uv = make_interpolant(uv4(a.uv), uv4(b.uv), uv4(c.uv));
-    const Scene& scene = *frame.scene;
-    const Material* material = (t.material >= 0 && static_cast<std::size_t>(t.material) < scene.materials.size())
-                                   ? &scene.materials[static_cast<std::size_t>(t.material)]
-                                   : nullptr;
-    s.tex0 = material ? texture_of(frame, material->texture0) : nullptr;
-    s.tex1 = material ? texture_of(frame, material->texture1) : nullptr;
-    s.separate_specular = scene.color_control == ColorControl::separate_specular;
-    s.trilinear0 = scene.sampler0.filter == Filter::trilinear;
-    s.trilinear1 = scene.sampler1.filter == Filter::trilinear;
-    s.bilinear_pair = s.tex0 != nullptr && s.tex1 != nullptr && scene.sampler0.filter == Filter::bilinear &&
-                      scene.sampler1.filter == Filter::bilinear;
-    if (scene.debug_view == DebugView::wireframe) {
-        // Distance of p to edge i in pixels is E_i / (|edge i| · 256), |edge| in 1/256 px.
-        for (int i = 0; i < 3; ++i) {
-            const double dx = t.x[(i + 2) % 3] - t.x[(i + 1) % 3];
-            const double dy = t.y[(i + 2) % 3] - t.y[(i + 1) % 3];
-            s.wire_threshold[i] = 0.5 * static_cast<double>(k_subpixel_one) * std::sqrt(dx * dx + dy * dy);
-        }
-    }
-}
-
-}  // namespace
 
 void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& t, TileTarget& tile)
 {
@@ -294,81 +92,7 @@ void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const Set
     tile.fragments += fragments;
 }
 
-// Shades pixels [x_begin, x_end) of row y, all won by the triangle of `s`, and resets their
-// visibility entries. Along the run the edge values step right by exact integer additions:
-// the very values edges_at would compute at each pixel.
-[[gnu::noinline]] void shade_run(const FrameContext& frame, const TriangleShading& s, int x_begin, int x_end, int y,
-                                 glm::vec4* color_row, Visible* visible_row)
-{
-    EdgeValues e = edges_at(s, x_begin, y);
-    for (int x = x_begin; x < x_end; ++x) {
-        color_row[x] = fragment_color(frame, s, e);
-        visible_row[x] = Visible{};
-        e = {e.e0 + s.edges[0].step_x, e.e1 + s.edges[1].step_x, e.e2 + s.edges[2].step_x};
-    }
-}
-
-// The shading set-ups of the triangles met in a tile, so that a triangle is prepared about
-// once per tile rather than at every run of its pixels (a 64-pixel row crosses a dozen small
-// triangles, and the next row mostly the same ones). Direct-mapped by the triangle's place in
-// its chunk's array, where neighbouring triangles sit next to each other. A set-up is a pure
-// function of its triangle: which entry holds it never changes a bit.
-class ShadingCache {
-public:
-    const TriangleShading& get(const FrameContext& frame, const Visible& v)
-    {
-        const auto slot = static_cast<std::size_t>(v.triangle - v.chunk->triangles.data()) % k_entries;
-        TriangleShading& entry = entries_[slot];
-        if (entry.triangle != v.triangle) prepare_shading(frame, *v.chunk, *v.triangle, entry);
-        return entry;
-    }
-
-private:
-    static constexpr std::size_t k_entries = 32;
-    std::array<TriangleShading, k_entries> entries_{};
-};
-
-void shade_tile(const FrameContext& frame, TileTarget& tile)
-{
-    // Deferred shading: the coverage pass left, per pixel, the triangle that won the depth test.
-    // Shading is a pure function of (triangle, pixel), so shading only the winner gives the same
-    // bits as shading every passing fragment in order and keeping the last, without the work.
-    // Every pixel of the tile is written exactly once here (background where nothing won), and
-    // the visibility entries are reset on the way, ready for the next tile (an entry with no
-    // triangle is already the reset value: the coverage pass writes both pointers together).
-    const DebugView view = frame.scene->debug_view;
-    const bool shade = view != DebugView::depth && view != DebugView::coverage && view != DebugView::overdraw;
-    const glm::vec4 background = frame.scene->background;
-    const std::size_t stride = static_cast<std::size_t>(frame.width);
-    const int x0 = tile.x0, x1 = tile.x1;
-    if (!shade) {  // the depth, coverage and overdraw views: debug.cpp fills the pixels in
-        for (int y = tile.y0; y < tile.y1; ++y) {
-            std::fill(tile.color + static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(x0),
-                      tile.color + static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(x1), background);
-        }
-        std::fill(tile.visible, tile.visible + static_cast<std::size_t>(k_tile_size * k_tile_size), Visible{});
-        return;
-    }
-    ShadingCache cache;
-    for (int y = tile.y0; y < tile.y1; ++y) {
-        Visible* visible_row = tile.visible + static_cast<std::size_t>((y - tile.y0) * k_tile_size - x0);
-        glm::vec4* color_row = tile.color + static_cast<std::size_t>(y) * stride;
-        for (int x = x0; x < x1;) {
-            const SetupTriangle* triangle = visible_row[x].triangle;
-            if (triangle == nullptr) {
-                color_row[x++] = background;
-                continue;
-            }
-            int run_end = x + 1;
-            while (run_end < x1 && visible_row[run_end].triangle == triangle) ++run_end;
-            shade_run(frame, cache.get(frame, visible_row[x]), x, run_end, y, color_row, visible_row);
-            x = run_end;
-        }
-    }
-}
-
-// The same values for one pixel, for trace_pixel (trace.cpp): make_edge, prepare_shading and the
-// shading pass's own functions, evaluated once.
+// The coverage pass's edge values at one pixel, for trace_pixel (trace.cpp).
 void trace_edges(const SetupTriangle& t, int x, int y, EdgeTrace (&out)[3], std::int64_t& area)
 {
     const std::int64_t px = std::int64_t{x} * k_subpixel_one + k_subpixel_half;
@@ -380,26 +104,6 @@ void trace_edges(const SetupTriangle& t, int x, int y, EdgeTrace (&out)[3], std:
         out[i] = {e.at_start, e.bias == 0, e.at_start + e.bias >= 0};
     }
     area = doubled_area(t);
-}
-
-void trace_fragment(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& t, int x, int y,
-                    FragmentTrace& out)
-{
-    TriangleShading s;
-    prepare_shading(frame, chunk, t, s);
-    const EdgeValues e = edges_at(s, x, y);
-    const PerspectiveWeights w = weights_at(s, e);
-    out.weights[0] = w.l0;
-    out.weights[1] = w.l1;
-    out.weights[2] = w.l2;
-    out.primary = to_vec4(interpolate4(s.primary, w.l1, w.l2));
-    out.secondary = s.separate_specular ? to_vec4(interpolate4(s.secondary, w.l1, w.l2)) : glm::vec4(0.0f);
-    out.uv = uv_of(interpolate4(s.uv, w.l1, w.l2));
-    out.texture[0] = s.tex0;
-    out.texture[1] = s.tex1;
-    out.lambda[0] = s.tex0 != nullptr && s.trilinear0 ? lod_at(s, *s.tex0, out.uv, e) : 0.0f;
-    out.lambda[1] = s.tex1 != nullptr && s.trilinear1 ? lod_at(s, *s.tex1, out.uv, e) : 0.0f;
-    out.color = fragment_color(frame, s, e);
 }
 
 }  // namespace mmm::raster::detail

@@ -1,9 +1,13 @@
-// The draw loop: vertices, then triangles in fixed-size chunks, then screen tiles.
+// The draw loop, in the order of GL's pipeline:
 //
-//   1. transform + light every vertex      (parallel over blocks of vertices)
-//   2. clip, cull, snap and bin triangles  (parallel over chunks of k_chunk_triangles)
-//   3. rasterize each 64×64 tile           (parallel over tiles): coverage and depth of every
-//      triangle binned to it, then one shading pass over the tile's visible pixels
+//   1. vertices: transform (transform.cpp), then lighting (vertex_lighting.cpp): each vertex's
+//      own colours, then the other (material, side) combinations the triangles use
+//                                           (parallel over blocks of vertices / combinations)
+//   2. primitive assembly, facing and culling (assemble.cpp), clipping (clip.cpp), setup and
+//      binning (setup.cpp)                  (parallel over chunks of k_chunk_triangles)
+//   3. per 64×64 tile (parallel over tiles): coverage and depth of every triangle binned to it
+//      (rasterize.cpp), then one shading pass over the tile's visible fragments (fragment.cpp)
+//   4. the debug views made from whole buffers (debug.cpp)
 //
 // Why the pixels never depend on the thread count: every vertex and every triangle setup is a
 // pure function of its inputs; chunks have a fixed size, so chunk c always holds the same
@@ -63,7 +67,6 @@ void prepare_frame(const DrawMesh& mesh, const Scene& scene, FrameContext& frame
     gather_textures(scene, frame);
     const std::size_t vertices = mesh.positions.size();
     frame.shaded.resize(vertices);
-    frame.shaded_back.resize(scene.two_sided && scene.lighting ? vertices : 0);
     frame.screen.resize(vertices);
     frame.outcodes.resize(vertices);
     frame.eye_positions.resize(vertices);
@@ -172,12 +175,27 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
     // A cancelled draw skips the rest of its work items; the ones already drawn stay as drawn.
     const auto cancelled = [&options] { return options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed); };
 
-    // 1. Vertices.
-    const std::size_t vertex_blocks = (mesh.positions.size() + k_vertex_block - 1) / k_vertex_block;
-    parallel_for(vertex_blocks, threads, [&](std::size_t block) {
+    // 1. Vertices: transformed and lit with their own material, front side; then the other
+    // combinations of (vertex, material, side) the triangles use, found in submission order
+    // (find_relit_combinations needs every vertex's window position for the facing).
+    const std::size_t vertices = mesh.positions.size();
+    parallel_for((vertices + k_vertex_block - 1) / k_vertex_block, threads, [&](std::size_t block) {
         if (cancelled()) return;
         const std::size_t begin = block * k_vertex_block;
-        detail::transform_vertices(frame, begin, std::min(begin + k_vertex_block, mesh.positions.size()));
+        const std::size_t end = std::min(begin + k_vertex_block, vertices);
+        detail::transform_vertices(frame, begin, end);
+        detail::light_vertices(frame, begin, end);
+    });
+    if (cancelled()) {  // the vertices may be half transformed: nothing may read them
+        stats.cancelled = true;
+        return stats;
+    }
+    detail::find_relit_combinations(frame);
+    const std::size_t relit = frame.relit.size();
+    parallel_for((relit + k_vertex_block - 1) / k_vertex_block, threads, [&](std::size_t block) {
+        if (cancelled()) return;
+        const std::size_t begin = block * k_vertex_block;
+        detail::light_relit(frame, begin, std::min(begin + k_vertex_block, relit));
     });
 
     // 2. Triangles, in chunks of a fixed size (never dependent on the thread count).

@@ -1,5 +1,8 @@
-// Stage 3: viewport transform, snapping to fixed point, facing and culling, binning to tiles
-// (GL 1.5 §2.11.1 viewport, §2.14.1 and §3.5.1 facing, §3.5.1 culling).
+// Stage 3: the viewport transform and snapping to fixed point (run per vertex by transform.cpp),
+// then triangle setup: clipping the triangles that need it (clip.cpp), orienting each for the
+// rasterizer, its bounding box, and binning to tiles (GL 1.5 §2.11.1 viewport, §3.5.1).
+// Facing and culling were decided by primitive assembly (assemble.cpp), the colours by the
+// lighting stage (vertex_lighting.cpp): setup only reads them.
 //
 // Window coordinates (§2.11.1): x_w = (p_x / 2) x_d + o_x with o_x = p_x / 2 for a viewport at
 // the origin, likewise y. mmm stores images top row first, so it rasterizes in *image* space,
@@ -26,26 +29,6 @@ std::int32_t snap(double v)
     return static_cast<std::int32_t>(rounded);
 }
 
-// Twice the signed area in image space (y down). The y flip negates it: a triangle that is
-// counter-clockwise in GL's window space (y up), i.e. front-facing, has a *negative* value here.
-std::int64_t signed_area(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c)
-{
-    return (std::int64_t{b.x} - a.x) * (std::int64_t{c.y} - a.y) - (std::int64_t{b.y} - a.y) * (std::int64_t{c.x} - a.x);
-}
-
-// Facing of a triangle from its clip coordinates, for triangles that need clipping (some
-// vertices may be behind the eye, so there are no window coordinates yet). The window-space
-// area of the projected triangle is det[x y w] / (w0 w1 w2); the clipped polygon lies in w > 0
-// and keeps the triangle's orientation, so the sign of det[x y w] is GL's facing (§2.14.1).
-// Returns > 0 for front (CCW in GL window space), < 0 for back, 0 for edge-on.
-double homogeneous_orientation(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c)
-{
-    const double ax = a.x, ay = a.y, aw = a.w;
-    const double bx = b.x, by = b.y, bw = b.w;
-    const double cx = c.x, cy = c.y, cw = c.w;
-    return ax * (by * cw - bw * cy) - ay * (bx * cw - bw * cx) + aw * (bx * cy - by * cx);
-}
-
 std::int32_t floor_shift(std::int64_t v) { return static_cast<std::int32_t>(v >> k_subpixel_bits); }
 
 std::uint32_t add_extra_vertex(Chunk& chunk, const ShadedVertex& shaded, const ScreenVertex& screen)
@@ -53,11 +36,6 @@ std::uint32_t add_extra_vertex(Chunk& chunk, const ShadedVertex& shaded, const S
     chunk.extra_shaded.push_back(shaded);
     chunk.extra_screen.push_back(screen);
     return static_cast<std::uint32_t>(chunk.extra_shaded.size() - 1) | k_extra_vertex;
-}
-
-const ScreenVertex& screen_of(const FrameContext& frame, const Chunk& chunk, std::uint32_t ref)
-{
-    return (ref & k_extra_vertex) ? chunk.extra_screen[ref & ~k_extra_vertex] : frame.screen[ref];
 }
 
 void emit_triangle(const FrameContext& frame, Chunk& chunk, std::uint32_t r0, std::uint32_t r1, std::uint32_t r2,
@@ -73,65 +51,42 @@ void emit_triangle(const FrameContext& frame, Chunk& chunk, std::uint32_t r0, st
     }
 }
 
-// The vertex of corner `v` with the colours this triangle needs: the shared lit vertex when
-// its material and facing match, else a private copy lit for this triangle.
+// The vertex of corner `v` with the colours this triangle needs: the vertex's own when its
+// material and side match, else the ones the lighting stage lit for this combination.
 ShadedVertex corner_vertex(const FrameContext& frame, std::uint32_t v, bool back_lit, std::int32_t material)
 {
-    ShadedVertex corner = back_lit ? frame.shaded_back[v] : frame.shaded[v];
-    if (frame.scene->lighting && material != frame.material_of_vertex(v)) {
-        const DrawMesh& mesh = *frame.mesh;
-        const glm::vec4 color = mesh.colors.size() == mesh.positions.size() ? mesh.colors[v] : glm::vec4(1.0f);
-        const glm::vec3 normal = back_lit ? -frame.shaded[v].normal_eye : frame.shaded[v].normal_eye;
-        light_into(frame, frame.eye_positions[v], normal, material, color, corner);
+    ShadedVertex corner = frame.shaded[v];
+    if (!needs_relit(frame, v, back_lit, material)) return corner;
+    const RelitColor* relit = relit_color(frame, v, back_lit, material);
+    if (relit != nullptr) {  // always found: find_relit_combinations listed every corner setup meets
+        corner.primary = relit->primary;
+        corner.secondary = relit->secondary;
     }
     return corner;
 }
 
-bool needs_private_copy(const FrameContext& frame, std::uint32_t v, bool back_lit, std::int32_t material)
-{
-    return back_lit || (frame.scene->lighting && material != frame.material_of_vertex(v));
-}
-
 // The common case: all three vertices inside the guard band and the near/far planes.
-void setup_unclipped(const FrameContext& frame, Chunk& chunk, const std::uint32_t (&v)[3], std::uint32_t triangle_id,
-                     std::int32_t material)
+void setup_unclipped(const FrameContext& frame, Chunk& chunk, const Primitive& p, std::uint32_t triangle_id)
 {
-    const std::int64_t area = signed_area(frame.screen[v[0]], frame.screen[v[1]], frame.screen[v[2]]);
-    if (area == 0) return;
-    const bool front = area < 0;  // CCW in GL window space (see signed_area)
-    if (!front && frame.scene->cull_back_faces) {
-        ++chunk.culled;
-        return;
-    }
-    const bool back_lit = !front && frame.scene->two_sided && frame.scene->lighting;
     std::uint32_t refs[3];
     for (int i = 0; i < 3; ++i) {
-        refs[i] = v[i];
-        if (needs_private_copy(frame, v[i], back_lit, material)) {
-            refs[i] = add_extra_vertex(chunk, corner_vertex(frame, v[i], back_lit, material), frame.screen[v[i]]);
+        const std::uint32_t v = p.v[i];
+        refs[i] = v;
+        if (needs_relit(frame, v, p.back_lit, p.material)) {
+            refs[i] = add_extra_vertex(chunk, corner_vertex(frame, v, p.back_lit, p.material), frame.screen[v]);
         }
     }
-    emit_triangle(frame, chunk, refs[0], refs[1], refs[2], triangle_id, material);
+    emit_triangle(frame, chunk, refs[0], refs[1], refs[2], triangle_id, p.material);
 }
 
 // A triangle that crosses near, far or the guard band: clip, then fan the convex polygon.
-void setup_clipped(const FrameContext& frame, Chunk& chunk, const std::uint32_t (&v)[3], std::uint8_t planes,
-                   std::uint32_t triangle_id, std::int32_t material)
+void setup_clipped(const FrameContext& frame, Chunk& chunk, const Primitive& p, std::uint32_t triangle_id)
 {
-    const double orientation =
-        homogeneous_orientation(frame.shaded[v[0]].clip, frame.shaded[v[1]].clip, frame.shaded[v[2]].clip);
-    if (orientation == 0.0) return;  // seen edge-on: no area in any window
-    const bool front = orientation > 0.0;
-    if (!front && frame.scene->cull_back_faces) {
-        ++chunk.culled;
-        return;
-    }
-    ++chunk.clipped;
-    const bool back_lit = !front && frame.scene->two_sided && frame.scene->lighting;
     ShadedVertex polygon[k_max_clipped_vertices];
-    const int count = clip_triangle(corner_vertex(frame, v[0], back_lit, material),
-                                    corner_vertex(frame, v[1], back_lit, material),
-                                    corner_vertex(frame, v[2], back_lit, material), planes, frame.planes, polygon);
+    const int count = clip_triangle(corner_vertex(frame, p.v[0], p.back_lit, p.material),
+                                    corner_vertex(frame, p.v[1], p.back_lit, p.material),
+                                    corner_vertex(frame, p.v[2], p.back_lit, p.material), p.planes, frame.planes,
+                                    polygon);
     if (count < 3) return;
     std::uint32_t refs[k_max_clipped_vertices];
     for (int i = 0; i < count; ++i) {
@@ -140,7 +95,7 @@ void setup_clipped(const FrameContext& frame, Chunk& chunk, const std::uint32_t 
         refs[i] = add_extra_vertex(chunk, polygon[i], to_screen(polygon[i].clip, frame.width, frame.height));
     }
     // The clipped polygon is convex: a fan from its first vertex covers it exactly once.
-    for (int i = 1; i + 1 < count; ++i) emit_triangle(frame, chunk, refs[0], refs[i], refs[i + 1], triangle_id, material);
+    for (int i = 1; i + 1 < count; ++i) emit_triangle(frame, chunk, refs[0], refs[i], refs[i + 1], triangle_id, p.material);
 }
 
 // Counts, then lists, the triangles of the chunk per screen tile (a compressed-row table), in
@@ -232,25 +187,22 @@ ScreenVertex to_screen(const glm::vec4& clip, int width, int height)
 
 void setup_chunk(const FrameContext& frame, std::size_t first, std::size_t last, Chunk& chunk)
 {
-    const DrawMesh& mesh = *frame.mesh;
-    const std::size_t vertex_count = mesh.positions.size();
     chunk.triangles.clear();
     chunk.extra_shaded.clear();
     chunk.extra_screen.clear();
     chunk.culled = 0;
     chunk.clipped = 0;
     for (std::size_t t = first; t < last; ++t) {
-        const std::uint32_t v[3] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
-        if (v[0] >= vertex_count || v[1] >= vertex_count || v[2] >= vertex_count) continue;  // bad index
-        const std::uint8_t o0 = frame.outcodes[v[0]], o1 = frame.outcodes[v[1]], o2 = frame.outcodes[v[2]];
-        if (((o0 | o1 | o2) & k_out_invalid) != 0) continue;  // NaN/inf position: no sensible picture
-        if ((o0 & o1 & o2) != 0) continue;                     // all outside one plane: invisible
-        const std::int32_t material = t < mesh.triangle_material.size() ? mesh.triangle_material[t] : -1;
+        Primitive p;
+        const Assembled assembled = assemble_triangle(frame, t, p);
+        if (assembled == Assembled::culled) ++chunk.culled;
+        if (assembled != Assembled::drawn) continue;
         const auto id = static_cast<std::uint32_t>(t);
-        if ((o0 | o1 | o2) == 0) {
-            setup_unclipped(frame, chunk, v, id, material);
+        if (p.planes == 0) {
+            setup_unclipped(frame, chunk, p, id);
         } else {
-            setup_clipped(frame, chunk, v, static_cast<std::uint8_t>(o0 | o1 | o2), id, material);
+            ++chunk.clipped;
+            setup_clipped(frame, chunk, p, id);
         }
     }
     bin_triangles(frame, chunk);

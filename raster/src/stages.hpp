@@ -14,14 +14,48 @@ namespace mmm::raster::detail {
 void prepare_frame(const DrawMesh& mesh, const Scene& scene, FrameContext& frame);
 
 // transform.cpp
-void assign_vertex_materials(FrameContext& frame);
+/// Eye, clip and window positions, eye normals and uv of mesh vertices [begin, end); the
+/// outcodes, and the snapped window position of those inside (outcode 0).
 void transform_vertices(FrameContext& frame, std::size_t begin, std::size_t end);
-void light_into(const FrameContext& frame, const glm::vec3& eye_position, const glm::vec3& eye_normal,
-                std::int32_t material, const glm::vec4& vertex_color, ShadedVertex& out);
 
-/// For trace_pixel: the lighting terms of mesh vertex v as transform_vertices lit it (false and
-/// nothing when lighting is off). Precondition: v was transformed.
+// vertex_lighting.cpp
+/// Each vertex's own material: that of the first triangle using it (called by prepare_frame).
+void assign_vertex_materials(FrameContext& frame);
+/// The own lit colours (own material, front side) of transformed vertices [begin, end).
+void light_vertices(FrameContext& frame, std::size_t begin, std::size_t end);
+/// Whether a corner of vertex v in a triangle of `material`, back_lit or not, needs colours
+/// other than the vertex's own.
+bool needs_relit(const FrameContext& frame, std::uint32_t v, bool back_lit, std::int32_t material);
+/// Lists in frame.relit, once each and in the order the triangles first use them, the
+/// combinations the assembled triangles need beyond their vertices' own colours (needs every
+/// vertex transformed). Single-threaded: the list's order is part of the result.
+void find_relit_combinations(FrameContext& frame);
+/// Lights entries [begin, end) of frame.relit.
+void light_relit(FrameContext& frame, std::size_t begin, std::size_t end);
+/// The relit colours of vertex v for (back_lit, material); null when none was listed.
+const RelitColor* relit_color(const FrameContext& frame, std::uint32_t v, bool back_lit, std::int32_t material);
+/// For trace_pixel: the lighting terms of mesh vertex v's own colours as light_vertices lit them
+/// (false and nothing when lighting is off). Precondition: v was transformed.
 bool trace_lighting(const FrameContext& frame, std::uint32_t v, LightingTrace& out);
+
+// assemble.cpp
+/// Twice the signed area of a snapped triangle in image space (y down): a triangle that is
+/// counter-clockwise in GL's window space (y up), i.e. front-facing, has a *negative* value.
+std::int64_t signed_area(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c);
+/// Input triangle t, assembled: its vertices, material, the planes it must be clipped against,
+/// and whether it shows its back under two-sided lighting.
+struct Primitive {
+    std::uint32_t v[3];
+    std::int32_t material;
+    std::uint8_t planes;  ///< clip planes some vertex is outside of; 0: no clipping
+    bool back_lit;        ///< back-facing with two-sided lighting: lit with the negated normal
+};
+enum class Assembled : std::uint8_t {
+    drawn,    ///< `out` is complete
+    dropped,  ///< a bad index or position, outside the view volume, or zero area / edge-on
+    culled,   ///< a back face with cull_back_faces
+};
+Assembled assemble_triangle(const FrameContext& frame, std::size_t t, Primitive& out);
 
 // clip.cpp
 /// Clips the triangle (a, b, c) against the planes whose bits are set in `planes_to_clip`.
@@ -44,10 +78,11 @@ ScreenVertex to_screen(const glm::vec4& clip, int width, int height);
 /// may cover within width × height. False when it can cover nothing (zero area, off screen).
 bool make_setup_triangle(const ScreenVertex (&screen)[3], const std::uint32_t (&refs)[3], int width, int height,
                          SetupTriangle& out);
-/// Clips, culls, snaps and bins triangles [first, last) of the mesh into `chunk`.
+/// Sets up triangles [first, last) of the mesh into `chunk`: assembled, clipped, oriented, with
+/// their colours from the lighting stage, and binned to tiles.
 void setup_chunk(const FrameContext& frame, std::size_t first, std::size_t last, Chunk& chunk);
 
-// rasterize.cpp
+// rasterize.cpp: coverage and depth
 /// The triangle that currently wins the depth test at a pixel (null: none yet).
 struct Visible {
     const Chunk* chunk = nullptr;
@@ -63,8 +98,6 @@ struct TileTarget {
 };
 /// Coverage and depth test of one triangle inside the tile; records the depth-test winners.
 void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& triangle, TileTarget& tile);
-/// Writes each pixel of the tile once (its winner shaded, or the background) and resets `visible`.
-void shade_tile(const FrameContext& frame, TileTarget& tile);
 
 /// For trace_pixel: edge i of `t` at the centre of pixel (x, y) with the fill rule's verdict, and
 /// the triangle's doubled area (the values rasterize_triangle tests).
@@ -74,6 +107,10 @@ struct EdgeTrace {
     bool inside;
 };
 void trace_edges(const SetupTriangle& t, int x, int y, EdgeTrace (&out)[3], std::int64_t& area);
+
+// fragment.cpp: the shading pass
+/// Writes each pixel of the tile once (its winner shaded, or the background) and resets `visible`.
+void shade_tile(const FrameContext& frame, TileTarget& tile);
 /// For trace_pixel: the shading pass's values at pixel (x, y) of `t` (shade_tile's functions).
 struct FragmentTrace {
     float weights[3];         ///< perspective-correct
@@ -87,7 +124,6 @@ void trace_fragment(const FrameContext& frame, const Chunk& chunk, const SetupTr
                     FragmentTrace& out);
 
 // debug.cpp
-glm::vec4 triangle_id_color(std::uint32_t triangle_id);
 void finish_debug_view(const Scene& scene, const std::vector<std::uint32_t>& overdraw, Framebuffer& target);
 
 }  // namespace mmm::raster::detail

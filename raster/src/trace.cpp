@@ -1,6 +1,6 @@
 // trace_pixel (mmm/raster/trace.hpp): one pixel through the stages render() runs, with the
 // values they computed. Nothing here computes a pixel's value by itself: the vertices go
-// through transform_vertices, the triangles through setup_chunk, the coverage and depth test
+// through transform_vertices and the lighting stage, the triangles through setup_chunk, the coverage and depth test
 // through rasterize_triangle on a one-pixel tile, the colour through shade_tile and the debug
 // views through finish_debug_view; the rest only reads what they left, so the traced colour is
 // the rendered one to the bit.
@@ -17,15 +17,6 @@
 namespace mmm::raster {
 
 namespace {
-
-const detail::ShadedVertex& shaded_of(const detail::FrameContext& frame, const detail::Chunk& chunk, std::uint32_t ref)
-{
-    return (ref & detail::k_extra_vertex) ? chunk.extra_shaded[ref & ~detail::k_extra_vertex] : frame.shaded[ref];
-}
-const detail::ScreenVertex& screen_of(const detail::FrameContext& frame, const detail::Chunk& chunk, std::uint32_t ref)
-{
-    return (ref & detail::k_extra_vertex) ? chunk.extra_screen[ref & ~detail::k_extra_vertex] : frame.screen[ref];
-}
 
 TraceCorner input_corner(const detail::FrameContext& frame, std::uint32_t v)
 {
@@ -70,8 +61,8 @@ TraceCorner input_corner(const detail::FrameContext& frame, std::uint32_t v)
 
 TraceRasterVertex raster_vertex(const detail::FrameContext& frame, const detail::Chunk& chunk, std::uint32_t ref)
 {
-    const detail::ShadedVertex& shaded = shaded_of(frame, chunk, ref);
-    const detail::ScreenVertex& screen = screen_of(frame, chunk, ref);
+    const detail::ShadedVertex& shaded = detail::shaded_of(frame, chunk, ref);
+    const detail::ScreenVertex& screen = detail::screen_of(frame, chunk, ref);
     TraceRasterVertex r;
     r.mesh_vertex = (ref & detail::k_extra_vertex) == 0;
     r.vertex = r.mesh_vertex ? ref : 0;
@@ -233,6 +224,9 @@ PixelTrace trace_pixel(const DrawMesh& mesh, const Scene& scene, int x, int y)
         frame.height = trace.height;
         detail::prepare_frame(mesh, scene, frame);
         detail::transform_vertices(frame, 0, mesh.positions.size());
+        detail::light_vertices(frame, 0, mesh.positions.size());
+        detail::find_relit_combinations(frame);
+        detail::light_relit(frame, 0, frame.relit.size());
         // One chunk of every triangle: setup is a pure function of each triangle, so the chunk
         // size of render() changes where the triangles are kept, not what they are.
         detail::setup_chunk(frame, 0, mesh.indices.size() / 3, chunk);
@@ -280,6 +274,7 @@ TraceCorner trace_vertex(const DrawMesh& mesh, const Scene& scene, std::uint32_t
     frame.height = std::clamp(scene.height, 0, detail::k_max_viewport_size);
     detail::prepare_frame(mesh, scene, frame);
     detail::transform_vertices(frame, vertex, vertex + std::size_t{1});
+    detail::light_vertices(frame, vertex, vertex + std::size_t{1});
     return input_corner(frame, vertex);
 }
 

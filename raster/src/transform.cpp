@@ -1,4 +1,5 @@
-// Stage 1: object → eye → clip space, and per-vertex lighting (GL 1.5 §2.11, §2.14).
+// Stage 1a: object → eye → clip → window space (GL 1.5 §2.11); the lighting of the vertices
+// follows in vertex_lighting.cpp.
 //
 // mmm has no model matrix: the mesh is in world space, so GL's model-view matrix is the
 // camera's view matrix. Both matrices are built in double from the camera and rounded to float
@@ -10,7 +11,6 @@
 #include <glm/matrix.hpp>
 
 #include "detmath.hpp"
-#include "lighting.hpp"
 #include "pipeline.hpp"
 #include "stages.hpp"
 
@@ -93,84 +93,15 @@ glm::vec3 normalize_or_zero(const glm::vec3& n)
     return glm::vec3(n.x / length, n.y / length, n.z / length);
 }
 
-const Material& material_or_default(const Scene& scene, std::int32_t index)
-{
-    static const Material k_gl_default{};
-    if (index < 0 || static_cast<std::size_t>(index) >= scene.materials.size()) return k_gl_default;
-    return scene.materials[static_cast<std::size_t>(index)];
-}
-
 }  // namespace
-
-void assign_vertex_materials(FrameContext& frame)
-{
-    // A vertex shared by triangles of different materials needs one lighting result per
-    // material. Each vertex is lit once, with the material of the first triangle that uses it
-    // (the order is the submission order, so this never depends on threads); setup re-lights the
-    // corners of the other triangles (see corner_vertex in setup.cpp).
-    const DrawMesh& mesh = *frame.mesh;
-    const std::size_t triangles = mesh.indices.size() / 3;
-    // The common case, one material for the whole mesh, needs no table at all. (A triangle past
-    // the end of triangle_material has material -1, GL's default.)
-    const std::span<const std::int32_t> materials = mesh.triangle_material;
-    const std::size_t listed = std::min(materials.size(), triangles);
-    frame.the_material = listed > 0 ? materials[0] : -1;
-    frame.uniform_material =
-        std::all_of(materials.begin(), materials.begin() + static_cast<std::ptrdiff_t>(listed),
-                    [&](std::int32_t m) { return m == frame.the_material; }) &&
-        (listed == triangles || frame.the_material == -1);
-    if (frame.uniform_material) return;
-    frame.vertex_material.assign(mesh.positions.size(), -1);
-    std::vector<std::uint8_t> seen(mesh.positions.size(), 0);
-    for (std::size_t t = 0; t < triangles; ++t) {
-        const std::int32_t material = t < materials.size() ? materials[t] : -1;
-        for (int corner = 0; corner < 3; ++corner) {
-            const std::uint32_t v = mesh.indices[3 * t + static_cast<std::size_t>(corner)];
-            if (v >= seen.size() || seen[v] != 0) continue;
-            seen[v] = 1;
-            frame.vertex_material[v] = material;
-        }
-    }
-}
-
-void light_into(const FrameContext& frame, const glm::vec3& eye_position, const glm::vec3& eye_normal,
-                std::int32_t material, const glm::vec4& vertex_color, ShadedVertex& out)
-{
-    const Scene& scene = *frame.scene;
-    if (!scene.lighting) {
-        // Lighting off (GL 1.5 §2.14: "the current color is used"): the vertex colour, or GL's
-        // default current colour (1, 1, 1, 1).
-        out.primary = vertex_color;
-        out.secondary = glm::vec4(0.0f);
-        return;
-    }
-    const VertexColor lit =
-        light_vertex(eye_position, eye_normal, material_or_default(scene, material), vertex_color, frame.lights, scene);
-    out.primary = lit.primary;
-    out.secondary = lit.secondary;
-}
-
-bool trace_lighting(const FrameContext& frame, std::uint32_t v, LightingTrace& out)
-{
-    // light_into's lit path for the shared vertex v, as transform_vertices runs it.
-    const Scene& scene = *frame.scene;
-    if (!scene.lighting) return false;
-    const DrawMesh& mesh = *frame.mesh;
-    const glm::vec4 color = mesh.colors.size() == mesh.positions.size() ? mesh.colors[v] : glm::vec4(1.0f);
-    light_vertex_traced(frame.eye_positions[v], frame.shaded[v].normal_eye,
-                        material_or_default(scene, frame.material_of_vertex(v)), color, frame.lights, scene, out);
-    return true;
-}
 
 void transform_vertices(FrameContext& frame, std::size_t begin, std::size_t end)
 {
     const DrawMesh& mesh = *frame.mesh;
-    const Scene& scene = *frame.scene;
     const glm::mat4& view = frame.view;
     const glm::mat4& projection = frame.projection;
     const bool has_normals = mesh.normals.size() == mesh.positions.size();
     const bool has_uv = mesh.texcoords.size() == mesh.positions.size();
-    const bool has_colors = mesh.colors.size() == mesh.positions.size();
     for (std::size_t v = begin; v < end; ++v) {
         // Eye coordinates (§2.11): the view matrix times (x, y, z, 1); its last row is (0,0,0,1).
         const glm::vec4 eye = view * glm::vec4(mesh.positions[v], 1.0f);
@@ -181,16 +112,9 @@ void transform_vertices(FrameContext& frame, std::size_t begin, std::size_t end)
         const glm::vec3 object_normal = has_normals ? mesh.normals[v] : glm::vec3(0.0f, 0.0f, 1.0f);
         out.normal_eye = normalize_or_zero(frame.normal_matrix * object_normal);
         out.uv = has_uv ? mesh.texcoords[v] : glm::vec2(0.0f);
-        const glm::vec4 color = has_colors ? mesh.colors[v] : glm::vec4(1.0f);
-        const glm::vec3 eye3(eye);
-        frame.eye_positions[v] = eye3;
-        light_into(frame, eye3, out.normal_eye, frame.material_of_vertex(static_cast<std::uint32_t>(v)), color, out);
-        if (scene.two_sided && scene.lighting) {
-            // Two-sided lighting (§2.14.1): back faces are lit with the negated normal.
-            ShadedVertex& back = frame.shaded_back[v];
-            back = out;
-            light_into(frame, eye3, -out.normal_eye, frame.material_of_vertex(static_cast<std::uint32_t>(v)), color, back);
-        }
+        frame.eye_positions[v] = glm::vec3(eye);
+        // The viewport transform and snapping (setup.cpp) belong to the vertex too: facing
+        // (assemble.cpp) is the sign of the snapped triangle's area.
         frame.outcodes[v] = outcode(out.clip, frame.planes);
         if (frame.outcodes[v] == 0) frame.screen[v] = to_screen(out.clip, frame.width, frame.height);
     }

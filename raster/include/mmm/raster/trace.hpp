@@ -1,8 +1,8 @@
 #pragma once
 // Following one pixel through the pipeline, for learners: trace_pixel() evaluates a single pixel
-// with the very stage functions render() runs (transform, clipping, snapping, the coverage and
-// depth pass, the shading pass, the debug views, the 8-bit rounding), and returns every value it
-// used along the way. It is a separate evaluation: render() does not know it exists, so tracing
+// with the very stage functions render() runs (transform, lighting, clipping, snapping, the
+// coverage and depth pass, the shading pass, the debug views, the 8-bit rounding), and returns
+// every value it used along the way. It is a separate evaluation: render() does not know it exists, so tracing
 // costs a draw nothing, and the traced colour is the rendered one to the bit (tests/trace).
 #include <array>
 #include <cstdint>
@@ -29,7 +29,7 @@ struct TraceLight {
     glm::vec3 specular{0.0f};
 };
 
-/// One corner of an input triangle on its way from the mesh to window space (stages 1 and 3).
+/// One corner of an input triangle on its way from the mesh to window space (transform, lighting, viewport and snapping).
 struct TraceCorner {
     std::uint32_t vertex = 0;   ///< index into the DrawMesh arrays
     glm::vec3 position{0.0f};   ///< as drawn (morphed)
@@ -57,7 +57,8 @@ struct TraceCorner {
 /// One corner of a triangle as the rasterizer sees it (after clipping, relighting and the
 /// reordering that makes its area positive).
 struct TraceRasterVertex {
-    bool mesh_vertex = true;  ///< false: made by clipping or lit privately for this triangle
+    bool mesh_vertex = true;  ///< false: made by clipping, or a mesh vertex with colours relit for this
+                              ///< triangle's material or back side (not the vertex's own)
     std::uint32_t vertex = 0; ///< mesh vertex index when mesh_vertex
     std::int32_t fixed_x = 0, fixed_y = 0;
     float z = 0.0f, inv_w = 0.0f;
@@ -108,7 +109,7 @@ struct TraceTextureUnit {
     glm::vec4 sample{1.0f};  ///< the filtered value
 };
 
-/// The shading of the visible fragment (stage 4's second pass).
+/// The shading of the visible fragment (the shading pass, fragment.cpp).
 struct TraceFragment {
     std::array<double, 3> barycentric{};   ///< E_i / area: screen-space weights (depth uses these)
     std::array<float, 3> perspective{};    ///< λ_i ∝ E_i / w_i, normalised: colours and uv use these
@@ -139,7 +140,7 @@ struct PixelTrace {
 /// triangle, single-threaded, and the depth view draws the whole image for its depth range).
 PixelTrace trace_pixel(const DrawMesh& mesh, const Scene& scene, int x, int y);
 
-/// One mesh vertex through stage 1 and the viewport, as render() transforms and lights it (lit
+/// One mesh vertex through the transform, the lighting stage and the viewport, as render() transforms and lights it (lit
 /// with the material of the first triangle that uses it). Precondition: vertex < positions.size().
 TraceCorner trace_vertex(const DrawMesh& mesh, const Scene& scene, std::uint32_t vertex);
 
