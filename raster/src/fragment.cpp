@@ -27,12 +27,19 @@ const Texture* texture_of(const FrameContext& frame, int index)
     return (t != nullptr && t->width > 0 && t->height > 0) ? t : nullptr;
 }
 
+/// Edge i (from vertex i+1 to vertex i+2) between the unsnapped window positions, in pixels:
+/// E(p) = dx (p.y - ay) - dy (p.x - ax), the integer edge function's formula in double.
+struct WindowEdge {
+    double ax, ay, dx, dy;
+};
+
 /// What is constant over one triangle, for shading its pixels.
 struct TriangleShading {
     const SetupTriangle* triangle = nullptr;
     const ShadedVertex* v[3];
     float inv_w[3];
-    Edge edges[3];             ///< at_start = E at the centre of pixel (0, 0)
+    Edge edges[3];             ///< snapped; at_start = E at the centre of pixel (0, 0)
+    WindowEdge window[3];      ///< the same edges between the unsnapped positions
     Interpolant4 primary;      ///< the vertices' values and differences, taken once (float4.hpp)
     Interpolant4 secondary;
     Interpolant4 uv;           ///< (u, v, 0, 0)
@@ -45,8 +52,14 @@ struct TriangleShading {
     double wire_threshold[3];  ///< e_i below this: within half a pixel of edge i
 };
 
+/// The snapped edge values at a pixel centre: the integers the coverage pass tested.
 struct EdgeValues {
     std::int64_t e0, e1, e2;
+};
+/// A fragment being shaded: its pixel and the snapped edge values there.
+struct Fragment {
+    int x, y;
+    EdgeValues e;
 };
 
 // E_i at the centre of pixel (x, y), from the values at pixel (0, 0): exact, so the shading
@@ -59,34 +72,46 @@ EdgeValues edges_at(const TriangleShading& s, int x, int y)
 
 float fract(float v) { return v - std::floor(v); }
 
-PerspectiveWeights weights_at(const TriangleShading& s, const EdgeValues& e)
+// The perspective-correct weights at the centre of pixel (x, y), from the unsnapped window
+// positions (interpolate.hpp says why). Evaluated directly at every pixel, never stepped, so
+// every caller gets the same bits for the same pixel. A triangle whose unsnapped positions have
+// no area (snapping gave it some) falls back to its snapped edges.
+PerspectiveWeights weights_at(const TriangleShading& s, int x, int y)
 {
-    return perspective_weights(e.e0, e.e1, e.e2, s.inv_w[0], s.inv_w[1], s.inv_w[2]);
+    const double px = static_cast<double>(x) + 0.5;
+    const double py = static_cast<double>(y) + 0.5;
+    const auto at = [&](const WindowEdge& e) { return e.dx * (py - e.ay) - e.dy * (px - e.ax); };
+    PerspectiveWeights w{1.0f, 0.0f, 0.0f};
+    if (perspective_weights(at(s.window[0]), at(s.window[1]), at(s.window[2]), s.inv_w[0], s.inv_w[1], s.inv_w[2], w)) {
+        return w;
+    }
+    const EdgeValues e = edges_at(s, x, y);
+    perspective_weights(static_cast<double>(e.e0), static_cast<double>(e.e1), static_cast<double>(e.e2), s.inv_w[0],
+                        s.inv_w[1], s.inv_w[2], w);
+    return w;
 }
 
 glm::vec2 uv_of(Float4 uv) { return {uv[0], uv[1]}; }
 
-glm::vec2 uv_at(const TriangleShading& s, const EdgeValues& e)
+glm::vec2 uv_at(const TriangleShading& s, int x, int y)
 {
-    const PerspectiveWeights w = weights_at(s, e);
+    const PerspectiveWeights w = weights_at(s, x, y);
     return uv_of(interpolate4(s.uv, w.l1, w.l2));
 }
 
 // GL 1.5 §3.8.8: λ from the screen-space derivatives of (s, t). mmm takes them as the
 // differences to the neighbouring pixel centres (x + 1 and y + 1, evaluated with the same
 // interpolation, like a GPU's 2×2 quad), which needs nothing but two more weight evaluations.
-float lod_at(const TriangleShading& s, const Texture& texture, glm::vec2 uv, const EdgeValues& e)
+float lod_at(const TriangleShading& s, const Texture& texture, glm::vec2 uv, const Fragment& f)
 {
-    const EdgeValues right{e.e0 + s.edges[0].step_x, e.e1 + s.edges[1].step_x, e.e2 + s.edges[2].step_x};
-    const EdgeValues below{e.e0 + s.edges[0].step_y, e.e1 + s.edges[1].step_y, e.e2 + s.edges[2].step_y};
-    return level_of_detail(texture, uv_at(s, right) - uv, uv_at(s, below) - uv);
+    return level_of_detail(texture, uv_at(s, f.x + 1, f.y) - uv, uv_at(s, f.x, f.y + 1) - uv);
 }
 
 // The fragment's colour: Gouraud colours, the two textures through GL_COMBINE/GL_INTERPOLATE,
 // modulated by the primary colour, plus the secondary colour (§3.8.13, §3.9).
-Float4 shade_fragment(const FrameContext& frame, const TriangleShading& s, const EdgeValues& e)
+Float4 shade_fragment(const FrameContext& frame, const TriangleShading& s, const Fragment& f)
 {
-    const PerspectiveWeights w = weights_at(s, e);
+    const PerspectiveWeights w = weights_at(s, f.x, f.y);
     const Float4 primary = interpolate4(s.primary, w.l1, w.l2);
     const Float4 secondary = s.separate_specular ? interpolate4(s.secondary, w.l1, w.l2) : Float4{};
     if (s.tex0 == nullptr && s.tex1 == nullptr) {
@@ -102,11 +127,11 @@ Float4 shade_fragment(const FrameContext& frame, const TriangleShading& s, const
     Float4 texel0 = splat(1.0f);
     Float4 texel1 = splat(1.0f);
     if (s.tex0 != nullptr) {
-        const float lambda = s.trilinear0 ? lod_at(s, *s.tex0, uv, e) : 0.0f;
+        const float lambda = s.trilinear0 ? lod_at(s, *s.tex0, uv, f) : 0.0f;
         texel0 = sample4(*s.tex0, scene.sampler0, uv, lambda);
     }
     if (s.tex1 != nullptr) {
-        const float lambda = s.trilinear1 ? lod_at(s, *s.tex1, uv, e) : 0.0f;
+        const float lambda = s.trilinear1 ? lod_at(s, *s.tex1, uv, f) : 0.0f;
         texel1 = sample4(*s.tex1, scene.sampler1, uv, lambda);
     }
     // A material with one texture: that texture alone (blend 0 selects texture 0 exactly).
@@ -117,21 +142,22 @@ Float4 shade_fragment(const FrameContext& frame, const TriangleShading& s, const
 
 // The debug views that replace a visible fragment's colour (debug.cpp finishes the others).
 // normals: the eye-space normal mapped from -1..1 to 0..1 (x red, y green, z blue).
-glm::vec4 normals_color(const TriangleShading& s, const EdgeValues& e)
+glm::vec4 normals_color(const TriangleShading& s, const Fragment& f)
 {
-    const PerspectiveWeights w = weights_at(s, e);
+    const PerspectiveWeights w = weights_at(s, f.x, f.y);
     glm::vec3 n = interpolate(w, s.v[0]->normal_eye, s.v[1]->normal_eye, s.v[2]->normal_eye);
     const float length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
     if (length > 0.0f) n = n / length;
     return glm::vec4(n * 0.5f + glm::vec3(0.5f), 1.0f);
 }
 // uv: (fract(u), fract(v), 0).
-glm::vec4 uv_color(const TriangleShading& s, const EdgeValues& e)
+glm::vec4 uv_color(const TriangleShading& s, const Fragment& f)
 {
-    const glm::vec2 uv = uv_at(s, e);
+    const glm::vec2 uv = uv_at(s, f.x, f.y);
     return glm::vec4(fract(uv.x), fract(uv.y), 0.0f, 1.0f);
 }
-// wireframe: white within half a pixel inside an edge.
+// wireframe: white within half a pixel inside an edge (of the snapped triangle, which is the
+// one covering the pixels).
 bool on_wire(const TriangleShading& s, const EdgeValues& e)
 {
     return static_cast<double>(e.e0) < s.wire_threshold[0] || static_cast<double>(e.e1) < s.wire_threshold[1] ||
@@ -139,14 +165,14 @@ bool on_wire(const TriangleShading& s, const EdgeValues& e)
 }
 
 // The colour of a visible fragment, or what a debug view shows instead.
-glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, const EdgeValues& e)
+glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, const Fragment& f)
 {
     switch (frame.scene->debug_view) {
-    case DebugView::normals: return normals_color(s, e);
-    case DebugView::uv: return uv_color(s, e);
+    case DebugView::normals: return normals_color(s, f);
+    case DebugView::uv: return uv_color(s, f);
     case DebugView::triangle_id: return triangle_id_color(s.triangle->triangle_id);
-    case DebugView::wireframe: return on_wire(s, e) ? glm::vec4(1.0f) : to_vec4(shade_fragment(frame, s, e));
-    default: return to_vec4(shade_fragment(frame, s, e));
+    case DebugView::wireframe: return on_wire(s, f.e) ? glm::vec4(1.0f) : to_vec4(shade_fragment(frame, s, f));
+    default: return to_vec4(shade_fragment(frame, s, f));
     }
 }
 
@@ -155,11 +181,21 @@ glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, co
 [[gnu::noinline]] void prepare_shading(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& t, TriangleShading& s)
 {
     s.triangle = &t;
+    double window_x[3], window_y[3];
     for (int i = 0; i < 3; ++i) {
+        const ScreenVertex& screen = screen_of(frame, chunk, t.vertex[i]);
         s.v[i] = &shaded_of(frame, chunk, t.vertex[i]);
-        s.inv_w[i] = screen_of(frame, chunk, t.vertex[i]).inv_w;
+        s.inv_w[i] = screen.inv_w;
         s.edges[i] = make_edge(t.x[(i + 1) % 3], t.y[(i + 1) % 3], t.x[(i + 2) % 3], t.y[(i + 2) % 3], k_subpixel_half,
                                k_subpixel_half);
+        // The unsnapped position (snapped / 256 is exact).
+        const double one = static_cast<double>(k_subpixel_one);
+        window_x[i] = static_cast<double>(screen.x) / one + static_cast<double>(screen.x_offset);
+        window_y[i] = static_cast<double>(screen.y) / one + static_cast<double>(screen.y_offset);
+    }
+    for (int i = 0; i < 3; ++i) {
+        const int a = (i + 1) % 3, b = (i + 2) % 3;
+        s.window[i] = {window_x[a], window_y[a], window_x[b] - window_x[a], window_y[b] - window_y[a]};
     }
     const ShadedVertex &a = *s.v[0], &b = *s.v[1], &c = *s.v[2];
     s.primary = make_interpolant(to_float4(a.primary), to_float4(b.primary), to_float4(c.primary));
@@ -188,16 +224,16 @@ glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, co
 }
 
 // Shades pixels [x_begin, x_end) of row y, all won by the triangle of `s`, and resets their
-// visibility entries. Along the run the edge values step right by exact integer additions:
-// the very values edges_at would compute at each pixel.
+// visibility entries. Along the run the snapped edge values step right by exact integer
+// additions: the very values edges_at would compute at each pixel.
 [[gnu::noinline]] void shade_run(const FrameContext& frame, const TriangleShading& s, int x_begin, int x_end, int y,
                                  glm::vec4* color_row, Visible* visible_row)
 {
-    EdgeValues e = edges_at(s, x_begin, y);
-    for (int x = x_begin; x < x_end; ++x) {
-        color_row[x] = fragment_color(frame, s, e);
-        visible_row[x] = Visible{};
-        e = {e.e0 + s.edges[0].step_x, e.e1 + s.edges[1].step_x, e.e2 + s.edges[2].step_x};
+    Fragment f{x_begin, y, edges_at(s, x_begin, y)};
+    for (; f.x < x_end; ++f.x) {
+        color_row[f.x] = fragment_color(frame, s, f);
+        visible_row[f.x] = Visible{};
+        f.e = {f.e.e0 + s.edges[0].step_x, f.e.e1 + s.edges[1].step_x, f.e.e2 + s.edges[2].step_x};
     }
 }
 
@@ -269,8 +305,8 @@ void trace_fragment(const FrameContext& frame, const Chunk& chunk, const SetupTr
 {
     TriangleShading s;
     prepare_shading(frame, chunk, t, s);
-    const EdgeValues e = edges_at(s, x, y);
-    const PerspectiveWeights w = weights_at(s, e);
+    const Fragment f{x, y, edges_at(s, x, y)};
+    const PerspectiveWeights w = weights_at(s, x, y);
     out.weights[0] = w.l0;
     out.weights[1] = w.l1;
     out.weights[2] = w.l2;
@@ -279,9 +315,9 @@ void trace_fragment(const FrameContext& frame, const Chunk& chunk, const SetupTr
     out.uv = uv_of(interpolate4(s.uv, w.l1, w.l2));
     out.texture[0] = s.tex0;
     out.texture[1] = s.tex1;
-    out.lambda[0] = s.tex0 != nullptr && s.trilinear0 ? lod_at(s, *s.tex0, out.uv, e) : 0.0f;
-    out.lambda[1] = s.tex1 != nullptr && s.trilinear1 ? lod_at(s, *s.tex1, out.uv, e) : 0.0f;
-    out.color = fragment_color(frame, s, e);
+    out.lambda[0] = s.tex0 != nullptr && s.trilinear0 ? lod_at(s, *s.tex0, out.uv, f) : 0.0f;
+    out.lambda[1] = s.tex1 != nullptr && s.trilinear1 ? lod_at(s, *s.tex1, out.uv, f) : 0.0f;
+    out.color = fragment_color(frame, s, f);
 }
 
 }  // namespace mmm::raster::detail

@@ -58,12 +58,16 @@ struct ShadedVertex {
     glm::vec3 normal_eye{0.0f, 0.0f, 1.0f};  ///< for the normals debug view only
 };
 
-/// The same vertex in window space, ready for the rasterizer.
+/// The same vertex in window space, ready for the rasterizer. Coverage and depth use the
+/// snapped position; attributes are weighted with the unsnapped one, x + x_offset (GL 1.5
+/// §3.5.1 eq. 3.6 weights them by the window coordinates), so snapping moves no colour or uv.
 struct ScreenVertex {
     std::int32_t x = 0;  ///< 24.8 fixed point, image space (x right)
     std::int32_t y = 0;  ///< 24.8 fixed point, image space (y *down*, row 0 = top)
     float z = 0.0f;      ///< window z, 0..1
     float inv_w = 1.0f;  ///< 1 / clip w, for perspective correction
+    float x_offset = 0.0f;  ///< unsnapped − snapped x, in pixels (|·| ≤ 1/512)
+    float y_offset = 0.0f;  ///< unsnapped − snapped y (image space), in pixels
 };
 
 /// Which clip planes a vertex is outside of (Cohen–Sutherland style outcode).

@@ -177,11 +177,17 @@ ScreenVertex to_screen(const glm::vec4& clip, int width, int height)
     const WindowPosition p = window_position(clip, width, height);
     // The guard band bounds these already; the clamp makes rounding at its edge harmless.
     constexpr double k_limit = 2.0 * k_guard_pixels + k_max_viewport_size;
+    const double x = std::clamp(p.x_window, -k_limit, k_limit);
+    const double y = std::clamp(p.y_image, -k_limit, k_limit);
+    const double one = static_cast<double>(k_subpixel_one);
     ScreenVertex s;
-    s.x = snap(std::clamp(p.x_window, -k_limit, k_limit) * static_cast<double>(k_subpixel_one));
-    s.y = snap(std::clamp(p.y_image, -k_limit, k_limit) * static_cast<double>(k_subpixel_one));
+    s.x = snap(x * one);
+    s.y = snap(y * one);
     s.z = static_cast<float>(p.z_window);
     s.inv_w = static_cast<float>(1.0 / static_cast<double>(clip.w));
+    // What snapping moved, for the attribute weights (s.x / one is exact: a power-of-two scale).
+    s.x_offset = static_cast<float>(x - static_cast<double>(s.x) / one);
+    s.y_offset = static_cast<float>(y - static_cast<double>(s.y) / one);
     return s;
 }
 

@@ -9,7 +9,7 @@ namespace {
 // The decoded pixels of `mmm demo` (512x512 PNG). The demo is deterministic by contract, so
 // this only changes when the renderer's output legitimately changes; then look at the new
 // picture before updating the constant (and the README picture with it).
-constexpr const char* k_demo_hash = "fc4c00f1cbc1436c";
+constexpr const char* k_demo_hash = "6a3c844240f9162b";
 
 TEST(Demo, NoArgumentsWritesMmmDemoPngInTheCurrentFolder) {
     TempDir dir;

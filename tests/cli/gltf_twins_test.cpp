@@ -74,9 +74,9 @@ INSTANTIATE_TEST_SUITE_P(Khronos, GltfTwins,
                                            Twin{"khronos_primitives_textured", 0, 0, 0},
                                            Twin{"khronos_morph_cube_thin", 36, 30, 14972},
                                            Twin{"khronos_morph_cube_angle", 36, 24, 18},
-                                           Twin{"khronos_stress_key1", 120, 1362, 297},
-                                           Twin{"khronos_stress_key8", 0, 2910, 664},
-                                           Twin{"khronos_stress_blend8", 994, 2303, 1071}));
+                                           Twin{"khronos_stress_key1", 120, 1362, 710},
+                                           Twin{"khronos_stress_key8", 0, 2910, 673},
+                                           Twin{"khronos_stress_blend8", 994, 2303, 2451}));
 
 }  // namespace
 }  // namespace mmm::test

@@ -353,7 +353,7 @@ TEST_F(Md2Render, ASceneFramePlaysBetweenKeys) {
     const std::string half = render_hash({"render", "--scene", "run.json", "--frame", "3"});
     EXPECT_NE(half, key1);
     EXPECT_NE(half, render_hash({"render", "sydney.md2", "--frame", "40"}));
-    EXPECT_EQ(half, "9bded34b5145dead");  // this renderer's exact pixels of the in-between
+    EXPECT_EQ(half, "2fda3eba9fa168cf");  // this renderer's exact pixels of the in-between
 }
 
 TEST_F(Md2Render, ASequencePlaysTheAnimationThroughInBetweens) {

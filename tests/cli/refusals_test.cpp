@@ -461,7 +461,7 @@ TEST(Version, PrintsTheVersionAndThePixelContract) {
                          std::to_string(core::k_pixel_contract_version) + "\nmorph kernels " +
                          std::string(morph::kernel_isa_name(morph::kernel_isa())) + "\n");
     EXPECT_EQ(r.err, "");
-    EXPECT_EQ(core::k_pixel_contract_version, 1);  // raising it means every golden is re-rendered
+    EXPECT_EQ(core::k_pixel_contract_version, 2);  // raising it means every golden is re-rendered
 }
 
 TEST(Version, MmmMaxIsaCapsTheMorphKernels) {

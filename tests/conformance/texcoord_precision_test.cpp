@@ -133,14 +133,15 @@ TEST(TexcoordPrecision, MesaMatchesTheRayCastUnderHeavyMinification) {
     const Measured& m = measured();
     if (!m.skip.empty()) GTEST_SKIP() << m.skip;
     ASSERT_GT(m.llvmpipe.checked, 10000);
-    // Mesa is the accurate one here: it is the yardstick the disabled test below holds mmm to.
+    // Mesa is the yardstick the test below holds mmm to.
     EXPECT_LT(m.softpipe.off_percent(), 0.1);
     EXPECT_LT(m.llvmpipe.off_percent(), 0.1);
 }
 
-// Fails today: mmm weights attributes with the 1/256-pixel-snapped vertex positions (README,
-// systematic difference 4). Enable it when raster interpolates from the unsnapped positions.
-TEST(TexcoordPrecision, DISABLED_MmmMatchesTheRayCastUnderHeavyMinification) {
+// mmm weights attributes with the unsnapped window positions (raster/README.md, section 8),
+// as Mesa does; weighting them with the 1/256-pixel-snapped ones put 0.20% of these pixels off
+// by more than 1.5/255 (worst 3.7/255).
+TEST(TexcoordPrecision, MmmMatchesTheRayCastUnderHeavyMinification) {
     const Measured& m = measured();
     if (!m.skip.empty()) GTEST_SKIP() << m.skip;
     EXPECT_LT(m.mmm.off_percent(), 0.1);

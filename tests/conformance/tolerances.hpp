@@ -22,14 +22,7 @@ inline bool uses_trilinear(const raster::Scene& scene) {
     return false;
 }
 
-inline Tolerance tolerance_for(const std::string& name, const raster::Scene& scene) {
-    if (name == "cube_t1")
-        return {10.0, 10.0,
-                "the 90-degree twisted cube has 4 pairs of coplanar triangles with opposite normals "
-                "(e.g. triangles 0 and 11), drawn without culling: which one wins a depth tie is not "
-                "defined by GL (invariance, Appendix A, covers only the same primitive), Mesa z-fights "
-                "in stripes (softpipe and llvmpipe disagree with each other on 2.3% of the pixels), "
-                "mmm resolves it one way. Measured 6.1% / 6.2%"};
+inline Tolerance tolerance_for(const std::string& /*name*/, const raster::Scene& scene) {
     if (uses_trilinear(scene))
         return {15.0, 8.0,
                 "mip selection: Mesa computes one λ per 2x2 quad from forward differences, softpipe "
@@ -41,7 +34,7 @@ inline Tolerance tolerance_for(const std::string& name, const raster::Scene& sce
             "±1/255 between two correct orders of the same float maths (GL 1.5 §2.1.1), rounding "
             "ties of the 8-bit conversion, and edge pixels whose centre lies on an edge (fill-rule "
             "ties, §3.5.1): the envelope softpipe and llvmpipe agree within, about 2% of the pixels. "
-            "Measured at most 0.92% (near_plane_corridor)"};
+            "Measured at most 0.06% (material_bands)"};
 }
 
 }  // namespace mmm::conformance

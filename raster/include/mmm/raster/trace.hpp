@@ -112,7 +112,8 @@ struct TraceTextureUnit {
 /// The shading of the visible fragment (the shading pass, fragment.cpp).
 struct TraceFragment {
     std::array<double, 3> barycentric{};   ///< E_i / area: screen-space weights (depth uses these)
-    std::array<float, 3> perspective{};    ///< λ_i ∝ E_i / w_i, normalised: colours and uv use these
+    std::array<float, 3> perspective{};    ///< λ_i ∝ E'_i / w_i, normalised, E'_i the edge functions of the
+                                           ///< unsnapped window positions: colours and uv use these
     glm::vec4 primary{1.0f}, secondary{0.0f};
     glm::vec2 uv{0.0f};
     std::vector<TraceTextureUnit> textures;  ///< the units the material uses
