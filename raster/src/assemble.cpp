@@ -1,5 +1,6 @@
-// Stage 2: primitive assembly: three indices make a triangle, which is rejected, or found
-// front- or back-facing and culled (GL 1.5 §2.14.1 facing, §3.5.1 culling).
+// Stage 3 (raster/README.md numbers the stages): primitive assembly: three indices make a
+// triangle, which is rejected, or found front- or back-facing and culled (GL 1.5 §2.14.1
+// facing, §3.5.1 culling).
 //
 // Facing is the sign of the triangle's area in window space. A triangle inside the guard band
 // and the near/far planes has snapped window coordinates already (transform.cpp), so its facing

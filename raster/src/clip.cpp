@@ -1,4 +1,4 @@
-// Stage 2: clipping in homogeneous clip space (GL 1.5 §2.12).
+// Stage 4: clipping in homogeneous clip space (GL 1.5 §2.12).
 //
 // GL clips against the view volume -w ≤ x, y, z ≤ w. mmm clips only against what it must:
 //  - near (z ≥ -w) and far (z ≤ w), as GL, since depth outside 0..1 has no meaning and the

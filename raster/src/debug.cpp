@@ -1,4 +1,4 @@
-// Debug views for teaching: what the pipeline computed, made visible.
+// Stage 9: debug views for teaching: what the pipeline computed, made visible.
 //
 // Views that replace the colour of each visible fragment (normals, uv, triangle id, the
 // wireframe overlay) are decided in fragment.cpp; the views computed from whole buffers once

@@ -1,4 +1,4 @@
-// Stage 5: the shading pass (GL 1.5 §3.5.1 eq. 3.6 interpolation, §3.8 texturing, §3.9 colour
+// Stage 8: the shading pass (GL 1.5 §3.5.1 eq. 3.6 interpolation, §3.8 texturing, §3.9 colour
 // sum), and the debug views that replace a visible fragment's colour.
 //
 // The coverage pass (rasterize.cpp) leaves, per pixel of the tile, the triangle that won the
@@ -40,6 +40,7 @@ struct TriangleShading {
     float inv_w[3];
     Edge edges[3];             ///< snapped; at_start = E at the centre of pixel (0, 0)
     WindowEdge window[3];      ///< the same edges between the unsnapped positions
+    bool unsnapped_weights;    ///< weight attributes with `window` (else with the snapped edges)
     Interpolant4 primary;      ///< the vertices' values and differences, taken once (float4.hpp)
     Interpolant4 secondary;
     Interpolant4 uv;           ///< (u, v, 0, 0)
@@ -74,15 +75,17 @@ float fract(float v) { return v - std::floor(v); }
 
 // The perspective-correct weights at the centre of pixel (x, y), from the unsnapped window
 // positions (interpolate.hpp says why). Evaluated directly at every pixel, never stepped, so
-// every caller gets the same bits for the same pixel. A triangle whose unsnapped positions have
-// no area (snapping gave it some) falls back to its snapped edges.
+// every caller gets the same bits for the same pixel. A sliver that snapping changed much
+// (prepare_shading), or a pixel where the unsnapped sum is not positive, takes the snapped edges,
+// whose weights are in 0..1 at every covered pixel.
 PerspectiveWeights weights_at(const TriangleShading& s, int x, int y)
 {
     const double px = static_cast<double>(x) + 0.5;
     const double py = static_cast<double>(y) + 0.5;
     const auto at = [&](const WindowEdge& e) { return e.dx * (py - e.ay) - e.dy * (px - e.ax); };
     PerspectiveWeights w{1.0f, 0.0f, 0.0f};
-    if (perspective_weights(at(s.window[0]), at(s.window[1]), at(s.window[2]), s.inv_w[0], s.inv_w[1], s.inv_w[2], w)) {
+    if (s.unsnapped_weights &&
+        perspective_weights(at(s.window[0]), at(s.window[1]), at(s.window[2]), s.inv_w[0], s.inv_w[1], s.inv_w[2], w)) {
         return w;
     }
     const EdgeValues e = edges_at(s, x, y);
@@ -197,6 +200,15 @@ glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, co
         const int a = (i + 1) % 3, b = (i + 2) % 3;
         s.window[i] = {window_x[a], window_y[a], window_x[b] - window_x[a], window_y[b] - window_y[a]};
     }
+    // The unsnapped weights extrapolate a little at covered pixels just outside the unsnapped
+    // triangle (by up to 1/512 pixel over its height). That stays small unless snapping changed
+    // the triangle much: a sliver whose unsnapped area is below half its snapped area (or of
+    // the other sign, or zero) keeps the snapped weights, as before.
+    const WindowEdge& e01 = s.window[2];  // vertex 0 → vertex 1
+    const double unsnapped_area = e01.dx * (window_y[2] - window_y[0]) - e01.dy * (window_x[2] - window_x[0]);
+    const double snapped_area =
+        static_cast<double>(doubled_area(t)) / static_cast<double>(k_subpixel_one * k_subpixel_one);
+    s.unsnapped_weights = unsnapped_area >= 0.5 * snapped_area;
     const ShadedVertex &a = *s.v[0], &b = *s.v[1], &c = *s.v[2];
     s.primary = make_interpolant(to_float4(a.primary), to_float4(b.primary), to_float4(c.primary));
     s.secondary = make_interpolant(to_float4(a.secondary), to_float4(b.secondary), to_float4(c.secondary));

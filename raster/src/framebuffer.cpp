@@ -1,4 +1,4 @@
-// The framebuffer: float RGBA colour and float depth, row 0 = the top of the image.
+// Stage 9: the framebuffer: float RGBA colour and float depth, row 0 = the top of the image.
 #include <algorithm>
 #include <cmath>
 

@@ -39,8 +39,9 @@ struct PerspectiveWeights {
     float l0, l1, l2;
 };
 
-/// λ_i = (e_i / w_i) / Σ_j (e_j / w_j), in double, rounded to float once. False (and `out`
-/// untouched) when the sum is zero or not finite: the e_i describe no triangle.
+/// λ_i = (e_i / w_i) / Σ_j (e_j / w_j), in double, rounded to float once, into `out`. Returns
+/// whether the sum was positive and finite (for a pixel whose ray meets the triangle's plane in
+/// front of the eye it is: Σ e_j / w_j is the area times the interpolated 1/w).
 inline bool perspective_weights(double e0, double e1, double e2, float inv_w0, float inv_w1, float inv_w2,
                                 PerspectiveWeights& out)
 {
@@ -48,10 +49,9 @@ inline bool perspective_weights(double e0, double e1, double e2, float inv_w0, f
     const double f1 = e1 * static_cast<double>(inv_w1);
     const double f2 = e2 * static_cast<double>(inv_w2);
     const double sum = f0 + f1 + f2;
-    if (!(sum != 0.0) || !std::isfinite(sum)) return false;
     const double inv_sum = 1.0 / sum;  // an IEEE division, never an approximation
     out = {static_cast<float>(f0 * inv_sum), static_cast<float>(f1 * inv_sum), static_cast<float>(f2 * inv_sum)};
-    return true;
+    return sum > 0.0 && std::isfinite(inv_sum);
 }
 
 inline glm::vec4 interpolate(const PerspectiveWeights& w, const glm::vec4& a0, const glm::vec4& a1, const glm::vec4& a2)

@@ -1,4 +1,4 @@
-// Stage 4: coverage with edge functions and the top-left rule, and the depth test (GL 1.5
+// Stages 6 and 7: coverage with edge functions and the top-left rule, and the depth test (GL 1.5
 // §3.5.1 polygon rasterization, §4.1.6 depth buffer test). Colours are not computed here: the
 // pass records per pixel which triangle wins, and fragment.cpp shades the winners.
 //

@@ -1,4 +1,4 @@
-// Stage 3: the viewport transform and snapping to fixed point (run per vertex by transform.cpp),
+// Stage 5: the viewport transform and snapping to fixed point (run per vertex by transform.cpp),
 // then triangle setup: clipping the triangles that need it (clip.cpp), orienting each for the
 // rasterizer, its bounding box, and binning to tiles (GL 1.5 §2.11.1 viewport, §3.5.1).
 // Facing and culling were decided by primitive assembly (assemble.cpp), the colours by the

@@ -1,5 +1,5 @@
-// Stage 1a: object → eye → clip → window space (GL 1.5 §2.11); the lighting of the vertices
-// follows in vertex_lighting.cpp.
+// Stage 1: object → eye → clip → window space (GL 1.5 §2.11); stage 2, vertex_lighting.cpp,
+// lights the vertices.
 //
 // mmm has no model matrix: the mesh is in world space, so GL's model-view matrix is the
 // camera's view matrix. Both matrices are built in double from the camera and rounded to float

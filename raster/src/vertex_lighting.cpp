@@ -1,4 +1,4 @@
-// Stage 1b: the lit colours of the vertices (GL 1.5 §2.14), computed once for every
+// Stage 2: the lit colours of the vertices (GL 1.5 §2.14), computed once for every
 // (vertex, material, side) a triangle uses, before any triangle is set up.
 //
 // GL lights a vertex with the material current when it is sent, front and (two-sided lighting)

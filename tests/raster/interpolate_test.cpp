@@ -73,9 +73,10 @@ TEST(PerspectiveCorrect, UVsMatchTheRayCastPointOnTheFloor)
         }
     }
     EXPECT_GT(checked, 2000);
-    // Float weights and 1/256-pixel snapping give ~1e-5; affine interpolation would be off by
+    // Weights from the unsnapped positions give ~1e-7 (the float uv's own rounding); weights
+    // from the 1/256-pixel-snapped positions gave ~1e-5, affine interpolation would be off by
     // more than 0.1 in the middle of this quad.
-    EXPECT_LT(worst, 2e-4);
+    EXPECT_LT(worst, 1e-6) << worst;
 }
 
 TEST(PerspectiveCorrect, CheckerboardLinesStayStraight)
