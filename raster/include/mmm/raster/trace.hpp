@@ -54,8 +54,8 @@ struct TraceCorner {
     float z = 0.0f, inv_w = 0.0f;
 };
 
-/// One corner of a triangle as the rasterizer sees it (after clipping, relighting and the
-/// reordering that makes its area positive).
+/// One corner of a triangle as the rasterizer sees it (after clipping, with its colours for the
+/// triangle's material and side, and after the reordering that makes its area positive).
 struct TraceRasterVertex {
     bool mesh_vertex = true;  ///< false: made by clipping, or a mesh vertex with colours relit for this
                               ///< triangle's material or back side (not the vertex's own)
