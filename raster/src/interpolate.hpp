@@ -29,7 +29,6 @@
 #include <cmath>
 #include <cstdint>
 
-#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -59,10 +58,6 @@ inline glm::vec4 interpolate(const PerspectiveWeights& w, const glm::vec4& a0, c
     return a0 + (a1 - a0) * w.l1 + (a2 - a0) * w.l2;
 }
 inline glm::vec3 interpolate(const PerspectiveWeights& w, const glm::vec3& a0, const glm::vec3& a1, const glm::vec3& a2)
-{
-    return a0 + (a1 - a0) * w.l1 + (a2 - a0) * w.l2;
-}
-inline glm::vec2 interpolate(const PerspectiveWeights& w, const glm::vec2& a0, const glm::vec2& a1, const glm::vec2& a2)
 {
     return a0 + (a1 - a0) * w.l1 + (a2 - a0) * w.l2;
 }
