@@ -64,7 +64,9 @@ if(MMM_FUZZ)
       loaders/src/io/mesh_build.cpp loaders/src/obj/mtl_reader.cpp
       loaders/src/obj/obj_reader.cpp loaders/src/obj/obj_writer.cpp loaders/src/obj/polygon.cpp
       loaders/src/io/scratch_arena.cpp loaders/src/io/line_cursor.cpp
-      loaders/src/io/float_parse.cpp loaders/src/io/text_check.cpp)
+      loaders/src/io/float_parse.cpp loaders/src/io/text_check.cpp
+      core/src/text_position.cpp loaders/src/io/asset_path.cpp loaders/src/io/case_variants.cpp
+      loaders/src/io/float_chars.cpp)
   list(TRANSFORM parser_sources PREPEND ${PROJECT_SOURCE_DIR}/)
   foreach(target fuzz_obj fuzz_mtl)
     add_executable(${target} ${target}.cpp ${parser_sources})
@@ -82,7 +84,8 @@ if(MMM_FUZZ)
   add_executable(fuzz_scene fuzz_scene.cpp ${PROJECT_SOURCE_DIR}/scene/src/scene_json.cpp
                  ${PROJECT_SOURCE_DIR}/scene/src/animation_source.cpp
                  ${PROJECT_SOURCE_DIR}/scene/src/json_positions.cpp
-                 ${PROJECT_SOURCE_DIR}/core/src/diagnostics.cpp ${PROJECT_SOURCE_DIR}/loaders/src/io/json_bounds.cpp
+                 ${PROJECT_SOURCE_DIR}/core/src/diagnostics.cpp ${PROJECT_SOURCE_DIR}/core/src/text_position.cpp
+                 ${PROJECT_SOURCE_DIR}/loaders/src/io/json_bounds.cpp
                  ${PROJECT_SOURCE_DIR}/morph/src/keyframes.cpp)
   target_include_directories(fuzz_scene PRIVATE ${PROJECT_SOURCE_DIR}/scene/include ${PROJECT_SOURCE_DIR}/scene/internal
                              ${MMM_FUZZ_INCLUDES}
@@ -132,7 +135,8 @@ if(MMM_FUZZ)
       loaders/src/gltf/gltf_model.cpp loaders/src/gltf/gltf_mesh.cpp
       loaders/src/gltf/gltf_animation_read.cpp loaders/src/gltf/gltf_eval.cpp
       loaders/src/gltf/gltf_references.cpp loaders/src/gltf/gltf_schema.cpp loaders/src/gltf/json_locate.cpp
-      loaders/src/io/asset_path.cpp loaders/src/io/float_chars.cpp)
+      loaders/src/io/asset_path.cpp loaders/src/io/float_chars.cpp loaders/src/io/case_variants.cpp
+      core/src/text_position.cpp)
   list(TRANSFORM gltf_sources PREPEND ${PROJECT_SOURCE_DIR}/)
   add_executable(fuzz_gltf fuzz_gltf.cpp ${gltf_sources})
   target_include_directories(fuzz_gltf PRIVATE ${MMM_FUZZ_INCLUDES})
