@@ -7,7 +7,8 @@
 #           setuptools, wheel and pip for `pip install --no-build-isolation ./python`)
 #   tests:  GoogleTest, Google Benchmark, tinyobjloader (loader cross-check),
 #           OSMesa (Mesa cross-check), openimageio-tools (idiff cross-check), chromium (report test),
-#           NumPy and pytest (the Python module's tests)
+#           NumPy, pytest and pytest-xdist (the Python module's tests; xdist for the plugin's
+#           parallel-run tests, skipped without it)
 #   oracle: Node.js and Khronos glTF-Validator (npm `gltf-validator`, pinned, into
 #           $MMM_TEST_TOOLS, default /opt/mmm-test-tools; ctest's glTF agreement test runs it;
 #           MMM_WITH_VALIDATOR=0 skips it)
@@ -31,7 +32,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang lld ccache
   libglm-dev libpng-dev zlib1g-dev libopenexr-dev libopenimageio-dev openimageio-tools
   nlohmann-json3-dev libcli11-dev libtinygltf-dev libfast-float-dev
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-wheel python3-pip
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-pytest-xdist python3-setuptools python3-wheel python3-pip
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libtinyobjloader-dev libosmesa6-dev
   libsdl2-dev libimgui-dev libx11-dev xvfb x11-apps imagemagick
