@@ -521,6 +521,39 @@ void bind_diff(py::module_& m) {
         .def_readonly("psnr", &imagediff::DiffStats::psnr)
         .def_readonly("ssim", &imagediff::DiffStats::ssim)
         .def("to_json", &imagediff::stats_to_json, "the object `mmm diff --json` prints")
+        // Every field as a tuple of numbers, so a result crosses processes (pickle, pytest-xdist).
+        .def(py::pickle(
+            [](const imagediff::DiffStats& s) {
+                return py::make_tuple(s.width, s.height, s.pixels, s.masked, s.over_fail, s.over_warn, s.max_diff,
+                                      s.max_x, s.max_y, s.max_channel, s.max_a, s.max_b, s.mean, s.rms, s.psnr,
+                                      s.ssim, imagediff::verdict_name(s.verdict));
+            },
+            [](const py::tuple& t) {
+                if (t.size() != 17) throw py::value_error("DiffResult state: expected 17 values, got " + std::to_string(t.size()));
+                imagediff::DiffStats s;
+                s.width = t[0].cast<int>();
+                s.height = t[1].cast<int>();
+                s.pixels = t[2].cast<std::uint64_t>();
+                s.masked = t[3].cast<std::uint64_t>();
+                s.over_fail = t[4].cast<std::uint64_t>();
+                s.over_warn = t[5].cast<std::uint64_t>();
+                s.max_diff = t[6].cast<double>();
+                s.max_x = t[7].cast<int>();
+                s.max_y = t[8].cast<int>();
+                s.max_channel = t[9].cast<int>();
+                s.max_a = t[10].cast<float>();
+                s.max_b = t[11].cast<float>();
+                s.mean = t[12].cast<double>();
+                s.rms = t[13].cast<double>();
+                s.psnr = t[14].cast<double>();
+                s.ssim = t[15].cast<double>();
+                const std::string verdict = t[16].cast<std::string>();
+                if (verdict == "pass") s.verdict = imagediff::DiffVerdict::pass;
+                else if (verdict == "warn") s.verdict = imagediff::DiffVerdict::warn;
+                else if (verdict == "fail") s.verdict = imagediff::DiffVerdict::fail;
+                else throw py::value_error("DiffResult state: unknown verdict '" + verdict + "'");
+                return s;
+            }))
         .def("__repr__", [](const imagediff::DiffStats& s) {
             return std::string("<mmm.DiffResult ") + imagediff::verdict_name(s.verdict) + ": " + std::to_string(s.over_fail) +
                    " of " + std::to_string(s.pixels) + " pixels over fail, max " + imagediff::format_number(s.max_diff) + ">";
@@ -543,9 +576,15 @@ void bind_diff(py::module_& m) {
         .def_readwrite("compared", &imagediff::ReportEntry::compared)
         .def_readwrite("stats", &imagediff::ReportEntry::stats)
         .def_readwrite("problem", &imagediff::ReportEntry::problem);
-    m.def("report_html", [](const std::vector<imagediff::ReportEntry>& failures, int total) {
-        return imagediff::report_html(failures, total);
-    });
+    py::class_<imagediff::PassedEntry>(m, "PassedEntry")
+        .def(py::init<>())
+        .def_readwrite("scene", &imagediff::PassedEntry::scene)
+        .def_readwrite("description", &imagediff::PassedEntry::description)
+        .def_readwrite("image", &imagediff::PassedEntry::image);
+    m.def("report_html", [](const std::vector<imagediff::ReportEntry>& failures, int total,
+                            const std::vector<imagediff::PassedEntry>& passed) {
+        return imagediff::report_html(failures, total, passed);
+    }, py::arg("failures"), py::arg("total"), py::arg("passed") = std::vector<imagediff::PassedEntry>{});
 }
 
 /// `mmm selftest --json` as a dict: the same keys and values.
