@@ -44,8 +44,8 @@ are relative to the ini file's folder, command-line paths to the current folder)
                                     comparisons too
   --mmm-unused [remove]             list the reference images no check of this run used, or
                                     remove them; only meaningful when every test ran, so
-                                    remove is refused when tests were deselected or the run
-                                    was interrupted
+                                    remove is refused when tests were deselected or named on
+                                    the command line, or the run was interrupted
   [mmm_default_fail, mmm_default_failpercent, mmm_default_warn, mmm_default_warnpercent,
    mmm_default_hardfail, mmm_default_hardwarn]: default tolerances, a number or a fraction
                                     such as 1/255; a check's own arguments override them
@@ -226,15 +226,25 @@ class _Session:
         lines.extend("  " + name + ".png" for name in unused)
         if self.unused != "remove" or not unused:
             return
-        incomplete = self.deselected or session.shouldstop or session.shouldfail or exitstatus not in (
-            pytest.ExitCode.OK, pytest.ExitCode.TESTS_FAILED)
-        if incomplete:
-            lines.append("mmm: --mmm-unused=remove: removed nothing: not every test ran (%d deselected, exit status %d)"
-                         % (self.deselected, int(exitstatus)))
+        why_not = self._why_not_every_test_ran(session, exitstatus)
+        if why_not:
+            lines.append("mmm: --mmm-unused=remove: removed nothing: not every test ran (%s)" % why_not)
             return
         for name in unused:
             os.unlink(os.path.join(self.baseline_dir, *name.split("/")) + ".png")
         lines.append("mmm: removed %d unused reference images" % len(unused))
+
+
+    def _why_not_every_test_ran(self, session, exitstatus):
+        config = session.config
+        if self.deselected:
+            return "%d deselected" % self.deselected
+        # Test paths on the command line choose a part of the suite (testpaths or the folder is all of it).
+        if getattr(config, "args_source", None) == pytest.Config.ArgsSource.ARGS:
+            return "the command line named the tests to run: " + " ".join(config.args)
+        if session.shouldstop or session.shouldfail or exitstatus not in (pytest.ExitCode.OK, pytest.ExitCode.TESTS_FAILED):
+            return "the run was interrupted or could not collect every test (exit status %d)" % int(exitstatus)
+        return ""
 
 
 _SESSION = pytest.StashKey[_Session]()

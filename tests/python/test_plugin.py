@@ -343,6 +343,9 @@ def test_unused_references_are_listed_and_removed(suite):
                                  "(meaningful only when every test ran):" % baseline, "  old/gone.png"])
     refused = run(suite, "--mmm-unused=remove", "-k", "test_same")
     refused.stdout.fnmatch_lines(["mmm: --mmm-unused=remove: removed nothing: not every test ran (2 deselected*"])
+    named = run(suite, "--mmm-unused=remove", "test_images.py")
+    named.stdout.fnmatch_lines(["mmm: --mmm-unused=remove: removed nothing: not every test ran "
+                                "(the command line named the tests to run: test_images.py)"])
     assert (baseline / "old" / "gone.png").is_file()
     removed = run(suite, "--mmm-unused=remove")
     removed.assert_outcomes(passed=2, failed=1)
