@@ -20,7 +20,7 @@ written to ``RESULTS/name/``. At the end of the run one ``report.html`` (the rep
 check`` writes) and ``summary.json`` (every comparison: name, test, status, mmm.diff's numbers,
 the pixel hash, the images written) are written to the results folder when a comparison failed
 or with ``--mmm-results-always``. A run first removes what the previous run wrote there (the
-files that summary.json lists), nothing else. Under pytest-xdist every worker's results reach
+files that summary.json, marked as the plugin's, lists), nothing else. Under pytest-xdist every worker's results reach
 the controller, which alone writes the report, the summary and the hash library. The terminal
 summary says what happened, e.g. ``mmm: 1 generated, 2 compared, 1 failed (report: PATH)``.
 
@@ -67,6 +67,7 @@ _DEFAULTABLE = _TOLERANCES[:-1]
 _PROPERTY = "mmm"  # the user_properties key that carries a check's record to the controller
 _REPORT = "report.html"
 _SUMMARY = "summary.json"
+_WRITER = "mmm.pytest_plugin"  # summary.json's "written_by": proves the results folder's files are ours
 
 
 def pytest_addoption(parser):
@@ -167,9 +168,13 @@ class _Session:
         summary = os.path.join(self.results_dir, _SUMMARY)
         try:
             with open(summary, encoding="utf-8") as f:
-                written = json.load(f).get("written", [])
-        except (OSError, ValueError, AttributeError):
+                previous = json.load(f)
+        except (OSError, ValueError):
             return
+        if not isinstance(previous, dict) or previous.get("written_by") != _WRITER:
+            return  # someone else's summary.json: the folder is not the plugin's
+        written = previous.get("written")
+        written = written if isinstance(written, list) else []
         folders = set()
         for relative in written + [_REPORT, _SUMMARY]:
             parts = relative.split("/") if isinstance(relative, str) else [".."]
@@ -208,7 +213,8 @@ class _Session:
         _write_text(self.report_path(), html)
         written = sorted({path for r in records for path in r["images"].values()})
         _write_text(os.path.join(self.results_dir, _SUMMARY),
-                    json.dumps({"comparisons": records, "written": written}, indent=2) + "\n")
+                    json.dumps({"written_by": _WRITER, "comparisons": [_public(r) for r in records],
+                                "written": written}, indent=2, allow_nan=False) + "\n")
         return True
 
     def _unused(self, session, exitstatus, used):
@@ -326,6 +332,12 @@ def _report_entry(record, baseline_dir):
     if record["problem_in_report"]:
         entry.problem = record["problem"]
     return entry
+
+
+def _public(record):
+    """The record as summary.json shows it: without the DiffResult's state (a transport detail,
+    whose infinite PSNR is not JSON), the numbers being in "numbers"."""
+    return {key: value for key, value in record.items() if key != "state"}
 
 
 def _passed_entry(record):

@@ -225,6 +225,8 @@ def test_the_report_counts_every_comparison_of_the_session(suite):
     comparisons = summary(suite.path)["comparisons"]
     assert [(c["test"].split("::")[1], c["status"]) for c in comparisons] == [
         ("test_same", "passed"), ("test_changed", "failed"), ("test_changed_within_tolerance", "passed")]
+    assert summary(suite.path)["written_by"] == "mmm.pytest_plugin"
+    assert "Infinity" not in (suite.path / "mmm-results" / "summary.json").read_text()  # strict JSON
     failed = comparisons[1]
     assert failed["numbers"]["over_fail"] == 1 and failed["numbers"]["result"] == "fail"
     assert failed["images"] == {"actual": "square/actual.png", "expected": "square/expected.png",
@@ -242,6 +244,16 @@ def test_a_passing_run_removes_the_previous_results_but_not_a_users_files(suite)
     run(suite, "-k", "test_same").assert_outcomes(passed=1, deselected=2)
     assert sorted(str(p.relative_to(results)) for p in results.rglob("*")) == [
         "notes.txt", "square", "square/mine.png"]
+
+
+def test_a_summary_json_the_plugin_did_not_write_keeps_the_folder_untouched(suite):
+    results = suite.path / "mmm-results"
+    results.mkdir()
+    (results / "report.html").write_text("mine")
+    (results / "summary.json").write_text(json.dumps({"written": ["report.html", "mine.txt"]}))
+    (results / "mine.txt").write_text("mine")
+    run(suite, "--mmm-generate", "-k", "test_same").assert_outcomes(passed=1, deselected=2)
+    assert sorted(p.name for p in results.iterdir()) == ["mine.txt", "report.html", "summary.json"]
 
 
 def test_the_report_and_hash_library_respect_the_umask(suite):
