@@ -20,9 +20,10 @@ written to ``RESULTS/name/``. At the end of the run one ``report.html`` (the rep
 check`` writes) and ``summary.json`` (every comparison: name, test, status, mmm.diff's numbers,
 the pixel hash, the images written) are written to the results folder when a comparison failed
 or with ``--mmm-results-always``. A run first removes what the previous run wrote there (the
-files that summary.json, marked as the plugin's, lists), nothing else. Under pytest-xdist every worker's results reach
-the controller, which alone writes the report, the summary and the hash library. The terminal
-summary says what happened, e.g. ``mmm: 1 generated, 2 compared, 1 failed (report: PATH)``.
+files that summary.json, marked as the plugin's, lists), nothing else. Under pytest-xdist every
+worker's results reach the controller, which alone writes the report, the summary and the hash
+library. The terminal summary says what happened, e.g. ``mmm: 1 generated, 2 compared, 1 failed
+(report: PATH)``.
 
 Options (ini options in brackets; a command-line option overrides its ini option; ini paths
 are relative to the ini file's folder, command-line paths to the current folder):
