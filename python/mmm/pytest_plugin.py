@@ -246,6 +246,10 @@ class _Session:
         config = session.config
         if self.deselected:
             return "%d deselected" % self.deselected
+        # Under xdist the workers deselect and the controller is not told: the options say it.
+        for option, flag in (("keyword", "-k"), ("markexpr", "-m"), ("deselect", "--deselect"), ("lf", "--lf")):
+            if config.getoption(option, None):
+                return flag + " chose the tests"
         # Test paths on the command line choose a part of the suite (testpaths or the folder is all of it).
         if getattr(config, "args_source", None) == pytest.Config.ArgsSource.ARGS:
             return "the command line named the tests to run: " + " ".join(config.args)

@@ -355,6 +355,9 @@ def test_unused_references_are_listed_and_removed(suite):
                                  "(meaningful only when every test ran):" % baseline, "  old/gone.png"])
     refused = run(suite, "--mmm-unused=remove", "-k", "test_same")
     refused.stdout.fnmatch_lines(["mmm: --mmm-unused=remove: removed nothing: not every test ran (2 deselected*"])
+    if xdist_available():
+        refused = run(suite, "--mmm-unused=remove", "-k", "test_same", "-n", "2")
+        refused.stdout.fnmatch_lines(["mmm: --mmm-unused=remove: removed nothing: not every test ran (-k chose the tests)"])
     named = run(suite, "--mmm-unused=remove", "test_images.py")
     named.stdout.fnmatch_lines(["mmm: --mmm-unused=remove: removed nothing: not every test ran "
                                 "(the command line named the tests to run: test_images.py)"])
