@@ -197,7 +197,8 @@ class _Session:
             hashes = {r["name"]: r["hash"] for r in records}
             _write_text(self.generate_hash_path, json.dumps(dict(sorted(hashes.items())), indent=2) + "\n")
         wrote_report = self._write_report(records)
-        self.summary_lines.append(_summary_line(records, self.report_path() if wrote_report else None))
+        if records:  # a suite that never checks an image (the plugin installed for all) hears nothing
+            self.summary_lines.append(_summary_line(records, self.report_path() if wrote_report else None))
         if self.generate_hash_path:
             self.summary_lines.append("mmm: hash library %s: %d images" % (self.generate_hash_path, len(hashes)))
         if self.unused:

@@ -165,7 +165,9 @@ def test_name(mmm_image):
     with pytest.raises(ValueError):
         mmm_image.check("../escape", numpy.zeros((1, 1, 4), numpy.uint8))
 """)
-    run(pytester).assert_outcomes(passed=1)
+    result = run(pytester)
+    result.assert_outcomes(passed=1)
+    assert not [line for line in result.outlines if line.startswith("mmm:")]  # nothing was checked
 
 
 def test_a_reference_of_another_size_fails_with_both_sizes(suite):
