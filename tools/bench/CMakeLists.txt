@@ -28,3 +28,16 @@ if(TARGET mmm_loaders)
   target_include_directories(bench_floats PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src)
   target_link_libraries(bench_floats PRIVATE mmm::loaders mmm::build_flags benchmark::benchmark)
 endif()
+# The whole-process fast_obj peer of `mmm info` (tools/bench/loader_memory.sh). Debian does not
+# package fast_obj and the build never downloads: give a folder holding its fast_obj.h and
+# fast_obj.c (a checkout of its repository) as -DMMM_FAST_OBJ_DIR=...; without it the peer is
+# not built and the script says so.
+set(MMM_FAST_OBJ_DIR "" CACHE PATH "a folder with fast_obj.h and fast_obj.c, for the benchmark peer peer-fast-obj-load")
+if(MMM_FAST_OBJ_DIR AND EXISTS ${MMM_FAST_OBJ_DIR}/fast_obj.c AND EXISTS ${MMM_FAST_OBJ_DIR}/fast_obj.h)
+  # fast_obj.c only defines FAST_OBJ_IMPLEMENTATION and includes the header, which is also valid
+  # C++: the peer program does the same, so the project stays C++ only.
+  add_executable(peer-fast-obj-load peer_fast_obj_load.cpp)
+  target_include_directories(peer-fast-obj-load PRIVATE ${MMM_FAST_OBJ_DIR})
+elseif(MMM_FAST_OBJ_DIR)
+  message(WARNING "MMM_FAST_OBJ_DIR=${MMM_FAST_OBJ_DIR} holds no fast_obj.h and fast_obj.c: peer-fast-obj-load is not built")
+endif()

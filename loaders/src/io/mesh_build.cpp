@@ -92,26 +92,36 @@ void gather_normals(std::size_t n, SlotOf slot_of, const ScratchVector<double>& 
 
 }  // namespace
 
-void MeshBuilder::build(Mesh& out, bool generate) const {
+void MeshBuilder::build(Mesh& out, bool generate) {
     const std::size_t n = keys_.size();
+    const std::size_t position_count = raw.positions_raw.size();
     const auto at = [](std::int32_t i) { return static_cast<std::size_t>(i); };
+    // The lookup table is done: its pages go before the first output array takes new ones.
+    release(heads_);
+    release(texcoord_heads_);
+    release(next_);
     fill(out.positions, n, [&](std::size_t u) { return raw.positions_raw[at(keys_[u].v)]; });
     if (any_vt_) {
         fill(out.texcoords, n, [&](std::size_t u) {
             return keys_[u].vt < 0 ? glm::vec2(0.0f) : raw.texcoords_raw[at(keys_[u].vt)];
         });
     }
+    release(raw.texcoords_raw);
     if (!raw.colors_raw.empty())
         fill(out.colors, n, [&](std::size_t u) { return glm::vec4(raw.colors_raw[at(keys_[u].v)], 1.0f); });
+    release(raw.colors_raw);
+    release(raw.positions_raw);  // normal generation reads out.positions
     if (any_vn_ || (generate && any_missing_vn_ && n > 0)) {
         fill(out.normals, n, [&](std::size_t u) {
             return keys_[u].vn < 0 ? glm::vec3(0.0f) : raw.normals_raw[at(keys_[u].vn)];
         });
+        release(raw.normals_raw);
         if (generate && any_missing_vn_) {
-            generate_normals(out, out.normals);
+            generate_normals(out, position_count, out.normals);
             out.normals_generated = true;
         }
     }
+    release(raw.normals_raw);
 }
 
 // Area-weighted vertex normals (the cross product of two triangle edges has length twice the
@@ -120,19 +130,19 @@ void MeshBuilder::build(Mesh& out, bool generate) const {
 // whatever their texcoords, so UV seams stay smooth; `s off` faces have a group of their own,
 // hence flat. Summed in double, in triangle order: the same bits everywhere, whatever number
 // each (position, group) accumulator gets. A vertex whose sum is zero gets (0,0,1).
-void MeshBuilder::generate_normals(const Mesh& out, std::vector<glm::vec3>& normals) const {
+void MeshBuilder::generate_normals(const Mesh& out, std::size_t position_count, std::vector<glm::vec3>& normals) const {
     const std::size_t n = keys_.size();
     if (!several_groups_) {  // the usual file without `s`: the slot is simply the position
         const auto slot_of = [&](std::uint32_t u) {
             return keys_[u].vn >= 0 ? k_no_slot : static_cast<std::uint32_t>(keys_[u].v);
         };
-        ScratchVector<double> sum = scratch(std::size_t{3} * raw.positions_raw.size(), 0.0);
+        ScratchVector<double> sum = scratch(std::size_t{3} * position_count, 0.0);
         accumulate_face_normals(out, slot_of, sum);
         normalise_sums(sum);
         return gather_normals(n, slot_of, sum, normals);
     }
     std::uint32_t slot_count = 0;
-    const ScratchVector<std::uint32_t> slots = normal_slots(slot_count);
+    const ScratchVector<std::uint32_t> slots = normal_slots(position_count, slot_count);
     const auto slot_of = [&](std::uint32_t u) { return slots[u]; };
     ScratchVector<double> sum = scratch(std::size_t{3} * slot_count, 0.0);
     accumulate_face_normals(out, slot_of, sum);
@@ -143,12 +153,12 @@ void MeshBuilder::generate_normals(const Mesh& out, std::vector<glm::vec3>& norm
 // With `s` groups: one accumulator per distinct (position, smoothing key) among the corners
 // without vn, found through a list per position (as the unified-vertex table does), numbered in
 // vertex order.
-ScratchVector<std::uint32_t> MeshBuilder::normal_slots(std::uint32_t& slot_count) const {
+ScratchVector<std::uint32_t> MeshBuilder::normal_slots(std::size_t position_count, std::uint32_t& slot_count) const {
     struct SlotNode {
         std::uint32_t smooth, next_plus_1;  // node i is slot i
     };
     ScratchVector<std::uint32_t> slots = scratch(keys_.size(), k_no_slot);
-    ScratchVector<std::uint32_t> first_plus_1 = scratch(raw.positions_raw.size(), std::uint32_t{0});
+    ScratchVector<std::uint32_t> first_plus_1 = scratch(position_count, std::uint32_t{0});
     std::vector<SlotNode> nodes;
     for (std::size_t u = 0; u < keys_.size(); ++u) {
         const UnifiedKey& k = keys_[u];

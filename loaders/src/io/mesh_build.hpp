@@ -91,8 +91,11 @@ public:
     const ScratchVector<UnifiedKey>& keys() const { return keys_; }
 
     /// Fills the unified arrays of `out` (whose indices are complete). Corners without vn get
-    /// generated normals when `generate`, else (0,0,0) if other corners have normals.
-    void build(Mesh& out, bool generate) const;
+    /// generated normals when `generate`, else (0,0,0) if other corners have normals. Called
+    /// once, last: it releases the lookup table and each raw list as soon as the output no
+    /// longer needs it, so the peak holds the raw lists or their output, rarely both; keys()
+    /// stays.
+    void build(Mesh& out, bool generate);
 
 private:
     struct Head {
@@ -126,8 +129,8 @@ private:
         several_groups_ |= key.vn < 0 && key.smooth != 0;
         return u;
     }
-    void generate_normals(const Mesh& out, std::vector<glm::vec3>& normals) const;
-    ScratchVector<std::uint32_t> normal_slots(std::uint32_t& slot_count) const;
+    void generate_normals(const Mesh& out, std::size_t position_count, std::vector<glm::vec3>& normals) const;
+    ScratchVector<std::uint32_t> normal_slots(std::size_t position_count, std::uint32_t& slot_count) const;
     template <class T>
     ScratchVector<T> scratch(std::size_t n, T value) const {
         return ScratchVector<T>(n, value, ArenaAllocator<T>(&arena_));

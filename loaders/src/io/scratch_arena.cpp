@@ -14,6 +14,7 @@
 #endif
 #if !defined(MMM_SCRATCH_ARENA) && defined(__linux__)
 #include <sys/mman.h>
+#include <unistd.h>
 #if defined(MADV_HUGEPAGE)
 #define MMM_SCRATCH_ARENA 1
 #endif
@@ -58,6 +59,19 @@ void advise_huge_pages(const void* p, std::size_t bytes) {
     const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(k_huge_page - 1);
     if (p == nullptr || end <= begin) return;
     madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+    (void)p, (void)bytes;
+#endif
+}
+
+void ScratchArena::discard(const void* p, std::size_t bytes) {
+#if MMM_SCRATCH_ARENA
+    if (p == nullptr || !owns(p)) return;
+    const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    const auto begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+    const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
+    if (end <= begin) return;
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED);
 #else
     (void)p, (void)bytes;
 #endif

@@ -47,6 +47,11 @@ public:
         return base_ != nullptr && b >= base_ && b < base_ + size_;
     }
     std::size_t size() const { return size_; }
+    /// Hands the whole pages inside [p, p + bytes), which must lie in the arena and never be read
+    /// again, back to the system (MADV_DONTNEED), so that a table that is done no longer counts
+    /// in the peak while the output is built. Only the pages go: the arena never hands the range
+    /// out again. Nothing happens for memory the arena does not own.
+    void discard(const void* p, std::size_t bytes);
     /// False where map() never maps (off Linux, or under AddressSanitizer, which should see the
     /// bounds of every table).
     static bool available();
@@ -101,5 +106,13 @@ struct ArenaAllocator {
 
 template <class T>
 using ScratchVector = std::vector<T, ArenaAllocator<T>>;
+
+/// Empties `v` and gives its memory back at once: the arena's pages (ScratchArena::discard) or
+/// the heap block. For a table that is not read again while the rest of the parse goes on.
+template <class T>
+void release(ScratchVector<T>& v) {
+    if (v.get_allocator().arena != nullptr) v.get_allocator().arena->discard(v.data(), v.capacity() * sizeof(T));
+    ScratchVector<T>(v.get_allocator()).swap(v);
+}
 
 }  // namespace mmm::loaders::detail

@@ -228,10 +228,12 @@ Location locate_offset(std::string_view text, std::size_t offset) {
 
 namespace {
 
-/// How much of the text stays mapped after the check for the parse that reads it next: handing
-/// pages back and faulting them in again costs more than the parse of a few lines, so files up
-/// to this size are mapped once; beyond it the memory stays bounded.
-constexpr std::size_t k_keep_mapped = std::size_t{256} << 20;
+/// How much of the text stays mapped after the check for the parse that reads it next. Only the
+/// first window: keeping a big file's pages mapped through the parse would make them the peak of
+/// the whole load (the pages of a 100 MB file outweigh every table of its parse), while mapping
+/// them again from the page cache costs one minor fault per fault-around block (64 KiB), a few
+/// per cent of the parse (tools/bench/loader-memory-results.md).
+constexpr std::size_t k_keep_mapped = std::size_t{4} << 20;
 
 /// find_invalid_text over `text` in windows of at most `window` bytes that end just after their
 /// last '\n' (a line, hence a UTF-8 sequence, never spans two windows, and each window begins a
