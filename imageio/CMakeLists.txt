@@ -20,7 +20,9 @@ list(REMOVE_ITEM MMM_IMAGEIO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/exr_codec_a
      ${CMAKE_CURRENT_SOURCE_DIR}/src/oiio_module_absent.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/png_codec_absent.cpp)
 if(NOT MMM_IMAGEIO_PNG)
   list(TRANSFORM MMM_IMAGEIO_SOURCES REPLACE "/png_codec\\.cpp$" "/png_codec_absent.cpp")
+  list(REMOVE_ITEM MMM_IMAGEIO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/png_bands.cpp)
 endif()
+find_package(Threads REQUIRED)  # the PNG writer's second thread (src/png_bands.cpp)
 if(MMM_LOADERS_OPENEXR)
   find_package(OpenEXR 3 REQUIRED CONFIG)
 else()
@@ -36,7 +38,7 @@ target_include_directories(mmm_imageio PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(mmm_imageio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/oiio_module)
 target_link_libraries(mmm_imageio PUBLIC mmm::core
-  PRIVATE $<$<BOOL:${MMM_IMAGEIO_PNG}>:PNG::PNG> $<$<BOOL:${MMM_LOADERS_OPENEXR}>:OpenEXR::OpenEXR> ${CMAKE_DL_LIBS} mmm::build_flags)
+  PRIVATE $<$<BOOL:${MMM_IMAGEIO_PNG}>:PNG::PNG> Threads::Threads $<$<BOOL:${MMM_LOADERS_OPENEXR}>:OpenEXR::OpenEXR> ${CMAKE_DL_LIBS} mmm::build_flags)
 # Where the module is looked for besides MMM_MODULE_DIR and the executable's own folder: the
 # install's module folder, relative to the executable's (bin/../lib/mmm) and absolute.
 set(MMM_MODULE_INSTALL_SUBDIR ${CMAKE_INSTALL_LIBDIR}/mmm)

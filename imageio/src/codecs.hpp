@@ -51,10 +51,26 @@ bool is_png(std::string_view bytes);
 /// output", for the measurements behind it).
 constexpr int k_default_png_level = 2;
 
-/// Encodes RGBA floats as an 8-bit RGBA PNG (each value through to_unorm8) into `bytes`, one row
-/// at a time: besides the output, only one 8-bit row and zlib's state are held. `level` is zlib's
-/// 0..9 or -1 for k_default_png_level. Returns an empty string on success, else the error.
+/// Encodes RGBA floats as an 8-bit RGBA PNG (each value through to_unorm8) into `bytes`. `level`
+/// is zlib's 0..9 or -1 for k_default_png_level. Today encode_png_libpng; encode_png_bands is its
+/// candidate for levels 1 to 6 (imageio/README.md, "PNG output"). Returns an empty string on
+/// success, else the error.
 [[nodiscard]] std::string encode_png(const core::Image& image, int level, std::string& bytes);
+
+/// libpng's encoder, one row at a time (besides the output, one 8-bit row and zlib's state):
+/// SUB on every row for levels 1 to 6, libpng's adaptive choice for 7 to 9, none for 0.
+[[nodiscard]] std::string encode_png_libpng(const core::Image& image, int level, std::string& bytes);
+
+/// The rows of one band of encode_png_bands (the last band may have fewer): the image cut into
+/// equal bands of at least 256 KiB of scanlines (one band below that), at least one row each.
+/// A function of the size alone, the same on every machine.
+int png_band_rows(int width, int height);
+
+/// The PNG of levels 1 to 6: SUB filter on every row, bands of png_band_rows rows deflated
+/// independently on up to `threads` threads and joined into one zlib stream (png_bands.cpp). The
+/// bytes depend on the image and the level only, never on `threads`. Holds, besides the output,
+/// each band's scanlines and deflated bytes while it is compressed.
+[[nodiscard]] std::string encode_png_bands(const core::Image& image, int level, int threads, std::string& bytes);
 
 bool is_exr(std::string_view bytes);
 

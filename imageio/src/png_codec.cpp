@@ -257,6 +257,12 @@ bool write_rows(PngWriter& w, PngContext& context, const core::Image& image, int
 }  // namespace
 
 std::string encode_png(const core::Image& image, int level, std::string& bytes) {
+    // Not encode_png_bands yet: on the loaded two-core machine it was measured on, it was no faster
+    // (tools/bench/png-results.md); png.sh on an idle one decides.
+    return encode_png_libpng(image, level, bytes);
+}
+
+std::string encode_png_libpng(const core::Image& image, int level, std::string& bytes) {
     bytes.clear();
     PngContext context;
     context.output = &bytes;

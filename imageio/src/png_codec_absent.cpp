@@ -31,4 +31,14 @@ std::string encode_png(const core::Image&, int, std::string& bytes) {
     return std::string("cannot write PNG: ") + k_why;
 }
 
+std::string encode_png_libpng(const core::Image& image, int level, std::string& bytes) {
+    return encode_png(image, level, bytes);
+}
+
+int png_band_rows(int, int) { return 1; }
+
+std::string encode_png_bands(const core::Image& image, int level, int, std::string& bytes) {
+    return encode_png(image, level, bytes);
+}
+
 }  // namespace mmm::imageio::detail

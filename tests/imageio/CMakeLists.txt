@@ -7,7 +7,8 @@ add_executable(imageio_tests ${MMM_IMAGEIO_TEST_SOURCES})
 target_include_directories(imageio_tests PRIVATE ${PROJECT_SOURCE_DIR}/imageio/src)
 target_compile_definitions(imageio_tests PRIVATE
   MMM_TEXTURE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/textures"
-  MMM_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
+  MMM_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus"
+  MMM_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/golden")
 find_package(ZLIB REQUIRED)  # to build PNG files byte by byte (chunk CRCs, IDAT streams)
 target_link_libraries(imageio_tests PRIVATE mmm::imageio mmm::build_flags GTest::gtest_main ZLIB::ZLIB)
 # GCC 12's false -Wrestrict on `std::string + char` chains (GCC bug 105651): the tests build PNG

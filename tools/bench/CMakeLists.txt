@@ -41,3 +41,9 @@ if(MMM_FAST_OBJ_DIR AND EXISTS ${MMM_FAST_OBJ_DIR}/fast_obj.c AND EXISTS ${MMM_F
 elseif(MMM_FAST_OBJ_DIR)
   message(WARNING "MMM_FAST_OBJ_DIR=${MMM_FAST_OBJ_DIR} holds no fast_obj.h and fast_obj.c: peer-fast-obj-load is not built")
 endif()
+# bench_png times imageio's PNG writers (tools/bench/png.sh).
+if(TARGET mmm_imageio)
+  add_executable(bench_png bench_png.cpp)
+  target_include_directories(bench_png PRIVATE ${PROJECT_SOURCE_DIR}/imageio/src)
+  target_link_libraries(bench_png PRIVATE mmm::imageio mmm::build_flags)
+endif()
