@@ -44,7 +44,7 @@ cd "$work"
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 
 # measure NAME CMD...: one run; appends "wall_s max_rss_kib minor_faults" to NAME.times. The wall
-# time is bash's microsecond clock around the run (/usr/bin/time's %e has 10 ms steps).
+# time is bash's microsecond clock around the run (/usr/bin/time's %e counts whole hundredths of a second).
 measure() {
   local name=$1 start end; shift
   start=$EPOCHREALTIME
