@@ -2,6 +2,24 @@
 # what they share (src/io: text scanning, float parsing, the asset path policy, JSON bounds).
 # Textures are decoded by mmm::imageio.
 file(GLOB MMM_LOADERS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cpp)
+# Other mesh formats (3DS, Collada, FBX, ...) through assimp in the mmm_assimp module
+# (assimp_module/), opened with dlopen only when such a file is read, so no program that links the
+# loaders maps libassimp before it needs it. Built only where assimp is found; without it those
+# files are a clear format-unavailable error (src/assimp/assimp_module_absent.cpp).
+option(MMM_LOADERS_ASSIMP_MODULE "Build and load the mmm_assimp module for other mesh formats (needs assimp)" ON)
+if(MMM_LOADERS_ASSIMP_MODULE)
+  find_package(assimp CONFIG QUIET)
+  if(NOT assimp_FOUND)
+    message(STATUS "assimp not found: mmm_assimp (3DS, Collada, FBX, ... meshes) is not built")
+  endif()
+endif()
+if(MMM_LOADERS_ASSIMP_MODULE AND assimp_FOUND)
+  list(REMOVE_ITEM MMM_LOADERS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/assimp/assimp_module_absent.cpp)
+  set(mmm_build_assimp_module ON)
+else()
+  list(REMOVE_ITEM MMM_LOADERS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/assimp/assimp_module.cpp)
+  set(mmm_build_assimp_module OFF)
+endif()
 # Test only: the glTF accessor reader of a byte-order bug (src/gltf/gltf_accessor.cpp), for the
 # determinism matrix's s390x byte-swap test.
 option(MMM_LOADERS_BREAK_BYTE_ORDER "Test only: read glTF buffers in the CPU's byte order" OFF)
@@ -10,7 +28,7 @@ add_library(mmm::loaders ALIAS mmm_loaders)
 set_target_properties(mmm_loaders PROPERTIES EXPORT_NAME loaders)
 target_include_directories(mmm_loaders PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(mmm_loaders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(mmm_loaders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/assimp_module)
 # glTF: tinygltf (header-only; gltf/gltf_reader.cpp compiles its implementation) and nlohmann-json.
 # Only their include folders are used, privately, so the installed static library names no
 # imported target of theirs and the package needs no find_dependency for them.
@@ -24,7 +42,18 @@ endif()
 get_target_property(mmm_tinygltf_include TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
 get_target_property(mmm_json_include nlohmann_json::nlohmann_json INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(mmm_loaders SYSTEM PRIVATE ${mmm_tinygltf_include} ${mmm_json_include})
-target_link_libraries(mmm_loaders PUBLIC mmm::core mmm::imageio glm::glm Threads::Threads PRIVATE mmm::build_flags)
+target_link_libraries(mmm_loaders PUBLIC mmm::core mmm::imageio glm::glm Threads::Threads PRIVATE ${CMAKE_DL_LIBS} mmm::build_flags)
+if(mmm_build_assimp_module)
+  # Where the module is looked for besides MMM_MODULE_DIR and the executable's folder, as for
+  # imageio's module: the install's module folder, relative to the executable's and absolute.
+  set(MMM_MODULE_INSTALL_SUBDIR ${CMAKE_INSTALL_LIBDIR}/mmm)
+  file(RELATIVE_PATH mmm_module_from_bindir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+       ${CMAKE_INSTALL_PREFIX}/${MMM_MODULE_INSTALL_SUBDIR})
+  set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/assimp/assimp_module.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    MMM_MODULE_DIR_FROM_BINDIR="${mmm_module_from_bindir}"
+    MMM_MODULE_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${MMM_MODULE_INSTALL_SUBDIR}")
+  add_subdirectory(assimp_module)
+endif()
 if(MMM_LOADERS_BREAK_BYTE_ORDER)
   target_compile_definitions(mmm_loaders PRIVATE MMM_LOADERS_BREAK_BYTE_ORDER)
 endif()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything mmm builds and tests with, from Debian 12's packages. Idempotent; run as root.
 #   build:  cmake ninja g++ clang (ccache, used by CMake when present, so rebuilds are quick), GLM, libpng, OpenEXR, OpenImageIO (the optional-format module),
+#           assimp (the mmm_assimp module for 3DS, Collada, FBX, ... meshes; skipped by the build when absent),
 #           nlohmann-json, CLI11, tinygltf (the glTF reader), fast_float (float parsing where the
 #           standard library has no floating-point std::from_chars, e.g. libc++) (zlib for the tests that build PNG
 #           files byte by byte), pybind11 and the Python headers (the Python module, python/;
@@ -29,7 +30,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config clang lld ccache
-  libglm-dev libpng-dev zlib1g-dev libopenexr-dev libopenimageio-dev openimageio-tools
+  libglm-dev libpng-dev zlib1g-dev libopenexr-dev libopenimageio-dev openimageio-tools libassimp-dev
   nlohmann-json3-dev libcli11-dev libtinygltf-dev libfast-float-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-wheel python3-pip
   libgtest-dev libgmock-dev googletest libbenchmark-dev

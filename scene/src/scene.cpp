@@ -3,6 +3,7 @@
 #include "mmm/scene/scene.hpp"
 
 #include "mmm/scene/player.hpp"
+#include "mmm/loaders/assimp.hpp"
 #include "scene_internal.hpp"
 
 #include <algorithm>
@@ -224,7 +225,8 @@ struct LoadedMesh {
     std::vector<core::Diagnostic> diagnostics;
 };
 
-/// A key of the morph: the file checks (mesh_file_problem), the OBJ reader, and "no triangles".
+/// A key of the morph: the file checks (mesh_file_problem), the OBJ reader (or the assimp module's,
+/// by extension: read_mesh_file), and "no triangles".
 /// `as_key` false is the framing-only read, the reader alone.
 LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key, const core::Limits& limits,
                      const std::filesystem::path& asset_root) {
@@ -238,7 +240,7 @@ LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key, const core:
     loaders::ObjOptions options;
     options.limits = limits;
     options.asset_root = asset_root;
-    loaders::ObjResult result = loaders::read_obj(path, options);
+    loaders::ObjResult result = loaders::read_mesh_file(path, options);
     out.diagnostics = std::move(result.diagnostics);
     if (as_key && !core::has_errors(out.diagnostics) && result.mesh.indices.empty()) {
         out.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, path.string(), "no triangles to draw"));
@@ -320,6 +322,8 @@ std::optional<core::Diagnostic> mesh_file_problem(const std::filesystem::path& p
     if (const std::string problem = input_file_problem(path); !problem.empty() && problem != "not found") {
         return make_error(core::DiagCode::file_unreadable, name, problem);
     }
+    // The formats of the assimp module are binary or their own text: assimp checks them.
+    if (loaders::is_assimp_extension(path)) return std::nullopt;
     const std::string ext = lower_extension(path);
     if (ext != ".obj") {
         return make_error(core::DiagCode::wrong_format, name,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "mmm/loaders/assimp.hpp"
 #include "mmm/loaders/gltf.hpp"
 #include "mmm/loaders/md2.hpp"
 #include "mmm/loaders/obj.hpp"
@@ -21,8 +22,18 @@ void add_statement(std::vector<SourcePlace>& out, const std::string& file, const
                               std::string(keyword) + " " + std::to_string(index + 1)});
 }
 
+/// A key read through assimp, whose meshes keep no places in the file: the triangle's and the
+/// vertices' numbers in the flattened mesh.
+void add_assimp_places(const std::filesystem::path& path, const SourceQuery& query, Sources& out) {
+    const std::string file = path.lexically_normal().generic_string();
+    if (query.triangle) out.triangle.push_back(SourcePlace{file, 0, "triangle " + std::to_string(*query.triangle)});
+    for (std::size_t k = 0; k < query.vertices.size(); ++k)
+        out.vertices[k].push_back(SourcePlace{file, 0, "vertex " + std::to_string(query.vertices[k])});
+}
+
 /// One OBJ key: the triangle's `f` and each vertex's `v`, `vt`, `vn`.
 void add_obj_places(const std::filesystem::path& path, const SceneSpec& spec, const SourceQuery& query, Sources& out) {
+    if (loaders::is_assimp_extension(path)) return add_assimp_places(path, query, out);
     loaders::ObjOptions options;
     options.limits = spec.limits;
     options.asset_root = spec.asset_root;

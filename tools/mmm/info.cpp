@@ -1,4 +1,5 @@
-// `mmm info [--json] FILE.obj`: counts and diagnostics of one OBJ file (FILE.md2: info_md2.cpp).
+// `mmm info [--json] FILE.obj`: counts and diagnostics of one OBJ file (FILE.md2: info_md2.cpp), or
+// of a file read through the assimp module (FILE.3ds, FILE.dae, ...), naming assimp's importer.
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -12,6 +13,7 @@
 #include "info_md2.hpp"
 #include "json_output.hpp"
 #include "messages.hpp"
+#include "mmm/loaders/assimp.hpp"
 #include "mmm/loaders/obj.hpp"
 #include "mmm/scene/scene.hpp"
 #include "render_flags.hpp"
@@ -59,18 +61,47 @@ void print_material(const loaders::Material& m) {
     std::printf("\n");
 }
 
-void print_text(const std::string& path, const loaders::Mesh& mesh, std::size_t warnings) {
-    std::printf("%s\n", core::printable(path).c_str());
+/// The counts of `mesh`, after a line naming `path` when it is not empty.
+void print_text(const std::string& path, const loaders::Mesh& mesh, std::size_t warnings,
+                const char* vertex_note = "one per distinct v/vt/vn") {
+    if (!path.empty()) std::printf("%s\n", core::printable(path).c_str());
     std::printf("  positions  %zu\n", mesh.position_count);
     std::printf("  texcoords  %zu\n", mesh.texcoord_count);
     std::printf("  normals    %zu%s\n", mesh.normal_count, mesh.normals_generated ? " (normals generated)" : "");
-    std::printf("  vertices   %zu (one per distinct v/vt/vn)\n", mesh.vertex_count());
+    std::printf("  vertices   %zu (%s)\n", mesh.vertex_count(), vertex_note);
     std::printf("  triangles  %zu\n", mesh.triangle_count());
     std::printf("  materials  %zu\n", mesh.materials.size());
     for (const loaders::Material& m : mesh.materials) print_material(m);
     std::printf("  groups     %zu\n", mesh.groups.size());
     std::printf("  colors     %s\n", mesh.colors.empty() ? "no" : "yes");
     std::printf("  warnings   %zu\n", warnings);
+}
+
+/// A file of the assimp module: the OBJ report, after the importer and its counts.
+int info_assimp(const std::string& path, bool as_json, const std::string& asset_root) {
+    loaders::ObjOptions options;
+    options.asset_root = asset_root;
+    const loaders::AssimpResult result = loaders::read_assimp(path, options);
+    print_diagnostics(result.diagnostics);
+    if (!result.ok()) return k_exit_failed;
+    if (as_json) {
+        nlohmann::ordered_json j;
+        j["importer"] = result.importer;
+        j["meshes"] = result.mesh_count;
+        j["skipped_primitives"] = result.skipped_primitives;
+        j.update(info_json(result.mesh, result.diagnostics));
+        std::printf("%s\n", dump_json(j).c_str());
+        return k_exit_ok;
+    }
+    std::size_t warnings = 0;
+    for (const core::Diagnostic& d : result.diagnostics) warnings += d.severity == core::Severity::warning;
+    std::printf("%s\n", core::printable(path).c_str());
+    std::printf("  importer   %s (assimp)\n", core::printable(result.importer).c_str());
+    std::printf("  meshes     %zu", result.mesh_count);
+    if (result.skipped_primitives > 0) std::printf(" (%zu points and lines not drawn)", result.skipped_primitives);
+    std::printf("\n");
+    print_text({}, result.mesh, warnings, "as the importer made them");
+    return k_exit_ok;
 }
 
 }  // namespace
@@ -82,7 +113,7 @@ int cmd_info(int argc, char** argv) {
                  "mmm info"};
     std::string path;
     bool as_json = false;
-    app.add_option("FILE", path, "OBJ file, .md2 model, or glTF (.gltf, .glb)")->required();
+    app.add_option("FILE", path, "OBJ file, .md2 model, glTF (.gltf, .glb), or a format of the assimp module (.3ds, .dae, .fbx, ...)")->required();
     app.add_flag("--json", as_json, "print one JSON object (positions, texcoords, normals, vertices, triangles, "
                                     "materials, material_list, groups, has_colors, warnings)");
     std::string asset_root;
@@ -90,6 +121,7 @@ int cmd_info(int argc, char** argv) {
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
     if (is_md2_path(path)) return info_md2(path, as_json, asset_root);
     if (is_gltf_path(path)) return info_gltf(path, as_json, asset_root);
+    if (loaders::is_assimp_extension(path)) return info_assimp(path, as_json, asset_root);
 
     if (const std::optional<core::Diagnostic> problem = scene::mesh_file_problem(path)) {
         print_diagnostics({*problem});

@@ -12,6 +12,7 @@
 #include "flag_values.hpp"
 #include "messages.hpp"
 #include "mmm/imageio/imageio.hpp"
+#include "mmm/loaders/assimp.hpp"
 #include "mmm/loaders/obj.hpp"
 #include "mmm/morph/morph.hpp"
 #include "mmm/scene/scene.hpp"
@@ -71,8 +72,8 @@ int cmd_morph(int argc, char** argv) {
     if (output != "-" && !handle_stale_temporaries(std::filesystem::path(output).parent_path(), clean, quiet)) {
         return k_exit_failed;
     }
-    loaders::ObjResult a = loaders::read_obj(path_a);
-    loaders::ObjResult b = loaders::read_obj(path_b);
+    loaders::ObjResult a = loaders::read_mesh_file(path_a);
+    loaders::ObjResult b = loaders::read_mesh_file(path_b);
     print_diagnostics(a.diagnostics);
     print_diagnostics(b.diagnostics);
     if (!a.ok() || !b.ok()) return k_exit_failed;

@@ -38,6 +38,7 @@ option(MMM_DET_FROM_FILES "Also build the loaders, the scene library and mmm-det
 if(MMM_DET_FROM_FILES)
   set(MMM_LOADERS_OPENEXR OFF CACHE BOOL "the matrix's legs read no OpenEXR file" FORCE)
   set(MMM_LOADERS_OIIO_MODULE OFF CACHE BOOL "the matrix's legs link statically" FORCE)
+  set(MMM_LOADERS_ASSIMP_MODULE OFF CACHE BOOL "the matrix's legs link statically" FORCE)
   if(CMAKE_CROSSCOMPILING)
     # Static libraries only (the target's libpng and zlib are unpacked, not installed: their
     # shared objects are not there), and the header-only libraries through links, as GLM.

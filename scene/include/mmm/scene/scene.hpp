@@ -173,7 +173,8 @@ struct BoundingSphere {
 
 
 /// Refuses, before the OBJ reader sees it, a mesh file it would misread: anything that is not
-/// a regular file, a name without the .obj extension (wrong-format), binary content.
+/// a regular file, a name without the .obj extension (wrong-format), binary content. A name with
+/// an extension of the assimp module (loaders::is_assimp_extension) passes: that reader checks it.
 [[nodiscard]] std::optional<core::Diagnostic> mesh_file_problem(const std::filesystem::path& path);
 
 

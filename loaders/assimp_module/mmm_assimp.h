@@ -1,0 +1,72 @@
+#pragma once
+// The C interface of mmm_assimp, the loadable module through which mmm reads the mesh formats it
+// does not parse itself (3DS, Collada, FBX, LWO, DirectX .X, MD3, ASE, DXF, X3D, ...). It is the
+// only part of mmm that links assimp, so a process that never meets such a file never maps
+// libassimp. mmm::loaders opens it with dlopen (src/assimp/assimp_module.cpp); only C types cross,
+// so the module and the loaders need not share a C++ ABI.
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// Bumped whenever a declaration below changes; the loader refuses a module of another version.
+#define MMM_ASSIMP_ABI_VERSION 1
+
+/// Returns MMM_ASSIMP_ABI_VERSION.
+int mmm_assimp_abi_version(void);
+
+/// What a read may produce and open. Checked before the mesh is built: a scene whose meshes,
+/// counted once per node that draws them, exceed a bound is refused (status 2) with nothing
+/// allocated for it; a file assimp opens (the model or one it names) larger than `max_file_bytes`
+/// or outside `root` is not opened.
+typedef struct {
+    uint64_t max_file_bytes;
+    uint64_t max_vertices;
+    uint64_t max_triangles;
+    uint64_t max_materials;
+    const char* root;  ///< folder every opened file must lie in (NUL-terminated)
+} mmm_assimp_limits;
+
+/// A material, values as assimp reports them (defaults: OpenGL's default material).
+typedef struct {
+    float ambient[3], diffuse[3], specular[3], emission[3];
+    float shininess;  ///< assimp's AI_MATKEY_SHININESS (the exponent; 0 when absent)
+    float opacity;    ///< AI_MATKEY_OPACITY
+    const char* name;             ///< UTF-8, NUL-terminated
+    const char* diffuse_texture;  ///< the first diffuse texture's path as the file wrote it; "" when none
+} mmm_assimp_material;
+
+/// The whole scene as one triangle mesh, in the file's units, every node's transform applied.
+/// Arrays hold vertex_count entries (positions 3 floats each, normals 3, texcoords 2, colors 4)
+/// or are NULL when the file has no such attribute; indices 3 per triangle; triangle_material
+/// one per triangle (an index into materials).
+typedef struct {
+    int status;              ///< 0 ok; 1 assimp refused the file (error says why); 2 over a limit
+    const char* error;       ///< "" when status is 0
+    const char* importer;    ///< the name of assimp's importer that read the file ("" if none)
+    size_t vertex_count;
+    const float* positions;
+    const float* normals;
+    const float* texcoords;
+    const float* colors;
+    size_t triangle_count;
+    const uint32_t* indices;
+    const int32_t* triangle_material;
+    size_t material_count;
+    const mmm_assimp_material* materials;
+    size_t mesh_count;       ///< assimp meshes drawn (each node's instance counted)
+    size_t skipped_primitives;  ///< point and line primitives left out
+    int normals_generated;   ///< 1 when assimp generated the normals (the file had none)
+} mmm_assimp_scene;
+
+/// Reads the mesh file `path` (its extension picks assimp's importer). Never NULL: even a failed
+/// read gives a scene whose status and error say why. Release it with mmm_assimp_release.
+const mmm_assimp_scene* mmm_assimp_read(const char* path, const mmm_assimp_limits* limits);
+
+void mmm_assimp_release(const mmm_assimp_scene* scene);
+
+#ifdef __cplusplus
+}
+#endif

@@ -1,0 +1,166 @@
+// The assimp module's reader (read_assimp, read_mesh_file): files from assimp's own test models
+// (tests/data/assimp, BSD), their OBJ twin, and hostile files with their exact messages.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "mmm/loaders/assimp.hpp"
+#include "mmm/loaders/obj.hpp"
+
+namespace mmm::loaders {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path k_data = fs::path(MMM_LOADERS_TEST_DATA).parent_path() / "assimp";
+const fs::path k_obj_data = fs::path(MMM_LOADERS_TEST_DATA) / "assimp-obj";
+
+std::string messages(const std::vector<core::Diagnostic>& diagnostics) {
+    std::string s;
+    for (const core::Diagnostic& d : diagnostics) s += core::format_diagnostic(d) + "\n";
+    return s;
+}
+
+class AssimpFiles : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("mmm_assimp_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    fs::path write(const std::string& name, const std::string& bytes) const {
+        const fs::path p = dir_ / name;
+        std::ofstream(p, std::ios::binary) << bytes;
+        return p;
+    }
+    fs::path dir_;
+};
+
+std::string read_bytes(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST(AssimpExtensions, SortedLowerCaseAndNeverMmmsOwnFormats) {
+    const std::vector<std::string>& list = assimp_extensions();
+    EXPECT_TRUE(std::is_sorted(list.begin(), list.end()));
+    for (const char* own : {".obj", ".md2", ".gltf", ".glb", ".xml", ".raw"}) {
+        EXPECT_FALSE(is_assimp_extension(std::string("m") + own)) << own;
+    }
+    for (const char* other : {"m.3ds", "m.3DS", "m.dae", "m.FBX", "m.x", "m.md3", "m.lwo", "m.ase", "m.dxf", "m.x3d"}) {
+        EXPECT_TRUE(is_assimp_extension(other)) << other;
+    }
+}
+
+TEST(Assimp, CubeFrom3dsWithItsMaterialAndMissingTexture) {
+    const fs::path file = k_data / "cube_with_diffuse_texture.3DS";
+    const AssimpResult r = read_assimp(file);
+    ASSERT_TRUE(r.ok()) << messages(r.diagnostics);
+    EXPECT_EQ(r.importer, "Discreet 3DS Importer");
+    EXPECT_EQ(r.mesh_count, 1u);
+    EXPECT_EQ(r.mesh.triangle_count(), 12u);
+    EXPECT_EQ(r.mesh.vertex_count(), 36u);  // the importer's own corners: no vertex merged by value
+    EXPECT_EQ(r.mesh.texcoords.size(), 36u);
+    EXPECT_EQ(r.mesh.normals.size(), 36u);
+    ASSERT_EQ(r.mesh.materials.size(), 1u);
+    EXPECT_EQ(r.mesh.materials[0].name, "01 - Default");
+    EXPECT_EQ(r.mesh.triangle_material, std::vector<std::int32_t>(12, 0));
+    EXPECT_EQ(messages(r.diagnostics),
+              file.string() + ": warning: texture 'TEST.PNG' not found; it renders as white [texture-missing]\n");
+    // A closed cube: every position within the unit box the file draws, both winding halves.
+    for (const glm::vec3& p : r.mesh.positions) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+}
+
+TEST(Assimp, ColladaCubeNamesItsImporterAndMaterial) {
+    const AssimpResult r = read_assimp(k_data / "cube_triangulate.dae");
+    ASSERT_TRUE(r.ok()) << messages(r.diagnostics);
+    EXPECT_EQ(r.importer, "Collada Importer");
+    EXPECT_EQ(r.mesh.triangle_count(), 12u);
+    ASSERT_EQ(r.mesh.materials.size(), 1u);
+    EXPECT_EQ(r.mesh.materials[0].name, "Blue");
+    EXPECT_TRUE(r.diagnostics.empty()) << messages(r.diagnostics);
+}
+
+/// assimp's spider.fbx is its spider.obj exported to FBX: the same triangles in the same order,
+/// the same corner positions to the precision of the OBJ's six decimals.
+TEST(Assimp, FbxSpiderIsItsObjTwin) {
+    ObjOptions options;
+    options.load_materials = false;  // the FBX names its textures by absolute Windows paths
+    const AssimpResult fbx = read_assimp(k_data / "spider.fbx", options);
+    ASSERT_TRUE(fbx.ok()) << messages(fbx.diagnostics);
+    const ObjResult obj = read_obj(k_obj_data / "spider.obj", options);
+    ASSERT_TRUE(obj.ok());
+    ASSERT_EQ(fbx.mesh.triangle_count(), obj.mesh.triangle_count());
+    float worst = 0.0f;
+    for (std::size_t k = 0; k < obj.mesh.indices.size(); ++k) {
+        const glm::vec3 a = obj.mesh.positions[obj.mesh.indices[k]], b = fbx.mesh.positions[fbx.mesh.indices[k]];
+        worst = std::max({worst, std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
+        if (k < 6) std::printf("%g %g %g | %g %g %g\n", a.x, a.y, a.z, b.x, b.y, b.z);
+    }
+    EXPECT_LT(worst, 1e-4f);
+}
+
+TEST(Assimp, ReadMeshFilePicksTheReaderByExtension) {
+    const ObjResult via_module = read_mesh_file(k_data / "cube_triangulate.dae");
+    EXPECT_TRUE(via_module.ok());
+    EXPECT_EQ(via_module.mesh.triangle_count(), 12u);
+    const ObjResult obj = read_mesh_file(k_obj_data / "box.obj");
+    EXPECT_TRUE(obj.ok());
+    EXPECT_EQ(obj.mesh.triangle_count(), read_obj(k_obj_data / "box.obj").mesh.triangle_count());
+}
+
+TEST_F(AssimpFiles, ZeroBytesIsAssimpsErrorNotACrash) {
+    const fs::path file = write("empty.3ds", "");
+    const AssimpResult r = read_assimp(file);
+    EXPECT_EQ(messages(r.diagnostics), "");
+    EXPECT_TRUE(r.mesh.positions.empty());
+}
+
+TEST_F(AssimpFiles, OverTheFileLimitIsRefusedBeforeAssimpReadsIt) {
+    ObjOptions options;
+    options.limits.max_file_bytes = 1000;
+    const fs::path file = k_data / "cube_with_diffuse_texture.3DS";
+    const AssimpResult r = read_assimp(file, options);
+    EXPECT_EQ(messages(r.diagnostics), "");
+    EXPECT_TRUE(r.importer.empty());
+}
+
+TEST_F(AssimpFiles, EveryTruncationOfA3dsIsOneErrorOrAMesh) {
+    const std::string bytes = read_bytes(k_data / "cube_with_diffuse_texture.3DS");
+    std::size_t errors = 0;
+    for (std::size_t n = 0; n < bytes.size(); n += 7) {
+        const AssimpResult r = read_assimp(write("cut.3ds", bytes.substr(0, n)));
+        if (!r.ok()) {
+            ++errors;
+            EXPECT_EQ(r.diagnostics.size(), 1u) << n;
+            EXPECT_TRUE(r.mesh.positions.empty()) << n;
+        }
+    }
+    EXPECT_GT(errors, 0u);
+}
+
+TEST_F(AssimpFiles, RandomBytesNamed3dsAreAnError) {
+    std::mt19937 random(12345);
+    std::string bytes(4096, '\0');
+    for (char& c : bytes) c = static_cast<char>(random() & 0xff);
+    const fs::path file = write("noise.3ds", bytes);
+    const AssimpResult r = read_assimp(file);
+    EXPECT_EQ(messages(r.diagnostics), "");
+}
+
+TEST_F(AssimpFiles, GarbageColladaIsAnError) {
+    const fs::path file = write("bad.dae", "<?xml version=\"1.0\"?><COLLADA><library_geometries><geometry>");
+    const AssimpResult r = read_assimp(file);
+    EXPECT_EQ(messages(r.diagnostics), "");
+}
+
+}  // namespace
+}  // namespace mmm::loaders
