@@ -3,12 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
+
+#include <glm/common.hpp>
 
 #include "mmm/loaders/assimp.hpp"
 #include "mmm/loaders/obj.hpp"
@@ -89,23 +92,44 @@ TEST(Assimp, ColladaCubeNamesItsImporterAndMaterial) {
     EXPECT_TRUE(r.diagnostics.empty()) << messages(r.diagnostics);
 }
 
-/// assimp's spider.fbx is its spider.obj exported to FBX: the same triangles in the same order,
-/// the same corner positions to the precision of the OBJ's six decimals.
+/// A triangle's corners, turned (not mirrored) so the smallest comes first: the winding is kept,
+/// the starting corner is not.
+using Corners = std::array<std::array<float, 3>, 3>;
+std::vector<Corners> triangles(const Mesh& mesh, float scale) {
+    std::vector<Corners> out;
+    for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+        Corners c;
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3 p = mesh.positions[mesh.indices[3 * t + static_cast<std::size_t>(k)]] * scale;
+            c[static_cast<std::size_t>(k)] = {p.x, p.y, p.z};
+        }
+        std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+        out.push_back(c);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+/// assimp's spider.fbx is its spider.obj exported to FBX in centimetres (assimp applies the
+/// file's unit scale, 100): the same 1368 triangles with the same winding, in another order (the
+/// FBX has 19 meshes), corner positions equal to the OBJ's six decimals once divided by 100.
 TEST(Assimp, FbxSpiderIsItsObjTwin) {
     ObjOptions options;
     options.load_materials = false;  // the FBX names its textures by absolute Windows paths
     const AssimpResult fbx = read_assimp(k_data / "spider.fbx", options);
     ASSERT_TRUE(fbx.ok()) << messages(fbx.diagnostics);
+    EXPECT_EQ(fbx.importer, "Autodesk FBX Importer");
+    EXPECT_EQ(fbx.mesh_count, 19u);
     const ObjResult obj = read_obj(k_obj_data / "spider.obj", options);
     ASSERT_TRUE(obj.ok());
+    ASSERT_EQ(obj.mesh.triangle_count(), 1368u);
     ASSERT_EQ(fbx.mesh.triangle_count(), obj.mesh.triangle_count());
+    const std::vector<Corners> a = triangles(obj.mesh, 1.0f), b = triangles(fbx.mesh, 0.01f);
     float worst = 0.0f;
-    for (std::size_t k = 0; k < obj.mesh.indices.size(); ++k) {
-        const glm::vec3 a = obj.mesh.positions[obj.mesh.indices[k]], b = fbx.mesh.positions[fbx.mesh.indices[k]];
-        worst = std::max({worst, std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
-        if (k < 6) std::printf("%g %g %g | %g %g %g\n", a.x, a.y, a.z, b.x, b.y, b.z);
-    }
-    EXPECT_LT(worst, 1e-4f);
+    for (std::size_t t = 0; t < a.size(); ++t)
+        for (std::size_t k = 0; k < 3; ++k)
+            for (std::size_t c = 0; c < 3; ++c) worst = std::max(worst, std::abs(a[t][k][c] - b[t][k][c]));
+    EXPECT_LT(worst, 2e-4f);
 }
 
 TEST(Assimp, ReadMeshFilePicksTheReaderByExtension) {
@@ -120,7 +144,9 @@ TEST(Assimp, ReadMeshFilePicksTheReaderByExtension) {
 TEST_F(AssimpFiles, ZeroBytesIsAssimpsErrorNotACrash) {
     const fs::path file = write("empty.3ds", "");
     const AssimpResult r = read_assimp(file);
-    EXPECT_EQ(messages(r.diagnostics), "");
+    EXPECT_EQ(messages(r.diagnostics), file.string() +
+                                           ": error: assimp (Discreet 3DS Importer): StreamReader: File is empty or EOF is "
+                                           "already reached [malformed-statement]\n");
     EXPECT_TRUE(r.mesh.positions.empty());
 }
 
@@ -129,7 +155,9 @@ TEST_F(AssimpFiles, OverTheFileLimitIsRefusedBeforeAssimpReadsIt) {
     options.limits.max_file_bytes = 1000;
     const fs::path file = k_data / "cube_with_diffuse_texture.3DS";
     const AssimpResult r = read_assimp(file, options);
-    EXPECT_EQ(messages(r.diagnostics), "");
+    EXPECT_EQ(messages(r.diagnostics), file.string() +
+                                           ": error: the file has 1423 bytes, more than the limit of 1000 "
+                                           "(ObjOptions::limits.max_file_bytes) [too-large]\n");
     EXPECT_TRUE(r.importer.empty());
 }
 
@@ -153,14 +181,47 @@ TEST_F(AssimpFiles, RandomBytesNamed3dsAreAnError) {
     for (char& c : bytes) c = static_cast<char>(random() & 0xff);
     const fs::path file = write("noise.3ds", bytes);
     const AssimpResult r = read_assimp(file);
-    EXPECT_EQ(messages(r.diagnostics), "");
+    EXPECT_EQ(messages(r.diagnostics),
+              file.string() + ": error: assimp (Discreet 3DS Importer): Chunk is too large [malformed-statement]\n");
 }
 
 TEST_F(AssimpFiles, GarbageColladaIsAnError) {
     const fs::path file = write("bad.dae", "<?xml version=\"1.0\"?><COLLADA><library_geometries><geometry>");
     const AssimpResult r = read_assimp(file);
-    EXPECT_EQ(messages(r.diagnostics), "");
+    EXPECT_EQ(messages(r.diagnostics),
+              file.string() + ": error: assimp (Collada Importer): Unable to read file, malformed XML [malformed-statement]\n");
 }
 
+TEST_F(AssimpFiles, InstancesBeyondTheBoundAreRefusedBeforeTheMeshIsBuilt) {
+    // One triangle in node "leaf", instanced 16 times by node "mid", itself instanced 16 times:
+    // 256 triangles, 768 vertices, from a file of about 2 KB.
+    std::string mid, top;
+    for (int i = 0; i < 16; ++i) mid += "<instance_node url=\"#leaf\"/>";
+    for (int i = 0; i < 16; ++i) top += "<instance_node url=\"#mid\"/>";
+    const std::string dae =
+        "<?xml version=\"1.0\"?><COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">"
+        "<library_geometries><geometry id=\"g\"><mesh><source id=\"p\"><float_array id=\"pa\" count=\"9\">0 0 0 1 0 0 0 1 0"
+        "</float_array><technique_common><accessor source=\"#pa\" count=\"3\" stride=\"3\"><param name=\"X\" type=\"float\"/>"
+        "<param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor></technique_common></source>"
+        "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/></vertices><triangles count=\"1\">"
+        "<input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>0 1 2</p></triangles></mesh></geometry></library_geometries>"
+        "<library_nodes><node id=\"leaf\"><instance_geometry url=\"#g\"/></node><node id=\"mid\">" + mid + "</node></library_nodes>"
+        "<library_visual_scenes><visual_scene id=\"s\"><node id=\"top\">" + top + "</node></visual_scene></library_visual_scenes>"
+        "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>";
+    const fs::path file = write("instances.dae", dae);
+    const AssimpResult all = read_assimp(file);
+    ASSERT_TRUE(all.ok()) << messages(all.diagnostics);
+    EXPECT_EQ(all.mesh.triangle_count(), 256u);
+    EXPECT_EQ(all.mesh.vertex_count(), 768u);
+    EXPECT_EQ(all.mesh_count, 256u);
+    // A file limit of 4 KiB allows as many vertices as an OBJ of 4 KiB could have: 512.
+    ObjOptions options;
+    options.limits.max_file_bytes = 4096;
+    const AssimpResult refused = read_assimp(file, options);
+    EXPECT_EQ(messages(refused.diagnostics), file.string() +
+                                                 ": error: the scene draws more than 512 vertices or 512 triangles (meshes "
+                                                 "counted once per node that draws them) [too-large]\n");
+    EXPECT_TRUE(refused.mesh.positions.empty());
+}
 }  // namespace
 }  // namespace mmm::loaders

@@ -178,9 +178,13 @@ AssimpResult read_assimp(const fs::path& path, const ObjOptions& options) {
                                                                                     module->release);
     out.importer = scene->importer;
     if (scene->status != 0) {
-        out.diagnostics.push_back(error(scene->status == 2 ? core::DiagCode::too_large : core::DiagCode::malformed_statement,
-                                        file, std::string("assimp") + (out.importer.empty() ? "" : " (" + out.importer + ")") +
-                                                  ": " + scene->error));
+        // Status 2 is one of mmm's limits (or memory), said in mmm's words; 1 is assimp's own text.
+        if (scene->status == 2) {
+            out.diagnostics.push_back(error(core::DiagCode::too_large, file, scene->error));
+        } else {
+            const std::string by = out.importer.empty() ? "assimp" : "assimp (" + out.importer + ")";
+            out.diagnostics.push_back(error(core::DiagCode::malformed_statement, file, by + ": " + scene->error));
+        }
         return out;
     }
     out.mesh_count = scene->mesh_count;
