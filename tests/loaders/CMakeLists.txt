@@ -23,3 +23,23 @@ if(tinyobjloader_FOUND)
 endif()
 gtest_discover_tests(loaders_tests DISCOVERY_TIMEOUT 60)
 
+
+# Which processes map assimp (through the mmm_assimp module) and which never do: its own
+# executable, because loaders_tests reads 3DS files and so maps it. It runs renders in-process.
+if(TARGET mmm_assimp)
+  add_executable(mesh_module_tests assimp_module_test.cpp)
+  target_compile_definitions(mesh_module_tests PRIVATE
+    MMM_ASSIMP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/assimp"
+    MMM_LOADERS_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/loaders"
+    MMM_GLTF_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/gltf")
+  target_link_libraries(mesh_module_tests PRIVATE mmm_cli mmm::build_flags GTest::gtest_main)
+  gtest_discover_tests(mesh_module_tests DISCOVERY_TIMEOUT 60)
+  # The real executable: `mmm --help` loads no assimp (the dynamic loader's own account of every
+  # library it initialises), `mmm info` of a .dae does.
+  add_test(NAME loaders.assimp_not_loaded_by_help
+    COMMAND sh -c "LD_DEBUG=libs \"$1\" --help 2>&1 >/dev/null | grep 'calling init' > \"$2\"; ! grep -q libassimp \"$2\" && grep -q libc.so \"$2\""
+            sh $<TARGET_FILE:mmm> ${CMAKE_CURRENT_BINARY_DIR}/help_libs.txt)
+  add_test(NAME loaders.assimp_loaded_by_info_dae
+    COMMAND sh -c "LD_DEBUG=libs \"$1\" info \"$2\" 2>&1 >/dev/null | grep -q 'calling init: .*libassimp'"
+            sh $<TARGET_FILE:mmm> ${PROJECT_SOURCE_DIR}/tests/data/assimp/cube_triangulate.dae)
+endif()
