@@ -1,0 +1,112 @@
+// Files read through the assimp module, from the command line: renders of a Collada and a 3DS
+// cube by pixel hash, `mmm info` naming the importer, a scene naming a .dae, a morph pair of two
+// Collada files with the same faces, and hostile files with their exact messages.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "mmm/loaders/obj.hpp"
+#include "run_mmm.hpp"
+
+namespace mmm::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path assimp_data() { return (data_dir() / ".." / "assimp").lexically_normal(); }
+
+class AssimpCli : public ::testing::Test {
+protected:
+    TempDir dir;
+    void SetUp() override {
+        for (const char* f : {"cube_triangulate.dae", "cube_with_diffuse_texture.3DS"}) fs::copy_file(assimp_data() / f, dir / f);
+    }
+    RunResult mmm(std::vector<std::string> args) { return run_mmm(args, dir.path()); }
+};
+
+TEST_F(AssimpCli, RendersAColladaCubeAndA3dsCube) {
+    const RunResult dae = mmm({"render", "cube_triangulate.dae", "--frame-from", "1,0.8,1.2", "--size", "64x64", "-o", "dae.png"});
+    ASSERT_EQ(dae.exit_code, 0) << dae.err;
+    EXPECT_EQ(dae.err, "");
+    EXPECT_EQ(pixel_hash(dir / "dae.png"), "2aa39ad58a6d887c");
+    const RunResult tds = mmm({"render", "cube_with_diffuse_texture.3DS", "--frame-from", "1,0.8,1.2", "--size", "64x64", "-o", "3ds.png"});
+    ASSERT_EQ(tds.exit_code, 0) << tds.err;
+    EXPECT_EQ(tds.err, "cube_with_diffuse_texture.3DS: warning: texture 'TEST.PNG' not found; it renders as white [texture-missing]\n");
+    EXPECT_EQ(pixel_hash(dir / "3ds.png"), "a498fb35f07439e3");
+}
+
+TEST_F(AssimpCli, InfoNamesTheImporter) {
+    const RunResult r = mmm({"info", "cube_triangulate.dae"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out,
+              "cube_triangulate.dae\n"
+              "  importer   Collada Importer (assimp)\n"
+              "  meshes     1\n"
+              "  positions  36\n"
+              "  texcoords  0\n"
+              "  normals    36\n"
+              "  vertices   36 (as the importer made them)\n"
+              "  triangles  12\n"
+              "  materials  1\n"
+              "    Blue  Kd 0.137255 0.403922 0.870588\n"
+              "  groups     1\n"
+              "  colors     no\n"
+              "  warnings   0\n");
+    const RunResult json = mmm({"info", "--json", "cube_triangulate.dae"});
+    ASSERT_EQ(json.exit_code, 0) << json.err;
+    EXPECT_EQ(json.out.substr(0, json.out.find("\"positions\"")),
+              "{\n  \"importer\": \"Collada Importer\",\n  \"meshes\": 1,\n  \"skipped_primitives\": 0,\n  ");
+}
+
+TEST_F(AssimpCli, ASceneDrawsADaeAsMeshA) {
+    write_text(dir / "scene.json", "{\"mesh_a\": \"cube_triangulate.dae\", \"camera\": {\"frame_from\": [1, 0.8, 1.2]}, "
+                                   "\"size\": [64, 64]}\n");
+    const RunResult r = mmm({"render", "--scene", "scene.json", "-o", "scene.png"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const RunResult flags = mmm({"render", "cube_triangulate.dae", "--frame-from", "1,0.8,1.2", "--size", "64x64", "-o", "flags.png"});
+    ASSERT_EQ(flags.exit_code, 0) << flags.err;
+    EXPECT_EQ(pixel_hash(dir / "scene.png"), pixel_hash(dir / "flags.png"));
+}
+
+/// The same cube with every position doubled: the layout is the importer's (no vertex merged by
+/// value), so the two files morph as an OBJ pair does. The file's unit is the centimetre, which
+/// assimp applies (0.01): halfway every coordinate is ±0.75.
+TEST_F(AssimpCli, TwoColladaFilesWithTheSameFacesMorph) {
+    std::string text = read_text(dir / "cube_triangulate.dae");
+    const std::string positions = "-50 50 50 50 50 50 -50 -50 50 50 -50 50 -50 50 -50 50 50 -50 -50 -50 -50 50 -50 -50";
+    const std::size_t at = text.find(positions);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, positions.size(), "-100 100 100 100 100 100 -100 -100 100 100 -100 100 -100 100 -100 100 100 -100 -100 -100 -100 100 -100 -100");
+    write_text(dir / "big.dae", text);
+    const RunResult r = mmm({"morph", "cube_triangulate.dae", "big.dae", "--t", "0.5", "-o", "half.obj"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, "wrote half.obj (36 vertices, 12 triangles)\n");
+    loaders::ObjOptions no_materials;
+    no_materials.load_materials = false;
+    const loaders::ObjResult half = loaders::read_obj(dir / "half.obj", no_materials);
+    ASSERT_TRUE(half.ok());
+    ASSERT_EQ(half.mesh.positions.size(), 36u);
+    for (const glm::vec3& p : half.mesh.positions)
+        for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(std::abs(p[c]), 0.75f);
+}
+
+TEST_F(AssimpCli, HostileFilesAreOneErrorEach) {
+    write_text(dir / "empty.3ds", "");
+    write_text(dir / "text.3ds", "this is not a 3DS file\n");
+    write_text(dir / "cut.fbx", std::string("Kaydara FBX Binary  \0\x1a\0", 23));  // a binary FBX header, cut
+    for (const auto& [file, message] : std::vector<std::pair<std::string, std::string>>{
+             {"empty.3ds", "empty.3ds: error: assimp (Discreet 3DS Importer): StreamReader: File is empty or EOF is already reached [malformed-statement]\n"},
+             {"text.3ds", "text.3ds: error: assimp (Discreet 3DS Importer): Chunk is too large [malformed-statement]\n"},
+             {"cut.fbx", "cut.fbx: error: assimp (Autodesk FBX Importer): FBX-Tokenize (offset 0x0) file is too short [malformed-statement]\n"},
+             {"missing.dae", "missing.dae: error: no such file [file-unreadable]\n"}}) {
+        const RunResult r = mmm({"render", file, "-o", "out.png"});
+        EXPECT_EQ(r.exit_code, 1) << file;
+        EXPECT_EQ(r.err, message) << file;
+        EXPECT_FALSE(fs::exists(dir / "out.png")) << file;
+    }
+}
+
+}  // namespace
+}  // namespace mmm::test
