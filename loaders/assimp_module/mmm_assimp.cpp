@@ -65,14 +65,15 @@ struct Result : mmm_assimp_scene {
     }
 };
 
-/// assimp's file access, narrowed: only files inside the root, and none larger than the limit,
-/// whichever file the importer asks for (the model or one it names: an MD3's skin, an X3D inline).
+/// assimp's file access, narrowed: the model, and the files it names only inside the root (an
+/// MD3's skin, an X3D inline); none larger than the limit, none opened for writing.
 class BoundedIOSystem : public Assimp::DefaultIOSystem {
 public:
-    BoundedIOSystem(fs::path root, std::uint64_t max_bytes) : root_(std::move(root)), max_bytes_(max_bytes) {}
+    BoundedIOSystem(fs::path model, fs::path root, std::uint64_t max_bytes)
+        : model_(std::move(model)), root_(std::move(root)), max_bytes_(max_bytes) {}
     Assimp::IOStream* Open(const char* file, const char* mode) override {
         if (std::strchr(mode, 'w') != nullptr || std::strchr(mode, 'a') != nullptr) return nullptr;
-        if (!inside_root(file)) {
+        if (!is_model(file) && !inside_root(file)) {
             refusal = std::string("'") + file + "' lies outside the asset root";
             return nullptr;
         }
@@ -87,15 +88,19 @@ public:
     std::string refusal;
 
 private:
+    bool is_model(const char* file) const {
+        std::error_code ec;
+        return fs::weakly_canonical(fs::path(file), ec) == model_ && !ec;
+    }
     bool inside_root(const char* file) const {
         std::error_code ec;
         const fs::path real = fs::weakly_canonical(fs::path(file), ec);
-        if (ec) return false;
+        if (ec || root_.empty()) return false;
         const auto [end, unused] = std::mismatch(root_.begin(), root_.end(), real.begin(), real.end());
         (void)unused;
         return end == root_.end();
     }
-    fs::path root_;
+    fs::path model_, root_;
     std::uint64_t max_bytes_;
 };
 
@@ -299,7 +304,9 @@ void read(const char* path, const mmm_assimp_limits& limits, Result& r) {
     const std::size_t which = importer.GetImporterIndex(ext.c_str());
     if (const aiImporterDesc* desc = which == static_cast<std::size_t>(-1) ? nullptr : importer.GetImporterInfo(which))
         r.importer_name = desc->mName;
-    auto* io = new BoundedIOSystem(fs::weakly_canonical(fs::path(limits.root)), limits.max_file_bytes);
+    std::error_code ec;
+    auto* io = new BoundedIOSystem(fs::weakly_canonical(fs::path(path), ec), fs::weakly_canonical(fs::path(limits.root), ec),
+                                   limits.max_file_bytes);
     importer.SetIOHandler(io);  // the importer owns it from here
     // Points and lines are not drawn; SortByPType drops them from the meshes.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);

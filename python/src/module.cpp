@@ -36,6 +36,7 @@
 #include "mmm/imagediff/imagediff.hpp"
 #include "mmm/imagediff/report.hpp"
 #include "mmm/imageio/imageio.hpp"
+#include "mmm/loaders/assimp.hpp"
 #include "mmm/loaders/obj.hpp"
 #include "mmm/morph/morph.hpp"
 #include "mmm/raster/trace.hpp"
@@ -186,7 +187,7 @@ Mesh load_obj(const std::string& path) {
     loaders::ObjResult result;
     {
         py::gil_scoped_release release;
-        result = loaders::read_obj(path);
+        result = loaders::read_mesh_file(path);  // OBJ, or a format of the assimp module
     }
     throw_if_errors(result.diagnostics);
     return Mesh{std::move(result.mesh), std::move(result.diagnostics), path};

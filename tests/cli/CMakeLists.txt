@@ -2,6 +2,9 @@
 # (run_mmm: exit code, stdout and stderr checked exactly, files checked by decoded pixel hash);
 # the scene loader and the GIF encoder are also tested in-process through mmm_cli.
 file(GLOB MMM_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT TARGET mmm_assimp)  # a build without the assimp module reads none of its formats
+  list(REMOVE_ITEM MMM_CLI_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/assimp_cli_test.cpp)
+endif()
 add_executable(cli_tests ${MMM_CLI_TEST_SOURCES} run_mmm.cpp)
 add_dependencies(cli_tests mmm)
 target_compile_definitions(cli_tests PRIVATE

@@ -3,6 +3,10 @@
 # Data files live in tests/data/loaders (copied from ../shared/models with their licenses) and
 # tests/data/textures (written by make_textures.py there).
 file(GLOB MMM_LOADERS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(REMOVE_ITEM MMM_LOADERS_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/assimp_module_test.cpp)  # mesh_module_tests, below
+if(NOT TARGET mmm_assimp)  # a build without the assimp module: its reader is not tested
+  list(REMOVE_ITEM MMM_LOADERS_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/assimp_test.cpp)
+endif()
 add_executable(loaders_tests ${MMM_LOADERS_TEST_SOURCES})
 target_include_directories(loaders_tests PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src ${PROJECT_SOURCE_DIR}/imageio/src)
 target_compile_definitions(loaders_tests PRIVATE

@@ -141,6 +141,15 @@ TEST(Assimp, ReadMeshFilePicksTheReaderByExtension) {
     EXPECT_EQ(obj.mesh.triangle_count(), read_obj(k_obj_data / "box.obj").mesh.triangle_count());
 }
 
+TEST_F(AssimpFiles, TheModelItselfNeedNotLieInTheAssetRoot) {
+    // The root bounds what the model references, as for OBJ; the model is what was asked for.
+    ObjOptions options;
+    options.asset_root = dir_;
+    const AssimpResult r = read_assimp(k_data / "cube_triangulate.dae", options);
+    EXPECT_TRUE(r.ok()) << messages(r.diagnostics);
+    EXPECT_EQ(r.mesh.triangle_count(), 12u);
+}
+
 TEST_F(AssimpFiles, ZeroBytesIsAssimpsErrorNotACrash) {
     const fs::path file = write("empty.3ds", "");
     const AssimpResult r = read_assimp(file);
