@@ -280,9 +280,10 @@ TEST_F(Refusals, AMeshThatIsNotObj) {
         {{"render", "cube.gltf", "-o", "out.png"}, "cube.gltf: error: scenes: the file has no scene to draw [invalid-scene]\n"},
         {{"render", "cube.obj", "cube.gltf", "-o", "out.png"},
          "cube.gltf: error: mmm reads Wavefront OBJ meshes (.obj); this file's extension is '.gltf' [wrong-format]\n"},
-        // (`mmm info` reads glTF itself: gltf_info_test.cpp)
-        {{"info", "cube.stl"},
-         "cube.stl: error: mmm reads Wavefront OBJ meshes (.obj); this file's extension is '.stl' [wrong-format]\n"},
+        // (`mmm info` reads glTF itself: gltf_info_test.cpp; .stl, .3ds, ... through assimp:
+        // assimp_cli_test.cpp). USD is neither mmm's nor assimp 5.2's.
+        {{"info", "cube.usd"},
+         "cube.usd: error: mmm reads Wavefront OBJ meshes (.obj); this file's extension is '.usd' [wrong-format]\n"},
         {{"morph", "cube.obj", "cube.gltf", "--t", "0.5", "-o", "out.png"},
          "cube.gltf: error: mmm reads Wavefront OBJ meshes (.obj); this file's extension is '.gltf' [wrong-format]\n"},
         {{"render", "blob.obj", "-o", "out.png"}, "blob.obj: error: not a Wavefront OBJ file: the content is binary [wrong-format]\n"},
