@@ -154,18 +154,35 @@ const Texture& mip_level(const Texture& texture, int level)
 // GL_LINEAR_MIPMAP_LINEAR (§3.8.8, "Mipmapping"): λ <= 0 is magnification (level 0, LINEAR);
 // λ >= q uses the last level q alone; otherwise the levels d1 = floor(λ) and d1 + 1 are
 // sampled with LINEAR and mixed by frac(λ): (1 - frac) τ1 + frac τ2.
-Float4 sample_trilinear(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda)
+/// The levels LINEAR_MIPMAP_LINEAR reads at λ for a texture with q levels after level 0, and
+/// their shares (§3.8.8): level 0 alone for λ ≤ 0 (or NaN), level q alone for λ ≥ q, else
+/// levels ⌊λ⌋ and ⌊λ⌋ + 1 with 1 − f and f, f = λ − ⌊λ⌋. The one place the choice is made:
+/// sampling and the trace's footprint both ask here.
+struct TrilinearLevels {
+    int count;
+    int level[2];
+    float weight[2];
+};
+
+TrilinearLevels trilinear_levels(int q, float lambda)
 {
-    const int q = static_cast<int>(texture.mips.size());
     if (!(lambda > 0.0f))  // also NaN
-        return sample_bilinear(texture, sampler, st);
+        return {1, {0, 0}, {1.0f, 0.0f}};
     if (!(lambda < static_cast<float>(q)))
-        return sample_bilinear(mip_level(texture, q), sampler, st);
+        return {1, {q, q}, {1.0f, 0.0f}};
     const int level = floor_to_int(lambda);  // 0 < λ < q here
     const float f = lambda - static_cast<float>(level);
-    const Float4 tau1 = sample_bilinear(mip_level(texture, level), sampler, st);
-    const Float4 tau2 = sample_bilinear(mip_level(texture, level + 1), sampler, st);
-    return tau1 * (1.0f - f) + tau2 * f;
+    return {2, {level, level + 1}, {1.0f - f, f}};
+}
+
+Float4 sample_trilinear(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda)
+{
+    const TrilinearLevels levels = trilinear_levels(static_cast<int>(texture.mips.size()), lambda);
+    const Float4 tau1 = sample_bilinear(mip_level(texture, levels.level[0]), sampler, st);
+    if (levels.count == 1)
+        return tau1;
+    const Float4 tau2 = sample_bilinear(mip_level(texture, levels.level[1]), sampler, st);
+    return tau1 * levels.weight[0] + tau2 * levels.weight[1];
 }
 
 // The source texels that one texel of the next level averages, along one axis: texels 2x and
@@ -304,7 +321,8 @@ FootprintLevel level_footprint(const Texture& texture, int level, const Sampler&
 
 }  // namespace
 
-// The level choice of sample_trilinear, the texels of sample_nearest and filter_bilinear.
+// The levels of trilinear_levels (as sample_trilinear reads them), the texels of
+// sample_nearest and filter_bilinear.
 SampleFootprint sample_footprint(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda)
 {
     SampleFootprint out{};
@@ -313,20 +331,14 @@ SampleFootprint sample_footprint(const Texture& texture, const Sampler& sampler,
         out.levels[0] = nearest_footprint(texture, sampler, st);
         return out;
     }
-    const int q = static_cast<int>(texture.mips.size());
-    if (sampler.filter == Filter::bilinear || !(lambda > 0.0f)) {
+    if (sampler.filter == Filter::bilinear) {
         out.levels[0] = level_footprint(texture, 0, sampler, st, 1.0f);
         return out;
     }
-    if (!(lambda < static_cast<float>(q))) {
-        out.levels[0] = level_footprint(texture, q, sampler, st, 1.0f);
-        return out;
-    }
-    const int level = floor_to_int(lambda);
-    const float f = lambda - static_cast<float>(level);
-    out.count = 2;
-    out.levels[0] = level_footprint(texture, level, sampler, st, 1.0f - f);
-    out.levels[1] = level_footprint(texture, level + 1, sampler, st, f);
+    const TrilinearLevels levels = trilinear_levels(static_cast<int>(texture.mips.size()), lambda);
+    out.count = levels.count;
+    for (int k = 0; k < levels.count; ++k)
+        out.levels[k] = level_footprint(texture, levels.level[k], sampler, st, levels.weight[k]);
     return out;
 }
 
