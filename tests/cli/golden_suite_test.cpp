@@ -307,7 +307,7 @@ TEST_F(GoldenSuite, CheckJunitHasATestcasePerScene) {
     const RunResult r = mmm({"golden", "check", "--golden-dir", "suite", "--report-dir", "report", "--junit", "j.xml"});
     EXPECT_EQ(r.exit_code, 1);
     const std::string missing = (fs::path("suite") / "norefs" / "expected.png").string() +
-                                " is missing (mmm golden update norefs)";
+                                " is missing (mmm golden update --golden-dir suite norefs)";
     EXPECT_EQ(read_text(dir / "j.xml"),
               "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
               "<testsuite name=\"mmm golden check\" tests=\"2\" failures=\"1\" errors=\"0\" skipped=\"0\">\n"

@@ -218,10 +218,20 @@ RenderedScene render_golden_scene(const GoldenArgs& args, const std::string& nam
 }
 
 
-std::optional<core::Image> read_reference(const fs::path& path, std::string& problem) {
+/// The command that writes scene `name`'s references, with the folder when it is not the default
+/// (so the hint can be pasted as it is).
+std::string update_command(const GoldenArgs& args, const std::string& name) {
+    std::string command = "mmm golden update ";
+    if (args.golden_dir != fs::path("golden")) command += "--golden-dir " + args.golden_dir.string() + " ";
+    return command + name;
+}
+
+/// The reference image at `path`; missing, `problem` says so and names `update`, the command
+/// that would write it.
+std::optional<core::Image> read_reference(const fs::path& path, const std::string& update, std::string& problem) {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) {
-        problem = path.string() + " is missing (mmm golden update " + path.parent_path().filename().string() + ")";
+        problem = path.string() + " is missing (" + update + ")";
         return std::nullopt;
     }
     imageio::ImageResult r = imageio::read_image(path);
@@ -309,7 +319,8 @@ std::vector<ReportEntry> check_scene(const GoldenArgs& args, const RenderedScene
         const ImageTolerance& tolerance = tolerance_of(args, scene.name, ref.file_name);
         if (tolerance.skip) continue;
         std::string problem;
-        const std::optional<core::Image> expected = read_reference(scene_dir(args, scene.name) / ref.file_name, problem);
+        const std::optional<core::Image> expected = read_reference(scene_dir(args, scene.name) / ref.file_name,
+                                                                   update_command(args, scene.name), problem);
         if (!expected) {
             write_report_images(args, scene, ref, nullptr, *fail(ref.file_name, problem));
             continue;
@@ -392,7 +403,7 @@ std::string change_summary(const fs::path& path, const core::Image& actual) {
     std::string problem;
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) return "new";
-    const std::optional<core::Image> old = read_reference(path, problem);
+    const std::optional<core::Image> old = read_reference(path, "", problem);  // it exists: no hint needed
     if (!old) return "replaces an unreadable file";
     if (const std::string m = size_mismatch(*old, "old", actual, "new"); !m.empty()) return "size changed: " + m;
     const DiffStats stats = compare_images(*old, actual, exact());
