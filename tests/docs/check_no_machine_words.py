@@ -2,8 +2,8 @@
 """The repository speaks to its readers: no tracker numbers (an issue, an item or a `#` followed
 by its number), no words of the work sessions that wrote it (a session named by its number, or
 as this, the next or the last one), no paths of one machine (below the work or home folders, or
-a named file in the temporary folder). Another project's tracker stays citable: "tinyobjloader
-issue 46", "GCC bug 105651".
+a named file in the temporary folder). Another project's tracker stays citable: a number that
+follows the project's name (a library's issue, a compiler's bug; the fixture has one of each).
 
 usage: check_no_machine_words.py ROOT [FILE...]   (FILEs: check those instead of `git ls-files`)
        check_no_machine_words.py --write-fixture FILE
@@ -49,7 +49,7 @@ def write_fixture(path):
         "A deliberately wrong fixture for docs.no_machine_words_catch_them.\n\n"
         f"Fixed in {tracker} 5, {item} 8, during {session} 8 (see #{24}); "
         f"the models live in {folder}/shared/models.\n\n"
-        "tinyobjloader issue 46 and GCC bug 105651 are other projects' trackers.\n",
+        f"tinyobjloader {tracker} {46} and GCC bug {105651} are other projects' trackers.\n",
         encoding="utf-8")
 
 
