@@ -4,6 +4,7 @@
 
 #include "mmm/scene/player.hpp"
 #include "mmm/loaders/assimp.hpp"
+#include "mmm/loaders/md3.hpp"
 #include "scene_internal.hpp"
 
 #include <algorithm>
@@ -430,8 +431,37 @@ raster::Camera frame_camera(const CameraSpec& spec, glm::vec3 centre, float radi
 
 SceneAssets load_assets(const SceneSpec& spec) { return load_assets(spec, choose_frame(spec).keys); }
 
-/// The frames of an MD2 source's animation (all frames when it names none), one key each, all
+/// The frames of a model source's animation (all frames when it names none), one key each, all
 /// named by the file. An unknown animation is an error listing the ones the file has.
+static std::vector<loaders::Mesh> animation_keys(const Md2Keyframes& model, std::vector<loaders::Md2Frame>& frames,
+                                                 const std::vector<loaders::Md2Animation>& animations, SceneAssets& out) {
+    std::vector<loaders::Mesh> meshes;
+    std::size_t first = 0, count = frames.size();
+    if (!model.animation.empty()) {
+        const auto animation = std::find_if(animations.begin(), animations.end(),
+                                            [&](const loaders::Md2Animation& a) { return a.name == model.animation; });
+        if (animation == animations.end()) {
+            std::string names;
+            for (const loaders::Md2Animation& a : animations) names += (names.empty() ? "" : ", ") + a.name;
+            out.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, model.path.string(),
+                                                 "no animation '" + model.animation + "' (the file has: " + names + ")"));
+            return meshes;
+        }
+        first = animation->first_frame;
+        count = animation->frame_count;
+    }
+    if (count == 0) {
+        out.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, model.path.string(), "no frames to draw"));
+        return meshes;
+    }
+    for (std::size_t f = first; f < first + count; ++f) {
+        meshes.push_back(std::move(frames[f].mesh));
+        out.key_names.push_back(model.path.string());
+    }
+    return meshes;
+}
+
+/// The keys of an MD2 source.
 static std::vector<loaders::Mesh> read_md2_keys(const SceneSpec& spec, const Md2Keyframes& md2, SceneAssets& out) {
     loaders::Md2Options options;
     options.normals = md2.normals;
@@ -443,30 +473,26 @@ static std::vector<loaders::Mesh> read_md2_keys(const SceneSpec& spec, const Md2
     if (spec.texture0.path) options.skin = spec.texture0.path->string();
     loaders::Md2Result result = loaders::read_md2(md2.path, options);
     append(out.diagnostics, result.diagnostics);
-    std::vector<loaders::Mesh> meshes;
-    if (!result.ok()) return meshes;
-    std::size_t first = 0, count = result.model.frames.size();
-    if (!md2.animation.empty()) {
-        const loaders::Md2Animation* animation = result.model.find_animation(md2.animation);
-        if (!animation) {
-            std::string names;
-            for (const loaders::Md2Animation& a : result.model.animations) names += (names.empty() ? "" : ", ") + a.name;
-            out.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, md2.path.string(),
-                                                 "no animation '" + md2.animation + "' (the file has: " + names + ")"));
-            return meshes;
-        }
-        first = animation->first_frame;
-        count = animation->frame_count;
-    }
-    if (count == 0) {
-        out.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, md2.path.string(), "no frames to draw"));
-        return meshes;
-    }
-    for (std::size_t f = first; f < first + count; ++f) {
-        meshes.push_back(std::move(result.model.frames[f].mesh));
-        out.key_names.push_back(md2.path.string());
-    }
-    return meshes;
+    if (!result.ok()) return {};
+    return animation_keys(md2, result.model.frames, result.model.animations, out);
+}
+
+/// The keys of an MD3 source (the Md2Keyframes source plays both): a given texture0 is its skin,
+/// as for an MD2.
+static std::vector<loaders::Mesh> read_md3_keys(const SceneSpec& spec, const Md2Keyframes& md3, SceneAssets& out) {
+    loaders::Md3Options options;
+    options.limits = spec.limits;
+    options.asset_root = spec.asset_root;
+    if (spec.texture0.path) options.skin = spec.texture0.path->string();
+    loaders::Md3Result result = loaders::read_md3(md3.path, options);
+    append(out.diagnostics, result.diagnostics);
+    if (!result.ok()) return {};
+    return animation_keys(md3, result.model.frames, result.model.animations, out);
+}
+
+bool is_keyframe_model(const std::filesystem::path& path) {
+    const std::string ext = lower_extension(path);
+    return ext == ".md2" || ext == ".md3";
 }
 
 /// load_assets once the meshes are read: keys, the layout check, materials, lights, camera.
@@ -477,7 +503,8 @@ SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem
     if (const GltfScene* gltf = std::get_if<GltfScene>(&spec.source)) return load_gltf_assets(spec, *gltf);
     SceneAssets out;
     if (const Md2Keyframes* md2 = std::get_if<Md2Keyframes>(&spec.source)) {
-        std::vector<loaders::Mesh> meshes = read_md2_keys(spec, *md2, out);
+        std::vector<loaders::Mesh> meshes = lower_extension(md2->path) == ".md3" ? read_md3_keys(spec, *md2, out)
+                                                                                   : read_md2_keys(spec, *md2, out);
         if (out.ok()) finish_assets(spec, meshes, std::nullopt, out);
         return out;
     }

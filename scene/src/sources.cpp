@@ -9,6 +9,7 @@
 #include "mmm/loaders/gltf.hpp"
 #include "mmm/loaders/md2.hpp"
 #include "mmm/loaders/obj.hpp"
+#include "scene_internal.hpp"
 
 namespace mmm::scene {
 
@@ -22,9 +23,9 @@ void add_statement(std::vector<SourcePlace>& out, const std::string& file, const
                               std::string(keyword) + " " + std::to_string(index + 1)});
 }
 
-/// A key read through assimp, whose meshes keep no places in the file: the triangle's and the
-/// vertices' numbers in the flattened mesh.
-void add_assimp_places(const std::filesystem::path& path, const SourceQuery& query, Sources& out) {
+/// A key whose reader keeps no places in the file (assimp's, MD3's): the triangle's and the
+/// vertices' numbers in the mesh.
+void add_numbered_places(const std::filesystem::path& path, const SourceQuery& query, Sources& out) {
     const std::string file = path.lexically_normal().generic_string();
     if (query.triangle) out.triangle.push_back(SourcePlace{file, 0, "triangle " + std::to_string(*query.triangle)});
     for (std::size_t k = 0; k < query.vertices.size(); ++k)
@@ -33,7 +34,7 @@ void add_assimp_places(const std::filesystem::path& path, const SourceQuery& que
 
 /// One OBJ key: the triangle's `f` and each vertex's `v`, `vt`, `vn`.
 void add_obj_places(const std::filesystem::path& path, const SceneSpec& spec, const SourceQuery& query, Sources& out) {
-    if (loaders::is_assimp_extension(path)) return add_assimp_places(path, query, out);
+    if (loaders::is_assimp_extension(path)) return add_numbered_places(path, query, out);
     loaders::ObjOptions options;
     options.limits = spec.limits;
     options.asset_root = spec.asset_root;
@@ -59,6 +60,7 @@ void add_obj_places(const std::filesystem::path& path, const SceneSpec& spec, co
 }
 
 void add_md2_places(const SceneSpec& spec, const Md2Keyframes& md2, const SourceQuery& query, Sources& out) {
+    if (detail::lower_extension(md2.path) == ".md3") return add_numbered_places(md2.path, query, out);
     loaders::Md2Options options;
     options.limits = spec.limits;
     options.asset_root = spec.asset_root;

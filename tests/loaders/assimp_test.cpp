@@ -14,6 +14,7 @@
 #include <glm/common.hpp>
 
 #include "mmm/loaders/assimp.hpp"
+#include "mmm/loaders/md3.hpp"
 #include "mmm/loaders/obj.hpp"
 
 namespace mmm::loaders {
@@ -55,10 +56,10 @@ std::string read_bytes(const fs::path& p) {
 TEST(AssimpExtensions, SortedLowerCaseAndNeverMmmsOwnFormats) {
     const std::vector<std::string>& list = assimp_extensions();
     EXPECT_TRUE(std::is_sorted(list.begin(), list.end()));
-    for (const char* own : {".obj", ".md2", ".gltf", ".glb", ".xml", ".raw"}) {
+    for (const char* own : {".obj", ".md2", ".md3", ".gltf", ".glb", ".xml", ".raw"}) {
         EXPECT_FALSE(is_assimp_extension(std::string("m") + own)) << own;
     }
-    for (const char* other : {"m.3ds", "m.3DS", "m.dae", "m.FBX", "m.x", "m.md3", "m.lwo", "m.ase", "m.dxf", "m.x3d"}) {
+    for (const char* other : {"m.3ds", "m.3DS", "m.dae", "m.FBX", "m.x", "m.mdl", "m.lwo", "m.ase", "m.dxf", "m.x3d"}) {
         EXPECT_TRUE(is_assimp_extension(other)) << other;
     }
 }
@@ -130,6 +131,29 @@ TEST(Assimp, FbxSpiderIsItsObjTwin) {
         for (std::size_t k = 0; k < 3; ++k)
             for (std::size_t c = 0; c < 3; ++c) worst = std::max(worst, std::abs(a[t][k][c] - b[t][k][c]));
     EXPECT_LT(worst, 2e-4f);
+}
+
+/// mmm reads MD3 itself (assimp's reader gives the first frame only); on a one-frame model the
+/// two readers agree corner by corner: the same triangles in the same order with the same
+/// positions and texture coordinates (exact: int16 / 64, and 1 - t rounded once in both), and
+/// normals within 1e-3: assimp decodes the same angles (k · π/128) in float with 3.141926 for π
+/// (its constant), an angle error of up to 7e-4 radians.
+TEST(Assimp, Md3ReaderAgreesWithAssimpsOnAOneFrameModel) {
+    const fs::path file = fs::path(MMM_LOADERS_TEST_DATA).parent_path() / "md3" / "watercan.md3";
+    const Md3Result ours = read_md3(file);
+    ASSERT_TRUE(ours.ok()) << messages(ours.diagnostics);
+    const AssimpResult theirs = read_assimp(file);
+    ASSERT_TRUE(theirs.ok()) << messages(theirs.diagnostics);
+    const Mesh& a = ours.model.frames.at(0).mesh;
+    const Mesh& b = theirs.mesh;
+    ASSERT_EQ(a.indices.size(), b.indices.size());
+    ASSERT_EQ(a.indices.size(), 3u * 78u);
+    for (std::size_t c = 0; c < a.indices.size(); ++c) {
+        const std::uint32_t i = a.indices[c], j = b.indices[c];
+        EXPECT_EQ(a.positions[i], b.positions[j]) << "corner " << c;
+        EXPECT_EQ(a.texcoords[i], b.texcoords[j]) << "corner " << c;
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.normals[i][k], b.normals[j][k], 1e-3) << "corner " << c;
+    }
 }
 
 TEST(Assimp, ReadMeshFilePicksTheReaderByExtension) {

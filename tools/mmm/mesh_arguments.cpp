@@ -6,14 +6,15 @@
 #include "exit_codes.hpp"
 #include "info_gltf.hpp"
 #include "info_md2.hpp"
+#include "mmm/scene/scene.hpp"
 
 namespace mmm::cli {
 
 int build_mesh_spec(const CLI::App& app, const RenderFlags& flags, const std::string& path_a, const std::string& path_b,
                     scene::SceneSpec& spec) {
-    // An MD2 model plays its own frames: its source is set before the scene and the flags, so
-    // --frame and --animation apply to it.
-    const bool md2 = is_md2_path(path_a);
+    // An MD2 (or MD3) model plays its own frames: its source is set before the scene and the
+    // flags, so --frame and --animation apply to it.
+    const bool md2 = scene::is_keyframe_model(path_a);
     if (md2) {
         scene::Md2Keyframes model;
         model.path = path_a;
@@ -28,7 +29,7 @@ int build_mesh_spec(const CLI::App& app, const RenderFlags& flags, const std::st
     }
     int exit_code = k_exit_ok;
     if (!build_spec(app, flags, spec, exit_code)) return exit_code;
-    if (md2 && !path_b.empty()) return usage_error(app, "an MD2 model has its own frames: give no B.obj");
+    if (md2 && !path_b.empty()) return usage_error(app, "an MD2 or MD3 model has its own frames: give no B.obj");
     if (gltf && !path_b.empty()) return usage_error(app, "a glTF model has its own morph targets: give no B.obj");
     if (std::holds_alternative<scene::GltfScene>(spec.source) && !path_b.empty()) {
         return usage_error(app, "the scene has gltf: its file says what is drawn, give no B.obj");

@@ -29,6 +29,7 @@
 #include "memory_limit.hpp"
 #include "messages.hpp"
 #include "mmm/imageio/imageio.hpp"
+#include "mmm/scene/scene.hpp"
 #include "progress.hpp"
 #include "render_flags.hpp"
 #include "render_output.hpp"
@@ -280,7 +281,7 @@ struct SequenceArgs {
     bool clean = false;
 };
 
-bool is_md2_sequence(const SequenceArgs& args) { return args.meshes.size() == 1 && is_md2_path(args.meshes[0]); }
+bool is_md2_sequence(const SequenceArgs& args) { return args.meshes.size() == 1 && scene::is_keyframe_model(args.meshes[0]); }
 bool is_gltf_sequence(const SequenceArgs& args) { return args.meshes.size() == 1 && is_gltf_path(args.meshes[0]); }
 
 constexpr int k_max_sequence_frames = 100000;

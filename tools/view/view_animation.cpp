@@ -32,8 +32,6 @@ bool is_gltf(const std::filesystem::path& file) {
     return extension == ".gltf" || extension == ".glb";
 }
 
-bool is_md2(const std::filesystem::path& file) { return lower_extension(file) == ".md2"; }
-
 /// An MD2 or glTF source (given as the one model, or by the --scene) takes the rates and
 /// --loop as its own; false for any other source.
 bool set_model_rates(scene::SceneSpec& spec, const std::string& source_fps, const std::string& display_fps, bool loop) {
@@ -91,7 +89,7 @@ void set_command_line_meshes(scene::SceneSpec& spec, const std::vector<std::stri
 }
 
 void drop_mesh(scene::SceneSpec& spec, const std::filesystem::path& file) {
-    if (is_md2(file)) {
+    if (scene::is_keyframe_model(file)) {
         scene::Md2Keyframes md2;
         md2.path = file;
         spec.source = std::move(md2);
@@ -206,7 +204,7 @@ void set_display_frame(scene::SceneSpec& spec, std::int64_t frame, const Animati
     }
 }
 
-bool is_model_file(const std::filesystem::path& file) { return is_md2(file) || is_gltf(file); }
+bool is_model_file(const std::filesystem::path& file) { return scene::is_keyframe_model(file) || is_gltf(file); }
 
 std::string pick_first_animation(scene::SceneSpec& spec) {
     auto* gltf = std::get_if<scene::GltfScene>(&spec.source);

@@ -176,4 +176,15 @@ ScratchVector<std::uint32_t> MeshBuilder::normal_slots(std::size_t position_coun
     return slots;
 }
 
+std::vector<Material> skin_material(const std::string& skin) {
+    if (skin.empty()) return {};
+    Material m;
+    m.name = "skin";
+    m.ambient = glm::vec3(0.0f);
+    m.diffuse = glm::vec3(1.0f);  // the skin's colours as painted
+    m.illum = 1;
+    m.map_Kd.path = skin;
+    return {m};
+}
+
 }  // namespace mmm::loaders::detail

@@ -145,4 +145,8 @@ private:
     bool several_groups_ = false;       // a corner without vn has a smoothing key other than 0
 };
 
+/// The one material of a model painted by a skin (MD2, MD3): the skin's colours as painted
+/// (ambient 0, diffuse 1, lit), or no material for no skin.
+std::vector<Material> skin_material(const std::string& skin);
+
 }  // namespace mmm::loaders::detail

@@ -15,7 +15,9 @@
 #include <optional>
 #include <unordered_map>
 
+#include "io/binary_checks.hpp"
 #include "io/case_variants.hpp"
+#include "io/skin_lookup.hpp"
 #include "io/line_cursor.hpp"
 #include "io/mesh_build.hpp"
 #include "io/text_check.hpp"
@@ -26,6 +28,15 @@
 namespace mmm::loaders {
 
 namespace {
+
+using detail::load_f32;
+using detail::load_i32;
+using detail::load_u16;
+using detail::name_at;
+using detail::skin_material;
+using detail::SkinChoice;
+using detail::skin_named_after;
+using detail::stored_skin;
 
 constexpr std::size_t k_header_bytes = 68;
 constexpr std::size_t k_skin_bytes = 64;
@@ -47,17 +58,6 @@ enum Field : std::size_t {
     f_ofs_st = 48, f_ofs_tris = 52, f_ofs_frames = 56, f_ofs_glcmds = 60, f_ofs_end = 64,
 };
 
-std::uint32_t load_u32(std::string_view b, std::size_t at) {
-    const auto byte = [&](std::size_t i) { return std::uint32_t(static_cast<unsigned char>(b[at + i])); };
-    return byte(0) | byte(1) << 8 | byte(2) << 16 | byte(3) << 24;
-}
-std::int32_t load_i32(std::string_view b, std::size_t at) { return static_cast<std::int32_t>(load_u32(b, at)); }
-std::uint16_t load_u16(std::string_view b, std::size_t at) {
-    return static_cast<std::uint16_t>(static_cast<unsigned char>(b[at]) | static_cast<unsigned char>(b[at + 1]) << 8);
-}
-// __builtin_bit_cast: the builtin behind std::bit_cast, which emscripten 3.1.6's library lacks.
-float load_f32(std::string_view b, std::size_t at) { return __builtin_bit_cast(float, load_u32(b, at)); }
-
 /// The header's counts and offsets, range-checked (so they fit std::size_t arithmetic).
 struct Header {
     std::size_t skin_width = 0, skin_height = 0;
@@ -68,10 +68,9 @@ struct Header {
 
 /// Checks the file and records the first error. Every read of `bytes` below is inside a range
 /// the checks before it have proved to be in the file.
-class Validator {
+class Validator : public detail::BinaryChecks {
 public:
-    Validator(std::string_view bytes, const std::string& file, std::vector<core::Diagnostic>& diagnostics)
-        : bytes_(bytes), file_(file), diagnostics_(diagnostics) {}
+    using BinaryChecks::BinaryChecks;
 
     bool check(Header& h) {
         return check_magic() && check_header(h) && check_sections(h) && check_skins(h) && check_triangles(h) &&
@@ -79,13 +78,6 @@ public:
     }
 
 private:
-    bool fail(core::DiagCode code, std::size_t at, const std::string& message) {
-        diagnostics_.push_back(core::Diagnostic{core::Severity::error, code, core::SourceLoc{file_, 0, 0},
-                                          "byte " + std::to_string(at) + ": " + message});
-        return false;
-    }
-    std::string file_size() const { return "the file has " + std::to_string(bytes_.size()) + " bytes"; }
-
     bool check_magic() {
         if (bytes_.size() < k_header_bytes)
             return fail(core::DiagCode::malformed_statement, 0, "the file is shorter than the 68-byte MD2 header (" +
@@ -94,25 +86,6 @@ private:
             return fail(core::DiagCode::wrong_format, f_ident, "not an MD2 file (the magic number is not \"IDP2\")");
         if (const std::int32_t version = load_i32(bytes_, f_version); version != 8)
             return fail(core::DiagCode::wrong_format, f_version, "MD2 version " + std::to_string(version) + ", expected 8");
-        return true;
-    }
-
-    /// One count: `min`..`max`, else an error naming the field.
-    bool count(std::size_t at, const char* name, std::int64_t min, std::int64_t max, std::size_t& out) {
-        const std::int64_t v = load_i32(bytes_, at);
-        if (v < min || v > max)
-            return fail(core::DiagCode::malformed_statement, at, std::string(name) + " " + std::to_string(v) + " is not in " +
-                                                               std::to_string(min) + ".." + std::to_string(max));
-        out = static_cast<std::size_t>(v);
-        return true;
-    }
-
-    bool offset(std::size_t at, const char* name, std::size_t& out) {
-        const std::int64_t v = load_i32(bytes_, at);
-        if (v < 0 || static_cast<std::uint64_t>(v) > bytes_.size())
-            return fail(core::DiagCode::malformed_statement, at,
-                        std::string(name) + " " + std::to_string(v) + " is outside the file (" + file_size() + ")");
-        out = static_cast<std::size_t>(v);
         return true;
     }
 
@@ -137,29 +110,12 @@ private:
                offset(f_ofs_glcmds, "ofs_glcmds", h.ofs_glcmds);
     }
 
-    /// `n` records of `size` bytes from `start` must end inside the file.
-    bool section(std::size_t count_at, const char* count_name, std::size_t n, const char* what, std::size_t size,
-                 std::size_t start) {
-        const std::uint64_t end = std::uint64_t{start} + std::uint64_t{n} * size;  // < 2^31 * 2^18: no overflow
-        if (end <= bytes_.size()) return true;
-        return fail(core::DiagCode::malformed_statement, count_at,
-                    std::string(count_name) + " " + std::to_string(n) + " exceeds the file (" + std::to_string(n) +
-                        " " + what + " of " + std::to_string(size) + " bytes from byte " + std::to_string(start) +
-                        " end at byte " + std::to_string(end) + ", " + file_size() + ")");
-    }
-
     bool check_sections(const Header& h) {
         return section(f_num_skins, "num_skins", h.skins, "skins", k_skin_bytes, h.ofs_skins) &&
                section(f_num_st, "num_st", h.st, "texture coordinates", k_st_bytes, h.ofs_st) &&
                section(f_num_tris, "num_tris", h.tris, "triangles", k_triangle_bytes, h.ofs_tris) &&
                section(f_num_frames, "num_frames", h.frames, "frames", h.frame_bytes(), h.ofs_frames) &&
                section(f_num_glcmds, "num_glcmds", h.glcmds, "GL commands", 4, h.ofs_glcmds);
-    }
-
-    bool name_ends(std::size_t at, std::size_t size, const std::string& what) {
-        if (std::memchr(bytes_.data() + at, 0, size) != nullptr) return true;
-        return fail(core::DiagCode::malformed_statement, at,
-                    what + " has no NUL within its " + std::to_string(size) + " bytes");
     }
 
     bool check_skins(const Header& h) {
@@ -210,10 +166,6 @@ private:
         }
         return true;
     }
-
-    std::string_view bytes_;
-    const std::string& file_;
-    std::vector<core::Diagnostic>& diagnostics_;
 };
 
 /// The shared layout: mmm vertex u is the pair (vertex[u], st[u]); `indices` in mmm's winding.
@@ -246,11 +198,6 @@ Layout build_layout(std::string_view bytes, const Header& h) {
 }
 
 glm::vec3 to_mmm_axes(glm::vec3 p, bool y_up) { return y_up ? glm::vec3(p.x, p.z, -p.y) : p; }
-
-std::string name_at(std::string_view bytes, std::size_t at, std::size_t size) {
-    const std::string_view field = bytes.substr(at, size);
-    return std::string(field.substr(0, field.find('\0')));
-}
 
 struct FrameData {
     std::vector<glm::vec3> positions;  // per MD2 vertex, in mmm's axes
@@ -320,17 +267,6 @@ void fill_area_weighted(Mesh& mesh, const Layout& layout, const FrameData& frame
     builder.build(mesh, true);
 }
 
-std::vector<Material> skin_material(const std::string& skin) {
-    if (skin.empty()) return {};
-    Material m;
-    m.name = "skin";
-    m.ambient = glm::vec3(0.0f);
-    m.diffuse = glm::vec3(1.0f);  // the skin's colours as painted
-    m.illum = 1;
-    m.map_Kd.path = skin;
-    return {m};
-}
-
 Md2Model decode(std::string_view bytes, const Header& h, const Layout& layout, const Md2Options& options,
                 const std::string& skin_override) {
     Md2Model model;
@@ -364,19 +300,6 @@ Md2Model decode(std::string_view bytes, const Header& h, const Layout& layout, c
     return model;
 }
 
-/// frames x `per_frame` (vertices, or triangles: many triangles can share few vertices) must
-/// stay within k_max_output_vertices.
-bool output_fits(std::size_t frames, std::size_t per_frame, const char* what, const std::string& file_name,
-                 std::vector<core::Diagnostic>& diagnostics) {
-    const std::uint64_t output = std::uint64_t{frames} * per_frame;
-    if (output <= k_max_output_vertices) return true;
-    diagnostics.push_back(core::Diagnostic{core::Severity::error, core::DiagCode::too_large, core::SourceLoc{file_name, 0, 0},
-                                     "byte " + std::to_string(f_num_frames) + ": num_frames " + std::to_string(frames) +
-                                         " x " + std::to_string(per_frame) + " " + what + " per frame = " +
-                                         std::to_string(output) + " " + what + ", over the reader's limit of " +
-                                         std::to_string(k_max_output_vertices)});
-    return false;
-}
 
 Md2Result parse(std::string_view bytes, const std::string& file_name, const Md2Options& options,
                 const std::string& skin) {
@@ -384,93 +307,11 @@ Md2Result parse(std::string_view bytes, const std::string& file_name, const Md2O
     Header h;
     if (!Validator(bytes, file_name, result.diagnostics).check(h)) return result;
     const Layout layout = build_layout(bytes, h);
-    if (!output_fits(h.frames, layout.vertex.size(), "vertices", file_name, result.diagnostics) ||
-        !output_fits(h.frames, h.tris, "triangles", file_name, result.diagnostics))
+    if (!detail::frames_fit(f_num_frames, h.frames, layout.vertex.size(), "vertices", k_max_output_vertices, file_name, result.diagnostics) ||
+        !detail::frames_fit(f_num_frames, h.frames, h.tris, "triangles", k_max_output_vertices, file_name, result.diagnostics))
         return result;
     result.model = decode(bytes, h, layout, options, skin);
     return result;
-}
-
-/// The image extensions tried, in this order, for a model that names no skin: Quake II's own
-/// PCX first, then the formats skins are usually converted to.
-constexpr std::array<const char*, 5> k_skin_extensions = {".pcx", ".png", ".bmp", ".jpg", ".tga"};
-
-/// The skin read_md2 uses when the caller gives none, and the warning that says how it was found.
-struct SkinChoice {
-    std::string path;  ///< "" when the model names no skin and no image is named after it
-    std::optional<core::Diagnostic> warning;
-};
-
-/// The file called `name` in `folder` ("" = the working folder): that file, else the first of its
-/// letter-case variants in byte order (`variants` lists them all), else nothing.
-std::optional<std::filesystem::path> find_next_to(const std::filesystem::path& folder, const std::string& name,
-                                                  std::vector<std::string>& variants) {
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(folder / name, ec)) return folder / name;
-    variants = detail::case_variants(folder.empty() ? std::filesystem::path(".") : folder, name);
-    if (variants.empty()) return std::nullopt;
-    return folder / variants.front();
-}
-
-/// " (the first in byte order of 'A.pcx' 'a.pcx')" when there were several, else "".
-std::string variants_note(const std::vector<std::string>& variants) {
-    if (variants.size() < 2) return {};
-    std::string note = " (the first in byte order of";
-    for (const std::string& v : variants) note += " " + detail::quote(v);
-    return note + ")";
-}
-
-core::Diagnostic warning(core::DiagCode code, const std::filesystem::path& model, std::string message) {
-    return core::Diagnostic{core::Severity::warning, code, core::SourceLoc{model.string(), 0, 0}, std::move(message)};
-}
-
-/// The header's first skin name, under its stored path relative to the model's folder (which must
-/// stay inside `root`: a refusal is an error), else by its file name alone next to the model (a Quake path such as models/players/male/grunt.pcx is
-/// relative to a game folder and rarely exists relative to the model), else in another letter
-/// case there (with a warning naming both). Not found: the stored path, with a warning.
-SkinChoice stored_skin(const std::filesystem::path& model, const std::string& stored, const std::filesystem::path& root) {
-    const std::filesystem::path folder = model.parent_path();
-    const AssetPath checked =
-        resolve_asset_path(stored, ReferenceSyntax::path, folder.empty() ? std::filesystem::path(".") : folder, root);
-    if (!checked.ok())
-        return {{}, core::Diagnostic{core::Severity::error, core::DiagCode::asset_refused, core::SourceLoc{model.string(), 0, 0},
-                               "skin " + checked.refusal}};
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(folder / stored, ec)) return {(folder / stored).string(), std::nullopt};
-    const std::string name = std::filesystem::path(stored).filename().string();
-    std::vector<std::string> variants;
-    if (const std::optional<std::filesystem::path> found = find_next_to(folder, name, variants)) {
-        if (variants.empty()) return {found->string(), std::nullopt};
-        return {found->string(), warning(core::DiagCode::texture_case_mismatch, model,
-                                         "skin " + detail::quote(stored) + " not found; using " +
-                                             detail::quote(variants.front()) + " next to the model, whose name "
-                                             "differs only in letter case" + variants_note(variants))};
-    }
-    const std::string where =
-        name == stored ? " next to the model" : ", nor " + detail::quote(name) + " next to the model";
-    return {(folder / stored).string(), warning(core::DiagCode::texture_missing, model,
-                                                "skin " + detail::quote(stored) + " not found" + where +
-                                                    "; it renders as white")};
-}
-
-/// A model naming no skin: the first image next to it with its stem and one of
-/// k_skin_extensions, in that order (each also in another letter case), with a warning saying
-/// which; "" when there is none.
-SkinChoice skin_named_after(const std::filesystem::path& model) {
-    const std::string stem = model.stem().string();
-    for (const char* extension : k_skin_extensions) {
-        std::vector<std::string> variants;
-        const std::optional<std::filesystem::path> found =
-            find_next_to(model.parent_path(), stem + extension, variants);
-        if (!found) continue;
-        std::string tried;
-        for (const char* e : k_skin_extensions) tried += (tried.empty() ? stem : ", ") + std::string(e);
-        return {found->string(), warning(core::DiagCode::skin_inferred, model,
-                                         "names no skin; using " + detail::quote(found->filename().string()) +
-                                             " next to it, the first image named after the model (" + tried +
-                                             ", in that order)" + variants_note(variants))};
-    }
-    return {};
 }
 
 }  // namespace
@@ -510,9 +351,7 @@ Md2Result read_md2(const std::filesystem::path& path, const Md2Options& options)
     const core::ReadStatus status = core::read_whole_file(path, options.limits.max_file_bytes, bytes, message);
     if (status != core::ReadStatus::ok) {
         Md2Result failed;
-        failed.diagnostics.push_back(
-            core::Diagnostic{core::Severity::error, status == core::ReadStatus::too_large ? core::DiagCode::too_large : core::DiagCode::file_unreadable,
-                       core::SourceLoc{path.string(), 0, 0}, message});
+        failed.diagnostics.push_back(detail::read_failure(path.string(), status, message));
         return failed;
     }
     // The skin needs the file's folder, so it is resolved here, after the names are validated

@@ -98,9 +98,10 @@ struct BlendShapes {
     float t = 0.0f;
 };
 
-/// A Quake II MD2 model's own frames as keyframes (loaders::read_md2): the frames of
-/// `animation` ("" = every frame of the file) are the keys, played like Keyframes and framed on
-/// the first of them. The model's skin is texture unit 0 unless texture0 is given.
+/// A Quake II MD2 (or Quake III MD3) model's own frames as keyframes (loaders::read_md2,
+/// read_md3, by the file's extension): the frames of `animation` ("" = every frame of the file)
+/// are the keys, played like Keyframes and framed on the first of them. The model's skin (an
+/// MD3's: each surface's shader) is texture unit 0 unless texture0 is given. `normals` is an MD2's.
 struct Md2Keyframes {
     std::filesystem::path path;
     std::string animation;                      ///< as loaders::Md2Model::animations names them
