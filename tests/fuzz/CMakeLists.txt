@@ -9,9 +9,10 @@
 #    (checks in fuzz_scene_check.hpp; keys and enum values in scene.dict).
 #  - fuzz_pic / fuzz_pic_corpus_tests: the same for the Softimage PIC decoder, with corpus/pic
 #    (checks in fuzz_pic_check.hpp).
-#  - fuzz_md2, fuzz_pcx / fuzz_md2_corpus_tests: the same for the MD2 reader and the PCX decoder,
-#    with corpus/md2 and corpus/pcx (checks in fuzz_md2_check.hpp; seeds written by
-#    make_md2_pcx_seeds.py).
+#  - fuzz_md2, fuzz_md3, fuzz_pcx / fuzz_md2_corpus_tests: the same for the MD2 and MD3 readers and
+#    the PCX decoder, with corpus/md2, corpus/md3 and corpus/pcx (checks in fuzz_md2_check.hpp and
+#    fuzz_md3_check.hpp; MD2 and PCX seeds written by make_md2_pcx_seeds.py, MD3 seeds: the
+#    watercan model and the loaders tests' rising box).
 #  - fuzz_png, fuzz_exr / fuzz_image_corpus_tests: the same for the PNG (libpng) and OpenEXR
 #    codecs, with corpus/png and corpus/exr (checks in fuzz_image_check.hpp; seeds written by
 #    make_image_seeds.py).
@@ -37,10 +38,12 @@ target_include_directories(fuzz_pic_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR}/i
 target_link_libraries(fuzz_pic_corpus_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(fuzz_pic_corpus_tests)
 
-# The MD2 reader and the PCX decoder (loaders/src/md2/md2_reader.cpp, imageio/src/pcx.cpp), from memory.
+# The MD2 and MD3 readers and the PCX decoder (loaders/src/md2, loaders/src/md3, imageio/src/pcx.cpp),
+# from memory.
 add_executable(fuzz_md2_corpus_tests md2_corpus_replay_test.cpp)
 target_compile_definitions(fuzz_md2_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
-target_include_directories(fuzz_md2_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src ${PROJECT_SOURCE_DIR}/imageio/src)
+target_include_directories(fuzz_md2_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src ${PROJECT_SOURCE_DIR}/imageio/src
+                           ${PROJECT_SOURCE_DIR}/tests/loaders)
 target_link_libraries(fuzz_md2_corpus_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(fuzz_md2_corpus_tests)
 
@@ -103,9 +106,14 @@ if(MMM_FUZZ)
   # fuzz_md2: the reader with the mesh builder it shares with the OBJ reader; fuzz_pcx: the decoder.
   #   build/bin/fuzz_md2 -max_total_time=300 -max_len=4096 SCRATCH tests/fuzz/corpus/md2
   add_executable(fuzz_md2 fuzz_md2.cpp ${parser_sources} ${PROJECT_SOURCE_DIR}/loaders/src/md2/md2_reader.cpp
-                 ${PROJECT_SOURCE_DIR}/loaders/src/md2/md2_normals.cpp)
+                 ${PROJECT_SOURCE_DIR}/loaders/src/md2/md2_normals.cpp ${PROJECT_SOURCE_DIR}/loaders/src/io/skin_lookup.cpp)
+  # fuzz_md3: the MD3 reader (which shares the MD2 reader's animation grouping and skin lookup).
+  #   build/bin/fuzz_md3 -max_total_time=300 -max_len=4096 SCRATCH tests/fuzz/corpus/md3
+  add_executable(fuzz_md3 fuzz_md3.cpp ${parser_sources} ${PROJECT_SOURCE_DIR}/loaders/src/md2/md2_reader.cpp
+                 ${PROJECT_SOURCE_DIR}/loaders/src/md2/md2_normals.cpp ${PROJECT_SOURCE_DIR}/loaders/src/md3/md3_reader.cpp
+                 ${PROJECT_SOURCE_DIR}/loaders/src/io/skin_lookup.cpp)
   add_executable(fuzz_pcx fuzz_pcx.cpp ${PROJECT_SOURCE_DIR}/imageio/src/pcx.cpp)
-  foreach(target fuzz_md2 fuzz_pcx)
+  foreach(target fuzz_md2 fuzz_md3 fuzz_pcx)
     target_include_directories(${target} PRIVATE ${MMM_FUZZ_INCLUDES})
     target_link_libraries(${target} PRIVATE glm::glm mmm::build_flags)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)

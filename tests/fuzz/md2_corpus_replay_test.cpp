@@ -1,9 +1,11 @@
-// Replays every file of tests/fuzz/corpus/md2 and corpus/pcx (the seeds make_md2_pcx_seeds.py
+// Replays every file of tests/fuzz/corpus/md2, corpus/md3 and corpus/pcx (the seeds make_md2_pcx_seeds.py
 // writes, and every input that once broke a reader) through the fuzz checks in the regular build.
 #include <gtest/gtest.h>
 
 #include "corpus_files.hpp"
 #include "fuzz_md2_check.hpp"
+#include "fuzz_md3_check.hpp"
+#include "md3_builder.hpp"
 
 namespace mmm::loaders {
 namespace {
@@ -20,6 +22,25 @@ TEST(FuzzCorpus, Md2InputsKeepTheirInvariants) {
     }
     // The four seeds are valid files; the checks would pass on a reader that refuses everything.
     EXPECT_GE(decoded, 4u);
+}
+
+TEST(FuzzCorpus, Md3InputsKeepTheirInvariants) {
+    const std::vector<std::filesystem::path> files = fuzz_corpus::corpus_files("md3");
+    EXPECT_GE(files.size(), 2u);
+    std::size_t decoded = 0;
+    for (const auto& path : files) {
+        SCOPED_TRACE(path.filename().string());
+        const std::string bytes = fuzz_corpus::read_bytes(path);
+        fuzz::check_md3(bytes);
+        decoded += parse_md3(bytes, path.filename().string()).ok();
+    }
+    EXPECT_GE(decoded, 2u);  // the seeds are valid files
+}
+
+/// seed-rising_box.md3 is the loaders tests' rising box (md3_builder.hpp), four frames.
+TEST(FuzzCorpus, Md3BoxSeedIsTheBuildersBox) {
+    const std::string seed = fuzz_corpus::read_bytes(std::filesystem::path(MMM_FUZZ_CORPUS) / "md3" / "seed-rising_box.md3");
+    EXPECT_EQ(seed, test::build_md3({"rise1", "rise2", "rise3", "fall1"}, {test::rising_box({0, 32, 64, 16})}).bytes);
 }
 
 TEST(FuzzCorpus, PcxInputsKeepTheirInvariants) {
