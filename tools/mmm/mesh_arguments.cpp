@@ -29,7 +29,8 @@ int build_mesh_spec(const CLI::App& app, const RenderFlags& flags, const std::st
     }
     int exit_code = k_exit_ok;
     if (!build_spec(app, flags, spec, exit_code)) return exit_code;
-    if (md2 && !path_b.empty()) return usage_error(app, "an MD2 or MD3 model has its own frames: give no B.obj");
+    if (md2 && !path_b.empty())
+        return usage_error(app, std::string(is_md2_path(path_a) ? "an MD2" : "an MD3") + " model has its own frames: give no B.obj");
     if (gltf && !path_b.empty()) return usage_error(app, "a glTF model has its own morph targets: give no B.obj");
     if (std::holds_alternative<scene::GltfScene>(spec.source) && !path_b.empty()) {
         return usage_error(app, "the scene has gltf: its file says what is drawn, give no B.obj");
