@@ -155,7 +155,7 @@ if(MMM_FUZZ)
   target_link_options(fuzz_gltf PRIVATE -fsanitize=fuzzer,address,undefined)
   # A core::bounded run in CTest (fuzz builds only): 60 s each, from the corpus and the real test files.
   # A scratch corpus folder keeps the checked-in corpus unchanged.
-  foreach(kind obj mtl scene pic png exr md2 pcx gltf)
+  foreach(kind obj mtl scene pic png exr md2 md3 pcx gltf)
     set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch_${kind})
     file(MAKE_DIRECTORY ${scratch})
     add_test(NAME fuzz_${kind}_60s
