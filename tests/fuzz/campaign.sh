@@ -38,7 +38,7 @@ commit=$(git -C "$repo" rev-parse --short HEAD)
 # enough that one execution stays cheap.
 max_len() {
   case $1 in
-    gltf) echo 16384 ;;
+    gltf|assimp) echo 16384 ;;
     scene) echo 8192 ;;
     *) echo 4096 ;;
   esac
@@ -47,6 +47,15 @@ max_len() {
 # A target's dictionary, when it has one (the scene format's keys and enum values).
 dictionary() {
   [ -f "$repo/tests/fuzz/$1.dict" ] && echo "-dict=$repo/tests/fuzz/$1.dict"
+  return 0
+}
+
+# A target's own libFuzzer options: assimp leaks on some files it refuses (in libassimp, not in
+# mmm), so its leaks are not counted; its crashes and hangs are.
+options() {
+  case $1 in
+    assimp) echo "-detect_leaks=0" ;;
+  esac
   return 0
 }
 
@@ -66,7 +75,7 @@ for job in "${jobs[@]}"; do
   log=$work/$kind.log
   start=$(date +%s)
   rc=0
-  "$binary" -runs="$runs" -max_len="$(max_len "$kind")" $(dictionary "$kind") -print_final_stats=1 \
+  "$binary" -runs="$runs" -max_len="$(max_len "$kind")" $(dictionary "$kind") $(options "$kind") -print_final_stats=1 \
     -artifact_prefix="$artifacts" "$corpus" "$repo/tests/fuzz/corpus/$kind" >"$log" 2>&1 || rc=$?
   seconds=$(( $(date +%s) - start ))
   executions=$(stat "$log" number_of_executed_units)

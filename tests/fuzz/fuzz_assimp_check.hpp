@@ -1,0 +1,70 @@
+#pragma once
+// The checks every input of the assimp module's front door goes through (fuzz_assimp and the
+// corpus replay): the first byte picks the extension (so one corpus drives assimp's importers,
+// chosen by name as mmm chooses them), the rest is written to a file in a folder of its own and
+// read with read_assimp under small limits. A read is one error and no mesh, or a mesh whose
+// arrays and indices agree; a violated invariant aborts, so libFuzzer saves the input.
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+
+#include "fuzz_check.hpp"
+#include "mmm/loaders/assimp.hpp"
+
+namespace mmm::loaders::fuzz {
+
+/// The formats driven: the ones mmm's tests and users meet most, text and binary.
+inline constexpr std::array<const char*, 16> k_assimp_fuzz_extensions = {
+    ".3ds", ".dae", ".fbx", ".x", ".ply", ".stl", ".off", ".ase", ".lwo", ".ms3d", ".dxf", ".x3d", ".ac", ".smd", ".nff", ".b3d"};
+
+/// The extension byte `b` stands for (any byte: modulo the list).
+inline const char* assimp_fuzz_extension(unsigned char b) { return k_assimp_fuzz_extensions[b % k_assimp_fuzz_extensions.size()]; }
+
+/// A folder of this process's own, made once.
+inline const std::filesystem::path& assimp_fuzz_folder() {
+    static const std::filesystem::path folder = [] {
+        std::filesystem::path p = std::filesystem::temp_directory_path() / ("mmm_fuzz_assimp_" + std::to_string(::getpid()));
+        std::filesystem::create_directories(p);
+        return p;
+    }();
+    return folder;
+}
+
+inline void check_assimp(std::string_view input) {
+    if (input.empty()) return;
+    const std::filesystem::path file = assimp_fuzz_folder() / (std::string("in") + assimp_fuzz_extension(static_cast<unsigned char>(input[0])));
+    {
+        std::ofstream out(file, std::ios::binary | std::ios::trunc);
+        out.write(input.data() + 1, static_cast<std::streamsize>(input.size() - 1));
+    }
+    ObjOptions options;
+    options.limits.max_file_bytes = std::uint64_t{1} << 20;
+    options.limits.max_materials = 256;
+    options.asset_root = assimp_fuzz_folder();
+    const AssimpResult r = read_assimp(file, options);
+    check_diagnostics(r.diagnostics);
+    const Mesh& m = r.mesh;
+    if (!r.ok()) {
+        require(m.indices.empty() && m.positions.empty(), "a failed read returned a mesh");
+        return;
+    }
+    const std::size_t n = m.positions.size();
+    require(m.normals.empty() || m.normals.size() == n, "normals length");
+    require(m.texcoords.empty() || m.texcoords.size() == n, "texcoords length");
+    require(m.colors.empty() || m.colors.size() == n, "colors length");
+    require(m.indices.size() % 3 == 0, "indices not triangles");
+    require(m.triangle_material.size() == m.triangle_count(), "triangle_material length");
+    for (const std::uint32_t i : m.indices) require(i < n, "index out of range");
+    for (const std::int32_t k : m.triangle_material)
+        require(k == -1 || (k >= 0 && static_cast<std::size_t>(k) < m.materials.size()), "material out of range");
+}
+
+}  // namespace mmm::loaders::fuzz
