@@ -70,6 +70,20 @@ TEST(AnimationView, Md2KeysAreKnownOnceRead) {
     EXPECT_EQ(std::get<mmm::scene::Md2Keyframes>(spec.source).frame, 1000000000);  // clamped only to ±10⁹
 }
 
+/// An MD3 plays its own frames as an MD2 does: given alone, or dropped on the window.
+TEST(AnimationView, Md3ModelsPlayTheirFramesAsMd2s) {
+    using mmm::view::drop_mesh;
+    using mmm::view::is_model_file;
+    EXPECT_TRUE(is_model_file("box.md3"));
+    EXPECT_TRUE(is_model_file("BOX.MD3"));
+    EXPECT_FALSE(is_model_file("box.obj"));
+    mmm::scene::SceneSpec spec;
+    drop_mesh(spec, "box.md3");
+    const auto* md3 = std::get_if<mmm::scene::Md2Keyframes>(&spec.source);
+    ASSERT_NE(md3, nullptr);
+    EXPECT_EQ(md3->path, "box.md3");
+}
+
 TEST(AnimationView, GltfFramesStayInsideTheAnimation) {
     mmm::scene::SceneSpec spec = gltf("Sway");
     std::get<mmm::scene::GltfScene>(spec.source).time = 1.5;
