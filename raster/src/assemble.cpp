@@ -58,9 +58,37 @@ Assembled assemble_triangle(const FrameContext& frame, std::size_t t, Primitive&
         if (orientation == 0.0) return Assembled::dropped;  // seen edge-on: no area in any window
         front = orientation > 0.0;
     }
-    if (!front && frame.scene->cull_back_faces) return Assembled::culled;
-    out.back_lit = !front && frame.scene->two_sided && frame.scene->lighting;
+    if (front) {
+        out.back_lit = false;
+        return Assembled::drawn;
+    }
+    const Scene& scene = *frame.scene;
+    const FaceState faces = face_state(scene, material_at(scene, out.material));
+    if (faces.cull_back) return Assembled::culled;
+    out.back_lit = faces.two_sided && scene.lighting;
     return Assembled::drawn;
 }
 
+const Material* material_at(const Scene& scene, std::int32_t index)
+{
+    if (index < 0 || static_cast<std::size_t>(index) >= scene.materials.size()) return nullptr;
+    return &scene.materials[static_cast<std::size_t>(index)];
+}
+
 }  // namespace mmm::raster::detail
+
+namespace mmm::raster {
+
+FaceState face_state(const Scene& scene, const Material* material)
+{
+    // GL state per draw call: glEnable(GL_CULL_FACE) and LIGHT_MODEL_TWO_SIDE for the material's
+    // triangles. The scene's switches hold for every material; material_sides adds the file's.
+    FaceState faces{scene.cull_back_faces, scene.two_sided};
+    if (scene.material_sides && material != nullptr && material->double_sided.has_value()) {
+        if (*material->double_sided) faces.two_sided = true;
+        else faces.cull_back = true;
+    }
+    return faces;
+}
+
+}  // namespace mmm::raster

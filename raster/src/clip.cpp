@@ -68,6 +68,7 @@ ShadedVertex intersect(const ShadedVertex& p, const ShadedVertex& q, int plane, 
     r.primary = lerp4(a.primary, b.primary, t);
     r.secondary = lerp4(a.secondary, b.secondary, t);
     r.uv = a.uv + (b.uv - a.uv) * t;
+    r.uv1 = a.uv1 + (b.uv1 - a.uv1) * t;
     r.normal_eye = a.normal_eye + (b.normal_eye - a.normal_eye) * t;
     return r;
 }

@@ -231,6 +231,19 @@ double det_cos(double radians)
     return sin_reduced(c);
 }
 
+void det_sin_cos(double radians, double& sine, double& cosine)
+{
+    // radians = k pi/2 + r with k the nearest integer, r = (radians - k hi) - k lo.
+    const double k = std::floor(radians / k_pi_over_2_hi + 0.5);
+    const double r = (radians - k * k_pi_over_2_hi) - k * k_pi_over_2_lo;
+    const double s = sin_reduced(r), c = cos_reduced(r);
+    const double quadrant = k - 4.0 * std::floor(k / 4.0);  // k mod 4, exact: 0, 1, 2 or 3
+    if (quadrant == 0.0) { sine = s; cosine = c; }
+    else if (quadrant == 1.0) { sine = c; cosine = -s; }
+    else if (quadrant == 2.0) { sine = -s; cosine = -c; }
+    else { sine = -c; cosine = s; }
+}
+
 float det_pow(float x, float y)
 {
     // GL (§2.14.1) needs x^0 = 1 even for x = 0: a shininess of 0 gives a constant specular.
@@ -256,6 +269,23 @@ float det_pow(float x, float y)
 }  // namespace mmm::raster::detail
 
 namespace mmm::raster {
+
+glm::mat3 texture_matrix_trs(glm::vec2 offset, float radians, glm::vec2 scale)
+{
+    // T · R · S on (s, t, 1): rows (c sx, -s sy, ox) and (s sx, c sy, oy), each entry computed in
+    // double and rounded once. glm's mat3 is column-major: m[column][row].
+    double sine = 0.0, cosine = 1.0;
+    detail::det_sin_cos(static_cast<double>(radians), sine, cosine);
+    const double sx = scale.x, sy = scale.y;
+    glm::mat3 m(1.0f);
+    m[0][0] = static_cast<float>(cosine * sx);
+    m[1][0] = static_cast<float>(-sine * sy);
+    m[2][0] = offset.x;
+    m[0][1] = static_cast<float>(sine * sx);
+    m[1][1] = static_cast<float>(cosine * sy);
+    m[2][1] = offset.y;
+    return m;
+}
 
 float pow_deterministic(float x, float y)
 {

@@ -9,5 +9,9 @@ double det_log2(double x);         ///< x > 0 (0 → -inf, < 0 or NaN → NaN, i
 double det_exp2(double x);         ///< ~1e-16 relative; 0 below -1075, inf from 1024 on
 double det_tan(double radians);    ///< |radians| < pi/2
 double det_cos(double radians);    ///< |radians| <= pi/2 (GL spot cutoffs are 0..90 degrees)
+/// sin and cos of any finite angle: reduced to |r| <= pi/4 by quadrants (pi/2 in two parts), so
+/// the same bits everywhere; within a few ulp for |radians| below about 1e4 (the reduction's
+/// k · pi/2 rounds beyond that, deterministically).
+void det_sin_cos(double radians, double& sine, double& cosine);
 float det_pow(float x, float y);   ///< x >= 0; x^0 = 1 even for x = 0 (GL: max(N·H,0)^0 = 1)
 }  // namespace mmm::raster::detail

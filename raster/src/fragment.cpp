@@ -33,6 +33,17 @@ struct WindowEdge {
     double ax, ay, dx, dy;
 };
 
+/// One texture unit's state for a triangle: its texture (null: off), sampler, coordinate set
+/// and texture matrix (the material's, GL state per draw call).
+struct UnitShading {
+    const Texture* texture;
+    Sampler sampler;
+    bool trilinear;
+    int set;           ///< 0: lanes 0, 1 of the interpolated uv; 1: lanes 2, 3 (texcoords1)
+    bool transformed;  ///< the texture matrix is not the identity
+    glm::mat3 matrix;
+};
+
 /// What is constant over one triangle, for shading its pixels.
 struct TriangleShading {
     const SetupTriangle* triangle = nullptr;
@@ -43,12 +54,9 @@ struct TriangleShading {
     bool unsnapped_weights;    ///< weight attributes with `window` (else with the snapped edges)
     Interpolant4 primary;      ///< the vertices' values and differences, taken once (float4.hpp)
     Interpolant4 secondary;
-    Interpolant4 uv;           ///< (u, v, 0, 0)
-    const Texture* tex0;
-    const Texture* tex1;
+    Interpolant4 uv;           ///< (u, v) of set 0, (u, v) of set 1
+    UnitShading unit[2];
     bool separate_specular;
-    bool trilinear0;
-    bool trilinear1;
     bool bilinear_pair;        ///< both textures, both bilinear: sampled together
     double wire_threshold[3];  ///< e_i below this: within half a pixel of edge i
 };
@@ -96,18 +104,39 @@ PerspectiveWeights weights_at(const TriangleShading& s, int x, int y)
 
 glm::vec2 uv_of(Float4 uv) { return {uv[0], uv[1]}; }
 
-glm::vec2 uv_at(const TriangleShading& s, int x, int y)
+Float4 uv4_at(const TriangleShading& s, int x, int y)
 {
     const PerspectiveWeights w = weights_at(s, x, y);
-    return uv_of(interpolate4(s.uv, w.l1, w.l2));
+    return interpolate4(s.uv, w.l1, w.l2);
+}
+
+glm::vec2 uv_at(const TriangleShading& s, int x, int y) { return uv_of(uv4_at(s, x, y)); }
+
+// The (s, t) a unit samples at: its coordinate set through its texture matrix (GL 1.5 §2.10.2;
+// affine, so applying it after the perspective-correct interpolation is the same map as
+// transforming each vertex first). The identity is skipped: the coordinates stay the very bits.
+glm::vec2 unit_st(const UnitShading& u, Float4 uv)
+{
+    const glm::vec2 st = u.set == 0 ? glm::vec2(uv[0], uv[1]) : glm::vec2(uv[2], uv[3]);
+    if (!u.transformed) return st;
+    const glm::mat3& m = u.matrix;
+    return {m[0][0] * st.x + m[1][0] * st.y + m[2][0], m[0][1] * st.x + m[1][1] * st.y + m[2][1]};
 }
 
 // GL 1.5 §3.8.8: λ from the screen-space derivatives of (s, t). mmm takes them as the
 // differences to the neighbouring pixel centres (x + 1 and y + 1, evaluated with the same
 // interpolation, like a GPU's 2×2 quad), which needs nothing but two more weight evaluations.
-float lod_at(const TriangleShading& s, const Texture& texture, glm::vec2 uv, const Fragment& f)
+float lod_at(const TriangleShading& s, const UnitShading& u, glm::vec2 st, const Fragment& f)
 {
-    return level_of_detail(texture, uv_at(s, f.x + 1, f.y) - uv, uv_at(s, f.x, f.y + 1) - uv);
+    return level_of_detail(*u.texture, unit_st(u, uv4_at(s, f.x + 1, f.y)) - st, unit_st(u, uv4_at(s, f.x, f.y + 1)) - st);
+}
+
+// Unit u's texel at the fragment (white when the unit is off).
+Float4 unit_texel(const TriangleShading& s, const UnitShading& u, glm::vec2 st, const Fragment& f)
+{
+    if (u.texture == nullptr) return splat(1.0f);
+    const float lambda = u.trilinear ? lod_at(s, u, st, f) : 0.0f;
+    return sample4(*u.texture, u.sampler, st, lambda);
 }
 
 // The fragment's colour: Gouraud colours, the two textures through GL_COMBINE/GL_INTERPOLATE,
@@ -117,30 +146,26 @@ Float4 shade_fragment(const FrameContext& frame, const TriangleShading& s, const
     const PerspectiveWeights w = weights_at(s, f.x, f.y);
     const Float4 primary = interpolate4(s.primary, w.l1, w.l2);
     const Float4 secondary = s.separate_specular ? interpolate4(s.secondary, w.l1, w.l2) : Float4{};
-    if (s.tex0 == nullptr && s.tex1 == nullptr) {
+    const UnitShading& u0 = s.unit[0];
+    const UnitShading& u1 = s.unit[1];
+    if (u0.texture == nullptr && u1.texture == nullptr) {
         // Texturing off: GL's colour sum (§3.9), primary + secondary, clamped.
         return clamp01(primary + secondary);
     }
-    const glm::vec2 uv = uv_of(interpolate4(s.uv, w.l1, w.l2));
-    const Scene& scene = *frame.scene;
+    const Float4 uv = interpolate4(s.uv, w.l1, w.l2);
+    const glm::vec2 st0 = unit_st(u0, uv);
+    const glm::vec2 st1 = unit_st(u1, uv);
+    const float blend = frame.scene->blend;
     if (s.bilinear_pair) {
-        const TexelPair texels = sample_bilinear_pair(*s.tex0, scene.sampler0, *s.tex1, scene.sampler1, uv);
-        return combine4(texels.texel0, texels.texel1, scene.blend, primary, secondary);
+        const TexelPair texels = sample_bilinear_pair(*u0.texture, u0.sampler, st0, *u1.texture, u1.sampler, st1);
+        return combine4(texels.texel0, texels.texel1, blend, primary, secondary);
     }
-    Float4 texel0 = splat(1.0f);
-    Float4 texel1 = splat(1.0f);
-    if (s.tex0 != nullptr) {
-        const float lambda = s.trilinear0 ? lod_at(s, *s.tex0, uv, f) : 0.0f;
-        texel0 = sample4(*s.tex0, scene.sampler0, uv, lambda);
-    }
-    if (s.tex1 != nullptr) {
-        const float lambda = s.trilinear1 ? lod_at(s, *s.tex1, uv, f) : 0.0f;
-        texel1 = sample4(*s.tex1, scene.sampler1, uv, lambda);
-    }
+    const Float4 texel0 = unit_texel(s, u0, st0, f);
+    const Float4 texel1 = unit_texel(s, u1, st1, f);
     // A material with one texture: that texture alone (blend 0 selects texture 0 exactly).
-    if (s.tex1 == nullptr) return combine4(texel0, texel0, 0.0f, primary, secondary);
-    if (s.tex0 == nullptr) return combine4(texel1, texel1, 0.0f, primary, secondary);
-    return combine4(texel0, texel1, scene.blend, primary, secondary);
+    if (u1.texture == nullptr) return combine4(texel0, texel0, 0.0f, primary, secondary);
+    if (u0.texture == nullptr) return combine4(texel1, texel1, 0.0f, primary, secondary);
+    return combine4(texel0, texel1, blend, primary, secondary);
 }
 
 // The debug views that replace a visible fragment's colour (debug.cpp finishes the others).
@@ -212,19 +237,22 @@ glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, co
     const ShadedVertex &a = *s.v[0], &b = *s.v[1], &c = *s.v[2];
     s.primary = make_interpolant(to_float4(a.primary), to_float4(b.primary), to_float4(c.primary));
     s.secondary = make_interpolant(to_float4(a.secondary), to_float4(b.secondary), to_float4(c.secondary));
-    const auto uv4 = [](glm::vec2 uv) { return Float4{uv.x, uv.y, 0.0f, 0.0f}; };
-    s.uv = make_interpolant(uv4(a.uv), uv4(b.uv), uv4(c.uv));
+    const auto uv4 = [](const ShadedVertex& v) { return Float4{v.uv.x, v.uv.y, v.uv1.x, v.uv1.y}; };
+    s.uv = make_interpolant(uv4(a), uv4(b), uv4(c));
     const Scene& scene = *frame.scene;
-    const Material* material = (t.material >= 0 && static_cast<std::size_t>(t.material) < scene.materials.size())
-                                   ? &scene.materials[static_cast<std::size_t>(t.material)]
-                                   : nullptr;
-    s.tex0 = material ? texture_of(frame, material->texture0) : nullptr;
-    s.tex1 = material ? texture_of(frame, material->texture1) : nullptr;
+    const Material* material = material_at(scene, t.material);
+    for (int k = 0; k < 2; ++k) {
+        UnitShading& u = s.unit[k];
+        u.texture = material ? texture_of(frame, k == 0 ? material->texture0 : material->texture1) : nullptr;
+        u.sampler = unit_sampler(scene, material, k);
+        u.trilinear = u.sampler.filter == Filter::trilinear;
+        u.set = material && (k == 0 ? material->texcoord0 : material->texcoord1) == 1 ? 1 : 0;
+        u.matrix = material ? (k == 0 ? material->texture_matrix0 : material->texture_matrix1) : glm::mat3(1.0f);
+        u.transformed = u.matrix != glm::mat3(1.0f);
+    }
     s.separate_specular = scene.color_control == ColorControl::separate_specular;
-    s.trilinear0 = scene.sampler0.filter == Filter::trilinear;
-    s.trilinear1 = scene.sampler1.filter == Filter::trilinear;
-    s.bilinear_pair = s.tex0 != nullptr && s.tex1 != nullptr && scene.sampler0.filter == Filter::bilinear &&
-                      scene.sampler1.filter == Filter::bilinear;
+    s.bilinear_pair = s.unit[0].texture != nullptr && s.unit[1].texture != nullptr &&
+                      s.unit[0].sampler.filter == Filter::bilinear && s.unit[1].sampler.filter == Filter::bilinear;
     if (scene.debug_view == DebugView::wireframe) {
         // Distance of p to edge i in pixels is E_i / (|edge i| · 256), |edge| in 1/256 px.
         for (int i = 0; i < 3; ++i) {
@@ -324,11 +352,15 @@ void trace_fragment(const FrameContext& frame, const Chunk& chunk, const SetupTr
     out.weights[2] = w.l2;
     out.primary = to_vec4(interpolate4(s.primary, w.l1, w.l2));
     out.secondary = s.separate_specular ? to_vec4(interpolate4(s.secondary, w.l1, w.l2)) : glm::vec4(0.0f);
-    out.uv = uv_of(interpolate4(s.uv, w.l1, w.l2));
-    out.texture[0] = s.tex0;
-    out.texture[1] = s.tex1;
-    out.lambda[0] = s.tex0 != nullptr && s.trilinear0 ? lod_at(s, *s.tex0, out.uv, f) : 0.0f;
-    out.lambda[1] = s.tex1 != nullptr && s.trilinear1 ? lod_at(s, *s.tex1, out.uv, f) : 0.0f;
+    const Float4 uv = interpolate4(s.uv, w.l1, w.l2);
+    out.uv = uv_of(uv);
+    for (int k = 0; k < 2; ++k) {
+        const UnitShading& u = s.unit[k];
+        out.texture[k] = u.texture;
+        out.sampler[k] = u.sampler;
+        out.st[k] = unit_st(u, uv);
+        out.lambda[k] = u.texture != nullptr && u.trilinear ? lod_at(s, u, out.st[k], f) : 0.0f;
+    }
     out.color = fragment_color(frame, s, f);
 }
 

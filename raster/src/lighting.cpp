@@ -190,8 +190,9 @@ VertexColor light_vertex_reporting(const glm::vec3& eye_position, const glm::vec
                                    Report& report)
 {
     // GL_COLOR_MATERIAL with GL_AMBIENT_AND_DIFFUSE: the current colour stands in for both.
-    const glm::vec4& a_cm = scene.color_material ? vertex_color : material.ambient;
-    const glm::vec4& d_cm = scene.color_material ? vertex_color : material.diffuse;
+    const bool color_material = scene.color_material || material.color_material;
+    const glm::vec4& a_cm = color_material ? vertex_color : material.ambient;
+    const glm::vec4& d_cm = color_material ? vertex_color : material.diffuse;
     const bool separate = scene.color_control == ColorControl::separate_specular;
 
     glm::vec3 primary = glm::vec3(material.emission) + product(a_cm, scene.global_ambient);

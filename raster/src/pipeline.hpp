@@ -54,7 +54,8 @@ struct ShadedVertex {
     glm::vec4 clip{0.0f};       ///< projection · view · position
     glm::vec4 primary{1.0f};    ///< GL primary colour (lit or vertex colour), 0..1
     glm::vec4 secondary{0.0f};  ///< GL secondary colour (separate specular), 0..1
-    glm::vec2 uv{0.0f};
+    glm::vec2 uv{0.0f};         ///< texcoord set 0
+    glm::vec2 uv1{0.0f};        ///< texcoord set 1 (DrawMesh::texcoords1)
     glm::vec3 normal_eye{0.0f, 0.0f, 1.0f};  ///< for the normals debug view only
 };
 
@@ -154,6 +155,7 @@ struct FrameContext {
     /// triangles first use them; first_relit[v] heads vertex v's list (empty when none needs one).
     std::vector<RelitColor> relit;
     std::vector<std::uint32_t> first_relit;
+    bool any_two_sided = false;               ///< some triangle may be lit two-sided (face_state)
     std::vector<const Texture*> textures;     ///< scene textures, with mip levels when needed
     std::vector<Texture> prepared_textures;   ///< copies that got mip levels here
 };

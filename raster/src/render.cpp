@@ -28,15 +28,32 @@ namespace detail {
 
 namespace {
 
+// Which textures some unit samples with a trilinear sampler: every one when a scene sampler is
+// trilinear (as before materials had their own), else those bound with a trilinear own sampler.
+std::vector<bool> trilinear_textures(const Scene& scene)
+{
+    const bool scene_trilinear = scene.sampler0.filter == Filter::trilinear || scene.sampler1.filter == Filter::trilinear;
+    std::vector<bool> trilinear(scene.textures.size(), scene_trilinear);
+    const auto mark = [&](int index, const Sampler& sampler) {
+        if (index >= 0 && static_cast<std::size_t>(index) < trilinear.size() && sampler.filter == Filter::trilinear)
+            trilinear[static_cast<std::size_t>(index)] = true;
+    };
+    for (const Material& m : scene.materials) {
+        mark(m.texture0, unit_sampler(scene, &m, 0));
+        mark(m.texture1, unit_sampler(scene, &m, 1));
+    }
+    return trilinear;
+}
+
 // Textures sampled with a trilinear sampler need their mip chain; textures the caller did not
 // prepare are copied and prepared here (the scene is const; prepare them once to avoid this).
 void gather_textures(const Scene& scene, FrameContext& frame)
 {
-    const bool trilinear = scene.sampler0.filter == Filter::trilinear || scene.sampler1.filter == Filter::trilinear;
+    const std::vector<bool> trilinear = trilinear_textures(scene);
     frame.prepared_textures.reserve(scene.textures.size());
-    for (const std::shared_ptr<const Texture>& shared : scene.textures) {
-        const Texture& texture = *shared;
-        const bool needs_mips = trilinear && texture.mips.empty() && (texture.width > 1 || texture.height > 1);
+    for (std::size_t i = 0; i < scene.textures.size(); ++i) {
+        const Texture& texture = *scene.textures[i];
+        const bool needs_mips = trilinear[i] && texture.mips.empty() && (texture.width > 1 || texture.height > 1);
         if (!needs_mips) {
             frame.textures.push_back(&texture);
             continue;
@@ -65,6 +82,9 @@ void prepare_frame(const DrawMesh& mesh, const Scene& scene, FrameContext& frame
     frame.textures.clear();
     frame.prepared_textures.clear();
     gather_textures(scene, frame);
+    frame.any_two_sided = scene.two_sided || std::any_of(scene.materials.begin(), scene.materials.end(), [&](const Material& m) {
+                              return face_state(scene, &m).two_sided;
+                          });
     const std::size_t vertices = mesh.positions.size();
     frame.shaded.resize(vertices);
     frame.screen.resize(vertices);

@@ -56,6 +56,8 @@ enum class Assembled : std::uint8_t {
     culled,   ///< a back face with cull_back_faces
 };
 Assembled assemble_triangle(const FrameContext& frame, std::size_t t, Primitive& out);
+/// Scene material `index`, or null for GL's default material (-1 or out of range).
+const Material* material_at(const Scene& scene, std::int32_t index);
 
 // clip.cpp
 /// Clips the triangle (a, b, c) against the planes whose bits are set in `planes_to_clip`.
@@ -115,8 +117,10 @@ void shade_tile(const FrameContext& frame, TileTarget& tile);
 struct FragmentTrace {
     float weights[3];         ///< perspective-correct
     glm::vec4 primary, secondary;
-    glm::vec2 uv;
+    glm::vec2 uv;               ///< texcoord set 0 as interpolated
     const Texture* texture[2];  ///< null: the unit is off
+    Sampler sampler[2];         ///< unit_sampler of each unit
+    glm::vec2 st[2];            ///< where each unit samples: its set through its texture matrix
     float lambda[2];            ///< level of detail (trilinear units only)
     glm::vec4 color;            ///< fragment_color: what shade_tile writes
 };

@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 
 #include "detmath.hpp"
 
@@ -243,12 +244,12 @@ Float4 sample4(const Texture& texture, const Sampler& sampler, glm::vec2 st, flo
     return Float4{};
 }
 
-TexelPair sample_bilinear_pair(const Texture& texture0, const Sampler& sampler0, const Texture& texture1,
-                               const Sampler& sampler1, glm::vec2 st)
+TexelPair sample_bilinear_pair(const Texture& texture0, const Sampler& sampler0, glm::vec2 st0, const Texture& texture1,
+                               const Sampler& sampler1, glm::vec2 st1)
 {
     const Float4 sizes{static_cast<float>(texture0.width), static_cast<float>(texture0.height),
                        static_cast<float>(texture1.width), static_cast<float>(texture1.height)};
-    const TexelPosition at = texel_positions(Float4{st.x, st.y, st.x, st.y}, sizes, 0.5f);
+    const TexelPosition at = texel_positions(Float4{st0.x, st0.y, st1.x, st1.y}, sizes, 0.5f);
     return {filter_bilinear<0>(texture0, sampler0, at), filter_bilinear<2>(texture1, sampler1, at)};
 }
 
@@ -345,6 +346,21 @@ SampleFootprint sample_footprint(const Texture& texture, const Sampler& sampler,
 }  // namespace mmm::raster::detail
 
 namespace mmm::raster {
+
+Sampler unit_sampler(const Scene& scene, const Material* material, int unit)
+{
+    const Sampler& scene_sampler = unit == 0 ? scene.sampler0 : scene.sampler1;
+    const std::optional<Sampler>* own = material == nullptr ? nullptr : unit == 0 ? &material->sampler0 : &material->sampler1;
+    if (own == nullptr || !own->has_value()) return scene_sampler;
+    const SamplerPrecedence& wins = unit == 0 ? scene.sampler0_wins : scene.sampler1_wins;
+    Sampler sampler = **own;
+    if (wins.filter) sampler.filter = scene_sampler.filter;
+    if (wins.wrap) {
+        sampler.wrap_s = scene_sampler.wrap_s;
+        sampler.wrap_t = scene_sampler.wrap_t;
+    }
+    return sampler;
+}
 
 void prepare_mipmaps(Texture& texture)
 {

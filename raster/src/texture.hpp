@@ -20,14 +20,15 @@ namespace mmm::raster::detail {
 glm::vec4 sample(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda);
 /// The same sample as a Float4 (RGBA in lanes 0..3), for the fragment path.
 Float4 sample4(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda);
-/// Both texture units' samples at one (s, t) when both filters are bilinear: the same two values
-/// as sample4 on each, with the two texel positions computed side by side in one Float4.
+/// Both texture units' samples, unit 0 at st0 and unit 1 at st1, when both filters are bilinear:
+/// the same two values as sample4 on each, with the two texel positions computed side by side
+/// in one Float4.
 struct TexelPair {
     Float4 texel0;
     Float4 texel1;
 };
-TexelPair sample_bilinear_pair(const Texture& texture0, const Sampler& sampler0, const Texture& texture1,
-                               const Sampler& sampler1, glm::vec2 st);
+TexelPair sample_bilinear_pair(const Texture& texture0, const Sampler& sampler0, glm::vec2 st0, const Texture& texture1,
+                               const Sampler& sampler1, glm::vec2 st1);
 
 /// For trace_pixel: which texels sample4 reads at (s, t, λ) and the weight of each (computed as
 /// the filters compute them), level by level. The sampled value itself is sample4's.

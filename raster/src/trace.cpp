@@ -74,6 +74,7 @@ TraceRasterVertex raster_vertex(const detail::FrameContext& frame, const detail:
     r.primary = shaded.primary;
     r.secondary = shaded.secondary;
     r.uv = shaded.uv;
+    r.uv1 = shaded.uv1;
     r.normal_eye = shaded.normal_eye;
     return r;
 }
@@ -91,13 +92,14 @@ TraceCandidate candidate_of(const detail::FrameContext& frame, const detail::Chu
     return c;
 }
 
-TraceTextureUnit texture_unit(const Scene& scene, int unit, int index, const Texture& texture, glm::vec2 uv, float lambda)
+TraceTextureUnit texture_unit(int unit, int index, const Texture& texture, const Sampler& sampler, glm::vec2 uv,
+                              float lambda)
 {
-    const Sampler& sampler = unit == 0 ? scene.sampler0 : scene.sampler1;
     TraceTextureUnit u;
     u.unit = unit;
     u.texture = index;
     u.filter = sampler.filter;
+    u.st = uv;
     u.lambda = lambda;
     u.sample = detail::sample(texture, sampler, uv, lambda);
     const detail::SampleFootprint footprint = detail::sample_footprint(texture, sampler, uv, lambda);
@@ -138,7 +140,7 @@ TraceFragment fragment_of(const detail::FrameContext& frame, const detail::Chunk
     const int indices[2] = {material.texture0, material.texture1};
     for (int unit = 0; unit < 2; ++unit) {
         if (f.texture[unit] == nullptr) continue;
-        out.textures.push_back(texture_unit(scene, unit, indices[unit], *f.texture[unit], f.uv, f.lambda[unit]));
+        out.textures.push_back(texture_unit(unit, indices[unit], *f.texture[unit], f.sampler[unit], f.st[unit], f.lambda[unit]));
     }
     return out;
 }

@@ -102,6 +102,7 @@ void transform_vertices(FrameContext& frame, std::size_t begin, std::size_t end)
     const glm::mat4& projection = frame.projection;
     const bool has_normals = mesh.normals.size() == mesh.positions.size();
     const bool has_uv = mesh.texcoords.size() == mesh.positions.size();
+    const bool has_uv1 = mesh.texcoords1.size() == mesh.positions.size();
     for (std::size_t v = begin; v < end; ++v) {
         // Eye coordinates (§2.11): the view matrix times (x, y, z, 1); its last row is (0,0,0,1).
         const glm::vec4 eye = view * glm::vec4(mesh.positions[v], 1.0f);
@@ -112,6 +113,7 @@ void transform_vertices(FrameContext& frame, std::size_t begin, std::size_t end)
         const glm::vec3 object_normal = has_normals ? mesh.normals[v] : glm::vec3(0.0f, 0.0f, 1.0f);
         out.normal_eye = normalize_or_zero(frame.normal_matrix * object_normal);
         out.uv = has_uv ? mesh.texcoords[v] : glm::vec2(0.0f);
+        out.uv1 = has_uv1 ? mesh.texcoords1[v] : glm::vec2(0.0f);
         frame.eye_positions[v] = glm::vec3(eye);
         // The viewport transform and snapping (setup.cpp) belong to the vertex too: facing
         // (assemble.cpp) is the sign of the snapped triangle's area.

@@ -92,7 +92,7 @@ void find_relit_combinations(FrameContext& frame)
     frame.first_relit.clear();
     const Scene& scene = *frame.scene;
     // One material and one side: every corner is lit with its vertex's own colours.
-    if (!scene.lighting || (frame.uniform_material && !scene.two_sided)) return;
+    if (!scene.lighting || (frame.uniform_material && !frame.any_two_sided)) return;
     frame.first_relit.assign(frame.mesh->positions.size(), k_no_relit);
     const std::size_t triangles = frame.mesh->indices.size() / 3;
     for (std::size_t t = 0; t < triangles; ++t) {

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -161,11 +162,45 @@ std::vector<glm::vec3> generated_normals(const loaders::Mesh& mesh) {
     return normals;
 }
 
-/// Appends one placed primitive to the drawn mesh. Texcoords become (u, 1 − v): glTF's v = 0 is
-/// the image's top row, the rasterizer samples like GL (and OBJ), v = 0 at the bottom. A
-/// primitive lacking an attribute others have gets (0, 0) texcoords or white colours.
-void append_primitive(const loaders::Mesh& part, std::int32_t material, bool texcoords, bool colors,
-                      loaders::Mesh& out) {
+/// Which attributes the drawn mesh carries: those some drawn primitive has.
+struct DrawnAttributes {
+    bool texcoords = false, texcoords1 = false, colors = false;
+};
+
+/// The drawn mesh and its second texcoord set (DrawMesh::texcoords1).
+struct DrawnMesh {
+    loaders::Mesh mesh;
+    std::vector<glm::vec2> texcoords1;
+};
+
+/// glTF's (u, v) as the rasterizer's (u, 1 − v): glTF's v = 0 is the image's top row, the
+/// rasterizer samples like GL (and OBJ), v = 0 at the bottom. Missing ones are (0, 0).
+void append_texcoords(std::span<const glm::vec2> in, std::size_t count, std::vector<glm::vec2>& out) {
+    for (std::size_t i = 0; i < count; ++i) {
+        const glm::vec2 uv = i < in.size() ? in[i] : glm::vec2(0.0f, 1.0f);
+        out.emplace_back(uv.x, 1.0f - uv.y);
+    }
+}
+
+/// Which materials (glTF's, then its default material last) some primitive draws with COLOR_0:
+/// those get GL's colour material (material_from_gltf), and their vertices baseColorFactor ×
+/// COLOR_0 (append_primitive), which GL then lights as glTF's base colour.
+std::vector<bool> vertex_colored_materials(const loaders::GltfModel& model) {
+    std::vector<bool> colored(model.materials.size() + 1, false);
+    for (const loaders::GltfMesh& mesh : model.meshes)
+        for (const loaders::GltfPrimitive& p : mesh.primitives)
+            if (!p.mesh.colors.empty())
+                colored[p.material >= 0 && static_cast<std::size_t>(p.material) < model.materials.size()
+                            ? static_cast<std::size_t>(p.material)
+                            : model.materials.size()] = true;
+    return colored;
+}
+
+/// Appends one placed primitive to the drawn mesh (texcoords as append_texcoords). Vertex colours:
+/// (COLOR_0 or white) × `factor` for a vertex-coloured material, else COLOR_0 or white.
+void append_primitive(const loaders::Mesh& part, const loaders::GltfPrimitive& p, std::int32_t material,
+                      std::optional<glm::vec4> factor, const DrawnAttributes& attributes, DrawnMesh& drawn) {
+    loaders::Mesh& out = drawn.mesh;
     const auto base = static_cast<std::uint32_t>(out.positions.size());
     out.positions.insert(out.positions.end(), part.positions.begin(), part.positions.end());
     if (part.normals.empty()) {
@@ -174,15 +209,12 @@ void append_primitive(const loaders::Mesh& part, std::int32_t material, bool tex
     } else {
         out.normals.insert(out.normals.end(), part.normals.begin(), part.normals.end());
     }
-    if (texcoords) {
+    if (attributes.texcoords) append_texcoords(part.texcoords, part.positions.size(), out.texcoords);
+    if (attributes.texcoords1) append_texcoords(p.texcoords1, part.positions.size(), drawn.texcoords1);
+    if (attributes.colors) {
         for (std::size_t i = 0; i < part.positions.size(); ++i) {
-            const glm::vec2 uv = i < part.texcoords.size() ? part.texcoords[i] : glm::vec2(0.0f, 1.0f);
-            out.texcoords.emplace_back(uv.x, 1.0f - uv.y);
-        }
-    }
-    if (colors) {
-        for (std::size_t i = 0; i < part.positions.size(); ++i) {
-            out.colors.push_back(i < part.colors.size() ? part.colors[i] : glm::vec4(1.0f));
+            const glm::vec4 color = i < part.colors.size() ? part.colors[i] : glm::vec4(1.0f);
+            out.colors.push_back(factor ? color * *factor : color);
         }
     }
     for (const std::uint32_t index : part.indices) out.indices.push_back(base + index);
@@ -218,20 +250,31 @@ std::vector<std::vector<glm::mat4>> skin_joint_matrices(const loaders::GltfModel
     return out;
 }
 
+/// The factor append_primitive multiplies the vertex colours of material `m` by: its base colour
+/// factor when it is vertex-coloured (glTF's default material's is white), else none.
+std::optional<glm::vec4> vertex_color_factor(const loaders::GltfModel& model, const std::vector<bool>& colored,
+                                             std::int32_t m) {
+    const bool listed = m >= 0 && static_cast<std::size_t>(m) < model.materials.size();
+    if (!colored[listed ? static_cast<std::size_t>(m) : model.materials.size()]) return std::nullopt;
+    return listed ? model.materials[static_cast<std::size_t>(m)].base_color_factor : glm::vec4(1.0f);
+}
+
 /// Every drawn node's primitives, morphed and placed, as one mesh. triangle_material holds the
 /// glTF material index, or `default_material` for primitives without one.
-loaders::Mesh drawn_mesh(const loaders::GltfModel& model, const loaders::GltfPose& pose, int scene,
-                         std::int32_t default_material) {
+DrawnMesh drawn_mesh(const loaders::GltfModel& model, const loaders::GltfPose& pose, int scene,
+                     std::int32_t default_material) {
     const std::vector<loaders::GltfDrawItem> items = loaders::draw_list(model, pose, scene);
-    bool texcoords = false, colors = false;
+    DrawnAttributes attributes;
     for (const loaders::GltfDrawItem& item : items) {
         for (const loaders::GltfPrimitive& p : model.meshes[static_cast<std::size_t>(item.mesh)].primitives) {
-            texcoords = texcoords || !p.mesh.texcoords.empty();
-            colors = colors || !p.mesh.colors.empty();
+            attributes.texcoords = attributes.texcoords || !p.mesh.texcoords.empty();
+            attributes.texcoords1 = attributes.texcoords1 || !p.texcoords1.empty();
+            attributes.colors = attributes.colors || !p.mesh.colors.empty();
         }
     }
     const std::vector<std::vector<glm::mat4>> joints = skin_joint_matrices(model, pose, items);
-    loaders::Mesh out;
+    const std::vector<bool> colored = vertex_colored_materials(model);
+    DrawnMesh out;
     for (const loaders::GltfDrawItem& item : items) {
         for (const loaders::GltfPrimitive& p : model.meshes[static_cast<std::size_t>(item.mesh)].primitives) {
             loaders::Mesh part = loaders::morph_primitive(p, item.weights);
@@ -244,7 +287,8 @@ loaders::Mesh drawn_mesh(const loaders::GltfModel& model, const loaders::GltfPos
                 if (!is_identity(item.world)) part = loaders::transform_mesh(part, item.world);
                 if (mirrors(item.world)) reverse_winding(part.indices);
             }
-            append_primitive(part, p.material >= 0 ? p.material : default_material, texcoords, colors, out);
+            append_primitive(part, p, p.material >= 0 ? p.material : default_material, vertex_color_factor(model, colored, p.material),
+                             attributes, out);
         }
     }
     return out;
@@ -254,51 +298,204 @@ loaders::Mesh drawn_mesh(const loaders::GltfModel& model, const loaders::GltfPos
 BoundingSphere rest_sphere(const loaders::GltfModel& model, int scene) {
     loaders::GltfPose pose = loaders::rest_pose(model);
     for (std::vector<float>& w : pose.weights) std::fill(w.begin(), w.end(), 0.0f);
-    return bounding_sphere(drawn_mesh(model, pose, scene, 0).positions);
+    return bounding_sphere(drawn_mesh(model, pose, scene, 0).mesh.positions);
+}
+
+/// glTF's wrap enum as mmm's (the schema admits only the three).
+raster::Wrap wrap_from_gltf(std::int32_t wrap) {
+    if (wrap == 33071) return raster::Wrap::clamp_to_edge;
+    if (wrap == 33648) return raster::Wrap::mirrored_repeat;
+    return raster::Wrap::repeat;
+}
+
+const char* gl_filter_name(std::int32_t filter) {
+    switch (filter) {
+    case 9728: return "NEAREST";
+    case 9729: return "LINEAR";
+    case 9984: return "NEAREST_MIPMAP_NEAREST";
+    case 9985: return "LINEAR_MIPMAP_NEAREST";
+    case 9986: return "NEAREST_MIPMAP_LINEAR";
+    case 9987: return "LINEAR_MIPMAP_LINEAR";
+    default: return "not given";
+    }
+}
+
+/// glTF's two filters as mmm's one: GL's (mag, min) pairs mmm has are (NEAREST, NEAREST) =
+/// nearest, (LINEAR, LINEAR) = bilinear and (LINEAR, LINEAR_MIPMAP_LINEAR) = trilinear. The
+/// minification filter chooses (a missing one follows magFilter, else bilinear):
+/// NEAREST_MIPMAP_NEAREST draws as nearest without mip levels, LINEAR_MIPMAP_NEAREST and
+/// NEAREST_MIPMAP_LINEAR as trilinear; `exact` is false for those and for a magFilter the chosen
+/// filter does not magnify with.
+raster::Filter filter_from_gltf(const loaders::GltfSamplerState& s, bool& exact) {
+    raster::Filter filter = raster::Filter::bilinear;
+    exact = true;
+    switch (s.min_filter) {
+    case 9728: filter = raster::Filter::nearest; break;
+    case 9729: filter = raster::Filter::bilinear; break;
+    case 9987: filter = raster::Filter::trilinear; break;
+    case 9984: filter = raster::Filter::nearest; exact = false; break;
+    case 9985: case 9986: filter = raster::Filter::trilinear; exact = false; break;
+    default: filter = s.mag_filter == 9728 ? raster::Filter::nearest : raster::Filter::bilinear; break;
+    }
+    const std::int32_t magnifies = filter == raster::Filter::nearest ? 9728 : 9729;
+    if (s.mag_filter != 0 && s.mag_filter != magnifies) exact = false;
+    return filter;
+}
+
+const char* filter_name(raster::Filter f) {
+    return f == raster::Filter::nearest ? "nearest" : f == raster::Filter::bilinear ? "bilinear" : "trilinear";
+}
+
+/// What a glTF material's conversion says once per file (each unmappable filter pair once).
+struct ConversionNotes {
+    std::vector<std::string> filter_pairs;
+    bool emissive_warned = false;
+};
+
+/// The texture's sampler as the texture object's own state (raster::Material::sampler0/1); none
+/// given: glTF's defaults, repeat with the implementation's filter (mmm's bilinear).
+raster::Sampler sampler_from_gltf(const std::optional<loaders::GltfSamplerState>& state, const SceneSpec& spec,
+                                  const std::string& where, const std::string& file, ConversionNotes& notes,
+                                  std::vector<core::Diagnostic>& diagnostics) {
+    raster::Sampler sampler;
+    if (!state) return sampler;
+    bool exact = true;
+    sampler.filter = filter_from_gltf(*state, exact);
+    sampler.wrap_s = wrap_from_gltf(state->wrap_s);
+    sampler.wrap_t = wrap_from_gltf(state->wrap_t);
+    const std::string pair = std::string("magFilter ") + gl_filter_name(state->mag_filter) + ", minFilter " +
+                             gl_filter_name(state->min_filter);
+    const bool overridden = spec.texture0.filter_given && spec.texture1.filter_given;
+    if (!exact && !overridden && std::find(notes.filter_pairs.begin(), notes.filter_pairs.end(), pair) == notes.filter_pairs.end()) {
+        notes.filter_pairs.push_back(pair);
+        diagnostics.push_back(make_warning(core::DiagCode::ignored_value, file,
+                                           where + ": " + pair + " has no exact counterpart in mmm's one filter; drawn " +
+                                               filter_name(sampler.filter) + " (give --filter to choose)"));
+    }
+    return sampler;
+}
+
+/// KHR_texture_transform as the unit's texture matrix in the rasterizer's (s, t) = (u, 1 − v):
+/// F · M · F with F the flip (x, y) → (x, 1 − y) and M = T · R · S in glTF's uv space. The
+/// rotation: the extension's implementations and sample model turn (u, v) to
+/// (cos r u + sin r v, −sin r u + cos r v) in glTF's y-down uv space (the extension text's GLSL
+/// listing has the transpose), i.e. glRotate by −r in (u, v) as texture_matrix_trs builds it.
+glm::mat3 texture_matrix_from_gltf(const std::optional<loaders::GltfTextureTransform>& t) {
+    if (!t) return glm::mat3(1.0f);
+    const glm::mat3 m = raster::texture_matrix_trs(t->offset, -t->rotation, t->scale);
+    // m's rows (a, b, e) and (c, d, f) on (u, v, 1); with v = 1 − t and t' = 1 − v':
+    // s' = a s − b t + (b + e), t' = −c s + d t + (1 − d − f).
+    const float a = m[0][0], b = m[1][0], e = m[2][0];
+    const float c = m[0][1], d = m[1][1], f = m[2][1];
+    glm::mat3 out(1.0f);
+    out[0][0] = a;
+    out[1][0] = -b;
+    out[2][0] = b + e;
+    out[0][1] = -c;
+    out[1][1] = d;
+    out[2][1] = (1.0f - d) - f;
+    return out;
+}
+
+/// One texture unit's glTF state: its texcoord set, sampler and texture matrix.
+void unit_state_from_gltf(const loaders::GltfTextureRef& ref, int unit, const SceneSpec& spec, const std::string& where,
+                          const std::string& file, ConversionNotes& notes, std::vector<core::Diagnostic>& diagnostics,
+                          raster::Material& m) {
+    const int set = ref.texcoord == 1 ? 1 : 0;
+    std::optional<raster::Sampler> sampler;
+    if (ref.sampler) sampler = sampler_from_gltf(ref.sampler, spec, where, file, notes, diagnostics);
+    const glm::mat3 matrix = texture_matrix_from_gltf(ref.transform);
+    (unit == 0 ? m.texcoord0 : m.texcoord1) = set;
+    (unit == 0 ? m.sampler0 : m.sampler1) = sampler;
+    (unit == 0 ? m.texture_matrix0 : m.texture_matrix1) = matrix;
+}
+
+/// The texture index of a glTF image: an embedded one decoded from its bytes (PNG, OpenEXR), a
+/// file through read_image.
+int gltf_image_texture(const loaders::GltfModel& model, std::int32_t image_index, const std::string& file,
+                       TextureTable& textures) {
+    const loaders::GltfImage& image = model.images[static_cast<std::size_t>(image_index)];
+    if (!image.path.empty()) return textures.index_of(image.path, false, file);
+    const std::string_view bytes(reinterpret_cast<const char*>(image.bytes.data()), image.bytes.size());
+    return textures.index_of_bytes("images[" + std::to_string(image_index) + "]", bytes, file);
 }
 
 /// baseColorFactor is the diffuse and ambient colour (glTF has no ambient; a surface turned from
 /// the light shows its base colour times the ambient light, as in GL with ambient = diffuse);
 /// specular, emission and shininess stay GL's black and 0 (metallic-roughness has no GL 1.x
-/// counterpart). baseColorTexture modulates on unit 0 and, so a dissolve keeps it, unit 1; an
-/// embedded image is decoded from its bytes (PNG, OpenEXR), a file through read_image.
-raster::Material material_from_gltf(const loaders::GltfModel& model, const loaders::GltfMaterial& g,
-                                    const SceneSpec& spec, const std::string& file, TextureTable& textures) {
+/// counterpart). A vertex-coloured material (COLOR_0) turns GL's colour material on: its vertices
+/// carry baseColorFactor × COLOR_0. baseColorTexture modulates on unit 0 and, so a dissolve keeps
+/// it, unit 1 — unless the material has an emissiveTexture, which takes unit 1 (shown by the
+/// blend: GL 1.x's combine cannot add it to the lit colour as glTF does). Each unit gets its
+/// texture's sampler, texCoord set and KHR_texture_transform; doubleSided is kept for
+/// Scene::material_sides. A --texture0/--texture1 file replaces the unit's texture, and then
+/// the unit keeps the scene's sampler, set 0 and no texture matrix.
+raster::Material material_from_gltf(const loaders::GltfModel& model, const loaders::GltfMaterial& g, std::size_t index,
+                                    bool vertex_colored, const SceneSpec& spec, const std::string& file,
+                                    TextureTable& textures, ConversionNotes& notes,
+                                    std::vector<core::Diagnostic>& diagnostics) {
     raster::Material m;
     m.ambient = glm::vec4(glm::vec3(g.base_color_factor), 1.0f);
     m.diffuse = g.base_color_factor;
     m.specular = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    std::optional<std::filesystem::path> t0 = spec.texture0.path;
-    int embedded = -1;
-    if (!t0 && g.base_color_image >= 0) {
-        const loaders::GltfImage& image = model.images[static_cast<std::size_t>(g.base_color_image)];
-        if (image.path.empty()) {
-            const std::string_view bytes(reinterpret_cast<const char*>(image.bytes.data()), image.bytes.size());
-            embedded = textures.index_of_bytes("images[" + std::to_string(g.base_color_image) + "]", bytes, file);
-        } else {
-            t0 = image.path;
-        }
+    m.color_material = vertex_colored;
+    m.double_sided = g.double_sided;
+    const std::string where = "materials[" + std::to_string(index) + "]";
+    const loaders::GltfTextureRef& base = g.base_color_texture;
+    const loaders::GltfTextureRef& emissive = g.emissive_texture;
+    const loaders::GltfTextureRef& second = emissive.image >= 0 ? emissive : base;
+    if (emissive.image >= 0 && !spec.texture1.path && !notes.emissive_warned) {
+        notes.emissive_warned = true;
+        diagnostics.push_back(make_warning(core::DiagCode::ignored_value, file,
+                                           where + ".emissiveTexture: drawn on texture unit 1, shown by the blend "
+                                                   "(GL 1.x's two-unit combine cannot add it to the lit colour)"));
     }
-    const std::optional<std::filesystem::path> t1 = spec.texture1.path ? spec.texture1.path : t0;
-    if (t0) m.texture0 = textures.index_of(*t0, spec.texture0.path.has_value(), file);
-    if (t1) m.texture1 = textures.index_of(*t1, spec.texture1.path.has_value(), file);
-    if (embedded >= 0) {
-        m.texture0 = embedded;
-        if (!spec.texture1.path) m.texture1 = embedded;
+    if (spec.texture0.path) {
+        m.texture0 = textures.index_of(*spec.texture0.path, true, file);
+    } else if (base.image >= 0) {
+        m.texture0 = gltf_image_texture(model, base.image, file, textures);
+        unit_state_from_gltf(base, 0, spec, where + ".pbrMetallicRoughness.baseColorTexture", file, notes, diagnostics, m);
+    }
+    if (spec.texture1.path) {
+        m.texture1 = textures.index_of(*spec.texture1.path, true, file);
+    } else if (spec.texture0.path && second.image < 0) {
+        m.texture1 = m.texture0;  // the --texture0 file on both units, as for an OBJ
+    } else if (second.image >= 0) {
+        m.texture1 = gltf_image_texture(model, second.image, file, textures);
+        const std::string unit_where = where + (emissive.image >= 0 ? ".emissiveTexture" : ".pbrMetallicRoughness.baseColorTexture");
+        unit_state_from_gltf(second, 1, spec, unit_where, file, notes, diagnostics, m);
     }
     apply_overrides(spec.material_overrides, g.name, m);
     return m;
+}
+
+/// Whether a glTF texture some material binds has a trilinear sampler of its own (its mip levels
+/// are then built at load).
+bool gltf_needs_mipmaps(const loaders::GltfModel& model) {
+    for (const loaders::GltfMaterial& g : model.materials) {
+        for (const loaders::GltfTextureRef* ref : {&g.base_color_texture, &g.emissive_texture}) {
+            if (ref->image < 0 || !ref->sampler) continue;
+            bool exact = true;
+            if (filter_from_gltf(*ref->sampler, exact) == raster::Filter::trilinear) return true;
+        }
+    }
+    return false;
 }
 
 /// One raster material per glTF material, then glTF's default material (white, named "" for
 /// the overrides) for primitives without one.
 void convert_gltf_materials(const loaders::GltfModel& model, const SceneSpec& spec, const std::string& file,
                             raster::Scene& scene, std::vector<core::Diagnostic>& diagnostics) {
-    TextureTable textures(scene, diagnostics, needs_sampler_mipmaps(spec), spec.limits);
-    for (const loaders::GltfMaterial& g : model.materials) {
-        scene.materials.push_back(material_from_gltf(model, g, spec, file, textures));
+    TextureTable textures(scene, diagnostics, needs_sampler_mipmaps(spec) || gltf_needs_mipmaps(model), spec.limits);
+    const std::vector<bool> colored = vertex_colored_materials(model);
+    ConversionNotes notes;
+    for (std::size_t i = 0; i < model.materials.size(); ++i) {
+        scene.materials.push_back(
+            material_from_gltf(model, model.materials[i], i, colored[i], spec, file, textures, notes, diagnostics));
     }
-    scene.materials.push_back(material_from_gltf(model, loaders::GltfMaterial{}, spec, file, textures));
+    raster::Material fallback = material_from_gltf(model, loaders::GltfMaterial{}, model.materials.size(),
+                                                   colored[model.materials.size()], spec, file, textures, notes, diagnostics);
+    scene.materials.push_back(fallback);
 }
 
 /// The first node of the scene (depth first) with a camera.
@@ -460,7 +657,8 @@ SceneAssets LoadedGltf::pose(const SceneSpec& spec, const GltfScene& moment) con
     const std::optional<loaders::GltfPose> pose = checked_pose(model, gltf, animation, out.diagnostics);
     if (!pose) return out;
     const auto default_material = static_cast<std::int32_t>(model.materials.size());
-    loaders::Mesh mesh = drawn_mesh(model, *pose, scene, default_material);
+    DrawnMesh drawn = drawn_mesh(model, *pose, scene, default_material);
+    const loaders::Mesh& mesh = drawn.mesh;
     if (mesh.indices.empty()) {
         out.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, file, "no triangles to draw"));
         return out;
@@ -468,6 +666,7 @@ SceneAssets LoadedGltf::pose(const SceneSpec& spec, const GltfScene& moment) con
     out.key_names.push_back(file);
     out.triangle_material = mesh.triangle_material;
     out.keys.push_back(frame_from_mesh(mesh));
+    out.texcoords1 = std::move(drawn.texcoords1);
     out.scene.materials = data_->materials.materials;
     out.scene.textures = data_->materials.textures;  // shared, not copied
     append(out.diagnostics, data_->material_diagnostics);

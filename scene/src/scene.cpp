@@ -212,8 +212,11 @@ void fill_scene_options(const SceneSpec& spec, raster::Scene& scene) {
     scene.color_material = spec.color_material;
     scene.sampler0 = spec.texture0.sampler;
     scene.sampler1 = spec.texture1.sampler;
+    scene.sampler0_wins = {spec.texture0.filter_given, spec.texture0.wrap_given};
+    scene.sampler1_wins = {spec.texture1.filter_given, spec.texture1.wrap_given};
     scene.blend = choose_frame(spec).blend;
     scene.cull_back_faces = spec.cull_back_faces;
+    scene.material_sides = spec.material_sides;
     scene.debug_view = spec.debug_view;
 }
 
@@ -541,6 +544,7 @@ raster::DrawMesh PreparedScene::mesh() const {
     m.colors = frame.colors;
     m.indices = frame.indices;
     m.triangle_material = triangle_material;
+    m.texcoords1 = texcoords1;
     return m;
 }
 
@@ -583,6 +587,7 @@ PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, st
     prepared.scene = assets.scene;
     prepared.scene.blend = blend;
     prepared.triangle_material = assets.triangle_material;
+    prepared.texcoords1 = assets.texcoords1;
     return prepared;
 }
 
@@ -607,6 +612,7 @@ PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, co
     prepared.scene = assets.scene;
     prepared.scene.blend = choice.blend;
     prepared.triangle_material = assets.triangle_material;
+    prepared.texcoords1 = assets.texcoords1;
     return prepared;
 }
 

@@ -54,7 +54,7 @@ public:
         check_keys(root, "",
                    {"mesh_a", "mesh_b", "t", "size", "camera", "lights", "global_ambient", "lighting",
                     "local_viewer", "two_sided", "color_control", "color_material", "texture0", "texture1",
-                    "blend", "background", "threads", "morph_texcoords", "cull_back_faces", "debug_view",
+                    "blend", "background", "threads", "morph_texcoords", "cull_back_faces", "material_sides", "debug_view",
                     "materials", "output", "description", "blend_shapes", "keyframes", "md2", "gltf", "asset_root"},
                    ignored_keys);
         read_morph_pair(root, spec.source);
@@ -79,6 +79,7 @@ public:
         read_int(root, "", "threads", spec.threads, 0, 1024);
         read_bool(root, "", "morph_texcoords", spec.morph_texcoords);
         read_bool(root, "", "cull_back_faces", spec.cull_back_faces);
+        read_bool(root, "", "material_sides", spec.material_sides);
         read_enum(root, "", "debug_view", spec.debug_view);
         if (root.contains("materials")) read_materials(root["materials"], spec.material_overrides);
         if (root.contains("blend_shapes")) read_blend_shapes(root["blend_shapes"], spec.source);
@@ -346,6 +347,8 @@ private:
         read_path(j, "path", p, path);
         if (!p.empty()) unit.path = p;
         read_enum(j, path, "filter", unit.sampler.filter);
+        unit.filter_given = unit.filter_given || j.contains("filter");
+        unit.wrap_given = unit.wrap_given || j.contains("wrap") || j.contains("wrap_s") || j.contains("wrap_t");
         read_enum(j, path, "wrap", unit.sampler.wrap_s);
         unit.sampler.wrap_t = unit.sampler.wrap_s;
         read_enum(j, path, "wrap_s", unit.sampler.wrap_s);

@@ -78,10 +78,16 @@ json light_json(const raster::Light& l) {
                 {"quadratic_attenuation", l.quadratic_attenuation}};
 }
 
+/// The sampler keys only where they were given or differ from the default: a key read back is
+/// "given", and a given sampler replaces a glTF file's own (TextureUnitSpec::filter_given).
 json texture_json(const TextureUnitSpec& unit, const RelativePaths& relative) {
-    json j{{"filter", name_of(unit.sampler.filter)},
-           {"wrap_s", name_of(unit.sampler.wrap_s)},
-           {"wrap_t", name_of(unit.sampler.wrap_t)}};
+    const raster::Sampler defaults;
+    json j = json::object();
+    if (unit.filter_given || unit.sampler.filter != defaults.filter) j["filter"] = name_of(unit.sampler.filter);
+    if (unit.wrap_given || unit.sampler.wrap_s != defaults.wrap_s || unit.sampler.wrap_t != defaults.wrap_t) {
+        j["wrap_s"] = name_of(unit.sampler.wrap_s);
+        j["wrap_t"] = name_of(unit.sampler.wrap_t);
+    }
     if (unit.path) j["path"] = relative(*unit.path);
     return j;
 }
@@ -198,6 +204,7 @@ std::string scene_json_text(const SceneSpec& spec, const std::filesystem::path& 
     if (spec.threads != 0) root["threads"] = spec.threads;
     root["morph_texcoords"] = spec.morph_texcoords;
     root["cull_back_faces"] = spec.cull_back_faces;
+    if (spec.material_sides) root["material_sides"] = true;
     root["debug_view"] = name_of(spec.debug_view);
     if (!spec.material_overrides.empty()) {
         root["materials"] = json::array();

@@ -6,10 +6,12 @@
 #include "osmesa_render.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <span>
 #include <utility>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -140,7 +142,7 @@ GLuint make_texture(const raster::Texture& texture, const raster::Sampler& sampl
     return name;
 }
 
-/// Texture objects made on first use, one per (scene texture, sampler).
+/// Texture objects made on first use, one per (scene texture, sampler state).
 class TextureCache {
 public:
     TextureCache(const raster::Scene& scene, GLint internal_format)
@@ -158,27 +160,27 @@ public:
         return t.width > 0 && t.height > 0;
     }
 
-    /// `index` into scene.textures with scene.sampler0 (sampler 0) or sampler1; -1: a 1x1 white
-    /// texture, the neutral element of GL_MODULATE.
-    GLuint get(int index, int sampler) {
-        const auto key = std::make_pair(index, sampler);
+    /// `index` into scene.textures with `sampler` (raster::unit_sampler of the material's unit);
+    /// -1: a 1x1 white texture, the neutral element of GL_MODULATE.
+    GLuint get(int index, const raster::Sampler& sampler) {
+        const Key key{index, static_cast<int>(sampler.filter), static_cast<int>(sampler.wrap_s), static_cast<int>(sampler.wrap_t)};
         if (auto found = names_.find(key); found != names_.end()) return found->second;
         GLuint name = 0;
         if (index < 0) {
             raster::Texture white{1, 1, {glm::vec4(1.0f)}, {}};
             name = make_texture(white, raster::Sampler{raster::Filter::nearest}, internal_format_);
         } else {
-            name = make_texture(*scene_.textures[static_cast<std::size_t>(index)],
-                                sampler == 0 ? scene_.sampler0 : scene_.sampler1, internal_format_);
+            name = make_texture(*scene_.textures[static_cast<std::size_t>(index)], sampler, internal_format_);
         }
         names_.emplace(key, name);
         return name;
     }
 
 private:
+    using Key = std::array<int, 4>;  // texture, filter, wrap_s, wrap_t
     const raster::Scene& scene_;
     GLint internal_format_;
-    std::map<std::pair<int, int>, GLuint> names_;
+    std::map<Key, GLuint> names_;
 };
 
 /// Both GL_COMBINE stages for one channel group (`rgb` = the _RGB names, else the _ALPHA ones).
@@ -272,21 +274,58 @@ void set_up_transforms_and_lights(const raster::Scene& scene, bool lit) {
         glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, scene.two_sided ? GL_TRUE : GL_FALSE);
         glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, scene.color_control == raster::ColorControl::separate_specular
                                                         ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR);
-        if (scene.color_material) {
-            glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-            glEnable(GL_COLOR_MATERIAL);
-        }
+        glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
     }
     glLoadMatrixf(glm::value_ptr(view));  // the morphed positions are in world space: model = I
 }
 
-void set_material(const raster::Material& material) {
+/// The material and its draw call's state: colour material (the scene's or its own, GL state
+/// per draw call as the sides are, set_faces).
+void set_material(const raster::Scene& scene, const raster::Material& material) {
+    glDisable(GL_COLOR_MATERIAL);  // off while the material is set, so it is not overridden
     // mmm lights both faces with the same material (raster/src/lighting.hpp).
     glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, glm::value_ptr(material.ambient));
     glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, glm::value_ptr(material.diffuse));
     glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, glm::value_ptr(material.specular));
     glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, glm::value_ptr(material.emission));
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, material.shininess);
+    if (scene.color_material || material.color_material) glEnable(GL_COLOR_MATERIAL);
+}
+
+/// Culling and two-sided lighting of the material's draw call (raster::face_state).
+void set_faces(const raster::Scene& scene, const raster::Material* material, bool lit) {
+    const raster::FaceState faces = raster::face_state(scene, material);
+    if (faces.cull_back) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
+    if (lit) glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, faces.two_sided ? GL_TRUE : GL_FALSE);
+}
+
+/// A raster texture matrix (affine 2D on (s, t, 1)) as GL's 4x4 texture matrix on (s, t, r, q).
+glm::mat4 gl_texture_matrix(const glm::mat3& m) {
+    glm::mat4 out(1.0f);
+    out[0][0] = m[0][0];
+    out[0][1] = m[0][1];
+    out[1][0] = m[1][0];
+    out[1][1] = m[1][1];
+    out[3][0] = m[2][0];
+    out[3][1] = m[2][1];
+    return out;
+}
+
+/// Unit `unit` reads texcoord set `set` through `matrix` (GL keeps both per unit).
+void set_unit_coordinates(const raster::DrawMesh& mesh, int unit, int set, const glm::mat3& matrix) {
+    const std::span<const glm::vec2> coords = set == 1 ? mesh.texcoords1 : mesh.texcoords;
+    glClientActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+    if (coords.size() == mesh.positions.size() && !coords.empty()) {
+        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        glTexCoordPointer(2, GL_FLOAT, 0, coords.data());
+    } else {
+        glDisableClientState(GL_TEXTURE_COORD_ARRAY);  // GL's current texcoord (0, 0, 0, 1), as mmm's
+        glMultiTexCoord4f(GL_TEXTURE0 + static_cast<GLenum>(unit), 0.0f, 0.0f, 0.0f, 1.0f);
+    }
+    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+    glMatrixMode(GL_TEXTURE);
+    glLoadMatrixf(glm::value_ptr(gl_texture_matrix(matrix)));
+    glMatrixMode(GL_MODELVIEW);
 }
 
 /// The material's textures on the two units and the blend factor in the constant colour.
@@ -294,19 +333,32 @@ void set_material(const raster::Material& material) {
 /// shade_fragment): here it goes on unit 0 with its own sampler, white on unit 1, blend 0,
 /// and GL_INTERPOLATE then returns the unit-0 texel exactly (tex1 * 0 + tex0 * 1).
 /// Without texture coordinates both sample at GL's current texture coordinate (0, 0), as mmm.
-void bind_material_textures(const raster::Material& material, TextureCache& cache, float blend) {
-    const bool has0 = cache.usable(material.texture0);
-    const bool has1 = cache.usable(material.texture1);
+/// Each unit's sampler, texcoord set and texture matrix are the material's (raster::unit_sampler,
+/// Material::texcoordN, texture_matrixN); a unit-1-only texture moves to unit 0 with its state.
+void bind_material_textures(const raster::DrawMesh& mesh, const raster::Scene& scene, const raster::Material* material,
+                            TextureCache& cache, float blend) {
+    const raster::Material none;
+    const raster::Material& m = material ? *material : none;
+    const bool has0 = cache.usable(m.texture0);
+    const bool has1 = cache.usable(m.texture1);
     const bool textured = has0 || has1;
     GLuint names[2] = {0, 0};
+    int source[2] = {0, 1};  // the material unit whose state each GL unit takes
     float factor = blend;
+    const auto texture_of = [&](int unit) { return unit == 0 ? m.texture0 : m.texture1; };
     if (has0 && has1) {
-        names[0] = cache.get(material.texture0, 0);
-        names[1] = cache.get(material.texture1, 1);
+        names[0] = cache.get(m.texture0, raster::unit_sampler(scene, material, 0));
+        names[1] = cache.get(m.texture1, raster::unit_sampler(scene, material, 1));
     } else if (textured) {
-        names[0] = has0 ? cache.get(material.texture0, 0) : cache.get(material.texture1, 1);
-        names[1] = cache.get(-1, 0);
+        source[0] = has0 ? 0 : 1;
+        names[0] = cache.get(texture_of(source[0]), raster::unit_sampler(scene, material, source[0]));
+        names[1] = cache.get(-1, raster::Sampler{});
         factor = 0.0f;
+    }
+    for (int unit = 0; unit < 2; ++unit) {
+        const int from = source[unit];
+        set_unit_coordinates(mesh, unit, from == 0 ? m.texcoord0 : m.texcoord1,
+                             from == 0 ? m.texture_matrix0 : m.texture_matrix1);
     }
     for (int unit = 0; unit < 2; ++unit) {
         glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
@@ -334,13 +386,7 @@ void set_up_vertex_arrays(const raster::DrawMesh& mesh) {
         glEnableClientState(GL_COLOR_ARRAY);
         glColorPointer(4, GL_FLOAT, 0, mesh.colors.data());
     }
-    if (!mesh.texcoords.empty()) {
-        for (GLenum unit : {GL_TEXTURE0, GL_TEXTURE1}) {  // both units read the one UV set
-            glClientActiveTexture(unit);
-            glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-            glTexCoordPointer(2, GL_FLOAT, 0, mesh.texcoords.data());
-        }
-    }
+    // The texcoord arrays are per material and unit (bind_material_textures).
 }
 
 std::string validate(const raster::DrawMesh& mesh, const raster::Scene& scene) {
@@ -367,10 +413,11 @@ void draw_triangles(const raster::DrawMesh& mesh, const raster::Scene& scene, Te
         const int material_index = material_of(first);
         std::size_t end = first + 1;
         while (end < triangles && material_of(end) == material_index) ++end;
-        const raster::Material material =
-            material_index < 0 ? raster::Material{} : scene.materials[static_cast<std::size_t>(material_index)];
-        if (lit) set_material(material);
-        bind_material_textures(material, cache, scene.blend);
+        const raster::Material* material =
+            material_index < 0 ? nullptr : &scene.materials[static_cast<std::size_t>(material_index)];
+        if (lit) set_material(scene, material ? *material : raster::Material{});
+        set_faces(scene, material, lit);
+        bind_material_textures(mesh, scene, material, cache, scene.blend);
         glDrawElements(GL_TRIANGLES, static_cast<GLsizei>((end - first) * 3), GL_UNSIGNED_INT, mesh.indices.data() + first * 3);
         first = end;
     }
@@ -426,11 +473,8 @@ OsmesaResult render_osmesa(const raster::DrawMesh& mesh, const raster::Scene& sc
     glDepthFunc(GL_LESS);
     glShadeModel(GL_SMOOTH);
     glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
-    if (scene.cull_back_faces) {
-        glFrontFace(GL_CCW);
-        glCullFace(GL_BACK);
-        glEnable(GL_CULL_FACE);
-    }
+    glFrontFace(GL_CCW);
+    glCullFace(GL_BACK);  // enabled per material run (set_faces)
     // raster::render lights whenever scene.lighting, with no lights too (emission + global
     // ambient only): GL with GL_LIGHTING on and every light off gives the same (§2.14.1).
     const bool lit = scene.lighting;

@@ -457,7 +457,7 @@ TEST(GltfFiles, AnEmbeddedImageKeepsItsEncodedBytesUndecoded) {
     ASSERT_EQ(r.model.images.size(), 1u);
     EXPECT_EQ(std::string(r.model.images[0].bytes.begin(), r.model.images[0].bytes.end()), png);
     EXPECT_EQ(r.model.materials[0].base_color_factor, glm::vec4(0.5f, 0.25f, 1.0f, 1.0f));
-    EXPECT_EQ(r.model.materials[0].base_color_image, 0);
+    EXPECT_EQ(r.model.materials[0].base_color_texture.image, 0);
     EXPECT_EQ(r.model.meshes[0].primitives[0].material, 0);
 }
 

@@ -80,6 +80,8 @@ void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
     add_switch(app, depth_, "--depth,!--no-depth", "also write depth as a Z channel (default: EXR only)");
     app.add_option("--png-compression", png_compression_, k_png_compression_help);
     add_switch(app, cull_, "--cull,!--no-cull", "cull back faces (default off)");
+    add_switch(app, material_sides_, "--material-sides,!--no-material-sides",
+               "follow each glTF material's doubleSided: cull single-sided back faces, light double-sided ones two-sided (default off)");
     add_switch(app, two_sided_, "--two-sided,!--no-two-sided", "two-sided lighting (GL_LIGHT_MODEL_TWO_SIDE, default off)");
     add_switch(app, local_viewer_, "--local-viewer,!--no-local-viewer", "GL_LIGHT_MODEL_LOCAL_VIEWER (default off)");
     add_switch(app, separate_specular_, "--separate-specular,!--no-separate-specular",
@@ -218,11 +220,13 @@ void RenderFlags::apply_textures(scene::SceneSpec& spec) const {
     if (!texture1_.empty()) spec.texture1.path = texture1_;
     if (!filter_.empty()) {
         spec.texture0.sampler.filter = spec.texture1.sampler.filter = enum_flag<raster::Filter>("--filter", filter_);
+        spec.texture0.filter_given = spec.texture1.filter_given = true;
     }
     if (!wrap_.empty()) {
         const raster::Wrap wrap = enum_flag<raster::Wrap>("--wrap", wrap_);
         spec.texture0.sampler.wrap_s = spec.texture0.sampler.wrap_t = wrap;
         spec.texture1.sampler.wrap_s = spec.texture1.sampler.wrap_t = wrap;
+        spec.texture0.wrap_given = spec.texture1.wrap_given = true;
     }
 }
 
@@ -235,6 +239,7 @@ void RenderFlags::apply_output(scene::OutputSpec& output) const {
 
 void RenderFlags::apply_switches(scene::SceneSpec& spec) const {
     if (cull_.given()) spec.cull_back_faces = cull_.on;
+    if (material_sides_.given()) spec.material_sides = material_sides_.on;
     if (two_sided_.given()) spec.two_sided = two_sided_.on;
     if (local_viewer_.given()) spec.local_viewer = local_viewer_.on;
     if (separate_specular_.given()) {

@@ -68,7 +68,7 @@ private:
         CLI::Option* option = nullptr;
         bool given() const { return option != nullptr && option->count() > 0; }
     };
-    Switch cull_, two_sided_, local_viewer_, separate_specular_, color_material_, lighting_, morph_texcoords_, depth_,
+    Switch cull_, material_sides_, two_sided_, local_viewer_, separate_specular_, color_material_, lighting_, morph_texcoords_, depth_,
         file_camera_;
     static void add_switch(CLI::App& app, Switch& s, const std::string& names, const std::string& help);
 };

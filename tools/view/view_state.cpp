@@ -58,6 +58,9 @@ void set_debug_view(ViewState& s, raster::DebugView view) { change(s, s.spec.deb
 void set_filter(ViewState& s, raster::Filter filter) {
     change(s, s.spec.texture0.sampler.filter, filter);
     change(s, s.spec.texture1.sampler.filter, filter);
+    // Chosen here, it wins over a glTF texture's own sampler, as --filter does.
+    change(s, s.spec.texture0.filter_given, true);
+    change(s, s.spec.texture1.filter_given, true);
 }
 
 void set_wrap(ViewState& s, raster::Wrap wrap) {
@@ -65,10 +68,13 @@ void set_wrap(ViewState& s, raster::Wrap wrap) {
         change(s, sampler->wrap_s, wrap);
         change(s, sampler->wrap_t, wrap);
     }
+    change(s, s.spec.texture0.wrap_given, true);
+    change(s, s.spec.texture1.wrap_given, true);
 }
 
 void set_cull(ViewState& s, bool on) { change(s, s.spec.cull_back_faces, on); }
 void set_two_sided(ViewState& s, bool on) { change(s, s.spec.two_sided, on); }
+void set_material_sides(ViewState& s, bool on) { change(s, s.spec.material_sides, on); }
 void set_separate_specular(ViewState& s, bool on) {
     change(s, s.spec.color_control, on ? raster::ColorControl::separate_specular : raster::ColorControl::single_color);
 }
@@ -332,7 +338,7 @@ Problem check_command(const std::vector<std::string>& w, const ScriptContext& co
     if (what == "frame") return value(parse_int(v, i) && std::llabs(i) <= 1000000000, "set frame: expected a whole number");
     if (what == "filter") return value(is_name_of<raster::Filter>(v), "set filter: expected " + scene::name_list<raster::Filter>(" or "));
     if (what == "wrap") return value(is_name_of<raster::Wrap>(v), "set wrap: expected " + scene::name_list<raster::Wrap>(" or "));
-    if (what == "cull" || what == "two-sided" || what == "separate-specular" || what == "lighting") {
+    if (what == "cull" || what == "material-sides" || what == "two-sided" || what == "separate-specular" || what == "lighting") {
         return value(on_off(v, b), "set " + what + ": expected on or off");
     }
     if (what == "size") {
@@ -481,6 +487,7 @@ bool apply_command(ViewState& s, const ScriptCommand& c) {
     on_off(v, b);
     if (what == "cull") return set_cull(s, b), true;
     if (what == "two-sided") return set_two_sided(s, b), true;
+    if (what == "material-sides") return set_material_sides(s, b), true;
     if (what == "separate-specular") return set_separate_specular(s, b), true;
     if (what == "lighting") return set_lighting(s, b), true;
     if (what == "size") {

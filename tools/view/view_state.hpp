@@ -57,6 +57,8 @@ void set_filter(ViewState& s, raster::Filter filter);
 void set_wrap(ViewState& s, raster::Wrap wrap);
 void set_cull(ViewState& s, bool on);
 void set_two_sided(ViewState& s, bool on);
+/// Follow each material's sidedness (glTF doubleSided): SceneSpec::material_sides.
+void set_material_sides(ViewState& s, bool on);
 void set_separate_specular(ViewState& s, bool on);
 void set_lighting(ViewState& s, bool on);
 /// Light `index` (0-based) on or off; false when there is no such light.

@@ -511,6 +511,7 @@ void Viewer::draw_scene_controls() {
         if (ImGui::Checkbox(label, &light)) set_light(state_, i, light);
     }
     if (on = state_.spec.two_sided; ImGui::Checkbox("two-sided", &on)) set_two_sided(state_, on);
+    if (on = state_.spec.material_sides; ImGui::Checkbox("material sides", &on)) set_material_sides(state_, on);
     ImGui::SameLine();
     if (on = state_.spec.cull_back_faces; ImGui::Checkbox("cull", &on)) set_cull(state_, on);
     ImGui::SameLine();

@@ -185,6 +185,7 @@ bool read_primitive(Reader& r, const tinygltf::Primitive& p, const std::string& 
     const std::string attrs = owner + ".attributes";
     if (!read_attribute(r, p.attributes, "NORMAL", attrs, k_vec3, count, mesh.normals) ||
         !read_attribute(r, p.attributes, "TEXCOORD_0", attrs, {TINYGLTF_TYPE_VEC2}, count, mesh.texcoords) ||
+        !read_attribute(r, p.attributes, "TEXCOORD_1", attrs, {TINYGLTF_TYPE_VEC2}, count, out.texcoords1) ||
         !read_attribute(r, p.attributes, "COLOR_0", attrs, {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, count, mesh.colors) ||
         !read_primitive_indices(r, p, mode, owner, count, mesh) || !read_targets(r, p, owner, count, out) ||
         !read_skinning(r, p, owner, count, out))

@@ -261,7 +261,114 @@ void convert_images(Reader& r, const std::filesystem::path& base_dir, GltfModel&
     }
 }
 
+/// textures[t].sampler's state; none given: nullopt (glTF's defaults).
+std::optional<GltfSamplerState> texture_sampler(const Reader& r, int t) {
+    const int index = r.model.textures[static_cast<std::size_t>(t)].sampler;
+    if (!in_range(index, r.model.samplers.size())) return std::nullopt;
+    const tinygltf::Sampler& s = r.model.samplers[static_cast<std::size_t>(index)];
+    GltfSamplerState out;
+    out.mag_filter = s.magFilter > 0 ? s.magFilter : 0;
+    out.min_filter = s.minFilter > 0 ? s.minFilter : 0;
+    out.wrap_s = s.wrapS;
+    out.wrap_t = s.wrapT;
+    return out;
+}
+
+/// `key` of a KHR_texture_transform object as `count` finite numbers; false (and `out` kept)
+/// when absent, an error when malformed.
+bool transform_numbers(Reader& r, const tinygltf::Value& ext, const char* key, std::size_t count, const std::string& name,
+                       float* out) {
+    if (!ext.Has(key)) return false;
+    const tinygltf::Value& v = ext.Get(key);
+    const bool array = count > 1;
+    if (array ? !(v.IsArray() && v.ArrayLen() == count) : !v.IsNumber()) {
+        r.error(name + "." + key + ": not " + (array ? std::to_string(count) + " numbers" : std::string("a number")),
+                core::DiagCode::malformed_statement);
+        return false;
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+        const tinygltf::Value& e = array ? v.Get(static_cast<int>(i)) : v;
+        const float f = e.IsNumber() ? static_cast<float>(e.GetNumberAsDouble()) : NAN;
+        if (!std::isfinite(f)) {
+            r.error(name + "." + key + ": not finite numbers", core::DiagCode::malformed_statement);
+            return false;
+        }
+        out[i] = f;
+    }
+    return true;
+}
+
+/// KHR_texture_transform of a textureInfo (its texCoord overrides `texcoord`).
+std::optional<GltfTextureTransform> texture_transform(Reader& r, const tinygltf::ExtensionMap& extensions,
+                                                      const std::string& owner, std::int32_t& texcoord) {
+    const auto it = extensions.find("KHR_texture_transform");
+    if (it == extensions.end() || !it->second.IsObject()) return std::nullopt;
+    const std::string name = owner + ".extensions.KHR_texture_transform";
+    const tinygltf::Value& ext = it->second;
+    GltfTextureTransform t;
+    transform_numbers(r, ext, "offset", 2, name, &t.offset.x);
+    transform_numbers(r, ext, "rotation", 1, name, &t.rotation);
+    transform_numbers(r, ext, "scale", 2, name, &t.scale.x);
+    if (ext.Has("texCoord")) {
+        const tinygltf::Value& v = ext.Get("texCoord");
+        if (!v.IsInt() || v.GetNumberAsInt() < 0)
+            r.error(name + ".texCoord: not an index", core::DiagCode::malformed_statement);
+        else
+            texcoord = v.GetNumberAsInt();
+    }
+    return t;
+}
+
+/// A textureInfo's texture, image, set, sampler and transform. False after an error.
+bool texture_ref(Reader& r, const GltfModel& out, int t, int texcoord, const tinygltf::ExtensionMap& extensions,
+                 const std::string& name, GltfTextureRef& ref) {
+    if (t == -1) return true;
+    if (!in_range(t, r.model.textures.size())) {
+        r.error(name + ": textures[" + std::to_string(t) + "] does not exist (" + std::to_string(r.model.textures.size()) +
+                " textures)");
+        return false;
+    }
+    const int source = r.model.textures[static_cast<std::size_t>(t)].source;
+    if (!in_range(source, out.images.size())) {
+        r.error(at("textures", static_cast<std::size_t>(t)) + ": images[" + std::to_string(source) + "] does not exist (" +
+                std::to_string(out.images.size()) + " images)");
+        return false;
+    }
+    ref.image = source;
+    ref.texcoord = texcoord;
+    ref.sampler = texture_sampler(r, t);
+    ref.transform = texture_transform(r, extensions, name, ref.texcoord);
+    if (ref.texcoord > 1) r.warning(name + ": texCoord " + std::to_string(ref.texcoord) + " (only TEXCOORD_0 and TEXCOORD_1 are read; TEXCOORD_0 is used)");
+    return !r.failed();
+}
+
+/// What glTF materials say that GL 1.x's fixed function cannot show: one warning per file.
+void warn_unmapped(Reader& r) {
+    std::vector<std::string> terms;
+    // metallicFactor and roughnessFactor alone are not listed: every PBR file has them, and
+    // without their textures they only tune the look mmm leaves to GL's material.
+    bool metallic_roughness = false, normal = false, occlusion = false, blend = false;
+    for (const tinygltf::Material& m : r.model.materials) {
+        metallic_roughness = metallic_roughness || m.pbrMetallicRoughness.metallicRoughnessTexture.index != -1;
+        normal = normal || m.normalTexture.index != -1;
+        occlusion = occlusion || m.occlusionTexture.index != -1;
+        blend = blend || m.alphaMode != "OPAQUE";
+    }
+    if (metallic_roughness) terms.push_back("metallicRoughnessTexture");
+    if (normal) terms.push_back("normalTexture");
+    if (occlusion) terms.push_back("occlusionTexture");
+    if (blend) terms.push_back("alphaMode MASK/BLEND");
+    for (const std::string& e : r.model.extensionsUsed)
+        if (e != "KHR_texture_transform" && e != "KHR_mesh_quantization") terms.push_back("extension " + e);
+    if (terms.empty()) return;
+    std::string list;
+    for (std::size_t i = 0; i < terms.size(); ++i) list += (i ? ", " : "") + terms[i];
+    r.warning("materials: " + list + " have no GL 1.x fixed-function counterpart and are not drawn",
+              core::DiagCode::ignored_value);
+}
+
 void convert_materials(Reader& r, GltfModel& out) {
+    warn_unmapped(r);
     for (std::size_t i = 0; i < r.model.materials.size() && !r.failed(); ++i) {
         const tinygltf::Material& m = r.model.materials[i];
         const auto& pbr = m.pbrMetallicRoughness;
@@ -274,27 +381,21 @@ void convert_materials(Reader& r, GltfModel& out) {
         g.metallic_factor = float(pbr.metallicFactor);
         g.roughness_factor = float(pbr.roughnessFactor);
         g.double_sided = m.doubleSided;
-        const int t = pbr.baseColorTexture.index;
-        if (t != -1) {
-            const std::string name = at("materials", i) + ".pbrMetallicRoughness.baseColorTexture";
-            if (!in_range(t, r.model.textures.size()))
-                return r.error(name + ": textures[" + std::to_string(t) + "] does not exist (" +
-                               std::to_string(r.model.textures.size()) + " textures)");
-            const int source = r.model.textures[static_cast<std::size_t>(t)].source;
-            if (!in_range(source, out.images.size()))
-                return r.error(at("textures", static_cast<std::size_t>(t)) + ": images[" + std::to_string(source) +
-                               "] does not exist (" + std::to_string(out.images.size()) + " images)");
-            g.base_color_image = source;
-            g.base_color_texcoord = pbr.baseColorTexture.texCoord;
-            if (g.base_color_texcoord != 0) r.warning(name + ": texCoord " + std::to_string(g.base_color_texcoord) + " (only TEXCOORD_0 is read)");
-        }
+        const std::string base = at("materials", i) + ".pbrMetallicRoughness.baseColorTexture";
+        if (!texture_ref(r, out, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, pbr.baseColorTexture.extensions,
+                         base, g.base_color_texture))
+            return;
+        const std::string emissive = at("materials", i) + ".emissiveTexture";
+        if (!texture_ref(r, out, m.emissiveTexture.index, m.emissiveTexture.texCoord, m.emissiveTexture.extensions, emissive,
+                         g.emissive_texture))
+            return;
         out.materials.push_back(std::move(g));
     }
 }
 
 void check_extensions(Reader& r) {
     for (const std::string& e : r.model.extensionsRequired)
-        if (e != "KHR_mesh_quantization")
+        if (e != "KHR_mesh_quantization" && e != "KHR_texture_transform")
             r.error("extensionsRequired: " + e + " is not supported", core::DiagCode::format_unavailable);
 }
 

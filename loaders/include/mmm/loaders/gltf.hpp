@@ -2,15 +2,16 @@
 // glTF 2.0 reader: `.gltf` (+ `.bin` files and data URIs) and `.glb`, into mmm's own types.
 //
 // What is read (details and reasons in loaders/README.md, "glTF"):
-//  - Meshes: primitives of mode TRIANGLES, indexed or not, with POSITION, NORMAL, TEXCOORD_0 and
-//    COLOR_0 as a loaders::Mesh each (texcoords (u, v) as in the file: glTF's v = 0 is the *top*
+//  - Meshes: primitives of mode TRIANGLES, indexed or not, with POSITION, NORMAL, TEXCOORD_0,
+//    TEXCOORD_1 and COLOR_0 as a loaders::Mesh each (texcoords (u, v) as in the file: glTF's v = 0 is the *top*
 //    row, so a caller that samples like OBJ uses (u, 1 − v)). Primitives of any other mode are
 //    skipped with an `unsupported-statement` warning. Float, normalized-integer and
 //    KHR_mesh_quantization integer attributes, and sparse accessors, are all decoded to float.
 //  - Morph targets: POSITION and NORMAL deltas per primitive (TANGENT deltas are ignored with a
 //    warning), the mesh's default `weights` and `extras.targetNames`.
 //  - Nodes (TRS or matrix, children), scenes and the default scene; cameras (perspective and
-//    orthographic); materials' baseColorFactor and baseColorTexture (images are *not* decoded
+//    orthographic); materials' baseColorFactor, baseColorTexture and emissiveTexture with their
+//    texCoord, sampler and KHR_texture_transform, and doubleSided (images are *not* decoded
 //    here: a URI path or the embedded bytes are recorded for imageio::read_image).
 //  - Animations: channels on node translation / rotation / scale and on morph weights, with
 //    LINEAR, STEP and CUBICSPLINE samplers; sample_animation() evaluates one at a time t.
@@ -21,6 +22,7 @@
 // Any error leaves `model` empty.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -65,6 +67,8 @@ struct GltfPrimitive {
     std::uint32_t influences = 0;
     std::vector<std::uint16_t> joints;
     std::vector<float> weights;
+    /// TEXCOORD_1 as in the file (empty without it); mesh.texcoords holds TEXCOORD_0.
+    std::vector<glm::vec2> texcoords1;
 };
 
 struct GltfMesh {
@@ -121,13 +125,39 @@ struct GltfImage {
     std::vector<std::uint8_t> bytes;    ///< the encoded file (PNG, JPEG, ...) when embedded
 };
 
+/// A texture's sampler (glTF "samplers"), the GL enums as the file gives them; 0 = not given
+/// (the filters; the wraps default to REPEAT, 10497).
+struct GltfSamplerState {
+    std::int32_t mag_filter = 0;  ///< 9728 NEAREST, 9729 LINEAR
+    std::int32_t min_filter = 0;  ///< also 9984..9987, the *_MIPMAP_* filters
+    std::int32_t wrap_s = 10497;  ///< 33071 CLAMP_TO_EDGE, 33648 MIRRORED_REPEAT, 10497 REPEAT
+    std::int32_t wrap_t = 10497;
+};
+
+/// KHR_texture_transform on a textureInfo: uv' = T(offset) · R(rotation) · S(scale) · uv, in
+/// glTF's uv space (v = 0 at the image's top).
+struct GltfTextureTransform {
+    glm::vec2 offset{0.0f};
+    float rotation = 0.0f;  ///< radians
+    glm::vec2 scale{1.0f};
+};
+
+/// A textureInfo: the image it samples, the TEXCOORD_n set (after the transform's texCoord
+/// override), the texture's sampler (none given: glTF's defaults) and the transform.
+struct GltfTextureRef {
+    std::int32_t image = -1;  ///< index into GltfModel::images, via textures[].source; -1 = none
+    std::int32_t texcoord = 0;
+    std::optional<GltfSamplerState> sampler;
+    std::optional<GltfTextureTransform> transform;
+};
+
 /// The part of glTF's metallic-roughness material mmm's GL 1.x pipeline uses (loaders/README.md
-/// "glTF" has the mapping: diffuse = base_color_factor, texture unit 0 = base_color_image).
+/// "glTF" has the mapping: diffuse = base_color_factor, texture unit 0 = base_color_texture).
 struct GltfMaterial {
     std::string name;
     glm::vec4 base_color_factor{1.0f};
-    std::int32_t base_color_image = -1;  ///< index into GltfModel::images, via textures[].source
-    std::int32_t base_color_texcoord = 0;
+    GltfTextureRef base_color_texture;
+    GltfTextureRef emissive_texture;
     float metallic_factor = 1.0f;
     float roughness_factor = 1.0f;
     bool double_sided = false;

@@ -18,9 +18,11 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -56,7 +58,19 @@ struct Light {
     float quadratic_attenuation = 0.0f;
 };
 
-/// GL material (defaults: GL's default material).
+enum class Filter { nearest, bilinear, trilinear };
+enum class Wrap { repeat, clamp_to_edge, mirrored_repeat };
+
+struct Sampler {
+    Filter filter = Filter::bilinear;
+    Wrap wrap_s = Wrap::repeat;
+    Wrap wrap_t = Wrap::repeat;
+    friend bool operator==(const Sampler&, const Sampler&) = default;
+};
+
+/// GL material (defaults: GL's default material), with the GL state that a draw call of its
+/// triangles sets: its textures' sampler and texture matrix per unit, its colour material and
+/// its faces. The defaults leave all of that to the Scene, as before materials carried any.
 struct Material {
     glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};
     glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};
@@ -65,15 +79,30 @@ struct Material {
     float shininess = 0.0f;  ///< GL's 0..128 (the caller maps MTL Ns)
     int texture0 = -1;       ///< index into Scene::textures, -1 = none
     int texture1 = -1;       ///< index into Scene::textures, -1 = none
+    /// The sampler state of the texture bound on unit 0 / 1 (GL keeps it in the texture object;
+    /// glTF's textures[].sampler). Empty: Scene::sampler0 / sampler1. Scene::sampler0_wins says
+    /// which parts of the scene's sampler replace it anyway (unit_sampler).
+    std::optional<Sampler> sampler0, sampler1;
+    /// The texture coordinate set unit 0 / 1 reads: 0 = DrawMesh::texcoords, 1 = texcoords1 (GL
+    /// has one current texcoord per unit; glTF's texCoord).
+    int texcoord0 = 0, texcoord1 = 0;
+    /// The texture matrix of unit 0 / 1 (GL 1.5 §2.10.2), applied to (s, t, 1) before sampling;
+    /// only affine 2D maps (the last row stays (0, 0, 1)), e.g. KHR_texture_transform's.
+    glm::mat3 texture_matrix0{1.0f}, texture_matrix1{1.0f};
+    /// GL_COLOR_MATERIAL (AMBIENT_AND_DIFFUSE) on for this material's triangles: the vertex
+    /// colour replaces ambient and diffuse (glTF's COLOR_0). Scene::color_material turns it on
+    /// for every material.
+    bool color_material = false;
+    /// The file's word on the faces (glTF doubleSided); empty: none (OBJ, MD2). Only used when
+    /// Scene::material_sides: false culls back faces, true lights them two-sided.
+    std::optional<bool> double_sided;
 };
 
-enum class Filter { nearest, bilinear, trilinear };
-enum class Wrap { repeat, clamp_to_edge, mirrored_repeat };
-
-struct Sampler {
-    Filter filter = Filter::bilinear;
-    Wrap wrap_s = Wrap::repeat;
-    Wrap wrap_t = Wrap::repeat;
+/// Which parts of a Scene sampler replace a material's own sampler (an explicit --filter or
+/// --wrap wins over the file's per-texture state).
+struct SamplerPrecedence {
+    bool filter = false;
+    bool wrap = false;
 };
 
 /// RGBA float texels, row 0 = the *top* row of the image file (the sampler maps v = 0 to the
@@ -121,12 +150,30 @@ struct Scene {
     /// Indexed by Material::texture0/1; never null. Shared and read-only, so the frames of an
     /// animation (and copies of a Scene) refer to one copy of the texels.
     std::vector<std::shared_ptr<const Texture>> textures;
-    Sampler sampler0;
+    Sampler sampler0;                            ///< for materials without their own (Material::sampler0)
     Sampler sampler1;
+    SamplerPrecedence sampler0_wins;             ///< what of sampler0 replaces a material's own
+    SamplerPrecedence sampler1_wins;
     float blend = 0.0f;                          ///< GL_INTERPOLATE factor: 0 = tex0, 1 = tex1
     bool cull_back_faces = false;
+    /// Follow each material's double_sided (glTF's faces): a single-sided material's back faces
+    /// are culled, a double-sided one's are lit with the flipped normal. Added to (never
+    /// removing) cull_back_faces and two_sided; materials without a word are unaffected.
+    bool material_sides = false;
     DebugView debug_view = DebugView::none;
 };
+
+/// The sampler unit 0 or 1 samples with for `material` (null: GL's default material): its own
+/// sampler where it has one, with the filter and/or wraps of Scene::sampler0/1 where
+/// Scene::sampler0_wins/sampler1_wins say so; else the scene's.
+Sampler unit_sampler(const Scene& scene, const Material* material, int unit);
+/// The faces GL draws for `material`'s triangles: back faces culled, and back faces lit
+/// two-sided (Scene::cull_back_faces, two_sided and material_sides).
+struct FaceState {
+    bool cull_back = false;
+    bool two_sided = false;
+};
+FaceState face_state(const Scene& scene, const Material* material);
 
 /// The vertex data to draw; arrays are either empty or one entry per vertex.
 struct DrawMesh {
@@ -136,6 +183,9 @@ struct DrawMesh {
     std::span<const glm::vec4> colors;
     std::span<const std::uint32_t> indices;          ///< 3 per triangle
     std::span<const std::int32_t> triangle_material; ///< empty = all -1
+    /// A second texcoord set (glTF's TEXCOORD_1), read by a unit whose Material::texcoord0/1 is 1
+    /// (last, so that initialiser lists naming the arrays before it keep their meaning).
+    std::span<const glm::vec2> texcoords1;
 };
 
 struct Framebuffer {
@@ -183,6 +233,11 @@ glm::mat4 projection_matrix(const Camera& camera, float aspect);
 /// converter writes 2/roughness⁴ − 2; three.js, assimp, tinyobjloader pass it through), so it is
 /// not rescaled; exponents above GL's 128 limit are clamped (see raster/src/lighting.cpp).
 float shininess_from_ns(float ns);
+
+/// A texture matrix (Material::texture_matrix0/1) T(offset) · R(radians) · S(scale) on (s, t, 1),
+/// as glTranslate, glRotate about the r axis (counter-clockwise in (s, t)) and glScale would
+/// build it, with mmm's own sin and cos (the same bits everywhere).
+glm::mat3 texture_matrix_trs(glm::vec2 offset, float radians, glm::vec2 scale);
 
 /// x^y for x ≥ 0 with mmm's own log2/exp2 (libm's pow differs between platforms).
 float pow_deterministic(float x, float y);

@@ -65,6 +65,7 @@ struct TraceRasterVertex {
     glm::vec4 clip{0.0f};
     glm::vec4 primary{1.0f}, secondary{0.0f};
     glm::vec2 uv{0.0f};
+    glm::vec2 uv1{0.0f};  ///< texcoord set 1
     glm::vec3 normal_eye{0.0f};
 };
 
@@ -104,6 +105,7 @@ struct TraceTextureUnit {
     int unit = 0;     ///< 0 or 1
     int texture = -1; ///< index into Scene::textures
     Filter filter = Filter::bilinear;
+    glm::vec2 st{0.0f};   ///< where it samples: its texcoord set through its texture matrix
     float lambda = 0.0f;  ///< level of detail (trilinear only)
     std::vector<TraceLevel> levels;
     glm::vec4 sample{1.0f};  ///< the filtered value

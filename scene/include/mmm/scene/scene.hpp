@@ -43,6 +43,9 @@ struct SceneAssets {
     std::vector<std::string> key_names;          ///< file names, for messages
     std::vector<KeyMaterials> key_materials;     ///< one per key once all morph (none for glTF)
     std::vector<std::int32_t> triangle_material; ///< from A; -1 = GL's default material
+    /// The second texcoord set of a glTF source (TEXCOORD_1, as (u, 1 − v)); empty otherwise. Not
+    /// morphed: a glTF pose is one key.
+    std::vector<glm::vec2> texcoords1;
     raster::Scene scene;                         ///< everything but the morph-dependent blend
     std::vector<core::Diagnostic> diagnostics;
     bool ok() const { return !core::has_errors(diagnostics); }
@@ -120,9 +123,10 @@ struct PreparedScene {
     raster::Scene scene;
     morph::Frame frame;
     std::vector<std::int32_t> triangle_material;
+    std::vector<glm::vec2> texcoords1;  ///< SceneAssets::texcoords1
     std::vector<core::Diagnostic> diagnostics;
     bool ok() const { return !core::has_errors(diagnostics); }
-    /// Spans into `frame` and `triangle_material`: valid while this object lives unchanged.
+    /// Spans into `frame`, `triangle_material` and `texcoords1`: valid while this object lives unchanged.
     raster::DrawMesh mesh() const;
 };
 

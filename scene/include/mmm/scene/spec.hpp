@@ -40,6 +40,10 @@ struct CameraSpec {
 struct TextureUnitSpec {
     std::optional<std::filesystem::path> path;
     raster::Sampler sampler;  ///< default bilinear, repeat, no mipmaps: GL's filtering without mipmap levels
+    /// The filter / the wraps were given (--filter, --wrap, a scene file's key): they then replace
+    /// a glTF texture's own sampler too. Not given: the file's sampler, where it has one.
+    bool filter_given = false;
+    bool wrap_given = false;
 };
 
 /// Replaces some fields of the materials named `name` ("" = every material, and the default
@@ -172,6 +176,8 @@ struct SceneSpec {
     int threads = 0;                   ///< 0 = all cores; the pixels never depend on it
     bool morph_texcoords = true;
     bool cull_back_faces = false;
+    /// Follow each material's sidedness (glTF doubleSided): raster::Scene::material_sides.
+    bool material_sides = false;
     raster::DebugView debug_view = raster::DebugView::none;
     std::vector<MaterialOverride> material_overrides;
     OutputSpec output;
