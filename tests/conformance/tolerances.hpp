@@ -15,9 +15,9 @@ struct Tolerance {
 
 /// Whether a textured material of `scene` samples with GL_LINEAR_MIPMAP_LINEAR.
 inline bool uses_trilinear(const raster::Scene& scene) {
-    for (const raster::Material& m : scene.materials) {
-        if (m.texture0 >= 0 && scene.sampler0.filter == raster::Filter::trilinear) return true;
-        if (m.texture1 >= 0 && scene.sampler1.filter == raster::Filter::trilinear) return true;
+    for (const raster::Material& m : scene.materials) {  // the material's own sampler, or the scene's
+        if (m.texture0 >= 0 && raster::unit_sampler(scene, &m, 0).filter == raster::Filter::trilinear) return true;
+        if (m.texture1 >= 0 && raster::unit_sampler(scene, &m, 1).filter == raster::Filter::trilinear) return true;
     }
     return false;
 }

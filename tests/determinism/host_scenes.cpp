@@ -123,6 +123,7 @@ HostResult dump_from_spec(const scene::SceneSpec& spec, const std::string& name)
     dump.a = assets.keys[choice.from];  // an MD2 frame can start at any key (a loop: the last)
     dump.b = assets.keys[to];
     dump.triangle_material = prepared.triangle_material;
+    dump.texcoords1 = prepared.texcoords1;
     // The reference is the scene core's own render, not a render of the dump, so the driver's
     // "same" also proves that the dump carries everything the scene core draws with.
     Hashes reference = hashes_of(scene::render_scene(prepared, 0), prepared.frame);
@@ -149,6 +150,7 @@ HostResult dump_blend_shapes(const scene::SceneSpec& spec, const std::vector<fs:
     dump.targets.assign(assets.keys.begin() + 1, assets.keys.end());
     dump.weights = weights;
     dump.triangle_material = assets.triangle_material;
+    dump.texcoords1 = assets.texcoords1;
     dump.reference = compute_hashes(dump, 0);
     return result;
 }

@@ -13,7 +13,7 @@ namespace mmm::determinism {
 namespace {
 
 constexpr char k_magic[8] = {'M', 'M', 'M', 'D', 'U', 'M', 'P', '\n'};
-constexpr std::uint32_t k_version = 1;
+constexpr std::uint32_t k_version = 2;  // 2: the materials' texture-unit state, texcoords1
 constexpr std::uint64_t k_max_pixels = std::uint64_t{1} << 24;  // 4096 x 4096
 constexpr int k_max_side = 1 << 14;
 constexpr std::uintmax_t k_max_file_bytes = std::uintmax_t{1} << 30;
@@ -53,6 +53,14 @@ public:
         requires std::is_enum_v<E>
     void operator()(const E& v) {
         raw(static_cast<std::uint64_t>(v), 1);
+    }
+    void operator()(const glm::mat3& m) {
+        for (int c = 0; c < 3; ++c) (*this)(m[c]);
+    }
+    template <class T>
+    void operator()(const std::optional<T>& v) {
+        (*this)(v.has_value());
+        if (v) (*this)(*v);
     }
     void operator()(const std::string& s) {
         count(s.size());
@@ -116,6 +124,16 @@ public:
         requires std::is_enum_v<E>
     void operator()(E& v) {
         v = static_cast<E>(raw(1));
+    }
+    void operator()(glm::mat3& m) {
+        for (int c = 0; c < 3; ++c) (*this)(m[c]);
+    }
+    template <class T>
+    void operator()(std::optional<T>& v) {
+        bool has = false;
+        (*this)(has);
+        v.reset();
+        if (has) (*this)(v.emplace());
     }
     void operator()(std::string& s) {
         const std::size_t n = count(1);
@@ -185,6 +203,15 @@ void fields(A& ar, M& m)
 {
     ar(m.ambient), ar(m.diffuse), ar(m.specular), ar(m.emission), ar(m.shininess);
     ar(m.texture0), ar(m.texture1);
+    ar(m.sampler0), ar(m.sampler1), ar(m.texcoord0), ar(m.texcoord1), ar(m.texture_matrix0), ar(m.texture_matrix1);
+    ar(m.color_material), ar(m.double_sided);
+}
+
+template <class A, class P>
+void fields(A& ar, P& p)
+    requires std::is_same_v<std::remove_const_t<P>, raster::SamplerPrecedence>
+{
+    ar(p.filter), ar(p.wrap);
 }
 
 template <class A, class S>
@@ -267,12 +294,13 @@ void scene_fields(A& ar, S& s) {
 template <class A, class S>
 void scene_tail_fields(A& ar, S& s) {
     ar(s.sampler0), ar(s.sampler1), ar(s.blend), ar(s.cull_back_faces), ar(s.debug_view);
+    ar(s.sampler0_wins), ar(s.sampler1_wins), ar(s.material_sides);
 }
 
 template <class A, class D>
 void morph_fields(A& ar, D& d) {
     ar(d.kind), ar(d.t), ar(d.morph_texcoords), ar(d.renormalize_normals);
-    ar(d.a), ar(d.b), ar(d.targets), ar(d.weights), ar(d.triangle_material);
+    ar(d.a), ar(d.b), ar(d.targets), ar(d.weights), ar(d.triangle_material), ar(d.texcoords1);
 }
 
 // ---- validation ---------------------------------------------------------------------------
@@ -283,7 +311,12 @@ std::string check_enums(const SceneDump& d) {
     if (above(d.kind, MorphKind::blend_shapes)) return "unknown morph kind";
     if (above(s.color_control, raster::ColorControl::separate_specular)) return "unknown color control";
     if (above(s.debug_view, raster::DebugView::triangle_id)) return "unknown debug view";
-    for (const raster::Sampler& sampler : {s.sampler0, s.sampler1}) {
+    std::vector<raster::Sampler> samplers{s.sampler0, s.sampler1};
+    for (const raster::Material& m : s.materials) {
+        if (m.sampler0) samplers.push_back(*m.sampler0);
+        if (m.sampler1) samplers.push_back(*m.sampler1);
+    }
+    for (const raster::Sampler& sampler : samplers) {
         if (above(sampler.filter, raster::Filter::trilinear)) return "unknown texture filter";
         if (above(sampler.wrap_s, raster::Wrap::mirrored_repeat) || above(sampler.wrap_t, raster::Wrap::mirrored_repeat)) {
             return "unknown texture wrap mode";
@@ -317,6 +350,7 @@ std::string check_dump(const SceneDump& d) {
         if (!texture_ok(m.texture0) || !texture_ok(m.texture1)) return "a material names a texture that does not exist";
     }
     if (std::string e = check_frame(d.a, "frame A"); !e.empty()) return e;
+    if (!d.texcoords1.empty() && d.texcoords1.size() != d.a.vertex_count()) return "texcoords1: not one per vertex";
     if (d.kind == MorphKind::lerp) {
         if (std::string e = morph::check_compatible(d.a, d.b, "A", "B"); !e.empty()) return e;
     }

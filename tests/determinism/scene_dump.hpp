@@ -4,12 +4,14 @@
 // OpenImageIO, no JSON) can redo the work on another compiler, optimisation level or CPU and
 // show that the bits are the same.
 //
-// Format (version 1), all integers little-endian, floats as their IEEE 754 bit patterns:
+// Format (version 2), all integers little-endian, floats as their IEEE 754 bit patterns:
 //   "MMMDUMP\n"  u32 version  string name
-//   Scene        camera, size, lights, materials, textures (8-bit texels stored as bytes when
-//                every value is exactly k / 255.0f), samplers, blend, flags
+//   Scene        camera, size, lights, materials (with their texture-unit state: own samplers,
+//                texcoord sets, texture matrices, colour material, sides), textures (8-bit
+//                texels stored as bytes when every value is exactly k / 255.0f), samplers and
+//                their precedence, blend, flags
 //   Morph        kind (none | lerp | blend_shapes), t, options, frame A, frame B, targets+weights
-//   triangle materials
+//   triangle materials, the second texcoord set
 //   u8 has_reference [Hashes]   the hashes the host computed from the scene it loaded, before
 //                               serialisation: they prove the dump lost nothing
 // Mip levels are not stored: a texture that had them gets them rebuilt by prepare_mipmaps on
@@ -58,6 +60,7 @@ struct SceneDump {
     std::vector<morph::Frame> targets;   ///< used by blend_shapes
     std::vector<float> weights;          ///< one per target
     std::vector<std::int32_t> triangle_material;
+    std::vector<glm::vec2> texcoords1;   ///< the second texcoord set (glTF TEXCOORD_1), not morphed
     std::optional<Hashes> reference;
 };
 

@@ -137,8 +137,8 @@ TEST(SceneDump, RefusesAFileThatIsNotADump) {
 
 TEST(SceneDump, RefusesAnotherVersion) {
     std::vector<std::uint8_t> bytes = bytes_of(sample_dump());
-    bytes[8] = 2;
-    EXPECT_EQ(parse_dump(bytes, "v.mmmdump").error, "v.mmmdump: byte 8: dump version 2, this reader knows 1");
+    bytes[8] = 3;
+    EXPECT_EQ(parse_dump(bytes, "v.mmmdump").error, "v.mmmdump: byte 8: dump version 3, this reader knows 2");
 }
 
 TEST(SceneDump, EveryTruncationIsAnErrorNamingAByte) {

@@ -51,6 +51,7 @@ Hashes compute_hashes(const SceneDump& dump, int threads, raster::Framebuffer* p
     mesh.colors = frame.colors;
     mesh.indices = frame.indices;
     mesh.triangle_material = dump.triangle_material;
+    mesh.texcoords1 = dump.texcoords1;
     raster::DrawOptions options;
     options.threads = threads;
     raster::Framebuffer target;
