@@ -81,9 +81,10 @@ TEST(GltfTextureState, TexCoordOneReadsTheSecondSetFlippedLikeTheFirst) {
     ASSERT_TRUE(p.ok()) << codes(p.diagnostics);
     EXPECT_EQ(p.scene.materials[0].texcoord0, 1);  // the transform's texCoord overrides the textureInfo's 0
     EXPECT_EQ(p.scene.materials[1].texcoord0, 0);
-    // TEXCOORD_1 of the first primitive as (u, 1 - v); the second has none: glTF (0, 0).
+    // TEXCOORD_1 of the first primitive as (u, 1 - v); the second has none: (0, 0), as a
+    // primitive without TEXCOORD_0 gets.
     const std::vector<glm::vec2> expected{{0.25f, 0.5f}, {0.75f, 0.5f}, {0.25f, 0.0f},
-                                          {0.0f, 1.0f},  {0.0f, 1.0f},  {0.0f, 1.0f}};
+                                          {0.0f, 0.0f},  {0.0f, 0.0f},  {0.0f, 0.0f}};
     EXPECT_EQ(p.texcoords1, expected);
     EXPECT_EQ(p.mesh().texcoords1.size(), p.frame.positions.size());
 }

@@ -9,7 +9,7 @@
 namespace mmm::conformance {
 
 raster::DrawMesh ConformanceCase::mesh() const {
-    return {positions, normals, texcoords, colors, indices, triangle_material};
+    return {positions, normals, texcoords, colors, indices, triangle_material, {}};
 }
 
 namespace {

@@ -31,7 +31,7 @@ struct Probe {
     std::vector<std::uint32_t> indices{0, 1, 2, 0, 2, 3};
     std::vector<std::int32_t> triangle_material{0, 0};
     raster::Scene scene;
-    raster::DrawMesh mesh() const { return {positions, {}, texcoords, {}, indices, triangle_material}; }
+    raster::DrawMesh mesh() const { return {positions, {}, texcoords, {}, indices, triangle_material, {}}; }
 };
 
 raster::Texture flat(int size, float value) {

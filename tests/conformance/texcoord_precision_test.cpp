@@ -30,7 +30,7 @@ struct Floor {
     std::vector<std::uint32_t> indices{0, 1, 2, 0, 2, 3};
     std::vector<std::int32_t> triangle_material{0, 0};
     raster::Scene scene;
-    raster::DrawMesh mesh() const { return {positions, {}, texcoords, {}, indices, triangle_material}; }
+    raster::DrawMesh mesh() const { return {positions, {}, texcoords, {}, indices, triangle_material, {}}; }
 };
 
 /// Black and white, texel (i, j) white when i + j is odd (j from the bottom; symmetric anyway).

@@ -25,7 +25,8 @@ std::shared_ptr<const Texture> red_green()
     return std::make_shared<const Texture>(std::move(t));
 }
 
-/// A quad covering the view at z = 0, counter-clockwise (front) unless `back`; texcoord set 0
+/// A quad covering the view at z = 0, counter-clockwise (front) unless `back`, normals facing
+/// the viewer (away from it when `back`); texcoord set 0
 /// at u = 0.25 (the red texel), set 1 at u = 0.75 (green), everywhere.
 struct Quad {
     std::vector<glm::vec3> positions{{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
@@ -37,7 +38,10 @@ struct Quad {
     std::vector<std::int32_t> materials{0, 0};
     explicit Quad(bool back = false)
     {
-        if (back) indices = {0, 2, 1, 0, 3, 2};
+        if (!back) return;
+        // Clockwise from the viewer, with the normals a back face has: pointing away from it.
+        indices = {0, 2, 1, 0, 3, 2};
+        normals.assign(4, glm::vec3(0, 0, -1));
     }
     DrawMesh view() const
     {
