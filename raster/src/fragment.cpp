@@ -112,7 +112,7 @@ Float4 uv4_at(const TriangleShading& s, int x, int y)
 
 glm::vec2 uv_at(const TriangleShading& s, int x, int y) { return uv_of(uv4_at(s, x, y)); }
 
-// The (s, t) a unit samples at: its coordinate set through its texture matrix (GL 1.5 §2.10.2;
+// The (s, t) a unit samples at: its coordinate set through its texture matrix (GL 1.5 §2.11.2;
 // affine, so applying it after the perspective-correct interpolation is the same map as
 // transforming each vertex first). The identity is skipped: the coordinates stay the very bits.
 glm::vec2 unit_st(const UnitShading& u, Float4 uv)

@@ -486,6 +486,12 @@ bool gltf_needs_mipmaps(const loaders::GltfModel& model) {
 /// the overrides) for primitives without one.
 void convert_gltf_materials(const loaders::GltfModel& model, const SceneSpec& spec, const std::string& file,
                             raster::Scene& scene, std::vector<core::Diagnostic>& diagnostics) {
+    if (!model.undrawn_material_terms.empty()) {
+        std::string list;
+        for (const std::string& term : model.undrawn_material_terms) list += (list.empty() ? "" : ", ") + term;
+        diagnostics.push_back(make_warning(core::DiagCode::ignored_value, file,
+                                           "materials: " + list + ": no GL 1.x fixed-function counterpart, not drawn"));
+    }
     TextureTable textures(scene, diagnostics, needs_sampler_mipmaps(spec) || gltf_needs_mipmaps(model), spec.limits);
     const std::vector<bool> colored = vertex_colored_materials(model);
     ConversionNotes notes;

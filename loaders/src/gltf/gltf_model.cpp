@@ -342,8 +342,8 @@ bool texture_ref(Reader& r, const GltfModel& out, int t, int texcoord, const tin
     return !r.failed();
 }
 
-/// What glTF materials say that GL 1.x's fixed function cannot show: one warning per file.
-void warn_unmapped(Reader& r) {
+/// What glTF materials say that GL 1.x's fixed function cannot show (GltfModel::undrawn_material_terms).
+std::vector<std::string> undrawn_terms(const Reader& r) {
     std::vector<std::string> terms;
     // metallicFactor and roughnessFactor alone are not listed: every PBR file has them, and
     // without their textures they only tune the look mmm leaves to GL's material.
@@ -360,15 +360,11 @@ void warn_unmapped(Reader& r) {
     if (blend) terms.push_back("alphaMode MASK/BLEND");
     for (const std::string& e : r.model.extensionsUsed)
         if (e != "KHR_texture_transform" && e != "KHR_mesh_quantization") terms.push_back("extension " + e);
-    if (terms.empty()) return;
-    std::string list;
-    for (std::size_t i = 0; i < terms.size(); ++i) list += (i ? ", " : "") + terms[i];
-    r.warning("materials: " + list + " have no GL 1.x fixed-function counterpart and are not drawn",
-              core::DiagCode::ignored_value);
+    return terms;
 }
 
 void convert_materials(Reader& r, GltfModel& out) {
-    warn_unmapped(r);
+    out.undrawn_material_terms = undrawn_terms(r);
     for (std::size_t i = 0; i < r.model.materials.size() && !r.failed(); ++i) {
         const tinygltf::Material& m = r.model.materials[i];
         const auto& pbr = m.pbrMetallicRoughness;

@@ -204,6 +204,10 @@ struct GltfModel {
     std::vector<GltfScene> scenes;
     std::vector<GltfSkin> skins;
     std::int32_t default_scene = -1;  ///< `scene`, or 0 when absent and there are scenes
+    /// What the materials use that GL 1.x's fixed function cannot draw ("normalTexture",
+    /// "alphaMode MASK/BLEND", "extension KHR_materials_anisotropy", ...), for one warning where
+    /// the materials are drawn (the scene library); empty when nothing.
+    std::vector<std::string> undrawn_material_terms;
 };
 
 struct GltfOptions {

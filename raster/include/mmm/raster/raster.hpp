@@ -86,7 +86,7 @@ struct Material {
     /// The texture coordinate set unit 0 / 1 reads: 0 = DrawMesh::texcoords, 1 = texcoords1 (GL
     /// has one current texcoord per unit; glTF's texCoord).
     int texcoord0 = 0, texcoord1 = 0;
-    /// The texture matrix of unit 0 / 1 (GL 1.5 §2.10.2), applied to (s, t, 1) before sampling;
+    /// The texture matrix of unit 0 / 1 (GL 1.5 §2.11.2), applied to (s, t, 1) before sampling;
     /// only affine 2D maps (the last row stays (0, 0, 1)), e.g. KHR_texture_transform's.
     glm::mat3 texture_matrix0{1.0f}, texture_matrix1{1.0f};
     /// GL_COLOR_MATERIAL (AMBIENT_AND_DIFFUSE) on for this material's triangles: the vertex
