@@ -1,8 +1,8 @@
 // Stage 9: debug views for teaching: what the pipeline computed, made visible.
 //
 // Views that replace the colour of each visible fragment (normals, uv, triangle id, the
-// wireframe overlay) are decided in fragment.cpp; the views computed from whole buffers once
-// everything is drawn (depth, coverage, overdraw) are finished here.
+// wireframe overlay) are decided in fragment.cpp; the views made from counts and depths
+// (coverage and overdraw, per tile; depth, once the whole frame is drawn) are here.
 #include <algorithm>
 #include <limits>
 
@@ -45,42 +45,35 @@ std::uint32_t triangle_id_from_rgb8(std::uint8_t r, std::uint8_t g, std::uint8_t
 
 namespace detail {
 
-void finish_debug_view(const Scene& scene, const std::vector<std::uint32_t>& overdraw, Framebuffer& target)
+glm::vec4 count_view_color(DebugView view, std::uint32_t count, const glm::vec4& color)
 {
-    const std::size_t pixels = target.color.size();
-    switch (scene.debug_view) {
-    case DebugView::depth: {
-        // Window z crowds towards 1 under a perspective projection (z_w is affine in 1/z_eye),
-        // so the visible range [min, max] is stretched to white (near) .. black (far).
-        float nearest = std::numeric_limits<float>::infinity();
-        float farthest = -std::numeric_limits<float>::infinity();
-        for (float z : target.depth) {
-            if (z >= 1.0f) continue;
-            nearest = std::min(nearest, z);
-            farthest = std::max(farthest, z);
-        }
-        const float range = farthest - nearest;
-        for (std::size_t p = 0; p < pixels; ++p) {
-            const float z = target.depth[p];
-            if (z >= 1.0f) continue;
-            const float gray = range > 0.0f ? 1.0f - (z - nearest) / range : 1.0f;
-            target.color[p] = glm::vec4(gray, gray, gray, 1.0f);
-        }
-        break;
+    if (count == 0) return color;
+    if (view == DebugView::coverage) return glm::vec4(1.0f);
+    if (view != DebugView::overdraw) return color;
+    const float level = static_cast<float>(count) / static_cast<float>(k_overdraw_per_unit);
+    return glm::vec4(level, level, level, 1.0f);
+}
+
+DepthRange depth_range(const float* depth, std::size_t pixels)
+{
+    // Window z crowds towards 1 under a perspective projection (z_w is affine in 1/z_eye),
+    // so the visible range [min, max] is stretched to white (near) .. black (far).
+    DepthRange range{std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()};
+    for (std::size_t p = 0; p < pixels; ++p) {
+        const float z = depth[p];
+        if (z >= 1.0f) continue;
+        range.nearest = std::min(range.nearest, z);
+        range.farthest = std::max(range.farthest, z);
     }
-    case DebugView::coverage:
-        for (std::size_t p = 0; p < pixels; ++p) {
-            if (overdraw[p] > 0) target.color[p] = glm::vec4(1.0f);
-        }
-        break;
-    case DebugView::overdraw:
-        for (std::size_t p = 0; p < pixels; ++p) {
-            const float level = static_cast<float>(overdraw[p]) / static_cast<float>(k_overdraw_per_unit);
-            if (overdraw[p] > 0) target.color[p] = glm::vec4(level, level, level, 1.0f);
-        }
-        break;
-    default: break;
-    }
+    return range;
+}
+
+glm::vec4 depth_view_color(float z, const DepthRange& range, const glm::vec4& color)
+{
+    if (z >= 1.0f) return color;
+    const float span = range.farthest - range.nearest;
+    const float gray = span > 0.0f ? 1.0f - (z - range.nearest) / span : 1.0f;
+    return glm::vec4(gray, gray, gray, 1.0f);
 }
 
 }  // namespace detail

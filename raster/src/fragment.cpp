@@ -282,20 +282,18 @@ void shade_tile(const FrameContext& frame, TileTarget& tile)
     const DebugView view = frame.scene->debug_view;
     const bool shade = view != DebugView::depth && view != DebugView::coverage && view != DebugView::overdraw;
     const glm::vec4 background = frame.scene->background;
-    const std::size_t stride = static_cast<std::size_t>(frame.width);
+    const std::size_t stride = static_cast<std::size_t>(tile.stride);
     const int x0 = tile.x0, x1 = tile.x1;
+    const auto tile_row = [&](int y) { return tile.color + static_cast<std::size_t>(y - tile.y0) * stride; };
     if (!shade) {  // the depth, coverage and overdraw views: debug.cpp fills the pixels in
-        for (int y = tile.y0; y < tile.y1; ++y) {
-            std::fill(tile.color + static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(x0),
-                      tile.color + static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(x1), background);
-        }
+        for (int y = tile.y0; y < tile.y1; ++y) std::fill(tile_row(y), tile_row(y) + (x1 - x0), background);
         std::fill(tile.visible, tile.visible + static_cast<std::size_t>(k_tile_size * k_tile_size), Visible{});
         return;
     }
     ShadingCache cache;
     for (int y = tile.y0; y < tile.y1; ++y) {
         Visible* visible_row = tile.visible + static_cast<std::size_t>((y - tile.y0) * k_tile_size - x0);
-        glm::vec4* color_row = tile.color + static_cast<std::size_t>(y) * stride;
+        glm::vec4* color_row = tile_row(y) - x0;  // indexed by x, as visible_row
         for (int x = x0; x < x1;) {
             const SetupTriangle* triangle = visible_row[x].triangle;
             if (triangle == nullptr) {

@@ -39,7 +39,7 @@ constexpr int k_subpixel_bits = 8;
 constexpr std::int64_t k_subpixel_one = std::int64_t{1} << k_subpixel_bits;  // 1 pixel
 constexpr std::int64_t k_subpixel_half = k_subpixel_one / 2;                 // pixel centre
 /// Largest framebuffer side the fixed-point budget above allows.
-constexpr int k_max_viewport_size = 16384;
+constexpr int k_max_viewport_size = k_max_frame_side;
 /// Vertices are clipped against x, y = ±(k_guard_pixels / half viewport) · w, i.e. window
 /// coordinates stay within k_guard_pixels of the viewport centre. 2^15 pixels is far larger
 /// than any real triangle needs, so the x/y planes almost never cut anything (clipping is slow

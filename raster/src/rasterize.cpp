@@ -48,7 +48,7 @@ void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const Set
     const double dz1 = screen_of(frame, chunk, t.vertex[1]).z - z0;
     const double dz2 = screen_of(frame, chunk, t.vertex[2]).z - z0;
     const double inv_area = 1.0 / static_cast<double>(doubled_area(t));
-    const std::size_t stride = static_cast<std::size_t>(frame.width);
+    const std::ptrdiff_t stride = tile.stride;
     const Visible visible{&chunk, &t};
     // The tile's pointers and counter as locals: the stores through them cannot then make the
     // compiler load them again for every pixel.
@@ -64,12 +64,13 @@ void rasterize_triangle(const FrameContext& frame, const Chunk& chunk, const Set
     const double bias1 = static_cast<double>(edges[1].bias), bias2 = static_cast<double>(edges[2].bias);
     for (int y = y_begin; y < y_end; ++y) {
         std::int64_t b0 = row0, b1 = row1, b2 = row2;
-        const std::size_t row = static_cast<std::size_t>(y) * stride;
+        // Index of pixel (x, y) in the tile's buffers: row + x, never below 0 for x ≥ x0.
+        const std::ptrdiff_t row = (y - tile.y0) * stride - tile.x0;
         Visible* visible_row = tile.visible + static_cast<std::size_t>((y - tile.y0) * k_tile_size - tile.x0);
         for (int x = x_begin; x < x_end; ++x) {
             // All three biased edge values ≥ 0 ⇔ the sign bit of their OR is clear.
             if ((b0 | b1 | b2) >= 0) {
-                const std::size_t p = row + static_cast<std::size_t>(x);
+                const std::ptrdiff_t p = row + x;
                 ++fragments;
                 if (overdraw != nullptr) ++overdraw[p];
                 // E_i = b_i - bias_i exactly (|E| < 2^51: the int64 → double conversions and the

@@ -7,7 +7,9 @@
 //      binning (setup.cpp)                  (parallel over chunks of k_chunk_triangles)
 //   3. per 64×64 tile (parallel over tiles): coverage and depth of every triangle binned to it
 //      (rasterize.cpp), then one shading pass over the tile's visible fragments (fragment.cpp)
-//   4. the debug views made from whole buffers (debug.cpp)
+//   4. each finished tile stored into the kept planes (8-bit or float rows of its band); a band
+//      whose tiles are all stored goes to the caller's BandOutput while later bands are drawn;
+//      the depth view, whose grey levels need the whole frame's depth, last (debug.cpp)
 //
 // Why the pixels never depend on the thread count: every vertex and every triangle setup is a
 // pure function of its inputs; chunks have a fixed size, so chunk c always holds the same
@@ -16,11 +18,14 @@
 // disjoint, so no two threads ever write the same pixel. Nothing is reduced in floating point.
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 
 #include <glm/matrix.hpp>
 
 #include "stages.hpp"
+#include "unorm8.hpp"
 
 namespace mmm::raster {
 
@@ -77,6 +82,8 @@ void prepare_frame(const DrawMesh& mesh, const Scene& scene, FrameContext& frame
 
 namespace {
 
+static_assert(k_band_rows == detail::k_tile_size, "a band is one row of tiles");
+
 constexpr std::size_t k_vertex_block = 4096;
 constexpr std::size_t k_chunk_triangles = 4096;
 
@@ -107,55 +114,248 @@ int thread_count(const DrawOptions& options)
     return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
+// The frame's rows of one band of tiles in every kept plane (row stride = frame width); null for
+// the planes not kept.
+struct BandRows {
+    std::uint8_t* rgba8 = nullptr;
+    glm::vec4* color = nullptr;
+    float* depth = nullptr;
+};
+
+// Where finished tiles go. Each band of k_band_rows rows has its rows in the kept planes: the
+// framebuffer's own rows, or one of a few band buffers reused in turn, each handed to the
+// caller's BandOutput once all of its tiles are stored (then its buffer takes a later band).
+class FrameOutput {
+public:
+    // The framebuffer's planes: every band has its place, nothing is handed out.
+    FrameOutput(Framebuffer& target, int tiles_y) : width_(target.width), height_(target.height), tiles_y_(tiles_y)
+    {
+        planes_ = target.keep;
+        whole_ = {planes_.rgba8 ? target.rgba8.data() : nullptr, planes_.color ? target.color.data() : nullptr,
+                  planes_.depth ? target.depth.data() : nullptr};
+    }
+    // `slots` band buffers for `output`.
+    FrameOutput(const BandOutput& output, int width, int height, int tiles_x, int tiles_y, int slots)
+        : output_(&output), width_(width), height_(height), tiles_y_(tiles_y), slots_(std::min(slots, tiles_y))
+    {
+        planes_ = output.planes;
+        const std::size_t band_pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(k_band_rows);
+        const std::size_t slots_size = static_cast<std::size_t>(std::max(slots_, 0));
+        if (planes_.rgba8) rgba8_.resize(band_pixels * 4 * slots_size);
+        if (planes_.color) color_.resize(band_pixels * slots_size);
+        if (planes_.depth) depth_.resize(band_pixels * slots_size);
+        tiles_left_.assign(static_cast<std::size_t>(tiles_y), tiles_x);
+    }
+
+    const Planes& planes() const { return planes_; }
+    int width() const { return width_; }
+
+    // The rows of band `band`; for a stream, waits until a buffer is free for it (the bands
+    // before it in the buffers have been handed out). Null rows once the stream has stopped.
+    BandRows rows(int band)
+    {
+        const std::size_t band_offset = static_cast<std::size_t>(band) * k_band_rows * static_cast<std::size_t>(width_);
+        if (output_ == nullptr) {
+            return {whole_.rgba8 ? whole_.rgba8 + 4 * band_offset : nullptr, whole_.color ? whole_.color + band_offset : nullptr,
+                    whole_.depth ? whole_.depth + band_offset : nullptr};
+        }
+        std::unique_lock lock(mutex_);
+        room_.wait(lock, [&] { return stopped_ || band < next_band_ + slots_; });
+        if (stopped_) return {};
+        const std::size_t slot = static_cast<std::size_t>(band % slots_) * k_band_rows * static_cast<std::size_t>(width_);
+        return {planes_.rgba8 ? rgba8_.data() + 4 * slot : nullptr, planes_.color ? color_.data() + slot : nullptr,
+                planes_.depth ? depth_.data() + slot : nullptr};
+    }
+
+    // One tile of band `band` is stored; the band's last one hands out the bands that are complete
+    // (on this thread, while the others go on drawing), unless another thread is doing so.
+    void tile_stored(int band) { stored(band, false); }
+    // Band `band` was filled whole.
+    void band_stored(int band) { stored(band, true); }
+
+    // Stops the stream (a cancelled draw): a thread waiting for a buffer gives up.
+    void stop()
+    {
+        if (output_ == nullptr) return;
+        const std::lock_guard lock(mutex_);
+        stopped_ = true;
+        room_.notify_all();
+    }
+
+    // The writer refused a band, or the draw was cancelled: nothing more is drawn.
+    bool stopped()
+    {
+        if (output_ == nullptr) return false;
+        const std::lock_guard lock(mutex_);
+        return stopped_;
+    }
+
+private:
+    void stored(int band, bool whole)
+    {
+        if (output_ == nullptr) return;
+        std::unique_lock lock(mutex_);
+        int& left = tiles_left_[static_cast<std::size_t>(band)];
+        left = whole ? 0 : left - 1;
+        if (left > 0 || writing_) return;
+        writing_ = true;
+        while (!stopped_ && next_band_ < tiles_y_ && tiles_left_[static_cast<std::size_t>(next_band_)] == 0) {
+            const int b = next_band_;
+            lock.unlock();
+            const bool ok = write_band(b);
+            lock.lock();
+            ++next_band_;
+            if (!ok) stopped_ = true;
+            room_.notify_all();
+        }
+        writing_ = false;
+    }
+
+    bool write_band(int band)
+    {
+        const std::size_t slot = static_cast<std::size_t>(band % slots_) * k_band_rows * static_cast<std::size_t>(width_);
+        FrameBand rows;
+        rows.y0 = band * k_band_rows;
+        rows.rows = std::min(k_band_rows, height_ - rows.y0);
+        rows.width = width_;
+        if (planes_.rgba8) rows.rgba8 = rgba8_.data() + 4 * slot;
+        if (planes_.color) rows.color = color_.data() + slot;
+        if (planes_.depth) rows.depth = depth_.data() + slot;
+        return output_->write(rows);
+    }
+
+    const BandOutput* output_ = nullptr;
+    Planes planes_;
+    int width_ = 0;
+    int height_ = 0;
+    int tiles_y_ = 0;
+    int slots_ = 0;
+    BandRows whole_;
+    std::vector<std::uint8_t> rgba8_;
+    std::vector<glm::vec4> color_;
+    std::vector<float> depth_;
+    std::mutex mutex_;
+    std::condition_variable room_;
+    std::vector<int> tiles_left_;  // per band, guarded by mutex_
+    int next_band_ = 0;            // the first band not handed out yet
+    bool writing_ = false;         // a thread is handing out bands
+    bool stopped_ = false;
+};
+
+// Stores the finished tile (its own buffers, rectangle [x0, x1) × [y0, y1)) into the band's rows
+// of the kept planes: the colour as it is, or rounded to 8 bits, and the depth.
+void store_tile(const detail::TileTarget& t, int band_y0, int width, const Planes& planes, const BandRows& rows)
+{
+    const std::size_t stride = static_cast<std::size_t>(width);
+    for (int y = t.y0; y < t.y1; ++y) {
+        const std::size_t from = static_cast<std::size_t>((y - t.y0) * t.stride);
+        const std::size_t to = static_cast<std::size_t>(y - band_y0) * stride + static_cast<std::size_t>(t.x0);
+        const std::size_t n = static_cast<std::size_t>(t.x1 - t.x0);
+        if (planes.color) std::copy_n(t.color + from, n, rows.color + to);
+        if (planes.depth) std::copy_n(t.depth + from, n, rows.depth + to);
+        if (planes.rgba8) {
+            for (std::size_t i = 0; i < n; ++i) detail::store_rgba8(t.color[from + i], rows.rgba8 + 4 * (to + i));
+        }
+    }
+}
+
 // Clears the tile's depth to 1, draws the chunks' triangles binned to it in submission order
 // (coverage and depth only), then writes every pixel's colour once: its winner's, or the
-// background.
+// background; the coverage and overdraw views then colour the counts. All in the calling
+// thread's tile buffers, which the caller stores.
 void draw_tile(const detail::FrameContext& frame, const std::vector<detail::Chunk>& chunks, std::size_t tile,
-               std::vector<std::uint32_t>& overdraw, Framebuffer& target, std::uint64_t& fragments)
+               bool counts, detail::TileTarget& t)
 {
+    constexpr std::size_t k_tile_pixels = static_cast<std::size_t>(detail::k_tile_size * detail::k_tile_size);
     // All null between tiles: shade_tile resets the entries it reads.
-    thread_local std::vector<detail::Visible> visible(static_cast<std::size_t>(detail::k_tile_size * detail::k_tile_size));
+    thread_local std::vector<detail::Visible> visible(k_tile_pixels);
+    thread_local std::vector<glm::vec4> color(k_tile_pixels);
+    thread_local std::vector<float> depth(k_tile_pixels);
+    thread_local std::vector<std::uint32_t> overdraw(k_tile_pixels);
     const int tx = static_cast<int>(tile % static_cast<std::size_t>(frame.tiles_x));
     const int ty = static_cast<int>(tile / static_cast<std::size_t>(frame.tiles_x));
-    detail::TileTarget t;
     t.x0 = tx * detail::k_tile_size;
     t.y0 = ty * detail::k_tile_size;
     t.x1 = std::min(t.x0 + detail::k_tile_size, frame.width);
     t.y1 = std::min(t.y0 + detail::k_tile_size, frame.height);
-    t.color = target.color.data();
-    t.depth = target.depth.data();
-    t.overdraw = overdraw.empty() ? nullptr : overdraw.data();
+    t.stride = detail::k_tile_size;
+    t.color = color.data();
+    t.depth = depth.data();
+    t.overdraw = counts ? overdraw.data() : nullptr;
     t.visible = visible.data();
-    const std::size_t stride = static_cast<std::size_t>(frame.width);
-    for (int y = t.y0; y < t.y1; ++y) {
-        const std::size_t row = static_cast<std::size_t>(y) * stride;
-        std::fill(target.depth.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(t.x0)),
-                  target.depth.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(t.x1)), 1.0f);
-    }
+    t.fragments = 0;
+    std::fill(depth.begin(), depth.end(), 1.0f);
+    if (counts) std::fill(overdraw.begin(), overdraw.end(), 0u);
     for (const detail::Chunk& chunk : chunks) {
         for (std::uint32_t i = chunk.bin_offsets[tile]; i < chunk.bin_offsets[tile + 1]; ++i) {
             detail::rasterize_triangle(frame, chunk, chunk.triangles[chunk.bin_items[i]], t);
         }
     }
     detail::shade_tile(frame, t);
-    fragments = t.fragments;
+    if (!counts) return;
+    const DebugView view = frame.scene->debug_view;
+    for (int y = 0; y < t.y1 - t.y0; ++y) {
+        for (int x = 0; x < t.x1 - t.x0; ++x) {
+            const std::size_t p = static_cast<std::size_t>(y * t.stride + x);
+            t.color[p] = detail::count_view_color(view, overdraw[p], t.color[p]);
+        }
+    }
 }
 
-}  // namespace
+// Fills every band from whole-frame values, top band first: pixel i of the frame (row-major)
+// gets colour and depth pixel(i, z, colour) (z, colour out-parameters).
+template <class Pixel>
+void fill_bands(int width, int height, FrameOutput& out, const Pixel& pixel)
+{
+    const Planes& planes = out.planes();
+    const std::size_t stride = static_cast<std::size_t>(width);
+    for (int band = 0; band * k_band_rows < height; ++band) {
+        const BandRows rows = out.rows(band);
+        if (rows.rgba8 == nullptr && rows.color == nullptr && rows.depth == nullptr) return;  // stopped
+        const int y0 = band * k_band_rows;
+        const std::size_t first = static_cast<std::size_t>(y0) * stride;
+        const std::size_t count = static_cast<std::size_t>(std::min(k_band_rows, height - y0)) * stride;
+        for (std::size_t i = 0; i < count; ++i) {
+            float z = 1.0f;
+            glm::vec4 c;
+            pixel(first + i, z, c);
+            if (planes.color) rows.color[i] = c;
+            if (planes.depth) rows.depth[i] = z;
+            if (planes.rgba8) detail::store_rgba8(c, rows.rgba8 + 4 * i);
+        }
+        out.band_stored(band);
+    }
+}
 
-DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& options, Framebuffer& target)
+// The depth view: the grey levels from the whole frame's depth (drawn first into `depth`).
+void finish_depth_view(const Scene& scene, const std::vector<float>& depth, int width, int height, FrameOutput& out)
+{
+    const detail::DepthRange range = detail::depth_range(depth.data(), depth.size());
+    fill_bands(width, height, out, [&](std::size_t p, float& z, glm::vec4& c) {
+        z = depth[p];
+        c = detail::depth_view_color(z, range, scene.background);
+    });
+}
+
+// Nothing to draw: the background, depth 1.
+void clear_frame(const Scene& scene, int width, int height, FrameOutput& out)
+{
+    fill_bands(width, height, out, [&](std::size_t, float& z, glm::vec4& c) {
+        z = 1.0f;
+        c = scene.background;
+    });
+}
+
+// The draw of render() and render_bands(): the finished tiles go to `out`.
+DrawStats draw_frame(const DrawMesh& mesh, const Scene& scene, const DrawOptions& options, int width, int height,
+                     FrameOutput& out)
 {
     DrawStats stats;
-    const int width = std::clamp(scene.width, 0, detail::k_max_viewport_size);
-    const int height = std::clamp(scene.height, 0, detail::k_max_viewport_size);
-    const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    if (target.width != width || target.height != height || target.color.size() != pixels || target.depth.size() != pixels) {
-        target.resize(width, height);
-    }
     stats.triangles_in = mesh.indices.size() / 3;
-    if (width == 0 || height == 0 || mesh.positions.empty()) {
-        std::fill(target.color.begin(), target.color.end(), scene.background);
-        std::fill(target.depth.begin(), target.depth.end(), 1.0f);
+    if (width == 0 || height == 0) return stats;
+    if (mesh.positions.empty()) {
+        clear_frame(scene, width, height, out);
+        stats.cancelled = out.stopped();
         return stats;
     }
 
@@ -207,9 +407,15 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
         detail::setup_chunk(frame, first, std::min(first + k_chunk_triangles, triangles), chunks[c]);
     });
 
-    // 3. Tiles.
+    // 3. Tiles, in row-major order: a band's tiles are drawn together, so its rows are soon
+    // complete. The depth view draws depth alone into a whole-frame plane first.
     const bool counts = scene.debug_view == DebugView::coverage || scene.debug_view == DebugView::overdraw;
-    std::vector<std::uint32_t> overdraw(counts ? target.color.size() : 0, 0u);
+    const bool depth_view = scene.debug_view == DebugView::depth;
+    Framebuffer depth_frame;
+    depth_frame.keep = Planes{false, false, true};
+    if (depth_view) depth_frame.resize(width, height);
+    FrameOutput depth_out(depth_frame, frame.tiles_y);
+    FrameOutput& tiles_out = depth_view ? depth_out : out;
     const std::size_t tiles = static_cast<std::size_t>(frame.tiles_x) * static_cast<std::size_t>(frame.tiles_y);
     std::vector<std::uint64_t> tile_fragments(tiles, 0);
     if (cancelled()) {  // the chunks may be half set up: no tile may read them
@@ -217,8 +423,17 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
         return stats;
     }
     parallel_for(tiles, threads, [&](std::size_t tile) {
-        if (cancelled()) return;
-        draw_tile(frame, chunks, tile, overdraw, target, tile_fragments[tile]);
+        const int band = static_cast<int>(tile / static_cast<std::size_t>(frame.tiles_x));
+        // A skipped tile never completes its band: a thread waiting for a band buffer must not
+        // wait for it.
+        if (cancelled()) return tiles_out.stop();
+        const BandRows rows = tiles_out.rows(band);
+        if (rows.rgba8 == nullptr && rows.color == nullptr && rows.depth == nullptr) return;  // the stream stopped
+        detail::TileTarget t;
+        draw_tile(frame, chunks, tile, counts, t);
+        store_tile(t, band * k_band_rows, width, tiles_out.planes(), rows);
+        tile_fragments[tile] = t.fragments;
+        tiles_out.tile_stored(band);
     });
 
     for (const detail::Chunk& chunk : chunks) {
@@ -227,9 +442,38 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
         stats.triangles_drawn += chunk.triangles.size();
     }
     for (std::uint64_t f : tile_fragments) stats.fragments += f;
-    stats.cancelled = cancelled();
-    detail::finish_debug_view(scene, overdraw, target);
+    if (depth_view && !cancelled()) finish_depth_view(scene, depth_frame.depth, width, height, out);
+    stats.cancelled = cancelled() || out.stopped();
     return stats;
+}
+
+int clamped_side(int side) { return std::clamp(side, 0, detail::k_max_viewport_size); }
+
+}  // namespace
+
+DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& options, Framebuffer& target)
+{
+    const int width = clamped_side(scene.width);
+    const int height = clamped_side(scene.height);
+    const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    const Planes& keep = target.keep;
+    const bool sized = target.width == width && target.height == height &&
+                       target.color.size() == (keep.color ? pixels : 0) && target.depth.size() == (keep.depth ? pixels : 0) &&
+                       target.rgba8.size() == (keep.rgba8 ? 4 * pixels : 0);
+    if (!sized) target.resize(width, height);
+    FrameOutput out(target, (height + detail::k_tile_size - 1) / detail::k_tile_size);
+    return draw_frame(mesh, scene, options, width, height, out);
+}
+
+DrawStats render_bands(const DrawMesh& mesh, const Scene& scene, const DrawOptions& options, const BandOutput& output)
+{
+    const int width = clamped_side(scene.width);
+    const int height = clamped_side(scene.height);
+    const int tiles_x = (width + detail::k_tile_size - 1) / detail::k_tile_size;
+    const int tiles_y = (height + detail::k_tile_size - 1) / detail::k_tile_size;
+    // A band for each drawing thread, one being written and one to spare: the threads seldom wait.
+    FrameOutput out(output, width, height, tiles_x, tiles_y, thread_count(options) + 2);
+    return draw_frame(mesh, scene, options, width, height, out);
 }
 
 }  // namespace mmm::raster

@@ -90,7 +90,11 @@ struct Visible {
 };
 struct TileTarget {
     int x0, y0, x1, y1;        ///< pixel rectangle of the tile, x1/y1 exclusive
-    glm::vec4* color;          ///< framebuffer rows (row stride = frame width)
+    /// The tile's own buffers, row-major from (x0, y0), `stride` entries a row (render() gives
+    /// each thread 64×64 buffers it reuses for every tile; the frame's planes get the finished
+    /// tile afterwards).
+    int stride;
+    glm::vec4* color;
     float* depth;
     std::uint32_t* overdraw;   ///< per-pixel fragment count, or null when not needed
     Visible* visible;          ///< k_tile_size² entries, row-major from (x0, y0); all null on entry
@@ -123,7 +127,17 @@ struct FragmentTrace {
 void trace_fragment(const FrameContext& frame, const Chunk& chunk, const SetupTriangle& t, int x, int y,
                     FragmentTrace& out);
 
-// debug.cpp
-void finish_debug_view(const Scene& scene, const std::vector<std::uint32_t>& overdraw, Framebuffer& target);
+// debug.cpp: the views made from the coverage counts and from the whole frame's depth
+/// The coverage and overdraw views of a pixel covered `count` times (`color` when 0, or for the
+/// other views).
+glm::vec4 count_view_color(DebugView view, std::uint32_t count, const glm::vec4& color);
+/// The depth view's range: the nearest and farthest window z below 1 of the whole frame.
+struct DepthRange {
+    float nearest;
+    float farthest;
+};
+DepthRange depth_range(const float* depth, std::size_t pixels);
+/// The depth view of a pixel at depth z: its grey level, or `color` where nothing was drawn.
+glm::vec4 depth_view_color(float z, const DepthRange& range, const glm::vec4& color);
 
 }  // namespace mmm::raster::detail

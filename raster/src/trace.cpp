@@ -2,7 +2,7 @@
 // values they computed. Nothing here computes a pixel's value by itself: the vertices go
 // through transform_vertices and the lighting stage, the triangles through setup_chunk, the coverage and depth test
 // through rasterize_triangle on a one-pixel tile, the colour through shade_tile and the debug
-// views through finish_debug_view; the rest only reads what they left, so the traced colour is
+// views through debug.cpp's functions; the rest only reads what they left, so the traced colour is
 // the rendered one to the bit.
 #include "mmm/raster/trace.hpp"
 
@@ -13,6 +13,7 @@
 
 #include "stages.hpp"
 #include "texture.hpp"
+#include "unorm8.hpp"
 
 namespace mmm::raster {
 
@@ -144,25 +145,27 @@ TraceFragment fragment_of(const detail::FrameContext& frame, const detail::Chunk
 }
 
 // The pixel's tile reduced to the pixel itself: rasterize_triangle and shade_tile clip their
-// work to the tile's rectangle, so they touch this one pixel and nothing else.
+// work to the tile's rectangle, so they touch this one pixel and nothing else (one-entry
+// buffers, stride 1).
 struct OnePixel {
     int x = 0, y = 0;
-    std::size_t index = 0;
-    Framebuffer target;
-    std::vector<float> scratch_depth;  ///< +inf at the pixel before each triangle: its z lands there
-    std::vector<std::uint32_t> overdraw;
+    glm::vec4 color{0.0f, 0.0f, 0.0f, 1.0f};
+    float depth = 1.0f;
+    float scratch_depth = 1.0f;  ///< +inf before each triangle: its z lands there
+    std::uint32_t overdraw = 0;
     std::vector<detail::Visible> visible = std::vector<detail::Visible>(detail::k_tile_size * detail::k_tile_size);
 
-    detail::TileTarget tile(float* depth)
+    detail::TileTarget tile(float* z)
     {
         detail::TileTarget t;
         t.x0 = x;
         t.y0 = y;
         t.x1 = x + 1;
         t.y1 = y + 1;
-        t.color = target.color.data();
-        t.depth = depth;
-        t.overdraw = overdraw.data();
+        t.stride = 1;
+        t.color = &color;
+        t.depth = z;
+        t.overdraw = &overdraw;
         t.visible = visible.data();
         return t;
     }
@@ -173,17 +176,17 @@ struct OnePixel {
 void test_candidate(const detail::FrameContext& frame, const detail::Chunk& chunk, const detail::SetupTriangle& t,
                     OnePixel& pixel, TraceCandidate& c)
 {
-    pixel.scratch_depth[pixel.index] = std::numeric_limits<float>::infinity();
-    detail::TileTarget probe = pixel.tile(pixel.scratch_depth.data());
+    pixel.scratch_depth = std::numeric_limits<float>::infinity();
+    detail::TileTarget probe = pixel.tile(&pixel.scratch_depth);
     const detail::Visible saved = pixel.visible[0];
-    const std::uint32_t count = pixel.overdraw[pixel.index];
+    const std::uint32_t count = pixel.overdraw;
     detail::rasterize_triangle(frame, chunk, t, probe);
     pixel.visible[0] = saved;
-    pixel.overdraw[pixel.index] = count;
+    pixel.overdraw = count;
     c.covered = probe.fragments > 0;
-    c.depth = pixel.scratch_depth[pixel.index];
-    c.depth_before = pixel.target.depth[pixel.index];
-    detail::TileTarget real = pixel.tile(pixel.target.depth.data());
+    c.depth = pixel.scratch_depth;
+    c.depth_before = pixel.depth;
+    detail::TileTarget real = pixel.tile(&pixel.depth);
     detail::rasterize_triangle(frame, chunk, t, real);
     c.passed = pixel.visible[0].triangle == &t;
 }
@@ -211,11 +214,7 @@ PixelTrace trace_pixel(const DrawMesh& mesh, const Scene& scene, int x, int y)
     OnePixel pixel;
     pixel.x = x;
     pixel.y = y;
-    pixel.index = static_cast<std::size_t>(y) * static_cast<std::size_t>(trace.width) + static_cast<std::size_t>(x);
-    pixel.target.resize(trace.width, trace.height);
-    std::fill(pixel.target.color.begin(), pixel.target.color.end(), scene.background);
-    pixel.scratch_depth.assign(pixel.target.depth.size(), 1.0f);
-    pixel.overdraw.assign(pixel.target.depth.size(), 0u);
+    pixel.color = scene.background;
 
     detail::FrameContext frame;
     detail::Chunk chunk;
@@ -247,22 +246,22 @@ PixelTrace trace_pixel(const DrawMesh& mesh, const Scene& scene, int x, int y)
             const std::size_t first = 3 * static_cast<std::size_t>(winner->triangle_id);
             for (std::size_t i = 0; i < 3; ++i) trace.winner_corners[i] = input_corner(frame, mesh.indices[first + i]);
         }
-        detail::TileTarget shade = pixel.tile(pixel.target.depth.data());
+        detail::TileTarget shade = pixel.tile(&pixel.depth);
         detail::shade_tile(frame, shade);
     }
-    trace.coverage_count = pixel.overdraw[pixel.index];
+    trace.coverage_count = pixel.overdraw;
+    trace.color = detail::count_view_color(scene.debug_view, pixel.overdraw, pixel.color);
     if (scene.debug_view == DebugView::depth) {
         // The grey level stretches the whole image's depth range: that needs every pixel's depth.
         Framebuffer full;
+        full.keep = Planes{false, false, true};
         render(mesh, scene, DrawOptions{}, full);
-        pixel.target.depth = std::move(full.depth);
+        const std::size_t index = static_cast<std::size_t>(y) * static_cast<std::size_t>(trace.width) + static_cast<std::size_t>(x);
+        trace.color = detail::depth_view_color(full.depth[index], detail::depth_range(full.depth.data(), full.depth.size()),
+                                               trace.color);
     }
-    detail::finish_debug_view(scene, pixel.overdraw, pixel.target);
-    trace.color = pixel.target.color[pixel.index];
-    Framebuffer one;
-    one.resize(1, 1);
-    one.color[0] = trace.color;
-    const std::vector<std::uint8_t> bytes = one.to_rgba8();
+    std::array<std::uint8_t, 4> bytes{};
+    detail::store_rgba8(trace.color, bytes.data());
     std::copy(bytes.begin(), bytes.end(), trace.rgba8.begin());
     return trace;
 }

@@ -38,7 +38,7 @@ public:
         visible_.assign(static_cast<std::size_t>(detail::k_tile_size * detail::k_tile_size), detail::Visible{});
         detail::SetupTriangle t;
         if (!detail::make_setup_triangle(screen, refs, scene_.width, scene_.height, t)) return 0;
-        detail::TileTarget tile{0, 0, scene_.width, scene_.height, color_.data(), depth_.data(), nullptr, visible_.data()};
+        detail::TileTarget tile{0, 0, scene_.width, scene_.height, scene_.width, color_.data(), depth_.data(), nullptr, visible_.data()};
         detail::rasterize_triangle(frame_, chunk_, t, tile);
         detail::shade_tile(frame_, tile);
         return tile.fragments;

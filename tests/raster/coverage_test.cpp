@@ -50,7 +50,7 @@ public:
         }
         detail::SetupTriangle t;
         if (!detail::make_setup_triangle(screen, refs, width_, height_, t)) return 0;
-        detail::TileTarget tile{0, 0, width_, height_, color_.data(), depth_.data(), counts_.data(), visible_.data()};
+        detail::TileTarget tile{0, 0, width_, height_, width_, color_.data(), depth_.data(), counts_.data(), visible_.data()};
         detail::rasterize_triangle(frame_, chunk_, t, tile);
         return tile.fragments;
     }

@@ -17,6 +17,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -138,15 +139,52 @@ struct DrawMesh {
     std::span<const std::int32_t> triangle_material; ///< empty = all -1
 };
 
+/// Which planes of the finished frame a draw keeps. The frame is drawn in 64×64 tiles into
+/// buffers of the drawing thread; each finished tile is stored into the kept planes only, so a
+/// plane nobody asked for is never made at full size.
+struct Planes {
+    bool rgba8 = false;  ///< 8-bit RGBA, round(clamp(c) · 255) per channel (GL's conversion)
+    bool color = true;   ///< float RGBA, clamped 0..1 (debug views may exceed)
+    bool depth = true;   ///< window z, 1 = far (cleared value)
+};
+
 struct Framebuffer {
     int width = 0;
     int height = 0;
-    std::vector<glm::vec4> color;  ///< row 0 = top; clamped 0..1 (debug views may exceed)
-    std::vector<float> depth;      ///< window z, 1 = far (cleared value)
-    /// Allocates w × h pixels: colour (0, 0, 0, 1), depth 1.
+    /// The planes render() fills (the others are left empty). The default, colour and depth in
+    /// float, is 20 bytes a pixel; 8-bit RGBA alone is 4.
+    Planes keep;
+    std::vector<glm::vec4> color;     ///< row 0 = top; when keep.color
+    std::vector<float> depth;         ///< when keep.depth
+    std::vector<std::uint8_t> rgba8;  ///< 4 bytes a pixel, row 0 = top; when keep.rgba8
+    /// Allocates w × h pixels of the kept planes: colour (0, 0, 0, 1), depth 1, bytes 0 0 0 255.
     void resize(int w, int h);
-    /// Rounds each channel as GL does for 8-bit targets: round(clamp(v) * 255).
+    /// Rounds each channel as GL does for 8-bit targets: round(clamp(v) * 255). The kept rgba8
+    /// plane itself, else made from the float colour.
     std::vector<std::uint8_t> to_rgba8() const;
+};
+
+/// Rows of a finished frame, handed to a BandOutput: rows [y0, y0 + rows) of every kept plane,
+/// row-major, `width` pixels a row. Valid only during the call.
+struct FrameBand {
+    int y0 = 0;
+    int rows = 0;
+    int width = 0;
+    const std::uint8_t* rgba8 = nullptr;  ///< 4 bytes a pixel, when planes.rgba8
+    const glm::vec4* color = nullptr;     ///< when planes.color
+    const float* depth = nullptr;         ///< when planes.depth
+};
+
+/// The rows of one band of tiles (the last band may have fewer).
+constexpr int k_band_rows = 64;
+
+/// A frame that is never held whole: each band of k_band_rows rows goes to `write` as soon as all
+/// of its tiles are drawn, top band first, one call at a time (on one of the drawing threads,
+/// while the others draw the next bands). Only a few bands are held at once, so the memory is a
+/// few bands, not the image. `write` returning false stops the draw (DrawStats::cancelled).
+struct BandOutput {
+    Planes planes{true, false, false};
+    std::function<bool(const FrameBand&)> write;
 };
 
 struct DrawOptions {
@@ -168,11 +206,21 @@ struct DrawStats {
     bool cancelled = false;               ///< DrawOptions::cancel stopped the draw: the picture is unfinished
 };
 
+/// The largest side of a frame: render() clamps each side of the scene to 0..k_max_frame_side.
+constexpr int k_max_frame_side = 16384;
+
 /// Clears `target` to the scene's size (each side clamped to 0..16384) and background, then
 /// draws. Same inputs, same bits. Triangles with an out-of-range index or a non-finite position
 /// are skipped. The per-frame work arrays are kept per calling thread and reused by the next
 /// call (no allocation per frame in an animation); they never influence the pixels.
+/// Only the planes of target.keep are filled.
 DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& options, Framebuffer& target);
+
+/// The same draw, its rows streamed to `output` band by band (the same bits as render() gives in
+/// the same planes). The bands of the depth view come once every tile is drawn: its grey levels
+/// stretch the whole frame's depth range, so that view holds a float depth plane at full size.
+/// A cancelled draw stops handing out bands.
+DrawStats render_bands(const DrawMesh& mesh, const Scene& scene, const DrawOptions& options, const BandOutput& output);
 
 /// The matrices the camera gives (gluLookAt, gluPerspective with width/height aspect), built
 /// with mmm's own tan so every platform gets the same bits.
