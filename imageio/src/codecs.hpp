@@ -85,10 +85,18 @@ bool is_exr(std::string_view bytes);
 [[nodiscard]] std::string encode_exr(const core::Image& image, bool half, const float* extra, const std::string& extra_name,
                                      std::string& bytes);
 
-/// GL's float → 8-bit conversion: clamp to [0, 1], then round(v * 255). NaN becomes 0.
+/// GL's float → 8-bit conversion: clamp to [0, 1], then round(v * 255), the product rounded to
+/// float and halves away from zero: raster's Framebuffer::to_rgba8 to the bit (checked for every
+/// float), so a PNG streamed from the renderer's 8-bit rows and one encoded from its float colours
+/// are the same file. (Adding 0.5 before truncating would round 0x1.0101p-9 · 255 up to 1: the sum
+/// is rounded to float.) NaN becomes 0.
 inline std::uint8_t to_unorm8(float v) {
-    const float clamped = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-    return static_cast<std::uint8_t>(static_cast<int>(clamped * 255.0f + 0.5f));
+    if (!(v > 0.0f)) return 0;
+    if (v >= 1.0f) return 255;
+    const float x = v * 255.0f;
+    const int whole = static_cast<int>(x);
+    // x - whole is exact (whole ≤ x < whole + 1, both floats).
+    return static_cast<std::uint8_t>(whole + (x - static_cast<float>(whole) >= 0.5f ? 1 : 0));
 }
 
 }  // namespace mmm::imageio::detail

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <new>
 #include <vector>
 
@@ -234,24 +235,42 @@ struct PngWriter {
     ~PngWriter() { png_destroy_write_struct(&png, info != nullptr ? &info : nullptr); }
 };
 
-bool write_rows(PngWriter& w, PngContext& context, const core::Image& image, int level, png_byte* row) {
+/// The header and the settings every 8-bit RGBA PNG of mmm is written with.
+bool start_rgba8(PngWriter& w, PngContext& context, int width, int height, int level) {
     if (setjmp(png_jmpbuf(w.png))) return false;
     png_set_write_fn(w.png, &context, on_write, on_flush);
-    png_set_IHDR(w.png, w.info, png_uint_32(image.width), png_uint_32(image.height), 8, PNG_COLOR_TYPE_RGB_ALPHA,
+    png_set_IHDR(w.png, w.info, png_uint_32(width), png_uint_32(height), 8, PNG_COLOR_TYPE_RGB_ALPHA,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_set_compression_level(w.png, level);
     // Fast levels use one cheap filter (SUB) for every row; libpng's default tries all five per
     // row, which only pays at the slow, small levels (imageio/README.md, "PNG output").
     png_set_filter(w.png, PNG_FILTER_TYPE_BASE, level == 0 ? PNG_FILTER_NONE : level < 7 ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
     png_write_info(w.png, w.info);
+    return true;
+}
+
+/// `count` rows of `row_bytes` bytes each, top first.
+bool put_rows(PngWriter& w, const std::uint8_t* rows, int count, std::size_t row_bytes) {
+    if (setjmp(png_jmpbuf(w.png))) return false;
+    for (int y = 0; y < count; ++y) png_write_row(w.png, rows + std::size_t(y) * row_bytes);
+    return true;
+}
+
+bool end_png(PngWriter& w) {
+    if (setjmp(png_jmpbuf(w.png))) return false;
+    png_write_end(w.png, nullptr);
+    return true;
+}
+
+bool write_rows(PngWriter& w, PngContext& context, const core::Image& image, int level, png_byte* row) {
+    if (!start_rgba8(w, context, image.width, image.height, level)) return false;
     const std::size_t values = std::size_t(image.width) * 4;
     for (int y = 0; y < image.height; ++y) {
         const float* src = image.rgba.data() + std::size_t(y) * values;
         for (std::size_t i = 0; i < values; ++i) row[i] = to_unorm8(src[i]);
-        png_write_row(w.png, row);
+        if (!put_rows(w, row, 1, values)) return false;
     }
-    png_write_end(w.png, nullptr);
-    return true;
+    return end_png(w);
 }
 
 }  // namespace
@@ -280,3 +299,61 @@ std::string encode_png_libpng(const core::Image& image, int level, std::string& 
 }
 
 }  // namespace mmm::imageio::detail
+
+namespace mmm::imageio {
+
+struct PngRowWriter::State {
+    detail::PngContext context;
+    detail::PngWriter w;
+    std::string bytes;
+    std::string error;
+    int width = 0;
+    int height = 0;
+    int rows = 0;  ///< written so far
+};
+
+PngRowWriter::PngRowWriter(int width, int height, int png_compression) : state_(std::make_unique<State>()) {
+    State& s = *state_;
+    s.width = width;
+    s.height = height;
+    s.context.output = &s.bytes;
+    s.w.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &s.context, detail::on_error, detail::on_warning);
+    if (s.w.png != nullptr) s.w.info = png_create_info_struct(s.w.png);
+    if (s.w.png == nullptr || s.w.info == nullptr) {
+        s.error = "cannot start libpng";
+        return;
+    }
+    const int level = png_compression < 0 ? detail::k_default_png_level : png_compression;
+    if (!detail::start_rgba8(s.w, s.context, width, height, level)) s.error = std::string("cannot encode PNG: ") + s.context.message;
+}
+
+PngRowWriter::~PngRowWriter() = default;
+
+bool PngRowWriter::add_rows(const std::uint8_t* rgba8, int rows) {
+    State& s = *state_;
+    if (!s.error.empty()) return false;
+    if (rows > s.height - s.rows) {
+        s.error = "cannot encode PNG: more rows than the image has";
+        return false;
+    }
+    if (!detail::put_rows(s.w, rgba8, rows, std::size_t(s.width) * 4)) {
+        s.error = std::string("cannot encode PNG: ") + s.context.message;
+        return false;
+    }
+    s.rows += rows;
+    return true;
+}
+
+std::string PngRowWriter::finish(const std::filesystem::path& path, const core::OutputOptions& options) {
+    State& s = *state_;
+    if (s.error.empty() && s.rows != s.height) s.error = "cannot encode PNG: the picture is unfinished";
+    if (s.error.empty() && !detail::end_png(s.w)) s.error = std::string("cannot encode PNG: ") + s.context.message;
+    if (!s.error.empty()) return s.error;
+    return core::write_file_atomically(path, s.bytes, options);
+}
+
+const std::string& PngRowWriter::error() const { return state_->error; }
+
+std::size_t PngRowWriter::encoded_bytes() const { return state_->bytes.size(); }
+
+}  // namespace mmm::imageio

@@ -42,3 +42,18 @@ std::string encode_png_bands(const core::Image& image, int level, int, std::stri
 }
 
 }  // namespace mmm::imageio::detail
+
+namespace mmm::imageio {
+
+struct PngRowWriter::State {
+    std::string error = std::string("cannot write PNG: ") + detail::k_why;
+};
+
+PngRowWriter::PngRowWriter(int, int, int) : state_(std::make_unique<State>()) {}
+PngRowWriter::~PngRowWriter() = default;
+bool PngRowWriter::add_rows(const std::uint8_t*, int) { return false; }
+std::string PngRowWriter::finish(const std::filesystem::path&, const core::OutputOptions&) { return state_->error; }
+const std::string& PngRowWriter::error() const { return state_->error; }
+std::size_t PngRowWriter::encoded_bytes() const { return 0; }
+
+}  // namespace mmm::imageio

@@ -329,13 +329,15 @@ py::object render(const std::string& source, bool is_text, const std::string& ov
     const scene::SceneSpec spec = overridden_spec(source, is_text, overrides, width, height, frame);
     scene::PreparedScene prepared;
     raster::Framebuffer fb;
+    // Only the planes asked for: 8-bit RGBA (4 bytes a pixel) unless the floats are wanted.
+    fb.keep = raster::Planes{!want_float, want_float, want_depth};
     run_interruptibly([&](const std::atomic<bool>& cancel) {
         prepared = scene::prepare_scene(spec);
         if (!prepared.ok()) return;
         raster::DrawOptions options;
         options.threads = spec.threads;
         options.cancel = &cancel;
-        fb = scene::render_scene(prepared, options);
+        (void)raster::render(prepared.mesh(), prepared.scene, options, fb);
     });
     throw_if_errors(prepared.diagnostics);
     py::array color;
@@ -344,9 +346,8 @@ py::object render(const std::string& source, bool is_text, const std::string& ov
         if (!fb.color.empty()) std::memcpy(c.mutable_data(), fb.color.data(), fb.color.size() * sizeof(glm::vec4));
         color = c;
     } else {
-        const std::vector<std::uint8_t> bytes = fb.to_rgba8();
         py::array_t<std::uint8_t> c({fb.height, fb.width, 4});
-        if (!bytes.empty()) std::memcpy(c.mutable_data(), bytes.data(), bytes.size());
+        if (!fb.rgba8.empty()) std::memcpy(c.mutable_data(), fb.rgba8.data(), fb.rgba8.size());
         color = c;
     }
     if (!want_depth) return color;

@@ -633,6 +633,12 @@ core::Image image_of(const raster::Framebuffer& fb) {
     image.height = fb.height;
     // glm::vec4 is four packed floats, in the order r, g, b, a: one block copy.
     static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
+    if (!fb.keep.color && fb.keep.rgba8) {
+        // v / 255, which the 8-bit writers round back to v: the same file as from the colour.
+        image.rgba.resize(fb.rgba8.size());
+        for (std::size_t i = 0; i < fb.rgba8.size(); ++i) image.rgba[i] = static_cast<float>(fb.rgba8[i]) / 255.0f;
+        return image;
+    }
     image.rgba.resize(fb.color.size() * 4);
     if (!fb.color.empty()) std::memcpy(image.rgba.data(), fb.color.data(), fb.color.size() * sizeof(glm::vec4));
     return image;
@@ -672,7 +678,57 @@ std::string write_framebuffer(const std::filesystem::path& path, raster::Framebu
     release(fb.depth);
     const core::Image image = image_of(fb);
     release(fb.color);
+    release(fb.rgba8);
     return imageio::write_image(path, image, options);
+}
+
+namespace {
+
+// The PNG path of render_to_file: bands of 8-bit rows straight into the encoder.
+std::string stream_png(const PreparedScene& prepared, const raster::DrawOptions& options, const std::filesystem::path& path,
+                       const OutputSpec& output, raster::DrawStats* stats) {
+    const int level = output.png_compression.value_or(-1);
+    if (level < -1 || level > 9) return "PNG compression level must be 0..9 (or -1)";
+    const int width = std::clamp(prepared.scene.width, 0, raster::k_max_frame_side);
+    const int height = std::clamp(prepared.scene.height, 0, raster::k_max_frame_side);
+    if (width == 0 || height == 0) return "image size does not match its pixel array";
+    imageio::PngRowWriter writer(width, height, level);
+    bool out_of_memory = false;
+    raster::BandOutput bands;
+    bands.planes = raster::Planes{true, false, false};
+    bands.write = [&](const raster::FrameBand& band) {
+        try {
+            return writer.add_rows(band.rgba8, band.rows);
+        } catch (const std::bad_alloc&) {  // the encoded file could not grow
+            out_of_memory = true;
+            return false;
+        }
+    };
+    const raster::DrawStats s = raster::render_bands(prepared.mesh(), prepared.scene, options, bands);
+    if (stats) *stats = s;
+    if (out_of_memory) throw std::bad_alloc();
+    if (!writer.error().empty()) return "cannot write " + path.string() + ": " + writer.error();
+    if (s.cancelled) return "the draw was cancelled";
+    core::OutputOptions file;
+    file.force = output.force;
+    const std::string error = writer.finish(path, file);
+    // An encoder's error names the file as write_image's do; the file's own errors already do.
+    return error.empty() || writer.error().empty() ? error : "cannot write " + path.string() + ": " + error;
+}
+
+}  // namespace
+
+std::string render_to_file(const PreparedScene& prepared, const raster::DrawOptions& options, const std::filesystem::path& path,
+                           const OutputSpec& output, raster::DrawStats* stats) {
+    if (lower_extension(path) == ".png") return stream_png(prepared, options, path, output, stats);
+    bool depth = false;
+    (void)write_options(path, output, depth);
+    raster::Framebuffer fb;
+    fb.keep = raster::Planes{false, true, depth};
+    const raster::DrawStats s = raster::render(prepared.mesh(), prepared.scene, options, fb);
+    if (stats) *stats = s;
+    if (s.cancelled) return "the draw was cancelled";
+    return write_framebuffer(path, std::move(fb), output);
 }
 
 }  // namespace mmm::scene

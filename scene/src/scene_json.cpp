@@ -241,7 +241,7 @@ private:
         }
         const std::int64_t w = j[0].get<std::int64_t>(), h = j[1].get<std::int64_t>();
         if (w < 1 || h < 1 || w > 16384 || h > 16384) return error("size", "width and height must be 1 to 16384");
-        if (w * h > k_max_pixels) return error("size", "at most " + std::to_string(k_max_pixels) + " pixels (8192x8192)");
+        static_assert(std::int64_t{16384} * 16384 <= k_max_pixels, "every size the sides allow can be drawn");
         spec.width = static_cast<int>(w);
         spec.height = static_cast<int>(h);
     }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 
 #include "demo_assets.hpp"
 #include "mmm/core/version.hpp"
@@ -56,8 +57,9 @@ RunOptions address_space_limit(std::uint64_t bytes) {
 const std::string k_oom_8192 = "out of memory while rendering 8192x8192 (the image buffers alone need about 2304 MiB)";
 
 TEST_F(Refusals, OutOfMemoryIsAnErrorNotAnAbort) {
-    // 1 GiB of address space cannot hold an 8192x8192 framebuffer (1.25 GiB of colour and depth).
-    const RunResult r = mmm({"render", "cube.obj", "--size", "8192x8192", "--threads", "1", "-o", "out.png"},
+    // 1 GiB of address space cannot hold an 8192x8192 float framebuffer (1 GiB of colour), which
+    // an EXR is written from.
+    const RunResult r = mmm({"render", "cube.obj", "--size", "8192x8192", "--threads", "1", "-o", "out.exr"},
                             address_space_limit(k_one_gib));
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.err, "mmm render: error: " + k_oom_8192 + " [out-of-memory]\n");
@@ -66,11 +68,11 @@ TEST_F(Refusals, OutOfMemoryIsAnErrorNotAnAbort) {
 }
 
 TEST_F(Refusals, MaxMemoryCapsTheRun) {
-    const RunResult r = mmm({"render", "cube.obj", "--size", "8192x8192", "--threads", "1", "--max-memory", "1G", "-o", "out.png"});
+    const RunResult r = mmm({"render", "cube.obj", "--size", "8192x8192", "--threads", "1", "--max-memory", "1G", "-o", "out.exr"});
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.err, "mmm render: error: " + k_oom_8192 + " [out-of-memory]\n");
     expect_untouched();
-    const RunResult demo = mmm({"demo", "--size", "8192x8192", "--threads", "1", "--max-memory", "1024M", "-o", "out.png"});
+    const RunResult demo = mmm({"demo", "--size", "8192x8192", "--threads", "1", "--max-memory", "1024M", "-o", "out.exr"});
     EXPECT_EQ(demo.exit_code, 1);
     EXPECT_EQ(demo.err, "mmm demo: error: " + k_oom_8192 + " [out-of-memory]\n");
     expect_untouched();
@@ -79,6 +81,19 @@ TEST_F(Refusals, MaxMemoryCapsTheRun) {
     EXPECT_EQ(fits.exit_code, 0) << fits.err;
     EXPECT_EQ(fits.err, "");
     EXPECT_EQ(imageio::read_image(dir / "small.png").image.width, 64);
+}
+
+TEST_F(Refusals, PngStreamsWithinTheCapAFloatFrameExceeds) {
+    // The same 8192x8192 render to PNG: its bands go to the encoder as they are drawn, so the
+    // picture is never held whole, and it fits the 1 GiB the float frame above does not.
+    const RunResult r = mmm({"render", "cube.obj", "--size", "8192x8192", "--threads", "2", "-q", "-o", "big.png"},
+                            address_space_limit(k_one_gib));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    const std::string png = read_text(dir / "big.png");
+    ASSERT_GT(png.size(), 24u);
+    // IHDR's width and height, big-endian, at bytes 16 and 20: 0x2000 each.
+    EXPECT_EQ(png.substr(16, 8), std::string("\0\0\x20\0\0\0\x20\0", 8));
 }
 
 TEST_F(Refusals, MaxMemoryValues) {
@@ -93,18 +108,21 @@ TEST_F(Refusals, MaxMemoryValues) {
 
 TEST_F(Refusals, SequenceOutOfMemoryWritesNoFrame) {
     const RunResult r = mmm({"sequence", "cube.obj", "twisted.obj", "--frames", "2", "--size", "8192x8192", "--threads",
-                             "1", "-q", "-o", "seq"},
+                             "1", "--format", "exr", "-q", "-o", "seq"},
                             address_space_limit(k_one_gib));
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.err, "mmm sequence: error: out of memory while rendering frames of 8192x8192 (the image buffers alone "
                      "need about 2304 MiB) [out-of-memory]\n");
     EXPECT_EQ(list_dir(dir / "seq"), std::vector<std::string>{});
-    const RunResult demo = mmm({"demo", "--frames", "2", "--size", "8192x8192", "--threads", "1", "-q", "-o", "demo"},
+    // The GIF needs every whole frame (PNG frames alone would stream).
+    const RunResult demo = mmm({"demo", "--frames", "2", "--size", "8192x8192", "--threads", "1", "--gif", "demo.gif",
+                                "-q", "-o", "demo"},
                                address_space_limit(k_one_gib));
     EXPECT_EQ(demo.exit_code, 1);
     EXPECT_EQ(demo.err, "mmm demo: error: out of memory while rendering frames of 8192x8192 (the image buffers alone "
                         "need about 2304 MiB) [out-of-memory]\n");
     EXPECT_EQ(list_dir(dir / "demo"), std::vector<std::string>{});
+    EXPECT_FALSE(std::filesystem::exists(dir / "demo.gif"));
 }
 
 TEST_F(Refusals, ContactSheetOverTheImageLimit) {

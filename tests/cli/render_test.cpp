@@ -170,7 +170,7 @@ TEST_F(Render, BadFlagsAreUsageErrorsWithAHint) {
         {{"render", "cube.obj", "-o", "x.png", "--bogus"}, "mmm render: error: The following argument was not expected: --bogus"},
         {{"render", "cube.obj", "-o", "x.png", "--size", "0x5"}, "mmm render: error: --size: expected WIDTHxHEIGHT with each 1 to 16384, got '0x5'"},
         {{"render", "cube.obj", "-o", "x.png", "--size", "64"}, "mmm render: error: --size: expected WIDTHxHEIGHT with each 1 to 16384, got '64'"},
-        {{"render", "cube.obj", "-o", "x.png", "--size", "16384x8193"}, "mmm render: error: --size: at most 67108864 pixels (8192x8192), got '16384x8193'"},
+        {{"render", "cube.obj", "-o", "x.png", "--size", "16385x16"}, "mmm render: error: --size: expected WIDTHxHEIGHT with each 1 to 16384, got '16385x16'"},
         {{"render", "cube.obj", "-o", "x.png", "--eye", "1,2"}, "mmm render: error: --eye: expected 3 comma-separated numbers, got '1,2'"},
         {{"render", "cube.obj", "-o", "x.png", "--t", "nan"}, "mmm render: error: --t: expected a number, got 'nan'"},
         {{"render", "cube.obj", "-o", "x.png", "--blend", "2"}, "mmm render: error: --blend: must be between 0 and 1, got '2'"},

@@ -157,7 +157,7 @@ TEST(SceneJson, ErrorsNameTheJsonPathAndWhereItIs) {
         {R"({"lights": [{}, {"colour": [1, 1, 1]}]})", "s.json:1:18: error: lights[1].colour: unknown key [invalid-scene]\n"},
         {"{\n  \"t\": \"half\"\n}", "s.json:2:3: error: t: expected a number [invalid-scene]\n"},
         {R"({"size": [0, 10]})", "s.json:1:2: error: size: width and height must be 1 to 16384 [invalid-scene]\n"},
-        {R"({"size": [16384, 16384]})", "s.json:1:2: error: size: at most 67108864 pixels (8192x8192) [invalid-scene]\n"},
+        {R"({"size": [16385, 1]})", "s.json:1:2: error: size: width and height must be 1 to 16384 [invalid-scene]\n"},
         {R"({"size": [10.5, 10]})", "s.json:1:2: error: size: expected [width, height] in pixels [invalid-scene]\n"},
         {R"({"camera": {"eye": [1, 2]}})", "s.json:1:13: error: camera.eye: expected an array of 3 numbers [invalid-scene]\n"},
         {R"({"camera": {"fovy": 180}})", "s.json:1:13: error: camera.fovy: must be between 0.001 and 179 [invalid-scene]\n"},

@@ -122,6 +122,17 @@ INSTANTIATE_TEST_SUITE_P(Views, FramePlanes,
                          ::testing::Values(DebugView::none, DebugView::depth, DebugView::coverage, DebugView::overdraw,
                                            DebugView::wireframe, DebugView::triangle_id, DebugView::normals));
 
+TEST(FramePlanes, RoundingIsOfTheFloatProduct)
+{
+    // 0x1.0101p-9 · 255 rounds to the float just below one half: 0 (adding 0.5 in float would
+    // round the sum up to 1 and give 1). The plane and to_rgba8 share the function.
+    Framebuffer fb;
+    fb.resize(1, 1);
+    fb.color[0] = glm::vec4(0x1.0101p-9f, 0.5f / 255.0f, 127.5f / 255.0f, 0.0f);
+    ASSERT_LT(0x1.0101p-9f * 255.0f, 0.5f);
+    EXPECT_EQ(fb.to_rgba8(), (std::vector<std::uint8_t>{0, 1, 128, 0}));
+}
+
 TEST(FramePlanes, NothingToDrawIsTheBackground)
 {
     Layers l;

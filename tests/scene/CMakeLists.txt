@@ -19,3 +19,10 @@ add_executable(scene_format_tests scene_roundtrip_test.cpp scene_names_test.cpp)
 target_compile_definitions(scene_format_tests PRIVATE MMM_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/golden")
 target_link_libraries(scene_format_tests PRIVATE mmm::scene mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(scene_format_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scene)
+
+# scene_output_tests: render_to_file, which streams a PNG band by band, writes the very file
+# render_scene + write_framebuffer write from the whole float frame.
+add_executable(scene_output_tests render_to_file_test.cpp)
+target_compile_definitions(scene_output_tests PRIVATE MMM_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/golden")
+target_link_libraries(scene_output_tests PRIVATE mmm::scene mmm::build_flags GTest::gtest_main)
+gtest_discover_tests(scene_output_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scene)

@@ -49,13 +49,14 @@ done
 python3 "$repo/tools/bench/make_edge_scenes.py" "$mmm" "$work"
 cd "$work"
 
-# measure NAME CMD...: one run; appends "wall_s max_rss_kib" to $work/NAME.times. The wall time
-# is bash's microsecond clock around the run (/usr/bin/time's own %e has 10 ms steps), so it
-# includes starting /usr/bin/time, about a millisecond; the peak is /usr/bin/time's %M.
+# measure NAME CMD...: one run; appends "wall_s max_rss_kib minor_faults" to $work/NAME.times. The
+# wall time is bash's microsecond clock around the run (/usr/bin/time's own %e has 10 ms steps),
+# so it includes starting /usr/bin/time, about a millisecond; the peak is /usr/bin/time's %M,
+# the minor page faults its %R.
 measure() {
   local name=$1 start end; shift
   start=$EPOCHREALTIME
-  /usr/bin/time -f '%M' -o "$work/.time" "$@" >/dev/null 2>"$work/$name.stderr" ||
+  /usr/bin/time -f '%M %R' -o "$work/.time" "$@" >/dev/null 2>"$work/$name.stderr" ||
     { echo "edges: error: $name failed: $(tail -3 "$work/$name.stderr")" >&2; exit 1; }
   end=$EPOCHREALTIME
   echo "$(awk -v a="${start/,/.}" -v b="${end/,/.}" 'BEGIN { printf "%.6f", b - a }') $(cat "$work/.time")" >>"$work/$name.times"
@@ -81,12 +82,13 @@ single() {
 
 rows=()
 row_alone() {  # label name goal
-  local wall rss; wall=$(median "$2" 1); rss=$(median "$2" 2)
-  rows+=("| $1 | $(awk -v w="$wall" 'BEGIN { printf "%.1f ms", w * 1000 }') | $(awk -v r="$rss" 'BEGIN { printf "%.1f MiB", r / 1024 }') | | | | $3 |")
+  local wall rss faults; wall=$(median "$2" 1); rss=$(median "$2" 2); faults=$(median "$2" 3)
+  rows+=("| $1 | $(awk -v w="$wall" 'BEGIN { printf "%.1f ms", w * 1000 }') | $(awk -v r="$rss" 'BEGIN { printf "%.1f MiB", r / 1024 }') | $faults | | | | | $3 |")
 }
 row_pair() {  # label name_mmm name_peer goal
-  local w1 r1 w2 r2; w1=$(median "$2" 1); r1=$(median "$2" 2); w2=$(median "$3" 1); r2=$(median "$3" 2)
-  rows+=("| $1 | $(awk -v w="$w1" 'BEGIN { printf "%.3f s", w }') | $(awk -v r="$r1" 'BEGIN { printf "%.0f MiB", r / 1024 }') | $(awk -v w="$w2" 'BEGIN { printf "%.3f s", w }') | $(awk -v r="$r2" 'BEGIN { printf "%.0f MiB", r / 1024 }') | **$(awk -v a="$w1" -v b="$w2" 'BEGIN { printf "%.2f×", b / a }')** | $4 |")
+  local w1 r1 f1 w2 r2 f2; w1=$(median "$2" 1); r1=$(median "$2" 2); f1=$(median "$2" 3)
+  w2=$(median "$3" 1); r2=$(median "$3" 2); f2=$(median "$3" 3)
+  rows+=("| $1 | $(awk -v w="$w1" 'BEGIN { printf "%.3f s", w }') | $(awk -v r="$r1" 'BEGIN { printf "%.0f MiB", r / 1024 }') | $f1 | $(awk -v w="$w2" 'BEGIN { printf "%.3f s", w }') | $(awk -v r="$r2" 'BEGIN { printf "%.0f MiB", r / 1024 }') | $f2 | **$(awk -v a="$w1" -v b="$w2" 'BEGIN { printf "%.2f×", b / a }')** | $4 |")
 }
 
 echo "edges: $runs paired runs per row in $work"
@@ -109,10 +111,10 @@ row_pair '`mmm info`, 1M-triangle v/vt/vn OBJ (104 MB) vs tinyobjloader' info_1m
 {
   echo "Measured by \`tools/bench/edges.sh\` on $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$repo" rev-parse --short HEAD)$(git -C "$repo" diff --quiet HEAD -- . 2>/dev/null || echo '+changes'),"
   echo "$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg);"
-  echo "medians of $runs paired runs, wall clock and peak RSS of the whole process (\`/usr/bin/time\`)."
+  echo "medians of $runs paired runs, wall clock, peak RSS and minor page faults of the whole process (\`/usr/bin/time\`)."
   echo
-  echo "| whole process | mmm | mmm peak | peer | peer peak | mmm faster by | goal |"
-  echo "|---|---:|---:|---:|---:|---:|---|"
+  echo "| whole process | mmm | mmm peak | mmm minor faults | peer | peer peak | peer minor faults | mmm faster by | goal |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|---|"
   printf '%s\n' "${rows[@]}"
 } >"$work/edges-results.md"
 cat "$work/edges-results.md"

@@ -86,10 +86,7 @@ bool parse_size(std::string_view text, int& width, int& height, std::string& err
         error = "expected WIDTHxHEIGHT with each 1 to 16384, got '" + std::string(text) + "'";
         return false;
     }
-    if (std::int64_t{w} * h > scene::k_max_pixels) {
-        error = "at most " + std::to_string(scene::k_max_pixels) + " pixels (8192x8192), got '" + std::string(text) + "'";
-        return false;
-    }
+    static_assert(std::int64_t{16384} * 16384 <= scene::k_max_pixels, "every size the sides allow can be drawn");
     width = w;
     height = h;
     return true;

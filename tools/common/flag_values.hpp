@@ -22,7 +22,7 @@ struct UsageError {
 /// Returns false (and sets `error`) when the text is not that.
 bool parse_floats(std::string_view text, std::size_t n, float* out, std::string& error);
 
-/// "WxH" → width, height in 1..16384, at most scene::k_max_pixels pixels.
+/// "WxH" → width, height in 1..16384, (scene::k_max_pixels allows every such size).
 bool parse_size(std::string_view text, int& width, int& height, std::string& error);
 
 /// A flag's single number in lo..hi; throws UsageError naming the flag otherwise.

@@ -46,8 +46,8 @@ bool apply_memory_limit(std::uint64_t bytes, std::string& error) {
     return true;
 }
 
-std::string out_of_memory_message(const char* doing, int width, int height) {
-    const std::int64_t mib = (std::int64_t{width} * height * k_peak_bytes_per_pixel + (1 << 20) - 1) >> 20;
+std::string out_of_memory_message(const char* doing, int width, int height, std::int64_t bytes_per_pixel) {
+    const std::int64_t mib = (std::int64_t{width} * height * bytes_per_pixel + (1 << 20) - 1) >> 20;
     return "out of memory while " + std::string(doing) + " " + std::to_string(width) + "x" + std::to_string(height) +
            " (the image buffers alone need about " + std::to_string(mib) + " MiB)";
 }

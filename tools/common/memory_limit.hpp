@@ -19,7 +19,12 @@ bool apply_memory_limit(std::uint64_t bytes, std::string& error);
 /// (4 B) is freed first and the PNG/EXR encoders add only rows and the compressed bytes
 /// (docs/commands.md, "Memory").
 constexpr std::int64_t k_peak_bytes_per_pixel = 36;
+/// The same for a PNG, which is streamed to its encoder band by band (scene::render_to_file):
+/// the compressed file, up to twice its size while its buffer grows (a render compresses to
+/// below a byte a pixel), plus a few bands.
+constexpr std::int64_t k_streamed_png_bytes_per_pixel = 2;
 /// "out of memory while rendering 8192x8192 (the image buffers alone need about 2304 MiB)".
-std::string out_of_memory_message(const char* doing, int width, int height);
+std::string out_of_memory_message(const char* doing, int width, int height,
+                                  std::int64_t bytes_per_pixel = k_peak_bytes_per_pixel);
 
 }  // namespace mmm::cli

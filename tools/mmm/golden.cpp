@@ -210,9 +210,15 @@ RenderedScene render_golden_scene(const GoldenArgs& args, const std::string& nam
         out.problem = diagnostics_text(prepared.diagnostics);
         return out;
     }
-    out.framebuffer = scene::render_scene(prepared, args.threads);
+    // The cheapest planes that give the references' bytes: 8-bit RGBA for a PNG (4 bytes a pixel,
+    // rounded tile by tile as to_rgba8 rounds), float colour and depth for an EXR.
+    const bool exr = loaded.spec.output.path.extension() == ".exr";
+    out.framebuffer.keep = exr ? raster::Planes{} : raster::Planes{true, false, false};
+    raster::DrawOptions options;
+    options.threads = args.threads;
+    (void)raster::render(prepared.mesh(), prepared.scene, options, out.framebuffer);
     out.references.push_back({"expected.png", decoded_8bit(out.framebuffer), core::PixelType::uint8});
-    if (loaded.spec.output.path.extension() == ".exr")
+    if (exr)
         out.references.push_back({"expected.exr", decoded_float(out.framebuffer), core::PixelType::float32});
     return out;
 }

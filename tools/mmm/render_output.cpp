@@ -1,6 +1,9 @@
 // Writing a render's image (render_output.hpp).
 #include "render_output.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
 #include <cstdio>
 #include <new>
 #include <system_error>
@@ -41,14 +44,24 @@ bool handle_stale_temporaries(const std::filesystem::path& folder, bool clean, b
 namespace {
 
 int draw_and_write(const scene::PreparedScene& prepared, const scene::SceneSpec& spec, bool quiet) {
-    raster::Framebuffer fb = scene::render_scene(prepared, spec.threads);
-    const int width = fb.width, height = fb.height;
-    if (const std::string error = scene::write_framebuffer(spec.output.path, std::move(fb), spec.output); !error.empty()) {
+    raster::DrawOptions options;
+    options.threads = spec.threads;
+    const int width = std::clamp(prepared.scene.width, 0, raster::k_max_frame_side);
+    const int height = std::clamp(prepared.scene.height, 0, raster::k_max_frame_side);
+    // A PNG streams band by band into its encoder: the picture is never held whole.
+    if (const std::string error = scene::render_to_file(prepared, options, spec.output.path, spec.output); !error.empty()) {
         print_file_error(spec.output.path.string(), error);
         return k_exit_failed;
     }
     if (!quiet) std::printf("wrote %s (%dx%d)\n", spec.output.path.string().c_str(), width, height);
     return k_exit_ok;
+}
+
+/// The out-of-memory message's estimate: a PNG streams, anything else holds float images.
+std::int64_t peak_bytes_per_pixel(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".png" ? k_streamed_png_bytes_per_pixel : k_peak_bytes_per_pixel;
 }
 
 }  // namespace
@@ -74,7 +87,7 @@ int render_to_file(const scene::SceneSpec& spec, bool quiet, const char* command
     } catch (const std::bad_alloc&) {
         // A temporary file the write had made is removed at exit (core::install_cleanup_on_signal).
         print_error(std::string("mmm ") + command, core::DiagCode::out_of_memory,
-                    out_of_memory_message("rendering", spec.width, spec.height));
+                    out_of_memory_message("rendering", spec.width, spec.height, peak_bytes_per_pixel(spec.output.path)));
         return k_exit_failed;
     }
 }

@@ -21,7 +21,7 @@ std::string image_target_problem(const std::filesystem::path& path, bool force);
 bool handle_stale_temporaries(const std::filesystem::path& folder, bool clean, bool quiet);
 constexpr const char* k_clean_temporaries_help = "remove the hidden temporaries that interrupted (killed) writes left beside the output";
 
-/// prepare_scene + render_scene + write_framebuffer to spec.output.path, printing the
+/// prepare_scene + scene::render_to_file to spec.output.path, printing the
 /// diagnostics and, unless `quiet`, "wrote PATH (WxH)". Returns the exit code (0, or 1 after
 /// printing why; also when memory runs out, as "mmm COMMAND: error: out of memory while ...").
 int render_to_file(const scene::SceneSpec& spec, bool quiet, const char* command = "render", bool clean = false);

@@ -181,10 +181,8 @@ public:
                 print_errors(prepared.diagnostics);  // the warnings were printed with the assets
                 return k_exit_failed;
             }
-            raster::Framebuffer fb = scene::render_scene(prepared, spec_.threads);
-            keep(fb, k);
             const std::filesystem::path path = out_.dir / frame_name(k, out_.extension);
-            if (const std::string error = scene::write_framebuffer(path, std::move(fb), spec_.output); !error.empty()) {
+            if (const std::string error = draw_and_write(prepared, k, path); !error.empty()) {
                 if (!out_.quiet) progress.finish();
                 print_file_error(path.string(), error);
                 return k_exit_failed;
@@ -203,6 +201,19 @@ private:
     const SequenceOutputs& out_;
     std::optional<GifEncoder> gif_;
     std::optional<ContactSheet> sheet_;
+
+    /// Frame k to `path`; the GIF and the contact sheet need the whole frame, else it streams
+    /// to the file (scene::render_to_file).
+    std::string draw_and_write(const scene::PreparedScene& prepared, int k, const std::filesystem::path& path) {
+        if (out_.gif.empty() && out_.contact_sheet.empty()) {
+            raster::DrawOptions options;
+            options.threads = spec_.threads;
+            return scene::render_to_file(prepared, options, path, spec_.output);
+        }
+        raster::Framebuffer fb = scene::render_scene(prepared, spec_.threads);
+        keep(fb, k);
+        return scene::write_framebuffer(path, std::move(fb), spec_.output);
+    }
 
     void keep(const raster::Framebuffer& fb, int k) {
         if (!out_.gif.empty()) {
@@ -414,7 +425,9 @@ std::string contact_sheet_problem(const SequenceOutputs& outputs, int frames, in
     const SheetLayout layout = sheet_layout(outputs, frames, width, height);
     const std::int64_t w = std::int64_t{layout.thumb.width} * layout.columns;
     const std::int64_t h = std::int64_t{layout.thumb.height} * layout.rows;
-    if (w <= 16384 && h <= 16384 && w * h <= scene::k_max_pixels) return {};
+    // The sheet is held whole (and as a float image while it is written): 8192 × 8192 at most.
+    constexpr std::int64_t k_max_sheet_pixels = std::int64_t{8192} * 8192;
+    if (w <= 16384 && h <= 16384 && w * h <= k_max_sheet_pixels) return {};
     return "--contact-sheet: " + std::to_string(frames) + " thumbnails of " + std::to_string(layout.thumb.width) + "x" +
            std::to_string(layout.thumb.height) + " in " + std::to_string(layout.columns) + " columns make a " +
            std::to_string(w) + "x" + std::to_string(h) +

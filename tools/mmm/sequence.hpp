@@ -34,7 +34,7 @@ int render_sequence(const scene::SceneSpec& spec, scene::Player& player, const s
                     const SequenceOutputs& outputs);
 
 /// Why the contact sheet of `frames` frames of width × height cannot be made (over
-/// k_max_pixels, or a side over 16384), naming the flags that size it; "" when it can.
+/// 8192 × 8192 pixels, or a side over 16384), naming the flags that size it; "" when it can.
 std::string contact_sheet_problem(const SequenceOutputs& outputs, int frames, int width, int height);
 
 /// "frame_0007.png" for k = 7.

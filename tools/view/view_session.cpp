@@ -210,6 +210,9 @@ void ViewSession::draw(ViewState& state) {
     // it, and reusing it saves allocating and faulting in its pages every frame.
     raster::DrawOptions options;
     options.threads = spec.threads;
+    // The float colour is what write_rgba8 converts into the window's texture; nothing here reads
+    // the depth, so it stays in the tiles.
+    frame_.keep = raster::Planes{false, true, false};
     const raster::DrawStats stats = raster::render(prepared_.mesh(), prepared_.scene, options, frame_);
     frame_ms_ = ms_since(start);
     triangles_ = stats.triangles_in;

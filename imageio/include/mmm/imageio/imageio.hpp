@@ -11,6 +11,7 @@
 // alpha 1 when absent). Images over Limits::k_default_texture_pixels (limits.hpp) are refused (`too_large`).
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -68,5 +69,33 @@ struct WriteImageOptions {
 /// Returns an empty string on success, else the error message.
 [[nodiscard]] std::string write_image(const std::filesystem::path& path, const core::Image& image,
                                       const WriteImageOptions& options = {});
+
+/// An 8-bit RGBA PNG made row by row, for a picture that is never held whole (a render streamed
+/// band by band, raster::render_bands): each row is filtered and deflated as it comes (libpng's
+/// png_write_row), so the writer holds the compressed file, one row and zlib's state. finish()
+/// writes the file with write_file_atomically: a failed or unfinished picture leaves the target
+/// as it was. The bytes are write_image's for the same pixels and png_compression.
+class PngRowWriter {
+public:
+    /// `png_compression`: WriteImageOptions::png_compression's 0..9, or -1 for the default.
+    PngRowWriter(int width, int height, int png_compression = -1);
+    ~PngRowWriter();
+    PngRowWriter(const PngRowWriter&) = delete;
+    PngRowWriter& operator=(const PngRowWriter&) = delete;
+
+    /// Appends `rows` rows of width × 4 bytes (RGBA), top row first. False once anything failed
+    /// (error() says what); the later calls do nothing.
+    bool add_rows(const std::uint8_t* rgba8, int rows);
+    /// Ends the file (every row must have come) and writes it to `path`. "" on success, else the
+    /// error message.
+    [[nodiscard]] std::string finish(const std::filesystem::path& path, const core::OutputOptions& options = {});
+    [[nodiscard]] const std::string& error() const;
+    /// The compressed bytes so far (the writer's memory besides one row and zlib).
+    [[nodiscard]] std::size_t encoded_bytes() const;
+
+private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
 
 }  // namespace mmm::imageio

@@ -162,7 +162,9 @@ struct BoundingSphere {
                                                raster::DrawStats* stats = nullptr);
 
 /// Writes the framebuffer through imageio::write_image (temporary file + rename). The format
-/// follows the extension; see OutputSpec for the pixel type and depth defaults.
+/// follows the extension; see OutputSpec for the pixel type and depth defaults. The float colour
+/// is written, or, when the framebuffer keeps only 8-bit RGBA, its bytes (as v / 255, which the
+/// 8-bit writers round back to v); the depth only when the framebuffer kept it.
 /// Returns "" on success, else the error message.
 [[nodiscard]] std::string write_framebuffer(const std::filesystem::path& path, const raster::Framebuffer& fb,
                                             const OutputSpec& output = {});
@@ -171,6 +173,16 @@ struct BoundingSphere {
 [[nodiscard]] std::string write_framebuffer(const std::filesystem::path& path, raster::Framebuffer&& fb,
                                             const OutputSpec& output = {});
 
+/// Draws the prepared scene and writes it to `path` (as write_framebuffer would write
+/// render_scene's framebuffer, the same bytes), holding no more of the picture than the format
+/// needs: a PNG is never held whole, its bands of rows go to the PNG encoder while the later ones
+/// are drawn (raster::render_bands into imageio::PngRowWriter; the peak is the compressed file and
+/// a few bands); other formats get a framebuffer of the float colour, and the depth only when it
+/// is written. A failed draw or write leaves the target as it was. Returns "" on success, else the
+/// error message; throws std::bad_alloc when memory runs out.
+[[nodiscard]] std::string render_to_file(const PreparedScene& prepared, const raster::DrawOptions& options,
+                                         const std::filesystem::path& path, const OutputSpec& output = {},
+                                         raster::DrawStats* stats = nullptr);
 
 /// Refuses, before the OBJ reader sees it, a mesh file it would misread: anything that is not
 /// a regular file, a name without the .obj extension (wrong-format), binary content. A name with

@@ -148,8 +148,10 @@ void set_frame(AnimationSource& source, std::int64_t frame);
 /// frames are counted only once the file is read).
 [[nodiscard]] float source_t(const AnimationSource& source);
 
-/// Largest image (8192 × 8192: about 1.3 GB of colour and depth); either side may be up to 16384.
-constexpr std::int64_t k_max_pixels = std::int64_t{8192} * 8192;
+/// Largest image: 16384 × 16384, each side's limit (raster::k_max_frame_side). A PNG is streamed
+/// to its encoder band by band, a few hundred MiB at that size; a float framebuffer (EXR, the
+/// viewer) needs about 36 bytes a pixel (docs/commands.md, "Memory").
+constexpr std::int64_t k_max_pixels = std::int64_t{16384} * 16384;
 
 /// Every render option. Member initialisers are the defaults (those of `mmm render`).
 struct SceneSpec {
