@@ -20,6 +20,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <glm/matrix.hpp>
@@ -151,20 +152,21 @@ public:
     int width() const { return width_; }
 
     // The rows of band `band`; for a stream, waits until a buffer is free for it (the bands
-    // before it in the buffers have been handed out). Null rows once the stream has stopped.
-    BandRows rows(int band)
+    // before it in the buffers have been handed out). None once the stream has stopped.
+    std::optional<BandRows> rows(int band)
     {
         const std::size_t band_offset = static_cast<std::size_t>(band) * k_band_rows * static_cast<std::size_t>(width_);
         if (output_ == nullptr) {
-            return {whole_.rgba8 ? whole_.rgba8 + 4 * band_offset : nullptr, whole_.color ? whole_.color + band_offset : nullptr,
-                    whole_.depth ? whole_.depth + band_offset : nullptr};
+            return BandRows{whole_.rgba8 ? whole_.rgba8 + 4 * band_offset : nullptr,
+                            whole_.color ? whole_.color + band_offset : nullptr,
+                            whole_.depth ? whole_.depth + band_offset : nullptr};
         }
         std::unique_lock lock(mutex_);
         room_.wait(lock, [&] { return stopped_ || band < next_band_ + slots_; });
-        if (stopped_) return {};
+        if (stopped_) return std::nullopt;
         const std::size_t slot = static_cast<std::size_t>(band % slots_) * k_band_rows * static_cast<std::size_t>(width_);
-        return {planes_.rgba8 ? rgba8_.data() + 4 * slot : nullptr, planes_.color ? color_.data() + slot : nullptr,
-                planes_.depth ? depth_.data() + slot : nullptr};
+        return BandRows{planes_.rgba8 ? rgba8_.data() + 4 * slot : nullptr, planes_.color ? color_.data() + slot : nullptr,
+                        planes_.depth ? depth_.data() + slot : nullptr};
     }
 
     // One tile of band `band` is stored; the band's last one hands out the bands that are complete
@@ -310,8 +312,9 @@ void fill_bands(int width, int height, FrameOutput& out, const Pixel& pixel)
     const Planes& planes = out.planes();
     const std::size_t stride = static_cast<std::size_t>(width);
     for (int band = 0; band * k_band_rows < height; ++band) {
-        const BandRows rows = out.rows(band);
-        if (rows.rgba8 == nullptr && rows.color == nullptr && rows.depth == nullptr) return;  // stopped
+        const std::optional<BandRows> band_rows = out.rows(band);
+        if (!band_rows) return;  // the stream stopped
+        const BandRows& rows = *band_rows;
         const int y0 = band * k_band_rows;
         const std::size_t first = static_cast<std::size_t>(y0) * stride;
         const std::size_t count = static_cast<std::size_t>(std::min(k_band_rows, height - y0)) * stride;
@@ -427,11 +430,11 @@ DrawStats draw_frame(const DrawMesh& mesh, const Scene& scene, const DrawOptions
         // A skipped tile never completes its band: a thread waiting for a band buffer must not
         // wait for it.
         if (cancelled()) return tiles_out.stop();
-        const BandRows rows = tiles_out.rows(band);
-        if (rows.rgba8 == nullptr && rows.color == nullptr && rows.depth == nullptr) return;  // the stream stopped
+        const std::optional<BandRows> rows = tiles_out.rows(band);
+        if (!rows) return;  // the stream stopped
         detail::TileTarget t;
         draw_tile(frame, chunks, tile, counts, t);
-        store_tile(t, band * k_band_rows, width, tiles_out.planes(), rows);
+        store_tile(t, band * k_band_rows, width, tiles_out.planes(), *rows);
         tile_fragments[tile] = t.fragments;
         tiles_out.tile_stored(band);
     });

@@ -122,6 +122,21 @@ INSTANTIATE_TEST_SUITE_P(Views, FramePlanes,
                          ::testing::Values(DebugView::none, DebugView::depth, DebugView::coverage, DebugView::overdraw,
                                            DebugView::wireframe, DebugView::triangle_id, DebugView::normals));
 
+TEST(FramePlanes, KeepingNoPlaneStillDraws)
+{
+    Layers l;
+    Framebuffer all;
+    const DrawStats full = render(l.mesh.view(), l.scene, DrawOptions{}, all);
+    Framebuffer none;
+    none.keep = Planes{false, false, false};
+    const DrawStats counted = render(l.mesh.view(), l.scene, DrawOptions{}, none);
+    EXPECT_GT(full.fragments, 0u);
+    EXPECT_EQ(counted.fragments, full.fragments);
+    EXPECT_FALSE(counted.cancelled);
+    EXPECT_TRUE(none.color.empty() && none.depth.empty() && none.rgba8.empty());
+    EXPECT_EQ(none.width, 203);
+}
+
 TEST(FramePlanes, RoundingIsOfTheFloatProduct)
 {
     // 0x1.0101p-9 · 255 rounds to the float just below one half: 0 (adding 0.5 in float would
