@@ -71,7 +71,7 @@ EOF
 }
 
 # measure NAME CMD...: one run; appends "wall_s max_rss_kib minor_faults" to NAME.times. The wall
-# time is bash's microsecond clock around the run (/usr/bin/time's %e has 10 ms steps).
+# time is bash's microsecond clock around the run (/usr/bin/time's own %e is coarser).
 measure() {
   local name=$1 start end; shift
   start=$EPOCHREALTIME
