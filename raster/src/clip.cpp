@@ -124,4 +124,20 @@ int clip_triangle(const ShadedVertex& a, const ShadedVertex& b, const ShadedVert
     return count;
 }
 
+bool clip_segment(ShadedVertex& a, ShadedVertex& b, std::uint8_t planes_to_clip, const ClipPlanes& planes)
+{
+    // One plane at a time in clip_triangle's order; each crossing point comes from intersect(),
+    // so a line along a triangle's edge is cut where the triangle is.
+    for (int plane = 0; plane < k_plane_count; ++plane) {
+        if ((planes_to_clip & (1u << plane)) == 0) continue;
+        const bool a_inside = plane_distance(a.clip, plane, planes) >= 0.0f;
+        const bool b_inside = plane_distance(b.clip, plane, planes) >= 0.0f;
+        if (a_inside && b_inside) continue;
+        if (!a_inside && !b_inside) return false;
+        const ShadedVertex crossing = intersect(a, b, plane, planes);
+        (a_inside ? b : a) = crossing;
+    }
+    return true;
+}
+
 }  // namespace mmm::raster::detail

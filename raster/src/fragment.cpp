@@ -13,6 +13,7 @@
 
 #include "edge.hpp"
 #include "interpolate.hpp"
+#include "lines_points.hpp"
 #include "stages.hpp"
 #include "texture.hpp"
 
@@ -300,6 +301,11 @@ void shade_tile(const FrameContext& frame, TileTarget& tile)
             const SetupTriangle* triangle = visible_row[x].triangle;
             if (triangle == nullptr) {
                 color_row[x++] = background;
+                continue;
+            }
+            if (triangle == &k_preshaded_fragment) {  // a line or point won: shaded already
+                color_row[x] = tile.preshaded[static_cast<std::size_t>((y - tile.y0) * k_tile_size + (x - x0))];
+                visible_row[x++] = Visible{};
                 continue;
             }
             int run_end = x + 1;

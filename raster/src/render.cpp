@@ -5,8 +5,10 @@
 //                                           (parallel over blocks of vertices / combinations)
 //   2. primitive assembly, facing and culling (assemble.cpp), clipping (clip.cpp), setup and
 //      binning (setup.cpp)                  (parallel over chunks of k_chunk_triangles)
-//   3. per 64×64 tile (parallel over tiles): coverage and depth of every triangle binned to it
-//      (rasterize.cpp), then one shading pass over the tile's visible fragments (fragment.cpp)
+//      lines and points likewise (lines.cpp, points.cpp), in chunks of their own
+//   3. per 64×64 tile (parallel over tiles): coverage and depth of every triangle, line and
+//      point binned to it, in submission order (rasterize.cpp, lines.cpp, points.cpp,
+//      submission.cpp), then one shading pass over the tile's visible fragments (fragment.cpp)
 //   4. the debug views made from whole buffers (debug.cpp)
 //
 // Why the pixels never depend on the thread count: every vertex and every triangle setup is a
@@ -20,6 +22,7 @@
 
 #include <glm/matrix.hpp>
 
+#include "lines_points.hpp"
 #include "stages.hpp"
 
 namespace mmm::raster {
@@ -110,11 +113,13 @@ int thread_count(const DrawOptions& options)
 // Clears the tile's depth to 1, draws the chunks' triangles binned to it in submission order
 // (coverage and depth only), then writes every pixel's colour once: its winner's, or the
 // background.
-void draw_tile(const detail::FrameContext& frame, const std::vector<detail::Chunk>& chunks, std::size_t tile,
-               std::vector<std::uint32_t>& overdraw, Framebuffer& target, std::uint64_t& fragments)
+void draw_tile(const detail::FrameContext& frame, const std::vector<detail::Chunk>& chunks,
+               const detail::LinePointWork& lines_points, std::size_t tile, std::vector<std::uint32_t>& overdraw,
+               Framebuffer& target, std::uint64_t& fragments)
 {
     // All null between tiles: shade_tile resets the entries it reads.
     thread_local std::vector<detail::Visible> visible(static_cast<std::size_t>(detail::k_tile_size * detail::k_tile_size));
+    thread_local std::vector<glm::vec4> preshaded(static_cast<std::size_t>(detail::k_tile_size * detail::k_tile_size));
     const int tx = static_cast<int>(tile % static_cast<std::size_t>(frame.tiles_x));
     const int ty = static_cast<int>(tile / static_cast<std::size_t>(frame.tiles_x));
     detail::TileTarget t;
@@ -126,19 +131,37 @@ void draw_tile(const detail::FrameContext& frame, const std::vector<detail::Chun
     t.depth = target.depth.data();
     t.overdraw = overdraw.empty() ? nullptr : overdraw.data();
     t.visible = visible.data();
+    t.preshaded = preshaded.data();
     const std::size_t stride = static_cast<std::size_t>(frame.width);
     for (int y = t.y0; y < t.y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * stride;
         std::fill(target.depth.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(t.x0)),
                   target.depth.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(t.x1)), 1.0f);
     }
-    for (const detail::Chunk& chunk : chunks) {
-        for (std::uint32_t i = chunk.bin_offsets[tile]; i < chunk.bin_offsets[tile + 1]; ++i) {
-            detail::rasterize_triangle(frame, chunk, chunk.triangles[chunk.bin_items[i]], t);
-        }
-    }
+    detail::rasterize_tile(frame, chunks, lines_points, tile, t);
     detail::shade_tile(frame, t);
     fragments = t.fragments;
+}
+
+// Lines and points (lines_points.hpp), in fixed chunks like the triangles.
+template <class Cancelled>
+void setup_lines_and_points(const detail::FrameContext& frame, int threads, const Cancelled& cancelled,
+                            detail::LinePointWork& work)
+{
+    const DrawMesh& mesh = *frame.mesh;
+    detail::prepare_lines_and_points(mesh, work);
+    const std::size_t lines = mesh.line_indices.size() / 2, points = mesh.point_indices.size();
+    parallel_for(work.lines.size() + work.points.size(), threads, [&](std::size_t c) {
+        if (cancelled()) return;
+        if (c < work.lines.size()) {
+            const std::size_t first = c * detail::k_chunk_lines;
+            detail::setup_line_chunk(frame, first, std::min(first + detail::k_chunk_lines, lines), work.lines[c]);
+            return;
+        }
+        const std::size_t first = (c - work.lines.size()) * detail::k_chunk_points;
+        detail::setup_point_chunk(frame, first, std::min(first + detail::k_chunk_points, points),
+                                  work.points[c - work.lines.size()]);
+    });
 }
 
 }  // namespace
@@ -153,6 +176,8 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
         target.resize(width, height);
     }
     stats.triangles_in = mesh.indices.size() / 3;
+    stats.lines_in = mesh.line_indices.size() / 2;
+    stats.points_in = mesh.point_indices.size();
     if (width == 0 || height == 0 || mesh.positions.empty()) {
         std::fill(target.color.begin(), target.color.end(), scene.background);
         std::fill(target.depth.begin(), target.depth.end(), 1.0f);
@@ -166,8 +191,10 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
     // directly would get the worker's own, empty, instance.)
     thread_local detail::FrameContext frame_storage;
     thread_local std::vector<detail::Chunk> chunk_storage;
+    thread_local detail::LinePointWork line_point_storage;
     detail::FrameContext& frame = frame_storage;
     std::vector<detail::Chunk>& chunks = chunk_storage;
+    detail::LinePointWork& lines_points = line_point_storage;
     frame.width = width;
     frame.height = height;
     detail::prepare_frame(mesh, scene, frame);
@@ -206,6 +233,7 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
         const std::size_t first = c * k_chunk_triangles;
         detail::setup_chunk(frame, first, std::min(first + k_chunk_triangles, triangles), chunks[c]);
     });
+    setup_lines_and_points(frame, threads, cancelled, lines_points);
 
     // 3. Tiles.
     const bool counts = scene.debug_view == DebugView::coverage || scene.debug_view == DebugView::overdraw;
@@ -218,7 +246,7 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
     }
     parallel_for(tiles, threads, [&](std::size_t tile) {
         if (cancelled()) return;
-        draw_tile(frame, chunks, tile, overdraw, target, tile_fragments[tile]);
+        draw_tile(frame, chunks, lines_points, tile, overdraw, target, tile_fragments[tile]);
     });
 
     for (const detail::Chunk& chunk : chunks) {
@@ -227,6 +255,8 @@ DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& op
         stats.triangles_drawn += chunk.triangles.size();
     }
     for (std::uint64_t f : tile_fragments) stats.fragments += f;
+    for (const detail::LineChunk& chunk : lines_points.lines) stats.lines_drawn += chunk.lines.size();
+    for (const detail::PointChunk& chunk : lines_points.points) stats.points_drawn += chunk.points.size();
     stats.cancelled = cancelled();
     detail::finish_debug_view(scene, overdraw, target);
     return stats;

@@ -65,6 +65,11 @@ constexpr int k_max_clipped_vertices = 16;  // 3 + one per plane for a convex po
 int clip_triangle(const ShadedVertex& a, const ShadedVertex& b, const ShadedVertex& c, std::uint8_t planes_to_clip,
                   const ClipPlanes& planes, ShadedVertex* out);
 
+/// Clips the segment (a, b) against the planes whose bits are set in `planes_to_clip`, as
+/// clip_triangle clips a triangle's edge (the same intersection, to the bit, for one plane).
+/// False when nothing is left.
+bool clip_segment(ShadedVertex& a, ShadedVertex& b, std::uint8_t planes_to_clip, const ClipPlanes& planes);
+
 // setup.cpp
 /// The perspective division and the viewport transform of a clip position, before snapping.
 struct WindowPosition {
@@ -94,6 +99,7 @@ struct TileTarget {
     float* depth;
     std::uint32_t* overdraw;   ///< per-pixel fragment count, or null when not needed
     Visible* visible;          ///< k_tile_size² entries, row-major from (x0, y0); all null on entry
+    glm::vec4* preshaded = nullptr;  ///< k_tile_size² colours of line and point winners (lines_points.hpp)
     std::uint64_t fragments = 0;
 };
 /// Coverage and depth test of one triangle inside the tile; records the depth-test winners.

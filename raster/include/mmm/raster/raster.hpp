@@ -128,7 +128,16 @@ struct Scene {
     DebugView debug_view = DebugView::none;
 };
 
-/// The vertex data to draw; arrays are either empty or one entry per vertex.
+/// The three kinds of primitive GL 1.x rasterizes (GL 1.5 §3.3 points, §3.4 lines, §3.5 polygons).
+enum class PrimitiveKind : std::uint8_t { triangles, lines, points };
+/// `count` primitives of one kind, the next ones of that kind in its index array.
+struct PrimitiveRun {
+    PrimitiveKind kind = PrimitiveKind::triangles;
+    std::uint32_t count = 0;
+};
+
+/// The vertex data to draw; arrays are either empty or one entry per vertex. Lines and points
+/// index the same vertex arrays as triangles (one transform, one lighting, one morph).
 struct DrawMesh {
     std::span<const glm::vec3> positions;
     std::span<const glm::vec3> normals;
@@ -136,6 +145,17 @@ struct DrawMesh {
     std::span<const glm::vec4> colors;
     std::span<const std::uint32_t> indices;          ///< 3 per triangle
     std::span<const std::int32_t> triangle_material; ///< empty = all -1
+    /// GL_LINES: 2 per segment (strips and loops are expanded by the caller); width 1, not
+    /// antialiased, the diamond-exit rule (raster/README.md, "Lines and points").
+    std::span<const std::uint32_t> line_indices;
+    std::span<const std::int32_t> line_material;     ///< one per segment; empty = all -1
+    /// GL_POINTS: 1 per point; size 1, not antialiased.
+    std::span<const std::uint32_t> point_indices;
+    std::span<const std::int32_t> point_material;    ///< one per point; empty = all -1
+    /// The submission order between the kinds, as runs drawn one after the other (a tie in the
+    /// depth test goes to the first drawn). Empty: all triangles, then all lines, then all points.
+    /// Primitives the runs do not reach are drawn after them in that same order.
+    std::span<const PrimitiveRun> order;
 };
 
 struct Framebuffer {
@@ -165,6 +185,11 @@ struct DrawStats {
     std::uint64_t triangles_drawn = 0;    ///< sent to the rasterizer after clipping (one input may
                                           ///< give several; zero-area and off-screen ones are not)
     std::uint64_t fragments = 0;          ///< pixel centres covered, before the depth test
+                                          ///< (line and point fragments included)
+    std::uint64_t lines_in = 0;           ///< line_indices.size() / 2
+    std::uint64_t lines_drawn = 0;        ///< segments left after clipping with a fragment to make
+    std::uint64_t points_in = 0;          ///< point_indices.size()
+    std::uint64_t points_drawn = 0;       ///< points inside the view volume and the viewport
     bool cancelled = false;               ///< DrawOptions::cancel stopped the draw: the picture is unfinished
 };
 
