@@ -324,18 +324,50 @@ TEST(GltfTopology, StripsAndFansBecomeTrianglesWoundAsTheFirst) {
     EXPECT_EQ(windings(f.mesh), (std::vector<float>{1, 1}));
 }
 
-TEST(GltfTopology, ShortStripsFailAndLinesAreSkipped) {
+TEST(GltfTopology, ShortStripsFail) {
     EXPECT_NE(only_error(square_file(6, {0, 1}))
                   .find(": error: meshes[0].primitives[0].indices: 2 indices make no triangle (a strip or fan needs at "
                         "least 3) [face-too-few-vertices]"),
               std::string::npos);
+}
+
+// Modes 0 to 3: points, lines, a loop closed, a strip chained (glTF 2.0 §3.7.2.1).
+TEST(GltfTopology, PointsLinesLoopsAndStripsBecomePointAndSegmentLists) {
+    using K = PrimitiveKind;
+    const GltfResult points = parse(square_file(0, {0, 2, 3}));
+    ASSERT_TRUE(points.ok()) << core::format_diagnostic(points.diagnostics.at(0));
+    const Mesh& p = points.model.meshes[0].primitives[0].mesh;
+    EXPECT_EQ(p.point_indices, (std::vector<std::uint32_t>{0, 2, 3}));
+    EXPECT_EQ(p.point_material.size(), 3u);
+    EXPECT_EQ(p.primitive_order, (std::vector<PrimitiveRun>{{K::points, 3}}));
+    EXPECT_TRUE(p.indices.empty());
+
     const GltfResult lines = parse(square_file(1, {0, 1, 2, 3}));
     ASSERT_TRUE(lines.ok());
-    EXPECT_TRUE(lines.model.meshes[0].primitives.empty());
-    ASSERT_EQ(lines.diagnostics.size(), 1u);
-    EXPECT_NE(core::format_diagnostic(lines.diagnostics[0])
-                  .find(": warning: meshes[0].primitives[0]: mode 1 skipped (points and lines are not drawn; "
-                        "triangles, strips and fans, modes 4 to 6, are) [unsupported-statement]"),
+    EXPECT_EQ(lines.model.meshes[0].primitives[0].mesh.line_indices, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+    const GltfResult loop = parse(square_file(2, {0, 1, 3, 2}));
+    ASSERT_TRUE(loop.ok());
+    EXPECT_EQ(loop.model.meshes[0].primitives[0].mesh.line_indices,
+              (std::vector<std::uint32_t>{0, 1, 1, 3, 3, 2, 2, 0}));
+    const GltfResult strip = parse(square_file(3, {}));  // no indices: 0, 1, 2, 3
+    ASSERT_TRUE(strip.ok());
+    const Mesh& s = strip.model.meshes[0].primitives[0].mesh;
+    EXPECT_EQ(s.line_indices, (std::vector<std::uint32_t>{0, 1, 1, 2, 2, 3}));
+    EXPECT_EQ(s.line_material.size(), 3u);
+    EXPECT_EQ(s.primitive_order, (std::vector<PrimitiveRun>{{K::lines, 3}}));
+}
+
+TEST(GltfTopology, LinesThatMakeNoWholeSegmentFail) {
+    EXPECT_NE(only_error(square_file(1, {0, 1, 2}))
+                  .find(": error: meshes[0].primitives[0].indices: 3 indices is not a whole number of lines "
+                        "[face-too-few-vertices]"),
+              std::string::npos);
+    EXPECT_NE(only_error(square_file(3, {0}))
+                  .find(": error: meshes[0].primitives[0].indices: 1 indices make no line (a strip or loop needs at "
+                        "least 2) [face-too-few-vertices]"),
+              std::string::npos);
+    EXPECT_NE(only_error(square_file(2, {1}))
+                  .find("make no line"),
               std::string::npos);
 }
 

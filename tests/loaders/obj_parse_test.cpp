@@ -143,11 +143,53 @@ TEST(ObjParse, Utf16AndBinaryAreNotText) {
 }
 
 TEST(ObjParse, UnsupportedStatementsWarnOncePerKeyword) {
-    const ObjResult r = parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\np 1\nvp 0.5\ncstype bspline\nend\nf 1 2 3\n");
+    const ObjResult r = parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nvp 0.5\nvp 0.25\ncstype bspline\nend\nf 1 2 3\n");
     ASSERT_TRUE(r.ok());
     EXPECT_EQ(codes(r), (Codes{"0:0 normals-generated", "4:1 unsupported-statement", "6:1 unsupported-statement",
-                               "7:1 unsupported-statement", "8:1 unsupported-statement", "9:1 unsupported-statement"}));
+                               "7:1 unsupported-statement"}));
     EXPECT_NE(r.diagnostics[1].message.find("2 line"), std::string::npos);
+}
+
+TEST(ObjParse, LinesChainTheirVerticesAndPointsListTheirs) {
+    const ObjResult r = parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\n"
+                              "f 1 2 3\nl 1/1 2/2 4\nusemtl m\np 3 -1\nl 4 1\nf 2 4 3\n");
+    ASSERT_TRUE(r.ok()) << core::format_diagnostic(r.diagnostics.at(0));
+    // Line vertex 1/1 is a vertex of its own (the face corner 1 has no vt); `l 4 1` and `p 3`
+    // share the faces' vertices.
+    EXPECT_EQ(r.mesh.line_indices, (std::vector<std::uint32_t>{3, 4, 4, 5, 5, 0}));
+    EXPECT_EQ(r.mesh.point_indices, (std::vector<std::uint32_t>{2, 5}));
+    EXPECT_EQ(r.mesh.line_count(), 3u);
+    EXPECT_EQ(r.mesh.point_count(), 2u);
+    EXPECT_EQ(r.mesh.line_material, (std::vector<std::int32_t>{-1, -1, -1}));  // m is not defined
+    EXPECT_EQ(r.mesh.texcoords.at(3), glm::vec2(0, 0));
+    EXPECT_EQ(r.mesh.texcoords.at(4), glm::vec2(1, 0));
+    using K = PrimitiveKind;
+    EXPECT_EQ(r.mesh.primitive_order, (std::vector<PrimitiveRun>{{K::triangles, 1}, {K::lines, 2}, {K::points, 2},
+                                                                  {K::lines, 1}, {K::triangles, 1}}));
+    // Vertices only lines use get GL's current normal; those of faces their generated one.
+    EXPECT_EQ(r.mesh.normals.at(3), glm::vec3(0, 0, 1));
+    EXPECT_EQ(r.mesh.normals.at(0), glm::vec3(0, 0, 1));
+}
+
+TEST(ObjParse, LinesAndPointsAloneNeedNoNormals) {
+    const ObjResult r = parse("v 0 0 0\nv 1 0 0\nl 1 2\np 1 2\n");
+    ASSERT_TRUE(r.ok());
+    EXPECT_TRUE(r.diagnostics.empty());
+    EXPECT_TRUE(r.mesh.normals.empty());
+    EXPECT_EQ(r.mesh.triangle_count(), 0u);
+    EXPECT_EQ(r.mesh.line_count(), 1u);
+}
+
+TEST(ObjParse, MalformedLinesAndPointsAreErrors) {
+    EXPECT_EQ(codes(parse("v 0 0 0\nv 1 0 0\nl 1\n")), (Codes{"3:1 face-too-few-vertices"}));
+    EXPECT_EQ(codes(parse("v 0 0 0\nv 1 0 0\np\n")), (Codes{"3:1 face-too-few-vertices"}));
+    EXPECT_EQ(codes(parse("v 0 0 0\nv 1 0 0\nvn 0 0 1\nl 1//1 2\n")), (Codes{"4:3 malformed-statement"}));
+    EXPECT_EQ(codes(parse("v 0 0 0\nv 1 0 0\nvt 0 0\np 1/1\n")), (Codes{"4:3 malformed-statement"}));
+    EXPECT_EQ(codes(parse("v 0 0 0\nv 1 0 0\nl 1 3\n")), (Codes{"3:5 index-out-of-range"}));
+    EXPECT_EQ(codes(parse("v 0 0 0\nv 1 0 0\nl 1 0 x\n")), (Codes{"3:5 index-zero", "3:7 malformed-statement"}));
+    EXPECT_EQ(codes(parse("v 0 0 0\np 1 -2\n")), (Codes{"2:5 index-out-of-range"}));
+    const ObjResult failed = parse("v 0 0 0\nv 1 0 0\nl 1 2\nl 1\n");
+    EXPECT_TRUE(failed.mesh.line_indices.empty());  // a failed parse gives no mesh
 }
 
 TEST(ObjParse, VertexColorsAndPartialColors) {

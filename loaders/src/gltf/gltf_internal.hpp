@@ -51,6 +51,14 @@ private:
 /// Fills `out` from tinygltf's model: every part checked, errors through `reader`.
 void convert_model(Reader& reader, const std::filesystem::path& base_dir, GltfModel& out);
 void convert_meshes(Reader& reader, GltfModel& out);
+
+/// gltf_lines.cpp: modes 0 to 3 (POINTS, LINES, LINE_LOOP, LINE_STRIP).
+bool is_line_or_point_mode(int mode);
+/// The vertex sequence of a points or lines primitive as Mesh::point_indices or line_indices
+/// (a loop closed, a strip chained), with its primitive_order run; `what` names the sequence
+/// in errors. False after an error (a count that makes no whole line).
+bool read_lines_or_points(Reader& reader, std::vector<std::uint32_t> sequence, int mode, const std::string& what,
+                          Mesh& mesh);
 void convert_animations(Reader& reader, GltfModel& out);
 
 }  // namespace mmm::loaders::gltf_detail

@@ -1,4 +1,5 @@
-// glTF meshes: TRIANGLES primitives with their attributes and morph targets, checked and decoded.
+// glTF meshes: primitives of every mode (triangles, strips, fans, lines, loops, strips of lines,
+// points) with their attributes and morph targets, checked and decoded.
 #include <cmath>
 
 #include "gltf/gltf_internal.hpp"
@@ -87,6 +88,7 @@ bool read_primitive_indices(Reader& r, const tinygltf::Primitive& p, int mode, c
     if (!read_vertex_sequence(r, p, owner, vertices, sequence)) return false;
     const std::string what = p.indices == -1 ? owner + ": " + std::to_string(sequence.size()) + " vertices without indices"
                                              : owner + ".indices: " + std::to_string(sequence.size()) + " indices";
+    if (is_line_or_point_mode(mode)) return read_lines_or_points(r, std::move(sequence), mode, what, mesh);
     if (mode == TINYGLTF_MODE_TRIANGLES) {
         if (sequence.size() % 3 != 0) {
             r.error(what + " is not a whole number of triangles", core::DiagCode::face_too_few_vertices);
@@ -160,9 +162,8 @@ constexpr auto k_vec3 = {TINYGLTF_TYPE_VEC3};
 bool read_primitive(Reader& r, const tinygltf::Primitive& p, const std::string& owner, GltfPrimitive& out, bool& keep) {
     keep = false;
     const int mode = p.mode == -1 ? TINYGLTF_MODE_TRIANGLES : p.mode;
-    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-        r.warning(owner + ": mode " + std::to_string(mode) +
-                  " skipped (points and lines are not drawn; triangles, strips and fans, modes 4 to 6, are)");
+    if (mode < TINYGLTF_MODE_POINTS || mode > TINYGLTF_MODE_TRIANGLE_FAN) {
+        r.warning(owner + ": mode " + std::to_string(mode) + " skipped (glTF's modes are 0 to 6)");
         return true;
     }
     const int position = find_attribute(p.attributes, "POSITION");
@@ -194,6 +195,8 @@ bool read_primitive(Reader& r, const tinygltf::Primitive& p, const std::string& 
     out.indices_accessor = p.indices;
     out.mode = mode;
     mesh.triangle_material.assign(mesh.triangle_count(), out.material);
+    mesh.line_material.assign(mesh.line_count(), out.material);
+    mesh.point_material.assign(mesh.point_count(), out.material);
     mesh.position_count = count;
     mesh.normal_count = mesh.normals.size();
     mesh.texcoord_count = mesh.texcoords.size();

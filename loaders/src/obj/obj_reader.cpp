@@ -205,6 +205,8 @@ private:
         if (k == 2 && c0 == 'v' && keyword[1] == 't') return parse_texcoord(fields, keyword);
         if (k == 2 && c0 == 'v' && keyword[1] == 'n') return parse_normal(fields, keyword);
         if (keyword == "fo") return parse_face(fields, keyword);  // old spelling of f
+        if (k == 1 && c0 == 'l') return parse_polyline(fields, keyword);
+        if (k == 1 && c0 == 'p') return parse_points(fields, keyword);
         if (keyword == "g") return parse_group(fields);
         if (keyword == "o") return parse_object(fields);
         if (keyword == "s") return parse_smoothing(fields, keyword);
@@ -271,6 +273,75 @@ private:
             return;
         }
         add_face(where(keyword.data()));
+    }
+
+    /// `l v1[/vt1] v2[/vt2] ...`: the segments (v1, v2), (v2, v3), ... (GL_LINES, width 1). A
+    /// line vertex has no normal slot (the OBJ specification's form); it is lit with the
+    /// normal of the face vertex it shares a (v, vt) with, else GL's current normal (0, 0, 1).
+    void parse_polyline(FieldCursor& fields, std::string_view keyword) {
+        if (!read_corners(fields, true)) return;
+        if (polygon_corners_.size() < 2) {
+            sink_.error(core::DiagCode::face_too_few_vertices, where(keyword.data()),
+                        "a line needs at least 2 vertices, this one has " + std::to_string(polygon_corners_.size()));
+            return;
+        }
+        Mesh& out = result_.mesh;
+        std::uint32_t previous = unify_loose(polygon_corners_[0]);
+        for (std::size_t i = 1; i < polygon_corners_.size(); ++i) {
+            const std::uint32_t next = unify_loose(polygon_corners_[i]);
+            out.line_indices.insert(out.line_indices.end(), {previous, next});
+            out.line_material.push_back(current_material_);
+            previous = next;
+        }
+        add_primitive_run(out, PrimitiveKind::lines, static_cast<std::uint32_t>(polygon_corners_.size() - 1));
+    }
+
+    /// `p v1 v2 ...`: one point (GL_POINTS, size 1) per vertex.
+    void parse_points(FieldCursor& fields, std::string_view keyword) {
+        if (!read_corners(fields, false)) return;
+        if (polygon_corners_.empty()) {
+            sink_.error(core::DiagCode::face_too_few_vertices, where(keyword.data()), "'p' needs at least 1 vertex");
+            return;
+        }
+        Mesh& out = result_.mesh;
+        for (const CornerRef& corner : polygon_corners_) {
+            out.point_indices.push_back(unify_loose(corner));
+            out.point_material.push_back(current_material_);
+        }
+        add_primitive_run(out, PrimitiveKind::points, static_cast<std::uint32_t>(polygon_corners_.size()));
+    }
+
+    /// The vertices of an `l` (v or v/vt) or `p` (v) statement into polygon_corners_; false
+    /// after reporting every bad one.
+    bool read_corners(FieldCursor& fields, bool texcoords_allowed) {
+        polygon_corners_.clear();
+        std::string_view field;
+        bool ok = true;
+        while (fields.next(field)) {
+            CornerRef corner;
+            if (!parse_corner(field, corner)) {
+                ok = false;
+                continue;
+            }
+            if (corner.vn != k_absent || (!texcoords_allowed && corner.vt != k_absent) ||
+                field.find("//") != std::string_view::npos) {
+                sink_.error(core::DiagCode::malformed_statement, where(field.data()),
+                            (texcoords_allowed ? "line vertex " : "point vertex ") + detail::quote(field) +
+                                (texcoords_allowed ? " is not v or v/vt" : " is not v"));
+                ok = false;
+                continue;
+            }
+            polygon_corners_.push_back(corner);
+        }
+        return ok;
+    }
+
+    /// The unified vertex of a line or point corner: the key a face corner of the same (v, vt)
+    /// in the current smoothing group has, so a wireframe drawn over its faces shares their
+    /// vertices (and generated normals).
+    std::uint32_t unify_loose(const CornerRef& corner) {
+        const std::uint32_t smooth = faceted_ ? 0u : smoothing_group_;
+        return builder_.unify(UnifiedKey{corner.v, corner.vt, corner.vn, smooth});
     }
 
     /// The face of polygon_corners_ (resolved, at least 3), whose keyword is at `at`.
@@ -565,6 +636,7 @@ private:
         out.triangle_material.push_back(current_material_);  // a used_materials_ index until the end
         ++out.groups.back().triangle_count;
         if (sources_ != nullptr) sources_->face_lines.push_back(face_line_);
+        if (!out.primitive_order.empty()) add_primitive_run(out, PrimitiveKind::triangles, 1);
     }
 
     /// Records the line of the statement whose keyword is `keyword` (when sources are kept).
@@ -618,6 +690,7 @@ private:
     }
     void report_once_warnings();
     void resolve_materials();
+    void give_loose_vertices_the_current_normal(Mesh& out);
 
     int line() const { return cursor_.line_number(); }
     Location where(const char* p) const { return cursor_.locate(p); }
@@ -728,6 +801,11 @@ void ObjParser::finish() {
     Mesh& out = result_.mesh;
     const bool generate = options_.generate_normals;
     builder_.build(out, generate);
+    if (out.normals_generated && out.indices.empty()) {  // lines and points only: nothing to generate from
+        out.normals.clear();
+        out.normals_generated = false;
+    }
+    give_loose_vertices_the_current_normal(out);
     if (sources_ != nullptr) {
         sources_->vertices.reserve(builder_.keys().size());
         for (const UnifiedKey& key : builder_.keys()) sources_->vertices.push_back(ObjSources::Corner{key.v, key.vt, key.vn});
@@ -739,6 +817,18 @@ void ObjParser::finish() {
     while (!out.groups.empty() && out.groups.back().triangle_count == 0) out.groups.pop_back();
     resolve_materials();
     report_once_warnings();
+}
+
+void ObjParser::give_loose_vertices_the_current_normal(Mesh& out) {
+    // A vertex only lines and points use, written without vn, has no face to take a normal
+    // from: GL lights it with the current normal, (0, 0, 1) unless set.
+    if (out.normals.empty() || (out.line_indices.empty() && out.point_indices.empty())) return;
+    std::vector<std::uint8_t> on_face(out.positions.size(), 0);
+    for (const std::uint32_t v : out.indices) on_face[v] = 1;
+    const auto& keys = builder_.keys();
+    for (std::size_t v = 0; v < out.positions.size(); ++v) {
+        if (on_face[v] == 0 && keys[v].vn < 0) out.normals[v] = glm::vec3(0.0f, 0.0f, 1.0f);
+    }
 }
 
 void ObjParser::resolve_materials() {
@@ -759,8 +849,10 @@ void ObjParser::resolve_materials() {
                           "material " + detail::quote(used_materials_[i].name) +
                               " is not defined by any material library; default material used");
     }
-    for (std::int32_t& material : out.triangle_material)  // used_materials_ index -> material
-        material = material < 0 ? -1 : material_of_name[static_cast<std::size_t>(material)];
+    for (auto* list : {&out.triangle_material, &out.line_material, &out.point_material}) {
+        for (std::int32_t& material : *list)  // used_materials_ index -> material
+            material = material < 0 ? -1 : material_of_name[static_cast<std::size_t>(material)];
+    }
 }
 
 void ObjParser::report_once_warnings() {

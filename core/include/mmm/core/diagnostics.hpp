@@ -20,13 +20,13 @@ enum class DiagCode {
     index_zero,             ///< OBJ indices start at 1
     index_out_of_range,     ///< refers to an element that does not exist (yet)
     index_too_large,        ///< does not fit the index type
-    face_too_few_vertices,  ///< a face with fewer than 3 vertices
+    face_too_few_vertices,  ///< a face with fewer than 3 vertices (a line with fewer than 2, no point)
     malformed_statement,    ///< wrong number of fields, unparsable face vertex, ...
     too_large,              ///< the file exceeds a stated size limit
     image_unreadable,       ///< an image file that cannot be decoded
     // warnings
     polygon_triangulated,   ///< faces with more than 3 vertices were triangulated (once per file)
-    unsupported_statement,  ///< l, p, vp, cstype ... end, and anything unknown: skipped
+    unsupported_statement,  ///< vp, cstype ... end, and anything unknown: skipped
     mtl_missing,            ///< an mtllib file that does not exist
     material_unknown,       ///< usemtl names a material no MTL defines
     texture_missing,        ///< a map_* file that does not exist: rendered as white

@@ -83,6 +83,15 @@ struct Group {
     std::uint32_t triangle_count = 0;
 };
 
+/// The primitive kinds a mesh can hold besides triangles (OBJ `l` and `p`, glTF modes 0-3).
+enum class PrimitiveKind : std::uint8_t { triangles, lines, points };
+/// `count` primitives of one kind, the next ones of that kind in its index list.
+struct PrimitiveRun {
+    PrimitiveKind kind = PrimitiveKind::triangles;
+    std::uint32_t count = 0;
+    bool operator==(const PrimitiveRun&) const = default;
+};
+
 struct Mesh {
     // Unified vertex arrays, all the same length (or empty when the file lacks the attribute).
     std::vector<glm::vec3> positions;
@@ -91,6 +100,15 @@ struct Mesh {
     std::vector<glm::vec4> colors;     ///< RGBA; empty unless some `v` has r g b
     std::vector<std::uint32_t> indices;           ///< 3 per triangle, CCW as in the file
     std::vector<std::int32_t> triangle_material;  ///< one per triangle; -1 = default material
+    /// Line segments, 2 indices each (OBJ `l` chains and glTF strips and loops expanded), and
+    /// points, 1 each, into the same vertex arrays; with their materials (-1 = default).
+    std::vector<std::uint32_t> line_indices;
+    std::vector<std::int32_t> line_material;
+    std::vector<std::uint32_t> point_indices;
+    std::vector<std::int32_t> point_material;
+    /// The order the file gives triangles, lines and points in, as runs; empty when the mesh
+    /// has triangles only (then there is no order to keep). See add_primitive_run.
+    std::vector<PrimitiveRun> primitive_order;
     std::vector<Material> materials;
     std::vector<Group> groups;
     bool normals_generated = false;
@@ -101,7 +119,14 @@ struct Mesh {
     std::size_t normal_count = 0;    ///< `vn` lines
     std::size_t vertex_count() const { return positions.size(); }
     std::size_t triangle_count() const { return indices.size() / 3; }
+    std::size_t line_count() const { return line_indices.size() / 2; }
+    std::size_t point_count() const { return point_indices.size(); }
 };
+
+/// Records that `count` primitives of `kind` were just appended to `mesh` (after their index
+/// lists grew): extends primitive_order, which starts with the triangles so far the first time
+/// a line or point arrives.
+void add_primitive_run(Mesh& mesh, PrimitiveKind kind, std::uint32_t count);
 
 struct ObjOptions {
     bool load_materials = true;   ///< read mtllib files
