@@ -29,6 +29,7 @@ struct Expected {
     bool colors;
     std::size_t diagnostic_count;
     std::vector<std::string> first_diagnostics;  ///< "file:line:col code", at most 6
+    std::size_t lines = 0, points = 0;  ///< segments of `l`, points of `p`
 };
 
 // What mmm says about every copied file. Notable rejections, all deliberate (errors mmm's reader
@@ -80,12 +81,12 @@ const std::vector<Expected> k_expected = {
      {"space_in_material_name.mtl:10:1 unsupported-statement", "space_in_material_name.obj:77:1 polygon-triangulated"}},
     {"assimp-obj/spider.obj", true, 762, 302, 747, 974, 1368, 5, 19, false, 0,
      {}},
-    {"assimp-obj/testline.obj", true, 8, 0, 0, 0, 0, 0, 0, false, 2,
-     {"testline.obj:14:8 material-unknown", "testline.obj:15:1 unsupported-statement"}},
-    {"assimp-obj/testmixed.obj", true, 8, 0, 0, 8, 12, 0, 1, false, 5,
-     {"testmixed.obj:0:0 normals-generated", "testmixed.obj:14:8 material-unknown", "testmixed.obj:25:1 polygon-triangulated", "testmixed.obj:15:1 unsupported-statement", "testmixed.obj:23:1 unsupported-statement"}},
-    {"assimp-obj/testpoints.obj", true, 8, 0, 0, 0, 0, 0, 0, false, 2,
-     {"testpoints.obj:14:8 material-unknown", "testpoints.obj:15:1 unsupported-statement"}},
+    {"assimp-obj/testline.obj", true, 8, 0, 0, 8, 0, 0, 0, false, 1,
+     {"testline.obj:14:8 material-unknown"}, 18, 0},
+    {"assimp-obj/testmixed.obj", true, 8, 0, 0, 8, 12, 0, 1, false, 3,
+     {"testmixed.obj:0:0 normals-generated", "testmixed.obj:14:8 material-unknown", "testmixed.obj:25:1 polygon-triangulated"}, 18, 24},
+    {"assimp-obj/testpoints.obj", true, 8, 0, 0, 8, 0, 0, 0, false, 1,
+     {"testpoints.obj:14:8 material-unknown"}, 0, 24},
     {"khronos/AnimatedMorphCube/AnimatedMorphCube_suv_base.obj", true, 24, 24, 24, 24, 12, 1, 1, false, 0,
      {}},
     {"khronos/AnimatedMorphCube/AnimatedMorphCube_suv_target0.obj", true, 24, 24, 24, 24, 12, 1, 1, false, 0,
@@ -154,8 +155,7 @@ const std::vector<Expected> k_expected = {
      {"leading-decimal-dot-issue-201.mtl:5:1 unsupported-statement", "leading-decimal-dot-issue-201.obj:0:0 normals-generated"}},
     {"tinyobjloader/models/leading-zero-in-exponent-notation-issue-210.obj", true, 3, 0, 0, 3, 1, 1, 1, false, 2,
      {"leading-zero-in-exponent-notation-issue-210.mtl:5:1 unsupported-statement", "leading-zero-in-exponent-notation-issue-210.obj:0:0 normals-generated"}},
-    {"tinyobjloader/models/line-prim.obj", true, 8, 0, 0, 0, 0, 5, 0, false, 1,
-     {"line-prim.obj:15:1 unsupported-statement"}},
+    {"tinyobjloader/models/line-prim.obj", true, 8, 0, 0, 8, 0, 5, 0, false, 0, {}, 6, 0},
     {"tinyobjloader/models/map-bump.obj", true, 218, 109, 82, 676, 400, 2, 1, false, 1,
      {"map-bump.mtl:5:10 texture-missing"}},
     {"tinyobjloader/models/missing_material_file.obj", true, 76, 0, 0, 72, 36, 0, 8, false, 7,
@@ -170,8 +170,7 @@ const std::vector<Expected> k_expected = {
      {"norm-texopt.mtl:5:1 unsupported-statement", "norm-texopt.mtl:6:1 unsupported-statement", "norm-texopt.obj:0:0 normals-generated"}},
     {"tinyobjloader/models/pbr-mat-ext.obj", true, 4, 0, 0, 4, 2, 1, 1, false, 14,
      {"pbr-mat-ext.mtl:7:1 unsupported-statement", "pbr-mat-ext.mtl:8:1 unsupported-statement", "pbr-mat-ext.mtl:9:1 unsupported-statement", "pbr-mat-ext.mtl:10:1 unsupported-statement", "pbr-mat-ext.mtl:11:1 unsupported-statement", "pbr-mat-ext.mtl:12:1 unsupported-statement"}},
-    {"tinyobjloader/models/points-prim.obj", true, 8, 0, 0, 0, 0, 5, 0, false, 1,
-     {"points-prim.obj:15:1 unsupported-statement"}},
+    {"tinyobjloader/models/points-prim.obj", true, 8, 0, 0, 8, 0, 5, 0, false, 0, {}, 0, 8},
     {"tinyobjloader/models/refl.obj", true, 8, 0, 0, 8, 12, 5, 6, false, 3,
      {"refl.mtl:5:1 unsupported-statement", "refl.obj:0:0 normals-generated", "refl.obj:16:1 polygon-triangulated"}},
     {"tinyobjloader/models/skin-weight.obj", true, 8, 0, 0, 8, 12, 5, 6, false, 3,
@@ -214,6 +213,8 @@ TEST_P(RealFile, CountsCodesAndLines) {
     EXPECT_EQ(r.mesh.normal_count, e.vn);
     EXPECT_EQ(r.mesh.vertex_count(), e.vertices);
     EXPECT_EQ(r.mesh.triangle_count(), e.triangles);
+    EXPECT_EQ(r.mesh.line_count(), e.lines);
+    EXPECT_EQ(r.mesh.point_count(), e.points);
     EXPECT_EQ(r.mesh.materials.size(), e.materials);
     EXPECT_EQ(r.mesh.groups.size(), e.groups);
     EXPECT_EQ(!r.mesh.colors.empty(), e.colors);
@@ -226,6 +227,8 @@ TEST_P(RealFile, CountsCodesAndLines) {
     EXPECT_TRUE(r.mesh.colors.empty() || r.mesh.colors.size() == n);
     EXPECT_EQ(r.mesh.triangle_material.size(), r.mesh.triangle_count());
     for (std::uint32_t i : r.mesh.indices) ASSERT_LT(i, n);
+    for (std::uint32_t i : r.mesh.line_indices) ASSERT_LT(i, n);
+    for (std::uint32_t i : r.mesh.point_indices) ASSERT_LT(i, n);
 }
 
 std::string test_name(const ::testing::TestParamInfo<Expected>& info) {
