@@ -480,6 +480,14 @@ void bind_mesh(py::module_& m) {
             const Mesh& s = self.cast<const Mesh&>();
             return view(s.mesh.indices.data(), s.mesh.indices.size() / 3, 3, self);
         }, "M x 3 uint32, counter-clockwise as in the file")
+        .def_property_readonly("lines", [](py::object self) {
+            const Mesh& s = self.cast<const Mesh&>();
+            return view(s.mesh.line_indices.data(), s.mesh.line_indices.size() / 2, 2, self);
+        }, "L x 2 uint32: the segments of `l` statements (drawn as GL_LINES, width 1)")
+        .def_property_readonly("points", [](py::object self) {
+            const Mesh& s = self.cast<const Mesh&>();
+            return view(s.mesh.point_indices.data(), s.mesh.point_indices.size(), 1, self);
+        }, "P x 1 uint32: the vertices of `p` statements (drawn as GL_POINTS, size 1)")
         .def_property_readonly("triangle_material", [](py::object self) {
             const Mesh& s = self.cast<const Mesh&>();
             const std::vector<std::int32_t>& ids = s.mesh.triangle_material;

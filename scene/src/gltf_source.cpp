@@ -187,6 +187,15 @@ void append_primitive(const loaders::Mesh& part, std::int32_t material, bool tex
     }
     for (const std::uint32_t index : part.indices) out.indices.push_back(base + index);
     out.triangle_material.insert(out.triangle_material.end(), part.indices.size() / 3, material);
+    // Lines and points (modes 0 to 3) likewise; a primitive has one mode, so its run follows
+    // the mesh's runs so far.
+    for (const std::uint32_t index : part.line_indices) out.line_indices.push_back(base + index);
+    out.line_material.insert(out.line_material.end(), part.line_count(), material);
+    for (const std::uint32_t index : part.point_indices) out.point_indices.push_back(base + index);
+    out.point_material.insert(out.point_material.end(), part.point_count(), material);
+    loaders::add_primitive_run(out, loaders::PrimitiveKind::triangles, static_cast<std::uint32_t>(part.triangle_count()));
+    loaders::add_primitive_run(out, loaders::PrimitiveKind::lines, static_cast<std::uint32_t>(part.line_count()));
+    loaders::add_primitive_run(out, loaders::PrimitiveKind::points, static_cast<std::uint32_t>(part.point_count()));
 }
 
 /// True when `world` mirrors (the determinant of its linear part is negative, computed in
@@ -461,12 +470,13 @@ SceneAssets LoadedGltf::pose(const SceneSpec& spec, const GltfScene& moment) con
     if (!pose) return out;
     const auto default_material = static_cast<std::int32_t>(model.materials.size());
     loaders::Mesh mesh = drawn_mesh(model, *pose, scene, default_material);
-    if (mesh.indices.empty()) {
-        out.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, file, "no triangles to draw"));
+    if (mesh.indices.empty() && mesh.line_indices.empty() && mesh.point_indices.empty()) {
+        out.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, file, "no triangles, lines or points to draw"));
         return out;
     }
     out.key_names.push_back(file);
     out.triangle_material = mesh.triangle_material;
+    out.lines_points = lines_and_points_of(mesh);
     out.keys.push_back(frame_from_mesh(mesh));
     out.scene.materials = data_->materials.materials;
     out.scene.textures = data_->materials.textures;  // shared, not copied

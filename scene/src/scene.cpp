@@ -168,8 +168,12 @@ void convert_materials(const SceneSpec& spec, const loaders::Mesh& a, const load
     }
     // Faces without usemtl draw with GL's default material. They get an explicit copy only when
     // something changes it (a texture override, or an override for every material).
-    const bool has_default_faces =
-        std::find(out.triangle_material.begin(), out.triangle_material.end(), -1) != out.triangle_material.end();
+    const auto has_default = [](const std::vector<std::int32_t>& list) {
+        return std::find(list.begin(), list.end(), -1) != list.end();
+    };
+    const bool has_default_faces = has_default(out.triangle_material) ||
+                                   has_default(out.lines_points.line_material) ||
+                                   has_default(out.lines_points.point_material);
     const bool default_changed =
         spec.texture0.path || spec.texture1.path ||
         std::any_of(spec.material_overrides.begin(), spec.material_overrides.end(),
@@ -181,6 +185,8 @@ void convert_materials(const SceneSpec& spec, const loaders::Mesh& a, const load
         out.scene.materials.push_back(m);
         const auto index = static_cast<std::int32_t>(out.scene.materials.size() - 1);
         std::replace(out.triangle_material.begin(), out.triangle_material.end(), std::int32_t{-1}, index);
+        std::replace(out.lines_points.line_material.begin(), out.lines_points.line_material.end(), std::int32_t{-1}, index);
+        std::replace(out.lines_points.point_material.begin(), out.lines_points.point_material.end(), std::int32_t{-1}, index);
     }
 }
 
@@ -242,8 +248,11 @@ LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key, const core:
     options.asset_root = asset_root;
     loaders::ObjResult result = loaders::read_mesh_file(path, options);
     out.diagnostics = std::move(result.diagnostics);
-    if (as_key && !core::has_errors(out.diagnostics) && result.mesh.indices.empty()) {
-        out.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, path.string(), "no triangles to draw"));
+    const loaders::Mesh& m = result.mesh;
+    if (as_key && !core::has_errors(out.diagnostics) && m.indices.empty() && m.line_indices.empty() &&
+        m.point_indices.empty()) {
+        out.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, path.string(),
+                                             "no triangles, lines or points to draw"));
     }
     out.mesh = std::move(result.mesh);
     return out;
@@ -518,6 +527,14 @@ static void finish_assets(const SceneSpec& spec, std::vector<loaders::Mesh>& mes
     if (!out.ok()) return;
 
     out.triangle_material = meshes[0].triangle_material;
+    out.lines_points = lines_and_points_of(meshes[0]);
+    for (std::size_t i = 1; i < meshes.size(); ++i) {
+        if (!(lines_and_points_of(meshes[i]) == out.lines_points)) {
+            out.diagnostics.push_back(make_error(core::DiagCode::mesh_mismatch, out.key_names[i],
+                                                 "cannot morph: its lines or points differ from " + out.key_names[0] + "'s"));
+        }
+    }
+    if (!out.ok()) return;
     convert_materials(spec, meshes[0], meshes.size() > 1 ? &meshes[1] : nullptr, out);
     for (loaders::Mesh& mesh : meshes) {
         out.key_materials.push_back(KeyMaterials{std::move(mesh.materials), std::move(mesh.triangle_material)});
@@ -541,7 +558,33 @@ raster::DrawMesh PreparedScene::mesh() const {
     m.colors = frame.colors;
     m.indices = frame.indices;
     m.triangle_material = triangle_material;
+    m.line_indices = lines_points.line_indices;
+    m.line_material = lines_points.line_material;
+    m.point_indices = lines_points.point_indices;
+    m.point_material = lines_points.point_material;
+    m.order = lines_points.order;
     return m;
+}
+
+bool LinesAndPoints::operator==(const LinesAndPoints& o) const {
+    const auto same_runs = [](const raster::PrimitiveRun& a, const raster::PrimitiveRun& b) {
+        return a.kind == b.kind && a.count == b.count;
+    };
+    return line_indices == o.line_indices && line_material == o.line_material && point_indices == o.point_indices &&
+           point_material == o.point_material &&
+           std::equal(order.begin(), order.end(), o.order.begin(), o.order.end(), same_runs);
+}
+
+LinesAndPoints lines_and_points_of(const loaders::Mesh& mesh) {
+    LinesAndPoints out;
+    out.line_indices = mesh.line_indices;
+    out.line_material = mesh.line_material;
+    out.point_indices = mesh.point_indices;
+    out.point_material = mesh.point_material;
+    for (const loaders::PrimitiveRun& run : mesh.primitive_order) {
+        out.order.push_back({static_cast<raster::PrimitiveKind>(run.kind), run.count});
+    }
+    return out;
 }
 
 /// Positions beyond float (an extrapolating t) would be skipped by the rasterizer, drawing a
@@ -583,6 +626,7 @@ PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, st
     prepared.scene = assets.scene;
     prepared.scene.blend = blend;
     prepared.triangle_material = assets.triangle_material;
+    prepared.lines_points = assets.lines_points;
     return prepared;
 }
 
@@ -607,6 +651,7 @@ PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, co
     prepared.scene = assets.scene;
     prepared.scene.blend = choice.blend;
     prepared.triangle_material = assets.triangle_material;
+    prepared.lines_points = assets.lines_points;
     return prepared;
 }
 

@@ -45,6 +45,10 @@ TEST(GltfInfo, AnimatedMorphCubeAsJsonWithItsWarningsOnStderr) {
       "primitives": 1,
       "vertices": 24,
       "triangles": 12,
+      "lines": 0,
+      "points": 0,
+  "lines": 0,
+  "points": 0,
       "targets": 2,
       "target_names": []
     }

@@ -24,6 +24,8 @@ TEST_F(Info, JsonOfTheDemoCube) {
   "normals": 6,
   "vertices": 24,
   "triangles": 12,
+  "lines": 0,
+  "points": 0,
   "materials": 1,
   "material_list": [
     {
@@ -99,6 +101,8 @@ TEST_F(Info, WarningsAreListedInJsonAndPrintedOnStderr) {
   "normals": 0,
   "vertices": 8,
   "triangles": 12,
+  "lines": 0,
+  "points": 0,
   "materials": 5,
   "material_list": [
 )" + untextured("white", "1.0,\n        1.0,\n        1.0") + ",\n" +

@@ -259,11 +259,11 @@ TEST_F(Refusals, NothingToDraw) {
     for (const std::string name : {"empty.obj", "points.obj"}) {
         const RunResult r = mmm({"render", name, "-o", "out.png"});
         EXPECT_EQ(r.exit_code, 1);
-        EXPECT_EQ(r.err, name + ": error: no triangles to draw [invalid-scene]\n");
+        EXPECT_EQ(r.err, name + ": error: no triangles, lines or points to draw [invalid-scene]\n");
         const RunResult s = mmm({"sequence", name, name, "--frames", "2", "-o", "seq"});
         EXPECT_EQ(s.exit_code, 1);
-        EXPECT_EQ(s.err, name + ": error: no triangles to draw [invalid-scene]\n" + name +
-                             ": error: no triangles to draw [invalid-scene]\n");
+        EXPECT_EQ(s.err, name + ": error: no triangles, lines or points to draw [invalid-scene]\n" + name +
+                             ": error: no triangles, lines or points to draw [invalid-scene]\n");
         EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
         std::filesystem::remove(dir / name);
     }

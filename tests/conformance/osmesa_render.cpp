@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <span>
 #include <utility>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -355,24 +356,57 @@ std::string validate(const raster::DrawMesh& mesh, const raster::Scene& scene) {
         if (index >= mesh.positions.size()) return "vertex index out of range";
     for (std::int32_t material : mesh.triangle_material)
         if (material >= static_cast<std::int32_t>(scene.materials.size())) return "material index out of range";
+    if (mesh.line_indices.size() % 2 != 0) return "line index count is not even";
+    for (const auto list : {mesh.line_indices, mesh.point_indices})
+        for (std::uint32_t index : list)
+            if (index >= mesh.positions.size()) return "line or point vertex index out of range";
+    for (const auto list : {mesh.line_material, mesh.point_material})
+        for (std::int32_t material : list)
+            if (material >= static_cast<std::int32_t>(scene.materials.size())) return "material index out of range";
     return {};
 }
 
-/// Draws runs of consecutive triangles with the same material, in submission order (depth
-/// ties are resolved by order under GL_LESS, the same as mmm's in-order tiles).
-void draw_triangles(const raster::DrawMesh& mesh, const raster::Scene& scene, TextureCache& cache, bool lit) {
-    const std::size_t triangles = mesh.indices.size() / 3;
-    auto material_of = [&](std::size_t t) { return mesh.triangle_material.empty() ? -1 : mesh.triangle_material[t]; };
-    for (std::size_t first = 0; first < triangles;) {
+/// Draws primitives [first, end) of one kind (`per` indices each, GL `mode`) in runs of
+/// consecutive primitives with the same material, in submission order (depth ties are resolved
+/// by order under GL_LESS, the same as mmm's in-order tiles).
+void draw_runs(GLenum mode, std::size_t per, std::span<const std::uint32_t> indices,
+               std::span<const std::int32_t> materials, std::size_t first, std::size_t end,
+               const raster::Scene& scene, TextureCache& cache, bool lit) {
+    auto material_of = [&](std::size_t t) { return t < materials.size() ? materials[t] : -1; };
+    while (first < end) {
         const int material_index = material_of(first);
-        std::size_t end = first + 1;
-        while (end < triangles && material_of(end) == material_index) ++end;
+        std::size_t run_end = first + 1;
+        while (run_end < end && material_of(run_end) == material_index) ++run_end;
         const raster::Material material =
             material_index < 0 ? raster::Material{} : scene.materials[static_cast<std::size_t>(material_index)];
         if (lit) set_material(material);
         bind_material_textures(material, cache, scene.blend);
-        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>((end - first) * 3), GL_UNSIGNED_INT, mesh.indices.data() + first * 3);
-        first = end;
+        glDrawElements(mode, static_cast<GLsizei>((run_end - first) * per), GL_UNSIGNED_INT, indices.data() + first * per);
+        first = run_end;
+    }
+}
+
+/// Triangles, then lines (GL_LINES, width 1, not smoothed) and points (GL_POINTS, size 1), in
+/// the mesh's run order (raster::DrawMesh::order; what the runs do not reach comes after them,
+/// triangles, lines, points).
+void draw_primitives(const raster::DrawMesh& mesh, const raster::Scene& scene, TextureCache& cache, bool lit) {
+    glLineWidth(1.0f);  // GL's defaults, set so the mirror says what it draws (§3.3, §3.4)
+    glPointSize(1.0f);
+    glDisable(GL_LINE_SMOOTH);
+    glDisable(GL_POINT_SMOOTH);
+    const std::size_t totals[3] = {mesh.indices.size() / 3, mesh.line_indices.size() / 2, mesh.point_indices.size()};
+    std::size_t drawn[3] = {0, 0, 0};
+    const auto draw_kind = [&](int kind, std::size_t count) {
+        const std::size_t first = std::min(drawn[kind], totals[kind]);
+        const std::size_t end = std::min(drawn[kind] + count, totals[kind]);
+        drawn[kind] += count;
+        if (kind == 0) draw_runs(GL_TRIANGLES, 3, mesh.indices, mesh.triangle_material, first, end, scene, cache, lit);
+        if (kind == 1) draw_runs(GL_LINES, 2, mesh.line_indices, mesh.line_material, first, end, scene, cache, lit);
+        if (kind == 2) draw_runs(GL_POINTS, 1, mesh.point_indices, mesh.point_material, first, end, scene, cache, lit);
+    };
+    for (const raster::PrimitiveRun& run : mesh.order) draw_kind(static_cast<int>(run.kind) % 3, run.count);
+    for (int kind = 0; kind < 3; ++kind) {
+        if (drawn[kind] < totals[kind]) draw_kind(kind, totals[kind] - drawn[kind]);
     }
 }
 
@@ -439,7 +473,7 @@ OsmesaResult render_osmesa(const raster::DrawMesh& mesh, const raster::Scene& sc
     set_up_vertex_arrays(mesh);
     {
         TextureCache cache(scene, float_textures ? GL_RGBA32F_ARB : GL_RGBA8);
-        draw_triangles(mesh, scene, cache, lit);
+        draw_primitives(mesh, scene, cache, lit);
         glFinish();
         read_back(scene, target);
     }

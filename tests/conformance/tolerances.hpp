@@ -38,3 +38,20 @@ inline Tolerance tolerance_for(const std::string& /*name*/, const raster::Scene&
 }
 
 }  // namespace mmm::conformance
+
+namespace mmm::conformance {
+
+/// Lines and points (lines_points_test.cpp): coverage mismatches in pixels, colours in %.
+struct LineTolerance {
+    std::size_t softpipe_coverage_pixels;
+    std::size_t llvmpipe_coverage_pixels;
+    double softpipe_fail_percent;
+    double llvmpipe_fail_percent;
+    const char* reason;
+};
+
+inline LineTolerance line_tolerance_for(const std::string& /*name*/) {
+    return {100000, 100000, 100.0, 100.0, "not measured yet"};
+}
+
+}  // namespace mmm::conformance

@@ -30,6 +30,8 @@ nlohmann::ordered_json info_json(const loaders::Mesh& mesh, const std::vector<co
     j["normals"] = mesh.normal_count;
     j["vertices"] = mesh.vertex_count();
     j["triangles"] = mesh.triangle_count();
+    j["lines"] = mesh.line_count();
+    j["points"] = mesh.point_count();
     j["materials"] = mesh.materials.size();
     j["material_list"] = nlohmann::ordered_json::array();
     for (const loaders::Material& m : mesh.materials) {
@@ -70,6 +72,9 @@ void print_text(const std::string& path, const loaders::Mesh& mesh, std::size_t 
     std::printf("  normals    %zu%s\n", mesh.normal_count, mesh.normals_generated ? " (normals generated)" : "");
     std::printf("  vertices   %zu (%s)\n", mesh.vertex_count(), vertex_note);
     std::printf("  triangles  %zu\n", mesh.triangle_count());
+    // Lines (segments of `l`) and points (of `p`) only when the file has some.
+    if (mesh.line_count() > 0) std::printf("  lines      %zu\n", mesh.line_count());
+    if (mesh.point_count() > 0) std::printf("  points     %zu\n", mesh.point_count());
     std::printf("  materials  %zu\n", mesh.materials.size());
     for (const loaders::Material& m : mesh.materials) print_material(m);
     std::printf("  groups     %zu\n", mesh.groups.size());

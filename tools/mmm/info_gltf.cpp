@@ -20,7 +20,7 @@ namespace mmm::cli {
 namespace {
 
 struct MeshCounts {
-    std::size_t vertices = 0, triangles = 0;
+    std::size_t vertices = 0, triangles = 0, lines = 0, points = 0;
 };
 
 MeshCounts counts(const loaders::GltfMesh& mesh) {
@@ -28,6 +28,8 @@ MeshCounts counts(const loaders::GltfMesh& mesh) {
     for (const loaders::GltfPrimitive& p : mesh.primitives) {
         c.vertices += p.mesh.vertex_count();
         c.triangles += p.mesh.triangle_count();
+        c.lines += p.mesh.line_count();  // modes 1 to 3, as segments
+        c.points += p.mesh.point_count();
     }
     return c;
 }
@@ -40,7 +42,8 @@ nlohmann::ordered_json info_json(const loaders::GltfModel& m, std::size_t warnin
     for (const loaders::GltfMesh& mesh : m.meshes) {
         const MeshCounts c = counts(mesh);
         j["meshes"].push_back({{"name", mesh.name}, {"primitives", mesh.primitives.size()}, {"vertices", c.vertices},
-                               {"triangles", c.triangles}, {"targets", mesh.target_count()},
+                               {"triangles", c.triangles}, {"lines", c.lines}, {"points", c.points},
+                               {"targets", mesh.target_count()},
                                {"target_names", mesh.target_names}});
     }
     j["animations"] = nlohmann::ordered_json::array();
@@ -58,8 +61,11 @@ nlohmann::ordered_json info_json(const loaders::GltfModel& m, std::size_t warnin
 
 void print_mesh(const loaders::GltfMesh& mesh) {
     const MeshCounts c = counts(mesh);
-    std::printf("    %s  primitives %zu  vertices %zu  triangles %zu  targets %zu", display_name(mesh.name).c_str(),
-                mesh.primitives.size(), c.vertices, c.triangles, mesh.target_count());
+    std::printf("    %s  primitives %zu  vertices %zu  triangles %zu", display_name(mesh.name).c_str(),
+                mesh.primitives.size(), c.vertices, c.triangles);
+    if (c.lines > 0) std::printf("  lines %zu", c.lines);
+    if (c.points > 0) std::printf("  points %zu", c.points);
+    std::printf("  targets %zu", mesh.target_count());
     for (std::size_t k = 0; k < mesh.target_names.size(); ++k)
         std::printf("%s%s", k == 0 ? " (" : ", ", core::printable(mesh.target_names[k]).c_str());
     std::printf("%s\n", mesh.target_names.empty() ? "" : ")");

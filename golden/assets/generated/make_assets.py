@@ -262,6 +262,116 @@ def make_pic_face():
         comment="2x2 quad facing +z as two triangles, uv 0..1 (v = 0 at the bottom), map_Kd face.pic")
 
 
+# ---- lines and points (GL_LINES, GL_POINTS, width and size 1) ------------------------------------
+
+def make_wire_cube():
+    """A vertex-coloured cube, its twelve edges as `l` chains just outside it (their own vertices,
+    white to yellow), and `p` points on a larger cube's corners and edge midpoints."""
+    corners = [(x, y, z) for x in (-0.5, 0.5) for y in (-0.5, 0.5) for z in (-0.5, 0.5)]
+    pos, nrm, uv, faces = cube_vertices()
+    lines = ["# a cube with its edges as l lines (depth-tested against it) and p points around it",
+             "# (GL_LINES and GL_POINTS: width and size 1)"]
+    for p in pos:
+        lines.append("v %.6f %.6f %.6f %.6f %.6f %.6f" % (p + tuple(c + 0.5 for c in p)))
+    for n in nrm:
+        lines.append("vn %.6f %.6f %.6f" % n)
+    for f in faces:
+        lines.append("f " + " ".join("%d//%d" % (i + 1, i + 1) for i in f))
+    base = len(pos)
+    for p in corners:  # the edges' vertices, 1% outside the faces
+        q = tuple(1.01 * c for c in p)
+        lines.append("v %.6f %.6f %.6f %.6f %.6f %.6f" % (q + (1.0, 1.0, 0.5 + q[1])))
+    # Corner i has x, y, z from its bits 4, 2, 1. The x = -0.5 face as one chain, the other
+    # eight edges as single segments.
+    chain = [0, 1, 3, 2, 0]
+    lines.append("l " + " ".join("%d" % (base + i + 1) for i in chain))
+    in_chain = {frozenset(e) for e in zip(chain, chain[1:])}
+    for i in range(8):
+        for bit in (4, 2, 1):
+            if i & bit == 0 and frozenset((i, i | bit)) not in in_chain:
+                lines.append("l %d %d" % (base + i + 1, base + (i | bit) + 1))
+    dots = base + len(corners)
+    points = []
+    for x in (-1, 0, 1):
+        for y in (-1, 0, 1):
+            for z in (-1, 0, 1):
+                if (x, y, z) != (0, 0, 0):
+                    points.append((0.8 * x, 0.8 * y, 0.8 * z))
+    for p in points:
+        lines.append("v %.6f %.6f %.6f %.6f %.6f %.6f" % (p + (0.4 + 0.3 * p[0], 1.0, 0.4 + 0.3 * p[2])))
+    lines.append("p " + " ".join("%d" % (dots + i + 1) for i in range(len(points))))
+    write("wire_cube.obj", "\n".join(lines) + "\n")
+
+
+def make_lines_gltf():
+    """glTF modes 0, 2 and 3 beside a triangle: a LINE_LOOP (a hexagon), a LINE_STRIP (a spiral)
+    and POINTS (a ring), each with its own material, in one mesh; indices for the loop only."""
+    import base64
+    import json
+
+    def floats(values):
+        return struct.pack("<%df" % len(values), *values)
+
+    hexagon = [(0.9 * math.cos(math.pi / 3 * i), 0.9 * math.sin(math.pi / 3 * i), 0.0) for i in range(6)]
+    spiral = [(0.05 * i * math.cos(0.5 * i), 0.05 * i * math.sin(0.5 * i), 0.02 * i) for i in range(16)]
+    ring = [(1.2 * math.cos(math.pi / 8 * i), 1.2 * math.sin(math.pi / 8 * i), -0.2) for i in range(16)]
+    triangle = [(-0.4, -0.3, -0.1), (0.4, -0.3, -0.1), (0.0, 0.45, -0.1)]
+    loop_order = [0, 1, 2, 3, 4, 5]
+    parts, views, accessors = [], [], []
+
+    def add(data, count, kind, target=None, bounds=None, component=5126):
+        offset = sum(len(p) for p in parts)
+        parts.append(data)
+        view = {"buffer": 0, "byteOffset": offset, "byteLength": len(data)}
+        if target:
+            view["target"] = target
+        views.append(view)
+        accessor = {"bufferView": len(views) - 1, "componentType": component, "count": count, "type": kind}
+        if bounds:
+            accessor["min"], accessor["max"] = bounds
+        accessors.append(accessor)
+        return len(accessors) - 1
+
+    def positions(points):
+        flat = [c for p in points for c in p]
+        lo = [round(min(p[k] for p in points), 6) for k in range(3)]
+        hi = [round(max(p[k] for p in points), 6) for k in range(3)]
+        # Bounds rounded outward a little so the float32 values lie inside them.
+        lo = [v - 1e-6 for v in lo]
+        hi = [v + 1e-6 for v in hi]
+        return add(floats(flat), len(points), "VEC3", 34962, (lo, hi))
+
+    hexagon_at = positions(hexagon)
+    loop_indices = add(struct.pack("<6H", *loop_order), 6, "SCALAR", 34963, None, 5123)  # 12 bytes: aligned
+    spiral_at = positions(spiral)
+    ring_at = positions(ring)
+    triangle_at = positions(triangle)
+    buffer = b"".join(parts)
+    gltf = {
+        "asset": {"version": "2.0", "generator": "mmm golden/assets/generated/make_assets.py"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0, "name": "lines_and_points"}],
+        "materials": [
+            {"name": "loop", "pbrMetallicRoughness": {"baseColorFactor": [1.0, 0.8, 0.2, 1.0]}},
+            {"name": "strip", "pbrMetallicRoughness": {"baseColorFactor": [0.3, 0.9, 1.0, 1.0]}},
+            {"name": "ring", "pbrMetallicRoughness": {"baseColorFactor": [1.0, 0.4, 0.7, 1.0]}},
+            {"name": "triangle", "pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.5, 0.6, 1.0]}},
+        ],
+        "meshes": [{"name": "lines_and_points", "primitives": [
+            {"attributes": {"POSITION": triangle_at}, "material": 3, "mode": 4},
+            {"attributes": {"POSITION": hexagon_at}, "indices": loop_indices, "material": 0, "mode": 2},
+            {"attributes": {"POSITION": spiral_at}, "material": 1, "mode": 3},
+            {"attributes": {"POSITION": ring_at}, "material": 2, "mode": 0},
+        ]}],
+        "buffers": [{"byteLength": len(buffer),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(buffer).decode("ascii")}],
+        "bufferViews": views,
+        "accessors": accessors,
+    }
+    write("lines_points.gltf", json.dumps(gltf, indent=1) + "\n")
+
+
 if __name__ == "__main__":
     make_cubes()
     make_sphere()
@@ -271,3 +381,5 @@ if __name__ == "__main__":
     make_fan()
     make_textures()
     make_pic_face()
+    make_wire_cube()
+    make_lines_gltf()

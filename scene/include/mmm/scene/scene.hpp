@@ -36,6 +36,21 @@ struct KeyMaterials {
 /// down is not compared).
 [[nodiscard]] bool same_materials(const KeyMaterials& a, const KeyMaterials& b);
 
+/// A mesh's lines and points beside its triangles, and the order between the three (the fields
+/// raster::DrawMesh takes). Morphing moves their vertices like the triangles'; the lists
+/// themselves are the first key's, and every key must have the same.
+struct LinesAndPoints {
+    std::vector<std::uint32_t> line_indices;   ///< 2 per segment
+    std::vector<std::int32_t> line_material;   ///< one per segment; -1 = GL's default material
+    std::vector<std::uint32_t> point_indices;
+    std::vector<std::int32_t> point_material;
+    std::vector<raster::PrimitiveRun> order;   ///< empty: triangles only, or triangles first
+    bool empty() const { return line_indices.empty() && point_indices.empty(); }
+    bool operator==(const LinesAndPoints& other) const;
+};
+/// The lines, points and order of a loaded mesh.
+[[nodiscard]] LinesAndPoints lines_and_points_of(const loaders::Mesh& mesh);
+
 /// The loaded meshes, materials and textures of a scene: everything that does not change with t.
 /// `keys` holds the meshes loaded, in the order asked for (FrameChoice::keys, or a sequence's list).
 struct SceneAssets {
@@ -43,6 +58,7 @@ struct SceneAssets {
     std::vector<std::string> key_names;          ///< file names, for messages
     std::vector<KeyMaterials> key_materials;     ///< one per key once all morph (none for glTF)
     std::vector<std::int32_t> triangle_material; ///< from A; -1 = GL's default material
+    LinesAndPoints lines_points;                 ///< from A
     raster::Scene scene;                         ///< everything but the morph-dependent blend
     std::vector<core::Diagnostic> diagnostics;
     bool ok() const { return !core::has_errors(diagnostics); }
@@ -120,9 +136,11 @@ struct PreparedScene {
     raster::Scene scene;
     morph::Frame frame;
     std::vector<std::int32_t> triangle_material;
+    LinesAndPoints lines_points;
     std::vector<core::Diagnostic> diagnostics;
     bool ok() const { return !core::has_errors(diagnostics); }
-    /// Spans into `frame` and `triangle_material`: valid while this object lives unchanged.
+    /// Spans into `frame`, `triangle_material` and `lines_points`: valid while this object
+    /// lives unchanged.
     raster::DrawMesh mesh() const;
 };
 
