@@ -46,6 +46,15 @@ TEST_F(Info, JsonOfTheDemoCube) {
 )");
 }
 
+TEST_F(Info, CountsLinesAndPoints) {
+    write_text(dir.path() / "wire.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nl 1 2 3 4 1\np 1 3\nf 1 2 3\n");
+    const RunResult r = mmm({"info", "wire.obj"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("  triangles  1\n  lines      4\n  points     2\n"), std::string::npos) << r.out;
+    const RunResult j = mmm({"info", "--json", "wire.obj"});
+    EXPECT_NE(j.out.find("\"triangles\": 1,\n  \"lines\": 4,\n  \"points\": 2,"), std::string::npos) << j.out;
+}
+
 TEST_F(Info, TextOfTheDemoCube) {
     const RunResult r = mmm({"info", "cube.obj"});
     EXPECT_EQ(r.exit_code, 0);

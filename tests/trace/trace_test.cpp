@@ -77,6 +77,8 @@ TEST_P(GoldenTrace, TracedColourIsTheRenderedPixel)
     ASSERT_TRUE(spec.ok());
     const mmm::scene::PreparedScene prepared = mmm::scene::prepare_scene(spec.spec);
     ASSERT_TRUE(prepared.ok());
+    // trace_pixel follows triangles only (raster/README.md, "Lines and points").
+    if (!prepared.lines_points.empty()) GTEST_SKIP() << name << " draws lines or points, which mmm trace does not follow";
     ASSERT_EQ(prepared.scene.width, image.width);
     ASSERT_EQ(prepared.scene.height, image.height);
 

@@ -826,9 +826,14 @@ void ObjParser::give_loose_vertices_the_current_normal(Mesh& out) {
     std::vector<std::uint8_t> on_face(out.positions.size(), 0);
     for (const std::uint32_t v : out.indices) on_face[v] = 1;
     const auto& keys = builder_.keys();
+    bool face_corner_generated = false;
     for (std::size_t v = 0; v < out.positions.size(); ++v) {
-        if (on_face[v] == 0 && keys[v].vn < 0) out.normals[v] = glm::vec3(0.0f, 0.0f, 1.0f);
+        if (keys[v].vn >= 0) continue;
+        if (on_face[v] != 0) face_corner_generated = true;
+        else out.normals[v] = glm::vec3(0.0f, 0.0f, 1.0f);
     }
+    // Only line and point vertices lacked vn: no face had its normals generated.
+    if (!face_corner_generated) out.normals_generated = false;
 }
 
 void ObjParser::resolve_materials() {

@@ -198,6 +198,8 @@ struct MtlResult {
 /// appearance (any mesh read from a file of triangles or convex polygons); otherwise the reader
 /// renumbers them. `mtllib` is written when non-empty; `g` and `usemtl` follow groups and
 /// materials (a return to material -1 after another cannot be expressed and is not written).
+/// Lines and points are not written (an `l` corner has no normal slot, so its vertices would
+/// not read back as the same unified vertices).
 [[nodiscard]] std::string format_obj(const Mesh& mesh, const std::string& mtllib = {});
 
 }  // namespace mmm::loaders
