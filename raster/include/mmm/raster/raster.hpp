@@ -137,7 +137,9 @@ struct PrimitiveRun {
 };
 
 /// The vertex data to draw; arrays are either empty or one entry per vertex. Lines and points
-/// index the same vertex arrays as triangles (one transform, one lighting, one morph).
+/// index the same vertex arrays as triangles (one transform, one lighting, one morph); their
+/// members come last and have default initialisers, so `{positions, ..., triangle_material}`
+/// still initialises a mesh of triangles.
 struct DrawMesh {
     std::span<const glm::vec3> positions;
     std::span<const glm::vec3> normals;
@@ -147,15 +149,15 @@ struct DrawMesh {
     std::span<const std::int32_t> triangle_material; ///< empty = all -1
     /// GL_LINES: 2 per segment (strips and loops are expanded by the caller); width 1, not
     /// antialiased, the diamond-exit rule (raster/README.md, "Lines and points").
-    std::span<const std::uint32_t> line_indices;
-    std::span<const std::int32_t> line_material;     ///< one per segment; empty = all -1
+    std::span<const std::uint32_t> line_indices{};
+    std::span<const std::int32_t> line_material{};     ///< one per segment; empty = all -1
     /// GL_POINTS: 1 per point; size 1, not antialiased.
-    std::span<const std::uint32_t> point_indices;
-    std::span<const std::int32_t> point_material;    ///< one per point; empty = all -1
+    std::span<const std::uint32_t> point_indices{};
+    std::span<const std::int32_t> point_material{};    ///< one per point; empty = all -1
     /// The submission order between the kinds, as runs drawn one after the other (a tie in the
     /// depth test goes to the first drawn). Empty: all triangles, then all lines, then all points.
     /// Primitives the runs do not reach are drawn after them in that same order.
-    std::span<const PrimitiveRun> order;
+    std::span<const PrimitiveRun> order{};
 };
 
 struct Framebuffer {
