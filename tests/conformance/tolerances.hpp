@@ -1,6 +1,7 @@
 #pragma once
 // How far mmm may be from Mesa, per scene, and why. Every allowance names its cause; the causes
 // are measured and explained in tests/conformance/README.md ("Systematic differences").
+#include <cstddef>
 #include <string>
 
 #include "mmm/raster/raster.hpp"
@@ -50,8 +51,22 @@ struct LineTolerance {
     const char* reason;
 };
 
-inline LineTolerance line_tolerance_for(const std::string& /*name*/) {
-    return {100000, 100000, 100.0, 100.0, "not measured yet"};
+/// Measured 2026-12-24 (Mesa 22.3.6): README "Lines and points". llvmpipe implements the
+/// diamond-exit rule; its differences from mmm's exact evaluation are single pixels moved to
+/// the neighbouring row or column where a segment passes within rounding of a diamond's corner,
+/// and one end fragment (GL 1.5 §3.4.1 allows each: a fragment within one pixel of the rule's,
+/// a count within one). softpipe steps its lines its own way and differs from llvmpipe by as
+/// much as from mmm (thousands of pixels, the same ones), so only its colours on the common
+/// pixels and a loose coverage bound are asserted.
+inline LineTolerance line_tolerance_for(const std::string& name) {
+    if (name == "random_points")  // measured 12 / 0 pixels, 0.018% / 0%
+        return {30, 0, 0.1, 0.1, "points: llvmpipe exact; softpipe puts 12 of 2000 points in a neighbouring pixel"};
+    if (name == "lit_wire_sphere")  // measured 3349 / 10 pixels, 5.7% / 0.04%
+        return {4500, 24, 8.0, 0.5,
+                "lines: llvmpipe differs on 5 pixels moved by one (corner ties); softpipe's own line stepping"};
+    return {8000, 16, 20.0, 0.5,  // random_segments: measured 6429 / 5 pixels, 16.2% / 0.029%
+            "lines: llvmpipe differs on 2 pixels moved by one (corner ties) and 1 end fragment; softpipe's own "
+            "line stepping"};
 }
 
 }  // namespace mmm::conformance
