@@ -17,10 +17,10 @@
 // column's centre (|slope| ≤ 1); the three rows around that height are tested exactly.
 // Likewise per row for a y-major segment.
 //
-// Attributes (§3.4.1 eq. 3.1): t = ((p_r - p_a) · (p_b - p_a)) / |p_b - p_a|² at the fragment
+// Attributes (§3.4.1): t = ((p_r - p_a) · (p_b - p_a)) / |p_b - p_a|² at the fragment
 // centre p_r, clamped to 0..1 (a centre beside an endpoint projects a little outside the
-// segment); colours, normals and texture coordinates perspective-correct (eq. 3.4),
-// depth linear in t (eq. 3.5). As for triangles, t for the attributes comes from the unsnapped
+// segment); colours, normals and texture coordinates perspective-correct,
+// depth linear in t. As for triangles, t for the attributes comes from the unsnapped
 // window positions, t for the depth from the snapped ones the coverage used.
 #include <algorithm>
 #include <cmath>
@@ -138,13 +138,13 @@ WindowSegment unsnapped(const SetupLine& line, int height)
     return w;
 }
 
-// Eq. 3.1 at the point (px, py), not clamped.
+// §3.4.1's t at the point (px, py), not clamped.
 double parameter_at(const WindowSegment& w, double px, double py)
 {
     return ((px - w.ax) * w.dx + (py - w.ay) * w.dy) * w.inv_length2;
 }
 
-// Eq. 3.4: the weight of b for the perspective-correct attributes at parameter t.
+// The weight of b for the perspective-correct attributes at parameter t.
 float perspective_weight(const SetupLine& line, double t)
 {
     const double fa = (1.0 - t) * static_cast<double>(line.screen_a.inv_w);
@@ -163,7 +163,6 @@ struct LineFragmentShading {
     const SetupLine& line;
     const WindowSegment& window;
     double px, py;
-    bool x_major;
     FragmentAttributes operator()() const
     {
         const double t = std::clamp(parameter_at(window, px, py), 0.0, 1.0);
@@ -174,11 +173,14 @@ struct LineFragmentShading {
         f.secondary = line.a.secondary + (line.b.secondary - line.a.secondary) * l;
         f.uv = uv_at(line, l);
         f.normal_eye = line.a.normal_eye + (line.b.normal_eye - line.a.normal_eye) * l;
-        // λ from the uv change to the next fragment along the major axis (like the difference to
-        // the neighbouring pixel centre a triangle uses); nothing changes across the line.
-        const double step_t = x_major ? parameter_at(window, px + 1.0, py) : parameter_at(window, px, py + 1.0);
-        const glm::vec2 step = uv_at(line, perspective_weight(line, step_t)) - uv_at(line, perspective_weight(line, parameter_at(window, px, py)));
-        (x_major ? f.duv_dx : f.duv_dy) = step;
+        // λ from GL's ρ of a line segment (§3.8.8 eq. 3.18): the change of (u, v) over one pixel
+        // of length along the segment, taken as a difference like a triangle's to its neighbouring
+        // pixel centre; nothing changes across a width-1 line, so the other derivative is 0.
+        const double length = std::sqrt(window.dx * window.dx + window.dy * window.dy);
+        if (!(length > 0.0)) return f;
+        const double ahead_t = parameter_at(window, px + window.dx / length, py + window.dy / length);
+        const double here_t = parameter_at(window, px, py);
+        f.duv_dx = uv_at(line, perspective_weight(line, ahead_t)) - uv_at(line, perspective_weight(line, here_t));
         return f;
     }
 };
@@ -227,7 +229,7 @@ void rasterize_line(const FrameContext& frame, const SetupLine& line, TileTarget
     const std::int64_t dx = line.bx - line.ax, dy = line.by - line.ay;
     const bool x_major = (dx < 0 ? -dx : dx) >= (dy < 0 ? -dy : dy);
     const WindowSegment window = unsnapped(line, frame.height);
-    // Depth is linear in t (eq. 3.5), with t from the snapped positions coverage used.
+    // Depth is linear in t (§3.4.1), with t from the snapped positions coverage used.
     const double sdx = static_cast<double>(dx), sdy = static_cast<double>(dy);
     const double inv_length2 = 1.0 / (sdx * sdx + sdy * sdy);
     const double za = line.screen_a.z, dz = static_cast<double>(line.screen_b.z) - za;
@@ -241,7 +243,7 @@ void rasterize_line(const FrameContext& frame, const SetupLine& line, TileTarget
         const double t_depth = std::clamp(
             (static_cast<double>(cx - line.ax) * sdx + static_cast<double>(cy - line.ay) * sdy) * inv_length2, 0.0, 1.0);
         const float z = static_cast<float>(za + t_depth * dz);
-        const LineFragmentShading shading{line, window, column + 0.5, gl_row + 0.5, x_major};
+        const LineFragmentShading shading{line, window, column + 0.5, gl_row + 0.5};
         write_fragment(frame, tile, column, image_row, z, line.material, shading);
     };
     // The major axis's pixels inside the tile, and per pixel the three minor-axis candidates
