@@ -47,8 +47,6 @@ TEST(GltfInfo, AnimatedMorphCubeAsJsonWithItsWarningsOnStderr) {
       "triangles": 12,
       "lines": 0,
       "points": 0,
-  "lines": 0,
-  "points": 0,
       "targets": 2,
       "target_names": []
     }
