@@ -5,8 +5,10 @@
 //                                           (parallel over blocks of vertices / combinations)
 //   2. primitive assembly, facing and culling (assemble.cpp), clipping (clip.cpp), setup and
 //      binning (setup.cpp)                  (parallel over chunks of k_chunk_triangles)
-//   3. per 64×64 tile (parallel over tiles): coverage and depth of every triangle binned to it
-//      (rasterize.cpp), then one shading pass over the tile's visible fragments (fragment.cpp)
+//      lines and points likewise (lines.cpp, points.cpp), in chunks of their own
+//   3. per 64×64 tile (parallel over tiles): coverage and depth of every triangle, line and
+//      point binned to it, in submission order (rasterize.cpp, lines.cpp, points.cpp,
+//      submission.cpp), then one shading pass over the tile's visible fragments (fragment.cpp)
 //   4. each finished tile stored into the kept planes (8-bit or float rows of its band); a band
 //      whose tiles are all stored goes to the caller's BandOutput while later bands are drawn;
 //      the depth view, whose grey levels need the whole frame's depth, last (debug.cpp)
@@ -25,6 +27,7 @@
 
 #include <glm/matrix.hpp>
 
+#include "lines_points.hpp"
 #include "stages.hpp"
 #include "unorm8.hpp"
 
@@ -285,12 +288,13 @@ void store_tile(const detail::TileTarget& t, int band_y0, int width, const Plane
 // (coverage and depth only), then writes every pixel's colour once: its winner's, or the
 // background; the coverage and overdraw views then colour the counts. All in the calling
 // thread's tile buffers, which the caller stores.
-void draw_tile(const detail::FrameContext& frame, const std::vector<detail::Chunk>& chunks, std::size_t tile,
-               bool counts, detail::TileTarget& t)
+void draw_tile(const detail::FrameContext& frame, const std::vector<detail::Chunk>& chunks,
+               const detail::LinePointWork& lines_points, std::size_t tile, bool counts, detail::TileTarget& t)
 {
     constexpr std::size_t k_tile_pixels = static_cast<std::size_t>(detail::k_tile_size * detail::k_tile_size);
     // All null between tiles: shade_tile resets the entries it reads.
     thread_local std::vector<detail::Visible> visible(k_tile_pixels);
+    thread_local std::vector<glm::vec4> preshaded(k_tile_pixels);
     thread_local std::vector<glm::vec4> color(k_tile_pixels);
     thread_local std::vector<float> depth(k_tile_pixels);
     thread_local std::vector<std::uint32_t> overdraw(k_tile_pixels);
@@ -305,14 +309,11 @@ void draw_tile(const detail::FrameContext& frame, const std::vector<detail::Chun
     t.depth = depth.data();
     t.overdraw = counts ? overdraw.data() : nullptr;
     t.visible = visible.data();
+    t.preshaded = preshaded.data();
     t.fragments = 0;
     std::fill(depth.begin(), depth.end(), 1.0f);
     if (counts) std::fill(overdraw.begin(), overdraw.end(), 0u);
-    for (const detail::Chunk& chunk : chunks) {
-        for (std::uint32_t i = chunk.bin_offsets[tile]; i < chunk.bin_offsets[tile + 1]; ++i) {
-            detail::rasterize_triangle(frame, chunk, chunk.triangles[chunk.bin_items[i]], t);
-        }
-    }
+    detail::rasterize_tile(frame, chunks, lines_points, tile, t);
     detail::shade_tile(frame, t);
     if (!counts) return;
     const DebugView view = frame.scene->debug_view;
@@ -350,6 +351,28 @@ void fill_bands(int width, int height, FrameOutput& out, const Pixel& pixel)
     }
 }
 
+// Lines and points (lines_points.hpp), in fixed chunks like the triangles.
+template <class Cancelled>
+void setup_lines_and_points(const detail::FrameContext& frame, int threads, const Cancelled& cancelled,
+                            detail::LinePointWork& work)
+{
+    const DrawMesh& mesh = *frame.mesh;
+    detail::prepare_lines_and_points(mesh, work);
+    const std::size_t lines = mesh.line_indices.size() / 2, points = mesh.point_indices.size();
+    parallel_for(work.lines.size() + work.points.size(), threads, [&](std::size_t c) {
+        if (cancelled()) return;
+        if (c < work.lines.size()) {
+            const std::size_t first = c * detail::k_chunk_lines;
+            detail::setup_line_chunk(frame, first, std::min(first + detail::k_chunk_lines, lines), work.lines[c]);
+            return;
+        }
+        const std::size_t first = (c - work.lines.size()) * detail::k_chunk_points;
+        detail::setup_point_chunk(frame, first, std::min(first + detail::k_chunk_points, points),
+                                  work.points[c - work.lines.size()]);
+    });
+}
+
+
 // The depth view: the grey levels from the whole frame's depth (drawn first into `depth`).
 void finish_depth_view(const Scene& scene, const std::vector<float>& depth, int width, int height, FrameOutput& out)
 {
@@ -375,6 +398,8 @@ DrawStats draw_frame(const DrawMesh& mesh, const Scene& scene, const DrawOptions
 {
     DrawStats stats;
     stats.triangles_in = mesh.indices.size() / 3;
+    stats.lines_in = mesh.line_indices.size() / 2;
+    stats.points_in = mesh.point_indices.size();
     if (width == 0 || height == 0) return stats;
     if (mesh.positions.empty()) {
         clear_frame(scene, width, height, out);
@@ -389,8 +414,10 @@ DrawStats draw_frame(const DrawMesh& mesh, const Scene& scene, const DrawOptions
     // directly would get the worker's own, empty, instance.)
     thread_local detail::FrameContext frame_storage;
     thread_local std::vector<detail::Chunk> chunk_storage;
+    thread_local detail::LinePointWork line_point_storage;
     detail::FrameContext& frame = frame_storage;
     std::vector<detail::Chunk>& chunks = chunk_storage;
+    detail::LinePointWork& lines_points = line_point_storage;
     frame.width = width;
     frame.height = height;
     detail::prepare_frame(mesh, scene, frame);
@@ -429,6 +456,7 @@ DrawStats draw_frame(const DrawMesh& mesh, const Scene& scene, const DrawOptions
         const std::size_t first = c * k_chunk_triangles;
         detail::setup_chunk(frame, first, std::min(first + k_chunk_triangles, triangles), chunks[c]);
     });
+    setup_lines_and_points(frame, threads, cancelled, lines_points);
 
     // 3. Tiles, in row-major order: a band's tiles are drawn together, so its rows are soon
     // complete. The depth view draws depth alone into a whole-frame plane first.
@@ -453,7 +481,7 @@ DrawStats draw_frame(const DrawMesh& mesh, const Scene& scene, const DrawOptions
         const std::optional<BandRows> rows = tiles_out.rows(band);
         if (!rows) return;  // the stream stopped
         detail::TileTarget t;
-        draw_tile(frame, chunks, tile, counts, t);
+        draw_tile(frame, chunks, lines_points, tile, counts, t);
         store_tile(t, band * k_band_rows, width, tiles_out.planes(), *rows);
         tile_fragments[tile] = t.fragments;
         tiles_out.tile_stored(band);
@@ -465,6 +493,8 @@ DrawStats draw_frame(const DrawMesh& mesh, const Scene& scene, const DrawOptions
         stats.triangles_drawn += chunk.triangles.size();
     }
     for (std::uint64_t f : tile_fragments) stats.fragments += f;
+    for (const detail::LineChunk& chunk : lines_points.lines) stats.lines_drawn += chunk.lines.size();
+    for (const detail::PointChunk& chunk : lines_points.points) stats.points_drawn += chunk.points.size();
     if (depth_view && !cancelled()) finish_depth_view(scene, depth_frame.depth, width, height, out);
     stats.cancelled = cancelled() || out.stopped();
     return stats;
