@@ -2,17 +2,19 @@
 # Installs everything mmm builds and tests with, from Debian 12's packages. Idempotent; run as root.
 #   build:  cmake ninja g++ clang (ccache, used by CMake when present, so rebuilds are quick), GLM, libpng, OpenEXR, OpenImageIO (the optional-format module),
 #           assimp (the mmm_assimp module for 3DS, Collada, FBX, ... meshes; skipped by the build when absent),
-#           nlohmann-json, CLI11, tinygltf (the glTF reader), fast_float (float parsing where the
+#           nlohmann-json, CLI11, tinygltf (the glTF reader), pugixml (JUnit files read by `mmm golden merge`),
+#           cpp-httplib (`mmm golden review`'s local server), fast_float (float parsing where the
 #           standard library has no floating-point std::from_chars, e.g. libc++) (zlib for the tests that build PNG
 #           files byte by byte), pybind11 and the Python headers (the Python module, python/;
 #           setuptools, wheel and pip for `pip install --no-build-isolation ./python`)
 #   tests:  GoogleTest, Google Benchmark, tinyobjloader (loader cross-check),
 #           OSMesa (Mesa cross-check), openimageio-tools (idiff cross-check), chromium (report test),
 #           NumPy, pytest and pytest-xdist (the Python module's tests; xdist for the plugin's
-#           parallel-run tests, skipped without it)
+#           parallel-run tests, skipped without it), PyYAML (the docs' CI workflow examples parse)
 #   oracle: Node.js and Khronos glTF-Validator (npm `gltf-validator`, pinned, into
 #           $MMM_TEST_TOOLS, default /opt/mmm-test-tools; ctest's glTF agreement test runs it;
-#           MMM_WITH_VALIDATOR=0 skips it)
+#           MMM_WITH_VALIDATOR=0 skips it); with the browser, npm `puppeteer-core` (pinned, same
+#           folder, no browser download: it drives Debian's chromium) for `mmm golden review`'s test
 #   view:   SDL2 and Dear ImGui (`mmm view`'s window); Xvfb, xwd and ImageMagick for its tests,
 #           Xlib for its drag-and-drop test
 #   cross:  only with MMM_WITH_CROSS="LEG..." (or "all"): the determinism matrix's foreign legs
@@ -32,9 +34,9 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config clang lld ccache
   libglm-dev libpng-dev zlib1g-dev libopenexr-dev libopenimageio-dev openimageio-tools libassimp-dev
-  nlohmann-json3-dev libcli11-dev libtinygltf-dev libfast-float-dev
+  nlohmann-json3-dev libcli11-dev libtinygltf-dev libfast-float-dev libpugixml-dev libcpp-httplib-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-pytest-xdist python3-setuptools python3-wheel python3-pip
-  libgtest-dev libgmock-dev googletest libbenchmark-dev
+  libgtest-dev libgmock-dev googletest libbenchmark-dev python3-yaml
   libtinyobjloader-dev libosmesa6-dev
   libsdl2-dev libimgui-dev libx11-dev xvfb x11-apps imagemagick
   g++-aarch64-linux-gnu qemu-user
@@ -42,21 +44,27 @@ packages=(
 if [ "${MMM_WITH_BROWSER:-1}" = 1 ]; then packages+=(chromium); fi
 if [ "${MMM_WITH_VALIDATOR:-1}" = 1 ]; then packages+=(nodejs); fi
 gltf_validator_version=2.0.0-dev.3.10
+puppeteer_core_version=24.9.0  # the newest line that still runs on Debian 12's Node.js 18
 test_tools=${MMM_TEST_TOOLS:-/opt/mmm-test-tools}
 # The glTF-Validator comes from npm, the one package not in Debian; a Node.js that brings its own
 # npm (as NodeSource's does) is used as it is, else Debian's npm is added.
-install_validator() {
-  [ "${MMM_WITH_VALIDATOR:-1}" = 1 ] || return 0
-  if [ -f "$test_tools/node_modules/gltf-validator/package.json" ] &&
-     grep -q "\"version\": \"$gltf_validator_version\"" "$test_tools/node_modules/gltf-validator/package.json"; then
-    echo "install-deps: gltf-validator $gltf_validator_version already in $test_tools"
+install_npm_tool() {  # package version
+  if [ -f "$test_tools/node_modules/$1/package.json" ] &&
+     grep -q "\"version\": \"$2\"" "$test_tools/node_modules/$1/package.json"; then
+    echo "install-deps: $1 $2 already in $test_tools"
     return 0
   fi
   if ! command -v npm >/dev/null; then
     apt-get -o DPkg::Lock::Timeout=900 install -y -qq --no-install-recommends npm
   fi
   mkdir -p "$test_tools"
-  npm install --prefix "$test_tools" --no-audit --no-fund --save-exact "gltf-validator@$gltf_validator_version"
+  PUPPETEER_SKIP_DOWNLOAD=1 npm install --prefix "$test_tools" --no-audit --no-fund --save-exact "$1@$2"
+}
+install_validator() {
+  if [ "${MMM_WITH_VALIDATOR:-1}" = 1 ]; then install_npm_tool gltf-validator "$gltf_validator_version"; fi
+  if [ "${MMM_WITH_BROWSER:-1}" = 1 ] && [ "${MMM_WITH_VALIDATOR:-1}" = 1 ]; then
+    install_npm_tool puppeteer-core "$puppeteer_core_version"
+  fi
 }
 cross=" ${MMM_WITH_CROSS:-} "
 [ "$cross" = " all " ] && cross=" aarch64 s390x ppc64le i686 riscv64 mingw wasm "

@@ -53,6 +53,9 @@ std::string_view code_name(DiagCode code) {
         case DiagCode::golden_refused: return "golden-refused";
         case DiagCode::scene_unknown: return "scene-unknown";
         case DiagCode::invalid_tolerances: return "invalid-tolerances";
+        case DiagCode::invalid_results: return "invalid-results";
+        case DiagCode::results_conflict: return "results-conflict";
+        case DiagCode::shard_empty: return "shard-empty";
     }
     return "unknown";
 }

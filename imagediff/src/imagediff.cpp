@@ -396,12 +396,61 @@ std::string stats_to_json(const DiffStats& stats) {
     j["over_warn_percent"] = stats.over_warn_percent();
     j["max_diff"] = finite_or_null(stats.max_diff);
     j["max_at"] = {stats.max_x, stats.max_y, stats.max_channel};
+    j["max_values"] = {finite_or_null(stats.max_a), finite_or_null(stats.max_b)};
     j["mean"] = finite_or_null(stats.mean);
     j["rms"] = finite_or_null(stats.rms);
     j["psnr"] = finite_or_null(stats.psnr);
     j["ssim"] = finite_or_null(stats.ssim);
     j["result"] = verdict_name(stats.verdict);
     return j.dump();
+}
+
+namespace {
+
+/// A JSON number, or `fallback` for null (what stats_to_json writes for an infinite value).
+template <typename T>
+bool read_number(const nlohmann::json& j, const char* key, T& out, T fallback) {
+    if (!j.contains(key)) return false;
+    const nlohmann::json& v = j[key];
+    if (v.is_null()) out = fallback;
+    else if (v.is_number()) out = v.get<T>();
+    else return false;
+    return true;
+}
+
+}  // namespace
+
+std::optional<DiffStats> stats_from_json(std::string_view text) {
+    const nlohmann::json j = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
+    if (!j.is_object()) return std::nullopt;
+    DiffStats s;
+    const double inf = std::numeric_limits<double>::infinity();
+    bool ok = read_number(j, "width", s.width, 0) && read_number(j, "height", s.height, 0) &&
+              read_number(j, "pixels", s.pixels, std::uint64_t{0}) && read_number(j, "over_fail", s.over_fail, std::uint64_t{0}) &&
+              read_number(j, "max_diff", s.max_diff, inf) && read_number(j, "mean", s.mean, inf) &&
+              read_number(j, "rms", s.rms, inf) && read_number(j, "psnr", s.psnr, inf) && read_number(j, "ssim", s.ssim, 1.0);
+    read_number(j, "masked", s.masked, std::uint64_t{0});
+    read_number(j, "over_warn", s.over_warn, std::uint64_t{0});
+    const nlohmann::json& at = j.value("max_at", nlohmann::json());
+    ok = ok && at.is_array() && at.size() == 3 && at[0].is_number_integer() && at[1].is_number_integer() &&
+         at[2].is_number_integer();
+    if (!ok || s.width < 0 || s.height < 0) return std::nullopt;
+    s.max_x = at[0].get<int>();
+    s.max_y = at[1].get<int>();
+    s.max_channel = at[2].get<int>() & 3;
+    if (s.max_x < 0 || s.max_y < 0 || (s.width > 0 && s.max_x >= s.width) || (s.height > 0 && s.max_y >= s.height))
+        return std::nullopt;
+    const nlohmann::json& values = j.value("max_values", nlohmann::json());
+    if (values.is_array() && values.size() == 2 && values[0].is_number() && values[1].is_number()) {
+        s.max_a = values[0].get<float>();
+        s.max_b = values[1].get<float>();
+    }
+    const std::string result = j.value("result", "");
+    if (result == "pass") s.verdict = DiffVerdict::pass;
+    else if (result == "warn") s.verdict = DiffVerdict::warn;
+    else if (result == "fail") s.verdict = DiffVerdict::fail;
+    else return std::nullopt;
+    return s;
 }
 
 }  // namespace mmm::imagediff

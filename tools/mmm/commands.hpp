@@ -12,6 +12,8 @@ int cmd_sequence(int argc, char** argv);
 int cmd_demo(int argc, char** argv);
 int cmd_diff(int argc, char** argv);
 int cmd_golden(int argc, char** argv);
+int cmd_golden_merge(int argc, char** argv);   ///< `mmm golden merge` (golden_merge.cpp)
+int cmd_golden_review(int argc, char** argv);  ///< `mmm golden review` (golden_review.cpp)
 int cmd_selftest(int argc, char** argv);
 int cmd_trace(int argc, char** argv);
 /// Runs the viewer program mmm-view next to mmm with these arguments (view_launch.cpp).

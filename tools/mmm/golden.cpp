@@ -24,6 +24,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "golden_common.hpp"
+#include "golden_summary.hpp"
 #include "golden_tolerances.hpp"
 #include "messages.hpp"
 #include "mmm/imagediff/imagediff.hpp"
@@ -78,28 +79,43 @@ std::string tolerance_summary(const DiffStats& s, const DiffOptions& o) {
     return out;
 }
 
-std::string write_report_page(const fs::path& report_dir, const std::vector<ReportEntry>& failures, int total,
-                              const std::vector<PassedEntry>& passed) {
+std::string write_report_page(const fs::path& report_dir, const imagediff::ReportPage& content,
+                              const std::vector<ReportEntry>& failures, int total, const std::vector<PassedEntry>& passed) {
     const fs::path page = report_dir / "index.html";
     std::error_code ec;
     fs::create_directories(report_dir, ec);
-    const std::string error = core::write_file_atomically(page, report_html(failures, total, passed));
+    const std::string error = core::write_file_atomically(page, report_html(content, failures, total, passed));
     if (error.empty()) std::printf("golden: report: %s\n", fs::absolute(page).c_str());
     else cli::print_error(page.string(), core::DiagCode::output_unwritable, "cannot write the report: " + error);
     return error;
+}
+
+std::string shard_text(const std::optional<Shard>& shard) {
+    if (!shard) return "";
+    return std::to_string(shard->index) + "/" + std::to_string(shard->count);
 }
 
 std::vector<std::string> apply_shard(const std::vector<std::string>& names, const std::optional<Shard>& shard,
                                      const char* what) {
     if (!shard) return names;
     std::vector<std::string> part = names_in_shard(names, *shard);
-    std::printf("golden: shard %llu/%llu: %zu of %zu %s\n", static_cast<unsigned long long>(shard->index),
-                static_cast<unsigned long long>(shard->count), part.size(), names.size(), what);
+    std::printf("golden: shard %s: %zu of %zu %s\n", shard_text(shard).c_str(), part.size(), names.size(), what);
+    if (part.empty()) {
+        // The hash spreads names unevenly: with few of them some shards get none. That passes,
+        // so say it, or a CI matrix could run nothing and look green.
+        std::fflush(stdout);
+        print_warning("mmm golden", core::DiagCode::shard_empty,
+                      "shard " + shard_text(shard) + " has none of the " + std::to_string(names.size()) + " " + what +
+                          ": it checks nothing (use fewer shards)");
+    }
     return part;
 }
 
-bool junit_target_ok(const fs::path& junit) {
+bool junit_target_ok(const fs::path& junit, const fs::path& report_dir) {
     if (junit.empty()) return true;
+    std::error_code ec;
+    // The results folder a shard hands to merge holds its JUnit file too: that folder is made.
+    if (junit.parent_path().lexically_normal() == report_dir.lexically_normal()) fs::create_directories(report_dir, ec);
     const std::string problem = core::check_output_target(junit);
     if (problem.empty()) return true;
     cli::print_error(junit.string(), core::DiagCode::output_unwritable, problem);
@@ -308,6 +324,12 @@ std::vector<ReportEntry> check_scene(const GoldenArgs& args, const RenderedScene
         e.description = scene.description;
         e.reference_name = reference;
         e.problem = problem;
+        if (reference != "scene.json") {
+            const ImageTolerance& tolerance = tolerance_of(args, scene.name, reference);
+            e.tolerance = describe_tolerance(tolerance);
+            e.why = tolerance.why;
+        }
+        e.accept_command = update_command(args, scene.name);
         failures.push_back(e);
         return &failures.back();
     };
@@ -356,8 +378,39 @@ PassedEntry passed_entry(const GoldenArgs& args, const RenderedScene& scene) {
 }
 
 std::string write_report(const GoldenArgs& args, const std::vector<ReportEntry>& failures, int total,
-                         const std::vector<PassedEntry>& passed) {
-    return golden::write_report_page(args.report_dir, failures, total, passed);
+                         std::size_t skipped, const std::vector<PassedEntry>& passed) {
+    imagediff::ReportPage page;
+    page.made_by = "mmm golden check";
+    page.rule = "Each scene of " + args.golden_dir.string() + " was rendered by this build and compared with its " +
+                "references " + (args.tolerances_file ? "within the tolerances of its tolerances.json" : "exactly") +
+                "; the command under each failure makes this build's render the reference.";
+    page.actual_label = "actual (this build's render)";
+    page.skipped = static_cast<int>(skipped);
+    return golden::write_report_page(args.report_dir, page, failures, total, passed);
+}
+
+/// The summary.json lines of one scene: a failure per report entry, a pass per other reference.
+void add_comparisons(const GoldenArgs& args, const RenderedScene& scene, const std::vector<ReportEntry>& failures,
+                     std::vector<golden::SummaryComparison>& out) {
+    for (const ReportEntry& e : failures)
+        out.push_back(golden::failed_comparison(e, scene.name + "/" + e.reference_name,
+                                                  (scene_dir(args, scene.name) / e.reference_name).string()));
+    for (const Reference& ref : scene.references) {
+        const ImageTolerance& tolerance = tolerance_of(args, scene.name, ref.file_name);
+        const bool failed = std::any_of(failures.begin(), failures.end(),
+                                        [&](const ReportEntry& e) { return e.reference_name == ref.file_name; });
+        if (failed || (!scene.problem.empty())) continue;
+        golden::SummaryComparison c;
+        c.name = scene.name;
+        c.test = scene.name + "/" + ref.file_name;
+        c.status = tolerance.skip ? "skipped" : "passed";
+        c.reference = (scene_dir(args, scene.name) / ref.file_name).string();
+        c.problem = tolerance.skip ? tolerance.skip_reason : "";
+        c.tolerance = describe_tolerance(tolerance);
+        c.why = tolerance.why;
+        c.accept = update_command(args, scene.name);
+        out.push_back(c);
+    }
 }
 
 /// "golden: all N scenes match exactly" (or "pass", when a tolerances.json may have allowed
@@ -374,11 +427,14 @@ int run_check(const GoldenArgs& args, const std::vector<std::string>& names) {
     std::vector<ReportEntry> failures;
     std::vector<PassedEntry> passed;
     std::vector<JunitCase> cases;
+    std::vector<golden::SummaryComparison> comparisons;
     std::size_t failed_scenes = 0, skipped = 0;
     for (const std::string& name : names) {
         if (const std::string reason = skip_reason(args, name); !reason.empty()) {
             std::printf("golden: %-28s SKIP %s\n", name.c_str(), reason.c_str());
             cases.push_back({name, JunitCase::Outcome::skipped, reason, ""});
+            comparisons.push_back({name, name + "/expected.png", "skipped", (scene_dir(args, name) / "expected.png").string(),
+                                   reason, {}, std::nullopt, "skipped: " + reason, "", update_command(args, name)});
             ++skipped;
             continue;
         }
@@ -388,10 +444,13 @@ int run_check(const GoldenArgs& args, const std::vector<std::string>& names) {
         cases.push_back(junit_case(name, lines));
         failed_scenes += f.empty() ? 0 : 1;
         failures.insert(failures.end(), f.begin(), f.end());
+        add_comparisons(args, scene, f, comparisons);
         if (f.empty() && args.report_all) passed.push_back(passed_entry(args, scene));
     }
     print_check_summary(args, names.size(), failed_scenes, skipped);
-    if (!failures.empty() || args.report_all) write_report(args, failures, static_cast<int>(names.size()), passed);
+    if (!failures.empty() || args.report_all) write_report(args, failures, static_cast<int>(names.size()), skipped, passed);
+    if (!golden::write_summary(args.report_dir, "mmm golden check", golden::shard_text(args.shard), comparisons))
+        return k_exit_failed;
     if (!golden::write_junit_file(args.junit, "mmm golden check", cases)) return k_exit_failed;
     return failures.empty() ? k_exit_ok : k_exit_failed;
 }
@@ -547,6 +606,9 @@ int cmd_golden(int argc, char** argv) {
                  "your own --golden-dir, optional DIR/tolerances.json), or compare images another renderer made.\n"
                  "check, compare: exit 0 all pass, 1 some fail (HTML report written), 2 usage or input error.",
                  "mmm golden"};
+    // merge and review have their own command lines (golden_merge.cpp, golden_review.cpp).
+    if (argc >= 2 && std::string(argv[1]) == "merge") return cmd_golden_merge(argc - 1, argv + 1);
+    if (argc >= 2 && std::string(argv[1]) == "review") return cmd_golden_review(argc - 1, argv + 1);
     GoldenArgs args;
     golden::CompareArgs compare_args;
     std::string compare_shard;
@@ -567,6 +629,9 @@ int cmd_golden(int argc, char** argv) {
     CLI::App* compare = app.add_subcommand(
         "compare", "compare the images of EXPECTED_DIR with those of ACTUAL_DIR (as mmm diff, with tolerances)");
     add_compare_options(*compare, compare_args, compare_shard);
+    // Listed for --help only: cmd_golden hands these to their own parsers above.
+    app.add_subcommand("merge", "join the results folders of N shards into one report and one JUnit file")->allow_extras();
+    app.add_subcommand("review", "serve the failures of a check on 127.0.0.1 to Accept or Reject each")->allow_extras();
     app.require_subcommand(1);
     try {
         app.parse(argc, argv);
@@ -588,7 +653,7 @@ int cmd_golden(int argc, char** argv) {
     }
     if (!select_scenes(args, names)) return k_exit_usage;
     if (list->parsed()) return run_list(args.shard ? names_in_shard(names, *args.shard) : names);
-    if (check->parsed() && (!golden::junit_target_ok(args.junit) || !load_tolerances(args))) return k_exit_usage;
+    if (check->parsed() && (!golden::junit_target_ok(args.junit, args.report_dir) || !load_tolerances(args))) return k_exit_usage;
     names = golden::apply_shard(names, args.shard, "scenes");
     return check->parsed() ? run_check(args, names) : run_update(args, names);
 }

@@ -37,16 +37,22 @@ std::string tolerance_summary(const imagediff::DiffStats& stats, const imagediff
 
 /// Writes REPORT_DIR/index.html (printing "golden: report: ABSOLUTE_PATH", or the error to
 /// stderr). Returns the error, empty on success.
-std::string write_report_page(const std::filesystem::path& report_dir, const std::vector<imagediff::ReportEntry>& failures,
-                              int total, const std::vector<imagediff::PassedEntry>& passed);
+std::string write_report_page(const std::filesystem::path& report_dir, const imagediff::ReportPage& page,
+                              const std::vector<imagediff::ReportEntry>& failures, int total,
+                              const std::vector<imagediff::PassedEntry>& passed);
 
-/// Applies --shard to `names` and prints "golden: shard K/N: M of T WHAT" (nothing without one).
+/// "K/N", or "" without a shard.
+std::string shard_text(const std::optional<Shard>& shard);
+
+/// Applies --shard to `names` and prints "golden: shard K/N: M of T WHAT" (nothing without one),
+/// and a [shard-empty] warning on stderr when the shard holds none of them.
 std::vector<std::string> apply_shard(const std::vector<std::string>& names, const std::optional<Shard>& shard,
                                      const char* what);
 
 /// Why `junit` cannot be written (checked before the work), printed as "mmm golden: error: ...";
-/// false then. True when it is empty or writable.
-bool junit_target_ok(const std::filesystem::path& junit);
+/// false then. True when it is empty or writable. A JUnit file directly inside `report_dir`
+/// (a shard's results folder, for `mmm golden merge`) gets that folder made first.
+bool junit_target_ok(const std::filesystem::path& junit, const std::filesystem::path& report_dir);
 /// Writes the JUnit file when one was asked for; false after printing why it failed.
 bool write_junit_file(const std::filesystem::path& junit, const std::string& suite, const std::vector<JunitCase>& cases);
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstring>
 #include <set>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "golden_common.hpp"
+#include "golden_summary.hpp"
 #include "golden_tolerances.hpp"
 #include "messages.hpp"
 #include "mmm/imageio/imageio.hpp"
@@ -95,10 +97,30 @@ void write_report_images(const CompareArgs& args, const std::string& name, const
         entry.diff_image = write("diff.png", imagediff::difference_image(*expected, *actual));
 }
 
+/// `text` quoted for a POSIX shell when it holds anything but safe characters.
+std::string shell_quoted(const std::string& text) {
+    const bool safe = !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) {
+        return std::isalnum(c) || std::strchr("/._-+=:,@%", c) != nullptr;
+    });
+    if (safe) return text;
+    std::string out = "'";
+    for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+/// The command that makes the actual image the reference: a copy (these references are
+/// another renderer's images, not mmm's renders).
+std::string accept_command(const CompareArgs& args, const std::string& name) {
+    return "cp " + shell_quoted((args.actual_dir / name).string()) + " " + shell_quoted((args.expected_dir / name).string());
+}
+
 Outcome compare_one(const CompareArgs& args, const std::string& name, const ImageTolerance& tolerance) {
     Outcome out;
     out.entry.scene = name;
     out.entry.reference_name = fs::path(name).filename().string();
+    out.entry.tolerance = describe_tolerance(tolerance);
+    out.entry.why = tolerance.why;
+    out.entry.accept_command = accept_command(args, name);
     if (tolerance.skip) {
         out.result = Outcome::Result::skip;
         out.message = tolerance.skip_reason;
@@ -146,6 +168,20 @@ void print_outcome(const std::string& name, const Outcome& o) {
     else std::printf("golden: %-28s %s %s\n", name.c_str(), verdict, o.message.c_str());
 }
 
+SummaryComparison summary_comparison(const CompareArgs& args, const std::string& name, const Outcome& o) {
+    if (o.result == Outcome::Result::fail) return failed_comparison(o.entry, name, (args.expected_dir / name).string());
+    SummaryComparison c;
+    c.name = name;
+    c.test = name;
+    c.status = o.result == Outcome::Result::skip ? "skipped" : "passed";
+    c.reference = (args.expected_dir / name).string();
+    c.problem = o.result == Outcome::Result::skip ? o.message : "";
+    c.tolerance = o.entry.tolerance;
+    c.why = o.entry.why;
+    c.accept = o.entry.accept_command;
+    return c;
+}
+
 JunitCase junit_case(const std::string& name, const Outcome& o) {
     switch (o.result) {
     case Outcome::Result::fail: return {name, JunitCase::Outcome::failed, o.message, o.message + "\n"};
@@ -174,15 +210,17 @@ int run_compare(const CompareArgs& args) {
     }
     const TolerancesResult tolerances = read_tolerances(args.expected_dir, imagediff::DiffOptions{}, all);
     for (const std::string& e : tolerances.errors) std::fprintf(stderr, "%s\n", e.c_str());
-    if (!tolerances.ok() || !junit_target_ok(args.junit)) return k_exit_usage;
+    if (!tolerances.ok() || !junit_target_ok(args.junit, args.report_dir)) return k_exit_usage;
     const std::vector<std::string> names = apply_shard(all, args.shard, "images");
     std::vector<ReportEntry> failures;
     std::vector<JunitCase> cases;
+    std::vector<SummaryComparison> comparisons;
     std::size_t missing = 0, skipped = 0;
     for (const std::string& name : names) {
         const Outcome o = compare_one(args, name, tolerances.tolerances.of(name));
         print_outcome(name, o);
         cases.push_back(junit_case(name, o));
+        comparisons.push_back(summary_comparison(args, name, o));
         skipped += o.result == Outcome::Result::skip ? 1 : 0;
         if (o.result != Outcome::Result::fail) continue;
         failures.push_back(o.entry);
@@ -193,7 +231,18 @@ int run_compare(const CompareArgs& args) {
     if (skipped > 0) tail += ", " + std::to_string(skipped) + " skipped";
     if (failures.empty()) std::printf("golden: all %zu images pass%s\n", names.size() - skipped, tail.c_str());
     else std::printf("golden: %zu of %zu images failed%s\n", failures.size(), names.size(), tail.c_str());
-    if (!failures.empty()) write_report_page(args.report_dir, failures, static_cast<int>(names.size()), {});
+    if (!failures.empty()) {
+        imagediff::ReportPage page;
+        page.made_by = "mmm golden compare";
+        page.what = "images";
+        page.rule = "Each image of " + args.expected_dir.string() + " was compared with the one at the same path in " +
+                    args.actual_dir.string() + " by mmm diff's rules, with the tolerances shown under each; the "
+                    "command under each failure accepts the actual image as the reference.";
+        page.actual_label = "actual (" + args.actual_dir.string() + ")";
+        page.skipped = static_cast<int>(skipped);
+        write_report_page(args.report_dir, page, failures, static_cast<int>(names.size()), {});
+    }
+    if (!write_summary(args.report_dir, "mmm golden compare", shard_text(args.shard), comparisons)) return k_exit_failed;
     if (!write_junit_file(args.junit, "mmm golden compare", cases)) return k_exit_failed;
     return failures.empty() ? k_exit_ok : k_exit_failed;
 }

@@ -24,15 +24,16 @@ std::string xml_escape(std::string_view text, bool attribute) {
     return out;
 }
 
-std::string junit_xml(const std::string& suite, const std::vector<JunitCase>& cases) {
+namespace {
+
+std::string suite_element(const std::string& suite, const std::vector<JunitCase>& cases) {
     std::size_t failures = 0, skipped = 0;
     for (const JunitCase& c : cases) {
         failures += c.outcome == JunitCase::Outcome::failed ? 1 : 0;
         skipped += c.outcome == JunitCase::Outcome::skipped ? 1 : 0;
     }
     const std::string s = xml_escape(suite);
-    std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    xml += "<testsuite name=\"" + s + "\" tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +
+    std::string xml = "<testsuite name=\"" + s + "\" tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +
            std::to_string(failures) + "\" errors=\"0\" skipped=\"" + std::to_string(skipped) + "\">\n";
     for (const JunitCase& c : cases) {
         xml += "  <testcase classname=\"" + s + "\" name=\"" + xml_escape(c.name) + "\"";
@@ -47,6 +48,21 @@ std::string junit_xml(const std::string& suite, const std::vector<JunitCase>& ca
     }
     xml += "</testsuite>\n";
     return xml;
+}
+
+constexpr const char* k_declaration = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+
+}  // namespace
+
+std::string junit_xml(const std::string& suite, const std::vector<JunitCase>& cases) {
+    return k_declaration + suite_element(suite, cases);
+}
+
+std::string junit_suites_xml(const std::vector<JunitSuite>& suites) {
+    if (suites.size() == 1) return junit_xml(suites.front().name, suites.front().cases);
+    std::string xml = std::string(k_declaration) + "<testsuites>\n";
+    for (const JunitSuite& suite : suites) xml += suite_element(suite.name, suite.cases);
+    return xml + "</testsuites>\n";
 }
 
 std::string write_junit(const std::filesystem::path& path, const std::string& suite, const std::vector<JunitCase>& cases) {

@@ -31,6 +31,14 @@ std::string xml_escape(std::string_view text, bool attribute = true);
 ///   </testsuite>
 std::string junit_xml(const std::string& suite, const std::vector<JunitCase>& cases);
 
+struct JunitSuite {
+    std::string name;
+    std::vector<JunitCase> cases;
+};
+/// One suite: exactly junit_xml's document; several: their <testsuite> elements inside one
+/// <testsuites> (what `mmm golden merge` writes when its inputs came from different suites).
+std::string junit_suites_xml(const std::vector<JunitSuite>& suites);
+
 /// Writes junit_xml through core::write_file_atomically: a failed write leaves the old
 /// file. Returns the error message, empty on success.
 std::string write_junit(const std::filesystem::path& path, const std::string& suite, const std::vector<JunitCase>& cases);

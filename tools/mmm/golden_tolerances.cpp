@@ -126,7 +126,7 @@ private:
             else if (key == "warnpercent") number(value, child, 0, true, out.options.warn_percent);
             else if (key == "hardfail") number(value, child, 0, false, out.options.hard_fail);
             else if (key == "hardwarn") number(value, child, 0, false, out.options.hard_warn);
-            else if (key == "why") text(value, child, nullptr);
+            else if (key == "why") text(value, child, &out.why);
             else if (key == "skip" && image) out.skip = text(value, child, &out.skip_reason);
             else
                 error(child, std::string("unknown key (the keys are fail, warn, failpercent, warnpercent, hardfail, "
@@ -157,6 +157,15 @@ private:
 };
 
 }  // namespace
+
+std::string describe_tolerance(const ImageTolerance& tolerance) {
+    const imagediff::DiffOptions& o = tolerance.options;
+    if (tolerance.skip) return "skipped: " + tolerance.skip_reason;
+    if (o.fail == 0.0 && o.fail_percent == 0.0 && std::isinf(o.hard_fail)) return "exact (any differing value fails)";
+    std::string text = "fail " + imagediff::format_number(o.fail) + ", failpercent " + imagediff::format_number(o.fail_percent);
+    if (!std::isinf(o.hard_fail)) text += ", hardfail " + imagediff::format_number(o.hard_fail);
+    return text;
+}
 
 const ImageTolerance& Tolerances::of(const std::string& relative_path) const {
     const auto it = images.find(relative_path);

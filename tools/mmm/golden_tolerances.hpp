@@ -24,7 +24,12 @@ struct ImageTolerance {
     imagediff::DiffOptions options;
     bool skip = false;
     std::string skip_reason;  ///< the "skip" text: why the image is not compared
+    std::string why;          ///< the "why" text: the reason for these thresholds (empty: none given)
 };
+
+/// The rule in one line, for the report: "exact (any differing value fails)", or
+/// "fail 0.004, failpercent 0.1" (", hardfail X" when it is finite), or "skipped: REASON".
+std::string describe_tolerance(const ImageTolerance& tolerance);
 
 struct Tolerances {
     ImageTolerance defaults;

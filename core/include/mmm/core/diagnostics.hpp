@@ -60,6 +60,9 @@ enum class DiagCode {
     golden_refused,         ///< a golden update refused (under CI, or without the scenes named)
     scene_unknown,          ///< a golden scene name or suite folder that does not exist
     invalid_tolerances,     ///< a golden tolerances.json that is not valid JSON or breaks its format
+    invalid_results,        ///< a results folder's summary.json or JUnit file that does not parse or breaks its format
+    results_conflict,       ///< the same comparison in two results folders given to `mmm golden merge`
+    shard_empty,            ///< warning: a shard (or a results folder) with no scene in it
 };
 
 /// The stable name of a code, e.g. "index-out-of-range"; "unknown" for a value no code has.

@@ -8,7 +8,9 @@
 // imageio::read_image, so they are always RGBA (alpha 1 where the file has none).
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "mmm/core/image.hpp"
 
@@ -92,9 +94,14 @@ struct DiffImageOptions {
                                               const core::Image* mask = nullptr);
 
 /// The stats as one JSON object with the keys pixels, masked, over_fail, over_fail_percent,
-/// over_warn, max_diff, max_at ([x, y, channel]), mean, rms, psnr (null when infinite), ssim,
-/// result ("pass"/"warn"/"fail"), width, height.
+/// over_warn, max_diff, max_at ([x, y, channel]), max_values ([expected, actual] there), mean,
+/// rms, psnr (null when infinite), ssim, result ("pass"/"warn"/"fail"), width, height.
 [[nodiscard]] std::string stats_to_json(const DiffStats& stats);
+
+/// The stats back from stats_to_json's object (as `mmm golden merge` reads a summary.json):
+/// nothing when a key it needs is missing or of the wrong type, max_at lies outside the image,
+/// or result is not a verdict. max_values may be missing (older writers): the values are 0.
+[[nodiscard]] std::optional<DiffStats> stats_from_json(std::string_view text);
 
 /// "" when `a` and `b` have the same size, else "a.png is 64x64, b.png is 32x32".
 [[nodiscard]] std::string size_mismatch(const core::Image& a, const std::string& a_name,
