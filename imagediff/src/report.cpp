@@ -32,6 +32,7 @@ td.n { text-align: right; font-variant-numeric: tabular-nums; }
 .sheet { display: grid; grid-template-columns: repeat(auto-fill, 272px); gap: 14px; }
 .sheet figcaption { font-size: 11px; }
 .sheet b { color: #ddd; }
+a { color: #8ab4f8; }
 table.counts { margin: 0 0 10px; }
 ol.index { margin-top: 4px; }
 code { background: #2a2d30; padding: 1px 5px; border-radius: 3px; }

@@ -10,15 +10,19 @@ conftest.py (a pip install registers it as a ``pytest11`` entry point). A test a
 
 ``check([name,] image, **tolerances)`` compares ``image`` (an array or an image file) with
 ``BASELINE/name.png`` by ``mmm.diff`` with the given thresholds (idiff's names and defaults:
-fail, failpercent, warn, warnpercent, hardfail, hardwarn; mask). Without a name, the name is the
+fail, failpercent, warn, warnpercent, hardfail, hardwarn; mask); ``why="..."`` gives the reason
+for them, which the report shows beside them. Without a name, the name is the
 test's id: module path, class, function and parametrization joined by ".", other characters than
 letters, digits, "_", "." and "-" replaced by "_" (and then a hash of the id appended, so two
 tests never share a name); the second check of a test adds "-2", the third "-3".
 
 On a failure the test fails naming the report; the expected, actual and difference images are
 written to ``RESULTS/name/``. At the end of the run one ``report.html`` (the report ``mmm golden
-check`` writes) and ``summary.json`` (every comparison: name, test, status, mmm.diff's numbers,
-the pixel hash, the images written) are written to the results folder when a comparison failed
+check`` writes, titled "pytest (mmm.pytest_plugin)", each failure with its tolerances, their why
+and the ``pytest --mmm-generate NODEID`` command that accepts it) and ``summary.json`` (every
+comparison: name, test, status, mmm.diff's numbers, the pixel hash, the images written, the
+tolerance, why and accept command; ``mmm golden merge`` joins the results folders of several
+jobs) are written to the results folder when a comparison failed
 or with ``--mmm-results-always``. A run first removes what the previous run wrote there (the
 files that summary.json, marked as the plugin's, lists), nothing else. Under pytest-xdist every
 worker's results reach the controller, which alone writes the report, the summary and the hash
@@ -211,7 +215,8 @@ class _Session:
             return False
         os.makedirs(self.results_dir, exist_ok=True)
         passed = [_passed_entry(r) for r in compared if r["status"] == "passed" and r["images"].get("actual")]
-        html = mmm._mmm.report_html([_report_entry(r, self.baseline_dir) for r in failed], len(compared), passed)
+        html = mmm._mmm.report_html([_report_entry(r, self.baseline_dir) for r in failed], len(compared), passed,
+                                    _report_page())
         _write_text(self.report_path(), html)
         written = sorted({path for r in records for path in r["images"].values()})
         _write_text(os.path.join(self.results_dir, _SUMMARY),
@@ -337,7 +342,35 @@ def _report_entry(record, baseline_dir):
         entry.stats = stats
     if record["problem_in_report"]:
         entry.problem = record["problem"]
+    entry.tolerance = record.get("tolerance") or ""
+    entry.why = record.get("why") or ""
+    entry.accept_command = record.get("accept") or ""
     return entry
+
+
+def _report_page():
+    page = mmm._mmm.ReportPage()
+    page.made_by = "pytest (mmm.pytest_plugin)"
+    page.what = "comparisons"
+    page.rule = ("Each mmm_image.check compared the test's image with its reference by mmm.diff's rules, with the "
+                 "tolerances shown under it; the pytest command under each failure writes the reference anew "
+                 "(look at it before committing).")
+    page.actual_label = "actual (the test's image)"
+    return page
+
+
+def describe_tolerances(tolerances):
+    """The rule in one line, as `mmm golden check`'s report says it: "exact (...)" when nothing
+    may differ, else the thresholds given ("fail 0.004, failpercent 0.1")."""
+    given = {k: v for k, v in tolerances.items() if k in _DEFAULTABLE}
+    if not given:
+        return "mmm.diff's defaults (fail 1e-06, failpercent 0)"
+    return ", ".join("%s %s" % (k, format(given[k], ".6g")) for k in _DEFAULTABLE if k in given)
+
+
+def accept_command(node_id):
+    """The command that makes this test's images its references: the plugin's generate flag."""
+    return "pytest --mmm-generate '%s'" % node_id.replace("'", "'\\''")
 
 
 def _public(record):
@@ -404,6 +437,7 @@ class ImageChecker:
             name, image = self._next_default_name(), name_or_image
         else:
             name = name_or_image
+        why = tolerances.pop("why", "")
         unknown = sorted(set(tolerances) - set(_TOLERANCES))
         if unknown:
             raise TypeError("check() got unknown tolerances: " + ", ".join(unknown))
@@ -413,7 +447,8 @@ class ImageChecker:
         actual = mmm._mmm.rgba8(os.fspath(image) if isinstance(image, os.PathLike) else image)
         record = {"name": name, "test": self._node_id, "status": None, "hash": mmm.pixel_hash(actual),
                   "reference": None, "problem": None, "problem_in_report": False, "images": {},
-                  "state": None, "numbers": None}
+                  "state": None, "numbers": None, "tolerance": describe_tolerances(tolerances), "why": why,
+                  "accept": accept_command(self._node_id)}
         try:
             return self._check(record, actual, tolerances)
         finally:

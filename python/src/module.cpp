@@ -576,16 +576,27 @@ void bind_diff(py::module_& m) {
         .def_readwrite("reference_name", &imagediff::ReportEntry::reference_name)
         .def_readwrite("compared", &imagediff::ReportEntry::compared)
         .def_readwrite("stats", &imagediff::ReportEntry::stats)
-        .def_readwrite("problem", &imagediff::ReportEntry::problem);
+        .def_readwrite("problem", &imagediff::ReportEntry::problem)
+        .def_readwrite("tolerance", &imagediff::ReportEntry::tolerance)
+        .def_readwrite("why", &imagediff::ReportEntry::why)
+        .def_readwrite("accept_command", &imagediff::ReportEntry::accept_command);
+    py::class_<imagediff::ReportPage>(m, "ReportPage")
+        .def(py::init<>())
+        .def_readwrite("made_by", &imagediff::ReportPage::made_by)
+        .def_readwrite("what", &imagediff::ReportPage::what)
+        .def_readwrite("rule", &imagediff::ReportPage::rule)
+        .def_readwrite("actual_label", &imagediff::ReportPage::actual_label)
+        .def_readwrite("skipped", &imagediff::ReportPage::skipped);
     py::class_<imagediff::PassedEntry>(m, "PassedEntry")
         .def(py::init<>())
         .def_readwrite("scene", &imagediff::PassedEntry::scene)
         .def_readwrite("description", &imagediff::PassedEntry::description)
         .def_readwrite("image", &imagediff::PassedEntry::image);
     m.def("report_html", [](const std::vector<imagediff::ReportEntry>& failures, int total,
-                            const std::vector<imagediff::PassedEntry>& passed) {
-        return imagediff::report_html(failures, total, passed);
-    }, py::arg("failures"), py::arg("total"), py::arg("passed") = std::vector<imagediff::PassedEntry>{});
+                            const std::vector<imagediff::PassedEntry>& passed, const imagediff::ReportPage& page) {
+        return imagediff::report_html(page, failures, total, passed);
+    }, py::arg("failures"), py::arg("total"), py::arg("passed") = std::vector<imagediff::PassedEntry>{},
+       py::arg("page") = imagediff::ReportPage{});
 }
 
 /// `mmm selftest --json` as a dict: the same keys and values.

@@ -5,12 +5,18 @@
 #   docs.md_links         every relative Markdown link and backticked repository path exists
 #   docs.no_hand_figures  no timing, throughput, speed-up or memory peak copied by hand: they live
 #                         in the results files the benchmark scripts write
+#   docs.ci_examples      docs/ci/'s workflow files parse and call mmm commands that exist
 #   docs.figures          docs/figures/ and the listings of docs/walkthrough.md are what mmm
 #                         draws and prints now (tools/docs_figures.py)
 # Each has a fixture with the mistakes it must find: the *_catch* tests run the check on it,
 # once inverted (WILL_FAIL: it must exit 1) and once matching the FILE:LINE it must name.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_package(Git REQUIRED)
+
+# docs/ci/'s GitHub Actions and GitLab CI examples parse as YAML (PyYAML, Debian's python3-yaml)
+# and run mmm commands and flags that exist.
+add_test(NAME docs.ci_examples
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_ci_examples.py $<TARGET_FILE:mmm> ${PROJECT_SOURCE_DIR})
 set(fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 
 add_test(NAME docs.gl_citations

@@ -48,6 +48,30 @@ add_dependencies(golden_tests mmm)
 # The browser and idiff tests start processes (OpenImageIO's start-up alone is about a second).
 gtest_discover_tests(golden_tests PROPERTIES LABELS golden TIMEOUT 300)
 
+# `mmm golden check --shard K/3` as three processes, merged by `mmm golden merge`: exact counts,
+# the merged JUnit equal to an unsharded run's, the empty-shard warning, refused inputs.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME golden.shard_merge
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/shard_merge_test.py $<TARGET_FILE:mmm>
+          ${CMAKE_CURRENT_BINARY_DIR}/shard_merge)
+set_tests_properties(golden.shard_merge PROPERTIES LABELS golden TIMEOUT 120)
+
+# `mmm golden review` in headless Chromium through puppeteer-core (npm, installed by
+# tools/install-deps.sh into MMM_TEST_TOOLS); skips (77) saying why when either is missing.
+find_program(MMM_NODE_EXECUTABLE node)
+set(MMM_TEST_TOOLS "$ENV{MMM_TEST_TOOLS}")
+if(NOT MMM_TEST_TOOLS)
+  set(MMM_TEST_TOOLS /opt/mmm-test-tools)
+endif()
+if(MMM_NODE_EXECUTABLE)
+  add_test(NAME golden.review_browser
+    COMMAND ${MMM_NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/review_browser_test.mjs $<TARGET_FILE:mmm>
+            "${MMM_CHROMIUM_EXECUTABLE}" ${MMM_TEST_TOOLS}/node_modules ${CMAKE_CURRENT_BINARY_DIR}/review_browser)
+  set_tests_properties(golden.review_browser PROPERTIES LABELS golden TIMEOUT 180 SKIP_RETURN_CODE 77)
+else()
+  add_test(NAME golden.review_browser COMMAND ${CMAKE_COMMAND} -E echo "golden.review_browser skipped: no node")
+endif()
+
 # `mmm morph` output against golden/morph/*.obj (cases in golden/morph/cases.cmake).
 include(${PROJECT_SOURCE_DIR}/golden/morph/cases.cmake)
 foreach(case IN LISTS MMM_MORPH_GOLDEN_CASES)

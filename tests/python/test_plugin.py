@@ -223,7 +223,7 @@ def test_the_report_counts_every_comparison_of_the_session(suite):
     result = run(suite)  # test_changed fails first, then test_changed_within_tolerance passes
     result.assert_outcomes(passed=2, failed=1)
     result.stdout.fnmatch_lines(["mmm: 3 compared, 1 failed (report: %s)" % (suite.path / "mmm-results" / "report.html")])
-    assert "mmm golden check: 1 of 3 scenes failed" in (suite.path / "mmm-results" / "report.html").read_text()
+    assert "pytest (mmm.pytest_plugin): 1 of 3 comparisons failed" in (suite.path / "mmm-results" / "report.html").read_text()
     comparisons = summary(suite.path)["comparisons"]
     assert [(c["test"].split("::")[1], c["status"]) for c in comparisons] == [
         ("test_same", "passed"), ("test_changed", "failed"), ("test_changed_within_tolerance", "passed")]
@@ -234,6 +234,34 @@ def test_the_report_counts_every_comparison_of_the_session(suite):
     assert failed["images"] == {"actual": "square/actual.png", "expected": "square/expected.png",
                                 "diff": "square/diff.png"}
     assert failed["hash"] == mmm.pixel_hash(reference(pixels_changed=True))
+
+
+def test_the_report_says_what_made_it_the_tolerance_its_why_and_how_to_accept(pytester, monkeypatch):
+    monkeypatch.delenv("CI", raising=False)
+    pytester.makepyfile(test_why="""
+import numpy
+
+def image(value):
+    pixels = numpy.zeros((20, 20, 4), numpy.uint8)
+    pixels[..., 3] = 255
+    pixels[17, 3, 1] = value
+    return pixels
+
+def test_dot(mmm_image):
+    mmm_image.check("dot", image(VALUE), fail=0.002, why="dithered sky in the other engine")
+""".replace("VALUE", "0"))
+    run(pytester, "--mmm-generate").assert_outcomes(passed=1)
+    (pytester.path / "test_why.py").write_text((pytester.path / "test_why.py").read_text().replace("image(0)", "image(9)"))
+    run(pytester).assert_outcomes(failed=1)
+    html = (pytester.path / "mmm-results" / "report.html").read_text()
+    assert "<h1>pytest (mmm.pytest_plugin): 1 of 1 comparisons failed</h1>" in html
+    assert "<code>fail 0.002</code> &mdash; why: <span class=\"why\">dithered sky in the other engine</span>" in html
+    assert "<code class=\"accept-command\">pytest --mmm-generate &#39;test_why.py::test_dot&#39;</code>" in html
+    assert html.index("id=\"count-failed\">1<") < html.index("<h2 class=\"index\">") < html.index("dot/actual.png")
+    assert "expected, &times;12 around (3, 17)" in html and "class=\"zoom\" src=\"dot/actual.png\"" in html
+    comparison = summary(pytester.path)["comparisons"][0]
+    assert (comparison["tolerance"], comparison["why"], comparison["accept"]) == (
+        "fail 0.002", "dithered sky in the other engine", "pytest --mmm-generate 'test_why.py::test_dot'")
 
 
 def test_a_passing_run_removes_the_previous_results_but_not_a_users_files(suite):
@@ -340,7 +368,7 @@ def test_results_always_writes_passing_comparisons(suite):
     run(suite, "--mmm-results-always", "-k", "test_same").assert_outcomes(passed=1, deselected=2)
     results = suite.path / "mmm-results"
     html = (results / "report.html").read_text()
-    assert "mmm golden check: 0 of 1 scenes failed" in html and "square/actual.png" in html
+    assert "pytest (mmm.pytest_plugin): 0 of 1 comparisons failed" in html and "square/actual.png" in html
     assert numpy.array_equal(mmm.read_image(results / "square" / "actual.png"), reference())
     assert (results / "square" / "diff.png").is_file()
     [comparison] = summary(suite.path)["comparisons"]
@@ -407,7 +435,7 @@ def test_xdist_one_report_names_the_failures_of_every_worker(pytester, monkeypat
     result.stdout.fnmatch_lines(["mmm: 4 compared, 2 failed (report: *report.html)"])
     assert {(pytester.path / "worker-10").read_text(), (pytester.path / "worker-30").read_text()} == {"gw0", "gw1"}
     html = (pytester.path / "mmm-results" / "report.html").read_text()
-    assert "mmm golden check: 2 of 4 scenes failed" in html
+    assert "pytest (mmm.pytest_plugin): 2 of 4 comparisons failed" in html
     assert "many_10/diff.png" in html and "many_30/diff.png" in html
     statuses = {c["name"]: c["status"] for c in summary(pytester.path)["comparisons"]}
     assert statuses == {"many_10": "failed", "many_20": "passed", "many_30": "failed", "many_40": "passed"}
