@@ -108,6 +108,19 @@ TEST_F(GoldenSuite, OwnFolderDifferenceFailsExactlyAndPassesWithinItsTolerance) 
     EXPECT_NE(fails.out.find("FAIL expected.png: 3 pixels (0.293%) over fail 0.004 (allowed 0.1%), max 0.00784314"),
               std::string::npos)
         << fails.out;
+    // The report: titled by its maker, counts and index first, the tolerance with its why, the
+    // command that accepts, and a zoom on the worst pixel (a 3-pixel error is no longer a dot).
+    const std::string page = read_text(dir / "report" / "index.html");
+    EXPECT_NE(page.find("<h1>mmm golden check: 1 of 1 scenes failed</h1>"), std::string::npos);
+    EXPECT_NE(page.find("tolerance: <code>fail 0.004, failpercent 0.1</code> &mdash; why: <span class=\"why\">test</span>"),
+              std::string::npos);
+    EXPECT_NE(page.find("<code class=\"accept-command\">mmm golden update --golden-dir suite tri</code>"),
+              std::string::npos);
+    EXPECT_LT(page.find("<ol class=\"index\">"), page.find("<table class=\"numbers\">"));
+    EXPECT_LT(page.find("<table class=\"numbers\">"), page.find("tri/expected_png_actual.png"));
+    EXPECT_NE(page.find("expected, &times;12 around (0, 0)"), std::string::npos);
+    EXPECT_NE(page.find("actual (this build&#39;s render)"), std::string::npos);
+    EXPECT_EQ(page.find("own goldens compare exactly"), std::string::npos);
 
     write_text(dir / "suite" / "tolerances.json", R"({"default": {"fail": 0.008}})");
     const RunResult passes = mmm({"golden", "check", "--golden-dir", "suite", "--report-dir", "report2"});
@@ -202,13 +215,21 @@ TEST_F(GoldenSuite, CompareReportsEachImageMissingAndExtra) {
                      "golden: 2 of 3 images failed (1 missing)\n"
                      "golden: report: " + fs::absolute(dir / "report" / "index.html").string() + "\n");
     EXPECT_EQ(r.err, "");
-    EXPECT_EQ(list_dir(dir / "report"), (std::vector<std::string>{"c_png", "index.html", "sub"}));
+    EXPECT_EQ(list_dir(dir / "report"), (std::vector<std::string>{"c_png", "index.html", "sub", "summary.json"}));
     EXPECT_EQ(list_dir(dir / "report" / "c_png"), (std::vector<std::string>{"expected.png"}));
     EXPECT_EQ(list_dir(dir / "report" / "sub" / "b_png"), (std::vector<std::string>{"actual.png", "diff.png", "expected.png"}));
     EXPECT_EQ(pixel_hash(dir / "report" / "sub" / "b_png" / "actual.png"), pixel_hash(dir / "actual" / "sub" / "b.png"));
     const std::string page = read_text(dir / "report" / "index.html");
     EXPECT_NE(page.find("sub/b_png/diff.png"), std::string::npos);
     EXPECT_NE(page.find("missing: actual/c.png not found"), std::string::npos);
+    // Titled by what made it, the counts first, the tolerance and the command that accepts.
+    EXPECT_NE(page.find("<h1>mmm golden compare: 2 of 3 images failed</h1>"), std::string::npos);
+    EXPECT_LT(page.find("id=\"count-failed\">2<"), page.find("sub/b_png/actual.png"));
+    EXPECT_NE(page.find("tolerance: <code>fail 1e-06, failpercent 0</code>"), std::string::npos);
+    EXPECT_NE(page.find("<code class=\"accept-command\">cp actual/sub/b.png expected/sub/b.png</code>"), std::string::npos);
+    EXPECT_NE(page.find("actual (actual)"), std::string::npos);
+    EXPECT_EQ(page.find("own goldens compare exactly"), std::string::npos);
+    EXPECT_EQ(page.find("this build"), std::string::npos);
 }
 
 TEST_F(GoldenSuite, CompareWithinToleranceAndAllPresentPasses) {

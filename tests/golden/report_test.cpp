@@ -137,10 +137,10 @@ TEST(GoldenReport, ImagesLoadInHeadlessChromium) {
     std::smatch loaded, total;
     ASSERT_TRUE(std::regex_search(attributes, loaded, std::regex(R"re(data-loaded="(\d+)")re")));
     ASSERT_TRUE(std::regex_search(attributes, total, std::regex(R"re(data-total="(\d+)")re")));
-    // expected, actual, difference, and the two stacked in the swipe control
-    EXPECT_EQ(total[1], "5");
-    EXPECT_EQ(loaded[1], "5") << sentence;
-    EXPECT_EQ(sentence, "All 5 images loaded.");
+    // expected, actual, difference, the two stacked in the swipe control, and the three zooms
+    EXPECT_EQ(total[1], "8");
+    EXPECT_EQ(loaded[1], "8") << sentence;
+    EXPECT_EQ(sentence, "All 8 images loaded.");
 
     // A screenshot for people to look at (kept in the build folder), and a check that it is
     // not blank: the report's dark background plus bright images.

@@ -1,6 +1,7 @@
 #pragma once
 // summary.json: every comparison of one `mmm golden check|compare` run, written into its report
-// folder on every run (passing or not), so `mmm golden merge` can join the shards of a suite.
+// folder whenever the report is written or --junit is given (a CI shard: passing or not), so
+// `mmm golden merge` can join the shards of a suite.
 // The shape is the pytest plugin's (python/mmm/pytest_plugin.py), so merge reads both:
 //
 //   {"written_by": "mmm golden check", "suite": "mmm golden check", "shard": "2/3" | null,
