@@ -439,3 +439,47 @@ def test_xdist_one_report_names_the_failures_of_every_worker(pytester, monkeypat
     assert "many_10/diff.png" in html and "many_30/diff.png" in html
     statuses = {c["name"]: c["status"] for c in summary(pytester.path)["comparisons"]}
     assert statuses == {"many_10": "failed", "many_20": "passed", "many_30": "failed", "many_40": "passed"}
+
+
+def test_two_jobs_results_merge_into_one_report_with_mmm_golden_merge(pytester, monkeypatch, mmm_exe):
+    """Two CI jobs each run part of the tests into their own results folder, with --junitxml
+    inside it; `mmm golden merge` joins their summaries, JUnit files and images."""
+    import subprocess
+    monkeypatch.delenv("CI", raising=False)
+    pytester.makepyfile(test_jobs="""
+import numpy
+
+def image(value):
+    pixels = numpy.zeros((6, 6, 4), numpy.uint8)
+    pixels[..., 3] = 255
+    pixels[2, 2, 0] = value
+    return pixels
+
+def test_a(mmm_image):
+    mmm_image.check("a", image(0))
+
+def test_b(mmm_image):
+    mmm_image.check("b", image(VALUE))
+
+def test_c(mmm_image):
+    mmm_image.check("c", image(0))
+""".replace("VALUE", "0"))
+    run(pytester, "--mmm-generate").assert_outcomes(passed=3)
+    (pytester.path / "test_jobs.py").write_text((pytester.path / "test_jobs.py").read_text().replace(
+        'check("b", image(0))', 'check("b", image(7))'))
+    jobs = []
+    for k, select in (("1", "test_a"), ("2", "test_b or test_c")):
+        results = pytester.path / ("job" + k)
+        run(pytester, "-k", select, "--mmm-results-dir", str(results), "--mmm-results-always",
+            "--junitxml", str(results / "junit.xml"))
+        jobs.append(str(results))
+    merged = pytester.path / "merged"
+    r = subprocess.run([mmm_exe, "golden", "merge", *jobs, "-o", str(merged)], capture_output=True, text=True)
+    assert r.returncode == 1, r.stdout + r.stderr  # test_b failed
+    assert "golden: merged 2 results folders: 1 of 3 failed, 3 comparisons" in r.stdout, r.stdout
+    html = (merged / "index.html").read_text()
+    assert "<h1>mmm golden merge: 1 of 3 comparisons failed</h1>" in html
+    assert "pytest --mmm-generate &#39;test_jobs.py::test_b&#39;" in html
+    junit = (merged / "junit.xml").read_text()
+    assert 'name="pytest" tests="3" failures="1" errors="0" skipped="0"' in junit, junit
+    assert (merged / "b" / "diff.png").is_file() and (merged / "a" / "actual.png").is_file()

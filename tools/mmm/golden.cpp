@@ -301,7 +301,7 @@ std::string skip_reason(const GoldenArgs& args, const std::string& name) {
 /// The outcome of one scene for --junit: failed with the lines check printed ("REFERENCE:
 /// WHAT"), the first as the message, or passed.
 JunitCase junit_case(const std::string& name, const std::vector<std::string>& failure_lines) {
-    JunitCase c{name, JunitCase::Outcome::passed, "", ""};
+    JunitCase c{name, JunitCase::Outcome::passed, "", "", ""};
     for (const std::string& line : failure_lines) {
         if (c.message.empty()) c.message = line;
         c.details += line + "\n";
@@ -432,7 +432,7 @@ int run_check(const GoldenArgs& args, const std::vector<std::string>& names) {
     for (const std::string& name : names) {
         if (const std::string reason = skip_reason(args, name); !reason.empty()) {
             std::printf("golden: %-28s SKIP %s\n", name.c_str(), reason.c_str());
-            cases.push_back({name, JunitCase::Outcome::skipped, reason, ""});
+            cases.push_back({name, JunitCase::Outcome::skipped, reason, "", ""});
             comparisons.push_back({name, name + "/expected.png", "skipped", (scene_dir(args, name) / "expected.png").string(),
                                    reason, {}, std::nullopt, "skipped: " + reason, "", update_command(args, name)});
             ++skipped;

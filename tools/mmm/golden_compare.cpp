@@ -184,9 +184,9 @@ SummaryComparison summary_comparison(const CompareArgs& args, const std::string&
 
 JunitCase junit_case(const std::string& name, const Outcome& o) {
     switch (o.result) {
-    case Outcome::Result::fail: return {name, JunitCase::Outcome::failed, o.message, o.message + "\n"};
-    case Outcome::Result::skip: return {name, JunitCase::Outcome::skipped, o.message, ""};
-    default: return {name, JunitCase::Outcome::passed, "", ""};
+    case Outcome::Result::fail: return {name, JunitCase::Outcome::failed, o.message, o.message + "\n", ""};
+    case Outcome::Result::skip: return {name, JunitCase::Outcome::skipped, o.message, "", ""};
+    default: return {name, JunitCase::Outcome::passed, "", "", ""};
     }
 }
 

@@ -36,7 +36,8 @@ std::string suite_element(const std::string& suite, const std::vector<JunitCase>
     std::string xml = "<testsuite name=\"" + s + "\" tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +
            std::to_string(failures) + "\" errors=\"0\" skipped=\"" + std::to_string(skipped) + "\">\n";
     for (const JunitCase& c : cases) {
-        xml += "  <testcase classname=\"" + s + "\" name=\"" + xml_escape(c.name) + "\"";
+        xml += "  <testcase classname=\"" + (c.classname.empty() ? s : xml_escape(c.classname)) + "\" name=\"" +
+               xml_escape(c.name) + "\"";
         if (c.outcome == JunitCase::Outcome::passed) {
             xml += "/>\n";
         } else if (c.outcome == JunitCase::Outcome::failed) {

@@ -15,6 +15,7 @@ struct JunitCase {
     Outcome outcome = Outcome::passed;
     std::string message;  ///< failed: the one-line failure (metric values); skipped: the reason
     std::string details;  ///< failed: the full text, one problem a line (may equal message)
+    std::string classname;  ///< empty: the suite's name (what check and compare write)
 };
 
 /// Escapes & < > " ' and replaces the control characters XML 1.0 cannot carry (all below

@@ -158,7 +158,7 @@ core::TextPosition node_position(const std::string& text, const pugi::xml_node& 
 }
 
 JunitCase read_case(const pugi::xml_node& node) {
-    JunitCase c{node.attribute("name").value(), JunitCase::Outcome::passed, "", ""};
+    JunitCase c{node.attribute("name").value(), JunitCase::Outcome::passed, "", "", node.attribute("classname").value()};
     // pytest writes <error> for a test that broke outside its assertions: a failure here too.
     for (const char* failed : {"failure", "error"}) {
         if (const pugi::xml_node f = node.child(failed)) {
@@ -237,7 +237,7 @@ void check_no_overlap(const std::vector<ResultsFolder>& folders) {
         }
         for (const JunitSuite& s : f.suites)
             for (const JunitCase& c : s.cases)
-                if (const auto [it, fresh] = cases.emplace(s.name + "\n" + c.name, f.dir); !fresh)
+                if (const auto [it, fresh] = cases.emplace(s.name + "\n" + c.classname + "\n" + c.name, f.dir); !fresh)
                     fail(f.junit_files.front(), {}, core::DiagCode::results_conflict,
                          "test case " + c.name + " of suite '" + s.name + "' is also in " + it->second.string());
     }
@@ -255,12 +255,21 @@ void warn_if_empty(const ResultsFolder& f) {
 
 std::vector<JunitSuite> merged_suites(const std::vector<ResultsFolder>& folders) {
     std::map<std::string, std::vector<JunitCase>> by_name;
-    for (const ResultsFolder& f : folders)
-        for (const JunitSuite& s : f.suites) by_name[s.name].insert(by_name[s.name].end(), s.cases.begin(), s.cases.end());
+    for (const ResultsFolder& f : folders) {
+        for (const JunitSuite& s : f.suites) {
+            std::vector<JunitCase>& cases = by_name[s.name];
+            for (JunitCase c : s.cases) {
+                if (c.classname == s.name) c.classname.clear();  // written as the suite's name again
+                cases.push_back(std::move(c));
+            }
+        }
+    }
     std::vector<JunitSuite> suites;
     for (auto& [name, cases] : by_name) {
         // One order whatever the shards: an unsharded run lists its scenes sorted by name.
-        std::stable_sort(cases.begin(), cases.end(), [](const JunitCase& a, const JunitCase& b) { return a.name < b.name; });
+        std::stable_sort(cases.begin(), cases.end(), [](const JunitCase& a, const JunitCase& b) {
+            return a.classname != b.classname ? a.classname < b.classname : a.name < b.name;
+        });
         suites.push_back({name, std::move(cases)});
     }
     return suites;
