@@ -449,12 +449,12 @@ int run_check(const GoldenArgs& args, const std::vector<std::string>& names) {
     }
     print_check_summary(args, names.size(), failed_scenes, skipped);
     if (!failures.empty() || args.report_all) write_report(args, failures, static_cast<int>(names.size()), skipped, passed);
+    if (!golden::write_junit_file(args.junit, "mmm golden check", cases)) return k_exit_failed;
     // A run that hands its results on (the report, or --junit for CI) leaves its summary too.
     const bool wrote_report = !failures.empty() || args.report_all;
     if ((wrote_report || !args.junit.empty()) &&
         !golden::write_summary(args.report_dir, "mmm golden check", golden::shard_text(args.shard), comparisons))
         return k_exit_failed;
-    if (!golden::write_junit_file(args.junit, "mmm golden check", cases)) return k_exit_failed;
     return failures.empty() ? k_exit_ok : k_exit_failed;
 }
 

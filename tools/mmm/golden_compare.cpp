@@ -242,10 +242,10 @@ int run_compare(const CompareArgs& args) {
         page.skipped = static_cast<int>(skipped);
         write_report_page(args.report_dir, page, failures, static_cast<int>(names.size()), {});
     }
+    if (!write_junit_file(args.junit, "mmm golden compare", cases)) return k_exit_failed;
     if ((!failures.empty() || !args.junit.empty()) &&
         !write_summary(args.report_dir, "mmm golden compare", shard_text(args.shard), comparisons))
         return k_exit_failed;
-    if (!write_junit_file(args.junit, "mmm golden compare", cases)) return k_exit_failed;
     return failures.empty() ? k_exit_ok : k_exit_failed;
 }
 
