@@ -37,6 +37,9 @@ if(NOT MMM_CHROMIUM_EXECUTABLE)
 endif()
 
 file(GLOB MMM_GOLDEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT MMM_GOLDEN_MERGE_REVIEW)
+  list(REMOVE_ITEM MMM_GOLDEN_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/review_test.cpp)
+endif()
 add_executable(golden_tests ${MMM_GOLDEN_TEST_SOURCES})
 target_link_libraries(golden_tests PRIVATE mmm_cli mmm::imagediff mmm::loaders mmm::build_flags GTest::gtest_main)
 target_compile_definitions(golden_tests PRIVATE
