@@ -15,6 +15,7 @@ struct JunitCase {
     Outcome outcome = Outcome::passed;
     std::string message;  ///< failed: the one-line failure (metric values); skipped: the reason
     std::string details;  ///< failed: the full text, one problem a line (may equal message)
+    std::string classname;  ///< empty: the suite's name (what check and compare write)
 };
 
 /// Escapes & < > " ' and replaces the control characters XML 1.0 cannot carry (all below
@@ -30,6 +31,14 @@ std::string xml_escape(std::string_view text, bool attribute = true);
 ///     <testcase ...><skipped message="REASON"/></testcase>                       (skipped)
 ///   </testsuite>
 std::string junit_xml(const std::string& suite, const std::vector<JunitCase>& cases);
+
+struct JunitSuite {
+    std::string name;
+    std::vector<JunitCase> cases;
+};
+/// One suite: exactly junit_xml's document; several: their <testsuite> elements inside one
+/// <testsuites> (what `mmm golden merge` writes when its inputs came from different suites).
+std::string junit_suites_xml(const std::vector<JunitSuite>& suites);
 
 /// Writes junit_xml through core::write_file_atomically: a failed write leaves the old
 /// file. Returns the error message, empty on success.
