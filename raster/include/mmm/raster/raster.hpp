@@ -218,3 +218,103 @@ struct Planes {
     bool rgba8 = false;  ///< 8-bit RGBA, round(clamp(c) · 255) per channel (GL's conversion)
     bool color = true;   ///< float RGBA, clamped 0..1 (debug views may exceed)
     bool depth = true;   ///< window z, 1 = far (cleared value)
+};
+
+struct Framebuffer {
+    int width = 0;
+    int height = 0;
+    /// The planes render() fills (the others are left empty). The default, colour and depth in
+    /// float, is 20 bytes a pixel; 8-bit RGBA alone is 4.
+    Planes keep;
+    std::vector<glm::vec4> color;     ///< row 0 = top; when keep.color
+    std::vector<float> depth;         ///< when keep.depth
+    std::vector<std::uint8_t> rgba8;  ///< 4 bytes a pixel, row 0 = top; when keep.rgba8
+    /// Allocates w × h pixels of the kept planes: colour (0, 0, 0, 1), depth 1, bytes 0 0 0 255.
+    void resize(int w, int h);
+    /// Rounds each channel as GL does for 8-bit targets: round(clamp(v) * 255). The kept rgba8
+    /// plane itself, else made from the float colour.
+    std::vector<std::uint8_t> to_rgba8() const;
+};
+
+/// Rows of a finished frame, handed to a BandOutput: rows [y0, y0 + rows) of every kept plane,
+/// row-major, `width` pixels a row. Valid only during the call.
+struct FrameBand {
+    int y0 = 0;
+    int rows = 0;
+    int width = 0;
+    const std::uint8_t* rgba8 = nullptr;  ///< 4 bytes a pixel, when planes.rgba8
+    const glm::vec4* color = nullptr;     ///< when planes.color
+    const float* depth = nullptr;         ///< when planes.depth
+};
+
+/// The rows of one band of tiles (the last band may have fewer).
+constexpr int k_band_rows = 64;
+
+/// A frame that is never held whole: each band of k_band_rows rows goes to `write` as soon as all
+/// of its tiles are drawn, top band first, one call at a time (on one of the drawing threads,
+/// while the others draw the next bands). Only a few bands are held at once, so the memory is a
+/// few bands, not the image. `write` returning false stops the draw (DrawStats::cancelled).
+struct BandOutput {
+    Planes planes{true, false, false};
+    std::function<bool(const FrameBand&)> write;
+};
+
+struct DrawOptions {
+    int threads = 0;  ///< 0 = all cores; the pixels never depend on it
+    /// Polled between blocks of vertices, chunks of triangles and tiles (a 64x64 tile is the
+    /// longest wait): once it reads true the draw stops early, leaving an unfinished picture,
+    /// and DrawStats::cancelled says so. For a caller that must stay interruptible (Python's
+    /// Ctrl-C); null: never cancelled. Never changes the pixels of a draw that finishes.
+    const std::atomic<bool>* cancel = nullptr;
+};
+
+struct DrawStats {
+    std::uint64_t triangles_in = 0;       ///< indices.size() / 3
+    std::uint64_t triangles_culled = 0;   ///< back faces dropped by cull_back_faces
+    std::uint64_t triangles_clipped = 0;  ///< inputs that crossed near, far or the guard band
+    std::uint64_t triangles_drawn = 0;    ///< sent to the rasterizer after clipping (one input may
+                                          ///< give several; zero-area and off-screen ones are not)
+    std::uint64_t fragments = 0;          ///< pixel centres covered, before the depth test
+                                          ///< (line and point fragments included)
+    std::uint64_t lines_in = 0;           ///< line_indices.size() / 2
+    std::uint64_t lines_drawn = 0;        ///< segments left after clipping with a fragment to make
+    std::uint64_t points_in = 0;          ///< point_indices.size()
+    std::uint64_t points_drawn = 0;       ///< points inside the view volume and the viewport
+    bool cancelled = false;               ///< DrawOptions::cancel stopped the draw: the picture is unfinished
+};
+
+/// The largest side of a frame: render() clamps each side of the scene to 0..k_max_frame_side.
+constexpr int k_max_frame_side = 16384;
+
+/// Clears `target` to the scene's size (each side clamped to 0..16384) and background, then
+/// draws. Same inputs, same bits. Triangles with an out-of-range index or a non-finite position
+/// are skipped. The per-frame work arrays are kept per calling thread and reused by the next
+/// call (no allocation per frame in an animation); they never influence the pixels.
+/// Only the planes of target.keep are filled.
+DrawStats render(const DrawMesh& mesh, const Scene& scene, const DrawOptions& options, Framebuffer& target);
+
+/// The same draw, its rows streamed to `output` band by band (the same bits as render() gives in
+/// the same planes). The bands of the depth view come once every tile is drawn: its grey levels
+/// stretch the whole frame's depth range, so that view holds a float depth plane at full size.
+/// A cancelled draw stops handing out bands.
+DrawStats render_bands(const DrawMesh& mesh, const Scene& scene, const DrawOptions& options, const BandOutput& output);
+
+/// The matrices the camera gives (gluLookAt, gluPerspective with width/height aspect), built
+/// with mmm's own tan so every platform gets the same bits.
+glm::mat4 view_matrix(const Camera& camera);
+glm::mat4 projection_matrix(const Camera& camera, float aspect);
+
+/// MTL Ns → GL shininess: clamp(Ns, 0, 128). Ns is a Blinn-Phong exponent already (the Khronos
+/// converter writes 2/roughness⁴ − 2; three.js, assimp, tinyobjloader pass it through), so it is
+/// not rescaled; exponents above GL's 128 limit are clamped (see raster/src/lighting.cpp).
+float shininess_from_ns(float ns);
+
+/// A texture matrix (Material::texture_matrix0/1) T(offset) · R(radians) · S(scale) on (s, t, 1),
+/// as glTranslate, glRotate about the r axis (counter-clockwise in (s, t)) and glScale would
+/// build it, with mmm's own sin and cos (the same bits everywhere).
+glm::mat3 texture_matrix_trs(glm::vec2 offset, float radians, glm::vec2 scale);
+
+/// x^y for x ≥ 0 with mmm's own log2/exp2 (libm's pow differs between platforms).
+float pow_deterministic(float x, float y);
+
+}  // namespace mmm::raster
