@@ -1,8 +1,10 @@
-"""Builds the mmm package for pip: CMake configures the repository above this folder and builds
-only the extension _mmm (and the OpenImageIO format module, shipped beside it), into a scratch
-folder outside the source tree. Needs cmake, ninja and the libraries tools/install-deps.sh
-installs; run with --no-build-isolation so pip uses the installed setuptools instead of
-downloading one."""
+"""The build of the mmm package (pyproject.toml has its metadata): CMake configures the
+repository above this folder for the interpreter that runs the build and builds only the
+extension _mmm and the OpenImageIO format module (shipped beside it). Every file the build makes
+goes to MMM_BUILD_SCRATCH (a new folder per build, backend/mmm_build_backend.py), else to a
+temporary folder removed at exit: never into the source tree or a folder another build shares.
+Needs cmake, ninja and the libraries tools/install-deps.sh installs."""
+import atexit
 import os
 import pathlib
 import re
@@ -17,18 +19,35 @@ from setuptools.command.build_ext import build_ext
 HERE = pathlib.Path(__file__).resolve().parent
 REPO = HERE.parent
 VERSION = re.search(r"project\(mmm VERSION ([0-9.]+)", (REPO / "CMakeLists.txt").read_text()).group(1)
-# setuptools' own scratch files (build/, mmm.egg-info) go here, not into the source tree.
-SCRATCH = pathlib.Path(tempfile.gettempdir()) / ("mmm-pip-build-%d" % os.getuid())
-SCRATCH.mkdir(exist_ok=True)
+
+
+def scratch_folder():
+    given = os.environ.get("MMM_BUILD_SCRATCH")
+    if given:
+        return pathlib.Path(given)
+    made = tempfile.mkdtemp(prefix="mmm-build-")
+    atexit.register(shutil.rmtree, made, ignore_errors=True)
+    return pathlib.Path(made)
+
+
+SCRATCH = scratch_folder()
+
+
+def run(command):
+    # Shown by `pip -v`; without -v pip hides it, and its spinner turns with each line.
+    print("mmm build: " + " ".join(command), flush=True)
+    subprocess.check_call(command)
 
 
 class CMakeBuild(build_ext):
     def build_extension(self, ext):
         build = SCRATCH / "cmake"
-        subprocess.check_call(["cmake", "-S", str(REPO), "-B", str(build), "-G", "Ninja",
-                               "-DCMAKE_BUILD_TYPE=Release", "-DMMM_BUILD_TESTS=OFF", "-DMMM_BUILD_BENCH=OFF",
-                               "-DPython_EXECUTABLE=" + sys.executable])
-        subprocess.check_call(["cmake", "--build", str(build), "--target", "_mmm", "mmm_oiio"])
+        print("mmm build: CMake builds the extension for %s in %s (a few minutes; `pip -v` shows "
+              "each step)" % (sys.executable, build), flush=True)
+        run(["cmake", "-S", str(REPO), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+             "-DMMM_BUILD_TESTS=OFF", "-DMMM_BUILD_BENCH=OFF", "-DMMM_BUILD_PYTHON=ON",
+             "-DPython_EXECUTABLE=" + sys.executable])
+        run(["cmake", "--build", str(build), "--target", "_mmm", "mmm_oiio"])
         target = pathlib.Path(self.get_ext_fullpath(ext.name))
         target.parent.mkdir(parents=True, exist_ok=True)
         built = next((build / "python" / "mmm").glob("_mmm*.so"))
@@ -39,15 +58,9 @@ class CMakeBuild(build_ext):
 
 
 setup(
-    name="mmm",
     version=VERSION,
-    description="mmm's deterministic CPU rasterizer from Python: render scenes into NumPy arrays, "
-                "compare images, a pytest plugin",
     packages=["mmm"],
     ext_modules=[Extension("mmm._mmm", sources=[])],
     cmdclass={"build_ext": CMakeBuild},
-    entry_points={"pytest11": ["mmm = mmm.pytest_plugin"]},
-    install_requires=["numpy"],
-    python_requires=">=3.9",
     options={"build": {"build_base": str(SCRATCH / "build")}, "egg_info": {"egg_base": str(SCRATCH)}},
 )

@@ -4,12 +4,15 @@
 #           assimp (the mmm_assimp module for 3DS, Collada, FBX, ... meshes; skipped by the build when absent),
 #           nlohmann-json, CLI11, tinygltf (the glTF reader), fast_float (float parsing where the
 #           standard library has no floating-point std::from_chars, e.g. libc++) (zlib for the tests that build PNG
-#           files byte by byte), pybind11 and the Python headers (the Python module, python/;
-#           setuptools, wheel and pip for `pip install --no-build-isolation ./python`)
+#           files byte by byte), pybind11 and the Python headers (the Python module, python/)
 #   tests:  GoogleTest, Google Benchmark, tinyobjloader (loader cross-check),
 #           OSMesa (Mesa cross-check), openimageio-tools (idiff cross-check), chromium (report test),
 #           NumPy, pytest and pytest-xdist (the Python module's tests; xdist for the plugin's
 #           parallel-run tests, skipped without it)
+#   python package (MMM_WITH_PYTHON_PACKAGE=0 leaves it out; only for building the package
+#           with pip, python/README.md): setuptools and wheel (the build backend), their wheel
+#           files (for a build with pip's build isolation and no index: --find-links
+#           /usr/share/python-wheels), pip and venv; ctest's python.package test uses them
 #   oracle: Node.js and Khronos glTF-Validator (npm `gltf-validator`, pinned, into
 #           $MMM_TEST_TOOLS, default /opt/mmm-test-tools; ctest's glTF agreement test runs it;
 #           MMM_WITH_VALIDATOR=0 skips it)
@@ -33,12 +36,15 @@ packages=(
   build-essential cmake ninja-build pkg-config clang lld ccache
   libglm-dev libpng-dev zlib1g-dev libopenexr-dev libopenimageio-dev openimageio-tools libassimp-dev
   nlohmann-json3-dev libcli11-dev libtinygltf-dev libfast-float-dev
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-pytest-xdist python3-setuptools python3-wheel python3-pip
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-pytest-xdist
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libtinyobjloader-dev libosmesa6-dev
   libsdl2-dev libimgui-dev libx11-dev xvfb x11-apps imagemagick
   g++-aarch64-linux-gnu qemu-user
 )
+if [ "${MMM_WITH_PYTHON_PACKAGE:-1}" = 1 ]; then
+  packages+=(python3-setuptools python3-wheel python3-setuptools-whl python3-wheel-whl python3-pip python3-venv)
+fi
 if [ "${MMM_WITH_BROWSER:-1}" = 1 ]; then packages+=(chromium); fi
 if [ "${MMM_WITH_VALIDATOR:-1}" = 1 ]; then packages+=(nodejs); fi
 gltf_validator_version=2.0.0-dev.3.10

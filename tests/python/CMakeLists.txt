@@ -41,3 +41,22 @@ add_test(NAME python.install
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install.cmake)
 set_tests_properties(python.install PROPERTIES LABELS "python;install" TIMEOUT 600
   PASS_REGULAR_EXPRESSION "installed mmm from ${MMM_PYTHON_INSTALL_DIR}/mmm rendered cube_t050 exactly")
+
+# The package as pip builds it (tests/python/check_package.py): a wheel from `pip wheel`, installed
+# into a fresh venv, renders a golden and its pytest finds the plugin; a second clone builds with
+# pip's build isolation into another venv. Two full builds of the extension (a few minutes even
+# with ccache), so it has a label of its own: `ctest -L python-package`, `-LE python-package`.
+execute_process(COMMAND ${MMM_PYTHON_EXECUTABLE} -c "import venv, ensurepip, setuptools, wheel"
+  RESULT_VARIABLE package_tools_missing OUTPUT_QUIET ERROR_QUIET)
+if(package_tools_missing OR NOT EXISTS /usr/share/python-wheels)
+  add_test(NAME python.package COMMAND ${CMAKE_COMMAND} -E echo
+    "python.package skipped: needs venv, setuptools, wheel and their wheel files (tools/install-deps.sh, python package group)")
+  set_tests_properties(python.package PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: " LABELS "python;python-package")
+else()
+  add_test(NAME python.package
+    COMMAND ${MMM_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_package.py ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/package ${PROJECT_SOURCE_DIR}/golden/cube_t050)
+  set_tests_properties(python.package PROPERTIES LABELS "python;python-package" TIMEOUT 1200
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
+    PASS_REGULAR_EXPRESSION "python.package: built a wheel, installed it into a second venv")
+endif()
