@@ -8,6 +8,13 @@
 # or warns (the thresholds are `mmm diff`'s flags of the same names; none given: an exact
 # match, idiff's defaults). Relative SCENE and GOLDEN paths are taken from the current source
 # directory. Shipped with the package: find_package(mmm) makes it available.
+#
+# A failure leaves <name>.diff.png (`mmm diff -o`'s difference picture, when the sizes match),
+# <name>.report.txt and <name>.report.json (`mmm diff`'s report and its --json) beside the
+# render, and its message names them. Update mode: with the environment variable
+# MMM_GOLDEN_UPDATE=1 (`MMM_GOLDEN_UPDATE=1 ctest -R <name>`) the test writes the render over
+# <image> instead of comparing, as `mmm golden update` does: a golden with the same pixels is
+# left alone, and CI set (to anything but "", "false", "0") refuses it.
 set(_mmm_golden_test_script ${CMAKE_CURRENT_LIST_DIR}/MmmGoldenTestRun.cmake)
 
 function(mmm_add_golden_test)
@@ -37,7 +44,7 @@ function(mmm_add_golden_test)
   endforeach()
   string(REPLACE ";" "|" diff_flags "${diff_flags}")
   add_test(NAME ${arg_NAME}
-    COMMAND ${CMAKE_COMMAND} -DMMM=$<TARGET_FILE:mmm::mmm> -DSCENE=${scene} -DGOLDEN=${golden}
+    COMMAND ${CMAKE_COMMAND} -DNAME=${arg_NAME} -DMMM=$<TARGET_FILE:mmm::mmm> -DSCENE=${scene} -DGOLDEN=${golden}
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/mmm_golden/${arg_NAME}${extension} -DDIFF_FLAGS=${diff_flags}
             -P ${_mmm_golden_test_script})
 endfunction()

@@ -312,4 +312,22 @@ std::string write_image(const std::filesystem::path& path, const core::Image& im
     return core::write_file_atomically(path, bytes, options.output);
 }
 
+core::Image image_from_rgba8(int width, int height, std::span<const std::uint8_t> rgba) {
+    if (width <= 0 || height <= 0) return {};
+    const std::size_t values = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4;
+    if (rgba.size() != values) return {};
+    core::Image image{width, height, {}};
+    image.rgba.reserve(values);
+    // v / 255 is the value an 8-bit file stands for; the writers' round(v * 255) gives v back.
+    for (const std::uint8_t v : rgba) image.rgba.push_back(static_cast<float>(v) / 255.0f);
+    return image;
+}
+
+std::string write_rgba8(const std::filesystem::path& path, int width, int height, std::span<const std::uint8_t> rgba,
+                        const WriteImageOptions& options) {
+    const core::Image image = image_from_rgba8(width, height, rgba);
+    if (image.rgba.empty()) return "cannot write " + path.string() + ": the pixels are not width x height x 4 bytes";
+    return write_image(path, image, options);
+}
+
 }  // namespace mmm::imageio

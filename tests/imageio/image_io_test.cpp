@@ -9,10 +9,12 @@
 
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -58,6 +60,31 @@ core::Image gradient(int w, int h) {
             for (float v : {float(x) / float(w - 1), float(y) / float(h - 1), 0.25f, 1.0f - float(x) / float(w - 1)})
                 image.rgba.push_back(v);
     return image;
+}
+
+TEST_F(ImageIo, WriteRgba8GivesTheSameBytesBackFromPng) {
+    // Every byte value, in a 16 x 16 image (1024 values, each of the 256 four times).
+    std::vector<std::uint8_t> rgba(16 * 16 * 4);
+    for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = static_cast<std::uint8_t>((i * 7) % 256);
+    const fs::path png = dir_ / "rgba8.png";
+    ASSERT_EQ(write_rgba8(png, 16, 16, rgba), "");
+    const ImageResult back = read_image(png);
+    ASSERT_TRUE(back.ok());
+    ASSERT_EQ(back.image.width, 16);
+    ASSERT_EQ(back.image.height, 16);
+    ASSERT_EQ(back.image.rgba.size(), rgba.size());
+    for (std::size_t i = 0; i < rgba.size(); ++i)
+        ASSERT_EQ(back.image.rgba[i], static_cast<float>(rgba[i]) / 255.0f) << "value " << i;
+    EXPECT_EQ(image_from_rgba8(16, 16, rgba).rgba, back.image.rgba);
+}
+
+TEST_F(ImageIo, WriteRgba8RefusesAPixelCountThatDoesNotMatch) {
+    const std::vector<std::uint8_t> rgba(4 * 4 * 4 - 1);
+    EXPECT_EQ(write_rgba8(dir_ / "short.png", 4, 4, rgba),
+              "cannot write " + (dir_ / "short.png").string() + ": the pixels are not width x height x 4 bytes");
+    EXPECT_EQ(file_count(), 0u);
+    EXPECT_TRUE(image_from_rgba8(4, 4, rgba).rgba.empty());
+    EXPECT_TRUE(image_from_rgba8(-1, 4, std::vector<std::uint8_t>(16)).rgba.empty());
 }
 
 TEST_F(ImageIo, PngStoresRoundOfValueTimes255AndReadsBackValueOver255) {

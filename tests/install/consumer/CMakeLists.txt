@@ -12,3 +12,9 @@ mmm_add_golden_test(NAME golden_scene SCENE ${MMM_GOLDEN_SCENE}/scene.json GOLDE
 mmm_add_golden_test(NAME golden_scene_other_golden SCENE ${MMM_GOLDEN_SCENE}/scene.json GOLDEN ${MMM_OTHER_GOLDEN}
                     FAIL 0.004 FAIL_PERCENT 2)
 set_tests_properties(golden_scene_other_golden PROPERTIES WILL_FAIL TRUE)
+# MMM_UPDATE_GOLDEN: a scratch copy of MMM_OTHER_GOLDEN that run_consumer.cmake lets
+# MMM_GOLDEN_UPDATE=1 rewrite with the render (label "update", run only by that script's steps).
+if(MMM_UPDATE_GOLDEN)
+  mmm_add_golden_test(NAME golden_scene_update SCENE ${MMM_GOLDEN_SCENE}/scene.json GOLDEN ${MMM_UPDATE_GOLDEN})
+  set_tests_properties(golden_scene_update PROPERTIES LABELS update)
+endif()

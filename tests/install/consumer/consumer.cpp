@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <vector>
 
 #include <mmm/imagediff/imagediff.hpp>
@@ -49,9 +50,7 @@ bool imagediff_round_trip(const std::filesystem::path& png) {
 
 /// The 8-bit image mmm writes for a framebuffer, as RGBA floats (v / 255).
 mmm::core::Image rgba8_image(const mmm::raster::Framebuffer& fb) {
-    mmm::core::Image image{fb.width, fb.height, {}};
-    for (const std::uint8_t v : fb.to_rgba8()) image.rgba.push_back(static_cast<float>(v) / 255.0f);
-    return image;
+    return mmm::imageio::image_from_rgba8(fb.width, fb.height, fb.to_rgba8());
 }
 
 /// Loads `scene_dir`/scene.json with mmm::scene, draws it and compares it with its golden
@@ -107,7 +106,16 @@ int main(int argc, char** argv) {
     mesh.indices = m.indices;
     mmm::raster::Framebuffer fb;
     const mmm::raster::DrawStats stats = mmm::raster::render(mesh, scene, {}, fb);
-    std::printf("consumer: loaded %zu triangle, morphed, drew %llu fragments\n", obj.mesh.triangle_count(),
-                static_cast<unsigned long long>(stats.fragments));
-    return stats.fragments > 0 ? 0 : 1;
+    // The picture as `mmm render` would write it: the framebuffer's 8-bit pixels to a PNG.
+    const std::filesystem::path png = std::filesystem::path(argv[1]).replace_filename("tri.png");
+    if (const std::string error = mmm::imageio::write_rgba8(png, fb.width, fb.height, fb.to_rgba8()); !error.empty()) {
+        std::fprintf(stderr, "consumer: %s\n", error.c_str());
+        return 1;
+    }
+    const mmm::imageio::ImageResult back = mmm::imageio::read_image(png);
+    const bool same = back.ok() && back.image.rgba == rgba8_image(fb).rgba;
+    std::printf("consumer: loaded %zu triangle, morphed, drew %llu fragments, wrote %s: %s\n",
+                obj.mesh.triangle_count(), static_cast<unsigned long long>(stats.fragments),
+                png.filename().string().c_str(), same ? "the same pixels read back" : "other pixels read back");
+    return stats.fragments > 0 && same ? 0 : 1;
 }

@@ -11,6 +11,7 @@
 // alpha 1 when absent). Images over Limits::k_default_texture_pixels (limits.hpp) are refused (`too_large`).
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -68,5 +69,17 @@ struct WriteImageOptions {
 /// Returns an empty string on success, else the error message.
 [[nodiscard]] std::string write_image(const std::filesystem::path& path, const core::Image& image,
                                       const WriteImageOptions& options = {});
+
+/// 8-bit RGBA pixels (4 bytes a pixel, top row first: what raster::Framebuffer::to_rgba8 gives)
+/// as an Image of the values v / 255, the values read_image gives for the PNG of those pixels.
+/// An empty Image (0 x 0) when `rgba` does not hold width x height x 4 bytes.
+[[nodiscard]] core::Image image_from_rgba8(int width, int height, std::span<const std::uint8_t> rgba);
+
+/// Writes 8-bit RGBA pixels (as image_from_rgba8 takes them) to `path` with write_image: an 8-bit
+/// format gets the very bytes back, e.g. a framebuffer as `mmm render` writes it:
+///   write_rgba8("out.png", fb.width, fb.height, fb.to_rgba8());
+/// Returns an empty string on success, else the error message (also for a wrong pixel count).
+[[nodiscard]] std::string write_rgba8(const std::filesystem::path& path, int width, int height,
+                                      std::span<const std::uint8_t> rgba, const WriteImageOptions& options = {});
 
 }  // namespace mmm::imageio
