@@ -55,8 +55,9 @@ endif()
 execute_process(COMMAND ${MMM} diff ${GOLDEN} ${OUTPUT} ${diff_flags} -o ${diff_image} --quiet)
 execute_process(COMMAND ${MMM} diff ${GOLDEN} ${OUTPUT} ${diff_flags} --json
                 OUTPUT_FILE ${report_json} ERROR_QUIET)
+string(REPLACE ";" " " shown_flags "${diff_flags}")
 file(WRITE ${report_text} "expected: ${GOLDEN}\nactual:   ${OUTPUT}\nscene:    ${SCENE}\n"
-                          "mmm diff flags: ${diff_flags}\nmmm diff exit: ${rc}\n\n${out}${err}")
+                          "mmm diff flags: ${shown_flags}\nmmm diff exit: ${rc}\n\n${out}${err}")
 set(evidence "report: ${report_text} (JSON: ${report_json})")
 if(EXISTS ${diff_image})
   set(evidence "difference image: ${diff_image}\n${evidence}")
