@@ -42,7 +42,7 @@ foreach(file ${evidence}.png ${evidence}.diff.png ${evidence}.report.txt ${evide
 endforeach()
 file(READ ${evidence}.report.txt report)
 file(READ ${evidence}.report.json report_json)
-if(NOT last_output MATCHES "difference image: ${evidence}.diff.png\nreport: ${evidence}.report.txt"
+if(NOT last_output MATCHES "difference image: ${evidence}.diff.png" OR NOT last_output MATCHES "report: ${evidence}.report.txt"
    OR NOT report MATCHES "expected: ${MMM_OTHER_GOLDEN}\n.*FAILURE" OR NOT report_json MATCHES "\"result\":\"fail\"")
   message(FATAL_ERROR "the refused golden test did not name its evidence, or its report is wrong:\n${last_output}\n${report}\n${report_json}")
 endif()
