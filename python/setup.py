@@ -47,7 +47,14 @@ class CMakeBuild(build_ext):
         run(["cmake", "-S", str(REPO), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
              "-DMMM_BUILD_TESTS=OFF", "-DMMM_BUILD_BENCH=OFF", "-DMMM_BUILD_PYTHON=ON",
              "-DPython_EXECUTABLE=" + sys.executable])
-        run(["cmake", "--build", str(build), "--target", "_mmm", "mmm_oiio"])
+        if not (build / "python" / "CMakeFiles" / "_mmm.dir").is_dir():
+            sys.exit("mmm build: CMake did not set up the extension; its `python:` line above says why "
+                     "(pybind11-dev and python3-dev are needed; tools/install-deps.sh installs them)")
+        targets = ["_mmm"]
+        # The OpenImageIO format module is built where OpenImageIO is found (MMM_LOADERS_OIIO_MODULE).
+        if (build / "imageio" / "oiio_module" / "CMakeFiles" / "mmm_oiio.dir").is_dir():
+            targets.append("mmm_oiio")
+        run(["cmake", "--build", str(build), "--target", *targets])
         target = pathlib.Path(self.get_ext_fullpath(ext.name))
         target.parent.mkdir(parents=True, exist_ok=True)
         built = next((build / "python" / "mmm").glob("_mmm*.so"))
