@@ -1,11 +1,10 @@
 """The build of the mmm package (pyproject.toml has its metadata): CMake configures the
 repository above this folder for the interpreter that runs the build and builds only the
 extension _mmm and the OpenImageIO format module (shipped beside it). Every file the build makes
-goes to MMM_BUILD_SCRATCH (a new folder per build, backend/mmm_build_backend.py), else to a
-temporary folder removed at exit: never into the source tree or a folder another build shares.
-Needs cmake, ninja and the libraries tools/install-deps.sh installs."""
+goes to a new folder of its own (scratch_folder), removed at the end: never into the source tree
+or a folder another build shares. Needs cmake, ninja and the libraries tools/install-deps.sh
+installs. There is no source distribution: python/ alone cannot build."""
 import atexit
-import os
 import pathlib
 import re
 import shutil
@@ -18,14 +17,20 @@ from setuptools.command.build_ext import build_ext
 
 HERE = pathlib.Path(__file__).resolve().parent
 REPO = HERE.parent
+if not (REPO / "CMakeLists.txt").is_file():  # e.g. a source distribution of python/ alone
+    sys.exit("mmm: the package builds from the repository (python/ inside a clone): pip install ./python")
 VERSION = re.search(r"project\(mmm VERSION ([0-9.]+)", (REPO / "CMakeLists.txt").read_text()).group(1)
 
 
 def scratch_folder():
-    given = os.environ.get("MMM_BUILD_SCRATCH")
-    if given:
-        return pathlib.Path(given)
-    made = tempfile.mkdtemp(prefix="mmm-build-")
+    """A new folder for this build. For a wheel, setuptools' backend names a temporary folder of
+    its own inside the folder pip asked for the wheel in (pip's temporary folder) as bdist_wheel's
+    --dist-dir, and removes it afterwards: the scratch folder goes there. Otherwise (the metadata
+    step, setup.py run by hand) it is a temporary folder of the system's."""
+    parent = None
+    if "--dist-dir" in sys.argv[:-1]:
+        parent = sys.argv[sys.argv.index("--dist-dir") + 1]
+    made = tempfile.mkdtemp(prefix="mmm-build-", dir=parent)
     atexit.register(shutil.rmtree, made, ignore_errors=True)
     return pathlib.Path(made)
 

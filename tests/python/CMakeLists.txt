@@ -56,7 +56,7 @@ else()
   add_test(NAME python.package
     COMMAND ${MMM_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_package.py ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/package ${PROJECT_SOURCE_DIR}/golden/cube_t050)
+  # No PYTHONDONTWRITEBYTECODE here: the check proves that the build writes nothing into python/.
   set_tests_properties(python.package PROPERTIES LABELS "python;python-package" TIMEOUT 1200
-    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
     PASS_REGULAR_EXPRESSION "python.package: built a wheel, installed it into a second venv")
 endif()

@@ -88,7 +88,8 @@ def clone_tmp(clone):
 
 def check_nothing_left(*sources_and_tmps):
     for source, tmp in sources_and_tmps:
-        for left in ("python/build", "python/mmm.egg-info", "python/dist"):
+        for left in ("python/build", "python/mmm.egg-info", "python/dist", "python/__pycache__",
+                     "python/mmm/__pycache__"):
             if (source / left).exists():
                 sys.exit("python.package: the build wrote %s" % (source / left))
         if any(tmp.iterdir()):
