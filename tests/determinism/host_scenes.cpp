@@ -92,6 +92,15 @@ scene::SceneSpec khronos_cube_spec(const fs::path& data) {
 
 }  // namespace
 
+/// The scene's lines and points as the dump carries them.
+void set_lines_and_points(const scene::LinesAndPoints& lp, SceneDump& dump) {
+    dump.line_indices = lp.line_indices;
+    dump.line_material = lp.line_material;
+    dump.point_indices = lp.point_indices;
+    dump.point_material = lp.point_material;
+    dump.order = lp.order;
+}
+
 void limit_size(scene::SceneSpec& spec, int max_side) {
     const int longest = std::max(spec.width, spec.height);
     if (max_side <= 0 || longest <= max_side) return;
@@ -124,6 +133,7 @@ HostResult dump_from_spec(const scene::SceneSpec& spec, const std::string& name)
     dump.b = assets.keys[to];
     dump.triangle_material = prepared.triangle_material;
     dump.texcoords1 = prepared.texcoords1;
+    set_lines_and_points(prepared.lines_points, dump);
     // The reference is the scene core's own render, not a render of the dump, so the driver's
     // "same" also proves that the dump carries everything the scene core draws with.
     Hashes reference = hashes_of(scene::render_scene(prepared, 0), prepared.frame);
@@ -151,6 +161,7 @@ HostResult dump_blend_shapes(const scene::SceneSpec& spec, const std::vector<fs:
     dump.weights = weights;
     dump.triangle_material = assets.triangle_material;
     dump.texcoords1 = assets.texcoords1;
+    set_lines_and_points(assets.lines_points, dump);
     dump.reference = compute_hashes(dump, 0);
     return result;
 }

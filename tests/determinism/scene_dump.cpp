@@ -13,7 +13,7 @@ namespace mmm::determinism {
 namespace {
 
 constexpr char k_magic[8] = {'M', 'M', 'M', 'D', 'U', 'M', 'P', '\n'};
-constexpr std::uint32_t k_version = 2;  // 2: the materials' texture-unit state, texcoords1
+constexpr std::uint32_t k_version = 3;  // 2: the materials' texture-unit state, texcoords1; 3: lines, points
 constexpr std::uint64_t k_max_pixels = std::uint64_t{1} << 24;  // 4096 x 4096
 constexpr int k_max_side = 1 << 14;
 constexpr std::uintmax_t k_max_file_bytes = std::uintmax_t{1} << 30;
@@ -228,6 +228,13 @@ void fields(A& ar, F& f)
     ar(f.positions), ar(f.normals), ar(f.texcoords), ar(f.colors), ar(f.indices);
 }
 
+template <class A, class R>
+void fields(A& ar, R& run)
+    requires std::is_same_v<std::remove_const_t<R>, raster::PrimitiveRun>
+{
+    ar(run.kind), ar(run.count);
+}
+
 template <class A, class H>
 void fields(A& ar, H& h)
     requires std::is_same_v<std::remove_const_t<H>, Hashes>
@@ -301,6 +308,7 @@ template <class A, class D>
 void morph_fields(A& ar, D& d) {
     ar(d.kind), ar(d.t), ar(d.morph_texcoords), ar(d.renormalize_normals);
     ar(d.a), ar(d.b), ar(d.targets), ar(d.weights), ar(d.triangle_material), ar(d.texcoords1);
+    ar(d.line_indices), ar(d.line_material), ar(d.point_indices), ar(d.point_material), ar(d.order);
 }
 
 // ---- validation ---------------------------------------------------------------------------
@@ -309,6 +317,8 @@ std::string check_enums(const SceneDump& d) {
     const raster::Scene& s = d.scene;
     const auto above = [](auto v, auto last) { return static_cast<int>(v) > static_cast<int>(last); };
     if (above(d.kind, MorphKind::blend_shapes)) return "unknown morph kind";
+    for (const raster::PrimitiveRun& run : d.order)
+        if (above(run.kind, raster::PrimitiveKind::points)) return "unknown primitive kind";
     if (above(s.color_control, raster::ColorControl::separate_specular)) return "unknown color control";
     if (above(s.debug_view, raster::DebugView::triangle_id)) return "unknown debug view";
     std::vector<raster::Sampler> samplers{s.sampler0, s.sampler1};
@@ -335,6 +345,21 @@ std::string check_frame(const morph::Frame& f, const std::string& what) {
     for (std::size_t i = 0; i < f.indices.size(); ++i) {
         if (f.indices[i] >= n) return what + ": index " + std::to_string(i) + " is out of range";
     }
+    return {};
+}
+
+/// Lines and points index frame A's vertices and name existing materials, one per primitive.
+std::string check_lines_and_points(const SceneDump& d) {
+    const std::size_t n = d.a.vertex_count();
+    if (d.line_indices.size() % 2 != 0) return "line index count is not even";
+    for (const auto* list : {&d.line_indices, &d.point_indices})
+        for (const std::uint32_t i : *list)
+            if (i >= n) return "a line or point index is out of range";
+    if (!d.line_material.empty() && d.line_material.size() != d.line_indices.size() / 2) return "line materials: not one per line";
+    if (!d.point_material.empty() && d.point_material.size() != d.point_indices.size()) return "point materials: not one per point";
+    for (const auto* list : {&d.line_material, &d.point_material})
+        for (const std::int32_t m : *list)
+            if (m < -1 || m >= static_cast<std::int32_t>(d.scene.materials.size())) return "a line or point names a material that does not exist";
     return {};
 }
 
@@ -369,7 +394,7 @@ std::string check_dump(const SceneDump& d) {
     for (std::int32_t m : d.triangle_material) {
         if (m < -1 || m >= static_cast<std::int32_t>(s.materials.size())) return "a triangle names a material that does not exist";
     }
-    return {};
+    return check_lines_and_points(d);
 }
 
 }  // namespace

@@ -4,14 +4,15 @@
 // OpenImageIO, no JSON) can redo the work on another compiler, optimisation level or CPU and
 // show that the bits are the same.
 //
-// Format (version 2), all integers little-endian, floats as their IEEE 754 bit patterns:
+// Format (version 3), all integers little-endian, floats as their IEEE 754 bit patterns:
 //   "MMMDUMP\n"  u32 version  string name
 //   Scene        camera, size, lights, materials (with their texture-unit state: own samplers,
 //                texcoord sets, texture matrices, colour material, sides), textures (8-bit
 //                texels stored as bytes when every value is exactly k / 255.0f), samplers and
 //                their precedence, blend, flags
 //   Morph        kind (none | lerp | blend_shapes), t, options, frame A, frame B, targets+weights
-//   triangle materials, the second texcoord set
+//   triangle materials, the second texcoord set, lines and points (indices and materials) and
+//   the runs that order them
 //   u8 has_reference [Hashes]   the hashes the host computed from the scene it loaded, before
 //                               serialisation: they prove the dump lost nothing
 // Mip levels are not stored: a texture that had them gets them rebuilt by prepare_mipmaps on
@@ -61,6 +62,11 @@ struct SceneDump {
     std::vector<float> weights;          ///< one per target
     std::vector<std::int32_t> triangle_material;
     std::vector<glm::vec2> texcoords1;   ///< the second texcoord set (glTF TEXCOORD_1), not morphed
+    std::vector<std::uint32_t> line_indices;   ///< raster::DrawMesh's lines and points, into frame A's vertices
+    std::vector<std::int32_t> line_material;
+    std::vector<std::uint32_t> point_indices;
+    std::vector<std::int32_t> point_material;
+    std::vector<raster::PrimitiveRun> order;
     std::optional<Hashes> reference;
 };
 

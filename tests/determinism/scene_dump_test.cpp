@@ -137,8 +137,8 @@ TEST(SceneDump, RefusesAFileThatIsNotADump) {
 
 TEST(SceneDump, RefusesAnotherVersion) {
     std::vector<std::uint8_t> bytes = bytes_of(sample_dump());
-    bytes[8] = 3;
-    EXPECT_EQ(parse_dump(bytes, "v.mmmdump").error, "v.mmmdump: byte 8: dump version 3, this reader knows 2");
+    bytes[8] = 4;
+    EXPECT_EQ(parse_dump(bytes, "v.mmmdump").error, "v.mmmdump: byte 8: dump version 4, this reader knows 3");
 }
 
 TEST(SceneDump, EveryTruncationIsAnErrorNamingAByte) {

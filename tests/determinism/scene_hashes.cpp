@@ -52,6 +52,11 @@ Hashes compute_hashes(const SceneDump& dump, int threads, raster::Framebuffer* p
     mesh.indices = frame.indices;
     mesh.triangle_material = dump.triangle_material;
     mesh.texcoords1 = dump.texcoords1;
+    mesh.line_indices = dump.line_indices;
+    mesh.line_material = dump.line_material;
+    mesh.point_indices = dump.point_indices;
+    mesh.point_material = dump.point_material;
+    mesh.order = dump.order;
     raster::DrawOptions options;
     options.threads = threads;
     raster::Framebuffer target;
