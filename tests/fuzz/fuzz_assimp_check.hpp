@@ -56,13 +56,7 @@ inline void check_assimp(std::string_view input) {
         require(m.indices.empty() && m.positions.empty(), "a failed read returned a mesh");
         return;
     }
-    const std::size_t n = m.positions.size();
-    require(m.normals.empty() || m.normals.size() == n, "normals length");
-    require(m.texcoords.empty() || m.texcoords.size() == n, "texcoords length");
-    require(m.colors.empty() || m.colors.size() == n, "colors length");
-    require(m.indices.size() % 3 == 0, "indices not triangles");
-    require(m.triangle_material.size() == m.triangle_count(), "triangle_material length");
-    for (const std::uint32_t i : m.indices) require(i < n, "index out of range");
+    check_mesh_arrays(m);
     for (const std::int32_t k : m.triangle_material)
         require(k == -1 || (k >= 0 && static_cast<std::size_t>(k) < m.materials.size()), "material out of range");
 }

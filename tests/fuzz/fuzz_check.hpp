@@ -25,6 +25,18 @@ inline void check_diagnostics(const std::vector<core::Diagnostic>& diagnostics) 
     }
 }
 
+/// A mesh a reader accepted: every attribute array empty or one per vertex, whole triangles,
+/// one material entry per triangle, every index a vertex.
+inline void check_mesh_arrays(const Mesh& m) {
+    const std::size_t n = m.positions.size();
+    require(m.normals.empty() || m.normals.size() == n, "normals length");
+    require(m.texcoords.empty() || m.texcoords.size() == n, "texcoords length");
+    require(m.colors.empty() || m.colors.size() == n, "colors length");
+    require(m.indices.size() % 3 == 0, "indices not triangles");
+    require(m.triangle_material.size() == m.triangle_count(), "triangle_material length");
+    for (std::uint32_t i : m.indices) require(i < n, "index out of range");
+}
+
 inline void check_obj(std::string_view text) {
     ObjOptions options;
     const ObjResult r = parse_obj(text, "fuzz.obj", {}, options);  // no base folder: no file access
@@ -34,13 +46,7 @@ inline void check_obj(std::string_view text) {
         require(m.indices.empty() && m.positions.empty(), "a failed parse returned a mesh");
         return;
     }
-    const std::size_t n = m.positions.size();
-    require(m.normals.empty() || m.normals.size() == n, "normals length");
-    require(m.texcoords.empty() || m.texcoords.size() == n, "texcoords length");
-    require(m.colors.empty() || m.colors.size() == n, "colors length");
-    require(m.indices.size() % 3 == 0, "indices not triangles");
-    require(m.triangle_material.size() == m.triangle_count(), "triangle_material length");
-    for (std::uint32_t i : m.indices) require(i < n, "index out of range");
+    check_mesh_arrays(m);
     std::size_t grouped = 0;
     for (const Group& g : m.groups) {
         require(g.first_triangle == grouped, "groups not contiguous");
@@ -55,7 +61,7 @@ inline void check_obj(std::string_view text) {
     const ObjResult back = parse_obj(format_obj(m), "written.obj", {}, no_generation);
     require(back.ok(), "written OBJ does not parse");
     const Mesh& b = back.mesh;
-    require(b.positions.size() == n && b.indices.size() == m.indices.size(), "round trip sizes");
+    require(b.positions.size() == m.positions.size() && b.indices.size() == m.indices.size(), "round trip sizes");
     require(b.normals.size() == m.normals.size() && b.texcoords.size() == m.texcoords.size() &&
                 b.colors.size() == m.colors.size(),
             "round trip attribute sizes");

@@ -61,6 +61,7 @@ struct Surface {
 struct Header {
     std::size_t frames = 0, ofs_frames = 0;
     std::vector<Surface> surfaces;
+    std::size_t vertices = 0, triangles = 0;  ///< of all surfaces, per frame
 };
 
 /// Checks the file and records the first error. Every read of `bytes` below is inside a range
@@ -108,6 +109,8 @@ private:
         for (std::size_t i = 0; i < h.surfaces.size(); ++i) {
             Surface& s = h.surfaces[i];
             if (!check_surface(s, h.frames, "surface " + std::to_string(i))) return false;
+            h.vertices += s.verts;
+            h.triangles += s.triangles;
             if (i + 1 == h.surfaces.size()) break;
             std::size_t next = 0;
             if (!offset(s.start + s_ofs_end, "ofs_end", next, s.start)) return false;
@@ -238,13 +241,11 @@ void decode_frame(std::string_view bytes, const Header& h, std::size_t f, const 
 
 Md3Model decode(std::string_view bytes, const Header& h, const Md3Options& options) {
     Md3Model model;
-    std::size_t vertices = 0, triangles = 0;
+    const std::size_t vertices = h.vertices, triangles = h.triangles;
     for (const Surface& s : h.surfaces) {
         model.surfaces.push_back(name_at(bytes, s.start + s_name, k_name_bytes));
         model.shaders.push_back(s.shaders > 0 ? name_at(bytes, s.ofs_shaders, k_name_bytes) : std::string());
         model.surface_triangles.push_back(s.triangles);
-        vertices += s.verts;
-        triangles += s.triangles;
     }
     const std::vector<Material> materials = detail::skin_material(options.skin);
     std::vector<std::string> names(h.frames);
@@ -301,13 +302,8 @@ Md3Result parse_md3(std::string_view bytes, const std::string& file_name, const 
     Md3Result result;
     Header h;
     if (!Validator(bytes, file_name, result.diagnostics).check(h)) return result;
-    std::size_t vertices = 0, triangles = 0;
-    for (const Surface& s : h.surfaces) {
-        vertices += s.verts;
-        triangles += s.triangles;
-    }
-    if (!detail::frames_fit(f_num_frames, h.frames, vertices, "vertices", k_max_output_vertices, file_name, result.diagnostics) ||
-        !detail::frames_fit(f_num_frames, h.frames, triangles, "triangles", k_max_output_vertices, file_name, result.diagnostics))
+    if (!detail::frames_fit(f_num_frames, h.frames, h.vertices, "vertices", k_max_output_vertices, file_name, result.diagnostics) ||
+        !detail::frames_fit(f_num_frames, h.frames, h.triangles, "triangles", k_max_output_vertices, file_name, result.diagnostics))
         return result;
     result.model = decode(bytes, h, options);
     return result;
