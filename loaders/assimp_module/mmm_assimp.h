@@ -12,7 +12,7 @@ extern "C" {
 #endif
 
 /// Bumped whenever a declaration below changes; the loader refuses a module of another version.
-#define MMM_ASSIMP_ABI_VERSION 1
+#define MMM_ASSIMP_ABI_VERSION 2
 
 /// Returns MMM_ASSIMP_ABI_VERSION.
 int mmm_assimp_abi_version(void);
@@ -38,6 +38,16 @@ typedef struct {
     const char* diffuse_texture;  ///< the first diffuse texture's path as the file wrote it; "" when none
 } mmm_assimp_material;
 
+/// A blend shape (an FBX blend-shape channel, a Collada morph target: assimp's aiAnimMesh) over
+/// the whole flattened scene: the target's positions (and normals, or NULL) for every vertex,
+/// vertices of meshes the shape does not move holding the base's values, in the base's layout.
+typedef struct {
+    const char* name;        ///< UTF-8, NUL-terminated; "" when the file names none
+    float weight;            ///< the file's default weight (aiAnimMesh::mWeight)
+    const float* positions;  ///< vertex_count * 3, the node transforms applied as for the base
+    const float* normals;    ///< vertex_count * 3, or NULL when the base has no normals
+} mmm_assimp_shape;
+
 /// The whole scene as one triangle mesh, in the file's units, every node's transform applied.
 /// Arrays hold vertex_count entries (positions 3 floats each, normals 3, texcoords 2, colors 4)
 /// or are NULL when the file has no such attribute; indices 3 per triangle; triangle_material
@@ -59,6 +69,8 @@ typedef struct {
     size_t mesh_count;       ///< assimp meshes drawn (each node's instance counted)
     size_t skipped_primitives;  ///< point and line primitives left out
     int normals_generated;   ///< 1 when assimp generated the normals (the file had none)
+    size_t shape_count;      ///< blend shapes, in the order the file gives them
+    const mmm_assimp_shape* shapes;
 } mmm_assimp_scene;
 
 /// Reads the mesh file `path` (its extension picks assimp's importer). Never NULL: even a failed
