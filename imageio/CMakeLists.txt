@@ -39,14 +39,6 @@ target_include_directories(mmm_imageio PUBLIC
 target_include_directories(mmm_imageio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/oiio_module)
 target_link_libraries(mmm_imageio PUBLIC mmm::core
   PRIVATE $<$<BOOL:${MMM_IMAGEIO_PNG}>:PNG::PNG> Threads::Threads $<$<BOOL:${MMM_LOADERS_OPENEXR}>:OpenEXR::OpenEXR> ${CMAKE_DL_LIBS} mmm::build_flags)
-# Where the module is looked for besides MMM_MODULE_DIR and the executable's own folder: the
-# install's module folder, relative to the executable's (bin/../lib/mmm) and absolute.
-set(MMM_MODULE_INSTALL_SUBDIR ${CMAKE_INSTALL_LIBDIR}/mmm)
-file(RELATIVE_PATH mmm_module_from_bindir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
-     ${CMAKE_INSTALL_PREFIX}/${MMM_MODULE_INSTALL_SUBDIR})
-set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/oiio_module.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  MMM_MODULE_DIR_FROM_BINDIR="${mmm_module_from_bindir}"
-  MMM_MODULE_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${MMM_MODULE_INSTALL_SUBDIR}")
 install(TARGETS mmm_imageio EXPORT mmmTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -1,35 +1,15 @@
-// Finding and opening the mmm_oiio module (oiio_module.hpp says where it is looked for).
+// Opening the mmm_oiio module and checking it is this version's (core/module.hpp finds it).
 #include "oiio_module.hpp"
 
-#include <dlfcn.h>
-
-#include <cstdlib>
-#include <filesystem>
 #include <mutex>
-#include <system_error>
-#include <vector>
+
+#include "mmm/core/module.hpp"
 
 namespace mmm::imageio::detail {
 
 namespace {
 
-namespace fs = std::filesystem;
-
 constexpr const char* k_module_file = "mmm_oiio.so";
-
-std::vector<fs::path> module_folders() {
-    const char* override_dir = std::getenv("MMM_MODULE_DIR");
-    if (override_dir != nullptr && *override_dir != '\0') return {fs::path(override_dir)};
-    std::vector<fs::path> folders;
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        folders.push_back(exe.parent_path());
-        folders.push_back((exe.parent_path() / MMM_MODULE_DIR_FROM_BINDIR).lexically_normal());
-    }
-    folders.emplace_back(MMM_MODULE_INSTALL_DIR);
-    return folders;
-}
 
 struct Loaded {
     OiioModule module;
@@ -39,33 +19,18 @@ struct Loaded {
 
 Loaded load() {
     Loaded loaded;
-    std::string searched;
-    for (const fs::path& folder : module_folders()) {
-        const fs::path file = folder / k_module_file;
-        searched += (searched.empty() ? "" : ", ") + folder.string();
-        std::error_code ec;
-        if (!fs::exists(file, ec)) continue;
-        void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-        if (handle == nullptr) {
-            const char* error = ::dlerror();
-            loaded.why = std::string(k_module_file) + " cannot be loaded: " + (error != nullptr ? error : "unknown error");
-            return loaded;
-        }
-        const auto version = reinterpret_cast<decltype(&mmm_oiio_abi_version)>(::dlsym(handle, "mmm_oiio_abi_version"));
-        loaded.module.read = reinterpret_cast<decltype(&mmm_oiio_read)>(::dlsym(handle, "mmm_oiio_read"));
-        loaded.module.read_memory =
-            reinterpret_cast<decltype(&mmm_oiio_read_memory)>(::dlsym(handle, "mmm_oiio_read_memory"));
-        loaded.module.write = reinterpret_cast<decltype(&mmm_oiio_write)>(::dlsym(handle, "mmm_oiio_write"));
-        if (version == nullptr || version() != MMM_OIIO_ABI_VERSION || loaded.module.read == nullptr ||
-            loaded.module.read_memory == nullptr || loaded.module.write == nullptr) {
-            loaded.why = file.string() + " is not a module of this version of mmm";
-            return loaded;
-        }
-        loaded.ok = true;
+    const core::Module found = core::open_module(k_module_file, loaded.why);
+    if (found.handle == nullptr) return loaded;
+    const auto version = reinterpret_cast<decltype(&mmm_oiio_abi_version)>(found.symbol("mmm_oiio_abi_version"));
+    loaded.module.read = reinterpret_cast<decltype(&mmm_oiio_read)>(found.symbol("mmm_oiio_read"));
+    loaded.module.read_memory = reinterpret_cast<decltype(&mmm_oiio_read_memory)>(found.symbol("mmm_oiio_read_memory"));
+    loaded.module.write = reinterpret_cast<decltype(&mmm_oiio_write)>(found.symbol("mmm_oiio_write"));
+    if (version == nullptr || version() != MMM_OIIO_ABI_VERSION || loaded.module.read == nullptr ||
+        loaded.module.read_memory == nullptr || loaded.module.write == nullptr) {
+        loaded.why = found.file.string() + " is not a module of this version of mmm";
         return loaded;
     }
-    loaded.why = std::string(k_module_file) + " was not found in " + searched +
-                 "; install mmm with it, or set MMM_MODULE_DIR to its folder";
+    loaded.ok = true;
     return loaded;
 }
 

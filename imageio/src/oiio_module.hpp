@@ -1,11 +1,7 @@
 #pragma once
 // Internal: the mmm_oiio module (loaders/oiio_module), opened with dlopen the first time a format
-// other than PNG, EXR and Softimage PIC is read or written.
-//
-// Where it is looked for, in order: the folder named by the environment variable MMM_MODULE_DIR
-// (only there, when it is set and not empty); the folder of the running executable (the build
-// tree puts it beside the programs); the install's module folder relative to the executable
-// (bin/../lib/mmm, as configured); that folder as an absolute path under the configured prefix.
+// other than PNG, EXR and Softimage PIC is read or written; where it is looked for is
+// core::module_folders() (mmm/core/module.hpp).
 #include <cstdint>
 #include <string>
 

@@ -51,6 +51,16 @@ add_dependencies(golden_tests mmm)
 # The browser and idiff tests start processes (OpenImageIO's start-up alone is about a second).
 gtest_discover_tests(golden_tests PROPERTIES LABELS golden TIMEOUT 300)
 
+# The review server's library (cpp-httplib, and the OpenSSL and brotli it links) is loaded by
+# `mmm golden review` alone, through its module: `mmm --help` initialises none of them (the
+# dynamic loader's own account), and a review run does (so the first check can fail).
+if(MMM_GOLDEN_MERGE_REVIEW)
+  add_test(NAME golden.review_server_not_loaded_by_help
+    COMMAND sh -c "LD_DEBUG=libs \"$1\" --help 2>&1 >/dev/null | grep 'calling init' > \"$2\"; ! grep -q -e libcpp-httplib -e libssl -e libcrypto -e libbrotli \"$2\" && grep -q libc.so \"$2\""
+            sh $<TARGET_FILE:mmm> ${CMAKE_CURRENT_BINARY_DIR}/help_libs.txt)
+  set_tests_properties(golden.review_server_not_loaded_by_help PROPERTIES LABELS golden)
+endif()
+
 # `mmm golden check --shard K/3` as three processes, merged by `mmm golden merge`: exact counts,
 # the merged JUnit equal to an unsharded run's, the empty-shard warning, refused inputs.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

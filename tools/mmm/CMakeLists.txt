@@ -3,7 +3,8 @@
 # tools/common's mmm_tool_flags; the scene itself is mmm::scene (scene/).
 find_package(nlohmann_json REQUIRED)
 # pugixml reads the JUnit files `mmm golden merge` joins; cpp-httplib is `mmm golden review`'s
-# local HTTP server (Debian builds it as a shared library, described by pkg-config). Both are C++
+# local HTTP server (Debian builds it as a shared library, described by pkg-config; it is linked
+# only into the mmm_review module, loaded by `golden review` alone). Both are C++
 # libraries Debian builds against libstdc++, so a libc++ build (the clang-libcxx preset) leaves
 # merge and review out by default: they then say so ([format-unavailable], exit 2).
 if(CMAKE_CXX_FLAGS MATCHES "-stdlib=libc\\+\\+")
@@ -33,9 +34,16 @@ target_include_directories(mmm_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mmm_cli PUBLIC mmm_tool_flags mmm::scene mmm::core mmm::imageio mmm::loaders mmm::morph
   mmm::raster mmm::imagediff mmm::selftest nlohmann_json::nlohmann_json PRIVATE mmm::build_flags)
 if(MMM_GOLDEN_MERGE_REVIEW)
-  target_link_libraries(mmm_cli PRIVATE pugixml::pugixml PkgConfig::CPP_HTTPLIB)
+  # httplib is linked by the review module only (review_module/mmm_review.h says why).
+  target_link_libraries(mmm_cli PRIVATE pugixml::pugixml)
+  target_include_directories(mmm_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/review_module)
+  add_subdirectory(review_module)
 endif()
 add_executable(mmm main.cpp)
 target_link_libraries(mmm PRIVATE mmm_cli mmm::build_flags)
+if(MMM_GOLDEN_MERGE_REVIEW)
+  # mmm needs the module at run time only; building mmm builds it.
+  add_dependencies(mmm mmm_review)
+endif()
 # Exported as mmm::mmm, for mmm_add_golden_test and any build that runs mmm.
 install(TARGETS mmm EXPORT mmmTargets)

@@ -1,14 +1,16 @@
-// See review_server.hpp. cpp-httplib does the HTTP; this file decides what is answered.
+// See review_server.hpp. The mmm_review module does the HTTP (cpp-httplib, loaded only here);
+// this file decides what is answered.
 #include "review_server.hpp"
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <random>
 
-#include <httplib.h>
-
 #include "messages.hpp"
+#include "mmm_review.h"
 #include "mmm/core/file_io.hpp"
+#include "mmm/core/module.hpp"
 #include "mmm/imagediff/report.hpp"
 
 namespace mmm::cli::review {
@@ -101,32 +103,62 @@ std::string Reviewer::decisions() const {
     return part("accepted", accepted) + "; " + part("rejected", rejected) + "; " + part("undecided", undecided);
 }
 
+namespace {
+
+using Serve = decltype(&mmm_review_serve);
+
+/// The module's serve function, or null with `why` set.
+Serve load_server(std::string& why) {
+    const core::Module found = core::open_module("mmm_review.so", why);
+    if (found.handle == nullptr) return nullptr;
+    const auto version = reinterpret_cast<decltype(&mmm_review_abi_version)>(found.symbol("mmm_review_abi_version"));
+    const auto serve = reinterpret_cast<Serve>(found.symbol("mmm_review_serve"));
+    if (version == nullptr || version() != MMM_REVIEW_ABI_VERSION || serve == nullptr) {
+        why = found.file.string() + " is not a module of this version of mmm";
+        return nullptr;
+    }
+    return serve;
+}
+
+/// What the module's callbacks reach: the review, and the reviewer once the port is known.
+struct Session {
+    const Review& review;
+    std::optional<Reviewer> reviewer;
+    Answer last;  ///< the answer the module is sending (its strings must outlive the callback)
+};
+
+void on_listening(void* context, int port) {
+    Session& session = *static_cast<Session*>(context);
+    session.reviewer.emplace(session.review, random_token(), port);
+    std::printf("golden review: %zu failures of %d scenes: open http://127.0.0.1:%d/%s/\n", session.review.failures.size(),
+                session.review.total, port, session.reviewer->token().c_str());
+    std::printf("golden review: Done on the page (or Ctrl-C) ends it\n");
+    std::fflush(stdout);
+}
+
+void on_request(void* context, const char* method, const char* path, const char* scene, const char* host,
+                mmm_review_answer* answer) {
+    Session& session = *static_cast<Session*>(context);
+    session.last = session.reviewer->handle(method, path, scene, host);
+    *answer = {session.last.status, session.last.content_type.c_str(), session.last.body.data(),
+               session.last.body.size(), session.last.done ? 1 : 0};
+}
+
+}  // namespace
+
 bool serve(const Review& review) {
-    httplib::Server server;
-    // One worker: requests (and so accepts, which write references) never run at once.
-    server.new_task_queue = [] { return new httplib::ThreadPool(1); };
-    const int port = server.bind_to_any_port("127.0.0.1");
-    if (port < 0) {
+    std::string why;
+    const Serve serve_with_module = load_server(why);
+    if (serve_with_module == nullptr) {
+        print_error("mmm golden review", core::DiagCode::format_unavailable, "the review server needs its module (" + why + ")");
+        return false;
+    }
+    Session session{review, std::nullopt, {}};
+    if (serve_with_module(on_request, on_listening, &session) != 0) {
         print_error("mmm golden review", core::DiagCode::output_unwritable, "cannot listen on 127.0.0.1");
         return false;
     }
-    Reviewer reviewer(review, random_token(), port);
-    const auto answer = [&](const httplib::Request& request, httplib::Response& response) {
-        const std::string scene = request.has_param("scene") ? request.get_param_value("scene") : "";
-        const Answer a = reviewer.handle(request.method, request.path, scene, request.get_header_value("Host"));
-        response.status = a.status;
-        response.set_content(a.body, a.content_type.c_str());
-        response.set_header("Cache-Control", "no-store");
-        if (a.done) server.stop();
-    };
-    server.Get(".*", answer);
-    server.Post(".*", answer);
-    std::printf("golden review: %zu failures of %d scenes: open http://127.0.0.1:%d/%s/\n", review.failures.size(),
-                review.total, port, reviewer.token().c_str());
-    std::printf("golden review: Done on the page (or Ctrl-C) ends it\n");
-    std::fflush(stdout);
-    server.listen_after_bind();
-    std::printf("golden review: %s\n", reviewer.decisions().c_str());
+    std::printf("golden review: %s\n", session.reviewer->decisions().c_str());
     return true;
 }
 
