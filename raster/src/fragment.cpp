@@ -34,15 +34,10 @@ struct WindowEdge {
     double ax, ay, dx, dy;
 };
 
-/// One texture unit's state for a triangle: its texture (null: off), sampler, coordinate set
-/// and texture matrix (the material's, GL state per draw call).
-struct UnitShading {
-    const Texture* texture;
-    Sampler sampler;
+/// One texture unit's state for a triangle (set 0 is lanes 0, 1 of the interpolated uv, set 1
+/// lanes 2, 3).
+struct UnitShading : UnitState {
     bool trilinear;
-    int set;           ///< 0: lanes 0, 1 of the interpolated uv; 1: lanes 2, 3 (texcoords1)
-    bool transformed;  ///< the texture matrix is not the identity
-    glm::mat3 matrix;
 };
 
 /// What is constant over one triangle, for shading its pixels.
@@ -80,6 +75,21 @@ EdgeValues edges_at(const TriangleShading& s, int x, int y)
     return {at(s.edges[0]), at(s.edges[1]), at(s.edges[2])};
 }
 
+}  // namespace
+
+UnitState unit_state(const FrameContext& frame, const Material* material, int k)
+{
+    UnitState u;
+    u.texture = material ? texture_of(frame, k == 0 ? material->texture0 : material->texture1) : nullptr;
+    u.sampler = unit_sampler(*frame.scene, material, k);
+    u.set = material && (k == 0 ? material->texcoord0 : material->texcoord1) == 1 ? 1 : 0;
+    u.matrix = material ? (k == 0 ? material->texture_matrix0 : material->texture_matrix1) : glm::mat3(1.0f);
+    u.transformed = u.matrix != glm::mat3(1.0f);
+    return u;
+}
+
+namespace {
+
 float fract(float v) { return v - std::floor(v); }
 
 // The perspective-correct weights at the centre of pixel (x, y), from the unsnapped window
@@ -113,15 +123,10 @@ Float4 uv4_at(const TriangleShading& s, int x, int y)
 
 glm::vec2 uv_at(const TriangleShading& s, int x, int y) { return uv_of(uv4_at(s, x, y)); }
 
-// The (s, t) a unit samples at: its coordinate set through its texture matrix (GL 1.5 §2.11.2;
-// affine, so applying it after the perspective-correct interpolation is the same map as
-// transforming each vertex first). The identity is skipped: the coordinates stay the very bits.
+// The (s, t) a unit samples at, from the interpolated lanes.
 glm::vec2 unit_st(const UnitShading& u, Float4 uv)
 {
-    const glm::vec2 st = u.set == 0 ? glm::vec2(uv[0], uv[1]) : glm::vec2(uv[2], uv[3]);
-    if (!u.transformed) return st;
-    const glm::mat3& m = u.matrix;
-    return {m[0][0] * st.x + m[1][0] * st.y + m[2][0], m[0][1] * st.x + m[1][1] * st.y + m[2][1]};
+    return unit_st(static_cast<const UnitState&>(u), glm::vec2(uv[0], uv[1]), glm::vec2(uv[2], uv[3]));
 }
 
 // GL 1.5 §3.8.8: λ from the screen-space derivatives of (s, t). mmm takes them as the
@@ -244,12 +249,8 @@ glm::vec4 fragment_color(const FrameContext& frame, const TriangleShading& s, co
     const Material* material = material_at(scene, t.material);
     for (int k = 0; k < 2; ++k) {
         UnitShading& u = s.unit[k];
-        u.texture = material ? texture_of(frame, k == 0 ? material->texture0 : material->texture1) : nullptr;
-        u.sampler = unit_sampler(scene, material, k);
+        static_cast<UnitState&>(u) = unit_state(frame, material, k);
         u.trilinear = u.sampler.filter == Filter::trilinear;
-        u.set = material && (k == 0 ? material->texcoord0 : material->texcoord1) == 1 ? 1 : 0;
-        u.matrix = material ? (k == 0 ? material->texture_matrix0 : material->texture_matrix1) : glm::mat3(1.0f);
-        u.transformed = u.matrix != glm::mat3(1.0f);
     }
     s.separate_specular = scene.color_control == ColorControl::separate_specular;
     s.bilinear_pair = s.unit[0].texture != nullptr && s.unit[1].texture != nullptr &&

@@ -153,37 +153,56 @@ float perspective_weight(const SetupLine& line, double t)
     return sum > 0.0 ? static_cast<float>(fb / sum) : static_cast<float>(t);
 }
 
-glm::vec2 uv_at(const SetupLine& line, float l)
+// Texcoord set `set` at the perspective weight l of b.
+glm::vec2 uv_at(const SetupLine& line, int set, float l)
 {
-    return line.a.uv + (line.b.uv - line.a.uv) * l;
+    const glm::vec2 a = set == 0 ? line.a.uv : line.a.uv1, b = set == 0 ? line.b.uv : line.b.uv1;
+    return a + (b - a) * l;
 }
 
 // The fragment at the pixel centre (px, py) (GL window space, pixels) of a segment.
+FragmentAttributes shade_at(const SetupLine& line, const WindowSegment& window, double px, double py)
+{
+    const double here_t = parameter_at(window, px, py);
+    const float l = perspective_weight(line, std::clamp(here_t, 0.0, 1.0));
+    // a + (b - a) l returns a constant attribute exactly, as interpolate.hpp does.
+    FragmentAttributes f;
+    f.weight_b = l;
+    f.primary = line.a.primary + (line.b.primary - line.a.primary) * l;
+    f.secondary = line.a.secondary + (line.b.secondary - line.a.secondary) * l;
+    f.uv = uv_at(line, 0, l);
+    f.uv1 = uv_at(line, 1, l);
+    f.normal_eye = line.a.normal_eye + (line.b.normal_eye - line.a.normal_eye) * l;
+    // λ: the change over one pixel of length along the segment, taken as a difference like a
+    // triangle's to its neighbouring pixel centre.
+    const double length = std::sqrt(window.dx * window.dx + window.dy * window.dy);
+    const double ahead_t = length > 0.0 ? parameter_at(window, px + window.dx / length, py + window.dy / length) : here_t;
+    const float from = perspective_weight(line, here_t), to = perspective_weight(line, ahead_t);
+    for (int set = 0; set < 2; ++set) {
+        f.lod_from[set] = length > 0.0 ? uv_at(line, set, from) : glm::vec2(0.0f);
+        f.lod_to[set] = length > 0.0 ? uv_at(line, set, to) : glm::vec2(0.0f);
+    }
+    return f;
+}
+
 struct LineFragmentShading {
     const SetupLine& line;
     const WindowSegment& window;
     double px, py;
-    FragmentAttributes operator()() const
-    {
-        const double t = std::clamp(parameter_at(window, px, py), 0.0, 1.0);
-        const float l = perspective_weight(line, t);
-        // a + (b - a) l returns a constant attribute exactly, as interpolate.hpp does.
-        FragmentAttributes f;
-        f.primary = line.a.primary + (line.b.primary - line.a.primary) * l;
-        f.secondary = line.a.secondary + (line.b.secondary - line.a.secondary) * l;
-        f.uv = uv_at(line, l);
-        f.normal_eye = line.a.normal_eye + (line.b.normal_eye - line.a.normal_eye) * l;
-        // λ from GL's ρ of a line segment (§3.8.8 eq. 3.18): the change of (u, v) over one pixel
-        // of length along the segment, taken as a difference like a triangle's to its neighbouring
-        // pixel centre; nothing changes across a width-1 line, so the other derivative is 0.
-        const double length = std::sqrt(window.dx * window.dx + window.dy * window.dy);
-        if (!(length > 0.0)) return f;
-        const double ahead_t = parameter_at(window, px + window.dx / length, py + window.dy / length);
-        const double here_t = parameter_at(window, px, py);
-        f.duv_dx = uv_at(line, perspective_weight(line, ahead_t)) - uv_at(line, perspective_weight(line, here_t));
-        return f;
-    }
+    FragmentAttributes operator()() const { return shade_at(line, window, px, py); }
 };
+
+// §3.4.1's t of the depth at the centre (cx, cy) (24.8 fixed point, GL window space), from the
+// snapped positions the coverage used; depth is linear in it.
+double depth_parameter(const SetupLine& line, std::int64_t cx, std::int64_t cy)
+{
+    const double sdx = static_cast<double>(line.bx - line.ax), sdy = static_cast<double>(line.by - line.ay);
+    const double inv_length2 = 1.0 / (sdx * sdx + sdy * sdy);
+    return std::clamp((static_cast<double>(cx - line.ax) * sdx + static_cast<double>(cy - line.ay) * sdy) * inv_length2,
+                      0.0, 1.0);
+}
+
+std::int64_t centre_fixed(int pixel) { return std::int64_t{pixel} * k_subpixel_one + k_subpixel_half; }
 
 }  // namespace
 
@@ -229,20 +248,15 @@ void rasterize_line(const FrameContext& frame, const SetupLine& line, TileTarget
     const std::int64_t dx = line.bx - line.ax, dy = line.by - line.ay;
     const bool x_major = (dx < 0 ? -dx : dx) >= (dy < 0 ? -dy : dy);
     const WindowSegment window = unsnapped(line, frame.height);
-    // Depth is linear in t (§3.4.1), with t from the snapped positions coverage used.
     const double sdx = static_cast<double>(dx), sdy = static_cast<double>(dy);
-    const double inv_length2 = 1.0 / (sdx * sdx + sdy * sdy);
     const double za = line.screen_a.z, dz = static_cast<double>(line.screen_b.z) - za;
     const int height = frame.height;
     const auto fragment = [&](int column, int gl_row) {
         const int image_row = height - 1 - gl_row;
         if (column < tile.x0 || column >= tile.x1 || image_row < tile.y0 || image_row >= tile.y1) return;
-        const std::int64_t cx = std::int64_t{column} * k_subpixel_one + k_subpixel_half;
-        const std::int64_t cy = std::int64_t{gl_row} * k_subpixel_one + k_subpixel_half;
+        const std::int64_t cx = centre_fixed(column), cy = centre_fixed(gl_row);
         if (!diamond_exit_covers(line.ax, line.ay, line.bx, line.by, cx, cy)) return;
-        const double t_depth = std::clamp(
-            (static_cast<double>(cx - line.ax) * sdx + static_cast<double>(cy - line.ay) * sdy) * inv_length2, 0.0, 1.0);
-        const float z = static_cast<float>(za + t_depth * dz);
+        const float z = static_cast<float>(za + depth_parameter(line, cx, cy) * dz);
         const LineFragmentShading shading{line, window, column + 0.5, gl_row + 0.5};
         write_fragment(frame, tile, column, image_row, z, line.material, shading);
     };
@@ -251,7 +265,7 @@ void rasterize_line(const FrameContext& frame, const SetupLine& line, TileTarget
     if (x_major) {
         const int first = std::max(line.min_px, tile.x0), last = std::min(line.max_px, tile.x1 - 1);
         for (int column = first; column <= last; ++column) {
-            const double cx = static_cast<double>(std::int64_t{column} * k_subpixel_one + k_subpixel_half);
+            const double cx = static_cast<double>(centre_fixed(column));
             const double y = static_cast<double>(line.ay) + (cx - static_cast<double>(line.ax)) * sdy / sdx;
             const int row = static_cast<int>(std::floor(y / static_cast<double>(k_subpixel_one)));
             for (int r = row - 1; r <= row + 1; ++r) fragment(column, r);
@@ -261,12 +275,19 @@ void rasterize_line(const FrameContext& frame, const SetupLine& line, TileTarget
         const int first = std::max(height - 1 - line.max_py, height - tile.y1);
         const int last = std::min(height - 1 - line.min_py, height - 1 - tile.y0);
         for (int gl_row = first; gl_row <= last; ++gl_row) {
-            const double cy = static_cast<double>(std::int64_t{gl_row} * k_subpixel_one + k_subpixel_half);
+            const double cy = static_cast<double>(centre_fixed(gl_row));
             const double x = static_cast<double>(line.ax) + (cy - static_cast<double>(line.ay)) * sdx / sdy;
             const int column = static_cast<int>(std::floor(x / static_cast<double>(k_subpixel_one)));
             for (int c = column - 1; c <= column + 1; ++c) fragment(c, gl_row);
         }
     }
+}
+
+FragmentAttributes line_fragment_attributes(const FrameContext& frame, const SetupLine& line, int column, int gl_row,
+                                            double& depth_t)
+{
+    depth_t = depth_parameter(line, centre_fixed(column), centre_fixed(gl_row));
+    return shade_at(line, unsnapped(line, frame.height), column + 0.5, gl_row + 0.5);
 }
 
 }  // namespace mmm::raster::detail

@@ -95,14 +95,24 @@ void rasterize_tile(const FrameContext& frame, const std::vector<Chunk>& chunks,
 ShadedVertex lit_for_material(const FrameContext& frame, std::uint32_t v, std::int32_t material);
 /// The attributes of a line or point fragment, interpolated.
 struct FragmentAttributes {
+    float weight_b = 0.0f;  ///< a line's perspective-correct weight of its end b (0 for a point)
     glm::vec4 primary, secondary;
-    glm::vec2 uv;
+    glm::vec2 uv, uv1;      ///< texcoord sets 0 and 1
     glm::vec3 normal_eye;
-    glm::vec2 duv_dx{0.0f}, duv_dy{0.0f};  ///< for the level of detail (trilinear)
+    /// For the level of detail (GL's ρ of a segment, §3.8.8): sets 0 and 1 at the fragment centre
+    /// projected on the line (t not clamped) and one pixel of length further along it; nothing
+    /// changes across a width-1 line. A point's are all 0 (no change: magnification).
+    glm::vec2 lod_from[2], lod_to[2];
 };
-/// The fragment's colour as fragment.cpp computes a triangle's (textures, combine, colour sum),
-/// or what the debug view shows for it.
-glm::vec4 line_point_color(const FrameContext& frame, std::int32_t material, const FragmentAttributes& a);
+/// The fragment's colour as fragment.cpp computes a triangle's (the material's texture units,
+/// combine, colour sum), or what the debug view shows for it; with `trace`, the values used.
+glm::vec4 line_point_color(const FrameContext& frame, std::int32_t material, const FragmentAttributes& a,
+                           FragmentTrace* trace = nullptr);
+/// For trace_pixel: the attributes rasterize_line shades its fragment at (column, gl_row) with,
+/// and the segment parameter t of its depth.
+FragmentAttributes line_fragment_attributes(const FrameContext& frame, const SetupLine& line, int column, int gl_row,
+                                            double& depth_t);
+FragmentAttributes point_fragment_attributes(const SetupPoint& point);
 /// Writes a line or point fragment at image pixel (x, y) of the tile: counted, depth-tested,
 /// and shaded when it wins. `shade` computes its attributes (only called when it wins).
 template <class Attributes>

@@ -25,15 +25,7 @@ bool inside_view_volume(const glm::vec4& c)
 
 struct PointShading {
     const SetupPoint& point;
-    FragmentAttributes operator()() const
-    {
-        FragmentAttributes f;
-        f.primary = point.v.primary;
-        f.secondary = point.v.secondary;
-        f.uv = point.v.uv;
-        f.normal_eye = point.v.normal_eye;
-        return f;  // no uv change across one fragment: λ = -inf, magnification
-    }
+    FragmentAttributes operator()() const { return point_fragment_attributes(point); }
 };
 
 }  // namespace
@@ -76,6 +68,18 @@ void setup_point_chunk(const FrameContext& frame, std::size_t first, std::size_t
 void draw_point(const FrameContext& frame, const SetupPoint& point, TileTarget& tile)
 {
     write_fragment(frame, tile, point.px, point.py, point.z, point.material, PointShading{point});
+}
+
+FragmentAttributes point_fragment_attributes(const SetupPoint& point)
+{
+    FragmentAttributes f;
+    f.primary = point.v.primary;
+    f.secondary = point.v.secondary;
+    f.uv = point.v.uv;
+    f.uv1 = point.v.uv1;
+    f.normal_eye = point.v.normal_eye;
+    for (int set = 0; set < 2; ++set) f.lod_from[set] = f.lod_to[set] = glm::vec2(0.0f);  // no change: magnification
+    return f;
 }
 
 }  // namespace mmm::raster::detail

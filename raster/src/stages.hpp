@@ -121,6 +121,28 @@ struct EdgeTrace {
 void trace_edges(const SetupTriangle& t, int x, int y, EdgeTrace (&out)[3], std::int64_t& area);
 
 // fragment.cpp: the shading pass
+/// Texture unit k's state for the primitives of a material (GL keeps it per draw call, so
+/// triangles, lines and points of one material sample alike): its texture (null: the unit is
+/// off), sampler, coordinate set and texture matrix.
+struct UnitState {
+    const Texture* texture;
+    Sampler sampler;
+    int set;           ///< 0: texcoord set 0; 1: set 1 (texcoords1)
+    bool transformed;  ///< the texture matrix is not the identity
+    glm::mat3 matrix;
+};
+/// `material` null: GL's default material (no texture).
+UnitState unit_state(const FrameContext& frame, const Material* material, int k);
+/// The (s, t) a unit samples at: its coordinate set through its texture matrix (GL 1.5 §2.11.2;
+/// affine, so applying it after the perspective-correct interpolation is the same map as
+/// transforming each vertex first). The identity is skipped: the coordinates stay the very bits.
+inline glm::vec2 unit_st(const UnitState& u, glm::vec2 set0, glm::vec2 set1)
+{
+    const glm::vec2 st = u.set == 0 ? set0 : set1;
+    if (!u.transformed) return st;
+    const glm::mat3& m = u.matrix;
+    return {m[0][0] * st.x + m[1][0] * st.y + m[2][0], m[0][1] * st.x + m[1][1] * st.y + m[2][1]};
+}
 /// Writes each pixel of the tile once (its winner shaded, or the background) and resets `visible`.
 void shade_tile(const FrameContext& frame, TileTarget& tile);
 /// For trace_pixel: the shading pass's values at pixel (x, y) of `t` (shade_tile's functions).

@@ -25,13 +25,6 @@ const Material& material_or_default(const Scene& scene, std::int32_t index)
     return scene.materials[static_cast<std::size_t>(index)];
 }
 
-const Texture* texture_of(const FrameContext& frame, int index)
-{
-    if (index < 0 || static_cast<std::size_t>(index) >= frame.textures.size()) return nullptr;
-    const Texture* t = frame.textures[static_cast<std::size_t>(index)];
-    return (t != nullptr && t->width > 0 && t->height > 0) ? t : nullptr;
-}
-
 float fract(float v) { return v - std::floor(v); }
 
 // Walks one kind's items binned to a tile, chunk after chunk, in submission order.
@@ -143,42 +136,72 @@ ShadedVertex lit_for_material(const FrameContext& frame, std::uint32_t v, std::i
     return out;
 }
 
-glm::vec4 line_point_color(const FrameContext& frame, std::int32_t material_index, const FragmentAttributes& a)
+namespace {
+
+// A line or point fragment's view colour, or nothing when it is shaded as usual.
+bool debug_view_color(const Scene& scene, const FragmentAttributes& a, glm::vec4& out)
 {
-    const Scene& scene = *frame.scene;
     switch (scene.debug_view) {
     case DebugView::normals: {
         glm::vec3 n = a.normal_eye;
         const float length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
         if (length > 0.0f) n = n / length;
-        return glm::vec4(n * 0.5f + glm::vec3(0.5f), 1.0f);
+        out = glm::vec4(n * 0.5f + glm::vec3(0.5f), 1.0f);
+        return true;
     }
-    case DebugView::uv: return glm::vec4(fract(a.uv.x), fract(a.uv.y), 0.0f, 1.0f);
-    case DebugView::triangle_id: return glm::vec4(1.0f);  // not a triangle: white
+    case DebugView::uv: out = glm::vec4(fract(a.uv.x), fract(a.uv.y), 0.0f, 1.0f); return true;
+    case DebugView::triangle_id: out = glm::vec4(1.0f); return true;  // not a triangle: white
     case DebugView::depth:
     case DebugView::coverage:
-    case DebugView::overdraw: return scene.background;  // made from whole buffers (debug.cpp)
-    default: break;
+    case DebugView::overdraw: out = scene.background; return true;  // made from whole buffers (debug.cpp)
+    default: return false;
     }
-    // As fragment.cpp's shade_fragment: the two units through GL_COMBINE/GL_INTERPOLATE,
-    // modulated by the primary colour, plus the secondary colour (§3.8.13, §3.9).
+}
+
+}  // namespace
+
+glm::vec4 line_point_color(const FrameContext& frame, std::int32_t material_index, const FragmentAttributes& a,
+                           FragmentTrace* trace)
+{
+    const Scene& scene = *frame.scene;
+    // As fragment.cpp's shade_fragment: the material's two units through GL_COMBINE/
+    // GL_INTERPOLATE, modulated by the primary colour, plus the secondary colour (§3.8.13, §3.9).
     const Float4 primary = to_float4(a.primary);
     const Float4 secondary = scene.color_control == ColorControl::separate_specular ? to_float4(a.secondary) : Float4{};
-    const bool has_material = material_index >= 0 && static_cast<std::size_t>(material_index) < scene.materials.size();
-    const Material* material = has_material ? &scene.materials[static_cast<std::size_t>(material_index)] : nullptr;
-    const Texture* tex0 = material ? texture_of(frame, material->texture0) : nullptr;
-    const Texture* tex1 = material ? texture_of(frame, material->texture1) : nullptr;
-    if (tex0 == nullptr && tex1 == nullptr) return to_vec4(clamp01(primary + secondary));
-    const auto texel = [&](const Texture* t, const Sampler& sampler) {
-        if (t == nullptr) return splat(1.0f);
-        const float lambda = sampler.filter == Filter::trilinear ? level_of_detail(*t, a.duv_dx, a.duv_dy) : 0.0f;
-        return sample4(*t, sampler, a.uv, lambda);
-    };
-    const Float4 texel0 = texel(tex0, scene.sampler0);
-    const Float4 texel1 = texel(tex1, scene.sampler1);
-    if (tex1 == nullptr) return to_vec4(combine4(texel0, texel0, 0.0f, primary, secondary));
-    if (tex0 == nullptr) return to_vec4(combine4(texel1, texel1, 0.0f, primary, secondary));
-    return to_vec4(combine4(texel0, texel1, scene.blend, primary, secondary));
+    const Material* material = material_at(scene, material_index);
+    Float4 texel[2] = {splat(1.0f), splat(1.0f)};
+    const UnitState units[2] = {unit_state(frame, material, 0), unit_state(frame, material, 1)};
+    for (int k = 0; k < 2; ++k) {
+        const UnitState& u = units[k];
+        const glm::vec2 st = unit_st(u, a.uv, a.uv1);
+        float lambda = 0.0f;
+        if (u.texture != nullptr && u.sampler.filter == Filter::trilinear)
+            lambda = level_of_detail(*u.texture, unit_st(u, a.lod_to[0], a.lod_to[1]) - unit_st(u, a.lod_from[0], a.lod_from[1]),
+                                     glm::vec2(0.0f));
+        if (u.texture != nullptr) texel[k] = sample4(*u.texture, u.sampler, st, lambda);
+        if (trace == nullptr) continue;
+        trace->texture[k] = u.texture;
+        trace->sampler[k] = u.sampler;
+        trace->st[k] = st;
+        trace->lambda[k] = lambda;
+    }
+    glm::vec4 color;
+    if (!debug_view_color(scene, a, color)) {
+        if (units[0].texture == nullptr && units[1].texture == nullptr) color = to_vec4(clamp01(primary + secondary));
+        else if (units[1].texture == nullptr) color = to_vec4(combine4(texel[0], texel[0], 0.0f, primary, secondary));
+        else if (units[0].texture == nullptr) color = to_vec4(combine4(texel[1], texel[1], 0.0f, primary, secondary));
+        else color = to_vec4(combine4(texel[0], texel[1], scene.blend, primary, secondary));
+    }
+    if (trace != nullptr) {
+        trace->weights[0] = 1.0f - a.weight_b;
+        trace->weights[1] = a.weight_b;
+        trace->weights[2] = 0.0f;
+        trace->primary = a.primary;
+        trace->secondary = scene.color_control == ColorControl::separate_specular ? a.secondary : glm::vec4(0.0f);
+        trace->uv = a.uv;
+        trace->color = color;
+    }
+    return color;
 }
 
 }  // namespace mmm::raster::detail

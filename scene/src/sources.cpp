@@ -1,5 +1,5 @@
 // find_sources: the files of a scene's frame read again with their places kept, and the places
-// of one triangle and some vertices looked up in them (mmm/scene/sources.hpp).
+// of one primitive and some vertices looked up in them (mmm/scene/sources.hpp).
 #include "mmm/scene/sources.hpp"
 
 #include <algorithm>
@@ -23,16 +23,30 @@ void add_statement(std::vector<SourcePlace>& out, const std::string& file, const
                               std::string(keyword) + " " + std::to_string(index + 1)});
 }
 
-/// A key whose reader keeps no places in the file (assimp's, MD3's): the triangle's and the
+/// A key whose reader keeps no places in the file (assimp's, MD3's): the primitive's and the
 /// vertices' numbers in the mesh.
 void add_numbered_places(const std::filesystem::path& path, const SourceQuery& query, Sources& out) {
     const std::string file = path.lexically_normal().generic_string();
-    if (query.triangle) out.triangle.push_back(SourcePlace{file, 0, "triangle " + std::to_string(*query.triangle)});
+    if (query.triangle) out.primitive.push_back(SourcePlace{file, 0, "triangle " + std::to_string(*query.triangle)});
+    if (query.line) out.primitive.push_back(SourcePlace{file, 0, "segment " + std::to_string(*query.line)});
+    if (query.point) out.primitive.push_back(SourcePlace{file, 0, "point " + std::to_string(*query.point)});
     for (std::size_t k = 0; k < query.vertices.size(); ++k)
         out.vertices[k].push_back(SourcePlace{file, 0, "vertex " + std::to_string(query.vertices[k])});
 }
 
-/// One OBJ key: the triangle's `f` and each vertex's `v`, `vt`, `vn`.
+/// The `f`, `l` or `p` statement that made the queried primitive.
+void add_primitive_statement(const loaders::ObjSources& s, const std::string& file, const SourceQuery& query,
+                             Sources& out) {
+    const auto add = [&](const std::optional<std::uint32_t>& index, const std::vector<std::uint32_t>& lines,
+                         const char* keyword) {
+        if (index && *index < lines.size()) out.primitive.push_back(SourcePlace{file, lines[*index], keyword});
+    };
+    add(query.triangle, s.face_lines, "f");
+    add(query.line, s.segment_lines, "l");
+    add(query.point, s.point_lines, "p");
+}
+
+/// One OBJ key: the primitive's `f`, `l` or `p` and each vertex's `v`, `vt`, `vn`.
 void add_obj_places(const std::filesystem::path& path, const SceneSpec& spec, const SourceQuery& query, Sources& out) {
     if (loaders::is_assimp_extension(path)) return add_numbered_places(path, query, out);
     loaders::ObjOptions options;
@@ -48,8 +62,7 @@ void add_obj_places(const std::filesystem::path& path, const SceneSpec& spec, co
         return;
     }
     const loaders::ObjSources& s = result.sources;
-    if (query.triangle && *query.triangle < s.face_lines.size())
-        out.triangle.push_back(SourcePlace{file, s.face_lines[*query.triangle], "f"});
+    add_primitive_statement(s, file, query, out);
     for (std::size_t k = 0; k < query.vertices.size(); ++k) {
         if (query.vertices[k] >= s.vertices.size()) continue;
         const loaders::ObjSources::Corner& c = s.vertices[query.vertices[k]];
@@ -80,12 +93,12 @@ void add_md2_places(const SceneSpec& spec, const Md2Keyframes& md2, const Source
     }
     const std::size_t triangles = model.frames.empty() ? 0 : model.frames.front().mesh.triangle_count();
     if (query.triangle && *query.triangle < triangles && count > 0) {
-        out.triangle.push_back(SourcePlace{file, 0, "triangle " + std::to_string(*query.triangle)});
+        out.primitive.push_back(SourcePlace{file, 0, "triangle " + std::to_string(*query.triangle)});
         const FrameChoice c = choose_md2_frame(spec, md2, count);
         for (const std::size_t key : {c.from, c.to}) {
             const std::size_t f = first + key;
             const std::string what = "frame " + std::to_string(f) + " (" + model.frames[f].name + ")";
-            if (key == c.from || c.to != c.from) out.triangle.push_back(SourcePlace{file, 0, what});
+            if (key == c.from || c.to != c.from) out.primitive.push_back(SourcePlace{file, 0, what});
         }
     }
     for (std::size_t k = 0; k < query.vertices.size(); ++k) {
@@ -121,6 +134,19 @@ std::string triangle_place(const loaders::GltfPrimitive& p, std::uint32_t local)
     return "triangle " + std::to_string(local) + mode + ": " + sequence + " " + elements;
 }
 
+/// Which elements made segment `local` of a LINES (1), LINE_LOOP (2) or LINE_STRIP (3) primitive,
+/// or point `local` of a POINTS (0) one.
+std::string line_point_place(const loaders::GltfPrimitive& p, std::uint32_t local) {
+    const std::string sequence = p.indices_accessor < 0 ? "vertices"
+                                                        : "indices accessor " + std::to_string(p.indices_accessor) + ", elements";
+    if (p.mode == 0) return "point " + std::to_string(local) + ": " + sequence + " " + std::to_string(local);
+    const std::uint64_t first = p.mode == 1 ? 2 * std::uint64_t{local} : local;
+    const bool closing = p.mode == 2 && local + 1 == p.mesh.line_count();  // the loop's last segment
+    const std::string second = closing ? "0" : std::to_string(first + 1);
+    const char* mode = p.mode == 2 ? " of the loop" : p.mode == 3 ? " of the strip" : "";
+    return "segment " + std::to_string(local) + mode + ": " + sequence + " " + std::to_string(first) + " and " + second;
+}
+
 /// The glTF file: the drawn mesh is every drawn node's primitives one after the other
 /// (depth-first, in file order), so a drawn index falls in exactly one primitive.
 void add_gltf_places(const SceneSpec& spec, const GltfScene& gltf, const SourceQuery& query, Sources& out) {
@@ -137,15 +163,20 @@ void add_gltf_places(const SceneSpec& spec, const GltfScene& gltf, const SourceQ
     const std::string file = gltf.path.lexically_normal().generic_string();
     const int scene = gltf.scene >= 0 ? gltf.scene : model.default_scene;
     const loaders::GltfPose pose = loaders::rest_pose(model);
-    std::uint64_t first_triangle = 0, first_vertex = 0;
+    std::uint64_t first_triangle = 0, first_vertex = 0, first_line = 0, first_point = 0;
     for (const loaders::GltfDrawItem& item : loaders::draw_list(model, pose, scene)) {
         for (const loaders::GltfPrimitive& p : model.meshes[static_cast<std::size_t>(item.mesh)].primitives) {
             const std::uint64_t triangles = p.mesh.triangle_count(), vertices = p.mesh.positions.size();
+            const std::uint64_t lines = p.mesh.line_count(), points = p.mesh.point_count();
             const std::string path = primitive_path(model, item, p);
             if (query.triangle && *query.triangle >= first_triangle && *query.triangle < first_triangle + triangles) {
                 const auto local = static_cast<std::uint32_t>(*query.triangle - first_triangle);
-                out.triangle.push_back(SourcePlace{file, 0, path + ", " + triangle_place(p, local)});
+                out.primitive.push_back(SourcePlace{file, 0, path + ", " + triangle_place(p, local)});
             }
+            if (query.line && *query.line >= first_line && *query.line < first_line + lines)
+                out.primitive.push_back(SourcePlace{file, 0, path + ", " + line_point_place(p, static_cast<std::uint32_t>(*query.line - first_line))});
+            if (query.point && *query.point >= first_point && *query.point < first_point + points)
+                out.primitive.push_back(SourcePlace{file, 0, path + ", " + line_point_place(p, static_cast<std::uint32_t>(*query.point - first_point))});
             for (std::size_t k = 0; k < query.vertices.size(); ++k) {
                 const std::uint32_t v = query.vertices[k];
                 if (v < first_vertex || v >= first_vertex + vertices) continue;
@@ -156,6 +187,8 @@ void add_gltf_places(const SceneSpec& spec, const GltfScene& gltf, const SourceQ
             }
             first_triangle += triangles;
             first_vertex += vertices;
+            first_line += lines;
+            first_point += points;
         }
     }
 }

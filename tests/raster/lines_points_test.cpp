@@ -2,6 +2,7 @@
 // reference, half-open Bresenham between pixel centres, depth, submission order, lighting,
 // clipping, points' pixel and view-volume rule, and thread independence.
 #include <algorithm>
+#include <memory>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -237,6 +238,58 @@ TEST(Points, OneFragmentInThePixelHoldingThePosition)
     EXPECT_EQ(fb.color[31 * 64 + 32].r, 2.0f / k_overdraw_per_unit);
     EXPECT_EQ(fb.color[26 * 64 + 21].r, 1.0f / k_overdraw_per_unit);
     EXPECT_EQ(lit_pixels(fb), 2);
+}
+
+// GL keeps the texture state per draw call, not per primitive type: a line and a point of a
+// material sample with its sampler, its coordinate set and its texture matrix, as its triangles
+// do. A horizontal line over an 8-texel ramp with uv (u, 0) → (u + 1, 0), and a point.
+TEST(Lines, TexturedWithTheMaterialsSamplerCoordinateSetAndMatrix)
+{
+    auto ramp = std::make_shared<Texture>();
+    ramp->width = 8;
+    ramp->height = 1;
+    for (int i = 0; i < 8; ++i) ramp->texels.push_back(glm::vec4(static_cast<float>(i) / 8.0f, 0.25f, 0.5f, 1.0f));
+    const auto draw = [&](float offset, const Material& material, bool set1) {
+        test::OwnedMesh mesh;
+        mesh.positions = {{-20, 0.3f, 0}, {20, 0.3f, 0}, {0.25f, 10.25f, 0}};
+        const std::vector<glm::vec2> uv = {{offset, 0.5f}, {offset + 1.0f, 0.5f}, {offset + 0.3f, 0.5f}};
+        const std::vector<glm::vec2> other = {{0.9f, 0.9f}, {0.9f, 0.9f}, {0.9f, 0.9f}};
+        mesh.texcoords = set1 ? other : uv;
+        const std::vector<std::uint32_t> lines = {0, 1}, points = {2};
+        const std::vector<std::int32_t> zero = {0};
+        DrawMesh view = mesh.view();
+        view.texcoords1 = uv;
+        if (!set1) view.texcoords1 = {};
+        view.line_indices = lines;
+        view.line_material = zero;
+        view.point_indices = points;
+        view.point_material = zero;
+        Scene scene = pixel_scene();
+        scene.textures = {ramp};
+        scene.materials = {material};
+        Framebuffer fb;
+        render(view, scene, {}, fb);
+        return fb.color;
+    };
+    Material nearest;
+    nearest.texture0 = 0;
+    nearest.sampler0 = Sampler{Filter::nearest, Wrap::repeat, Wrap::repeat};
+    const std::vector<glm::vec4> reference = draw(0.25f, nearest, false);
+    Material moved = nearest;
+    moved.texture_matrix0 = texture_matrix_trs(glm::vec2(0.25f, 0.0f), 0.0f, glm::vec2(1.0f));
+    EXPECT_EQ(draw(0.0f, moved, false), reference) << "the texture matrix";
+    Material second_set = nearest;
+    second_set.texcoord0 = 1;
+    EXPECT_EQ(draw(0.25f, second_set, true), reference) << "texcoord set 1";
+    // The material's sampler, not the scene's (bilinear by default): it changes the picture.
+    Material scene_sampler = nearest;
+    scene_sampler.sampler0.reset();
+    EXPECT_NE(draw(0.25f, scene_sampler, false), reference);
+    // And the reference has the ramp's texels on it, not one colour.
+    std::vector<float> reds;
+    for (const glm::vec4& c : reference)
+        if (c.g == 0.25f && std::find(reds.begin(), reds.end(), c.r) == reds.end()) reds.push_back(c.r);
+    EXPECT_EQ(reds.size(), 8u);
 }
 
 TEST(Threads, LinesAndPointsGiveTheSameBitsOnOneTwoAndSevenThreads)

@@ -1,11 +1,13 @@
 // `mmm trace` and raster::trace_pixel: the trace reports the very pixel the render writes.
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <glm/common.hpp>
@@ -77,8 +79,6 @@ TEST_P(GoldenTrace, TracedColourIsTheRenderedPixel)
     ASSERT_TRUE(spec.ok());
     const mmm::scene::PreparedScene prepared = mmm::scene::prepare_scene(spec.spec);
     ASSERT_TRUE(prepared.ok());
-    // trace_pixel follows triangles only (raster/README.md, "Lines and points").
-    if (!prepared.lines_points.empty()) GTEST_SKIP() << name << " draws lines or points, which mmm trace does not follow";
     ASSERT_EQ(prepared.scene.width, image.width);
     ASSERT_EQ(prepared.scene.height, image.height);
 
@@ -184,7 +184,7 @@ TEST(TraceText, BackgroundPixelSaysSo)
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out, "pixel (2, 2) of 256x256, debug view none\n"
                      "triangles whose bounding box holds the centre, in drawing order: 0\n"
-                     "no triangle is visible here: the background\n"
+                     "nothing is visible here: the background\n"
                      "framebuffer (0, 0, 0, 1) -> 8-bit (0, 0, 0, 255) = round(clamp(c, 0, 1) * 255)\n");
 }
 
@@ -366,6 +366,118 @@ TEST(TraceBadInput, OutsideTheImageInTheLibraryIsReported)
     EXPECT_TRUE(inside.inside);
     EXPECT_EQ(inside.winner, -1);
     EXPECT_EQ(inside.rgba8, (std::array<std::uint8_t, 4>{0, 0, 0, 255}));
+}
+
+// ---- lines and points ------------------------------------------------------------------------
+
+/// Every pixel of a golden scene traced: the traced bytes are the rendered ones everywhere, and
+/// the visible primitives of each kind counted.
+struct KindCounts {
+    int triangles = 0, lines = 0, points = 0, background = 0;
+    std::array<int, 2> line_pixel{-1, -1}, point_pixel{-1, -1};
+};
+KindCounts trace_every_pixel(const std::string& name)
+{
+    KindCounts counts;
+    const fs::path dir = fs::path(MMM_GOLDEN_DIR) / name;
+    const fs::path png = fs::path(testing::TempDir()) / (name + "_every_pixel.png");
+    const mmm::test::RunResult render = run_mmm({"render", "--scene", (dir / "scene.json").string(), "-o", png.string(), "-q"}, dir);
+    EXPECT_EQ(render.exit_code, 0) << render.err;
+    const mmm::imageio::ImageResult decoded = mmm::imageio::read_image(png);
+    const mmm::scene::SceneSpecResult spec = mmm::scene::load_scene_json(dir / "scene.json");
+    if (!decoded.ok() || !spec.ok()) {
+        ADD_FAILURE() << name << ": render or scene unreadable";
+        return counts;
+    }
+    const mmm::scene::PreparedScene prepared = mmm::scene::prepare_scene(spec.spec);
+    const mmm::raster::DrawMesh mesh = prepared.mesh();
+    int mismatches = 0;
+    for (int y = 0; y < decoded.image.height; ++y) {
+        for (int x = 0; x < decoded.image.width; ++x) {
+            const mmm::raster::PixelTrace t = mmm::raster::trace_pixel(mesh, prepared.scene, x, y);
+            if (t.rgba8 != png_pixel(decoded.image, x, y) && ++mismatches <= 5) ADD_FAILURE() << name << " pixel " << x << "," << y;
+            if (t.winner < 0) {
+                ++counts.background;
+                continue;
+            }
+            const mmm::raster::TraceCandidate& c = t.candidates[static_cast<std::size_t>(t.winner)];
+            if (c.kind == mmm::raster::TracePrimitive::triangle) ++counts.triangles;
+            if (c.kind == mmm::raster::TracePrimitive::line && counts.lines++ == 0) counts.line_pixel = {x, y};
+            if (c.kind == mmm::raster::TracePrimitive::point && counts.points++ == 0) counts.point_pixel = {x, y};
+            EXPECT_EQ(t.winner_corner_count, c.corner_count);
+        }
+    }
+    EXPECT_EQ(mismatches, 0) << name;
+    return counts;
+}
+
+// The two golden scenes with lines and points, every pixel: what the trace says is visible
+// gives the rendered byte, and segments and points are among the winners (the wire cube's
+// edges in front and its 26 points, the glTF loop, strip and ring).
+TEST(TraceLinesPoints, EveryPixelOfTheLineGoldensIsTheRenderedOne)
+{
+    for (const char* name : {"lines_obj_wire_cube", "lines_gltf_loop_strip_points"}) {
+        const KindCounts counts = trace_every_pixel(name);
+        EXPECT_GT(counts.triangles, 100) << name;
+        EXPECT_GT(counts.lines, 100) << name;
+        EXPECT_GT(counts.points, 5) << name;
+        EXPECT_GT(counts.background, 1000) << name;
+    }
+}
+
+/// `mmm trace --json` of pixel (x, y) of a golden scene.
+nlohmann::json trace_json_at(const std::string& name, std::array<int, 2> pixel)
+{
+    const mmm::test::RunResult r = run_mmm({"trace", "--scene", name + "/scene.json", "--pixel",
+                                            std::to_string(pixel[0]) + "," + std::to_string(pixel[1]), "--json"},
+                                           MMM_GOLDEN_DIR);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+}
+
+// A segment's pixel names the `l` statement it came from and its two ends' `v` statements, which
+// are among the `l` line's vertices; a point's pixel its `p` statement and its one `v`.
+TEST(TraceLinesPoints, ObjSegmentsAndPointsNameTheirStatements)
+{
+    const KindCounts counts = trace_every_pixel("lines_obj_wire_cube");
+    const fs::path obj = fs::path(MMM_GOLDEN_DIR) / "assets/generated/wire_cube.obj";
+    for (const auto& [kind, keyword, pixel, corners] :
+         {std::tuple{"line", "l", counts.line_pixel, 2u}, std::tuple{"point", "p", counts.point_pixel, 1u}}) {
+        const nlohmann::json j = trace_json_at("lines_obj_wire_cube", pixel);
+        ASSERT_EQ(j["kind"], kind);
+        ASSERT_EQ(j["candidates"][j["winner"].get<std::size_t>()]["kind"], kind);
+        const nlohmann::json& places = j[std::string(kind).append("_sources")];
+        ASSERT_EQ(places.size(), 1u);
+        EXPECT_EQ(places[0]["what"], keyword);
+        const std::string statement = line_of(obj, places[0]["line"].get<std::uint32_t>());
+        ASSERT_EQ(statement.rfind(std::string(keyword).append(" "), 0), 0u) << statement;
+        ASSERT_EQ(j["input_corners"].size(), corners);
+        for (const nlohmann::json& corner : j["input_corners"]) {
+            const std::string v = corner["sources"][0]["what"].get<std::string>();  // "v 25"
+            ASSERT_EQ(v.rfind("v ", 0), 0u) << v;
+            const std::string number = std::string(" ").append(v.substr(2)).append(" ");  // " 25 "
+            EXPECT_NE(std::string(statement).append(" ").find(number), std::string::npos) << v << " in " << statement;
+        }
+    }
+}
+
+// In a glTF file a segment is named by its primitive and its two elements of the loop or strip,
+// a point by its element.
+TEST(TraceLinesPoints, GltfSegmentsAndPointsNameTheirElements)
+{
+    const KindCounts counts = trace_every_pixel("lines_gltf_loop_strip_points");
+    const nlohmann::json line = trace_json_at("lines_gltf_loop_strip_points", counts.line_pixel);
+    ASSERT_EQ(line["kind"], "line");
+    const std::string segment = line["line_sources"][0]["what"];
+    EXPECT_NE(segment.find(".primitives["), std::string::npos) << segment;
+    EXPECT_TRUE(segment.find(" of the loop: ") != std::string::npos || segment.find(" of the strip: ") != std::string::npos)
+        << segment;
+    const nlohmann::json point = trace_json_at("lines_gltf_loop_strip_points", counts.point_pixel);
+    ASSERT_EQ(point["kind"], "point");
+    const std::string element = point["point_sources"][0]["what"];
+    EXPECT_NE(element.find(", point "), std::string::npos) << element;
+    EXPECT_EQ(point["input_corners"].size(), 1u);
+    EXPECT_EQ(point["fragment"]["barycentric"], nlohmann::json::array({1.0, 0.0, 0.0}));
 }
 
 }  // namespace

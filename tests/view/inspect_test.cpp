@@ -100,9 +100,9 @@ TEST(ViewInspect, ThePinnedPixelIsTracedOnTheFrameShownAndAgainWhenItChanges) {
     EXPECT_EQ(shown.viewer_json(inspector, *trace), shown.expected_json(pixel));
     // The places the panel shows: the visible triangle's f line in both files of the morph.
     const mmm::scene::Sources& places = inspector.sources(mmm::view::shown_spec(shown.state));
-    ASSERT_EQ(places.triangle.size(), 2u);
-    EXPECT_EQ(places.triangle[0].what, "f");
-    EXPECT_GT(places.triangle[0].line, 0u);
+    ASSERT_EQ(places.primitive.size(), 2u);
+    EXPECT_EQ(places.primitive[0].what, "f");
+    EXPECT_GT(places.primitive[0].line, 0u);
     const std::vector<std::uint8_t> bytes = shown.session.frame().to_rgba8();
     for (std::size_t c = 0; c < 4; ++c) EXPECT_EQ(trace->rgba8[c], bytes[(128u * 256u + 128u) * 4u + c]);
     inspector.trace(shown.state, shown.session);

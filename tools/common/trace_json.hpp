@@ -74,16 +74,21 @@ inline Json raster_vertex_json(const raster::TraceRasterVertex& v) {
     return j;
 }
 
+/// "kind" and the primitive's index under its kind's name: "triangle": 12, "line": 3, "point": 0.
 inline Json candidate_json(const raster::TraceCandidate& c) {
     Json j;
-    j["triangle"] = c.triangle;
+    j["kind"] = scene::name_of(c.kind);
+    j[scene::name_of(c.kind)] = c.primitive;
     j["material"] = c.material;
     j["corners"] = Json::array();
-    for (const raster::TraceRasterVertex& v : c.corners) j["corners"].push_back(raster_vertex_json(v));
-    j["doubled_area"] = c.doubled_area;
-    j["edges"] = Json::array();
-    for (const raster::TraceEdge& e : c.edges)
-        j["edges"].push_back({{"value", e.value}, {"top_left", e.top_left}, {"inside", e.inside}});
+    for (int i = 0; i < c.corner_count; ++i)
+        j["corners"].push_back(raster_vertex_json(c.corners[static_cast<std::size_t>(i)]));
+    if (c.kind == raster::TracePrimitive::triangle) {
+        j["doubled_area"] = c.doubled_area;
+        j["edges"] = Json::array();
+        for (const raster::TraceEdge& e : c.edges)
+            j["edges"].push_back({{"value", e.value}, {"top_left", e.top_left}, {"inside", e.inside}});
+    }
     j["covered"] = c.covered;
     j["depth"] = c.covered ? Json(c.depth) : Json(nullptr);
     j["depth_before"] = c.depth_before;
@@ -126,12 +131,15 @@ inline Json fragment_json(const raster::TraceFragment& f) {
     return j;
 }
 
-/// What to look up in the files for a trace: the visible triangle and its three corners.
+/// What to look up in the files for a trace: the visible primitive and its corners.
 inline scene::SourceQuery winner_query(const raster::PixelTrace& t) {
     scene::SourceQuery q;
     if (t.winner < 0) return q;
-    q.triangle = t.candidates[static_cast<std::size_t>(t.winner)].triangle;
-    for (const raster::TraceCorner& c : t.winner_corners) q.vertices.push_back(c.vertex);
+    const raster::TraceCandidate& c = t.candidates[static_cast<std::size_t>(t.winner)];
+    if (c.kind == raster::TracePrimitive::triangle) q.triangle = c.primitive;
+    if (c.kind == raster::TracePrimitive::line) q.line = c.primitive;
+    if (c.kind == raster::TracePrimitive::point) q.point = c.primitive;
+    for (int i = 0; i < t.winner_corner_count; ++i) q.vertices.push_back(t.winner_corners[static_cast<std::size_t>(i)].vertex);
     return q;
 }
 
@@ -147,10 +155,13 @@ inline Json trace_json(const raster::PixelTrace& t, const scene::Sources* source
     for (const raster::TraceCandidate& c : t.candidates) j["candidates"].push_back(candidate_json(c));
     j["winner"] = t.winner >= 0 ? Json(t.winner) : Json(nullptr);
     if (t.winner >= 0) {
-        j["triangle"] = t.candidates[static_cast<std::size_t>(t.winner)].triangle;
-        if (sources != nullptr) j["triangle_sources"] = places_json(sources->triangle);
+        const raster::TraceCandidate& c = t.candidates[static_cast<std::size_t>(t.winner)];
+        const std::string kind = scene::name_of(c.kind);
+        j["kind"] = kind;
+        j[kind] = c.primitive;
+        if (sources != nullptr) j[kind + "_sources"] = places_json(sources->primitive);
         j["input_corners"] = Json::array();
-        for (std::size_t i = 0; i < 3; ++i) {
+        for (std::size_t i = 0; i < static_cast<std::size_t>(t.winner_corner_count); ++i) {
             const bool known = sources != nullptr && i < sources->vertices.size();
             j["input_corners"].push_back(corner_json(t.winner_corners[i], known ? &sources->vertices[i] : nullptr));
         }

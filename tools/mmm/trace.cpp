@@ -2,6 +2,7 @@
 // --vertex N, one vertex's way to window space). The values
 // come from raster::trace_pixel (mmm/raster/trace.hpp); this file only formats them, as text
 // for people or as JSON (--json, docs/trace.md) for programs.
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
@@ -51,13 +52,24 @@ std::string fixed(std::int32_t x, std::int32_t y) {
 
 // ---- text ----
 
+// "triangle 12", "line 3", "point 0".
+std::string primitive_name(const raster::TraceCandidate& c) {
+    return std::string(scene::name_of(c.kind)) + " " + std::to_string(c.primitive);
+}
+
 void print_candidates(const raster::PixelTrace& t) {
-    std::printf("triangles whose bounding box holds the centre, in drawing order: %zu\n", t.candidates.size());
+    const bool triangles_only = std::all_of(t.candidates.begin(), t.candidates.end(), [](const raster::TraceCandidate& c) {
+        return c.kind == raster::TracePrimitive::triangle;
+    });
+    std::printf("%s whose bounding box holds the centre, in drawing order: %zu\n",
+                triangles_only ? "triangles" : "primitives", t.candidates.size());
     for (std::size_t k = 0; k < t.candidates.size(); ++k) {
         const raster::TraceCandidate& c = t.candidates[k];
-        std::printf("  [%zu] triangle %u: ", k, c.triangle);
-        for (std::size_t i = 0; i < 3; ++i)
-            std::printf("E%zu = %lld%s  ", i, static_cast<long long>(c.edges[i].value), c.edges[i].inside ? "" : " (outside)");
+        std::printf("  [%zu] %s: ", k, primitive_name(c).c_str());
+        if (c.kind == raster::TracePrimitive::triangle) {
+            for (std::size_t i = 0; i < 3; ++i)
+                std::printf("E%zu = %lld%s  ", i, static_cast<long long>(c.edges[i].value), c.edges[i].inside ? "" : " (outside)");
+        }
         if (!c.covered) {
             std::printf("-> not covered\n");
             continue;
@@ -121,8 +133,11 @@ void print_input_corner(const std::string& label, const raster::TraceCorner& c,
 }
 
 void print_raster_corners(const raster::TraceCandidate& c) {
-    std::printf("as rasterized (after clipping, ordered so the area is positive; material %d):\n", c.material);
-    for (std::size_t i = 0; i < 3; ++i) {
+    if (c.kind == raster::TracePrimitive::triangle)
+        std::printf("as rasterized (after clipping, ordered so the area is positive; material %d):\n", c.material);
+    else
+        std::printf("as rasterized (after clipping; material %d, front colours):\n", c.material);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(c.corner_count); ++i) {
         const raster::TraceRasterVertex& v = c.corners[i];
         const std::string source = v.mesh_vertex ? "mesh vertex " + std::to_string(v.vertex) : "clipped or relit vertex";
         std::printf("  v%zu: %s, %s, z %s, 1/w %s\n", i, source.c_str(), fixed(v.fixed_x, v.fixed_y).c_str(),
@@ -132,7 +147,22 @@ void print_raster_corners(const raster::TraceCandidate& c) {
     }
 }
 
+// A segment's fragment (GL 1.5 §3.4.1) or a point's (§3.3).
+void print_line_point_coverage(const raster::PixelTrace& t, const raster::TraceCandidate& c) {
+    const raster::TraceFragment& f = t.fragment;
+    if (c.kind == raster::TracePrimitive::point) {
+        std::printf("coverage: the pixel holds the point's snapped window position (size 1)\n");
+    } else {
+        std::printf("coverage at the centre (%lld, %lld) (1/256 px): the diamond-exit rule makes this fragment\n",
+                    static_cast<long long>(t.centre_x), static_cast<long long>(t.centre_y));
+        std::printf("  t along v0 -> v1 (depth) %s\n", number(f.barycentric[1]).c_str());
+        std::printf("  perspective weights (%s, %s)\n", number(f.perspective[0]).c_str(), number(f.perspective[1]).c_str());
+    }
+    std::printf("  depth %s\n", number(c.depth).c_str());
+}
+
 void print_coverage(const raster::PixelTrace& t, const raster::TraceCandidate& c) {
+    if (c.kind != raster::TracePrimitive::triangle) return print_line_point_coverage(t, c);
     std::printf("coverage at the centre (%lld, %lld) (1/256 px), twice the area %lld:\n",
                 static_cast<long long>(t.centre_x), static_cast<long long>(t.centre_y),
                 static_cast<long long>(c.doubled_area));
@@ -179,13 +209,13 @@ void print_text(const raster::PixelTrace& t, const scene::Sources& sources) {
     std::printf("pixel (%d, %d) of %dx%d, debug view %s\n", t.x, t.y, t.width, t.height, scene::name_of(t.debug_view));
     print_candidates(t);
     if (t.winner < 0) {
-        std::printf("no triangle is visible here: the background\n");
+        std::printf("nothing is visible here: the background\n");
     } else {
         const raster::TraceCandidate& c = t.candidates[static_cast<std::size_t>(t.winner)];
-        std::printf("visible: [%d], triangle %u\n", t.winner, c.triangle);
-        print_places("  ", sources.triangle);
-        std::printf("\ninput triangle %u (transform and lighting, viewport, snapping):\n", c.triangle);
-        for (std::size_t i = 0; i < 3; ++i) {
+        std::printf("visible: [%d], %s\n", t.winner, primitive_name(c).c_str());
+        print_places("  ", sources.primitive);
+        std::printf("\ninput %s (transform and lighting, viewport, snapping):\n", primitive_name(c).c_str());
+        for (std::size_t i = 0; i < static_cast<std::size_t>(t.winner_corner_count); ++i) {
             const std::vector<scene::SourcePlace> none;
             print_input_corner("corner " + std::to_string(i) + ": ", t.winner_corners[i],
                                i < sources.vertices.size() ? sources.vertices[i] : none);
@@ -220,7 +250,7 @@ int trace_one_vertex(const CLI::App& app, const scene::SceneSpec& spec, const sc
                                     std::to_string(mesh.positions.size()) + " vertices");
     }
     const raster::TraceCorner corner = raster::trace_vertex(mesh, prepared.scene, vertex);
-    const scene::Sources sources = scene::find_sources(spec, scene::SourceQuery{std::nullopt, {vertex}});
+    const scene::Sources sources = scene::find_sources(spec, scene::SourceQuery{std::nullopt, {vertex}, {}, {}});
     print_diagnostics(sources.diagnostics);
     if (json) {
         std::printf("%s\n", dump_json(trace_format::corner_json(corner, &sources.vertices[0])).c_str());

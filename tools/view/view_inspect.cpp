@@ -1,6 +1,7 @@
 // The pixel inspector's logic (view_inspect.hpp).
 #include "view_inspect.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -28,7 +29,10 @@ std::optional<std::array<ScreenPoint, 3>> winner_outline(const raster::PixelTrac
     if (trace.winner < 0) return std::nullopt;
     const raster::TraceCandidate& c = trace.candidates[static_cast<std::size_t>(trace.winner)];
     std::array<ScreenPoint, 3> corners;
-    for (std::size_t i = 0; i < 3; ++i) corners[i] = screen_point(place, c.corners[i].fixed_x, c.corners[i].fixed_y);
+    for (std::size_t i = 0; i < 3; ++i) {
+        const raster::TraceRasterVertex& v = c.corners[std::min(i, static_cast<std::size_t>(c.corner_count - 1))];
+        corners[i] = screen_point(place, v.fixed_x, v.fixed_y);
+    }
     return corners;
 }
 
@@ -42,7 +46,9 @@ namespace {
 /// the frame (its keys, an MD2 frame pair, a glTF file).
 std::string sources_key(const scene::SourceQuery& query, const scene::SceneSpec& spec) {
     // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) about "x" + std::string here.
-    std::string key = query.triangle ? std::to_string(*query.triangle) : std::string("-");
+    std::string key = query.triangle ? "t" : query.line ? "l" : query.point ? "p" : "-";
+    const std::optional<std::uint32_t>& primitive = query.triangle ? query.triangle : query.line ? query.line : query.point;
+    if (primitive) key += std::to_string(*primitive);
     for (const std::uint32_t v : query.vertices) key.append(1, ',').append(std::to_string(v));
     for (const std::filesystem::path& file : scene::choose_frame(spec).keys) key.append(1, '|').append(file.string());
     if (const auto* md2 = std::get_if<scene::Md2Keyframes>(&spec.source))
@@ -57,7 +63,7 @@ const scene::Sources& Inspector::sources(const scene::SceneSpec& spec) {
     const std::string key = sources_key(query, spec);
     if (key != sources_key_) {
         sources_key_ = key;
-        sources_ = query.triangle ? scene::find_sources(spec, query) : scene::Sources{};
+        sources_ = query.triangle || query.line || query.point ? scene::find_sources(spec, query) : scene::Sources{};
     }
     return sources_;
 }

@@ -46,7 +46,8 @@ struct ScreenPoint {
 ScreenPoint screen_point(const ImagePlace& place, std::int64_t fixed_x, std::int64_t fixed_y);
 
 /// The visible triangle's three corners as rasterized (after clipping and snapping: the trace's
-/// candidates[winner].corners) in renderer pixels; nullopt for the background.
+/// candidates[winner].corners) in renderer pixels; a segment's two ends (the second repeated)
+/// or a point three times; nullopt for the background.
 std::optional<std::array<ScreenPoint, 3>> winner_outline(const raster::PixelTrace& trace, const ImagePlace& place);
 
 /// The trace's JSON as `mmm trace --json` prints it, to the byte (tools/common's trace_json and

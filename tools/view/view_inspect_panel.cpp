@@ -44,11 +44,11 @@ void draw_summary(const raster::PixelTrace& t) {
     label_line("value", vec_text(t.color));
     if (t.debug_view != raster::DebugView::none) ImGui::Text("debug view %s", scene::name_of(t.debug_view));
     if (t.winner < 0) {
-        ImGui::TextUnformatted("background: no triangle covers the centre");
+        ImGui::TextUnformatted("background: nothing covers the centre");
         return;
     }
     const raster::TraceCandidate& c = t.candidates[static_cast<std::size_t>(t.winner)];
-    ImGui::Text("visible: triangle %u, material %d", c.triangle, c.material);
+    ImGui::Text("visible: %s %u, material %d", scene::name_of(c.kind), c.primitive, c.material);
 }
 
 void draw_candidates(const raster::PixelTrace& t) {
@@ -56,13 +56,14 @@ void draw_candidates(const raster::PixelTrace& t) {
     for (std::size_t k = 0; k < t.candidates.size(); ++k) {
         const raster::TraceCandidate& c = t.candidates[k];
         if (!c.covered) {
-            ImGui::TextDisabled("[%zu] tri %u: not covered", k, c.triangle);
+            ImGui::TextDisabled("[%zu] %s %u: not covered", k, scene::name_of(c.kind), c.primitive);
             continue;
         }
         // The visible one in the outline's colour (the last to pass the depth test).
         const bool visible = static_cast<int>(k) == t.winner;
         if (visible) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 1.0f, 1.0f));
-        ImGui::Text("[%zu] tri %u: depth %.6g %s %.6g%s", k, c.triangle, static_cast<double>(c.depth), c.passed ? "<" : ">=",
+        ImGui::Text("[%zu] %s %u: depth %.6g %s %.6g%s", k, scene::name_of(c.kind), c.primitive, static_cast<double>(c.depth),
+                    c.passed ? "<" : ">=",
                     static_cast<double>(c.depth_before), visible ? " visible" : c.passed ? " passed" : " hidden");
         if (visible) ImGui::PopStyleColor();
     }
@@ -99,14 +100,14 @@ void draw_input_corner(std::size_t i, const raster::TraceCorner& c) {
 }
 
 void draw_corners(const raster::PixelTrace& t) {
-    if (!ImGui::TreeNodeEx("corners", k_open, "the triangle's corners (mesh to window)")) return;
-    for (std::size_t i = 0; i < 3; ++i) draw_input_corner(i, t.winner_corners[i]);
+    if (!ImGui::TreeNodeEx("corners", k_open, "the corners (mesh to window)")) return;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(t.winner_corner_count); ++i) draw_input_corner(i, t.winner_corners[i]);
     ImGui::TreePop();
 }
 
 void draw_rasterized(const raster::TraceCandidate& c) {
     if (!ImGui::TreeNodeEx("rasterized", 0, "as rasterized (after clipping)")) return;
-    for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t i = 0; i < static_cast<std::size_t>(c.corner_count); ++i) {
         const raster::TraceRasterVertex& v = c.corners[i];
         if (v.mesh_vertex) {
             ImGui::Text("v%zu: vertex %u", i, v.vertex);
@@ -121,7 +122,9 @@ void draw_rasterized(const raster::TraceCandidate& c) {
 
 void draw_weights(const raster::PixelTrace& t, const raster::TraceCandidate& c) {
     if (!ImGui::TreeNodeEx("weights", k_open, "coverage and weights")) return;
-    for (std::size_t i = 0; i < 3; ++i) {
+    if (c.kind == raster::TracePrimitive::line) ImGui::TextUnformatted("the diamond-exit rule makes this fragment");
+    if (c.kind == raster::TracePrimitive::point) ImGui::TextUnformatted("the pixel holds the point");
+    for (std::size_t i = 0; c.kind == raster::TracePrimitive::triangle && i < 3; ++i) {
         const raster::TraceEdge& e = c.edges[i];
         ImGui::Text("E%zu = %lld%s%s", i, static_cast<long long>(e.value), e.top_left ? " (top-left)" : "", e.inside ? "" : " outside");
     }
@@ -170,7 +173,7 @@ void draw_places(const std::vector<scene::SourcePlace>& places) {
 
 void draw_trace(const raster::PixelTrace& trace, const scene::Sources& sources) {
     draw_summary(trace);
-    if (trace.winner >= 0) draw_places(sources.triangle);
+    if (trace.winner >= 0) draw_places(sources.primitive);
     draw_candidates(trace);
     if (trace.winner < 0) return;
     const raster::TraceCandidate& visible = trace.candidates[static_cast<std::size_t>(trace.winner)];

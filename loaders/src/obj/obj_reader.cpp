@@ -293,6 +293,7 @@ private:
             out.line_material.push_back(current_material_);
             previous = next;
         }
+        if (sources_ != nullptr) sources_->segment_lines.resize(out.line_material.size(), static_cast<std::uint32_t>(where(keyword.data()).line));
         add_primitive_run(out, PrimitiveKind::lines, static_cast<std::uint32_t>(polygon_corners_.size() - 1));
     }
 
@@ -308,6 +309,7 @@ private:
             out.point_indices.push_back(unify_loose(corner));
             out.point_material.push_back(current_material_);
         }
+        if (sources_ != nullptr) sources_->point_lines.resize(out.point_material.size(), static_cast<std::uint32_t>(where(keyword.data()).line));
         add_primitive_run(out, PrimitiveKind::points, static_cast<std::uint32_t>(polygon_corners_.size()));
     }
 

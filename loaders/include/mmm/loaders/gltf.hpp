@@ -59,7 +59,8 @@ struct GltfPrimitive {
     std::uint32_t file_index = 0;
     std::int32_t position_accessor = -1, indices_accessor = -1;
     /// 4 TRIANGLES, 5 TRIANGLE_STRIP, 6 TRIANGLE_FAN: mesh.indices holds strips and fans as
-    /// triangles, in the specification's corner order (which keeps each one's winding).
+    /// triangles, in the specification's corner order (which keeps each one's winding); 1 LINES,
+    /// 2 LINE_LOOP, 3 LINE_STRIP: mesh.line_indices holds their segments; 0 POINTS: mesh.point_indices.
     std::int32_t mode = 4;
     /// Skinning (JOINTS_n and WEIGHTS_n, n = 0, 1, ...): `influences` (4 per set) joint indices
     /// and weights per vertex, vertex after vertex, the sets in order. Joint indices index the
@@ -73,7 +74,7 @@ struct GltfPrimitive {
 
 struct GltfMesh {
     std::string name;
-    std::vector<GltfPrimitive> primitives;  ///< the triangle-based primitives (modes 4-6), in file order
+    std::vector<GltfPrimitive> primitives;  ///< the primitives read (modes 0-6), in file order
     std::vector<float> weights;             ///< default morph weights, one per target (0 if absent)
     std::vector<std::string> target_names;  ///< from extras.targetNames, else empty
     std::size_t target_count() const { return weights.size(); }

@@ -152,13 +152,15 @@ struct ObjSources {
     std::vector<std::uint32_t> texcoord_lines;  ///< the line of each `vt`
     std::vector<std::uint32_t> normal_lines;    ///< the line of each `vn`
     std::vector<std::uint32_t> face_lines;      ///< per triangle: the line of the `f` it came from
+    std::vector<std::uint32_t> segment_lines;   ///< per line segment: the line of its `l`
+    std::vector<std::uint32_t> point_lines;     ///< per point: the line of its `p`
     /// Per unified vertex (Mesh's arrays): the `v`, `vt` and `vn` statements of its face corners,
     /// -1 where the corners have none.
     struct Corner {
         std::int32_t v = -1, vt = -1, vn = -1;
     };
     std::vector<Corner> vertices;
-    bool empty() const { return face_lines.empty(); }
+    bool empty() const { return face_lines.empty() && segment_lines.empty() && point_lines.empty(); }
 };
 
 struct ObjResult {

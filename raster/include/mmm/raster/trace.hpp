@@ -76,14 +76,24 @@ struct TraceEdge {
     bool inside = false;     ///< E_i + bias ≥ 0, bias 0 for top-left edges, else -1
 };
 
-/// A triangle whose bounding box holds the pixel, in the order the tile pass met it.
+/// What a candidate is: the mesh's triangles, line segments and points are drawn in its
+/// submission order (DrawMesh::order), so a pixel's candidates can be of all three kinds.
+enum class TracePrimitive : std::uint8_t { triangle, line, point };
+
+/// A primitive whose bounding box holds the pixel, in the order the tile pass met it.
 struct TraceCandidate {
-    std::uint32_t triangle = 0;  ///< index of the input triangle (DrawMesh::indices / 3)
+    TracePrimitive kind = TracePrimitive::triangle;
+    /// The input primitive among those of its kind: a triangle (DrawMesh::indices / 3), a
+    /// segment (line_indices / 2) or a point (point_indices).
+    std::uint32_t primitive = 0;
     std::int32_t material = -1;
+    int corner_count = 3;  ///< corners used: 3, a segment's ends a and b, or the point
     std::array<TraceRasterVertex, 3> corners{};
-    std::int64_t doubled_area = 0;  ///< in (1/256 px)², > 0
-    std::array<TraceEdge, 3> edges{};
-    bool covered = false;  ///< all three edges inside
+    std::int64_t doubled_area = 0;  ///< a triangle's, in (1/256 px)², > 0
+    std::array<TraceEdge, 3> edges{};  ///< a triangle's
+    /// A triangle: all three edges inside. A segment: GL's diamond-exit rule makes this
+    /// fragment (§3.4.1). A point: the pixel holds its window position (§3.3).
+    bool covered = false;
     float depth = 1.0f;    ///< window z at the centre (when covered)
     float depth_before = 1.0f;  ///< the depth buffer's value when it arrived (GL_LESS against it)
     bool passed = false;        ///< covered and depth < depth_before: it became the visible one
@@ -112,6 +122,9 @@ struct TraceTextureUnit {
 };
 
 /// The shading of the visible fragment (the shading pass, fragment.cpp).
+/// For a segment the weights are its ends a and b's: (1 − t, t, 0) with §3.4.1's t (depth's
+/// from the snapped ends, the attributes' perspective-correct from the unsnapped ones); a point
+/// has (1, 0, 0).
 struct TraceFragment {
     std::array<double, 3> barycentric{};   ///< E_i / area: screen-space weights (depth uses these)
     std::array<float, 3> perspective{};    ///< λ_i ∝ E'_i / w_i, normalised, E'_i the edge functions of the
@@ -131,7 +144,8 @@ struct PixelTrace {
     DebugView debug_view = DebugView::none;
     std::vector<TraceCandidate> candidates;
     int winner = -1;                          ///< index into candidates, -1 = background
-    std::array<TraceCorner, 3> winner_corners{};  ///< the winner's input triangle, as in the mesh
+    std::array<TraceCorner, 3> winner_corners{};  ///< the winner's input corners, as in the mesh
+    int winner_corner_count = 0;              ///< 3, 2 or 1 (the winner's corner_count), 0: background
     TraceFragment fragment;                   ///< set when there is a winner
     std::uint32_t coverage_count = 0;         ///< fragments at this pixel (overdraw view's n)
     glm::vec4 color{0.0f};                    ///< the framebuffer's value

@@ -16,6 +16,7 @@
 #include "mmm/loaders/md2.hpp"
 #include "mmm/morph/morph.hpp"
 #include "mmm/raster/raster.hpp"
+#include "mmm/raster/trace.hpp"
 
 namespace mmm::scene {
 
@@ -72,6 +73,15 @@ struct Names<raster::ColorControl> {
     }};
 };
 
+/// A traced candidate's kind (`mmm trace --json`'s "kind").
+template <>
+struct Names<raster::TracePrimitive> {
+    static constexpr std::array<EnumName<raster::TracePrimitive>, 3> table{{
+        {"triangle", raster::TracePrimitive::triangle},
+        {"line", raster::TracePrimitive::line},
+        {"point", raster::TracePrimitive::point},
+    }};
+};
 /// "float" rather than "float32": the word a user types (`--pixel-type float`).
 template <>
 struct Names<core::PixelType> {

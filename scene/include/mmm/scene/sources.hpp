@@ -1,5 +1,5 @@
 #pragma once
-// Where a drawn triangle and its vertices were written in a scene's model files, for following a
+// Where a drawn triangle, segment or point and its vertices were written in a scene's model files, for following a
 // pixel back to its file (`mmm trace`, Python's mmm.trace). The files are read again with their
 // places kept (loaders::ObjOptions::record_sources, the MD2 vertex layout, the glTF primitives'
 // accessors), so an ordinary load never pays for them. Nothing prints.
@@ -24,17 +24,19 @@ struct SourcePlace {
     std::string what;
 };
 
-/// The triangle (an index into the drawn mesh's triangles) and the vertices (indices into its
-/// vertex arrays) to look up.
+/// The primitive (an index into the drawn mesh's triangles, line segments or points: at most one
+/// of the three) and the vertices (indices into its vertex arrays) to look up.
 struct SourceQuery {
     std::optional<std::uint32_t> triangle;
     std::vector<std::uint32_t> vertices;
+    std::optional<std::uint32_t> line;   ///< a segment (DrawMesh::line_indices / 2)
+    std::optional<std::uint32_t> point;  ///< a point (DrawMesh::point_indices)
 };
 
 struct Sources {
-    /// The triangle's places: for a morph, one per mesh file it is morphed between (the frame's
+    /// The primitive's places: for a morph, one per mesh file it is morphed between (the frame's
     /// keys, in order); an MD2 triangle and the frames it is morphed between.
-    std::vector<SourcePlace> triangle;
+    std::vector<SourcePlace> primitive;
     std::vector<std::vector<SourcePlace>> vertices;  ///< per vertex asked for, likewise per file
     std::vector<core::Diagnostic> diagnostics;       ///< a file that could not be read again
     bool ok() const { return !core::has_errors(diagnostics); }
