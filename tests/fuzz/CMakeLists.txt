@@ -74,7 +74,7 @@ if(MMM_FUZZ)
       loaders/src/io/scratch_arena.cpp loaders/src/io/line_cursor.cpp
       loaders/src/io/float_parse.cpp loaders/src/io/text_check.cpp
       core/src/text_position.cpp loaders/src/io/asset_path.cpp loaders/src/io/case_variants.cpp
-      loaders/src/io/float_chars.cpp)
+      loaders/src/io/float_chars.cpp loaders/src/io/primitives.cpp)
   list(TRANSFORM parser_sources PREPEND ${PROJECT_SOURCE_DIR}/)
   foreach(target fuzz_obj fuzz_mtl)
     add_executable(${target} ${target}.cpp ${parser_sources})
@@ -146,7 +146,8 @@ if(MMM_FUZZ)
       loaders/src/io/text_check.cpp
       loaders/src/gltf/gltf_reader.cpp loaders/src/gltf/gltf_accessor.cpp
       loaders/src/gltf/gltf_model.cpp loaders/src/gltf/gltf_mesh.cpp
-      loaders/src/gltf/gltf_animation_read.cpp loaders/src/gltf/gltf_eval.cpp
+      loaders/src/gltf/gltf_animation_read.cpp loaders/src/gltf/gltf_eval.cpp loaders/src/gltf/gltf_lines.cpp
+      loaders/src/io/primitives.cpp
       loaders/src/gltf/gltf_references.cpp loaders/src/gltf/gltf_schema.cpp loaders/src/gltf/json_locate.cpp
       loaders/src/io/asset_path.cpp loaders/src/io/float_chars.cpp loaders/src/io/case_variants.cpp
       core/src/text_position.cpp)

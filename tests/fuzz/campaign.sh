@@ -50,14 +50,46 @@ dictionary() {
   return 0
 }
 
-# A target's own libFuzzer options: assimp leaks on some files it refuses (in libassimp, not in
-# mmm), so its leaks are not counted; its crashes and hangs are.
+# A target's own libFuzzer options. fuzz_assimp reads with assimp in the fuzzing process, and
+# assimp runs out of memory (or time) on some files where the reader mmm uses, a process of its
+# own with caps, turns that into the file's error. So it fuzzes in fork mode, where a child that
+# stops on an out-of-memory, a time-out or a crash is replaced and the campaign goes on; every
+# crash artifact is replayed afterwards (triage below), and only those not inside libassimp's
+# own allocation count as crashes. Its leaks (in libassimp, on some files it refuses) are not
+# counted (nor at a child's exit: ASAN_OPTIONS=detect_leaks=0). The caps: 1 GiB of RSS, 20 s per
+# input. (ASan's allocator_may_return_null would not
+# help: its throwing operator new reports the failure instead of throwing std::bad_alloc.)
 options() {
   case $1 in
-    assimp) echo "-detect_leaks=0" ;;
+    assimp) echo "-detect_leaks=0 -fork=1 -ignore_ooms=1 -ignore_timeouts=1 -ignore_crashes=1 -rss_limit_mb=1024 -timeout=20" ;;
   esac
   return 0
 }
+
+# Whether a target fuzzes in fork mode (its statistics and artifacts are read differently).
+forked() { case " $(options "$1") " in *" -fork="*) return 0 ;; esac; return 1; }
+
+# Prints one word per artifact of a forked campaign: "assimp-oom" for a crash input that replays
+# as an allocation failure whose caller is libassimp (ASan aborts where a normal build throws
+# std::bad_alloc), "oom" and "timeout" for libFuzzer's own, "crash" for anything else.
+triage() {
+  local binary=$1 folder=$2 file report
+  for file in "$folder"/*; do
+    [ -f "$file" ] || continue
+    case $(basename "$file") in
+      oom-*) echo oom; continue ;;
+      timeout-*|slow-unit-*) echo timeout; continue ;;
+    esac
+    report=$(ASAN_OPTIONS=detect_leaks=0 timeout 300 "$binary" -runs=1 $(options_for_replay) "$file" 2>&1 || true)
+    if grep -Eq 'SUMMARY: AddressSanitizer: (out-of-memory|allocation-size-too-big)' <<<"$report" &&
+       grep -E '^ +#1 ' <<<"$report" | grep -q 'libassimp'; then
+      echo assimp-oom
+    else
+      echo crash
+    fi
+  done
+}
+options_for_replay() { echo "-detect_leaks=0 -rss_limit_mb=1024 -timeout=20"; }
 
 # One libFuzzer statistic ("stat::NAME: VALUE") from a log.
 stat() { sed -n "s/^stat::$2: *//p" "$1" | tail -1; }
@@ -75,13 +107,26 @@ for job in "${jobs[@]}"; do
   log=$work/$kind.log
   start=$(date +%s)
   rc=0
-  "$binary" -runs="$runs" -max_len="$(max_len "$kind")" $(dictionary "$kind") $(options "$kind") -print_final_stats=1 \
+  leaks=""
+  forked "$kind" && leaks="detect_leaks=0"
+  ASAN_OPTIONS=${ASAN_OPTIONS:-$leaks} "$binary" -runs="$runs" -max_len="$(max_len "$kind")" $(dictionary "$kind") $(options "$kind") -print_final_stats=1 \
     -artifact_prefix="$artifacts" "$corpus" "$repo/tests/fuzz/corpus/$kind" >"$log" 2>&1 || rc=$?
   seconds=$(( $(date +%s) - start ))
-  executions=$(stat "$log" number_of_executed_units)
-  per_second=$(stat "$log" average_exec_per_sec)
-  crashes=$(find "$artifacts" -type f | wc -l)
-  [ "$rc" -eq 0 ] && [ "$crashes" -eq 0 ] || status=1
+  if forked "$kind"; then
+    # Fork mode prints no stat:: lines; the parent says how many inputs its children ran.
+    executions=$(sed -n 's/^INFO: fuzzed for \([0-9]*\) iterations.*/\1/p' "$log" | tail -1)
+    per_second=$(( ${executions:-0} / (seconds > 0 ? seconds : 1) ))
+    verdicts=$(triage "$binary" "$artifacts")
+    count() { grep -cx "$1" <<<"$verdicts" || true; }
+    crashes=$(count crash)
+    [ "$crashes" -eq 0 ] || status=1
+    crashes="$crashes ($(count assimp-oom) out of memory in libassimp, $(count oom) over the RSS cap, $(count timeout) timeouts)"
+  else
+    executions=$(stat "$log" number_of_executed_units)
+    per_second=$(stat "$log" average_exec_per_sec)
+    crashes=$(find "$artifacts" -type f | wc -l)
+    [ "$rc" -eq 0 ] && [ "$crashes" -eq 0 ] || status=1
+  fi
   row="| $(date -u +%F) | $commit | fuzz_$kind | ${executions:-?} | $seconds s | ${per_second:-?} | $crashes |"
   echo "$row (log: $log)"
   rows+=("$row")
