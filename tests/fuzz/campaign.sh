@@ -52,7 +52,8 @@ dictionary() {
 
 # A target's own libFuzzer options. fuzz_assimp reads with assimp in the fuzzing process, and
 # assimp runs out of memory (or time) on some files where the reader mmm uses, a process of its
-# own with caps, turns that into the file's error. So it fuzzes in fork mode, where a child that
+# own with caps, turns that into the file's error. So it fuzzes in fork mode (two children, each at
+# the campaign's own priority), where a child that
 # stops on an out-of-memory, a time-out or a crash is replaced and the campaign goes on; every
 # crash artifact is replayed afterwards (triage below), and only those not inside libassimp's
 # own allocation count as crashes. Its leaks (in libassimp, on some files it refuses) are not
@@ -61,7 +62,7 @@ dictionary() {
 # help: its throwing operator new reports the failure instead of throwing std::bad_alloc.)
 options() {
   case $1 in
-    assimp) echo "-detect_leaks=0 -fork=1 -ignore_ooms=1 -ignore_timeouts=1 -ignore_crashes=1 -rss_limit_mb=1024 -timeout=20" ;;
+    assimp) echo "-detect_leaks=0 -fork=2 -ignore_ooms=1 -ignore_timeouts=1 -ignore_crashes=1 -rss_limit_mb=1024 -timeout=20" ;;
   esac
   return 0
 }
