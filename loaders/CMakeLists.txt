@@ -2,11 +2,11 @@
 # what they share (src/io: text scanning, float parsing, the asset path policy, JSON bounds).
 # Textures are decoded by mmm::imageio.
 file(GLOB MMM_LOADERS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cpp)
-# Other mesh formats (3DS, Collada, FBX, ...) through assimp in the mmm_assimp module
-# (assimp_module/), opened with dlopen only when such a file is read, so no program that links the
-# loaders maps libassimp before it needs it. Built only where assimp is found; without it those
-# files are a clear format-unavailable error (src/assimp/assimp_module_absent.cpp).
-option(MMM_LOADERS_ASSIMP_MODULE "Build and load the mmm_assimp module for other mesh formats (needs assimp)" ON)
+# Other mesh formats (3DS, Collada, FBX, ...) through assimp, which runs in a process of its own,
+# mmm-assimp-read (assimp_module/), started when such a file is read: no program that links the
+# loaders maps libassimp. Built only where assimp is found; without it those files are a clear
+# format-unavailable error (src/assimp/assimp_process_absent.cpp).
+option(MMM_LOADERS_ASSIMP_MODULE "Build mmm-assimp-read, the reader of other mesh formats (needs assimp)" ON)
 if(MMM_LOADERS_ASSIMP_MODULE)
   find_package(assimp CONFIG QUIET)
   if(NOT assimp_FOUND)
@@ -14,10 +14,11 @@ if(MMM_LOADERS_ASSIMP_MODULE)
   endif()
 endif()
 if(MMM_LOADERS_ASSIMP_MODULE AND assimp_FOUND)
-  list(REMOVE_ITEM MMM_LOADERS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/assimp/assimp_module_absent.cpp)
+  list(REMOVE_ITEM MMM_LOADERS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/assimp/assimp_process_absent.cpp)
+  list(APPEND MMM_LOADERS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/assimp_module/assimp_wire.cpp)
   set(mmm_build_assimp_module ON)
 else()
-  list(REMOVE_ITEM MMM_LOADERS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/assimp/assimp_module.cpp)
+  list(REMOVE_ITEM MMM_LOADERS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/assimp/assimp_process.cpp)
   set(mmm_build_assimp_module OFF)
 endif()
 # Test only: the glTF accessor reader of a byte-order bug (src/gltf/gltf_accessor.cpp), for the
@@ -44,12 +45,12 @@ get_target_property(mmm_json_include nlohmann_json::nlohmann_json INTERFACE_INCL
 target_include_directories(mmm_loaders SYSTEM PRIVATE ${mmm_tinygltf_include} ${mmm_json_include})
 target_link_libraries(mmm_loaders PUBLIC mmm::core mmm::imageio glm::glm Threads::Threads PRIVATE ${CMAKE_DL_LIBS} mmm::build_flags)
 if(mmm_build_assimp_module)
-  # Where the module is looked for besides MMM_MODULE_DIR and the executable's folder, as for
-  # imageio's module: the install's module folder, relative to the executable's and absolute.
+  # Where mmm-assimp-read is looked for besides MMM_MODULE_DIR and the executable's folder, as
+  # imageio's module is: the install's module folder, relative to the executable's and absolute.
   set(MMM_MODULE_INSTALL_SUBDIR ${CMAKE_INSTALL_LIBDIR}/mmm)
   file(RELATIVE_PATH mmm_module_from_bindir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
        ${CMAKE_INSTALL_PREFIX}/${MMM_MODULE_INSTALL_SUBDIR})
-  set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/assimp/assimp_module.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/assimp/assimp_process.cpp APPEND PROPERTY COMPILE_DEFINITIONS
     MMM_MODULE_DIR_FROM_BINDIR="${mmm_module_from_bindir}"
     MMM_MODULE_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${MMM_MODULE_INSTALL_SUBDIR}")
   add_subdirectory(assimp_module)

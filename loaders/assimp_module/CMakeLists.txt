@@ -1,8 +1,11 @@
-# mmm_assimp: the one binary that links assimp (see mmm_assimp.h). Built beside the programs
-# (bin/) so the build tree finds it, installed into lib/mmm where the installed programs look.
-add_library(mmm_assimp MODULE mmm_assimp.cpp)
-set_target_properties(mmm_assimp PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_link_libraries(mmm_assimp PRIVATE assimp::assimp mmm::build_flags)
-# The loaders need the module at run time only; building any program that links them builds it.
-add_dependencies(mmm_loaders mmm_assimp)
-install(TARGETS mmm_assimp LIBRARY DESTINATION ${MMM_MODULE_INSTALL_SUBDIR})
+# mmm_assimp: the one code that links assimp (mmm_assimp.h), and mmm-assimp-read, the program
+# that runs it in a process of its own under caps and writes the scene to a pipe
+# (assimp_wire.hpp). Built beside the programs (bin/) so the build tree finds it, installed into
+# lib/mmm where the installed programs look. The fuzz target compiles mmm_assimp.cpp itself.
+add_library(mmm_assimp STATIC mmm_assimp.cpp)
+target_link_libraries(mmm_assimp PUBLIC assimp::assimp PRIVATE mmm::build_flags)
+add_executable(mmm-assimp-read mmm_assimp_read.cpp assimp_wire.cpp)
+target_link_libraries(mmm-assimp-read PRIVATE mmm_assimp mmm::build_flags)
+# The loaders need the reader at run time only; building any program that links them builds it.
+add_dependencies(mmm_loaders mmm-assimp-read)
+install(TARGETS mmm-assimp-read RUNTIME DESTINATION ${MMM_MODULE_INSTALL_SUBDIR})

@@ -375,6 +375,20 @@ const mmm_assimp_scene* mmm_assimp_read(const char* path, const mmm_assimp_limit
     return r;
 }
 
+const char* mmm_assimp_importer_name(const char* path) {
+    static thread_local std::string name;
+    name.clear();
+    try {
+        const Assimp::Importer importer;
+        const std::size_t which = importer.GetImporterIndex(lower_extension(path).c_str());
+        if (const aiImporterDesc* desc = which == static_cast<std::size_t>(-1) ? nullptr : importer.GetImporterInfo(which))
+            name = desc->mName;
+    } catch (...) {
+        name.clear();
+    }
+    return name.c_str();
+}
+
 void mmm_assimp_release(const mmm_assimp_scene* scene) {
     if (scene == nullptr || scene == &k_out_of_memory) return;
     delete static_cast<const Result*>(scene);

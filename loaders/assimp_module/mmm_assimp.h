@@ -1,9 +1,11 @@
 #pragma once
-// The C interface of mmm_assimp, the loadable module through which mmm reads the mesh formats it
-// does not parse itself (3DS, Collada, FBX, LWO, DirectX .X, MD3, ASE, DXF, X3D, ...). It is the
-// only part of mmm that links assimp, so a process that never meets such a file never maps
-// libassimp. mmm::loaders opens it with dlopen (src/assimp/assimp_module.cpp); only C types cross,
-// so the module and the loaders need not share a C++ ABI.
+// The C interface of mmm_assimp, the code through which mmm reads the mesh formats it does not
+// parse itself (3DS, Collada, FBX, LWO, DirectX .X, MD3, ASE, DXF, X3D, ...). It is the only part
+// of mmm that links assimp, and it runs in a process of its own: mmm-assimp-read
+// (mmm_assimp_read.cpp) calls it under an address-space and a CPU-time cap and writes the scene
+// to a pipe (assimp_wire.hpp), which mmm::loaders reads (src/assimp/assimp_process.cpp). So
+// assimp's memory, time and crashes stay in that process, and mmm never maps libassimp. Only
+// C types cross, as when this was a dlopened module; the fuzz target calls it in its own process.
 #include <stddef.h>
 #include <stdint.h>
 
@@ -78,6 +80,11 @@ typedef struct {
 const mmm_assimp_scene* mmm_assimp_read(const char* path, const mmm_assimp_limits* limits);
 
 void mmm_assimp_release(const mmm_assimp_scene* scene);
+
+/// The name of the importer mmm_assimp_read would read `path` with (chosen by its extension, as
+/// there), "" if none; valid until the next call on this thread. The reader process sends it
+/// before it reads, so that a read that dies can still be told apart by importer.
+const char* mmm_assimp_importer_name(const char* path);
 
 #ifdef __cplusplus
 }

@@ -1,6 +1,7 @@
-// Files read through the assimp module, from the command line: renders of a Collada and a 3DS
+// Files read by assimp (in its reader process), from the command line: renders of a Collada and a 3DS
 // cube by pixel hash, `mmm info` naming the importer, a scene naming a .dae, a morph pair of two
-// Collada files with the same faces, and hostile files with their exact messages.
+// Collada files with the same faces, and hostile files with their exact messages (those assimp
+// cannot bound stop at the reader's memory cap).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -106,6 +107,34 @@ TEST_F(AssimpCli, HostileFilesAreOneErrorEach) {
         EXPECT_EQ(r.err, message) << file;
         EXPECT_FALSE(fs::exists(dir / "out.png")) << file;
     }
+}
+
+TEST_F(AssimpCli, FilesAssimpCannotBoundStopAtTheReadersMemoryCap) {
+    // Uncapped, assimp takes 19 GB on the first and asks for 41 GB at once on the second; the
+    // reader process stops at its cap (about 2 GiB for files this small) and mmm says so.
+    for (const char* f : {"grows_without_bound.dae", "asks_41_gb.3ds"}) fs::copy_file(assimp_data() / "hostile" / f, dir / f);
+    const RunResult dae = mmm({"info", "grows_without_bound.dae"});
+    EXPECT_EQ(dae.exit_code, 1);
+    EXPECT_EQ(dae.out, "");
+    EXPECT_EQ(dae.err, "grows_without_bound.dae: error: assimp (Collada Importer): needs more than 2062 MiB of memory to read "
+                       "the file, its cap (ObjOptions::limits.max_assimp_memory_bytes) [too-large]\n");
+    const RunResult tds = mmm({"info", "asks_41_gb.3ds"});
+    EXPECT_EQ(tds.exit_code, 1);
+    EXPECT_EQ(tds.err, "asks_41_gb.3ds: error: assimp (Discreet 3DS Importer): needs more than 2050 MiB of memory to read the "
+                       "file, its cap (ObjOptions::limits.max_assimp_memory_bytes) [too-large]\n");
+}
+
+TEST_F(AssimpCli, MaxMemoryIsTheReadersCapAndAFailedRenderLeavesTheOutputAlone) {
+    fs::copy_file(assimp_data() / "hostile" / "asks_41_gb.3ds", dir / "asks_41_gb.3ds");
+    write_text(dir / "out.png", "an earlier output");
+    const RunResult r = mmm({"render", "asks_41_gb.3ds", "--max-memory", "1G", "--force", "-o", "out.png"});
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err, "asks_41_gb.3ds: error: assimp (Discreet 3DS Importer): needs more than 1024 MiB of memory to read the "
+                     "file, this process's address-space cap (mmm --max-memory) [too-large]\n");
+    EXPECT_EQ(read_text(dir / "out.png"), "an earlier output");
+    // The same cap reads a good file.
+    const RunResult good = mmm({"render", "cube_with_diffuse_texture.3DS", "--max-memory", "1G", "-q", "--size", "16x16", "-o", "good.png"});
+    EXPECT_EQ(good.exit_code, 0) << good.err;
 }
 
 }  // namespace

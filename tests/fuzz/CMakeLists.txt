@@ -16,13 +16,16 @@
 #  - fuzz_png, fuzz_exr / fuzz_image_corpus_tests: the same for the PNG (libpng) and OpenEXR
 #    codecs, with corpus/png and corpus/exr (checks in fuzz_image_check.hpp; seeds written by
 #    make_image_seeds.py).
-#  - fuzz_assimp: the same for the assimp module's front door (read_assimp; the first byte picks
-#    the extension), with corpus/assimp (checks in fuzz_assimp_check.hpp).
+#  - fuzz_assimp: the same for the assimp front door (read_assimp with the reader's work done in
+#    the fuzzing process; the first byte picks the extension), with corpus/assimp (checks in
+#    fuzz_assimp_check.hpp); fuzz_assimp_wire: the reader process's reply, read back, with
+#    corpus/assimp_wire (fuzz_assimp_wire_check.hpp).
 #  - fuzz_gltf: the same for the glTF reader, text and GLB, with corpus/gltf (checks in
 #    fuzz_gltf_check.hpp; seeds written by make_gltf_seeds.py), replayed by fuzz_corpus_tests.
 add_executable(fuzz_corpus_tests corpus_replay_test.cpp gltf_corpus_replay_test.cpp)
-if(TARGET mmm_assimp)  # the assimp module's front door (fuzz_assimp_check.hpp), where the module is built
+if(TARGET mmm_assimp)  # the assimp front door and the reader's reply, where the reader is built
   target_sources(fuzz_corpus_tests PRIVATE assimp_corpus_replay_test.cpp)
+  target_include_directories(fuzz_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src ${PROJECT_SOURCE_DIR}/loaders/assimp_module)
 endif()
 target_compile_definitions(fuzz_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 target_link_libraries(fuzz_corpus_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
@@ -159,20 +162,31 @@ if(MMM_FUZZ)
   target_link_libraries(fuzz_gltf PRIVATE glm::glm nlohmann_json::nlohmann_json mmm::build_flags)
   target_compile_options(fuzz_gltf PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
   target_link_options(fuzz_gltf PRIVATE -fsanitize=fuzzer,address,undefined)
-  # fuzz_assimp: the assimp module's front door (read_assimp and the module it opens, found beside
-  # the executable in bin/). Only mmm's side is instrumented: assimp's crashes and hangs show,
-  # its silent memory errors do not.
+  # fuzz_assimp: the assimp front door (read_assimp's checks and conversion, and the wire between
+  # the reader process and mmm), with mmm_assimp_read compiled in and called in this process, so
+  # mmm's side of the reader is instrumented; assimp is linked as it is: its crashes and hangs
+  # show, its silent memory errors do not.
   #   build/bin/fuzz_assimp -max_total_time=300 -max_len=16384 -detect_leaks=0 SCRATCH tests/fuzz/corpus/assimp
-  # (assimp leaks on some files it refuses: in libassimp, not in mmm.)
+  # (assimp leaks on some files it refuses: in libassimp, not in mmm; tests/fuzz/campaign.sh runs it
+  # in fork mode, since assimp runs out of memory on some inputs.)
+  # fuzz_assimp_wire: the reply reader alone (assimp_wire.cpp) and the conversion of what it
+  # accepts, on bytes that claim to be a reply (corpus/assimp_wire, make_assimp_wire_seeds.sh).
+  #   build/bin/fuzz_assimp_wire -max_total_time=300 -max_len=16384 SCRATCH tests/fuzz/corpus/assimp_wire
   if(TARGET mmm_assimp)
-    add_executable(fuzz_assimp fuzz_assimp.cpp ${parser_sources} ${PROJECT_SOURCE_DIR}/loaders/src/assimp/assimp_reader.cpp
-                   ${PROJECT_SOURCE_DIR}/loaders/src/assimp/assimp_module.cpp)
+    find_package(assimp CONFIG REQUIRED)
+    set(assimp_front_door ${PROJECT_SOURCE_DIR}/loaders/src/assimp/assimp_reader.cpp ${PROJECT_SOURCE_DIR}/loaders/assimp_module/assimp_wire.cpp)
+    add_executable(fuzz_assimp fuzz_assimp.cpp ${parser_sources} ${assimp_front_door}
+                   ${PROJECT_SOURCE_DIR}/loaders/src/assimp/assimp_process.cpp ${PROJECT_SOURCE_DIR}/loaders/assimp_module/mmm_assimp.cpp)
     target_compile_definitions(fuzz_assimp PRIVATE MMM_MODULE_DIR_FROM_BINDIR="." MMM_MODULE_INSTALL_DIR="${CMAKE_BINARY_DIR}/bin")
-    target_include_directories(fuzz_assimp PRIVATE ${MMM_FUZZ_INCLUDES} ${PROJECT_SOURCE_DIR}/loaders/assimp_module)
-    target_link_libraries(fuzz_assimp PRIVATE glm::glm mmm::build_flags ${CMAKE_DL_LIBS})
-    target_compile_options(fuzz_assimp PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
-    target_link_options(fuzz_assimp PRIVATE -fsanitize=fuzzer,address,undefined)
-    add_dependencies(fuzz_assimp mmm_assimp)
+    target_link_libraries(fuzz_assimp PRIVATE assimp::assimp)
+    add_executable(fuzz_assimp_wire fuzz_assimp_wire.cpp ${parser_sources} ${assimp_front_door}
+                   ${PROJECT_SOURCE_DIR}/loaders/src/assimp/assimp_process_absent.cpp)
+    foreach(target fuzz_assimp fuzz_assimp_wire)
+      target_include_directories(${target} PRIVATE ${MMM_FUZZ_INCLUDES} ${PROJECT_SOURCE_DIR}/loaders/assimp_module)
+      target_link_libraries(${target} PRIVATE glm::glm mmm::build_flags)
+      target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
+      target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    endforeach()
   endif()
   # A core::bounded run in CTest (fuzz builds only): 60 s each, from the corpus and the real test files.
   # A scratch corpus folder keeps the checked-in corpus unchanged.

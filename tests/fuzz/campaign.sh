@@ -110,8 +110,16 @@ for job in "${jobs[@]}"; do
   rc=0
   leaks=""
   forked "$kind" && leaks="detect_leaks=0"
+  seeds=$repo/tests/fuzz/corpus/$kind
+  if forked "$kind"; then
+    # The committed inputs on which assimp runs out of memory (oom-*) stay tests of the reader
+    # process's cap (the corpus replay); a campaign would only restart a child on each of them.
+    seeds=$work/$kind-seeds
+    mkdir -p "$seeds"
+    find "$repo/tests/fuzz/corpus/$kind" -maxdepth 1 -type f ! -name 'oom-*' -exec cp {} "$seeds" \;
+  fi
   ASAN_OPTIONS=${ASAN_OPTIONS:-$leaks} "$binary" -runs="$runs" -max_len="$(max_len "$kind")" $(dictionary "$kind") $(options "$kind") -print_final_stats=1 \
-    -artifact_prefix="$artifacts" "$corpus" "$repo/tests/fuzz/corpus/$kind" >"$log" 2>&1 || rc=$?
+    -artifact_prefix="$artifacts" "$corpus" "$seeds" >"$log" 2>&1 || rc=$?
   seconds=$(( $(date +%s) - start ))
   if forked "$kind"; then
     # Fork mode prints no stat:: lines; the parent says how many inputs its children ran.

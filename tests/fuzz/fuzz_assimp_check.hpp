@@ -1,9 +1,10 @@
 #pragma once
-// The checks every input of the assimp module's front door goes through (fuzz_assimp and the
-// corpus replay): the first byte picks the extension (so one corpus drives assimp's importers,
-// chosen by name as mmm chooses them), the rest is written to a file in a folder of its own and
-// read with read_assimp under small limits. A read is one error and no mesh, or a mesh whose
-// arrays and indices agree; a violated invariant aborts, so libFuzzer saves the input.
+// The checks every input of the assimp front door goes through (fuzz_assimp and the corpus
+// replay): the first byte picks the extension (so one corpus drives assimp's importers, chosen by
+// name as mmm chooses them), the rest is written to a file in a folder of its own and read under
+// small limits, by `read`: read_assimp (the reader process) in the replay, the same reader in
+// the fuzzing process in fuzz_assimp. A read is one error and no mesh, or a mesh whose arrays and
+// indices agree; a violated invariant aborts, so libFuzzer saves the input.
 #include <unistd.h>
 
 #include <array>
@@ -38,7 +39,9 @@ inline const std::filesystem::path& assimp_fuzz_folder() {
     return folder;
 }
 
-inline void check_assimp(std::string_view input) {
+using AssimpRead = AssimpResult (*)(const std::filesystem::path&, const ObjOptions&);
+
+inline void check_assimp(std::string_view input, AssimpRead read = read_assimp) {
     if (input.empty()) return;
     const std::filesystem::path file = assimp_fuzz_folder() / (std::string("in") + assimp_fuzz_extension(static_cast<unsigned char>(input[0])));
     {
@@ -49,7 +52,7 @@ inline void check_assimp(std::string_view input) {
     options.limits.max_file_bytes = std::uint64_t{1} << 20;
     options.limits.max_materials = 256;
     options.asset_root = assimp_fuzz_folder();
-    const AssimpResult r = read_assimp(file, options);
+    const AssimpResult r = read(file, options);
     check_diagnostics(r.diagnostics);
     const Mesh& m = r.mesh;
     if (!r.ok()) {

@@ -1,11 +1,10 @@
-// Where assimp is mapped: only in a process that reads a mesh format of the mmm_assimp module.
-// As for the OpenImageIO module (tests/imageio/oiio_module_test.cpp), each test runs its work in
-// a child process (a death test's fork) and reads the child's own /proc/self/maps, so the parent
-// never loads the module and the tests do not depend on their order. Also: what happens when the
-// module is not installed (MMM_MODULE_DIR pointing at an empty folder).
-//
-// Built as its own executable (mesh_module_tests, see CMakeLists.txt): loaders_tests reads 3DS
-// files and so maps assimp itself.
+// Where assimp is mapped: never in a process of mmm's own, not even one that reads a mesh format
+// of assimp's (mmm-assimp-read maps it, in its own process: the CMake test
+// loaders.assimp_loaded_by_its_reader). As for the OpenImageIO module
+// (tests/imageio/oiio_module_test.cpp), each test runs its work in a child process (a death
+// test's fork) and reads the child's own /proc/self/maps, so the tests do not depend on their
+// order. Also: what happens when the reader is not installed (MMM_MODULE_DIR pointing at an
+// empty folder).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -76,22 +75,23 @@ TEST_F(AssimpModule, ObjAndGltfRendersNeverMapAssimp) {
     EXPECT_EXIT(child(), ::testing::ExitedWithCode(0), "");
 }
 
-TEST_F(AssimpModule, ReadingA3dsMapsAssimp) {
-    // The other half of the proof: the check above would pass if /proc/self/maps never named it.
+TEST_F(AssimpModule, ReadingADaeMapsNoAssimpHere) {
     const auto child = [&] {
-        const bool before = maps_assimp();
         const AssimpResult r = read_assimp(k_assimp_data / "cube_triangulate.dae");
-        finish(!before && r.ok() && r.mesh.triangle_count() == 12 && maps_assimp(), "the .dae was not read through the module");
+        const bool ok = run_mmm({"render", "-q", (k_assimp_data / "cube_triangulate.dae").string(), "--size", "32x32", "-o",
+                                 (dir_ / "a.png").string()}) == 0;
+        finish(r.ok() && r.mesh.triangle_count() == 12 && ok && !maps_assimp(),
+               maps_assimp() ? "libassimp is mapped" : "the .dae was not read");
     };
     EXPECT_EXIT(child(), ::testing::ExitedWithCode(0), "");
 }
 
-TEST_F(AssimpModule, WithoutTheModuleItsFormatsAreFormatUnavailable) {
+TEST_F(AssimpModule, WithoutTheReaderItsFormatsAreFormatUnavailable) {
     const fs::path empty = dir_ / "no_modules";
     fs::create_directories(empty);
     const fs::path file = k_assimp_data / "cube_with_diffuse_texture.3DS";
     const std::string expected = file.string() +
-                                 ": error: reading 3DS files needs the assimp module (mmm_assimp.so was not found in " +
+                                 ": error: reading 3DS files needs mmm's assimp reader (mmm-assimp-read was not found in " +
                                  empty.string() + "; install mmm with it, or set MMM_MODULE_DIR to its folder) [format-unavailable]";
     const auto child = [&] {
         ::setenv("MMM_MODULE_DIR", empty.c_str(), 1);

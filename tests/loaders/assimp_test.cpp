@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <cstdlib>
 #include <string>
 
 #include <glm/common.hpp>
@@ -255,6 +256,162 @@ TEST_F(AssimpFiles, InstancesBeyondTheBoundAreRefusedBeforeTheMeshIsBuilt) {
                                                  ": error: the scene draws more than 512 vertices or 512 triangles (meshes "
                                                  "counted once per node that draws them) [too-large]\n");
     EXPECT_TRUE(refused.mesh.positions.empty());
+}
+
+// The reader process and its caps.
+
+TEST(AssimpCaps, TheDefaultsFollowTheFileAndTheLimits) {
+    // 512 MiB + 96 B per vertex of the bound (2^24 + 16 per byte) + 32 B per byte; 20 s + 1 s per MiB.
+    const AssimpCaps small = assimp_caps(1476, core::Limits{});
+    EXPECT_EQ(small.memory_bytes, (512u << 20) + 96 * ((1u << 24) + 16 * 1476) + 32 * 1476);
+    EXPECT_EQ(small.cpu_seconds, 21u);
+    EXPECT_EQ(small.wall_seconds, 84u);
+    EXPECT_FALSE(small.memory_from_process);
+    // At 100 MB the bound is the file limit's (2 GiB / 8 vertices).
+    EXPECT_EQ(assimp_caps(100'000'000, core::Limits{}).memory_bytes,
+              (std::uint64_t{512} << 20) + 96 * (std::uint64_t{1} << 28) + 32 * std::uint64_t{100'000'000});
+    EXPECT_EQ(assimp_caps(100'000'000, core::Limits{}).cpu_seconds, 20u + 96);
+    core::Limits set;
+    set.max_assimp_memory_bytes = 1234;
+    set.max_assimp_cpu_seconds = 3;
+    EXPECT_EQ(assimp_caps(1476, set).memory_bytes, 1234u);
+    EXPECT_EQ(assimp_caps(1476, set).cpu_seconds, 3u);
+    EXPECT_EQ(assimp_caps(1476, set).wall_seconds, 12u);
+}
+
+TEST(AssimpCaps, AColladaFileThatGrowsWithoutBoundStopsAtTheMemoryCap) {
+    // Uncapped, assimp takes 19 GB and 6 minutes on this file. Under the default cap (about
+    // 2 GiB, tests/cli/assimp_cli_test.cpp) it stops after about 7 s of CPU; under 512 MiB sooner.
+    const fs::path file = k_data / "hostile" / "grows_without_bound.dae";
+    ObjOptions options;
+    options.limits.max_assimp_memory_bytes = std::uint64_t{512} << 20;
+    const AssimpResult r = read_assimp(file, options);
+    EXPECT_EQ(messages(r.diagnostics), file.string() +
+                                           ": error: assimp (Collada Importer): needs more than 512 MiB of memory to read the "
+                                           "file, its cap (ObjOptions::limits.max_assimp_memory_bytes) [too-large]\n");
+    EXPECT_EQ(r.importer, "Collada Importer");
+    EXPECT_TRUE(r.mesh.positions.empty());
+}
+
+TEST(AssimpCaps, A3dsFileAskingFor41GbStopsAtTheMemoryCap) {
+    const fs::path file = k_data / "hostile" / "asks_41_gb.3ds";
+    const AssimpResult r = read_assimp(file);
+    EXPECT_EQ(messages(r.diagnostics), file.string() +
+                                           ": error: assimp (Discreet 3DS Importer): needs more than 2050 MiB of memory to "
+                                           "read the file, its cap (ObjOptions::limits.max_assimp_memory_bytes) [too-large]\n");
+    // The cap is the one asked for: a smaller one is what the message names.
+    ObjOptions options;
+    options.limits.max_assimp_memory_bytes = std::uint64_t{300} << 20;
+    const AssimpResult capped = read_assimp(file, options);
+    EXPECT_EQ(messages(capped.diagnostics), file.string() +
+                                                ": error: assimp (Discreet 3DS Importer): needs more than 300 MiB of memory to "
+                                                "read the file, its cap (ObjOptions::limits.max_assimp_memory_bytes) [too-large]\n");
+}
+
+TEST(AssimpCaps, AGoodFileReadsUnderASmallCap) {
+    // The other half: 300 MiB is enough for the cube, so the refusals above are the files'.
+    ObjOptions options;
+    options.limits.max_assimp_memory_bytes = std::uint64_t{300} << 20;
+    const AssimpResult r = read_assimp(k_data / "cube_with_diffuse_texture.3DS", options);
+    EXPECT_TRUE(r.ok()) << messages(r.diagnostics);
+    EXPECT_EQ(r.mesh.triangle_count(), 12u);
+}
+
+/// Points MMM_MODULE_DIR at a folder whose mmm-assimp-read is a shell script standing in for the
+/// reader: how mmm takes each way a reader can end.
+class StandInReader : public AssimpFiles {
+protected:
+    void SetUp() override {
+        AssimpFiles::SetUp();
+        const char* before = std::getenv("MMM_MODULE_DIR");
+        had_ = before != nullptr;
+        if (had_) before_ = before;
+        ::setenv("MMM_MODULE_DIR", dir_.c_str(), 1);
+        model_ = write("model.3ds", "3ds bytes the stand-in never reads");
+    }
+    void TearDown() override {
+        if (had_) ::setenv("MMM_MODULE_DIR", before_.c_str(), 1);
+        else ::unsetenv("MMM_MODULE_DIR");
+        AssimpFiles::TearDown();
+    }
+    /// The reader becomes `sh` running `script`; `opening` first writes a valid opening naming
+    /// the importer "Stand-in".
+    void reader(const std::string& script, bool opening = true) const {
+        const std::string open = "printf 'mmmA\\001\\000\\000\\000\\010\\000\\000\\000\\000\\000\\000\\000Stand-in'\n";
+        const fs::path p = write("mmm-assimp-read", "#!/bin/sh\n" + (opening ? open : std::string()) + script + "\n");
+        fs::permissions(p, fs::perms::owner_all);
+    }
+    std::string read_messages(const ObjOptions& options = {}) const {
+        const AssimpResult r = read_assimp(model_, options);
+        EXPECT_TRUE(r.mesh.positions.empty());
+        return messages(r.diagnostics);
+    }
+    fs::path model_;
+    bool had_ = false;
+    std::string before_;
+};
+
+TEST_F(StandInReader, ACrashIsTheFilesErrorWithItsSignal) {
+    reader("kill -SEGV $$");
+    EXPECT_EQ(read_messages(), model_.string() +
+                                   ": error: assimp (Stand-in) crashed while reading the file (signal 11, SIGSEGV) "
+                                   "[malformed-statement]\n");
+    reader("kill -ABRT $$", false);
+    EXPECT_EQ(read_messages(), model_.string() + ": error: assimp crashed while reading the file (signal 6, SIGABRT) [malformed-statement]\n");
+}
+
+TEST_F(StandInReader, TheCpuCapsSignalIsTheTimeLimit) {
+    reader("kill -XCPU $$");
+    EXPECT_EQ(read_messages(), model_.string() +
+                                   ": error: assimp (Stand-in): used more than 21 s of CPU time reading the file, its cap "
+                                   "(ObjOptions::limits.max_assimp_cpu_seconds) [too-large]\n");
+}
+
+TEST_F(StandInReader, AReaderThatBlocksIsKilledAfterFourTimesItsCpuCap) {
+    reader("exec /bin/sleep 60");
+    ObjOptions options;
+    options.limits.max_assimp_cpu_seconds = 1;
+    EXPECT_EQ(read_messages(options), model_.string() +
+                                          ": error: assimp (Stand-in): did not finish reading the file within 4 s (four "
+                                          "times its CPU-time cap, ObjOptions::limits.max_assimp_cpu_seconds) [too-large]\n");
+}
+
+TEST_F(StandInReader, TheOutOfMemoryExitIsTheMemoryCap) {
+    reader("exit 3");
+    ObjOptions options;
+    options.limits.max_assimp_memory_bytes = std::uint64_t{5} << 30;
+    EXPECT_EQ(read_messages(options), model_.string() +
+                                          ": error: assimp (Stand-in): needs more than 5120 MiB of memory to read the file, its "
+                                          "cap (ObjOptions::limits.max_assimp_memory_bytes) [too-large]\n");
+}
+
+TEST_F(StandInReader, AMalformedReplyIsRefusedWhateverTheExit) {
+    reader("printf 'garbage'", false);
+    EXPECT_EQ(read_messages(), model_.string() +
+                                   ": error: mmm-assimp-read sent a malformed reply: it does not open with mmmA (not a reply "
+                                   "of mmm's assimp reader) [malformed-statement]\n");
+    reader("exit 0");  // an opening, then nothing
+    EXPECT_EQ(read_messages(), model_.string() +
+                                   ": error: mmm-assimp-read sent a malformed reply: it ends inside status [malformed-statement]\n");
+}
+
+TEST_F(StandInReader, AnotherExitNamesItAndTheReadersFirstWords) {
+    reader("echo 'no such importer' >&2; exit 9");
+    EXPECT_EQ(read_messages(), model_.string() +
+                                   ": error: assimp (Stand-in): the reader failed (exit status 9; \"no such importer\") "
+                                   "[malformed-statement]\n");
+    reader("echo 'mmm-assimp-read: wire version 1 asked, this reader writes 2' >&2; exit 2", false);
+    EXPECT_EQ(read_messages(), model_.string() +
+                                   ": error: reading 3DS files needs mmm's assimp reader (mmm-assimp-read refused to run: "
+                                   "\"mmm-assimp-read: wire version 1 asked, this reader writes 2\") [format-unavailable]\n");
+}
+
+TEST_F(StandInReader, TheReaderGetsArgumentsOnlyAndAnEmptyEnvironment) {
+    // The stand-in fails with its environment (but the PWD that sh itself exports) and its
+    // argument count as its first words.
+    reader("echo \"env=[$(export -p | grep -v ' PWD=' | tr '\\n' ' ')] args=$#\" >&2; exit 9", false);
+    EXPECT_EQ(read_messages(), model_.string() +
+                                   ": error: assimp: the reader failed (exit status 9; \"env=[] args=17\") [malformed-statement]\n");
 }
 }  // namespace
 }  // namespace mmm::loaders

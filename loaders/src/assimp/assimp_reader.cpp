@@ -1,5 +1,8 @@
-// read_assimp: a mesh file through the mmm_assimp module, turned into a Mesh (mmm/loaders/assimp.hpp).
+// read_assimp: a mesh file read by assimp in the reader process (assimp_process.hpp), turned into
+// a Mesh (mmm/loaders/assimp.hpp).
 #include "mmm/loaders/assimp.hpp"
+
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <array>
@@ -8,7 +11,7 @@
 #include <string_view>
 #include <system_error>
 
-#include "assimp/assimp_module.hpp"
+#include "assimp/assimp_process.hpp"
 #include "io/line_cursor.hpp"
 #include "mmm/core/input_file.hpp"
 #include "mmm/loaders/asset_path.hpp"
@@ -148,7 +151,48 @@ bool is_assimp_extension(const fs::path& path) {
     return std::binary_search(list.begin(), list.end(), lower_extension(path));
 }
 
+namespace {
+
+std::uint64_t saturating_sum(std::initializer_list<std::uint64_t> terms) {
+    std::uint64_t sum = 0;
+    for (const std::uint64_t t : terms) sum = t > ~std::uint64_t{0} - sum ? ~std::uint64_t{0} : sum + t;
+    return sum;
+}
+
+std::uint64_t saturating_product(std::uint64_t a, std::uint64_t b) {
+    return a != 0 && b > ~std::uint64_t{0} / a ? ~std::uint64_t{0} : a * b;
+}
+
+}  // namespace
+
+AssimpCaps assimp_caps(std::uint64_t file_bytes, const core::Limits& limits) {
+    using L = core::Limits;
+    AssimpCaps caps;
+    rlimit own{};
+    if (limits.max_assimp_memory_bytes != 0) {
+        caps.memory_bytes = limits.max_assimp_memory_bytes;
+    } else if (::getrlimit(RLIMIT_AS, &own) == 0 && own.rlim_cur != RLIM_INFINITY) {
+        caps.memory_bytes = own.rlim_cur;
+        caps.memory_from_process = true;
+    } else {
+        caps.memory_bytes = saturating_sum({L::k_assimp_memory_base,
+                                            saturating_product(L::k_assimp_memory_per_vertex, output_bound(file_bytes, limits)),
+                                            saturating_product(L::k_assimp_memory_per_file_byte, file_bytes)});
+    }
+    const std::uint64_t mib = (file_bytes + (std::uint64_t{1} << 20) - 1) >> 20;
+    caps.cpu_seconds = limits.max_assimp_cpu_seconds != 0
+                           ? limits.max_assimp_cpu_seconds
+                           : saturating_sum({L::k_assimp_cpu_seconds_base, saturating_product(L::k_assimp_cpu_seconds_per_mib, mib)});
+    caps.cpu_seconds = std::min<std::uint64_t>(caps.cpu_seconds, std::uint64_t{1} << 30);  // a count of seconds rlimit and chrono both hold
+    caps.wall_seconds = 4 * caps.cpu_seconds;
+    return caps;
+}
+
 AssimpResult read_assimp(const fs::path& path, const ObjOptions& options) {
+    return detail::read_assimp_with(path, options, detail::run_assimp_reader);
+}
+
+AssimpResult detail::read_assimp_with(const fs::path& path, const ObjOptions& options, AssimpReadFunction read) {
     AssimpResult out;
     const std::string file = path.string();
     std::uint64_t file_bytes = 0;
@@ -165,18 +209,19 @@ AssimpResult read_assimp(const fs::path& path, const ObjOptions& options) {
         }
         file_bytes = input.text().size();
     }
-    std::string why;
-    const detail::AssimpModule* module = detail::assimp_module(why);
-    if (module == nullptr) {
-        out.diagnostics.push_back(error(core::DiagCode::format_unavailable, file,
-                                        "reading " + format_name(path) + " files needs the assimp module (" + why + ")"));
-        return out;
-    }
     const std::string root = effective_asset_root(options.asset_root, path).string();
     const std::uint64_t bound = output_bound(file_bytes, options.limits);
     const mmm_assimp_limits limits{options.limits.max_file_bytes, bound, bound, options.limits.max_materials, root.c_str()};
-    const std::unique_ptr<const mmm_assimp_scene, decltype(module->release)> scene(module->read(file.c_str(), &limits),
-                                                                                    module->release);
+    assimp_wire::Reply reply;
+    detail::ReaderFailure failure;
+    if (!read(file, limits, assimp_caps(file_bytes, options.limits), reply, failure)) {
+        out.importer = reply.importer;
+        if (failure.code == core::DiagCode::format_unavailable)
+            failure.message = "reading " + format_name(path) + " files needs mmm's assimp reader (" + failure.message + ")";
+        out.diagnostics.push_back(error(failure.code, file, failure.message));
+        return out;
+    }
+    const mmm_assimp_scene* scene = &reply.scene;
     out.importer = scene->importer;
     if (scene->status != 0) {
         // Status 2 is one of mmm's limits (or memory), said in mmm's words; 1 is assimp's own text.

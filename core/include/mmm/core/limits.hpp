@@ -61,6 +61,23 @@ struct Limits {
     /// TIFF's LZW, TGA's and HDR's runs).
     static constexpr std::uint64_t k_module_pixels_per_byte = 4096;
 
+    /// Mesh formats read by assimp (3DS, Collada, FBX, ...) are parsed in a process of its own,
+    /// mmm-assimp-read, whose address space and CPU time are capped (loaders/README.md, "Other
+    /// formats through assimp"): assimp's memory is its own, not bounded by the limits above. The
+    /// default address-space cap is what the limits let the file become, with room for assimp:
+    /// 512 MiB for the reader's libraries and stacks, 96 bytes per vertex of the bound on the
+    /// flat mesh (48 of attributes, 16 of a triangle's indices and material, 24 of a blend shape;
+    /// the bound counts vertices and triangles alike, see read_assimp) and 32 bytes per byte of
+    /// the file (assimp's own structures take 10 to 20 times the file's size on the test meshes).
+    static constexpr std::uint64_t k_assimp_memory_base = std::uint64_t{512} << 20;
+    static constexpr std::uint64_t k_assimp_memory_per_vertex = 96;
+    static constexpr std::uint64_t k_assimp_memory_per_file_byte = 32;
+    /// The default CPU cap: 20 s plus 1 s per MiB of the file; assimp reads the test meshes at
+    /// 5 to 25 MiB/s, so this stops only a reader that does not end. The reader is also stopped
+    /// when it has not finished after four times its CPU cap in wall time (a read that blocks).
+    static constexpr std::uint64_t k_assimp_cpu_seconds_base = 20;
+    static constexpr std::uint64_t k_assimp_cpu_seconds_per_mib = 1;
+
     std::uint64_t max_file_bytes = k_default_file_bytes;
     std::uint64_t max_mtl_bytes = k_default_mtl_bytes;
     std::uint64_t max_materials = k_default_materials;
@@ -70,6 +87,11 @@ struct Limits {
     int max_json_depth = k_default_json_depth;
     std::uint64_t json_values_base = k_default_json_values_base;
     std::uint64_t json_bytes_per_value = k_default_json_bytes_per_value;
+    /// The assimp reader's address-space cap in bytes; 0: the process's own RLIMIT_AS when it has
+    /// one (mmm --max-memory), else the default above.
+    std::uint64_t max_assimp_memory_bytes = 0;
+    /// The assimp reader's CPU-time cap in seconds; 0: the default above.
+    std::uint64_t max_assimp_cpu_seconds = 0;
 };
 
 }  // namespace mmm::core

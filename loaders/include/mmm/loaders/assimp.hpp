@@ -1,7 +1,8 @@
 #pragma once
 // The mesh formats mmm does not parse itself (3DS, Collada, FBX, LWO, DirectX .X, MD3, ASE, DXF,
-// X3D, PLY, STL, ...), read by assimp in the optional mmm_assimp module, which is opened with
-// dlopen the first time such a file is read (loaders/README.md, "Other formats through assimp").
+// X3D, PLY, STL, ...), read by assimp in a process of its own, mmm-assimp-read, whose memory and
+// CPU time are capped, so assimp's allocations, loops and crashes stay there and mmm never maps
+// libassimp (loaders/README.md, "Other formats through assimp").
 //
 // The file is parsed by assimp's code, not mmm's: what it makes of a file is assimp's reading
 // (mmm's reference is its own readers). What mmm does with the result is deterministic: the
@@ -9,11 +10,13 @@
 // vertex layout is the importer's own (no vertex is merged by value), and the module's output is
 // bounded before it is built.
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "mmm/core/diagnostics.hpp"
+#include "mmm/core/limits.hpp"
 #include "mmm/loaders/obj.hpp"
 
 namespace mmm::loaders {
@@ -35,11 +38,22 @@ struct AssimpResult {
     bool ok() const { return !core::has_errors(diagnostics); }
 };
 
-/// Reads a mesh file through the module. Uses from `options`: limits (max_file_bytes, checked
-/// before the file is read, for every file assimp opens; max_materials), asset_root (every file
-/// assimp opens and every texture must lie in it), load_materials. Errors have no line or
-/// column: `FILE: error: ... [code]` (format-unavailable without the module, malformed-statement
-/// with assimp's own message, too-large over a limit). Any error leaves the mesh empty.
+/// The caps of the reader process for a file of `file_bytes` (core::Limits says how the defaults
+/// are chosen, and why).
+struct AssimpCaps {
+    std::uint64_t memory_bytes = 0;    ///< its address space (RLIMIT_AS)
+    std::uint64_t cpu_seconds = 0;     ///< its CPU time (RLIMIT_CPU)
+    std::uint64_t wall_seconds = 0;    ///< how long mmm waits for it: four times cpu_seconds
+    bool memory_from_process = false;  ///< memory_bytes is this process's own RLIMIT_AS (mmm --max-memory)
+};
+[[nodiscard]] AssimpCaps assimp_caps(std::uint64_t file_bytes, const core::Limits& limits);
+
+/// Reads a mesh file with assimp, in the reader process. Uses from `options`: limits
+/// (max_file_bytes, checked before the file is read, for every file assimp opens; max_materials;
+/// the caps of assimp_caps), asset_root (every file assimp opens and every texture must lie in
+/// it), load_materials. Errors have no line or column: `FILE: error: ... [code]`
+/// (format-unavailable without the reader, malformed-statement with assimp's own message or when
+/// assimp crashed, too-large over a limit or a cap). Any error leaves the mesh empty.
 [[nodiscard]] AssimpResult read_assimp(const std::filesystem::path& path, const ObjOptions& options = {});
 
 /// read_obj, or read_assimp for an extension of the module (its mesh and diagnostics): the
