@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything mmm builds and tests with, from Debian 12's packages. Idempotent; run as root.
 #   build:  cmake ninja g++ clang (ccache, used by CMake when present, so rebuilds are quick), GLM, libpng, OpenEXR, OpenImageIO (the optional-format module),
-#           assimp (the mmm_assimp module for 3DS, Collada, FBX, ... meshes; skipped by the build when absent),
+#           assimp (mmm-assimp-read, the reader of 3DS, Collada, FBX, ... meshes; skipped by the build when absent),
 #           nlohmann-json, CLI11, tinygltf (the glTF reader), pugixml (JUnit files read by `mmm golden merge`),
 #           cpp-httplib (`mmm golden review`'s local server), fast_float (float parsing where the
 #           standard library has no floating-point std::from_chars, e.g. libc++) (zlib for the tests that build PNG

@@ -1,4 +1,4 @@
-// The assimp module's reader (read_assimp, read_mesh_file): files from assimp's own test models
+// The assimp reader (read_assimp, read_mesh_file, and the process it runs assimp in): files from assimp's own test models
 // (tests/data/assimp, BSD), their OBJ twin, and hostile files with their exact messages.
 #include <gtest/gtest.h>
 

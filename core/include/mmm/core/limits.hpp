@@ -72,9 +72,9 @@ struct Limits {
     static constexpr std::uint64_t k_assimp_memory_base = std::uint64_t{512} << 20;
     static constexpr std::uint64_t k_assimp_memory_per_vertex = 96;
     static constexpr std::uint64_t k_assimp_memory_per_file_byte = 32;
-    /// The default CPU cap: 20 s plus 1 s per MiB of the file; assimp reads the test meshes at
-    /// 5 to 25 MiB/s, so this stops only a reader that does not end. The reader is also stopped
-    /// when it has not finished after four times its CPU cap in wall time (a read that blocks).
+    /// The default CPU cap: 20 s plus 1 s per MiB of the file, many times what assimp takes on the
+    /// test meshes, so it stops only a reader that does not end. The reader is also stopped when
+    /// it has not finished after four times its CPU cap in wall time (a read that blocks).
     static constexpr std::uint64_t k_assimp_cpu_seconds_base = 20;
     static constexpr std::uint64_t k_assimp_cpu_seconds_per_mib = 1;
 
