@@ -125,6 +125,7 @@ public:
                                                    std::to_string(k_max_text_bytes));
         std::string& t = reply_.texts.emplace_back(static_cast<std::size_t>(size), '\0');
         if (!take(t.data(), t.size(), name)) return false;
+        if (t.find('\0') != std::string::npos) return fail(ReadStatus::malformed, std::string(name) + " holds a NUL byte");
         value = t.c_str();
         return true;
     }
@@ -138,7 +139,8 @@ public:
         if (present == 0) return true;
         std::vector<T>& v = storage<T>().emplace_back();
         if (!fill(v, count * components, name)) return false;
-        values = v.data();
+        static const T k_none{};  // a present array of no entries is present still
+        values = v.empty() ? &k_none : v.data();
         return true;
     }
     template <class T, class Each>

@@ -160,6 +160,9 @@ TEST(AssimpWire, WhatNoWriterWritesIsMalformed) {
     std::string text = good;
     put_u64(text, k_scene_at + 8, std::uint64_t{1} << 40);
     EXPECT_EQ(refusal(text), "error is 1099511627776 bytes, more than 65536");
+    std::string nul = good;
+    nul[4 + 4 + 8 + 2] = '\0';  // inside the opening's importer name: a C string cannot hold it
+    EXPECT_EQ(refusal(nul), "importer holds a NUL byte");
     EXPECT_EQ(refusal(good + "x"), "bytes follow the end of the scene");
     std::string end = good;
     end.back() = '!';
