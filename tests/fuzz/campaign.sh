@@ -112,18 +112,20 @@ for job in "${jobs[@]}"; do
   forked "$kind" && leaks="detect_leaks=0"
   seeds=$repo/tests/fuzz/corpus/$kind
   if forked "$kind"; then
-    # The committed inputs on which assimp runs out of memory (oom-*) stay tests of the reader
-    # process's cap (the corpus replay); a campaign would only restart a child on each of them.
+    # The committed inputs on which assimp runs out of memory or time (oom-*, slow-*) stay tests
+    # of the reader process's caps (the corpus replay); a campaign would only lose a child on each.
     seeds=$work/$kind-seeds
     mkdir -p "$seeds"
-    find "$repo/tests/fuzz/corpus/$kind" -maxdepth 1 -type f ! -name 'oom-*' -exec cp {} "$seeds" \;
+    find "$repo/tests/fuzz/corpus/$kind" -maxdepth 1 -type f ! -name 'oom-*' ! -name 'slow-*' -exec cp {} "$seeds" \;
   fi
   ASAN_OPTIONS=${ASAN_OPTIONS:-$leaks} "$binary" -runs="$runs" -max_len="$(max_len "$kind")" $(dictionary "$kind") $(options "$kind") -print_final_stats=1 \
     -artifact_prefix="$artifacts" "$corpus" "$seeds" >"$log" 2>&1 || rc=$?
   seconds=$(( $(date +%s) - start ))
   if forked "$kind"; then
-    # Fork mode prints no stat:: lines; the parent says how many inputs its children ran.
+    # Fork mode prints no stat:: lines; the parent says how many inputs its children ran (in its
+    # last "#N:" line when it was stopped before the end).
     executions=$(sed -n 's/^INFO: fuzzed for \([0-9]*\) iterations.*/\1/p' "$log" | tail -1)
+    [ -n "$executions" ] || executions=$(sed -n 's/^#\([0-9]*\): cov:.*/\1/p' "$log" | tail -1)
     per_second=$(( ${executions:-0} / (seconds > 0 ? seconds : 1) ))
     verdicts=$(triage "$binary" "$artifacts")
     count() { grep -cx "$1" <<<"$verdicts" || true; }

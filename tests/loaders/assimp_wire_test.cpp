@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,7 @@ struct Sample {
 };
 
 constexpr Bounds k_bounds{100, 100, 10};
+constexpr std::string_view k_importer = "Test Importer";
 
 ReadResult read_all(const std::string& bytes, Reply& reply, const Bounds& bounds = k_bounds) {
     StringSource source(bytes);
@@ -61,7 +63,7 @@ ReadResult read_all(const std::string& bytes, Reply& reply, const Bounds& bounds
 }
 
 /// The byte offset of the scene's first field (after "mmmA", the version and the importer text).
-constexpr std::size_t k_scene_at = 4 + 4 + 8 + std::strlen("Test Importer");
+constexpr std::size_t k_scene_at = 4 + 4 + 8 + k_importer.size();
 
 void put_u64(std::string& bytes, std::size_t at, std::uint64_t value) { std::memcpy(bytes.data() + at, &value, sizeof value); }
 
@@ -112,7 +114,7 @@ TEST(AssimpWire, EveryCutIsTruncatedAndNamesTheField) {
 TEST(AssimpWire, CountsOverTheBoundsAreRefusedBeforeAnythingIsAllocated) {
     std::string bytes = Sample().bytes();
     // status (8), error text (8 + 0), importer text (8 + 13), then the vertex count.
-    const std::size_t vertex_count_at = k_scene_at + 8 + 8 + 8 + std::strlen("Test Importer");
+    const std::size_t vertex_count_at = k_scene_at + 8 + 8 + 8 + k_importer.size();
     put_u64(bytes, vertex_count_at, std::uint64_t{1} << 62);
     Reply reply;
     const ReadResult r = read_all(bytes, reply);
@@ -129,7 +131,7 @@ TEST(AssimpWire, CountsOverTheBoundsAreRefusedBeforeAnythingIsAllocated) {
 TEST(AssimpWire, AClaimedArrayCostsOnlyTheBytesThatCame) {
     // A reply claiming the bound's vertices but ending at once takes at most the first step.
     std::string bytes = Sample().bytes();
-    const std::size_t vertex_count_at = k_scene_at + 8 + 8 + 8 + std::strlen("Test Importer");
+    const std::size_t vertex_count_at = k_scene_at + 8 + 8 + 8 + k_importer.size();
     put_u64(bytes, vertex_count_at, 1u << 24);
     Reply reply;
     const ReadResult r = read_all(bytes.substr(0, vertex_count_at + 8 * 7 + 1 + 64), reply, Bounds{1u << 24, 100, 10});
@@ -183,7 +185,7 @@ TEST(AssimpWire, IndicesAndMaterialsMustLieWithinTheScene) {
 TEST(AssimpWire, APresenceByteOtherThanZeroOrOneIsMalformed) {
     std::string bytes = Sample().bytes();
     // The positions' presence byte follows the three texts, four counts and three integers.
-    const std::size_t positions_at = k_scene_at + 8 + 8 + 8 + std::strlen("Test Importer") + 7 * 8;
+    const std::size_t positions_at = k_scene_at + 8 + 8 + 8 + k_importer.size() + 7 * 8;
     ASSERT_EQ(bytes[positions_at], 1);
     bytes[positions_at] = 2;
     Reply reply;
