@@ -11,6 +11,22 @@
 #include "mmm/loaders/obj.hpp"
 #include "run_mmm.hpp"
 
+// A sanitizer build's reader runs without its address-space cap (ASan's shadow memory is
+// terabytes of address space), so the files that need the cap are not read there.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MMM_READER_UNCAPPED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define MMM_READER_UNCAPPED 1
+#endif
+#ifdef MMM_READER_UNCAPPED
+#define MMM_SKIP_WITHOUT_MEMORY_CAP() GTEST_SKIP() << "the reader has no address-space cap under AddressSanitizer"
+#else
+#define MMM_SKIP_WITHOUT_MEMORY_CAP() (void)0
+#endif
+
 namespace mmm::test {
 namespace {
 
@@ -110,6 +126,7 @@ TEST_F(AssimpCli, HostileFilesAreOneErrorEach) {
 }
 
 TEST_F(AssimpCli, FilesAssimpCannotBoundStopAtTheReadersMemoryCap) {
+    MMM_SKIP_WITHOUT_MEMORY_CAP();
     // Uncapped, assimp takes 19 GB on the first and asks for 41 GB at once on the second; the
     // reader process stops at its cap (about 2 GiB for files this small) and mmm says so.
     for (const char* f : {"grows_without_bound.dae", "asks_41_gb.3ds"}) fs::copy_file(assimp_data() / "hostile" / f, dir / f);
@@ -125,6 +142,7 @@ TEST_F(AssimpCli, FilesAssimpCannotBoundStopAtTheReadersMemoryCap) {
 }
 
 TEST_F(AssimpCli, MaxMemoryIsTheReadersCapAndAFailedRenderLeavesTheOutputAlone) {
+    MMM_SKIP_WITHOUT_MEMORY_CAP();
     fs::copy_file(assimp_data() / "hostile" / "asks_41_gb.3ds", dir / "asks_41_gb.3ds");
     write_text(dir / "out.png", "an earlier output");
     const RunResult r = mmm({"render", "asks_41_gb.3ds", "--max-memory", "1G", "--force", "-o", "out.png"});

@@ -18,6 +18,22 @@
 #include "mmm/loaders/md3.hpp"
 #include "mmm/loaders/obj.hpp"
 
+// A sanitizer build's reader runs without its address-space cap (ASan's shadow memory is
+// terabytes of address space), so the files that need the cap are not read there.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MMM_READER_UNCAPPED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define MMM_READER_UNCAPPED 1
+#endif
+#ifdef MMM_READER_UNCAPPED
+#define MMM_SKIP_WITHOUT_MEMORY_CAP() GTEST_SKIP() << "the reader has no address-space cap under AddressSanitizer"
+#else
+#define MMM_SKIP_WITHOUT_MEMORY_CAP() (void)0
+#endif
+
 namespace mmm::loaders {
 namespace {
 
@@ -280,6 +296,7 @@ TEST(AssimpCaps, TheDefaultsFollowTheFileAndTheLimits) {
 }
 
 TEST(AssimpCaps, AColladaFileThatGrowsWithoutBoundStopsAtTheMemoryCap) {
+    MMM_SKIP_WITHOUT_MEMORY_CAP();
     // Uncapped, assimp takes 19 GB and 6 minutes on this file. Under the default cap (about
     // 2 GiB, tests/cli/assimp_cli_test.cpp) it stops after about 7 s of CPU; under 512 MiB sooner.
     const fs::path file = k_data / "hostile" / "grows_without_bound.dae";
@@ -294,6 +311,7 @@ TEST(AssimpCaps, AColladaFileThatGrowsWithoutBoundStopsAtTheMemoryCap) {
 }
 
 TEST(AssimpCaps, A3dsFileAskingFor41GbStopsAtTheMemoryCap) {
+    MMM_SKIP_WITHOUT_MEMORY_CAP();
     const fs::path file = k_data / "hostile" / "asks_41_gb.3ds";
     const AssimpResult r = read_assimp(file);
     EXPECT_EQ(messages(r.diagnostics), file.string() +
