@@ -11,19 +11,22 @@
 #   --build DIR   the fuzz build tree, with bin/fuzz_* (default build/fuzz)
 #   --work DIR    scratch corpora and artifacts (default: a new temporary folder)
 #   --write FILE  append the rows there (tests/fuzz/campaign-results.md is the record)
+#   --record      do not fuzz: judge the campaign already in --work (one stopped by hand) and write its row
 #   TARGET=RUNS   e.g. md2=5000000 gltf=5000000 pcx=1000000 (fuzz_md2 on corpus/md2, ...)
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=$repo/build/fuzz
 work=""
 write=""
+record=0
 jobs=()
 while [ $# -gt 0 ]; do
   case $1 in
     --build) build=$(cd "$2" && pwd); shift ;;
     --work) work=$2; shift ;;
     --write) write=$(realpath -m "$2"); shift ;;
-    -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --record) record=1 ;;
+    -h|--help) sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *=*) jobs+=("$1") ;;
     *) echo "campaign: unknown argument $1" >&2; exit 2 ;;
   esac
@@ -72,7 +75,9 @@ forked() { case " $(options "$1") " in *" -fork="*) return 0 ;; esac; return 1; 
 
 # Prints one word per artifact of a forked campaign: "assimp-oom" for a crash input that replays
 # as an allocation failure whose caller is libassimp (ASan aborts where a normal build throws
-# std::bad_alloc), "oom" and "timeout" for libFuzzer's own, "crash" for anything else.
+# std::bad_alloc), "assimp-crash" for one whose first frame of a library or of mmm's code is in
+# libassimp (its own ai_assert aborts, its bad reads: in the reader process a crash message),
+# "oom" and "timeout" for libFuzzer's own, "crash" for anything else (mmm's code first).
 triage() {
   local binary=$1 folder=$2 file report
   for file in "$folder"/*; do
@@ -82,9 +87,14 @@ triage() {
       timeout-*|slow-unit-*) echo timeout; continue ;;
     esac
     report=$(ASAN_OPTIONS=detect_leaks=0 timeout 300 "$binary" -runs=1 $(options_for_replay) "$file" 2>&1 || true)
+    # The first stack frame in libassimp or in one of mmm's sources (not the sanitizer, libc or
+    # libFuzzer's own frames) says whose the crash is.
+    first=$(grep -E '^ +#[0-9]+ ' <<<"$report" | grep -E 'libassimp|/loaders/|/tests/fuzz/' | head -1)
     if grep -Eq 'SUMMARY: AddressSanitizer: (out-of-memory|allocation-size-too-big)' <<<"$report" &&
-       grep -E '^ +#1 ' <<<"$report" | grep -q 'libassimp'; then
+       grep -q 'libassimp' <<<"$first"; then
       echo assimp-oom
+    elif grep -q 'libassimp' <<<"$first"; then
+      echo assimp-crash
     else
       echo crash
     fi
@@ -112,15 +122,19 @@ for job in "${jobs[@]}"; do
   forked "$kind" && leaks="detect_leaks=0"
   seeds=$repo/tests/fuzz/corpus/$kind
   if forked "$kind"; then
-    # The committed inputs on which assimp runs out of memory or time (oom-*, slow-*) stay tests
-    # of the reader process's caps (the corpus replay); a campaign would only lose a child on each.
+    # The committed inputs on which assimp runs out of memory or time or aborts (oom-*, slow-*,
+    # abort-*) stay tests of the reader process (the corpus replay); a campaign would only lose a
+    # child on each.
     seeds=$work/$kind-seeds
     mkdir -p "$seeds"
-    find "$repo/tests/fuzz/corpus/$kind" -maxdepth 1 -type f ! -name 'oom-*' ! -name 'slow-*' -exec cp {} "$seeds" \;
+    find "$repo/tests/fuzz/corpus/$kind" -maxdepth 1 -type f ! -name 'oom-*' ! -name 'slow-*' ! -name 'abort-*' -exec cp {} "$seeds" \;
   fi
-  ASAN_OPTIONS=${ASAN_OPTIONS:-$leaks} "$binary" -runs="$runs" -max_len="$(max_len "$kind")" $(dictionary "$kind") $(options "$kind") -print_final_stats=1 \
+  [ "$record" -eq 1 ] || ASAN_OPTIONS=${ASAN_OPTIONS:-$leaks} "$binary" -runs="$runs" -max_len="$(max_len "$kind")" $(dictionary "$kind") $(options "$kind") -print_final_stats=1 \
     -artifact_prefix="$artifacts" "$corpus" "$seeds" >"$log" 2>&1 || rc=$?
   seconds=$(( $(date +%s) - start ))
+  if [ "$record" -eq 1 ]; then  # the campaign's own span: its log's first write to its last
+    seconds=$(( $(command stat -c %Y "$log") - $(command stat -c %W "$log") ))
+  fi
   if forked "$kind"; then
     # Fork mode prints no stat:: lines; the parent says how many inputs its children ran (in its
     # last "#N:" line when it was stopped before the end).
@@ -131,7 +145,7 @@ for job in "${jobs[@]}"; do
     count() { grep -cx "$1" <<<"$verdicts" || true; }
     crashes=$(count crash)
     [ "$crashes" -eq 0 ] || status=1
-    crashes="$crashes ($(count assimp-oom) out of memory in libassimp, $(count oom) over the RSS cap, $(count timeout) timeouts)"
+    crashes="$crashes ($(count assimp-oom) out of memory in libassimp, $(count assimp-crash) crashes in libassimp, $(count oom) over the RSS cap, $(count timeout) timeouts)"
   else
     executions=$(stat "$log" number_of_executed_units)
     per_second=$(stat "$log" average_exec_per_sec)
