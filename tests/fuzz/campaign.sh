@@ -11,19 +11,22 @@
 #   --build DIR   the fuzz build tree, with bin/fuzz_* (default build/fuzz)
 #   --work DIR    scratch corpora and artifacts (default: a new temporary folder)
 #   --write FILE  append the rows there (tests/fuzz/campaign-results.md is the record)
+#   --record      do not fuzz: judge the campaign already in --work (one stopped by hand) and write its row
 #   TARGET=RUNS   e.g. md2=5000000 gltf=5000000 pcx=1000000 (fuzz_md2 on corpus/md2, ...)
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=$repo/build/fuzz
 work=""
 write=""
+record=0
 jobs=()
 while [ $# -gt 0 ]; do
   case $1 in
     --build) build=$(cd "$2" && pwd); shift ;;
     --work) work=$2; shift ;;
     --write) write=$(realpath -m "$2"); shift ;;
-    -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --record) record=1 ;;
+    -h|--help) sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *=*) jobs+=("$1") ;;
     *) echo "campaign: unknown argument $1" >&2; exit 2 ;;
   esac
@@ -50,14 +53,54 @@ dictionary() {
   return 0
 }
 
-# A target's own libFuzzer options: assimp leaks on some files it refuses (in libassimp, not in
-# mmm), so its leaks are not counted; its crashes and hangs are.
+# A target's own libFuzzer options. fuzz_assimp reads with assimp in the fuzzing process, and
+# assimp runs out of memory (or time) on some files where the reader mmm uses, a process of its
+# own with caps, turns that into the file's error. So it fuzzes in fork mode (two children, each at
+# the campaign's own priority), where a child that
+# stops on an out-of-memory, a time-out or a crash is replaced and the campaign goes on; every
+# crash artifact is replayed afterwards (triage below), and only those not inside libassimp's
+# own allocation count as crashes. Its leaks (in libassimp, on some files it refuses) are not
+# counted (nor at a child's exit: ASAN_OPTIONS=detect_leaks=0). The caps: 1 GiB of RSS, 20 s per
+# input. (ASan's allocator_may_return_null would not
+# help: its throwing operator new reports the failure instead of throwing std::bad_alloc.)
 options() {
   case $1 in
-    assimp) echo "-detect_leaks=0" ;;
+    assimp) echo "-detect_leaks=0 -fork=2 -ignore_ooms=1 -ignore_timeouts=1 -ignore_crashes=1 -rss_limit_mb=1024 -timeout=20" ;;
   esac
   return 0
 }
+
+# Whether a target fuzzes in fork mode (its statistics and artifacts are read differently).
+forked() { case " $(options "$1") " in *" -fork="*) return 0 ;; esac; return 1; }
+
+# Prints one word per artifact of a forked campaign: "assimp-oom" for a crash input that replays
+# as an allocation failure whose caller is libassimp (ASan aborts where a normal build throws
+# std::bad_alloc), "assimp-crash" for one whose first frame of a library or of mmm's code is in
+# libassimp (its own ai_assert aborts, its bad reads: in the reader process a crash message),
+# "oom" and "timeout" for libFuzzer's own, "crash" for anything else (mmm's code first).
+triage() {
+  local binary=$1 folder=$2 file report
+  for file in "$folder"/*; do
+    [ -f "$file" ] || continue
+    case $(basename "$file") in
+      oom-*) echo oom; continue ;;
+      timeout-*|slow-unit-*) echo timeout; continue ;;
+    esac
+    report=$(ASAN_OPTIONS=detect_leaks=0 timeout 300 "$binary" -runs=1 $(options_for_replay) "$file" 2>&1 || true)
+    # The first stack frame in libassimp or in one of mmm's sources (not the sanitizer, libc or
+    # libFuzzer's own frames) says whose the crash is.
+    first=$(grep -E '^ +#[0-9]+ ' <<<"$report" | grep -E 'libassimp|/loaders/|/tests/fuzz/' | head -1)
+    if grep -Eq 'SUMMARY: AddressSanitizer: (out-of-memory|allocation-size-too-big)' <<<"$report" &&
+       grep -q 'libassimp' <<<"$first"; then
+      echo assimp-oom
+    elif grep -q 'libassimp' <<<"$first"; then
+      echo assimp-crash
+    else
+      echo crash
+    fi
+  done
+}
+options_for_replay() { echo "-detect_leaks=0 -rss_limit_mb=1024 -timeout=20"; }
 
 # One libFuzzer statistic ("stat::NAME: VALUE") from a log.
 stat() { sed -n "s/^stat::$2: *//p" "$1" | tail -1; }
@@ -75,13 +118,40 @@ for job in "${jobs[@]}"; do
   log=$work/$kind.log
   start=$(date +%s)
   rc=0
-  "$binary" -runs="$runs" -max_len="$(max_len "$kind")" $(dictionary "$kind") $(options "$kind") -print_final_stats=1 \
-    -artifact_prefix="$artifacts" "$corpus" "$repo/tests/fuzz/corpus/$kind" >"$log" 2>&1 || rc=$?
+  leaks=""
+  forked "$kind" && leaks="detect_leaks=0"
+  seeds=$repo/tests/fuzz/corpus/$kind
+  if forked "$kind"; then
+    # The committed inputs on which assimp runs out of memory or time or aborts (oom-*, slow-*,
+    # abort-*) stay tests of the reader process (the corpus replay); a campaign would only lose a
+    # child on each.
+    seeds=$work/$kind-seeds
+    mkdir -p "$seeds"
+    find "$repo/tests/fuzz/corpus/$kind" -maxdepth 1 -type f ! -name 'oom-*' ! -name 'slow-*' ! -name 'abort-*' -exec cp {} "$seeds" \;
+  fi
+  [ "$record" -eq 1 ] || ASAN_OPTIONS=${ASAN_OPTIONS:-$leaks} "$binary" -runs="$runs" -max_len="$(max_len "$kind")" $(dictionary "$kind") $(options "$kind") -print_final_stats=1 \
+    -artifact_prefix="$artifacts" "$corpus" "$seeds" >"$log" 2>&1 || rc=$?
   seconds=$(( $(date +%s) - start ))
-  executions=$(stat "$log" number_of_executed_units)
-  per_second=$(stat "$log" average_exec_per_sec)
-  crashes=$(find "$artifacts" -type f | wc -l)
-  [ "$rc" -eq 0 ] && [ "$crashes" -eq 0 ] || status=1
+  if [ "$record" -eq 1 ]; then  # the campaign's own span: its log's first write to its last
+    seconds=$(( $(command stat -c %Y "$log") - $(command stat -c %W "$log") ))
+  fi
+  if forked "$kind"; then
+    # Fork mode prints no stat:: lines; the parent says how many inputs its children ran (in its
+    # last "#N:" line when it was stopped before the end).
+    executions=$(sed -n 's/^INFO: fuzzed for \([0-9]*\) iterations.*/\1/p' "$log" | tail -1)
+    [ -n "$executions" ] || executions=$(sed -n 's/^#\([0-9]*\): cov:.*/\1/p' "$log" | tail -1)
+    per_second=$(( ${executions:-0} / (seconds > 0 ? seconds : 1) ))
+    verdicts=$(triage "$binary" "$artifacts")
+    count() { grep -cx "$1" <<<"$verdicts" || true; }
+    crashes=$(count crash)
+    [ "$crashes" -eq 0 ] || status=1
+    crashes="$crashes ($(count assimp-oom) out of memory in libassimp, $(count assimp-crash) crashes in libassimp, $(count oom) over the RSS cap, $(count timeout) timeouts)"
+  else
+    executions=$(stat "$log" number_of_executed_units)
+    per_second=$(stat "$log" average_exec_per_sec)
+    crashes=$(find "$artifacts" -type f | wc -l)
+    [ "$rc" -eq 0 ] && [ "$crashes" -eq 0 ] || status=1
+  fi
   row="| $(date -u +%F) | $commit | fuzz_$kind | ${executions:-?} | $seconds s | ${per_second:-?} | $crashes |"
   echo "$row (log: $log)"
   rows+=("$row")
