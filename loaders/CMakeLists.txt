@@ -45,14 +45,7 @@ get_target_property(mmm_json_include nlohmann_json::nlohmann_json INTERFACE_INCL
 target_include_directories(mmm_loaders SYSTEM PRIVATE ${mmm_tinygltf_include} ${mmm_json_include})
 target_link_libraries(mmm_loaders PUBLIC mmm::core mmm::imageio glm::glm Threads::Threads PRIVATE ${CMAKE_DL_LIBS} mmm::build_flags)
 if(mmm_build_assimp_module)
-  # Where mmm-assimp-read is looked for besides MMM_MODULE_DIR and the executable's folder, as
-  # imageio's module is: the install's module folder, relative to the executable's and absolute.
-  set(MMM_MODULE_INSTALL_SUBDIR ${CMAKE_INSTALL_LIBDIR}/mmm)
-  file(RELATIVE_PATH mmm_module_from_bindir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
-       ${CMAKE_INSTALL_PREFIX}/${MMM_MODULE_INSTALL_SUBDIR})
-  set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/assimp/assimp_process.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-    MMM_MODULE_DIR_FROM_BINDIR="${mmm_module_from_bindir}"
-    MMM_MODULE_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${MMM_MODULE_INSTALL_SUBDIR}")
+  # mmm-assimp-read is looked for where the modules are (core::module_folders).
   add_subdirectory(assimp_module)
 endif()
 if(MMM_LOADERS_BREAK_BYTE_ORDER)

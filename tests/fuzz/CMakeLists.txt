@@ -176,7 +176,8 @@ if(MMM_FUZZ)
     find_package(assimp CONFIG REQUIRED)
     set(assimp_front_door ${PROJECT_SOURCE_DIR}/loaders/src/assimp/assimp_reader.cpp ${PROJECT_SOURCE_DIR}/loaders/assimp_module/assimp_wire.cpp)
     add_executable(fuzz_assimp fuzz_assimp.cpp ${parser_sources} ${assimp_front_door}
-                   ${PROJECT_SOURCE_DIR}/loaders/src/assimp/assimp_process.cpp ${PROJECT_SOURCE_DIR}/loaders/assimp_module/mmm_assimp.cpp)
+                   ${PROJECT_SOURCE_DIR}/loaders/src/assimp/assimp_process.cpp ${PROJECT_SOURCE_DIR}/loaders/assimp_module/mmm_assimp.cpp
+                   ${PROJECT_SOURCE_DIR}/core/src/module.cpp)
     target_compile_definitions(fuzz_assimp PRIVATE MMM_MODULE_DIR_FROM_BINDIR="." MMM_MODULE_INSTALL_DIR="${CMAKE_BINARY_DIR}/bin")
     target_link_libraries(fuzz_assimp PRIVATE assimp::assimp)
     add_executable(fuzz_assimp_wire fuzz_assimp_wire.cpp ${parser_sources} ${assimp_front_door}

@@ -29,6 +29,8 @@
 #include <thread>
 #include <vector>
 
+#include "mmm/core/module.hpp"
+
 namespace mmm::loaders::detail {
 
 namespace {
@@ -40,24 +42,10 @@ constexpr const char* k_program = "mmm-assimp-read";
 /// How much of the reader's stderr is kept for a message.
 constexpr std::size_t k_max_stderr_bytes = 4096;
 
-std::vector<fs::path> program_folders() {
-    const char* override_dir = std::getenv("MMM_MODULE_DIR");
-    if (override_dir != nullptr && *override_dir != '\0') return {fs::path(override_dir)};
-    std::vector<fs::path> folders;
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        folders.push_back(exe.parent_path());
-        folders.push_back((exe.parent_path() / MMM_MODULE_DIR_FROM_BINDIR).lexically_normal());
-    }
-    folders.emplace_back(MMM_MODULE_INSTALL_DIR);
-    return folders;
-}
-
 /// The reader's path, or "" with `why` naming the folders searched.
 fs::path find_program(std::string& why) {
     std::string searched;
-    for (const fs::path& folder : program_folders()) {
+    for (const fs::path& folder : core::module_folders()) {  // where the modules are, too
         const fs::path file = folder / k_program;
         if (::access(file.c_str(), X_OK) == 0) return file;
         searched += (searched.empty() ? "" : ", ") + folder.string();
