@@ -14,11 +14,13 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <new>
 #include <string>
@@ -38,6 +40,9 @@ struct Result : mmm_assimp_scene {
     std::vector<std::int32_t> material_of_triangle;
     std::vector<mmm_assimp_material> material_data;
     std::vector<std::string> material_names, texture_names;
+    std::vector<mmm_assimp_shape> shape_data;
+    std::vector<std::string> shape_names;
+    std::vector<std::vector<float>> shape_positions, shape_normals;
 
     void fail(int code, std::string message) {
         status = code;
@@ -62,6 +67,13 @@ struct Result : mmm_assimp_scene {
         }
         material_count = material_data.size();
         materials = material_data.data();
+        for (std::size_t i = 0; i < shape_data.size(); ++i) {
+            shape_data[i].name = shape_names[i].c_str();
+            shape_data[i].positions = shape_positions[i].data();
+            shape_data[i].normals = shape_normals[i].empty() ? nullptr : shape_normals[i].data();
+        }
+        shape_count = shape_data.size();
+        shapes = shape_data.empty() ? nullptr : shape_data.data();
     }
 };
 
@@ -193,25 +205,42 @@ bool collect_instances(const aiScene& scene, const mmm_assimp_limits& limits, st
     return true;
 }
 
+/// An instance's transform as applied to its vertices: the matrix, and for normals its cofactor
+/// matrix and the sign of its determinant.
+struct Placement {
+    Matrix t;
+    std::array<double, 9> cofactors;
+    double determinant = 0.0;
+    explicit Placement(const Matrix& m) : t(m), cofactors(normal_matrix(m, determinant)) {}
+
+    /// Writes the placed position's 3 floats to `out`.
+    void point(const aiVector3D& p, float* out) const {
+        for (int row = 0; row < 3; ++row)
+            out[row] = static_cast<float>(at(t, row, 0) * p.x + at(t, row, 1) * p.y + at(t, row, 2) * p.z + at(t, row, 3));
+    }
+    /// Writes the placed unit normal's 3 floats to `out` (0 for a zero normal).
+    void normal(const aiVector3D& n, float* out) const {
+        std::array<double, 3> q{};
+        for (int row = 0; row < 3; ++row)
+            q[static_cast<std::size_t>(row)] = cofactors[static_cast<std::size_t>(row * 3)] * n.x +
+                                               cofactors[static_cast<std::size_t>(row * 3 + 1)] * n.y +
+                                               cofactors[static_cast<std::size_t>(row * 3 + 2)] * n.z;
+        const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+        const double s = len > 0.0 ? (determinant < 0.0 ? -1.0 : 1.0) / len : 0.0;
+        for (std::size_t c = 0; c < 3; ++c) out[c] = static_cast<float>(q[c] * s);
+    }
+};
+
 void append_instance(const aiMesh& mesh, const Instance& instance, bool with_texcoords, bool with_colors, Result& r) {
-    const Matrix& t = instance.transform;
-    double det = 0.0;
-    const std::array<double, 9> cof = normal_matrix(t, det);
+    const Placement place(instance.transform);
+    const double det = place.determinant;
     const auto base = static_cast<std::uint32_t>(r.position_data.size() / 3);
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-        const aiVector3D& p = mesh.mVertices[v];
-        for (int row = 0; row < 3; ++row)
-            r.position_data.push_back(static_cast<float>(at(t, row, 0) * p.x + at(t, row, 1) * p.y + at(t, row, 2) * p.z + at(t, row, 3)));
+        r.position_data.resize(r.position_data.size() + 3);
+        place.point(mesh.mVertices[v], &r.position_data[r.position_data.size() - 3]);
         if (mesh.mNormals != nullptr) {
-            const aiVector3D& n = mesh.mNormals[v];
-            std::array<double, 3> q{};
-            for (int row = 0; row < 3; ++row)
-                q[static_cast<std::size_t>(row)] = cof[static_cast<std::size_t>(row * 3)] * n.x +
-                                                   cof[static_cast<std::size_t>(row * 3 + 1)] * n.y +
-                                                   cof[static_cast<std::size_t>(row * 3 + 2)] * n.z;
-            const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
-            const double s = len > 0.0 ? (det < 0.0 ? -1.0 : 1.0) / len : 0.0;
-            for (double c : q) r.normal_data.push_back(static_cast<float>(c * s));
+            r.normal_data.resize(r.normal_data.size() + 3);
+            place.normal(mesh.mNormals[v], &r.normal_data[r.normal_data.size() - 3]);
         } else {
             r.normal_data.insert(r.normal_data.end(), {0.0f, 0.0f, 1.0f});  // only a mesh of no triangles lacks them
         }
@@ -266,7 +295,107 @@ void read_materials(const aiScene& scene, Result& r) {
     }
 }
 
-void build(const aiScene& scene, const std::vector<Instance>& instances, Result& r) {
+/// The blend shapes of the flattened scene, and which shape each anim mesh of a mesh feeds.
+struct ShapeTable {
+    std::vector<std::string> names;
+    std::vector<float> weights;
+    std::map<unsigned, std::vector<std::size_t>> of_mesh;  ///< mesh index -> shape of each anim mesh
+};
+
+/// Groups the anim meshes of the drawn meshes into shapes, in order of first appearance (instance
+/// order, then each mesh's anim-mesh order). A shape is known by its name: the k-th anim mesh
+/// named N in a mesh joins the k-th shape named N (an FBX channel's in-between shapes share the
+/// channel's name), so two meshes moved by one FBX channel or Collada target move together. An
+/// unnamed anim mesh joins the unnamed shape of its index within its mesh (SortByPType's split
+/// parts carry no names). The weight is that of the shape's first anim mesh.
+ShapeTable group_shapes(const aiScene& scene, const std::vector<Instance>& instances) {
+    ShapeTable table;
+    std::map<std::string, std::size_t> index_of;
+    for (const Instance& i : instances) {
+        const aiMesh& mesh = *scene.mMeshes[i.mesh];
+        if (mesh.mNumAnimMeshes == 0 || mesh.mAnimMeshes == nullptr || table.of_mesh.count(i.mesh) != 0) continue;
+        std::vector<std::size_t>& slots = table.of_mesh[i.mesh];
+        std::map<std::string, unsigned> seen;  // anim meshes of this name so far in this mesh
+        for (unsigned a = 0; a < mesh.mNumAnimMeshes; ++a) {
+            const aiAnimMesh& anim = *mesh.mAnimMeshes[a];
+            const std::string name(anim.mName.C_Str(), anim.mName.length);
+            // Name, NUL, then the occurrence (or an unnamed one's index): a name holds no NUL
+            // (aiString is NUL-terminated), so named and unnamed keys never collide.
+            std::string key = name;
+            key.push_back('\0');
+            key += std::to_string(name.empty() ? a : seen[name]++);
+            const auto [it, added] = index_of.emplace(key, table.names.size());
+            if (added) {
+                table.names.push_back(name);
+                table.weights.push_back(anim.mWeight);
+            }
+            slots.push_back(it->second);
+        }
+    }
+    return table;
+}
+
+/// Every anim mesh must have its mesh's vertex count (the importers copy the mesh's layout; a
+/// Collada target is a mesh of its own and may not): checked on the importer's scene, before a
+/// post-processing step indexes an anim mesh by the mesh's vertices.
+bool check_anim_meshes(const aiScene& scene, Result& r) {
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+        const aiMesh& mesh = *scene.mMeshes[m];
+        if (mesh.mAnimMeshes == nullptr) continue;
+        for (unsigned a = 0; a < mesh.mNumAnimMeshes; ++a) {
+            const aiAnimMesh* anim = mesh.mAnimMeshes[a];
+            if (anim != nullptr && anim->mNumVertices == mesh.mNumVertices) continue;
+            r.fail(1, "blend shape '" + std::string(anim != nullptr ? anim->mName.C_Str() : "") + "' of mesh '" +
+                          mesh.mName.C_Str() + "' has " + std::to_string(anim != nullptr ? anim->mNumVertices : 0) +
+                          " vertices; the mesh has " + std::to_string(mesh.mNumVertices));
+            return false;
+        }
+    }
+    return true;
+}
+
+constexpr std::size_t k_max_shapes = 65536;
+
+/// The shapes over the built base: each a copy of the base's positions and normals, with the
+/// vertices of every instance its anim meshes move placed by that instance's transform. Counted
+/// first: the shapes hold shapes × vertices more vertices, held to the vertex limit.
+bool build_shapes(const aiScene& scene, const std::vector<Instance>& instances, const mmm_assimp_limits& limits, Result& r) {
+    const ShapeTable table = group_shapes(scene, instances);
+    if (table.names.empty()) return true;
+    const std::uint64_t vertices = r.position_data.size() / 3;
+    if (table.names.size() > k_max_shapes || table.names.size() > limits.max_vertices / std::max<std::uint64_t>(vertices, 1)) {
+        r.fail(2, "the scene's " + std::to_string(table.names.size()) + " blend shapes over its " + std::to_string(vertices) +
+                      " vertices exceed the limit of " + std::to_string(std::min<std::uint64_t>(limits.max_vertices, k_max_shapes)) +
+                      " (shapes × vertices, at most " + std::to_string(k_max_shapes) + " shapes)");
+        return false;
+    }
+    r.shape_names = table.names;
+    r.shape_positions.assign(table.names.size(), r.position_data);
+    r.shape_normals.assign(table.names.size(), r.normal_data);
+    std::size_t first = 0;  // the instance's first vertex in the flattened scene
+    for (const Instance& i : instances) {
+        const aiMesh& mesh = *scene.mMeshes[i.mesh];
+        if ((mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
+        const auto slots = table.of_mesh.find(i.mesh);
+        if (slots != table.of_mesh.end()) {
+            const Placement place(i.transform);
+            for (unsigned a = 0; a < mesh.mNumAnimMeshes; ++a) {
+                const aiAnimMesh& anim = *mesh.mAnimMeshes[a];
+                float* positions = r.shape_positions[slots->second[a]].data() + 3 * first;
+                float* normals = r.shape_normals[slots->second[a]].data() + 3 * first;
+                for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+                    if (anim.mVertices != nullptr) place.point(anim.mVertices[v], positions + 3 * v);
+                    if (anim.mNormals != nullptr && mesh.mNormals != nullptr) place.normal(anim.mNormals[v], normals + 3 * v);
+                }
+            }
+        }
+        first += mesh.mNumVertices;
+    }
+    for (std::size_t s = 0; s < table.names.size(); ++s) r.shape_data.push_back(mmm_assimp_shape{nullptr, table.weights[s], nullptr, nullptr});
+    return true;
+}
+
+void build(const aiScene& scene, const std::vector<Instance>& instances, const mmm_assimp_limits& limits, Result& r) {
     bool with_texcoords = false, with_colors = false;
     std::uint64_t vertices = 0, triangles = 0;
     for (const Instance& i : instances) {
@@ -289,6 +418,7 @@ void build(const aiScene& scene, const std::vector<Instance>& instances, Result&
         append_instance(mesh, i, with_texcoords, with_colors, r);
         ++r.mesh_count;
     }
+    if (!build_shapes(scene, instances, limits, r)) return;
     read_materials(scene, r);
 }
 
@@ -318,7 +448,7 @@ void read(const char* path, const mmm_assimp_limits& limits, Result& r) {
         return;
     }
     std::vector<Instance> instances;
-    if (!collect_instances(*scene, limits, instances, r)) return;
+    if (!collect_instances(*scene, limits, instances, r) || !check_anim_meshes(*scene, r)) return;
     instances.clear();
     if (scene->mNumMaterials > limits.max_materials) {
         r.fail(2, "more than " + std::to_string(limits.max_materials) + " materials");
@@ -343,14 +473,14 @@ void read(const char* path, const mmm_assimp_limits& limits, Result& r) {
     // split copies only the vertices each part uses and the points and lines are gone, so the
     // counts stay within what was checked.
     if (!collect_instances(*scene, limits, instances, r)) return;
-    build(*scene, instances, r);
+    build(*scene, instances, limits, r);
 }
 
 }  // namespace
 
 /// What a read returns when not even its result can be allocated.
 const mmm_assimp_scene k_out_of_memory{2, "out of memory", "", 0, nullptr, nullptr, nullptr, nullptr,
-                                       0, nullptr, nullptr, 0, nullptr, 0, 0, 0};
+                                       0, nullptr, nullptr, 0, nullptr, 0, 0, 0, 0, nullptr};
 
 extern "C" {
 

@@ -233,6 +233,7 @@ namespace {
 struct LoadedMesh {
     loaders::Mesh mesh;
     std::vector<core::Diagnostic> diagnostics;
+    std::vector<loaders::AssimpShape> shapes;  ///< a file of the assimp module: its own blend shapes
 };
 
 /// A key of the morph: the file checks (mesh_file_problem), the OBJ reader (or the assimp module's,
@@ -250,7 +251,16 @@ LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key, const core:
     loaders::ObjOptions options;
     options.limits = limits;
     options.asset_root = asset_root;
-    loaders::ObjResult result = loaders::read_mesh_file(path, options);
+    // read_mesh_file's choice of reader, keeping what only the assimp module's result has.
+    loaders::ObjResult result;
+    if (loaders::is_assimp_extension(path)) {
+        loaders::AssimpResult read = loaders::read_assimp(path, options);
+        result.mesh = std::move(read.mesh);
+        result.diagnostics = std::move(read.diagnostics);
+        out.shapes = std::move(read.shapes);
+    } else {
+        result = loaders::read_obj(path, options);
+    }
     out.diagnostics = std::move(result.diagnostics);
     const loaders::Mesh& m = result.mesh;
     if (as_key && !core::has_errors(out.diagnostics) && m.indices.empty() && m.line_indices.empty() &&
@@ -507,6 +517,78 @@ bool is_keyframe_model(const std::filesystem::path& path) {
     return ext == ".md2" || ext == ".md3";
 }
 
+/// A shape of the base file as a key: the shape's positions and normals (the base's when it has
+/// none) with the rest of the base's layout. No materials: texture unit 1 then falls back to
+/// unit 0's texture, as the base's own materials would give it.
+static loaders::Mesh shape_key(const loaders::Mesh& base, loaders::AssimpShape& shape) {
+    loaders::Mesh key;
+    key.positions = std::move(shape.positions);
+    key.normals = shape.normals.empty() ? base.normals : std::move(shape.normals);
+    key.texcoords = base.texcoords;
+    key.colors = base.colors;
+    key.indices = base.indices;
+    key.line_indices = base.line_indices;
+    key.line_material = base.line_material;
+    key.point_indices = base.point_indices;
+    key.point_material = base.point_material;
+    key.primitive_order = base.primitive_order;
+    return key;
+}
+
+/// The quoted names of a file's shapes, for messages.
+static std::string shape_list(const std::vector<std::string>& names) {
+    std::string list;
+    for (const std::string& name : names) list += (list.empty() ? "'" : ", '") + name + "'";
+    return list;
+}
+
+std::string file_shape_weights(const BlendShapes& source, const SceneAssets& assets, std::vector<float>& weights) {
+    weights = assets.shape_weights;
+    const std::string file = assets.key_names.empty() ? std::string() : assets.key_names[0];
+    if (!source.weights.empty()) {
+        if (source.weights.size() != weights.size()) {
+            return "blend_shapes.weights: " + std::to_string(source.weights.size()) + " weights for the " +
+                   std::to_string(weights.size()) + " blend shapes of " + file + " (" + shape_list(assets.shape_names) +
+                   "): give one per shape, in this order, or name them";
+        }
+        weights = source.weights;
+        return {};
+    }
+    for (const auto& [name, weight] : source.named_weights) {
+        bool found = false;
+        for (std::size_t i = 0; i < weights.size(); ++i) {
+            if (assets.shape_names[i] != name) continue;
+            weights[i] = weight;
+            found = true;
+        }
+        if (!found) return "blend_shapes.weights: " + file + " has no blend shape '" + name + "' (it has " + shape_list(assets.shape_names) + ")";
+    }
+    return {};
+}
+
+/// A blend_shapes source without targets: the base file's own shapes become keys[1...].
+static void add_file_shapes(const BlendShapes& source, LoadedMesh& base, std::vector<loaders::Mesh>& meshes, SceneAssets& out) {
+    const std::string file = out.key_names[0];
+    if (base.shapes.empty()) {
+        out.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, file,
+                                             "blend_shapes gives no targets, and the file has no blend shapes of its own "
+                                             "(give blend_shapes.targets)"));
+        return;
+    }
+    out.file_shapes = true;
+    for (loaders::AssimpShape& shape : base.shapes) {
+        out.shape_names.push_back(shape.name);
+        out.shape_weights.push_back(shape.weight);
+        out.key_names.push_back(file + " (blend shape '" + shape.name + "')");
+        meshes.push_back(shape_key(meshes[0], shape));
+    }
+    base.shapes.clear();
+    std::vector<float> weights;
+    if (const std::string problem = file_shape_weights(source, out, weights); !problem.empty()) {
+        out.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, file, problem));
+    }
+}
+
 /// load_assets once the meshes are read: keys, the layout check, materials, lights, camera.
 static void finish_assets(const SceneSpec& spec, std::vector<loaders::Mesh>& meshes,
                           const std::optional<LoadedMesh>& framing, SceneAssets& out);
@@ -539,6 +621,8 @@ SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem
         append(out.diagnostics, loaded[i].diagnostics);
         meshes.push_back(std::move(loaded[i].mesh));
     }
+    const BlendShapes* shapes = std::get_if<BlendShapes>(&spec.source);
+    if (shapes != nullptr && shapes->targets.empty() && out.ok()) add_file_shapes(*shapes, loaded[0], meshes, out);
     loaded.clear();
     if (out.ok()) finish_assets(spec, meshes, framing, out);
     return out;
@@ -677,9 +761,23 @@ static PreparedScene blend_shapes_frame(const SceneAssets& assets, const SceneSp
     return prepared;
 }
 
+/// The file's own shapes weighted as the spec's blend_shapes source says.
+static PreparedScene file_shapes_frame(const SceneAssets& assets, const SceneSpec& spec, const FrameChoice& choice) {
+    FrameChoice weighted = choice;
+    const BlendShapes* source = std::get_if<BlendShapes>(&spec.source);
+    const std::string problem = source != nullptr ? file_shape_weights(*source, assets, weighted.weights)
+                                                  : "the scene's source is not blend_shapes";
+    if (problem.empty()) return blend_shapes_frame(assets, spec, weighted);
+    PreparedScene prepared;
+    prepared.diagnostics = assets.diagnostics;
+    prepared.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, assets.key_names[0], problem));
+    return prepared;
+}
+
 PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, const FrameChoice& choice) {
-    PreparedScene prepared = choice.weights.empty() ? morph_frame(assets, spec, choice.from, choice.to, choice.t)
-                                                    : blend_shapes_frame(assets, spec, choice);
+    PreparedScene prepared = assets.file_shapes    ? file_shapes_frame(assets, spec, choice)
+                             : choice.weights.empty() ? morph_frame(assets, spec, choice.from, choice.to, choice.t)
+                                                      : blend_shapes_frame(assets, spec, choice);
     prepared.scene = assets.scene;
     prepared.scene.blend = choice.blend;
     prepared.triangle_material = assets.triangle_material;

@@ -365,13 +365,23 @@ private:
         if (float t = 0.0f; read_float(root, "", "t", t, -1e6f, 1e6f)) set_t(source, t);
     }
 
-    /// "blend_shapes": {"targets": [paths], "weights": [numbers]}, one weight per target. The
-    /// base is the first mesh (mesh_a); t stays the dissolve's default.
+    /// "blend_shapes": {"targets": [paths], "weights": [numbers]}, one weight per target; or,
+    /// without targets, the base file's own shapes: "weights" by the file's order, an object of
+    /// shape names and weights, or absent (the file's weights). The base is the first mesh
+    /// (mesh_a); t stays the dissolve's default. The file's shape count and names are checked
+    /// when it is read.
     void read_blend_shapes(const json& j, AnimationSource& source) {
         const std::string path = "blend_shapes";
         if (!j.is_object()) return error(path, "expected an object with targets and weights");
         check_keys(j, path, {"targets", "weights"});
-        if (!j.contains("targets") || !j["targets"].is_array() || j["targets"].empty())
+        const std::size_t errors_before = diagnostics_.size();
+        BlendShapes shapes{first_mesh(source), {}, {}, source_t(source), {}};
+        if (!j.contains("targets")) {
+            if (j.contains("weights")) read_file_shape_weights(j["weights"], join(path, "weights"), shapes);
+            if (diagnostics_.size() == errors_before) source = std::move(shapes);
+            return;
+        }
+        if (!j["targets"].is_array() || j["targets"].empty())
             return error(join(path, "targets"), "expected a non-empty array of mesh paths");
         if (!j.contains("weights") || !j["weights"].is_array())
             return error(join(path, "weights"), "expected an array of numbers");
@@ -380,8 +390,6 @@ private:
         if (weights.size() != targets.size())
             return error(join(path, "weights"), std::to_string(weights.size()) + " weights for " +
                                                     std::to_string(targets.size()) + " targets: give one weight per target");
-        const std::size_t errors_before = diagnostics_.size();
-        BlendShapes shapes{first_mesh(source), {}, {}, source_t(source)};
         for (std::size_t i = 0; i < targets.size(); ++i) {
             const std::string at = index_path(join(path, "targets"), i);
             if (!targets[i].is_string() || targets[i].get<std::string>().empty()) {
@@ -390,15 +398,34 @@ private:
             }
             shapes.targets.push_back(resolve(targets[i].get<std::string>(), at));
         }
-        for (std::size_t i = 0; i < weights.size(); ++i) {
-            const json& w = weights[i];
-            if (!w.is_number() || !std::isfinite(w.get<double>()) || std::fabs(w.get<double>()) > 1e6) {
-                error(index_path(join(path, "weights"), i), "expected a finite number");
-                continue;
-            }
-            shapes.weights.push_back(static_cast<float>(w.get<double>()));
-        }
+        read_weight_list(weights, join(path, "weights"), shapes.weights);
         if (diagnostics_.size() == errors_before) source = std::move(shapes);
+    }
+
+    /// A blend-shape weight: a finite number within ±1e6.
+    bool read_weight(const json& w, const std::string& at, float& out) {
+        if (!w.is_number() || !std::isfinite(w.get<double>()) || std::fabs(w.get<double>()) > 1e6) {
+            error(at, "expected a finite number");
+            return false;
+        }
+        out = static_cast<float>(w.get<double>());
+        return true;
+    }
+
+    void read_weight_list(const json& weights, const std::string& path, std::vector<float>& out) {
+        for (std::size_t i = 0; i < weights.size(); ++i) {
+            if (float w = 0.0f; read_weight(weights[i], index_path(path, i), w)) out.push_back(w);
+        }
+    }
+
+    /// The weights of the file's own shapes: an array (the file's order) or an object (names).
+    void read_file_shape_weights(const json& weights, const std::string& path, BlendShapes& shapes) {
+        if (weights.is_array()) return read_weight_list(weights, path, shapes.weights);
+        if (!weights.is_object())
+            return error(path, "expected an array of numbers (the file's shapes in order) or an object of shape names and numbers");
+        for (const auto& [name, value] : weights.items()) {
+            if (float w = 0.0f; read_weight(value, join(path, name), w)) shapes.named_weights.emplace_back(name, w);
+        }
     }
 
     /// "keyframes": {"meshes": [paths], "source_fps": S, "display_fps": D, "frame": f, "end":

@@ -123,7 +123,15 @@ void write_keyframes(json& root, const Keyframes& k, const RelativePaths& relati
 /// The base is mesh_a; t is the texture dissolve's default.
 void write_blend_shapes(json& root, const BlendShapes& b, const RelativePaths& relative) {
     root["mesh_a"] = relative(b.base);
-    root["blend_shapes"] = json{{"targets", relative.list(b.targets)}, {"weights", b.weights}};
+    json shapes = json::object();
+    if (!b.targets.empty()) shapes["targets"] = relative.list(b.targets);
+    if (!b.weights.empty() || !b.targets.empty()) shapes["weights"] = b.weights;
+    if (!b.named_weights.empty()) {
+        json named = json::object();
+        for (const auto& [name, weight] : b.named_weights) named[name] = weight;
+        shapes["weights"] = std::move(named);
+    }
+    root["blend_shapes"] = std::move(shapes);
     root["t"] = b.t;
 }
 

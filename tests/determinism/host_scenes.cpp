@@ -146,7 +146,7 @@ HostResult dump_blend_shapes(const scene::SceneSpec& spec, const std::vector<fs:
                              const std::vector<float>& weights, const std::string& name) {
     HostResult result;
     scene::SceneSpec shapes = spec;
-    shapes.source = scene::BlendShapes{scene::first_mesh(spec.source), targets, weights, scene::source_t(spec.source)};
+    shapes.source = scene::BlendShapes{scene::first_mesh(spec.source), targets, weights, scene::source_t(spec.source), {}};
     const scene::SceneAssets assets = scene::load_assets(shapes);
     result.diagnostics = assets.diagnostics;
     if (!assets.ok()) return result;

@@ -161,7 +161,7 @@ TEST(SceneWriter, KeyframesAndBlendShapes) {
     EXPECT_EQ(got.t, want.t);
 
     SceneSpec b;
-    b.source = mmm::scene::BlendShapes{"/m/base.obj", {"/m/smile.obj", "/m/blink.obj"}, {0.3f, -0.7f}, 0.0f};
+    b.source = mmm::scene::BlendShapes{"/m/base.obj", {"/m/smile.obj", "/m/blink.obj"}, {0.3f, -0.7f}, 0.0f, {}};
     const SceneSpec rb = read_back(mmm::scene::scene_json_text(b, "/m"), "/m");
     const auto* shapes = std::get_if<mmm::scene::BlendShapes>(&rb.source);
     ASSERT_NE(shapes, nullptr);

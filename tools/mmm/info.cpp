@@ -95,6 +95,8 @@ int info_assimp(const std::string& path, bool as_json, const std::string& asset_
         j["meshes"] = result.mesh_count;
         j["skipped_primitives"] = result.skipped_primitives;
         j.update(info_json(result.mesh, result.diagnostics));
+        j["shapes"] = nlohmann::ordered_json::array();
+        for (const loaders::AssimpShape& shape : result.shapes) j["shapes"].push_back({{"name", shape.name}, {"weight", shape.weight}});
         std::printf("%s\n", dump_json(j).c_str());
         return k_exit_ok;
     }
@@ -106,6 +108,14 @@ int info_assimp(const std::string& path, bool as_json, const std::string& asset_
     if (result.skipped_primitives > 0) std::printf(" (%zu points and lines not drawn)", result.skipped_primitives);
     std::printf("\n");
     print_text({}, result.mesh, warnings, "as the importer made them");
+    // The file's own blend shapes (FBX blend-shape channels), only when it has some: each name
+    // and the weight assimp reports, which a scene's blend_shapes uses when it gives none.
+    if (!result.shapes.empty()) {
+        std::printf("  shapes     %zu\n", result.shapes.size());
+        for (const loaders::AssimpShape& shape : result.shapes)
+            std::printf("    %s  weight %g\n", shape.name.empty() ? "\"\"" : core::printable(shape.name).c_str(),
+                        static_cast<double>(shape.weight));
+    }
     return k_exit_ok;
 }
 

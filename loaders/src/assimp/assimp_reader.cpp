@@ -127,6 +127,39 @@ void convert(const mmm_assimp_scene& s, const fs::path& path, const ObjOptions& 
     }
 }
 
+/// The scene's blend shapes, checked: finite positions and normals (an error: a shape of NaN would
+/// draw holes at any weight), a finite weight (else 0, with a warning).
+void convert_shapes(const mmm_assimp_scene& s, const fs::path& path, AssimpResult& out) {
+    const std::string file = path.string();
+    const std::size_t n = s.vertex_count;
+    const auto finite = [](const float* v, std::size_t count) {
+        return std::all_of(v, v + count, [](float f) { return std::isfinite(f); });
+    };
+    for (std::size_t k = 0; k < s.shape_count; ++k) {
+        const mmm_assimp_shape& in = s.shapes[k];
+        AssimpShape shape;
+        shape.name = in.name;
+        const std::string named = "blend shape " + std::to_string(k) + (shape.name.empty() ? "" : " " + detail::quote(shape.name));
+        if (!finite(in.positions, 3 * n) || (in.normals != nullptr && !finite(in.normals, 3 * n))) {
+            out.diagnostics.push_back(error(core::DiagCode::malformed_statement, file, named + " has a position or normal that is not finite"));
+            return;
+        }
+        shape.weight = in.weight;
+        if (!std::isfinite(shape.weight)) {
+            out.diagnostics.push_back(diagnostic(core::Severity::warning, core::DiagCode::ignored_value, file,
+                                                 named + " has a weight that is not finite; it is taken as 0"));
+            shape.weight = 0.0f;
+        }
+        shape.positions.resize(n);
+        for (std::size_t i = 0; i < n; ++i) shape.positions[i] = vec3(in.positions + 3 * i);
+        if (in.normals != nullptr && s.normals != nullptr) {
+            shape.normals.resize(n);
+            for (std::size_t i = 0; i < n; ++i) shape.normals[i] = vec3(in.normals + 3 * i);
+        }
+        out.shapes.push_back(std::move(shape));
+    }
+}
+
 }  // namespace
 
 const std::vector<std::string>& assimp_extensions() {
@@ -191,7 +224,11 @@ AssimpResult read_assimp(const fs::path& path, const ObjOptions& options) {
     out.mesh_count = scene->mesh_count;
     out.skipped_primitives = scene->skipped_primitives;
     convert(*scene, path, options, out);
-    if (!out.ok()) out.mesh = Mesh{};
+    convert_shapes(*scene, path, out);
+    if (!out.ok()) {
+        out.mesh = Mesh{};
+        out.shapes.clear();
+    }
     return out;
 }
 

@@ -26,8 +26,20 @@ namespace mmm::loaders {
 /// The module's extensions, lower case with the dot, in byte order (for messages and docs).
 [[nodiscard]] const std::vector<std::string>& assimp_extensions();
 
+/// A blend shape the file carries (an FBX blend-shape channel; assimp's aiAnimMesh): the mesh's
+/// positions and normals with the shape fully applied, in the mesh's layout (one per vertex;
+/// vertices the shape does not move hold the mesh's own values), placed by the same node
+/// transforms. Drawn as morph::blend_shapes(mesh, shapes, weights) draws full targets.
+struct AssimpShape {
+    std::string name;                 ///< as the file names it ("" when it names none)
+    float weight = 0.0f;              ///< the weight assimp reports (see loaders/README.md: not always the file's)
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;   ///< empty when the mesh has none
+};
+
 struct AssimpResult {
     Mesh mesh;
+    std::vector<AssimpShape> shapes;     ///< in the order the file gives them (first appearance)
     std::string importer;                ///< assimp's name for the importer that read the file
     std::size_t mesh_count = 0;          ///< assimp meshes drawn, once per node that draws them
     std::size_t skipped_primitives = 0;  ///< point and line primitives not drawn
@@ -39,7 +51,9 @@ struct AssimpResult {
 /// before the file is read, for every file assimp opens; max_materials), asset_root (every file
 /// assimp opens and every texture must lie in it), load_materials. Errors have no line or
 /// column: `FILE: error: ... [code]` (format-unavailable without the module, malformed-statement
-/// with assimp's own message, too-large over a limit). Any error leaves the mesh empty.
+/// with assimp's own message, too-large over a limit). Any error leaves the mesh empty. A shape
+/// whose positions or normals are not finite is an error; a weight that is not finite is taken
+/// as 0 with an `ignored-value` warning.
 [[nodiscard]] AssimpResult read_assimp(const std::filesystem::path& path, const ObjOptions& options = {});
 
 /// read_obj, or read_assimp for an extension of the module (its mesh and diagnostics): the

@@ -62,6 +62,12 @@ struct SceneAssets {
     /// morphed: a glTF pose is one key.
     std::vector<glm::vec2> texcoords1;
     LinesAndPoints lines_points;                 ///< from A
+    /// A blend_shapes source without targets: keys[1...] are the base file's own blend shapes
+    /// (loaders::AssimpResult::shapes), with their names and the weights the file gives them;
+    /// prepare_frame weights them as the source says (file_shape_weights).
+    bool file_shapes = false;
+    std::vector<std::string> shape_names;
+    std::vector<float> shape_weights;
     raster::Scene scene;                         ///< everything but the morph-dependent blend
     std::vector<core::Diagnostic> diagnostics;
     bool ok() const { return !core::has_errors(diagnostics); }
@@ -159,8 +165,15 @@ struct PreparedScene {
 [[nodiscard]] PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec,
                                           std::size_t from, std::size_t to, float t, float blend);
 
+/// The weights a blend_shapes source without targets gives the file's own shapes loaded in
+/// `assets`: its `weights` (one per shape, in the file's order), else the file's weights with each
+/// of its `named_weights` replacing the weight of every shape of that name. Returns "" or what is
+/// wrong (a count that is not the file's, a name the file does not have), naming the shapes.
+[[nodiscard]] std::string file_shape_weights(const BlendShapes& source, const SceneAssets& assets, std::vector<float>& weights);
+
 /// The frame `choice` says from `assets`: prepare_frame(from, to, t, blend), or for blend shapes
-/// (choice.weights given) morph::blend_shapes of keys[0] and the weighted keys[1...].
+/// (choice.weights given, or the file's own shapes loaded: file_shape_weights of spec's source)
+/// morph::blend_shapes of keys[0] and the weighted keys[1...].
 [[nodiscard]] PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, const FrameChoice& choice);
 
 /// The frame of choose_frame(spec), read and drawn once: Player(spec, KeyLoading::pairwise)

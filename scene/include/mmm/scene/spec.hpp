@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -95,11 +96,16 @@ struct Keyframes {
 
 /// glTF 2.0 morph targets (full meshes with the base's layout) and their weights: the frame is
 /// morph::blend_shapes(base, targets, weights). `t` is only the texture dissolve's default.
+/// Without targets, the targets are the base file's own blend shapes (an FBX file's, read through
+/// the assimp module: loaders::AssimpResult::shapes), weighted by `weights` in the file's order
+/// (one per shape), else by `named_weights` (the shapes not named keep the weight the file gives
+/// them), else by the file's weights.
 struct BlendShapes {
     std::filesystem::path base;
-    std::vector<std::filesystem::path> targets;  ///< at least 1
-    std::vector<float> weights;                  ///< one per target
+    std::vector<std::filesystem::path> targets;  ///< empty: the base file's own shapes
+    std::vector<float> weights;                  ///< one per target (or per shape of the file)
     float t = 0.0f;
+    std::vector<std::pair<std::string, float>> named_weights;  ///< the file's shapes by name, sorted by name
 };
 
 /// A Quake II MD2 (or Quake III MD3) model's own frames as keyframes (loaders::read_md2,
