@@ -358,15 +358,19 @@ constexpr std::size_t k_max_shapes = 65536;
 
 /// The shapes over the built base: each a copy of the base's positions and normals, with the
 /// vertices of every instance its anim meshes move placed by that instance's transform. Counted
-/// first: the shapes hold shapes × vertices more vertices, held to the vertex limit.
+/// first: a shape drawn costs another copy of the vertices and, once mmm makes a key of it, of
+/// the indices, so shapes × vertices and shapes × triangles are held to the limits.
 bool build_shapes(const aiScene& scene, const std::vector<Instance>& instances, const mmm_assimp_limits& limits, Result& r) {
     const ShapeTable table = group_shapes(scene, instances);
     if (table.names.empty()) return true;
-    const std::uint64_t vertices = r.position_data.size() / 3;
-    if (table.names.size() > k_max_shapes || table.names.size() > limits.max_vertices / std::max<std::uint64_t>(vertices, 1)) {
-        r.fail(2, "the scene's " + std::to_string(table.names.size()) + " blend shapes over its " + std::to_string(vertices) +
-                      " vertices exceed the limit of " + std::to_string(std::min<std::uint64_t>(limits.max_vertices, k_max_shapes)) +
-                      " (shapes × vertices, at most " + std::to_string(k_max_shapes) + " shapes)");
+    const std::uint64_t shapes = table.names.size(), vertices = r.position_data.size() / 3, triangles = r.index_data.size() / 3;
+    const auto fits = [&](std::uint64_t per_shape, std::uint64_t limit) { return per_shape == 0 || shapes <= limit / per_shape; };
+    if (shapes > k_max_shapes || !fits(vertices, limits.max_vertices) || !fits(triangles, limits.max_triangles)) {
+        const std::string n = std::to_string(shapes);
+        r.fail(2, "the scene's " + n + " blend shapes would hold " + n + " × " + std::to_string(vertices) + " vertices and " + n +
+                      " × " + std::to_string(triangles) + " triangles, more than the " + std::to_string(limits.max_vertices) +
+                      " vertices or " + std::to_string(limits.max_triangles) + " triangles allowed (and at most " +
+                      std::to_string(k_max_shapes) + " shapes)");
         return false;
     }
     r.shape_names = table.names;

@@ -16,6 +16,9 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path assimp_data() { return (data_dir() / ".." / "assimp").lexically_normal(); }
+fs::path golden_dir() { return (data_dir() / ".." / ".." / ".." / "golden").lexically_normal(); }
+/// cube_shapes.fbx with its OBJ twins, and cube_morph.dae (make.py there).
+fs::path shapes_data() { return golden_dir() / "assets" / "blend-shapes"; }
 
 class AssimpCli : public ::testing::Test {
 protected:
@@ -106,6 +109,118 @@ TEST_F(AssimpCli, HostileFilesAreOneErrorEach) {
         EXPECT_EQ(r.err, message) << file;
         EXPECT_FALSE(fs::exists(dir / "out.png")) << file;
     }
+}
+
+/// The golden fbx_blend_shapes_obj_twins's scene with another source: its camera, lights, size.
+std::string twin_scene(const std::string& source) {
+    return "{" + source + ", \"camera\": {\"frame_from\": [0.6, 0.55, 1.2]}, \"lights\": [{\"direction\": [-0.3, 1.0, 0.55]}, "
+                          "{\"direction\": [1.0, 0.15, 0.4], \"diffuse\": [0.3, 0.38, 0.55], \"specular\": [0, 0, 0]}], "
+                          "\"size\": [256, 256]}\n";
+}
+
+class AssimpShapesCli : public ::testing::Test {
+protected:
+    TempDir dir;
+    void SetUp() override {
+        for (const char* f : {"cube_shapes.fbx", "base.obj", "lift.obj", "shear.obj", "cube_morph.dae"})
+            fs::copy_file(shapes_data() / f, dir / f);
+    }
+    RunResult mmm(std::vector<std::string> args) { return run_mmm(args, dir.path()); }
+    /// Renders `scene_text` and returns the image's pixel hash ("" and a test failure if it fails).
+    std::string render(const std::string& name, const std::string& scene_text) {
+        write_text(dir / (name + ".json"), scene_text);
+        const RunResult r = mmm({"render", "--scene", name + ".json", "-o", name + ".png"});
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_EQ(r.err, "") << name;
+        return r.exit_code == 0 ? pixel_hash(dir / (name + ".png")) : "";
+    }
+};
+
+/// The proof: the FBX drawn through its own blend-shape channels (by order and by name) is the
+/// same 8-bit image as its OBJ twins drawn through blend_shapes targets with the same weights,
+/// which is the golden fbx_blend_shapes_obj_twins.
+TEST_F(AssimpShapesCli, FbxBlendShapesAreTheImageOfTheirObjTwinsAndTheGolden) {
+    const std::string golden = pixel_hash(golden_dir() / "fbx_blend_shapes_obj_twins" / "expected.png");
+    const std::string twins = render("twins", twin_scene("\"mesh_a\": \"base.obj\", \"blend_shapes\": {\"targets\": "
+                                                         "[\"lift.obj\", \"shear.obj\"], \"weights\": [0.5, 0.75]}"));
+    const std::string by_order = render("order", twin_scene("\"mesh_a\": \"cube_shapes.fbx\", \"blend_shapes\": {\"weights\": [0.5, 0.75]}"));
+    const std::string by_name = render("name", twin_scene("\"mesh_a\": \"cube_shapes.fbx\", \"blend_shapes\": {\"weights\": "
+                                                          "{\"shear\": 0.75, \"lift\": 0.5}}"));
+    EXPECT_EQ(twins, golden);
+    EXPECT_EQ(by_order, golden);
+    EXPECT_EQ(by_name, golden);
+    // Named weights replace the file's weights only for the names given: lift at 1 (the file's,
+    // as assimp reports it) and shear at 0 (the camera is framed on the base in both).
+    EXPECT_EQ(render("lift_only", twin_scene("\"mesh_a\": \"cube_shapes.fbx\", \"blend_shapes\": {\"weights\": {\"shear\": 0}}")),
+              render("lift_twin", twin_scene("\"mesh_a\": \"base.obj\", \"blend_shapes\": {\"targets\": [\"lift.obj\", "
+                                             "\"shear.obj\"], \"weights\": [1, 0]}")));
+    // No weights: the weights assimp reports, both 1.
+    EXPECT_EQ(render("file_weights", twin_scene("\"mesh_a\": \"cube_shapes.fbx\", \"blend_shapes\": {}")),
+              render("both", twin_scene("\"mesh_a\": \"base.obj\", \"blend_shapes\": {\"targets\": [\"lift.obj\", \"shear.obj\"], "
+                                        "\"weights\": [1, 1]}")));
+}
+
+/// `mmm render FILE.fbx` draws the base, as assimp's viewer does: assimp's weights are not the
+/// file's (a channel of one shape is reported at 1 whatever its DeformPercent).
+TEST_F(AssimpShapesCli, RenderingTheFileAloneDrawsItsBase) {
+    EXPECT_EQ(render("fbx", twin_scene("\"mesh_a\": \"cube_shapes.fbx\"")), render("base", twin_scene("\"mesh_a\": \"base.obj\"")));
+}
+
+TEST_F(AssimpShapesCli, InfoListsTheShapes) {
+    const RunResult r = mmm({"info", "cube_shapes.fbx"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(r.out,
+              "cube_shapes.fbx\n"
+              "  importer   Autodesk FBX Importer (assimp)\n"
+              "  meshes     3\n"
+              "  positions  52\n"
+              "  texcoords  0\n"
+              "  normals    52\n"
+              "  vertices   52 (as the importer made them)\n"
+              "  triangles  26\n"
+              "  materials  1\n"
+              "    DefaultMaterial  Kd 0.8 0.8 0.8\n"
+              "  groups     1\n"
+              "  colors     no\n"
+              "  warnings   0\n"
+              "  shapes     2\n"
+              "    lift  weight 1\n"
+              "    shear  weight 1\n");
+    const RunResult json = mmm({"info", "--json", "cube_shapes.fbx"});
+    ASSERT_EQ(json.exit_code, 0) << json.err;
+    const std::size_t at = json.out.find("\"shapes\"");
+    ASSERT_NE(at, std::string::npos) << json.out;
+    EXPECT_EQ(json.out.substr(at), "\"shapes\": [\n    {\n      \"name\": \"lift\",\n      \"weight\": 1.0\n    },\n"
+                                   "    {\n      \"name\": \"shear\",\n      \"weight\": 1.0\n    }\n  ]\n}\n");
+}
+
+TEST_F(AssimpShapesCli, WeightsTheFileCannotTakeAreErrors) {
+    for (const auto& [scene, message] : std::vector<std::pair<std::string, std::string>>{
+             {"{\"mesh_a\": \"cube_shapes.fbx\", \"blend_shapes\": {\"weights\": [1]}}",
+              "cube_shapes.fbx: error: blend_shapes.weights: 1 weights for the 2 blend shapes of cube_shapes.fbx ('lift', "
+              "'shear'): give one per shape, in this order, or name them [invalid-scene]\n"},
+             {"{\"mesh_a\": \"cube_shapes.fbx\", \"blend_shapes\": {\"weights\": {\"smile\": 1}}}",
+              "cube_shapes.fbx: error: blend_shapes.weights: cube_shapes.fbx has no blend shape 'smile' (it has 'lift', "
+              "'shear') [invalid-scene]\n"},
+             {"{\"mesh_a\": \"base.obj\", \"blend_shapes\": {}}",
+              "base.obj: error: blend_shapes gives no targets, and the file has no blend shapes of its own (give "
+              "blend_shapes.targets) [invalid-scene]\n"},
+             {"{\"mesh_a\": \"cube_shapes.fbx\", \"blend_shapes\": {\"weights\": {\"lift\": \"much\"}}}",
+              "bad.json:1:60: error: blend_shapes.weights.lift: expected a finite number [invalid-scene]\n"}}) {
+        write_text(dir / "bad.json", scene + "\n");
+        const RunResult r = mmm({"render", "--scene", "bad.json", "-o", "bad.png"});
+        EXPECT_EQ(r.exit_code, 1) << scene;
+        EXPECT_EQ(r.err, message) << scene;
+        EXPECT_FALSE(fs::exists(dir / "bad.png")) << scene;
+    }
+}
+
+TEST_F(AssimpShapesCli, AColladaMorphControllerIsDrawnAsItsBaseWithAWarning) {
+    const RunResult r = mmm({"render", "cube_morph.dae", "--size", "32x32", "-o", "dae.png"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "cube_morph.dae: warning: the file's Collada morph controllers are not read (assimp's Collada importer drops "
+                     "them): their base meshes are drawn, without blend shapes [ignored-value]\n");
 }
 
 }  // namespace

@@ -24,6 +24,8 @@ namespace fs = std::filesystem;
 
 const fs::path k_data = fs::path(MMM_LOADERS_TEST_DATA).parent_path() / "assimp";
 const fs::path k_obj_data = fs::path(MMM_LOADERS_TEST_DATA) / "assimp-obj";
+/// cube_shapes.fbx, its OBJ twins and cube_morph.dae (written by make.py there).
+const fs::path k_shapes = fs::path(MMM_LOADERS_TEST_DATA).parent_path().parent_path().parent_path() / "golden" / "assets" / "blend-shapes";
 
 std::string messages(const std::vector<core::Diagnostic>& diagnostics) {
     std::string s;
@@ -255,6 +257,134 @@ TEST_F(AssimpFiles, InstancesBeyondTheBoundAreRefusedBeforeTheMeshIsBuilt) {
                                                  ": error: the scene draws more than 512 vertices or 512 triangles (meshes "
                                                  "counted once per node that draws them) [too-large]\n");
     EXPECT_TRUE(refused.mesh.positions.empty());
+}
+/// The corners of every triangle in order, so that two meshes with different vertex layouts (the
+/// importer's corners, the OBJ reader's unified vertices) compare triangle by triangle.
+std::vector<glm::vec3> corners(const std::vector<glm::vec3>& attribute, const std::vector<std::uint32_t>& indices) {
+    std::vector<glm::vec3> out;
+    for (std::uint32_t i : indices) out.push_back(attribute[i]);
+    return out;
+}
+
+/// The FBX's cube is drawn by two models (one scaled by 0.5) beside a floor without shapes: the
+/// base and each channel fully applied are its OBJ twins corner for corner, bit for bit (the
+/// transforms are exact in float), the floor unmoved in both shapes; the normals stay the base's
+/// (the file's normal deltas are 0). assimp reports weight 1 for both channels, whose
+/// DeformPercent is 25 and 0: its FBX converter gives a channel of one shape weight 1.
+TEST(Assimp, FbxBlendShapesAreItsObjTwinsCornerForCorner) {
+    const AssimpResult fbx = read_assimp(k_shapes / "cube_shapes.fbx");
+    ASSERT_TRUE(fbx.ok()) << messages(fbx.diagnostics);
+    EXPECT_TRUE(fbx.diagnostics.empty()) << messages(fbx.diagnostics);
+    EXPECT_EQ(fbx.mesh_count, 3u);
+    ASSERT_EQ(fbx.shapes.size(), 2u);
+    EXPECT_EQ(fbx.shapes[0].name, "lift");
+    EXPECT_EQ(fbx.shapes[1].name, "shear");
+    EXPECT_EQ(fbx.shapes[0].weight, 1.0f);
+    EXPECT_EQ(fbx.shapes[1].weight, 1.0f);
+    const ObjResult base = read_obj(k_shapes / "base.obj");
+    ASSERT_TRUE(base.ok()) << messages(base.diagnostics);
+    ASSERT_EQ(fbx.mesh.triangle_count(), 26u);
+    ASSERT_EQ(base.mesh.triangle_count(), 26u);
+    EXPECT_EQ(corners(fbx.mesh.positions, fbx.mesh.indices), corners(base.mesh.positions, base.mesh.indices));
+    for (std::size_t k = 0; k < fbx.shapes.size(); ++k) {
+        const AssimpShape& shape = fbx.shapes[k];
+        const ObjResult twin = read_obj(k_shapes / (shape.name + ".obj"));
+        ASSERT_TRUE(twin.ok()) << messages(twin.diagnostics);
+        ASSERT_EQ(shape.positions.size(), fbx.mesh.vertex_count());
+        EXPECT_EQ(corners(shape.positions, fbx.mesh.indices), corners(twin.mesh.positions, twin.mesh.indices)) << shape.name;
+        EXPECT_EQ(shape.normals, fbx.mesh.normals) << shape.name;
+        // The floor (the last 4 vertices) holds the base's values.
+        for (std::size_t v = 48; v < 52; ++v) EXPECT_EQ(shape.positions[v], fbx.mesh.positions[v]) << shape.name;
+    }
+}
+
+/// A channel with two shapes (an in-between and the full shape) gives assimp two anim meshes of
+/// the channel's name, each weighted by the channel's DeformPercent: they stay two shapes.
+TEST_F(AssimpFiles, FbxInBetweenShapesAreShapesOfTheChannelsName) {
+    std::string text = read_bytes(k_shapes / "cube_shapes.fbx");
+    const std::string lift = "\tC: \"OO\",3001,5001\n";
+    const std::size_t at = text.find(lift);
+    ASSERT_NE(at, std::string::npos);
+    text.insert(at + lift.size(), "\tC: \"OO\",3002,5001\n");  // shear's geometry as lift's second shape
+    const AssimpResult r = read_assimp(write("inbetween.fbx", text));
+    ASSERT_TRUE(r.ok()) << messages(r.diagnostics);
+    ASSERT_EQ(r.shapes.size(), 3u);
+    EXPECT_EQ(r.shapes[0].name, "lift");
+    EXPECT_EQ(r.shapes[1].name, "lift");
+    EXPECT_EQ(r.shapes[2].name, "shear");
+    EXPECT_EQ(r.shapes[0].weight, 0.25f);
+    EXPECT_EQ(r.shapes[1].weight, 0.25f);
+    EXPECT_EQ(r.shapes[1].positions, r.shapes[2].positions);
+}
+
+TEST_F(AssimpFiles, FbxShapeOfNanPositionsIsAnErrorAndANanWeightIsZero) {
+    const std::string text = read_bytes(k_shapes / "cube_shapes.fbx");
+    std::string nan_position = text;
+    const std::string lift_delta = "Vertices: *12 {\n\t\t\ta: 0,1,0";
+    const std::size_t at = nan_position.find(lift_delta);
+    ASSERT_NE(at, std::string::npos);
+    nan_position.replace(at, lift_delta.size(), "Vertices: *12 {\n\t\t\ta: 0,nan,0");
+    const fs::path bad = write("nan_position.fbx", nan_position);
+    const AssimpResult refused = read_assimp(bad);
+    EXPECT_EQ(messages(refused.diagnostics),
+              bad.string() + ": error: blend shape 0 'lift' has a position or normal that is not finite [malformed-statement]\n");
+    EXPECT_TRUE(refused.shapes.empty());
+    EXPECT_TRUE(refused.mesh.positions.empty());
+    // A channel of two shapes takes its DeformPercent as their weight: nan is warned about and 0.
+    std::string nan_weight = text;
+    nan_weight.replace(nan_weight.find("DeformPercent: 25"), 17, "DeformPercent: nan");
+    nan_weight.insert(nan_weight.find("\tC: \"OO\",3001,5001\n"), "\tC: \"OO\",3002,5001\n");
+    const fs::path warned = write("nan_weight.fbx", nan_weight);
+    const AssimpResult zero = read_assimp(warned);
+    ASSERT_TRUE(zero.ok()) << messages(zero.diagnostics);
+    EXPECT_EQ(messages(zero.diagnostics),
+              warned.string() + ": warning: blend shape 0 'lift' has a weight that is not finite; it is taken as 0 [ignored-value]\n" +
+                  warned.string() + ": warning: blend shape 1 'lift' has a weight that is not finite; it is taken as 0 [ignored-value]\n");
+    ASSERT_EQ(zero.shapes.size(), 3u);
+    EXPECT_EQ(zero.shapes[0].weight, 0.0f);
+    EXPECT_EQ(zero.shapes[1].weight, 0.0f);
+}
+
+/// Each shape is another copy of the scene's vertices: a file of many small channels is held to
+/// the vertex limit by shapes × vertices, before any shape is stored.
+TEST_F(AssimpFiles, ShapesTimesVerticesBeyondTheBoundAreRefused) {
+    std::string text = read_bytes(k_shapes / "cube_shapes.fbx");
+    std::string objects, connections;
+    for (int i = 0; i < 100; ++i) {
+        const std::string shape = std::to_string(6001 + i), channel = std::to_string(7001 + i);
+        objects += "\tGeometry: " + shape + ", \"Geometry::s" + std::to_string(i) + "\", \"Shape\" {\n\t\tIndexes: *1 {\n\t\t\ta: 2\n\t\t}\n"
+                   "\t\tVertices: *3 {\n\t\t\ta: 0,1,0\n\t\t}\n\t\tNormals: *3 {\n\t\t\ta: 0,0,0\n\t\t}\n\t}\n"
+                   "\tDeformer: " + channel + ", \"SubDeformer::s" + std::to_string(i) + "\", \"BlendShapeChannel\" {\n\t}\n";
+        connections += "\tC: \"OO\"," + channel + ",4001\n\tC: \"OO\"," + shape + "," + channel + "\n";
+    }
+    text.insert(text.find("}\nConnections:"), objects);
+    text.insert(text.rfind('}'), connections);
+    const fs::path file = write("many.fbx", text);
+    const AssimpResult all = read_assimp(file);
+    ASSERT_TRUE(all.ok()) << messages(all.diagnostics);
+    EXPECT_EQ(all.shapes.size(), 102u);
+    ObjOptions options;
+    options.limits.max_file_bytes = text.size();  // allows text.size() / 8 vertices and triangles
+    const AssimpResult refused = read_assimp(file, options);
+    const std::string bound = std::to_string(text.size() / 8);
+    EXPECT_EQ(messages(refused.diagnostics), file.string() + ": error: the scene's 102 blend shapes would hold 102 × 52 vertices and 102 × 26 "
+                                                             "triangles, more than the " + bound + " vertices or " + bound +
+                                                             " triangles allowed (and at most 65536 shapes) [too-large]\n");
+    EXPECT_GT(102u * 52u, text.size() / 8);
+    EXPECT_TRUE(refused.shapes.empty());
+}
+
+/// assimp's Collada importer drops a morph controller written as the schema asks (its parser
+/// never reads the <targets> inputs): the base is drawn, and mmm says the targets were not read.
+TEST(Assimp, ColladaMorphControllerIsDroppedWithAWarning) {
+    const fs::path file = k_shapes / "cube_morph.dae";
+    const AssimpResult r = read_assimp(file);
+    ASSERT_TRUE(r.ok()) << messages(r.diagnostics);
+    EXPECT_TRUE(r.shapes.empty());
+    EXPECT_EQ(r.mesh.triangle_count(), 12u);
+    EXPECT_EQ(messages(r.diagnostics), file.string() +
+                                           ": warning: the file's Collada morph controllers are not read (assimp's Collada importer "
+                                           "drops them): their base meshes are drawn, without blend shapes [ignored-value]\n");
 }
 }  // namespace
 }  // namespace mmm::loaders

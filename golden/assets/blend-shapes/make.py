@@ -6,8 +6,8 @@ give the same image; and a Collada cube with a standard morph controller.
 
   cube_shapes.fbx   ASCII FBX 7.4: one cube geometry drawn by two models ("left" and the
                     smaller "right"), with the channels "lift" (the top corners up by 1) and
-                    "shear" (the top corners along +x by 0.6), and a floor geometry without
-                    shapes; node transforms whose results are exact in float
+                    "shear" (the top corners along +x by 0.625), and a floor geometry without
+                    shapes; node transforms and deltas whose results are exact in float
   base.obj, lift.obj, shear.obj
                     the same triangles, corner for corner and in the same order (each quad as
                     assimp triangulates it): the base, and
@@ -25,7 +25,7 @@ QUADS = [((4, 5, 6, 7), (0, 0, 1)), ((1, 0, 3, 2), (0, 0, -1)), ((5, 1, 2, 6), (
 FLOOR = [(-3, -1, -2), (3.5, -1, -2), (3.5, -1, 2), (-3, -1, 2)]
 FLOOR_QUADS = [((3, 2, 1, 0), (0, 1, 0))]
 TOP = [2, 3, 6, 7]
-SHAPES = [("lift", (0, 1, 0), 25), ("shear", (0.6, 0, 0), 0)]  # name, delta of the top corners, DeformPercent
+SHAPES = [("lift", (0, 1, 0), 25), ("shear", (0.625, 0, 0), 0)]  # name, delta of the top corners, DeformPercent
 # Models in the order the FBX connects them: name, geometry, translation, uniform scale.
 MODELS = [("left", "cube", (-1.5, 0, 0), 1), ("right", "cube", (2, -0.5, 0), 0.5), ("floor", "floor", (0, 0, 0), 1)]
 

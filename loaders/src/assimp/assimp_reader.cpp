@@ -185,6 +185,7 @@ AssimpResult read_assimp(const fs::path& path, const ObjOptions& options) {
     AssimpResult out;
     const std::string file = path.string();
     std::uint64_t file_bytes = 0;
+    bool collada_morph = false;  // the file has a Collada morph controller, which assimp 5.2 drops
     {
         // The size is checked (and the file shown to be readable) before assimp opens it.
         core::InputFile input;
@@ -197,6 +198,7 @@ AssimpResult read_assimp(const fs::path& path, const ObjOptions& options) {
             return out;
         }
         file_bytes = input.text().size();
+        collada_morph = lower_extension(path) == ".dae" && input.text().find("<morph") != std::string_view::npos;
     }
     std::string why;
     const detail::AssimpModule* module = detail::assimp_module(why);
@@ -225,6 +227,13 @@ AssimpResult read_assimp(const fs::path& path, const ObjOptions& options) {
     out.skipped_primitives = scene->skipped_primitives;
     convert(*scene, path, options, out);
     convert_shapes(*scene, path, out);
+    if (collada_morph && out.shapes.empty()) {
+        // assimp 5.2's Collada parser never reads a <morph>'s <targets> inputs and looks the base
+        // up by its URI with the '#' kept, so the controller is dropped without a word.
+        out.diagnostics.push_back(diagnostic(core::Severity::warning, core::DiagCode::ignored_value, file,
+                                             "the file's Collada morph controllers are not read (assimp's Collada importer drops them): "
+                                             "their base meshes are drawn, without blend shapes"));
+    }
     if (!out.ok()) {
         out.mesh = Mesh{};
         out.shapes.clear();
