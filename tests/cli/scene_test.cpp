@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "mmm/scene/scene.hpp"
+#include "mmm/scene/scene_writer.hpp"
 #include "scene_errors.hpp"
 
 namespace mmm::test {
@@ -201,6 +202,43 @@ TEST(SceneJson, BlendShapesReadTargetsAndWeightsInOrder) {
     ASSERT_EQ(shapes->targets.size(), 2u);
     EXPECT_EQ(shapes->targets[1].filename(), "k2.obj");
     EXPECT_EQ(shapes->weights, (std::vector<float>{0.5f, -0.25f}));
+}
+
+/// Without targets, blend_shapes draws the base file's own shapes: weights by the file's order,
+/// by name (an object, read sorted by name), or none (the file's weights); the writer says the
+/// same thing back.
+TEST(SceneJson, BlendShapesWithoutTargetsAreTheFilesOwn) {
+    const auto read = [](const std::string& text) {
+        const SceneSpecResult r = parse(text);
+        EXPECT_TRUE(r.ok()) << errors(r);
+        const auto* shapes = std::get_if<scene::BlendShapes>(&r.spec.source);
+        return shapes != nullptr ? *shapes : scene::BlendShapes{};
+    };
+    const scene::BlendShapes none = read(R"({"mesh_a": "m.fbx", "blend_shapes": {}})");
+    EXPECT_EQ(none.base, "/scenes/m.fbx");
+    EXPECT_TRUE(none.targets.empty());
+    EXPECT_TRUE(none.weights.empty());
+    EXPECT_TRUE(none.named_weights.empty());
+    const scene::BlendShapes order = read(R"({"mesh_a": "m.fbx", "blend_shapes": {"weights": [0.5, -0.25]}})");
+    EXPECT_EQ(order.weights, (std::vector<float>{0.5f, -0.25f}));
+    const scene::BlendShapes named = read(R"({"mesh_a": "m.fbx", "blend_shapes": {"weights": {"smile": 0.5, "blink": 1}}})");
+    EXPECT_TRUE(named.weights.empty());
+    EXPECT_EQ(named.named_weights, (std::vector<std::pair<std::string, float>>{{"blink", 1.0f}, {"smile", 0.5f}}));
+    for (const scene::BlendShapes& shapes : {none, order, named}) {
+        scene::SceneSpec spec;
+        spec.source = shapes;
+        const SceneSpecResult back = parse(scene::scene_json_text(spec, "/scenes"));
+        ASSERT_TRUE(back.ok()) << errors(back);
+        const auto* again = std::get_if<scene::BlendShapes>(&back.spec.source);
+        ASSERT_NE(again, nullptr);
+        EXPECT_EQ(again->base, shapes.base);
+        EXPECT_TRUE(again->targets.empty());
+        EXPECT_EQ(again->weights, shapes.weights);
+        EXPECT_EQ(again->named_weights, shapes.named_weights);
+    }
+    const SceneSpecResult bad = parse(R"({"mesh_a": "m.fbx", "blend_shapes": {"weights": 3}})");
+    EXPECT_EQ(errors(bad), "s.json:1:38: error: blend_shapes.weights: expected an array of numbers (the file's shapes in order) "
+                           "or an object of shape names and numbers [invalid-scene]\n");
 }
 
 TEST(SceneJson, BlendShapeErrorsNameThePath) {

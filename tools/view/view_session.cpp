@@ -179,7 +179,10 @@ ViewSession::MorphKey ViewSession::morph_key(const scene::SceneSpec& spec) const
     key.morph_texcoords = spec.morph_texcoords;
     if (const auto* keys = std::get_if<scene::Keyframes>(&spec.source)) key.frame = keys->frame;
     if (const auto* md2 = std::get_if<scene::Md2Keyframes>(&spec.source)) key.frame = md2->frame;
-    if (const auto* shapes = std::get_if<scene::BlendShapes>(&spec.source)) key.weights = shapes->weights;
+    if (const auto* shapes = std::get_if<scene::BlendShapes>(&spec.source)) {
+        key.weights = shapes->weights;
+        for (const auto& named : shapes->named_weights) key.weights.push_back(named.second);  // a file's own shapes
+    }
     if (const auto* gltf = std::get_if<scene::GltfScene>(&spec.source)) {
         key.seconds = scene::gltf_seconds(*gltf);
         key.animation = gltf->animation;
