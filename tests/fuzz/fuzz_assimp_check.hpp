@@ -53,12 +53,20 @@ inline void check_assimp(std::string_view input) {
     check_diagnostics(r.diagnostics);
     const Mesh& m = r.mesh;
     if (!r.ok()) {
-        require(m.indices.empty() && m.positions.empty(), "a failed read returned a mesh");
+        require(m.indices.empty() && m.positions.empty() && r.shapes.empty(), "a failed read returned a mesh");
         return;
     }
     check_mesh_arrays(m);
     for (const std::int32_t k : m.triangle_material)
         require(k == -1 || (k >= 0 && static_cast<std::size_t>(k) < m.materials.size()), "material out of range");
+    // Blend shapes: the mesh's layout, finite values, a finite weight.
+    for (const AssimpShape& shape : r.shapes) {
+        require(shape.positions.size() == m.positions.size(), "a blend shape's positions are not one per vertex");
+        require(shape.normals.empty() || shape.normals.size() == m.positions.size(), "a blend shape's normals are not one per vertex");
+        require(std::isfinite(shape.weight), "a blend shape's weight is not finite");
+        for (const glm::vec3& p : shape.positions)
+            require(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z), "a blend shape's position is not finite");
+    }
 }
 
 }  // namespace mmm::loaders::fuzz
