@@ -1,5 +1,5 @@
-// mmm_assimp: reads a mesh file with assimp and hands it over as one flat triangle mesh
-// (mmm_assimp.h). The node hierarchy is flattened here rather than by assimp's
+// mmm_assimp: reads a mesh file with assimp and hands it over as one flat triangle mesh with its
+// blend shapes (mmm_assimp.h). The node hierarchy is flattened here rather than by assimp's
 // aiProcess_PreTransformVertices, so the instances it would create are counted against the
 // limits before a byte is spent on them, and every transform is applied in double and rounded
 // once to float, in node order (depth first, children in file order).
@@ -209,8 +209,8 @@ bool collect_instances(const aiScene& scene, const mmm_assimp_limits& limits, st
 /// matrix and the sign of its determinant.
 struct Placement {
     Matrix t;
+    double determinant = 0.0;  // declared before cofactors, whose initialiser sets it
     std::array<double, 9> cofactors;
-    double determinant = 0.0;
     explicit Placement(const Matrix& m) : t(m), cofactors(normal_matrix(m, determinant)) {}
 
     /// Writes the placed position's 3 floats to `out`.

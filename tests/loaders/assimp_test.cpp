@@ -12,6 +12,7 @@
 #include <string>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "mmm/loaders/assimp.hpp"
 #include "mmm/loaders/md3.hpp"
@@ -296,6 +297,43 @@ TEST(Assimp, FbxBlendShapesAreItsObjTwinsCornerForCorner) {
         // The floor (the last 4 vertices) holds the base's values.
         for (std::size_t v = 48; v < 52; ++v) EXPECT_EQ(shape.positions[v], fbx.mesh.positions[v]) << shape.name;
     }
+}
+
+/// A model mirrored by its scale (-0.5 on x): its triangles' corners are swapped so front faces
+/// stay counter-clockwise, and normals (the base's and the shapes') turn with the mirror, so every
+/// triangle's face normal agrees with its corners' normals, in the base and in each shape.
+TEST_F(AssimpFiles, AMirroredModelKeepsItsWindingAndNormalsInItsShapes) {
+    std::string text = read_bytes(k_shapes / "cube_shapes.fbx");
+    const std::string scale = "\"Lcl Scaling\", \"\", \"A\",0.5,0.5,0.5";
+    const std::size_t at = text.find(scale);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, scale.size(), "\"Lcl Scaling\", \"\", \"A\",-0.5,0.5,0.5");
+    const AssimpResult r = read_assimp(write("mirrored.fbx", text));
+    ASSERT_TRUE(r.ok()) << messages(r.diagnostics);
+    ASSERT_EQ(r.shapes.size(), 2u);
+    const auto agree = [&](const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals) {
+        std::size_t agreeing = 0;
+        for (std::size_t t = 0; t < r.mesh.triangle_count(); ++t) {
+            const glm::vec3 a = positions[r.mesh.indices[3 * t]], b = positions[r.mesh.indices[3 * t + 1]],
+                            c = positions[r.mesh.indices[3 * t + 2]];
+            const glm::vec3 face = glm::cross(b - a, c - a);
+            agreeing += glm::dot(face, normals[r.mesh.indices[3 * t]]) > 0.0f;
+        }
+        return agreeing;
+    };
+    EXPECT_EQ(agree(r.mesh.positions, r.mesh.normals), r.mesh.triangle_count());
+    // Counter-clockwise seen from outside: the mirrored cube (triangles 12 to 23) encloses a
+    // positive signed volume, (0.5 × 2)³ = 1.
+    double volume = 0.0;
+    for (std::size_t t = 12; t < 24; ++t) {
+        const glm::dvec3 a = r.mesh.positions[r.mesh.indices[3 * t]], b = r.mesh.positions[r.mesh.indices[3 * t + 1]],
+                         c = r.mesh.positions[r.mesh.indices[3 * t + 2]];
+        volume += glm::dot(a, glm::cross(b, c)) / 6.0;
+    }
+    EXPECT_NEAR(volume, 1.0, 1e-9);
+    // The shapes keep the base's normals (the file's deltas are 0); lift moves the top corners
+    // straight up, so every face still faces its normal's way.
+    EXPECT_EQ(agree(r.shapes[0].positions, r.shapes[0].normals), r.mesh.triangle_count());
 }
 
 /// A channel with two shapes (an in-between and the full shape) gives assimp two anim meshes of
