@@ -39,8 +39,13 @@ inline void check_accepted(const SceneSpec& s) {
                 "spot cutoff range");
     }
     if (const BlendShapes* b = std::get_if<BlendShapes>(&s.source)) {
-        require(!b->targets.empty() && b->targets.size() == b->weights.size(), "one weight per blend target");
+        // Without targets the shapes are the base file's own, counted when it is read; weights
+        // come by order or by name, not both.
+        require(b->targets.empty() ? b->weights.empty() || b->named_weights.empty() : b->targets.size() == b->weights.size(),
+                "one weight per blend target");
+        require(b->targets.empty() || b->named_weights.empty(), "named weights with targets");
         for (float w : b->weights) require(std::isfinite(w), "blend weight not finite");
+        for (const auto& named : b->named_weights) require(std::isfinite(named.second), "blend weight not finite");
     }
     if (const Md2Keyframes* m = std::get_if<Md2Keyframes>(&s.source)) {
         require(!m->path.empty(), "md2 without a file");
