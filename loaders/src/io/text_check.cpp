@@ -261,20 +261,32 @@ std::size_t find_invalid_text_windowed(std::string_view text, StatementCounts* c
 
 }  // namespace
 
-bool check_text(std::string_view& text, DiagSink& sink, StatementCounts* counts, core::InputFile* pages) {
+bool check_text_start(std::string_view& text, DiagSink& sink) {
     const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
     if (text.size() >= 2 && ((byte(0) == 0xFE && byte(1) == 0xFF) || (byte(0) == 0xFF && byte(1) == 0xFE))) {
         sink.error(core::DiagCode::not_text, 1, 1, "UTF-16 text (byte-order mark); save the file as UTF-8");
         return false;
     }
     if (text.size() >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF) text.remove_prefix(3);
-    const std::size_t bad = pages != nullptr ? find_invalid_text_windowed(text, counts, *pages)
-                                             : find_invalid_text(text, counts);
-    if (bad == std::string_view::npos) return true;
+    return true;
+}
+
+void report_not_text(std::string_view text, std::size_t bad, DiagSink& sink) {
     const Location at = locate_offset(text, bad);
     sink.error(core::DiagCode::not_text, at.line, at.column,
                text[bad] == '\0' ? "NUL byte: this is not a text file (binary or UTF-16?)"
                                  : "invalid UTF-8 byte sequence");
+}
+
+bool check_text(std::string_view& text, DiagSink& sink, StatementCounts* counts, core::InputFile* pages) {
+    return check_text_start(text, sink) && check_text_rest(text, sink, counts, pages);
+}
+
+bool check_text_rest(std::string_view text, DiagSink& sink, StatementCounts* counts, core::InputFile* pages) {
+    const std::size_t bad = pages != nullptr ? find_invalid_text_windowed(text, counts, *pages)
+                                             : find_invalid_text(text, counts);
+    if (bad == std::string_view::npos) return true;
+    report_not_text(text, bad, sink);
     return false;
 }
 

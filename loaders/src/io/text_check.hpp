@@ -35,4 +35,13 @@ Location locate_offset(std::string_view text, std::size_t offset);
 /// each window's pages back when it is done, so checking costs a window of memory.
 bool check_text(std::string_view& text, DiagSink& sink, StatementCounts* counts = nullptr, core::InputFile* pages = nullptr);
 
+/// check_text's first step: UTF-16 is reported (false), a UTF-8 byte-order mark is stripped.
+bool check_text_start(std::string_view& text, DiagSink& sink);
+
+/// check_text after check_text_start.
+bool check_text_rest(std::string_view text, DiagSink& sink, StatementCounts* counts, core::InputFile* pages);
+
+/// check_text's report of the bad byte at `offset` of `text` (as find_invalid_text found it).
+void report_not_text(std::string_view text, std::size_t offset, DiagSink& sink);
+
 }  // namespace mmm::loaders::detail

@@ -28,7 +28,9 @@
 #include "mmm/core/input_file.hpp"
 #include "mmm/loaders/asset_path.hpp"
 #include "mmm/loaders/obj.hpp"
+#include "obj/obj_chunks.hpp"
 #include "obj/obj_parse.hpp"
+#include "obj/obj_plain.hpp"
 #include "obj/polygon.hpp"
 
 namespace mmm::loaders {
@@ -40,55 +42,49 @@ using detail::FieldCursor;
 using detail::Location;
 using detail::OnceWarning;
 using detail::UnifiedKey;
-
-constexpr std::int32_t k_absent = -1;
+using detail::CornerRef;
+using detail::ListCounts;
+using detail::k_absent;
+using detail::plain_floats;
 
 /// How far the parse moves between two hand-backs of the text's pages behind it: few enough
 /// system calls, little enough memory.
 constexpr std::ptrdiff_t k_release_step = std::ptrdiff_t{4} << 20;
-
-/// One face corner as raw 0-based indices into the v / vt / vn lists.
-struct CornerRef {
-    std::int32_t v = k_absent, vt = k_absent, vn = k_absent;
-};
 
 /// Smoothing keys: 0 is the implicit group of a file without `s`, N is `s N` (N < 2^31, larger
 /// numbers are rejected), and faceted faces (`s off`) get a key of their own with the top bit
 /// set, unique per face (up to 2^31 faces, far beyond the 4 GiB file limit).
 constexpr std::uint32_t k_faceted_bit = std::uint32_t{1} << 31;
 
-/// Up to `most` plain numbers (parse_float_fast) from `p` to the line end, which `p` is left at
-/// (its '\n' or the end of the text). -1 when the rest of the line is anything else: another
-/// field, a comment, a backslash, more numbers, a number the fast path declines.
-int plain_floats(const char*& p, const char* end, float* out, int most) {
-    for (int n = 0;; ++n) {
-        while (p != end && detail::is_blank(*p)) ++p;
-        if (p == end || *p == '\n') return n;
-        if (n == most || !detail::parse_float_fast(p, end, p, out[n])) return -1;
-    }
-}
-
 class ObjParser {
 public:
     /// `pages`, when given, holds `text` and is told which of it has been read (may be null).
     ObjParser(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
-              const ObjOptions& options, core::InputFile* pages, ObjResult& result)
+              const ObjOptions& options, core::InputFile* pages, std::size_t chunk_bytes, ObjResult& result)
         : text_(text), base_dir_(base_dir), asset_root_(options.asset_root.empty() ? base_dir : options.asset_root),
-          options_(options), pages_(pages), result_(result), sink_(result.diagnostics, file_name), cursor_(text),
-          sources_(options.record_sources ? &result.sources : nullptr) {}
+          options_(options), pages_(pages), chunk_bytes_(chunk_bytes), result_(result), sink_(result.diagnostics, file_name),
+          cursor_(text), sources_(options.record_sources ? &result.sources : nullptr) {}
 
     void run() {
+        if (!detail::check_text_start(text_, sink_)) return finish_failed();
+        const int threads = detail::thread_count(options_.threads);
+        if (threads > 1 && text_.size() > chunk_bytes_) {
+            const std::vector<detail::TextChunk> chunks = detail::split_chunks(text_, chunk_bytes_);
+            if (chunks.size() > 1) return run_chunked(chunks, threads);
+        }
         detail::StatementCounts counts;
-        if (!detail::check_text(text_, sink_, &counts, pages_)) return finish_failed();
+        if (!detail::check_text_rest(text_, sink_, &counts, pages_)) return finish_failed();
         if (pages_ != nullptr) pages_->reread();
         reserve_memory(counts);
         parse_lines(text_, 1);
-        // The text is not read again: its pages go before the output arrays are filled.
-        if (pages_ != nullptr) pages_->release_before(text_.data() + text_.size());
-        if (sink_.failed()) return finish_failed();
-        finish();
-        if (core::has_errors(result_.diagnostics)) finish_failed();  // an error in a material library
+        finish_parse();
     }
+
+    /// How many chunks the text was read in on several threads (0: one thread read it line by
+    /// line), and of those how many this thread read again alone (the counts guessed for them
+    /// were wrong).
+    std::size_t chunks() const { return chunk_count_; }
+    std::size_t chunks_read_alone() const { return chunks_read_alone_; }
 
     /// The size of the scratch arena the tables lived in (0: plain vectors held them).
     std::size_t arena_bytes() const { return builder_.arena_bytes(); }
@@ -103,6 +99,150 @@ private:
         result_.mesh.triangle_material.reserve(counts.f);
         detail::advise_huge_pages(result_.mesh.indices);
         detail::advise_huge_pages(result_.mesh.triangle_material);
+    }
+
+    /// After the last line: the mesh, or the failure.
+    void finish_parse() {
+        // The text is not read again: its pages go before the output arrays are filled.
+        if (pages_ != nullptr) pages_->release_before(text_.data() + text_.size());
+        if (sink_.failed()) return finish_failed();
+        finish();
+        if (core::has_errors(result_.diagnostics)) finish_failed();  // an error in a material library
+    }
+
+    // ---- the parallel parse ------------------------------------------------------------------
+    /// The text as `chunks`, read on `threads` threads (obj_chunks.hpp): the text check and the
+    /// statement counts chunk by chunk, then the chunks' plain lines by the workers while this
+    /// thread applies each chunk in file order (apply_chunk). The result is the one-thread
+    /// parse's, bit for bit, with the same diagnostics in the same order.
+    void run_chunked(const std::vector<detail::TextChunk>& chunks, int threads) {
+        chunk_count_ = chunks.size();
+        std::vector<detail::StatementCounts> counts;
+        const std::size_t bad = detail::check_chunks(text_, chunks, threads, counts, pages_);
+        if (bad != std::string_view::npos) {
+            detail::report_not_text(text_, bad, sink_);
+            return finish_failed();
+        }
+        if (pages_ != nullptr) pages_->reread();
+        // The counts before each chunk, as the line starts tell them: the workers' guess.
+        detail::StatementCounts total;
+        std::vector<ListCounts> bases;
+        bases.reserve(chunks.size());
+        for (const detail::StatementCounts& c : counts) {
+            bases.push_back(ListCounts{total.v, total.vt, total.vn});
+            total.v += c.v, total.vt += c.vt, total.vn += c.vn, total.f += c.f;
+        }
+        reserve_memory(total);
+        next_chunk_line_ = 1;
+        released_ = text_.data();
+        detail::read_chunks_in_order(text_, chunks, bases, sources_ != nullptr, threads,
+                                     [&](std::size_t i, const detail::ChunkOutput& out) {
+                                         apply_chunk(chunks[i], bases[i], out);
+                                         return !sink_.must_stop();
+                                     });
+        finish_parse();
+    }
+
+    /// Where apply_plain has got to in a chunk's output.
+    struct PlainMark {
+        std::size_t positions = 0, texcoords = 0, normals = 0, faces = 0, corners = 0;
+    };
+
+    /// Applies one chunk's output, in file order: its plain lines and, between them, its escapes
+    /// parsed here by the general path. When the counts before the chunk, or after an escape, are
+    /// not those the worker resolved its faces against, the rest of the chunk is parsed here line
+    /// by line instead, as the one-thread parse does.
+    void apply_chunk(const detail::TextChunk& chunk, const ListCounts& base, const detail::ChunkOutput& out) {
+        const int line0 = next_chunk_line_;
+        next_chunk_line_ += static_cast<int>(out.line_count);
+        const char* const begin = text_.data() + chunk.begin;
+        const char* const end = text_.data() + chunk.end;
+        const char* const text_end = text_.data() + text_.size();
+        if (list_counts() != base) {
+            ++chunks_read_alone_;
+            return parse_lines(std::string_view(begin, chunk.size()), line0);
+        }
+        PlainMark mark;
+        for (const detail::ChunkEscape& e : out.escapes) {
+            apply_plain(out, PlainMark{e.positions, e.texcoords, e.normals, e.faces, 0}, line0, mark);
+            const char* p = begin + e.offset;
+            cursor_.restart(std::string_view(p, static_cast<std::size_t>(text_end - p)), line0 + static_cast<int>(e.line));
+            std::string_view logical;
+            cursor_.next(logical);
+            parse_line(logical);
+            if (sink_.must_stop()) return;
+            const ListCounts expected{base.v + e.after.v, base.vt + e.after.vt, base.vn + e.after.vn};
+            if (list_counts() != expected) {
+                ++chunks_read_alone_;
+                const char* rest = cursor_.rest_begin();
+                return parse_lines(std::string_view(rest, static_cast<std::size_t>(end - rest)), cursor_.next_line_number());
+            }
+        }
+        apply_plain(out, PlainMark{out.positions.size(), out.texcoords.size(), out.normals.size(), out.faces.size(), 0},
+                    line0, mark);
+        // Nothing before this chunk's end is read again (the workers read later chunks).
+        if (pages_ != nullptr && end - released_ >= k_release_step) {
+            pages_->release_before(end);
+            released_ = end;
+        }
+    }
+
+    /// The plain lines of `out` from `mark` up to `upto` (its corners field unused), as the
+    /// one-thread parse's plain_position, plain_texcoord, plain_normal and plain_face do them. The
+    /// order between the lists within one run between escapes does not matter: faces there were
+    /// resolved already, and each list keeps its own order.
+    void apply_plain(const detail::ChunkOutput& out, const PlainMark& upto, int line0, PlainMark& mark) {
+        append_positions(out, mark.positions, upto.positions, line0);
+        mark.positions = upto.positions;
+        detail::RawMesh& raw = mesh();
+        raw.texcoords_raw.insert(raw.texcoords_raw.end(), out.texcoords.begin() + static_cast<std::ptrdiff_t>(mark.texcoords),
+                                 out.texcoords.begin() + static_cast<std::ptrdiff_t>(upto.texcoords));
+        result_.mesh.texcoord_count += upto.texcoords - mark.texcoords;
+        if (sources_ != nullptr)
+            for (std::size_t i = mark.texcoords; i < upto.texcoords; ++i)
+                sources_->texcoord_lines.push_back(static_cast<std::uint32_t>(line0) + out.texcoord_lines[i]);
+        mark.texcoords = upto.texcoords;
+        raw.normals_raw.insert(raw.normals_raw.end(), out.normals.begin() + static_cast<std::ptrdiff_t>(mark.normals),
+                               out.normals.begin() + static_cast<std::ptrdiff_t>(upto.normals));
+        result_.mesh.normal_count += upto.normals - mark.normals;
+        if (sources_ != nullptr)
+            for (std::size_t i = mark.normals; i < upto.normals; ++i)
+                sources_->normal_lines.push_back(static_cast<std::uint32_t>(line0) + out.normal_lines[i]);
+        mark.normals = upto.normals;
+        constexpr std::size_t k_prefetch_ahead = 12;  // corners: about four triangles
+        for (std::size_t f = mark.faces; f < upto.faces; ++f) {
+            const detail::ChunkFace& face = out.faces[f];
+            if (mark.corners + k_prefetch_ahead < out.corners.size()) {
+                const CornerRef& ahead = out.corners[mark.corners + k_prefetch_ahead];
+                builder_.prefetch(ahead.v, ahead.vt);
+            }
+            add_face(out.corners.data() + mark.corners, face.corners, Location{line0 + static_cast<int>(face.line), 1});
+            mark.corners += face.corners;
+        }
+        mark.faces = upto.faces;
+    }
+
+    /// Plain `v` lines [from, to) of `out`: plain_position's work, in one append when no colour
+    /// state has to be followed line by line.
+    void append_positions(const detail::ChunkOutput& out, std::size_t from, std::size_t to, int line0) {
+        if (from == to) return;
+        detail::RawMesh& raw = mesh();
+        const auto line_of = [&](std::size_t i) { return static_cast<std::uint32_t>(line0) + out.position_lines[i]; };
+        if (raw.colors_raw.empty() && (raw.positions_raw.empty() || !first_v_has_color_)) {
+            if (raw.positions_raw.empty()) first_v_has_color_ = false;  // note_color of the first v
+            raw.positions_raw.insert(raw.positions_raw.end(), out.positions.begin() + static_cast<std::ptrdiff_t>(from),
+                                     out.positions.begin() + static_cast<std::ptrdiff_t>(to));
+            result_.mesh.position_count += to - from;
+            if (sources_ != nullptr)
+                for (std::size_t i = from; i < to; ++i) sources_->position_lines.push_back(line_of(i));
+            return;
+        }
+        for (std::size_t i = from; i < to; ++i) {
+            raw.positions_raw.push_back(out.positions[i]);
+            ++result_.mesh.position_count;
+            note_color(nullptr, Location{static_cast<int>(line_of(i)), 1});
+            if (sources_ != nullptr) sources_->position_lines.push_back(line_of(i));
+        }
     }
 
     // ---- the line loop ----------------------------------------------------------------------
@@ -345,7 +485,10 @@ private:
     }
 
     /// The face of polygon_corners_ (resolved, at least 3), whose keyword is at `at`.
-    void add_face(Location at) {
+    void add_face(Location at) { add_face(polygon_corners_.data(), polygon_corners_.size(), at); }
+
+    /// The face of the `n` (at least 3) resolved corners at `corners`, whose keyword is at `at`.
+    void add_face(const CornerRef* corners, std::size_t n, Location at) {
         ++face_count_;
         face_line_ = static_cast<std::uint32_t>(at.line);
         const std::uint32_t smooth =
@@ -354,14 +497,14 @@ private:
             note_face_form(corner, at);
             return builder_.unify(UnifiedKey{corner.v, corner.vt, corner.vn, smooth});
         };
-        if (polygon_corners_.size() == 3) {  // most faces: no polygon buffers
-            const std::uint32_t a = unify(polygon_corners_[0]);
-            const std::uint32_t b = unify(polygon_corners_[1]);
-            return emit_triangle(a, b, unify(polygon_corners_[2]));
+        if (n == 3) {  // most faces: no polygon buffers
+            const std::uint32_t a = unify(corners[0]);
+            const std::uint32_t b = unify(corners[1]);
+            return emit_triangle(a, b, unify(corners[2]));
         }
         polygon_.clear();
-        for (const CornerRef& corner : polygon_corners_) polygon_.push_back(unify(corner));
-        emit_polygon(at);
+        for (std::size_t i = 0; i < n; ++i) polygon_.push_back(unify(corners[i]));
+        emit_polygon(corners, at);
     }
 
     void parse_group(FieldCursor& fields) {
@@ -450,85 +593,18 @@ private:
                         std::string("unexpected ") + detail::quote(extra) + " after '" + keyword + "'");
     }
 
-    /// Parses one index of a corner in place: [-]digits, at most 10 digits, resolved against
-    /// `count` and in range. False for anything else (the careful path then says what is wrong).
-    /// Reads 1 to 7 decimal digits at `p`, followed by a non-digit, with one 8-byte load (the
-    /// caller guarantees 8 readable bytes): SWAR, eight bytes as the lanes of one 64-bit word.
-    /// False (p unchanged) when there is no digit or 8 digits or more.
-    [[gnu::always_inline]] static bool short_digits(const char*& p, std::int64_t& value) {
-        // The lanes below count from the first byte as the lowest: little-endian on any CPU.
-        const std::uint64_t word = core::load_le<std::uint64_t>(p);
-        // Byte b - '0' is 0..9 for a digit; a byte is not a digit when b - '0' wraps (b < '0')
-        // or b + 0x46 reaches 0x80 (b > '9'). Borrows and carries only run towards the bytes
-        // after the first non-digit, which are discarded.
-        const std::uint64_t lanes = word - 0x3030303030303030ull;
-        const std::uint64_t non_digit = (lanes | (word + 0x4646464646464646ull)) & 0x8080808080808080ull;
-        if (non_digit == 0) return false;  // 8 digits or more: the caller's loop
-        const int n = std::countr_zero(non_digit) >> 3;  // leading digits
-        if (n == 0) return false;
-        // Move the n digits to the top lanes (the empty lanes below become leading zeros), then
-        // combine neighbours: pairs (x10), quads (x100), the eight (x10000).
-        std::uint64_t x = lanes << (8 * (8 - n));
-        x = (x * 10 + (x >> 8)) & 0x00FF00FF00FF00FFull;
-        x = (x * 100 + (x >> 16)) & 0x0000FFFF0000FFFFull;
-        x = (x * 10000 + (x >> 32)) & 0x00000000FFFFFFFFull;
-        value = static_cast<std::int64_t>(x);
-        p += n;
-        return true;
-    }
-
-    [[gnu::always_inline]] static bool index_fast(const char*& p, const char* end, std::size_t count, std::int32_t& out) {
-        const bool negative = p != end && *p == '-';
-        if (negative) ++p;
-        const char* digits = p;
-        std::int64_t value = 0;
-        if (end - p >= 8 && short_digits(p, value)) {  // at most 7 digits, then a non-digit
-            const std::int64_t resolved = negative ? static_cast<std::int64_t>(count) - value : value - 1;
-            if (value == 0 || resolved < 0 || resolved >= static_cast<std::int64_t>(count)) return false;
-            out = static_cast<std::int32_t>(resolved);
-            return true;
-        }
-        const char* limit = end - p > 10 ? p + 10 : end;  // 10 digits cannot overflow int64
-        for (; p != limit; ++p) {
-            const unsigned digit = static_cast<unsigned char>(*p) - unsigned{'0'};
-            if (digit > 9) break;
-            value = value * 10 + digit;
-        }
-        if (p == digits || (p != end && static_cast<unsigned>(*p - '0') <= 9)) return false;
-        const std::int64_t resolved = negative ? static_cast<std::int64_t>(count) - value : value - 1;
-        if (value == 0 || resolved < 0 || resolved >= static_cast<std::int64_t>(count)) return false;
-        out = static_cast<std::int32_t>(resolved);
-        return true;
-    }
-
-    /// The whole face in one pass over its text when every corner is a well-formed v, v/t, v//n
-    /// or v/t/n with valid indices and there are at least 3 (polygon_corners_ then holds them):
-    /// returns where the face ends (`end`, a '\n' or a '#'). nullptr for anything else;
-    /// parse_face then goes corner by corner and says what is wrong.
+    /// The whole face in one pass over its text (detail::read_plain_face) into polygon_corners_,
+    /// with a prefetch of each corner's vertex-table entry while the rest is parsed: where the
+    /// face ends, or nullptr (parse_face then goes corner by corner and says what is wrong).
     const char* parse_face_fast(const char* p, const char* end) {
-        const Mesh& counts = result_.mesh;  // the lists so far
-        const std::size_t v_count = counts.position_count, vt_count = counts.texcoord_count,
-                          vn_count = counts.normal_count;
         polygon_corners_.clear();
-        for (;;) {
-            while (p != end && detail::is_blank(*p)) ++p;
-            if (p == end || *p == '\n' || *p == '#') break;
-            CornerRef corner;
-            if (!index_fast(p, end, v_count, corner.v)) return nullptr;
-            if (p != end && *p == '/') {
-                ++p;
-                if (p != end && *p == '/') {
-                    if (!index_fast(++p, end, vn_count, corner.vn)) return nullptr;  // v//n
-                } else {
-                    if (!index_fast(p, end, vt_count, corner.vt)) return nullptr;    // v/t
-                    if (p != end && *p == '/' && !index_fast(++p, end, vn_count, corner.vn)) return nullptr;  // v/t/n
-                }
-            }
-            if (p != end && !detail::is_blank(*p) && *p != '\n') return nullptr;
-            builder_.prefetch(corner.v, corner.vt);
-            polygon_corners_.push_back(corner);
-        }
-        return polygon_corners_.size() >= 3 ? p : nullptr;
+        return detail::read_plain_face(p, end, list_counts(), polygon_corners_,
+                                       [&](const CornerRef& c) { builder_.prefetch(c.v, c.vt); });
+    }
+
+    ListCounts list_counts() const {
+        const Mesh& m = result_.mesh;
+        return ListCounts{m.position_count, m.texcoord_count, m.normal_count};
     }
 
     /// The fast path of parse_corner: a well-formed v, v/t, v//n or v/t/n with valid indices,
@@ -537,16 +613,16 @@ private:
         const char* p = field.data();
         const char* end = p + field.size();
         const Mesh& counts = result_.mesh;
-        if (!index_fast(p, end, counts.position_count, corner.v)) return false;
+        if (!detail::index_fast(p, end, counts.position_count, corner.v)) return false;
         if (p == end) return true;                     // v
         if (*p++ != '/' || p == end) return false;
         if (*p != '/') {
-            if (!index_fast(p, end, counts.texcoord_count, corner.vt)) return false;
+            if (!detail::index_fast(p, end, counts.texcoord_count, corner.vt)) return false;
             if (p == end) return true;                 // v/t
             if (*p != '/') return false;
         }
         ++p;                                           // v//n or v/t/n
-        return index_fast(p, end, counts.normal_count, corner.vn) && p == end;
+        return detail::index_fast(p, end, counts.normal_count, corner.vn) && p == end;
     }
 
     /// Splits "v", "v/t", "v//n" or "v/t/n" and resolves each index. A texture or normal slot
@@ -610,11 +686,11 @@ private:
         return true;
     }
 
-    void emit_polygon(Location at) {
+    void emit_polygon(const CornerRef* corners, Location at) {
         if (polygon_.size() > 3) {
             polygon_points_.clear();
-            for (const CornerRef& corner : polygon_corners_)
-                polygon_points_.push_back(mesh().positions_raw[static_cast<std::size_t>(corner.v)]);
+            for (std::size_t i = 0; i < polygon_.size(); ++i)
+                polygon_points_.push_back(mesh().positions_raw[static_cast<std::size_t>(corners[i].v)]);
             triangulated_.note(at);
             local_triangles_.clear();
             if (!detail::triangulate_polygon(polygon_points_, scratch_, local_triangles_))
@@ -706,11 +782,16 @@ private:
     std::filesystem::path asset_root_;  ///< where mtllib files and their maps must lie
     const ObjOptions& options_;
     core::InputFile* pages_;
+    std::size_t chunk_bytes_;  ///< the parallel parse's chunk size (obj_chunks.hpp)
     ObjResult& result_;
     DiagSink sink_;
     detail::LineCursor cursor_;
     ObjSources* sources_;  ///< where statements were written, or null when they are not kept
     detail::MeshBuilder builder_;
+
+    std::size_t chunk_count_ = 0, chunks_read_alone_ = 0;
+    int next_chunk_line_ = 1;           ///< the first physical line of the next chunk to apply
+    const char* released_ = nullptr;    ///< the text's pages before it are handed back
 
     std::vector<CornerRef> polygon_corners_;
     std::vector<std::uint32_t> polygon_;     // unified indices of the current face
@@ -889,11 +970,15 @@ void ObjParser::report_once_warnings() {
 namespace detail {
 
 ObjResult parse_obj_text(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
-                         const ObjOptions& options, core::InputFile* pages, ParseStats* stats) {
+                         const ObjOptions& options, core::InputFile* pages, ParseStats* stats, const ParseTuning& tuning) {
     ObjResult result;
-    ObjParser parser(text, file_name, base_dir, options, pages, result);
+    ObjParser parser(text, file_name, base_dir, options, pages, tuning.chunk_bytes, result);
     parser.run();
-    if (stats != nullptr) stats->arena_bytes = parser.arena_bytes();
+    if (stats != nullptr) {
+        stats->arena_bytes = parser.arena_bytes();
+        stats->chunks = parser.chunks();
+        stats->chunks_read_alone = parser.chunks_read_alone();
+    }
     return result;
 }
 

@@ -142,6 +142,10 @@ struct ObjOptions {
     /// pixel back to the file (`mmm trace`). Off by default: it costs 4 bytes per statement and
     /// triangle and 12 per vertex, which loading alone has no use for.
     bool record_sources = false;
+    /// Threads for the parse of a large text (0 = every core): it is cut into chunks at line
+    /// ends, read in parallel and joined in file order (loaders/README.md, "Speed"). The mesh,
+    /// the sources and the diagnostics, in their order, never depend on it.
+    int threads = 0;
 };
 
 /// Where the mesh's parts were written in the OBJ file (ObjOptions::record_sources). Line

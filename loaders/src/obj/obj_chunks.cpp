@@ -1,0 +1,317 @@
+// The parallel OBJ parse's chunks: cutting, checking and reading them (obj_chunks.hpp).
+#include "obj/obj_chunks.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <cstring>
+#include <exception>
+#include <mutex>
+#include <new>
+#include <string.h>  // memrchr (GNU)
+#include <system_error>
+#include <thread>
+
+#include "io/line_cursor.hpp"
+
+namespace mmm::loaders::detail {
+
+namespace {
+
+/// True when the physical line that ends at the '\n' at `newline` (in `text`) ends in a
+/// backslash, before an optional '\r': LineCursor would continue it on the next line.
+bool continues(std::string_view text, std::size_t newline) {
+    std::size_t i = newline;
+    if (i > 0 && text[i - 1] == '\r') --i;
+    return i > 0 && text[i - 1] == '\\';
+}
+
+/// Runs `work` on the calling thread and on up to `threads - 1` more, and joins them. Where no
+/// more threads can be started, the started ones (at least the calling one) do the work. `work`
+/// must not throw (it keeps its exceptions).
+template <class Work>
+void run_on_threads(int threads, Work& work) {
+    // std::thread, joined below: libc++ has std::jthread only from version 18.
+    std::vector<std::thread> helpers;
+    for (int t = 1; t < threads; ++t) {
+        try {
+            helpers.emplace_back([&work] { work(); });
+        } catch (const std::system_error&) {
+            break;
+        } catch (const std::bad_alloc&) {
+            break;
+        }
+    }
+    work();
+    for (std::thread& helper : helpers) helper.join();
+}
+
+}  // namespace
+
+int thread_count(int threads) {
+    if (threads > 0) return threads;
+    return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+std::vector<TextChunk> split_chunks(std::string_view text, std::size_t target) {
+    constexpr std::size_t k_min_reach = std::size_t{64} << 10;
+    std::vector<TextChunk> chunks;
+    target = std::max<std::size_t>(target, 1);
+    std::size_t begin = 0;
+    while (begin < text.size()) {
+        std::size_t end = text.size();
+        if (text.size() - begin > target) {
+            // The last '\n' in the window that ends a logical line, else the first one after it
+            // within a bounded distance.
+            std::size_t window = target;
+            while (window > 0) {
+                const void* found = ::memrchr(text.data() + begin, '\n', window);
+                if (found == nullptr) break;
+                const auto newline = static_cast<std::size_t>(static_cast<const char*>(found) - text.data());
+                if (!continues(text, newline)) {
+                    end = newline + 1;
+                    break;
+                }
+                window = newline - begin;
+            }
+            const std::size_t reach = std::min(text.size(), begin + std::max(16 * target, k_min_reach));
+            for (std::size_t from = begin + target; end == text.size() && from < reach;) {
+                const void* found = std::memchr(text.data() + from, '\n', reach - from);
+                if (found == nullptr) break;
+                const auto newline = static_cast<std::size_t>(static_cast<const char*>(found) - text.data());
+                if (!continues(text, newline)) end = newline + 1;
+                from = newline + 1;
+            }
+        }
+        chunks.push_back(TextChunk{begin, end});
+        begin = end;
+    }
+    return chunks;
+}
+
+std::size_t check_chunks(std::string_view text, const std::vector<TextChunk>& chunks, int threads,
+                         std::vector<StatementCounts>& counts, core::InputFile* pages) {
+    counts.assign(chunks.size(), StatementCounts{});
+    std::vector<std::size_t> bad(chunks.size(), std::string_view::npos);
+    std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> first_bad{chunks.size()};  // the first chunk found to hold a bad byte
+    auto work = [&] {
+        for (std::size_t i = next++; i < chunks.size() && i < first_bad.load(); i = next++) {
+            const TextChunk& c = chunks[i];
+            bad[i] = find_invalid_text(text.substr(c.begin, c.size()), &counts[i]);
+            if (bad[i] != std::string_view::npos) {
+                std::size_t seen = first_bad.load();
+                while (i < seen && !first_bad.compare_exchange_weak(seen, i)) {
+                }
+            }
+            if (pages != nullptr) pages->release_between(text.data() + c.begin, text.data() + c.end);
+        }
+    };
+    run_on_threads(std::min<int>(threads, static_cast<int>(chunks.size())), work);
+    // Every chunk before the first bad one was handed out before it, hence checked.
+    const std::size_t i = first_bad.load();
+    return i < chunks.size() ? chunks[i].begin + bad[i] : std::string_view::npos;
+}
+
+void read_chunk(std::string_view text, const ListCounts& base, bool keep_lines, ChunkOutput& out) {
+    out.positions.clear();
+    out.position_lines.clear();
+    out.texcoords.clear();
+    out.texcoord_lines.clear();
+    out.normals.clear();
+    out.normal_lines.clear();
+    out.corners.clear();
+    out.faces.clear();
+    out.escapes.clear();
+    const char* const begin = text.data();
+    const char* const end = begin + text.size();
+    const char* p = begin;
+    std::uint32_t line = 0;
+    ListCounts local;  // the chunk's own statements so far, escapes included
+    LineCursor cursor(text);
+    const auto next_line = [&](const char* stop) {  // stop is at the '\n' or the end
+        p = stop == end ? end : stop + 1;
+        ++line;
+    };
+    while (p != end) {
+        // The same decisions as ObjParser::plain_line; anything it would decline is an escape.
+        if (*p == '#') {
+            const void* newline = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+            next_line(newline != nullptr ? static_cast<const char*>(newline) : end);
+            continue;
+        }
+        if (*p == '\n') {
+            next_line(p);
+            continue;
+        }
+        if (end - p >= 3) {
+            if (p[0] == 'v' && is_blank(p[1])) {
+                const char* q = p + 2;
+                float x[3];
+                if (plain_floats(q, end, x, 3) == 3) {
+                    out.positions.emplace_back(x[0], x[1], x[2]);
+                    out.position_lines.push_back(line);
+                    ++local.v;
+                    next_line(q);
+                    continue;
+                }
+            } else if (p[0] == 'f' && is_blank(p[1])) {
+                const std::size_t first = out.corners.size();
+                const ListCounts counts{base.v + local.v, base.vt + local.vt, base.vn + local.vn};
+                const char* stop = read_plain_face(p + 2, end, counts, out.corners, [](const CornerRef&) {});
+                if (stop != nullptr && (stop == end || *stop != '#')) {
+                    out.faces.push_back(ChunkFace{line, static_cast<std::uint32_t>(out.corners.size() - first)});
+                    next_line(stop);
+                    continue;
+                }
+                out.corners.resize(first);
+            } else if (p[0] == 'v' && p[1] == 't' && is_blank(p[2])) {
+                const char* q = p + 3;
+                float x[3] = {0.0f, 0.0f, 0.0f};
+                if (plain_floats(q, end, x, 3) >= 1) {
+                    out.texcoords.emplace_back(x[0], x[1]);
+                    if (keep_lines) out.texcoord_lines.push_back(line);
+                    ++local.vt;
+                    next_line(q);
+                    continue;
+                }
+            } else if (p[0] == 'v' && p[1] == 'n' && is_blank(p[2])) {
+                const char* q = p + 3;
+                float x[3];
+                if (plain_floats(q, end, x, 3) == 3) {
+                    out.normals.emplace_back(x[0], x[1], x[2]);
+                    if (keep_lines) out.normal_lines.push_back(line);
+                    ++local.vn;
+                    next_line(q);
+                    continue;
+                }
+            }
+        }
+        // An escape: the logical line as the general path will see it, and whether its keyword
+        // adds to a list (every v, vt and vn statement does, even a wrong one).
+        ChunkEscape escape;
+        escape.offset = static_cast<std::uint32_t>(p - begin);
+        escape.line = line;
+        escape.positions = static_cast<std::uint32_t>(out.positions.size());
+        escape.texcoords = static_cast<std::uint32_t>(out.texcoords.size());
+        escape.normals = static_cast<std::uint32_t>(out.normals.size());
+        escape.faces = static_cast<std::uint32_t>(out.faces.size());
+        cursor.restart(std::string_view(p, static_cast<std::size_t>(end - p)), static_cast<int>(line));
+        std::string_view logical;
+        cursor.next(logical);
+        FieldCursor fields(logical);
+        std::string_view keyword;
+        if (fields.next(keyword)) {
+            if (keyword == "v") ++local.v;
+            else if (keyword == "vt") ++local.vt;
+            else if (keyword == "vn") ++local.vn;
+        }
+        escape.after = local;
+        out.escapes.push_back(escape);
+        p = cursor.rest_begin();
+        line = static_cast<std::uint32_t>(cursor.next_line_number());
+    }
+    out.line_count = line;
+}
+
+void read_chunks_in_order(std::string_view text, const std::vector<TextChunk>& chunks,
+                          const std::vector<ListCounts>& bases, bool keep_lines, int threads,
+                          const std::function<bool(std::size_t, const ChunkOutput&)>& apply) {
+    const std::size_t n = chunks.size();
+    // Chunk i is read into slot i % slot_count, once chunk i - slot_count has been applied.
+    const std::size_t slot_count = std::min<std::size_t>(n, 2 * static_cast<std::size_t>(threads) + 2);
+    struct Slot {
+        ChunkOutput output;
+        std::size_t chunk = 0;
+        bool ready = false;
+    };
+    std::vector<Slot> slots(slot_count);
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::size_t next_read = 0;  // the next chunk no thread has taken
+    std::size_t applied = 0;    // chunks applied so far
+    bool stop = false;
+    std::exception_ptr failure;
+
+    const auto read = [&](std::size_t i) {
+        Slot& slot = slots[i % slot_count];
+        const TextChunk& c = chunks[i];
+        read_chunk(text.substr(c.begin, c.size()), bases[i], keep_lines, slot.output);
+        const std::lock_guard<std::mutex> lock(mutex);
+        slot.chunk = i;
+        slot.ready = true;
+        changed.notify_all();
+    };
+    const auto fail = [&](std::exception_ptr e) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = e;
+        stop = true;
+        changed.notify_all();
+    };
+    auto helper = [&] {
+        for (;;) {
+            std::size_t i = 0;
+            {
+                std::unique_lock<std::mutex> lock(mutex);
+                changed.wait(lock, [&] { return stop || next_read == n || next_read < applied + slot_count; });
+                if (stop || next_read == n) return;
+                i = next_read++;
+            }
+            try {
+                read(i);
+            } catch (...) {
+                return fail(std::current_exception());
+            }
+        }
+    };
+    // The calling thread applies the chunks in order and reads the next free one whenever the
+    // chunk it waits for is not ready yet.
+    auto applier = [&] {
+        try {
+            for (std::size_t c = 0; c < n; ++c) {
+                Slot& slot = slots[c % slot_count];
+                for (;;) {
+                    std::unique_lock<std::mutex> lock(mutex);
+                    if (stop) return;
+                    if (slot.ready && slot.chunk == c) break;
+                    if (next_read < n && next_read < applied + slot_count) {
+                        const std::size_t i = next_read++;
+                        lock.unlock();
+                        read(i);
+                        continue;
+                    }
+                    changed.wait(lock);
+                }
+                const bool go_on = apply(c, slot.output);
+                const std::lock_guard<std::mutex> lock(mutex);
+                slot.ready = false;
+                applied = c + 1;
+                if (!go_on) stop = true;
+                changed.notify_all();
+                if (stop) return;
+            }
+        } catch (...) {
+            fail(std::current_exception());
+        }
+    };
+    std::vector<std::thread> helpers;
+    for (int t = 1; t < threads && static_cast<std::size_t>(t) < n; ++t) {
+        try {
+            helpers.emplace_back(helper);
+        } catch (const std::system_error&) {
+            break;
+        } catch (const std::bad_alloc&) {
+            break;
+        }
+    }
+    applier();
+    {
+        const std::lock_guard<std::mutex> lock(mutex);
+        stop = true;
+        changed.notify_all();
+    }
+    for (std::thread& t : helpers) t.join();
+    if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace mmm::loaders::detail
