@@ -239,7 +239,7 @@ struct LoadedMesh {
 /// by extension: read_mesh_file), and "no triangles".
 /// `as_key` false is the framing-only read, the reader alone.
 LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key, const core::Limits& limits,
-                     const std::filesystem::path& asset_root) {
+                     const std::filesystem::path& asset_root, int parse_threads) {
     LoadedMesh out;
     if (as_key) {
         if (std::optional<core::Diagnostic> problem = mesh_file_problem(path)) {
@@ -250,6 +250,7 @@ LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key, const core:
     loaders::ObjOptions options;
     options.limits = limits;
     options.asset_root = asset_root;
+    options.threads = parse_threads;
     loaders::ObjResult result = loaders::read_mesh_file(path, options);
     out.diagnostics = std::move(result.diagnostics);
     const loaders::Mesh& m = result.mesh;
@@ -263,26 +264,30 @@ LoadedMesh load_mesh(const std::filesystem::path& path, bool as_key, const core:
 }
 
 /// Reads `paths` (keys, and the last one framing-only when `last_framing`) on up to `threads`
-/// threads (0 = all cores). Each result lands in its file's slot, so what the caller sees does not
-/// depend on the thread count. An exception from a reader (out of memory) is rethrown here, the
-/// first file's first, once every thread has stopped; when no thread can be started the calling
-/// thread reads everything.
+/// threads (0 = all cores): the files side by side (a pair: A and B at once), each file's own
+/// parse on its share of the threads (ObjOptions::threads; a single file gets them all). Each
+/// result lands in its file's slot, so what the caller sees does not depend on the thread count.
+/// An exception from a reader (out of memory) is rethrown here, the first file's first, once
+/// every thread has stopped; when no thread can be started the calling thread reads everything.
 std::vector<LoadedMesh> load_meshes(const std::vector<std::filesystem::path>& paths, bool last_framing, int threads,
                                     const core::Limits& limits, const std::filesystem::path& asset_root) {
     std::vector<LoadedMesh> out(paths.size());
     std::vector<std::exception_ptr> failures(paths.size());
     std::atomic<std::size_t> next{0};
+    int parse_threads = 1;  // each file's share, set below before any thread starts
     auto work = [&] {
         for (std::size_t i = next++; i < paths.size(); i = next++) {
             try {
-                out[i] = load_mesh(paths[i], !(last_framing && i + 1 == paths.size()), limits, asset_root);
+                out[i] = load_mesh(paths[i], !(last_framing && i + 1 == paths.size()), limits, asset_root, parse_threads);
             } catch (...) {
                 failures[i] = std::current_exception();
             }
         }
     };
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t wanted = std::min<std::size_t>(threads > 0 ? static_cast<std::size_t>(threads) : cores, paths.size());
+    const std::size_t budget = threads > 0 ? static_cast<std::size_t>(threads) : cores;
+    const std::size_t wanted = std::min<std::size_t>(budget, paths.size());
+    parse_threads = static_cast<int>(std::max<std::size_t>(1, budget / std::max<std::size_t>(wanted, 1)));
     {
         // std::thread, joined below: libc++ has std::jthread only from version 18. Nothing
         // can throw between the first start and the joins (work() keeps its exceptions).

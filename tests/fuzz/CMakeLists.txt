@@ -26,6 +26,7 @@ if(TARGET mmm_assimp)  # the assimp module's front door (fuzz_assimp_check.hpp),
 endif()
 target_compile_definitions(fuzz_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 target_link_libraries(fuzz_corpus_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
+target_include_directories(fuzz_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src)  # the parallel parse's tuning
 gtest_discover_tests(fuzz_corpus_tests)
 
 # The scene file reader (scene/src/scene_json.cpp): corpus/scene holds the golden scenes as seeds
@@ -70,7 +71,8 @@ if(MMM_FUZZ)
   endif()
   set(parser_sources core/src/diagnostics.cpp core/src/file_io.cpp core/src/input_file.cpp
       loaders/src/io/mesh_build.cpp loaders/src/obj/mtl_reader.cpp
-      loaders/src/obj/obj_reader.cpp loaders/src/obj/obj_writer.cpp loaders/src/obj/polygon.cpp
+      loaders/src/obj/obj_reader.cpp loaders/src/obj/obj_chunks.cpp loaders/src/obj/obj_writer.cpp
+      loaders/src/obj/polygon.cpp
       loaders/src/io/scratch_arena.cpp loaders/src/io/line_cursor.cpp
       loaders/src/io/float_parse.cpp loaders/src/io/text_check.cpp
       core/src/text_position.cpp loaders/src/io/asset_path.cpp loaders/src/io/case_variants.cpp

@@ -8,6 +8,8 @@
 #include <string_view>
 
 #include "mmm/loaders/obj.hpp"
+#include "obj/obj_parse.hpp"
+#include "obj_compare.hpp"
 
 namespace mmm::loaders::fuzz {
 
@@ -37,9 +39,22 @@ inline void check_mesh_arrays(const Mesh& m) {
     for (std::uint32_t i : m.indices) require(i < n, "index out of range");
 }
 
+/// The parallel parse (obj_chunks.hpp) in chunks of a few bytes on two threads must give the
+/// one-thread result exactly: every array bit for bit, the diagnostics in the same order.
+inline void check_obj_chunked(std::string_view text, const ObjResult& serial) {
+    ObjOptions options;
+    options.threads = 2;
+    detail::ParseTuning tuning;
+    tuning.chunk_bytes = 1 + (text.size() * 7) % 97;  // varies with the input, so every size is tried
+    const ObjResult chunked = detail::parse_obj_text(text, "fuzz.obj", {}, options, nullptr, nullptr, tuning);
+    require(compare::difference(serial, chunked).empty(), "the parallel parse differs from the one-thread parse");
+}
+
 inline void check_obj(std::string_view text) {
     ObjOptions options;
+    options.threads = 1;
     const ObjResult r = parse_obj(text, "fuzz.obj", {}, options);  // no base folder: no file access
+    check_obj_chunked(text, r);
     check_diagnostics(r.diagnostics);
     const Mesh& m = r.mesh;
     if (!r.ok()) {

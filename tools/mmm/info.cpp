@@ -9,6 +9,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "flag_values.hpp"
 #include "info_gltf.hpp"
 #include "info_md2.hpp"
 #include "json_output.hpp"
@@ -124,7 +125,15 @@ int cmd_info(int argc, char** argv) {
                                     "materials, material_list, groups, has_colors, warnings)");
     std::string asset_root;
     app.add_option("--asset-root", asset_root, k_asset_root_help);
+    std::string threads_text;
+    app.add_option("--threads", threads_text, "threads for a large OBJ's parse, 0 = all cores (the result never depends on it)");
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
+    int threads = 0;
+    try {
+        if (!threads_text.empty()) threads = int_flag("--threads", threads_text, 0, 1024);
+    } catch (const UsageError& e) {
+        return usage_error(app, e.message);
+    }
     if (is_md2_path(path)) return info_md2(path, as_json, asset_root);
     if (scene::is_keyframe_model(path)) return info_md3(path, as_json, asset_root);
     if (is_gltf_path(path)) return info_gltf(path, as_json, asset_root);
@@ -136,6 +145,7 @@ int cmd_info(int argc, char** argv) {
     }
     loaders::ObjOptions options;
     options.asset_root = asset_root;
+    options.threads = threads;
     const loaders::ObjResult result = loaders::read_obj(path, options);
     print_diagnostics(result.diagnostics);
     if (!result.ok()) return k_exit_failed;

@@ -100,7 +100,9 @@ void MeshBuilder::build(Mesh& out, bool generate) {
     release(heads_);
     release(texcoord_heads_);
     release(next_);
+    // Each raw list goes as soon as its output array is written, before the next one is filled.
     fill(out.positions, n, [&](std::size_t u) { return raw.positions_raw[at(keys_[u].v)]; });
+    release(raw.positions_raw);  // normal generation reads out.positions
     if (any_vt_) {
         fill(out.texcoords, n, [&](std::size_t u) {
             return keys_[u].vt < 0 ? glm::vec2(0.0f) : raw.texcoords_raw[at(keys_[u].vt)];
@@ -110,7 +112,6 @@ void MeshBuilder::build(Mesh& out, bool generate) {
     if (!raw.colors_raw.empty())
         fill(out.colors, n, [&](std::size_t u) { return glm::vec4(raw.colors_raw[at(keys_[u].v)], 1.0f); });
     release(raw.colors_raw);
-    release(raw.positions_raw);  // normal generation reads out.positions
     if (any_vn_ || (generate && any_missing_vn_ && n > 0)) {
         fill(out.normals, n, [&](std::size_t u) {
             return keys_[u].vn < 0 ? glm::vec3(0.0f) : raw.normals_raw[at(keys_[u].vn)];

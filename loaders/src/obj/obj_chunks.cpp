@@ -89,28 +89,54 @@ std::vector<TextChunk> split_chunks(std::string_view text, std::size_t target) {
     return chunks;
 }
 
-std::size_t check_chunks(std::string_view text, const std::vector<TextChunk>& chunks, int threads,
-                         std::vector<StatementCounts>& counts, core::InputFile* pages) {
-    counts.assign(chunks.size(), StatementCounts{});
-    std::vector<std::size_t> bad(chunks.size(), std::string_view::npos);
+std::size_t check_text_in_chunks(std::string_view text, std::size_t chunk_bytes, int threads,
+                                 std::vector<TextChunk>& chunks, std::vector<StatementCounts>& counts,
+                                 core::InputFile* pages) {
+    // The text is checked a window at a time: the window is cut into chunks and each chunk
+    // checked while its pages are fresh, and then the window's pages go back in one system call
+    // (each one in a process of several threads makes every CPU running it flush its TLB).
+    // Cutting the whole text first would map a fault-around block at every cut, tens of
+    // megabytes for a large file, all at once.
+    constexpr std::size_t k_window_bytes = std::size_t{4} << 20;
+    const std::vector<TextChunk> windows = split_chunks(text, std::max(k_window_bytes, chunk_bytes));
+    struct Checked {
+        std::vector<TextChunk> chunks;
+        std::vector<StatementCounts> counts;
+        std::size_t bad = std::string_view::npos;  // in the text
+    };
+    std::vector<Checked> checked(windows.size());
     std::atomic<std::size_t> next{0};
-    std::atomic<std::size_t> first_bad{chunks.size()};  // the first chunk found to hold a bad byte
+    std::atomic<std::size_t> first_bad{windows.size()};  // the first window found to hold a bad byte
     auto work = [&] {
-        for (std::size_t i = next++; i < chunks.size() && i < first_bad.load(); i = next++) {
-            const TextChunk& c = chunks[i];
-            bad[i] = find_invalid_text(text.substr(c.begin, c.size()), &counts[i]);
-            if (bad[i] != std::string_view::npos) {
+        for (std::size_t w = next++; w < windows.size() && w < first_bad.load(); w = next++) {
+            const TextChunk& window = windows[w];
+            Checked& out = checked[w];
+            out.chunks = split_chunks(text.substr(window.begin, window.size()), chunk_bytes);
+            out.counts.assign(out.chunks.size(), StatementCounts{});
+            for (std::size_t i = 0; i < out.chunks.size(); ++i) {
+                TextChunk& c = out.chunks[i];
+                c.begin += window.begin, c.end += window.begin;
+                const std::size_t bad = find_invalid_text(text.substr(c.begin, c.size()), &out.counts[i]);
+                if (bad == std::string_view::npos) continue;
+                out.bad = c.begin + bad;
                 std::size_t seen = first_bad.load();
-                while (i < seen && !first_bad.compare_exchange_weak(seen, i)) {
+                while (w < seen && !first_bad.compare_exchange_weak(seen, w)) {
                 }
+                break;
             }
-            if (pages != nullptr) pages->release_between(text.data() + c.begin, text.data() + c.end);
+            if (pages != nullptr) pages->release_between(text.data() + window.begin, text.data() + window.end);
         }
     };
-    run_on_threads(std::min<int>(threads, static_cast<int>(chunks.size())), work);
-    // Every chunk before the first bad one was handed out before it, hence checked.
-    const std::size_t i = first_bad.load();
-    return i < chunks.size() ? chunks[i].begin + bad[i] : std::string_view::npos;
+    run_on_threads(std::min<int>(threads, static_cast<int>(windows.size())), work);
+    chunks.clear();
+    counts.clear();
+    for (Checked& c : checked) {  // windows never started have no chunks
+        chunks.insert(chunks.end(), c.chunks.begin(), c.chunks.end());
+        counts.insert(counts.end(), c.counts.begin(), c.counts.end());
+    }
+    // Every window before the first bad one was handed out before it, hence checked.
+    const std::size_t w = first_bad.load();
+    return w < windows.size() ? checked[w].bad : std::string_view::npos;
 }
 
 void read_chunk(std::string_view text, const ListCounts& base, bool keep_lines, ChunkOutput& out) {
@@ -123,6 +149,20 @@ void read_chunk(std::string_view text, const ListCounts& base, bool keep_lines, 
     out.corners.clear();
     out.faces.clear();
     out.escapes.clear();
+    // Room for as many plain lines as the chunk can hold (the shortest is 8 bytes, "f 1 2 3\n"),
+    // taken once per slot: growing by doubling would leave the freed smaller buffers in the
+    // thread's heap, resident, while the reservation costs address space only until written.
+    const std::size_t most = text.size() / 8 + 16;
+    out.positions.reserve(most);
+    out.position_lines.reserve(most);
+    out.texcoords.reserve(most);
+    out.normals.reserve(most);
+    out.corners.reserve(3 * most);
+    out.faces.reserve(most);
+    if (keep_lines) {
+        out.texcoord_lines.reserve(most);
+        out.normal_lines.reserve(most);
+    }
     const char* const begin = text.data();
     const char* const end = begin + text.size();
     const char* p = begin;
@@ -219,7 +259,9 @@ void read_chunks_in_order(std::string_view text, const std::vector<TextChunk>& c
                           const std::function<bool(std::size_t, const ChunkOutput&)>& apply) {
     const std::size_t n = chunks.size();
     // Chunk i is read into slot i % slot_count, once chunk i - slot_count has been applied.
-    const std::size_t slot_count = std::min<std::size_t>(n, 2 * static_cast<std::size_t>(threads) + 2);
+    // Enough for every thread to read one chunk while the applier works on another, and no
+    // more: the outputs waiting are memory at the parse's peak.
+    const std::size_t slot_count = std::min<std::size_t>(n, static_cast<std::size_t>(threads) + 1);
     struct Slot {
         ChunkOutput output;
         std::size_t chunk = 0;

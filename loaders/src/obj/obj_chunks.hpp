@@ -40,13 +40,15 @@ struct TextChunk {
 /// text. So a text without line ends (a binary file) is never searched far ahead of its check.
 std::vector<TextChunk> split_chunks(std::string_view text, std::size_t target);
 
-/// find_invalid_text over every chunk on up to `threads` threads (the calling one included),
-/// each chunk's statement counts into `counts` (resized to the chunks). Chunks are taken in file
-/// order and none is started after one before it failed, so the answer is the offset (in `text`)
-/// of the text's first bad byte, or npos, as one pass finds it. With `pages`, each chunk's whole
-/// pages are handed back once checked.
-std::size_t check_chunks(std::string_view text, const std::vector<TextChunk>& chunks, int threads,
-                         std::vector<StatementCounts>& counts, core::InputFile* pages);
+/// find_invalid_text over `text` on up to `threads` threads (the calling one included), which
+/// also cuts it into `chunks` of about `chunk_bytes` (split_chunks, window by window) with the
+/// statement counts of each. Windows of the text are taken in file order and none is started
+/// after one before it failed, so the answer is the offset of the text's first bad byte, or
+/// npos, as one pass finds it. With `pages`, each window's whole pages are handed back once
+/// checked.
+std::size_t check_text_in_chunks(std::string_view text, std::size_t chunk_bytes, int threads,
+                                 std::vector<TextChunk>& chunks, std::vector<StatementCounts>& counts,
+                                 core::InputFile* pages);
 
 /// A plain face a worker read: its physical line (counted from the chunk's first, 0) and how
 /// many corners it has (ChunkOutput::corners, in order).

@@ -21,7 +21,7 @@ struct ParseStats {
 /// How the parallel parse cuts the text (tests make the chunks small).
 struct ParseTuning {
     /// Texts up to this size are parsed on one thread; larger ones in chunks of about this size.
-    std::size_t chunk_bytes = std::size_t{256} << 10;
+    std::size_t chunk_bytes = std::size_t{128} << 10;
 };
 
 /// parse_obj. `pages`, when not null, is the file that holds `text`: the parser hands back the

@@ -48,8 +48,8 @@ using detail::k_absent;
 using detail::plain_floats;
 
 /// How far the parse moves between two hand-backs of the text's pages behind it: few enough
-/// system calls, little enough memory.
-constexpr std::ptrdiff_t k_release_step = std::ptrdiff_t{4} << 20;
+/// system calls (a hundred for a 100 MB file), little enough memory.
+constexpr std::ptrdiff_t k_release_step = std::ptrdiff_t{1} << 20;
 
 /// Smoothing keys: 0 is the implicit group of a file without `s`, N is `s N` (N < 2^31, larger
 /// numbers are rejected), and faceted faces (`s off`) get a key of their own with the top bit
@@ -68,10 +68,7 @@ public:
     void run() {
         if (!detail::check_text_start(text_, sink_)) return finish_failed();
         const int threads = detail::thread_count(options_.threads);
-        if (threads > 1 && text_.size() > chunk_bytes_) {
-            const std::vector<detail::TextChunk> chunks = detail::split_chunks(text_, chunk_bytes_);
-            if (chunks.size() > 1) return run_chunked(chunks, threads);
-        }
+        if (threads > 1 && text_.size() > chunk_bytes_) return run_chunked(threads);
         detail::StatementCounts counts;
         if (!detail::check_text_rest(text_, sink_, &counts, pages_)) return finish_failed();
         if (pages_ != nullptr) pages_->reread();
@@ -111,14 +108,15 @@ private:
     }
 
     // ---- the parallel parse ------------------------------------------------------------------
-    /// The text as `chunks`, read on `threads` threads (obj_chunks.hpp): the text check and the
+    /// The text in chunks, read on `threads` threads (obj_chunks.hpp): the text check and the
     /// statement counts chunk by chunk, then the chunks' plain lines by the workers while this
     /// thread applies each chunk in file order (apply_chunk). The result is the one-thread
     /// parse's, bit for bit, with the same diagnostics in the same order.
-    void run_chunked(const std::vector<detail::TextChunk>& chunks, int threads) {
-        chunk_count_ = chunks.size();
+    void run_chunked(int threads) {
+        std::vector<detail::TextChunk> chunks;
         std::vector<detail::StatementCounts> counts;
-        const std::size_t bad = detail::check_chunks(text_, chunks, threads, counts, pages_);
+        const std::size_t bad = detail::check_text_in_chunks(text_, chunk_bytes_, threads, chunks, counts, pages_);
+        chunk_count_ = chunks.size();
         if (bad != std::string_view::npos) {
             detail::report_not_text(text_, bad, sink_);
             return finish_failed();
@@ -547,6 +545,8 @@ private:
         const std::string_view name = fields.rest();
         const auto [it, inserted] = material_ids_.try_emplace(std::string(name), static_cast<std::int32_t>(used_materials_.size()));
         if (inserted) used_materials_.push_back(UsedMaterial{std::string(name), where(name.empty() ? at : name.data())});
+        // The triangles before the first usemtl have the default material (emit_triangle).
+        if (used_materials_.size() == 1) result_.mesh.triangle_material.resize(result_.mesh.triangle_count(), -1);
         current_material_ = it->second;
     }
 
@@ -709,7 +709,9 @@ private:
         // One append of three (GCC does not inline three push_backs into this large parser).
         const std::uint32_t triangle[3] = {a, b, c};
         out.indices.insert(out.indices.end(), triangle, triangle + 3);
-        out.triangle_material.push_back(current_material_);  // a used_materials_ index until the end
+        // A used_materials_ index until the end; none are written before the first usemtl (the
+        // -1s of those triangles are filled in once the tables are gone: less memory at the peak).
+        if (!used_materials_.empty()) out.triangle_material.push_back(current_material_);
         ++out.groups.back().triangle_count;
         if (sources_ != nullptr) sources_->face_lines.push_back(face_line_);
         if (!out.primitive_order.empty()) add_primitive_run(out, PrimitiveKind::triangles, 1);
@@ -882,6 +884,7 @@ void ObjParser::finish() {
     Mesh& out = result_.mesh;
     const bool generate = options_.generate_normals;
     builder_.build(out, generate);
+    out.triangle_material.resize(out.triangle_count(), -1);  // the triangles before any usemtl
     if (out.normals_generated && out.indices.empty()) {  // lines and points only: nothing to generate from
         out.normals.clear();
         out.normals_generated = false;
