@@ -74,7 +74,7 @@ std::vector<TextChunk> split_chunks(std::string_view text, std::size_t target) {
                 }
                 window = newline - begin;
             }
-            const std::size_t reach = std::min(text.size(), begin + std::max(16 * target, k_min_reach));
+            const std::size_t reach = std::min(text.size(), begin + target + std::max(target, k_min_reach));
             for (std::size_t from = begin + target; end == text.size() && from < reach;) {
                 const void* found = std::memchr(text.data() + from, '\n', reach - from);
                 if (found == nullptr) break;

@@ -36,7 +36,7 @@ struct TextChunk {
 /// Cuts `text` into chunks of about `target` bytes, each ending just after a '\n' whose physical
 /// line does not end in a backslash (so a continued line never spans two chunks, and a UTF-8
 /// sequence never does either): the last such '\n' within `target` bytes, else the first one
-/// after them within 16 times `target` (at least 64 KiB), else the chunk runs to the end of the
+/// in the `target` bytes after them (at least 64 KiB), else the chunk runs to the end of the
 /// text. So a text without line ends (a binary file) is never searched far ahead of its check.
 std::vector<TextChunk> split_chunks(std::string_view text, std::size_t target);
 
