@@ -1,7 +1,8 @@
-# Tests of mmm::scene (scene/README.md). The timeline of an animation (timeline_test.cpp, the
+# Tests of mmm::scene (scene/README.md). How a pair of meshes is loaded at once (pair_loading_test.cpp),
+# the timeline of an animation (timeline_test.cpp, the
 # library alone), and its playback by mmm sequence, the viewer's session and scene::Player frame by frame
 # (playback_test.cpp, which runs the built mmm and drives the viewer's state without a window).
-add_executable(mmm_scene_tests timeline_test.cpp)
+add_executable(mmm_scene_tests timeline_test.cpp pair_loading_test.cpp)
 target_link_libraries(mmm_scene_tests PRIVATE mmm::scene mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(mmm_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scene)
 
