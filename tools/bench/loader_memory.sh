@@ -2,7 +2,9 @@
 # The OBJ loader's whole-process time and memory, as a user meets them: `mmm info` on the
 # 1M-triangle v/vt/vn grid (make_edge_scenes.py) against fast_obj loading the same file once in
 # its own process (peer-fast-obj-load), timed from outside with /usr/bin/time in paired,
-# alternating runs, medians of the runs: wall clock, peak RSS, minor page faults.
+# alternating runs, medians of the runs: wall clock, CPU time (user + system), peak RSS, minor
+# page faults. mmm parses on every core (its default; fast_obj reads on one thread); a third row,
+# `mmm info --threads 1`, is the one-thread parse in the same runs.
 # Goals: mmm at least 2x faster than fast_obj, at most 64 MiB peak.
 #
 #   tools/bench/loader_memory.sh [--build DIR] [--work DIR] [--runs N] [--write FILE]
@@ -25,7 +27,7 @@ while [ $# -gt 0 ]; do
     --work) work=$2; shift ;;
     --runs) runs=$2; shift ;;
     --write) write=$(realpath -m "$2"); shift ;;
-    -h|--help) sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,19p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "loader_memory: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -43,29 +45,32 @@ done
 cd "$work"
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 
-# measure NAME CMD...: one run; appends "wall_s max_rss_kib minor_faults" to NAME.times. The wall
-# time is bash's microsecond clock around the run (/usr/bin/time's %e counts whole hundredths of a second).
+# measure NAME CMD...: one run; appends "wall_s max_rss_kib minor_faults cpu_s" to NAME.times. The
+# wall time is bash's microsecond clock around the run (/usr/bin/time's %e counts whole hundredths
+# of a second); the CPU time is /usr/bin/time's user + system (of every thread).
 measure() {
   local name=$1 start end; shift
   start=$EPOCHREALTIME
-  /usr/bin/time -f '%M %R' -o "$work/.time" "$@" >/dev/null 2>"$work/$name.stderr" ||
+  /usr/bin/time -f '%M %R %U %S' -o "$work/.time" "$@" >/dev/null 2>"$work/$name.stderr" ||
     { echo "loader_memory: error: $name failed: $(tail -3 "$work/$name.stderr")" >&2; exit 1; }
   end=$EPOCHREALTIME
-  echo "$(awk -v a="${start/,/.}" -v b="${end/,/.}" 'BEGIN { printf "%.6f", b - a }') $(cat "$work/.time")" >>"$work/$name.times"
+  echo "$(awk -v a="${start/,/.}" -v b="${end/,/.}" 'BEGIN { printf "%.6f", b - a }') $(awk '{ printf "%s %s %.2f", $1, $2, $3 + $4 }' "$work/.time")" >>"$work/$name.times"
 }
 median() {  # NAME COLUMN
   awk -v c="$2" '{ print $c }' "$work/$1.times" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
 }
-a_cmd=("$mmm" info grid_1m.obj); b_cmd=("$peer" grid_1m.obj)
-rm -f "$work/info_1m.times" "$work/fast_obj_1m.times"
+a_cmd=("$mmm" info grid_1m.obj); b_cmd=("$peer" grid_1m.obj); c_cmd=("$mmm" info --threads 1 grid_1m.obj)
+rm -f "$work/info_1m.times" "$work/fast_obj_1m.times" "$work/info_1m_t1.times"
 measure info_1m "${a_cmd[@]}"; measure fast_obj_1m "${b_cmd[@]}"  # warm the page cache, not counted
 rm -f "$work/info_1m.times" "$work/fast_obj_1m.times"
 for ((i = 0; i < runs; ++i)); do
   measure info_1m "${a_cmd[@]}"
   measure fast_obj_1m "${b_cmd[@]}"
+  measure info_1m_t1 "${c_cmd[@]}"
 done
 row() {  # label name
-  printf '| %s | %s | %s | %s |\n' "$1" "$(awk -v w="$(median "$2" 1)" 'BEGIN { printf "%.3f s", w }')" \
+  printf '| %s | %s | %s | %s | %s |\n' "$1" "$(awk -v w="$(median "$2" 1)" 'BEGIN { printf "%.3f s", w }')" \
+    "$(awk -v c="$(median "$2" 4)" 'BEGIN { printf "%.2f s", c }')" \
     "$(awk -v r="$(median "$2" 2)" 'BEGIN { printf "%.1f MiB", r / 1024 }')" "$(median "$2" 3)"
 }
 {
@@ -73,14 +78,16 @@ row() {  # label name
   echo
   echo "Written by \`tools/bench/loader_memory.sh\` on $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$repo" rev-parse --short HEAD)$(git -C "$repo" diff --quiet HEAD -- . 2>/dev/null || echo '+changes'),"
   echo "$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), $(nproc) cores, load average $load_before before and $(cut -d' ' -f1-3 /proc/loadavg) after the run."
-  echo "Medians of $runs paired, alternating runs (\`/usr/bin/time\`: wall clock, peak RSS, minor page faults) on"
+  echo "Medians of $runs paired, alternating runs (\`/usr/bin/time\`: wall clock, CPU time of all threads, peak RSS, minor page faults) on"
   echo "\`grid_1m.obj\` ($(stat -c %s grid_1m.obj) bytes, $(grep -c '^f ' grid_1m.obj) faces, from \`make_edge_scenes.py\`), after one unmeasured run each."
+  echo "mmm parses on all $(nproc) cores (its default: the text in chunks, joined in file order); fast_obj reads on one thread."
   echo "Goals: mmm at least 2× faster than fast_obj, at most 64 MiB peak. Do not copy these figures elsewhere; link this file."
   echo
-  echo "| whole process | wall | peak RSS | minor faults |"
-  echo "|---|---:|---:|---:|"
+  echo "| whole process | wall | CPU | peak RSS | minor faults |"
+  echo "|---|---:|---:|---:|---:|"
   row '`mmm info grid_1m.obj`' info_1m
   row 'fast_obj (`peer-fast-obj-load grid_1m.obj`)' fast_obj_1m
+  row '`mmm info --threads 1 grid_1m.obj`' info_1m_t1
   echo
   echo "mmm faster by $(awk -v a="$(median info_1m 1)" -v b="$(median fast_obj_1m 1)" 'BEGIN { printf "%.2f×", b / a }') (wall, medians)."
 } >"$work/loader-memory-results.md"
