@@ -39,13 +39,16 @@ inline void check_mesh_arrays(const Mesh& m) {
     for (std::uint32_t i : m.indices) require(i < n, "index out of range");
 }
 
-/// The parallel parse (obj_chunks.hpp) in chunks of a few bytes on two threads must give the
-/// one-thread result exactly: every array bit for bit, the diagnostics in the same order.
+/// The parallel parse (obj_chunks.hpp) in chunks of a few bytes must give the one-thread result
+/// exactly: every array bit for bit, the diagnostics in the same order. One input in eight runs
+/// it on two threads; the others take the same path on the calling thread alone (starting a
+/// thread per input would slow the fuzzing down several times).
 inline void check_obj_chunked(std::string_view text, const ObjResult& serial) {
     ObjOptions options;
-    options.threads = 2;
     detail::ParseTuning tuning;
     tuning.chunk_bytes = 1 + (text.size() * 7) % 97;  // varies with the input, so every size is tried
+    options.threads = text.size() % 8 == 0 ? 2 : 1;
+    tuning.chunks_on_one_thread = true;
     const ObjResult chunked = detail::parse_obj_text(text, "fuzz.obj", {}, options, nullptr, nullptr, tuning);
     require(compare::difference(serial, chunked).empty(), "the parallel parse differs from the one-thread parse");
 }
@@ -76,9 +79,16 @@ inline void check_obj(std::string_view text) {
     const ObjResult back = parse_obj(format_obj(m), "written.obj", {}, no_generation);
     require(back.ok(), "written OBJ does not parse");
     const Mesh& b = back.mesh;
-    require(b.positions.size() == m.positions.size() && b.indices.size() == m.indices.size(), "round trip sizes");
-    require(b.normals.size() == m.normals.size() && b.texcoords.size() == m.texcoords.size() &&
-                b.colors.size() == m.colors.size(),
+    // format_obj writes no lines or points, so a vertex only they use is not read back: the
+    // vertex arrays then differ in length, the triangles still not.
+    const bool triangles_only = m.line_indices.empty() && m.point_indices.empty();
+    require(b.indices.size() == m.indices.size(), "round trip sizes");
+    require(!triangles_only || b.positions.size() == m.positions.size(), "round trip vertex count");
+    require(b.normals.empty() == m.normals.empty() && b.texcoords.empty() == m.texcoords.empty() &&
+                b.colors.empty() == m.colors.empty(),
+            "round trip attributes");
+    require(!triangles_only || (b.normals.size() == m.normals.size() && b.texcoords.size() == m.texcoords.size() &&
+                                b.colors.size() == m.colors.size()),
             "round trip attribute sizes");
     for (std::size_t k = 0; k < m.indices.size(); ++k) {
         const std::uint32_t u = m.indices[k], w = b.indices[k];

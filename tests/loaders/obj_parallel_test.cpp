@@ -26,10 +26,12 @@ ObjResult parse_chunked(std::string_view text, std::size_t chunk_bytes, int thre
     options.threads = threads;
     ParseTuning tuning;
     tuning.chunk_bytes = chunk_bytes;
+    tuning.chunks_on_one_thread = threads == 1;
     return parse_obj_text(text, "t.obj", base, options, nullptr, &stats, tuning);
 }
 
-/// Parses `text` alone and in chunks of 1 .. max_chunk bytes on 2 and 3 threads: every result
+/// Parses `text` alone and in chunks of 1 .. max_chunk bytes on 1 (the chunked path on the calling
+/// thread alone), 2 and 3 threads: every result
 /// must equal the one-thread one. Returns how many of the chunked parses some chunk of which was
 /// read again alone (a wrong guess of the counts).
 std::size_t expect_same_for_every_split(std::string_view text, std::size_t max_chunk, ObjOptions options = {},
@@ -37,7 +39,7 @@ std::size_t expect_same_for_every_split(std::string_view text, std::size_t max_c
     const ObjResult serial = parse_serial(text, options, base);
     std::size_t read_alone = 0;
     for (std::size_t chunk = 1; chunk <= max_chunk; ++chunk) {
-        for (int threads : {2, 3}) {
+        for (int threads : {1, 2, 3}) {
             ParseStats stats;
             const ObjResult parallel = parse_chunked(text, chunk, threads, stats, options, base);
             EXPECT_EQ(compare::difference(serial, parallel), "") << "chunks of " << chunk << " bytes, " << threads << " threads";

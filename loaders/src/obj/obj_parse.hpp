@@ -22,6 +22,9 @@ struct ParseStats {
 struct ParseTuning {
     /// Texts up to this size are parsed on one thread; larger ones in chunks of about this size.
     std::size_t chunk_bytes = std::size_t{128} << 10;
+    /// Take the chunked path even on one thread (the calling thread then reads every chunk
+    /// itself): the fuzz target's way to check it without starting a thread per input.
+    bool chunks_on_one_thread = false;
 };
 
 /// parse_obj. `pages`, when not null, is the file that holds `text`: the parser hands back the

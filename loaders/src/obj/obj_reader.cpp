@@ -60,15 +60,16 @@ class ObjParser {
 public:
     /// `pages`, when given, holds `text` and is told which of it has been read (may be null).
     ObjParser(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
-              const ObjOptions& options, core::InputFile* pages, std::size_t chunk_bytes, ObjResult& result)
+              const ObjOptions& options, core::InputFile* pages, const detail::ParseTuning& tuning, ObjResult& result)
         : text_(text), base_dir_(base_dir), asset_root_(options.asset_root.empty() ? base_dir : options.asset_root),
-          options_(options), pages_(pages), chunk_bytes_(chunk_bytes), result_(result), sink_(result.diagnostics, file_name),
+          options_(options), pages_(pages), chunk_bytes_(tuning.chunk_bytes),
+          chunks_on_one_thread_(tuning.chunks_on_one_thread), result_(result), sink_(result.diagnostics, file_name),
           cursor_(text), sources_(options.record_sources ? &result.sources : nullptr) {}
 
     void run() {
         if (!detail::check_text_start(text_, sink_)) return finish_failed();
         const int threads = detail::thread_count(options_.threads);
-        if (threads > 1 && text_.size() > chunk_bytes_) return run_chunked(threads);
+        if ((threads > 1 || chunks_on_one_thread_) && text_.size() > chunk_bytes_) return run_chunked(threads);
         detail::StatementCounts counts;
         if (!detail::check_text_rest(text_, sink_, &counts, pages_)) return finish_failed();
         if (pages_ != nullptr) pages_->reread();
@@ -785,6 +786,7 @@ private:
     const ObjOptions& options_;
     core::InputFile* pages_;
     std::size_t chunk_bytes_;  ///< the parallel parse's chunk size (obj_chunks.hpp)
+    bool chunks_on_one_thread_;
     ObjResult& result_;
     DiagSink sink_;
     detail::LineCursor cursor_;
@@ -975,7 +977,7 @@ namespace detail {
 ObjResult parse_obj_text(std::string_view text, const std::string& file_name, const std::filesystem::path& base_dir,
                          const ObjOptions& options, core::InputFile* pages, ParseStats* stats, const ParseTuning& tuning) {
     ObjResult result;
-    ObjParser parser(text, file_name, base_dir, options, pages, tuning.chunk_bytes, result);
+    ObjParser parser(text, file_name, base_dir, options, pages, tuning, result);
     parser.run();
     if (stats != nullptr) {
         stats->arena_bytes = parser.arena_bytes();
