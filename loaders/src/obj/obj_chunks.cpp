@@ -230,12 +230,12 @@ void read_chunk(std::string_view text, const ListCounts& base, bool keep_lines, 
         // An escape: the logical line as the general path will see it, and whether its keyword
         // adds to a list (every v, vt and vn statement does, even a wrong one).
         ChunkEscape escape;
-        escape.offset = static_cast<std::uint32_t>(p - begin);
+        escape.offset = static_cast<std::size_t>(p - begin);
         escape.line = line;
-        escape.positions = static_cast<std::uint32_t>(out.positions.size());
-        escape.texcoords = static_cast<std::uint32_t>(out.texcoords.size());
-        escape.normals = static_cast<std::uint32_t>(out.normals.size());
-        escape.faces = static_cast<std::uint32_t>(out.faces.size());
+        escape.positions = out.positions.size();
+        escape.texcoords = out.texcoords.size();
+        escape.normals = out.normals.size();
+        escape.faces = out.faces.size();
         cursor.restart(std::string_view(p, static_cast<std::size_t>(end - p)), static_cast<int>(line));
         std::string_view logical;
         cursor.next(logical);

@@ -59,9 +59,9 @@ struct ChunkFace {
 
 /// A line the worker left to the applying thread, and what the chunk held before it.
 struct ChunkEscape {
-    std::uint32_t offset = 0;  ///< of its first byte, in the chunk
-    std::uint32_t line = 0;    ///< its first physical line, counted from the chunk's first (0)
-    std::uint32_t positions = 0, texcoords = 0, normals = 0, faces = 0;  ///< plain ones before it
+    std::size_t offset = 0;   ///< of its first byte, in the chunk (a chunk may be most of a huge file)
+    std::uint32_t line = 0;   ///< its first physical line, counted from the chunk's first (0)
+    std::size_t positions = 0, texcoords = 0, normals = 0, faces = 0;  ///< plain ones before it
     ListCounts after;  ///< the chunk's own v / vt / vn statements up to and including it
 };
 

@@ -1,6 +1,8 @@
 // Wavefront OBJ reader: one pass over the text, building unified vertices as faces arrive.
 // Plain `v` / `vt` / `vn` / `f` lines are read in place, straight from the text; every other
-// line goes through the general LineCursor / FieldCursor path (see parse_lines).
+// line goes through the general LineCursor / FieldCursor path (see parse_lines). A large text on
+// several threads: chunks whose plain lines workers read, applied here in file order with the
+// same state and the same general path for the rest (run_chunked, obj_chunks.hpp).
 //
 // Reference: "Object Files (.obj)", Wavefront Advanced Visualizer manual, Appendix B1 (the
 // de-facto OBJ spec). Where real exporters disagree with it, the choice is stated here.
