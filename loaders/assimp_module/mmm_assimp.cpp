@@ -350,7 +350,7 @@ void read(const char* path, const mmm_assimp_limits& limits, Result& r) {
 
 /// What a read returns when not even its result can be allocated.
 const mmm_assimp_scene k_out_of_memory{2, "out of memory", "", 0, nullptr, nullptr, nullptr, nullptr,
-                                       0, nullptr, nullptr, 0, nullptr, 0, 0, 0};
+                                       0, nullptr, nullptr, 0, nullptr, 0, 0, 0, 0, nullptr};
 
 extern "C" {
 
