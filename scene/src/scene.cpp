@@ -5,6 +5,7 @@
 #include "mmm/scene/player.hpp"
 #include "mmm/loaders/assimp.hpp"
 #include "mmm/loaders/md3.hpp"
+#include "mmm/loaders/mdl.hpp"
 #include "scene_internal.hpp"
 
 #include <algorithm>
@@ -147,8 +148,10 @@ bool needs_sampler_mipmaps(const SceneSpec& spec) {
 /// Materials of A with their textures: texture0 = A's map_Kd, texture1 = map_Kd of B's material
 /// with the same index (falling back to texture0, so a pair where only A is textured does not
 /// dissolve into nothing); --texture0/--texture1 replace them for every material.
-void convert_materials(const SceneSpec& spec, const loaders::Mesh& a, const loaders::Mesh* b, SceneAssets& out) {
+void convert_materials(const SceneSpec& spec, const loaders::Mesh& a, const loaders::Mesh* b,
+                       const std::vector<PaintedImage>& painted, SceneAssets& out) {
     TextureTable textures(out.scene, out.diagnostics, needs_sampler_mipmaps(spec), spec.limits);
+    for (const PaintedImage& image : painted) textures.preload(image.key, image.image);
     const std::string a_name = out.key_names[0];
     auto unit_textures = [&](const loaders::Material* ma, const loaders::Material* mb, raster::Material& m) {
         std::optional<std::filesystem::path> t0 = spec.texture0.path;
@@ -502,22 +505,87 @@ static std::vector<loaders::Mesh> read_md3_keys(const SceneSpec& spec, const Md2
     return animation_keys(md3, result.model.frames, result.model.animations, out);
 }
 
+/// An MDL's first skin painted with the source's palette, as the frames' material (its key in
+/// `painted`). A skin over the texture limit is an error.
+static void paint_mdl_skin(const SceneSpec& spec, const Md2Keyframes& mdl, loaders::MdlModel& model,
+                           std::vector<PaintedImage>& painted, SceneAssets& out) {
+    const loaders::MdlPaletteResult palette = loaders::read_mdl_palette(mdl.palette, spec.limits);
+    append(out.diagnostics, palette.diagnostics);
+    if (!palette.ok()) return;
+    const std::uint64_t pixels = std::uint64_t(model.skin_width) * std::uint64_t(model.skin_height);
+    if (pixels > spec.limits.max_texture_pixels) {
+        out.diagnostics.push_back(make_error(core::DiagCode::too_large, mdl.path.string(),
+                                             "skin 0 is " + std::to_string(model.skin_width) + " x " +
+                                                 std::to_string(model.skin_height) + " texels, over the texture limit of " +
+                                                 std::to_string(spec.limits.max_texture_pixels) + " (--max-texture-pixels)"));
+        return;
+    }
+    const std::string key = mdl.path.generic_string() + "#skin0";
+    painted.push_back(PaintedImage{key, loaders::mdl_skin_image(model, 0, 0, palette.palette)});
+    const std::vector<loaders::Material> materials = [&] {
+        loaders::Material m;  // the skin's colours as painted, as an MD2 skin's material
+        m.name = "skin";
+        m.ambient = glm::vec3(0.0f);
+        m.diffuse = glm::vec3(1.0f);
+        m.illum = 1;
+        m.map_Kd.path = key;
+        return std::vector<loaders::Material>{m};
+    }();
+    for (loaders::Md2Frame& frame : model.frames) {
+        frame.mesh.materials = materials;
+        frame.mesh.triangle_material.assign(frame.mesh.triangle_count(), 0);
+    }
+}
+
+/// The keys of an MDL source (the Md2Keyframes source plays it too): a given texture0 is its
+/// skin; else its first skin painted with the palette; else an image named after the model next
+/// to it; else untextured, with a warning saying how to texture it.
+static std::vector<loaders::Mesh> read_mdl_keys(const SceneSpec& spec, const Md2Keyframes& mdl,
+                                                std::vector<PaintedImage>& painted, SceneAssets& out) {
+    loaders::MdlOptions options;
+    options.limits = spec.limits;
+    if (spec.texture0.path) options.skin = spec.texture0.path->string();
+    options.find_skin = mdl.palette.empty();
+    loaders::MdlResult result = loaders::read_mdl(mdl.path, options);
+    append(out.diagnostics, result.diagnostics);
+    if (!result.ok()) return {};
+    if (!spec.texture0.path && !mdl.palette.empty()) {
+        paint_mdl_skin(spec, mdl, result.model, painted, out);
+        if (!out.ok()) return {};
+    } else if (result.model.skin.empty()) {
+        out.diagnostics.push_back(make_warning(
+            core::DiagCode::texture_missing, mdl.path.string(),
+            "drawn untextured: its skins are indices into Quake's palette, which the file does not hold; give the "
+            "palette (--palette palette.lmp) or a skin image (--texture0, or an image named after the model next to it)"));
+    }
+    return animation_keys(mdl, result.model.frames, result.model.animations, out);
+}
+
 bool is_keyframe_model(const std::filesystem::path& path) {
     const std::string ext = lower_extension(path);
-    return ext == ".md2" || ext == ".md3";
+    return ext == ".md2" || ext == ".md3" || ext == ".mdl";
 }
 
 /// load_assets once the meshes are read: keys, the layout check, materials, lights, camera.
 static void finish_assets(const SceneSpec& spec, std::vector<loaders::Mesh>& meshes,
-                          const std::optional<LoadedMesh>& framing, SceneAssets& out);
+                          const std::optional<LoadedMesh>& framing, SceneAssets& out,
+                          const std::vector<PaintedImage>& painted = {});
 
 SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem::path>& paths) {
     if (const GltfScene* gltf = std::get_if<GltfScene>(&spec.source)) return load_gltf_assets(spec, *gltf);
     SceneAssets out;
     if (const Md2Keyframes* md2 = std::get_if<Md2Keyframes>(&spec.source)) {
-        std::vector<loaders::Mesh> meshes = lower_extension(md2->path) == ".md3" ? read_md3_keys(spec, *md2, out)
-                                                                                   : read_md2_keys(spec, *md2, out);
-        if (out.ok()) finish_assets(spec, meshes, std::nullopt, out);
+        const std::string extension = lower_extension(md2->path);
+        if (!md2->palette.empty() && extension != ".mdl") {
+            out.diagnostics.push_back(make_error(core::DiagCode::invalid_scene, md2->path.string(),
+                                                 "a palette is for a Quake I MDL model's skins, not this model's"));
+            return out;
+        }
+        std::vector<PaintedImage> painted;
+        std::vector<loaders::Mesh> meshes = extension == ".md3"   ? read_md3_keys(spec, *md2, out)
+                                            : extension == ".mdl" ? read_mdl_keys(spec, *md2, painted, out)
+                                                                  : read_md2_keys(spec, *md2, out);
+        if (out.ok()) finish_assets(spec, meshes, std::nullopt, out, painted);
         return out;
     }
     // The first key of a keyframe scene, when it is not the first loaded, is read with the
@@ -545,7 +613,8 @@ SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem
 }
 
 static void finish_assets(const SceneSpec& spec, std::vector<loaders::Mesh>& meshes,
-                          const std::optional<LoadedMesh>& framing, SceneAssets& out) {
+                          const std::optional<LoadedMesh>& framing, SceneAssets& out,
+                          const std::vector<PaintedImage>& painted) {
     for (loaders::Mesh& mesh : meshes) out.keys.push_back(take_frame(mesh));
     for (std::size_t i = 1; i < out.keys.size(); ++i) {
         std::string problem = morph::check_compatible(out.keys[0], out.keys[i], out.key_names[0], out.key_names[i]);
@@ -565,7 +634,7 @@ static void finish_assets(const SceneSpec& spec, std::vector<loaders::Mesh>& mes
         }
     }
     if (!out.ok()) return;
-    convert_materials(spec, meshes[0], meshes.size() > 1 ? &meshes[1] : nullptr, out);
+    convert_materials(spec, meshes[0], meshes.size() > 1 ? &meshes[1] : nullptr, painted, out);
     for (loaders::Mesh& mesh : meshes) {
         out.key_materials.push_back(KeyMaterials{std::move(mesh.materials), std::move(mesh.triangle_material)});
     }

@@ -24,6 +24,12 @@ raster::Texture texture_from_image(const core::Image& image);
 /// The overrides whose name is "" or `name`, in order, written into `m`.
 void apply_overrides(const std::vector<MaterialOverride>& overrides, const std::string& name, raster::Material& m);
 bool needs_sampler_mipmaps(const SceneSpec& spec);
+/// A texture a source's reader painted itself (an MDL skin with its palette): the materials'
+/// map_Kd names it by `key`.
+struct PaintedImage {
+    std::string key;
+    core::Image image;
+};
 /// The spec's lights, or GL_LIGHT0's defaults when it has none.
 void fill_lights(const SceneSpec& spec, raster::Scene& scene);
 
@@ -43,6 +49,10 @@ public:
         indices_.emplace(key, index);
         return index;
     }
+
+    /// An image a reader painted itself (an MDL's skin with its palette), known by `key`: a
+    /// texture path equal to `key` samples it.
+    void preload(const std::string& key, const core::Image& image) { indices_.emplace(key, add(texture_from_image(image))); }
 
     /// An image held in memory (a glTF file's embedded image), known by `key` (e.g. "images[2]").
     /// A format that cannot be decoded from memory is a warning and samples as white; a corrupt

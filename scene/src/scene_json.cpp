@@ -427,7 +427,7 @@ private:
     }
 
     /// "md2": {"file": path, "animation": name, "source_fps": S, "display_fps": D, "frame": f,
-    /// "end": "clamp" | "loop", "normals": "table" | "area_weighted"}: the model's own frames
+    /// "end": "clamp" | "loop", "normals": "table" | "area_weighted", "palette": path}: the model's own frames
     /// are the keys, so the other ways of naming meshes and t are refused beside it.
     void read_md2(const json& root, AnimationSource& source) {
         const std::string path = "md2";
@@ -440,7 +440,7 @@ private:
         for (const char* key : {"blend_shapes", "keyframes"}) {
             if (root.contains(key)) error(key, std::string("give either md2 or ") + key + ", not both");
         }
-        check_keys(j, path, {"file", "animation", "source_fps", "display_fps", "frame", "end", "normals"});
+        check_keys(j, path, {"file", "animation", "source_fps", "display_fps", "frame", "end", "normals", "palette"});
         Md2Keyframes md2;
         if (!j.contains("file")) error(path, "file is required (an MD2 model path)");
         read_path(j, "file", md2.path, path);
@@ -452,6 +452,7 @@ private:
         md2.frame = frame;
         read_enum(j, path, "end", md2.end);
         read_enum(j, path, "normals", md2.normals);
+        read_path(j, "palette", md2.palette, path);
         if (diagnostics_.size() != errors_before) return;
         source = std::move(md2);
     }

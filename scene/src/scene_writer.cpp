@@ -135,6 +135,7 @@ void write_md2(json& root, const Md2Keyframes& m, const RelativePaths& relative)
            {"end", name_of(m.end)},
            {"normals", name_of(m.normals)}};
     if (!m.animation.empty()) j["animation"] = m.animation;
+    if (!m.palette.empty()) j["palette"] = relative(m.palette);
     root["md2"] = j;
 }
 

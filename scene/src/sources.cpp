@@ -23,7 +23,7 @@ void add_statement(std::vector<SourcePlace>& out, const std::string& file, const
                               std::string(keyword) + " " + std::to_string(index + 1)});
 }
 
-/// A key whose reader keeps no places in the file (assimp's, MD3's): the triangle's and the
+/// A key whose reader keeps no places in the file (assimp's, MD3's, MDL's): the triangle's and the
 /// vertices' numbers in the mesh.
 void add_numbered_places(const std::filesystem::path& path, const SourceQuery& query, Sources& out) {
     const std::string file = path.lexically_normal().generic_string();
@@ -60,7 +60,8 @@ void add_obj_places(const std::filesystem::path& path, const SceneSpec& spec, co
 }
 
 void add_md2_places(const SceneSpec& spec, const Md2Keyframes& md2, const SourceQuery& query, Sources& out) {
-    if (detail::lower_extension(md2.path) == ".md3") return add_numbered_places(md2.path, query, out);
+    if (const std::string extension = detail::lower_extension(md2.path); extension == ".md3" || extension == ".mdl")
+        return add_numbered_places(md2.path, query, out);
     loaders::Md2Options options;
     options.limits = spec.limits;
     options.asset_root = spec.asset_root;

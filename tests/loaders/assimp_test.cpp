@@ -56,10 +56,10 @@ std::string read_bytes(const fs::path& p) {
 TEST(AssimpExtensions, SortedLowerCaseAndNeverMmmsOwnFormats) {
     const std::vector<std::string>& list = assimp_extensions();
     EXPECT_TRUE(std::is_sorted(list.begin(), list.end()));
-    for (const char* own : {".obj", ".md2", ".md3", ".gltf", ".glb", ".xml", ".raw"}) {
+    for (const char* own : {".obj", ".md2", ".md3", ".mdl", ".MDL", ".gltf", ".glb", ".xml", ".raw"}) {
         EXPECT_FALSE(is_assimp_extension(std::string("m") + own)) << own;
     }
-    for (const char* other : {"m.3ds", "m.3DS", "m.dae", "m.FBX", "m.x", "m.mdl", "m.lwo", "m.ase", "m.dxf", "m.x3d"}) {
+    for (const char* other : {"m.3ds", "m.3DS", "m.dae", "m.FBX", "m.x", "m.mdc", "m.lwo", "m.ase", "m.dxf", "m.x3d"}) {
         EXPECT_TRUE(is_assimp_extension(other)) << other;
     }
 }

@@ -84,6 +84,19 @@ TEST(AnimationView, Md3ModelsPlayTheirFramesAsMd2s) {
     EXPECT_EQ(md3->path, "box.md3");
 }
 
+/// A Quake I MDL likewise.
+TEST(AnimationView, MdlModelsPlayTheirFramesAsMd2s) {
+    using mmm::view::drop_mesh;
+    using mmm::view::is_model_file;
+    EXPECT_TRUE(is_model_file("flag.mdl"));
+    EXPECT_TRUE(is_model_file("FLAG.MDL"));
+    mmm::scene::SceneSpec spec;
+    drop_mesh(spec, "flag.MDL");
+    const auto* mdl = std::get_if<mmm::scene::Md2Keyframes>(&spec.source);
+    ASSERT_NE(mdl, nullptr);
+    EXPECT_EQ(mdl->path, "flag.MDL");
+}
+
 TEST(AnimationView, GltfFramesStayInsideTheAnimation) {
     mmm::scene::SceneSpec spec = gltf("Sway");
     std::get<mmm::scene::GltfScene>(spec.source).time = 1.5;

@@ -1,6 +1,7 @@
 // The render flags (render_flags.hpp): registered on a CLI11 app, then applied over a spec.
 #include "render_flags.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
@@ -46,6 +47,7 @@ void RenderFlags::add_to(CLI::App& app, bool with_t, bool with_scene) {
         app.add_option("--frame", frame_, "display frame of the --scene's keyframes (or of A.md2, A.gltf)");
         app.add_option("--animation", animation_,
                        "A.md2: the animation played (default: every frame); A.gltf: its name or index (default: the rest pose)");
+        app.add_option("--palette", palette_, k_palette_help);
         app.add_option("--time", time_, "A.gltf: seconds into the --animation (instead of --frame)");
         add_switch(app, file_camera_, "--file-camera,!--no-file-camera", "A.gltf: look through the file's camera (default off)");
     }
@@ -184,6 +186,12 @@ void RenderFlags::apply_source(scene::AnimationSource& source) const {
         if (md2) md2->frame = frame;
     }
     if (!animation_.empty() && md2) md2->animation = animation_;
+    if (!palette_.empty()) {
+        std::string extension = md2 ? md2->path.extension().string() : "";
+        for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (extension != ".mdl") throw UsageError{"--palette: needs a Quake I MDL model (A.mdl, or an .mdl md2 file in --scene)"};
+        md2->palette = palette_;
+    }
 }
 
 void RenderFlags::apply_camera(scene::CameraSpec& camera) const {

@@ -17,6 +17,10 @@ inline constexpr const char* k_asset_root_help =
     "folder the models' references (mtllib, texture maps, glTF buffers and images, MD2 skins) may lie in "
     "(default: each model's own folder; loaders/README.md, \"Paths\")";
 
+/// The help of every --palette flag.
+inline constexpr const char* k_palette_help =
+    "A.mdl: Quake's palette for its skins (palette.lmp, 768 bytes, or an image of 256 pixels; default: none, untextured)";
+
 /// The help of every --png-compression flag.
 inline constexpr const char* k_png_compression_help =
     "PNG zlib level 0 (fastest) .. 9 (smallest); same pixels at every level (default: a fast level)";
@@ -56,7 +60,7 @@ private:
     void check_camera(const scene::CameraSpec& camera) const;
     /// --max-file-bytes and --max-texture-pixels over `limits`; throws UsageError when malformed.
     void apply_limits(core::Limits& limits) const;
-    std::string t_, frame_, animation_, time_, display_fps_, size_, eye_, target_, up_, fovy_, near_, far_, frame_from_;
+    std::string t_, frame_, animation_, palette_, time_, display_fps_, size_, eye_, target_, up_, fovy_, near_, far_, frame_from_;
     std::string max_file_bytes_, max_texture_pixels_, asset_root_;
     std::vector<std::string> lights_;
     std::string texture0_, texture1_, blend_, background_, threads_, filter_, wrap_, debug_view_, pixel_type_,

@@ -113,19 +113,21 @@ int info_assimp(const std::string& path, bool as_json, const std::string& asset_
 
 int cmd_info(int argc, char** argv) {
     CLI::App app{"Counts and diagnostics of an OBJ file (and the MTL files it names), of a Quake II MD2\n"
-                 "model (frames, animations, skins) or a Quake III MD3 model (frames, surfaces, animations),\n"
+                 "model (frames, animations, skins), a Quake III MD3 model (frames, surfaces, animations), a\n"
+                 "Quake I MDL model (frames, frame groups, skins, animations),\n"
                  "of a glTF file, or of a file read through the assimp module. Diagnostics go to stderr as FILE:LINE:COL: error:\n"
                  "MESSAGE; the exit code is 1 when there are errors.",
                  "mmm info"};
     std::string path;
     bool as_json = false;
-    app.add_option("FILE", path, "OBJ file, .md2 or .md3 model, glTF (.gltf, .glb), or a format of the assimp module (.3ds, .dae, .fbx, ...)")->required();
+    app.add_option("FILE", path, "OBJ file, .md2, .md3 or .mdl model, glTF (.gltf, .glb), or a format of the assimp module (.3ds, .dae, .fbx, ...)")->required();
     app.add_flag("--json", as_json, "print one JSON object (positions, texcoords, normals, vertices, triangles, "
                                     "materials, material_list, groups, has_colors, warnings)");
     std::string asset_root;
     app.add_option("--asset-root", asset_root, k_asset_root_help);
     if (const int code = parse_arguments(app, argc, argv); code >= 0) return code;
     if (is_md2_path(path)) return info_md2(path, as_json, asset_root);
+    if (is_mdl_path(path)) return info_mdl(path, as_json);
     if (scene::is_keyframe_model(path)) return info_md3(path, as_json, asset_root);
     if (is_gltf_path(path)) return info_gltf(path, as_json, asset_root);
     if (loaders::is_assimp_extension(path)) return info_assimp(path, as_json, asset_root);

@@ -12,7 +12,7 @@ namespace mmm::cli {
 
 int build_mesh_spec(const CLI::App& app, const RenderFlags& flags, const std::string& path_a, const std::string& path_b,
                     scene::SceneSpec& spec) {
-    // An MD2 (or MD3) model plays its own frames: its source is set before the scene and the
+    // An MD2 (or MD3, MDL) model plays its own frames: its source is set before the scene and the
     // flags, so --frame and --animation apply to it.
     const bool md2 = scene::is_keyframe_model(path_a);
     if (md2) {
@@ -30,7 +30,10 @@ int build_mesh_spec(const CLI::App& app, const RenderFlags& flags, const std::st
     int exit_code = k_exit_ok;
     if (!build_spec(app, flags, spec, exit_code)) return exit_code;
     if (md2 && !path_b.empty())
-        return usage_error(app, std::string(is_md2_path(path_a) ? "an MD2" : "an MD3") + " model has its own frames: give no B.obj");
+        return usage_error(app, std::string(is_md2_path(path_a)   ? "an MD2"
+                                            : is_mdl_path(path_a) ? "an MDL"
+                                                                  : "an MD3") +
+                                    " model has its own frames: give no B.obj");
     if (gltf && !path_b.empty()) return usage_error(app, "a glTF model has its own morph targets: give no B.obj");
     if (std::holds_alternative<scene::GltfScene>(spec.source) && !path_b.empty()) {
         return usage_error(app, "the scene has gltf: its file says what is drawn, give no B.obj");

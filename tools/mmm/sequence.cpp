@@ -283,7 +283,7 @@ private:
 /// The command line of `mmm sequence`, as text until checked by command_line_source/make_outputs.
 struct SequenceArgs {
     std::vector<std::string> meshes;
-    std::string animation;
+    std::string animation, palette;
     std::string output_dir, frames, source_fps, display_fps, gif_fps, columns, thumb_width;
     std::string format = "png";
     std::string gif_path, sheet_path;
@@ -318,12 +318,20 @@ scene::GltfScene gltf_source(const SequenceArgs& args) {
     return model;
 }
 
+/// --palette, for an MDL model only (`model`: its file). Throws UsageError.
+std::string palette_of(const SequenceArgs& args, const std::string& model) {
+    if (!args.palette.empty() && !is_mdl_path(model))
+        throw UsageError{"--palette: needs a Quake I MDL model (A.mdl, or an .mdl md2 file in --scene)"};
+    return args.palette;
+}
+
 /// The source the meshes on the command line play: the morph A → B, keyframes K0 K1 ..., an MD2
 /// model's frames at the given rates, or a glTF animation. Throws UsageError.
 scene::AnimationSource command_line_source(const SequenceArgs& args) {
     if (is_gltf_sequence(args)) return gltf_source(args);
     const bool keyframes = !args.source_fps.empty() || !args.display_fps.empty();
     if (!args.animation.empty() && !is_md2_sequence(args)) throw UsageError{"--animation: needs an MD2 or glTF model (A.md2, A.gltf)"};
+    if (!is_md2_sequence(args)) palette_of(args, "");
     if (!keyframes) {
         if (args.meshes.size() != 2) {
             throw UsageError{"a morph sequence takes two meshes (A.obj B.obj); give --source-fps and "
@@ -343,6 +351,7 @@ scene::AnimationSource command_line_source(const SequenceArgs& args) {
         model.source_fps = source_fps;
         model.display_fps = display_fps;
         model.end = end;
+        model.palette = palette_of(args, model.path.string());
         return model;
     }
     return scene::Keyframes{{args.meshes.begin(), args.meshes.end()}, source_fps, display_fps, 0, end};
@@ -393,6 +402,7 @@ void add_arguments(CLI::App& app, SequenceArgs& args, RenderFlags& flags) {
     app.add_option("meshes", args.meshes,
                    "A.obj B.obj, the keyframe meshes K0.obj K1.obj ..., an MD2 or a glTF model (none: the --scene's md2)");
     app.add_option("--animation", args.animation, "MD2 model: the animation played (default: every frame); glTF: its name or index");
+    app.add_option("--palette", args.palette, k_palette_help);
     app.add_option("-o,--output", args.output_dir, "folder for frame_0000.png, frame_0001.png, ... (created)")->required();
     app.add_option("--frames", args.frames, "number of frames (morph: default 30; keyframes: one pass)");
     app.add_option("--source-fps", args.source_fps, "keyframes: the rate the keys were authored at (e.g. 10)");
@@ -479,6 +489,7 @@ int play_scene_md2(const CLI::App& app, const SequenceArgs& args, const RenderFl
         if (!args.source_fps.empty()) model->source_fps = rate_flag("--source-fps", args.source_fps);
         if (!args.display_fps.empty()) model->display_fps = rate_flag("--display-fps", args.display_fps);
         if (args.loop) model->end = morph::EndMode::loop;
+        if (!args.palette.empty()) model->palette = palette_of(args, model->path.string());
         model->frame = 0;
         frames = frames_flag(args);
         outputs = make_outputs(args, spec.source);

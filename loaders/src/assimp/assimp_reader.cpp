@@ -130,13 +130,13 @@ void convert(const mmm_assimp_scene& s, const fs::path& path, const ObjOptions& 
 }  // namespace
 
 const std::vector<std::string>& assimp_extensions() {
-    // assimp 5.2's importers (Importer::GetExtensionList), less mmm's own formats (.md3 too:
-    // assimp's MD3 reader gives the first frame only) and .xml, .raw.
+    // assimp 5.2's importers (Importer::GetExtensionList), less mmm's own formats (.md3 and .mdl
+    // too: assimp's MD3 and MDL readers give the first frame only) and .xml, .raw.
     static const std::vector<std::string> list = {
         ".3d",   ".3ds",     ".3mf",   ".ac",    ".ac3d", ".acc",   ".amf",  ".ase",     ".ask",    ".assbin",
         ".b3d",  ".blend",   ".bsp",   ".bvh",   ".cob",  ".csm",   ".dae",  ".dxf",     ".enff",   ".fbx",
         ".hmp",  ".ifc",     ".ifczip", ".iqm",  ".irr",  ".irrmesh", ".lwo", ".lws",    ".lxo",
-        ".md5anim", ".md5camera", ".md5mesh", ".mdc", ".mdl", ".mesh", ".mot", ".ms3d", ".ndo",    ".nff",
+        ".md5anim", ".md5camera", ".md5mesh", ".mdc", ".mesh", ".mot", ".ms3d", ".ndo",    ".nff",
         ".off",  ".ogex",    ".pk3",   ".ply",   ".pmx",  ".prj",   ".q3o",  ".q3s",     ".scn",    ".sib",
         ".smd",  ".step",    ".stl",   ".stp",   ".ter",  ".uc",    ".vta",  ".x",       ".x3d",    ".x3db",
         ".xgl",  ".zae",     ".zgl"};

@@ -1,5 +1,5 @@
 #pragma once
-// The mesh formats mmm does not parse itself (3DS, Collada, FBX, LWO, DirectX .X, MD3, ASE, DXF,
+// The mesh formats mmm does not parse itself (3DS, Collada, FBX, LWO, DirectX .X, ASE, DXF,
 // X3D, PLY, STL, ...), read by assimp in the optional mmm_assimp module, which is opened with
 // dlopen the first time such a file is read (loaders/README.md, "Other formats through assimp").
 //
@@ -19,7 +19,7 @@
 namespace mmm::loaders {
 
 /// True for the extensions (any letter case) read through the module: those of assimp 5.2's
-/// importers, without the formats mmm reads itself (.obj, .md2, .gltf, .glb) and without the
+/// importers, without the formats mmm reads itself (.obj, .md2, .md3, .mdl, .gltf, .glb) and without the
 /// names too generic to mean a mesh (.xml, .raw).
 [[nodiscard]] bool is_assimp_extension(const std::filesystem::path& path);
 

@@ -80,7 +80,8 @@ struct SceneAssets {
 [[nodiscard]] SceneAssets load_assets(const SceneSpec& spec, const std::vector<std::filesystem::path>& keys);
 
 /// True for a model file holding its own vertex-animation frames, played as an Md2Keyframes
-/// source: Quake II's .md2 and Quake III's .md3 (loaders/md2.hpp, md3.hpp). Any letter case.
+/// source: Quake II's .md2, Quake III's .md3 and Quake I's .mdl (loaders/md2.hpp, md3.hpp, mdl.hpp).
+/// Any letter case.
 [[nodiscard]] bool is_keyframe_model(const std::filesystem::path& path);
 
 /// How long a glTF source's animation runs (its last key, in seconds): for `mmm sequence`, which

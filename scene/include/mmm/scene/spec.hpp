@@ -102,8 +102,8 @@ struct BlendShapes {
     float t = 0.0f;
 };
 
-/// A Quake II MD2 (or Quake III MD3) model's own frames as keyframes (loaders::read_md2,
-/// read_md3, by the file's extension): the frames of `animation` ("" = every frame of the file)
+/// A Quake II MD2 (or Quake III MD3, Quake I MDL) model's own frames as keyframes
+/// (loaders::read_md2, read_md3, read_mdl, by the file's extension): the frames of `animation` ("" = every frame of the file)
 /// are the keys, played like Keyframes and framed on the first of them. The model's skin (an
 /// MD3's: each surface's shader) is texture unit 0 unless texture0 is given. `normals` is an MD2's.
 struct Md2Keyframes {
@@ -114,6 +114,10 @@ struct Md2Keyframes {
     std::int64_t frame = 0;
     morph::EndMode end = morph::EndMode::clamp;
     loaders::Md2Normals normals = loaders::Md2Normals::table;
+    /// A Quake I MDL's palette (loaders::read_mdl_palette: a 768-byte .lmp or a 256-pixel image):
+    /// its first skin painted with it is texture unit 0 unless texture0 is given. Empty: an image
+    /// named after the model next to it, else untextured with a warning. Other formats: refused.
+    std::filesystem::path palette;
 };
 
 /// A glTF 2.0 file's node hierarchy at one moment (loaders/gltf.hpp): every node of `scene`
