@@ -9,10 +9,11 @@
 #    (checks in fuzz_scene_check.hpp; keys and enum values in scene.dict).
 #  - fuzz_pic / fuzz_pic_corpus_tests: the same for the Softimage PIC decoder, with corpus/pic
 #    (checks in fuzz_pic_check.hpp).
-#  - fuzz_md2, fuzz_md3, fuzz_pcx / fuzz_md2_corpus_tests: the same for the MD2 and MD3 readers and
-#    the PCX decoder, with corpus/md2, corpus/md3 and corpus/pcx (checks in fuzz_md2_check.hpp and
-#    fuzz_md3_check.hpp; MD2 and PCX seeds written by make_md2_pcx_seeds.py, MD3 seeds: the
-#    watercan model and the loaders tests' rising box).
+#  - fuzz_md2, fuzz_md3, fuzz_mdl, fuzz_pcx / fuzz_md2_corpus_tests: the same for the MD2, MD3 and
+#    MDL readers and the PCX decoder, with corpus/md2, corpus/md3, corpus/mdl and corpus/pcx (checks
+#    in fuzz_md2_check.hpp, fuzz_md3_check.hpp and fuzz_mdl_check.hpp; MD2 and PCX seeds written by
+#    make_md2_pcx_seeds.py, MDL seeds by make_mdl_seeds.py, MD3 seeds: the watercan model and the
+#    loaders tests' rising box).
 #  - fuzz_png, fuzz_exr / fuzz_image_corpus_tests: the same for the PNG (libpng) and OpenEXR
 #    codecs, with corpus/png and corpus/exr (checks in fuzz_image_check.hpp; seeds written by
 #    make_image_seeds.py).
@@ -43,7 +44,7 @@ target_include_directories(fuzz_pic_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR}/i
 target_link_libraries(fuzz_pic_corpus_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
 gtest_discover_tests(fuzz_pic_corpus_tests)
 
-# The MD2 and MD3 readers and the PCX decoder (loaders/src/md2, loaders/src/md3, imageio/src/pcx.cpp),
+# The MD2, MD3 and MDL readers and the PCX decoder (loaders/src/md2, md3, mdl, imageio/src/pcx.cpp),
 # from memory.
 add_executable(fuzz_md2_corpus_tests md2_corpus_replay_test.cpp)
 target_compile_definitions(fuzz_md2_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
@@ -117,8 +118,13 @@ if(MMM_FUZZ)
   add_executable(fuzz_md3 fuzz_md3.cpp ${parser_sources} ${PROJECT_SOURCE_DIR}/loaders/src/md2/md2_reader.cpp
                  ${PROJECT_SOURCE_DIR}/loaders/src/md2/md2_normals.cpp ${PROJECT_SOURCE_DIR}/loaders/src/md3/md3_reader.cpp
                  ${PROJECT_SOURCE_DIR}/loaders/src/io/skin_lookup.cpp)
+  # fuzz_mdl: the Quake I MDL reader (which shares MD2's normal table and animation grouping).
+  #   build/bin/fuzz_mdl -max_total_time=300 -max_len=4096 SCRATCH tests/fuzz/corpus/mdl
+  add_executable(fuzz_mdl fuzz_mdl.cpp ${parser_sources} ${PROJECT_SOURCE_DIR}/loaders/src/md2/md2_reader.cpp
+                 ${PROJECT_SOURCE_DIR}/loaders/src/md2/md2_normals.cpp ${PROJECT_SOURCE_DIR}/loaders/src/mdl/mdl_reader.cpp
+                 ${PROJECT_SOURCE_DIR}/loaders/src/io/skin_lookup.cpp)
   add_executable(fuzz_pcx fuzz_pcx.cpp ${PROJECT_SOURCE_DIR}/imageio/src/pcx.cpp)
-  foreach(target fuzz_md2 fuzz_md3 fuzz_pcx)
+  foreach(target fuzz_md2 fuzz_md3 fuzz_mdl fuzz_pcx)
     target_include_directories(${target} PRIVATE ${MMM_FUZZ_INCLUDES})
     target_link_libraries(${target} PRIVATE glm::glm mmm::build_flags)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
@@ -175,7 +181,7 @@ if(MMM_FUZZ)
   endif()
   # A core::bounded run in CTest (fuzz builds only): 60 s each, from the corpus and the real test files.
   # A scratch corpus folder keeps the checked-in corpus unchanged.
-  foreach(kind obj mtl scene pic png exr md2 md3 pcx gltf)
+  foreach(kind obj mtl scene pic png exr md2 md3 mdl pcx gltf)
     set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch_${kind})
     file(MAKE_DIRECTORY ${scratch})
     add_test(NAME fuzz_${kind}_60s

@@ -1,11 +1,14 @@
-// Replays every file of tests/fuzz/corpus/md2, corpus/md3 and corpus/pcx (the seeds make_md2_pcx_seeds.py
-// writes, and every input that once broke a reader) through the fuzz checks in the regular build.
+// Replays every file of tests/fuzz/corpus/md2, corpus/md3, corpus/mdl and corpus/pcx (the seeds
+// make_md2_pcx_seeds.py and make_mdl_seeds.py write, and every input that once broke a reader)
+// through the fuzz checks in the regular build.
 #include <gtest/gtest.h>
 
 #include "corpus_files.hpp"
 #include "fuzz_md2_check.hpp"
 #include "fuzz_md3_check.hpp"
+#include "fuzz_mdl_check.hpp"
 #include "md3_builder.hpp"
+#include "mdl_builder.hpp"
 
 namespace mmm::loaders {
 namespace {
@@ -35,6 +38,27 @@ TEST(FuzzCorpus, Md3InputsKeepTheirInvariants) {
         decoded += parse_md3(bytes, path.filename().string()).ok();
     }
     EXPECT_GE(decoded, 2u);  // the seeds are valid files
+}
+
+TEST(FuzzCorpus, MdlInputsKeepTheirInvariants) {
+    const std::vector<std::filesystem::path> files = fuzz_corpus::corpus_files("mdl");
+    EXPECT_GE(files.size(), 3u);
+    std::size_t decoded = 0;
+    for (const auto& path : files) {
+        SCOPED_TRACE(path.filename().string());
+        const std::string bytes = fuzz_corpus::read_bytes(path);
+        fuzz::check_mdl(bytes);
+        decoded += parse_mdl(bytes, path.filename().string()).ok();
+    }
+    // The three seeds are valid files; the checks would pass on a reader that refuses everything.
+    EXPECT_GE(decoded, 3u);
+}
+
+/// seed-flag.mdl is the loaders tests' flag (mdl_builder.hpp) with one pose: the seed script and
+/// the builder write the same bytes.
+TEST(FuzzCorpus, MdlFlagSeedIsTheBuildersFlag) {
+    const std::string seed = fuzz_corpus::read_bytes(std::filesystem::path(MMM_FUZZ_CORPUS) / "mdl" / "seed-flag.mdl");
+    EXPECT_EQ(seed, test::build_mdl(test::flag_spec({0})).bytes);
 }
 
 /// seed-rising_box.md3 is the loaders tests' rising box (md3_builder.hpp), four frames.
