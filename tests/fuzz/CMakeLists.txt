@@ -75,7 +75,7 @@ if(MMM_FUZZ)
       loaders/src/io/scratch_arena.cpp loaders/src/io/line_cursor.cpp
       loaders/src/io/float_parse.cpp loaders/src/io/text_check.cpp
       core/src/text_position.cpp loaders/src/io/asset_path.cpp loaders/src/io/case_variants.cpp
-      loaders/src/io/float_chars.cpp)
+      loaders/src/io/float_chars.cpp loaders/src/io/primitives.cpp)
   list(TRANSFORM parser_sources PREPEND ${PROJECT_SOURCE_DIR}/)
   foreach(target fuzz_obj fuzz_mtl)
     add_executable(${target} ${target}.cpp ${parser_sources})
