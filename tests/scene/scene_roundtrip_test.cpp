@@ -90,6 +90,7 @@ void compare_alternative(Differences& d, const mmm::scene::Md2Keyframes& x, cons
     d.field("source.frame", x.frame, y.frame);
     d.field("source.end", x.end, y.end);
     d.field("source.normals", x.normals, y.normals);
+    d.path("source.palette", x.palette, y.palette);
 }
 
 void compare_alternative(Differences& d, const mmm::scene::GltfScene& x, const mmm::scene::GltfScene& y) {
@@ -219,6 +220,21 @@ TEST(SceneRoundTrip, EveryGoldenSceneReadWrittenAndReadAgainIsTheSameSpec) {
         // Written once more: the same text, so a saved scene saved again does not drift.
         EXPECT_EQ(mmm::scene::scene_json_text(second.spec, file.parent_path()), text);
     }
+}
+
+/// An MDL's palette (a key no golden scene has) survives writing and reading again.
+TEST(SceneRoundTrip, AnMdlPaletteIsWrittenAndReadBack) {
+    const fs::path folder = fs::path(MMM_GOLDEN_DIR);
+    const mmm::scene::SceneSpecResult first = mmm::scene::parse_scene_json(
+        R"({"md2": {"file": "models/flag.mdl", "palette": "gfx/palette.lmp", "frame": 2}})", "mdl.json", folder);
+    ASSERT_TRUE(first.ok()) << messages(first);
+    const auto& md2 = std::get<mmm::scene::Md2Keyframes>(first.spec.source);
+    EXPECT_EQ(md2.palette, folder / "gfx/palette.lmp");
+    const std::string text = mmm::scene::scene_json_text(first.spec, folder);
+    EXPECT_NE(text.find(R"("palette": "gfx/palette.lmp")"), std::string::npos) << text;
+    const mmm::scene::SceneSpecResult second = mmm::scene::parse_scene_json(text, "written.json", folder);
+    ASSERT_TRUE(second.ok()) << messages(second);
+    EXPECT_EQ(joined(differences(first.spec, second.spec)), "") << text;
 }
 
 /// The comparison itself must see a change in any field it checks.
