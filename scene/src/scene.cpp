@@ -561,6 +561,8 @@ static std::vector<loaders::Mesh> read_mdl_keys(const SceneSpec& spec, const Md2
     return animation_keys(mdl, result.model.frames, result.model.animations, out);
 }
 
+bool is_mdl_model(const std::filesystem::path& path) { return lower_extension(path) == ".mdl"; }
+
 bool is_keyframe_model(const std::filesystem::path& path) {
     const std::string ext = lower_extension(path);
     return ext == ".md2" || ext == ".md3" || ext == ".mdl";

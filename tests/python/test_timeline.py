@@ -46,3 +46,21 @@ def test_a_still_scene_has_one_frame_and_no_frame_to_pick(repo):
         mmm.render({"mesh_a": cube, "size": [8, 8]}, frame=2)
     with pytest.raises(ValueError, match="frame must be an integer"):
         mmm.render({"mesh_a": cube}, frame=1.5)
+
+
+def test_an_mdl_with_its_palette_plays_as_mmm_sequence_does(repo, tmp_path, mmm_exe):
+    # The fuzz corpus's flag: 3 frames at 10 FPS shown at 60, clamped: 13 frames.
+    model = str(repo / "tests" / "fuzz" / "corpus" / "mdl" / "seed-flag_frames.mdl")
+    palette = tmp_path / "test.lmp"
+    palette.write_bytes(bytes(c for i in range(256) for c in ((8 * i) % 256, 255 - i, (37 * i) % 256)))
+    scene = {"size": [48, 48], "camera": {"eye": [0.25, 0.6, 2.6], "target": [0.25, 0.6, 0]},
+             "md2": {"file": model, "palette": str(palette), "source_fps": 10, "display_fps": 60}}
+    subprocess.run([mmm_exe, "sequence", model, "--palette", str(palette), "--source-fps", "10", "--display-fps", "60",
+                    "--size", "48x48", "--eye", "0.25,0.6,2.6", "--target", "0.25,0.6,0", "-q", "-o", str(tmp_path / "seq")],
+                   check=True)
+    written = sorted((tmp_path / "seq").iterdir())
+    assert len(written) == 13
+    assert mmm.frame_count(scene) == 13
+    hashes = [mmm.pixel_hash(mmm.render(scene, frame=k, threads=1)) for k in range(13)]
+    assert hashes == [mmm.pixel_hash(path) for path in written]
+    assert len(set(hashes)) == 13  # every in-between moves

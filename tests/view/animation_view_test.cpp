@@ -92,9 +92,15 @@ TEST(AnimationView, MdlModelsPlayTheirFramesAsMd2s) {
     EXPECT_TRUE(is_model_file("FLAG.MDL"));
     mmm::scene::SceneSpec spec;
     drop_mesh(spec, "flag.MDL");
-    const auto* mdl = std::get_if<mmm::scene::Md2Keyframes>(&spec.source);
+    auto* mdl = std::get_if<mmm::scene::Md2Keyframes>(&spec.source);
     ASSERT_NE(mdl, nullptr);
     EXPECT_EQ(mdl->path, "flag.MDL");
+    // Another MDL dropped over it keeps the palette; an MD2 does not take it.
+    mdl->palette = "palette.lmp";
+    drop_mesh(spec, "other.mdl");
+    EXPECT_EQ(std::get<mmm::scene::Md2Keyframes>(spec.source).palette, "palette.lmp");
+    drop_mesh(spec, "box.md2");
+    EXPECT_EQ(std::get<mmm::scene::Md2Keyframes>(spec.source).palette, "");
 }
 
 TEST(AnimationView, GltfFramesStayInsideTheAnimation) {

@@ -1,7 +1,6 @@
 // The render flags (render_flags.hpp): registered on a CLI11 app, then applied over a spec.
 #include "render_flags.hpp"
 
-#include <cctype>
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
@@ -17,6 +16,7 @@
 #include "memory_limit.hpp"
 #include "messages.hpp"
 #include "mmm/scene/names.hpp"
+#include "mmm/scene/scene.hpp"
 
 namespace mmm::cli {
 
@@ -187,9 +187,8 @@ void RenderFlags::apply_source(scene::AnimationSource& source) const {
     }
     if (!animation_.empty() && md2) md2->animation = animation_;
     if (!palette_.empty()) {
-        std::string extension = md2 ? md2->path.extension().string() : "";
-        for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        if (extension != ".mdl") throw UsageError{"--palette: needs a Quake I MDL model (A.mdl, or an .mdl md2 file in --scene)"};
+        if (!md2 || !scene::is_mdl_model(md2->path))
+            throw UsageError{"--palette: needs a Quake I MDL model (A.mdl, or an .mdl md2 file in --scene)"};
         md2->palette = palette_;
     }
 }

@@ -92,6 +92,9 @@ void drop_mesh(scene::SceneSpec& spec, const std::filesystem::path& file) {
     if (scene::is_keyframe_model(file)) {
         scene::Md2Keyframes md2;
         md2.path = file;
+        // An MDL dropped over an MDL keeps its palette: the palette is the game's, not the model's.
+        const auto* previous = std::get_if<scene::Md2Keyframes>(&spec.source);
+        if (previous && !previous->palette.empty() && scene::is_mdl_model(file)) md2.palette = previous->palette;
         spec.source = std::move(md2);
         return;
     }

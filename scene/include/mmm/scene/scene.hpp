@@ -83,6 +83,8 @@ struct SceneAssets {
 /// source: Quake II's .md2, Quake III's .md3 and Quake I's .mdl (loaders/md2.hpp, md3.hpp, mdl.hpp).
 /// Any letter case.
 [[nodiscard]] bool is_keyframe_model(const std::filesystem::path& path);
+/// True for a Quake I .mdl (any letter case): the keyframe model a palette is for.
+[[nodiscard]] bool is_mdl_model(const std::filesystem::path& path);
 
 /// How long a glTF source's animation runs (its last key, in seconds): for `mmm sequence`, which
 /// samples it at the display rate. No animation named is an error.
