@@ -1,5 +1,5 @@
 #pragma once
-// The mesh formats mmm does not parse itself (3DS, Collada, FBX, LWO, DirectX .X, MD3, ASE, DXF,
+// The mesh formats mmm does not parse itself (3DS, Collada, FBX, LWO, DirectX .X, ASE, DXF,
 // X3D, PLY, STL, ...), read by assimp in a process of its own, mmm-assimp-read, whose memory and
 // CPU time are capped, so assimp's allocations, loops and crashes stay there and mmm never maps
 // libassimp (loaders/README.md, "Other formats through assimp").
@@ -22,7 +22,7 @@
 namespace mmm::loaders {
 
 /// True for the extensions (any letter case) read through the module: those of assimp 5.2's
-/// importers, without the formats mmm reads itself (.obj, .md2, .gltf, .glb) and without the
+/// importers, without the formats mmm reads itself (.obj, .md2, .md3, .mdl, .gltf, .glb) and without the
 /// names too generic to mean a mesh (.xml, .raw).
 [[nodiscard]] bool is_assimp_extension(const std::filesystem::path& path);
 
