@@ -45,7 +45,7 @@ typedef struct {
 /// vertices of meshes the shape does not move holding the base's values, in the base's layout.
 typedef struct {
     const char* name;        ///< UTF-8, NUL-terminated; "" when the file names none
-    float weight;            ///< the file's default weight (aiAnimMesh::mWeight)
+    float weight;            ///< the weight assimp reports (aiAnimMesh::mWeight; not always the file's: loaders/README.md)
     const float* positions;  ///< vertex_count * 3, the node transforms applied as for the base
     const float* normals;    ///< vertex_count * 3, or NULL when the base has no normals
 } mmm_assimp_shape;
