@@ -20,7 +20,10 @@
 //    dx * dy' - dy * dx' with |dx|, |dy| < 2^25, so it is below 2^51 in magnitude: int64 holds
 //    it with 12 bits to spare, and it converts to double exactly (53-bit mantissa), which the
 //    depth interpolation relies on.
+#include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <type_traits>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -46,6 +49,58 @@ constexpr int k_max_viewport_size = k_max_frame_side;
 /// and every clip adds vertices), yet small enough for the int64 budget above.
 constexpr double k_guard_pixels = 32768.0;
 constexpr int k_tile_size = 64;  ///< screen tiles are 64×64 pixels (the thread work unit)
+
+/// Large blocks for the frame's arrays: storage of at least a few huge pages is aligned to one
+/// and the kernel is asked to back it with huge pages (Linux's transparent huge pages,
+/// madvise(MADV_HUGEPAGE); elsewhere, or when THP is off, small pages serve as well). A page
+/// fault per 4 KiB was most of the cost of a 1M-triangle frame's arrays; a huge page takes one
+/// fault per 2 MiB. Never changes a value. `release_frame_block` frees what this made.
+void* allocate_frame_block(std::size_t bytes);
+void release_frame_block(void* block) noexcept;
+
+/// A per-vertex array of the frame that a stage overwrites whole before any stage reads it: its
+/// storage is kept between frames and never filled with default values first. Filling 40 MB of
+/// vertices with defaults on one thread, only to overwrite them on every thread, was a tenth of a
+/// 1M-triangle render (the page faults of the first touch included); left unfilled, the pages are
+/// first touched by the threads that transform the vertices. resize() fills as std::vector does,
+/// for callers that set only some members.
+template <class T>
+class FrameArray {
+    static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
+
+public:
+    /// n elements with unspecified values; the storage grows only, so a reused array does not
+    /// allocate again.
+    void resize_for_overwrite(std::size_t n)
+    {
+        if (n > capacity_) {
+            data_.reset();  // first: the old storage is not kept while the new one is made
+            data_.reset(static_cast<T*>(allocate_frame_block(n * sizeof(T))));
+            capacity_ = n;
+        }
+        size_ = n;
+    }
+    /// n value-initialised elements (T's member initialisers).
+    void resize(std::size_t n)
+    {
+        resize_for_overwrite(n);
+        std::uninitialized_value_construct_n(data_.get(), n);
+    }
+    std::size_t size() const { return size_; }
+    bool empty() const { return size_ == 0; }
+    T* data() { return data_.get(); }
+    const T* data() const { return data_.get(); }
+    T& operator[](std::size_t i) { return data_[i]; }
+    const T& operator[](std::size_t i) const { return data_[i]; }
+
+private:
+    struct Release {
+        void operator()(T* p) const { release_frame_block(p); }
+    };
+    std::unique_ptr<T[], Release> data_;
+    std::size_t size_ = 0;
+    std::size_t capacity_ = 0;
+};
 
 /// One vertex after the transform and lighting stage; every attribute the rasterizer may
 /// interpolate. Clipping creates more of these by linear interpolation in clip space. For a
@@ -143,10 +198,10 @@ struct FrameContext {
     glm::mat4 projection{1.0f};
     glm::mat3 normal_matrix{1.0f};            ///< inverse transpose of the view's upper 3×3
     std::vector<EyeLight> lights;
-    std::vector<ShadedVertex> shaded;         ///< one per mesh vertex, lit with its own material, front
-    std::vector<ScreenVertex> screen;         ///< one per mesh vertex (valid where outcode 0)
-    std::vector<std::uint8_t> outcodes;       ///< one per mesh vertex
-    std::vector<glm::vec3> eye_positions;     ///< one per mesh vertex, for the lighting stage
+    FrameArray<ShadedVertex> shaded;          ///< one per mesh vertex, lit with its own material, front
+    FrameArray<ScreenVertex> screen;          ///< one per mesh vertex (valid where outcode 0)
+    FrameArray<std::uint8_t> outcodes;        ///< one per mesh vertex
+    FrameArray<glm::vec3> eye_positions;      ///< one per mesh vertex, for the lighting stage
     std::vector<std::int32_t> vertex_material;///< each vertex's own material (if not uniform)
     bool uniform_material = true;             ///< every triangle has the same material ...
     std::int32_t the_material = -1;           ///< ... this one

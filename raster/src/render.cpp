@@ -95,10 +95,11 @@ void prepare_frame(const DrawMesh& mesh, const Scene& scene, FrameContext& frame
                               return face_state(scene, &m).two_sided;
                           });
     const std::size_t vertices = mesh.positions.size();
-    frame.shaded.resize(vertices);
-    frame.screen.resize(vertices);
-    frame.outcodes.resize(vertices);
-    frame.eye_positions.resize(vertices);
+    // Each is written whole by transform_vertices and light_vertices before it is read.
+    frame.shaded.resize_for_overwrite(vertices);
+    frame.screen.resize_for_overwrite(vertices);
+    frame.outcodes.resize_for_overwrite(vertices);
+    frame.eye_positions.resize_for_overwrite(vertices);
     assign_vertex_materials(frame);
 }
 

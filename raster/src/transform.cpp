@@ -118,7 +118,9 @@ void transform_vertices(FrameContext& frame, std::size_t begin, std::size_t end)
         // The viewport transform and snapping (setup.cpp) belong to the vertex too: facing
         // (assemble.cpp) is the sign of the snapped triangle's area.
         frame.outcodes[v] = outcode(out.clip, frame.planes);
-        if (frame.outcodes[v] == 0) frame.screen[v] = to_screen(out.clip, frame.width, frame.height);
+        // Outside, nothing reads the window position; it is still written, so no byte of the
+        // frame is left unset.
+        frame.screen[v] = frame.outcodes[v] == 0 ? to_screen(out.clip, frame.width, frame.height) : ScreenVertex{};
     }
 }
 
