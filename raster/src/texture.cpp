@@ -20,6 +20,7 @@
 #include "texture.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <optional>
@@ -89,11 +90,22 @@ int wrap_index(int i, int size, Wrap mode)
     return 0;
 }
 
+// Texel k of either storage (raster.hpp, Texture): the float, or the 8-bit value v as
+// float(v) / 255.0f in each lane. v converts to float exactly and the lanes divide as IEEE
+// division does, so an 8-bit texel reads as the very float read_image decodes it to.
+[[gnu::always_inline]] inline Float4 texel_at(const Texture& level, std::size_t k)
+{
+    if (!level.texels.empty()) return to_float4(level.texels[k]);
+    const std::uint8_t* v = level.rgba8.data() + 4 * k;
+    const Int4 bytes{v[0], v[1], v[2], v[3]};
+    return __builtin_convertvector(bytes, Float4) / splat(255.0f);
+}
+
 // Texel (i, j) with j counted from the bottom row, indices already wrapped.
-const glm::vec4& texel(const Texture& level, int i, int j)
+[[gnu::always_inline]] inline Float4 texel(const Texture& level, int i, int j)
 {
     const auto row = static_cast<std::size_t>(level.height - 1 - j);
-    return level.texels[row * static_cast<std::size_t>(level.width) + static_cast<std::size_t>(i)];
+    return texel_at(level, row * static_cast<std::size_t>(level.width) + static_cast<std::size_t>(i));
 }
 
 // The linear filter's two neighbours along one axis, i and i + 1, wrapped. Both inside the
@@ -116,7 +128,7 @@ Float4 sample_nearest(const Texture& level, const Sampler& sampler, glm::vec2 st
     const Int4 floor = texel_positions(Float4{st.x, st.y, 0.0f, 0.0f}, size_of(level), 0.0f).floor;
     const int i = wrap_index(floor[0], level.width, sampler.wrap_s);
     const int j = wrap_index(floor[1], level.height, sampler.wrap_t);
-    return to_float4(texel(level, i, j));
+    return texel(level, i, j);
 }
 
 // GL_LINEAR (§3.8.8): the 2x2 texels around (u, v) with texel centres at +1/2,
@@ -134,10 +146,10 @@ template <int L>
     const Float4 across = __builtin_shufflevector(complement, at.fraction, L, L + 4, L, L + 4);
     const Float4 down = __builtin_shufflevector(complement, at.fraction, L + 1, L + 1, L + 5, L + 5);
     const Float4 w = across * down;
-    const Float4 t00 = to_float4(texel(level, i0, j0));
-    const Float4 t10 = to_float4(texel(level, i1, j0));
-    const Float4 t01 = to_float4(texel(level, i0, j1));
-    const Float4 t11 = to_float4(texel(level, i1, j1));
+    const Float4 t00 = texel(level, i0, j0);
+    const Float4 t10 = texel(level, i1, j0);
+    const Float4 t01 = texel(level, i0, j1);
+    const Float4 t11 = texel(level, i1, j1);
     return ((t00 * w[0] + t10 * w[1]) + t01 * w[2]) + t11 * w[3];
 }
 
@@ -220,7 +232,7 @@ Texture half_size(const Texture& source)
             glm::vec4 sum(0.0f);
             for (int j = rows.first; j < rows.first + rows.count; ++j)
                 for (int i = columns.first; i < columns.first + columns.count; ++i)
-                    sum += texel(source, i, j);
+                    sum += to_vec4(texel(source, i, j));
             const auto count = static_cast<float>(rows.count * columns.count);
             const auto row = static_cast<std::size_t>(level.height - 1 - y);
             level.texels[row * static_cast<std::size_t>(level.width) + static_cast<std::size_t>(x)] = sum / count;
@@ -288,7 +300,7 @@ FootprintLevel nearest_footprint(const Texture& level, const Sampler& sampler, g
     out.height = level.height;
     out.weight = 1.0f;
     out.count = 1;
-    out.texels[0] = {i, j, 1.0f, texel(level, i, j)};
+    out.texels[0] = {i, j, 1.0f, to_vec4(texel(level, i, j))};
     return out;
 }
 
@@ -305,10 +317,10 @@ FootprintLevel bilinear_footprint(const Texture& level, const Sampler& sampler, 
     out.height = level.height;
     out.weight = 1.0f;
     out.count = 4;
-    out.texels[0] = {i0, j0, keep_alpha * keep_beta, texel(level, i0, j0)};
-    out.texels[1] = {i1, j0, alpha * keep_beta, texel(level, i1, j0)};
-    out.texels[2] = {i0, j1, keep_alpha * beta, texel(level, i0, j1)};
-    out.texels[3] = {i1, j1, alpha * beta, texel(level, i1, j1)};
+    out.texels[0] = {i0, j0, keep_alpha * keep_beta, to_vec4(texel(level, i0, j0))};
+    out.texels[1] = {i1, j0, alpha * keep_beta, to_vec4(texel(level, i1, j0))};
+    out.texels[2] = {i0, j1, keep_alpha * beta, to_vec4(texel(level, i0, j1))};
+    out.texels[3] = {i1, j1, alpha * beta, to_vec4(texel(level, i1, j1))};
     return out;
 }
 
@@ -362,11 +374,39 @@ Sampler unit_sampler(const Scene& scene, const Material* material, int unit)
     return sampler;
 }
 
+glm::vec4 Texture::texel(std::size_t index) const { return detail::to_vec4(detail::texel_at(*this, index)); }
+
+Texture texture_from_rgba(int width, int height, std::span<const float> rgba)
+{
+    Texture texture;
+    texture.width = width;
+    texture.height = height;
+    // 8-bit when every value is v / 255 exactly: the value's nearest v, divided back, is the value.
+    std::vector<std::uint8_t> bytes(rgba.size());
+    bool eight_bit = true;
+    for (std::size_t i = 0; i < rgba.size() && eight_bit; ++i) {
+        const float value = rgba[i];
+        const float scaled = value * 255.0f;
+        eight_bit = scaled >= 0.0f && scaled <= 255.0f;  // also false for NaN
+        if (!eight_bit) break;
+        bytes[i] = static_cast<std::uint8_t>(scaled + 0.5f);
+        eight_bit = std::bit_cast<std::uint32_t>(static_cast<float>(bytes[i]) / 255.0f) == std::bit_cast<std::uint32_t>(value);
+    }
+    if (eight_bit) {
+        texture.rgba8 = std::move(bytes);
+        return texture;
+    }
+    texture.texels.resize(rgba.size() / 4);
+    for (std::size_t i = 0; i < texture.texels.size(); ++i)
+        texture.texels[i] = glm::vec4(rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2], rgba[4 * i + 3]);
+    return texture;
+}
+
 void prepare_mipmaps(Texture& texture)
 {
     texture.mips.clear();
     const bool consistent = texture.width >= 1 && texture.height >= 1 &&
-                            texture.texels.size() == static_cast<std::size_t>(texture.width) *
+                            texture.texel_count() == static_cast<std::size_t>(texture.width) *
                                                          static_cast<std::size_t>(texture.height);
     if (!consistent)
         return;

@@ -15,7 +15,7 @@ namespace mmm::raster::detail {
 /// or nearest, GL's magnification/minification switch at lambda 0 is not used: the filter
 /// applies at every lambda (mmm's textures have no mipmaps unless trilinear is asked for).
 /// Trilinear without prepare_mipmaps behaves as bilinear (the chain has one level, q = 0).
-/// Precondition: width, height >= 1 and texels.size() == width * height (on every level).
+/// Precondition: width, height >= 1 and texel_count() == width * height (on every level).
 /// Any s, t is accepted, NaN and huge values included (they pick some texel, deterministically).
 glm::vec4 sample(const Texture& texture, const Sampler& sampler, glm::vec2 st, float lambda);
 /// The same sample as a Float4 (RGBA in lanes 0..3), for the fragment path.

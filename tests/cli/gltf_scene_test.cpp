@@ -126,7 +126,10 @@ TEST(GltfScene, EmbeddedImagesAreDecodedFromTheirBytes) {
     const raster::Texture& t = *p.scene.textures[static_cast<std::size_t>(png.texture0)];
     EXPECT_EQ(t.width, 2);
     EXPECT_EQ(t.height, 1);
-    EXPECT_EQ(t.texels, (std::vector<glm::vec4>{{1, 0, 0, 1}, {0, 0, 1, 1}}));
+    // An 8-bit PNG: stored as its bytes, read as v / 255.
+    EXPECT_EQ(t.rgba8, (std::vector<std::uint8_t>{255, 0, 0, 255, 0, 0, 255, 255}));
+    EXPECT_EQ(t.texel(0), glm::vec4(1, 0, 0, 1));
+    EXPECT_EQ(t.texel(1), glm::vec4(0, 0, 1, 1));
     const raster::Material& jpeg = p.scene.materials[1];
     ASSERT_GE(jpeg.texture0, 0);
     const raster::Texture& j = *p.scene.textures[static_cast<std::size_t>(jpeg.texture0)];
@@ -134,12 +137,12 @@ TEST(GltfScene, EmbeddedImagesAreDecodedFromTheirBytes) {
     ASSERT_TRUE(file.ok());
     ASSERT_EQ(j.width, 8);
     ASSERT_EQ(j.height, 8);
-    ASSERT_EQ(j.texels.size() * 4, file.image.rgba.size());
-    for (std::size_t i = 0; i < j.texels.size(); ++i) {
+    ASSERT_EQ(j.texel_count() * 4, file.image.rgba.size());
+    for (std::size_t i = 0; i < j.texel_count(); ++i) {
         const float* f = &file.image.rgba[4 * i];
-        EXPECT_EQ(j.texels[i], glm::vec4(f[0], f[1], f[2], f[3])) << i;
+        EXPECT_EQ(j.texel(i), glm::vec4(f[0], f[1], f[2], f[3])) << i;
     }
-    EXPECT_GT(j.texels[0].g, j.texels[0].r + 0.4f);  // the green of #20c040, not white
+    EXPECT_GT(j.texel(0).g, j.texel(0).r + 0.4f);  // the green of #20c040, not white
 }
 
 TEST(GltfScene, AskingForTheCameraOfAFileWithoutOneWarnsAndFrames) {

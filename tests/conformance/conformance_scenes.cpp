@@ -74,7 +74,7 @@ void add_saddle(ConformanceCase& c, int cells, float k) {
 /// A checkerboard with one odd cell in the image's top-left corner (row 0), so a flipped V or
 /// a mirrored U shows as a moved marker, not as an invisible symmetric change.
 raster::Texture checker(int width, int height, int cell, glm::vec4 a, glm::vec4 b) {
-    raster::Texture t{width, height, {}, {}};
+    raster::Texture t{width, height, {}, {}, {}};
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
             glm::vec4 colour = ((x / cell + y / cell) % 2 == 0) ? a : b;
@@ -89,7 +89,7 @@ raster::Texture checker(int width, int height, int cell, glm::vec4 a, glm::vec4 
 /// alpha falls to the right. Every texel differs from its neighbours: texel-centre and filter
 /// offsets show at once.
 raster::Texture ramps(int width, int height) {
-    raster::Texture t{width, height, {}, {}};
+    raster::Texture t{width, height, {}, {}, {}};
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
             const float fx = (static_cast<float>(x) + 0.5f) / static_cast<float>(width);

@@ -35,7 +35,7 @@ struct Probe {
 };
 
 raster::Texture flat(int size, float value) {
-    return raster::Texture{size, size, std::vector<glm::vec4>(static_cast<std::size_t>(size * size), glm::vec4(value, value, value, 1.0f)), {}};
+    return raster::Texture{size, size, std::vector<glm::vec4>(static_cast<std::size_t>(size * size), glm::vec4(value, value, value, 1.0f)), {}, {}};
 }
 
 /// The square turned by the rotation (c, s) = (cos θ, sin θ), given exactly (no libm).

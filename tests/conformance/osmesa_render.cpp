@@ -98,11 +98,15 @@ GLenum gl_wrap(raster::Wrap wrap) {
 /// takes the row at t = 0 first (§3.8.1), and mmm maps v = 0 to the bottom row: so the rows go
 /// in reversed, and both then sample the same texel at the same (s, t).
 void upload_level(int level, const raster::Texture& texture, GLint internal_format) {
-    std::vector<float> rows_bottom_up(texture.texels.size() * 4);
-    const std::size_t row_floats = static_cast<std::size_t>(texture.width) * 4;
+    // Either storage (8-bit or float) as the floats mmm's sampler reads.
+    std::vector<float> rows_bottom_up(texture.texel_count() * 4);
+    const auto width = static_cast<std::size_t>(texture.width);
     for (int y = 0; y < texture.height; ++y) {
-        const glm::vec4* source = texture.texels.data() + static_cast<std::size_t>(texture.height - 1 - y) * texture.width;
-        std::memcpy(rows_bottom_up.data() + y * row_floats, source, row_floats * sizeof(float));
+        const std::size_t source_row = static_cast<std::size_t>(texture.height - 1 - y) * width;
+        for (std::size_t x = 0; x < width; ++x) {
+            const glm::vec4 texel = texture.texel(source_row + x);
+            std::memcpy(rows_bottom_up.data() + (static_cast<std::size_t>(y) * width + x) * 4, &texel, sizeof texel);
+        }
     }
     glTexImage2D(GL_TEXTURE_2D, level, internal_format, texture.width, texture.height, 0, GL_RGBA, GL_FLOAT,
                  rows_bottom_up.data());
@@ -167,7 +171,7 @@ public:
         if (auto found = names_.find(key); found != names_.end()) return found->second;
         GLuint name = 0;
         if (index < 0) {
-            raster::Texture white{1, 1, {glm::vec4(1.0f)}, {}};
+            raster::Texture white{1, 1, {glm::vec4(1.0f)}, {}, {}};
             name = make_texture(white, raster::Sampler{raster::Filter::nearest}, internal_format_);
         } else {
             name = make_texture(*scene_.textures[static_cast<std::size_t>(index)], sampler, internal_format_);

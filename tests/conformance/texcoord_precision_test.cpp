@@ -47,7 +47,7 @@ Floor make_floor() {
     f.scene.camera.eye = {0.0f, 0.6f, 2.0f};
     f.scene.camera.target = {0.0f, 0.1f, -6.0f};
     f.scene.camera.fovy_degrees = 50.0f;
-    raster::Texture texture{k_checker, k_checker, {}, {}};
+    raster::Texture texture{k_checker, k_checker, {}, {}, {}};
     for (int row = 0; row < k_checker; ++row)  // row 0 = top = j = 7
         for (int i = 0; i < k_checker; ++i) texture.texels.push_back(glm::vec4(glm::vec3(checker_texel(i, k_checker - 1 - row)), 1.0f));
     f.scene.textures = {std::make_shared<const raster::Texture>(texture)};

@@ -246,6 +246,11 @@ void fields(A& ar, H& h)
 void write_texture(Writer& w, const raster::Texture& texture) {
     w(static_cast<std::int32_t>(texture.width)), w(static_cast<std::int32_t>(texture.height));
     w(!texture.mips.empty());
+    if (texture.texels.empty()) {  // 8-bit storage: the bytes themselves
+        w(TexelEncoding::unorm8);
+        w(texture.rgba8);
+        return;
+    }
     std::vector<std::uint8_t> unorm(texture.texels.size() * 4);
     bool all_unorm = true;
     for (std::size_t i = 0; i < texture.texels.size() && all_unorm; ++i) {
@@ -278,8 +283,7 @@ void read_texture(Reader& r, raster::Texture& texture) {
         r(unorm);
         if (r.failed()) return;
         if (unorm.size() != texel_count * 4) return r.fail_at(stored_at, "texel count does not match the size");
-        texture.texels.resize(texel_count);
-        for (std::size_t i = 0; i < unorm.size(); ++i) texture.texels[i / 4][static_cast<int>(i % 4)] = static_cast<float>(unorm[i]) / 255.0f;
+        texture.rgba8 = std::move(unorm);  // read as v / 255, the floats that were written
     } else if (encoding == TexelEncoding::float32) {
         r(texture.texels);
         if (!r.failed() && texture.texels.size() != texel_count) {

@@ -108,8 +108,12 @@ TEST(SceneDump, RoundTripKeepsEveryTexelBitAndRebuildsMips) {
     for (std::size_t t = 0; t < 2; ++t) {
         const raster::Texture& want = *original.scene.textures[t];
         const raster::Texture& got = *read.dump.scene.textures[t];
-        ASSERT_EQ(got.texels.size(), want.texels.size());
-        EXPECT_EQ(std::memcmp(got.texels.data(), want.texels.data(), want.texels.size() * sizeof(glm::vec4)), 0);
+        // Either storage: the values the sampler reads, bit for bit.
+        ASSERT_EQ(got.texel_count(), want.texel_count());
+        for (std::size_t i = 0; i < want.texel_count(); ++i) {
+            const glm::vec4 a = got.texel(i), b = want.texel(i);
+            EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "texture " << t << ", texel " << i;
+        }
         ASSERT_EQ(got.mips.size(), want.mips.size()) << "texture " << t;
         for (std::size_t m = 0; m < want.mips.size(); ++m) {
             EXPECT_EQ(std::memcmp(got.mips[m].texels.data(), want.mips[m].texels.data(),

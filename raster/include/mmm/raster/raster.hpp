@@ -106,15 +106,27 @@ struct SamplerPrecedence {
     bool wrap = false;
 };
 
-/// RGBA float texels, row 0 = the *top* row of the image file (the sampler maps v = 0 to the
-/// bottom row). Mip levels are built on demand by prepare_mipmaps (2×2 box filter, GL's
-/// floor-halving sizes).
+/// RGBA texels, row 0 = the *top* row of the image file (the sampler maps v = 0 to the bottom
+/// row), stored as the file has them: 8-bit values in `rgba8` (4 bytes a texel, a quarter of the
+/// floats' memory), which read as float(v) / 255.0f, the value read_image gives for them; float
+/// values (EXR, HDR, generated textures) in `texels`. One of the two holds the texels; `texels`
+/// wins when both do. Mip levels are built on demand by prepare_mipmaps (2×2 box filter, GL's
+/// floor-halving sizes) and are float.
 struct Texture {
     int width = 0;
     int height = 0;
     std::vector<glm::vec4> texels;
+    std::vector<std::uint8_t> rgba8;
     std::vector<Texture> mips;  ///< levels 1..n; empty until prepare_mipmaps
+    /// Texels held: texels.size(), else rgba8.size() / 4.
+    std::size_t texel_count() const { return texels.empty() ? rgba8.size() / 4 : texels.size(); }
+    /// Texel `index` (row-major from the top row) as the sampler reads it, from either storage.
+    glm::vec4 texel(std::size_t index) const;
 };
+/// The texture of float RGBA values (`rgba`: 4 floats a texel, top row first): 8-bit storage when
+/// every value is exactly float(v) / 255.0f for a v in 0..255 (what an 8-bit file decodes to),
+/// else float storage. Either way each texel reads back as the very float given.
+Texture texture_from_rgba(int width, int height, std::span<const float> rgba);
 void prepare_mipmaps(Texture& texture);
 
 /// Debug views (the shaded image is replaced where a triangle is visible, the background stays):
