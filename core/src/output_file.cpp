@@ -340,6 +340,95 @@ std::string write_file_atomically(const std::filesystem::path& path, std::string
     return replace_file(path, t, bytes);
 }
 
+// ---- A file written piece by piece ---------------------------------------------------------
+
+AtomicFile::~AtomicFile() { discard(); }
+
+void AtomicFile::discard() noexcept {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    if (!temporary_.empty()) {
+        ::unlink(temporary_.c_str());
+        unregister_temporary(temporary_);
+        temporary_.clear();
+    }
+}
+
+void AtomicFile::abandon() noexcept {
+    discard();
+    open_ = false;
+}
+
+std::string AtomicFile::open(const std::filesystem::path& path, const OutputOptions& options) {
+    discard();
+    shown_ = path;
+    error_.clear();
+    held_.clear();
+    written_ = 0;
+    open_ = true;
+    if (const std::optional<int> fd = descriptor_of(path)) {
+        stream_ = true;
+        stream_fd_ = *fd;
+        return {};
+    }
+    stream_fd_ = -1;
+    const Target t = resolve(path);
+    if (std::string why = refusal(path, t, options); !why.empty()) return error_ = why;
+    target_ = t.file;
+    stream_ = t.kind == Kind::stream;
+    if (stream_) return {};
+    existing_ = t.kind == Kind::regular;
+    mode_ = static_cast<unsigned>(t.status.st_mode & 0777);
+    // As replace_file: a new file gets 0666 minus the umask, a replaced one keeps its mode.
+    fd_ = create_temporary(t.file, existing_ ? 0600 : 0666, temporary_);
+    if (fd_ < 0) {
+        temporary_.clear();  // create_temporary unregistered it
+        return error_ = cannot_write(path, errno);
+    }
+    return {};
+}
+
+std::string AtomicFile::write(std::string_view bytes) {
+    if (!open_) return "cannot write: no file is open";
+    if (!error_.empty()) return error_;
+    if (stream_) {
+        held_.append(bytes);
+        return {};
+    }
+    written_ += bytes.size();
+    int error = over_file_size_limit(written_, /*or_equal=*/false) ? EFBIG : write_all(fd_, bytes);
+    if (error == 0) return {};
+    discard();
+    return error_ = cannot_write(shown_, error);
+}
+
+std::string AtomicFile::commit() {
+    if (!open_) return "cannot write: no file is open";
+    if (!error_.empty()) return error_;
+    open_ = false;
+    if (stream_) {
+        if (stream_fd_ >= 0) return error_ = write_descriptor(shown_, stream_fd_, held_);
+        Target t;
+        t.file = target_;
+        return error_ = write_stream(shown_, t, held_);
+    }
+    int error = 0;
+    if (existing_ && ::fchmod(fd_, static_cast<mode_t>(mode_)) != 0) error = errno;
+    if (error == 0 && ::fsync(fd_) != 0) error = errno;
+    const int closed = close_checked(fd_);
+    fd_ = -1;
+    if (error == 0) error = closed;
+    if (error == 0 && ::rename(temporary_.c_str(), target_.c_str()) != 0) error = errno;
+    if (error != 0) {
+        discard();
+        return error_ = cannot_write(shown_, error);
+    }
+    unregister_temporary(temporary_);
+    temporary_.clear();
+    error = sync_folder(folder_of(target_));
+    return error == 0 ? std::string() : (error_ = cannot_write(shown_, error));
+}
+
 void install_cleanup_on_signal() {
     struct sigaction action {};
     action.sa_handler = remove_temporaries_and_die;

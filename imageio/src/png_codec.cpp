@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <new>
 #include <vector>
@@ -302,29 +303,65 @@ std::string encode_png_libpng(const core::Image& image, int level, std::string& 
 
 namespace mmm::imageio {
 
+namespace {
+/// The compressed bytes held before they go to the file: few write(2) calls, little memory.
+constexpr std::size_t k_flush_bytes = std::size_t{256} << 10;
+}  // namespace
+
 struct PngRowWriter::State {
     detail::PngContext context;
     detail::PngWriter w;
-    std::string bytes;
+    core::AtomicFile file;
+    std::string bytes;  ///< encoded, not yet written to the file
     std::string error;
+    std::filesystem::path path;
+    std::size_t written = 0;
     int width = 0;
     int height = 0;
-    int rows = 0;  ///< written so far
+    int rows = 0;  ///< added so far
+
+    /// Hands the held bytes to the file (outside libpng's calls: no longjmp over this).
+    /// An encoder's error, named as write_image's are: "cannot write PATH: cannot encode PNG: ...".
+    bool fail(const std::string& what) {
+        error = "cannot write " + path.string() + ": " + what;
+        file.abandon();  // no temporary outlives a failed picture
+        return false;
+    }
+    bool fail_encoding() { return fail(std::string("cannot encode PNG: ") + context.message); }
+
+    bool flush() {
+        if (bytes.empty()) return true;
+        if (std::string failed = file.write(bytes); !failed.empty()) {
+            error = std::move(failed);
+            file.abandon();
+            return false;
+        }
+        written += bytes.size();
+        bytes.clear();
+        return true;
+    }
 };
 
-PngRowWriter::PngRowWriter(int width, int height, int png_compression) : state_(std::make_unique<State>()) {
+PngRowWriter::PngRowWriter(const std::filesystem::path& path, int width, int height, int png_compression,
+                           const core::OutputOptions& options)
+    : state_(std::make_unique<State>()) {
     State& s = *state_;
     s.width = width;
     s.height = height;
+    s.path = path;
     s.context.output = &s.bytes;
+    if (std::string refused = s.file.open(path, options); !refused.empty()) {
+        s.error = std::move(refused);
+        return;
+    }
     s.w.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &s.context, detail::on_error, detail::on_warning);
     if (s.w.png != nullptr) s.w.info = png_create_info_struct(s.w.png);
     if (s.w.png == nullptr || s.w.info == nullptr) {
-        s.error = "cannot start libpng";
+        s.fail("cannot start libpng");
         return;
     }
     const int level = png_compression < 0 ? detail::k_default_png_level : png_compression;
-    if (!detail::start_rgba8(s.w, s.context, width, height, level)) s.error = std::string("cannot encode PNG: ") + s.context.message;
+    if (!detail::start_rgba8(s.w, s.context, width, height, level)) s.fail_encoding();
 }
 
 PngRowWriter::~PngRowWriter() = default;
@@ -332,28 +369,26 @@ PngRowWriter::~PngRowWriter() = default;
 bool PngRowWriter::add_rows(const std::uint8_t* rgba8, int rows) {
     State& s = *state_;
     if (!s.error.empty()) return false;
-    if (rows > s.height - s.rows) {
-        s.error = "cannot encode PNG: more rows than the image has";
-        return false;
-    }
-    if (!detail::put_rows(s.w, rgba8, rows, std::size_t(s.width) * 4)) {
-        s.error = std::string("cannot encode PNG: ") + s.context.message;
-        return false;
-    }
+    if (rows > s.height - s.rows) return s.fail("cannot encode PNG: more rows than the image has");
+    if (!detail::put_rows(s.w, rgba8, rows, std::size_t(s.width) * 4)) return s.fail_encoding();
     s.rows += rows;
-    return true;
+    return s.bytes.size() < k_flush_bytes || s.flush();
 }
 
-std::string PngRowWriter::finish(const std::filesystem::path& path, const core::OutputOptions& options) {
+std::string PngRowWriter::finish() {
     State& s = *state_;
-    if (s.error.empty() && s.rows != s.height) s.error = "cannot encode PNG: the picture is unfinished";
-    if (s.error.empty() && !detail::end_png(s.w)) s.error = std::string("cannot encode PNG: ") + s.context.message;
-    if (!s.error.empty()) return s.error;
-    return core::write_file_atomically(path, s.bytes, options);
+    if (s.error.empty() && s.rows != s.height) s.fail("cannot encode PNG: the picture is unfinished");
+    if (s.error.empty() && !detail::end_png(s.w)) s.fail_encoding();
+    if (s.error.empty() && s.flush()) {
+        if (std::string failed = s.file.commit(); !failed.empty()) s.error = std::move(failed);
+    }
+    return s.error;
 }
 
 const std::string& PngRowWriter::error() const { return state_->error; }
 
-std::size_t PngRowWriter::encoded_bytes() const { return state_->bytes.size(); }
+std::size_t PngRowWriter::encoded_bytes() const { return state_->written + state_->bytes.size(); }
+
+std::size_t PngRowWriter::held_bytes() const { return state_->bytes.size(); }
 
 }  // namespace mmm::imageio

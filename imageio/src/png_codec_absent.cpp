@@ -49,11 +49,13 @@ struct PngRowWriter::State {
     std::string error = std::string("cannot write PNG: ") + detail::k_why;
 };
 
-PngRowWriter::PngRowWriter(int, int, int) : state_(std::make_unique<State>()) {}
+PngRowWriter::PngRowWriter(const std::filesystem::path&, int, int, int, const core::OutputOptions&)
+    : state_(std::make_unique<State>()) {}
 PngRowWriter::~PngRowWriter() = default;
 bool PngRowWriter::add_rows(const std::uint8_t*, int) { return false; }
-std::string PngRowWriter::finish(const std::filesystem::path&, const core::OutputOptions&) { return state_->error; }
+std::string PngRowWriter::finish() { return state_->error; }
 const std::string& PngRowWriter::error() const { return state_->error; }
 std::size_t PngRowWriter::encoded_bytes() const { return 0; }
+std::size_t PngRowWriter::held_bytes() const { return 0; }
 
 }  // namespace mmm::imageio

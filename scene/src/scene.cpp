@@ -113,15 +113,10 @@ bool file_exists(const std::filesystem::path& path) {
 }
 
 raster::Texture texture_from_image(const core::Image& image) {
-    raster::Texture texture;
-    texture.width = image.width;
-    texture.height = image.height;
-    texture.texels.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
-    for (std::size_t i = 0; i < texture.texels.size(); ++i) {
-        const float* p = &image.rgba[i * 4];
-        texture.texels[i] = glm::vec4(p[0], p[1], p[2], p[3]);
-    }
-    return texture;
+    // An 8-bit file's values are v / 255: they are kept as the 8-bit values (4 bytes a texel,
+    // not 16), which read back as the same floats.
+    const std::size_t values = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4;
+    return raster::texture_from_rgba(image.width, image.height, std::span<const float>(image.rgba.data(), values));
 }
 
 bool override_applies(const MaterialOverride& o, const std::string& material_name) {
@@ -770,14 +765,19 @@ std::string stream_png(const PreparedScene& prepared, const raster::DrawOptions&
     const int width = std::clamp(prepared.scene.width, 0, raster::k_max_frame_side);
     const int height = std::clamp(prepared.scene.height, 0, raster::k_max_frame_side);
     if (width == 0 || height == 0) return "image size does not match its pixel array";
-    imageio::PngRowWriter writer(width, height, level);
+    core::OutputOptions file;
+    file.force = output.force;
+    // The rows go into the target's temporary as they are encoded; a target that cannot be
+    // written is refused before anything is drawn.
+    imageio::PngRowWriter writer(path, width, height, level, file);
+    if (!writer.error().empty()) return writer.error();
     bool out_of_memory = false;
     raster::BandOutput bands;
     bands.planes = raster::Planes{true, false, false};
     bands.write = [&](const raster::FrameBand& band) {
         try {
             return writer.add_rows(band.rgba8, band.rows);
-        } catch (const std::bad_alloc&) {  // the encoded file could not grow
+        } catch (const std::bad_alloc&) {  // the encoder's buffer could not grow
             out_of_memory = true;
             return false;
         }
@@ -785,13 +785,9 @@ std::string stream_png(const PreparedScene& prepared, const raster::DrawOptions&
     const raster::DrawStats s = raster::render_bands(prepared.mesh(), prepared.scene, options, bands);
     if (stats) *stats = s;
     if (out_of_memory) throw std::bad_alloc();
-    if (!writer.error().empty()) return "cannot write " + path.string() + ": " + writer.error();
+    if (!writer.error().empty()) return writer.error();
     if (s.cancelled) return "the draw was cancelled";
-    core::OutputOptions file;
-    file.force = output.force;
-    const std::string error = writer.finish(path, file);
-    // An encoder's error names the file as write_image's do; the file's own errors already do.
-    return error.empty() || writer.error().empty() ? error : "cannot write " + path.string() + ": " + error;
+    return writer.finish();
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // pixels, byte for byte, at the default and the extreme levels, fed in bands of any size; an
 // unfinished picture or too many rows is an error that leaves the target as it was; and the
 // float → 8-bit rounding that both sides use agrees with round(v · 255) where adding 0.5 did not.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -62,12 +63,12 @@ TEST(PngRows, SameFileAsWriteImageInAnyBands) {
         ASSERT_EQ(write_image(dir.path / "whole.png", as_floats(bytes, width, height), options), "");
         const std::string expected = file_bytes(dir.path / "whole.png");
         for (int band : {1, 64, 150}) {
-            PngRowWriter writer(width, height, level);
+            PngRowWriter writer(dir.path / "rows.png", width, height, level);
             for (int y = 0; y < height; y += band) {
                 ASSERT_TRUE(writer.add_rows(bytes.data() + std::size_t(y) * width * 4, std::min(band, height - y)));
             }
             EXPECT_GT(writer.encoded_bytes(), 0u);
-            ASSERT_EQ(writer.finish(dir.path / "rows.png"), "");
+            ASSERT_EQ(writer.finish(), "");
             EXPECT_EQ(file_bytes(dir.path / "rows.png"), expected) << "level " << level << ", bands of " << band;
         }
     }
@@ -78,16 +79,59 @@ TEST(PngRows, UnfinishedPictureLeavesTheTargetAsItWas) {
     const fs::path target = dir.path / "kept.png";
     { std::ofstream(target) << "the old file"; }
     const std::vector<std::uint8_t> bytes = pattern(10, 10);
-    PngRowWriter short_one(10, 10);
-    ASSERT_TRUE(short_one.add_rows(bytes.data(), 9));
-    EXPECT_EQ(short_one.finish(target), "cannot encode PNG: the picture is unfinished");
-    PngRowWriter long_one(10, 10);
+    const std::string named = "cannot write " + target.string() + ": ";
+    {
+        PngRowWriter short_one(target, 10, 10);
+        ASSERT_TRUE(short_one.add_rows(bytes.data(), 9));
+        // While it is written, the rows are in a temporary beside the target, not in it.
+        EXPECT_EQ(file_bytes(target), "the old file");
+        EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 2);
+        EXPECT_EQ(short_one.finish(), named + "cannot encode PNG: the picture is unfinished");
+    }
+    PngRowWriter long_one(target, 10, 10);
     EXPECT_FALSE(long_one.add_rows(bytes.data(), 11));
-    EXPECT_EQ(long_one.error(), "cannot encode PNG: more rows than the image has");
+    EXPECT_EQ(long_one.error(), named + "cannot encode PNG: more rows than the image has");
     EXPECT_FALSE(long_one.add_rows(bytes.data(), 1));  // stays failed
-    EXPECT_EQ(long_one.finish(target), "cannot encode PNG: more rows than the image has");
+    EXPECT_EQ(long_one.finish(), named + "cannot encode PNG: more rows than the image has");
     EXPECT_EQ(file_bytes(target), "the old file");
     EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1);  // no temporary left
+}
+
+TEST(PngRows, AWriterDestroyedUnfinishedLeavesNoTemporary) {
+    TempDir dir;
+    const std::vector<std::uint8_t> bytes = pattern(64, 64);
+    {
+        PngRowWriter writer(dir.path / "never.png", 64, 64, 0);
+        ASSERT_TRUE(writer.add_rows(bytes.data(), 32));
+    }
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 0);
+}
+
+TEST(PngRows, TheCompressedFileIsNotHeldInMemory) {
+    // Level 0 stores: the file is about the size of the pixels (4 MiB), far more than is held.
+    TempDir dir;
+    const int side = 1024;
+    const std::vector<std::uint8_t> bytes = pattern(side, side);
+    PngRowWriter writer(dir.path / "big.png", side, side, 0);
+    std::size_t most_held = 0;
+    for (int y = 0; y < side; y += 64) {
+        ASSERT_TRUE(writer.add_rows(bytes.data() + std::size_t(y) * side * 4, 64));
+        most_held = std::max(most_held, writer.held_bytes());
+    }
+    ASSERT_EQ(writer.finish(), "");
+    const auto file_size = static_cast<std::size_t>(fs::file_size(dir.path / "big.png"));
+    EXPECT_GT(file_size, std::size_t{4} << 20);
+    EXPECT_LT(most_held, std::size_t{1} << 20);
+    EXPECT_EQ(writer.encoded_bytes(), file_size);
+}
+
+TEST(PngRows, ATargetThatCannotBeWrittenIsRefusedBeforeAnyRow) {
+    TempDir dir;
+    PngRowWriter writer(dir.path, 4, 4);  // a directory
+    EXPECT_EQ(writer.error(), "is a directory");
+    const std::vector<std::uint8_t> bytes = pattern(4, 4);
+    EXPECT_FALSE(writer.add_rows(bytes.data(), 4));
+    EXPECT_EQ(writer.finish(), "is a directory");
 }
 
 TEST(PngRows, EightBitRoundingIsRoundOfTheFloatProduct) {

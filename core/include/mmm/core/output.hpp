@@ -1,6 +1,7 @@
 #pragma once
 // Writing output files so that nothing is lost: every write, flush and close is checked, and a
 // failed run leaves whatever was at the target as it was.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -28,6 +29,49 @@ struct OutputOptions {
 /// failed system call, naming `path` as given, never the temporary file.
 [[nodiscard]] std::string write_file_atomically(const std::filesystem::path& path, std::string_view bytes,
                                                 const OutputOptions& options = {});
+
+/// write_file_atomically's promise for a file made piece by piece (an encoder that streams its
+/// output): open() makes the temporary a regular target (or a new file) is replaced from, each
+/// write() goes straight into it, and commit() syncs it and renames it over the target. Until
+/// commit() succeeds nothing is at the target: destroying an uncommitted file (a failed encode,
+/// an exception) removes the temporary, and the old file stays as it was. A stream target (a
+/// FIFO, a character device, "-") gets nothing before commit() either: its bytes are held and
+/// written whole then, as write_file_atomically writes them. Errors name `path` as given,
+/// never the temporary; after the first one every call returns it again.
+class AtomicFile {
+public:
+    AtomicFile() = default;
+    ~AtomicFile();
+    AtomicFile(const AtomicFile&) = delete;
+    AtomicFile& operator=(const AtomicFile&) = delete;
+
+    /// The refusals of write_file_atomically (a directory, a read-only file without force, ...),
+    /// else the temporary is made. "" on success, else the message.
+    [[nodiscard]] std::string open(const std::filesystem::path& path, const OutputOptions& options = {});
+    /// Appends `bytes` (checked write(2) calls; over the file size limit: EFBIG, no SIGXFSZ).
+    [[nodiscard]] std::string write(std::string_view bytes);
+    /// Syncs, closes and renames the temporary over the target (and syncs the folder), or writes a
+    /// stream target's bytes. "" on success; on failure the temporary is gone.
+    [[nodiscard]] std::string commit();
+    /// Gives up: the temporary is removed now (not only when this object goes) and the target
+    /// stays as it was. Nothing more can be written.
+    void abandon() noexcept;
+
+private:
+    void discard() noexcept;
+    std::filesystem::path shown_;
+    std::filesystem::path target_;
+    std::filesystem::path temporary_;
+    std::string held_;             ///< a stream target's bytes, written at commit
+    std::string error_;
+    std::uint64_t written_ = 0;
+    unsigned mode_ = 0;            ///< the replaced file's permissions
+    int fd_ = -1;                  ///< the temporary; -1 for a stream target or when closed
+    int stream_fd_ = -1;           ///< an open descriptor target ("-", /dev/fd/N), else -1
+    bool stream_ = false;
+    bool existing_ = false;
+    bool open_ = false;
+};
 
 /// What write_file_atomically would refuse before writing a byte (a directory, a read-only file
 /// without force, a missing folder), so a caller can say so before spending time on the

@@ -73,13 +73,17 @@ struct WriteImageOptions {
 
 /// An 8-bit RGBA PNG made row by row, for a picture that is never held whole (a render streamed
 /// band by band, raster::render_bands): each row is filtered and deflated as it comes (libpng's
-/// png_write_row), so the writer holds the compressed file, one row and zlib's state. finish()
-/// writes the file with write_file_atomically: a failed or unfinished picture leaves the target
-/// as it was. The bytes are write_image's for the same pixels and png_compression.
+/// png_write_row) and the compressed bytes go straight into the temporary file of a
+/// core::AtomicFile, a few hundred KiB at a time, so the writer holds one row, zlib's state and
+/// that much of the file, never the file. finish() renames the temporary over `path`: a failed
+/// or unfinished picture leaves the target as it was (and no temporary). The bytes are
+/// write_image's for the same pixels and png_compression.
 class PngRowWriter {
 public:
-    /// `png_compression`: WriteImageOptions::png_compression's 0..9, or -1 for the default.
-    PngRowWriter(int width, int height, int png_compression = -1);
+    /// `png_compression`: WriteImageOptions::png_compression's 0..9, or -1 for the default. A
+    /// target write_file_atomically would refuse is an error() at once.
+    PngRowWriter(const std::filesystem::path& path, int width, int height, int png_compression = -1,
+                 const core::OutputOptions& options = {});
     ~PngRowWriter();
     PngRowWriter(const PngRowWriter&) = delete;
     PngRowWriter& operator=(const PngRowWriter&) = delete;
@@ -87,12 +91,14 @@ public:
     /// Appends `rows` rows of width × 4 bytes (RGBA), top row first. False once anything failed
     /// (error() says what); the later calls do nothing.
     bool add_rows(const std::uint8_t* rgba8, int rows);
-    /// Ends the file (every row must have come) and writes it to `path`. "" on success, else the
+    /// Ends the file (every row must have come) and puts it at the path. "" on success, else the
     /// error message.
-    [[nodiscard]] std::string finish(const std::filesystem::path& path, const core::OutputOptions& options = {});
+    [[nodiscard]] std::string finish();
     [[nodiscard]] const std::string& error() const;
-    /// The compressed bytes so far (the writer's memory besides one row and zlib).
+    /// The compressed bytes so far, written to the file or still held.
     [[nodiscard]] std::size_t encoded_bytes() const;
+    /// The compressed bytes held in memory, not yet written to the file (at most a few hundred KiB).
+    [[nodiscard]] std::size_t held_bytes() const;
 
 private:
     struct State;

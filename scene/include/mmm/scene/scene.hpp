@@ -202,8 +202,8 @@ struct BoundingSphere {
 /// Draws the prepared scene and writes it to `path` (as write_framebuffer would write
 /// render_scene's framebuffer, the same bytes), holding no more of the picture than the format
 /// needs: a PNG is never held whole, its bands of rows go to the PNG encoder while the later ones
-/// are drawn (raster::render_bands into imageio::PngRowWriter; the peak is the compressed file and
-/// a few bands); other formats get a framebuffer of the float colour, and the depth only when it
+/// are drawn (raster::render_bands into imageio::PngRowWriter, which writes the file's temporary as
+/// it encodes; the peak is a few bands); other formats get a framebuffer of the float colour, and the depth only when it
 /// is written. A failed draw or write leaves the target as it was. Returns "" on success, else the
 /// error message; throws std::bad_alloc when memory runs out.
 [[nodiscard]] std::string render_to_file(const PreparedScene& prepared, const raster::DrawOptions& options,
