@@ -7,9 +7,13 @@
 #   mmm render of a morphed sphere pair at 1024x1024, two bilinear textures, 2 threads, to PNG,
 #     10k / 100k / 1M triangles                 vs llvmpipe (mmm-osmesa: the same scene drawn by
 #                                               Mesa, 2 threads, also writing a PNG): at least
-#                                               1.2x / 1.5x / 1.2x faster
+#                                               3x / 3x / 4x faster
 #   mmm info on a 1M-triangle v/vt/vn OBJ       vs tinyobjloader loading it once in its own
 #                                               process (peer-tinyobj-load): at least 5x faster
+#   mmm sequence of 120 frames of the 100k pair at 1024², PNG: the marginal frame
+#     ((120 frames - 1 frame) / 119) within 1.3x of one frame's draw and encode inside a
+#     render (the 100k render minus the same render at 1x1, which loads, morphs and writes
+#     the same but draws nothing); fewer runs (at most 3), as each takes 120 frames
 #
 #   tools/bench/edges.sh [--build DIR] [--work DIR] [--runs N] [--write FILE]
 #
@@ -31,7 +35,7 @@ while [ $# -gt 0 ]; do
     --work) work=$2; shift ;;
     --runs) runs=$2; shift ;;
     --write) write=$(realpath -m "$2"); shift ;;
-    -h|--help) sed -n '2,24p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,25p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "edges: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -101,9 +105,25 @@ for k in 10 100 1000; do
   a_cmd=("$mmm" render --scene "scene_${k}k.json" -o "out_${k}k.png" -q)
   b_cmd=(env GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=2 "$osmesa" "scene_${k}k.json" -o "peer_${k}k.png")
   paired "render_${k}k" "llvmpipe_${k}k"
-  goal='≥ 1.2×'; [ "$k" = 100 ] && goal='≥ 1.5×'
+  goal='≥ 3×'; [ "$k" = 1000 ] && goal='≥ 4×'
   row_pair "render, $label triangles, 1024², 2 textures, 2 threads, PNG" "render_${k}k" "llvmpipe_${k}k" "$goal"
 done
+# The sequence: 120 frames against 1, and the render's load-and-write share (1x1).
+seq_runs=$(( runs < 3 ? runs : 3 ))
+a_cmd=("$mmm" render --scene scene_100k.json --size 1x1 -o out_1x1.png -q); single render_1x1
+full_runs=$runs; runs=$seq_runs
+a_cmd=("$mmm" sequence pair_100k_a.obj pair_100k_b.obj --scene scene_100k.json --frames 120 -o seq_120 -q --clean); single sequence_120
+a_cmd=("$mmm" sequence pair_100k_a.obj pair_100k_b.obj --scene scene_100k.json --frames 1 -o seq_1 -q --clean); single sequence_1
+runs=$full_runs
+row_sequence() {  # the sequence row: frames/s, the marginal frame against the render's frame
+  local w120 w1 r120 f120 render tiny marginal frame
+  w120=$(median sequence_120 1); r120=$(median sequence_120 2); f120=$(median sequence_120 3)
+  w1=$(median sequence_1 1); render=$(median render_100k 1); tiny=$(median render_1x1 1)
+  marginal=$(awk -v a="$w120" -v b="$w1" 'BEGIN { printf "%.6f", (a - b) / 119 }')
+  frame=$(awk -v a="$render" -v b="$tiny" 'BEGIN { printf "%.6f", a - b }')
+  rows+=("| \`mmm sequence\`, 120 frames of the 100k pair, 1024², PNG ($seq_runs runs): $(awk -v w="$w120" 'BEGIN { printf "%.1f", 120 / w }') frames/s | $(awk -v w="$w120" 'BEGIN { printf "%.3f s", w }') | $(awk -v r="$r120" 'BEGIN { printf "%.0f MiB", r / 1024 }') | $f120 | one render's draw + encode (render − 1×1 render): $(awk -v w="$frame" 'BEGIN { printf "%.1f ms", w * 1000 }') | | | marginal frame $(awk -v w="$marginal" 'BEGIN { printf "%.1f ms", w * 1000 }'): **$(awk -v a="$marginal" -v b="$frame" 'BEGIN { printf "%.2f×", a / b }')** | ≤ 1.3× |")
+}
+row_sequence
 a_cmd=("$mmm" info grid_1m.obj); b_cmd=("$tinyobj" grid_1m.obj)
 paired info_1m tinyobj_1m
 row_pair '`mmm info`, 1M-triangle v/vt/vn OBJ (104 MB) vs tinyobjloader' info_1m tinyobj_1m '≥ 5×'
