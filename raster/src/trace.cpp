@@ -63,13 +63,14 @@ TraceCorner input_corner(const detail::FrameContext& frame, std::uint32_t v)
     return c;
 }
 
-TraceRasterVertex raster_vertex(const detail::FrameContext& frame, const detail::Chunk& chunk, std::uint32_t ref)
+// A corner as the rasterizer has it: its snapped position and its (possibly clipped or relit)
+// shaded values; `vertex` is kept only for a mesh vertex.
+TraceRasterVertex raster_corner(const detail::ShadedVertex& shaded, const detail::ScreenVertex& screen, bool mesh_vertex,
+                                std::uint32_t vertex)
 {
-    const detail::ShadedVertex& shaded = detail::shaded_of(frame, chunk, ref);
-    const detail::ScreenVertex& screen = detail::screen_of(frame, chunk, ref);
     TraceRasterVertex r;
-    r.mesh_vertex = (ref & detail::k_extra_vertex) == 0;
-    r.vertex = r.mesh_vertex ? ref : 0;
+    r.mesh_vertex = mesh_vertex;
+    r.vertex = mesh_vertex ? vertex : 0;
     r.fixed_x = screen.x;
     r.fixed_y = screen.y;
     r.z = screen.z;
@@ -81,6 +82,12 @@ TraceRasterVertex raster_vertex(const detail::FrameContext& frame, const detail:
     r.uv1 = shaded.uv1;
     r.normal_eye = shaded.normal_eye;
     return r;
+}
+
+TraceRasterVertex raster_vertex(const detail::FrameContext& frame, const detail::Chunk& chunk, std::uint32_t ref)
+{
+    return raster_corner(detail::shaded_of(frame, chunk, ref), detail::screen_of(frame, chunk, ref),
+                         (ref & detail::k_extra_vertex) == 0, ref);
 }
 
 TraceCandidate candidate_of(const detail::FrameContext& frame, const detail::Chunk& chunk, const detail::SetupTriangle& t,
@@ -220,20 +227,8 @@ bool box_holds(const detail::SetupTriangle& t, int x, int y)
 TraceRasterVertex raster_end(const detail::FrameContext& frame, const detail::ShadedVertex& shaded,
                              const detail::ScreenVertex& screen, std::uint32_t vertex, bool clipped, std::int32_t material)
 {
-    TraceRasterVertex r;
-    r.mesh_vertex = !clipped && (!frame.scene->lighting || material == frame.material_of_vertex(vertex));
-    r.vertex = r.mesh_vertex ? vertex : 0;
-    r.fixed_x = screen.x;
-    r.fixed_y = screen.y;
-    r.z = screen.z;
-    r.inv_w = screen.inv_w;
-    r.clip = shaded.clip;
-    r.primary = shaded.primary;
-    r.secondary = shaded.secondary;
-    r.uv = shaded.uv;
-    r.uv1 = shaded.uv1;
-    r.normal_eye = shaded.normal_eye;
-    return r;
+    const bool own_colours = !frame.scene->lighting || material == frame.material_of_vertex(vertex);
+    return raster_corner(shaded, screen, !clipped && own_colours, vertex);
 }
 
 // The candidate's coverage and depth test by the drawing function itself (`draw(tile)`): once
