@@ -7,7 +7,10 @@
 #   mmm render of a morphed sphere pair at 1024x1024, two bilinear textures, 2 threads, to PNG,
 #     10k / 100k / 1M triangles                 vs llvmpipe (mmm-osmesa: the same scene drawn by
 #                                               Mesa, 2 threads, also writing a PNG): at least
-#                                               3x / 3x / 4x faster
+#                                               3x / 3x / 4x faster; and each one's draw and
+#                                               encode alone (its render minus its render of the
+#                                               same scene at 1x1, which loads, morphs and sets up
+#                                               the same), as the shared load bounds the ratio
 #   mmm info on a 1M-triangle v/vt/vn OBJ       vs tinyobjloader loading it once in its own
 #                                               process (peer-tinyobj-load): at least 5x faster
 #   mmm sequence of 120 frames of the 100k pair at 1024², PNG: the marginal frame
@@ -35,7 +38,7 @@ while [ $# -gt 0 ]; do
     --work) work=$2; shift ;;
     --runs) runs=$2; shift ;;
     --write) write=$(realpath -m "$2"); shift ;;
-    -h|--help) sed -n '2,25p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,29p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "edges: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -53,36 +56,12 @@ done
 python3 "$repo/tools/bench/make_edge_scenes.py" "$mmm" "$work"
 cd "$work"
 
-# measure NAME CMD...: one run; appends "wall_s max_rss_kib minor_faults" to $work/NAME.times. The
-# wall time is bash's microsecond clock around the run (/usr/bin/time's own %e has 10 ms steps),
-# so it includes starting /usr/bin/time, about a millisecond; the peak is /usr/bin/time's %M,
-# the minor page faults its %R.
-measure() {
-  local name=$1 start end; shift
-  start=$EPOCHREALTIME
-  /usr/bin/time -f '%M %R' -o "$work/.time" "$@" >/dev/null 2>"$work/$name.stderr" ||
-    { echo "edges: error: $name failed: $(tail -3 "$work/$name.stderr")" >&2; exit 1; }
-  end=$EPOCHREALTIME
-  echo "$(awk -v a="${start/,/.}" -v b="${end/,/.}" 'BEGIN { printf "%.6f", b - a }') $(cat "$work/.time")" >>"$work/$name.times"
-}
-median() {  # column of NAME.times
-  awk -v c="$2" '{ print $c }' "$work/$1.times" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
-}
-paired() {  # NAME_A NAME_B: CMD_A is in a_cmd, CMD_B in b_cmd (arrays)
-  rm -f "$work/$1.times" "$work/$2.times"
-  measure "$1" "${a_cmd[@]}"; measure "$2" "${b_cmd[@]}"  # warm the page cache, not counted
-  rm -f "$work/$1.times" "$work/$2.times"
-  for ((i = 0; i < runs; ++i)); do
-    measure "$1" "${a_cmd[@]}"
-    measure "$2" "${b_cmd[@]}"
-  done
-}
-single() {
-  rm -f "$work/$1.times"
-  measure "$1" "${a_cmd[@]}"
-  rm -f "$work/$1.times"
-  for ((i = 0; i < runs; ++i)); do measure "$1" "${a_cmd[@]}"; done
-}
+bench=edges
+# shellcheck source=whole_process.sh
+. "$repo/tools/bench/whole_process.sh"
+median() { bench_median "$@"; }
+paired() { bench_series "$runs" "$1" "$2"; }  # NAME_A NAME_B: a_cmd against b_cmd
+single() { local -a b_cmd=(); bench_series "$runs" "$1"; }
 
 rows=()
 row_alone() {  # label name goal
@@ -100,17 +79,37 @@ a_cmd=("$mmm" --help); single help
 row_alone '`mmm --help`' help '≤ 20 ms, ≤ 25 MiB'
 a_cmd=("$mmm" info small.obj); single info_small
 row_alone '`mmm info` on a 2-triangle OBJ' info_small '≤ 20 ms, ≤ 25 MiB'
+# A scene file drawn at 1x1: the same load, morph, set-up and PNG writing with nothing to draw.
+scene_1x1() {  # K
+  python3 - "scene_${1}k.json" "scene_${1}k_1x1.json" <<'EOF'
+import json, sys
+scene = json.load(open(sys.argv[1]))
+scene["size"] = [1, 1]
+json.dump(scene, open(sys.argv[2], "w"), indent=1)
+EOF
+}
+draw_rows=()
+row_draw() {  # label K: what each spends on drawing and encoding (its render minus its 1x1 render)
+  local mmm_draw peer_draw
+  mmm_draw=$(awk -v a="$(median "render_${2}k" 1)" -v b="$(median "render_${2}k_1x1" 1)" 'BEGIN { printf "%.6f", a - b }')
+  peer_draw=$(awk -v a="$(median "llvmpipe_${2}k" 1)" -v b="$(median "llvmpipe_${2}k_1x1" 1)" 'BEGIN { printf "%.6f", a - b }')
+  draw_rows+=("| $1 | $(bench_ms "$(median "render_${2}k_1x1" 1)") | $(bench_ms "$(median "llvmpipe_${2}k_1x1" 1)") | $(bench_ms "$mmm_draw") | $(bench_ms "$peer_draw") | **$(bench_ratio "$mmm_draw" "$peer_draw")** |")
+}
 for k in 10 100 1000; do
   label="${k}k"; [ "$k" = 1000 ] && label="1M"
+  scene_1x1 "$k"
   a_cmd=("$mmm" render --scene "scene_${k}k.json" -o "out_${k}k.png" -q)
   b_cmd=(env GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=2 "$osmesa" "scene_${k}k.json" -o "peer_${k}k.png")
-  paired "render_${k}k" "llvmpipe_${k}k"
+  c_cmd=("$mmm" render --scene "scene_${k}k_1x1.json" -o "out_${k}k_1x1.png" -q)
+  d_cmd=(env GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=2 "$osmesa" "scene_${k}k_1x1.json" -o "peer_${k}k_1x1.png")
+  bench_series "$runs" "render_${k}k" "llvmpipe_${k}k" "render_${k}k_1x1" "llvmpipe_${k}k_1x1"
+  c_cmd=(); d_cmd=()
   goal='≥ 3×'; [ "$k" = 1000 ] && goal='≥ 4×'
   row_pair "render, $label triangles, 1024², 2 textures, 2 threads, PNG" "render_${k}k" "llvmpipe_${k}k" "$goal"
+  row_draw "$label triangles" "$k"
 done
-# The sequence: 120 frames against 1, and the render's load-and-write share (1x1).
+# The sequence: 120 frames against 1, and the render's load-and-write share (the 1x1 render).
 seq_runs=$(( runs < 3 ? runs : 3 ))
-a_cmd=("$mmm" render --scene scene_100k.json --size 1x1 -o out_1x1.png -q); single render_1x1
 full_runs=$runs; runs=$seq_runs
 a_cmd=("$mmm" sequence pair_100k_a.obj pair_100k_b.obj --scene scene_100k.json --frames 120 -o seq_120 -q --clean); single sequence_120
 a_cmd=("$mmm" sequence pair_100k_a.obj pair_100k_b.obj --scene scene_100k.json --frames 1 -o seq_1 -q --clean); single sequence_1
@@ -118,7 +117,7 @@ runs=$full_runs
 row_sequence() {  # the sequence row: frames/s, the marginal frame against the render's frame
   local w120 w1 r120 f120 render tiny marginal frame
   w120=$(median sequence_120 1); r120=$(median sequence_120 2); f120=$(median sequence_120 3)
-  w1=$(median sequence_1 1); render=$(median render_100k 1); tiny=$(median render_1x1 1)
+  w1=$(median sequence_1 1); render=$(median render_100k 1); tiny=$(median render_100k_1x1 1)
   marginal=$(awk -v a="$w120" -v b="$w1" 'BEGIN { printf "%.6f", (a - b) / 119 }')
   frame=$(awk -v a="$render" -v b="$tiny" 'BEGIN { printf "%.6f", a - b }')
   rows+=("| \`mmm sequence\`, 120 frames of the 100k pair, 1024², PNG ($seq_runs runs): $(awk -v w="$w120" 'BEGIN { printf "%.1f", 120 / w }') frames/s | $(awk -v w="$w120" 'BEGIN { printf "%.3f s", w }') | $(awk -v r="$r120" 'BEGIN { printf "%.0f MiB", r / 1024 }') | $f120 | one render's draw + encode (render − 1×1 render): $(awk -v w="$frame" 'BEGIN { printf "%.1f ms", w * 1000 }') | | | marginal frame $(awk -v w="$marginal" 'BEGIN { printf "%.1f ms", w * 1000 }'): **$(awk -v a="$marginal" -v b="$frame" 'BEGIN { printf "%.2f×", a / b }')** | ≤ 1.3× |")
@@ -129,13 +128,22 @@ paired info_1m tinyobj_1m
 row_pair '`mmm info`, 1M-triangle v/vt/vn OBJ (104 MB) vs tinyobjloader' info_1m tinyobj_1m '≥ 5×'
 
 {
-  echo "Measured by \`tools/bench/edges.sh\` on $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$repo" rev-parse --short HEAD)$(git -C "$repo" diff --quiet HEAD -- . 2>/dev/null || echo '+changes'),"
-  echo "$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg);"
+  echo "Measured by \`tools/bench/edges.sh\` on $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(bench_commit),"
+  echo "$(bench_machine), load average $(cut -d' ' -f1-3 /proc/loadavg);"
   echo "medians of $runs paired runs, wall clock, peak RSS and minor page faults of the whole process (\`/usr/bin/time\`)."
   echo
   echo "| whole process | mmm | mmm peak | mmm minor faults | peer | peer peak | peer minor faults | mmm faster by | goal |"
   echo "|---|---:|---:|---:|---:|---:|---:|---:|---|"
   printf '%s\n' "${rows[@]}"
+  echo
+  echo "Both renderers read, morph and set up the scene with the same mmm::scene code (mmm-osmesa differs"
+  echo "only in who rasterizes), so the whole-process ratio is bounded by that shared part: the 1×1 renders"
+  echo "below do all of it and draw nothing. What each spends drawing and encoding the 1024² image is its"
+  echo "render minus its 1×1 render (medians of the same paired runs)."
+  echo
+  echo "| scene | mmm at 1×1 | peer at 1×1 | mmm draw + encode | peer draw + encode | mmm faster by |"
+  echo "|---|---:|---:|---:|---:|---:|"
+  printf '%s\n' "${draw_rows[@]}"
 } >"$work/edges-results.md"
 cat "$work/edges-results.md"
 [ -z "$write" ] || cp "$work/edges-results.md" "$write"

@@ -45,29 +45,12 @@ done
 cd "$work"
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 
-# measure NAME CMD...: one run; appends "wall_s max_rss_kib minor_faults cpu_s" to NAME.times. The
-# wall time is bash's microsecond clock around the run (/usr/bin/time's %e counts whole hundredths
-# of a second); the CPU time is /usr/bin/time's user + system (of every thread).
-measure() {
-  local name=$1 start end; shift
-  start=$EPOCHREALTIME
-  /usr/bin/time -f '%M %R %U %S' -o "$work/.time" "$@" >/dev/null 2>"$work/$name.stderr" ||
-    { echo "loader_memory: error: $name failed: $(tail -3 "$work/$name.stderr")" >&2; exit 1; }
-  end=$EPOCHREALTIME
-  echo "$(awk -v a="${start/,/.}" -v b="${end/,/.}" 'BEGIN { printf "%.6f", b - a }') $(awk '{ printf "%s %s %.2f", $1, $2, $3 + $4 }' "$work/.time")" >>"$work/$name.times"
-}
-median() {  # NAME COLUMN
-  awk -v c="$2" '{ print $c }' "$work/$1.times" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
-}
+bench=loader_memory
+# shellcheck source=whole_process.sh
+. "$repo/tools/bench/whole_process.sh"
+median() { bench_median "$@"; }
 a_cmd=("$mmm" info grid_1m.obj); b_cmd=("$peer" grid_1m.obj); c_cmd=("$mmm" info --threads 1 grid_1m.obj)
-rm -f "$work/info_1m.times" "$work/fast_obj_1m.times" "$work/info_1m_t1.times"
-measure info_1m "${a_cmd[@]}"; measure fast_obj_1m "${b_cmd[@]}"  # warm the page cache, not counted
-rm -f "$work/info_1m.times" "$work/fast_obj_1m.times"
-for ((i = 0; i < runs; ++i)); do
-  measure info_1m "${a_cmd[@]}"
-  measure fast_obj_1m "${b_cmd[@]}"
-  measure info_1m_t1 "${c_cmd[@]}"
-done
+bench_series "$runs" info_1m fast_obj_1m info_1m_t1
 row() {  # label name
   printf '| %s | %s | %s | %s | %s |\n' "$1" "$(awk -v w="$(median "$2" 1)" 'BEGIN { printf "%.3f s", w }')" \
     "$(awk -v c="$(median "$2" 4)" 'BEGIN { printf "%.2f s", c }')" \
@@ -76,8 +59,8 @@ row() {  # label name
 {
   echo "# Results: \`mmm info\` on a 1M-triangle OBJ against fast_obj (whole processes)"
   echo
-  echo "Written by \`tools/bench/loader_memory.sh\` on $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$repo" rev-parse --short HEAD)$(git -C "$repo" diff --quiet HEAD -- . 2>/dev/null || echo '+changes'),"
-  echo "$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), $(nproc) cores, load average $load_before before and $(cut -d' ' -f1-3 /proc/loadavg) after the run."
+  echo "Written by \`tools/bench/loader_memory.sh\` on $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(bench_commit),"
+  echo "$(bench_machine), load average $load_before before and $(cut -d' ' -f1-3 /proc/loadavg) after the run."
   echo "Medians of $runs paired, alternating runs (\`/usr/bin/time\`: wall clock, CPU time of all threads, peak RSS, minor page faults) on"
   echo "\`grid_1m.obj\` ($(stat -c %s grid_1m.obj) bytes, $(grep -c '^f ' grid_1m.obj) faces, from \`make_edge_scenes.py\`), after one unmeasured run each."
   echo "mmm parses on all $(nproc) cores (its default: the text in chunks, joined in file order); fast_obj reads on one thread."

@@ -70,33 +70,15 @@ EOF
   echo "$name"
 }
 
-# measure NAME CMD...: one run; appends "wall_s max_rss_kib minor_faults" to NAME.times. The wall
-# time is bash's microsecond clock around the run (/usr/bin/time's own %e is coarser).
-measure() {
-  local name=$1 start end; shift
-  start=$EPOCHREALTIME
-  /usr/bin/time -f '%M %R' -o "$work/.time" "$@" >/dev/null 2>"$work/$name.stderr" ||
-    { echo "scale: error: $name failed: $(tail -3 "$work/$name.stderr")" >&2; exit 1; }
-  end=$EPOCHREALTIME
-  echo "$(awk -v a="${start/,/.}" -v b="${end/,/.}" 'BEGIN { printf "%.6f", b - a }') $(cat "$work/.time")" >>"$work/$name.times"
-}
-median() {  # NAME COLUMN
-  awk -v c="$2" '{ print $c }' "$work/$1.times" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
-}
+bench=scale
+# shellcheck source=whole_process.sh
+. "$repo/tools/bench/whole_process.sh"
+median() { bench_median "$@"; }
 # series NAME_A NAME_B N: N runs of a_cmd alternating with b_cmd (none when b_cmd is empty),
 # after one unrecorded run of each that warms the page cache.
-series() {
-  rm -f "$work/$1.times" "$work/$2.times"
-  measure "$1" "${a_cmd[@]}"
-  [ ${#b_cmd[@]} -eq 0 ] || measure "$2" "${b_cmd[@]}"
-  rm -f "$work/$1.times" "$work/$2.times"
-  for ((i = 0; i < $3; ++i)); do
-    measure "$1" "${a_cmd[@]}"
-    [ ${#b_cmd[@]} -eq 0 ] || measure "$2" "${b_cmd[@]}"
-  done
-}
+series() { bench_series "$3" "$1" "$2"; }
 
-mib() { awk -v r="$1" 'BEGIN { printf "%.0f MiB", r / 1024 }'; }
+mib() { bench_mib "$@"; }
 rows=()
 row() {  # LABEL SIDE RUNS NAME_MMM NAME_PEER GOAL
   local w1 r1 f1 pixels peer="| | | |" ratio=""
@@ -137,8 +119,8 @@ for side in 1024 4096 8192 16384; do
 done
 
 {
-  echo "Measured by \`tools/bench/scale.sh\` on $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$repo" rev-parse --short HEAD)$(git -C "$repo" diff --quiet HEAD -- . 2>/dev/null || echo '+changes'),"
-  echo "$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo), load average $(cut -d' ' -f1-3 /proc/loadavg);"
+  echo "Measured by \`tools/bench/scale.sh\` on $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(bench_commit),"
+  echo "$(bench_machine), $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo), load average $(cut -d' ' -f1-3 /proc/loadavg);"
   echo "\`mmm render\` of edges.sh's scene (2 textures, 2 threads, PNG) at each size; medians of the runs, wall clock,"
   echo "peak RSS and minor page faults of the whole process (\`/usr/bin/time\`). The peer is llvmpipe (mmm-osmesa,"
   echo "2 threads), run up to ${peer_max}² (empty where not run)."
