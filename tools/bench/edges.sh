@@ -28,37 +28,30 @@
 #                 README quotes)
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+bench=edges
+# shellcheck source=whole_process.sh
+. "$repo/tools/bench/whole_process.sh"
 build=$repo/build/release
 work=""
 runs=7
 write=""
 while [ $# -gt 0 ]; do
+  if bench_common_option "$@"; then shift "$bench_shift"; continue; fi
   case $1 in
-    --build) build=$(cd "$2" && pwd); shift ;;
-    --work) work=$2; shift ;;
-    --runs) runs=$2; shift ;;
-    --write) write=$(realpath -m "$2"); shift ;;
-    -h|--help) sed -n '2,29p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "edges: unknown option $1" >&2; exit 2 ;;
   esac
   shift
 done
-[ -n "$work" ] || work=$build/../edges
-mkdir -p "$work"
-work=$(cd "$work" && pwd)
+bench_work_folder "$build/../edges"
 mmm=$build/bin/mmm
 osmesa=$build/bin/mmm-osmesa
 tinyobj=$build/bin/peer-tinyobj-load
 for tool in "$mmm" "$osmesa" "$tinyobj"; do
   [ -x "$tool" ] || { echo "edges: error: $tool is not built" >&2; exit 1; }
 done
-[ -x /usr/bin/time ] || { echo "edges: error: /usr/bin/time is missing (Debian package time)" >&2; exit 1; }
 python3 "$repo/tools/bench/make_edge_scenes.py" "$mmm" "$work"
 cd "$work"
 
-bench=edges
-# shellcheck source=whole_process.sh
-. "$repo/tools/bench/whole_process.sh"
 median() { bench_median "$@"; }
 paired() { bench_series "$runs" "$1" "$2"; }  # NAME_A NAME_B: a_cmd against b_cmd
 single() { local -a b_cmd=(); bench_series "$runs" "$1"; }
@@ -138,8 +131,9 @@ row_pair '`mmm info`, 1M-triangle v/vt/vn OBJ (104 MB) vs tinyobjloader' info_1m
   echo
   echo "Both renderers read, morph and set up the scene with the same mmm::scene code (mmm-osmesa differs"
   echo "only in who rasterizes), so the whole-process ratio is bounded by that shared part: the 1×1 renders"
-  echo "below do all of it and draw nothing. What each spends drawing and encoding the 1024² image is its"
-  echo "render minus its 1×1 render (medians of the same paired runs)."
+  echo "below do all of it (the peer also makes its Mesa context and compiles its shaders) and draw nothing."
+  echo "What each spends drawing and encoding the 1024² image is its render minus its 1×1 render (medians"
+  echo "of the same paired runs)."
   echo
   echo "| scene | mmm at 1×1 | peer at 1×1 | mmm draw + encode | peer draw + encode | mmm faster by |"
   echo "|---|---:|---:|---:|---:|---:|"

@@ -17,37 +17,30 @@
 #                 the docs link)
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+bench=loader_memory
+# shellcheck source=whole_process.sh
+. "$repo/tools/bench/whole_process.sh"
 build=$repo/build/release
 work=""
 runs=9
 write=""
 while [ $# -gt 0 ]; do
+  if bench_common_option "$@"; then shift "$bench_shift"; continue; fi
   case $1 in
-    --build) build=$(cd "$2" && pwd); shift ;;
-    --work) work=$2; shift ;;
-    --runs) runs=$2; shift ;;
-    --write) write=$(realpath -m "$2"); shift ;;
-    -h|--help) sed -n '2,19p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "loader_memory: unknown option $1" >&2; exit 2 ;;
   esac
   shift
 done
-[ -n "$work" ] || work=$build/../edges
-mkdir -p "$work"
-work=$(cd "$work" && pwd)
+bench_work_folder "$build/../edges"
 mmm=$build/bin/mmm
 peer=$build/bin/peer-fast-obj-load
 for tool in "$mmm" "$peer"; do
   [ -x "$tool" ] || { echo "loader_memory: error: $tool is not built (the peer needs -DMMM_FAST_OBJ_DIR)" >&2; exit 1; }
 done
-[ -x /usr/bin/time ] || { echo "loader_memory: error: /usr/bin/time is missing (Debian package time)" >&2; exit 1; }
 [ -f "$work/grid_1m.obj" ] || python3 "$repo/tools/bench/make_edge_scenes.py" "$mmm" "$work"
 cd "$work"
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 
-bench=loader_memory
-# shellcheck source=whole_process.sh
-. "$repo/tools/bench/whole_process.sh"
 median() { bench_median "$@"; }
 a_cmd=("$mmm" info grid_1m.obj); b_cmd=("$peer" grid_1m.obj); c_cmd=("$mmm" info --threads 1 grid_1m.obj)
 bench_series "$runs" info_1m fast_obj_1m info_1m_t1

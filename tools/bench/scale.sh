@@ -25,6 +25,9 @@
 #                        docs/performance.md links)
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+bench=scale
+# shellcheck source=whole_process.sh
+. "$repo/tools/bench/whole_process.sh"
 build=$repo/build/release
 work=""
 runs=5
@@ -32,27 +35,20 @@ big_runs=1
 peer_max=8192
 write=""
 while [ $# -gt 0 ]; do
+  if bench_common_option "$@"; then shift "$bench_shift"; continue; fi
   case $1 in
-    --build) build=$(cd "$2" && pwd); shift ;;
-    --work) work=$2; shift ;;
-    --runs) runs=$2; shift ;;
     --big-runs) big_runs=$2; shift ;;
     --peer-max-side) peer_max=$2; shift ;;
-    --write) write=$(realpath -m "$2"); shift ;;
-    -h|--help) sed -n '2,28p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "scale: unknown option $1" >&2; exit 2 ;;
   esac
   shift
 done
-[ -n "$work" ] || work=$build/../scale
-mkdir -p "$work"
-work=$(cd "$work" && pwd)
+bench_work_folder "$build/../scale"
 mmm=$build/bin/mmm
 osmesa=$build/bin/mmm-osmesa
 [ -x "$mmm" ] || { echo "scale: error: $mmm is not built" >&2; exit 1; }
 have_peer=1
 [ -x "$osmesa" ] || { echo "scale: $osmesa is not built: mmm alone" >&2; have_peer=0; }
-[ -x /usr/bin/time ] || { echo "scale: error: /usr/bin/time is missing (Debian package time)" >&2; exit 1; }
 python3 "$repo/tools/bench/make_edge_scenes.py" "$mmm" "$work"
 cd "$work"
 
@@ -70,9 +66,6 @@ EOF
   echo "$name"
 }
 
-bench=scale
-# shellcheck source=whole_process.sh
-. "$repo/tools/bench/whole_process.sh"
 median() { bench_median "$@"; }
 # series NAME_A NAME_B N: N runs of a_cmd alternating with b_cmd (none when b_cmd is empty),
 # after one unrecorded run of each that warms the page cache.

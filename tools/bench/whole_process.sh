@@ -54,3 +54,30 @@ bench_seconds() { awk -v w="$1" 'BEGIN { printf "%.3f s", w }'; }
 bench_ms() { awk -v w="$1" 'BEGIN { printf "%.1f ms", w * 1000 }'; }
 bench_mib() { awk -v r="$1" 'BEGIN { printf "%.0f MiB", r / 1024 }'; }
 bench_ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f×", b / a }'; }  # how many times A is faster than B
+
+# bench_common_option ARGS...: the options every script takes: --build DIR, --work DIR, --runs N,
+# --write FILE, and -h/--help, which prints the script's opening comment and exits. Sets
+# bench_shift to the number of words taken, or returns 1 for a word that is not one of them.
+bench_common_option() {
+  bench_shift=2
+  case $1 in
+    --build|--work|--runs|--write) [ $# -ge 2 ] || { echo "$bench: $1 needs a value" >&2; exit 2; } ;;
+  esac
+  case $1 in
+    --build) build=$(cd "$2" && pwd) ;;
+    --work) work=$2 ;;
+    --runs) runs=$2 ;;
+    --write) write=$(realpath -m "$2") ;;
+    -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$0"; exit 0 ;;
+    *) return 1 ;;
+  esac
+}
+
+# bench_work_folder DEFAULT: makes the work folder (--work, else DEFAULT) and sets work to its
+# absolute path; checks that /usr/bin/time is there.
+bench_work_folder() {
+  [ -n "$work" ] || work=$1
+  mkdir -p "$work"
+  work=$(cd "$work" && pwd)
+  [ -x /usr/bin/time ] || { echo "$bench: error: /usr/bin/time is missing (Debian package time)" >&2; exit 1; }
+}
