@@ -21,16 +21,6 @@
 namespace mmm::loaders {
 namespace {
 
-/// The folder the inputs are written to goes when the tests end.
-class RemoveInputFolder : public ::testing::Environment {
-public:
-    void TearDown() override {
-        std::error_code ec;
-        std::filesystem::remove_all(fuzz::assimp_fuzz_folder(), ec);
-    }
-};
-[[maybe_unused]] ::testing::Environment* const k_remove_input_folder = ::testing::AddGlobalTestEnvironment(new RemoveInputFolder);
-
 TEST(FuzzCorpus, AssimpInputsKeepTheirInvariants) {
     const auto files = fuzz_corpus::corpus_files("assimp");
     EXPECT_GE(files.size(), 4u);

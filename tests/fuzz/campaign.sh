@@ -70,6 +70,11 @@ options() {
   return 0
 }
 
+# fuzz_assimp writes each input to a file before assimp reads it (assimp reads files by name, as
+# mmm's reader does), in a folder under TMPDIR: on a disk that writing and truncating costs several
+# times the read itself, so a campaign puts it in memory (/dev/shm) unless TMPDIR says otherwise.
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
+
 # Whether a target fuzzes in fork mode (its statistics and artifacts are read differently).
 forked() { case " $(options "$1") " in *" -fork="*) return 0 ;; esac; return 1; }
 

@@ -29,14 +29,21 @@ inline constexpr std::array<const char*, 16> k_assimp_fuzz_extensions = {
 /// The extension byte `b` stands for (any byte: modulo the list).
 inline const char* assimp_fuzz_extension(unsigned char b) { return k_assimp_fuzz_extensions[b % k_assimp_fuzz_extensions.size()]; }
 
-/// A folder of this process's own, made once.
+/// A folder of this process's own, made once and removed when the process exits normally (a
+/// campaign in fork mode starts many processes; one that crashes leaves its folder behind).
 inline const std::filesystem::path& assimp_fuzz_folder() {
-    static const std::filesystem::path folder = [] {
-        std::filesystem::path p = std::filesystem::temp_directory_path() / ("mmm_fuzz_assimp_" + std::to_string(::getpid()));
-        std::filesystem::create_directories(p);
-        return p;
-    }();
-    return folder;
+    struct Folder {
+        std::filesystem::path path;
+        Folder() : path(std::filesystem::temp_directory_path() / ("mmm_fuzz_assimp_" + std::to_string(::getpid()))) {
+            std::filesystem::create_directories(path);
+        }
+        ~Folder() {
+            std::error_code ignored;
+            std::filesystem::remove_all(path, ignored);
+        }
+    };
+    static const Folder folder;
+    return folder.path;
 }
 
 using AssimpRead = AssimpResult (*)(const std::filesystem::path&, const ObjOptions&);
