@@ -8,24 +8,9 @@
 #include <filesystem>
 #include <string>
 
+#include "../loaders/reader_cap.hpp"
 #include "mmm/loaders/obj.hpp"
 #include "run_mmm.hpp"
-
-// A sanitizer build's reader runs without its address-space cap (ASan's shadow memory is
-// terabytes of address space), so the files that need the cap are not read there.
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define MMM_READER_UNCAPPED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define MMM_READER_UNCAPPED 1
-#endif
-#ifdef MMM_READER_UNCAPPED
-#define MMM_SKIP_WITHOUT_MEMORY_CAP() GTEST_SKIP() << "the reader has no address-space cap under AddressSanitizer"
-#else
-#define MMM_SKIP_WITHOUT_MEMORY_CAP() (void)0
-#endif
 
 namespace mmm::test {
 namespace {

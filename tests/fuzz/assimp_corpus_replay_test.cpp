@@ -5,18 +5,10 @@
 // replies to tests/data/assimp) through fuzz_assimp_wire's.
 #include <gtest/gtest.h>
 
+#include "../loaders/reader_cap.hpp"
 #include "corpus_files.hpp"
 #include "fuzz_assimp_check.hpp"
 #include "fuzz_assimp_wire_check.hpp"
-
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define MMM_REPLAY_UNDER_ASAN 1
-#endif
-#endif
-#ifndef MMM_REPLAY_UNDER_ASAN
-#define MMM_REPLAY_UNDER_ASAN 0
-#endif
 
 namespace mmm::loaders {
 namespace {
@@ -27,11 +19,8 @@ TEST(FuzzCorpus, AssimpInputsKeepTheirInvariants) {
     std::size_t read = 0;
     for (const auto& path : files) {
         SCOPED_TRACE(path.filename().string());
-#if defined(__SANITIZE_ADDRESS__) || MMM_REPLAY_UNDER_ASAN
-        // The reader has no address-space cap under AddressSanitizer (its shadow memory): the
-        // inputs on which assimp's memory runs to the cap are not read there.
-        if (path.filename().string().starts_with("oom-")) continue;
-#endif
+        // The inputs on which assimp's memory runs to the cap are not read where there is none.
+        if (!test::k_reader_memory_capped && path.filename().string().starts_with("oom-")) continue;
         const std::string bytes = fuzz_corpus::read_bytes(path);
         fuzz::check_assimp(bytes);
         read += path.filename().string().starts_with("seed-");

@@ -18,22 +18,7 @@
 #include "mmm/loaders/assimp.hpp"
 #include "mmm/loaders/md3.hpp"
 #include "mmm/loaders/obj.hpp"
-
-// A sanitizer build's reader runs without its address-space cap (ASan's shadow memory is
-// terabytes of address space), so the files that need the cap are not read there.
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define MMM_READER_UNCAPPED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define MMM_READER_UNCAPPED 1
-#endif
-#ifdef MMM_READER_UNCAPPED
-#define MMM_SKIP_WITHOUT_MEMORY_CAP() GTEST_SKIP() << "the reader has no address-space cap under AddressSanitizer"
-#else
-#define MMM_SKIP_WITHOUT_MEMORY_CAP() (void)0
-#endif
+#include "reader_cap.hpp"
 
 namespace mmm::loaders {
 namespace {
