@@ -127,12 +127,12 @@ for job in "${jobs[@]}"; do
   forked "$kind" && leaks="detect_leaks=0"
   seeds=$repo/tests/fuzz/corpus/$kind
   if forked "$kind"; then
-    # The committed inputs on which assimp runs out of memory or time or aborts (oom-*, slow-*,
-    # abort-*) stay tests of the reader process (the corpus replay); a campaign would only lose a
-    # child on each.
+    # The committed inputs on which assimp runs out of memory or time, aborts or crashes (oom-*,
+    # slow-*, abort-*, segv-*) stay tests of the reader process (the corpus replay); a campaign
+    # would only lose a child on each.
     seeds=$work/$kind-seeds
     mkdir -p "$seeds"
-    find "$repo/tests/fuzz/corpus/$kind" -maxdepth 1 -type f ! -name 'oom-*' ! -name 'slow-*' ! -name 'abort-*' -exec cp {} "$seeds" \;
+    find "$repo/tests/fuzz/corpus/$kind" -maxdepth 1 -type f ! -name 'oom-*' ! -name 'slow-*' ! -name 'abort-*' ! -name 'segv-*' -exec cp {} "$seeds" \;
   fi
   [ "$record" -eq 1 ] || ASAN_OPTIONS=${ASAN_OPTIONS:-$leaks} "$binary" -runs="$runs" -max_len="$(max_len "$kind")" $(dictionary "$kind") $(options "$kind") -print_final_stats=1 \
     -artifact_prefix="$artifacts" "$corpus" "$seeds" >"$log" 2>&1 || rc=$?
