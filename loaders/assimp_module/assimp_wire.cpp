@@ -16,7 +16,7 @@ constexpr char k_magic[4] = {'m', 'm', 'm', 'A'};
 constexpr char k_end[4] = {'e', 'n', 'd', '.'};
 
 enum class Need { required, optional };
-enum class Bound { vertices, triangles, materials, shapes };
+enum class Bound { vertices, triangles, materials, shapes, notes };
 
 /// The scene's fields in wire order: the one description both directions follow. `Io` is Writer
 /// or Reader; each call moves one field and returns false to stop.
@@ -33,11 +33,16 @@ bool transfer(Io& io, mmm_assimp_scene& s) {
                io.array(b.positions, s.vertex_count, 3, Need::required, "shape positions") &&
                io.array(b.normals, s.vertex_count, 3, Need::optional, "shape normals");
     };
+    const auto note = [&io](mmm_assimp_note& n) {
+        return io.integer(n.error, "note severity") && io.integer(n.code, "note code") && io.integer(n.line, "note line") &&
+               io.integer(n.column, "note column") && io.text(n.message, "note message");
+    };
     return io.integer(s.status, "status") && io.text(s.error, "error") && io.text(s.importer, "importer") &&
            io.count(s.vertex_count, Bound::vertices, "vertex count") &&
            io.count(s.triangle_count, Bound::triangles, "triangle count") &&
            io.count(s.material_count, Bound::materials, "material count") &&
-           io.count(s.shape_count, Bound::shapes, "shape count") && io.integer(s.mesh_count, "mesh count") &&
+           io.count(s.shape_count, Bound::shapes, "shape count") && io.count(s.note_count, Bound::notes, "note count") &&
+           io.integer(s.mesh_count, "mesh count") &&
            io.integer(s.skipped_primitives, "skipped primitives") && io.integer(s.normals_generated, "normals generated") &&
            io.array(s.positions, s.vertex_count, 3, Need::required, "positions") &&
            io.array(s.normals, s.vertex_count, 3, Need::optional, "normals") &&
@@ -45,7 +50,8 @@ bool transfer(Io& io, mmm_assimp_scene& s) {
            io.array(s.colors, s.vertex_count, 4, Need::optional, "colors") &&
            io.array(s.indices, s.triangle_count, 3, Need::required, "indices") &&
            io.array(s.triangle_material, s.triangle_count, 1, Need::required, "triangle materials") &&
-           io.records(s.materials, s.material_count, material) && io.records(s.shapes, s.shape_count, shape);
+           io.records(s.materials, s.material_count, material) && io.records(s.shapes, s.shape_count, shape) &&
+           io.records(s.notes, s.note_count, note);
 }
 
 class Writer {
@@ -190,6 +196,7 @@ private:
             case Bound::materials: return bounds_.max_materials;
             case Bound::shapes:  // shapes × vertices within the vertex bound, as the module holds them
                 return std::min<std::uint64_t>(k_max_shapes, bounds_.max_vertices / std::max<std::uint64_t>(reply_.scene.vertex_count, 1));
+            case Bound::notes: return k_max_notes;
         }
         return 0;
     }
@@ -215,7 +222,8 @@ private:
     template <class T>
     std::vector<T>& records_of() {
         if constexpr (std::is_same_v<T, mmm_assimp_material>) return reply_.materials;
-        else return reply_.shapes;
+        else if constexpr (std::is_same_v<T, mmm_assimp_shape>) return reply_.shapes;
+        else return reply_.notes;
     }
 
     Source& source_;
@@ -226,7 +234,14 @@ private:
 /// What no writer writes even within the counts: a status or flag of another value, an index past
 /// the vertices, a material past the materials.
 ReadResult check(const mmm_assimp_scene& s) {
-    if (s.status < 0 || s.status > 2) return {ReadStatus::malformed, "status is " + std::to_string(s.status)};
+    if (s.status < 0 || s.status > 3) return {ReadStatus::malformed, "status is " + std::to_string(s.status)};
+    for (std::size_t i = 0; i < s.note_count; ++i) {
+        const mmm_assimp_note& n = s.notes[i];
+        if (n.error > 1 || n.code < 0 || n.code > MMM_ASSIMP_NOTE_TOO_LARGE || n.line > 0x7fffffff || n.column > 0x7fffffff)
+            return {ReadStatus::malformed, "note " + std::to_string(i) + " has severity " + std::to_string(n.error) + ", code " +
+                                               std::to_string(n.code) + ", line " + std::to_string(n.line) + ", column " +
+                                               std::to_string(n.column)};
+    }
     if (s.normals_generated > 1) return {ReadStatus::malformed, "normals generated is " + std::to_string(s.normals_generated)};
     for (std::size_t i = 0; i < 3 * s.triangle_count; ++i)
         if (s.indices[i] >= s.vertex_count)

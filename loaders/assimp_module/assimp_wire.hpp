@@ -15,7 +15,7 @@
 //   scene    the fields of mmm_assimp_scene in transfer's order, then "end."
 //   integer  u64;  float  4 bytes;  text  u64 length, then the bytes (no NUL)
 //   array    u8 present (0 or 1; 1 for a required array), then count × components values
-//   records  (materials, shapes) their fields, one record after the other
+//   records  (materials, shapes, notes) their fields, one record after the other
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -28,7 +28,7 @@
 namespace mmm::assimp_wire {
 
 /// Bumped whenever the layout changes; mmm passes it to the reader, which refuses another.
-inline constexpr std::uint32_t k_version = 1;
+inline constexpr std::uint32_t k_version = 2;
 /// mmm-assimp-read's exit status when its arguments are wrong (e.g. another version of mmm's).
 inline constexpr int k_exit_usage = 2;
 /// mmm-assimp-read's exit status when an allocation failed: its address-space cap was reached.
@@ -39,6 +39,8 @@ inline constexpr int k_exit_write_failed = 4;
 inline constexpr std::uint64_t k_max_text_bytes = std::uint64_t{1} << 16;
 /// The most blend shapes accepted, as the module's own bound.
 inline constexpr std::uint64_t k_max_shapes = 65536;
+/// The most notes accepted (the module writes at most 32).
+inline constexpr std::uint64_t k_max_notes = 64;
 
 /// Where the writer puts bytes; write returns false when they could not all be written.
 class Sink {
@@ -94,6 +96,7 @@ struct Reply {
     std::deque<std::vector<std::int32_t>> int_arrays;
     std::vector<mmm_assimp_material> materials;
     std::vector<mmm_assimp_shape> shapes;
+    std::vector<mmm_assimp_note> notes;
 
     Reply() = default;
     Reply(const Reply&) = delete;

@@ -8,6 +8,7 @@
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/importerdesc.h>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -20,12 +21,15 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <new>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "collada_morph.hpp"
 
 namespace {
 
@@ -43,15 +47,26 @@ struct Result : mmm_assimp_scene {
     std::vector<mmm_assimp_shape> shape_data;
     std::vector<std::string> shape_names;
     std::vector<std::vector<float>> shape_positions, shape_normals;
+    std::vector<mmm_assimp_note> note_data;
+    std::vector<std::string> note_messages;
 
     void fail(int code, std::string message) {
         status = code;
         error_text = std::move(message);
     }
+    void add_notes(const std::vector<mmm::collada_morph::Note>& from) {
+        for (const mmm::collada_morph::Note& n : from) {
+            note_data.push_back(mmm_assimp_note{n.error ? 1 : 0, n.code, n.line, n.column, nullptr});
+            note_messages.push_back(n.message);
+        }
+    }
     /// Points the C view at the vectors, once they no longer move.
     void publish() {
         error = error_text.c_str();
         importer = importer_name.c_str();
+        for (std::size_t i = 0; i < note_data.size(); ++i) note_data[i].message = note_messages[i].c_str();
+        note_count = note_data.size();
+        notes = note_data.empty() ? nullptr : note_data.data();
         if (status != 0) return;
         vertex_count = position_data.size() / 3;
         positions = position_data.data();
@@ -78,13 +93,17 @@ struct Result : mmm_assimp_scene {
 };
 
 /// assimp's file access, narrowed: the model, and the files it names only inside the root (an
-/// MD3's skin, an X3D inline); none larger than the limit, none opened for writing.
+/// MD3's skin, an X3D inline); none larger than the limit, none opened for writing. The model
+/// may be given as a text in memory, read instead of the file (a Collada file's morph
+/// controllers rewritten: collada_morph.hpp).
 class BoundedIOSystem : public Assimp::DefaultIOSystem {
 public:
-    BoundedIOSystem(fs::path model, fs::path root, std::uint64_t max_bytes)
-        : model_(std::move(model)), root_(std::move(root)), max_bytes_(max_bytes) {}
+    BoundedIOSystem(fs::path model, fs::path root, std::uint64_t max_bytes, const std::string& model_text)
+        : model_(std::move(model)), root_(std::move(root)), max_bytes_(max_bytes), model_text_(model_text) {}
     Assimp::IOStream* Open(const char* file, const char* mode) override {
         if (std::strchr(mode, 'w') != nullptr || std::strchr(mode, 'a') != nullptr) return nullptr;
+        if (!model_text_.empty() && is_model(file))
+            return new Assimp::MemoryIOStream(reinterpret_cast<const std::uint8_t*>(model_text_.data()), model_text_.size());
         if (!is_model(file) && !inside_root(file)) {
             refusal = std::string("'") + file + "' lies outside the asset root";
             return nullptr;
@@ -114,6 +133,7 @@ private:
     }
     fs::path model_, root_;
     std::uint64_t max_bytes_;
+    const std::string& model_text_;
 };
 
 /// A column-major 4x4 transform in double.
@@ -432,15 +452,39 @@ std::string lower_extension(const char* path) {
     return ext;
 }
 
+/// The file's bytes, up to `max_bytes` (false when it cannot be read or is larger).
+bool read_text(const char* path, std::uint64_t max_bytes, std::string& out) {
+    std::ifstream in(path, std::ios::binary);
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(fs::path(path), ec);
+    if (!in || ec || size > max_bytes) return false;
+    out.resize(static_cast<std::size_t>(size));
+    return static_cast<bool>(in.read(out.data(), static_cast<std::streamsize>(out.size())));
+}
+
+/// A Collada file's morph controllers, which assimp 5.2 cannot read: checked, and the text
+/// assimp reads written, before it reads (collada_morph.hpp). False when the file is refused.
+bool prepare_morphs(const char* path, const std::string& ext, const mmm_assimp_limits& limits,
+                    mmm::collada_morph::Morphs& morphs, Result& r) {
+    std::string text;
+    if (ext != ".dae" || !read_text(path, limits.max_file_bytes, text) || text.find("<morph") == std::string::npos) return true;
+    const bool ok = morphs.prepare(text, k_max_shapes);
+    r.add_notes(morphs.notes());
+    if (!ok) r.fail(3, "");
+    return ok;
+}
+
 void read(const char* path, const mmm_assimp_limits& limits, Result& r) {
     Assimp::Importer importer;
     const std::string ext = lower_extension(path);
     const std::size_t which = importer.GetImporterIndex(ext.c_str());
     if (const aiImporterDesc* desc = which == static_cast<std::size_t>(-1) ? nullptr : importer.GetImporterInfo(which))
         r.importer_name = desc->mName;
+    mmm::collada_morph::Morphs morphs;
+    if (!prepare_morphs(path, ext, limits, morphs, r)) return;
     std::error_code ec;
     auto* io = new BoundedIOSystem(fs::weakly_canonical(fs::path(path), ec), fs::weakly_canonical(fs::path(limits.root), ec),
-                                   limits.max_file_bytes);
+                                   limits.max_file_bytes, morphs.rewritten());
     importer.SetIOHandler(io);  // the importer owns it from here
     // Points and lines are not drawn; SortByPType drops them from the meshes.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -452,7 +496,19 @@ void read(const char* path, const mmm_assimp_limits& limits, Result& r) {
         return;
     }
     std::vector<Instance> instances;
-    if (!collect_instances(*scene, limits, instances, r) || !check_anim_meshes(*scene, r)) return;
+    if (!collect_instances(*scene, limits, instances, r)) return;
+    if (!morphs.rewritten().empty()) {
+        // The importer's scene is this importer's own, not shared: the targets join its meshes
+        // before post-processing, so they are split and carried as FBX's anim meshes are.
+        const std::size_t before = morphs.notes().size();
+        const bool placed = morphs.attach(const_cast<aiScene&>(*scene), limits.max_vertices);
+        r.add_notes(std::vector<mmm::collada_morph::Note>(morphs.notes().begin() + static_cast<std::ptrdiff_t>(before), morphs.notes().end()));
+        if (!placed) {
+            r.fail(3, "");
+            return;
+        }
+    }
+    if (!check_anim_meshes(*scene, r)) return;
     instances.clear();
     if (scene->mNumMaterials > limits.max_materials) {
         r.fail(2, "more than " + std::to_string(limits.max_materials) + " materials");
@@ -484,7 +540,7 @@ void read(const char* path, const mmm_assimp_limits& limits, Result& r) {
 
 /// What a read returns when not even its result can be allocated.
 const mmm_assimp_scene k_out_of_memory{2, "out of memory", "", 0, nullptr, nullptr, nullptr, nullptr,
-                                       0, nullptr, nullptr, 0, nullptr, 0, 0, 0, 0, nullptr};
+                                       0, nullptr, nullptr, 0, nullptr, 0, 0, 0, 0, nullptr, 0, nullptr};
 
 extern "C" {
 

@@ -14,7 +14,7 @@ extern "C" {
 #endif
 
 /// Bumped whenever a declaration below changes; the loader refuses a module of another version.
-#define MMM_ASSIMP_ABI_VERSION 2
+#define MMM_ASSIMP_ABI_VERSION 3
 
 /// Returns MMM_ASSIMP_ABI_VERSION.
 int mmm_assimp_abi_version(void);
@@ -50,12 +50,30 @@ typedef struct {
     const float* normals;    ///< vertex_count * 3, or NULL when the base has no normals
 } mmm_assimp_shape;
 
+/// What a note is about, as mmm's diagnostic codes name it.
+enum {
+    MMM_ASSIMP_NOTE_MALFORMED = 0,  ///< malformed-statement
+    MMM_ASSIMP_NOTE_IGNORED = 1,    ///< ignored-value
+    MMM_ASSIMP_NOTE_TOO_LARGE = 2,  ///< too-large
+};
+
+/// A located message of mmm's own reading inside the reader (a Collada file's morph
+/// controllers: collada_morph.hpp), in the file's bytes: line and byte column 1-based.
+typedef struct {
+    int error;           ///< 1 an error, 0 a warning
+    int code;            ///< MMM_ASSIMP_NOTE_*
+    uint64_t line;       ///< 0 when about the whole file
+    uint64_t column;     ///< 0 when unknown
+    const char* message; ///< UTF-8, NUL-terminated
+} mmm_assimp_note;
+
 /// The whole scene as one triangle mesh, in the file's units, every node's transform applied.
 /// Arrays hold vertex_count entries (positions 3 floats each, normals 3, texcoords 2, colors 4)
 /// or are NULL when the file has no such attribute; indices 3 per triangle; triangle_material
 /// one per triangle (an index into materials).
 typedef struct {
-    int status;              ///< 0 ok; 1 assimp refused the file (error says why); 2 over a limit
+    int status;              ///< 0 ok; 1 assimp refused the file (error says why); 2 over a limit;
+                             ///< 3 mmm's own reading refused it (the error notes say where)
     const char* error;       ///< "" when status is 0
     const char* importer;    ///< the name of assimp's importer that read the file ("" if none)
     size_t vertex_count;
@@ -73,6 +91,8 @@ typedef struct {
     int normals_generated;   ///< 1 when assimp generated the normals (the file had none)
     size_t shape_count;      ///< blend shapes, in the order the file gives them
     const mmm_assimp_shape* shapes;
+    size_t note_count;       ///< located errors and warnings of mmm's own reading, in file order
+    const mmm_assimp_note* notes;
 } mmm_assimp_scene;
 
 /// Reads the mesh file `path` (its extension picks assimp's importer). Never NULL: even a failed

@@ -185,9 +185,10 @@ if(MMM_FUZZ)
     set(assimp_front_door ${PROJECT_SOURCE_DIR}/loaders/src/assimp/assimp_reader.cpp ${PROJECT_SOURCE_DIR}/loaders/assimp_module/assimp_wire.cpp)
     add_executable(fuzz_assimp fuzz_assimp.cpp ${parser_sources} ${assimp_front_door}
                    ${PROJECT_SOURCE_DIR}/loaders/src/assimp/assimp_process.cpp ${PROJECT_SOURCE_DIR}/loaders/assimp_module/mmm_assimp.cpp
-                   ${PROJECT_SOURCE_DIR}/core/src/module.cpp)
+                   ${PROJECT_SOURCE_DIR}/loaders/assimp_module/collada_morph.cpp ${PROJECT_SOURCE_DIR}/core/src/module.cpp)
     target_compile_definitions(fuzz_assimp PRIVATE MMM_MODULE_DIR_FROM_BINDIR="." MMM_MODULE_INSTALL_DIR="${CMAKE_BINARY_DIR}/bin")
-    target_link_libraries(fuzz_assimp PRIVATE assimp::assimp)
+    find_package(pugixml REQUIRED)
+    target_link_libraries(fuzz_assimp PRIVATE assimp::assimp pugixml::pugixml)
     add_executable(fuzz_assimp_wire fuzz_assimp_wire.cpp ${parser_sources} ${assimp_front_door}
                    ${PROJECT_SOURCE_DIR}/loaders/src/assimp/assimp_process_absent.cpp)
     foreach(target fuzz_assimp fuzz_assimp_wire)

@@ -10,7 +10,7 @@ reader=${1:-$repo/build/release/bin}/mmm-assimp-read
 out=$repo/tests/fuzz/corpus/assimp_wire
 mkdir -p "$out"
 for file in "$repo"/tests/data/assimp/cube_triangulate.dae "$repo"/tests/data/assimp/cube_with_diffuse_texture.3DS; do
-  "$reader" --wire 1 --memory-bytes 4294967296 --cpu-seconds 20 --max-file-bytes 1048576 --max-vertices 4096 \
+  "$reader" --wire 2 --memory-bytes 4294967296 --cpu-seconds 20 --max-file-bytes 1048576 --max-vertices 4096 \
     --max-triangles 4096 --max-materials 64 --root "$(dirname "$file")" "$file" |
     cat >"$out/seed-$(basename "$file").reply"  # (through a pipe: the reader may write no file, RLIMIT_FSIZE 0)
 done

@@ -5,7 +5,8 @@
 file(GLOB MMM_LOADERS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM MMM_LOADERS_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/assimp_module_test.cpp)  # mesh_module_tests, below
 if(NOT TARGET mmm_assimp)  # a build without the assimp reader: it is not tested
-  list(REMOVE_ITEM MMM_LOADERS_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/assimp_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/assimp_wire_test.cpp)
+  list(REMOVE_ITEM MMM_LOADERS_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/assimp_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/assimp_wire_test.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/collada_morph_test.cpp)
 endif()
 add_executable(loaders_tests ${MMM_LOADERS_TEST_SOURCES})
 target_include_directories(loaders_tests PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src ${PROJECT_SOURCE_DIR}/imageio/src
@@ -49,6 +50,6 @@ if(TARGET mmm_assimp)
     COMMAND sh -c "LD_DEBUG=libs \"$1\" info \"$2\" 2>&1 >/dev/null | grep 'calling init' > \"$3\"; ! grep -q libassimp \"$3\" && grep -q libc.so \"$3\""
             sh $<TARGET_FILE:mmm> ${PROJECT_SOURCE_DIR}/tests/data/assimp/cube_triangulate.dae ${CMAKE_CURRENT_BINARY_DIR}/info_dae_libs.txt)
   add_test(NAME loaders.assimp_loaded_by_its_reader
-    COMMAND sh -c "LD_DEBUG=libs \"$1\" --wire 1 --memory-bytes 4294967296 --cpu-seconds 20 --max-file-bytes 1048576 --max-vertices 1000 --max-triangles 1000 --max-materials 10 --root \"$(dirname \"$2\")\" \"$2\" 2>&1 >/dev/null | grep -q 'calling init: .*libassimp'"
+    COMMAND sh -c "LD_DEBUG=libs \"$1\" --wire 2 --memory-bytes 4294967296 --cpu-seconds 20 --max-file-bytes 1048576 --max-vertices 1000 --max-triangles 1000 --max-materials 10 --root \"$(dirname \"$2\")\" \"$2\" 2>&1 >/dev/null | grep -q 'calling init: .*libassimp'"
             sh $<TARGET_FILE:mmm-assimp-read> ${PROJECT_SOURCE_DIR}/tests/data/assimp/cube_triangulate.dae)
 endif()

@@ -42,7 +42,7 @@ namespace fs = std::filesystem;
 
 const fs::path k_data = fs::path(MMM_LOADERS_TEST_DATA).parent_path() / "assimp";
 const fs::path k_obj_data = fs::path(MMM_LOADERS_TEST_DATA) / "assimp-obj";
-/// cube_shapes.fbx, its OBJ twins and cube_morph.dae (written by make.py there).
+/// cube_shapes.fbx and its OBJ twins (written by make.py there).
 const fs::path k_shapes = fs::path(MMM_LOADERS_TEST_DATA).parent_path().parent_path().parent_path() / "golden" / "assets" / "blend-shapes";
 
 std::string messages(const std::vector<core::Diagnostic>& diagnostics) {
@@ -358,7 +358,7 @@ protected:
     /// The reader becomes `sh` running `script`; `opening` first writes a valid opening naming
     /// the importer "Stand-in".
     void reader(const std::string& script, bool opening = true) const {
-        const std::string open = "printf 'mmmA\\001\\000\\000\\000\\010\\000\\000\\000\\000\\000\\000\\000Stand-in'\n";
+        const std::string open = "printf 'mmmA\\002\\000\\000\\000\\010\\000\\000\\000\\000\\000\\000\\000Stand-in'\n";
         const fs::path p = write("mmm-assimp-read", "#!/bin/sh\n" + (opening ? open : std::string()) + script + "\n");
         fs::permissions(p, fs::perms::owner_all);
     }
@@ -588,17 +588,5 @@ TEST_F(AssimpFiles, ShapesTimesVerticesBeyondTheBoundAreRefused) {
     EXPECT_TRUE(refused.shapes.empty());
 }
 
-/// assimp's Collada importer drops a morph controller written as the schema asks (its parser
-/// never reads the <targets> inputs): the base is drawn, and mmm says the targets were not read.
-TEST(Assimp, ColladaMorphControllerIsDroppedWithAWarning) {
-    const fs::path file = k_shapes / "cube_morph.dae";
-    const AssimpResult r = read_assimp(file);
-    ASSERT_TRUE(r.ok()) << messages(r.diagnostics);
-    EXPECT_TRUE(r.shapes.empty());
-    EXPECT_EQ(r.mesh.triangle_count(), 12u);
-    EXPECT_EQ(messages(r.diagnostics), file.string() +
-                                           ": warning: the file's Collada morph controllers are not read (assimp's Collada importer "
-                                           "drops them): their base meshes are drawn, without blend shapes [ignored-value]\n");
-}
 }  // namespace
 }  // namespace mmm::loaders

@@ -155,7 +155,7 @@ TEST(AssimpWire, WhatNoWriterWritesIsMalformed) {
     std::string version = good;
     const std::uint32_t nine = 9;
     std::memcpy(version.data() + 4, &nine, sizeof nine);
-    EXPECT_EQ(refusal(version), "wire version 9, this mmm reads 1");
+    EXPECT_EQ(refusal(version), "wire version 9, this mmm reads 2");
     std::string status = good;
     put_u64(status, k_scene_at, 7);
     EXPECT_EQ(refusal(status), "status is 7");
@@ -184,8 +184,8 @@ TEST(AssimpWire, IndicesAndMaterialsMustLieWithinTheScene) {
 
 TEST(AssimpWire, APresenceByteOtherThanZeroOrOneIsMalformed) {
     std::string bytes = Sample().bytes();
-    // The positions' presence byte follows the three texts, four counts and three integers.
-    const std::size_t positions_at = k_scene_at + 8 + 8 + 8 + k_importer.size() + 7 * 8;
+    // The positions' presence byte follows the three texts, five counts and three integers.
+    const std::size_t positions_at = k_scene_at + 8 + 8 + 8 + k_importer.size() + 8 * 8;
     ASSERT_EQ(bytes[positions_at], 1);
     bytes[positions_at] = 2;
     Reply reply;

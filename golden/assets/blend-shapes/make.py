@@ -2,7 +2,7 @@
 """Writes the blend-shape test models: an FBX file whose cube carries two blend-shape channels,
 and its OBJ twins (the base and each shape fully applied, after the node transforms), so that the
 FBX drawn through its own shapes and the OBJ files drawn through a scene's blend_shapes targets
-give the same image; and a Collada cube with a standard morph controller.
+give the same image. (The Collada morph controllers' twins are in ../collada-morph.)
 
   cube_shapes.fbx   ASCII FBX 7.4: one cube geometry drawn by two models ("left" and the
                     smaller "right"), with the channels "lift" (the top corners up by 1) and
@@ -12,8 +12,6 @@ give the same image; and a Collada cube with a standard morph controller.
                     the same triangles, corner for corner and in the same order (each quad as
                     assimp triangulates it): the base, and
                     each channel at weight 1 (the floor unmoved)
-  cube_morph.dae    a Collada cube with a morph controller (targets "lift" and "shear", weights
-                    0.25 and 0), written as the COLLADA 1.4 schema asks (source="#cube")
 
 Run it in this folder: python3 make.py
 """
@@ -111,70 +109,8 @@ def write_obj(path, delta):
         f.write("\n".join(lines) + "\n")
 
 
-def write_dae(path):
-    def geometry(gid, corners):
-        positions = " ".join(num(c) for p in corners for c in p)
-        normals = " ".join(num(c) for _, n in QUADS for c in n)
-        index = " ".join("%d %d" % (v, f) for f, (q, _) in enumerate(QUADS) for v in q)
-        return f'''    <geometry id="{gid}" name="{gid}">
-      <mesh>
-        <source id="{gid}-positions">
-          <float_array id="{gid}-positions-array" count="{3 * len(corners)}">{positions}</float_array>
-          <technique_common><accessor source="#{gid}-positions-array" count="{len(corners)}" stride="3"><param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common>
-        </source>
-        <source id="{gid}-normals">
-          <float_array id="{gid}-normals-array" count="{3 * len(QUADS)}">{normals}</float_array>
-          <technique_common><accessor source="#{gid}-normals-array" count="{len(QUADS)}" stride="3"><param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common>
-        </source>
-        <vertices id="{gid}-vertices"><input semantic="POSITION" source="#{gid}-positions"/></vertices>
-        <polylist count="{len(QUADS)}">
-          <input semantic="VERTEX" source="#{gid}-vertices" offset="0"/>
-          <input semantic="NORMAL" source="#{gid}-normals" offset="1"/>
-          <vcount>{" ".join("4" for _ in QUADS)}</vcount>
-          <p>{index}</p>
-        </polylist>
-      </mesh>
-    </geometry>
-'''
-    text = f'''<?xml version="1.0" encoding="utf-8"?>
-<!-- written by make.py (mmm test data): a cube with a morph controller -->
-<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
-  <asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
-  <library_geometries>
-{geometry("cube", CORNERS)}{geometry("lift", shaped(CORNERS, SHAPES[0][1]))}{geometry("shear", shaped(CORNERS, SHAPES[1][1]))}  </library_geometries>
-  <library_controllers>
-    <controller id="cube-morph" name="cube-morph">
-      <morph source="#cube" method="NORMALIZED">
-        <source id="cube-morph-targets">
-          <IDREF_array id="cube-morph-targets-array" count="2">lift shear</IDREF_array>
-          <technique_common><accessor source="#cube-morph-targets-array" count="2" stride="1"><param name="IDREF" type="IDREF"/></accessor></technique_common>
-        </source>
-        <source id="cube-morph-weights">
-          <float_array id="cube-morph-weights-array" count="2">0.25 0</float_array>
-          <technique_common><accessor source="#cube-morph-weights-array" count="2" stride="1"><param name="MORPH_WEIGHT" type="float"/></accessor></technique_common>
-        </source>
-        <targets>
-          <input semantic="MORPH_TARGET" source="#cube-morph-targets"/>
-          <input semantic="MORPH_WEIGHT" source="#cube-morph-weights"/>
-        </targets>
-      </morph>
-    </controller>
-  </library_controllers>
-  <library_visual_scenes>
-    <visual_scene id="scene" name="scene">
-      <node id="left" name="left"><translate>-1.5 0 0</translate><instance_controller url="#cube-morph"/></node>
-    </visual_scene>
-  </library_visual_scenes>
-  <scene><instance_visual_scene url="#scene"/></scene>
-</COLLADA>
-'''
-    with open(path, "w", newline="\n") as f:
-        f.write(text)
-
-
 if __name__ == "__main__":
     write_fbx("cube_shapes.fbx")
     write_obj("base.obj", None)
     for name, delta, _ in SHAPES:
         write_obj(name + ".obj", delta)
-    write_dae("cube_morph.dae")

@@ -84,6 +84,20 @@ TextureMap texture_map(const std::string& stored, const fs::path& model, const f
     return map;
 }
 
+/// The located notes of the reader's own reading (a Collada file's morph controllers).
+void add_notes(const mmm_assimp_scene& s, const std::string& file, AssimpResult& out) {
+    for (std::size_t i = 0; i < s.note_count; ++i) {
+        const mmm_assimp_note& n = s.notes[i];
+        const core::DiagCode code = n.code == MMM_ASSIMP_NOTE_IGNORED     ? core::DiagCode::ignored_value
+                                    : n.code == MMM_ASSIMP_NOTE_TOO_LARGE ? core::DiagCode::too_large
+                                                                          : core::DiagCode::malformed_statement;
+        core::Diagnostic d = diagnostic(n.error != 0 ? core::Severity::error : core::Severity::warning, code, file, n.message);
+        d.where.line = static_cast<int>(n.line);  // the wire holds them below 2^31
+        d.where.column = static_cast<int>(n.column);
+        out.diagnostics.push_back(std::move(d));
+    }
+}
+
 void convert(const mmm_assimp_scene& s, const fs::path& path, const ObjOptions& options, AssimpResult& out) {
     Mesh& mesh = out.mesh;
     const std::size_t n = s.vertex_count;
@@ -229,7 +243,6 @@ AssimpResult detail::read_assimp_with(const fs::path& path, const ObjOptions& op
     AssimpResult out;
     const std::string file = path.string();
     std::uint64_t file_bytes = 0;
-    bool collada_morph = false;  // the file has a Collada morph controller, which assimp 5.2 drops
     {
         // The size is checked (and the file shown to be readable) before assimp opens it.
         core::InputFile input;
@@ -242,7 +255,6 @@ AssimpResult detail::read_assimp_with(const fs::path& path, const ObjOptions& op
             return out;
         }
         file_bytes = input.text().size();
-        collada_morph = lower_extension(path) == ".dae" && input.text().find("<morph") != std::string_view::npos;
     }
     const std::string root = effective_asset_root(options.asset_root, path).string();
     const std::uint64_t bound = output_bound(file_bytes, options.limits);
@@ -258,6 +270,12 @@ AssimpResult detail::read_assimp_with(const fs::path& path, const ObjOptions& op
     }
     const mmm_assimp_scene* scene = &reply.scene;
     out.importer = scene->importer;
+    add_notes(*scene, file, out);
+    if (scene->status == 3) {
+        // mmm's own reading in the reader refused the file: its error notes say where.
+        if (out.ok()) out.diagnostics.push_back(error(core::DiagCode::malformed_statement, file, "mmm-assimp-read refused the file"));
+        return out;
+    }
     if (scene->status != 0) {
         // Status 2 is one of mmm's limits (or memory), said in mmm's words; 1 is assimp's own text.
         if (scene->status == 2) {
@@ -272,13 +290,6 @@ AssimpResult detail::read_assimp_with(const fs::path& path, const ObjOptions& op
     out.skipped_primitives = scene->skipped_primitives;
     convert(*scene, path, options, out);
     convert_shapes(*scene, path, out);
-    if (collada_morph && out.shapes.empty()) {
-        // assimp 5.2's Collada parser never reads a <morph>'s <targets> inputs and looks the base
-        // up by its URI with the '#' kept, so the controller is dropped without a word.
-        out.diagnostics.push_back(diagnostic(core::Severity::warning, core::DiagCode::ignored_value, file,
-                                             "the file's Collada morph controllers are not read (assimp's Collada importer drops them): "
-                                             "their base meshes are drawn, without blend shapes"));
-    }
     if (!out.ok()) {
         out.mesh = Mesh{};
         out.shapes.clear();
