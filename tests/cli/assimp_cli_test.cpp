@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "mmm/loaders/obj.hpp"
@@ -34,8 +35,10 @@ namespace fs = std::filesystem;
 
 fs::path assimp_data() { return (data_dir() / ".." / "assimp").lexically_normal(); }
 fs::path golden_dir() { return (data_dir() / ".." / ".." / ".." / "golden").lexically_normal(); }
-/// cube_shapes.fbx with its OBJ twins, and cube_morph.dae (make.py there).
+/// cube_shapes.fbx with its OBJ twins (make.py there).
 fs::path shapes_data() { return golden_dir() / "assets" / "blend-shapes"; }
+/// cube_morph.dae with its OBJ twins (make.py there).
+fs::path collada_morph_data() { return golden_dir() / "assets" / "collada-morph"; }
 
 class AssimpCli : public ::testing::Test {
 protected:
@@ -169,8 +172,10 @@ class AssimpShapesCli : public ::testing::Test {
 protected:
     TempDir dir;
     void SetUp() override {
-        for (const char* f : {"cube_shapes.fbx", "base.obj", "lift.obj", "shear.obj", "cube_morph.dae"})
-            fs::copy_file(shapes_data() / f, dir / f);
+        for (const char* f : {"cube_shapes.fbx", "base.obj", "lift.obj", "shear.obj"}) fs::copy_file(shapes_data() / f, dir / f);
+        fs::create_directory(dir / "collada");
+        for (const char* f : {"cube_morph.dae", "base.obj", "lift.obj", "shear.obj", "dip.obj", "twins.mtl"})
+            fs::copy_file(collada_morph_data() / f, dir / "collada" / f);
     }
     RunResult mmm(std::vector<std::string> args) { return run_mmm(args, dir.path()); }
     /// Renders `scene_text` and returns the image's pixel hash ("" and a test failure if it fails).
@@ -263,11 +268,66 @@ TEST_F(AssimpShapesCli, WeightsTheFileCannotTakeAreErrors) {
     }
 }
 
-TEST_F(AssimpShapesCli, AColladaMorphControllerIsDrawnAsItsBaseWithAWarning) {
-    const RunResult r = mmm({"render", "cube_morph.dae", "--size", "32x32", "-o", "dae.png"});
+/// The proof for Collada: the file drawn through its own morph targets (by order and by name) is
+/// the same 8-bit image as its OBJ twins drawn through blend_shapes targets with the same
+/// weights, which is the golden collada_morph_obj_twins; without weights, the file's own.
+TEST_F(AssimpShapesCli, ColladaMorphTargetsAreTheImageOfTheirObjTwinsAndTheGolden) {
+    const std::string golden = pixel_hash(golden_dir() / "collada_morph_obj_twins" / "expected.png");
+    const std::string twins_targets = "\"targets\": [\"collada/lift.obj\", \"collada/shear.obj\", \"collada/dip.obj\"]";
+    EXPECT_EQ(render("dae_twins", twin_scene("\"mesh_a\": \"collada/base.obj\", \"blend_shapes\": {" + twins_targets +
+                                             ", \"weights\": [0.5, 0.75, 0.8]}")),
+              golden);
+    EXPECT_EQ(render("dae_order", twin_scene("\"mesh_a\": \"collada/cube_morph.dae\", \"blend_shapes\": {\"weights\": [0.5, 0.75, 0.8]}")),
+              golden);
+    EXPECT_EQ(render("dae_name", twin_scene("\"mesh_a\": \"collada/cube_morph.dae\", \"blend_shapes\": {\"weights\": {\"dip\": 0.8, "
+                                            "\"shear\": 0.75, \"lift\": 0.5}}")),
+              golden);
+    // No weights: the file's MORPH_WEIGHT values, 0.25, 0 and 1.
+    EXPECT_EQ(render("dae_file", twin_scene("\"mesh_a\": \"collada/cube_morph.dae\", \"blend_shapes\": {}")),
+              render("dae_file_twins", twin_scene("\"mesh_a\": \"collada/base.obj\", \"blend_shapes\": {" + twins_targets +
+                                                  ", \"weights\": [0.25, 0, 1]}")));
+    // The file alone draws its base.
+    EXPECT_EQ(render("dae_base", twin_scene("\"mesh_a\": \"collada/cube_morph.dae\"")),
+              render("dae_base_twin", twin_scene("\"mesh_a\": \"collada/base.obj\"")));
+}
+
+TEST_F(AssimpShapesCli, InfoListsAColladaFilesMorphTargets) {
+    const RunResult r = mmm({"info", "collada/cube_morph.dae"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_EQ(r.err, "cube_morph.dae: warning: the file's Collada morph controllers are not read (assimp's Collada importer drops "
-                     "them): their base meshes are drawn, without blend shapes [ignored-value]\n");
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(r.out,
+              "collada/cube_morph.dae\n"
+              "  importer   Collada Importer (assimp)\n"
+              "  meshes     5\n"
+              "  positions  62\n"
+              "  texcoords  0\n"
+              "  normals    62\n"
+              "  vertices   62 (as the importer made them)\n"
+              "  triangles  26\n"
+              "  materials  3\n"
+              "    caps  Kd 0.25 0.5 0.75\n"
+              "    ground  Kd 0.5 0.625 0.5\n"
+              "    sides  Kd 0.75 0.375 0.25\n"
+              "  groups     1\n"
+              "  colors     no\n"
+              "  warnings   0\n"
+              "  shapes     3\n"
+              "    lift  weight 0.25\n"
+              "    shear  weight 0\n"
+              "    dip  weight 1\n");
+}
+
+TEST_F(AssimpShapesCli, AMalformedColladaMorphControllerIsALocatedError) {
+    std::ifstream in(dir / "collada" / "cube_morph.dae", std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = "count=\"2\">lift shear</IDREF_array>";
+    text.replace(text.find(from), from.size(), "count=\"2\">lift floor</IDREF_array>");
+    write_text(dir / "broken.dae", text);
+    const RunResult r = mmm({"render", "broken.dae", "-o", "broken.png"});
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err, "broken.dae:70:5: error: morph controller 'cube-morph': target 'floor' has 4 vertices; its base 'cube' has 8 "
+                     "[malformed-statement]\n");
+    EXPECT_FALSE(fs::exists(dir / "broken.png"));
 }
 
 }  // namespace
