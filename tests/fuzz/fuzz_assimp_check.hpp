@@ -7,6 +7,7 @@
 // indices agree; a violated invariant aborts, so libFuzzer saves the input.
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -41,6 +42,26 @@ inline const std::filesystem::path& assimp_fuzz_folder() {
 
 using AssimpRead = AssimpResult (*)(const std::filesystem::path&, const ObjOptions&);
 
+/// A located diagnostic (only the reader's own reading of a Collada file's morph controllers
+/// makes them) points into the file: a line it has, a byte column within that line (at most one
+/// past its end), and one of the codes that reading uses.
+inline void check_located(std::string_view text, const core::Diagnostic& d) {
+    if (d.where.line == 0) return;
+    using core::DiagCode;
+    require(d.code == DiagCode::malformed_statement || d.code == DiagCode::ignored_value || d.code == DiagCode::too_large,
+            "a located assimp diagnostic of another code");
+    std::size_t start = 0;
+    for (int line = 1; line < d.where.line; ++line) {
+        start = text.find('\n', start);
+        require(start != std::string_view::npos, "a located assimp diagnostic past the file's last line");
+        ++start;
+    }
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    require(d.where.column >= 1 && static_cast<std::size_t>(d.where.column) <= end - start + 1,
+            "a located assimp diagnostic past its line's end");
+    require(text.substr(start + static_cast<std::size_t>(d.where.column) - 1, 1) == "<", "a located assimp diagnostic not at a '<'");
+}
+
 inline void check_assimp(std::string_view input, AssimpRead read = read_assimp) {
     if (input.empty()) return;
     const std::filesystem::path file = assimp_fuzz_folder() / (std::string("in") + assimp_fuzz_extension(static_cast<unsigned char>(input[0])));
@@ -54,6 +75,7 @@ inline void check_assimp(std::string_view input, AssimpRead read = read_assimp) 
     options.asset_root = assimp_fuzz_folder();
     const AssimpResult r = read(file, options);
     check_diagnostics(r.diagnostics);
+    for (const core::Diagnostic& d : r.diagnostics) check_located(input.substr(1), d);
     const Mesh& m = r.mesh;
     if (!r.ok()) {
         require(m.indices.empty() && m.positions.empty() && r.shapes.empty(), "a failed read returned a mesh");
@@ -62,6 +84,10 @@ inline void check_assimp(std::string_view input, AssimpRead read = read_assimp) 
     check_mesh_arrays(m);
     for (const std::int32_t k : m.triangle_material)
         require(k == -1 || (k >= 0 && static_cast<std::size_t>(k) < m.materials.size()), "material out of range");
+    // A Collada file with morph controllers draws at most as many shapes as it names targets
+    // (each <morph> has one IDREF_array at least: a shape costs its file bytes).
+    if (std::string_view(assimp_fuzz_extension(static_cast<unsigned char>(input[0]))) == ".dae")
+        require(r.shapes.size() <= input.size() / 2, "more shapes than a Collada file could name");
     // Blend shapes: the mesh's layout, finite values, a finite weight.
     for (const AssimpShape& shape : r.shapes) {
         require(shape.positions.size() == m.positions.size(), "a blend shape's positions are not one per vertex");
