@@ -305,6 +305,7 @@ private:
                 return no(why, "a <vcount> does not hold count numbers");
             vcount.resize(count);
         }
+        if (kind == Kind::polylist && vcount.size() != count) return no(why, "a <polylist> has no <vcount> of count numbers");
         if (e.child("ph")) return no(why, "a polygon has holes (<ph>)");
         for (pugi::xml_node p = e.child("p"); p; p = p.next_sibling("p")) {
             std::vector<std::uint64_t> indices;
@@ -319,6 +320,7 @@ private:
                    std::uint64_t offsets, std::uint64_t vertex_offset, std::uint64_t normal_offset, const Accessor& normals,
                    std::uint64_t& faces, std::string& why) {
         // The index count assimp expects (ColladaParser::ReadPrimitives), else it refuses the file.
+        if (offsets > indices.size() + 1) return no(why, "a primitive's input offsets exceed its indices");
         std::uint64_t expected = 0;
         if (kind == Kind::polylist)
             for (const std::uint64_t n : vcount) expected += n;
@@ -529,8 +531,9 @@ bool read_controller(Morphs::State& st, Reporter& report, const std::string& id,
     for (std::size_t i = 0; i < target_ids.size(); ++i) {
         Target t;
         const std::string& w = weight_words[i];
-        const auto parsed = std::from_chars(w.data(), w.data() + w.size(), t.weight);
-        if (parsed.ec != std::errc() || parsed.ptr != w.data() + w.size())
+        const std::size_t sign = w.size() > 1 && w[0] == '+' ? 1 : 0;  // xs:double allows a '+', from_chars does not
+        const auto parsed = std::from_chars(w.data() + sign, w.data() + w.size(), t.weight);
+        if (parsed.ec != std::errc() || parsed.ptr != w.data() + w.size() || (sign == 1 && (w[1] == '-' || w[1] == '+')))
             return report.error(weights, who + ": weight " + std::to_string(i) + " " + q(w) + " is not a number");
         const auto g = st.geometries.find(target_ids[i]);
         if (g == st.geometries.end()) {

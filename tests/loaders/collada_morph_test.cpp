@@ -3,12 +3,15 @@
 // same file broken in each way a controller can be, with the exact messages and places.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <glm/geometric.hpp>
 
 #include "mmm/loaders/assimp.hpp"
 #include "mmm/loaders/obj.hpp"
@@ -20,6 +23,8 @@ namespace fs = std::filesystem;
 
 /// cube_morph.dae and its OBJ twins (make.py there).
 const fs::path k_twins = fs::path(MMM_LOADERS_TEST_DATA).parent_path().parent_path().parent_path() / "golden" / "assets" / "collada-morph";
+/// A real exporter's file (README.md there).
+const fs::path k_real = fs::path(MMM_LOADERS_TEST_DATA).parent_path() / "collada-morph";
 
 std::string messages(const std::vector<core::Diagnostic>& diagnostics) {
     std::string s;
@@ -69,6 +74,59 @@ TEST(ColladaMorph, TargetsAreTheObjTwinsCornerForCorner) {
     for (std::size_t v = 56; v < 62; ++v) EXPECT_EQ(dae.shapes[0].positions[v], dae.mesh.positions[v]);
     for (std::size_t v = 0; v < 56; ++v) EXPECT_EQ(dae.shapes[2].positions[v], dae.mesh.positions[v]);
     EXPECT_NE(dae.shapes[2].positions[60], dae.mesh.positions[60]);
+}
+
+/// A real exporter's file (ColladaMaya: 36 quads and 2 hexagons in one polylist, normals and
+/// texture coordinates per corner, centimetres, a skin over the morph): one shape, named after
+/// its target, at the file's weight; at every corner it is the base except on the ring at y = 30
+/// cm, which the target bulges out, where it is the target's position in metres.
+TEST(ColladaMorph, AMayaSkinOverAMorphKeepsItsTarget) {
+    const AssimpResult r = read_assimp(k_real / "skin_and_morph.dae");
+    ASSERT_TRUE(r.ok()) << messages(r.diagnostics);
+    EXPECT_EQ(messages(r.diagnostics), "");
+    EXPECT_EQ(r.mesh.vertex_count(), 156u);  // 36 × 4 + 2 × 6 corners
+    EXPECT_EQ(r.mesh.triangle_count(), 80u);
+    ASSERT_EQ(r.shapes.size(), 1u);
+    EXPECT_EQ(r.shapes[0].name, "target__pCylinderShape1");
+    EXPECT_EQ(r.shapes[0].weight, 1.0f);
+    // The bulged ring: the target's positions 24 to 29 (base: 20 30 -34.641 and so on).
+    const std::vector<glm::vec3> ring = {{32.6396f, 30, -69.7557f}, {-32.6396f, 30, -69.7557f}, {-65.2792f, 30, -0.00001f},
+                                         {-32.6396f, 30, 69.7557f}, {32.6396f, 30, 69.7557f},   {65.2792f, 30, 0}};
+    const std::vector<glm::vec3> ring_base = {{20, 30, -34.641f}, {-20, 30, -34.641f}, {-40, 30, -0.000005f},
+                                              {-20, 30, 34.641f}, {20, 30, 34.641f},   {40, 30, 0}};
+    std::size_t moved = 0;
+    for (std::size_t v = 0; v < r.mesh.vertex_count(); ++v) {
+        const glm::vec3 base = r.mesh.positions[v], shape = r.shapes[0].positions[v];
+        if (std::abs(base.y - 0.3f) > 1e-6f) {
+            EXPECT_EQ(shape, base) << v;
+            continue;
+        }
+        std::size_t k = 0;  // which ring vertex this corner is
+        while (k < ring_base.size() && glm::length(base - ring_base[k] * 0.01f) > 1e-6f) ++k;
+        ASSERT_LT(k, ring_base.size()) << v;
+        EXPECT_LT(glm::length(shape - ring[k] * 0.01f), 1e-6f) << v;
+        ++moved;
+    }
+    EXPECT_EQ(moved, 24u);  // each ring vertex is a corner of 4 quads
+    // The target has no primitives of its own: its normals are the base's.
+    EXPECT_EQ(r.shapes[0].normals, r.mesh.normals);
+}
+
+/// The same file as three.js keeps it (the skin over the geometry, the morph instanced by no
+/// node), which assimp alone refuses: drawn, without shapes, without a word.
+TEST(ColladaMorph, AMorphNoNodeInstancesIsRemovedSoTheFileReads) {
+    std::ifstream in(k_real / "skin_and_morph.dae", std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = "<skin source=\"#pCylinderShape1-morph\">";
+    text.replace(text.find(from), from.size(), "<skin source=\"#pCylinderShape1\">");
+    const fs::path file = fs::temp_directory_path() / "mmm_collada_threejs_form.dae";
+    std::ofstream(file, std::ios::binary) << text;
+    const AssimpResult r = read_assimp(file);
+    fs::remove(file);
+    ASSERT_TRUE(r.ok()) << messages(r.diagnostics);
+    EXPECT_EQ(messages(r.diagnostics), "");
+    EXPECT_EQ(r.mesh.triangle_count(), 80u);
+    EXPECT_TRUE(r.shapes.empty());
 }
 
 class ColladaMorphBroken : public ::testing::Test {
