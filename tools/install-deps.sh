@@ -6,7 +6,8 @@
 #           cpp-httplib (`mmm golden review`'s local server), fast_float (float parsing where the
 #           standard library has no floating-point std::from_chars, e.g. libc++) (zlib for the tests that build PNG
 #           files byte by byte), pybind11 and the Python headers (the Python module, python/)
-#   tests:  GoogleTest, Google Benchmark, tinyobjloader (loader cross-check),
+#   tests:  GoogleTest, Google Benchmark, tinyobjloader (loader cross-check), libdeflate (the PNG
+#           benchmark's peer compressor, tools/bench/png.sh; mmm itself deflates with zlib),
 #           OSMesa (Mesa cross-check), openimageio-tools (idiff cross-check), chromium (report test),
 #           NumPy, pytest and pytest-xdist (the Python module's tests; xdist for the plugin's
 #           parallel-run tests, skipped without it), PyYAML (the docs' CI workflow examples parse)
@@ -40,7 +41,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libtinygltf-dev libfast-float-dev libpugixml-dev libcpp-httplib-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-pytest-xdist
   libgtest-dev libgmock-dev googletest libbenchmark-dev python3-yaml
-  libtinyobjloader-dev libosmesa6-dev
+  libtinyobjloader-dev libosmesa6-dev libdeflate-dev
   libsdl2-dev libimgui-dev libx11-dev xvfb x11-apps imagemagick
   g++-aarch64-linux-gnu qemu-user
 )

@@ -3,6 +3,8 @@
 // that the fuzz targets decode exactly what read_image decodes and every write goes out through
 // write_file_atomically. The values follow image.hpp's conventions.
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -51,15 +53,22 @@ bool is_png(std::string_view bytes);
 /// output", for the measurements behind it).
 constexpr int k_default_png_level = 2;
 
+/// Whether `level` (0..9) is written by the banded encoder (1 to 6) rather than by libpng row by
+/// row (0 stores; 7 to 9 keep libpng's adaptive filter choice, for files kept in a repository).
+constexpr bool png_level_is_banded(int level) { return level >= 1 && level <= 6; }
+
 /// Encodes RGBA floats as an 8-bit RGBA PNG (each value through to_unorm8) into `bytes`. `level`
-/// is zlib's 0..9 or -1 for k_default_png_level. Today encode_png_libpng; encode_png_bands is its
-/// candidate for levels 1 to 6 (imageio/README.md, "PNG output"). Returns an empty string on
-/// success, else the error.
+/// is zlib's 0..9 or -1 for k_default_png_level: encode_png_bands for the banded levels (on up
+/// to png_threads() threads), else encode_png_libpng. Returns an empty string on success, else
+/// the error.
 [[nodiscard]] std::string encode_png(const core::Image& image, int level, std::string& bytes);
 
 /// libpng's encoder, one row at a time (besides the output, one 8-bit row and zlib's state):
 /// SUB on every row for levels 1 to 6, libpng's adaptive choice for 7 to 9, none for 0.
 [[nodiscard]] std::string encode_png_libpng(const core::Image& image, int level, std::string& bytes);
+
+/// The threads encode_png deflates on: the cores, at most 4 (never changes the bytes).
+int png_threads();
 
 /// The rows of one band of encode_png_bands (the last band may have fewer): the image cut into
 /// equal bands of at least 256 KiB of scanlines (one band below that), at least one row each.
@@ -68,9 +77,45 @@ int png_band_rows(int width, int height);
 
 /// The PNG of levels 1 to 6: SUB filter on every row, bands of png_band_rows rows deflated
 /// independently on up to `threads` threads and joined into one zlib stream (png_bands.cpp). The
-/// bytes depend on the image and the level only, never on `threads`. Holds, besides the output,
-/// each band's scanlines and deflated bytes while it is compressed.
+/// bytes depend on the image and the level only, never on `threads`, and are the bytes
+/// PngBandStream writes for the same pixels. Holds, besides the output, each band's scanlines
+/// and deflated bytes while it is compressed.
 [[nodiscard]] std::string encode_png_bands(const core::Image& image, int level, int threads, std::string& bytes);
+
+/// encode_png_bands' file made from 8-bit RGBA rows as they come, for a picture never held whole
+/// (PngRowWriter's levels 1 to 6). Each full band is deflated on one of `threads` threads: the
+/// caller's (always at the end, and whenever more bands wait than there are helpers) or one of
+/// `threads - 1` helpers; the finished bands go to `sink` in order, in pieces of about 256 KiB,
+/// one call at a time, on whichever thread finished the band that completed the order. Holds a
+/// few bands (their scanlines and deflated bytes), never the file. Not thread-safe: one caller.
+class PngBandStream {
+public:
+    /// Receives the next bytes of the file; returns "" or why they could not be written.
+    using Sink = std::function<std::string(std::string_view)>;
+    PngBandStream(int width, int height, int level, int threads, Sink sink);
+    ~PngBandStream();  ///< stops and joins the helpers, even unfinished
+    PngBandStream(const PngBandStream&) = delete;
+    PngBandStream& operator=(const PngBandStream&) = delete;
+    /// Appends `rows` rows of width × 4 bytes (the caller checks the count). False once anything
+    /// failed (error() says what).
+    bool add_rows(const std::uint8_t* rgba8, int rows);
+    /// Waits for every band, then hands over the file's end. False on failure. Every row must
+    /// have come.
+    bool finish();
+    /// Stops and joins the helpers now: once it returns, the sink is not called again.
+    void stop();
+    /// The failure: "cannot encode PNG: ..." (zlib), or the sink's message as it gave it.
+    [[nodiscard]] std::string error() const;
+    /// Whether the failure came from zlib (the sink's messages name their file themselves).
+    [[nodiscard]] bool encoder_failed() const;
+    /// The file's bytes so far: handed to the sink, and those still held for it.
+    [[nodiscard]] std::size_t encoded_bytes() const;
+    [[nodiscard]] std::size_t held_bytes() const;
+
+private:
+    struct Shared;
+    std::unique_ptr<Shared> shared_;
+};
 
 bool is_exr(std::string_view bytes);
 

@@ -277,9 +277,9 @@ bool write_rows(PngWriter& w, PngContext& context, const core::Image& image, int
 }  // namespace
 
 std::string encode_png(const core::Image& image, int level, std::string& bytes) {
-    // Not encode_png_bands yet: on the loaded two-core machine it was measured on, it was no faster
-    // (tools/bench/png-results.md); png.sh on an idle one decides.
-    return encode_png_libpng(image, level, bytes);
+    const int chosen = level < 0 ? k_default_png_level : level;
+    if (png_level_is_banded(chosen)) return encode_png_bands(image, chosen, png_threads(), bytes);
+    return encode_png_libpng(image, chosen, bytes);
 }
 
 std::string encode_png_libpng(const core::Image& image, int level, std::string& bytes) {
@@ -308,34 +308,40 @@ namespace {
 constexpr std::size_t k_flush_bytes = std::size_t{256} << 10;
 }  // namespace
 
+// Levels 1 to 6 go through detail::PngBandStream (bands deflated on `threads` threads, the bytes
+// encode_png writes); 0 and 7 to 9 through libpng row by row (png_write_row), as encode_png does.
 struct PngRowWriter::State {
-    detail::PngContext context;
-    detail::PngWriter w;
     core::AtomicFile file;
-    std::string bytes;  ///< encoded, not yet written to the file
     std::string error;
     std::filesystem::path path;
-    std::size_t written = 0;
     int width = 0;
     int height = 0;
     int rows = 0;  ///< added so far
+    std::unique_ptr<detail::PngBandStream> bands;
+    // libpng's levels:
+    detail::PngContext context;
+    detail::PngWriter w;
+    std::string bytes;  ///< encoded, not yet written to the file
+    std::size_t written = 0;
 
-    /// Hands the held bytes to the file (outside libpng's calls: no longjmp over this).
     /// An encoder's error, named as write_image's are: "cannot write PATH: cannot encode PNG: ...".
-    bool fail(const std::string& what) {
-        error = "cannot write " + path.string() + ": " + what;
-        file.abandon();  // no temporary outlives a failed picture
+    /// No temporary outlives a failed picture; the band helpers are stopped first, so none is
+    /// writing to it.
+    bool fail(const std::string& what) { return fail_as("cannot write " + path.string() + ": " + what); }
+    bool fail_as(std::string message) {
+        if (bands) bands->stop();
+        error = std::move(message);
+        file.abandon();
         return false;
     }
     bool fail_encoding() { return fail(std::string("cannot encode PNG: ") + context.message); }
+    /// The band stream's failure: zlib's is named as an encoder's, the file's as the file gave it.
+    bool fail_bands() { return bands->encoder_failed() ? fail(bands->error()) : fail_as(bands->error()); }
 
+    /// Hands the held bytes to the file (outside libpng's calls: no longjmp over this).
     bool flush() {
         if (bytes.empty()) return true;
-        if (std::string failed = file.write(bytes); !failed.empty()) {
-            error = std::move(failed);
-            file.abandon();
-            return false;
-        }
+        if (std::string failed = file.write(bytes); !failed.empty()) return fail_as(std::move(failed));
         written += bytes.size();
         bytes.clear();
         return true;
@@ -343,7 +349,7 @@ struct PngRowWriter::State {
 };
 
 PngRowWriter::PngRowWriter(const std::filesystem::path& path, int width, int height, int png_compression,
-                           const core::OutputOptions& options)
+                           const core::OutputOptions& options, int threads)
     : state_(std::make_unique<State>()) {
     State& s = *state_;
     s.width = width;
@@ -354,13 +360,20 @@ PngRowWriter::PngRowWriter(const std::filesystem::path& path, int width, int hei
         s.error = std::move(refused);
         return;
     }
+    const int level = png_compression < 0 ? detail::k_default_png_level : png_compression;
+    if (detail::png_level_is_banded(level)) {
+        // The sink runs on whichever thread hands the next bands over, one at a time; nothing
+        // else touches the file until the stream has stopped.
+        s.bands = std::make_unique<detail::PngBandStream>(width, height, level, threads > 0 ? threads : detail::png_threads(),
+                                                          [&file = s.file](std::string_view bytes) { return file.write(bytes); });
+        return;
+    }
     s.w.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &s.context, detail::on_error, detail::on_warning);
     if (s.w.png != nullptr) s.w.info = png_create_info_struct(s.w.png);
     if (s.w.png == nullptr || s.w.info == nullptr) {
         s.fail("cannot start libpng");
         return;
     }
-    const int level = png_compression < 0 ? detail::k_default_png_level : png_compression;
     if (!detail::start_rgba8(s.w, s.context, width, height, level)) s.fail_encoding();
 }
 
@@ -370,6 +383,11 @@ bool PngRowWriter::add_rows(const std::uint8_t* rgba8, int rows) {
     State& s = *state_;
     if (!s.error.empty()) return false;
     if (rows > s.height - s.rows) return s.fail("cannot encode PNG: more rows than the image has");
+    if (s.bands) {
+        if (!s.bands->add_rows(rgba8, rows)) return s.fail_bands();
+        s.rows += rows;
+        return true;
+    }
     if (!detail::put_rows(s.w, rgba8, rows, std::size_t(s.width) * 4)) return s.fail_encoding();
     s.rows += rows;
     return s.bytes.size() < k_flush_bytes || s.flush();
@@ -378,8 +396,13 @@ bool PngRowWriter::add_rows(const std::uint8_t* rgba8, int rows) {
 std::string PngRowWriter::finish() {
     State& s = *state_;
     if (s.error.empty() && s.rows != s.height) s.fail("cannot encode PNG: the picture is unfinished");
-    if (s.error.empty() && !detail::end_png(s.w)) s.fail_encoding();
-    if (s.error.empty() && s.flush()) {
+    if (s.error.empty() && s.bands) {
+        if (!s.bands->finish()) s.fail_bands();
+    } else if (s.error.empty()) {
+        if (!detail::end_png(s.w)) s.fail_encoding();
+        else s.flush();
+    }
+    if (s.error.empty()) {
         if (std::string failed = s.file.commit(); !failed.empty()) s.error = std::move(failed);
     }
     return s.error;
@@ -387,8 +410,10 @@ std::string PngRowWriter::finish() {
 
 const std::string& PngRowWriter::error() const { return state_->error; }
 
-std::size_t PngRowWriter::encoded_bytes() const { return state_->written + state_->bytes.size(); }
+std::size_t PngRowWriter::encoded_bytes() const {
+    return state_->bands ? state_->bands->encoded_bytes() : state_->written + state_->bytes.size();
+}
 
-std::size_t PngRowWriter::held_bytes() const { return state_->bytes.size(); }
+std::size_t PngRowWriter::held_bytes() const { return state_->bands ? state_->bands->held_bytes() : state_->bytes.size(); }
 
 }  // namespace mmm::imageio

@@ -35,6 +35,8 @@ std::string encode_png_libpng(const core::Image& image, int level, std::string& 
     return encode_png(image, level, bytes);
 }
 
+int png_threads() { return 1; }
+
 int png_band_rows(int, int) { return 1; }
 
 std::string encode_png_bands(const core::Image& image, int level, int, std::string& bytes) {
@@ -49,7 +51,7 @@ struct PngRowWriter::State {
     std::string error = std::string("cannot write PNG: ") + detail::k_why;
 };
 
-PngRowWriter::PngRowWriter(const std::filesystem::path&, int, int, int, const core::OutputOptions&)
+PngRowWriter::PngRowWriter(const std::filesystem::path&, int, int, int, const core::OutputOptions&, int)
     : state_(std::make_unique<State>()) {}
 PngRowWriter::~PngRowWriter() = default;
 bool PngRowWriter::add_rows(const std::uint8_t*, int) { return false; }

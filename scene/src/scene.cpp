@@ -943,7 +943,7 @@ std::string stream_png(const PreparedScene& prepared, const raster::DrawOptions&
     file.force = output.force;
     // The rows go into the target's temporary as they are encoded; a target that cannot be
     // written is refused before anything is drawn.
-    imageio::PngRowWriter writer(path, width, height, level, file);
+    imageio::PngRowWriter writer(path, width, height, level, file, options.threads);
     if (!writer.error().empty()) return writer.error();
     bool out_of_memory = false;
     raster::BandOutput bands;

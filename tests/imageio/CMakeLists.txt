@@ -4,7 +4,7 @@
 file(GLOB MMM_IMAGEIO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM MMM_IMAGEIO_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/oiio_module_test.cpp)
 add_executable(imageio_tests ${MMM_IMAGEIO_TEST_SOURCES})
-target_include_directories(imageio_tests PRIVATE ${PROJECT_SOURCE_DIR}/imageio/src)
+target_include_directories(imageio_tests PRIVATE ${PROJECT_SOURCE_DIR}/imageio/src ${PROJECT_SOURCE_DIR}/imageio/oiio_module)
 target_compile_definitions(imageio_tests PRIVATE
   MMM_TEXTURE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/textures"
   MMM_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus"

@@ -72,18 +72,22 @@ struct WriteImageOptions {
                                       const WriteImageOptions& options = {});
 
 /// An 8-bit RGBA PNG made row by row, for a picture that is never held whole (a render streamed
-/// band by band, raster::render_bands): each row is filtered and deflated as it comes (libpng's
-/// png_write_row) and the compressed bytes go straight into the temporary file of a
-/// core::AtomicFile, a few hundred KiB at a time, so the writer holds one row, zlib's state and
-/// that much of the file, never the file. finish() renames the temporary over `path`: a failed
-/// or unfinished picture leaves the target as it was (and no temporary). The bytes are
-/// write_image's for the same pixels and png_compression.
+/// band by band, raster::render_bands). At the banded levels (1 to 6, the default among them)
+/// the rows are SUB-filtered into bands of a size fixed by the image's size, and each full band is
+/// deflated on one of `threads` threads (the caller's or a helper the writer starts) while the
+/// caller goes on; at 0 and 7 to 9 each row is deflated at once by libpng. The compressed bytes go
+/// straight into the temporary file of a core::AtomicFile, a few hundred KiB at a time, in order,
+/// so the writer holds a few bands, zlib's states and that much of the file, never the file.
+/// finish() renames the temporary over `path`: a failed or unfinished picture leaves the target
+/// as it was (and no temporary). The bytes are write_image's for the same pixels and
+/// png_compression, whatever `threads` and however the rows are cut into add_rows calls.
 class PngRowWriter {
 public:
-    /// `png_compression`: WriteImageOptions::png_compression's 0..9, or -1 for the default. A
-    /// target write_file_atomically would refuse is an error() at once.
+    /// `png_compression`: WriteImageOptions::png_compression's 0..9, or -1 for the default.
+    /// `threads`: how many threads may deflate bands, the caller's included; 0 = the cores (at
+    /// most 4). A target write_file_atomically would refuse is an error() at once.
     PngRowWriter(const std::filesystem::path& path, int width, int height, int png_compression = -1,
-                 const core::OutputOptions& options = {});
+                 const core::OutputOptions& options = {}, int threads = 0);
     ~PngRowWriter();
     PngRowWriter(const PngRowWriter&) = delete;
     PngRowWriter& operator=(const PngRowWriter&) = delete;
@@ -97,7 +101,8 @@ public:
     [[nodiscard]] const std::string& error() const;
     /// The compressed bytes so far, written to the file or still held.
     [[nodiscard]] std::size_t encoded_bytes() const;
-    /// The compressed bytes held in memory, not yet written to the file (at most a few hundred KiB).
+    /// The compressed bytes held in memory for the file, not yet written to it (at most a few
+    /// hundred KiB; the bands being deflated are not counted).
     [[nodiscard]] std::size_t held_bytes() const;
 
 private:
