@@ -63,7 +63,7 @@ mmm::scene::SceneSpec pulse(const fs::path& file, std::int64_t frame) {
 
 /// What `mmm render` draws for the spec, and the messages it has.
 struct Rendered {
-    std::vector<glm::vec4> color;
+    std::vector<std::uint8_t> rgba8;
     std::vector<std::string> messages;
 };
 
@@ -71,7 +71,7 @@ Rendered render(const mmm::scene::SceneSpec& spec) {
     const mmm::scene::PreparedScene p = mmm::scene::prepare_scene(spec);
     EXPECT_TRUE(p.ok());
     Rendered r;
-    r.color = mmm::scene::render_scene(p, 1).color;
+    r.rgba8 = mmm::scene::render_scene(p, 1).to_rgba8();
     for (const mmm::core::Diagnostic& d : p.diagnostics) r.messages.push_back(mmm::core::format_diagnostic(d));
     return r;
 }
@@ -87,14 +87,15 @@ TEST(ViewSession, GltfPlaybackPosesEveryFrameFromTheFileReadOnce) {
     const std::vector<std::int64_t> frames = {97, 190, 382, 0};
     std::vector<Rendered> expected;
     for (const std::int64_t k : frames) expected.push_back(render(pulse(copy.file(), k)));
-    ASSERT_NE(expected[0].color, expected[1].color);
+    ASSERT_NE(expected[0].rgba8, expected[1].rgba8);
 
     mmm::view::ViewSession session;
     mmm::view::ViewState state;
     state.spec = pulse(copy.file(), frames[0]);
     ASSERT_TRUE(session.update(state));
     ASSERT_TRUE(session.has_frame());
-    EXPECT_EQ(session.frame().color, expected[0].color);
+    EXPECT_EQ(session.frame().rgba8, expected[0].rgba8);
+    EXPECT_TRUE(session.frame().color.empty());  // the window's bytes alone are kept
     EXPECT_EQ(state.length.gltf_end, static_cast<double>(6.36666679f));  // Pulse's length, for the slider
     copy.remove_files();
     EXPECT_FALSE(mmm::scene::prepare_scene(pulse(copy.file(), frames[1])).ok());  // nothing left to read
@@ -103,7 +104,7 @@ TEST(ViewSession, GltfPlaybackPosesEveryFrameFromTheFileReadOnce) {
         ASSERT_TRUE(state.dirty);
         ASSERT_TRUE(session.update(state));
         ASSERT_TRUE(session.has_frame()) << "frame " << frames[i];
-        EXPECT_EQ(session.frame().color, expected[i].color) << "frame " << frames[i];
+        EXPECT_EQ(session.frame().rgba8, expected[i].rgba8) << "frame " << frames[i];
         EXPECT_EQ(texts(session.messages()), expected[i].messages) << "frame " << frames[i];
     }
 }

@@ -86,4 +86,21 @@ TEST(WriteRgba8, BgraSwapsRedAndBlueAndLeavesTheRowPaddingAlone) {
     }
 }
 
+TEST(WriteRgba8, AKeptEightBitPlaneIsCopiedInBothOrders) {
+    const mmm::raster::Framebuffer floats = frame_of(awkward_floats(), 199);
+    mmm::raster::Framebuffer bytes;
+    bytes.keep = mmm::raster::Planes{true, false, false};
+    bytes.width = floats.width;
+    bytes.height = floats.height;
+    bytes.rgba8 = floats.to_rgba8();
+    const std::size_t row = static_cast<std::size_t>(floats.width) * 4, pitch = row + 8;
+    for (ByteOrder order : {ByteOrder::rgba, ByteOrder::bgra}) {
+        std::vector<std::uint8_t> from_floats(pitch * static_cast<std::size_t>(floats.height), 0x5A);
+        std::vector<std::uint8_t> from_bytes(from_floats.size(), 0x5A);
+        mmm::view::write_rgba8(floats, from_floats.data(), pitch, order);
+        mmm::view::write_rgba8(bytes, from_bytes.data(), pitch, order);
+        EXPECT_TRUE(from_bytes == from_floats) << (order == ByteOrder::rgba ? "rgba" : "bgra");
+    }
+}
+
 }  // namespace

@@ -5,6 +5,7 @@
 #include <bit>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <system_error>
 #include <variant>
@@ -101,9 +102,35 @@ void write_row(const glm::vec4* in, std::size_t width, std::uint8_t* out) {
 
 }  // namespace
 
+namespace {
+
+/// The kept 8-bit plane's rows, copied, or with red and blue swapped for bgra.
+void copy_rgba8(const raster::Framebuffer& frame, std::uint8_t* rows, std::size_t pitch, ByteOrder order) {
+    const std::size_t row = static_cast<std::size_t>(frame.width) * 4;
+    for (std::size_t y = 0; y < static_cast<std::size_t>(frame.height); ++y) {
+        const std::uint8_t* in = frame.rgba8.data() + y * row;
+        std::uint8_t* out = rows + y * pitch;
+        if (order == ByteOrder::rgba) {
+            std::memcpy(out, in, row);
+            continue;
+        }
+        for (std::size_t i = 0; i < row; i += 4) {
+            out[i] = in[i + 2];
+            out[i + 1] = in[i + 1];
+            out[i + 2] = in[i];
+            out[i + 3] = in[i + 3];
+        }
+    }
+}
+
+}  // namespace
+
 void write_rgba8(const raster::Framebuffer& frame, std::uint8_t* rows, std::size_t pitch, ByteOrder order) {
     static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
     const std::size_t width = static_cast<std::size_t>(frame.width);
+    if (frame.keep.rgba8 && frame.rgba8.size() == width * static_cast<std::size_t>(frame.height) * 4) {
+        return copy_rgba8(frame, rows, pitch, order);
+    }
     for (std::size_t y = 0; y < static_cast<std::size_t>(frame.height); ++y) {
         const glm::vec4* in = frame.color.data() + y * width;
         if (order == ByteOrder::bgra) {
@@ -213,9 +240,11 @@ void ViewSession::draw(ViewState& state) {
     // it, and reusing it saves allocating and faulting in its pages every frame.
     raster::DrawOptions options;
     options.threads = spec.threads;
-    // The float colour is what write_rgba8 converts into the window's texture; nothing here reads
-    // the depth, so it stays in the tiles.
-    frame_.keep = raster::Planes{false, true, false};
+    // The window shows 8-bit pixels, and nothing else reads the frame's planes (the inspector
+    // traces its pixel again; a saved PNG is these bytes): the tiles are rounded into the 8-bit
+    // plane as they are stored, the bytes write_rgba8 made from the float colour, and neither the
+    // float colour (16 bytes a pixel) nor the depth is kept.
+    frame_.keep = raster::Planes{true, false, false};
     const raster::DrawStats stats = raster::render(prepared_.mesh(), prepared_.scene, options, frame_);
     frame_ms_ = ms_since(start);
     triangles_ = stats.triangles_in;

@@ -107,7 +107,8 @@ enum class ByteOrder { rgba, bgra };
 
 /// Writes `frame` as 8-bit pixels, top row first, each row starting `pitch` bytes after the
 /// previous one (the bytes between rows are left alone): the bytes of raster's to_rgba8 (GL's
-/// round(clamp(c) * 255)), in `order`. For the window's texture, written in place.
+/// round(clamp(c) * 255)), in `order`: the kept 8-bit plane copied (the session's frames), else
+/// the float colour converted. For the window's texture, written in place.
 void write_rgba8(const raster::Framebuffer& frame, std::uint8_t* rows, std::size_t pitch, ByteOrder order);
 
 /// The first of BASE-0001.png, BASE-0002.png ... for which neither the .png nor the .json exists.
