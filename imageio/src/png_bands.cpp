@@ -69,7 +69,7 @@ void append_chunk(std::string& out, const char type[4], const char* data, std::s
 }
 
 /// One 8-bit RGBA row as a PNG scanline: filter byte 1 (SUB) then each byte minus the one 4 bytes
-/// (one RGBA pixel) before it (PNG spec §9.2).
+/// (one RGBA pixel) before it (the PNG specification, "Filter types").
 void sub_filter_row(const std::uint8_t* row, std::size_t values, std::uint8_t* out) {
     *out++ = 1;
     for (std::size_t i = 0; i < std::min<std::size_t>(4, values); ++i) out[i] = row[i];

@@ -63,7 +63,8 @@ std::uint8_t paeth(int a, int b, int c) {
     return static_cast<std::uint8_t>(pb <= pc ? b : c);
 }
 
-/// The PNG scanlines of 8-bit RGBA rows: a filter byte, then the filtered row (PNG spec §9).
+/// The PNG scanlines of 8-bit RGBA rows: a filter byte, then the filtered row (the PNG
+/// specification, "Filtering").
 void filter_rows(const Bytes& rgba8, int width, int height, Filter f, Bytes& out) {
     const std::size_t n = std::size_t(width) * 4;
     out.resize((n + 1) * std::size_t(height));
