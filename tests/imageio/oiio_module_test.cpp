@@ -135,6 +135,25 @@ TEST_F(OiioModule, PngCompressionFlagChangesTheBytesNotThePixels) {
     EXPECT_EQ(decoded(small), decoded(fast));
 }
 
+std::string bytes_of(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(OiioModule, ARendersPngIsTheSameFileOnAnyThreadCount) {
+    // 512 x 512: several of the encoder's bands, deflated on the render's threads.
+    const std::string scene = (k_golden / "spot_dissolve_half" / "scene.json").string();
+    std::vector<std::string> files;
+    for (const char* threads : {"1", "2", "3"}) {
+        const fs::path out = dir_ / (std::string("threads_") + threads + ".png");
+        ASSERT_EQ(run_mmm({"render", "-q", "--scene", scene, "--size", "512x512", "--threads", threads, "-o", out.string()}), 0);
+        files.push_back(bytes_of(out));
+    }
+    ASSERT_GT(files[0].size(), 1000u);
+    EXPECT_TRUE(files[1] == files[0]);
+    EXPECT_TRUE(files[2] == files[0]);
+}
+
 TEST_F(OiioModule, PngCompressionOutOfRangeIsAUsageError) {
     const std::string scene = (k_golden / "spot_dissolve_half" / "scene.json").string();
     const fs::path out = dir_ / "x.png";
