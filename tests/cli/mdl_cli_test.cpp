@@ -1,7 +1,8 @@
 // Quake I MDL models from the command line: `mmm info`, renders of single frames and of a frame
 // group's poses, the front faces towards the camera under culling, a palette as .lmp or as an
 // image (the same pixels as the skin painted beforehand), the untextured warning, in-betweens at
-// 10 → 60 FPS in `sequence` and `render --scene`, and the formats sharing the extension.
+// 10 → 60 FPS in `sequence` and `render --scene`, the formats sharing the extension, and what
+// `mmm info` prints of two real models.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -97,6 +98,52 @@ TEST_F(MdlCli, InfoListsFramesGroupsSkinsAndAnimations) {
     EXPECT_EQ(j["frame_groups"][0]["intervals"], nlohmann::json::array({double(0.1f), double(0.2f)}));
     EXPECT_EQ(j["animations"][1]["name"], "mid");
     EXPECT_EQ(j["skin"], nullptr);
+}
+
+// The two Free Models Project files: their frames, frame groups, names and counts are the
+// files' own (their headers and sections, read by hand when they were added).
+TEST_F(MdlCli, InfoOfTheRealModelsPrintsTheirFramesGroupsAndNames) {
+    const fs::path tests_data = data_dir().parent_path();
+    fs::copy_file(tests_data / "mdl" / "steg.mdl", dir / "steg.mdl");
+    fs::copy_file(tests_data.parent_path().parent_path() / "golden/assets/fmp-mdl/tekmechbot.MDL", dir / "tekmechbot.MDL");
+    const RunResult steg = mmm({"info", "steg.mdl"});
+    ASSERT_EQ(steg.exit_code, 0) << steg.err;
+    EXPECT_EQ(steg.err, "");
+    EXPECT_EQ(steg.out,
+              "steg.mdl\n"
+              "  frames      1 (the file's 1, frame groups expanded)\n"
+              "  vertices    348 per frame (197 in the file; 151 on the seam's back side)\n"
+              "  triangles   305\n"
+              "  skins       1 of 12 x 10 palette indices\n"
+              "    0          single\n"
+              "  groups      0\n"
+              "  header      scale 0.586234 0.116203 0.214923, translate -99.025 -15.7553 -0.266404\n"
+              "              radius 114.143, eye 0 0 0, synctype 1, flags 0, size 33.6791\n"
+              "  animations  1\n"
+              "    base       frames 0-0 (1)\n");
+    const RunResult mech = mmm({"info", "tekmechbot.MDL"});
+    ASSERT_EQ(mech.exit_code, 0) << mech.err;
+    EXPECT_EQ(mech.err, "");
+    EXPECT_EQ(mech.out,
+              "tekmechbot.MDL\n"
+              "  frames      22 (the file's 22, frame groups expanded)\n"
+              "  vertices    1480 per frame (910 in the file; 570 on the seam's back side)\n"
+              "  triangles   1748\n"
+              "  skins       1 of 56 x 36 palette indices\n"
+              "    0          single\n"
+              "  groups      0\n"
+              "  header      scale 0.19078 0.160747 0.145327, translate -26.8967 -26.4798 -1.23899\n"
+              "              radius 52.035, eye 0 0 -24, synctype 1, flags 0, size 2.10946\n"
+              "  animations  1\n"
+              "    mech       frames 0-21 (22)\n");
+    const RunResult json = mmm({"info", "--json", "tekmechbot.MDL"});
+    ASSERT_EQ(json.exit_code, 0);
+    const nlohmann::json j = nlohmann::json::parse(json.out);
+    EXPECT_EQ(j["frames"], 22);
+    EXPECT_EQ(j["file_frames"], 22);
+    EXPECT_EQ(j["file_vertices"], 910);
+    EXPECT_EQ(j["frame_groups"], nlohmann::json::array());
+    EXPECT_EQ(j["animations"], nlohmann::json::parse(R"([{"name": "mech", "first_frame": 0, "frame_count": 22}])"));
 }
 
 TEST_F(MdlCli, FramesRenderAndTheFrontFacesFaceTheCamera) {

@@ -1,7 +1,8 @@
 // The Quake I MDL reader: files built byte by byte (mdl_builder.hpp) decoded value by value
 // (poses, seam split, winding, axes, texel-centre texcoords, table normals, frame and skin groups,
-// bounds, animations), palettes and skins painted with them, the formats that share the
-// extension, and hostile headers and sections, each with its message.
+// bounds, animations), palettes and skins painted with them, two real models of the Free Models
+// Project, the formats that share the extension, and hostile headers and sections, each with its
+// message.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,6 +20,8 @@ using test::flag_spec;
 using test::MdlFrame;
 using test::MdlPose;
 using test::MdlSpec;
+
+const std::filesystem::path k_tests_data = std::filesystem::path(MMM_LOADERS_TEST_DATA).parent_path();
 
 std::string error_of(const std::string& bytes) {
     const MdlResult r = parse_mdl(bytes, "m.mdl");
@@ -174,6 +177,61 @@ TEST(Mdl, ASkinImageNamedAfterTheModelIsFound) {
     no_lookup.find_skin = false;
     EXPECT_TRUE(read_mdl(dir / "flag.mdl", no_lookup).diagnostics.empty());
     std::filesystem::remove_all(dir);
+}
+
+/// The names of the poses of `m`, in order.
+std::vector<std::string> pose_names(const MdlModel& m) {
+    std::vector<std::string> names;
+    for (const Md2Frame& f : m.frames) names.push_back(f.name);
+    return names;
+}
+
+// The Free Models Project's stegosaur (tests/data/mdl): one single frame, a skin of one index,
+// and a QMEX block after the frames that Quake ME wrote and the reader leaves alone. The counts
+// are the file's own (its header and sections, read by hand when it was added).
+TEST(Mdl, TheStegosaurIsOneFrameAndASkinOfOneIndex) {
+    const MdlResult r = read_mdl(k_tests_data / "mdl" / "steg.mdl");
+    ASSERT_TRUE(r.ok()) << core::format_diagnostic(r.diagnostics.front());
+    EXPECT_TRUE(r.diagnostics.empty());
+    const MdlModel& m = r.model;
+    EXPECT_EQ(pose_names(m), (std::vector<std::string>{"base"}));
+    ASSERT_EQ(m.frame_entries.size(), 1u);
+    EXPECT_FALSE(m.frame_entries[0].group);
+    EXPECT_EQ(m.mdl_vertex_count, 197u);
+    EXPECT_EQ(m.frames[0].mesh.vertex_count(), 348u);  // 151 seam vertices used from the back too
+    EXPECT_EQ(m.frames[0].mesh.triangle_count(), 305u);
+    EXPECT_EQ(m.skin_width, 12);
+    EXPECT_EQ(m.skin_height, 10);
+    ASSERT_EQ(m.skins.size(), 1u);
+    EXPECT_EQ(m.skins[0].pictures, (std::vector<std::vector<std::uint8_t>>{std::vector<std::uint8_t>(120, 7)}));
+    EXPECT_EQ(m.synctype, 1);
+}
+
+// The Free Models Project's tekmechbot (golden/assets/fmp-mdl, the goldens' model): 22 single
+// frames mech1 .. mech22, no frame group, so one animation "mech" of all of them.
+TEST(Mdl, TheTekmechbotIsTwentyTwoSingleFramesOfOneAnimation) {
+    const std::filesystem::path file = k_tests_data.parent_path().parent_path() / "golden/assets/fmp-mdl/tekmechbot.MDL";
+    const MdlResult r = read_mdl(file);
+    ASSERT_TRUE(r.ok()) << core::format_diagnostic(r.diagnostics.front());
+    EXPECT_TRUE(r.diagnostics.empty());
+    const MdlModel& m = r.model;
+    std::vector<std::string> names;
+    for (int f = 1; f <= 22; ++f) names.push_back("mech" + std::to_string(f));
+    EXPECT_EQ(pose_names(m), names);
+    ASSERT_EQ(m.frame_entries.size(), 22u);
+    for (std::size_t e = 0; e < m.frame_entries.size(); ++e) {
+        EXPECT_FALSE(m.frame_entries[e].group);
+        EXPECT_EQ(m.frame_entries[e].first_pose, e);
+    }
+    EXPECT_EQ(m.mdl_vertex_count, 910u);
+    EXPECT_EQ(m.frames[0].mesh.vertex_count(), 1480u);
+    EXPECT_EQ(m.frames[21].mesh.triangle_count(), 1748u);
+    EXPECT_EQ(m.skin_width, 56);
+    EXPECT_EQ(m.skin_height, 36);
+    ASSERT_EQ(m.animations.size(), 1u);
+    EXPECT_EQ(m.animations[0].name, "mech");
+    EXPECT_EQ(m.animations[0].first_frame, 0u);
+    EXPECT_EQ(m.animations[0].frame_count, 22u);
 }
 
 TEST(Mdl, OtherFormatsOfTheExtensionAreNamed) {
