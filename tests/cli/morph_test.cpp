@@ -1,5 +1,10 @@
-// `mmm morph`: the written OBJ reads back to exactly the morph's floats.
+// `mmm morph`: the written OBJ reads back to exactly the morph's floats; A's lines and points
+// are written too (the wire cube golden drawn from the written file is the same image), with a
+// warning when an `l` corner cannot hold a normal.
 #include <cstring>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
@@ -64,6 +69,43 @@ TEST_F(Morph, MismatchedPairIsRefused) {
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.err, "tri.obj: error: cannot morph: cube.obj has 24 vertices, tri.obj has 3 [mesh-mismatch]\n");
     EXPECT_EQ(read_text(dir / "m.obj"), "untouched");
+}
+
+// The lines golden's mesh morphed with itself and written: drawn through the golden scene, the
+// written file (its `l` chains and `p` points) gives the golden's pixels.
+TEST_F(Morph, LinesAndPointsAreWrittenAndDrawTheGoldensImage) {
+    const std::filesystem::path golden = data_dir().parent_path().parent_path().parent_path() / "golden";
+    std::filesystem::copy_file(golden / "assets/generated/wire_cube.obj", dir / "wire_cube.obj");
+    const RunResult r = mmm({"morph", "wire_cube.obj", "wire_cube.obj", "--t", "0.5", "-o", "w.obj"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, "wrote w.obj (58 vertices, 12 triangles, 12 lines, 26 points)\n");
+    EXPECT_EQ(r.err.find("w.obj"), std::string::npos) << "nothing of the wire cube is lost: " << r.err;
+    nlohmann::json scene = nlohmann::json::parse(std::ifstream(golden / "lines_obj_wire_cube/scene.json"));
+    scene["mesh_a"] = "w.obj";
+    write_text(dir / "scene.json", scene.dump());
+    const RunResult render = mmm({"render", "--scene", "scene.json", "-q", "-o", "w.png"});
+    ASSERT_EQ(render.exit_code, 0) << render.err;
+    EXPECT_EQ(pixel_hash(dir / "w.png"), pixel_hash(golden / "lines_obj_wire_cube/expected.png"));
+}
+
+// A face in the x-z plane without vn (its generated normal is +y) and a line on two of its
+// vertices: OBJ's `l` has no normal slot, so those two normals are lost, and said so.
+TEST_F(Morph, ALineVertexsNormalThatCannotBeWrittenIsAWarning) {
+    write_text(dir / "wire.obj", "v 0 0 0\nv 0 0 1\nv 1 0 0\nf 1 2 3\nl 1 2\n");
+    const RunResult r = mmm({"morph", "wire.obj", "wire.obj", "--t", "0.5", "-o", "out.obj"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, "wrote out.obj (3 vertices, 1 triangles, 1 lines)\n");
+    const std::string warning = "out.obj: warning: the normals of 2 vertices of lines and points are not written: OBJ's "
+                                "'l' and 'p' have no normal slot, so they read back as GL's current normal (0, 0, 1) "
+                                "[ignored-value]\n";
+    ASSERT_GE(r.err.size(), warning.size()) << r.err;
+    EXPECT_EQ(r.err.substr(r.err.size() - warning.size()), warning) << r.err;
+    const loaders::ObjResult back = loaders::read_obj(dir / "out.obj");
+    ASSERT_TRUE(back.ok());
+    ASSERT_EQ(back.mesh.line_indices, (std::vector<std::uint32_t>{3, 4}));
+    EXPECT_EQ(back.mesh.normals[0], glm::vec3(0, 1, 0));
+    EXPECT_EQ(back.mesh.normals[3], glm::vec3(0, 0, 1));
+    EXPECT_EQ(back.mesh.positions[4], glm::vec3(0, 0, 1));
 }
 
 TEST_F(Morph, UsageErrors) {

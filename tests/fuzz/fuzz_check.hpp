@@ -71,18 +71,23 @@ inline void check_obj(std::string_view text) {
         grouped += g.triangle_count;
     }
     require(grouped == m.triangle_count(), "groups do not cover the triangles");
-    // Writing and reading back gives the same triangles, corner by corner, bit for bit. (The
-    // vertex numbering itself survives only when the triangles visit the vertices in order of
-    // first appearance, which ear clipping of a concave polygon need not do.)
+    // Writing and reading back gives the same triangles, segments and points, corner by corner,
+    // bit for bit, but for what obj_write_warnings names (the normals of line and point corners,
+    // the texcoords of points). (The vertex numbering itself survives only when the triangles
+    // visit the vertices in order of first appearance, which ear clipping of a concave polygon
+    // need not do.)
     ObjOptions no_generation;
     no_generation.generate_normals = false;
     const ObjResult back = parse_obj(format_obj(m), "written.obj", {}, no_generation);
     require(back.ok(), "written OBJ does not parse");
     const Mesh& b = back.mesh;
-    // format_obj writes no lines or points, so a vertex only they use is not read back: the
-    // vertex arrays then differ in length, the triangles still not.
+    // A line or point corner written without the vt or vn of a face corner it shares a vertex
+    // with reads back as a vertex of its own: the vertex arrays then differ in length.
     const bool triangles_only = m.line_indices.empty() && m.point_indices.empty();
     require(b.indices.size() == m.indices.size(), "round trip sizes");
+    require(b.line_indices.size() == m.line_indices.size() && b.point_indices.size() == m.point_indices.size(),
+            "round trip line and point sizes");
+    require(b.primitive_order == m.primitive_order, "round trip primitive order");
     require(!triangles_only || b.positions.size() == m.positions.size(), "round trip vertex count");
     require(b.normals.empty() == m.normals.empty() && b.texcoords.empty() == m.texcoords.empty() &&
                 b.colors.empty() == m.colors.empty(),
@@ -90,13 +95,17 @@ inline void check_obj(std::string_view text) {
     require(!triangles_only || (b.normals.size() == m.normals.size() && b.texcoords.size() == m.texcoords.size() &&
                                 b.colors.size() == m.colors.size()),
             "round trip attribute sizes");
-    for (std::size_t k = 0; k < m.indices.size(); ++k) {
-        const std::uint32_t u = m.indices[k], w = b.indices[k];
+    const bool lossless = obj_write_warnings(m, "written.obj").empty();
+    const auto same_corner = [&](std::uint32_t u, std::uint32_t w, bool normal_kept, bool texcoord_kept) {
         require(std::memcmp(&m.positions[u], &b.positions[w], sizeof(glm::vec3)) == 0, "round trip position");
-        if (!m.normals.empty()) require(std::memcmp(&m.normals[u], &b.normals[w], sizeof(glm::vec3)) == 0, "round trip normal");
-        if (!m.texcoords.empty()) require(std::memcmp(&m.texcoords[u], &b.texcoords[w], sizeof(glm::vec2)) == 0, "round trip texcoord");
+        if (!m.normals.empty() && normal_kept) require(std::memcmp(&m.normals[u], &b.normals[w], sizeof(glm::vec3)) == 0, "round trip normal");
+        if (!m.texcoords.empty() && texcoord_kept)
+            require(std::memcmp(&m.texcoords[u], &b.texcoords[w], sizeof(glm::vec2)) == 0, "round trip texcoord");
         if (!m.colors.empty()) require(std::memcmp(&m.colors[u], &b.colors[w], sizeof(glm::vec4)) == 0, "round trip color");
-    }
+    };
+    for (std::size_t k = 0; k < m.indices.size(); ++k) same_corner(m.indices[k], b.indices[k], true, true);
+    for (std::size_t k = 0; k < m.line_indices.size(); ++k) same_corner(m.line_indices[k], b.line_indices[k], lossless, true);
+    for (std::size_t k = 0; k < m.point_indices.size(); ++k) same_corner(m.point_indices[k], b.point_indices[k], lossless, lossless);
 }
 
 inline void check_mtl(std::string_view text) {

@@ -1,4 +1,5 @@
-// `mmm morph A.obj B.obj --t T -o OUT.obj`: the morphed, triangulated mesh as OBJ text.
+// `mmm morph A.obj B.obj --t T -o OUT.obj`: the morphed, triangulated mesh (with A's lines and
+// points) as OBJ text.
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -39,8 +40,9 @@ std::string mtllib_for(const loaders::Mesh& a, const std::filesystem::path& outp
 }  // namespace
 
 int cmd_morph(int argc, char** argv) {
-    CLI::App app{"Write the mesh morphed from A.obj towards B.obj at --t as a triangulated OBJ. Floats\n"
-                 "are printed shortest-round-trip: reading OUT.obj back gives the same float bits.",
+    CLI::App app{"Write the mesh morphed from A.obj towards B.obj at --t as a triangulated OBJ, with A's\n"
+                 "lines and points. Floats are printed shortest-round-trip: reading OUT.obj back gives the\n"
+                 "same float bits.",
                  "mmm morph"};
     std::string path_a, path_b, output, t_text;
     bool no_morph_texcoords = false, quiet = false, clean = false;
@@ -102,13 +104,17 @@ int cmd_morph(int argc, char** argv) {
     out.texcoords = std::move(morphed.texcoords);
     out.colors = std::move(morphed.colors);
     const std::string text = loaders::format_obj(out, mtllib_for(out, output));
+    print_diagnostics(loaders::obj_write_warnings(out, output == "-" ? "mmm morph" : output));
     if (const std::string error = core::write_file_atomically(output, text, output_options); !error.empty()) {
         print_file_error(output, error);
         return k_exit_failed;
     }
     if (!quiet && output != "-") {  // on standard output only the OBJ text
-        std::printf("wrote %s (%zu vertices, %zu triangles)\n", output.c_str(), out.vertex_count(),
-                    out.triangle_count());
+        std::string lines_and_points;  // as `mmm info`: only when there are some
+        if (out.line_count() > 0) lines_and_points += ", " + std::to_string(out.line_count()) + " lines";
+        if (out.point_count() > 0) lines_and_points += ", " + std::to_string(out.point_count()) + " points";
+        std::printf("wrote %s (%zu vertices, %zu triangles%s)\n", output.c_str(), out.vertex_count(), out.triangle_count(),
+                    lines_and_points.c_str());
     }
     return k_exit_ok;
 }

@@ -197,15 +197,25 @@ struct MtlResult {
                                   const std::filesystem::path& base_dir, const core::Limits& limits = {},
                                   const std::filesystem::path& asset_root = {});
 
-/// Writes `mesh` as OBJ text: v, vt, vn, (v r g b when colors), and `f v/t/n` triangles with
-/// one index per unified vertex, in the mesh's own vertex order. Floats are printed
-/// shortest-round-trip, so reading the text back gives the same float bits, triangle by triangle.
-/// The arrays come back identical when the triangles visit the vertices in order of first
-/// appearance (any mesh read from a file of triangles or convex polygons); otherwise the reader
-/// renumbers them. `mtllib` is written when non-empty; `g` and `usemtl` follow groups and
-/// materials (a return to material -1 after another cannot be expressed and is not written).
-/// Lines and points are not written (an `l` corner has no normal slot, so its vertices would
-/// not read back as the same unified vertices).
+/// Writes `mesh` as OBJ text: v, vt, vn, (v r g b when colors), then its primitives in
+/// primitive_order: `f v/t/n` triangles, `l v/t` chains of line segments (a segment starting
+/// where the last one ended continues its statement) and `p v` points, one index per unified
+/// vertex, in the mesh's own vertex order. Floats are printed shortest-round-trip, so reading the
+/// text back gives the same float bits, corner by corner, and the same segments and points in
+/// the same order. The arrays come back identical when the triangles visit the vertices in
+/// order of first appearance (any mesh read from a file of triangles or convex polygons);
+/// otherwise the reader renumbers them (a line or point corner written without the vt or vn
+/// of a face corner it shares a vertex with is a vertex of its own when read). `mtllib` is written when non-empty; `g` and `usemtl` follow groups and materials (a
+/// return to material -1 after another cannot be expressed and is not written). OBJ's `l`
+/// corner has no normal slot and its `p` corner no texture slot either: those values are not
+/// written (obj_write_warnings says when that loses any).
 [[nodiscard]] std::string format_obj(const Mesh& mesh, const std::string& mtllib = {});
+
+/// What format_obj(mesh) cannot hold, as `ignored_value` warnings for `file_name` (the OBJ
+/// written), at most one of each: the normals of vertices that lines or points use (read back as
+/// GL's current normal (0, 0, 1)) and the texture coordinates of vertices points use (read back
+/// as (0, 0)), counting only the vertices whose values differ from those in their bits. None:
+/// the text reads back to the same values on every corner of every primitive.
+[[nodiscard]] std::vector<core::Diagnostic> obj_write_warnings(const Mesh& mesh, const std::string& file_name);
 
 }  // namespace mmm::loaders
