@@ -36,11 +36,7 @@ loaders::MdlPalette test_palette() {
 MdlSpec cli_flag() {
     MdlSpec spec = flag_spec({0, 4, 8, 2, 6});
     spec.scale = {0.25f, 0.25f, 0.25f};
-    MdlFrame group{true, {0.1f, 0.2f}, {spec.frames[3].poses[0], spec.frames[4].poses[0]}};
-    group.poses[0].name = "mid1";
-    group.poses[1].name = "mid2";
-    spec.frames.resize(3);
-    spec.frames.push_back(group);
+    group_last_frames(spec, {0.1f, 0.2f}, {"mid1", "mid2"});
     return spec;
 }
 
@@ -56,6 +52,19 @@ protected:
         std::ofstream(dir / "test.lmp", std::ios::binary) << lmp;
     }
     RunResult mmm(std::vector<std::string> args) { return run_mmm(args, dir.path()); }
+    /// `mmm info FILE` succeeds, silent on stderr, and prints `text`.
+    void expect_info(const std::string& file, const std::string& text) {
+        const RunResult r = mmm({"info", file});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_EQ(r.err, "");
+        EXPECT_EQ(r.out, text);
+    }
+    /// What `mmm info --json FILE` prints (discarded when it is not JSON).
+    nlohmann::json info_json(const std::string& file) {
+        const RunResult r = mmm({"info", "--json", file});
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        return nlohmann::json::parse(r.out, nullptr, false);
+    }
     std::string render_hash(std::vector<std::string> args, const std::string& err = "", const std::string& eye = "0.25,0.6,2.6") {
         args.insert(args.end(), {"--size", "48x48", "--eye", eye, "--target", "0.25,0.6,0", "-q", "-o", "r.png"});
         const RunResult r = mmm(args);
@@ -70,26 +79,21 @@ protected:
 };
 
 TEST_F(MdlCli, InfoListsFramesGroupsSkinsAndAnimations) {
-    const RunResult r = mmm({"info", "flag.mdl"});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_EQ(r.err, "");
-    EXPECT_EQ(r.out,
-              "flag.mdl\n"
-              "  frames      5 (the file's 4, frame groups expanded)\n"
-              "  vertices    5 per frame (4 in the file; 1 on the seam's back side)\n"
-              "  triangles   2\n"
-              "  skins       1 of 8 x 4 palette indices\n"
-              "    0          single\n"
-              "  groups      1\n"
-              "    entry 3    frames 3-4 (2), intervals 0.1 0.2\n"
-              "  header      scale 0.25 0.25 0.25, translate 0 0 0\n"
-              "              radius 2.5, eye 0 0 0.75, synctype 0, flags 8, size 1.5\n"
-              "  animations  2\n"
-              "    wave       frames 0-2 (3)\n"
-              "    mid        frames 3-4 (2)\n");
-    const RunResult json = mmm({"info", "--json", "flag.mdl"});
-    ASSERT_EQ(json.exit_code, 0);
-    const nlohmann::json j = nlohmann::json::parse(json.out);
+    expect_info("flag.mdl",
+                "flag.mdl\n"
+                "  frames      5 (the file's 4, frame groups expanded)\n"
+                "  vertices    5 per frame (4 in the file; 1 on the seam's back side)\n"
+                "  triangles   2\n"
+                "  skins       1 of 8 x 4 palette indices\n"
+                "    0          single\n"
+                "  groups      1\n"
+                "    entry 3    frames 3-4 (2), intervals 0.1 0.2\n"
+                "  header      scale 0.25 0.25 0.25, translate 0 0 0\n"
+                "              radius 2.5, eye 0 0 0.75, synctype 0, flags 8, size 1.5\n"
+                "  animations  2\n"
+                "    wave       frames 0-2 (3)\n"
+                "    mid        frames 3-4 (2)\n");
+    const nlohmann::json j = info_json("flag.mdl");
     EXPECT_EQ(j["frames"], 5);
     EXPECT_EQ(j["file_frames"], 4);
     EXPECT_EQ(j["vertices"], 5);
@@ -106,39 +110,31 @@ TEST_F(MdlCli, InfoOfTheRealModelsPrintsTheirFramesGroupsAndNames) {
     const fs::path tests_data = data_dir().parent_path();
     fs::copy_file(tests_data / "mdl" / "steg.mdl", dir / "steg.mdl");
     fs::copy_file(tests_data.parent_path().parent_path() / "golden/assets/fmp-mdl/tekmechbot.MDL", dir / "tekmechbot.MDL");
-    const RunResult steg = mmm({"info", "steg.mdl"});
-    ASSERT_EQ(steg.exit_code, 0) << steg.err;
-    EXPECT_EQ(steg.err, "");
-    EXPECT_EQ(steg.out,
-              "steg.mdl\n"
-              "  frames      1 (the file's 1, frame groups expanded)\n"
-              "  vertices    348 per frame (197 in the file; 151 on the seam's back side)\n"
-              "  triangles   305\n"
-              "  skins       1 of 12 x 10 palette indices\n"
-              "    0          single\n"
-              "  groups      0\n"
-              "  header      scale 0.586234 0.116203 0.214923, translate -99.025 -15.7553 -0.266404\n"
-              "              radius 114.143, eye 0 0 0, synctype 1, flags 0, size 33.6791\n"
-              "  animations  1\n"
-              "    base       frames 0-0 (1)\n");
-    const RunResult mech = mmm({"info", "tekmechbot.MDL"});
-    ASSERT_EQ(mech.exit_code, 0) << mech.err;
-    EXPECT_EQ(mech.err, "");
-    EXPECT_EQ(mech.out,
-              "tekmechbot.MDL\n"
-              "  frames      22 (the file's 22, frame groups expanded)\n"
-              "  vertices    1480 per frame (910 in the file; 570 on the seam's back side)\n"
-              "  triangles   1748\n"
-              "  skins       1 of 56 x 36 palette indices\n"
-              "    0          single\n"
-              "  groups      0\n"
-              "  header      scale 0.19078 0.160747 0.145327, translate -26.8967 -26.4798 -1.23899\n"
-              "              radius 52.035, eye 0 0 -24, synctype 1, flags 0, size 2.10946\n"
-              "  animations  1\n"
-              "    mech       frames 0-21 (22)\n");
-    const RunResult json = mmm({"info", "--json", "tekmechbot.MDL"});
-    ASSERT_EQ(json.exit_code, 0);
-    const nlohmann::json j = nlohmann::json::parse(json.out);
+    expect_info("steg.mdl",
+                "steg.mdl\n"
+                "  frames      1 (the file's 1, frame groups expanded)\n"
+                "  vertices    348 per frame (197 in the file; 151 on the seam's back side)\n"
+                "  triangles   305\n"
+                "  skins       1 of 12 x 10 palette indices\n"
+                "    0          single\n"
+                "  groups      0\n"
+                "  header      scale 0.586234 0.116203 0.214923, translate -99.025 -15.7553 -0.266404\n"
+                "              radius 114.143, eye 0 0 0, synctype 1, flags 0, size 33.6791\n"
+                "  animations  1\n"
+                "    base       frames 0-0 (1)\n");
+    expect_info("tekmechbot.MDL",
+                "tekmechbot.MDL\n"
+                "  frames      22 (the file's 22, frame groups expanded)\n"
+                "  vertices    1480 per frame (910 in the file; 570 on the seam's back side)\n"
+                "  triangles   1748\n"
+                "  skins       1 of 56 x 36 palette indices\n"
+                "    0          single\n"
+                "  groups      0\n"
+                "  header      scale 0.19078 0.160747 0.145327, translate -26.8967 -26.4798 -1.23899\n"
+                "              radius 52.035, eye 0 0 -24, synctype 1, flags 0, size 2.10946\n"
+                "  animations  1\n"
+                "    mech       frames 0-21 (22)\n");
+    const nlohmann::json j = info_json("tekmechbot.MDL");
     EXPECT_EQ(j["frames"], 22);
     EXPECT_EQ(j["file_frames"], 22);
     EXPECT_EQ(j["file_vertices"], 910);

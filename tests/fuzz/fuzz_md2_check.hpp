@@ -1,13 +1,15 @@
 #pragma once
 // The checks every MD2 and PCX fuzz input goes through (fuzz_md2, fuzz_pcx and the corpus
-// replay): decode, then verify the readers' promises (mmm/loaders/md2.hpp, imageio/src/pcx.hpp).
-// A violated invariant aborts, so libFuzzer saves the input.
+// replay): decode, then verify the readers' promises (mmm/loaders/md2.hpp, imageio/src/pcx.hpp);
+// and what the MD3 and MDL checks share with them (a keyframe mesh, the result's form, the
+// animations). A violated invariant aborts, so libFuzzer saves the input.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -41,28 +43,45 @@ inline void check_md2_mesh(const Mesh& mesh, const Mesh& first) {
     }
 }
 
-inline void check_md2(std::string_view bytes, Md2Normals normals) {
-    Md2Options options;
-    options.normals = normals;
-    const Md2Result r = parse_md2(bytes, "fuzz.md2", options);
+/// What every keyframe reader (MD2, MD3, MDL) promises of its result's form: a failure is one
+/// error with a message and no frames, a success has no diagnostic. True when it succeeded (then
+/// the model is for the caller to check).
+template <class Result>
+bool check_keyframe_result(const Result& r) {
     if (!r.ok()) {
         require_md2(r.diagnostics.size() == 1, "more than one error");
         require_md2(!r.diagnostics[0].message.empty(), "an error without a message");
         require_md2(r.model.frames.empty(), "frames returned with an error");
-        return;
+        return false;
     }
     require_md2(r.diagnostics.empty(), "a diagnostic on success");
+    return true;
+}
+
+/// The animations (frame names grouped as MD2's, which MD3 and MDL share) cut the `frames`
+/// frames into runs, in order, none empty, together all of them.
+inline void check_animations_tile(const std::vector<Md2Animation>& animations, std::size_t frames) {
+    std::size_t next = 0;
+    for (const Md2Animation& a : animations) {
+        require_md2(a.first_frame == next && a.frame_count > 0, "animations do not tile the frames in order");
+        next += a.frame_count;
+    }
+    require_md2(next == frames, "animations do not cover every frame");
+}
+
+inline void check_md2(std::string_view bytes, Md2Normals normals) {
+    Md2Options options;
+    options.normals = normals;
+    const Md2Result r = parse_md2(bytes, "fuzz.md2", options);
+    if (!check_keyframe_result(r)) return;
     const Md2Model& m = r.model;
     require_md2(!m.frames.empty(), "a model without frames decoded as ok");
     for (const Md2Frame& f : m.frames) check_md2_mesh(f.mesh, m.frames.front().mesh);
-    std::size_t next = 0;
+    check_animations_tile(m.animations, m.frames.size());
     for (const Md2Animation& a : m.animations) {
-        require_md2(a.first_frame == next && a.frame_count > 0, "animations do not tile the frames in order");
-        next += a.frame_count;
         if (m.find_animation(a.name) == &a)  // the first of its name
             require_md2(m.animation_meshes(a.name).size() == a.frame_count, "animation_meshes misses frames");
     }
-    require_md2(next == m.frames.size(), "animations do not cover every frame");
 }
 
 inline void check_md2(std::string_view bytes) {

@@ -12,13 +12,7 @@ namespace mmm::loaders::fuzz {
 
 inline void check_mdl(std::string_view bytes) {
     const MdlResult r = parse_mdl(bytes, "fuzz.mdl");
-    if (!r.ok()) {
-        require_md2(r.diagnostics.size() == 1, "more than one error");
-        require_md2(!r.diagnostics[0].message.empty(), "an error without a message");
-        require_md2(r.model.frames.empty(), "frames returned with an error");
-        return;
-    }
-    require_md2(r.diagnostics.empty(), "a diagnostic on success");
+    if (!check_keyframe_result(r)) return;
     const MdlModel& m = r.model;
     require_md2(!m.frames.empty() && !m.skins.empty(), "a model without poses or skins decoded as ok");
     require_md2(m.pose_bounds.size() == m.frames.size(), "a box per pose");
@@ -39,12 +33,7 @@ inline void check_mdl(std::string_view bytes) {
         require_md2(!s.pictures.empty(), "a skin without pictures");
         for (const auto& picture : s.pictures) require_md2(picture.size() == texels, "a skin picture of the wrong size");
     }
-    next = 0;
-    for (const Md2Animation& a : m.animations) {
-        require_md2(a.first_frame == next && a.frame_count > 0, "animations do not tile the poses in order");
-        next += a.frame_count;
-    }
-    require_md2(next == m.frames.size(), "animations do not cover every pose");
+    check_animations_tile(m.animations, m.frames.size());
 }
 
 }  // namespace mmm::loaders::fuzz

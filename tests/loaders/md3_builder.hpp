@@ -5,9 +5,10 @@
 // break one and expect its message.
 #include <array>
 #include <cstdint>
-#include <cstring>
 #include <string>
 #include <vector>
+
+#include "model_bytes.hpp"
 
 namespace mmm::test {
 
@@ -29,30 +30,8 @@ struct Md3File {
     std::vector<std::size_t> surface_starts;  ///< where each surface header begins
 };
 
-namespace md3_detail {
-inline void put_i32(std::string& b, std::int64_t v) {
-    const auto u = static_cast<std::uint32_t>(v);
-    for (int i = 0; i < 4; ++i) b.push_back(static_cast<char>((u >> (8 * i)) & 0xffu));
-}
-inline void put_i16(std::string& b, std::uint16_t v) {
-    b.push_back(static_cast<char>(v & 0xffu));
-    b.push_back(static_cast<char>(v >> 8));
-}
-inline void put_f32(std::string& b, float f) {
-    std::uint32_t u = 0;
-    std::memcpy(&u, &f, 4);
-    put_i32(b, u);
-}
-inline void put_name(std::string& b, const std::string& name, std::size_t size) {
-    std::string field = name;
-    field.resize(size, '\0');
-    b += field;
-}
-}  // namespace md3_detail
-
 /// The file: header, frames (bounds zero, names given), no tags, the surfaces.
 inline Md3File build_md3(const std::vector<std::string>& frame_names, const std::vector<Md3Surface>& surfaces) {
-    using namespace md3_detail;
     Md3File out;
     std::string& b = out.bytes;
     const std::size_t frames = frame_names.size();
@@ -65,39 +44,39 @@ inline Md3File build_md3(const std::vector<std::string>& frame_names, const std:
         const std::size_t ofs_st = ofs_triangles + 12 * s.triangles.size(), ofs_xyz = ofs_st + 8 * verts;
         const std::size_t ofs_end = ofs_xyz + 8 * verts * s.frames.size();
         std::string h = "IDP3";
-        put_name(h, s.name, 64);
+        append_name(h, s.name, 64);
         for (const std::size_t v : {std::size_t{0}, s.frames.size(), shaders, verts, s.triangles.size(), ofs_triangles,
                                     ofs_shaders, ofs_st, ofs_xyz, ofs_end})
-            put_i32(h, static_cast<std::int64_t>(v));
+            append_i32(h, static_cast<std::int64_t>(v));
         if (shaders) {
-            put_name(h, s.shader, 64);
-            put_i32(h, 0);
+            append_name(h, s.shader, 64);
+            append_i32(h, 0);
         }
         for (const auto& t : s.triangles)
-            for (const std::uint32_t i : t) put_i32(h, i);
+            for (const std::uint32_t i : t) append_i32(h, i);
         for (const auto& st : s.st) {
-            put_f32(h, st[0]);
-            put_f32(h, st[1]);
+            append_f32(h, st[0]);
+            append_f32(h, st[1]);
         }
         for (const auto& frame : s.frames)
             for (const Md3Vertex& v : frame) {
-                put_i16(h, static_cast<std::uint16_t>(v.x));
-                put_i16(h, static_cast<std::uint16_t>(v.y));
-                put_i16(h, static_cast<std::uint16_t>(v.z));
-                put_i16(h, v.normal);
+                append_u16(h, static_cast<std::uint16_t>(v.x));
+                append_u16(h, static_cast<std::uint16_t>(v.y));
+                append_u16(h, static_cast<std::uint16_t>(v.z));
+                append_u16(h, v.normal);
             }
         body += h;
     }
     b = "IDP3";
-    put_i32(b, 15);
-    put_name(b, "test", 64);
+    append_i32(b, 15);
+    append_name(b, "test", 64);
     const std::size_t eof = ofs_surfaces + body.size();
     for (const std::size_t v : {std::size_t{0}, frames, std::size_t{0}, surfaces.size(), std::size_t{0}, ofs_frames,
                                 ofs_surfaces, ofs_surfaces, eof})
-        put_i32(b, static_cast<std::int64_t>(v));
+        append_i32(b, static_cast<std::int64_t>(v));
     for (const std::string& name : frame_names) {
         b += std::string(40, '\0');  // bounds, origin, radius
-        put_name(b, name, 16);
+        append_name(b, name, 16);
     }
     b += body;
     return out;

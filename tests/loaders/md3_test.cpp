@@ -15,6 +15,7 @@ namespace {
 using test::build_md3;
 using test::Md3Surface;
 using test::rising_box;
+using test::with_u32;
 
 const std::filesystem::path k_data = std::filesystem::path(MMM_LOADERS_TEST_DATA).parent_path() / "md3";
 
@@ -28,16 +29,7 @@ std::string animated_md3() {
     return build_md3({"wave1", "wave2", "idle1"}, {rising_box({0, 32, 64}), tri}).bytes;
 }
 
-std::string error_of(const std::string& bytes) {
-    const Md3Result r = parse_md3(bytes, "m.md3");
-    EXPECT_FALSE(r.ok());
-    EXPECT_TRUE(r.model.frames.empty());
-    return r.diagnostics.empty() ? "" : core::format_diagnostic(r.diagnostics.front());
-}
-
-void put32(std::string& b, std::size_t at, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) b[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xffu);
-}
+std::string error_of(const std::string& bytes) { return test::the_error(parse_md3(bytes, "m.md3")); }
 
 TEST(Md3, FramesSurfacesAndAnimations) {
     const Md3Result r = parse_md3(animated_md3(), "m.md3");
@@ -146,19 +138,14 @@ TEST(Md3, HostileHeadersGiveExactErrors) {
     std::string b = good;
     b[3] = '2';
     EXPECT_EQ(error_of(b), "m.md3: error: byte 0: not an MD3 file (the magic number is not \"IDP3\") [wrong-format]");
-    b = good;
-    put32(b, 4, 8);
-    EXPECT_EQ(error_of(b), "m.md3: error: byte 4: MD3 version 8, expected 15 [wrong-format]");
-    b = good;
-    put32(b, 76, 5000);
-    EXPECT_EQ(error_of(b), "m.md3: error: byte 76: num_frames 5000 is not in 1..1024 [malformed-statement]");
-    b = good;
-    put32(b, 84, 0);
-    EXPECT_EQ(error_of(b), "m.md3: error: byte 84: num_surfaces 0 is not in 1..32 [malformed-statement]");
-    b = good;
-    put32(b, 100, static_cast<std::uint32_t>(b.size() + 1));
-    EXPECT_EQ(error_of(b), "m.md3: error: byte 100: ofs_surfaces " + std::to_string(b.size() + 1) +
-                               " is outside the file (the file has " + std::to_string(b.size()) + " bytes) [malformed-statement]");
+    EXPECT_EQ(error_of(with_u32(good, 4, 8)), "m.md3: error: byte 4: MD3 version 8, expected 15 [wrong-format]");
+    EXPECT_EQ(error_of(with_u32(good, 76, 5000)),
+              "m.md3: error: byte 76: num_frames 5000 is not in 1..1024 [malformed-statement]");
+    EXPECT_EQ(error_of(with_u32(good, 84, 0)),
+              "m.md3: error: byte 84: num_surfaces 0 is not in 1..32 [malformed-statement]");
+    EXPECT_EQ(error_of(with_u32(good, 100, static_cast<std::uint32_t>(good.size() + 1))),
+              "m.md3: error: byte 100: ofs_surfaces " + std::to_string(good.size() + 1) +
+                  " is outside the file (the file has " + std::to_string(good.size()) + " bytes) [malformed-statement]");
     b = good;
     std::memset(b.data() + 108 + 40, 'x', 16);  // frame 0's name
     EXPECT_EQ(error_of(b), "m.md3: error: byte 148: the name of frame 0 has no NUL within its 16 bytes [malformed-statement]");
@@ -167,23 +154,20 @@ TEST(Md3, HostileHeadersGiveExactErrors) {
 TEST(Md3, HostileSurfacesGiveExactErrors) {
     const test::Md3File file = build_md3({"wave1", "wave2", "idle1"}, {rising_box({0, 32, 64})});
     const std::size_t s = file.surface_starts[0];
-    std::string b = file.bytes;
-    put32(b, s + 72, 2);
-    EXPECT_EQ(error_of(b), "m.md3: error: byte " + std::to_string(s + 72) +
-                               ": surface 0: num_frames 2 differs from the header's 3 [malformed-statement]");
-    b = file.bytes;
-    put32(b, s + 108, 8);  // triangle 0's first index; the box has 8 vertices
-    EXPECT_EQ(error_of(b), "m.md3: error: byte " + std::to_string(s + 108) +
-                               ": surface 0, triangle 0: vertex index 8 is out of range (num_verts 8) [index-out-of-range]");
-    b = file.bytes;
-    put32(b, s + 80, 4000);  // num_verts: the vertices of 3 frames run past the end
+    EXPECT_EQ(error_of(with_u32(file.bytes, s + 72, 2)),
+              "m.md3: error: byte " + std::to_string(s + 72) +
+                  ": surface 0: num_frames 2 differs from the header's 3 [malformed-statement]");
+    // Triangle 0's first index; the box has 8 vertices.
+    EXPECT_EQ(error_of(with_u32(file.bytes, s + 108, 8)),
+              "m.md3: error: byte " + std::to_string(s + 108) +
+                  ": surface 0, triangle 0: vertex index 8 is out of range (num_verts 8) [index-out-of-range]");
+    // Num_verts 4000: the vertices of 3 frames run past the end.
     const std::string past = "m.md3: error: byte " + std::to_string(s + 80) +
                              ": num_verts 4000 exceeds the file (4000 texture coordinates of 8 bytes from byte ";
-    EXPECT_EQ(error_of(b).substr(0, past.size()), past);
-    b = file.bytes;
-    put32(b, s + 80, 5000);
-    EXPECT_EQ(error_of(b), "m.md3: error: byte " + std::to_string(s + 80) + ": num_verts 5000 is not in 1..4096 [malformed-statement]");
-    b = file.bytes;
+    EXPECT_EQ(error_of(with_u32(file.bytes, s + 80, 4000)).substr(0, past.size()), past);
+    EXPECT_EQ(error_of(with_u32(file.bytes, s + 80, 5000)),
+              "m.md3: error: byte " + std::to_string(s + 80) + ": num_verts 5000 is not in 1..4096 [malformed-statement]");
+    std::string b = file.bytes;
     b[s + 1] = 'X';
     EXPECT_EQ(error_of(b), "m.md3: error: byte " + std::to_string(s) + ": surface 0: the magic number is not \"IDP3\" [malformed-statement]");
     b = file.bytes;
@@ -195,10 +179,10 @@ TEST(Md3, HostileSurfacesGiveExactErrors) {
 
 TEST(Md3, TwoSurfacesChainByTheirEnds) {
     const test::Md3File file = build_md3({"f"}, {rising_box({0}), rising_box({0})});
-    std::string b = file.bytes;
-    put32(b, file.surface_starts[0] + 104, 0);  // ofs_end 0: the next surface would be this one again
-    EXPECT_EQ(error_of(b), "m.md3: error: byte " + std::to_string(file.surface_starts[0] + 104) +
-                               ": surface 0: ofs_end does not lead past the surface's start [malformed-statement]");
+    // Ofs_end 0: the next surface would be this one again.
+    EXPECT_EQ(error_of(with_u32(file.bytes, file.surface_starts[0] + 104, 0)),
+              "m.md3: error: byte " + std::to_string(file.surface_starts[0] + 104) +
+                  ": surface 0: ofs_end does not lead past the surface's start [malformed-statement]");
     const Md3Result r = parse_md3(file.bytes, "m.md3");
     ASSERT_TRUE(r.ok());
     EXPECT_EQ(r.model.frames[0].mesh.vertex_count(), 16u);

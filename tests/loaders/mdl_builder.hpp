@@ -7,9 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <cstring>
 #include <string>
 #include <vector>
+
+#include "model_bytes.hpp"
 
 namespace mmm::test {
 
@@ -58,15 +59,6 @@ struct MdlFile {
 };
 
 namespace mdl_detail {
-inline void put_i32(std::string& b, std::int64_t v) {
-    const auto u = static_cast<std::uint32_t>(v);
-    for (int i = 0; i < 4; ++i) b.push_back(static_cast<char>((u >> (8 * i)) & 0xffu));
-}
-inline void put_f32(std::string& b, float f) {
-    std::uint32_t u = 0;
-    std::memcpy(&u, &f, 4);
-    put_i32(b, u);
-}
 /// The pose's bounding box bytes (min and max of each axis, normal byte 0) then name and vertices.
 inline void put_pose(std::string& b, const MdlPose& pose) {
     std::array<std::uint8_t, 3> lo{255, 255, 255}, hi{0, 0, 0};
@@ -80,9 +72,7 @@ inline void put_pose(std::string& b, const MdlPose& pose) {
         for (const std::uint8_t c : box) b.push_back(static_cast<char>(c));
         b.push_back('\0');
     }
-    std::string name = pose.name;
-    name.resize(16, '\0');
-    b += name;
+    append_name(b, pose.name, 16);
     for (const MdlVertex& v : pose.vertices)
         for (const std::uint8_t c : {v.x, v.y, v.z, v.normal}) b.push_back(static_cast<char>(c));
 }
@@ -93,40 +83,40 @@ inline MdlFile build_mdl(const MdlSpec& spec) {
     MdlFile out;
     std::string& b = out.bytes;
     b = "IDPO";
-    put_i32(b, 6);
-    for (const float f : spec.scale) put_f32(b, f);
-    for (const float f : spec.translate) put_f32(b, f);
-    put_f32(b, 2.5f);  // boundingradius
-    for (const float f : {0.0f, 0.0f, 0.75f}) put_f32(b, f);  // eyeposition
+    append_i32(b, 6);
+    for (const float f : spec.scale) append_f32(b, f);
+    for (const float f : spec.translate) append_f32(b, f);
+    append_f32(b, 2.5f);  // boundingradius
+    for (const float f : {0.0f, 0.0f, 0.75f}) append_f32(b, f);  // eyeposition
     for (const std::size_t v : {spec.skins.size(), std::size_t(spec.skin_width), std::size_t(spec.skin_height),
                                 spec.texcoords.size(), spec.triangles.size(), spec.frames.size()})
-        put_i32(b, static_cast<std::int64_t>(v));
-    put_i32(b, 0);     // synctype
-    put_i32(b, 8);     // flags
-    put_f32(b, 1.5f);  // size
+        append_i32(b, static_cast<std::int64_t>(v));
+    append_i32(b, 0);     // synctype
+    append_i32(b, 8);     // flags
+    append_f32(b, 1.5f);  // size
     for (const MdlSkinSpec& skin : spec.skins) {
-        put_i32(b, skin.group ? 1 : 0);
+        append_i32(b, skin.group ? 1 : 0);
         if (skin.group) {
-            put_i32(b, static_cast<std::int64_t>(skin.pictures.size()));
-            for (const float f : skin.intervals) put_f32(b, f);
+            append_i32(b, static_cast<std::int64_t>(skin.pictures.size()));
+            for (const float f : skin.intervals) append_f32(b, f);
         }
         for (const auto& picture : skin.pictures) b.append(picture.begin(), picture.end());
     }
     out.ofs_st = b.size();
     for (const MdlTexcoord& st : spec.texcoords)
-        for (const std::int32_t v : {st.onseam, st.s, st.t}) put_i32(b, v);
+        for (const std::int32_t v : {st.onseam, st.s, st.t}) append_i32(b, v);
     out.ofs_tris = b.size();
     for (const MdlTriangle& t : spec.triangles) {
-        put_i32(b, t.faces_front);
-        for (const std::int32_t v : t.vertex) put_i32(b, v);
+        append_i32(b, t.faces_front);
+        for (const std::int32_t v : t.vertex) append_i32(b, v);
     }
     out.ofs_frames = b.size();
     for (const MdlFrame& frame : spec.frames) {
-        put_i32(b, frame.group ? 1 : 0);
+        append_i32(b, frame.group ? 1 : 0);
         if (frame.group) {
-            put_i32(b, static_cast<std::int64_t>(frame.poses.size()));
+            append_i32(b, static_cast<std::int64_t>(frame.poses.size()));
             b += std::string("\0\0\0\0\xff\xff\xff\0", 8);  // the group's box: 0..255
-            for (const float f : frame.intervals) put_f32(b, f);
+            for (const float f : frame.intervals) append_f32(b, f);
         }
         for (const MdlPose& pose : frame.poses) put_pose(b, pose);
     }
@@ -156,6 +146,19 @@ inline MdlSpec flag_spec(const std::vector<std::uint8_t>& rise) {
         spec.frames.push_back(MdlFrame{false, {}, {pose}});
     }
     return spec;
+}
+
+/// Turns the last `names.size()` single frames of `spec` into one frame group with `intervals`,
+/// its poses renamed `names` (their vertices kept).
+inline void group_last_frames(MdlSpec& spec, const std::vector<float>& intervals, const std::vector<std::string>& names) {
+    MdlFrame group{true, intervals, {}};
+    const std::size_t first = spec.frames.size() - names.size();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        group.poses.push_back(spec.frames[first + i].poses[0]);
+        group.poses.back().name = names[i];
+    }
+    spec.frames.resize(first);
+    spec.frames.push_back(group);
 }
 
 }  // namespace mmm::test

@@ -20,28 +20,16 @@ using test::flag_spec;
 using test::MdlFrame;
 using test::MdlPose;
 using test::MdlSpec;
+using test::with_u32;
 
 const std::filesystem::path k_tests_data = std::filesystem::path(MMM_LOADERS_TEST_DATA).parent_path();
 
-std::string error_of(const std::string& bytes) {
-    const MdlResult r = parse_mdl(bytes, "m.mdl");
-    EXPECT_FALSE(r.ok());
-    EXPECT_TRUE(r.model.frames.empty());
-    return r.diagnostics.empty() ? "" : core::format_diagnostic(r.diagnostics.front());
-}
-
-void put32(std::string& b, std::size_t at, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) b[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xffu);
-}
+std::string error_of(const std::string& bytes) { return test::the_error(parse_mdl(bytes, "m.mdl")); }
 
 /// The flag's three poses, the last two as a frame group "flap" with intervals 0.1, 0.3.
 MdlSpec grouped_flag() {
     MdlSpec spec = flag_spec({0, 1, 2});
-    MdlFrame group{true, {0.1f, 0.3f}, {spec.frames[1].poses[0], spec.frames[2].poses[0]}};
-    group.poses[0].name = "flap1";
-    group.poses[1].name = "flap2";
-    spec.frames.resize(1);
-    spec.frames.push_back(group);
+    test::group_last_frames(spec, {0.1f, 0.3f}, {"flap1", "flap2"});
     return spec;
 }
 
@@ -249,46 +237,38 @@ TEST(Mdl, HostileHeadersGiveExactErrors) {
     const std::string& good = file.bytes;
     EXPECT_EQ(error_of(good.substr(0, 80)),
               "m.mdl: error: byte 0: the file is shorter than the 84-byte MDL header (the file has 80 bytes) [malformed-statement]");
-    std::string b = good;
-    put32(b, 4, 8);
-    EXPECT_EQ(error_of(b), "m.mdl: error: byte 4: MDL version 8, expected 6 [wrong-format]");
-    b = good;
-    put32(b, 68, 0);
-    EXPECT_EQ(error_of(b), "m.mdl: error: byte 68: numframes 0 is not in 1..65536 [malformed-statement]");
-    b = good;
-    put32(b, 48, 33);
-    EXPECT_EQ(error_of(b), "m.mdl: error: byte 48: numskins 33 is not in 1..32 [malformed-statement]");
-    b = good;
-    put32(b, 60, 65537);
-    EXPECT_EQ(error_of(b), "m.mdl: error: byte 60: numverts 65537 is not in 1..65536 [malformed-statement]");
-    b = good;
-    put32(b, 8, 0x7f800000u);  // scale x = inf
-    EXPECT_EQ(error_of(b), "m.mdl: error: byte 8: scale is not finite [non-finite-number]");
-    b = good;
-    put32(b, 8, 0x7f000000u);  // 1.7e38: byte 255 overflows
-    EXPECT_EQ(error_of(b), "m.mdl: error: byte 8: scale and translate overflow a float [non-finite-number]");
-    b = good;
-    put32(b, 52, 30000);  // skinwidth: the skin runs past the end
-    EXPECT_EQ(error_of(b), "m.mdl: error: byte 52: skin 0 (skinwidth x skinheight = 120000 bytes from byte 88) ends at "
-                           "byte 120088, past the end of the file (the file has " +
-                               std::to_string(good.size()) + " bytes) [malformed-statement]");
+    EXPECT_EQ(error_of(with_u32(good, 4, 8)), "m.mdl: error: byte 4: MDL version 8, expected 6 [wrong-format]");
+    EXPECT_EQ(error_of(with_u32(good, 68, 0)),
+              "m.mdl: error: byte 68: numframes 0 is not in 1..65536 [malformed-statement]");
+    EXPECT_EQ(error_of(with_u32(good, 48, 33)), "m.mdl: error: byte 48: numskins 33 is not in 1..32 [malformed-statement]");
+    EXPECT_EQ(error_of(with_u32(good, 60, 65537)),
+              "m.mdl: error: byte 60: numverts 65537 is not in 1..65536 [malformed-statement]");
+    // Scale x = inf.
+    EXPECT_EQ(error_of(with_u32(good, 8, 0x7f800000u)), "m.mdl: error: byte 8: scale is not finite [non-finite-number]");
+    // Scale x = 1.7e38: byte 255 overflows.
+    EXPECT_EQ(error_of(with_u32(good, 8, 0x7f000000u)),
+              "m.mdl: error: byte 8: scale and translate overflow a float [non-finite-number]");
+    // Skinwidth 30000: the skin runs past the end.
+    EXPECT_EQ(error_of(with_u32(good, 52, 30000)),
+              "m.mdl: error: byte 52: skin 0 (skinwidth x skinheight = 120000 bytes from byte 88) ends at "
+                  "byte 120088, past the end of the file (the file has " +
+                  std::to_string(good.size()) + " bytes) [malformed-statement]");
 }
 
 TEST(Mdl, HostileSectionsGiveExactErrors) {
     const test::MdlFile file = build_mdl(grouped_flag());
-    std::string b = file.bytes;
-    put32(b, 84, 2);  // skin 0's type
-    EXPECT_EQ(error_of(b), "m.mdl: error: byte 84: skin 0: type 2 is neither 0 (single) nor 1 (group) [malformed-statement]");
-    b = file.bytes;
-    put32(b, file.ofs_tris + 4 + 4, 4);  // triangle 0's second vertex
-    EXPECT_EQ(error_of(b), "m.mdl: error: byte " + std::to_string(file.ofs_tris + 8) +
-                               ": triangle 0: vertex index 4 is out of range (numverts 4) [index-out-of-range]");
-    b = file.bytes;
-    put32(b, file.ofs_tris + 4, 0xffffffffu);
-    EXPECT_EQ(error_of(b), "m.mdl: error: byte " + std::to_string(file.ofs_tris + 4) +
-                               ": triangle 0: vertex index -1 is out of range (numverts 4) [index-out-of-range]");
+    // Skin 0's type.
+    EXPECT_EQ(error_of(with_u32(file.bytes, 84, 2)),
+              "m.mdl: error: byte 84: skin 0: type 2 is neither 0 (single) nor 1 (group) [malformed-statement]");
+    // Triangle 0's second vertex.
+    EXPECT_EQ(error_of(with_u32(file.bytes, file.ofs_tris + 4 + 4, 4)),
+              "m.mdl: error: byte " + std::to_string(file.ofs_tris + 8) +
+                  ": triangle 0: vertex index 4 is out of range (numverts 4) [index-out-of-range]");
+    EXPECT_EQ(error_of(with_u32(file.bytes, file.ofs_tris + 4, 0xffffffffu)),
+              "m.mdl: error: byte " + std::to_string(file.ofs_tris + 4) +
+                  ": triangle 0: vertex index -1 is out of range (numverts 4) [index-out-of-range]");
     const std::size_t pose0 = file.ofs_frames + 4;
-    b = file.bytes;
+    std::string b = file.bytes;
     b[pose0 + 24 + 4 * 2 + 3] = static_cast<char>(162);
     EXPECT_EQ(error_of(b), "m.mdl: error: byte " + std::to_string(pose0 + 24 + 11) +
                                ": frame 0, vertex 2: normal index 162 is not in the 162-entry table [index-out-of-range]");
@@ -297,19 +277,16 @@ TEST(Mdl, HostileSectionsGiveExactErrors) {
     EXPECT_EQ(error_of(b), "m.mdl: error: byte " + std::to_string(pose0 + 8) +
                                ": the name of frame 0 has no NUL within its 16 bytes [malformed-statement]");
     const std::size_t group = pose0 + 24 + 16;  // frame 1's type
-    b = file.bytes;
-    put32(b, group + 4, 0);
-    EXPECT_EQ(error_of(b), "m.mdl: error: byte " + std::to_string(group + 4) +
-                               ": the frame group's pose count 0 is not in 1..65536 [malformed-statement]");
-    b = file.bytes;
-    put32(b, group + 4, 1000);  // intervals past the end
+    EXPECT_EQ(error_of(with_u32(file.bytes, group + 4, 0)),
+              "m.mdl: error: byte " + std::to_string(group + 4) +
+                  ": the frame group's pose count 0 is not in 1..65536 [malformed-statement]");
     const std::string past = "m.mdl: error: byte " + std::to_string(group + 4) + ": frame 1's intervals (4000 bytes from byte " +
                              std::to_string(group + 16) + ") ends at byte ";
-    EXPECT_EQ(error_of(b).substr(0, past.size()), past);
-    b = file.bytes;
-    put32(b, group + 16 + 4, 0xbf800000u);  // interval 1 = -1
-    EXPECT_EQ(error_of(b), "m.mdl: error: byte " + std::to_string(group + 20) +
-                               ": frame 1: interval 1 is not a positive finite number [malformed-statement]");
+    EXPECT_EQ(error_of(with_u32(file.bytes, group + 4, 1000)).substr(0, past.size()), past);  // intervals past the end
+    // Interval 1 = -1.
+    EXPECT_EQ(error_of(with_u32(file.bytes, group + 16 + 4, 0xbf800000u)),
+              "m.mdl: error: byte " + std::to_string(group + 20) +
+                  ": frame 1: interval 1 is not a positive finite number [malformed-statement]");
     const std::size_t size = file.bytes.size() - 1;  // the last pose cut short
     EXPECT_EQ(error_of(file.bytes.substr(0, size)),
               "m.mdl: error: byte " + std::to_string(group + 4) + ": frame 1, pose 1 (24 + 4 x numverts = 40 bytes from byte " +
