@@ -215,7 +215,7 @@ struct MtlResult {
 /// written), at most one of each: the normals of vertices that lines or points use (read back as
 /// GL's current normal (0, 0, 1)) and the texture coordinates of vertices points use (read back
 /// as (0, 0)), counting only the vertices whose values differ from those in their bits. None:
-/// the text reads back to the same values on every corner of every primitive.
+/// every line and point corner reads back to the values it had, as every triangle corner does.
 [[nodiscard]] std::vector<core::Diagnostic> obj_write_warnings(const Mesh& mesh, const std::string& file_name);
 
 }  // namespace mmm::loaders
