@@ -163,6 +163,21 @@ void InputFile::release_between(const char* begin, const char* end) {
     if (first < last) ::madvise(const_cast<char*>(data_) + first, last - first, MADV_DONTNEED);
 }
 
+void InputFile::copy_text(const char* begin, std::size_t size, char* out) const {
+    std::size_t done = 0;
+    if (mapped_) {
+        auto offset = static_cast<off_t>(begin - data_);
+        while (done < size) {
+            const ssize_t got = ::pread(fd_, out + done, size - done, offset);
+            if (got < 0 && errno == EINTR) continue;
+            if (got <= 0) break;
+            done += static_cast<std::size_t>(got);
+            offset += static_cast<off_t>(got);
+        }
+    }
+    if (done < size) std::memcpy(out + done, begin + done, size - done);
+}
+
 bool InputFile::changed() const {
     if (!mapped_) return false;
     struct stat info {};

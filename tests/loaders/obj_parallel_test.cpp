@@ -22,21 +22,45 @@ ObjResult parse_serial(std::string_view text, ObjOptions options = {}, const std
 }
 
 ObjResult parse_chunked(std::string_view text, std::size_t chunk_bytes, int threads, ParseStats& stats,
-                        ObjOptions options = {}, const std::filesystem::path& base = {}) {
+                        ObjOptions options = {}, const std::filesystem::path& base = {}, core::InputFile* file = nullptr) {
     options.threads = threads;
     ParseTuning tuning;
     tuning.chunk_bytes = chunk_bytes;
     tuning.chunks_on_one_thread = threads == 1;
-    return parse_obj_text(text, "t.obj", base, options, nullptr, &stats, tuning);
+    return parse_obj_text(text, "t.obj", base, options, file, &stats, tuning);
 }
 
+/// `text` in a file of its own, mapped as read_obj maps its input.
+class MappedText {
+public:
+    explicit MappedText(std::string_view text) {
+        static int count = 0;
+        path_ = std::filesystem::path(::testing::TempDir()) / ("obj_parallel_" + std::to_string(++count) + ".obj");
+        std::ofstream(path_, std::ios::binary).write(text.data(), static_cast<std::streamsize>(text.size()));
+        std::string why;
+        EXPECT_EQ(file_.open(path_, std::uint64_t{1} << 30, "limit", why), core::InputStatus::ok) << why;
+    }
+    ~MappedText() {
+        file_.close();
+        std::error_code ec;
+        std::filesystem::remove(path_, ec);
+    }
+    core::InputFile& file() { return file_; }
+
+private:
+    std::filesystem::path path_;
+    core::InputFile file_;
+};
+
 /// Parses `text` alone and in chunks of 1 .. max_chunk bytes on 1 (the chunked path on the calling
-/// thread alone), 2 and 3 threads: every result
-/// must equal the one-thread one. Returns how many of the chunked parses some chunk of which was
-/// read again alone (a wrong guess of the counts).
+/// thread alone), 2 and 3 threads, from memory and from a mapped file (whose windows and chunks
+/// are read from copies, InputFile::copy_text): every result must equal the one-thread one.
+/// Returns how many of the chunked parses from memory some chunk of which was read again alone
+/// (a wrong guess of the counts).
 std::size_t expect_same_for_every_split(std::string_view text, std::size_t max_chunk, ObjOptions options = {},
                                         const std::filesystem::path& base = {}) {
     const ObjResult serial = parse_serial(text, options, base);
+    MappedText mapped(text);
     std::size_t read_alone = 0;
     for (std::size_t chunk = 1; chunk <= max_chunk; ++chunk) {
         for (int threads : {1, 2, 3}) {
@@ -45,6 +69,11 @@ std::size_t expect_same_for_every_split(std::string_view text, std::size_t max_c
             EXPECT_EQ(compare::difference(serial, parallel), "") << "chunks of " << chunk << " bytes, " << threads << " threads";
             EXPECT_GT(stats.chunks, 1u) << "chunks of " << chunk << " bytes: the text was not cut";
             read_alone += stats.chunks_read_alone > 0;
+            ParseStats file_stats;
+            const ObjResult from_file = parse_chunked(mapped.file().text(), chunk, threads, file_stats, options, base, &mapped.file());
+            EXPECT_EQ(compare::difference(serial, from_file), "") << "from a file, chunks of " << chunk << " bytes, " << threads << " threads";
+            EXPECT_EQ(file_stats.chunks, stats.chunks);
+            EXPECT_EQ(file_stats.chunks_read_alone, stats.chunks_read_alone);
         }
     }
     return read_alone;

@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <new>
 #include <string.h>  // memrchr (GNU)
@@ -13,6 +14,7 @@
 #include <thread>
 
 #include "io/line_cursor.hpp"
+#include "io/scratch_arena.hpp"
 
 namespace mmm::loaders::detail {
 
@@ -98,6 +100,8 @@ std::size_t check_text_in_chunks(std::string_view text, std::size_t chunk_bytes,
     // Cutting the whole text first would map a fault-around block at every cut, tens of
     // megabytes for a large file, all at once.
     constexpr std::size_t k_window_bytes = std::size_t{4} << 20;
+    // A window is at most twice its target (split_chunks), unless it has no line end to stop at.
+    constexpr std::size_t k_max_copied_window = 2 * k_window_bytes;
     const std::vector<TextChunk> windows = split_chunks(text, std::max(k_window_bytes, chunk_bytes));
     struct Checked {
         std::vector<TextChunk> chunks;
@@ -108,15 +112,29 @@ std::size_t check_text_in_chunks(std::string_view text, std::size_t chunk_bytes,
     std::atomic<std::size_t> next{0};
     std::atomic<std::size_t> first_bad{windows.size()};  // the first window found to hold a bad byte
     auto work = [&] {
+        // Each thread checks a copy of its window in a buffer it reuses (InputFile::copy_text),
+        // so the mapping's pages are not faulted in for the check, then again for the read.
+        std::unique_ptr<char[]> buffer;
+        std::size_t buffer_size = 0;
         for (std::size_t w = next++; w < windows.size() && w < first_bad.load(); w = next++) {
             const TextChunk& window = windows[w];
             Checked& out = checked[w];
-            out.chunks = split_chunks(text.substr(window.begin, window.size()), chunk_bytes);
+            std::string_view bytes = text.substr(window.begin, window.size());
+            if (pages != nullptr && window.size() <= k_max_copied_window) {
+                if (buffer_size < window.size()) {
+                    buffer_size = k_max_copied_window;
+                    buffer.reset(new char[buffer_size]);  // not zeroed: every byte read is copied first
+                    advise_huge_pages(buffer.get(), buffer_size);
+                }
+                pages->copy_text(bytes.data(), bytes.size(), buffer.get());
+                bytes = std::string_view(buffer.get(), bytes.size());
+            }
+            out.chunks = split_chunks(bytes, chunk_bytes);
             out.counts.assign(out.chunks.size(), StatementCounts{});
             for (std::size_t i = 0; i < out.chunks.size(); ++i) {
                 TextChunk& c = out.chunks[i];
+                const std::size_t bad = find_invalid_text(bytes.substr(c.begin, c.size()), &out.counts[i]);
                 c.begin += window.begin, c.end += window.begin;
-                const std::size_t bad = find_invalid_text(text.substr(c.begin, c.size()), &out.counts[i]);
                 if (bad == std::string_view::npos) continue;
                 out.bad = c.begin + bad;
                 std::size_t seen = first_bad.load();
@@ -255,7 +273,7 @@ void read_chunk(std::string_view text, const ListCounts& base, bool keep_lines, 
 }
 
 void read_chunks_in_order(std::string_view text, const std::vector<TextChunk>& chunks,
-                          const std::vector<ListCounts>& bases, bool keep_lines, int threads,
+                          const std::vector<ListCounts>& bases, bool keep_lines, int threads, const core::InputFile* file,
                           const std::function<bool(std::size_t, const ChunkOutput&)>& apply) {
     const std::size_t n = chunks.size();
     // Chunk i is read into slot i % slot_count, once chunk i - slot_count has been applied.
@@ -278,7 +296,14 @@ void read_chunks_in_order(std::string_view text, const std::vector<TextChunk>& c
     const auto read = [&](std::size_t i) {
         Slot& slot = slots[i % slot_count];
         const TextChunk& c = chunks[i];
-        read_chunk(text.substr(c.begin, c.size()), bases[i], keep_lines, slot.output);
+        ChunkOutput& out = slot.output;
+        out.text = text.substr(c.begin, c.size());
+        if (file != nullptr && c.size() <= k_max_copied_chunk) {
+            if (out.copy.size() < c.size()) out.copy.resize(std::max(c.size(), out.copy.size() * 2));
+            file->copy_text(out.text.data(), c.size(), out.copy.data());
+            out.text = std::string_view(out.copy.data(), c.size());
+        }
+        read_chunk(out.text, bases[i], keep_lines, out);
         const std::lock_guard<std::mutex> lock(mutex);
         slot.chunk = i;
         slot.ready = true;

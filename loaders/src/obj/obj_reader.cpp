@@ -136,7 +136,7 @@ private:
         reserve_memory(total);
         next_chunk_line_ = 1;
         released_ = text_.data();
-        detail::read_chunks_in_order(text_, chunks, bases, sources_ != nullptr, threads,
+        detail::read_chunks_in_order(text_, chunks, bases, sources_ != nullptr, threads, pages_,
                                      [&](std::size_t i, const detail::ChunkOutput& out) {
                                          apply_chunk(chunks[i], bases[i], out);
                                          return !sink_.must_stop();
@@ -156,18 +156,19 @@ private:
     void apply_chunk(const detail::TextChunk& chunk, const ListCounts& base, const detail::ChunkOutput& out) {
         const int line0 = next_chunk_line_;
         next_chunk_line_ += static_cast<int>(out.line_count);
-        const char* const begin = text_.data() + chunk.begin;
-        const char* const end = text_.data() + chunk.end;
-        const char* const text_end = text_.data() + text_.size();
+        // The chunk's bytes where the worker read them (a copy, or the text): a logical line
+        // never runs past a chunk's end.
+        const char* const begin = out.text.data();
+        const char* const end = begin + out.text.size();
         if (list_counts() != base) {
             ++chunks_read_alone_;
-            return parse_lines(std::string_view(begin, chunk.size()), line0);
+            return parse_lines(out.text, line0);
         }
         PlainMark mark;
         for (const detail::ChunkEscape& e : out.escapes) {
             apply_plain(out, PlainMark{e.positions, e.texcoords, e.normals, e.faces, 0}, line0, mark);
             const char* p = begin + e.offset;
-            cursor_.restart(std::string_view(p, static_cast<std::size_t>(text_end - p)), line0 + static_cast<int>(e.line));
+            cursor_.restart(std::string_view(p, static_cast<std::size_t>(end - p)), line0 + static_cast<int>(e.line));
             std::string_view logical;
             cursor_.next(logical);
             parse_line(logical);
@@ -182,9 +183,10 @@ private:
         apply_plain(out, PlainMark{out.positions.size(), out.texcoords.size(), out.normals.size(), out.faces.size(), 0},
                     line0, mark);
         // Nothing before this chunk's end is read again (the workers read later chunks).
-        if (pages_ != nullptr && end - released_ >= k_release_step) {
-            pages_->release_before(end);
-            released_ = end;
+        const char* const text_at_end = text_.data() + chunk.end;
+        if (pages_ != nullptr && text_at_end - released_ >= k_release_step) {
+            pages_->release_before(text_at_end);
+            released_ = text_at_end;
         }
     }
 

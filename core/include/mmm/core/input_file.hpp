@@ -55,6 +55,14 @@ public:
     /// for release_before, without moving release_before's mark.
     void release_between(const char* begin, const char* end);
 
+    /// Copies the `size` bytes of text() at `begin` (a position in it) into `out`: the same bytes
+    /// as reading them in place, but for a mapped file read with pread(2), so the mapping's pages
+    /// are not touched. Where a page fault costs more than copying its bytes (virtual machines
+    /// with shadow page tables), a parser that reads each part of a big file twice, or from
+    /// several threads, is faster on copies in buffers it reuses. Falls back to copying from the
+    /// mapping when pread reads less (a file that shrank then raises SIGBUS as any read of it).
+    void copy_text(const char* begin, std::size_t size, char* out) const;
+
     /// The text is read again from its start (a second pass): release_before starts over.
     void reread() { released_ = 0; }
 
