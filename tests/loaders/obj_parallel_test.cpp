@@ -231,6 +231,46 @@ TEST(ObjParallel, FileSmallerThanAChunkIsParsedOnOneThread) {
     EXPECT_EQ(r.mesh.triangle_count(), 1u);
 }
 
+/// A text of many default-sized chunks, with state lines, negative indices and polygons; with
+/// `errors`, two errors in the middle.
+std::string many_chunks_text(bool errors) {
+    std::string text = "mtllib none.mtl\n";
+    for (int i = 0; i < 9000; ++i) {
+        text += "v " + std::to_string(i % 97) + ".25 " + std::to_string(i / 97) + " -0.5\nvt 0." + std::to_string(i % 10) + " 1\n";
+        if (i % 1000 == 999) text += "g part" + std::to_string(i) + "\nusemtl m" + std::to_string(i % 3) + "\ns " + std::to_string(i % 2) + "\n";
+        if (i >= 3) text += "f -1/-1 -2/-2 -3/-3 " + std::to_string(i) + "/1\n";
+        if (errors && i == 5000) text += "f 1 2 0\nv 1 2 nan\n";
+    }
+    return text;
+}
+
+TEST(ObjParallel, ReadObjOnAFileOfManyChunksOnAnyThreads) {
+    // read_obj's way, with the default chunk size: a file larger than one chunk goes in chunks
+    // read from copies on every thread count, one included, with the result of the one-thread
+    // line-by-line parse of the same text in memory.
+    for (bool errors : {false, true}) {
+        const std::string text = many_chunks_text(errors);
+        ASSERT_GT(text.size(), std::size_t{3} * ParseTuning{}.chunk_bytes);
+        const ObjResult serial = parse_serial(text);
+        if (errors) {
+            EXPECT_EQ(codes(serial), "15017:7 index-zero\n15018:7 non-finite-number\n");
+        } else {
+            ASSERT_TRUE(serial.ok()) << codes(serial);
+            EXPECT_EQ(serial.mesh.triangle_count(), 2u * 8997u);
+            EXPECT_EQ(serial.mesh.groups.size(), 10u);
+        }
+        MappedText mapped(text);
+        for (int threads : {1, 2, 3}) {
+            ObjOptions options;
+            options.threads = threads;
+            ParseStats stats;
+            const ObjResult r = parse_obj_text(mapped.file().text(), "t.obj", {}, options, &mapped.file(), &stats);
+            EXPECT_GT(stats.chunks, 3u) << threads << " threads";
+            EXPECT_EQ(compare::difference(serial, r), "") << threads << " threads";
+        }
+    }
+}
+
 TEST(ObjParallel, EveryTestFileInChunks) {
     std::size_t files = 0;
     for (const auto& entry : std::filesystem::recursive_directory_iterator(MMM_LOADERS_TEST_DATA)) {

@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <system_error>
+#include <thread>
 
 namespace mmm::loaders::detail {
 
@@ -92,7 +95,7 @@ void gather_normals(std::size_t n, SlotOf slot_of, const ScratchVector<double>& 
 
 }  // namespace
 
-void MeshBuilder::build(Mesh& out, bool generate) {
+void MeshBuilder::build(Mesh& out, bool generate, int threads) {
     const std::size_t n = keys_.size();
     const std::size_t position_count = raw.positions_raw.size();
     const auto at = [](std::int32_t i) { return static_cast<std::size_t>(i); };
@@ -101,8 +104,42 @@ void MeshBuilder::build(Mesh& out, bool generate) {
     release(texcoord_heads_);
     release(next_);
     // Each raw list goes as soon as its output array is written, before the next one is filled.
-    fill(out.positions, n, [&](std::size_t u) { return raw.positions_raw[at(keys_[u].v)]; });
-    release(raw.positions_raw);  // normal generation reads out.positions
+    const auto gather_positions = [&] {
+        fill(out.positions, n, [&](std::size_t u) { return raw.positions_raw[at(keys_[u].v)]; });
+        release(raw.positions_raw);
+    };
+    std::thread helper;
+    std::exception_ptr helper_failure;
+    if (threads > 1 && n >= k_min_vertices_for_two_threads) {
+        try {
+            helper = std::thread([&] {
+                try {
+                    gather_positions();
+                } catch (...) {
+                    helper_failure = std::current_exception();
+                }
+            });
+        } catch (const std::system_error&) {  // no thread: this one does it
+        }
+    }
+    if (!helper.joinable()) gather_positions();
+    try {
+        gather_the_rest(out, generate);
+    } catch (...) {
+        if (helper.joinable()) helper.join();
+        throw;
+    }
+    if (helper.joinable()) helper.join();
+    if (helper_failure) std::rethrow_exception(helper_failure);
+    if (generate && any_missing_vn_ && !out.normals.empty()) {  // reads out.positions
+        generate_normals(out, position_count, out.normals);
+        out.normals_generated = true;
+    }
+}
+
+void MeshBuilder::gather_the_rest(Mesh& out, bool generate) {
+    const std::size_t n = keys_.size();
+    const auto at = [](std::int32_t i) { return static_cast<std::size_t>(i); };
     if (any_vt_) {
         fill(out.texcoords, n, [&](std::size_t u) {
             return keys_[u].vt < 0 ? glm::vec2(0.0f) : raw.texcoords_raw[at(keys_[u].vt)];
@@ -116,11 +153,6 @@ void MeshBuilder::build(Mesh& out, bool generate) {
         fill(out.normals, n, [&](std::size_t u) {
             return keys_[u].vn < 0 ? glm::vec3(0.0f) : raw.normals_raw[at(keys_[u].vn)];
         });
-        release(raw.normals_raw);
-        if (generate && any_missing_vn_) {
-            generate_normals(out, position_count, out.normals);
-            out.normals_generated = true;
-        }
     }
     release(raw.normals_raw);
 }

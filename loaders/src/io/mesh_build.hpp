@@ -94,8 +94,10 @@ public:
     /// generated normals when `generate`, else (0,0,0) if other corners have normals. Called
     /// once, last: it releases the lookup table and each raw list as soon as the output no
     /// longer needs it, so the peak holds the raw lists or their output, rarely both; keys()
-    /// stays.
-    void build(Mesh& out, bool generate);
+    /// stays. With `threads` > 1, a big mesh's positions are gathered on a second thread while
+    /// this one gathers the other arrays (each array is written by one thread, in vertex order:
+    /// the same bytes).
+    void build(Mesh& out, bool generate, int threads = 1);
 
 private:
     struct Head {
@@ -129,6 +131,10 @@ private:
         several_groups_ |= key.vn < 0 && key.smooth != 0;
         return u;
     }
+    /// build's texcoords, colors and normals (not generated ones), each raw list released after.
+    void gather_the_rest(Mesh& out, bool generate);
+    /// Below this many vertices a second thread costs more than it saves.
+    static constexpr std::size_t k_min_vertices_for_two_threads = std::size_t{1} << 16;
     void generate_normals(const Mesh& out, std::size_t position_count, std::vector<glm::vec3>& normals) const;
     ScratchVector<std::uint32_t> normal_slots(std::size_t position_count, std::uint32_t& slot_count) const;
     template <class T>

@@ -14,7 +14,7 @@ namespace mmm::loaders::detail {
 /// What a parse did besides its result, for tests.
 struct ParseStats {
     std::size_t arena_bytes = 0;  ///< the scratch arena's size (scratch_arena.hpp), 0 when none
-    std::size_t chunks = 0;       ///< chunks read on several threads (obj_chunks.hpp), 0 for one thread
+    std::size_t chunks = 0;       ///< chunks the text was read in (obj_chunks.hpp), 0 when it was read line by line
     std::size_t chunks_read_alone = 0;  ///< of those, how many the applying thread parsed again alone
 };
 

@@ -71,7 +71,10 @@ public:
     void run() {
         if (!detail::check_text_start(text_, sink_)) return finish_failed();
         const int threads = detail::thread_count(options_.threads);
-        if ((threads > 1 || chunks_on_one_thread_) && text_.size() > chunk_bytes_) return run_chunked(threads);
+        // A mapped file goes in chunks even on one thread: the chunks are read from copies
+        // (obj_chunks.hpp), which costs less than faulting the mapping in twice.
+        const bool in_chunks = threads > 1 || chunks_on_one_thread_ || pages_ != nullptr;
+        if (in_chunks && text_.size() > chunk_bytes_) return run_chunked(threads);
         detail::StatementCounts counts;
         if (!detail::check_text_rest(text_, sink_, &counts, pages_)) return finish_failed();
         if (pages_ != nullptr) pages_->reread();
@@ -891,7 +894,7 @@ void ObjParser::load_mtl(const std::filesystem::path& given) {
 void ObjParser::finish() {
     Mesh& out = result_.mesh;
     const bool generate = options_.generate_normals;
-    builder_.build(out, generate);
+    builder_.build(out, generate, detail::thread_count(options_.threads));
     out.triangle_material.resize(out.triangle_count(), -1);  // the triangles before any usemtl
     if (out.normals_generated && out.indices.empty()) {  // lines and points only: nothing to generate from
         out.normals.clear();
