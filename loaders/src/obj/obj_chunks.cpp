@@ -94,12 +94,14 @@ std::vector<TextChunk> split_chunks(std::string_view text, std::size_t target) {
 std::size_t check_text_in_chunks(std::string_view text, std::size_t chunk_bytes, int threads,
                                  std::vector<TextChunk>& chunks, std::vector<StatementCounts>& counts,
                                  core::InputFile* pages) {
-    // The text is checked a window at a time: the window is cut into chunks and each chunk
-    // checked while its pages are fresh, and then the window's pages go back in one system call
-    // (each one in a process of several threads makes every CPU running it flush its TLB).
-    // Cutting the whole text first would map a fault-around block at every cut, tens of
-    // megabytes for a large file, all at once.
-    constexpr std::size_t k_window_bytes = std::size_t{4} << 20;
+    // The text is checked a window at a time: the window (of a mapped file: a copy of it) is cut
+    // into chunks and each chunk checked while its bytes are fresh in the cache, and then
+    // whatever of the window's pages were mapped go back in one system call (each one in a
+    // process of several threads makes every CPU running it flush its TLB). Cutting the whole
+    // text first would map a fault-around block at every cut, tens of megabytes for a large
+    // file, all at once. The window is small so that the copies are: a scene loads two files
+    // side by side, each checking on its own threads.
+    constexpr std::size_t k_window_bytes = std::size_t{1} << 20;
     // A window is at most twice its target (split_chunks), unless it has no line end to stop at.
     constexpr std::size_t k_max_copied_window = 2 * k_window_bytes;
     const std::vector<TextChunk> windows = split_chunks(text, std::max(k_window_bytes, chunk_bytes));
@@ -124,7 +126,6 @@ std::size_t check_text_in_chunks(std::string_view text, std::size_t chunk_bytes,
                 if (buffer_size < window.size()) {
                     buffer_size = k_max_copied_window;
                     buffer.reset(new char[buffer_size]);  // not zeroed: every byte read is copied first
-                    advise_huge_pages(buffer.get(), buffer_size);
                 }
                 pages->copy_text(bytes.data(), bytes.size(), buffer.get());
                 bytes = std::string_view(buffer.get(), bytes.size());
