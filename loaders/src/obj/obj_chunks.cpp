@@ -48,6 +48,29 @@ void run_on_threads(int threads, Work& work) {
     for (std::thread& helper : helpers) helper.join();
 }
 
+/// A buffer of whole 2 MiB pages aligned to them and marked for huge pages, so that its first
+/// writes cost a fault per 2 MiB, not per 4 KiB (on the virtual machines mmm is measured on a
+/// small page's first touch costs more than copying its bytes; scratch_arena.hpp). Not zeroed:
+/// every byte read from it is written first. Empty (data() null) when the memory is not there.
+class HugeBuffer {
+public:
+    explicit HugeBuffer(std::size_t bytes) {
+        constexpr std::size_t k_huge_page = std::size_t{2} << 20;
+        if (bytes == 0) return;
+        size_ = (bytes + k_huge_page - 1) & ~(k_huge_page - 1);
+        data_ = static_cast<char*>(std::aligned_alloc(k_huge_page, size_));
+        if (data_ != nullptr) advise_huge_pages(data_, size_);
+    }
+    HugeBuffer(const HugeBuffer&) = delete;
+    HugeBuffer& operator=(const HugeBuffer&) = delete;
+    ~HugeBuffer() { std::free(data_); }
+    char* data() const { return data_; }
+
+private:
+    char* data_ = nullptr;
+    std::size_t size_ = 0;
+};
+
 }  // namespace
 
 int thread_count(int threads) {
@@ -116,19 +139,17 @@ std::size_t check_text_in_chunks(std::string_view text, std::size_t chunk_bytes,
     auto work = [&] {
         // Each thread checks a copy of its window in a buffer it reuses (InputFile::copy_text),
         // so the mapping's pages are not faulted in for the check, then again for the read.
-        std::unique_ptr<char[]> buffer;
-        std::size_t buffer_size = 0;
+        std::unique_ptr<HugeBuffer> buffer;
         for (std::size_t w = next++; w < windows.size() && w < first_bad.load(); w = next++) {
             const TextChunk& window = windows[w];
             Checked& out = checked[w];
             std::string_view bytes = text.substr(window.begin, window.size());
             if (pages != nullptr && window.size() <= k_max_copied_window) {
-                if (buffer_size < window.size()) {
-                    buffer_size = k_max_copied_window;
-                    buffer.reset(new char[buffer_size]);  // not zeroed: every byte read is copied first
+                if (buffer == nullptr) buffer = std::make_unique<HugeBuffer>(k_max_copied_window);
+                if (buffer->data() != nullptr) {
+                    pages->copy_text(bytes.data(), bytes.size(), buffer->data());
+                    bytes = std::string_view(buffer->data(), bytes.size());
                 }
-                pages->copy_text(bytes.data(), bytes.size(), buffer.get());
-                bytes = std::string_view(buffer.get(), bytes.size());
             }
             out.chunks = split_chunks(bytes, chunk_bytes);
             out.counts.assign(out.chunks.size(), StatementCounts{});
@@ -287,6 +308,8 @@ void read_chunks_in_order(std::string_view text, const std::vector<TextChunk>& c
         bool ready = false;
     };
     std::vector<Slot> slots(slot_count);
+    // The copies of the chunks (of a mapped file): k_max_copied_chunk bytes per slot.
+    const HugeBuffer copies(file != nullptr ? slot_count * k_max_copied_chunk : 0);
     std::mutex mutex;
     std::condition_variable changed;
     std::size_t next_read = 0;  // the next chunk no thread has taken
@@ -299,10 +322,10 @@ void read_chunks_in_order(std::string_view text, const std::vector<TextChunk>& c
         const TextChunk& c = chunks[i];
         ChunkOutput& out = slot.output;
         out.text = text.substr(c.begin, c.size());
-        if (file != nullptr && c.size() <= k_max_copied_chunk) {
-            if (out.copy.size() < c.size()) out.copy.resize(std::max(c.size(), out.copy.size() * 2));
-            file->copy_text(out.text.data(), c.size(), out.copy.data());
-            out.text = std::string_view(out.copy.data(), c.size());
+        if (file != nullptr && copies.data() != nullptr && c.size() <= k_max_copied_chunk) {
+            char* copy = copies.data() + (i % slot_count) * k_max_copied_chunk;
+            file->copy_text(out.text.data(), c.size(), copy);
+            out.text = std::string_view(copy, c.size());
         }
         read_chunk(out.text, bases[i], keep_lines, out);
         const std::lock_guard<std::mutex> lock(mutex);

@@ -67,10 +67,9 @@ struct ChunkEscape {
 
 /// What a worker read from one chunk. The lines are counted from the chunk's first (0).
 struct ChunkOutput {
-    /// The chunk's bytes as the worker read them: `copy` (a copy of the file's bytes, see
-    /// read_chunks_in_order) or the text itself. The escapes' offsets are into this.
+    /// The chunk's bytes as the worker read them: a copy of the file's bytes in the slot's
+    /// buffer (see read_chunks_in_order) or the text itself. The escapes' offsets are into this.
     std::string_view text;
-    std::vector<char> copy;
     std::vector<glm::vec3> positions;
     std::vector<std::uint32_t> position_lines;
     std::vector<glm::vec2> texcoords;
@@ -88,14 +87,15 @@ struct ChunkOutput {
 /// lines of the vt and vn statements.
 void read_chunk(std::string_view text, const ListCounts& base, bool keep_lines, ChunkOutput& out);
 
-/// Chunks up to this size are copied out of a mapped file before they are read (see below).
-constexpr std::size_t k_max_copied_chunk = std::size_t{1} << 20;
+/// Chunks up to this size are copied out of a mapped file before they are read (see below); a
+/// chunk is about ParseTuning::chunk_bytes, up to twice that.
+constexpr std::size_t k_max_copied_chunk = std::size_t{512} << 10;
 
 /// Reads `chunks` with read_chunk on up to `threads` threads (the calling one included) and
 /// calls `apply(i, output)` for chunk 0, 1, 2, ... in order, on the calling thread; `apply`
 /// returning false stops the reading. A few chunks are read ahead of the one being applied, no
 /// more, so the outputs in memory stay a few chunks' worth. With `file` (the file that holds
-/// `text`), each chunk of at most k_max_copied_chunk bytes is first copied into its output's
+/// `text`), each chunk of at most k_max_copied_chunk bytes is first copied into its slot's
 /// buffer (InputFile::copy_text), so the mapping's pages are not faulted in again after the
 /// check handed them back; output.text says where the chunk's bytes were read. An exception
 /// from a worker or from `apply` is rethrown here once every thread has stopped.
