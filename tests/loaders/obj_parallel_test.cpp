@@ -34,8 +34,11 @@ ObjResult parse_chunked(std::string_view text, std::size_t chunk_bytes, int thre
 class MappedText {
 public:
     explicit MappedText(std::string_view text) {
+        // Named after the test: ctest runs the tests of this file in processes side by side.
         static int count = 0;
-        path_ = std::filesystem::path(::testing::TempDir()) / ("obj_parallel_" + std::to_string(++count) + ".obj");
+        const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+        path_ = std::filesystem::path(::testing::TempDir()) /
+                ("obj_parallel_" + std::string(test != nullptr ? test->name() : "none") + "_" + std::to_string(++count) + ".obj");
         std::ofstream(path_, std::ios::binary).write(text.data(), static_cast<std::streamsize>(text.size()));
         std::string why;
         EXPECT_EQ(file_.open(path_, std::uint64_t{1} << 30, "limit", why), core::InputStatus::ok) << why;
