@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <new>
 #include <string.h>  // memrchr (GNU)
@@ -13,6 +14,7 @@
 #include <thread>
 
 #include "io/line_cursor.hpp"
+#include "io/scratch_arena.hpp"
 
 namespace mmm::loaders::detail {
 
@@ -45,6 +47,29 @@ void run_on_threads(int threads, Work& work) {
     work();
     for (std::thread& helper : helpers) helper.join();
 }
+
+/// A buffer of whole 2 MiB pages aligned to them and marked for huge pages, so that its first
+/// writes cost a fault per 2 MiB, not per 4 KiB (on the virtual machines mmm is measured on a
+/// small page's first touch costs more than copying its bytes; scratch_arena.hpp). Not zeroed:
+/// every byte read from it is written first. Empty (data() null) when the memory is not there.
+class HugeBuffer {
+public:
+    explicit HugeBuffer(std::size_t bytes) {
+        constexpr std::size_t k_huge_page = std::size_t{2} << 20;
+        if (bytes == 0) return;
+        size_ = (bytes + k_huge_page - 1) & ~(k_huge_page - 1);
+        data_ = static_cast<char*>(std::aligned_alloc(k_huge_page, size_));
+        if (data_ != nullptr) advise_huge_pages(data_, size_);
+    }
+    HugeBuffer(const HugeBuffer&) = delete;
+    HugeBuffer& operator=(const HugeBuffer&) = delete;
+    ~HugeBuffer() { std::free(data_); }
+    char* data() const { return data_; }
+
+private:
+    char* data_ = nullptr;
+    std::size_t size_ = 0;
+};
 
 }  // namespace
 
@@ -92,12 +117,16 @@ std::vector<TextChunk> split_chunks(std::string_view text, std::size_t target) {
 std::size_t check_text_in_chunks(std::string_view text, std::size_t chunk_bytes, int threads,
                                  std::vector<TextChunk>& chunks, std::vector<StatementCounts>& counts,
                                  core::InputFile* pages) {
-    // The text is checked a window at a time: the window is cut into chunks and each chunk
-    // checked while its pages are fresh, and then the window's pages go back in one system call
-    // (each one in a process of several threads makes every CPU running it flush its TLB).
-    // Cutting the whole text first would map a fault-around block at every cut, tens of
-    // megabytes for a large file, all at once.
-    constexpr std::size_t k_window_bytes = std::size_t{4} << 20;
+    // The text is checked a window at a time: the window (of a mapped file: a copy of it) is cut
+    // into chunks and each chunk checked while its bytes are fresh in the cache, and then
+    // whatever of the window's pages were mapped go back in one system call (each one in a
+    // process of several threads makes every CPU running it flush its TLB). Cutting the whole
+    // text first would map a fault-around block at every cut, tens of megabytes for a large
+    // file, all at once. The window is small so that the copies are: a scene loads two files
+    // side by side, each checking on its own threads.
+    constexpr std::size_t k_window_bytes = std::size_t{1} << 20;
+    // A window is at most twice its target (split_chunks), unless it has no line end to stop at.
+    constexpr std::size_t k_max_copied_window = 2 * k_window_bytes;
     const std::vector<TextChunk> windows = split_chunks(text, std::max(k_window_bytes, chunk_bytes));
     struct Checked {
         std::vector<TextChunk> chunks;
@@ -108,15 +137,26 @@ std::size_t check_text_in_chunks(std::string_view text, std::size_t chunk_bytes,
     std::atomic<std::size_t> next{0};
     std::atomic<std::size_t> first_bad{windows.size()};  // the first window found to hold a bad byte
     auto work = [&] {
+        // Each thread checks a copy of its window in a buffer it reuses (InputFile::copy_text),
+        // so the mapping's pages are not faulted in for the check, then again for the read.
+        std::unique_ptr<HugeBuffer> buffer;
         for (std::size_t w = next++; w < windows.size() && w < first_bad.load(); w = next++) {
             const TextChunk& window = windows[w];
             Checked& out = checked[w];
-            out.chunks = split_chunks(text.substr(window.begin, window.size()), chunk_bytes);
+            std::string_view bytes = text.substr(window.begin, window.size());
+            if (pages != nullptr && window.size() <= k_max_copied_window) {
+                if (buffer == nullptr) buffer = std::make_unique<HugeBuffer>(k_max_copied_window);
+                if (buffer->data() != nullptr) {
+                    pages->copy_text(bytes.data(), bytes.size(), buffer->data());
+                    bytes = std::string_view(buffer->data(), bytes.size());
+                }
+            }
+            out.chunks = split_chunks(bytes, chunk_bytes);
             out.counts.assign(out.chunks.size(), StatementCounts{});
             for (std::size_t i = 0; i < out.chunks.size(); ++i) {
                 TextChunk& c = out.chunks[i];
+                const std::size_t bad = find_invalid_text(bytes.substr(c.begin, c.size()), &out.counts[i]);
                 c.begin += window.begin, c.end += window.begin;
-                const std::size_t bad = find_invalid_text(text.substr(c.begin, c.size()), &out.counts[i]);
                 if (bad == std::string_view::npos) continue;
                 out.bad = c.begin + bad;
                 std::size_t seen = first_bad.load();
@@ -255,7 +295,7 @@ void read_chunk(std::string_view text, const ListCounts& base, bool keep_lines, 
 }
 
 void read_chunks_in_order(std::string_view text, const std::vector<TextChunk>& chunks,
-                          const std::vector<ListCounts>& bases, bool keep_lines, int threads,
+                          const std::vector<ListCounts>& bases, bool keep_lines, int threads, const core::InputFile* file,
                           const std::function<bool(std::size_t, const ChunkOutput&)>& apply) {
     const std::size_t n = chunks.size();
     // Chunk i is read into slot i % slot_count, once chunk i - slot_count has been applied.
@@ -268,6 +308,8 @@ void read_chunks_in_order(std::string_view text, const std::vector<TextChunk>& c
         bool ready = false;
     };
     std::vector<Slot> slots(slot_count);
+    // The copies of the chunks (of a mapped file): k_max_copied_chunk bytes per slot.
+    const HugeBuffer copies(file != nullptr ? slot_count * k_max_copied_chunk : 0);
     std::mutex mutex;
     std::condition_variable changed;
     std::size_t next_read = 0;  // the next chunk no thread has taken
@@ -278,7 +320,14 @@ void read_chunks_in_order(std::string_view text, const std::vector<TextChunk>& c
     const auto read = [&](std::size_t i) {
         Slot& slot = slots[i % slot_count];
         const TextChunk& c = chunks[i];
-        read_chunk(text.substr(c.begin, c.size()), bases[i], keep_lines, slot.output);
+        ChunkOutput& out = slot.output;
+        out.text = text.substr(c.begin, c.size());
+        if (file != nullptr && copies.data() != nullptr && c.size() <= k_max_copied_chunk) {
+            char* copy = copies.data() + (i % slot_count) * k_max_copied_chunk;
+            file->copy_text(out.text.data(), c.size(), copy);
+            out.text = std::string_view(copy, c.size());
+        }
+        read_chunk(out.text, bases[i], keep_lines, out);
         const std::lock_guard<std::mutex> lock(mutex);
         slot.chunk = i;
         slot.ready = true;
