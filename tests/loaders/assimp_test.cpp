@@ -19,6 +19,7 @@
 #include "mmm/loaders/md3.hpp"
 #include "mmm/loaders/obj.hpp"
 #include "reader_cap.hpp"
+#include "triangle_corners.hpp"
 
 namespace mmm::loaders {
 namespace {
@@ -420,13 +421,7 @@ TEST_F(StandInReader, TheReaderGetsArgumentsOnlyAndAnEmptyEnvironment) {
                                    ": error: assimp: the reader failed (exit status 9; \"env=[] args=17\") [malformed-statement]\n");
 }
 
-/// The corners of every triangle in order, so that two meshes with different vertex layouts (the
-/// importer's corners, the OBJ reader's unified vertices) compare triangle by triangle.
-std::vector<glm::vec3> corners(const std::vector<glm::vec3>& attribute, const std::vector<std::uint32_t>& indices) {
-    std::vector<glm::vec3> out;
-    for (std::uint32_t i : indices) out.push_back(attribute[i]);
-    return out;
-}
+using test::corners;
 
 /// The FBX's cube is drawn by two models (one scaled by 0.5) beside a floor without shapes: the
 /// base and each channel fully applied are its OBJ twins corner for corner, bit for bit (the

@@ -15,6 +15,7 @@
 
 #include "mmm/loaders/assimp.hpp"
 #include "mmm/loaders/obj.hpp"
+#include "triangle_corners.hpp"
 
 namespace mmm::loaders {
 namespace {
@@ -37,11 +38,7 @@ std::string read_bytes(const fs::path& p) {
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-std::vector<glm::vec3> corners(const std::vector<glm::vec3>& attribute, const std::vector<std::uint32_t>& indices) {
-    std::vector<glm::vec3> out;
-    for (std::uint32_t i : indices) out.push_back(attribute[i]);
-    return out;
-}
+using test::corners;
 
 /// Two primitive elements of two materials (a polylist, triangles), two nodes drawing one
 /// controller (one scaled), a tristrip floor with normals in its <vertices> under a RELATIVE
