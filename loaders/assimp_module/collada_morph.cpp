@@ -131,6 +131,8 @@ struct NumberError : std::runtime_error {
 
 /// A float_array's values as ColladaParser::ReadDataArray reads them: `count` numbers by assimp's
 /// own fast_atoreal_move from the trimmed text (so they are the very floats of assimp's meshes).
+/// False when the array cannot be read, also where assimp's reader throws (a number too long or
+/// malformed): the callers turn that into a located note.
 bool read_floats(pugi::xml_node array, std::vector<float>& out) {
     const unsigned count = array.attribute("count").as_uint();
     std::string raw = array.text().as_string();
@@ -138,12 +140,16 @@ bool read_floats(pugi::xml_node array, std::vector<float>& out) {
     if (count > text.size()) return false;  // every value takes a byte at least: assimp refuses it too
     out.reserve(count);
     const char* c = text.c_str();
-    for (unsigned i = 0; i < count; ++i) {
-        if (*c == 0) return false;
-        ai_real value = 0;
-        c = Assimp::fast_atoreal_move<ai_real, NumberError>(c, value);
-        out.push_back(static_cast<float>(value));
-        Assimp::SkipSpacesAndLineEnd(&c);
+    try {
+        for (unsigned i = 0; i < count; ++i) {
+            if (*c == 0) return false;
+            ai_real value = 0;
+            c = Assimp::fast_atoreal_move<ai_real, NumberError>(c, value);
+            out.push_back(static_cast<float>(value));
+            Assimp::SkipSpacesAndLineEnd(&c);
+        }
+    } catch (const NumberError&) {
+        return false;
     }
     return true;
 }

@@ -25,8 +25,12 @@
 #    fuzz_gltf_check.hpp; seeds written by make_gltf_seeds.py), replayed by fuzz_corpus_tests.
 add_executable(fuzz_corpus_tests corpus_replay_test.cpp gltf_corpus_replay_test.cpp)
 if(TARGET mmm_assimp)  # the assimp front door and the reader's reply, where the reader is built
-  target_sources(fuzz_corpus_tests PRIVATE assimp_corpus_replay_test.cpp)
+  target_sources(fuzz_corpus_tests PRIVATE assimp_corpus_replay_test.cpp collada_morph_corpus_replay_test.cpp
+                 ${PROJECT_SOURCE_DIR}/loaders/assimp_module/collada_morph.cpp)
   target_include_directories(fuzz_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR}/loaders/src ${PROJECT_SOURCE_DIR}/loaders/assimp_module)
+  find_package(assimp CONFIG REQUIRED)
+  find_package(pugixml REQUIRED)
+  target_link_libraries(fuzz_corpus_tests PRIVATE assimp::assimp pugixml::pugixml)
 endif()
 target_compile_definitions(fuzz_corpus_tests PRIVATE MMM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 target_link_libraries(fuzz_corpus_tests PRIVATE mmm::loaders mmm::build_flags GTest::gtest_main)
@@ -191,7 +195,11 @@ if(MMM_FUZZ)
     target_link_libraries(fuzz_assimp PRIVATE assimp::assimp pugixml::pugixml)
     add_executable(fuzz_assimp_wire fuzz_assimp_wire.cpp ${parser_sources} ${assimp_front_door}
                    ${PROJECT_SOURCE_DIR}/loaders/src/assimp/assimp_process_absent.cpp)
-    foreach(target fuzz_assimp fuzz_assimp_wire)
+    # fuzz_collada_morph: the reader's first pass over a Collada file's morph controllers, without
+    # assimp (fuzz_collada_morph.cpp says what it checks), on corpus/collada_morph.
+    add_executable(fuzz_collada_morph fuzz_collada_morph.cpp ${PROJECT_SOURCE_DIR}/loaders/assimp_module/collada_morph.cpp)
+    target_link_libraries(fuzz_collada_morph PRIVATE assimp::assimp pugixml::pugixml)
+    foreach(target fuzz_assimp fuzz_assimp_wire fuzz_collada_morph)
       target_include_directories(${target} PRIVATE ${MMM_FUZZ_INCLUDES} ${PROJECT_SOURCE_DIR}/loaders/assimp_module)
       target_link_libraries(${target} PRIVATE glm::glm mmm::build_flags)
       target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)

@@ -42,6 +42,7 @@ commit=$(git -C "$repo" rev-parse --short HEAD)
 max_len() {
   case $1 in
     gltf|assimp) echo 16384 ;;
+    collada_morph) echo 32768 ;;  # its seeds are real Collada files of 11 and 18 KB
     scene) echo 8192 ;;
     *) echo 4096 ;;
   esac
