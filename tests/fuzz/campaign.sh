@@ -73,8 +73,14 @@ options() {
 
 # fuzz_assimp writes each input to a file before assimp reads it (assimp reads files by name, as
 # mmm's reader does), in a folder under TMPDIR: on a disk that writing and truncating costs several
-# times the read itself, so a campaign puts it in memory (/dev/shm) unless TMPDIR says otherwise.
-if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
+# times the read itself, so a campaign puts it in memory (a folder of its own in /dev/shm, removed
+# at the end: fork-mode children that stop on a crash, a time-out or their time limit leave their
+# folders behind) unless TMPDIR says otherwise.
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then
+  TMPDIR=$(mktemp -d /dev/shm/mmm-campaign.XXXXXX)
+  export TMPDIR
+  trap 'rm -rf "$TMPDIR"' EXIT
+fi
 
 # Whether a target fuzzes in fork mode (its statistics and artifacts are read differently).
 forked() { case " $(options "$1") " in *" -fork="*) return 0 ;; esac; return 1; }

@@ -31,7 +31,8 @@ inline constexpr std::array<const char*, 16> k_assimp_fuzz_extensions = {
 inline const char* assimp_fuzz_extension(unsigned char b) { return k_assimp_fuzz_extensions[b % k_assimp_fuzz_extensions.size()]; }
 
 /// A folder of this process's own, made once and removed when the process exits normally (a
-/// campaign in fork mode starts many processes; one that crashes leaves its folder behind).
+/// fork-mode child that crashes or is stopped leaves its folder behind: campaign.sh gives the
+/// campaign a TMPDIR of its own and removes it).
 inline const std::filesystem::path& assimp_fuzz_folder() {
     struct Folder {
         std::filesystem::path path;
