@@ -54,7 +54,7 @@ TEST(FuzzCorpus, MdlInputsKeepTheirInvariants) {
     EXPECT_GE(decoded, 3u);
 }
 
-/// seed-flag.mdl is the flag model mdl_builder.hpp builds, with one pose: the seed script and
+/// seed-flag.mdl is the flag model mdl_builder.hpp builds, with one pose: make_mdl_seeds.py and
 /// the builder write the same bytes.
 TEST(FuzzCorpus, MdlFlagSeedIsTheBuildersFlag) {
     const std::string seed = fuzz_corpus::read_bytes(std::filesystem::path(MMM_FUZZ_CORPUS) / "mdl" / "seed-flag.mdl");

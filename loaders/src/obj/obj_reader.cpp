@@ -197,24 +197,27 @@ private:
     /// one-thread parse's plain_position, plain_texcoord, plain_normal and plain_face do them. The
     /// order between the lists within one run between escapes does not matter: faces there were
     /// resolved already, and each list keeps its own order.
+    /// Entries [from, to) of a chunk's list appended to the mesh's raw list, counted, with their
+    /// lines (chunk-relative, so + line0) when sources are kept; `from` becomes `to`.
+    template <class Raw, class Values, class Count>
+    static void append_plain_run(Raw& raw, Count& count, const Values& values,
+                                 const std::vector<std::uint32_t>& value_lines, std::vector<std::uint32_t>* source_lines,
+                                 std::size_t& from, std::size_t to, int line0) {
+        raw.insert(raw.end(), values.begin() + static_cast<std::ptrdiff_t>(from), values.begin() + static_cast<std::ptrdiff_t>(to));
+        count += to - from;
+        if (source_lines != nullptr)
+            for (std::size_t i = from; i < to; ++i) source_lines->push_back(static_cast<std::uint32_t>(line0) + value_lines[i]);
+        from = to;
+    }
+
     void apply_plain(const detail::ChunkOutput& out, const PlainMark& upto, int line0, PlainMark& mark) {
         append_positions(out, mark.positions, upto.positions, line0);
         mark.positions = upto.positions;
         detail::RawMesh& raw = mesh();
-        raw.texcoords_raw.insert(raw.texcoords_raw.end(), out.texcoords.begin() + static_cast<std::ptrdiff_t>(mark.texcoords),
-                                 out.texcoords.begin() + static_cast<std::ptrdiff_t>(upto.texcoords));
-        result_.mesh.texcoord_count += upto.texcoords - mark.texcoords;
-        if (sources_ != nullptr)
-            for (std::size_t i = mark.texcoords; i < upto.texcoords; ++i)
-                sources_->texcoord_lines.push_back(static_cast<std::uint32_t>(line0) + out.texcoord_lines[i]);
-        mark.texcoords = upto.texcoords;
-        raw.normals_raw.insert(raw.normals_raw.end(), out.normals.begin() + static_cast<std::ptrdiff_t>(mark.normals),
-                               out.normals.begin() + static_cast<std::ptrdiff_t>(upto.normals));
-        result_.mesh.normal_count += upto.normals - mark.normals;
-        if (sources_ != nullptr)
-            for (std::size_t i = mark.normals; i < upto.normals; ++i)
-                sources_->normal_lines.push_back(static_cast<std::uint32_t>(line0) + out.normal_lines[i]);
-        mark.normals = upto.normals;
+        append_plain_run(raw.texcoords_raw, result_.mesh.texcoord_count, out.texcoords, out.texcoord_lines,
+                         sources_ != nullptr ? &sources_->texcoord_lines : nullptr, mark.texcoords, upto.texcoords, line0);
+        append_plain_run(raw.normals_raw, result_.mesh.normal_count, out.normals, out.normal_lines,
+                         sources_ != nullptr ? &sources_->normal_lines : nullptr, mark.normals, upto.normals, line0);
         constexpr std::size_t k_prefetch_ahead = 12;  // corners: about four triangles
         for (std::size_t f = mark.faces; f < upto.faces; ++f) {
             const detail::ChunkFace& face = out.faces[f];
