@@ -37,10 +37,14 @@ struct MapSlot {
     std::atomic<int> state{k_map_free};
     const char* begin = nullptr;
     std::size_t size = 0;  ///< the mapped length: whole pages
-    char path[k_map_path];
 };
 
-MapSlot g_map_slots[k_map_slots];
+// Both constant-initialized (zero, in .bss), so no start-up code touches their pages, and the
+// paths apart from the slots, so that a scan of the slots reads one page, not one per path.
+constinit MapSlot g_map_slots[k_map_slots];
+constinit char g_map_paths[k_map_slots][k_map_path] = {};
+
+char* path_of(const MapSlot& slot) { return g_map_paths[&slot - g_map_slots]; }
 
 void register_mapping(const std::filesystem::path& path, const char* begin, std::size_t size) {
     const std::string& text = path.native();
@@ -50,7 +54,7 @@ void register_mapping(const std::filesystem::path& path, const char* begin, std:
         if (!slot.state.compare_exchange_strong(expected, k_map_filling)) continue;
         slot.begin = begin;
         slot.size = (size + page_size() - 1) / page_size() * page_size();  // the kernel maps whole pages
-        std::memcpy(slot.path, text.c_str(), text.size() + 1);
+        std::memcpy(path_of(slot), text.c_str(), text.size() + 1);
         slot.state.store(k_map_live);
         return;
     }
@@ -72,7 +76,7 @@ const char* mapped_input_at(const void* address) noexcept {
     const auto* p = static_cast<const char*>(address);
     for (const MapSlot& slot : g_map_slots) {
         if (slot.state.load() != k_map_live) continue;
-        if (p >= slot.begin && p < slot.begin + slot.size) return slot.path;
+        if (p >= slot.begin && p < slot.begin + slot.size) return path_of(slot);
     }
     return nullptr;
 }

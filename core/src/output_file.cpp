@@ -35,16 +35,20 @@ enum SlotState : int { k_free, k_filling, k_live };
 
 struct Slot {
     std::atomic<int> state{k_free};
-    char path[k_slot_path];
 };
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler reads the slot states");
 
-Slot g_slots[k_slots];
+// Both constant-initialized (zero, in .bss), so no start-up code touches their pages, and the
+// paths apart from the states, so that the scan at every exit reads one page, not 64.
+constinit Slot g_slots[k_slots];
+constinit char g_slot_paths[k_slots][k_slot_path] = {};
+
+char* path_of(const Slot& slot) { return g_slot_paths[&slot - g_slots]; }
 
 /// Async-signal-safe: unlink(2) on each live slot.
 void remove_live_temporaries() noexcept {
     for (Slot& slot : g_slots) {
-        if (slot.state.load() == k_live) ::unlink(slot.path);
+        if (slot.state.load() == k_live) ::unlink(path_of(slot));
     }
 }
 
@@ -59,7 +63,7 @@ Slot* free_slot() {
     for (Slot& slot : g_slots) {
         struct stat st;
         if (claim(slot, k_live)) {
-            if (::lstat(slot.path, &st) != 0 && errno == ENOENT) return &slot;
+            if (::lstat(path_of(slot), &st) != 0 && errno == ENOENT) return &slot;
             slot.state.store(k_live);
         }
     }
@@ -73,13 +77,13 @@ void register_temporary(const std::filesystem::path& path) {
     if (text.size() >= k_slot_path) return;
     Slot* slot = free_slot();
     if (slot == nullptr) return;
-    std::memcpy(slot->path, text.c_str(), text.size() + 1);
+    std::memcpy(path_of(*slot), text.c_str(), text.size() + 1);
     slot->state.store(k_live);
 }
 
 void unregister_temporary(const std::filesystem::path& path) {
     for (Slot& slot : g_slots) {
-        if (slot.state.load() != k_live || path.native() != slot.path) continue;
+        if (slot.state.load() != k_live || path.native() != path_of(slot)) continue;
         if (claim(slot, k_live)) {
             slot.state.store(k_free);
             return;

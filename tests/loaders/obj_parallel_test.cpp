@@ -291,5 +291,31 @@ TEST(ObjParallel, EveryTestFileInChunks) {
     EXPECT_GT(files, 50u);
 }
 
+TEST(ObjParallel, AMappedFileIsCutWhereItsTextIsCut) {
+    // split_file_text reads the file 4 KiB at a time: lines longer than that, continuations whose
+    // backslash and '\r' lie in the block before their '\n', a text without any line end, and
+    // cuts found after the target as well as before it.
+    std::string text;
+    for (int i = 0; i < 300; ++i) {
+        text += "v " + std::to_string(i) + " 0 0\n";
+        if (i % 7 == 0) text += "# " + std::string(static_cast<std::size_t>(i) * 61 % 9000, 'x') + "\n";
+        if (i % 11 == 0) text += "f 1 2 \\\r\n3\n";
+        if (i % 13 == 0) text += "vt 0.5 \\\n0.25\n";
+    }
+    for (std::size_t at = 4095; at < text.size(); at += 4096) text.insert(at, "\\\r\n");
+    for (const std::string& t : {text, std::string(20000, 'x'), std::string("v 1 2 3\n") + std::string(70000, 'y')}) {
+        MappedText mapped(t);
+        for (std::size_t target : {1u, 5u, 100u, 4093u, 4096u, 4099u, 9000u, 65536u}) {
+            const std::vector<TextChunk> in_memory = split_chunks(t, target);
+            const std::vector<TextChunk> from_file = split_file_text(mapped.file().text(), target, mapped.file());
+            ASSERT_EQ(from_file.size(), in_memory.size()) << "target " << target;
+            for (std::size_t i = 0; i < in_memory.size(); ++i) {
+                EXPECT_EQ(from_file[i].begin, in_memory[i].begin) << "target " << target << ", chunk " << i;
+                EXPECT_EQ(from_file[i].end, in_memory[i].end) << "target " << target << ", chunk " << i;
+            }
+        }
+    }
+}
+
 }  // namespace
 }  // namespace mmm::loaders::detail

@@ -95,7 +95,7 @@ void gather_normals(std::size_t n, SlotOf slot_of, const ScratchVector<double>& 
 
 }  // namespace
 
-void MeshBuilder::build(Mesh& out, bool generate, int threads) {
+void MeshBuilder::build(Mesh& out, bool generate, int threads, const std::function<void()>& beside) {
     const std::size_t n = keys_.size();
     const std::size_t position_count = raw.positions_raw.size();
     const auto at = [](std::int32_t i) { return static_cast<std::size_t>(i); };
@@ -107,6 +107,7 @@ void MeshBuilder::build(Mesh& out, bool generate, int threads) {
     const auto gather_positions = [&] {
         fill(out.positions, n, [&](std::size_t u) { return raw.positions_raw[at(keys_[u].v)]; });
         release(raw.positions_raw);
+        if (beside) beside();
     };
     std::thread helper;
     std::exception_ptr helper_failure;

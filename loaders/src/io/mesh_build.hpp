@@ -1,6 +1,7 @@
 #pragma once
 // Internal: the raw OBJ lists and the unified-vertex table built from face corners.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -96,8 +97,9 @@ public:
     /// longer needs it, so the peak holds the raw lists or their output, rarely both; keys()
     /// stays. With `threads` > 1, a big mesh's positions are gathered on a second thread while
     /// this one gathers the other arrays (each array is written by one thread, in vertex order:
-    /// the same bytes).
-    void build(Mesh& out, bool generate, int threads = 1);
+    /// the same bytes). `beside`, when given, runs after the positions, on the same thread: work
+    /// of the caller's that touches none of the arrays build writes.
+    void build(Mesh& out, bool generate, int threads = 1, const std::function<void()>& beside = {});
 
 private:
     struct Head {

@@ -20,14 +20,6 @@ namespace mmm::loaders::detail {
 
 namespace {
 
-/// True when the physical line that ends at the '\n' at `newline` (in `text`) ends in a
-/// backslash, before an optional '\r': LineCursor would continue it on the next line.
-bool continues(std::string_view text, std::size_t newline) {
-    std::size_t i = newline;
-    if (i > 0 && text[i - 1] == '\r') --i;
-    return i > 0 && text[i - 1] == '\\';
-}
-
 /// Runs `work` on the calling thread and on up to `threads - 1` more, and joins them. Where no
 /// more threads can be started, the started ones (at least the calling one) do the work. `work`
 /// must not throw (it keeps its exceptions).
@@ -78,40 +70,82 @@ int thread_count(int threads) {
     return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-std::vector<TextChunk> split_chunks(std::string_view text, std::size_t target) {
+namespace {
+
+/// Where the chunk that starts at `begin` of a text of `size` bytes ends, by split_chunks' rule.
+/// `bytes(from, to)` points at the text's bytes [from, to), which span at most `block` + 2 bytes:
+/// the search goes `block` bytes at a time, with the two bytes before each block that tell
+/// whether a '\n' at its start ends a continued line (a backslash, maybe a '\r', then the '\n').
+template <class Bytes>
+std::size_t chunk_end(std::size_t size, std::size_t begin, std::size_t target, std::size_t block, Bytes bytes) {
     constexpr std::size_t k_min_reach = std::size_t{64} << 10;
+    if (size - begin <= target) return size;
+    const auto good_newline = [](const char* b, std::size_t from, std::size_t newline) {
+        // Not the end of a line continued by a backslash (before an optional '\r'); b holds the
+        // text from position `from`, which is at most newline - 2, or 0.
+        std::size_t i = newline;
+        if (i > 0 && b[i - 1 - from] == '\r') --i;
+        return !(i > 0 && b[i - 1 - from] == '\\');
+    };
+    // The last '\n' within `target` bytes that ends a logical line...
+    for (std::size_t hi = begin + target; hi > begin;) {
+        const std::size_t lo = hi - std::min(block, hi - begin);
+        const std::size_t from = lo >= 2 ? lo - 2 : 0;
+        const char* b = bytes(from, hi);
+        for (std::size_t n = hi - lo; n > 0;) {
+            const void* found = ::memrchr(b + (lo - from), '\n', n);
+            if (found == nullptr) break;
+            const std::size_t newline = from + static_cast<std::size_t>(static_cast<const char*>(found) - b);
+            if (good_newline(b, from, newline)) return newline + 1;
+            n = newline - lo;
+        }
+        hi = lo;
+    }
+    // ...else the first one in the `target` bytes after them (at least 64 KiB).
+    const std::size_t reach = std::min(size, begin + target + std::max(target, k_min_reach));
+    for (std::size_t lo = begin + target; lo < reach;) {
+        const std::size_t hi = lo + std::min(block, reach - lo);
+        const std::size_t from = lo >= 2 ? lo - 2 : 0;
+        const char* b = bytes(from, hi);
+        for (std::size_t at = lo; at < hi;) {
+            const void* found = std::memchr(b + (at - from), '\n', hi - at);
+            if (found == nullptr) break;
+            const std::size_t newline = from + static_cast<std::size_t>(static_cast<const char*>(found) - b);
+            if (good_newline(b, from, newline)) return newline + 1;
+            at = newline + 1;
+        }
+        lo = hi;
+    }
+    return size;
+}
+
+/// split_chunks' cuts found through `bytes` (see chunk_end).
+template <class Bytes>
+std::vector<TextChunk> split_with(std::size_t size, std::size_t target, std::size_t block, Bytes bytes) {
     std::vector<TextChunk> chunks;
     target = std::max<std::size_t>(target, 1);
-    std::size_t begin = 0;
-    while (begin < text.size()) {
-        std::size_t end = text.size();
-        if (text.size() - begin > target) {
-            // The last '\n' in the window that ends a logical line, else the first one after it
-            // within a bounded distance.
-            std::size_t window = target;
-            while (window > 0) {
-                const void* found = ::memrchr(text.data() + begin, '\n', window);
-                if (found == nullptr) break;
-                const auto newline = static_cast<std::size_t>(static_cast<const char*>(found) - text.data());
-                if (!continues(text, newline)) {
-                    end = newline + 1;
-                    break;
-                }
-                window = newline - begin;
-            }
-            const std::size_t reach = std::min(text.size(), begin + target + std::max(target, k_min_reach));
-            for (std::size_t from = begin + target; end == text.size() && from < reach;) {
-                const void* found = std::memchr(text.data() + from, '\n', reach - from);
-                if (found == nullptr) break;
-                const auto newline = static_cast<std::size_t>(static_cast<const char*>(found) - text.data());
-                if (!continues(text, newline)) end = newline + 1;
-                from = newline + 1;
-            }
-        }
+    for (std::size_t begin = 0; begin < size;) {
+        const std::size_t end = chunk_end(size, begin, target, block, bytes);
         chunks.push_back(TextChunk{begin, end});
         begin = end;
     }
     return chunks;
+}
+
+}  // namespace
+
+std::vector<TextChunk> split_chunks(std::string_view text, std::size_t target) {
+    return split_with(text.size(), target, text.size(),
+                      [&](std::size_t from, std::size_t) { return text.data() + from; });
+}
+
+std::vector<TextChunk> split_file_text(std::string_view text, std::size_t target, const core::InputFile& file) {
+    constexpr std::size_t k_block = 4096;
+    char buffer[k_block + 2];
+    return split_with(text.size(), target, k_block, [&](std::size_t from, std::size_t to) {
+        file.copy_text(text.data() + from, to - from, buffer);
+        return static_cast<const char*>(buffer);
+    });
 }
 
 std::size_t check_text_in_chunks(std::string_view text, std::size_t chunk_bytes, int threads,
@@ -127,7 +161,9 @@ std::size_t check_text_in_chunks(std::string_view text, std::size_t chunk_bytes,
     constexpr std::size_t k_window_bytes = std::size_t{1} << 20;
     // A window is at most twice its target (split_chunks), unless it has no line end to stop at.
     constexpr std::size_t k_max_copied_window = 2 * k_window_bytes;
-    const std::vector<TextChunk> windows = split_chunks(text, std::max(k_window_bytes, chunk_bytes));
+    const std::size_t window_bytes = std::max(k_window_bytes, chunk_bytes);
+    const std::vector<TextChunk> windows =
+        pages != nullptr ? split_file_text(text, window_bytes, *pages) : split_chunks(text, window_bytes);
     struct Checked {
         std::vector<TextChunk> chunks;
         std::vector<StatementCounts> counts;
@@ -299,9 +335,11 @@ void read_chunks_in_order(std::string_view text, const std::vector<TextChunk>& c
                           const std::function<bool(std::size_t, const ChunkOutput&)>& apply) {
     const std::size_t n = chunks.size();
     // Chunk i is read into slot i % slot_count, once chunk i - slot_count has been applied.
-    // Enough for every thread to read one chunk while the applier works on another, and no
-    // more: the outputs waiting are memory at the parse's peak.
-    const std::size_t slot_count = std::min<std::size_t>(n, static_cast<std::size_t>(threads) + 1);
+    // Enough for every thread to read one chunk while the applier works on another, plus two,
+    // so that the workers read on while a chunk is slow to apply (the first touches of the big
+    // arrays' pages are, on some virtual machines), and no more: the outputs waiting are memory
+    // at the parse's peak (about 1 MiB a slot).
+    const std::size_t slot_count = std::min<std::size_t>(n, static_cast<std::size_t>(threads) + 3);
     struct Slot {
         ChunkOutput output;
         std::size_t chunk = 0;

@@ -40,6 +40,12 @@ struct TextChunk {
 /// text. So a text without line ends (a binary file) is never searched far ahead of its check.
 std::vector<TextChunk> split_chunks(std::string_view text, std::size_t target);
 
+/// split_chunks for `text`, the text of `file`, whose bytes it reads a small block at a time
+/// (InputFile::copy_text): the same chunks, and none of a mapped file's pages is touched. Cutting
+/// a big file into windows in place would fault a page in at every cut, and handing it back
+/// after the check flushes the TLB of every CPU the process runs on.
+std::vector<TextChunk> split_file_text(std::string_view text, std::size_t target, const core::InputFile& file);
+
 /// find_invalid_text over `text` on up to `threads` threads (the calling one included), which
 /// also cuts it into `chunks` of about `chunk_bytes` (split_chunks, window by window) with the
 /// statement counts of each. Windows of the text are taken in file order and none is started

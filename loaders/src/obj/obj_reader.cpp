@@ -897,8 +897,10 @@ void ObjParser::load_mtl(const std::filesystem::path& given) {
 void ObjParser::finish() {
     Mesh& out = result_.mesh;
     const bool generate = options_.generate_normals;
-    builder_.build(out, generate, detail::thread_count(options_.threads));
-    out.triangle_material.resize(out.triangle_count(), -1);  // the triangles before any usemtl
+    // The triangles before any usemtl get the default material, beside the positions' gather:
+    // the fill of a big mesh's list is as long as one of the vertex arrays.
+    builder_.build(out, generate, detail::thread_count(options_.threads),
+                   [&out] { out.triangle_material.resize(out.triangle_count(), -1); });
     if (out.normals_generated && out.indices.empty()) {  // lines and points only: nothing to generate from
         out.normals.clear();
         out.normals_generated = false;
