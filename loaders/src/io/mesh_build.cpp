@@ -37,8 +37,7 @@ namespace {
 template <class T, class Make>
 void fill(std::vector<T>& out, std::size_t n, Make make) {
     out.clear();
-    out.reserve(n);
-    advise_huge_pages(out);
+    reserve_in_huge_pages(out, n);
     for (std::size_t u = 0; u < n; ++u) out.push_back(make(u));
 }
 

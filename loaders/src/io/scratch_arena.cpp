@@ -36,19 +36,16 @@ void ScratchArena::map(std::size_t bytes) {
 #if MMM_SCRATCH_ARENA
     if (bytes < k_min_bytes || bytes > (std::size_t{1} << 40)) return;  // the caps are sizes of tables, not of input
     const std::size_t size = (bytes + k_huge_page - 1) & ~(k_huge_page - 1);
-    // From malloc, not mmap: in a long-running process malloc often hands back memory that is
-    // already mapped (no faults, no zeroing at all), while fresh memory from it faults like
-    // any other. One huge page of slack, so that a 2 MiB aligned range of `size` bytes lies
-    // inside the block: the kernel can only use a huge page for an aligned 2 MiB range.
-    void* block = std::malloc(size + k_huge_page);
-    if (block == nullptr) return;
-    storage_ = block;
-    const auto address = reinterpret_cast<std::uintptr_t>(block);
-    base_ = static_cast<std::byte*>(block) + (((address + k_huge_page - 1) & ~(k_huge_page - 1)) - address);
+    // A mapping of its own at a 2 MiB boundary (the kernel can only use a huge page for an
+    // aligned 2 MiB range), not a malloc block: freeing a big block raises malloc's mmap
+    // threshold to its size, and the output arrays of the next parse would then come from the
+    // heap, at no 2 MiB boundary, in small pages (huge_page_block_bytes).
+    base_ = static_cast<std::byte*>(map_aligned(size, k_huge_page));
+    if (base_ == nullptr) return;
     size_ = size;
     used_ = 0;
-    // A hint for the pages not mapped yet: fault them in as huge pages. Pages already mapped stay
-    // as they are, and without THP the call fails and small pages serve as well.
+    // A hint for the pages not mapped yet: fault them in as huge pages. Without THP the call
+    // fails and small pages serve as well.
     madvise(base_, size_, MADV_HUGEPAGE);
 #else
     (void)bytes;  // elsewhere the heap serves every allocation
@@ -57,12 +54,60 @@ void ScratchArena::map(std::size_t bytes) {
 
 void advise_huge_pages(const void* p, std::size_t bytes) {
 #if MMM_SCRATCH_ARENA
-    const auto begin = (reinterpret_cast<std::uintptr_t>(p) + k_huge_page - 1) & ~(k_huge_page - 1);
-    const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(k_huge_page - 1);
+    constexpr std::uintptr_t k_small_page = 4096;
+    const auto first = reinterpret_cast<std::uintptr_t>(p);
+    const std::uintptr_t last = first + bytes;
+    const std::uintptr_t below = first & ~(k_huge_page - 1);
+    const std::uintptr_t above = (last + k_huge_page - 1) & ~(k_huge_page - 1);
+    // The boundaries within the block's first and last pages, else the ones inside it.
+    const std::uintptr_t begin = first - below < k_small_page ? below : below + k_huge_page;
+    const std::uintptr_t end = above - last < k_small_page ? above : above - k_huge_page;
     if (p == nullptr || end <= begin) return;
     madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    // malloc wrote its header into the page before p, so that 2 MiB page already holds a small
+    // page and would stay small: MADV_COLLAPSE (Linux 6.1) makes it one huge page now, the
+    // header copied. Where the call is unknown, only that first 2 MiB stays small.
+    constexpr int k_collapse = 25;  // MADV_COLLAPSE
+    if (begin < first && end - begin >= k_huge_page) madvise(reinterpret_cast<void*>(begin), k_huge_page, k_collapse);
 #else
     (void)p, (void)bytes;
+#endif
+}
+
+void* map_aligned(std::size_t bytes, std::size_t align) {
+#if MMM_SCRATCH_ARENA
+    // Mapped with `align` bytes to spare, then the unaligned ends are unmapped.
+    if (bytes > (std::size_t{1} << 40)) return nullptr;
+    void* mapped = mmap(nullptr, bytes + align, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (mapped == MAP_FAILED) return nullptr;
+    const auto first = reinterpret_cast<std::uintptr_t>(mapped);
+    const std::uintptr_t begin = (first + align - 1) & ~(align - 1);
+    if (begin > first) munmap(mapped, begin - first);
+    if (const std::size_t after = first + align - begin; after > 0) munmap(reinterpret_cast<void*>(begin + bytes), after);
+    return reinterpret_cast<void*>(begin);
+#else
+    return std::aligned_alloc(align, bytes);
+#endif
+}
+
+void unmap_aligned(void* p, std::size_t bytes) {
+    if (p == nullptr) return;
+#if MMM_SCRATCH_ARENA
+    munmap(p, bytes);
+#else
+    (void)bytes;
+    std::free(p);
+#endif
+}
+
+std::size_t huge_page_block_bytes(std::size_t bytes) {
+#if MMM_SCRATCH_ARENA
+    constexpr std::size_t k_malloc_overhead = 32;  // glibc: the block's header, rounded
+    if (bytes < k_huge_page || bytes > (std::size_t{1} << 40)) return bytes;
+    const std::size_t pages = (bytes + k_malloc_overhead + k_huge_page - 1) / k_huge_page;
+    return pages * k_huge_page - k_malloc_overhead;
+#else
+    return bytes;
 #endif
 }
 
@@ -82,8 +127,7 @@ void ScratchArena::discard(const void* p, std::size_t bytes) {
 bool ScratchArena::available() { return MMM_SCRATCH_ARENA != 0; }
 
 void ScratchArena::release() {
-    std::free(storage_);
-    storage_ = nullptr;
+    unmap_aligned(base_, size_);
     base_ = nullptr;
     size_ = used_ = 0;
 }

@@ -44,18 +44,21 @@ void run_on_threads(int threads, Work& work) {
 /// writes cost a fault per 2 MiB, not per 4 KiB (on the virtual machines mmm is measured on a
 /// small page's first touch costs more than copying its bytes; scratch_arena.hpp). Not zeroed:
 /// every byte read from it is written first. Empty (data() null) when the memory is not there.
+/// Mapped on its own, not taken from malloc: freeing a big malloc block raises malloc's mmap
+/// threshold to its size, and the mesh's arrays after it would then come from the heap, at no
+/// 2 MiB boundary (see huge_page_block_bytes).
 class HugeBuffer {
 public:
     explicit HugeBuffer(std::size_t bytes) {
         constexpr std::size_t k_huge_page = std::size_t{2} << 20;
         if (bytes == 0) return;
         size_ = (bytes + k_huge_page - 1) & ~(k_huge_page - 1);
-        data_ = static_cast<char*>(std::aligned_alloc(k_huge_page, size_));
+        data_ = static_cast<char*>(map_aligned(size_, k_huge_page));
         if (data_ != nullptr) advise_huge_pages(data_, size_);
     }
     HugeBuffer(const HugeBuffer&) = delete;
     HugeBuffer& operator=(const HugeBuffer&) = delete;
-    ~HugeBuffer() { std::free(data_); }
+    ~HugeBuffer() { unmap_aligned(data_, size_); }
     char* data() const { return data_; }
 
 private:

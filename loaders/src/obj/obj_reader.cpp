@@ -98,10 +98,8 @@ private:
     /// grown by doubling (which copies them and touches twice the memory).
     void reserve_memory(const detail::StatementCounts& counts) {
         builder_.reserve(counts);
-        result_.mesh.indices.reserve(3 * counts.f);
-        result_.mesh.triangle_material.reserve(counts.f);
-        detail::advise_huge_pages(result_.mesh.indices);
-        detail::advise_huge_pages(result_.mesh.triangle_material);
+        detail::reserve_in_huge_pages(result_.mesh.indices, 3 * counts.f);
+        detail::reserve_in_huge_pages(result_.mesh.triangle_material, counts.f);
     }
 
     /// After the last line: the mesh, or the failure.
