@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <memory>
 #include <type_traits>
+#include <algorithm>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -173,10 +174,50 @@ struct SetupTriangle {
 };
 constexpr std::uint32_t k_extra_vertex = 0x80000000u;
 
+/// A chunk's set-up triangles, in order. They are written into room the frame gives each chunk
+/// (one triangle per input triangle: a slice of one array of huge pages for the whole frame,
+/// instead of a small-page block per chunk, each page of which faulted on its own) and move to
+/// storage of their own only when clipping makes more.
+class SetupTriangles {
+public:
+    /// Empty, writing into `room` (may be null) until `capacity` triangles are there.
+    void reset(SetupTriangle* room, std::size_t capacity)
+    {
+        data_ = room;
+        capacity_ = room != nullptr ? capacity : 0;
+        size_ = 0;
+    }
+    void push_back(const SetupTriangle& t)
+    {
+        if (size_ == capacity_) grow();
+        data_[size_++] = t;
+    }
+    std::size_t size() const { return size_; }
+    const SetupTriangle& operator[](std::size_t i) const { return data_[i]; }
+    const SetupTriangle* data() const { return data_; }
+    const SetupTriangle* begin() const { return data_; }
+    const SetupTriangle* end() const { return data_ + size_; }
+
+private:
+    void grow()
+    {
+        std::vector<SetupTriangle> bigger;
+        bigger.reserve(std::max<std::size_t>(64, 2 * capacity_));
+        bigger.assign(data_, data_ + size_);
+        own_.swap(bigger);
+        data_ = own_.data();
+        capacity_ = own_.capacity();
+    }
+    SetupTriangle* data_ = nullptr;
+    std::size_t size_ = 0;
+    std::size_t capacity_ = 0;
+    std::vector<SetupTriangle> own_;  // once the room is full
+};
+
 /// The vertices and triangles made from one fixed-size chunk of the input triangles, plus their
 /// tile bins (compressed rows: tile t's triangles are bin_items[bin_offsets[t] .. [t+1]]).
 struct Chunk {
-    std::vector<SetupTriangle> triangles;
+    SetupTriangles triangles;
     std::vector<ShadedVertex> extra_shaded;
     std::vector<ScreenVertex> extra_screen;
     std::vector<std::uint32_t> bin_offsets;

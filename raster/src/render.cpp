@@ -415,9 +415,11 @@ DrawStats draw_frame(const DrawMesh& mesh, const Scene& scene, const DrawOptions
     // directly would get the worker's own, empty, instance.)
     thread_local detail::FrameContext frame_storage;
     thread_local std::vector<detail::Chunk> chunk_storage;
+    thread_local detail::FrameArray<detail::SetupTriangle> triangle_storage;  // the chunks' room
     thread_local detail::LinePointWork line_point_storage;
     detail::FrameContext& frame = frame_storage;
     std::vector<detail::Chunk>& chunks = chunk_storage;
+    detail::FrameArray<detail::SetupTriangle>& triangle_room = triangle_storage;
     detail::LinePointWork& lines_points = line_point_storage;
     frame.width = width;
     frame.height = height;
@@ -452,10 +454,12 @@ DrawStats draw_frame(const DrawMesh& mesh, const Scene& scene, const DrawOptions
     // 2. Triangles, in chunks of a fixed size (never dependent on the thread count).
     const std::size_t triangles = stats.triangles_in;
     chunks.resize((triangles + k_chunk_triangles - 1) / k_chunk_triangles);
+    triangle_room.resize_for_overwrite(triangles);
     parallel_for(chunks.size(), threads, [&](std::size_t c) {
         if (cancelled()) return;
         const std::size_t first = c * k_chunk_triangles;
-        detail::setup_chunk(frame, first, std::min(first + k_chunk_triangles, triangles), chunks[c]);
+        detail::setup_chunk(frame, first, std::min(first + k_chunk_triangles, triangles), chunks[c],
+                            triangle_room.data() + first);
     });
     setup_lines_and_points(frame, threads, cancelled, lines_points);
 

@@ -191,12 +191,10 @@ ScreenVertex to_screen(const glm::vec4& clip, int width, int height)
     return s;
 }
 
-void setup_chunk(const FrameContext& frame, std::size_t first, std::size_t last, Chunk& chunk)
+void setup_chunk(const FrameContext& frame, std::size_t first, std::size_t last, Chunk& chunk, SetupTriangle* room)
 {
-    chunk.triangles.clear();
-    // One allocation for the common case (each input gives at most one triangle unless it is
-    // clipped): growing by doubling copied and faulted in each chunk's triangles several times.
-    chunk.triangles.reserve(last - first);
+    // Room for the common case (each input gives at most one triangle unless it is clipped).
+    chunk.triangles.reset(room, last - first);
     chunk.extra_shaded.clear();
     chunk.extra_screen.clear();
     chunk.culled = 0;

@@ -86,8 +86,10 @@ ScreenVertex to_screen(const glm::vec4& clip, int width, int height);
 bool make_setup_triangle(const ScreenVertex (&screen)[3], const std::uint32_t (&refs)[3], int width, int height,
                          SetupTriangle& out);
 /// Sets up triangles [first, last) of the mesh into `chunk`: assembled, clipped, oriented, with
-/// their colours from the lighting stage, and binned to tiles.
-void setup_chunk(const FrameContext& frame, std::size_t first, std::size_t last, Chunk& chunk);
+/// their colours from the lighting stage, and binned to tiles. The triangles go into `room`
+/// (last - first of them; null: storage of the chunk's own) while they fit (SetupTriangles).
+void setup_chunk(const FrameContext& frame, std::size_t first, std::size_t last, Chunk& chunk,
+                 SetupTriangle* room = nullptr);
 
 // rasterize.cpp: coverage and depth
 /// The triangle that currently wins the depth test at a pixel (null: none yet).

@@ -99,7 +99,7 @@ void rasterize_tile(const FrameContext& frame, const std::vector<Chunk>& chunks,
         return;
     }
     auto triangles = make_cursor(
-        chunks, tile, [](const Chunk& c) -> const std::vector<SetupTriangle>& { return c.triangles; },
+        chunks, tile, [](const Chunk& c) -> const SetupTriangles& { return c.triangles; },
         [](const SetupTriangle& t) { return std::uint64_t{t.triangle_id}; },
         [&](const Chunk& c, const SetupTriangle& t) { rasterize_triangle(frame, c, t, tile_target); });
     auto lines = make_cursor(

@@ -77,6 +77,9 @@ TEST(NearPlane, FloorThroughTheCameraCoversEverythingBelowItsFarEdge)
     Framebuffer fb;
     const DrawStats stats = render(floor.view(), scene, {}, fb);
     EXPECT_EQ(stats.triangles_clipped, 2u);
+    // Each fans into more than one: more triangles than the chunk's room holds (one per input
+    // triangle), so they move to storage of the chunk's own while it is set up.
+    EXPECT_GT(stats.triangles_drawn, 2u);
     expect_floor_coverage(fb, far_edge_row(scene));
 }
 
