@@ -6,6 +6,7 @@
 #include "mmm/loaders/assimp.hpp"
 #include "mmm/loaders/md3.hpp"
 #include "mmm/loaders/mdl.hpp"
+#include "mmm/core/huge_pages.hpp"
 #include "scene_internal.hpp"
 
 #include <algorithm>
@@ -650,6 +651,24 @@ static void add_file_shapes(const BlendShapes& source, LoadedMesh& base, std::ve
     }
 }
 
+/// `to` = `from`, a big list's storage in whole huge pages (core/huge_pages.hpp): a copy into a
+/// plain vector faults its ends in 4 KiB at a time.
+template <class T>
+static void copy_in_huge_pages(std::vector<T>& to, const std::vector<T>& from) {
+    to.clear();
+    core::reserve_in_huge_pages(to, from.size());
+    to.assign(from.begin(), from.end());
+}
+
+/// Room in huge pages for the arrays morph_into writes for keys shaped like `like`.
+static void reserve_frame(const morph::Frame& like, morph::Frame& out) {
+    core::reserve_in_huge_pages(out.positions, like.positions.size());
+    core::reserve_in_huge_pages(out.normals, like.normals.size());
+    core::reserve_in_huge_pages(out.texcoords, like.texcoords.size());
+    core::reserve_in_huge_pages(out.colors, like.colors.size());
+    core::reserve_in_huge_pages(out.indices, like.indices.size());
+}
+
 /// load_assets once the meshes are read: keys, the layout check, materials, lights, camera.
 static void finish_assets(const SceneSpec& spec, std::vector<loaders::Mesh>& meshes,
                           const std::optional<LoadedMesh>& framing, SceneAssets& out,
@@ -711,7 +730,7 @@ static void finish_assets(const SceneSpec& spec, std::vector<loaders::Mesh>& mes
     }
     if (!out.ok()) return;
 
-    out.triangle_material = meshes[0].triangle_material;
+    copy_in_huge_pages(out.triangle_material, meshes[0].triangle_material);
     out.lines_points = lines_and_points_of(meshes[0]);
     for (std::size_t i = 1; i < meshes.size(); ++i) {
         if (!(lines_and_points_of(meshes[i]) == out.lines_points)) {
@@ -801,7 +820,8 @@ static PreparedScene morph_frame(const SceneAssets& assets, const SceneSpec& spe
     // `render A.obj B.obj --t 0` draw the very same arrays (normals renormalised the same way).
     morph::MorphOptions options;
     options.morph_texcoords = spec.morph_texcoords;
-    prepared.frame = morph::morph(assets.keys[from], assets.keys[to], t, options);
+    reserve_frame(assets.keys[from], prepared.frame);
+    morph::morph_into(assets.keys[from], assets.keys[to], t, options, prepared.frame);
     check_finite(prepared, t, assets.key_names[to]);
     return prepared;
 }
@@ -811,7 +831,7 @@ PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, st
     PreparedScene prepared = morph_frame(assets, spec, from, to, t);
     prepared.scene = assets.scene;
     prepared.scene.blend = blend;
-    prepared.triangle_material = assets.triangle_material;
+    copy_in_huge_pages(prepared.triangle_material, assets.triangle_material);
     prepared.texcoords1 = assets.texcoords1;
     prepared.lines_points = assets.lines_points;
     return prepared;
@@ -851,7 +871,7 @@ PreparedScene prepare_frame(const SceneAssets& assets, const SceneSpec& spec, co
                                                       : blend_shapes_frame(assets, spec, choice);
     prepared.scene = assets.scene;
     prepared.scene.blend = choice.blend;
-    prepared.triangle_material = assets.triangle_material;
+    copy_in_huge_pages(prepared.triangle_material, assets.triangle_material);
     prepared.texcoords1 = assets.texcoords1;
     prepared.lines_points = assets.lines_points;
     return prepared;
