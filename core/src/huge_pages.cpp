@@ -55,7 +55,7 @@ void advise_huge_pages(const void* p, std::size_t bytes) {
 void* map_aligned(std::size_t bytes, std::size_t align) {
 #if MMM_HUGE_PAGES
     // Mapped with `align` bytes to spare, then the unaligned ends are unmapped.
-    if (bytes > (std::size_t{1} << 40)) return nullptr;
+    if (std::uint64_t{bytes} > (std::uint64_t{1} << 40)) return nullptr;
     void* mapped = mmap(nullptr, bytes + align, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (mapped == MAP_FAILED) return nullptr;
     const auto first = reinterpret_cast<std::uintptr_t>(mapped);
@@ -81,7 +81,7 @@ void unmap_aligned(void* p, std::size_t bytes) {
 std::size_t huge_page_block_bytes(std::size_t bytes) {
 #if MMM_HUGE_PAGES
     constexpr std::size_t k_malloc_overhead = 32;  // glibc: the block's header, rounded
-    if (bytes < k_huge_page || bytes > (std::size_t{1} << 40)) return bytes;
+    if (bytes < k_huge_page || std::uint64_t{bytes} > (std::uint64_t{1} << 40)) return bytes;
     const std::size_t pages = (bytes + k_malloc_overhead + k_huge_page - 1) / k_huge_page;
     return pages * k_huge_page - k_malloc_overhead;
 #else

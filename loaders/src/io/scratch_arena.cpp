@@ -34,7 +34,7 @@ constexpr std::size_t k_huge_page = std::size_t{2} << 20;  // x86-64 and AArch64
 void ScratchArena::map(std::size_t bytes) {
     release();
 #if MMM_SCRATCH_ARENA
-    if (bytes < k_min_bytes || bytes > (std::size_t{1} << 40)) return;  // the caps are sizes of tables, not of input
+    if (bytes < k_min_bytes || std::uint64_t{bytes} > (std::uint64_t{1} << 40)) return;  // the caps are sizes of tables, not of input
     const std::size_t size = (bytes + k_huge_page - 1) & ~(k_huge_page - 1);
     // A mapping of its own at a 2 MiB boundary (the kernel can only use a huge page for an
     // aligned 2 MiB range), not a malloc block: freeing a big block raises malloc's mmap
