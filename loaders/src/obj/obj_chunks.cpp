@@ -75,50 +75,67 @@ int thread_count(int threads) {
 
 namespace {
 
-/// Where the chunk that starts at `begin` of a text of `size` bytes ends, by split_chunks' rule.
-/// `bytes(from, to)` points at the text's bytes [from, to), which span at most `block` + 2 bytes:
-/// the search goes `block` bytes at a time, with the two bytes before each block that tell
-/// whether a '\n' at its start ends a continued line (a backslash, maybe a '\r', then the '\n').
+// The cut between chunks, read through `bytes(from, to)`: a pointer to the text's bytes
+// [from, to), which span at most `block` + 2 bytes. The search goes `block` bytes at a time, with
+// the two bytes before each block that tell whether a '\n' at its start ends a continued line
+// (a backslash, maybe a '\r', then the '\n').
+
+constexpr std::size_t k_no_cut = static_cast<std::size_t>(-1);
+
+/// True when the '\n' at `newline` ends a logical line: not after a backslash (before an
+/// optional '\r'). `b` holds the text from position `from`, at most newline - 2, or 0.
+bool ends_logical_line(const char* b, std::size_t from, std::size_t newline) {
+    std::size_t i = newline;
+    if (i > 0 && b[i - 1 - from] == '\r') --i;
+    return !(i > 0 && b[i - 1 - from] == '\\');
+}
+
+/// Just after the last '\n' in [lo_end, hi) that ends a logical line, or k_no_cut.
 template <class Bytes>
-std::size_t chunk_end(std::size_t size, std::size_t begin, std::size_t target, std::size_t block, Bytes bytes) {
-    constexpr std::size_t k_min_reach = std::size_t{64} << 10;
-    if (size - begin <= target) return size;
-    const auto good_newline = [](const char* b, std::size_t from, std::size_t newline) {
-        // Not the end of a line continued by a backslash (before an optional '\r'); b holds the
-        // text from position `from`, which is at most newline - 2, or 0.
-        std::size_t i = newline;
-        if (i > 0 && b[i - 1 - from] == '\r') --i;
-        return !(i > 0 && b[i - 1 - from] == '\\');
-    };
-    // The last '\n' within `target` bytes that ends a logical line...
-    for (std::size_t hi = begin + target; hi > begin;) {
-        const std::size_t lo = hi - std::min(block, hi - begin);
+std::size_t last_cut(std::size_t lo_end, std::size_t hi, std::size_t block, Bytes& bytes) {
+    while (hi > lo_end) {
+        const std::size_t lo = hi - std::min(block, hi - lo_end);
         const std::size_t from = lo >= 2 ? lo - 2 : 0;
         const char* b = bytes(from, hi);
         for (std::size_t n = hi - lo; n > 0;) {
             const void* found = ::memrchr(b + (lo - from), '\n', n);
             if (found == nullptr) break;
             const std::size_t newline = from + static_cast<std::size_t>(static_cast<const char*>(found) - b);
-            if (good_newline(b, from, newline)) return newline + 1;
+            if (ends_logical_line(b, from, newline)) return newline + 1;
             n = newline - lo;
         }
         hi = lo;
     }
-    // ...else the first one in the `target` bytes after them (at least 64 KiB).
-    const std::size_t reach = std::min(size, begin + target + std::max(target, k_min_reach));
-    for (std::size_t lo = begin + target; lo < reach;) {
-        const std::size_t hi = lo + std::min(block, reach - lo);
+    return k_no_cut;
+}
+
+/// Just after the first '\n' in [lo, hi_end) that ends a logical line, or k_no_cut.
+template <class Bytes>
+std::size_t first_cut(std::size_t lo, std::size_t hi_end, std::size_t block, Bytes& bytes) {
+    while (lo < hi_end) {
+        const std::size_t hi = lo + std::min(block, hi_end - lo);
         const std::size_t from = lo >= 2 ? lo - 2 : 0;
         const char* b = bytes(from, hi);
         for (std::size_t at = lo; at < hi;) {
             const void* found = std::memchr(b + (at - from), '\n', hi - at);
             if (found == nullptr) break;
             const std::size_t newline = from + static_cast<std::size_t>(static_cast<const char*>(found) - b);
-            if (good_newline(b, from, newline)) return newline + 1;
+            if (ends_logical_line(b, from, newline)) return newline + 1;
             at = newline + 1;
         }
         lo = hi;
     }
+    return k_no_cut;
+}
+
+/// Where the chunk that starts at `begin` of a text of `size` bytes ends, by split_chunks' rule.
+template <class Bytes>
+std::size_t chunk_end(std::size_t size, std::size_t begin, std::size_t target, std::size_t block, Bytes& bytes) {
+    constexpr std::size_t k_min_reach = std::size_t{64} << 10;
+    if (size - begin <= target) return size;
+    if (const std::size_t cut = last_cut(begin, begin + target, block, bytes); cut != k_no_cut) return cut;
+    const std::size_t reach = std::min(size, begin + target + std::max(target, k_min_reach));
+    if (const std::size_t cut = first_cut(begin + target, reach, block, bytes); cut != k_no_cut) return cut;
     return size;
 }
 

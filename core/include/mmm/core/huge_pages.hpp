@@ -2,9 +2,9 @@
 // Big arrays in huge pages: the 2 MiB pages of Linux's transparent huge pages, where the system
 // has them.
 //
-// Why: on the virtual machines mmm is measured on, the first touch of each 4 KiB page costs
-// about 10 us (a fault, and the hypervisor's own), more than computing what goes into it; a
-// fresh 2 MiB huge page costs about what zeroing it does. A big array of small pages is most of
+// Why: on the virtual machines mmm is measured on, the first touch of each small page costs more
+// than computing what goes into it (a fault, and the hypervisor's own); a fresh huge page costs
+// about what zeroing it does. A big array of small pages is most of
 // the time of whatever fills it. These helpers never change a value: they only choose sizes,
 // alignments and hints. Used by the loaders for the meshes they build and by the scene for the
 // frames it morphs (raster and morph, which depend on nothing of mmm's, keep blocks of their
@@ -38,8 +38,7 @@ void unmap_aligned(void* p, std::size_t bytes);
 /// whole 2 MiB pages. glibc's malloc maps a block of B bytes (above its mmap threshold) as
 /// B + 32 bytes rounded up to whole pages, and Linux places a mapping of whole 2 MiB pages at a
 /// 2 MiB boundary, so all of it, its first and last bytes included, can take huge pages instead
-/// of up to 2 x 511 small ones at its ends (each a fault of its own, which on the virtual machines
-/// mmm is measured on costs about as much as 10 us of work). Elsewhere only a little more
+/// of up to 2 x 511 small ones at its ends, each a fault of its own. Elsewhere only a little more
 /// capacity, never touched. Blocks under 2 MiB: `bytes`.
 std::size_t huge_page_block_bytes(std::size_t bytes);
 
