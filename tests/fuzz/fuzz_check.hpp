@@ -7,7 +7,15 @@
 #include <cstring>
 #include <string_view>
 
+#include <sys/mman.h>  // memfd_create
+#include <unistd.h>
+
+#include <string>
+#include <vector>
+
+#include "mmm/core/input_file.hpp"
 #include "mmm/loaders/obj.hpp"
+#include "obj/obj_chunks.hpp"
 #include "obj/obj_parse.hpp"
 #include "obj_compare.hpp"
 
@@ -53,7 +61,36 @@ inline void check_obj_chunked(std::string_view text, const ObjResult& serial) {
     require(compare::difference(serial, chunked).empty(), "the parallel parse differs from the one-thread parse");
 }
 
+/// A mapped file's text is cut into windows through small pread blocks (split_file_text), never
+/// touching the mapping: the cuts must be the ones split_chunks finds in the same bytes in memory.
+/// The file is a memfd, so no disk is involved; one input in four, at a target that varies with
+/// it.
+inline void check_file_split(std::string_view text) {
+    if (text.empty() || text.size() % 4 != 1) return;
+    const int fd = ::memfd_create("fuzz.obj", MFD_CLOEXEC);
+    require(fd >= 0, "memfd_create failed");
+    for (std::size_t done = 0; done < text.size();) {
+        const ssize_t put = ::write(fd, text.data() + done, text.size() - done);
+        require(put > 0, "write to the memfd failed");
+        done += static_cast<std::size_t>(put);
+    }
+    core::InputFile file;
+    std::string why;
+    const std::string path = "/proc/self/fd/" + std::to_string(fd);
+    require(file.open(path, std::uint64_t{1} << 30, "limit", why) == core::InputStatus::ok, "the memfd did not open");
+    const std::size_t target = 1 + (text.size() * 13) % 5000;  // below and above the 4 KiB blocks
+    const std::vector<detail::TextChunk> from_file = detail::split_file_text(file.text(), target, file);
+    const std::vector<detail::TextChunk> in_memory = detail::split_chunks(text, target);
+    require(from_file.size() == in_memory.size(), "a file is cut into another number of chunks");
+    for (std::size_t i = 0; i < in_memory.size(); ++i)
+        require(from_file[i].begin == in_memory[i].begin && from_file[i].end == in_memory[i].end,
+                "a file is cut elsewhere than its text");
+    file.close();
+    ::close(fd);
+}
+
 inline void check_obj(std::string_view text) {
+    check_file_split(text);
     ObjOptions options;
     options.threads = 1;
     const ObjResult r = parse_obj(text, "fuzz.obj", {}, options);  // no base folder: no file access
