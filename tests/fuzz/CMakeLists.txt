@@ -77,7 +77,7 @@ if(MMM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "MMM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  set(parser_sources core/src/diagnostics.cpp core/src/file_io.cpp core/src/input_file.cpp
+  set(parser_sources core/src/diagnostics.cpp core/src/file_io.cpp core/src/input_file.cpp core/src/huge_pages.cpp
       loaders/src/io/mesh_build.cpp loaders/src/obj/mtl_reader.cpp
       loaders/src/obj/obj_reader.cpp loaders/src/obj/obj_chunks.cpp loaders/src/obj/obj_writer.cpp
       loaders/src/obj/polygon.cpp
