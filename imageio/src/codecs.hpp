@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "mmm/core/limits.hpp"
 #include "mmm/imageio/imageio.hpp"
@@ -21,9 +22,11 @@ struct DecodeResult {
     std::string message;  ///< why, when not ok
 };
 
-/// A decoded file: RGBA floats (image.hpp's rules) and the channel count the file stores.
+/// A decoded file: RGBA floats (image.hpp's rules) and the channel count the file stores. From
+/// decode_png_8bit, an 8-bit PNG's RGBA bytes in `rgba8` instead (image.rgba empty).
 struct DecodedImage {
     core::Image image;
+    std::vector<std::uint8_t> rgba8;
     int channels = 0;
 };
 
@@ -48,6 +51,11 @@ bool is_png(std::string_view bytes);
 /// reserved but not touched, so a truncated file uses memory only for the rows it has.
 /// libpng's own errors and warnings never print: errors become `message`, warnings are dropped.
 [[nodiscard]] DecodeResult decode_png(std::string_view bytes, std::uint64_t max_pixels, DecodedImage& out);
+
+/// decode_png, but a PNG of 8 bits a sample (after the expansions) keeps them: RGBA bytes in
+/// out.rgba8, the bytes v of decode_png's values v / 255, a quarter of the floats' memory. A
+/// 16-bit PNG decodes to floats as with decode_png.
+[[nodiscard]] DecodeResult decode_png_8bit(std::string_view bytes, std::uint64_t max_pixels, DecodedImage& out);
 
 /// zlib level used when WriteImageOptions::png_compression is -1 (see imageio/README.md, "PNG
 /// output", for the measurements behind it).

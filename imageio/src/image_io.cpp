@@ -127,6 +127,7 @@ ImageResult read_with(Decoder decode, const char* format, const std::filesystem:
     if (r.status != detail::DecodeStatus::ok) return failure(core::DiagCode::image_unreadable, path, r.message);
     ImageResult result;
     result.image = std::move(decoded.image);
+    result.rgba8 = std::move(decoded.rgba8);
     result.channels = decoded.channels;
     result.format = format;
     return result;
@@ -216,9 +217,8 @@ std::string encode_with_module(const std::string& ext, const core::Image& image,
     return {};
 }
 
-}  // namespace
-
-ImageResult read_image(const std::filesystem::path& path, const core::Limits& limits) {
+/// read_image, or with `keep_8bit` read_texture.
+ImageResult read_image_file(const std::filesystem::path& path, const core::Limits& limits, bool keep_8bit) {
     const std::uint64_t max_pixels = limits.max_texture_pixels;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return failure(core::DiagCode::file_unreadable, path, "no such image file");
@@ -232,7 +232,7 @@ ImageResult read_image(const std::filesystem::path& path, const core::Limits& li
         if (checked.status == detail::DecodeStatus::unavailable)
             return failure(core::DiagCode::format_unavailable, path, checked.message);
         if (checked.status != detail::DecodeStatus::ok) return failure(core::DiagCode::image_unreadable, path, checked.message);
-        return read_with(detail::decode_png, "png", path, max_pixels);
+        return read_with(keep_8bit ? detail::decode_png_8bit : detail::decode_png, "png", path, max_pixels);
     }
     if (ext == ".exr") {
         if (!detail::is_exr(head)) return failure(core::DiagCode::wrong_format, path, "not an OpenEXR file");
@@ -268,22 +268,43 @@ ImageResult decode_jpeg_with_module(std::string_view bytes, const std::string& n
     return result;
 }
 
-ImageResult decode_image(std::string_view bytes, const std::string& name, const core::Limits& limits) {
+/// decode_image, or with `keep_8bit` decode_texture.
+ImageResult decode_image_bytes(std::string_view bytes, const std::string& name, const core::Limits& limits, bool keep_8bit) {
     if (is_jpeg(bytes)) return decode_jpeg_with_module(bytes, name, limits.max_texture_pixels);
     const bool png = detail::is_png(bytes);
     if (!png && !detail::is_exr(bytes))
         return failure(core::DiagCode::format_unavailable, name, "an image in memory is read as PNG, JPEG or OpenEXR only");
     detail::DecodedImage decoded;
-    const detail::DecodeResult r = png ? detail::decode_png(bytes, limits.max_texture_pixels, decoded)
-                                       : detail::decode_exr(bytes, limits.max_texture_pixels, decoded);
+    const detail::DecodeResult r = !png      ? detail::decode_exr(bytes, limits.max_texture_pixels, decoded)
+                                   : keep_8bit ? detail::decode_png_8bit(bytes, limits.max_texture_pixels, decoded)
+                                               : detail::decode_png(bytes, limits.max_texture_pixels, decoded);
     if (r.status == detail::DecodeStatus::too_large) return failure(core::DiagCode::too_large, name, r.message);
     if (r.status == detail::DecodeStatus::unavailable) return failure(core::DiagCode::format_unavailable, name, r.message);
     if (r.status != detail::DecodeStatus::ok) return failure(core::DiagCode::image_unreadable, name, r.message);
     ImageResult result;
     result.image = std::move(decoded.image);
+    result.rgba8 = std::move(decoded.rgba8);
     result.channels = decoded.channels;
     result.format = png ? "png" : "openexr";
     return result;
+}
+
+}  // namespace
+
+ImageResult read_image(const std::filesystem::path& path, const core::Limits& limits) {
+    return read_image_file(path, limits, false);
+}
+
+ImageResult read_texture(const std::filesystem::path& path, const core::Limits& limits) {
+    return read_image_file(path, limits, true);
+}
+
+ImageResult decode_image(std::string_view bytes, const std::string& name, const core::Limits& limits) {
+    return decode_image_bytes(bytes, name, limits, false);
+}
+
+ImageResult decode_texture(std::string_view bytes, const std::string& name, const core::Limits& limits) {
+    return decode_image_bytes(bytes, name, limits, true);
 }
 
 std::string write_image(const std::filesystem::path& path, const core::Image& image, const WriteImageOptions& options) {

@@ -111,15 +111,43 @@ void append_row(const png_byte* row, const PngHeader& h, std::vector<float>& rgb
     }
 }
 
+/// One decoded 8-bit row (1..4 channels) → RGBA bytes appended to `rgba8`: the bytes v of
+/// append_row's v / 255 (grey into all three colours, alpha 255 where the file has none).
+void append_row8(const png_byte* row, const PngHeader& h, std::vector<std::uint8_t>& rgba8) {
+    const std::size_t start = rgba8.size();
+    rgba8.resize(start + std::size_t(h.width) * 4);
+    std::uint8_t* d = rgba8.data() + start;
+    const auto c = static_cast<std::size_t>(h.channels);
+    for (std::size_t x = 0; x < h.width; ++x, d += 4) {
+        const png_byte* v = row + x * c;
+        if (c <= 2) {
+            d[0] = d[1] = d[2] = v[0];
+            d[3] = c == 2 ? v[1] : 255;
+        } else {
+            d[0] = v[0], d[1] = v[1], d[2] = v[2];
+            d[3] = c == 4 ? v[3] : 255;
+        }
+    }
+}
+
+/// Where decoded rows go: RGBA floats, or with `rgba8` non-null the 8-bit image's RGBA bytes.
+struct RowSink {
+    std::vector<float>* rgba = nullptr;
+    std::vector<std::uint8_t>* rgba8 = nullptr;
+    void add(const png_byte* row, const PngHeader& h) const {
+        if (rgba8 != nullptr) return append_row8(row, h, *rgba8);
+        append_row(row, h, *rgba);
+    }
+};
+
 /// Non-interlaced: decodes row by row into `row`, converting each. Interlaced: every pass over
 /// `rows` (the whole 8/16-bit image, which Adam7 needs), converted at the end by the caller.
-bool read_pixels(PngReader& r, const PngHeader& h, png_byte* row, png_byte* rows,
-                 std::vector<float>& rgba) {
+bool read_pixels(PngReader& r, const PngHeader& h, png_byte* row, png_byte* rows, const RowSink& sink) {
     if (setjmp(png_jmpbuf(r.png))) return false;
     if (h.passes == 1) {
         for (png_uint_32 y = 0; y < h.height; ++y) {
             png_read_row(r.png, row, nullptr);
-            append_row(row, h, rgba);
+            sink.add(row, h);
         }
     } else {
         for (int pass = 0; pass < h.passes; ++pass)
@@ -182,7 +210,9 @@ DecodeResult check_png_head(std::string_view head, std::uint64_t file_bytes, std
     return {};
 }
 
-DecodeResult decode_png(std::string_view bytes, std::uint64_t max_pixels, DecodedImage& out) {
+namespace {
+
+DecodeResult decode_png_into(std::string_view bytes, std::uint64_t max_pixels, bool keep_8bit, DecodedImage& out) {
     out = {};
     if (!is_png(bytes)) return corrupt("not a PNG file");
     if (DecodeResult head = check_png_head(bytes.substr(0, 33), bytes.size(), max_pixels);
@@ -209,23 +239,36 @@ DecodeResult decode_png(std::string_view bytes, std::uint64_t max_pixels, Decode
                                            std::to_string(bytes.size()) + " bytes (truncated or corrupt)"};
     std::vector<png_byte> row;
     std::vector<png_byte> rows;
+    const RowSink sink{&out.image.rgba, keep_8bit && h.bit_depth == 8 ? &out.rgba8 : nullptr};
     try {
         row.resize(h.passes == 1 ? h.rowbytes : 0);
         rows.resize(h.passes == 1 ? 0 : h.rowbytes * h.height);
-        out.image.rgba.reserve(static_cast<std::size_t>(pixels) * 4);  // reserved, touched as rows arrive
+        // Reserved, touched as rows arrive.
+        if (sink.rgba8 != nullptr) out.rgba8.reserve(static_cast<std::size_t>(pixels) * 4);
+        else out.image.rgba.reserve(static_cast<std::size_t>(pixels) * 4);
     } catch (const std::bad_alloc&) {
         return {DecodeStatus::too_large, "cannot allocate " + std::to_string(pixels) + " pixels"};
     }
-    if (!read_pixels(r, h, row.data(), rows.data(), out.image.rgba)) {
+    if (!read_pixels(r, h, row.data(), rows.data(), sink)) {
         out = {};
         return {DecodeStatus::corrupt, std::string("cannot decode PNG: ") + context.message};
     }
     if (h.passes > 1)
-        for (std::size_t y = 0; y < h.height; ++y) append_row(rows.data() + y * h.rowbytes, h, out.image.rgba);
+        for (std::size_t y = 0; y < h.height; ++y) sink.add(rows.data() + y * h.rowbytes, h);
     out.image.width = static_cast<int>(h.width);
     out.image.height = static_cast<int>(h.height);
     out.channels = h.channels;
     return {};
+}
+
+}  // namespace
+
+DecodeResult decode_png(std::string_view bytes, std::uint64_t max_pixels, DecodedImage& out) {
+    return decode_png_into(bytes, max_pixels, false, out);
+}
+
+DecodeResult decode_png_8bit(std::string_view bytes, std::uint64_t max_pixels, DecodedImage& out) {
+    return decode_png_into(bytes, max_pixels, true, out);
 }
 
 namespace {

@@ -26,6 +26,10 @@ DecodeResult decode_png(std::string_view, std::uint64_t, DecodedImage& out) {
     return {DecodeStatus::unavailable, std::string("cannot read PNG: ") + k_why};
 }
 
+DecodeResult decode_png_8bit(std::string_view bytes, std::uint64_t max_pixels, DecodedImage& out) {
+    return decode_png(bytes, max_pixels, out);
+}
+
 std::string encode_png(const core::Image&, int, std::string& bytes) {
     bytes.clear();
     return std::string("cannot write PNG: ") + k_why;

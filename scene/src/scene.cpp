@@ -121,6 +121,15 @@ raster::Texture texture_from_image(const core::Image& image) {
     return raster::texture_from_rgba(image.width, image.height, std::span<const float>(image.rgba.data(), values));
 }
 
+raster::Texture texture_from_read(imageio::ImageResult& image) {
+    if (image.rgba8.empty()) return texture_from_image(image.image);
+    raster::Texture texture;
+    texture.width = image.image.width;
+    texture.height = image.image.height;
+    texture.rgba8 = std::move(image.rgba8);
+    return texture;
+}
+
 bool override_applies(const MaterialOverride& o, const std::string& material_name) {
     return o.name.empty() || o.name == material_name;
 }

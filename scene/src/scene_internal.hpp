@@ -21,6 +21,9 @@ std::string lower_extension(const std::filesystem::path& path);
 std::string camera_problem(const raster::Camera& camera);
 bool file_exists(const std::filesystem::path& path);
 raster::Texture texture_from_image(const core::Image& image);
+/// The texture of what read_texture / decode_texture read: its 8-bit bytes taken (moved out of
+/// `image`), else texture_from_image of its floats.
+raster::Texture texture_from_read(imageio::ImageResult& image);
 /// The overrides whose name is "" or `name`, in order, written into `m`.
 void apply_overrides(const std::vector<MaterialOverride>& overrides, const std::string& name, raster::Material& m);
 bool needs_sampler_mipmaps(const SceneSpec& spec);
@@ -59,7 +62,7 @@ public:
     /// image is an error.
     int index_of_bytes(const std::string& key, std::string_view bytes, const std::string& named_in) {
         if (auto it = indices_.find(key); it != indices_.end()) return it->second;
-        imageio::ImageResult image = imageio::decode_image(bytes, named_in, limits_);
+        imageio::ImageResult image = imageio::decode_texture(bytes, named_in, limits_);
         for (core::Diagnostic& d : image.diagnostics) d.message = key + ": " + d.message;
         int index = -1;
         if (!image.ok() && image.diagnostics.size() == 1 && image.diagnostics[0].code == core::DiagCode::format_unavailable) {
@@ -67,7 +70,7 @@ public:
             image.diagnostics[0].message += ": sampled as white";
             index = white();
         } else if (image.ok()) {
-            index = add(texture_from_image(image.image));
+            index = add(texture_from_read(image));
         }
         append(diagnostics_, image.diagnostics);
         indices_.emplace(key, index);
@@ -111,10 +114,10 @@ private:
             }
             return white();
         }
-        imageio::ImageResult image = imageio::read_image(path, limits_);
+        imageio::ImageResult image = imageio::read_texture(path, limits_);
         append(diagnostics_, image.diagnostics);
         if (!image.ok()) return -1;
-        return add(texture_from_image(image.image));
+        return add(texture_from_read(image));
     }
 
     /// The OBJ loader may already have reported the missing map_Kd; say it once.

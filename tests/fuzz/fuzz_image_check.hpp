@@ -38,9 +38,28 @@ inline bool check_decoded(const imageio::detail::DecodeResult& r, const imageio:
     return true;
 }
 
+/// decode_png_8bit must fail where decode_png fails and otherwise give its values: as bytes v of
+/// v / 255 for an 8-bit file, as the same floats for a 16-bit one.
+inline void check_png_8bit(std::string_view bytes, const imageio::detail::DecodedImage& floats, bool decoded) {
+    imageio::detail::DecodedImage kept;
+    const bool ok = imageio::detail::decode_png_8bit(bytes, k_fuzz_max_pixels, kept).status == imageio::detail::DecodeStatus::ok;
+    require_image(ok == decoded, "decode_png_8bit and decode_png disagree on success");
+    if (!ok) return;
+    require_image(kept.image.width == floats.image.width && kept.image.height == floats.image.height, "8-bit size differs");
+    if (kept.rgba8.empty()) {
+        require_image(kept.image.rgba == floats.image.rgba, "a 16-bit PNG decodes to other floats");
+        return;
+    }
+    require_image(kept.image.rgba.empty() && kept.rgba8.size() == floats.image.rgba.size(), "8-bit length differs");
+    for (std::size_t i = 0; i < kept.rgba8.size(); ++i)
+        require_image(float(kept.rgba8[i]) / 255.0f == floats.image.rgba[i], "an 8-bit value is not decode_png's");
+}
+
 inline void check_png(std::string_view bytes) {
     imageio::detail::DecodedImage image;
-    if (!check_decoded(imageio::detail::decode_png(bytes, k_fuzz_max_pixels, image), image)) return;
+    const bool decoded = check_decoded(imageio::detail::decode_png(bytes, k_fuzz_max_pixels, image), image);
+    check_png_8bit(bytes, image, decoded);
+    if (!decoded) return;
     require_image(imageio::detail::is_png(bytes), "decoded without the signature");
     require_image(image.channels <= 4, "more than four PNG channels");
     for (const float v : image.image.rgba) require_image(v >= 0.0f && v <= 1.0f, "a PNG value outside 0..1");

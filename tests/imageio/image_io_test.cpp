@@ -274,6 +274,53 @@ TEST_F(ImageIo, InterlacedPngGivesTheSamePixelsAsItsPlainTwin) {
     EXPECT_EQ(b.image.rgba[4 * 4], 45.0f / 255.0f);  // the centre
 }
 
+/// read_texture gives an 8-bit PNG's bytes, each the v of read_image's v / 255 (image.rgba left
+/// empty), and any other file as read_image reads it; decode_texture likewise from memory.
+void expect_texture_reads_as_image(const fs::path& path, bool eight_bit) {
+    const imageio::ImageResult image = imageio::read_image(path);
+    ASSERT_TRUE(image.ok()) << path;
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const imageio::ImageResult& texture : {imageio::read_texture(path), imageio::decode_texture(bytes, path.string())}) {
+        ASSERT_TRUE(texture.ok()) << path;
+        EXPECT_EQ(texture.image.width, image.image.width) << path;
+        EXPECT_EQ(texture.image.height, image.image.height) << path;
+        EXPECT_EQ(texture.channels, image.channels) << path;
+        EXPECT_EQ(texture.rgba8.empty(), !eight_bit) << path;
+        if (!eight_bit) {
+            EXPECT_EQ(texture.image.rgba, image.image.rgba) << path;
+            continue;
+        }
+        EXPECT_TRUE(texture.image.rgba.empty()) << path;
+        ASSERT_EQ(texture.rgba8.size(), image.image.rgba.size()) << path;
+        for (std::size_t i = 0; i < texture.rgba8.size(); ++i)
+            ASSERT_EQ(float(texture.rgba8[i]) / 255.0f, image.image.rgba[i]) << path << ", value " << i;
+    }
+}
+
+TEST_F(ImageIo, TexturesOf8BitPngsAreTheirBytes) {
+    const std::string plte = chunk("PLTE", std::string("\x0a\x14\x1e\x28\x32\x3c\x46\x50\x5a\x64\x6e\x78", 12));
+    std::ofstream(dir_ / "p.png", std::ios::binary) << make_png(2, 2, 2, 3, 0, std::string("\x00\x10\x00\xb0", 4), plte);
+    std::ofstream(dir_ / "t.png", std::ios::binary)
+        << make_png(2, 2, 2, 3, 0, std::string("\x00\x10\x00\xb0", 4), plte + chunk("tRNS", std::string("\x00\x80", 2)));
+    std::ofstream(dir_ / "g1.png", std::ios::binary)
+        << make_png(3, 1, 1, 0, 0, std::string("\x00\xa0", 2), chunk("tRNS", std::string("\x00\x00", 2)));
+    std::ofstream(dir_ / "g16.png", std::ios::binary) << make_png(2, 1, 16, 0, 0, std::string("\x00\x12\x34\xff\xff", 5));
+    // 3 x 3 8-bit grey, interlaced, as in the twin test above: each pass's rows, filter byte 0.
+    const auto px = [](int x, int y) { return char(10 * (3 * y + x) + 5); };
+    const std::string none(1, '\0');
+    const std::string adam7 = none + px(0, 0) + none + px(2, 0) + none + px(0, 2) + px(2, 2) + none + px(1, 0) + none +
+                              px(1, 2) + none + px(0, 1) + px(1, 1) + px(2, 1);
+    std::ofstream(dir_ / "adam7.png", std::ios::binary) << make_png(3, 3, 8, 0, 1, adam7);
+    for (const char* name : {"p.png", "t.png", "g1.png", "adam7.png"}) expect_texture_reads_as_image(dir_ / name, true);
+    expect_texture_reads_as_image(dir_ / "g16.png", false);
+    const fs::path textures = MMM_TEXTURE_TEST_DATA;
+    for (const char* name : {"marker.png", "marker_grey.png", "marker_grey_alpha.png", "flat.png"})
+        expect_texture_reads_as_image(textures / name, true);
+    expect_texture_reads_as_image(textures / "marker_rgba16.png", false);
+    expect_texture_reads_as_image(textures / "marker_rgb_half.exr", false);
+}
+
 TEST_F(ImageIo, PngCompressionLevelsKeepThePixels) {
     const core::Image image = gradient(61, 37);
     std::vector<std::uintmax_t> sizes;

@@ -26,6 +26,10 @@ namespace mmm::imageio {
 
 struct ImageResult {
     core::Image image;
+    /// From read_texture / decode_texture, an 8-bit PNG's RGBA bytes (4 a pixel, top row first),
+    /// with image.rgba empty (image.width and image.height set): the bytes v of the values v / 255
+    /// read_image gives. Empty otherwise.
+    std::vector<std::uint8_t> rgba8;
     std::vector<core::Diagnostic> diagnostics;
     int channels = 0;    ///< channels the file stores (1 grey, 2 grey+alpha, 3 RGB, 4 RGBA), before expansion
     std::string format;  ///< the decoder's name: "png", "openexr", "softimage", or OpenImageIO's ("targa", "bmp", "jpeg", ...)
@@ -47,6 +51,13 @@ struct ImageResult {
 /// signatures, the formats a glTF file may embed. Anything else is `format_unavailable`. `name`
 /// is used in diagnostics.
 [[nodiscard]] ImageResult decode_image(std::string_view bytes, const std::string& name, const core::Limits& limits = {});
+
+/// read_image and decode_image for a texture, which keeps 8-bit values as they are
+/// (raster::Texture::rgba8): an 8-bit PNG comes back as its bytes in ImageResult::rgba8, never as
+/// floats, so reading it touches 4 bytes a texel instead of 16 (and 20 at the peak). Every other
+/// file comes back as read_image reads it.
+[[nodiscard]] ImageResult read_texture(const std::filesystem::path& path, const core::Limits& limits = {});
+[[nodiscard]] ImageResult decode_texture(std::string_view bytes, const std::string& name, const core::Limits& limits = {});
 
 struct WriteImageOptions {
     /// uint8 for PNG/JPEG/...; EXR defaults to half when left at uint8 (see write_image).
