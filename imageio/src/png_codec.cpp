@@ -89,6 +89,19 @@ bool read_header(PngReader& r, PngContext& context, PngHeader& h) {
     return true;
 }
 
+/// The `c` (1..4) values of one pixel as RGBA at `d`: grey into all three colours, `opaque` as
+/// the alpha of a file without one.
+template <class T>
+void put_rgba(const T* v, std::size_t c, T opaque, T* d) {
+    if (c <= 2) {
+        d[0] = d[1] = d[2] = v[0];
+        d[3] = c == 2 ? v[1] : opaque;
+    } else {
+        d[0] = v[0], d[1] = v[1], d[2] = v[2];
+        d[3] = c == 4 ? v[3] : opaque;
+    }
+}
+
 /// One decoded row (8 or 16 bits, big-endian, 1..4 channels) → RGBA floats appended to `rgba`.
 void append_row(const png_byte* row, const PngHeader& h, std::vector<float>& rgba) {
     const std::size_t start = rgba.size();
@@ -101,33 +114,18 @@ void append_row(const png_byte* row, const PngHeader& h, std::vector<float>& rgb
             v[i] = h.bit_depth == 16 ? float((row[(x * c + i) * 2] << 8) | row[(x * c + i) * 2 + 1]) / 65535.0f
                                      : float(row[x * c + i]) / 255.0f;
         }
-        if (c <= 2) {
-            d[0] = d[1] = d[2] = v[0];
-            d[3] = c == 2 ? v[1] : 1.0f;
-        } else {
-            d[0] = v[0], d[1] = v[1], d[2] = v[2];
-            d[3] = c == 4 ? v[3] : 1.0f;
-        }
+        put_rgba(v, c, 1.0f, d);
     }
 }
 
 /// One decoded 8-bit row (1..4 channels) → RGBA bytes appended to `rgba8`: the bytes v of
-/// append_row's v / 255 (grey into all three colours, alpha 255 where the file has none).
+/// append_row's v / 255.
 void append_row8(const png_byte* row, const PngHeader& h, std::vector<std::uint8_t>& rgba8) {
     const std::size_t start = rgba8.size();
     rgba8.resize(start + std::size_t(h.width) * 4);
     std::uint8_t* d = rgba8.data() + start;
     const auto c = static_cast<std::size_t>(h.channels);
-    for (std::size_t x = 0; x < h.width; ++x, d += 4) {
-        const png_byte* v = row + x * c;
-        if (c <= 2) {
-            d[0] = d[1] = d[2] = v[0];
-            d[3] = c == 2 ? v[1] : 255;
-        } else {
-            d[0] = v[0], d[1] = v[1], d[2] = v[2];
-            d[3] = c == 4 ? v[3] : 255;
-        }
-    }
+    for (std::size_t x = 0; x < h.width; ++x, d += 4) put_rgba<std::uint8_t>(row + x * c, c, 255, d);
 }
 
 /// Where decoded rows go: RGBA floats, or with `rgba8` non-null the 8-bit image's RGBA bytes.
