@@ -143,7 +143,10 @@ if(MMM_FUZZ)
   #   build/bin/fuzz_png -max_total_time=300 -max_len=4096 SCRATCH tests/fuzz/corpus/png
   find_package(PNG REQUIRED)
   find_package(OpenEXR 3 REQUIRED CONFIG)
-  add_executable(fuzz_png fuzz_png.cpp ${PROJECT_SOURCE_DIR}/imageio/src/png_codec.cpp)
+  # The codec writes through the banded encoder and core's atomic output: both are compiled in.
+  add_executable(fuzz_png fuzz_png.cpp ${PROJECT_SOURCE_DIR}/imageio/src/png_codec.cpp
+                 ${PROJECT_SOURCE_DIR}/imageio/src/png_bands.cpp ${PROJECT_SOURCE_DIR}/core/src/output_file.cpp
+                 ${PROJECT_SOURCE_DIR}/core/src/input_file.cpp ${PROJECT_SOURCE_DIR}/core/src/file_io.cpp)
   target_link_libraries(fuzz_png PRIVATE PNG::PNG)
   add_executable(fuzz_exr fuzz_exr.cpp ${PROJECT_SOURCE_DIR}/imageio/src/exr_codec.cpp)
   target_link_libraries(fuzz_exr PRIVATE OpenEXR::OpenEXR)
