@@ -14,6 +14,7 @@
 #endif
 #if !defined(MMM_HUGE_PAGES) && defined(__linux__)
 #include <sys/mman.h>
+#include <unistd.h>
 #if defined(MADV_HUGEPAGE)
 #define MMM_HUGE_PAGES 1
 #endif
@@ -26,9 +27,23 @@ namespace mmm::core {
 
 #if MMM_HUGE_PAGES
 namespace {
-constexpr std::size_t k_huge_page = std::size_t{2} << 20;  // x86-64 and AArch64 (4 KiB granule) PMD size
+constexpr std::size_t k_huge_page = k_huge_page_bytes;
 }
 #endif
+
+bool huge_pages_available() { return MMM_HUGE_PAGES != 0; }
+
+void discard_pages(const void* p, std::size_t bytes) {
+#if MMM_HUGE_PAGES
+    const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+    const auto begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+    const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
+    if (p == nullptr || end <= begin) return;
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED);
+#else
+    (void)p, (void)bytes;
+#endif
+}
 
 void advise_huge_pages(const void* p, std::size_t bytes) {
 #if MMM_HUGE_PAGES

@@ -64,5 +64,19 @@ TEST(HugePages, AdviceNeverChangesBytes) {
     for (std::size_t i = 0; i < bytes.size(); i += 997) ASSERT_EQ(bytes[i], static_cast<unsigned char>(i * 7));
 }
 
+TEST(HugePages, DiscardedPagesAreTheWholePagesInsideTheRangeOnly) {
+    if (!huge_pages_available()) GTEST_SKIP() << "no page hints in this build (ASan or not Linux)";
+    constexpr std::size_t k_page = 4096;
+    auto* p = static_cast<unsigned char*>(map_aligned(k_huge, k_huge));
+    ASSERT_NE(p, nullptr);
+    for (std::size_t i = 0; i < 4 * k_page; ++i) p[i] = 7;
+    discard_pages(p + 100, 3 * k_page);  // the whole pages inside: [1, 3) of the four
+    EXPECT_EQ(p[k_page - 1], 7);
+    EXPECT_EQ(p[k_page], 0);
+    EXPECT_EQ(p[3 * k_page - 1], 0);
+    EXPECT_EQ(p[3 * k_page], 7);
+    unmap_aligned(p, k_huge);
+}
+
 }  // namespace
 }  // namespace mmm::core

@@ -50,7 +50,7 @@ void run_on_threads(int threads, Work& work) {
 class HugeBuffer {
 public:
     explicit HugeBuffer(std::size_t bytes) {
-        constexpr std::size_t k_huge_page = std::size_t{2} << 20;
+        constexpr std::size_t k_huge_page = core::k_huge_page_bytes;
         if (bytes == 0) return;
         size_ = (bytes + k_huge_page - 1) & ~(k_huge_page - 1);
         data_ = static_cast<char*>(map_aligned(size_, k_huge_page));

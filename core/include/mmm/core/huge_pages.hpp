@@ -14,6 +14,18 @@
 
 namespace mmm::core {
 
+/// A huge page: the PMD size of x86-64 and AArch64 (4 KiB granule).
+inline constexpr std::size_t k_huge_page_bytes = std::size_t{2} << 20;
+
+/// True where the helpers below do anything (Linux with MADV_HUGEPAGE, not under
+/// AddressSanitizer, which must see each block's bounds): elsewhere they only allocate.
+bool huge_pages_available();
+
+/// Hands the whole small pages inside [p, p + bytes) back to the system (MADV_DONTNEED): they
+/// read as zeros if touched again. For memory that is never read again; nothing where
+/// huge_pages_available() is false.
+void discard_pages(const void* p, std::size_t bytes);
+
 /// Marks the whole 2 MiB pages inside [p, p + bytes) for huge pages (MADV_HUGEPAGE), so that
 /// filling a big array that was just reserved costs one fault per 2 MiB instead of one per
 /// 4 KiB. A 2 MiB boundary that lies in the same 4 KiB page as p, or as the range's end, counts
@@ -36,10 +48,11 @@ void unmap_aligned(void* p, std::size_t bytes);
 
 /// The size to allocate for at least `bytes` so that a big block fills its mapping exactly:
 /// whole 2 MiB pages. glibc's malloc maps a block of B bytes (above its mmap threshold) as
-/// B + 32 bytes rounded up to whole pages, and Linux places a mapping of whole 2 MiB pages at a
-/// 2 MiB boundary, so all of it, its first and last bytes included, can take huge pages instead
-/// of up to 2 x 511 small ones at its ends, each a fault of its own. Elsewhere only a little more
-/// capacity, never touched. Blocks under 2 MiB: `bytes`.
+/// B + 32 bytes rounded up to whole pages, and Linux (since 6.7) places a mapping of whole 2 MiB
+/// pages at a 2 MiB boundary, so all of it, its first and last bytes included, can take huge
+/// pages instead of up to 2 x 511 small ones at its ends, each a fault of its own. Elsewhere
+/// (older kernels, other allocators) only a little more capacity, never touched, and the huge
+/// pages inside the block as before. Blocks under 2 MiB: `bytes`.
 std::size_t huge_page_block_bytes(std::size_t bytes);
 
 /// v.reserve(n) rounded up by huge_page_block_bytes, and advise_huge_pages for all of it.
